@@ -1,0 +1,88 @@
+cmake_minimum_required(VERSION 3.16)
+# C as well as C++: Debian's VTK pulls in MPI's C configuration.
+project(PhysCam VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+include(CTest)
+
+option(PHYSCAM_WRAP_PYTHON "Wrap the PhysCam modules for Python (package physcam)" ON)
+option(PHYSCAM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# The Python that python3-vtk9 is built for: Debian's, not another one first on PATH.
+if (PHYSCAM_WRAP_PYTHON AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the wrapping")
+endif ()
+
+set(physcam_vtk_components CommonCore CommonMath RenderingCore jsoncpp)
+if (PHYSCAM_WRAP_PYTHON)
+  list(APPEND physcam_vtk_components Python)
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${physcam_vtk_components})
+
+# Libraries find each other and VTK from the build tree and from the prefix.
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+vtk_module_scan(
+  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Interactor/vtk.module"
+  REQUEST_MODULES   PhysCam::Interactor
+  PROVIDES_MODULES  physcam_modules
+  ENABLE_TESTS      OFF)
+
+vtk_module_build(
+  MODULES             ${physcam_modules}
+  PACKAGE             PhysCam
+  INSTALL_EXPORT      PhysCam
+  INSTALL_HEADERS     ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "0"
+  TEST_DIRECTORY_NAME NONE)
+
+if (PHYSCAM_WRAP_PYTHON)
+  set(PHYSCAM_PYTHON_DESTINATION
+    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+    CACHE STRING "Where the physcam Python package is installed, relative to the prefix")
+  vtk_module_wrap_python(
+    MODULES            ${physcam_modules}
+    TARGET             PhysCam::Python
+    INSTALL_EXPORT     PhysCamPython
+    PYTHON_PACKAGE     "physcam"
+    MODULE_DESTINATION "${PHYSCAM_PYTHON_DESTINATION}"
+    CMAKE_DESTINATION  "${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    BUILD_STATIC       OFF
+    INSTALL_HEADERS    ON)
+  configure_file(Interactor/Python/__init__.py
+    "${CMAKE_BINARY_DIR}/${PHYSCAM_PYTHON_DESTINATION}/physcam/__init__.py" COPYONLY)
+  install(FILES Interactor/Python/__init__.py
+    DESTINATION "${PHYSCAM_PYTHON_DESTINATION}/physcam")
+  set(PHYSCAM_BUILD_PYTHONPATH "${CMAKE_BINARY_DIR}/${PHYSCAM_PYTHON_DESTINATION}")
+endif ()
+
+# find_package(PhysCam) for applications.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(CMake/PhysCamConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam/PhysCamConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam")
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam/PhysCamConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam/PhysCamConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam/PhysCamConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam")
+
+add_subdirectory(Examples)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

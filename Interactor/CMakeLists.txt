@@ -1,0 +1,20 @@
+set(classes
+  vtkInteractorStylePhysicalCamera
+  vtkPhysicalCameraParameters)
+
+# The physics core: plain C++ with no VTK include, installed for C++ users
+# who want the model alone, and not wrapped.
+set(core_headers
+  PhysCamField.h
+  PhysCamMath.h
+  PhysCamModel.h)
+
+vtk_module_add_module(PhysCam::Interactor
+  CLASSES ${classes}
+  SOURCES PhysCamModel.cxx PhysCamField.cxx
+  NOWRAP_HEADERS ${core_headers}
+  HEADERS_SUBDIR "physcam")
+# Determinism: no fused multiply-add contraction, so that every build of the
+# model computes the same bits for the same inputs.
+vtk_module_compile_options(PhysCam::Interactor PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

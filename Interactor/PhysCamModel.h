@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * The physical camera model: a rigid body driven by forces and torques, with
+ * per-axis viscous friction, static friction (threshold force and velocity), a
+ * damped spring that holds it at rest, exact locks and world constraints.
+ *
+ * Plain C++, no VTK include: vtkInteractorStylePhysicalCamera is a thin
+ * adapter over this class. The model, its regime rules and its time stepping
+ * are specified in PHYSICS.md; the comments here give the derivations.
+ *
+ * Frames: the body frame is VTK's eye frame (+x right, +y up, +z toward the
+ * viewer; the view direction is -z). The orientation q maps body to world.
+ */
+#ifndef PhysCamModel_h
+#define PhysCamModel_h
+
+#include "PhysCamField.h"
+#include "PhysCamMath.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace physcam
+{
+
+/// Limits of the valid parameter ranges (PHYSICS.md requires stability over all of them).
+struct ParameterLimits
+{
+  static constexpr double MinMass = 1e-9;             ///< kg, and kg·m² for inertia moments
+  static constexpr double MaxMass = 1e9;              ///< kg, and kg·m² for inertia moments
+  static constexpr double MaxCoefficient = 1e12;      ///< friction, damping, stiffness
+  static constexpr double MaxThreshold = 1e30;        ///< threshold forces, torques, speeds
+  static constexpr double MinTimeStep = 1e-5;         ///< s
+  static constexpr double MaxTimeStep = 0.1;          ///< s
+  static constexpr double MaxAdvanceSeconds = 3600.0; ///< s, one call of Model::Advance
+};
+
+/**
+ * Every parameter of the model. Per-axis quantities are indexed by body axis
+ * (x, y, z). Units are SI with the scene unit as the metre.
+ */
+struct ModelParameters
+{
+  double Mass = 1.0;                              ///< m, kg
+  Mat3 Inertia = Mat3::Diagonal({ 1.0, 1.0, 1.0 }); ///< I, body frame, SPD, kg·m²
+  Vec3 ViscousFriction;                           ///< k_vd, N·s/m (dynamic regime)
+  Vec3 ThresholdForce;                            ///< F_s, N: static only while |F_d| < F_s
+  Vec3 ThresholdVelocity;                         ///< v_s, m/s: enters static below it
+  Vec3 StaticDamping;                             ///< k_vs, N·s/m: damper of the mount spring
+  Vec3 StaticStiffness;                           ///< k_ss, N/m: the mount spring (0: rigid)
+  Vec3 AngularViscousFriction;                    ///< k_vd_rot, N·m·s/rad
+  Vec3 ThresholdTorque;                           ///< T_s, N·m
+  Vec3 ThresholdAngularVelocity;                  ///< w_s, rad/s
+  Vec3 AngularStaticDamping;                      ///< k_vs_rot, N·m·s/rad
+  Vec3 AngularStaticStiffness;                    ///< k_ss_rot, N·m/rad
+  bool TranslationLock[3] = { false, false, false };
+  bool RotationLock[3] = { false, false, false };
+  bool KeepHorizon = false; ///< no roll about the view axis relative to WorldUp
+  bool KeepHeight = false;  ///< no motion along WorldUp
+  Vec3 WorldUp{ 0.0, 1.0, 0.0 }; ///< a property of the scene, normalized on validation
+  double TimeStep = 1.0 / 240.0; ///< h, s: the fixed internal step
+};
+
+/// Returns "" when p is valid, else a message that names the first bad parameter and its value.
+std::string ValidateParameters(const ModelParameters& p);
+
+/// True when every parameter of a equals that of b.
+bool SameParameters(const ModelParameters& a, const ModelParameters& b);
+
+/// True when m is symmetric and positive definite (Cholesky succeeds).
+bool IsSymmetricPositiveDefinite(const Mat3& m);
+
+/**
+ * A preset: the model parameters of a metaphor and the input scale (the force
+ * and torque that full deflection of a device or a held key gives).
+ */
+struct Preset
+{
+  ModelParameters Model;
+  double MaxForce = 1.0;  ///< N
+  double MaxTorque = 1.0; ///< N·m
+};
+
+/// The preset names, in the order of the number keys 1, 2, ..., 9, 0.
+const std::vector<std::string>& PresetNames();
+
+/**
+ * Fills out with the named preset for a scene of characteristic length L (scene
+ * units): lengths, speeds and forces scale with L, so that one preset feels the
+ * same in a 1 m room and a 10 km terrain. WorldUp and TimeStep of out are kept.
+ * Returns false (out unchanged) for an unknown name or a non-positive L.
+ */
+bool MakePreset(const std::string& name, double characteristicLength, Preset& out);
+
+/**
+ * Interpolates two presets: positive quantities in log space (so half way
+ * between friction 1 and 100 is 10), a quantity that is zero on either side
+ * linearly, locks and flags taken from a for t < 0.5 and from b otherwise.
+ * t is clamped to [0, 1]. WorldUp and TimeStep come from a.
+ */
+Preset BlendPresets(const Preset& a, const Preset& b, double t);
+
+/**
+ * The rigid body and its integrator.
+ *
+ * Time stepping: a fixed step h; Advance() adds real time to an accumulator and
+ * runs the whole steps it holds, inputs held constant over each step. The state
+ * after a given number of steps does not depend on how the time was split into
+ * calls: bit-identical for any frame schedule.
+ */
+class Model
+{
+public:
+  Model();
+
+  /// Replaces the parameters from the next step on. Returns "" or the validation error
+  /// (parameters unchanged).
+  std::string SetParameters(const ModelParameters& p);
+  const ModelParameters& GetParameters() const { return this->Params; }
+
+  /// Places the body; q is normalized. Velocities and regimes are kept.
+  void SetPose(const Vec3& position, const Quat& orientation);
+  const Vec3& GetPosition() const { return this->Position; }
+  const Quat& GetOrientation() const { return this->Orientation; }
+
+  /// Driving force (body frame, N) and torque (body frame, N·m), held until changed.
+  /// A non-finite value is refused (returns false, the previous input stays).
+  bool SetDrivingForce(const Vec3& f);
+  bool SetDrivingTorque(const Vec3& t);
+  const Vec3& GetDrivingForce() const { return this->Force; }
+  const Vec3& GetDrivingTorque() const { return this->Torque; }
+
+  /**
+   * Brake: while factor > 1 the viscous friction of every axis (linear and
+   * angular) is factor·max(k_vd, m / 1 s), so the brake also stops a body that
+   * has no friction of its own (time constant 1 s / factor). 1 releases it.
+   */
+  bool SetBrakeFactor(double factor);
+  double GetBrakeFactor() const { return this->BrakeFactor; }
+
+  /// Multiplies the linear viscous friction (a parameter field's value); 1 by default.
+  bool SetViscousFrictionScale(double scale);
+  double GetViscousFrictionScale() const { return this->ViscousScale; }
+
+  /// How a viscosity field's value acts on the linear viscous friction k_vd.
+  enum class FieldMode
+  {
+    Multiplier, ///< k_vd(X) = k_vd·field(X)
+    Absolute    ///< k_vd(X) = field(X) on every axis
+  };
+
+  /**
+   * A viscosity field sampled at the position at the start of every step
+   * (PHYSICS.md, "Parameter fields"); null removes it. Returns "" or what is
+   * wrong with the field (the previous field is kept).
+   */
+  std::string SetViscosityField(std::shared_ptr<const ScalarField> field,
+    FieldMode mode = FieldMode::Multiplier);
+  const ScalarField* GetViscosityField() const { return this->ViscosityField.get(); }
+  FieldMode GetViscosityFieldMode() const { return this->ViscosityMode; }
+  /// The field's value at the last step (1 when there is no field).
+  double GetViscosityFieldValue() const { return this->ViscosityFieldValue; }
+
+  /// Initial conditions for scripted motion and tests. Non-finite values are refused.
+  bool SetLinearVelocity(const Vec3& worldVelocity);
+  bool SetAngularVelocity(const Vec3& bodyAngularVelocity);
+
+  /// One step of h seconds.
+  void Step();
+
+  /**
+   * Simulates seconds (finite, in [0, ParameterLimits::MaxAdvanceSeconds]) of
+   * real time: runs every whole step the accumulator then holds and keeps the
+   * remainder for the next call. Returns the number of steps, or -1 for an
+   * invalid duration (nothing changes).
+   */
+  long long Advance(double seconds);
+  /// Time accumulated but not yet simulated, in [0, h).
+  double GetPendingTime() const { return this->Accumulator; }
+  long long GetStepCount() const { return this->StepCount; }
+
+  Vec3 GetLinearVelocity() const { return this->Velocity; }         ///< world frame
+  Vec3 GetAngularVelocity() const { return this->AngularVelocity; } ///< body frame
+  Vec3 GetAngularMomentum() const;                                  ///< body frame, I·w
+  double GetKineticEnergy() const;
+  double GetPotentialEnergy() const; ///< the static springs
+  bool IsTranslationStatic(int axis) const;
+  bool IsRotationStatic(int axis) const;
+  /// Stretch of a static axis's mount spring (0 in the dynamic regime).
+  double GetSpringStretch(int axis) const;
+  double GetSpringAngle(int axis) const;
+
+  /// The frame the translation axes use: the body frame, or under KeepHeight the
+  /// heading frame (x right, y world up, z horizontal backward). Columns in world.
+  Mat3 TranslationFrame() const;
+
+  /// Stops all motion: velocities zero, springs relaxed, every axis dynamic,
+  /// no pending time. The pose and the inputs are kept.
+  void ResetMotion();
+
+private:
+  void StepTranslation();
+  void StepRotation();
+  void RemoveAngularVelocity(const bool axes[3]);
+  void GyroscopicStep(const bool held[3]);
+  void UpdateOrientation(const Vec3& turned);
+  void CoupledAngularStep(const bool held[3], const Vec3& damping, const Vec3& stiffness,
+    Vec3& turned);
+
+  ModelParameters Params;
+  bool InertiaIsDiagonal = true;
+  bool InertiaIsIsotropic = true;
+
+  Vec3 Position;
+  Quat Orientation;
+  Vec3 Velocity;        // world frame
+  Vec3 AngularVelocity; // body frame
+  Vec3 Force;
+  Vec3 Torque;
+  double BrakeFactor = 1.0;
+  double ViscousScale = 1.0;
+  std::shared_ptr<const ScalarField> ViscosityField;
+  FieldMode ViscosityMode = FieldMode::Multiplier;
+  double ViscosityFieldValue = 1.0;
+
+  bool TranslationStatic[3] = { false, false, false };
+  bool RotationStatic[3] = { false, false, false };
+  Vec3 SpringStretch; // s_i, along the translation frame axes
+  Vec3 SpringAngle;   // theta_i, about the body axes
+
+  double Accumulator = 0.0;
+  long long StepCount = 0;
+};
+
+/// Result of one step of a single axis: new velocity and the distance travelled.
+struct AxisStep
+{
+  double Velocity;
+  double Displacement;
+};
+
+/**
+ * Exact step of m·dv/dt = F - c·v over h (the dynamic regime, c >= 0).
+ * Solution: v(h) = v0·e^{-ah} + (F/m)·h·φ1(-ah), x(h) = v0·h·φ1(-ah) + (F/m)·h²·φ2(-ah)
+ * with a = c/m, φ1(z) = (e^z - 1)/z and φ2(z) = (e^z - 1 - z)/z².
+ */
+AxisStep ViscousAxisStep(double v0, double force, double mass, double friction, double h);
+
+/**
+ * Exact step of the damped mount spring m·dv/dt = F - c·v - k·s, ds/dt = v
+ * (the static regime, k > 0, c >= 0) from (s0, v0) over h.
+ */
+AxisStep SpringAxisStep(double s0, double v0, double force, double mass, double damping,
+  double stiffness, double h);
+
+} // namespace physcam
+
+#endif

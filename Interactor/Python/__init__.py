@@ -1,0 +1,16 @@
+"""PhysCam: a physically-based camera for VTK.
+
+    from physcam import vtkInteractorStylePhysicalCamera
+    style = vtkInteractorStylePhysicalCamera()
+    interactor.SetInteractorStyle(style)
+"""
+# The VTK modules the wrapped classes derive from and return.
+import vtkmodules.vtkCommonCore  # noqa: F401
+import vtkmodules.vtkRenderingCore  # noqa: F401
+
+from .vtkPhysCamInteractor import (  # noqa: F401
+    vtkInteractorStylePhysicalCamera,
+    vtkPhysicalCameraParameters,
+)
+
+__all__ = ["vtkInteractorStylePhysicalCamera", "vtkPhysicalCameraParameters"]

@@ -1,0 +1,951 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkInteractorStylePhysicalCamera.h"
+
+#include "PhysCamModel.h"
+#include "vtkPhysicalCameraParameters.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkSmartPointer.h"
+#include "vtkTDxMotionEventInfo.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+vtkStandardNewMacro(vtkInteractorStylePhysicalCamera);
+
+namespace
+{
+using physcam::Vec3;
+using Clock = std::chrono::steady_clock;
+
+// A real-time tick never simulates more than this: after a stall (a debugger,
+// a modal dialog) the camera continues instead of leaping.
+constexpr double MaxTickSeconds = 0.25;
+// The wheel gives a push of full deflection for this long.
+constexpr double WheelPulseSeconds = 0.2;
+// Mouse drags: full deflection at a quarter of the smaller window side, with
+// a dead zone of 2% around the press point.
+constexpr double DragFullScale = 0.25;
+constexpr double DragDeadZone = 0.02;
+// Full deflection of VTK's 3Dconnexion events, in device units (DEVICES.md: ±350 nominal).
+constexpr double TDxFullScale = 350.0;
+
+// The held keys that push, each with the axis (0-2 force, 3-5 torque) and sign.
+struct KeyBinding
+{
+  const char* KeySym;
+  int Axis;
+  double Sign;
+};
+const KeyBinding KeyBindings[] = {
+  { "w", 2, -1.0 },
+  { "s", 2, +1.0 },
+  { "a", 0, -1.0 },
+  { "d", 0, +1.0 },
+  { "r", 1, +1.0 },
+  { "f", 1, -1.0 },
+  { "Up", 3, +1.0 },
+  { "Down", 3, -1.0 },
+  { "Left", 4, +1.0 },
+  { "Right", 4, -1.0 },
+  { "q", 5, +1.0 },
+  { "e", 5, -1.0 },
+};
+constexpr int NumberOfKeyBindings = sizeof(KeyBindings) / sizeof(KeyBindings[0]);
+
+const char* const HelpText = "Physical camera\n"
+                             "W/S  forward/back     A/D  left/right     R/F  up/down\n"
+                             "Arrows  yaw and pitch     Q/E  roll\n"
+                             "Shift  push harder     Space (held)  brake\n"
+                             "1 velocity  2 acceleration  3 position  4 walk  5 flying-vehicle\n"
+                             "6 tripod  7 dolly  8 rail  9 explore  0 inspect\n"
+                             "Mouse: left drag turn, right drag forward/back, middle drag pan,\n"
+                             "wheel push     Home  reset view     H/F1  this help     Esc  quit";
+
+double Clamp1(double v)
+{
+  return std::max(-1.0, std::min(1.0, v));
+}
+
+double DeadZone(double v)
+{
+  if (std::fabs(v) <= DragDeadZone)
+  {
+    return 0.0;
+  }
+  return Clamp1((v - std::copysign(DragDeadZone, v)) / (1.0 - DragDeadZone));
+}
+
+enum class MouseDrag
+{
+  None,
+  Turn,
+  Push,
+  Pan
+};
+} // namespace
+
+struct vtkInteractorStylePhysicalCamera::Internals
+{
+  physcam::Model Model;
+  vtkSmartPointer<vtkPhysicalCameraParameters> Parameters;
+  vtkMTimeType AppliedParameters = 0;
+  vtkPhysicalCameraParameters* AppliedParametersObject = nullptr;
+
+  // The camera the model drives, and its modification time after the model
+  // last wrote it: a newer time means the application moved it.
+  vtkCamera* Camera = nullptr;
+  vtkMTimeType CameraWritten = 0;
+  double FocalDistance = 1.0;
+  bool HasHome = false;
+  double HomePosition[3] = { 0, 0, 0 };
+  double HomeFocalPoint[3] = { 0, 0, -1 };
+  double HomeViewUp[3] = { 0, 1, 0 };
+
+  Vec3 ExplicitForce;
+  Vec3 ExplicitTorque;
+  double Device[6] = { 0, 0, 0, 0, 0, 0 };
+  bool KeyHeld[NumberOfKeyBindings] = {};
+  bool Shift = false;
+  bool BrakeKey = false;
+  bool BrakeOn = false;
+  MouseDrag Drag = MouseDrag::None;
+  int PressPosition[2] = { 0, 0 };
+  int MousePosition[2] = { 0, 0 };
+  double WheelPulse = 0.0;     // seconds of wheel push left
+  double WheelDirection = 0.0; // -1 forward, +1 backward (camera z)
+
+  int TimerId = -1;
+  Clock::time_point LastTick;
+
+  vtkSmartPointer<vtkTextActor> Help;
+  vtkRenderer* HelpRenderer = nullptr;
+
+  vtkSmartPointer<vtkCallbackCommand> TDxObserver;
+};
+
+//------------------------------------------------------------------------------
+vtkInteractorStylePhysicalCamera::vtkInteractorStylePhysicalCamera()
+  : Impl(new Internals)
+{
+  this->Impl->Parameters = vtkSmartPointer<vtkPhysicalCameraParameters>::New();
+  // This style turns 3Dconnexion motion into forces itself; the default TDx
+  // style of vtkInteractorStyle would move the camera a second time.
+  this->SetTDxStyle(nullptr);
+  this->Impl->TDxObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Impl->TDxObserver->SetClientData(this);
+  this->Impl->TDxObserver->SetCallback(
+    [](vtkObject*, unsigned long event, void* clientData, void* callData) {
+      auto* self = static_cast<vtkInteractorStylePhysicalCamera*>(clientData);
+      if (event == vtkCommand::TDxMotionEvent && callData)
+      {
+        self->OnTDxMotion(static_cast<vtkTDxMotionEventInfo*>(callData));
+      }
+    });
+}
+
+vtkInteractorStylePhysicalCamera::~vtkInteractorStylePhysicalCamera()
+{
+  this->SetHelpVisible(false);
+  this->SetInteractor(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkPhysicalCameraParameters* vtkInteractorStylePhysicalCamera::GetParameters()
+{
+  return this->Impl->Parameters;
+}
+
+void vtkInteractorStylePhysicalCamera::SetParameters(vtkPhysicalCameraParameters* parameters)
+{
+  if (!parameters)
+  {
+    vtkErrorMacro(<< "SetParameters: refused, the parameter object is null");
+    return;
+  }
+  if (parameters != this->Impl->Parameters)
+  {
+    this->Impl->Parameters = parameters;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+vtkRenderer* FirstRenderer(vtkRenderWindowInteractor* interactor)
+{
+  if (!interactor || !interactor->GetRenderWindow())
+  {
+    return nullptr;
+  }
+  return interactor->GetRenderWindow()->GetRenderers()->GetFirstRenderer();
+}
+} // namespace
+
+void vtkInteractorStylePhysicalCamera::SetInteractor(vtkRenderWindowInteractor* interactor)
+{
+  if (interactor == this->Interactor)
+  {
+    return;
+  }
+  if (this->Interactor)
+  {
+    if (this->Impl->TimerId >= 0)
+    {
+      this->Interactor->DestroyTimer(this->Impl->TimerId);
+      this->Impl->TimerId = -1;
+    }
+    this->Interactor->RemoveObserver(this->Impl->TDxObserver);
+  }
+  this->Superclass::SetInteractor(interactor);
+  if (interactor)
+  {
+    interactor->AddObserver(vtkCommand::TDxMotionEvent, this->Impl->TDxObserver, this->Priority);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Attaching: the pose of the camera becomes the state of the body. The body
+// frame is the eye frame, so its columns in world are right = d × up, up, -d.
+namespace
+{
+bool ReadCameraPose(vtkCamera* camera, Vec3& position, physcam::Quat& orientation)
+{
+  double p[3];
+  double f[3];
+  double u[3];
+  camera->GetPosition(p);
+  camera->GetFocalPoint(f);
+  camera->GetViewUp(u);
+  const Vec3 d = physcam::Normalized(Vec3{ f[0] - p[0], f[1] - p[1], f[2] - p[2] });
+  Vec3 up{ u[0], u[1], u[2] };
+  up = physcam::Normalized(up - physcam::Dot(up, d) * d);
+  if (physcam::Norm(d) == 0.0 || physcam::Norm(up) == 0.0)
+  {
+    return false;
+  }
+  const Vec3 right = physcam::Cross(d, up);
+  position = { p[0], p[1], p[2] };
+  orientation = physcam::FromMatrix(physcam::Mat3::FromColumns(right, up, -d));
+  return true;
+}
+} // namespace
+
+vtkRenderer* vtkInteractorStylePhysicalCamera::ResolveRenderer()
+{
+  if (this->DefaultRenderer)
+  {
+    return this->DefaultRenderer;
+  }
+  if (this->CurrentRenderer)
+  {
+    return this->CurrentRenderer;
+  }
+  vtkRenderer* first = FirstRenderer(this->Interactor);
+  if (first)
+  {
+    this->SetCurrentRenderer(first);
+  }
+  return first;
+}
+
+bool vtkInteractorStylePhysicalCamera::SyncCamera(vtkRenderer* renderer)
+{
+  Internals& impl = *this->Impl;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (camera == impl.Camera && camera->GetMTime() == impl.CameraWritten)
+  {
+    return true;
+  }
+  Vec3 position;
+  physcam::Quat orientation;
+  if (!ReadCameraPose(camera, position, orientation))
+  {
+    vtkErrorMacro(<< "the active camera has a degenerate pose (the focal point on the position, "
+                     "or view up along the view direction); the camera is not driven");
+    return false;
+  }
+  const bool first = !impl.HasHome;
+  impl.Camera = camera;
+  impl.FocalDistance = camera->GetDistance();
+  impl.Model.SetPose(position, orientation);
+  impl.CameraWritten = camera->GetMTime();
+  if (first)
+  {
+    impl.HasHome = true;
+    camera->GetPosition(impl.HomePosition);
+    camera->GetFocalPoint(impl.HomeFocalPoint);
+    camera->GetViewUp(impl.HomeViewUp);
+    if (this->AutoCharacteristicLength)
+    {
+      double bounds[6];
+      renderer->ComputeVisiblePropBounds(bounds);
+      if (vtkMath::AreBoundsInitialized(bounds))
+      {
+        const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+          (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+          (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+        if (diagonal > 0.0 && std::isfinite(diagonal))
+        {
+          impl.Parameters->SetCharacteristicLength(diagonal);
+        }
+      }
+    }
+  }
+  return true;
+}
+
+void vtkInteractorStylePhysicalCamera::WriteCamera(vtkRenderer* renderer)
+{
+  Internals& impl = *this->Impl;
+  const Vec3& x = impl.Model.GetPosition();
+  const physcam::Quat& q = impl.Model.GetOrientation();
+  const Vec3 up = physcam::Rotate(q, { 0, 1, 0 });
+  const Vec3 forward = physcam::Rotate(q, { 0, 0, -1 });
+  const double d = impl.FocalDistance;
+  impl.Camera->SetPosition(x.x, x.y, x.z);
+  impl.Camera->SetFocalPoint(x.x + d * forward.x, x.y + d * forward.y, x.z + d * forward.z);
+  impl.Camera->SetViewUp(up.x, up.y, up.z);
+  if (this->AutoAdjustCameraClippingRange)
+  {
+    renderer->ResetCameraClippingRange();
+  }
+  impl.CameraWritten = impl.Camera->GetMTime();
+}
+
+//------------------------------------------------------------------------------
+void vtkInteractorStylePhysicalCamera::ApplyParametersAndInputs()
+{
+  Internals& impl = *this->Impl;
+  vtkPhysicalCameraParameters* params = impl.Parameters;
+  if (params != impl.AppliedParametersObject || params->GetMTime() != impl.AppliedParameters)
+  {
+    // The parameter object only ever holds valid values, so this cannot fail.
+    impl.Model.SetParameters(params->GetPreset().Model);
+    impl.AppliedParametersObject = params;
+    impl.AppliedParameters = params->GetMTime();
+  }
+  const bool braking = impl.BrakeOn || impl.BrakeKey;
+  impl.Model.SetBrakeFactor(braking ? params->GetBrakeMultiplier() : 1.0);
+
+  double input[6] = { 0, 0, 0, 0, 0, 0 };
+  for (int k = 0; k < NumberOfKeyBindings; ++k)
+  {
+    if (impl.KeyHeld[k])
+    {
+      input[KeyBindings[k].Axis] += KeyBindings[k].Sign;
+    }
+  }
+  const double keyGain = impl.Shift ? 3.0 : 1.0;
+  for (double& v : input)
+  {
+    v *= keyGain;
+  }
+  this->AddMouseInput(input);
+  if (impl.WheelPulse > 0.0)
+  {
+    input[2] += impl.WheelDirection;
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    input[i] += impl.Device[i];
+  }
+  const double fmax = params->GetMaximumForce();
+  const double tmax = params->GetMaximumTorque();
+  impl.Model.SetDrivingForce({ impl.ExplicitForce.x + fmax * input[0],
+    impl.ExplicitForce.y + fmax * input[1], impl.ExplicitForce.z + fmax * input[2] });
+  impl.Model.SetDrivingTorque({ impl.ExplicitTorque.x + tmax * input[3],
+    impl.ExplicitTorque.y + tmax * input[4], impl.ExplicitTorque.z + tmax * input[5] });
+}
+
+void vtkInteractorStylePhysicalCamera::AddMouseInput(double input[6])
+{
+  // The mouse acts as a virtual joystick: the offset of the pointer from the
+  // press point, over a quarter of the smaller window side, is the deflection.
+  const Internals& impl = *this->Impl;
+  if (impl.Drag == MouseDrag::None || !this->Interactor || !this->Interactor->GetRenderWindow())
+  {
+    return;
+  }
+  const int* size = this->Interactor->GetRenderWindow()->GetSize();
+  const double scale = DragFullScale * std::max(1, std::min(size[0], size[1]));
+  const double dx = DeadZone((impl.MousePosition[0] - impl.PressPosition[0]) / scale);
+  const double dy = DeadZone((impl.MousePosition[1] - impl.PressPosition[1]) / scale);
+  switch (impl.Drag)
+  {
+    case MouseDrag::Turn:
+      // Drag right turns right (negative yaw about +y), drag up pitches up.
+      input[4] -= dx;
+      input[3] += dy;
+      break;
+    case MouseDrag::Push:
+      input[2] -= dy; // drag up pushes forward, along -z
+      break;
+    case MouseDrag::Pan:
+      input[0] += dx;
+      input[1] += dy;
+      break;
+    case MouseDrag::None:
+      break;
+  }
+}
+
+bool vtkInteractorStylePhysicalCamera::HasInput()
+{
+  const Internals& impl = *this->Impl;
+  for (bool held : impl.KeyHeld)
+  {
+    if (held)
+    {
+      return true;
+    }
+  }
+  for (double v : impl.Device)
+  {
+    if (v != 0.0)
+    {
+      return true;
+    }
+  }
+  return impl.Drag != MouseDrag::None || impl.WheelPulse > 0.0 ||
+    physcam::Norm(impl.ExplicitForce) > 0.0 || physcam::Norm(impl.ExplicitTorque) > 0.0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
+{
+  if (!std::isfinite(seconds) || seconds < 0.0 ||
+    seconds > physcam::ParameterLimits::MaxAdvanceSeconds)
+  {
+    vtkErrorMacro(<< "Advance: refused, seconds = " << seconds
+                  << " is not a finite duration in [0, 3600]");
+    return false;
+  }
+  vtkRenderer* renderer = this->ResolveRenderer();
+  if (!renderer)
+  {
+    vtkErrorMacro(<< "Advance: no renderer; call SetDefaultRenderer() or set an interactor "
+                     "whose render window has a renderer");
+    return false;
+  }
+  if (!this->SyncCamera(renderer))
+  {
+    return false;
+  }
+  Internals& impl = *this->Impl;
+  this->ApplyParametersAndInputs();
+  if (impl.WheelPulse > 0.0)
+  {
+    // The wheel's push ends inside this interval: simulate its part with the
+    // push, then the rest without it.
+    const double pushed = std::min(impl.WheelPulse, seconds);
+    impl.Model.Advance(pushed);
+    impl.WheelPulse -= pushed;
+    seconds -= pushed;
+    this->ApplyParametersAndInputs();
+  }
+  impl.Model.Advance(seconds);
+  this->WriteCamera(renderer);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkInteractorStylePhysicalCamera::SetDrivingForce(double fx, double fy, double fz)
+{
+  if (!std::isfinite(fx) || !std::isfinite(fy) || !std::isfinite(fz))
+  {
+    vtkErrorMacro(<< "SetDrivingForce: refused, (" << fx << ", " << fy << ", " << fz
+                  << ") is not finite; the previous force is kept");
+    return;
+  }
+  this->Impl->ExplicitForce = { fx, fy, fz };
+  this->StartTicking();
+}
+
+void vtkInteractorStylePhysicalCamera::SetDrivingTorque(double tx, double ty, double tz)
+{
+  if (!std::isfinite(tx) || !std::isfinite(ty) || !std::isfinite(tz))
+  {
+    vtkErrorMacro(<< "SetDrivingTorque: refused, (" << tx << ", " << ty << ", " << tz
+                  << ") is not finite; the previous torque is kept");
+    return;
+  }
+  this->Impl->ExplicitTorque = { tx, ty, tz };
+  this->StartTicking();
+}
+
+void vtkInteractorStylePhysicalCamera::GetDrivingForce(double force[3])
+{
+  force[0] = this->Impl->ExplicitForce.x;
+  force[1] = this->Impl->ExplicitForce.y;
+  force[2] = this->Impl->ExplicitForce.z;
+}
+
+void vtkInteractorStylePhysicalCamera::GetDrivingTorque(double torque[3])
+{
+  torque[0] = this->Impl->ExplicitTorque.x;
+  torque[1] = this->Impl->ExplicitTorque.y;
+  torque[2] = this->Impl->ExplicitTorque.z;
+}
+
+void vtkInteractorStylePhysicalCamera::SetDeviceInput(const double axes[6])
+{
+  for (int i = 0; i < 6; ++i)
+  {
+    if (!std::isfinite(axes[i]))
+    {
+      vtkErrorMacro(<< "SetDeviceInput: refused, axis " << i << " = " << axes[i]
+                    << " is not finite; the previous input is kept");
+      return;
+    }
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    this->Impl->Device[i] = Clamp1(axes[i]);
+  }
+  this->StartTicking();
+}
+
+void vtkInteractorStylePhysicalCamera::GetDeviceInput(double axes[6])
+{
+  std::copy(this->Impl->Device, this->Impl->Device + 6, axes);
+}
+
+void vtkInteractorStylePhysicalCamera::SetBrake(bool on)
+{
+  this->Impl->BrakeOn = on;
+  this->StartTicking();
+}
+
+bool vtkInteractorStylePhysicalCamera::GetBrake()
+{
+  return this->Impl->BrakeOn || this->Impl->BrakeKey;
+}
+
+//------------------------------------------------------------------------------
+void vtkInteractorStylePhysicalCamera::GetLinearVelocity(double v[3])
+{
+  const Vec3 x = this->Impl->Model.GetLinearVelocity();
+  v[0] = x.x;
+  v[1] = x.y;
+  v[2] = x.z;
+}
+
+void vtkInteractorStylePhysicalCamera::GetAngularVelocity(double w[3])
+{
+  const Vec3 x = this->Impl->Model.GetAngularVelocity();
+  w[0] = x.x;
+  w[1] = x.y;
+  w[2] = x.z;
+}
+
+double vtkInteractorStylePhysicalCamera::GetKineticEnergy()
+{
+  return this->Impl->Model.GetKineticEnergy();
+}
+
+double vtkInteractorStylePhysicalCamera::GetPotentialEnergy()
+{
+  return this->Impl->Model.GetPotentialEnergy();
+}
+
+bool vtkInteractorStylePhysicalCamera::GetTranslationStatic(int axis)
+{
+  return this->Impl->Model.IsTranslationStatic(axis);
+}
+
+bool vtkInteractorStylePhysicalCamera::GetRotationStatic(int axis)
+{
+  return this->Impl->Model.IsRotationStatic(axis);
+}
+
+long long vtkInteractorStylePhysicalCamera::GetStepCount()
+{
+  return this->Impl->Model.GetStepCount();
+}
+
+double vtkInteractorStylePhysicalCamera::GetFocalDistance()
+{
+  return this->Impl->FocalDistance;
+}
+
+void vtkInteractorStylePhysicalCamera::ResetState()
+{
+  this->Impl->Model.ResetMotion();
+  // Forget the written time, so that the next step re-reads the camera's pose.
+  this->Impl->CameraWritten = 0;
+}
+
+bool vtkInteractorStylePhysicalCamera::IsAtRest()
+{
+  if (this->HasInput())
+  {
+    return false;
+  }
+  const physcam::Model& m = this->Impl->Model;
+  const double length = this->Impl->Parameters->GetCharacteristicLength();
+  if (physcam::Norm(m.GetLinearVelocity()) >= 1e-4 * length ||
+    physcam::Norm(m.GetAngularVelocity()) >= 1e-4)
+  {
+    return false;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    if (std::fabs(m.GetSpringStretch(i)) >= 1e-6 * length ||
+      std::fabs(m.GetSpringAngle(i)) >= 1e-6)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Real time.
+void vtkInteractorStylePhysicalCamera::StartTicking()
+{
+  Internals& impl = *this->Impl;
+  if (!this->Interactor || impl.TimerId >= 0 || !this->Interactor->GetInitialized())
+  {
+    return;
+  }
+  const int id = this->Interactor->CreateRepeatingTimer(this->TickInterval);
+  if (id == 0)
+  {
+    vtkErrorMacro(<< "the interactor could not create the motion timer");
+    return;
+  }
+  impl.TimerId = id;
+  impl.LastTick = Clock::now();
+  // Moving: ask for the interactive frame rate, so level-of-detail mappers
+  // and volume mappers keep up.
+  this->Interactor->GetRenderWindow()->SetDesiredUpdateRate(
+    this->Interactor->GetDesiredUpdateRate());
+  this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
+}
+
+void vtkInteractorStylePhysicalCamera::StopTicking()
+{
+  Internals& impl = *this->Impl;
+  if (!this->Interactor || impl.TimerId < 0)
+  {
+    return;
+  }
+  this->Interactor->DestroyTimer(impl.TimerId);
+  impl.TimerId = -1;
+  this->Interactor->GetRenderWindow()->SetDesiredUpdateRate(
+    this->Interactor->GetStillUpdateRate());
+  this->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+  this->Interactor->Render();
+}
+
+void vtkInteractorStylePhysicalCamera::OnTimer()
+{
+  Internals& impl = *this->Impl;
+  if (!this->Interactor || impl.TimerId < 0 ||
+    this->Interactor->GetTimerEventId() != impl.TimerId)
+  {
+    return;
+  }
+  const Clock::time_point now = Clock::now();
+  const double elapsed = std::chrono::duration<double>(now - impl.LastTick).count();
+  impl.LastTick = now;
+  if (!this->Advance(std::min(std::max(elapsed, 0.0), MaxTickSeconds)))
+  {
+    this->StopTicking();
+    return;
+  }
+  this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+  this->Interactor->Render();
+  if (this->IsAtRest())
+  {
+    this->StopTicking();
+  }
+}
+
+//------------------------------------------------------------------------------
+// Keyboard.
+void vtkInteractorStylePhysicalCamera::OnKeyPress()
+{
+  if (!this->Interactor)
+  {
+    return;
+  }
+  Internals& impl = *this->Impl;
+  const char* sym = this->Interactor->GetKeySym();
+  const std::string key = sym ? sym : "";
+  std::string lower = key;
+  if (lower.size() == 1)
+  {
+    lower[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lower[0])));
+  }
+  impl.Shift = this->Interactor->GetShiftKey() != 0;
+  for (int k = 0; k < NumberOfKeyBindings; ++k)
+  {
+    if (lower == KeyBindings[k].KeySym)
+    {
+      impl.KeyHeld[k] = true;
+      this->StartTicking();
+      return;
+    }
+  }
+  if (lower == "space")
+  {
+    impl.BrakeKey = true;
+    this->StartTicking();
+  }
+  else if (lower.size() == 1 && lower[0] >= '0' && lower[0] <= '9')
+  {
+    // Keys 1..9 select presets 0..8, key 0 the tenth.
+    const int index = lower[0] == '0' ? 9 : lower[0] - '1';
+    if (const char* name = vtkPhysicalCameraParameters::GetPresetName(index))
+    {
+      impl.Parameters->ApplyPreset(name);
+      this->StartTicking();
+      this->Interactor->Render();
+    }
+  }
+  else if (lower == "h" || lower == "F1")
+  {
+    this->SetHelpVisible(!this->GetHelpVisible());
+    this->Interactor->Render();
+  }
+  else if (lower == "Home")
+  {
+    if (impl.HasHome && impl.Camera)
+    {
+      impl.Camera->SetPosition(impl.HomePosition);
+      impl.Camera->SetFocalPoint(impl.HomeFocalPoint);
+      impl.Camera->SetViewUp(impl.HomeViewUp);
+      this->ResetState();
+      if (vtkRenderer* renderer = this->ResolveRenderer())
+      {
+        if (this->AutoAdjustCameraClippingRange)
+        {
+          renderer->ResetCameraClippingRange();
+        }
+      }
+      this->Interactor->Render();
+    }
+  }
+  else if (lower == "Escape")
+  {
+    this->Interactor->ExitCallback();
+  }
+  else if (lower == "Shift_L" || lower == "Shift_R")
+  {
+    impl.Shift = true;
+  }
+}
+
+void vtkInteractorStylePhysicalCamera::OnKeyRelease()
+{
+  if (!this->Interactor)
+  {
+    return;
+  }
+  Internals& impl = *this->Impl;
+  const char* sym = this->Interactor->GetKeySym();
+  std::string lower = sym ? sym : "";
+  if (lower.size() == 1)
+  {
+    lower[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lower[0])));
+  }
+  for (int k = 0; k < NumberOfKeyBindings; ++k)
+  {
+    if (lower == KeyBindings[k].KeySym)
+    {
+      impl.KeyHeld[k] = false;
+    }
+  }
+  if (lower == "space")
+  {
+    impl.BrakeKey = false;
+  }
+  if (lower == "Shift_L" || lower == "Shift_R")
+  {
+    impl.Shift = false;
+  }
+}
+
+void vtkInteractorStylePhysicalCamera::OnChar()
+{
+  // Every key of this style is handled on press and release; the character
+  // bindings of vtkInteractorStyle (wireframe, fly-to, pick, quit on q/e)
+  // would clash with them, so none is forwarded.
+}
+
+//------------------------------------------------------------------------------
+// Mouse.
+void vtkInteractorStylePhysicalCamera::OnMouseMove()
+{
+  if (!this->Interactor)
+  {
+    return;
+  }
+  this->Interactor->GetEventPosition(this->Impl->MousePosition);
+}
+
+namespace
+{
+void BeginDrag(vtkRenderWindowInteractor* interactor, int press[2], int position[2])
+{
+  interactor->GetEventPosition(press);
+  position[0] = press[0];
+  position[1] = press[1];
+}
+} // namespace
+
+void vtkInteractorStylePhysicalCamera::OnLeftButtonDown()
+{
+  if (!this->Interactor)
+  {
+    return;
+  }
+  BeginDrag(this->Interactor, this->Impl->PressPosition, this->Impl->MousePosition);
+  this->FindPokedRenderer(this->Impl->PressPosition[0], this->Impl->PressPosition[1]);
+  this->Impl->Drag = MouseDrag::Turn;
+  this->StartTicking();
+}
+
+void vtkInteractorStylePhysicalCamera::OnLeftButtonUp()
+{
+  this->Impl->Drag = MouseDrag::None;
+}
+
+void vtkInteractorStylePhysicalCamera::OnMiddleButtonDown()
+{
+  if (!this->Interactor)
+  {
+    return;
+  }
+  BeginDrag(this->Interactor, this->Impl->PressPosition, this->Impl->MousePosition);
+  this->FindPokedRenderer(this->Impl->PressPosition[0], this->Impl->PressPosition[1]);
+  this->Impl->Drag = MouseDrag::Pan;
+  this->StartTicking();
+}
+
+void vtkInteractorStylePhysicalCamera::OnMiddleButtonUp()
+{
+  this->Impl->Drag = MouseDrag::None;
+}
+
+void vtkInteractorStylePhysicalCamera::OnRightButtonDown()
+{
+  if (!this->Interactor)
+  {
+    return;
+  }
+  BeginDrag(this->Interactor, this->Impl->PressPosition, this->Impl->MousePosition);
+  this->FindPokedRenderer(this->Impl->PressPosition[0], this->Impl->PressPosition[1]);
+  this->Impl->Drag = MouseDrag::Push;
+  this->StartTicking();
+}
+
+void vtkInteractorStylePhysicalCamera::OnRightButtonUp()
+{
+  this->Impl->Drag = MouseDrag::None;
+}
+
+void vtkInteractorStylePhysicalCamera::OnMouseWheelForward()
+{
+  this->Impl->WheelPulse = WheelPulseSeconds;
+  this->Impl->WheelDirection = -1.0;
+  this->StartTicking();
+}
+
+void vtkInteractorStylePhysicalCamera::OnMouseWheelBackward()
+{
+  this->Impl->WheelPulse = WheelPulseSeconds;
+  this->Impl->WheelDirection = +1.0;
+  this->StartTicking();
+}
+
+//------------------------------------------------------------------------------
+void vtkInteractorStylePhysicalCamera::OnTDxMotion(vtkTDxMotionEventInfo* motion)
+{
+  if (!motion)
+  {
+    return;
+  }
+  // VTK's 3Dconnexion events carry the translation in eye coordinates and the
+  // rotation as an angle about a unit axis; the rotation vector is angle·axis.
+  const double axes[6] = { motion->X / TDxFullScale, motion->Y / TDxFullScale,
+    motion->Z / TDxFullScale, motion->Angle * motion->AxisX / TDxFullScale,
+    motion->Angle * motion->AxisY / TDxFullScale, motion->Angle * motion->AxisZ / TDxFullScale };
+  this->SetDeviceInput(axes);
+}
+
+//------------------------------------------------------------------------------
+void vtkInteractorStylePhysicalCamera::SetHelpVisible(bool visible)
+{
+  Internals& impl = *this->Impl;
+  if (!visible)
+  {
+    if (impl.HelpRenderer && impl.Help)
+    {
+      impl.HelpRenderer->RemoveViewProp(impl.Help);
+    }
+    impl.HelpRenderer = nullptr;
+    return;
+  }
+  vtkRenderer* renderer = this->ResolveRenderer();
+  if (!renderer || impl.HelpRenderer == renderer)
+  {
+    return;
+  }
+  if (!impl.Help)
+  {
+    impl.Help = vtkSmartPointer<vtkTextActor>::New();
+    impl.Help->SetInput(HelpText);
+    vtkTextProperty* text = impl.Help->GetTextProperty();
+    text->SetFontSize(14);
+    text->SetFontFamilyToCourier();
+    text->SetColor(1.0, 1.0, 1.0);
+    text->SetBackgroundColor(0.0, 0.0, 0.0);
+    text->SetBackgroundOpacity(0.6);
+    impl.Help->SetPosition(10, 10);
+  }
+  if (impl.HelpRenderer)
+  {
+    impl.HelpRenderer->RemoveViewProp(impl.Help);
+  }
+  renderer->AddViewProp(impl.Help);
+  impl.HelpRenderer = renderer;
+}
+
+bool vtkInteractorStylePhysicalCamera::GetHelpVisible()
+{
+  return this->Impl->HelpRenderer != nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkInteractorStylePhysicalCamera::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const Internals& impl = *this->Impl;
+  os << indent << "AutoCharacteristicLength: " << this->AutoCharacteristicLength << "\n";
+  os << indent << "TickInterval: " << this->TickInterval << " ms\n";
+  os << indent << "FocalDistance: " << impl.FocalDistance << "\n";
+  os << indent << "DrivingForce: (" << impl.ExplicitForce.x << ", " << impl.ExplicitForce.y
+     << ", " << impl.ExplicitForce.z << ")\n";
+  os << indent << "DrivingTorque: (" << impl.ExplicitTorque.x << ", " << impl.ExplicitTorque.y
+     << ", " << impl.ExplicitTorque.z << ")\n";
+  os << indent << "Brake: " << (impl.BrakeOn || impl.BrakeKey) << "\n";
+  os << indent << "StepCount: " << impl.Model.GetStepCount() << "\n";
+  os << indent << "Parameters:\n";
+  impl.Parameters->PrintSelf(os, indent.GetNextIndent());
+}

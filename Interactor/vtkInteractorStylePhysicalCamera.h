@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkInteractorStylePhysicalCamera
+ * @brief   a physically-based camera: a rigid body driven by forces and torques
+ *
+ * The active camera of the style's renderer (the default renderer when set,
+ * else the poked one) becomes a rigid body with mass, inertia, viscous and
+ * static friction, a damped mount spring and locks (see
+ * vtkPhysicalCameraParameters). Forces and torques come from the keyboard,
+ * the mouse, a 6-DOF device (3Dconnexion events or SetDeviceInput) and
+ * SetDrivingForce/SetDrivingTorque. The model runs on a fixed internal time
+ * step, so the camera's motion is the same at any frame rate.
+ *
+ * Real time: while anything moves or pushes, a repeating timer runs; each tick
+ * consumes the real elapsed time in whole steps (at most 0.25 s a tick, so a
+ * stalled application does not leap) and renders. While moving, the render
+ * window asks for the interactor's desired update rate (StartInteractionEvent,
+ * InteractionEvent per tick, EndInteractionEvent at rest, when the still rate
+ * comes back and a full-quality frame is rendered).
+ *
+ * Keys (held keys push, released keys let go):
+ * - W / S: forward / backward;  A / D: left / right;  R / F: up / down
+ * - Left / Right arrows: yaw;  Up / Down arrows: pitch;  Q / E: roll
+ * - Shift (held): three times the push
+ * - Space (held): brake (viscous friction times the brake multiplier)
+ * - 1 ... 9, 0: presets velocity, acceleration, position, walk,
+ *   flying-vehicle, tripod, dolly, rail, explore, inspect
+ * - H or F1: help overlay;  Home: back to the view at attach time, at rest
+ * - Escape: exit the interactor's event loop
+ * Mouse: left drag turns (yaw and pitch, in proportion to the drag from the
+ * press point), right drag pushes forward and back, middle drag pans (left,
+ * right, up, down), the wheel gives a short forward or backward push.
+ *
+ * The camera: position X, view up q·(0,1,0), focal point X + D·q·(0,0,-1) with
+ * D the focal distance at attach time; the clipping range is reset after each
+ * step when AutoAdjustCameraClippingRange is on. If the application moves the
+ * camera itself, the model takes the new pose at the next step.
+ *
+ * The default 3Dconnexion handler of vtkInteractorStyle is replaced: 3Dconnexion
+ * motion events become driving forces and torques of this style, so nothing
+ * moves the camera twice.
+ */
+#ifndef vtkInteractorStylePhysicalCamera_h
+#define vtkInteractorStylePhysicalCamera_h
+
+#include "vtkInteractorStyle.h"
+#include "vtkPhysCamInteractorModule.h" // For export macro
+
+#include <memory> // For std::unique_ptr
+
+class vtkPhysicalCameraParameters;
+class vtkTDxMotionEventInfo;
+
+class VTKPHYSCAMINTERACTOR_EXPORT vtkInteractorStylePhysicalCamera : public vtkInteractorStyle
+{
+public:
+  static vtkInteractorStylePhysicalCamera* New();
+  vtkTypeMacro(vtkInteractorStylePhysicalCamera, vtkInteractorStyle);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The live parameters: changes apply at the next step. Never null.
+   */
+  vtkPhysicalCameraParameters* GetParameters();
+
+  /**
+   * Replaces the parameter object (shared, not copied); null is refused.
+   */
+  void SetParameters(vtkPhysicalCameraParameters* parameters);
+
+  /**
+   * Simulates `seconds` of time (finite, in [0, 3600]) in whole fixed steps,
+   * keeping the remainder for the next call, and writes the camera. Works with
+   * only SetDefaultRenderer() (no window, no interactor); does not render.
+   * k calls with t give the same state as one call with k·t, bit for bit.
+   * Returns false (and changes nothing) for an invalid duration or when no
+   * renderer is set.
+   */
+  bool Advance(double seconds);
+
+  ///@{
+  /**
+   * Driving force (N) and torque (N·m) in the camera frame, held until changed.
+   * They add to the keyboard, mouse and device input. Non-finite values are
+   * refused with an error.
+   */
+  void SetDrivingForce(double fx, double fy, double fz);
+  void SetDrivingTorque(double tx, double ty, double tz);
+  void GetDrivingForce(double force[3]);
+  void GetDrivingTorque(double torque[3]);
+  ///@}
+
+  /**
+   * Normalized 6-DOF device input: translation x, y, z then rotation x, y, z
+   * in the camera frame, each in [-1, 1] (clamped), scaled by the maximum
+   * force and torque of the parameters. Held until changed. A non-finite value
+   * is refused with an error.
+   */
+  void SetDeviceInput(const double axes[6]);
+  void GetDeviceInput(double axes[6]);
+
+  ///@{
+  /**
+   * The brake, as the held Space key: while on, viscous friction is multiplied
+   * by the parameters' brake multiplier.
+   */
+  void SetBrake(bool on);
+  bool GetBrake();
+  ///@}
+
+  ///@{
+  /**
+   * State of the body. Linear velocity in the world frame (scene units/s),
+   * angular velocity in the camera frame (rad/s), kinetic energy and the
+   * potential energy of the static springs (J).
+   */
+  void GetLinearVelocity(double v[3]);
+  void GetAngularVelocity(double w[3]);
+  double GetKineticEnergy();
+  double GetPotentialEnergy();
+  ///@}
+
+  ///@{
+  /**
+   * Whether a camera axis (0 = x, 1 = y, 2 = z) is in the static regime.
+   */
+  bool GetTranslationStatic(int axis);
+  bool GetRotationStatic(int axis);
+  ///@}
+
+  /**
+   * Stops all motion (velocities, springs, pending time) and re-reads the pose
+   * of the camera. Inputs stay as set.
+   */
+  void ResetState();
+
+  /**
+   * Whether the camera is at rest: no input and speeds below 1e-4 of the
+   * characteristic length per second and 1e-4 rad/s, springs relaxed.
+   */
+  bool IsAtRest();
+
+  ///@{
+  /**
+   * When on (default), the characteristic length of the parameters is set to
+   * the diagonal of the renderer's visible prop bounds when the camera is
+   * attached, so that presets fit the scene.
+   */
+  vtkSetMacro(AutoCharacteristicLength, bool);
+  vtkGetMacro(AutoCharacteristicLength, bool);
+  vtkBooleanMacro(AutoCharacteristicLength, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Interval of the real-time timer, ms, in [1, 100]. Default 10. The motion
+   * itself does not depend on it.
+   */
+  vtkSetClampMacro(TickInterval, int, 1, 100);
+  vtkGetMacro(TickInterval, int);
+  ///@}
+
+  ///@{
+  /**
+   * The help overlay (keys and mouse), toggled by H or F1.
+   */
+  void SetHelpVisible(bool visible);
+  bool GetHelpVisible();
+  ///@}
+
+  /**
+   * Number of fixed steps simulated since creation.
+   */
+  long long GetStepCount();
+
+  /**
+   * Focal distance D kept since the camera was attached.
+   */
+  double GetFocalDistance();
+
+  ///@{
+  /**
+   * Event handlers of vtkInteractorStyle.
+   */
+  void OnTimer() override;
+  void OnKeyPress() override;
+  void OnKeyRelease() override;
+  void OnChar() override;
+  void OnMouseMove() override;
+  void OnLeftButtonDown() override;
+  void OnLeftButtonUp() override;
+  void OnMiddleButtonDown() override;
+  void OnMiddleButtonUp() override;
+  void OnRightButtonDown() override;
+  void OnRightButtonUp() override;
+  void OnMouseWheelForward() override;
+  void OnMouseWheelBackward() override;
+  void SetInteractor(vtkRenderWindowInteractor* interactor) override;
+  ///@}
+
+  /**
+   * A 3Dconnexion motion event (translation X, Y, Z and a rotation angle about
+   * an axis, as VTK's TDx events carry them) as device input.
+   */
+  void OnTDxMotion(vtkTDxMotionEventInfo* motion);
+
+protected:
+  vtkInteractorStylePhysicalCamera();
+  ~vtkInteractorStylePhysicalCamera() override;
+
+private:
+  vtkInteractorStylePhysicalCamera(const vtkInteractorStylePhysicalCamera&) = delete;
+  void operator=(const vtkInteractorStylePhysicalCamera&) = delete;
+
+  vtkRenderer* ResolveRenderer();
+  bool SyncCamera(vtkRenderer* renderer);
+  void WriteCamera(vtkRenderer* renderer);
+  void ApplyParametersAndInputs();
+  bool HasInput();
+  void StartTicking();
+  void StopTicking();
+  void AddMouseInput(double input[6]);
+
+  bool AutoCharacteristicLength = true;
+  int TickInterval = 10;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif

@@ -1,0 +1,949 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPhysicalCameraParameters.h"
+
+#include "PhysCamModel.h"
+
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtk_jsoncpp.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+vtkStandardNewMacro(vtkPhysicalCameraParameters);
+
+namespace
+{
+using physcam::Vec3;
+
+// The per-axis vector parameters, with the names their setters and the JSON
+// file use. The order is the order of the file.
+enum VectorField
+{
+  ViscousFriction,
+  ThresholdForce,
+  ThresholdVelocity,
+  StaticDamping,
+  StaticStiffness,
+  AngularViscousFriction,
+  ThresholdTorque,
+  ThresholdAngularVelocity,
+  AngularStaticDamping,
+  AngularStaticStiffness,
+  NumberOfVectorFields
+};
+
+const char* const VectorSetterNames[NumberOfVectorFields] = { "SetViscousFriction",
+  "SetThresholdForce", "SetThresholdVelocity", "SetStaticDamping", "SetStaticStiffness",
+  "SetAngularViscousFriction", "SetThresholdTorque", "SetThresholdAngularVelocity",
+  "SetAngularStaticDamping", "SetAngularStaticStiffness" };
+
+const char* const VectorKeys[NumberOfVectorFields] = { "viscousFriction", "thresholdForce",
+  "thresholdVelocity", "staticDamping", "staticStiffness", "angularViscousFriction",
+  "thresholdTorque", "thresholdAngularVelocity", "angularStaticDamping",
+  "angularStaticStiffness" };
+
+Vec3& Field(physcam::ModelParameters& p, int f)
+{
+  switch (f)
+  {
+    case ViscousFriction:
+      return p.ViscousFriction;
+    case ThresholdForce:
+      return p.ThresholdForce;
+    case ThresholdVelocity:
+      return p.ThresholdVelocity;
+    case StaticDamping:
+      return p.StaticDamping;
+    case StaticStiffness:
+      return p.StaticStiffness;
+    case AngularViscousFriction:
+      return p.AngularViscousFriction;
+    case ThresholdTorque:
+      return p.ThresholdTorque;
+    case ThresholdAngularVelocity:
+      return p.ThresholdAngularVelocity;
+    case AngularStaticDamping:
+      return p.AngularStaticDamping;
+    default:
+      return p.AngularStaticStiffness;
+  }
+}
+
+std::string Format(double v)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
+  return buffer;
+}
+
+std::string Format3(double x, double y, double z)
+{
+  return "(" + Format(x) + ", " + Format(y) + ", " + Format(z) + ")";
+}
+
+constexpr const char* FileFormat = "physcam-parameters";
+constexpr int FileVersion = 1;
+} // namespace
+
+struct vtkPhysicalCameraParameters::Internals
+{
+  physcam::Preset Values;
+  double CharacteristicLength = 1.0;
+  double BrakeMultiplier = 8.0;
+  std::string Metaphor = "velocity";
+  // True while Values is exactly the preset named Metaphor at CharacteristicLength.
+  bool PristinePreset = true;
+  double Buffers[NumberOfVectorFields + 2][3] = {};
+
+  double* Return(int slot, const Vec3& v)
+  {
+    this->Buffers[slot][0] = v.x;
+    this->Buffers[slot][1] = v.y;
+    this->Buffers[slot][2] = v.z;
+    return this->Buffers[slot];
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkPhysicalCameraParameters::vtkPhysicalCameraParameters()
+  : Impl(new Internals)
+{
+  physcam::MakePreset("velocity", 1.0, this->Impl->Values);
+}
+
+vtkPhysicalCameraParameters::~vtkPhysicalCameraParameters() = default;
+
+const physcam::Preset& vtkPhysicalCameraParameters::GetPreset() const
+{
+  return this->Impl->Values;
+}
+
+//------------------------------------------------------------------------------
+// Every change goes through here: validate a candidate, and only then commit.
+#define PHYSCAM_COMMIT(setter, candidate)                                                          \
+  do                                                                                               \
+  {                                                                                                \
+    const std::string error = physcam::ValidateParameters((candidate).Model);                     \
+    if (!error.empty())                                                                            \
+    {                                                                                              \
+      vtkErrorMacro(<< setter << ": refused, " << error << "; the previous value is kept");      \
+      return;                                                                                      \
+    }                                                                                              \
+    this->Impl->Values = (candidate);                                                              \
+    this->Impl->Values.Model.WorldUp = physcam::Normalized((candidate).Model.WorldUp);             \
+    this->Impl->Metaphor = "custom";                                                               \
+    this->Impl->PristinePreset = false;                                                            \
+    this->Modified();                                                                              \
+  } while (false)
+
+void vtkPhysicalCameraParameters::SetMass(double mass)
+{
+  physcam::Preset c = this->Impl->Values;
+  c.Model.Mass = mass;
+  PHYSCAM_COMMIT("SetMass", c);
+}
+
+double vtkPhysicalCameraParameters::GetMass()
+{
+  return this->Impl->Values.Model.Mass;
+}
+
+void vtkPhysicalCameraParameters::SetInertia(double ix, double iy, double iz)
+{
+  physcam::Preset c = this->Impl->Values;
+  c.Model.Inertia = physcam::Mat3::Diagonal({ ix, iy, iz });
+  for (int i = 0; i < 3; ++i)
+  {
+    const double v = c.Model.Inertia.m[i][i];
+    if (!std::isfinite(v) || v <= 0.0)
+    {
+      vtkErrorMacro(<< "SetInertia: refused, Inertia = " << Format3(ix, iy, iz)
+                    << " must be finite and positive; the previous value is kept");
+      return;
+    }
+  }
+  PHYSCAM_COMMIT("SetInertia", c);
+}
+
+void vtkPhysicalCameraParameters::SetInertia(const double m[3])
+{
+  this->SetInertia(m[0], m[1], m[2]);
+}
+
+double* vtkPhysicalCameraParameters::GetInertia()
+{
+  const physcam::Mat3& I = this->Impl->Values.Model.Inertia;
+  return this->Impl->Return(NumberOfVectorFields, { I.m[0][0], I.m[1][1], I.m[2][2] });
+}
+
+void vtkPhysicalCameraParameters::GetInertia(double m[3])
+{
+  const double* v = this->GetInertia();
+  m[0] = v[0];
+  m[1] = v[1];
+  m[2] = v[2];
+}
+
+void vtkPhysicalCameraParameters::SetInertiaTensor(const double t[9])
+{
+  physcam::Preset c = this->Impl->Values;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      c.Model.Inertia.m[i][j] = t[3 * i + j];
+    }
+  }
+  PHYSCAM_COMMIT("SetInertiaTensor", c);
+}
+
+void vtkPhysicalCameraParameters::GetInertiaTensor(double t[9])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      t[3 * i + j] = this->Impl->Values.Model.Inertia.m[i][j];
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+#define PHYSCAM_VECTOR_PARAMETER(name)                                                             \
+  void vtkPhysicalCameraParameters::Set##name(double x, double y, double z)                        \
+  {                                                                                                \
+    physcam::Preset c = this->Impl->Values;                                                        \
+    Field(c.Model, name) = { x, y, z };                                                            \
+    PHYSCAM_COMMIT(VectorSetterNames[name], c);                                                    \
+  }                                                                                                \
+  void vtkPhysicalCameraParameters::Set##name(const double v[3])                                   \
+  {                                                                                                \
+    this->Set##name(v[0], v[1], v[2]);                                                             \
+  }                                                                                                \
+  double* vtkPhysicalCameraParameters::Get##name()                                                 \
+  {                                                                                                \
+    return this->Impl->Return(name, Field(this->Impl->Values.Model, name));                        \
+  }                                                                                                \
+  void vtkPhysicalCameraParameters::Get##name(double v[3])                                         \
+  {                                                                                                \
+    const Vec3& f = Field(this->Impl->Values.Model, name);                                         \
+    v[0] = f.x;                                                                                    \
+    v[1] = f.y;                                                                                    \
+    v[2] = f.z;                                                                                    \
+  }
+
+PHYSCAM_VECTOR_PARAMETER(ViscousFriction)
+PHYSCAM_VECTOR_PARAMETER(ThresholdForce)
+PHYSCAM_VECTOR_PARAMETER(ThresholdVelocity)
+PHYSCAM_VECTOR_PARAMETER(StaticDamping)
+PHYSCAM_VECTOR_PARAMETER(StaticStiffness)
+PHYSCAM_VECTOR_PARAMETER(AngularViscousFriction)
+PHYSCAM_VECTOR_PARAMETER(ThresholdTorque)
+PHYSCAM_VECTOR_PARAMETER(ThresholdAngularVelocity)
+PHYSCAM_VECTOR_PARAMETER(AngularStaticDamping)
+PHYSCAM_VECTOR_PARAMETER(AngularStaticStiffness)
+
+//------------------------------------------------------------------------------
+void vtkPhysicalCameraParameters::SetTranslationLock(int axis, bool on)
+{
+  if (axis < 0 || axis > 2)
+  {
+    vtkErrorMacro(<< "SetTranslationLock: refused, axis = " << axis
+                  << " is not 0 (x), 1 (y) or 2 (z)");
+    return;
+  }
+  physcam::Preset c = this->Impl->Values;
+  c.Model.TranslationLock[axis] = on;
+  PHYSCAM_COMMIT("SetTranslationLock", c);
+}
+
+bool vtkPhysicalCameraParameters::GetTranslationLock(int axis)
+{
+  return axis >= 0 && axis < 3 && this->Impl->Values.Model.TranslationLock[axis];
+}
+
+void vtkPhysicalCameraParameters::SetRotationLock(int axis, bool on)
+{
+  if (axis < 0 || axis > 2)
+  {
+    vtkErrorMacro(<< "SetRotationLock: refused, axis = " << axis
+                  << " is not 0 (x), 1 (y) or 2 (z)");
+    return;
+  }
+  physcam::Preset c = this->Impl->Values;
+  c.Model.RotationLock[axis] = on;
+  PHYSCAM_COMMIT("SetRotationLock", c);
+}
+
+bool vtkPhysicalCameraParameters::GetRotationLock(int axis)
+{
+  return axis >= 0 && axis < 3 && this->Impl->Values.Model.RotationLock[axis];
+}
+
+void vtkPhysicalCameraParameters::SetKeepHorizon(bool on)
+{
+  physcam::Preset c = this->Impl->Values;
+  c.Model.KeepHorizon = on;
+  PHYSCAM_COMMIT("SetKeepHorizon", c);
+}
+
+bool vtkPhysicalCameraParameters::GetKeepHorizon()
+{
+  return this->Impl->Values.Model.KeepHorizon;
+}
+
+void vtkPhysicalCameraParameters::SetKeepHeight(bool on)
+{
+  physcam::Preset c = this->Impl->Values;
+  c.Model.KeepHeight = on;
+  PHYSCAM_COMMIT("SetKeepHeight", c);
+}
+
+bool vtkPhysicalCameraParameters::GetKeepHeight()
+{
+  return this->Impl->Values.Model.KeepHeight;
+}
+
+void vtkPhysicalCameraParameters::SetWorldUp(double x, double y, double z)
+{
+  // World up is a property of the scene, not of the metaphor: the preset stays pristine.
+  const bool pristine = this->Impl->PristinePreset;
+  const std::string metaphor = this->Impl->Metaphor;
+  physcam::Preset c = this->Impl->Values;
+  c.Model.WorldUp = { x, y, z };
+  PHYSCAM_COMMIT("SetWorldUp", c);
+  this->Impl->PristinePreset = pristine;
+  this->Impl->Metaphor = metaphor;
+}
+
+void vtkPhysicalCameraParameters::SetWorldUp(const double v[3])
+{
+  this->SetWorldUp(v[0], v[1], v[2]);
+}
+
+double* vtkPhysicalCameraParameters::GetWorldUp()
+{
+  return this->Impl->Return(NumberOfVectorFields + 1, this->Impl->Values.Model.WorldUp);
+}
+
+void vtkPhysicalCameraParameters::GetWorldUp(double v[3])
+{
+  const Vec3& u = this->Impl->Values.Model.WorldUp;
+  v[0] = u.x;
+  v[1] = u.y;
+  v[2] = u.z;
+}
+
+void vtkPhysicalCameraParameters::SetTimeStep(double seconds)
+{
+  const bool pristine = this->Impl->PristinePreset;
+  const std::string metaphor = this->Impl->Metaphor;
+  physcam::Preset c = this->Impl->Values;
+  c.Model.TimeStep = seconds;
+  PHYSCAM_COMMIT("SetTimeStep", c);
+  this->Impl->PristinePreset = pristine;
+  this->Impl->Metaphor = metaphor;
+}
+
+double vtkPhysicalCameraParameters::GetTimeStep()
+{
+  return this->Impl->Values.Model.TimeStep;
+}
+
+//------------------------------------------------------------------------------
+void vtkPhysicalCameraParameters::SetMaximumForce(double newtons)
+{
+  if (!std::isfinite(newtons) || newtons < 0.0 || newtons > physcam::ParameterLimits::MaxThreshold)
+  {
+    vtkErrorMacro(<< "SetMaximumForce: refused, MaximumForce = " << Format(newtons)
+                  << " is not a finite value in [0, 1e30]; the previous value is kept");
+    return;
+  }
+  physcam::Preset c = this->Impl->Values;
+  c.MaxForce = newtons;
+  PHYSCAM_COMMIT("SetMaximumForce", c);
+}
+
+double vtkPhysicalCameraParameters::GetMaximumForce()
+{
+  return this->Impl->Values.MaxForce;
+}
+
+void vtkPhysicalCameraParameters::SetMaximumTorque(double newtonMetres)
+{
+  if (!std::isfinite(newtonMetres) || newtonMetres < 0.0 ||
+    newtonMetres > physcam::ParameterLimits::MaxThreshold)
+  {
+    vtkErrorMacro(<< "SetMaximumTorque: refused, MaximumTorque = " << Format(newtonMetres)
+                  << " is not a finite value in [0, 1e30]; the previous value is kept");
+    return;
+  }
+  physcam::Preset c = this->Impl->Values;
+  c.MaxTorque = newtonMetres;
+  PHYSCAM_COMMIT("SetMaximumTorque", c);
+}
+
+double vtkPhysicalCameraParameters::GetMaximumTorque()
+{
+  return this->Impl->Values.MaxTorque;
+}
+
+void vtkPhysicalCameraParameters::SetBrakeMultiplier(double factor)
+{
+  if (!std::isfinite(factor) || factor < 1.0 || factor > 1e6)
+  {
+    vtkErrorMacro(<< "SetBrakeMultiplier: refused, BrakeMultiplier = " << Format(factor)
+                  << " is outside [1, 1e6]; the previous value is kept");
+    return;
+  }
+  if (this->Impl->BrakeMultiplier != factor)
+  {
+    this->Impl->BrakeMultiplier = factor;
+    this->Modified();
+  }
+}
+
+double vtkPhysicalCameraParameters::GetBrakeMultiplier()
+{
+  return this->Impl->BrakeMultiplier;
+}
+
+void vtkPhysicalCameraParameters::SetCharacteristicLength(double length)
+{
+  if (!std::isfinite(length) || !(length > 0.0) || length > 1e15)
+  {
+    vtkErrorMacro(<< "SetCharacteristicLength: refused, CharacteristicLength = " << Format(length)
+                  << " is not a finite length in (0, 1e15]; the previous value is kept");
+    return;
+  }
+  if (this->Impl->CharacteristicLength == length)
+  {
+    return;
+  }
+  this->Impl->CharacteristicLength = length;
+  if (this->Impl->PristinePreset)
+  {
+    physcam::MakePreset(this->Impl->Metaphor, length, this->Impl->Values);
+  }
+  this->Modified();
+}
+
+double vtkPhysicalCameraParameters::GetCharacteristicLength()
+{
+  return this->Impl->CharacteristicLength;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPhysicalCameraParameters::ApplyPreset(const char* name)
+{
+  const std::string n = name ? name : "";
+  physcam::Preset c = this->Impl->Values;
+  if (!physcam::MakePreset(n, this->Impl->CharacteristicLength, c))
+  {
+    std::string known;
+    for (const std::string& p : physcam::PresetNames())
+    {
+      known += (known.empty() ? "" : ", ") + p;
+    }
+    vtkErrorMacro(<< "ApplyPreset: refused, unknown preset '" << n << "' (known: " << known
+                  << "); the parameters are unchanged");
+    return false;
+  }
+  this->Impl->Values = c;
+  this->Impl->Metaphor = n;
+  this->Impl->PristinePreset = true;
+  this->Modified();
+  return true;
+}
+
+int vtkPhysicalCameraParameters::GetNumberOfPresets()
+{
+  return static_cast<int>(physcam::PresetNames().size());
+}
+
+const char* vtkPhysicalCameraParameters::GetPresetName(int index)
+{
+  const auto& names = physcam::PresetNames();
+  if (index < 0 || index >= static_cast<int>(names.size()))
+  {
+    return nullptr;
+  }
+  return names[index].c_str();
+}
+
+const char* vtkPhysicalCameraParameters::GetMetaphorName()
+{
+  return this->Impl->Metaphor.c_str();
+}
+
+void vtkPhysicalCameraParameters::Blend(
+  vtkPhysicalCameraParameters* a, vtkPhysicalCameraParameters* b, double t)
+{
+  if (!a || !b)
+  {
+    vtkErrorMacro(<< "Blend: refused, a parameter set is null");
+    return;
+  }
+  if (!std::isfinite(t) || t < 0.0 || t > 1.0)
+  {
+    vtkErrorMacro(<< "Blend: refused, t = " << Format(t) << " is outside [0, 1]");
+    return;
+  }
+  physcam::Preset c = physcam::BlendPresets(a->Impl->Values, b->Impl->Values, t);
+  c.Model.WorldUp = this->Impl->Values.Model.WorldUp;
+  c.Model.TimeStep = this->Impl->Values.Model.TimeStep;
+  const std::string name = std::string(a->GetMetaphorName()) + "+" + b->GetMetaphorName() + "@" +
+    Format(std::round(t * 1000.0) / 1000.0);
+  PHYSCAM_COMMIT("Blend", c);
+  this->Impl->Metaphor = name;
+}
+
+bool vtkPhysicalCameraParameters::BlendPresets(const char* a, const char* b, double t)
+{
+  vtkNew<vtkPhysicalCameraParameters> ends[2];
+  const char* names[2] = { a ? a : "", b ? b : "" };
+  for (int i = 0; i < 2; ++i)
+  {
+    if (!physcam::MakePreset(names[i], this->Impl->CharacteristicLength, ends[i]->Impl->Values))
+    {
+      vtkErrorMacro(<< "BlendPresets: refused, unknown preset '" << names[i]
+                    << "'; the parameters are unchanged");
+      return false;
+    }
+    ends[i]->Impl->Metaphor = names[i];
+  }
+  if (!std::isfinite(t) || t < 0.0 || t > 1.0)
+  {
+    vtkErrorMacro(<< "BlendPresets: refused, t = " << Format(t) << " is outside [0, 1]");
+    return false;
+  }
+  this->Blend(ends[0], ends[1], t);
+  return true;
+}
+
+void vtkPhysicalCameraParameters::DeepCopy(vtkPhysicalCameraParameters* other)
+{
+  if (!other || other == this)
+  {
+    return;
+  }
+  this->Impl->Values = other->Impl->Values;
+  this->Impl->CharacteristicLength = other->Impl->CharacteristicLength;
+  this->Impl->BrakeMultiplier = other->Impl->BrakeMultiplier;
+  this->Impl->Metaphor = other->Impl->Metaphor;
+  this->Impl->PristinePreset = other->Impl->PristinePreset;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+Json::Value ToJson(const Vec3& v)
+{
+  Json::Value a(Json::arrayValue);
+  a.append(v.x);
+  a.append(v.y);
+  a.append(v.z);
+  return a;
+}
+
+Json::Value ToJson(const bool v[3])
+{
+  Json::Value a(Json::arrayValue);
+  for (int i = 0; i < 3; ++i)
+  {
+    a.append(v[i]);
+  }
+  return a;
+}
+
+// Reading: each helper returns "" or the reason the field is refused.
+std::string ReadNumber(const Json::Value& root, const char* key, double& out)
+{
+  if (!root.isMember(key))
+  {
+    return "is missing";
+  }
+  const Json::Value& v = root[key];
+  if (!v.isNumeric() || v.isBool())
+  {
+    return "is not a number";
+  }
+  out = v.asDouble();
+  if (!std::isfinite(out))
+  {
+    return "is not finite";
+  }
+  return {};
+}
+
+std::string ReadNumbers(const Json::Value& root, const char* key, int count, double* out)
+{
+  if (!root.isMember(key))
+  {
+    return "is missing";
+  }
+  const Json::Value& v = root[key];
+  if (!v.isArray() || static_cast<int>(v.size()) != count)
+  {
+    return "is not an array of " + std::to_string(count) + " numbers";
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    const Json::Value& e = v[static_cast<Json::ArrayIndex>(i)];
+    if (!e.isNumeric() || e.isBool() || !std::isfinite(e.asDouble()))
+    {
+      return "[" + std::to_string(i) + "] is not a finite number";
+    }
+    out[i] = e.asDouble();
+  }
+  return {};
+}
+
+std::string ReadBools(const Json::Value& root, const char* key, bool out[3])
+{
+  if (!root.isMember(key))
+  {
+    return "is missing";
+  }
+  const Json::Value& v = root[key];
+  if (!v.isArray() || v.size() != 3)
+  {
+    return "is not an array of 3 booleans";
+  }
+  for (Json::ArrayIndex i = 0; i < 3; ++i)
+  {
+    if (!v[i].isBool())
+    {
+      return "[" + std::to_string(i) + "] is not a boolean";
+    }
+    out[i] = v[i].asBool();
+  }
+  return {};
+}
+
+std::string ReadBool(const Json::Value& root, const char* key, bool& out)
+{
+  if (!root.isMember(key))
+  {
+    return "is missing";
+  }
+  if (!root[key].isBool())
+  {
+    return "is not a boolean";
+  }
+  out = root[key].asBool();
+  return {};
+}
+} // namespace
+
+bool vtkPhysicalCameraParameters::Save(const char* fileName)
+{
+  if (!fileName || !*fileName)
+  {
+    vtkErrorMacro(<< "Save: no file name given");
+    return false;
+  }
+  const physcam::Preset& v = this->Impl->Values;
+  Json::Value root(Json::objectValue);
+  root["format"] = FileFormat;
+  root["version"] = FileVersion;
+  root["metaphor"] = this->Impl->Metaphor;
+  root["characteristicLength"] = this->Impl->CharacteristicLength;
+  root["mass"] = v.Model.Mass;
+  Json::Value inertia(Json::arrayValue);
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      inertia.append(v.Model.Inertia.m[i][j]);
+    }
+  }
+  root["inertiaTensor"] = inertia;
+  physcam::ModelParameters model = v.Model;
+  for (int f = 0; f < NumberOfVectorFields; ++f)
+  {
+    root[VectorKeys[f]] = ToJson(Field(model, f));
+  }
+  root["translationLock"] = ToJson(v.Model.TranslationLock);
+  root["rotationLock"] = ToJson(v.Model.RotationLock);
+  root["keepHorizon"] = v.Model.KeepHorizon;
+  root["keepHeight"] = v.Model.KeepHeight;
+  root["worldUp"] = ToJson(v.Model.WorldUp);
+  root["timeStep"] = v.Model.TimeStep;
+  root["maximumForce"] = v.MaxForce;
+  root["maximumTorque"] = v.MaxTorque;
+  root["brakeMultiplier"] = this->Impl->BrakeMultiplier;
+
+  Json::StreamWriterBuilder builder;
+  builder["indentation"] = "  ";
+  builder["precision"] = 17;
+  const std::string text = Json::writeString(builder, root) + "\n";
+  // Write beside the target and rename, so that a failed write never leaves a
+  // half-written parameter file in place of a good one.
+  const std::string temporary = std::string(fileName) + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out)
+    {
+      vtkErrorMacro(<< "Save: cannot open '" << fileName << "' for writing");
+      return false;
+    }
+    out << text;
+    out.flush();
+    if (!out)
+    {
+      out.close();
+      std::remove(temporary.c_str());
+      vtkErrorMacro(<< "Save: writing '" << fileName << "' failed");
+      return false;
+    }
+  }
+  if (std::rename(temporary.c_str(), fileName) != 0)
+  {
+    std::remove(temporary.c_str());
+    vtkErrorMacro(<< "Save: cannot replace '" << fileName << "'");
+    return false;
+  }
+  return true;
+}
+
+bool vtkPhysicalCameraParameters::Load(const char* fileName)
+{
+  if (!fileName || !*fileName)
+  {
+    vtkErrorMacro(<< "Load: no file name given");
+    return false;
+  }
+  std::ifstream in(fileName, std::ios::binary);
+  if (!in)
+  {
+    vtkErrorMacro(<< "Load: cannot open '" << fileName << "'");
+    return false;
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+
+  Json::CharReaderBuilder builder;
+  builder["collectComments"] = false;
+  builder["strictRoot"] = true;
+  builder["allowSpecialFloats"] = false;
+  builder["rejectDupKeys"] = true;
+  builder["failIfExtra"] = true;
+  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
+  Json::Value root;
+  std::string parseErrors;
+  if (!reader->parse(text.data(), text.data() + text.size(), &root, &parseErrors))
+  {
+    vtkErrorMacro(<< "Load: '" << fileName << "' is not valid JSON: " << parseErrors);
+    return false;
+  }
+  if (!root.isObject())
+  {
+    vtkErrorMacro(<< "Load: '" << fileName << "' does not hold a JSON object");
+    return false;
+  }
+
+  std::string field;
+  std::string problem;
+  auto fail = [&]() {
+    vtkErrorMacro(<< "Load: '" << fileName << "', field '" << field << "' " << problem
+                  << "; nothing was changed");
+    return false;
+  };
+
+  field = "format";
+  if (!root.isMember("format") || !root["format"].isString() ||
+    root["format"].asString() != FileFormat)
+  {
+    problem = std::string("is not \"") + FileFormat + "\"";
+    return fail();
+  }
+  field = "version";
+  if (!root.isMember("version") || !root["version"].isInt() ||
+    root["version"].asInt() != FileVersion)
+  {
+    problem = "is not " + std::to_string(FileVersion);
+    return fail();
+  }
+  field = "metaphor";
+  if (!root.isMember("metaphor") || !root["metaphor"].isString())
+  {
+    problem = root.isMember("metaphor") ? "is not a string" : "is missing";
+    return fail();
+  }
+  const std::string metaphor = root["metaphor"].asString();
+
+  physcam::Preset c;
+  double length = 0.0;
+  double brake = 0.0;
+  double numbers[9];
+  struct NumberField
+  {
+    const char* Key;
+    double* Target;
+  } numberFields[] = {
+    { "characteristicLength", &length },
+    { "mass", &c.Model.Mass },
+    { "timeStep", &c.Model.TimeStep },
+    { "maximumForce", &c.MaxForce },
+    { "maximumTorque", &c.MaxTorque },
+    { "brakeMultiplier", &brake },
+  };
+  for (const NumberField& n : numberFields)
+  {
+    field = n.Key;
+    if (!(problem = ReadNumber(root, n.Key, *n.Target)).empty())
+    {
+      return fail();
+    }
+  }
+  field = "inertiaTensor";
+  if (!(problem = ReadNumbers(root, "inertiaTensor", 9, numbers)).empty())
+  {
+    return fail();
+  }
+  for (int i = 0; i < 9; ++i)
+  {
+    c.Model.Inertia.m[i / 3][i % 3] = numbers[i];
+  }
+  for (int f = 0; f < NumberOfVectorFields; ++f)
+  {
+    field = VectorKeys[f];
+    if (!(problem = ReadNumbers(root, VectorKeys[f], 3, numbers)).empty())
+    {
+      return fail();
+    }
+    Field(c.Model, f) = { numbers[0], numbers[1], numbers[2] };
+  }
+  field = "worldUp";
+  if (!(problem = ReadNumbers(root, "worldUp", 3, numbers)).empty())
+  {
+    return fail();
+  }
+  c.Model.WorldUp = { numbers[0], numbers[1], numbers[2] };
+  field = "translationLock";
+  if (!(problem = ReadBools(root, "translationLock", c.Model.TranslationLock)).empty())
+  {
+    return fail();
+  }
+  field = "rotationLock";
+  if (!(problem = ReadBools(root, "rotationLock", c.Model.RotationLock)).empty())
+  {
+    return fail();
+  }
+  field = "keepHorizon";
+  if (!(problem = ReadBool(root, "keepHorizon", c.Model.KeepHorizon)).empty())
+  {
+    return fail();
+  }
+  field = "keepHeight";
+  if (!(problem = ReadBool(root, "keepHeight", c.Model.KeepHeight)).empty())
+  {
+    return fail();
+  }
+
+  // Ranges: the same rules as the setters.
+  field = "characteristicLength";
+  if (!(length > 0.0) || length > 1e15)
+  {
+    problem = "= " + Format(length) + " is not in (0, 1e15]";
+    return fail();
+  }
+  field = "brakeMultiplier";
+  if (brake < 1.0 || brake > 1e6)
+  {
+    problem = "= " + Format(brake) + " is outside [1, 1e6]";
+    return fail();
+  }
+  field = "maximumForce";
+  if (c.MaxForce < 0.0 || c.MaxForce > physcam::ParameterLimits::MaxThreshold)
+  {
+    problem = "= " + Format(c.MaxForce) + " is outside [0, 1e30]";
+    return fail();
+  }
+  field = "maximumTorque";
+  if (c.MaxTorque < 0.0 || c.MaxTorque > physcam::ParameterLimits::MaxThreshold)
+  {
+    problem = "= " + Format(c.MaxTorque) + " is outside [0, 1e30]";
+    return fail();
+  }
+  const std::string invalid = physcam::ValidateParameters(c.Model);
+  if (!invalid.empty())
+  {
+    field = invalid.substr(0, invalid.find_first_of(" [="));
+    problem = "is refused: " + invalid;
+    return fail();
+  }
+  for (const auto& member : root.getMemberNames())
+  {
+    bool known = member == "format" || member == "version" || member == "metaphor" ||
+      member == "inertiaTensor" || member == "worldUp" || member == "translationLock" ||
+      member == "rotationLock" || member == "keepHorizon" || member == "keepHeight";
+    for (const NumberField& n : numberFields)
+    {
+      known = known || member == n.Key;
+    }
+    for (const char* key : VectorKeys)
+    {
+      known = known || member == key;
+    }
+    if (!known)
+    {
+      field = member;
+      problem = "is not a parameter of this format";
+      return fail();
+    }
+  }
+
+  c.Model.WorldUp = physcam::Normalized(c.Model.WorldUp);
+  this->Impl->Values = c;
+  this->Impl->CharacteristicLength = length;
+  this->Impl->BrakeMultiplier = brake;
+  this->Impl->Metaphor = metaphor;
+  physcam::Preset reference = c;
+  this->Impl->PristinePreset = physcam::MakePreset(metaphor, length, reference) &&
+    physcam::SameParameters(reference.Model, c.Model) &&
+    reference.MaxForce == c.MaxForce && reference.MaxTorque == c.MaxTorque;
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPhysicalCameraParameters::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const physcam::Preset& v = this->Impl->Values;
+  physcam::ModelParameters model = v.Model;
+  os << indent << "Metaphor: " << this->Impl->Metaphor << "\n";
+  os << indent << "CharacteristicLength: " << this->Impl->CharacteristicLength << "\n";
+  os << indent << "Mass: " << model.Mass << "\n";
+  os << indent << "InertiaTensor:";
+  for (int i = 0; i < 9; ++i)
+  {
+    os << " " << model.Inertia.m[i / 3][i % 3];
+  }
+  os << "\n";
+  for (int f = 0; f < NumberOfVectorFields; ++f)
+  {
+    const Vec3& x = Field(model, f);
+    os << indent << (VectorSetterNames[f] + 3) << ": " << Format3(x.x, x.y, x.z) << "\n";
+  }
+  os << indent << "TranslationLock: " << model.TranslationLock[0] << " "
+     << model.TranslationLock[1] << " " << model.TranslationLock[2] << "\n";
+  os << indent << "RotationLock: " << model.RotationLock[0] << " " << model.RotationLock[1] << " "
+     << model.RotationLock[2] << "\n";
+  os << indent << "KeepHorizon: " << model.KeepHorizon << "\n";
+  os << indent << "KeepHeight: " << model.KeepHeight << "\n";
+  os << indent << "WorldUp: " << Format3(model.WorldUp.x, model.WorldUp.y, model.WorldUp.z)
+     << "\n";
+  os << indent << "TimeStep: " << model.TimeStep << "\n";
+  os << indent << "MaximumForce: " << v.MaxForce << "\n";
+  os << indent << "MaximumTorque: " << v.MaxTorque << "\n";
+  os << indent << "BrakeMultiplier: " << this->Impl->BrakeMultiplier << "\n";
+}

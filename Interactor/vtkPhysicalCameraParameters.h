@@ -1,0 +1,321 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPhysicalCameraParameters
+ * @brief   every parameter of the physical camera model, its presets and files
+ *
+ * The parameters of vtkInteractorStylePhysicalCamera: mass, inertia tensor,
+ * per-axis viscous friction, static friction (threshold force and velocity),
+ * the damped mount spring (static damping and stiffness), their rotational
+ * twins, locks, keep-horizon, keep-height, world up, the time step, and the
+ * input scale (the force and torque of full deflection of a device or a held
+ * key). Per-axis values are indexed by camera axis: 0 = x (right), 1 = y (up),
+ * 2 = z (toward the viewer).
+ *
+ * Presets give the metaphors of the physical camera paper by name
+ * (ApplyPreset("walk")): velocity, acceleration, position, walk,
+ * flying-vehicle, tripod, dolly, rail, explore, inspect. Their lengths, speeds
+ * and forces scale with the characteristic length of the scene; explicit
+ * setters take absolute values. Two presets can be blended, positive
+ * quantities in log space.
+ *
+ * Every setter refuses an invalid value (NaN, infinite, mass <= 0, a negative
+ * friction, stiffness or threshold, out of range) with a VTK error that names
+ * the parameter and the value, and keeps the previous value. Load() refuses a
+ * malformed or incomplete file with an error that names the file and the field,
+ * and changes nothing.
+ */
+#ifndef vtkPhysicalCameraParameters_h
+#define vtkPhysicalCameraParameters_h
+
+#include "vtkObject.h"
+#include "vtkPhysCamInteractorModule.h" // For export macro
+
+#include <memory> // For std::unique_ptr
+
+#ifndef __VTK_WRAP__
+namespace physcam
+{
+struct Preset;
+}
+#endif
+
+class VTKPHYSCAMINTERACTOR_EXPORT vtkPhysicalCameraParameters : public vtkObject
+{
+public:
+  static vtkPhysicalCameraParameters* New();
+  vtkTypeMacro(vtkPhysicalCameraParameters, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Mass m, kg, in [1e-9, 1e9]. Default 1 (the "velocity" preset).
+   */
+  void SetMass(double mass);
+  double GetMass();
+  ///@}
+
+  ///@{
+  /**
+   * Inertia tensor, kg·m², in the camera frame. SetInertia sets the principal
+   * moments (a diagonal tensor); SetInertiaTensor takes all nine entries (row
+   * major) of a symmetric positive definite tensor. Diagonal entries in
+   * [1e-9, 1e9]. Default diag(1, 1, 1).
+   */
+  void SetInertia(double ix, double iy, double iz);
+  void SetInertia(const double moments[3]);
+  double* GetInertia() VTK_SIZEHINT(3);
+  void GetInertia(double moments[3]);
+  void SetInertiaTensor(const double tensor[9]);
+  void GetInertiaTensor(double tensor[9]);
+  ///@}
+
+  ///@{
+  /**
+   * Dynamic viscous friction k_vd, N·s/m per axis, in [0, 1e12]: the friction
+   * force is -k_vd·v in the dynamic regime (velocity control).
+   */
+  void SetViscousFriction(double x, double y, double z);
+  void SetViscousFriction(const double v[3]);
+  double* GetViscousFriction() VTK_SIZEHINT(3);
+  void GetViscousFriction(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Threshold force F_s, N per axis, in [0, 1e30]: an axis is static only while
+   * the driving force along it is below F_s. A very large value locks the axis.
+   */
+  void SetThresholdForce(double x, double y, double z);
+  void SetThresholdForce(const double v[3]);
+  double* GetThresholdForce() VTK_SIZEHINT(3);
+  void GetThresholdForce(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Threshold velocity v_s, m/s per axis, in [0, 1e30]: an axis enters the
+   * static regime only below this speed.
+   */
+  void SetThresholdVelocity(double x, double y, double z);
+  void SetThresholdVelocity(const double v[3]);
+  double* GetThresholdVelocity() VTK_SIZEHINT(3);
+  void GetThresholdVelocity(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Static damping k_vs, N·s/m per axis, in [0, 1e12]: the damper of the mount
+   * spring in the static regime.
+   */
+  void SetStaticDamping(double x, double y, double z);
+  void SetStaticDamping(const double v[3]);
+  double* GetStaticDamping() VTK_SIZEHINT(3);
+  void GetStaticDamping(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Static stiffness k_ss, N/m per axis, in [0, 1e12]: the mount spring in the
+   * static regime; 0 makes the mount rigid (pure static friction).
+   */
+  void SetStaticStiffness(double x, double y, double z);
+  void SetStaticStiffness(const double v[3]);
+  double* GetStaticStiffness() VTK_SIZEHINT(3);
+  void GetStaticStiffness(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Rotational viscous friction, N·m·s/rad per axis, in [0, 1e12].
+   */
+  void SetAngularViscousFriction(double x, double y, double z);
+  void SetAngularViscousFriction(const double v[3]);
+  double* GetAngularViscousFriction() VTK_SIZEHINT(3);
+  void GetAngularViscousFriction(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Threshold torque T_s, N·m per axis, in [0, 1e30].
+   */
+  void SetThresholdTorque(double x, double y, double z);
+  void SetThresholdTorque(const double v[3]);
+  double* GetThresholdTorque() VTK_SIZEHINT(3);
+  void GetThresholdTorque(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Threshold angular velocity w_s, rad/s per axis, in [0, 1e30].
+   */
+  void SetThresholdAngularVelocity(double x, double y, double z);
+  void SetThresholdAngularVelocity(const double v[3]);
+  double* GetThresholdAngularVelocity() VTK_SIZEHINT(3);
+  void GetThresholdAngularVelocity(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Rotational static damping, N·m·s/rad per axis, in [0, 1e12].
+   */
+  void SetAngularStaticDamping(double x, double y, double z);
+  void SetAngularStaticDamping(const double v[3]);
+  double* GetAngularStaticDamping() VTK_SIZEHINT(3);
+  void GetAngularStaticDamping(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Rotational static stiffness, N·m/rad per axis, in [0, 1e12].
+   */
+  void SetAngularStaticStiffness(double x, double y, double z);
+  void SetAngularStaticStiffness(const double v[3]);
+  double* GetAngularStaticStiffness() VTK_SIZEHINT(3);
+  void GetAngularStaticStiffness(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * Exact locks on the camera axes (0 = x, 1 = y, 2 = z): a locked
+   * translational axis has no velocity and no travel; a locked rotational axis
+   * does not turn. Default: all free.
+   */
+  void SetTranslationLock(int axis, bool on);
+  bool GetTranslationLock(int axis);
+  void SetRotationLock(int axis, bool on);
+  bool GetRotationLock(int axis);
+  ///@}
+
+  ///@{
+  /**
+   * Keep-horizon: no roll relative to world up (yaw turns about world up, pitch
+   * about the camera's right axis, pitch within ±89°). Default off.
+   */
+  void SetKeepHorizon(bool on);
+  bool GetKeepHorizon();
+  vtkBooleanMacro(KeepHorizon, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Keep-height: no motion along world up; the translation axes are then the
+   * heading frame (right, world up, horizontal backward), so a forward push
+   * walks level whatever the pitch. Default off.
+   */
+  void SetKeepHeight(bool on);
+  bool GetKeepHeight();
+  vtkBooleanMacro(KeepHeight, bool);
+  ///@}
+
+  ///@{
+  /**
+   * World up, a property of the scene: presets keep it. A finite non-zero
+   * vector, stored normalized. Default (0, 1, 0), vtkCamera's default view up.
+   */
+  void SetWorldUp(double x, double y, double z);
+  void SetWorldUp(const double v[3]);
+  double* GetWorldUp() VTK_SIZEHINT(3);
+  void GetWorldUp(double v[3]);
+  ///@}
+
+  ///@{
+  /**
+   * The fixed internal time step h, s, in [1e-5, 0.1]. Default 1/240 s.
+   * Presets keep it.
+   */
+  void SetTimeStep(double seconds);
+  double GetTimeStep();
+  ///@}
+
+  ///@{
+  /**
+   * Input scale: the driving force (N) and torque (N·m) that full deflection
+   * of a device axis or a held key gives, >= 0. Presets set them from the
+   * characteristic length.
+   */
+  void SetMaximumForce(double newtons);
+  double GetMaximumForce();
+  void SetMaximumTorque(double newtonMetres);
+  double GetMaximumTorque();
+  ///@}
+
+  ///@{
+  /**
+   * The brake: while held, viscous friction is multiplied by this factor (a
+   * body with no friction of its own is braked with a base friction of m per
+   * second times it). In [1, 1e6], default 8.
+   */
+  void SetBrakeMultiplier(double factor);
+  double GetBrakeMultiplier();
+  ///@}
+
+  ///@{
+  /**
+   * The characteristic length L of the scene (scene units, > 0), for example
+   * the diagonal of the visible bounds; preset lengths, speeds and forces are
+   * multiples of it. Setting it re-applies the current preset at the new scale
+   * when the parameters are still that preset, unchanged. Default 1.
+   */
+  void SetCharacteristicLength(double length);
+  double GetCharacteristicLength();
+  ///@}
+
+  /**
+   * Applies a preset by name at the current characteristic length: one of
+   * velocity, acceleration, position, walk, flying-vehicle, tripod, dolly,
+   * rail, explore, inspect. Keeps world up and the time step. Returns false
+   * with an error for an unknown name (nothing changes).
+   */
+  bool ApplyPreset(const char* name);
+
+  /// Number of presets, and the name of preset i (the order of the number keys 1..9, 0).
+  static int GetNumberOfPresets();
+  static const char* GetPresetName(int index);
+
+  /**
+   * The name of the metaphor in use: a preset's name, "a+b@t" for a blend,
+   * the loaded file's preset name, or "custom" once a value was set by hand.
+   */
+  const char* GetMetaphorName();
+
+  /**
+   * Sets these parameters to the blend of a and b at t in [0, 1] (0 gives a,
+   * 1 gives b): positive quantities in log space, zero ones linearly, locks and
+   * flags from the nearer end. World up and the time step are kept.
+   */
+  void Blend(vtkPhysicalCameraParameters* a, vtkPhysicalCameraParameters* b, double t);
+  /// The same for two presets by name; false with an error for an unknown name.
+  bool BlendPresets(const char* a, const char* b, double t);
+
+  /// Copies every parameter of other.
+  void DeepCopy(vtkPhysicalCameraParameters* other);
+
+  ///@{
+  /**
+   * Saves to / loads from a JSON file (format "physcam-parameters", version
+   * 1; every field written, every field required on load). Return false with
+   * an error naming the file (and the field) on failure; Load then changes
+   * nothing.
+   */
+  bool Save(const char* fileName);
+  bool Load(const char* fileName);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /// The parameters as the physics core uses them (C++ only).
+  const physcam::Preset& GetPreset() const;
+#endif
+
+protected:
+  vtkPhysicalCameraParameters();
+  ~vtkPhysicalCameraParameters() override;
+
+private:
+  vtkPhysicalCameraParameters(const vtkPhysicalCameraParameters&) = delete;
+  void operator=(const vtkPhysicalCameraParameters&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif
