@@ -1,0 +1,417 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The core beyond the ten checks: refused inputs, presets, blending, the brake,
+// per-axis regimes, the full inertia tensor, keep-horizon limits.
+#include "PhysCamModel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace physcam;
+
+namespace
+{
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+const double Inf = std::numeric_limits<double>::infinity();
+
+void Steps(Model& m, long long n)
+{
+  for (long long i = 0; i < n; ++i)
+  {
+    m.Step();
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+TEST(ModelValidation, RefusesEveryBadParameterAndKeepsThePrevious)
+{
+  struct Case
+  {
+    const char* Name;
+    void (*Spoil)(ModelParameters&);
+  };
+  const Case cases[] = {
+    { "Mass", [](ModelParameters& p) { p.Mass = NaN; } },
+    { "Mass", [](ModelParameters& p) { p.Mass = 0.0; } },
+    { "Mass", [](ModelParameters& p) { p.Mass = -1.0; } },
+    { "Mass", [](ModelParameters& p) { p.Mass = Inf; } },
+    { "Inertia", [](ModelParameters& p) { p.Inertia.m[1][1] = -2.0; } },
+    { "Inertia", [](ModelParameters& p) { p.Inertia.m[0][2] = 0.5; } }, // not symmetric
+    { "Inertia", [](ModelParameters& p) {
+       p.Inertia.m[0][1] = p.Inertia.m[1][0] = 3.0; // symmetric, not positive definite
+     } },
+    { "Inertia", [](ModelParameters& p) { p.Inertia.m[2][2] = NaN; } },
+    { "ViscousFriction", [](ModelParameters& p) { p.ViscousFriction.y = -0.1; } },
+    { "ViscousFriction", [](ModelParameters& p) { p.ViscousFriction.x = NaN; } },
+    { "ThresholdForce", [](ModelParameters& p) { p.ThresholdForce.z = -1.0; } },
+    { "ThresholdForce", [](ModelParameters& p) { p.ThresholdForce.z = Inf; } },
+    { "ThresholdVelocity", [](ModelParameters& p) { p.ThresholdVelocity.x = -1.0; } },
+    { "StaticDamping", [](ModelParameters& p) { p.StaticDamping.x = -1.0; } },
+    { "StaticStiffness", [](ModelParameters& p) { p.StaticStiffness.y = -5.0; } },
+    { "StaticStiffness", [](ModelParameters& p) { p.StaticStiffness.y = 1e13; } },
+    { "AngularViscousFriction", [](ModelParameters& p) { p.AngularViscousFriction.z = -1.0; } },
+    { "ThresholdTorque", [](ModelParameters& p) { p.ThresholdTorque.x = NaN; } },
+    { "ThresholdAngularVelocity",
+      [](ModelParameters& p) { p.ThresholdAngularVelocity.y = -1.0; } },
+    { "AngularStaticDamping", [](ModelParameters& p) { p.AngularStaticDamping.z = -3.0; } },
+    { "AngularStaticStiffness", [](ModelParameters& p) { p.AngularStaticStiffness.x = -3.0; } },
+    { "WorldUp", [](ModelParameters& p) { p.WorldUp = { 0.0, 0.0, 0.0 }; } },
+    { "WorldUp", [](ModelParameters& p) { p.WorldUp = { NaN, 1.0, 0.0 }; } },
+    { "TimeStep", [](ModelParameters& p) { p.TimeStep = 0.0; } },
+    { "TimeStep", [](ModelParameters& p) { p.TimeStep = 0.2; } },
+    { "TimeStep", [](ModelParameters& p) { p.TimeStep = NaN; } },
+  };
+  for (const Case& c : cases)
+  {
+    Model m;
+    ModelParameters good;
+    good.Mass = 3.0;
+    ASSERT_EQ(m.SetParameters(good), "");
+    ModelParameters bad = good;
+    c.Spoil(bad);
+    const std::string error = m.SetParameters(bad);
+    EXPECT_NE(error.find(c.Name), std::string::npos) << "'" << error << "' should name " << c.Name;
+    EXPECT_TRUE(SameParameters(m.GetParameters(), good)) << c.Name;
+  }
+}
+
+TEST(ModelValidation, RefusesNonFiniteInputsAndDurations)
+{
+  Model m;
+  m.SetDrivingForce({ 1.0, 0.0, 0.0 });
+  EXPECT_FALSE(m.SetDrivingForce({ NaN, 0.0, 0.0 }));
+  EXPECT_FALSE(m.SetDrivingTorque({ 0.0, Inf, 0.0 }));
+  EXPECT_FALSE(m.SetLinearVelocity({ 0.0, 0.0, NaN }));
+  EXPECT_FALSE(m.SetAngularVelocity({ -Inf, 0.0, 0.0 }));
+  EXPECT_FALSE(m.SetBrakeFactor(0.5));
+  EXPECT_FALSE(m.SetBrakeFactor(NaN));
+  EXPECT_EQ(m.GetDrivingForce().x, 1.0);
+  EXPECT_EQ(m.Advance(-0.1), -1);
+  EXPECT_EQ(m.Advance(NaN), -1);
+  EXPECT_EQ(m.Advance(Inf), -1);
+  EXPECT_EQ(m.Advance(ParameterLimits::MaxAdvanceSeconds * 2), -1);
+  EXPECT_EQ(m.GetStepCount(), 0);
+  EXPECT_EQ(m.GetPendingTime(), 0.0);
+  EXPECT_EQ(m.Advance(1.0), 240);
+}
+
+TEST(ModelValidation, RefusesBadFields)
+{
+  Model m;
+  auto field = std::make_shared<ScalarField>();
+  EXPECT_NE(m.SetViscosityField(field).find("no points"), std::string::npos);
+  field->Dimensions[0] = field->Dimensions[1] = field->Dimensions[2] = 2;
+  field->Values.assign(8, 1.0);
+  field->Spacing = { 1.0, 0.0, 1.0 };
+  EXPECT_NE(m.SetViscosityField(field).find("spacing"), std::string::npos);
+  field->Spacing = { 1.0, 1.0, 1.0 };
+  field->Values[3] = -1.0;
+  EXPECT_NE(m.SetViscosityField(field).find("point 3"), std::string::npos);
+  field->Values[3] = NaN;
+  EXPECT_NE(m.SetViscosityField(field).find("point 3"), std::string::npos);
+  field->Values.assign(7, 1.0);
+  EXPECT_NE(m.SetViscosityField(field).find("7 values"), std::string::npos);
+  EXPECT_EQ(m.GetViscosityField(), nullptr);
+}
+
+//------------------------------------------------------------------------------
+// A field outside its bounds: clamped to the border, or the default value.
+TEST(Field, OutsidePolicies)
+{
+  ScalarField f;
+  f.Dimensions[0] = 2;
+  f.Dimensions[1] = 1;
+  f.Dimensions[2] = 1;
+  f.Values = { 2.0, 6.0 };
+  EXPECT_DOUBLE_EQ(f.Sample({ 0.25, 0.0, 0.0 }), 3.0);
+  EXPECT_DOUBLE_EQ(f.Sample({ -5.0, 3.0, 9.0 }), 2.0);
+  EXPECT_DOUBLE_EQ(f.Sample({ 7.0, 0.0, 0.0 }), 6.0);
+  f.Outside = ScalarField::OutsidePolicy::Default;
+  f.OutsideValue = 1.5;
+  EXPECT_DOUBLE_EQ(f.Sample({ 7.0, 0.0, 0.0 }), 1.5);
+  EXPECT_DOUBLE_EQ(f.Sample({ 0.5, 0.0, 0.0 }), 4.0);
+  EXPECT_DOUBLE_EQ(f.Sample({ 0.5, 0.1, 0.0 }), 1.5); // off the flat y axis
+}
+
+//------------------------------------------------------------------------------
+TEST(Presets, EveryPresetIsValidAndScalesWithTheScene)
+{
+  ASSERT_EQ(PresetNames().size(), 10u);
+  for (const std::string& name : PresetNames())
+  {
+    Preset small;
+    Preset large;
+    small.Model.WorldUp = { 0.0, 0.0, 1.0 };
+    small.Model.TimeStep = 0.01;
+    large = small;
+    ASSERT_TRUE(MakePreset(name, 1.0, small)) << name;
+    ASSERT_TRUE(MakePreset(name, 1000.0, large)) << name;
+    EXPECT_EQ(ValidateParameters(small.Model), "") << name;
+    EXPECT_EQ(ValidateParameters(large.Model), "") << name;
+    // Scene properties are kept.
+    EXPECT_EQ(small.Model.WorldUp.z, 1.0) << name;
+    EXPECT_EQ(small.Model.TimeStep, 0.01) << name;
+    // Forces, threshold forces and threshold speeds scale with L; masses,
+    // frictions, torques and angles do not.
+    EXPECT_NEAR(large.MaxForce, 1000.0 * small.MaxForce, 1e-9 * large.MaxForce) << name;
+    EXPECT_NEAR(large.Model.ThresholdForce.x, 1000.0 * small.Model.ThresholdForce.x,
+      1e-9 * large.Model.ThresholdForce.x)
+      << name;
+    EXPECT_EQ(large.Model.Mass, small.Model.Mass) << name;
+    EXPECT_EQ(large.Model.ViscousFriction.z, small.Model.ViscousFriction.z) << name;
+    EXPECT_EQ(large.MaxTorque, small.MaxTorque) << name;
+  }
+  Preset p;
+  EXPECT_FALSE(MakePreset("warp", 1.0, p));
+  EXPECT_FALSE(MakePreset("walk", 0.0, p));
+  EXPECT_FALSE(MakePreset("walk", NaN, p));
+}
+
+// The metaphors do what their names say.
+TEST(Presets, MetaphorsBehave)
+{
+  // Velocity control: full input reaches a quarter of the scene per second.
+  Preset v;
+  ASSERT_TRUE(MakePreset("velocity", 20.0, v));
+  Model m;
+  ASSERT_EQ(m.SetParameters(v.Model), "");
+  m.SetDrivingForce({ 0.0, 0.0, -v.MaxForce });
+  m.Advance(3.0); // 24 time constants
+  EXPECT_NEAR(m.GetLinearVelocity().z, -0.25 * 20.0, 1e-9);
+
+  // Walk: level, no vertical motion even pushed upward while looking down.
+  Preset w;
+  ASSERT_TRUE(MakePreset("walk", 20.0, w));
+  Model walker;
+  ASSERT_EQ(walker.SetParameters(w.Model), "");
+  const Quat lookDown = ExpMap({ -0.4, 0.0, 0.0 });
+  walker.SetPose({ 0.0, 1.7, 0.0 }, lookDown);
+  walker.SetDrivingForce({ 0.0, w.MaxForce, -w.MaxForce });
+  walker.Advance(2.0);
+  EXPECT_EQ(walker.GetPosition().y, 1.7);
+  EXPECT_LT(walker.GetPosition().z, -1.0);
+
+  // Tripod: torques turn it, forces never move it.
+  Preset t;
+  ASSERT_TRUE(MakePreset("tripod", 20.0, t));
+  Model tripod;
+  ASSERT_EQ(tripod.SetParameters(t.Model), "");
+  tripod.SetDrivingForce({ 100.0, 100.0, 100.0 });
+  tripod.SetDrivingTorque({ 0.0, t.MaxTorque, 0.0 });
+  tripod.Advance(1.0);
+  EXPECT_EQ(tripod.GetPosition().x, 0.0);
+  EXPECT_EQ(tripod.GetPosition().y, 0.0);
+  EXPECT_EQ(tripod.GetPosition().z, 0.0);
+  EXPECT_GT(std::fabs(tripod.GetOrientation().y), 0.1);
+
+  // Position control: deflection proportional to the push, back at release.
+  Preset p;
+  ASSERT_TRUE(MakePreset("position", 20.0, p));
+  Model pos;
+  ASSERT_EQ(pos.SetParameters(p.Model), "");
+  pos.SetDrivingForce({ 0.5 * p.MaxForce, 0.0, 0.0 });
+  pos.Advance(10.0);
+  EXPECT_NEAR(pos.GetPosition().x, 0.5 * 0.1 * 20.0, 1e-9);
+  pos.SetDrivingForce({ 0.0, 0.0, 0.0 });
+  pos.Advance(10.0);
+  EXPECT_NEAR(pos.GetPosition().x, 0.0, 1e-9);
+
+  // Rail: only along the view axis; no turning.
+  Preset r;
+  ASSERT_TRUE(MakePreset("rail", 20.0, r));
+  Model rail;
+  ASSERT_EQ(rail.SetParameters(r.Model), "");
+  rail.SetDrivingForce({ 5.0, 5.0, -r.MaxForce });
+  rail.SetDrivingTorque({ 1.0, 1.0, 1.0 });
+  rail.Advance(1.0);
+  EXPECT_EQ(rail.GetPosition().x, 0.0);
+  EXPECT_EQ(rail.GetPosition().y, 0.0);
+  EXPECT_LT(rail.GetPosition().z, -0.5);
+  EXPECT_EQ(rail.GetOrientation().w, 1.0);
+}
+
+TEST(Presets, BlendInterpolatesInLogSpace)
+{
+  Preset a;
+  Preset b;
+  ASSERT_TRUE(MakePreset("explore", 10.0, a));
+  ASSERT_TRUE(MakePreset("inspect", 10.0, b));
+  const Preset start = BlendPresets(a, b, 0.0);
+  const Preset end = BlendPresets(a, b, 1.0);
+  EXPECT_TRUE(SameParameters(start.Model, a.Model));
+  EXPECT_NEAR(end.Model.Mass, b.Model.Mass, 1e-15);
+  EXPECT_NEAR(end.Model.ViscousFriction.x, b.Model.ViscousFriction.x, 1e-12);
+  const Preset half = BlendPresets(a, b, 0.5);
+  // Log space: the geometric mean.
+  EXPECT_NEAR(half.Model.Mass, std::sqrt(a.Model.Mass * b.Model.Mass), 1e-12);
+  EXPECT_NEAR(half.Model.ViscousFriction.y,
+    std::sqrt(a.Model.ViscousFriction.y * b.Model.ViscousFriction.y), 1e-12);
+  // A quantity that is zero on one side blends linearly.
+  EXPECT_NEAR(half.Model.ThresholdForce.x, 0.5 * b.Model.ThresholdForce.x, 1e-12);
+  EXPECT_EQ(ValidateParameters(half.Model), "");
+  // Flags come from the nearer end.
+  Preset walk;
+  ASSERT_TRUE(MakePreset("walk", 10.0, walk));
+  EXPECT_FALSE(BlendPresets(walk, a, 0.7).Model.KeepHeight);
+  EXPECT_TRUE(BlendPresets(walk, a, 0.3).Model.KeepHeight);
+}
+
+//------------------------------------------------------------------------------
+// The brake multiplies the friction: coasting distance m·v0/(b·k) instead of
+// m·v0/k (here k = 1 > m/1 s, so the friction itself is multiplied). With no
+// friction of its own the body is braked by b·m per second: distance v0/b.
+TEST(Brake, ShortensTheCoast)
+{
+  ModelParameters p;
+  p.Mass = 0.5;
+  p.ViscousFriction = { 1.0, 1.0, 1.0 };
+  Model m;
+  ASSERT_EQ(m.SetParameters(p), "");
+  ASSERT_TRUE(m.SetBrakeFactor(8.0));
+  m.SetLinearVelocity({ 4.0, 0.0, 0.0 });
+  m.Advance(60.0);
+  EXPECT_NEAR(m.GetPosition().x, 0.5 * 4.0 / 8.0, 1e-12);
+
+  p.Mass = 2.0;
+  p.ViscousFriction = { 0.0, 0.0, 0.0 };
+  Model free;
+  ASSERT_EQ(free.SetParameters(p), "");
+  ASSERT_TRUE(free.SetBrakeFactor(4.0));
+  free.SetLinearVelocity({ 4.0, 0.0, 0.0 });
+  free.Advance(60.0);
+  EXPECT_NEAR(free.GetPosition().x, 4.0 / 4.0, 1e-12);
+}
+
+//------------------------------------------------------------------------------
+// A very large threshold force is a lock (the paper's way), stably, even with
+// a stiff spring and the largest step.
+TEST(Regimes, HugeThresholdActsAsLock)
+{
+  ModelParameters p;
+  p.TimeStep = 0.1;
+  p.ThresholdForce = { 1e30, 0.0, 0.0 };
+  p.ThresholdVelocity = { 1e30, 0.0, 0.0 };
+  p.StaticStiffness = { 1e12, 0.0, 0.0 };
+  p.StaticDamping = { 0.0, 0.0, 0.0 };
+  Model m;
+  ASSERT_EQ(m.SetParameters(p), "");
+  m.SetDrivingForce({ 1e6, 1.0, 0.0 });
+  Steps(m, 1000);
+  EXPECT_LT(std::fabs(m.GetPosition().x), 2e-6 + 1e-12);
+  EXPECT_TRUE(m.IsTranslationStatic(0));
+  EXPECT_TRUE(std::isfinite(m.GetKineticEnergy()));
+  EXPECT_GT(m.GetPosition().y, 1000.0); // y was free: accelerates
+}
+
+// Rotation regimes are per axis too: a torque past the threshold on yaw does
+// not release pitch or roll.
+TEST(Regimes, RotationAxesAreIndependent)
+{
+  ModelParameters p;
+  p.AngularViscousFriction = { 1.0, 1.0, 1.0 };
+  p.ThresholdTorque = { 0.5, 0.5, 0.5 };
+  p.ThresholdAngularVelocity = { 0.1, 0.1, 0.1 };
+  Model m;
+  ASSERT_EQ(m.SetParameters(p), "");
+  m.SetDrivingTorque({ 0.4, 0.6, -0.4 });
+  m.Advance(1.0);
+  EXPECT_TRUE(m.IsRotationStatic(0));
+  EXPECT_FALSE(m.IsRotationStatic(1));
+  EXPECT_TRUE(m.IsRotationStatic(2));
+  const Quat q = m.GetOrientation();
+  EXPECT_EQ(q.x, 0.0);
+  EXPECT_EQ(q.z, 0.0);
+  EXPECT_GT(q.y, 0.05);
+}
+
+//------------------------------------------------------------------------------
+// A full tensor I = R·D·Rᵀ is the diagonal D seen in a rotated frame. Without
+// friction, Euler's equation is covariant: with the torque R·T the angular
+// velocity is R times that of the diagonal body with torque T. The coupled
+// (matrix exponential) path must agree with the per-axis path.
+TEST(Inertia, FullTensorMatchesRotatedDiagonal)
+{
+  const Mat3 R = ToMatrix(Normalized(Quat{ 0.8, 0.3, -0.4, 0.2 }));
+  const Vec3 d{ 1.0, 2.0, 3.0 };
+  Mat3 full;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      double s = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        s += R.m[i][k] * d[k] * R.m[j][k];
+      }
+      full.m[i][j] = s;
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = i + 1; j < 3; ++j)
+    {
+      full.m[j][i] = full.m[i][j]; // exactly symmetric
+    }
+  }
+  for (double h : { 1.0 / 240.0, 1.0 / 60.0 })
+  {
+    ModelParameters pd;
+    pd.TimeStep = h;
+    pd.Inertia = Mat3::Diagonal(d);
+    ModelParameters pf = pd;
+    pf.Inertia = full;
+    Model diagonal;
+    Model coupled;
+    ASSERT_EQ(diagonal.SetParameters(pd), "");
+    ASSERT_EQ(coupled.SetParameters(pf), "");
+    const Vec3 torque{ 0.3, -0.2, 0.5 };
+    const Vec3 w0{ 0.5, 1.0, -0.3 };
+    diagonal.SetDrivingTorque(torque);
+    coupled.SetDrivingTorque(R * torque);
+    diagonal.SetAngularVelocity(w0);
+    coupled.SetAngularVelocity(R * w0);
+    Steps(diagonal, 200);
+    Steps(coupled, 200);
+    const Vec3 expected = R * diagonal.GetAngularVelocity();
+    for (int i = 0; i < 3; ++i)
+    {
+      EXPECT_NEAR(coupled.GetAngularVelocity()[i], expected[i], 1e-9) << h;
+    }
+    EXPECT_NEAR(coupled.GetKineticEnergy(), diagonal.GetKineticEnergy(), 1e-9);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Keep-horizon keeps the pitch within ±89°: past the vertical the horizon
+// would flip. A long pitch-up push ends at 89°.
+TEST(KeepHorizon, PitchStopsShortOfTheVertical)
+{
+  ModelParameters p;
+  p.KeepHorizon = true;
+  p.AngularViscousFriction = { 1.0, 1.0, 1.0 };
+  Model m;
+  ASSERT_EQ(m.SetParameters(p), "");
+  m.SetDrivingTorque({ 2.0, 0.0, 0.0 });
+  m.Advance(5.0);
+  const Vec3 forward = Rotate(m.GetOrientation(), { 0, 0, -1 });
+  EXPECT_NEAR(std::asin(Dot(forward, p.WorldUp)) * 180.0 / M_PI, 89.0, 1e-6);
+  EXPECT_GT(Dot(Rotate(m.GetOrientation(), { 0, 1, 0 }), p.WorldUp), 0.0);
+  EXPECT_NEAR(Dot(Rotate(m.GetOrientation(), { 1, 0, 0 }), p.WorldUp), 0.0, 1e-15);
+}
+
+// ResetMotion stops everything and keeps the pose.
+TEST(ModelState, ResetMotion)
+{
+  Model m;
+  m.SetDrivingForce({ 1.0, 2.0, 3.0 });
+  m.Advance(0.5);
+  const Vec3 x = m.GetPosition();
+  m.Advance(0.001);
+  m.ResetMotion();
+  EXPECT_EQ(m.GetKineticEnergy(), 0.0);
+  EXPECT_EQ(m.GetPendingTime(), 0.0);
+  EXPECT_NE(m.GetPosition().x, 0.0);
+  EXPECT_GE(std::fabs(m.GetPosition().x), std::fabs(x.x));
+}

@@ -1,0 +1,342 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkInteractorStylePhysicalCamera without a window: Advance with only a
+// default renderer, the camera it writes, the state it reports, its inputs
+// (driving force, keys, 3Dconnexion events) and what it refuses.
+#include "ErrorCapture.h"
+#include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraParameters.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkCubeSource.h"
+#include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkTDxMotionEventInfo.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace
+{
+// A renderer with a 10 x 4 x 4 box (diagonal 12) and a camera at z = 20
+// looking down -z at the origin.
+struct Scene
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkInteractorStylePhysicalCamera> Style;
+
+  Scene()
+  {
+    vtkNew<vtkCubeSource> box;
+    box->SetXLength(10.0);
+    box->SetYLength(4.0);
+    box->SetZLength(4.0);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(box->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    this->Renderer->AddActor(actor);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(0.0, 0.0, 20.0);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    this->Style->SetDefaultRenderer(this->Renderer);
+  }
+  vtkCamera* Camera() { return this->Renderer->GetActiveCamera(); }
+};
+
+struct Pose
+{
+  double Values[9];
+  bool operator==(const Pose& o) const
+  {
+    return std::memcmp(this->Values, o.Values, sizeof(this->Values)) == 0;
+  }
+};
+
+Pose TakePose(vtkCamera* c)
+{
+  Pose p;
+  c->GetPosition(p.Values);
+  c->GetFocalPoint(p.Values + 3);
+  c->GetViewUp(p.Values + 6);
+  return p;
+}
+
+// Velocity control from rest, m·dv/dt = F - k·v: the distance after t is
+// (F/k)·(t - τ(1 - e^{-t/τ})) with τ = m/k.
+double ViscousDistance(double force, double mass, double friction, double t)
+{
+  const double tau = mass / friction;
+  return force / friction * (t - tau * (1.0 - std::exp(-t / tau)));
+}
+} // namespace
+
+TEST(Style, AdvanceDrivesTheCameraWithOnlyADefaultRenderer)
+{
+  Scene s;
+  ErrorCapture errors(s.Style);
+  vtkPhysicalCameraParameters* p = s.Style->GetParameters();
+  ASSERT_TRUE(s.Style->Advance(0.0)); // attaches: L = diagonal of the box
+  EXPECT_NEAR(p->GetCharacteristicLength(), std::sqrt(100.0 + 16.0 + 16.0), 1e-12);
+  EXPECT_STREQ(p->GetMetaphorName(), "velocity");
+  EXPECT_EQ(s.Style->GetFocalDistance(), 20.0);
+
+  s.Style->SetDrivingForce(0.0, 0.0, -4.0); // forward, 4 N
+  ASSERT_TRUE(s.Style->Advance(1.0));
+  // Velocity preset: m = 1 kg, k = 8 N·s/m.
+  const double travelled = ViscousDistance(4.0, 1.0, 8.0, 1.0);
+  double x[3];
+  s.Camera()->GetPosition(x);
+  EXPECT_NEAR(x[2], 20.0 - travelled, 1e-12);
+  EXPECT_EQ(x[0], 0.0);
+  EXPECT_EQ(x[1], 0.0);
+  double f[3];
+  s.Camera()->GetFocalPoint(f);
+  EXPECT_NEAR(f[2], -travelled, 1e-12); // the focal distance is kept
+  EXPECT_EQ(s.Style->GetStepCount(), 240);
+
+  double v[3];
+  s.Style->GetLinearVelocity(v);
+  EXPECT_NEAR(v[2], -(4.0 / 8.0) * (1.0 - std::exp(-8.0)), 1e-12);
+  EXPECT_NEAR(s.Style->GetKineticEnergy(), 0.5 * v[2] * v[2], 1e-15);
+  EXPECT_EQ(s.Style->GetPotentialEnergy(), 0.0);
+  EXPECT_FALSE(s.Style->GetTranslationStatic(2));
+
+  // The clipping range stays valid and holds the box.
+  double range[2];
+  s.Camera()->GetClippingRange(range);
+  EXPECT_GT(range[0], 0.0);
+  EXPECT_LT(range[0], 20.0 - travelled - 2.0);
+  EXPECT_GT(range[1], 20.0 - travelled + 2.0);
+  EXPECT_EQ(errors.Count(), 0u) << errors.Last();
+}
+
+// Velocities are reported in their frames: linear in world, angular in the
+// camera frame. The camera here looks along world -x.
+TEST(Style, VelocityFrames)
+{
+  Scene s;
+  s.Camera()->SetPosition(20.0, 0.0, 0.0);
+  s.Camera()->SetFocalPoint(0.0, 0.0, 0.0);
+  s.Camera()->SetViewUp(0.0, 0.0, 1.0);
+  s.Style->SetDrivingForce(0.0, 0.0, -1.0);
+  s.Style->SetDrivingTorque(0.0, 0.0, 0.5); // roll
+  ASSERT_TRUE(s.Style->Advance(0.5));
+  double v[3];
+  double w[3];
+  s.Style->GetLinearVelocity(v);
+  s.Style->GetAngularVelocity(w);
+  EXPECT_LT(v[0], -0.05);
+  EXPECT_NEAR(v[1], 0.0, 1e-3 * std::fabs(v[0]));
+  EXPECT_GT(w[2], 0.05);
+  EXPECT_EQ(w[0], 0.0);
+  EXPECT_EQ(w[1], 0.0);
+}
+
+// k calls of t give the camera of one call of k·t, bit for bit, whatever the
+// schedule.
+TEST(Style, FrameRateIndependentToTheBit)
+{
+  auto run = [](const std::vector<double>& frames) {
+    Scene s;
+    s.Style->GetParameters()->ApplyPreset("explore");
+    s.Style->SetDrivingForce(0.3, 0.0, -1.0);
+    s.Style->SetDrivingTorque(0.0, 0.2, 0.05);
+    for (double dt : frames)
+    {
+      s.Style->Advance(dt);
+    }
+    s.Style->SetDrivingForce(0.0, 0.0, 0.0);
+    s.Style->SetDrivingTorque(0.0, 0.0, 0.0);
+    for (double dt : frames)
+    {
+      s.Style->Advance(dt);
+    }
+    return TakePose(s.Camera());
+  };
+  auto uniform = [](int rate) { return std::vector<double>(rate * 2, 1.0 / rate); };
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(0.001, 0.04);
+  std::vector<double> jittered;
+  double sum = 0.0;
+  while (sum + 0.04 < 2.0)
+  {
+    jittered.push_back(u(random));
+    sum += jittered.back();
+  }
+  jittered.push_back(2.0 - sum);
+  const Pose reference = run({ 2.0 });
+  EXPECT_TRUE(run(uniform(30)) == reference);
+  EXPECT_TRUE(run(uniform(60)) == reference);
+  EXPECT_TRUE(run(uniform(144)) == reference);
+  EXPECT_TRUE(run(jittered) == reference);
+}
+
+TEST(Style, RefusedInputsChangeNothing)
+{
+  Scene s;
+  ErrorCapture errors(s.Style);
+  s.Style->SetDrivingForce(0.0, 0.0, -1.0);
+  ASSERT_TRUE(s.Style->Advance(0.5));
+  const Pose before = TakePose(s.Camera());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(s.Style->Advance(nan));
+  EXPECT_TRUE(errors.LastContains({ "Advance", "nan" })) << errors.Last();
+  EXPECT_FALSE(s.Style->Advance(-1.0));
+  EXPECT_TRUE(errors.LastContains({ "Advance", "-1" })) << errors.Last();
+  EXPECT_FALSE(s.Style->Advance(1e9));
+  s.Style->SetDrivingForce(nan, 0.0, 0.0);
+  EXPECT_TRUE(errors.LastContains({ "SetDrivingForce", "nan" })) << errors.Last();
+  s.Style->SetDrivingTorque(0.0, std::numeric_limits<double>::infinity(), 0.0);
+  EXPECT_TRUE(errors.LastContains({ "SetDrivingTorque", "inf" })) << errors.Last();
+  const double badAxes[6] = { 0, 0, nan, 0, 0, 0 };
+  s.Style->SetDeviceInput(badAxes);
+  EXPECT_TRUE(errors.LastContains({ "SetDeviceInput", "axis 2" })) << errors.Last();
+  s.Style->SetParameters(nullptr);
+  EXPECT_TRUE(errors.LastContains({ "SetParameters", "null" })) << errors.Last();
+  EXPECT_EQ(errors.Count(), 7u);
+  EXPECT_TRUE(TakePose(s.Camera()) == before);
+  double force[3];
+  s.Style->GetDrivingForce(force);
+  EXPECT_EQ(force[2], -1.0);
+
+  vtkNew<vtkInteractorStylePhysicalCamera> lonely;
+  ErrorCapture lonelyErrors(lonely);
+  EXPECT_FALSE(lonely->Advance(0.1));
+  EXPECT_TRUE(lonelyErrors.LastContains({ "no renderer" })) << lonelyErrors.Last();
+
+  // A degenerate camera (focal point on the position) is refused.
+  Scene d;
+  ErrorCapture degenerate(d.Style);
+  d.Camera()->SetPosition(1.0, 1.0, 1.0);
+  d.Camera()->SetFocalPoint(1.0, 1.0, 1.0);
+  EXPECT_FALSE(d.Style->Advance(0.1));
+  EXPECT_TRUE(degenerate.LastContains({ "degenerate" })) << degenerate.Last();
+}
+
+// When the application moves the camera itself the model takes the new pose;
+// ResetState stops the motion.
+TEST(Style, FollowsTheApplicationsCameraAndResets)
+{
+  Scene s;
+  s.Style->SetDrivingForce(0.0, 0.0, -1.0);
+  ASSERT_TRUE(s.Style->Advance(1.0));
+  s.Style->SetDrivingForce(0.0, 0.0, 0.0);
+  s.Camera()->SetPosition(0.0, 30.0, 0.0);
+  s.Camera()->SetFocalPoint(0.0, 0.0, 0.0);
+  s.Camera()->SetViewUp(0.0, 0.0, -1.0);
+  s.Style->ResetState();
+  EXPECT_EQ(s.Style->GetKineticEnergy(), 0.0);
+  ASSERT_TRUE(s.Style->Advance(0.5));
+  double x[3];
+  s.Camera()->GetPosition(x);
+  EXPECT_NEAR(x[1], 30.0, 1e-12);
+  EXPECT_NEAR(x[0], 0.0, 1e-12);
+  EXPECT_NEAR(x[2], 0.0, 1e-12);
+  EXPECT_NEAR(s.Style->GetFocalDistance(), 30.0, 1e-12);
+  EXPECT_TRUE(s.Style->IsAtRest());
+}
+
+// Keys push while held; digits select presets; Space brakes.
+TEST(Style, KeyboardDrivesForces)
+{
+  Scene s;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  s.Style->SetInteractor(interactor);
+  ASSERT_TRUE(s.Style->Advance(0.0));
+  auto key = [&](const char* sym, unsigned long event) {
+    interactor->SetKeySym(sym);
+    interactor->InvokeEvent(event, nullptr);
+  };
+  key("w", vtkCommand::KeyPressEvent);
+  ASSERT_TRUE(s.Style->Advance(1.0));
+  key("w", vtkCommand::KeyReleaseEvent);
+  double x[3];
+  s.Camera()->GetPosition(x);
+  const double fmax = s.Style->GetParameters()->GetMaximumForce();
+  EXPECT_NEAR(x[2], 20.0 - ViscousDistance(fmax, 1.0, 8.0, 1.0), 1e-12);
+  // No key: no force, it coasts to rest.
+  ASSERT_TRUE(s.Style->Advance(5.0));
+  EXPECT_TRUE(s.Style->IsAtRest());
+
+  key("4", vtkCommand::KeyPressEvent);
+  EXPECT_STREQ(s.Style->GetParameters()->GetMetaphorName(), "walk");
+  key("0", vtkCommand::KeyPressEvent);
+  EXPECT_STREQ(s.Style->GetParameters()->GetMetaphorName(), "inspect");
+  key("1", vtkCommand::KeyPressEvent);
+  EXPECT_STREQ(s.Style->GetParameters()->GetMetaphorName(), "velocity");
+
+  key("space", vtkCommand::KeyPressEvent);
+  EXPECT_TRUE(s.Style->GetBrake());
+  key("space", vtkCommand::KeyReleaseEvent);
+  EXPECT_FALSE(s.Style->GetBrake());
+
+  // The characters of vtkInteractorStyle (w: wireframe, q: quit...) are not used.
+  interactor->SetKeyCode('w');
+  interactor->InvokeEvent(vtkCommand::CharEvent, nullptr);
+  key("h", vtkCommand::KeyPressEvent);
+  EXPECT_TRUE(s.Style->GetHelpVisible());
+  key("h", vtkCommand::KeyPressEvent);
+  EXPECT_FALSE(s.Style->GetHelpVisible());
+}
+
+// 3Dconnexion events become driving input of the physics; the default TDx
+// style of vtkInteractorStyle, which would move the camera directly, is gone.
+TEST(Style, TDxEventsDriveThePhysicsOnly)
+{
+  Scene s;
+  EXPECT_EQ(s.Style->GetTDxStyle(), nullptr);
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  s.Style->SetInteractor(interactor);
+  ASSERT_TRUE(s.Style->Advance(0.0));
+  const Pose before = TakePose(s.Camera());
+  vtkTDxMotionEventInfo motion;
+  motion.X = 0.0;
+  motion.Y = 0.0;
+  motion.Z = -350.0; // full deflection forward
+  motion.Angle = 0.0;
+  motion.AxisX = 0.0;
+  motion.AxisY = 1.0;
+  motion.AxisZ = 0.0;
+  interactor->InvokeEvent(vtkCommand::TDxMotionEvent, &motion);
+  EXPECT_TRUE(TakePose(s.Camera()) == before) << "the event itself must not move the camera";
+  double axes[6];
+  s.Style->GetDeviceInput(axes);
+  EXPECT_EQ(axes[2], -1.0);
+  ASSERT_TRUE(s.Style->Advance(1.0));
+  double x[3];
+  s.Camera()->GetPosition(x);
+  const double fmax = s.Style->GetParameters()->GetMaximumForce();
+  EXPECT_NEAR(x[2], 20.0 - ViscousDistance(fmax, 1.0, 8.0, 1.0), 1e-12);
+}
+
+// Parameter changes apply at the next step.
+TEST(Style, LiveParameters)
+{
+  Scene s;
+  s.Style->GetParameters()->SetMass(1.0);
+  s.Style->GetParameters()->SetViscousFriction(2.0, 2.0, 2.0);
+  s.Style->SetDrivingForce(0.0, 0.0, -2.0);
+  ASSERT_TRUE(s.Style->Advance(1.0));
+  s.Style->GetParameters()->SetTranslationLock(2, true);
+  double before[3];
+  s.Camera()->GetPosition(before);
+  ASSERT_TRUE(s.Style->Advance(1.0));
+  double after[3];
+  s.Camera()->GetPosition(after);
+  EXPECT_EQ(after[2], before[2]);
+  EXPECT_NEAR(before[2], 20.0 - ViscousDistance(2.0, 1.0, 2.0, 1.0), 1e-12);
+  vtkNew<vtkPhysicalCameraParameters> other;
+  other->ApplyPreset("rail");
+  s.Style->SetParameters(other);
+  EXPECT_EQ(s.Style->GetParameters(), other.GetPointer());
+}
