@@ -21,7 +21,14 @@ if (PHYSCAM_WRAP_PYTHON AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/p
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the wrapping")
 endif ()
 
-set(physcam_vtk_components CommonCore CommonMath RenderingCore jsoncpp)
+# The module needs CommonCore, CommonMath, RenderingCore and jsoncpp; the
+# examples and the tests render. All are asked for here, once: VTK's imported
+# targets are created by the first find_package(VTK).
+set(physcam_vtk_components CommonCore CommonMath RenderingCore jsoncpp
+  FiltersCore FiltersSources InteractionStyle RenderingOpenGL2 RenderingFreeType IOImage)
+if (BUILD_TESTING)
+  list(APPEND physcam_vtk_components TestingRendering)
+endif ()
 if (PHYSCAM_WRAP_PYTHON)
   list(APPEND physcam_vtk_components Python)
 endif ()

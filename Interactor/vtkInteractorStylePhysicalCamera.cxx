@@ -127,13 +127,17 @@ struct vtkInteractorStylePhysicalCamera::Internals
   double WheelPulse = 0.0;     // seconds of wheel push left
   double WheelDirection = 0.0; // -1 forward, +1 backward (camera z)
 
-  int TimerId = -1;
+  int TimerId = -1; // the armed one-shot motion timer, or -1
+  bool Ticking = false;
   Clock::time_point LastTick;
 
   vtkSmartPointer<vtkTextActor> Help;
   vtkRenderer* HelpRenderer = nullptr;
 
   vtkSmartPointer<vtkCallbackCommand> TDxObserver;
+  // The motion timer's ticks: TimerEvent carries the timer id as call data,
+  // which OnTimer() does not receive.
+  vtkSmartPointer<vtkCallbackCommand> TimerObserver;
 };
 
 //------------------------------------------------------------------------------
@@ -154,6 +158,16 @@ vtkInteractorStylePhysicalCamera::vtkInteractorStylePhysicalCamera()
         self->OnTDxMotion(static_cast<vtkTDxMotionEventInfo*>(callData));
       }
     });
+  this->Impl->TimerObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Impl->TimerObserver->SetClientData(this);
+  this->Impl->TimerObserver->SetCallback([](vtkObject*, unsigned long, void* clientData,
+                                           void* callData) {
+    auto* self = static_cast<vtkInteractorStylePhysicalCamera*>(clientData);
+    if (callData && *static_cast<int*>(callData) == self->Impl->TimerId)
+    {
+      self->OnMotionTimer();
+    }
+  });
 }
 
 vtkInteractorStylePhysicalCamera::~vtkInteractorStylePhysicalCamera()
@@ -208,12 +222,15 @@ void vtkInteractorStylePhysicalCamera::SetInteractor(vtkRenderWindowInteractor* 
       this->Interactor->DestroyTimer(this->Impl->TimerId);
       this->Impl->TimerId = -1;
     }
+    this->Impl->Ticking = false;
     this->Interactor->RemoveObserver(this->Impl->TDxObserver);
+    this->Interactor->RemoveObserver(this->Impl->TimerObserver);
   }
   this->Superclass::SetInteractor(interactor);
   if (interactor)
   {
     interactor->AddObserver(vtkCommand::TDxMotionEvent, this->Impl->TDxObserver, this->Priority);
+    interactor->AddObserver(vtkCommand::TimerEvent, this->Impl->TimerObserver, this->Priority);
   }
 }
 
@@ -618,17 +635,15 @@ bool vtkInteractorStylePhysicalCamera::IsAtRest()
 void vtkInteractorStylePhysicalCamera::StartTicking()
 {
   Internals& impl = *this->Impl;
-  if (!this->Interactor || impl.TimerId >= 0 || !this->Interactor->GetInitialized())
+  if (!this->Interactor || impl.Ticking || !this->Interactor->GetInitialized())
   {
     return;
   }
-  const int id = this->Interactor->CreateRepeatingTimer(this->TickInterval);
-  if (id == 0)
+  if (!this->ArmTimer())
   {
-    vtkErrorMacro(<< "the interactor could not create the motion timer");
     return;
   }
-  impl.TimerId = id;
+  impl.Ticking = true;
   impl.LastTick = Clock::now();
   // Moving: ask for the interactive frame rate, so level-of-detail mappers
   // and volume mappers keep up.
@@ -637,15 +652,30 @@ void vtkInteractorStylePhysicalCamera::StartTicking()
   this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
 }
 
+bool vtkInteractorStylePhysicalCamera::ArmTimer()
+{
+  // A one-shot timer, armed again at every tick while anything moves: motion
+  // ends by not arming it, never by destroying a timer from inside a timer
+  // event (VTK 9.1's X11 interactor iterates its timers while it fires them).
+  const int id = this->Interactor->CreateOneShotTimer(this->TickInterval);
+  if (id == 0)
+  {
+    vtkErrorMacro(<< "the interactor could not create the motion timer");
+    this->Impl->TimerId = -1;
+    return false;
+  }
+  this->Impl->TimerId = id;
+  return true;
+}
+
 void vtkInteractorStylePhysicalCamera::StopTicking()
 {
   Internals& impl = *this->Impl;
-  if (!this->Interactor || impl.TimerId < 0)
+  if (!this->Interactor || !impl.Ticking)
   {
     return;
   }
-  this->Interactor->DestroyTimer(impl.TimerId);
-  impl.TimerId = -1;
+  impl.Ticking = false;
   this->Interactor->GetRenderWindow()->SetDesiredUpdateRate(
     this->Interactor->GetStillUpdateRate());
   this->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
@@ -654,9 +684,15 @@ void vtkInteractorStylePhysicalCamera::StopTicking()
 
 void vtkInteractorStylePhysicalCamera::OnTimer()
 {
+  // The motion timer is handled by its own observer, which knows the timer's
+  // id; other timers of the interactor are the application's.
+}
+
+void vtkInteractorStylePhysicalCamera::OnMotionTimer()
+{
   Internals& impl = *this->Impl;
-  if (!this->Interactor || impl.TimerId < 0 ||
-    this->Interactor->GetTimerEventId() != impl.TimerId)
+  impl.TimerId = -1; // a one-shot timer: it is gone once it has fired
+  if (!this->Interactor || !impl.Ticking)
   {
     return;
   }
@@ -670,7 +706,7 @@ void vtkInteractorStylePhysicalCamera::OnTimer()
   }
   this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
   this->Interactor->Render();
-  if (this->IsAtRest())
+  if (this->IsAtRest() || !this->ArmTimer())
   {
     this->StopTicking();
   }

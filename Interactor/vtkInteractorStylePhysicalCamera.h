@@ -212,12 +212,14 @@ private:
   vtkInteractorStylePhysicalCamera(const vtkInteractorStylePhysicalCamera&) = delete;
   void operator=(const vtkInteractorStylePhysicalCamera&) = delete;
 
+  void OnMotionTimer();
   vtkRenderer* ResolveRenderer();
   bool SyncCamera(vtkRenderer* renderer);
   void WriteCamera(vtkRenderer* renderer);
   void ApplyParametersAndInputs();
   bool HasInput();
   void StartTicking();
+  bool ArmTimer();
   void StopTicking();
   void AddMouseInput(double input[6]);
 

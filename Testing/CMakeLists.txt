@@ -9,10 +9,7 @@ target_link_libraries(PhysCamCoreTests PRIVATE PhysCam::Interactor GTest::gtest_
 target_compile_options(PhysCamCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 gtest_discover_tests(PhysCamCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
-# The VTK adapters. Rendering is only needed by the image tests.
-find_package(VTK REQUIRED COMPONENTS
-  CommonCore FiltersSources InteractionStyle RenderingCore RenderingOpenGL2
-  RenderingFreeType TestingRendering IOImage)
+# The VTK adapters, without a window.
 set(PHYSCAM_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${PHYSCAM_TEST_OUTPUT_DIR}")
 
@@ -24,3 +21,18 @@ target_link_libraries(PhysCamVtkTests PRIVATE
 target_compile_definitions(PhysCamVtkTests PRIVATE
   PHYSCAM_TEST_OUTPUT_DIR="${PHYSCAM_TEST_OUTPUT_DIR}")
 gtest_discover_tests(PhysCamVtkTests TEST_PREFIX "vtk." DISCOVERY_TIMEOUT 60)
+
+# Image regression tests and the real-time path: they need an X display
+# (xvfb-run -a); the README's test command provides one.
+add_executable(PhysCamImageTests Vtk/TestStyleImages.cxx)
+target_include_directories(PhysCamImageTests PRIVATE "${PROJECT_SOURCE_DIR}/Examples/Common")
+target_link_libraries(PhysCamImageTests PRIVATE
+  PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::RenderingOpenGL2
+  VTK::RenderingFreeType VTK::InteractionStyle VTK::TestingRendering VTK::IOImage
+  GTest::gtest_main)
+target_compile_definitions(PhysCamImageTests PRIVATE
+  PHYSCAM_TEST_OUTPUT_DIR="${PHYSCAM_TEST_OUTPUT_DIR}"
+  PHYSCAM_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
+vtk_module_autoinit(TARGETS PhysCamImageTests
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+gtest_discover_tests(PhysCamImageTests TEST_PREFIX "image." DISCOVERY_TIMEOUT 60)
