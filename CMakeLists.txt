@@ -35,7 +35,9 @@ endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${physcam_vtk_components})
 
 # Libraries find each other and VTK from the build tree and from the prefix.
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+# Relative, so that an installed tree can be moved: programs in bin/, libraries
+# in lib/, and the Python modules in lib/pythonX.Y/site-packages/physcam/.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN;$ORIGIN/../../..")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 vtk_module_scan(

@@ -36,3 +36,22 @@ target_compile_definitions(PhysCamImageTests PRIVATE
 vtk_module_autoinit(TARGETS PhysCamImageTests
   MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 gtest_discover_tests(PhysCamImageTests TEST_PREFIX "image." DISCOVERY_TIMEOUT 60)
+
+# Python: the wrapped API from the build tree.
+if (PHYSCAM_WRAP_PYTHON)
+  add_test(NAME python.physcam
+    COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  set_tests_properties(python.physcam PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
+endif ()
+
+# An application built against the installed tree, and Python from the prefix.
+add_test(NAME install.consumer
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${PROJECT_BINARY_DIR}"
+    "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Consumer"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer"
+    "-DPYTHON=${Python3_EXECUTABLE}"
+    "-DPYTHON_DESTINATION=${PHYSCAM_PYTHON_DESTINATION}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake")
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)

@@ -1,0 +1,197 @@
+"""The wrapped API of physcam, from Python (Debian's /usr/bin/python3 and python3-vtk9)."""
+import json
+import math
+import os
+import tempfile
+
+import pytest
+
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkFiltersSources import vtkCubeSource
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
+
+import physcam
+from physcam import vtkInteractorStylePhysicalCamera, vtkPhysicalCameraParameters
+
+
+class Errors:
+    """Collects the ErrorEvent messages of a VTK object."""
+
+    def __init__(self, obj):
+        self.messages = []
+
+        @calldata_type(VTK_STRING)
+        def on_error(caller, event, message):
+            self.messages.append(message)
+
+        self._callback = on_error
+        obj.AddObserver(vtkCommand.ErrorEvent, on_error)
+
+    @property
+    def last(self):
+        return self.messages[-1] if self.messages else ""
+
+
+def make_scene():
+    """A 10 x 4 x 4 box and a camera at z = 20 looking at it; the style on it."""
+    renderer = vtkRenderer()
+    box = vtkCubeSource()
+    box.SetXLength(10.0)
+    box.SetYLength(4.0)
+    box.SetZLength(4.0)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(box.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    renderer.AddActor(actor)
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(0.0, 0.0, 20.0)
+    camera.SetFocalPoint(0.0, 0.0, 0.0)
+    camera.SetViewUp(0.0, 1.0, 0.0)
+    style = vtkInteractorStylePhysicalCamera()
+    style.SetDefaultRenderer(renderer)
+    return renderer, style
+
+
+def viscous_distance(force, mass, friction, t):
+    """Distance from rest under m dv/dt = F - k v: (F/k)(t - tau (1 - exp(-t/tau)))."""
+    tau = mass / friction
+    return force / friction * (t - tau * (1.0 - math.exp(-t / tau)))
+
+
+def test_package_exports_the_classes():
+    assert set(physcam.__all__) == {"vtkInteractorStylePhysicalCamera", "vtkPhysicalCameraParameters"}
+    assert vtkInteractorStylePhysicalCamera().IsA("vtkInteractorStyle")
+
+
+def test_advance_drives_the_camera():
+    renderer, style = make_scene()
+    style.SetDrivingForce(0.0, 0.0, -4.0)
+    assert style.Advance(1.0)
+    x = renderer.GetActiveCamera().GetPosition()
+    # The default "velocity" preset: m = 1 kg, k = 8 N s/m.
+    assert x[2] == pytest.approx(20.0 - viscous_distance(4.0, 1.0, 8.0, 1.0), abs=1e-12)
+    assert x[0] == 0.0 and x[1] == 0.0
+    v = [0.0, 0.0, 0.0]
+    style.GetLinearVelocity(v)
+    assert v[2] == pytest.approx(-0.5 * (1.0 - math.exp(-8.0)), abs=1e-12)
+    assert style.GetKineticEnergy() == pytest.approx(0.5 * v[2] ** 2)
+    assert style.GetPotentialEnergy() == 0.0
+    assert style.GetStepCount() == 240
+    assert not style.GetTranslationStatic(2)
+    style.ResetState()
+    assert style.GetKineticEnergy() == 0.0
+
+
+def test_schedules_give_the_same_camera_bit_for_bit():
+    def run(frames):
+        renderer, style = make_scene()
+        style.GetParameters().ApplyPreset("explore")
+        style.SetDrivingForce(0.2, 0.0, -1.0)
+        style.SetDrivingTorque(0.0, 0.1, 0.0)
+        for dt in frames:
+            style.Advance(dt)
+        camera = renderer.GetActiveCamera()
+        return camera.GetPosition() + camera.GetFocalPoint() + camera.GetViewUp()
+
+    reference = run([1.5])
+    assert run([1.0 / 30.0] * 45) == reference
+    assert run([1.0 / 60.0] * 90) == reference
+    assert run([1.0 / 144.0] * 216) == reference
+
+
+def test_parameters_and_presets():
+    p = vtkPhysicalCameraParameters()
+    errors = Errors(p)
+    p.SetMass(2.0)
+    assert p.GetMass() == 2.0
+    p.SetViscousFriction(1.0, 2.0, 3.0)
+    assert p.GetViscousFriction() == (1.0, 2.0, 3.0)
+    p.SetRotationLock(1, True)
+    assert p.GetRotationLock(1)
+    p.SetWorldUp(0.0, 0.0, 2.0)
+    assert p.GetWorldUp() == (0.0, 0.0, 1.0)
+    for i in range(vtkPhysicalCameraParameters.GetNumberOfPresets()):
+        name = vtkPhysicalCameraParameters.GetPresetName(i)
+        assert p.ApplyPreset(name), name
+        assert p.GetMetaphorName() == name
+        assert p.GetWorldUp() == (0.0, 0.0, 1.0)
+    assert p.BlendPresets("explore", "inspect", 0.5)
+    assert p.GetMetaphorName() == "explore+inspect@0.5"
+    assert errors.messages == []
+
+
+@pytest.mark.parametrize(
+    "call, words",
+    [
+        (lambda p: p.SetMass(float("nan")), ["SetMass", "nan"]),
+        (lambda p: p.SetMass(0.0), ["SetMass", "= 0"]),
+        (lambda p: p.SetMass(-1.0), ["SetMass", "-1"]),
+        (lambda p: p.SetViscousFriction(0.0, -1.0, 0.0), ["ViscousFriction[y]", "-1"]),
+        (lambda p: p.SetThresholdForce(float("inf"), 0.0, 0.0), ["ThresholdForce[x]", "inf"]),
+        (lambda p: p.SetStaticStiffness(0.0, 0.0, -2.0), ["StaticStiffness[z]", "-2"]),
+        (lambda p: p.SetThresholdAngularVelocity(-1.0, 0.0, 0.0), ["ThresholdAngularVelocity[x]"]),
+        (lambda p: p.SetTimeStep(1.0), ["SetTimeStep", "TimeStep"]),
+        (lambda p: p.SetWorldUp(0.0, 0.0, 0.0), ["SetWorldUp"]),
+        (lambda p: p.SetTranslationLock(5, True), ["SetTranslationLock", "axis = 5"]),
+        (lambda p: p.ApplyPreset("hover"), ["ApplyPreset", "hover"]),
+        (lambda p: p.SetBrakeMultiplier(0.1), ["SetBrakeMultiplier", "0.1"]),
+    ],
+)
+def test_refused_values_raise_an_error_event_and_keep_the_previous(call, words):
+    p = vtkPhysicalCameraParameters()
+    p.ApplyPreset("walk")
+    before = (p.GetMass(), p.GetViscousFriction(), p.GetTimeStep(), p.GetMetaphorName(), p.GetMTime())
+    errors = Errors(p)
+    call(p)
+    assert len(errors.messages) == 1
+    for w in words:
+        assert w in errors.last, errors.last
+    after = (p.GetMass(), p.GetViscousFriction(), p.GetTimeStep(), p.GetMetaphorName(), p.GetMTime())
+    assert after == before
+
+
+def test_style_refuses_bad_input():
+    renderer, style = make_scene()
+    errors = Errors(style)
+    assert not style.Advance(float("nan"))
+    assert "Advance" in errors.last
+    assert not style.Advance(-1.0)
+    style.SetDrivingForce(float("nan"), 0.0, 0.0)
+    assert "SetDrivingForce" in errors.last
+    force = [1.0, 1.0, 1.0]
+    style.GetDrivingForce(force)
+    assert force == [0.0, 0.0, 0.0]
+    lonely = vtkInteractorStylePhysicalCamera()
+    lonely_errors = Errors(lonely)
+    assert not lonely.Advance(0.1)
+    assert "no renderer" in lonely_errors.last
+
+
+def test_parameter_file_round_trip_and_bad_files():
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "camera.json")
+        p = vtkPhysicalCameraParameters()
+        p.ApplyPreset("dolly")
+        p.SetThresholdForce(0.1, 1.0 / 3.0, 0.0)
+        assert p.Save(path)
+        with open(path) as f:
+            data = json.load(f)
+        assert data["format"] == "physcam-parameters"
+        assert data["thresholdForce"][1] == 1.0 / 3.0
+        q = vtkPhysicalCameraParameters()
+        assert q.Load(path)
+        assert q.GetThresholdForce() == p.GetThresholdForce()
+        assert q.GetKeepHeight()
+
+        del data["mass"]
+        with open(path, "w") as f:
+            json.dump(data, f)
+        r = vtkPhysicalCameraParameters()
+        r.SetMass(5.0)
+        errors = Errors(r)
+        assert not r.Load(path)
+        assert "camera.json" in errors.last and "'mass'" in errors.last
+        assert r.GetMass() == 5.0
