@@ -168,6 +168,35 @@ inline bool Solve3(Mat3 a, Vec3 b, Vec3& x)
   return IsFinite(x);
 }
 
+/**
+ * Solves a·x = b by Cramer's rule: no branches and one division, for the
+ * small, well-conditioned systems of Newton's method (a close to an SPD
+ * tensor). Returns false when the determinant vanishes.
+ */
+inline bool SolveCramer3(const Mat3& a, const Vec3& b, Vec3& x)
+{
+  const auto& m = a.m;
+  const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  const double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
+  const double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+  const double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
+  if (!(std::fabs(det) > 0.0))
+  {
+    return false;
+  }
+  const double inv = 1.0 / det;
+  // x = adj(a)·b / det, adj(a) the transposed cofactor matrix.
+  const double c10 = m[0][2] * m[2][1] - m[0][1] * m[2][2];
+  const double c11 = m[0][0] * m[2][2] - m[0][2] * m[2][0];
+  const double c12 = m[0][1] * m[2][0] - m[0][0] * m[2][1];
+  const double c20 = m[0][1] * m[1][2] - m[0][2] * m[1][1];
+  const double c21 = m[0][2] * m[1][0] - m[0][0] * m[1][2];
+  const double c22 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+  x = { (c00 * b.x + c10 * b.y + c20 * b.z) * inv, (c01 * b.x + c11 * b.y + c21 * b.z) * inv,
+    (c02 * b.x + c12 * b.y + c22 * b.z) * inv };
+  return IsFinite(x);
+}
+
 /// Unit quaternion w + (x, y, z); maps body to world.
 struct Quat
 {
@@ -192,8 +221,8 @@ inline double Norm(const Quat& q)
 
 inline Quat Normalized(const Quat& q)
 {
-  const double n = Norm(q);
-  return { q.w / n, q.x / n, q.y / n, q.z / n };
+  const double s = 1.0 / Norm(q);
+  return { q.w * s, q.x * s, q.y * s, q.z * s };
 }
 
 /// Rotates v by the unit quaternion q (v' = q v q*), without building a matrix.
@@ -213,19 +242,20 @@ inline Mat3 ToMatrix(const Quat& q)
 
 /**
  * Exponential map: the unit quaternion of a rotation by the rotation vector r
- * (axis r/|r|, angle |r|). Below 1e-4 rad the half-angle sine and cosine are
- * replaced by their Taylor series, exact to rounding there and free of the
- * 0/0 at r = 0.
+ * (axis r/|r|, angle |r|). Below 0.01 rad (every step of a camera turning
+ * slower than 2.4 rad/s at 240 Hz) the half-angle cosine and sin(a/2)/a are
+ * their Taylor series to a⁶: the first term left out is below 1e-21, so they
+ * are exact to rounding, free of the 0/0 at r = 0 and cheaper than sin and cos.
  */
 inline Quat ExpMap(const Vec3& r)
 {
   const double a2 = Dot(r, r);
   double c;
   double sOverA; // sin(a/2)/a
-  if (a2 < 1e-8)
+  if (a2 < 1e-4)
   {
-    c = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
-    sOverA = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;
+    c = 1.0 + a2 * (-1.0 / 8.0 + a2 * (1.0 / 384.0 + a2 * (-1.0 / 46080.0)));
+    sOverA = 0.5 + a2 * (-1.0 / 48.0 + a2 * (1.0 / 3840.0 + a2 * (-1.0 / 645120.0)));
   }
   else
   {

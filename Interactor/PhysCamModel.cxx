@@ -458,6 +458,43 @@ AxisStep SpringAxisStep(
 }
 
 //------------------------------------------------------------------------------
+void AxisPropagator::Update(double mass, double damping, double stiffness, double h)
+{
+  if (mass == this->Mass && damping == this->Damping && stiffness == this->Stiffness &&
+    h == this->TimeStep)
+  {
+    return;
+  }
+  this->Mass = mass;
+  this->Damping = damping;
+  this->Stiffness = stiffness;
+  this->TimeStep = h;
+  if (stiffness > 0.0)
+  {
+    const AxisStep s = SpringAxisStep(1.0, 0.0, 0.0, mass, damping, stiffness, h);
+    const AxisStep v = SpringAxisStep(0.0, 1.0, 0.0, mass, damping, stiffness, h);
+    const AxisStep f = SpringAxisStep(0.0, 0.0, 1.0, mass, damping, stiffness, h);
+    this->Vs = s.Velocity;
+    this->Xs = s.Displacement;
+    this->Vv = v.Velocity;
+    this->Xv = v.Displacement;
+    this->Vf = f.Velocity;
+    this->Xf = f.Displacement;
+  }
+  else
+  {
+    const AxisStep v = ViscousAxisStep(1.0, 0.0, mass, damping, h);
+    const AxisStep f = ViscousAxisStep(0.0, 1.0, mass, damping, h);
+    this->Vs = 0.0;
+    this->Xs = 0.0;
+    this->Vv = v.Velocity;
+    this->Xv = v.Displacement;
+    this->Vf = f.Velocity;
+    this->Xf = f.Displacement;
+  }
+}
+
+//------------------------------------------------------------------------------
 const std::vector<std::string>& PresetNames()
 {
   static const std::vector<std::string> names = { "velocity", "acceleration", "position",
@@ -698,6 +735,17 @@ std::string Model::SetParameters(const ModelParameters& p)
   this->InertiaIsDiagonal = I.IsDiagonal();
   this->InertiaIsIsotropic =
     this->InertiaIsDiagonal && I.m[0][0] == I.m[1][1] && I.m[1][1] == I.m[2][2];
+  for (int j = 0; j < 3; ++j)
+  {
+    Vec3 e;
+    e[j] = 1.0;
+    Vec3 column;
+    Solve3(I, e, column);
+    for (int i = 0; i < 3; ++i)
+    {
+      this->InertiaInverse.m[i][j] = column[i];
+    }
+  }
   return {};
 }
 
@@ -954,8 +1002,8 @@ void Model::StepTranslation()
         v[i] = 0.0;
         continue;
       }
-      r = SpringAxisStep(this->SpringStretch[i], v[i], f, p.Mass, p.StaticDamping[i],
-        p.StaticStiffness[i], h);
+      this->TranslationAxes[i].Update(p.Mass, p.StaticDamping[i], p.StaticStiffness[i], h);
+      r = this->TranslationAxes[i].Apply(this->SpringStretch[i], v[i], f);
       this->SpringStretch[i] += r.Displacement;
     }
     else
@@ -967,7 +1015,8 @@ void Model::StepTranslation()
       {
         friction = this->BrakeFactor * std::max(friction, p.Mass);
       }
-      r = ViscousAxisStep(v[i], f, p.Mass, friction, h);
+      this->TranslationAxes[i].Update(p.Mass, friction, 0.0, h);
+      r = this->TranslationAxes[i].Apply(0.0, v[i], f);
     }
     v[i] = r.Velocity;
     moved[i] = r.Displacement;
@@ -1048,13 +1097,14 @@ void Model::StepRotation()
       AxisStep r;
       if (stiffness[i] > 0.0)
       {
-        r = SpringAxisStep(
-          this->SpringAngle[i], w[i], this->Torque[i], inertia, damping[i], stiffness[i], h);
+        this->RotationAxes[i].Update(inertia, damping[i], stiffness[i], h);
+        r = this->RotationAxes[i].Apply(this->SpringAngle[i], w[i], this->Torque[i]);
         this->SpringAngle[i] += r.Displacement;
       }
       else
       {
-        r = ViscousAxisStep(w[i], this->Torque[i], inertia, damping[i], h);
+        this->RotationAxes[i].Update(inertia, damping[i], 0.0, h);
+        r = this->RotationAxes[i].Apply(0.0, w[i], this->Torque[i]);
       }
       w[i] = r.Velocity;
       turned[i] = r.Displacement;
@@ -1078,18 +1128,7 @@ void Model::RemoveAngularVelocity(const bool axes[3])
   Vec3& w = this->AngularVelocity;
   if (!this->InertiaIsDiagonal && (axes[0] || axes[1] || axes[2]))
   {
-    Mat3 inverse;
-    for (int j = 0; j < 3; ++j)
-    {
-      Vec3 e;
-      e[j] = 1.0;
-      Vec3 column;
-      Solve3(this->Params.Inertia, e, column);
-      for (int i = 0; i < 3; ++i)
-      {
-        inverse.m[i][j] = column[i];
-      }
-    }
+    const Mat3& inverse = this->InertiaInverse;
     // (I⁻¹)_HH·J_H = -w_H, as a 3x3 system with identity rows off H.
     Mat3 system;
     Vec3 rhs;
@@ -1148,7 +1187,25 @@ void Model::GyroscopicStep(const bool held[3])
       reduced.m[i][i] = 1.0;
     }
   }
+  // Start from the explicit step: it is within O(h²) of the solution, so
+  // Newton converges in one or two iterations.
   Vec3 w1 = w0;
+  {
+    Vec3 g = -Cross(w0, I * w0);
+    for (int i = 0; i < 3; ++i)
+    {
+      g[i] = held[i] ? 0.0 : g[i];
+    }
+    Vec3 dw;
+    if (!(held[0] || held[1] || held[2]))
+    {
+      w1 = w0 + h * (this->InertiaInverse * g);
+    }
+    else if (Solve3(reduced, g, dw))
+    {
+      w1 = w0 + h * dw;
+    }
+  }
   bool converged = false;
   for (int iteration = 0; iteration < 30; ++iteration)
   {
@@ -1189,7 +1246,7 @@ void Model::GyroscopicStep(const bool held[3])
       }
     }
     Vec3 delta;
-    if (!Solve3(jacobian, -residual, delta))
+    if (!SolveCramer3(jacobian, -residual, delta))
     {
       break;
     }
@@ -1198,7 +1255,9 @@ void Model::GyroscopicStep(const bool held[3])
     {
       break;
     }
-    if (Norm(delta) <= 1e-15 * Norm(w1))
+    // Newton converges quadratically: after a correction of relative size
+    // 1e-8 the remaining error is about its square, below rounding.
+    if (Norm(delta) <= 1e-8 * Norm(w1))
     {
       converged = true;
       break;
@@ -1323,12 +1382,24 @@ void Model::UpdateOrientation(const Vec3& turned)
   }
   // Keep-horizon: yaw about world up (a world-frame rotation, applied on the
   // left), pitch about the camera's right axis (body frame, on the right), no
-  // roll; then rebuild the frame so that right ⟂ up exactly and the pitch stays
-  // within ±89° (past the vertical the horizon would turn upside down).
+  // roll. Both turns keep the right vector perpendicular to world up, so a
+  // level camera stays level up to rounding; the frame is rebuilt from the
+  // view direction (right = forward × up) only when it is not level to 1e-14:
+  // at the first step of a rolled camera, and now and then against rounding.
+  // The pitch stays within ±89°: past the vertical the horizon would turn
+  // upside down.
   const Vec3& up = p.WorldUp;
-  Quat q = ExpMap(turned.y * up) * this->Orientation * ExpMap({ turned.x, 0.0, 0.0 });
-  q = Normalized(q);
+  Quat q = Normalized(ExpMap(turned.y * up) * this->Orientation * ExpMap({ turned.x, 0.0, 0.0 }));
   Vec3 forward = Rotate(q, { 0, 0, -1 });
+  constexpr double maxSine = 0.99984769515639124;  // sin 89°
+  constexpr double maxCosine = 0.017452406437283513; // cos 89°
+  const double sine = Dot(forward, up);
+  const bool tooSteep = std::fabs(sine) > maxSine;
+  if (!tooSteep && std::fabs(Dot(Rotate(q, { 1, 0, 0 }), up)) <= 1e-14)
+  {
+    this->Orientation = q;
+    return;
+  }
   Vec3 right = Cross(forward, up);
   if (Norm(right) < 1e-9)
   {
@@ -1336,13 +1407,11 @@ void Model::UpdateOrientation(const Vec3& turned)
     right = oldRight - Dot(oldRight, up) * up;
   }
   right = Normalized(right);
-  const double maxSine = std::sin(89.0 * 3.14159265358979323846 / 180.0);
-  const double sine = Dot(forward, up);
-  if (std::fabs(sine) > maxSine)
+  if (tooSteep)
   {
     const Vec3 heading = Cross(up, right);
     const double s = sine > 0.0 ? maxSine : -maxSine;
-    forward = std::sqrt(1.0 - maxSine * maxSine) * heading + s * up;
+    forward = maxCosine * heading + s * up;
     const bool pitch[3] = { true, false, false };
     this->RemoveAngularVelocity(pitch);
   }

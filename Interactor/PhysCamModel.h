@@ -101,6 +101,39 @@ bool MakePreset(const std::string& name, double characteristicLength, Preset& ou
  */
 Preset BlendPresets(const Preset& a, const Preset& b, double t);
 
+/// Result of one step of a single axis: new velocity and the distance travelled.
+struct AxisStep
+{
+  double Velocity;
+  double Displacement;
+};
+
+/**
+ * One step of a single axis with constant coefficients is linear in the
+ * spring's stretch s0, the velocity v0 and the force F:
+ *   v1 = Vs·s0 + Vv·v0 + Vf·F,   Δx = Xs·s0 + Xv·v0 + Xf·F.
+ * The six coefficients come from the exact solutions (ViscousAxisStep,
+ * SpringAxisStep) applied to unit inputs, and are kept until the mass, the
+ * damping, the stiffness or the step changes: a step then costs a few
+ * multiplications instead of exponentials.
+ */
+struct AxisPropagator
+{
+  void Update(double mass, double damping, double stiffness, double h);
+  AxisStep Apply(double s0, double v0, double force) const
+  {
+    return { this->Vs * s0 + this->Vv * v0 + this->Vf * force,
+      this->Xs * s0 + this->Xv * v0 + this->Xf * force };
+  }
+
+private:
+  double Mass = -1.0;
+  double Damping = -1.0;
+  double Stiffness = -1.0;
+  double TimeStep = -1.0;
+  double Vs = 0.0, Vv = 0.0, Vf = 0.0, Xs = 0.0, Xv = 0.0, Xf = 0.0;
+};
+
 /**
  * The rigid body and its integrator.
  *
@@ -211,6 +244,7 @@ private:
   ModelParameters Params;
   bool InertiaIsDiagonal = true;
   bool InertiaIsIsotropic = true;
+  Mat3 InertiaInverse = Mat3::Diagonal({ 1.0, 1.0, 1.0 });
 
   Vec3 Position;
   Quat Orientation;
@@ -231,13 +265,9 @@ private:
 
   double Accumulator = 0.0;
   long long StepCount = 0;
-};
 
-/// Result of one step of a single axis: new velocity and the distance travelled.
-struct AxisStep
-{
-  double Velocity;
-  double Displacement;
+  AxisPropagator TranslationAxes[3];
+  AxisPropagator RotationAxes[3];
 };
 
 /**

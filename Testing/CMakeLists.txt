@@ -55,3 +55,16 @@ add_test(NAME install.consumer
     "-DPYTHON_DESTINATION=${PHYSCAM_PYTHON_DESTINATION}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake")
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+
+# Benchmarks (Google Benchmark); run by hand or by the benchmark command.
+if (PHYSCAM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(PhysCamBenchmarks Benchmarks/BenchPhysCam.cxx)
+  target_include_directories(PhysCamBenchmarks PRIVATE "${PROJECT_SOURCE_DIR}/Examples/Common")
+  target_link_libraries(PhysCamBenchmarks PRIVATE
+    PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle
+    VTK::RenderingCore benchmark::benchmark)
+  # A smoke run, so that the suite notices a broken benchmark; no timing is judged.
+  add_test(NAME bench.smoke
+    COMMAND PhysCamBenchmarks --benchmark_min_time=0.001)
+endif ()

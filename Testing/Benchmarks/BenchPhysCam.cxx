@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The cost of one step of the model, of one style tick without the render, and
+// of vtkInteractorStyleFlight's timer tick without the render, in one run.
+//
+//   PhysCamBenchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include "PhysCamCorridorScene.h"
+#include "PhysCamModel.h"
+#include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraParameters.h"
+
+#include "vtkCamera.h"
+#include "vtkInteractorStyleFlight.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+
+#include <benchmark/benchmark.h>
+
+namespace
+{
+physcam::Model MakeModel(const char* preset, bool asymmetric)
+{
+  physcam::Preset p;
+  physcam::MakePreset(preset, 30.0, p);
+  if (asymmetric)
+  {
+    // The gyroscopic term is solved (Newton on the implicit midpoint).
+    p.Model.Inertia = physcam::Mat3::Diagonal({ 1.0, 1.5, 2.0 });
+  }
+  physcam::Model m;
+  m.SetParameters(p.Model);
+  m.SetDrivingForce({ 0.2 * p.MaxForce, 0.0, -p.MaxForce });
+  // Turning (yaw, and roll where the metaphor allows it); a constant pitch
+  // torque would soon hold the camera at the keep-horizon pitch limit.
+  m.SetDrivingTorque({ 0.0, 0.3 * p.MaxTorque, 0.1 * p.MaxTorque });
+  return m;
+}
+
+void ModelStep(benchmark::State& state, const char* preset, bool asymmetric)
+{
+  physcam::Model m = MakeModel(preset, asymmetric);
+  for (auto _ : state)
+  {
+    m.Step();
+    benchmark::DoNotOptimize(m.GetPosition());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(ModelStep, velocity, "velocity", false);
+BENCHMARK_CAPTURE(ModelStep, walk_keep_horizon_height, "walk", false);
+BENCHMARK_CAPTURE(ModelStep, inspect_static_springs, "inspect", false);
+BENCHMARK_CAPTURE(ModelStep, explore_asymmetric_inertia, "explore", true);
+
+// The corridor scene in a renderer whose window is never rendered.
+struct View
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderWindowInteractor> Interactor;
+  View()
+  {
+    this->Renderer->AddActor(physcam::MakeCorridorActor());
+    this->Window->AddRenderer(this->Renderer);
+    this->Interactor->SetRenderWindow(this->Window);
+    this->Interactor->EnableRenderOff();
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(0.0, 1.7, -0.5);
+    camera->SetFocalPoint(0.0, 1.7, -5.5);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+  }
+};
+
+// One tick of the physical style at 240 Hz: one step, the camera written, the
+// clipping range reset; no render.
+void PhysicalStyleTick(benchmark::State& state)
+{
+  View view;
+  vtkNew<vtkInteractorStylePhysicalCamera> style;
+  style->SetDefaultRenderer(view.Renderer);
+  style->GetParameters()->ApplyPreset("walk");
+  style->Advance(0.0);
+  style->SetDrivingForce(0.0, 0.0, -0.01);
+  style->SetDrivingTorque(0.0, 0.05, 0.0);
+  const double h = style->GetParameters()->GetTimeStep();
+  for (auto _ : state)
+  {
+    style->Advance(h);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(PhysicalStyleTick);
+
+// vtkInteractorStyleFlight's timer tick while flying forward: steering, the
+// motion, the camera finished (clipping range, view up); the render is off.
+void FlightStyleTick(benchmark::State& state)
+{
+  View view;
+  vtkNew<vtkInteractorStyleFlight> flight;
+  view.Interactor->SetInteractorStyle(flight);
+  flight->SetCurrentRenderer(view.Renderer);
+  flight->SetDefaultRenderer(view.Renderer);
+  view.Interactor->SetEventPosition(150, 150);
+  view.Interactor->SetSize(300, 300);
+  flight->UseTimersOff(); // the benchmark calls the tick itself
+  flight->StartForwardFly();
+  for (auto _ : state)
+  {
+    flight->OnTimer();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(FlightStyleTick);
+} // namespace
+
+BENCHMARK_MAIN();
