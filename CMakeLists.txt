@@ -25,7 +25,8 @@ endif ()
 # examples and the tests render. All are asked for here, once: VTK's imported
 # targets are created by the first find_package(VTK).
 set(physcam_vtk_components CommonCore CommonMath RenderingCore jsoncpp
-  FiltersCore FiltersSources InteractionStyle RenderingOpenGL2 RenderingFreeType IOImage)
+  FiltersCore FiltersGeometry FiltersSources InteractionStyle RenderingOpenGL2 RenderingFreeType
+  IOImage IOGeometry IOLegacy IOPLY IOXML)
 if (BUILD_TESTING)
   list(APPEND physcam_vtk_components TestingRendering)
 endif ()
@@ -40,9 +41,16 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${physcam_vtk_components})
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN;$ORIGIN/../../..")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
+# PhysCam::Interactor, and PhysCam::Devices (which depends on it) once it exists.
+set(physcam_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Interactor/vtk.module")
+set(physcam_requested_modules PhysCam::Interactor)
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Devices/vtk.module")
+  list(APPEND physcam_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Devices/vtk.module")
+  list(APPEND physcam_requested_modules PhysCam::Devices)
+endif ()
 vtk_module_scan(
-  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Interactor/vtk.module"
-  REQUEST_MODULES   PhysCam::Interactor
+  MODULE_FILES      ${physcam_module_files}
+  REQUEST_MODULES   ${physcam_requested_modules}
   PROVIDES_MODULES  physcam_modules
   ENABLE_TESTS      OFF)
 

@@ -68,3 +68,36 @@ if (PHYSCAM_BUILD_BENCHMARKS)
   add_test(NAME bench.smoke
     COMMAND PhysCamBenchmarks --benchmark_min_time=0.001)
 endif ()
+
+# The examples run headless and produce their images.
+add_test(NAME example.walkthrough.headless
+  COMMAND physcam-walkthrough --headless --size 320x240
+    --output "${CMAKE_CURRENT_BINARY_DIR}/walkthrough-frames")
+set_tests_properties(example.walkthrough.headless PROPERTIES
+  PASS_REGULAR_EXPRESSION "21 frames of 10.0 s")
+# What it refuses: a clear message and a non-zero exit.
+function (physcam_expect_failure name expect)
+  add_test(NAME example.walkthrough.refuses.${name}
+    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=$<TARGET_FILE:physcam-walkthrough>;--headless;${ARGN}"
+      "-DEXPECT=${expect}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+endfunction ()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not-a-scene.vtp" "this is not VTK XML\n")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/scene.xyz" "1 2 3\n")
+physcam_expect_failure(missing-file "cannot open .*no such file"
+  "${CMAKE_CURRENT_BINARY_DIR}/no-such-file.vtp")
+physcam_expect_failure(unreadable-file "holds no geometry"
+  "${CMAKE_CURRENT_BINARY_DIR}/not-a-scene.vtp")
+physcam_expect_failure(unknown-format "not a format this program reads"
+  "${CMAKE_CURRENT_BINARY_DIR}/scene.xyz")
+physcam_expect_failure(unknown-preset "unknown preset 'warp'" --preset warp)
+physcam_expect_failure(bad-size "--size takes WxH" --size 12)
+physcam_expect_failure(unwritable-output "cannot create the folder"
+  --output /proc/no-such-folder/frames)
+if (PHYSCAM_WRAP_PYTHON)
+  add_test(NAME example.python.headless
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/physical_camera.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/physical_camera.png")
+  set_tests_properties(example.python.headless PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
+    PASS_REGULAR_EXPRESSION "view written to")
+endif ()
