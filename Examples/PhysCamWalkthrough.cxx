@@ -87,7 +87,8 @@ std::string Lower(std::string s)
 
 bool EndsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // Reads FILE into surface geometry, or says why it cannot.
@@ -139,8 +140,9 @@ vtkSmartPointer<vtkPolyData> ReadScene(const std::string& file, std::string& err
   }
   else
   {
-    error = "'" + file + "' is not a format this program reads (.vtp .vtu .vts .vtr .vti .vtk "
-                         ".stl .ply .obj)";
+    error = "'" + file +
+      "' is not a format this program reads (.vtp .vtu .vts .vtr .vti .vtk "
+      ".stl .ply .obj)";
     return nullptr;
   }
   auto* dataset = vtkDataSet::SafeDownCast(data);
@@ -178,8 +180,8 @@ void UpdateStatus(vtkInteractorStylePhysicalCamera* style, vtkTextActor* status)
   }
   char text[256];
   std::snprintf(text, sizeof(text), "%s   speed %.2f /s   regimes (x y z, rx ry rz) %s   H: help",
-    style->GetParameters()->GetMetaphorName(),
-    std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), regimes.c_str());
+    style->GetParameters()->GetMetaphorName(), std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]),
+    regimes.c_str());
   status->SetInput(text);
 }
 
@@ -213,7 +215,8 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto value = [&](const char* what) -> const char* {
+    auto value = [&](const char* what) -> const char*
+    {
       if (i + 1 >= argc)
       {
         return nullptr;
@@ -305,7 +308,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkInteractorStylePhysicalCamera> style;
   style->SetDefaultRenderer(renderer);
   vtkPhysicalCameraParameters* parameters = style->GetParameters();
-  const std::string preset = !options.Preset.empty() ? options.Preset : (corridor ? "walk" : "explore");
+  const std::string preset =
+    !options.Preset.empty() ? options.Preset : (corridor ? "walk" : "explore");
   if (!parameters->ApplyPreset(preset.c_str()))
   {
     return Usage(("unknown preset '" + preset + "'").c_str());
@@ -345,10 +349,12 @@ int main(int argc, char* argv[])
       vtkTextActor* Status;
     } hud{ style, status };
     onMove->SetClientData(&hud);
-    onMove->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-      auto* h = static_cast<Hud*>(client);
-      UpdateStatus(h->Style, h->Status);
-    });
+    onMove->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void*)
+      {
+        auto* h = static_cast<Hud*>(client);
+        UpdateStatus(h->Style, h->Status);
+      });
     style->AddObserver(vtkCommand::InteractionEvent, onMove);
     style->AddObserver(vtkCommand::EndInteractionEvent, onMove);
     interactor->Initialize();
@@ -361,12 +367,12 @@ int main(int argc, char* argv[])
   window->SetOffScreenRendering(1);
   if (mkdir(options.Output.c_str(), 0755) != 0 && errno != EEXIST)
   {
-    std::fprintf(stderr, "physcam-walkthrough: cannot create the folder '%s'\n",
-      options.Output.c_str());
+    std::fprintf(
+      stderr, "physcam-walkthrough: cannot create the folder '%s'\n", options.Output.c_str());
     return 1;
   }
   const std::vector<Segment> tour = {
-    { 3.0, { 0.0, 0.0, -1.0 }, { 0.0, 0.0 } }, // walk ahead
+    { 3.0, { 0.0, 0.0, -1.0 }, { 0.0, 0.0 } },  // walk ahead
     { 1.5, { 0.0, 0.0, -0.5 }, { 0.0, 0.25 } }, // bear left while walking
     { 1.5, { 0.0, 0.0, 0.0 }, { 0.0, -0.5 } },  // stop and look right
     { 2.0, { 0.0, 0.0, -1.0 }, { 0.1, 0.25 } }, // on again, looking up a little
@@ -401,7 +407,7 @@ int main(int argc, char* argv[])
   }
   double x[3];
   camera->GetPosition(x);
-  std::printf("physcam-walkthrough: %d frames of %.1f s in %s/ (camera at %.2f %.2f %.2f)\n",
-    frame, clock, options.Output.c_str(), x[0], x[1], x[2]);
+  std::printf("physcam-walkthrough: %d frames of %.1f s in %s/ (camera at %.2f %.2f %.2f)\n", frame,
+    clock, options.Output.c_str(), x[0], x[1], x[2]);
   return 0;
 }

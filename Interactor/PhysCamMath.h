@@ -98,8 +98,8 @@ struct Mat3
   Vec3 Column(int j) const { return { m[0][j], m[1][j], m[2][j] }; }
   bool IsDiagonal() const
   {
-    return m[0][1] == 0.0 && m[0][2] == 0.0 && m[1][0] == 0.0 && m[1][2] == 0.0 &&
-      m[2][0] == 0.0 && m[2][1] == 0.0;
+    return m[0][1] == 0.0 && m[0][2] == 0.0 && m[1][0] == 0.0 && m[1][2] == 0.0 && m[2][0] == 0.0 &&
+      m[2][1] == 0.0;
   }
 };
 
@@ -209,8 +209,7 @@ struct Quat
 inline Quat operator*(const Quat& a, const Quat& b)
 {
   return { a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-    a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-    a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+    a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
     a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w };
 }
 
@@ -236,8 +235,7 @@ inline Vec3 Rotate(const Quat& q, const Vec3& v)
 /// The rotation matrix of q: its columns are the body axes in world coordinates.
 inline Mat3 ToMatrix(const Quat& q)
 {
-  return Mat3::FromColumns(
-    Rotate(q, { 1, 0, 0 }), Rotate(q, { 0, 1, 0 }), Rotate(q, { 0, 0, 1 }));
+  return Mat3::FromColumns(Rotate(q, { 1, 0, 0 }), Rotate(q, { 0, 1, 0 }), Rotate(q, { 0, 0, 1 }));
 }
 
 /**
@@ -292,8 +290,8 @@ inline Quat FromMatrix(const Mat3& r)
   else
   {
     const double s = 2.0 * std::sqrt(1.0 + r.m[2][2] - r.m[0][0] - r.m[1][1]);
-    q = { (r.m[1][0] - r.m[0][1]) / s, (r.m[0][2] + r.m[2][0]) / s,
-      (r.m[1][2] + r.m[2][1]) / s, 0.25 * s };
+    q = { (r.m[1][0] - r.m[0][1]) / s, (r.m[0][2] + r.m[2][0]) / s, (r.m[1][2] + r.m[2][1]) / s,
+      0.25 * s };
   }
   return Normalized(q);
 }

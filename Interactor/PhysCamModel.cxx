@@ -73,8 +73,8 @@ std::string CheckAxes(const char* name, const Vec3& v, double lo, double hi)
   {
     if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
     {
-      return std::string(name) + "[" + AxisNames[i] + "] = " + FormatValue(v[i]) +
-        " is outside [" + FormatLimit(lo) + ", " + FormatLimit(hi) + "]";
+      return std::string(name) + "[" + AxisNames[i] + "] = " + FormatValue(v[i]) + " is outside [" +
+        FormatLimit(lo) + ", " + FormatLimit(hi) + "]";
     }
   }
   return {};
@@ -403,8 +403,7 @@ AxisStep ViscousAxisStep(double v0, double force, double mass, double friction, 
   const double oneMinusE = -std::expm1(z);
   const double tau = mass / friction;
   const double terminal = force / friction;
-  return { v0 * e + terminal * oneMinusE,
-    v0 * tau * oneMinusE + terminal * (h - tau * oneMinusE) };
+  return { v0 * e + terminal * oneMinusE, v0 * tau * oneMinusE + terminal * (h - tau * oneMinusE) };
 }
 
 //------------------------------------------------------------------------------
@@ -497,8 +496,8 @@ void AxisPropagator::Update(double mass, double damping, double stiffness, doubl
 //------------------------------------------------------------------------------
 const std::vector<std::string>& PresetNames()
 {
-  static const std::vector<std::string> names = { "velocity", "acceleration", "position",
-    "walk", "flying-vehicle", "tripod", "dolly", "rail", "explore", "inspect" };
+  static const std::vector<std::string> names = { "velocity", "acceleration", "position", "walk",
+    "flying-vehicle", "tripod", "dolly", "rail", "explore", "inspect" };
   return names;
 }
 
@@ -711,8 +710,7 @@ Preset BlendPresets(const Preset& a, const Preset& b, double t)
   p.ThresholdAngularVelocity =
     BlendPositive(pa.ThresholdAngularVelocity, pb.ThresholdAngularVelocity, t);
   p.AngularStaticDamping = BlendPositive(pa.AngularStaticDamping, pb.AngularStaticDamping, t);
-  p.AngularStaticStiffness =
-    BlendPositive(pa.AngularStaticStiffness, pb.AngularStaticStiffness, t);
+  p.AngularStaticStiffness = BlendPositive(pa.AngularStaticStiffness, pb.AngularStaticStiffness, t);
   return r;
 }
 
@@ -807,7 +805,8 @@ std::string Model::SetViscosityField(std::shared_ptr<const ScalarField> field, F
   }
   this->ViscosityField = std::move(field);
   this->ViscosityMode = mode;
-  this->ViscosityFieldValue = this->ViscosityField ? this->ViscosityField->Sample(this->Position) : 1.0;
+  this->ViscosityFieldValue =
+    this->ViscosityField ? this->ViscosityField->Sample(this->Position) : 1.0;
   return {};
 }
 
@@ -853,8 +852,8 @@ double Model::GetPotentialEnergy() const
     }
     if (this->RotationStatic[i])
     {
-      e += 0.5 * this->Params.AngularStaticStiffness[i] * this->SpringAngle[i] *
-        this->SpringAngle[i];
+      e +=
+        0.5 * this->Params.AngularStaticStiffness[i] * this->SpringAngle[i] * this->SpringAngle[i];
     }
   }
   return e;
@@ -959,8 +958,7 @@ void Model::StepTranslation()
   const Mat3 frame = this->TranslationFrame();
   Vec3 v = TransposeTimes(frame, this->Velocity);
   // The viscosity field is sampled once, at the position where the step starts.
-  const bool absoluteField =
-    this->ViscosityField && this->ViscosityMode == FieldMode::Absolute;
+  const bool absoluteField = this->ViscosityField && this->ViscosityMode == FieldMode::Absolute;
   if (this->ViscosityField)
   {
     this->ViscosityFieldValue = this->ViscosityField->Sample(this->Position);
@@ -1391,7 +1389,7 @@ void Model::UpdateOrientation(const Vec3& turned)
   const Vec3& up = p.WorldUp;
   Quat q = Normalized(ExpMap(turned.y * up) * this->Orientation * ExpMap({ turned.x, 0.0, 0.0 }));
   Vec3 forward = Rotate(q, { 0, 0, -1 });
-  constexpr double maxSine = 0.99984769515639124;  // sin 89°
+  constexpr double maxSine = 0.99984769515639124;    // sin 89°
   constexpr double maxCosine = 0.017452406437283513; // cos 89°
   const double sine = Dot(forward, up);
   const bool tooSteep = std::fabs(sine) > maxSine;

@@ -42,22 +42,22 @@ struct ParameterLimits
  */
 struct ModelParameters
 {
-  double Mass = 1.0;                              ///< m, kg
+  double Mass = 1.0;                                ///< m, kg
   Mat3 Inertia = Mat3::Diagonal({ 1.0, 1.0, 1.0 }); ///< I, body frame, SPD, kg·m²
-  Vec3 ViscousFriction;                           ///< k_vd, N·s/m (dynamic regime)
-  Vec3 ThresholdForce;                            ///< F_s, N: static only while |F_d| < F_s
-  Vec3 ThresholdVelocity;                         ///< v_s, m/s: enters static below it
-  Vec3 StaticDamping;                             ///< k_vs, N·s/m: damper of the mount spring
-  Vec3 StaticStiffness;                           ///< k_ss, N/m: the mount spring (0: rigid)
-  Vec3 AngularViscousFriction;                    ///< k_vd_rot, N·m·s/rad
-  Vec3 ThresholdTorque;                           ///< T_s, N·m
-  Vec3 ThresholdAngularVelocity;                  ///< w_s, rad/s
-  Vec3 AngularStaticDamping;                      ///< k_vs_rot, N·m·s/rad
-  Vec3 AngularStaticStiffness;                    ///< k_ss_rot, N·m/rad
+  Vec3 ViscousFriction;                             ///< k_vd, N·s/m (dynamic regime)
+  Vec3 ThresholdForce;                              ///< F_s, N: static only while |F_d| < F_s
+  Vec3 ThresholdVelocity;                           ///< v_s, m/s: enters static below it
+  Vec3 StaticDamping;                               ///< k_vs, N·s/m: damper of the mount spring
+  Vec3 StaticStiffness;                             ///< k_ss, N/m: the mount spring (0: rigid)
+  Vec3 AngularViscousFriction;                      ///< k_vd_rot, N·m·s/rad
+  Vec3 ThresholdTorque;                             ///< T_s, N·m
+  Vec3 ThresholdAngularVelocity;                    ///< w_s, rad/s
+  Vec3 AngularStaticDamping;                        ///< k_vs_rot, N·m·s/rad
+  Vec3 AngularStaticStiffness;                      ///< k_ss_rot, N·m/rad
   bool TranslationLock[3] = { false, false, false };
   bool RotationLock[3] = { false, false, false };
-  bool KeepHorizon = false; ///< no roll about the view axis relative to WorldUp
-  bool KeepHeight = false;  ///< no motion along WorldUp
+  bool KeepHorizon = false;      ///< no roll about the view axis relative to WorldUp
+  bool KeepHeight = false;       ///< no motion along WorldUp
   Vec3 WorldUp{ 0.0, 1.0, 0.0 }; ///< a property of the scene, normalized on validation
   double TimeStep = 1.0 / 240.0; ///< h, s: the fixed internal step
 };
@@ -188,8 +188,8 @@ public:
    * (PHYSICS.md, "Parameter fields"); null removes it. Returns "" or what is
    * wrong with the field (the previous field is kept).
    */
-  std::string SetViscosityField(std::shared_ptr<const ScalarField> field,
-    FieldMode mode = FieldMode::Multiplier);
+  std::string SetViscosityField(
+    std::shared_ptr<const ScalarField> field, FieldMode mode = FieldMode::Multiplier);
   const ScalarField* GetViscosityField() const { return this->ViscosityField.get(); }
   FieldMode GetViscosityFieldMode() const { return this->ViscosityMode; }
   /// The field's value at the last step (1 when there is no field).
@@ -238,8 +238,8 @@ private:
   void RemoveAngularVelocity(const bool axes[3]);
   void GyroscopicStep(const bool held[3]);
   void UpdateOrientation(const Vec3& turned);
-  void CoupledAngularStep(const bool held[3], const Vec3& damping, const Vec3& stiffness,
-    Vec3& turned);
+  void CoupledAngularStep(
+    const bool held[3], const Vec3& damping, const Vec3& stiffness, Vec3& turned);
 
   ModelParameters Params;
   bool InertiaIsDiagonal = true;
@@ -281,8 +281,8 @@ AxisStep ViscousAxisStep(double v0, double force, double mass, double friction, 
  * Exact step of the damped mount spring m·dv/dt = F - c·v - k·s, ds/dt = v
  * (the static regime, k > 0, c >= 0) from (s0, v0) over h.
  */
-AxisStep SpringAxisStep(double s0, double v0, double force, double mass, double damping,
-  double stiffness, double h);
+AxisStep SpringAxisStep(
+  double s0, double v0, double force, double mass, double damping, double stiffness, double h);
 
 } // namespace physcam
 

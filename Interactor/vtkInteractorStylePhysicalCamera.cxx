@@ -17,6 +17,7 @@
 #include "vtkTDxMotionEventInfo.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -106,7 +107,7 @@ struct vtkInteractorStylePhysicalCamera::Internals
 
   // The camera the model drives, and its modification time after the model
   // last wrote it: a newer time means the application moved it.
-  vtkCamera* Camera = nullptr;
+  vtkWeakPointer<vtkCamera> Camera;
   vtkMTimeType CameraWritten = 0;
   double FocalDistance = 1.0;
   bool HasHome = false;
@@ -132,7 +133,7 @@ struct vtkInteractorStylePhysicalCamera::Internals
   Clock::time_point LastTick;
 
   vtkSmartPointer<vtkTextActor> Help;
-  vtkRenderer* HelpRenderer = nullptr;
+  vtkWeakPointer<vtkRenderer> HelpRenderer;
 
   vtkSmartPointer<vtkCallbackCommand> TDxObserver;
   // The motion timer's ticks: TimerEvent carries the timer id as call data,
@@ -151,7 +152,8 @@ vtkInteractorStylePhysicalCamera::vtkInteractorStylePhysicalCamera()
   this->Impl->TDxObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->Impl->TDxObserver->SetClientData(this);
   this->Impl->TDxObserver->SetCallback(
-    [](vtkObject*, unsigned long event, void* clientData, void* callData) {
+    [](vtkObject*, unsigned long event, void* clientData, void* callData)
+    {
       auto* self = static_cast<vtkInteractorStylePhysicalCamera*>(clientData);
       if (event == vtkCommand::TDxMotionEvent && callData)
       {
@@ -160,14 +162,15 @@ vtkInteractorStylePhysicalCamera::vtkInteractorStylePhysicalCamera()
     });
   this->Impl->TimerObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->Impl->TimerObserver->SetClientData(this);
-  this->Impl->TimerObserver->SetCallback([](vtkObject*, unsigned long, void* clientData,
-                                           void* callData) {
-    auto* self = static_cast<vtkInteractorStylePhysicalCamera*>(clientData);
-    if (callData && *static_cast<int*>(callData) == self->Impl->TimerId)
+  this->Impl->TimerObserver->SetCallback(
+    [](vtkObject*, unsigned long, void* clientData, void* callData)
     {
-      self->OnMotionTimer();
-    }
-  });
+      auto* self = static_cast<vtkInteractorStylePhysicalCamera*>(clientData);
+      if (callData && *static_cast<int*>(callData) == self->Impl->TimerId)
+      {
+        self->OnMotionTimer();
+      }
+    });
 }
 
 vtkInteractorStylePhysicalCamera::~vtkInteractorStylePhysicalCamera()
@@ -621,8 +624,7 @@ bool vtkInteractorStylePhysicalCamera::IsAtRest()
   }
   for (int i = 0; i < 3; ++i)
   {
-    if (std::fabs(m.GetSpringStretch(i)) >= 1e-6 * length ||
-      std::fabs(m.GetSpringAngle(i)) >= 1e-6)
+    if (std::fabs(m.GetSpringStretch(i)) >= 1e-6 * length || std::fabs(m.GetSpringAngle(i)) >= 1e-6)
     {
       return false;
     }
@@ -676,8 +678,7 @@ void vtkInteractorStylePhysicalCamera::StopTicking()
     return;
   }
   impl.Ticking = false;
-  this->Interactor->GetRenderWindow()->SetDesiredUpdateRate(
-    this->Interactor->GetStillUpdateRate());
+  this->Interactor->GetRenderWindow()->SetDesiredUpdateRate(this->Interactor->GetStillUpdateRate());
   this->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
   this->Interactor->Render();
 }
@@ -976,8 +977,8 @@ void vtkInteractorStylePhysicalCamera::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutoCharacteristicLength: " << this->AutoCharacteristicLength << "\n";
   os << indent << "TickInterval: " << this->TickInterval << " ms\n";
   os << indent << "FocalDistance: " << impl.FocalDistance << "\n";
-  os << indent << "DrivingForce: (" << impl.ExplicitForce.x << ", " << impl.ExplicitForce.y
-     << ", " << impl.ExplicitForce.z << ")\n";
+  os << indent << "DrivingForce: (" << impl.ExplicitForce.x << ", " << impl.ExplicitForce.y << ", "
+     << impl.ExplicitForce.z << ")\n";
   os << indent << "DrivingTorque: (" << impl.ExplicitTorque.x << ", " << impl.ExplicitTorque.y
      << ", " << impl.ExplicitTorque.z << ")\n";
   os << indent << "Brake: " << (impl.BrakeOn || impl.BrakeKey) << "\n";

@@ -43,8 +43,7 @@ const char* const VectorSetterNames[NumberOfVectorFields] = { "SetViscousFrictio
 
 const char* const VectorKeys[NumberOfVectorFields] = { "viscousFriction", "thresholdForce",
   "thresholdVelocity", "staticDamping", "staticStiffness", "angularViscousFriction",
-  "thresholdTorque", "thresholdAngularVelocity", "angularStaticDamping",
-  "angularStaticStiffness" };
+  "thresholdTorque", "thresholdAngularVelocity", "angularStaticDamping", "angularStaticStiffness" };
 
 Vec3& Field(physcam::ModelParameters& p, int f)
 {
@@ -127,10 +126,10 @@ const physcam::Preset& vtkPhysicalCameraParameters::GetPreset() const
 #define PHYSCAM_COMMIT(setter, candidate)                                                          \
   do                                                                                               \
   {                                                                                                \
-    const std::string error = physcam::ValidateParameters((candidate).Model);                     \
+    const std::string error = physcam::ValidateParameters((candidate).Model);                      \
     if (!error.empty())                                                                            \
     {                                                                                              \
-      vtkErrorMacro(<< setter << ": refused, " << error << "; the previous value is kept");      \
+      vtkErrorMacro(<< setter << ": refused, " << error << "; the previous value is kept");        \
       return;                                                                                      \
     }                                                                                              \
     this->Impl->Values = (candidate);                                                              \
@@ -751,7 +750,8 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
 
   std::string field;
   std::string problem;
-  auto fail = [&]() {
+  auto fail = [&]()
+  {
     vtkErrorMacro(<< "Load: '" << fileName << "', field '" << field << "' " << problem
                   << "; nothing was changed");
     return false;
@@ -908,8 +908,8 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
   this->Impl->Metaphor = metaphor;
   physcam::Preset reference = c;
   this->Impl->PristinePreset = physcam::MakePreset(metaphor, length, reference) &&
-    physcam::SameParameters(reference.Model, c.Model) &&
-    reference.MaxForce == c.MaxForce && reference.MaxTorque == c.MaxTorque;
+    physcam::SameParameters(reference.Model, c.Model) && reference.MaxForce == c.MaxForce &&
+    reference.MaxTorque == c.MaxTorque;
   this->Modified();
   return true;
 }
@@ -934,14 +934,13 @@ void vtkPhysicalCameraParameters::PrintSelf(ostream& os, vtkIndent indent)
     const Vec3& x = Field(model, f);
     os << indent << (VectorSetterNames[f] + 3) << ": " << Format3(x.x, x.y, x.z) << "\n";
   }
-  os << indent << "TranslationLock: " << model.TranslationLock[0] << " "
-     << model.TranslationLock[1] << " " << model.TranslationLock[2] << "\n";
+  os << indent << "TranslationLock: " << model.TranslationLock[0] << " " << model.TranslationLock[1]
+     << " " << model.TranslationLock[2] << "\n";
   os << indent << "RotationLock: " << model.RotationLock[0] << " " << model.RotationLock[1] << " "
      << model.RotationLock[2] << "\n";
   os << indent << "KeepHorizon: " << model.KeepHorizon << "\n";
   os << indent << "KeepHeight: " << model.KeepHeight << "\n";
-  os << indent << "WorldUp: " << Format3(model.WorldUp.x, model.WorldUp.y, model.WorldUp.z)
-     << "\n";
+  os << indent << "WorldUp: " << Format3(model.WorldUp.x, model.WorldUp.y, model.WorldUp.z) << "\n";
   os << indent << "TimeStep: " << model.TimeStep << "\n";
   os << indent << "MaximumForce: " << v.MaxForce << "\n";
   os << indent << "MaximumTorque: " << v.MaxTorque << "\n";

@@ -28,8 +28,9 @@ namespace physcam
 inline vtkSmartPointer<vtkPolyData> MakeCorridorScene()
 {
   vtkNew<vtkAppendPolyData> append;
-  auto box = [&](double x0, double x1, double y0, double y1, double z0, double z1,
-               unsigned char r, unsigned char g, unsigned char b) {
+  auto box = [&](double x0, double x1, double y0, double y1, double z0, double z1, unsigned char r,
+               unsigned char g, unsigned char b)
+  {
     vtkNew<vtkCubeSource> cube;
     cube->SetBounds(x0, x1, y0, y1, z0, z1);
     cube->Update();
@@ -56,9 +57,9 @@ inline vtkSmartPointer<vtkPolyData> MakeCorridorScene()
       box(-1.5 + 1.5 * j, 1.5 * j, -0.05, 0.0, -1.5 * (i + 1), -1.5 * i, shade, shade, shade);
     }
   }
-  box(-1.7, -1.5, 0.0, 3.0, -length, 0.0, 200, 190, 160);  // left wall
-  box(1.5, 1.7, 0.0, 3.0, -length, 0.0, 160, 180, 200);    // right wall
-  box(-1.7, 1.7, 3.0, 3.1, -length, 0.0, 235, 235, 235);   // ceiling
+  box(-1.7, -1.5, 0.0, 3.0, -length, 0.0, 200, 190, 160);        // left wall
+  box(1.5, 1.7, 0.0, 3.0, -length, 0.0, 160, 180, 200);          // right wall
+  box(-1.7, 1.7, 3.0, 3.1, -length, 0.0, 235, 235, 235);         // ceiling
   box(-1.7, 1.7, 0.0, 3.0, -length - 0.2, -length, 90, 60, 140); // far wall
   const unsigned char palette[6][3] = { { 220, 60, 50 }, { 240, 170, 40 }, { 70, 170, 80 },
     { 50, 120, 210 }, { 150, 70, 180 }, { 30, 180, 180 } };
@@ -66,7 +67,7 @@ inline vtkSmartPointer<vtkPolyData> MakeCorridorScene()
   {
     const double z = -4.0 * (k + 1);
     const unsigned char* c = palette[k % 6];
-    box(-1.5, -1.2, 0.0, 2.2, z - 0.3, z, c[0], c[1], c[2]); // pillars on the left
+    box(-1.5, -1.2, 0.0, 2.2, z - 0.3, z, c[0], c[1], c[2]);     // pillars on the left
     box(1.2, 1.5, 0.0, 2.2, z - 2.3, z - 2.0, c[2], c[1], c[0]); // and on the right
   }
   box(-0.4, 0.4, 0.0, 0.8, -14.4, -13.6, 120, 80, 40); // a crate in the middle

@@ -39,9 +39,11 @@ TEST(ModelValidation, RefusesEveryBadParameterAndKeepsThePrevious)
     { "Mass", [](ModelParameters& p) { p.Mass = Inf; } },
     { "Inertia", [](ModelParameters& p) { p.Inertia.m[1][1] = -2.0; } },
     { "Inertia", [](ModelParameters& p) { p.Inertia.m[0][2] = 0.5; } }, // not symmetric
-    { "Inertia", [](ModelParameters& p) {
-       p.Inertia.m[0][1] = p.Inertia.m[1][0] = 3.0; // symmetric, not positive definite
-     } },
+    { "Inertia",
+      [](ModelParameters& p)
+      {
+        p.Inertia.m[0][1] = p.Inertia.m[1][0] = 3.0; // symmetric, not positive definite
+      } },
     { "Inertia", [](ModelParameters& p) { p.Inertia.m[2][2] = NaN; } },
     { "ViscousFriction", [](ModelParameters& p) { p.ViscousFriction.y = -0.1; } },
     { "ViscousFriction", [](ModelParameters& p) { p.ViscousFriction.x = NaN; } },
@@ -53,12 +55,17 @@ TEST(ModelValidation, RefusesEveryBadParameterAndKeepsThePrevious)
     { "StaticStiffness", [](ModelParameters& p) { p.StaticStiffness.y = 1e13; } },
     { "AngularViscousFriction", [](ModelParameters& p) { p.AngularViscousFriction.z = -1.0; } },
     { "ThresholdTorque", [](ModelParameters& p) { p.ThresholdTorque.x = NaN; } },
-    { "ThresholdAngularVelocity",
-      [](ModelParameters& p) { p.ThresholdAngularVelocity.y = -1.0; } },
+    { "ThresholdAngularVelocity", [](ModelParameters& p) { p.ThresholdAngularVelocity.y = -1.0; } },
     { "AngularStaticDamping", [](ModelParameters& p) { p.AngularStaticDamping.z = -3.0; } },
     { "AngularStaticStiffness", [](ModelParameters& p) { p.AngularStaticStiffness.x = -3.0; } },
-    { "WorldUp", [](ModelParameters& p) { p.WorldUp = { 0.0, 0.0, 0.0 }; } },
-    { "WorldUp", [](ModelParameters& p) { p.WorldUp = { NaN, 1.0, 0.0 }; } },
+    { "WorldUp",
+      [](ModelParameters& p) {
+        p.WorldUp = { 0.0, 0.0, 0.0 };
+      } },
+    { "WorldUp",
+      [](ModelParameters& p) {
+        p.WorldUp = { NaN, 1.0, 0.0 };
+      } },
     { "TimeStep", [](ModelParameters& p) { p.TimeStep = 0.0; } },
     { "TimeStep", [](ModelParameters& p) { p.TimeStep = 0.2; } },
     { "TimeStep", [](ModelParameters& p) { p.TimeStep = NaN; } },

@@ -467,8 +467,8 @@ TEST(PhysicsChecks, StabilitySweep)
               ModelParameters p = Bare(h);
               p.Mass = mass;
               // Asymmetric (gyroscopic coupling), within the valid range.
-              p.Inertia = Mat3::Diagonal(
-                { mass, std::min(2 * mass, 1e9), std::min(3 * mass, 1e9) });
+              p.Inertia =
+                Mat3::Diagonal({ mass, std::min(2 * mass, 1e9), std::min(3 * mass, 1e9) });
               if (tensor)
               {
                 // A full tensor: couples the axes.
@@ -497,8 +497,8 @@ TEST(PhysicsChecks, StabilitySweep)
                   IsFinite(m.GetLinearVelocity()) && IsFinite(m.GetAngularVelocity()))
                   << "m " << mass << " c " << friction << " k " << stiffness << " h " << h;
                 ASSERT_LE(e, previous * (1.0 + 1e-12) + 1e-300)
-                  << "m " << mass << " c " << friction << " k " << stiffness << " s "
-                  << threshold << " h " << h << " tensor " << tensor << " step " << k;
+                  << "m " << mass << " c " << friction << " k " << stiffness << " s " << threshold
+                  << " h " << h << " tensor " << tensor << " step " << k;
                 previous = e;
               }
               EXPECT_NEAR(Norm(m.GetOrientation()), 1.0, 1e-14);

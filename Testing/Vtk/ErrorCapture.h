@@ -20,10 +20,12 @@ public:
   {
     this->Command = vtkSmartPointer<vtkCallbackCommand>::New();
     this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-      static_cast<ErrorCapture*>(client)->Messages.emplace_back(
-        call ? static_cast<const char*>(call) : "");
-    });
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* call)
+      {
+        static_cast<ErrorCapture*>(client)->Messages.emplace_back(
+          call ? static_cast<const char*>(call) : "");
+      });
     this->Tag = object->AddObserver(vtkCommand::ErrorEvent, this->Command);
   }
   ~ErrorCapture() { this->Object->RemoveObserver(this->Tag); }

@@ -296,7 +296,8 @@ TEST(ParameterFile, BadFilesChangeNothing)
   };
   std::vector<Case> cases;
   auto variant = [&](const char* name, const std::string& from, const std::string& to,
-                   std::vector<std::string> words) {
+                   std::vector<std::string> words)
+  {
     std::string t = text;
     Replace(t, from, to);
     cases.push_back({ name, t, words });
@@ -309,12 +310,12 @@ TEST(ParameterFile, BadFilesChangeNothing)
   variant("mass string", "\"mass\" : 1.0", "\"mass\" : \"1\"", { "'mass'", "not a number" });
   variant("friction short", "\"viscousFriction\" : \n  [", "\"viscousFriction\" : [1], \"x\" : [",
     { "'viscousFriction'", "3 numbers" });
-  variant("lock not bool", "\"translationLock\" : \n  [\n    false", "\"translationLock\" : \n  [\n    0",
-    { "'translationLock'", "boolean" });
+  variant("lock not bool", "\"translationLock\" : \n  [\n    false",
+    "\"translationLock\" : \n  [\n    0", { "'translationLock'", "boolean" });
   variant("format", "physcam-parameters", "other", { "'format'" });
   variant("version", "\"version\" : 1", "\"version\" : 2", { "'version'" });
-  variant("time step", "\"timeStep\" : 0.0041666666666666666",
-    "\"timeStep\" : 5", { "'TimeStep'", "5" });
+  variant(
+    "time step", "\"timeStep\" : 0.0041666666666666666", "\"timeStep\" : 5", { "'TimeStep'", "5" });
   variant("unknown field", "\"mass\"", "\"colour\" : 3, \"mass\"", { "'colour'" });
   variant("brake", "\"brakeMultiplier\" : 8", "\"brakeMultiplier\" : 0", { "'brakeMultiplier'" });
   variant("duplicate", "\"mass\"", "\"keepHeight\" : true, \"mass\"", { "not valid JSON" });

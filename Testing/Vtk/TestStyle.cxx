@@ -146,7 +146,8 @@ TEST(Style, VelocityFrames)
 // schedule.
 TEST(Style, FrameRateIndependentToTheBit)
 {
-  auto run = [](const std::vector<double>& frames) {
+  auto run = [](const std::vector<double>& frames)
+  {
     Scene s;
     s.Style->GetParameters()->ApplyPreset("explore");
     s.Style->SetDrivingForce(0.3, 0.0, -1.0);
@@ -253,7 +254,8 @@ TEST(Style, KeyboardDrivesForces)
   vtkNew<vtkRenderWindowInteractor> interactor;
   s.Style->SetInteractor(interactor);
   ASSERT_TRUE(s.Style->Advance(0.0));
-  auto key = [&](const char* sym, unsigned long event) {
+  auto key = [&](const char* sym, unsigned long event)
+  {
     interactor->SetKeySym(sym);
     interactor->InvokeEvent(event, nullptr);
   };

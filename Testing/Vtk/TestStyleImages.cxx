@@ -134,7 +134,8 @@ TEST(StyleImages, KeepHorizonTurn)
   const double pitch = -15.0 * M_PI / 180.0;
   const double roll = 10.0 * M_PI / 180.0;
   const double forward0[3] = { 0.0, std::sin(pitch), -std::cos(pitch) };
-  view.Camera()->SetFocalPoint(forward0[0] * 5.0, 1.7 + forward0[1] * 5.0, -0.5 + forward0[2] * 5.0);
+  view.Camera()->SetFocalPoint(
+    forward0[0] * 5.0, 1.7 + forward0[1] * 5.0, -0.5 + forward0[2] * 5.0);
   view.Camera()->OrthogonalizeViewUp();
   view.Camera()->Roll(roll * 180.0 / M_PI);
   vtkPhysicalCameraParameters* p = view.Style->GetParameters();
@@ -223,21 +224,23 @@ TEST(StyleRealTime, TimerAndUpdateRates)
     int* Ticks;
   } counts{ &starts, &ends, &ticks };
   counter->SetClientData(&counts);
-  counter->SetCallback([](vtkObject*, unsigned long event, void* client, void*) {
-    auto* c = static_cast<Counts*>(client);
-    if (event == vtkCommand::StartInteractionEvent)
+  counter->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void*)
     {
-      ++*c->Starts;
-    }
-    else if (event == vtkCommand::EndInteractionEvent)
-    {
-      ++*c->Ends;
-    }
-    else
-    {
-      ++*c->Ticks;
-    }
-  });
+      auto* c = static_cast<Counts*>(client);
+      if (event == vtkCommand::StartInteractionEvent)
+      {
+        ++*c->Starts;
+      }
+      else if (event == vtkCommand::EndInteractionEvent)
+      {
+        ++*c->Ends;
+      }
+      else
+      {
+        ++*c->Ticks;
+      }
+    });
   view.Style->AddObserver(vtkCommand::StartInteractionEvent, counter);
   view.Style->AddObserver(vtkCommand::EndInteractionEvent, counter);
   view.Style->AddObserver(vtkCommand::InteractionEvent, counter);
@@ -258,18 +261,20 @@ TEST(StyleRealTime, TimerAndUpdateRates)
     interactor->CreateOneShotTimer(3000) };
   vtkNew<vtkCallbackCommand> driver;
   driver->SetClientData(&script);
-  driver->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* s = static_cast<Script*>(client);
-    const int id = call ? *static_cast<int*>(call) : -1;
-    if (id == s->Release)
+  driver->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* call)
     {
-      s->Style->SetDrivingForce(0.0, 0.0, 0.0);
-    }
-    else if (id == s->Quit)
-    {
-      s->Interactor->TerminateApp();
-    }
-  });
+      auto* s = static_cast<Script*>(client);
+      const int id = call ? *static_cast<int*>(call) : -1;
+      if (id == s->Release)
+      {
+        s->Style->SetDrivingForce(0.0, 0.0, 0.0);
+      }
+      else if (id == s->Quit)
+      {
+        s->Interactor->TerminateApp();
+      }
+    });
   interactor->AddObserver(vtkCommand::TimerEvent, driver);
   const auto begin = std::chrono::steady_clock::now();
   interactor->Start();
