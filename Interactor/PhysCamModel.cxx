@@ -343,7 +343,15 @@ std::string ValidateParameters(const ModelParameters& p)
   }
   if (!IsSymmetricPositiveDefinite(p.Inertia))
   {
-    return "Inertia is not a symmetric positive definite tensor";
+    std::string tensor;
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        tensor += FormatValue(p.Inertia.m[i][j]) + (j < 2 ? " " : (i < 2 ? "; " : ""));
+      }
+    }
+    return "Inertia = [" + tensor + "] is not a symmetric positive definite tensor";
   }
   for (int i = 0; i < 3; ++i)
   {

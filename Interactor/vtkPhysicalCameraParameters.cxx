@@ -98,6 +98,30 @@ struct vtkPhysicalCameraParameters::Internals
   bool PristinePreset = true;
   double Buffers[NumberOfVectorFields + 2][3] = {};
 
+  // Every change goes through here: the candidate is validated and only then
+  // committed. A scene property (world up, the time step) leaves the metaphor
+  // as it is; any other change makes the parameters "custom".
+  bool Commit(vtkPhysicalCameraParameters* self, const char* setter,
+    const physcam::Preset& candidate, bool sceneProperty = false)
+  {
+    const std::string error = physcam::ValidateParameters(candidate.Model);
+    if (!error.empty())
+    {
+      vtkErrorWithObjectMacro(
+        self, << setter << ": refused, " << error << "; the previous value is kept");
+      return false;
+    }
+    this->Values = candidate;
+    this->Values.Model.WorldUp = physcam::Normalized(candidate.Model.WorldUp);
+    if (!sceneProperty)
+    {
+      this->Metaphor = "custom";
+      this->PristinePreset = false;
+    }
+    self->Modified();
+    return true;
+  }
+
   double* Return(int slot, const Vec3& v)
   {
     this->Buffers[slot][0] = v.x;
@@ -121,29 +145,11 @@ const physcam::Preset& vtkPhysicalCameraParameters::GetPreset() const
   return this->Impl->Values;
 }
 
-//------------------------------------------------------------------------------
-// Every change goes through here: validate a candidate, and only then commit.
-#define PHYSCAM_COMMIT(setter, candidate)                                                          \
-  do                                                                                               \
-  {                                                                                                \
-    const std::string error = physcam::ValidateParameters((candidate).Model);                      \
-    if (!error.empty())                                                                            \
-    {                                                                                              \
-      vtkErrorMacro(<< setter << ": refused, " << error << "; the previous value is kept");        \
-      return;                                                                                      \
-    }                                                                                              \
-    this->Impl->Values = (candidate);                                                              \
-    this->Impl->Values.Model.WorldUp = physcam::Normalized((candidate).Model.WorldUp);             \
-    this->Impl->Metaphor = "custom";                                                               \
-    this->Impl->PristinePreset = false;                                                            \
-    this->Modified();                                                                              \
-  } while (false)
-
 void vtkPhysicalCameraParameters::SetMass(double mass)
 {
   physcam::Preset c = this->Impl->Values;
   c.Model.Mass = mass;
-  PHYSCAM_COMMIT("SetMass", c);
+  this->Impl->Commit(this, "SetMass", c);
 }
 
 double vtkPhysicalCameraParameters::GetMass()
@@ -165,7 +171,7 @@ void vtkPhysicalCameraParameters::SetInertia(double ix, double iy, double iz)
       return;
     }
   }
-  PHYSCAM_COMMIT("SetInertia", c);
+  this->Impl->Commit(this, "SetInertia", c);
 }
 
 void vtkPhysicalCameraParameters::SetInertia(const double m[3])
@@ -197,7 +203,7 @@ void vtkPhysicalCameraParameters::SetInertiaTensor(const double t[9])
       c.Model.Inertia.m[i][j] = t[3 * i + j];
     }
   }
-  PHYSCAM_COMMIT("SetInertiaTensor", c);
+  this->Impl->Commit(this, "SetInertiaTensor", c);
 }
 
 void vtkPhysicalCameraParameters::GetInertiaTensor(double t[9])
@@ -217,7 +223,7 @@ void vtkPhysicalCameraParameters::GetInertiaTensor(double t[9])
   {                                                                                                \
     physcam::Preset c = this->Impl->Values;                                                        \
     Field(c.Model, name) = { x, y, z };                                                            \
-    PHYSCAM_COMMIT(VectorSetterNames[name], c);                                                    \
+    this->Impl->Commit(this, VectorSetterNames[name], c);                                          \
   }                                                                                                \
   void vtkPhysicalCameraParameters::Set##name(const double v[3])                                   \
   {                                                                                                \
@@ -257,7 +263,7 @@ void vtkPhysicalCameraParameters::SetTranslationLock(int axis, bool on)
   }
   physcam::Preset c = this->Impl->Values;
   c.Model.TranslationLock[axis] = on;
-  PHYSCAM_COMMIT("SetTranslationLock", c);
+  this->Impl->Commit(this, "SetTranslationLock", c);
 }
 
 bool vtkPhysicalCameraParameters::GetTranslationLock(int axis)
@@ -275,7 +281,7 @@ void vtkPhysicalCameraParameters::SetRotationLock(int axis, bool on)
   }
   physcam::Preset c = this->Impl->Values;
   c.Model.RotationLock[axis] = on;
-  PHYSCAM_COMMIT("SetRotationLock", c);
+  this->Impl->Commit(this, "SetRotationLock", c);
 }
 
 bool vtkPhysicalCameraParameters::GetRotationLock(int axis)
@@ -287,7 +293,7 @@ void vtkPhysicalCameraParameters::SetKeepHorizon(bool on)
 {
   physcam::Preset c = this->Impl->Values;
   c.Model.KeepHorizon = on;
-  PHYSCAM_COMMIT("SetKeepHorizon", c);
+  this->Impl->Commit(this, "SetKeepHorizon", c);
 }
 
 bool vtkPhysicalCameraParameters::GetKeepHorizon()
@@ -299,7 +305,7 @@ void vtkPhysicalCameraParameters::SetKeepHeight(bool on)
 {
   physcam::Preset c = this->Impl->Values;
   c.Model.KeepHeight = on;
-  PHYSCAM_COMMIT("SetKeepHeight", c);
+  this->Impl->Commit(this, "SetKeepHeight", c);
 }
 
 bool vtkPhysicalCameraParameters::GetKeepHeight()
@@ -310,13 +316,9 @@ bool vtkPhysicalCameraParameters::GetKeepHeight()
 void vtkPhysicalCameraParameters::SetWorldUp(double x, double y, double z)
 {
   // World up is a property of the scene, not of the metaphor: the preset stays pristine.
-  const bool pristine = this->Impl->PristinePreset;
-  const std::string metaphor = this->Impl->Metaphor;
   physcam::Preset c = this->Impl->Values;
   c.Model.WorldUp = { x, y, z };
-  PHYSCAM_COMMIT("SetWorldUp", c);
-  this->Impl->PristinePreset = pristine;
-  this->Impl->Metaphor = metaphor;
+  this->Impl->Commit(this, "SetWorldUp", c, true);
 }
 
 void vtkPhysicalCameraParameters::SetWorldUp(const double v[3])
@@ -339,13 +341,9 @@ void vtkPhysicalCameraParameters::GetWorldUp(double v[3])
 
 void vtkPhysicalCameraParameters::SetTimeStep(double seconds)
 {
-  const bool pristine = this->Impl->PristinePreset;
-  const std::string metaphor = this->Impl->Metaphor;
   physcam::Preset c = this->Impl->Values;
   c.Model.TimeStep = seconds;
-  PHYSCAM_COMMIT("SetTimeStep", c);
-  this->Impl->PristinePreset = pristine;
-  this->Impl->Metaphor = metaphor;
+  this->Impl->Commit(this, "SetTimeStep", c, true);
 }
 
 double vtkPhysicalCameraParameters::GetTimeStep()
@@ -364,7 +362,7 @@ void vtkPhysicalCameraParameters::SetMaximumForce(double newtons)
   }
   physcam::Preset c = this->Impl->Values;
   c.MaxForce = newtons;
-  PHYSCAM_COMMIT("SetMaximumForce", c);
+  this->Impl->Commit(this, "SetMaximumForce", c);
 }
 
 double vtkPhysicalCameraParameters::GetMaximumForce()
@@ -383,7 +381,7 @@ void vtkPhysicalCameraParameters::SetMaximumTorque(double newtonMetres)
   }
   physcam::Preset c = this->Impl->Values;
   c.MaxTorque = newtonMetres;
-  PHYSCAM_COMMIT("SetMaximumTorque", c);
+  this->Impl->Commit(this, "SetMaximumTorque", c);
 }
 
 double vtkPhysicalCameraParameters::GetMaximumTorque()
@@ -497,8 +495,10 @@ void vtkPhysicalCameraParameters::Blend(
   c.Model.TimeStep = this->Impl->Values.Model.TimeStep;
   const std::string name = std::string(a->GetMetaphorName()) + "+" + b->GetMetaphorName() + "@" +
     Format(std::round(t * 1000.0) / 1000.0);
-  PHYSCAM_COMMIT("Blend", c);
-  this->Impl->Metaphor = name;
+  if (this->Impl->Commit(this, "Blend", c))
+  {
+    this->Impl->Metaphor = name;
+  }
 }
 
 bool vtkPhysicalCameraParameters::BlendPresets(const char* a, const char* b, double t)

@@ -155,7 +155,9 @@ TEST(Parameters, RefusedValuesKeepThePrevious)
   EXPECT_TRUE(errors.LastContains({ "SetInertia", "Inertia" })) << errors.Last();
   const double notSpd[9] = { 1, 2, 0, 2, 1, 0, 0, 0, 1 };
   p->SetInertiaTensor(notSpd);
-  EXPECT_TRUE(errors.LastContains({ "SetInertiaTensor", "positive definite" })) << errors.Last();
+  EXPECT_TRUE(
+    errors.LastContains({ "SetInertiaTensor", "[1 2 0; 2 1 0; 0 0 1]", "positive definite" }))
+    << errors.Last();
   p->SetWorldUp(0.0, 0.0, 0.0);
   EXPECT_TRUE(errors.LastContains({ "SetWorldUp", "WorldUp" })) << errors.Last();
   p->SetTimeStep(0.5);
