@@ -723,6 +723,20 @@ Preset BlendPresets(const Preset& a, const Preset& b, double t)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Inputs and initial conditions: a non-finite vector is refused, the old one kept.
+bool AssignFinite(Vec3& target, const Vec3& value)
+{
+  if (!IsFinite(value))
+  {
+    return false;
+  }
+  target = value;
+  return true;
+}
+} // namespace
+
 Model::Model()
 {
   this->SetParameters(ModelParameters{});
@@ -763,22 +777,12 @@ void Model::SetPose(const Vec3& position, const Quat& orientation)
 
 bool Model::SetDrivingForce(const Vec3& f)
 {
-  if (!IsFinite(f))
-  {
-    return false;
-  }
-  this->Force = f;
-  return true;
+  return AssignFinite(this->Force, f);
 }
 
 bool Model::SetDrivingTorque(const Vec3& t)
 {
-  if (!IsFinite(t))
-  {
-    return false;
-  }
-  this->Torque = t;
-  return true;
+  return AssignFinite(this->Torque, t);
 }
 
 bool Model::SetBrakeFactor(double factor)
@@ -820,22 +824,12 @@ std::string Model::SetViscosityField(std::shared_ptr<const ScalarField> field, F
 
 bool Model::SetLinearVelocity(const Vec3& v)
 {
-  if (!IsFinite(v))
-  {
-    return false;
-  }
-  this->Velocity = v;
-  return true;
+  return AssignFinite(this->Velocity, v);
 }
 
 bool Model::SetAngularVelocity(const Vec3& w)
 {
-  if (!IsFinite(w))
-  {
-    return false;
-  }
-  this->AngularVelocity = w;
-  return true;
+  return AssignFinite(this->AngularVelocity, w);
 }
 
 Vec3 Model::GetAngularMomentum() const

@@ -390,11 +390,9 @@ Snapshot RunSchedule(double h, const std::vector<double>& frames)
   {
     m.SetDrivingForce(forces[second]);
     m.SetDrivingTorque(torques[second]);
-    double sum = 0.0;
     for (double dt : frames)
     {
       m.Advance(dt);
-      sum += dt;
     }
   }
   return Take(m);
