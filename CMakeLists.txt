@@ -21,10 +21,11 @@ if (PHYSCAM_WRAP_PYTHON AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/p
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the wrapping")
 endif ()
 
-# The module needs CommonCore, CommonMath, RenderingCore and jsoncpp; the
+# The module needs CommonCore, CommonDataModel, CommonMath, RenderingCore,
+# IOXML and jsoncpp; the
 # examples and the tests render. All are asked for here, once: VTK's imported
 # targets are created by the first find_package(VTK).
-set(physcam_vtk_components CommonCore CommonMath RenderingCore jsoncpp
+set(physcam_vtk_components CommonCore CommonDataModel CommonMath RenderingCore jsoncpp
   FiltersCore FiltersGeometry FiltersSources InteractionStyle RenderingOpenGL2 RenderingFreeType
   IOImage IOGeometry IOLegacy IOPLY IOXML)
 if (BUILD_TESTING)

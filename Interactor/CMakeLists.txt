@@ -11,7 +11,8 @@ set(core_headers
 
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
-  SOURCES PhysCamModel.cxx PhysCamField.cxx
+  SOURCES PhysCamModel.cxx PhysCamField.cxx vtkPhysCamImageField.cxx
+  PRIVATE_HEADERS vtkPhysCamImageField.h
   NOWRAP_HEADERS ${core_headers}
   HEADERS_SUBDIR "physcam")
 # Determinism: no fused multiply-add contraction, so that every build of the

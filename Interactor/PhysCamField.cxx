@@ -7,84 +7,216 @@
 namespace physcam
 {
 
-std::string ScalarField::Validate() const
+namespace
 {
-  static const char* const axes[3] = { "x", "y", "z" };
-  long long count = 1;
+template <typename T>
+inline double Load(const void* data, std::int64_t index)
+{
+  return static_cast<double>(static_cast<const T*>(data)[index]);
+}
+
+inline double LoadValue(ScalarField::ValueType type, const void* data, std::int64_t index)
+{
+  switch (type)
+  {
+    case ScalarField::ValueType::Float64:
+      return Load<double>(data, index);
+    case ScalarField::ValueType::Float32:
+      return Load<float>(data, index);
+    case ScalarField::ValueType::Int8:
+      return Load<std::int8_t>(data, index);
+    case ScalarField::ValueType::UInt8:
+      return Load<std::uint8_t>(data, index);
+    case ScalarField::ValueType::Int16:
+      return Load<std::int16_t>(data, index);
+    case ScalarField::ValueType::UInt16:
+      return Load<std::uint16_t>(data, index);
+    case ScalarField::ValueType::Int32:
+      return Load<std::int32_t>(data, index);
+    case ScalarField::ValueType::UInt32:
+      return Load<std::uint32_t>(data, index);
+    case ScalarField::ValueType::Int64:
+      return Load<std::int64_t>(data, index);
+    case ScalarField::ValueType::UInt64:
+      return Load<std::uint64_t>(data, index);
+  }
+  return 0.0;
+}
+
+// Trilinear interpolation in the cell at base with fractions t, for one value type.
+template <typename T>
+double Interpolate(
+  const T* v, std::int64_t stride, const std::int64_t offsets[3], const double t[3])
+{
+  const std::int64_t dx = offsets[0] * stride;
+  const std::int64_t dy = offsets[1] * stride;
+  const std::int64_t dz = offsets[2] * stride;
+  const double v000 = v[0];
+  const double v100 = v[dx];
+  const double v010 = v[dy];
+  const double v110 = v[dy + dx];
+  const double v001 = v[dz];
+  const double v101 = v[dz + dx];
+  const double v011 = v[dz + dy];
+  const double v111 = v[dz + dy + dx];
+  const double c00 = v000 + t[0] * (v100 - v000);
+  const double c10 = v010 + t[0] * (v110 - v010);
+  const double c01 = v001 + t[0] * (v101 - v001);
+  const double c11 = v011 + t[0] * (v111 - v011);
+  const double c0 = c00 + t[1] * (c10 - c00);
+  const double c1 = c01 + t[1] * (c11 - c01);
+  return c0 + t[2] * (c1 - c0);
+}
+} // namespace
+
+void ScalarField::SetValues(std::vector<double> values)
+{
+  auto owned = std::make_shared<std::vector<double>>(std::move(values));
+  this->Data = owned->data();
+  this->Type = ValueType::Float64;
+  this->Stride = 1;
+  this->Keep = owned;
+}
+
+double ScalarField::GetValue(std::int64_t n) const
+{
+  return LoadValue(this->Type, this->Data, n * this->Stride);
+}
+
+std::string ScalarField::Validate()
+{
+  static const char* const axes[3] = { "i", "j", "k" };
   for (int i = 0; i < 3; ++i)
   {
     if (this->Dimensions[i] < 1)
     {
-      return std::string("the field has no points along ") + axes[i];
+      return std::string("the field has no points along ") + axes[i] + " (an empty extent)";
     }
     if (!std::isfinite(this->Spacing[i]) || !(this->Spacing[i] > 0.0))
     {
-      return std::string("the field's spacing along ") + axes[i] + " is not a positive number";
+      return std::string("the field's spacing along ") + axes[i] + " is " +
+        std::to_string(this->Spacing[i]) + ", not a positive number";
     }
     if (!std::isfinite(this->Origin[i]))
     {
       return std::string("the field's origin along ") + axes[i] + " is not finite";
     }
-    count *= this->Dimensions[i];
   }
-  if (static_cast<long long>(this->Values.size()) != count)
+  if (!this->Data)
   {
-    return "the field has " + std::to_string(this->Values.size()) + " values for " +
-      std::to_string(count) + " points";
+    return "the field has no values";
   }
-  for (size_t i = 0; i < this->Values.size(); ++i)
+  if (this->Stride < 1)
   {
-    if (!std::isfinite(this->Values[i]) || this->Values[i] < 0.0)
+    return "the field's value stride is not positive";
+  }
+  // World to index: (Direction·diag(Spacing))⁻¹, column by column.
+  Mat3 indexToWorld;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
     {
-      return "the field's value at point " + std::to_string(i) + " is negative or not finite";
+      indexToWorld.m[i][j] = this->Direction.m[i][j] * this->Spacing[j];
+    }
+  }
+  for (int j = 0; j < 3; ++j)
+  {
+    Vec3 e;
+    e[j] = 1.0;
+    Vec3 column;
+    if (!Solve3(indexToWorld, e, column))
+    {
+      return "the field's direction matrix is singular";
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      this->WorldToIndex.m[i][j] = column[i];
+    }
+  }
+  const std::int64_t n = this->GetNumberOfPoints();
+  for (std::int64_t p = 0; p < n; ++p)
+  {
+    const double v = this->GetValue(p);
+    if (!std::isfinite(v) || v < 0.0)
+    {
+      const std::int64_t nx = this->Dimensions[0];
+      const std::int64_t ny = this->Dimensions[1];
+      return "the field's value at point (" + std::to_string(p % nx) + ", " +
+        std::to_string((p / nx) % ny) + ", " + std::to_string(p / (nx * ny)) + ") is " +
+        std::to_string(v) + ": values must be finite and >= 0";
     }
   }
   if (this->Outside == OutsidePolicy::Default &&
     (!std::isfinite(this->OutsideValue) || this->OutsideValue < 0.0))
   {
-    return "the field's outside value is negative or not finite";
+    return "the field's outside value " + std::to_string(this->OutsideValue) +
+      " is negative or not finite";
   }
   return {};
 }
 
 double ScalarField::Sample(const Vec3& position) const
 {
-  int base[3];
+  const Vec3 u = this->WorldToIndex * (position - this->Origin);
+  std::int64_t base[3];
   double t[3];
+  std::int64_t offsets[3];
   for (int i = 0; i < 3; ++i)
   {
     const int n = this->Dimensions[i];
-    const double u = (position[i] - this->Origin[i]) / this->Spacing[i];
-    if (!(u >= 0.0 && u <= n - 1))
+    if (!(u[i] >= 0.0 && u[i] <= n - 1) && this->Outside == OutsidePolicy::Default)
     {
-      if (this->Outside == OutsidePolicy::Default)
-      {
-        return this->OutsideValue;
-      }
+      return this->OutsideValue;
     }
-    // Clamp to the grid; the last cell takes u = n - 1 with weight 1.
-    const double c = std::min(std::max(u, 0.0), static_cast<double>(n - 1));
-    int cell = static_cast<int>(c);
+    // Clamped to the grid (a NaN position clamps to 0); the last point is the
+    // end of the last cell, with weight 1.
+    const double c = std::min(std::max(u[i], 0.0), static_cast<double>(n - 1));
+    std::int64_t cell = static_cast<std::int64_t>(c);
     if (cell >= n - 1)
     {
       cell = std::max(n - 2, 0);
     }
     base[i] = cell;
-    t[i] = n > 1 ? c - cell : 0.0;
+    t[i] = n > 1 ? c - static_cast<double>(cell) : 0.0;
   }
-  const long long nx = this->Dimensions[0];
-  const long long nxy = nx * this->Dimensions[1];
-  const long long dx = this->Dimensions[0] > 1 ? 1 : 0;
-  const long long dy = this->Dimensions[1] > 1 ? nx : 0;
-  const long long dz = this->Dimensions[2] > 1 ? nxy : 0;
-  const double* v = this->Values.data() + base[0] + nx * base[1] + nxy * base[2];
-  const double c00 = v[0] + t[0] * (v[dx] - v[0]);
-  const double c10 = v[dy] + t[0] * (v[dy + dx] - v[dy]);
-  const double c01 = v[dz] + t[0] * (v[dz + dx] - v[dz]);
-  const double c11 = v[dz + dy] + t[0] * (v[dz + dy + dx] - v[dz + dy]);
-  const double c0 = c00 + t[1] * (c10 - c00);
-  const double c1 = c01 + t[1] * (c11 - c01);
-  return c0 + t[2] * (c1 - c0);
+  const std::int64_t nx = this->Dimensions[0];
+  const std::int64_t nxy = nx * this->Dimensions[1];
+  offsets[0] = this->Dimensions[0] > 1 ? 1 : 0;
+  offsets[1] = this->Dimensions[1] > 1 ? nx : 0;
+  offsets[2] = this->Dimensions[2] > 1 ? nxy : 0;
+  const std::int64_t first = (base[0] + nx * base[1] + nxy * base[2]) * this->Stride;
+  switch (this->Type)
+  {
+    case ValueType::Float64:
+      return Interpolate(static_cast<const double*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::Float32:
+      return Interpolate(static_cast<const float*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::Int8:
+      return Interpolate(
+        static_cast<const std::int8_t*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::UInt8:
+      return Interpolate(
+        static_cast<const std::uint8_t*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::Int16:
+      return Interpolate(
+        static_cast<const std::int16_t*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::UInt16:
+      return Interpolate(
+        static_cast<const std::uint16_t*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::Int32:
+      return Interpolate(
+        static_cast<const std::int32_t*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::UInt32:
+      return Interpolate(
+        static_cast<const std::uint32_t*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::Int64:
+      return Interpolate(
+        static_cast<const std::int64_t*>(this->Data) + first, this->Stride, offsets, t);
+    case ValueType::UInt64:
+      return Interpolate(
+        static_cast<const std::uint64_t*>(this->Data) + first, this->Stride, offsets, t);
+  }
+  return this->OutsideValue;
 }
 
 } // namespace physcam

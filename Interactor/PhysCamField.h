@@ -3,13 +3,17 @@
  * A scalar parameter field on a regular grid, sampled trilinearly.
  *
  * Plain C++: the physics core samples it at the camera's position every step,
- * so a sample is a few multiplications and eight loads, with no allocation.
+ * so a sample is a matrix-vector product, eight loads and seven blends, with no
+ * allocation. The values are read in place from the caller's array (any
+ * numeric type), which the field keeps alive through Keep.
  */
 #ifndef PhysCamField_h
 #define PhysCamField_h
 
 #include "PhysCamMath.h"
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,22 +25,66 @@ struct ScalarField
   /// What a sample outside the grid's bounds gives.
   enum class OutsidePolicy
   {
-    Clamp,  ///< the value at the nearest point of the grid's border
+    Clamp,  ///< the value at the nearest point of the grid (its border)
     Default ///< OutsideValue
   };
 
-  int Dimensions[3] = { 0, 0, 0 }; ///< points along x, y, z (1 for a flat axis)
+  /// The numeric types the values may have.
+  enum class ValueType
+  {
+    Float64,
+    Float32,
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Int64,
+    UInt64
+  };
+
+  int Dimensions[3] = { 0, 0, 0 }; ///< points along the grid's i, j, k axes
   Vec3 Origin;                     ///< world position of point (0, 0, 0)
   Vec3 Spacing{ 1.0, 1.0, 1.0 };   ///< distance between points, > 0 on every axis
-  std::vector<double> Values;      ///< point values, x fastest, then y, then z
+  /// Index axes in world (columns), as vtkImageData's direction matrix:
+  /// world = Origin + Direction·(Spacing ⊙ index).
+  Mat3 Direction = Mat3::Diagonal({ 1.0, 1.0, 1.0 });
   OutsidePolicy Outside = OutsidePolicy::Clamp;
   double OutsideValue = 1.0;
 
-  /// "" when the field can be sampled, else what is wrong with it.
-  std::string Validate() const;
+  /// The values, point i + nx·(j + ny·k) at Data[(i + nx·(j + ny·k))·Stride].
+  const void* Data = nullptr;
+  ValueType Type = ValueType::Float64;
+  std::int64_t Stride = 1;
+  /// Keeps Data alive (an owned vector, or the caller's array).
+  std::shared_ptr<const void> Keep;
+
+  /// Owns a copy of values (x fastest) as the field's data.
+  void SetValues(std::vector<double> values);
+
+  /**
+   * "" when the field can be sampled, else what is wrong with it: no points,
+   * a spacing or origin that is not a positive finite number, a singular
+   * direction, a negative or non-finite value (the first one is named).
+   * Prepares the world-to-index transform.
+   */
+  std::string Validate();
 
   /// Trilinear interpolation at a world position (the field must be valid).
   double Sample(const Vec3& position) const;
+
+  /// The number of points.
+  std::int64_t GetNumberOfPoints() const
+  {
+    return static_cast<std::int64_t>(this->Dimensions[0]) * this->Dimensions[1] *
+      this->Dimensions[2];
+  }
+  /// Value of point n (no bounds check).
+  double GetValue(std::int64_t n) const;
+
+private:
+  Mat3 WorldToIndex = Mat3::Diagonal({ 1.0, 1.0, 1.0 });
 };
 
 } // namespace physcam

@@ -751,6 +751,8 @@ std::string Model::SetParameters(const ModelParameters& p)
   }
   this->Params = p;
   this->Params.WorldUp = Normalized(p.WorldUp);
+  this->EffectiveMass =
+    std::max(this->Effective(FieldTarget::Mass, this->Params.Mass), ParameterLimits::MinMass);
   const Mat3& I = this->Params.Inertia;
   this->InertiaIsDiagonal = I.IsDiagonal();
   this->InertiaIsIsotropic =
@@ -805,21 +807,72 @@ bool Model::SetViscousFrictionScale(double scale)
   return true;
 }
 
-std::string Model::SetViscosityField(std::shared_ptr<const ScalarField> field, FieldMode mode)
+const char* Model::GetFieldTargetName(FieldTarget target)
 {
+  static const char* const names[NumberOfFieldTargets] = { "ViscousFriction",
+    "AngularViscousFriction", "Mass", "ThresholdForce", "ThresholdVelocity", "ThresholdTorque",
+    "ThresholdAngularVelocity" };
+  const int i = static_cast<int>(target);
+  return i >= 0 && i < NumberOfFieldTargets ? names[i] : "unknown";
+}
+
+std::string Model::SetParameterField(FieldTarget target, const ScalarField* field, FieldMode mode)
+{
+  const int index = static_cast<int>(target);
+  if (index < 0 || index >= NumberOfFieldTargets)
+  {
+    return "no parameter " + std::to_string(index) + " can take a field";
+  }
+  FieldBinding binding;
+  binding.Mode = mode;
   if (field)
   {
-    std::string error = field->Validate();
+    auto copy = std::make_shared<ScalarField>(*field);
+    std::string error = copy->Validate();
     if (!error.empty())
     {
       return error;
     }
+    binding.Field = std::move(copy);
+    binding.Value = binding.Field->Sample(this->Position);
   }
-  this->ViscosityField = std::move(field);
-  this->ViscosityMode = mode;
-  this->ViscosityFieldValue =
-    this->ViscosityField ? this->ViscosityField->Sample(this->Position) : 1.0;
+  this->Fields[index] = std::move(binding);
   return {};
+}
+
+void Model::SetValidatedParameterField(
+  FieldTarget target, std::shared_ptr<const ScalarField> field, FieldMode mode)
+{
+  const int index = static_cast<int>(target);
+  if (index < 0 || index >= NumberOfFieldTargets)
+  {
+    return;
+  }
+  FieldBinding& b = this->Fields[index];
+  if (b.Field == field && b.Mode == mode)
+  {
+    return;
+  }
+  b.Field = std::move(field);
+  b.Mode = mode;
+  b.Value = b.Field ? b.Field->Sample(this->Position) : 1.0;
+}
+
+void Model::SampleFields()
+{
+  for (FieldBinding& b : this->Fields)
+  {
+    if (b.Field)
+    {
+      const double v = b.Field->Sample(this->Position);
+      if (std::isfinite(v) && v >= 0.0)
+      {
+        b.Value = v;
+      }
+    }
+  }
+  this->EffectiveMass =
+    std::max(this->Effective(FieldTarget::Mass, this->Params.Mass), ParameterLimits::MinMass);
 }
 
 bool Model::SetLinearVelocity(const Vec3& v)
@@ -839,7 +892,7 @@ Vec3 Model::GetAngularMomentum() const
 
 double Model::GetKineticEnergy() const
 {
-  return 0.5 * this->Params.Mass * Dot(this->Velocity, this->Velocity) +
+  return 0.5 * this->EffectiveMass * Dot(this->Velocity, this->Velocity) +
     0.5 * Dot(this->AngularVelocity, this->GetAngularMomentum());
 }
 
@@ -924,6 +977,7 @@ long long Model::Advance(double seconds)
 
 void Model::Step()
 {
+  this->SampleFields();
   // Lie splitting: translation with the orientation at the start of the step,
   // then rotation. Each part is exact for its own equations with the inputs
   // held constant, and each is passive on its own, so the step is.
@@ -959,12 +1013,7 @@ void Model::StepTranslation()
   const double h = p.TimeStep;
   const Mat3 frame = this->TranslationFrame();
   Vec3 v = TransposeTimes(frame, this->Velocity);
-  // The viscosity field is sampled once, at the position where the step starts.
-  const bool absoluteField = this->ViscosityField && this->ViscosityMode == FieldMode::Absolute;
-  if (this->ViscosityField)
-  {
-    this->ViscosityFieldValue = this->ViscosityField->Sample(this->Position);
-  }
+  const double mass = this->EffectiveMass;
   Vec3 moved;
   for (int i = 0; i < 3; ++i)
   {
@@ -982,8 +1031,10 @@ void Model::StepTranslation()
     // the speed and the driving force are below their thresholds, with a
     // relaxed spring; stay while the force is below F_s, whatever the spring's
     // own motion; leave (dropping the spring) once |F| >= F_s.
-    const bool belowThreshold = std::fabs(f) < p.ThresholdForce[i];
-    if (!this->TranslationStatic[i] && belowThreshold && std::fabs(v[i]) < p.ThresholdVelocity[i])
+    const bool belowThreshold =
+      std::fabs(f) < this->Effective(FieldTarget::ThresholdForce, p.ThresholdForce[i]);
+    if (!this->TranslationStatic[i] && belowThreshold &&
+      std::fabs(v[i]) < this->Effective(FieldTarget::ThresholdVelocity, p.ThresholdVelocity[i]))
     {
       this->TranslationStatic[i] = true;
       this->SpringStretch[i] = 0.0;
@@ -1002,20 +1053,19 @@ void Model::StepTranslation()
         v[i] = 0.0;
         continue;
       }
-      this->TranslationAxes[i].Update(p.Mass, p.StaticDamping[i], p.StaticStiffness[i], h);
+      this->TranslationAxes[i].Update(mass, p.StaticDamping[i], p.StaticStiffness[i], h);
       r = this->TranslationAxes[i].Apply(this->SpringStretch[i], v[i], f);
       this->SpringStretch[i] += r.Displacement;
     }
     else
     {
-      double friction = absoluteField
-        ? this->ViscosityFieldValue * this->ViscousScale
-        : p.ViscousFriction[i] * this->ViscousScale * this->ViscosityFieldValue;
+      double friction =
+        this->Effective(FieldTarget::ViscousFriction, p.ViscousFriction[i]) * this->ViscousScale;
       if (this->BrakeFactor > 1.0)
       {
-        friction = this->BrakeFactor * std::max(friction, p.Mass);
+        friction = this->BrakeFactor * std::max(friction, mass);
       }
-      this->TranslationAxes[i].Update(p.Mass, friction, 0.0, h);
+      this->TranslationAxes[i].Update(mass, friction, 0.0, h);
       r = this->TranslationAxes[i].Apply(0.0, v[i], f);
     }
     v[i] = r.Velocity;
@@ -1045,9 +1095,11 @@ void Model::StepRotation()
     }
     // The same static-friction rule as for translation, with torques.
     const double t = this->Torque[i];
-    const bool belowThreshold = std::fabs(t) < p.ThresholdTorque[i];
+    const bool belowThreshold =
+      std::fabs(t) < this->Effective(FieldTarget::ThresholdTorque, p.ThresholdTorque[i]);
     if (!this->RotationStatic[i] && belowThreshold &&
-      std::fabs(w[i]) < p.ThresholdAngularVelocity[i])
+      std::fabs(w[i]) <
+        this->Effective(FieldTarget::ThresholdAngularVelocity, p.ThresholdAngularVelocity[i]))
     {
       this->RotationStatic[i] = true;
       this->SpringAngle[i] = 0.0;
@@ -1069,7 +1121,8 @@ void Model::StepRotation()
     }
     else
     {
-      double friction = p.AngularViscousFriction[i];
+      double friction =
+        this->Effective(FieldTarget::AngularViscousFriction, p.AngularViscousFriction[i]);
       if (this->BrakeFactor > 1.0)
       {
         friction = this->BrakeFactor * std::max(friction, p.Inertia.m[i][i]);

@@ -176,24 +176,65 @@ public:
   bool SetViscousFrictionScale(double scale);
   double GetViscousFrictionScale() const { return this->ViscousScale; }
 
-  /// How a viscosity field's value acts on the linear viscous friction k_vd.
+  /// How a field's value acts on its parameter.
   enum class FieldMode
   {
-    Multiplier, ///< k_vd(X) = k_vd·field(X)
-    Absolute    ///< k_vd(X) = field(X) on every axis
+    Multiplier, ///< parameter(X) = parameter·field(X)
+    Absolute    ///< parameter(X) = field(X), on every axis
   };
 
+  /// The parameters a field can drive (PHYSICS.md, "Parameter fields").
+  enum class FieldTarget
+  {
+    ViscousFriction,
+    AngularViscousFriction,
+    Mass,
+    ThresholdForce,
+    ThresholdVelocity,
+    ThresholdTorque,
+    ThresholdAngularVelocity
+  };
+  static constexpr int NumberOfFieldTargets = 7;
+  /// The parameter's name, as the setters spell it ("ViscousFriction", ...).
+  static const char* GetFieldTargetName(FieldTarget target);
+
   /**
-   * A viscosity field sampled at the position at the start of every step
-   * (PHYSICS.md, "Parameter fields"); null removes it. Returns "" or what is
-   * wrong with the field (the previous field is kept).
+   * A field that drives a parameter, sampled at the position where every step
+   * starts; null removes it. The field is copied (its values are shared, not
+   * copied) and validated: returns "" or what is wrong with it, and then the
+   * previous field is kept. A sample that is not finite or negative (values
+   * changed behind the field's back) keeps the last good value; a mass is
+   * never taken below ParameterLimits::MinMass.
    */
-  std::string SetViscosityField(
-    std::shared_ptr<const ScalarField> field, FieldMode mode = FieldMode::Multiplier);
-  const ScalarField* GetViscosityField() const { return this->ViscosityField.get(); }
-  FieldMode GetViscosityFieldMode() const { return this->ViscosityMode; }
+  std::string SetParameterField(
+    FieldTarget target, const ScalarField* field, FieldMode mode = FieldMode::Multiplier);
+  /// As SetParameterField, for a field whose Validate() returned "" (it is not
+  /// checked again, nor copied: the caller must not change it afterwards).
+  void SetValidatedParameterField(
+    FieldTarget target, std::shared_ptr<const ScalarField> field, FieldMode mode);
+  const ScalarField* GetParameterField(FieldTarget target) const
+  {
+    return this->Fields[static_cast<int>(target)].Field.get();
+  }
+  FieldMode GetParameterFieldMode(FieldTarget target) const
+  {
+    return this->Fields[static_cast<int>(target)].Mode;
+  }
   /// The field's value at the last step (1 when there is no field).
-  double GetViscosityFieldValue() const { return this->ViscosityFieldValue; }
+  double GetParameterFieldValue(FieldTarget target) const
+  {
+    return this->Fields[static_cast<int>(target)].Value;
+  }
+
+  /// The viscosity field: SetParameterField(FieldTarget::ViscousFriction, ...).
+  std::string SetViscosityField(const ScalarField* field, FieldMode mode = FieldMode::Multiplier)
+  {
+    return this->SetParameterField(FieldTarget::ViscousFriction, field, mode);
+  }
+  double GetViscosityFieldValue() const
+  {
+    return this->GetParameterFieldValue(FieldTarget::ViscousFriction);
+  }
 
   /// Initial conditions for scripted motion and tests. Non-finite values are refused.
   bool SetLinearVelocity(const Vec3& worldVelocity);
@@ -254,9 +295,26 @@ private:
   Vec3 Torque;
   double BrakeFactor = 1.0;
   double ViscousScale = 1.0;
-  std::shared_ptr<const ScalarField> ViscosityField;
-  FieldMode ViscosityMode = FieldMode::Multiplier;
-  double ViscosityFieldValue = 1.0;
+
+  struct FieldBinding
+  {
+    std::shared_ptr<const ScalarField> Field;
+    FieldMode Mode = FieldMode::Multiplier;
+    double Value = 1.0;
+  };
+  FieldBinding Fields[NumberOfFieldTargets];
+  void SampleFields();
+  // A parameter as the fields make it here: base·value, or value.
+  double Effective(FieldTarget target, double base) const
+  {
+    const FieldBinding& b = this->Fields[static_cast<int>(target)];
+    if (!b.Field)
+    {
+      return base;
+    }
+    return b.Mode == FieldMode::Absolute ? b.Value : base * b.Value;
+  }
+  double EffectiveMass = 1.0;
 
   bool TranslationStatic[3] = { false, false, false };
   bool RotationStatic[3] = { false, false, false };

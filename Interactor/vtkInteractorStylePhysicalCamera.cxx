@@ -351,10 +351,20 @@ void vtkInteractorStylePhysicalCamera::ApplyParametersAndInputs()
 {
   Internals& impl = *this->Impl;
   vtkPhysicalCameraParameters* params = impl.Parameters;
+  params->UpdateFields();
   if (params != impl.AppliedParametersObject || params->GetMTime() != impl.AppliedParameters)
   {
-    // The parameter object only ever holds valid values, so this cannot fail.
+    // The parameter object only ever holds valid values and validated fields,
+    // so none of this can fail.
     impl.Model.SetParameters(params->GetPreset().Model);
+    for (int i = 0; i < vtkPhysicalCameraParameters::NUMBER_OF_FIELD_PARAMETERS; ++i)
+    {
+      impl.Model.SetValidatedParameterField(static_cast<physcam::Model::FieldTarget>(i),
+        params->GetScalarField(i),
+        params->GetParameterFieldMode(i) == vtkPhysicalCameraParameters::FIELD_ABSOLUTE
+          ? physcam::Model::FieldMode::Absolute
+          : physcam::Model::FieldMode::Multiplier);
+    }
     impl.AppliedParametersObject = params;
     impl.AppliedParameters = params->GetMTime();
   }
@@ -924,6 +934,61 @@ void vtkInteractorStylePhysicalCamera::OnTDxMotion(vtkTDxMotionEventInfo* motion
     motion->Z / TDxFullScale, motion->Angle * motion->AxisX / TDxFullScale,
     motion->Angle * motion->AxisY / TDxFullScale, motion->Angle * motion->AxisZ / TDxFullScale };
   this->SetDeviceInput(axes);
+}
+
+//------------------------------------------------------------------------------
+// Parameter fields: held by the parameters, refused here with the style's error.
+bool vtkInteractorStylePhysicalCamera::SetParameterField(
+  int parameter, vtkImageData* image, const char* arrayName)
+{
+  const std::string error =
+    this->Impl->Parameters->TrySetParameterField(parameter, image, arrayName);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< "SetParameterField: " << error);
+    return false;
+  }
+  return true;
+}
+
+bool vtkInteractorStylePhysicalCamera::SetViscosityField(vtkImageData* image, const char* arrayName)
+{
+  const std::string error = this->Impl->Parameters->TrySetParameterField(
+    vtkPhysicalCameraParameters::VISCOUS_FRICTION, image, arrayName);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< "SetViscosityField: " << error);
+    return false;
+  }
+  return true;
+}
+
+vtkImageData* vtkInteractorStylePhysicalCamera::GetViscosityField()
+{
+  return this->Impl->Parameters->GetParameterField(vtkPhysicalCameraParameters::VISCOUS_FRICTION);
+}
+
+void vtkInteractorStylePhysicalCamera::SetViscosityFieldMode(int mode)
+{
+  this->Impl->Parameters->SetParameterFieldMode(
+    vtkPhysicalCameraParameters::VISCOUS_FRICTION, mode);
+}
+
+int vtkInteractorStylePhysicalCamera::GetViscosityFieldMode()
+{
+  return this->Impl->Parameters->GetParameterFieldMode(
+    vtkPhysicalCameraParameters::VISCOUS_FRICTION);
+}
+
+void vtkInteractorStylePhysicalCamera::SetViscosityFieldOutsidePolicy(int policy, double value)
+{
+  this->Impl->Parameters->SetParameterFieldOutsidePolicy(
+    vtkPhysicalCameraParameters::VISCOUS_FRICTION, policy, value);
+}
+
+double vtkInteractorStylePhysicalCamera::GetViscosityFieldValue()
+{
+  return this->Impl->Model.GetViscosityFieldValue();
 }
 
 //------------------------------------------------------------------------------

@@ -48,6 +48,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkImageData;
 class vtkPhysicalCameraParameters;
 class vtkTDxMotionEventInfo;
 
@@ -139,6 +140,35 @@ public:
    * characteristic length per second and 1e-4 rad/s, springs relaxed.
    */
   bool IsAtRest();
+
+  ///@{
+  /**
+   * The viscosity field (PHYSICS.md, "Parameter fields"): the named point-data
+   * array of a three-dimensional vtkImageData, sampled trilinearly at the
+   * camera's position every step, as a multiplier of the viscous friction by
+   * default (SetViscosityFieldMode with vtkPhysicalCameraParameters::
+   * FIELD_MULTIPLIER or FIELD_ABSOLUTE). Outside the image: the value at its
+   * border, or with SetViscosityFieldOutsidePolicy(FIELD_OUTSIDE_DEFAULT, v)
+   * the value v. nullptr removes the field; a field can be swapped while
+   * flying. An invalid image is refused with an error naming what is wrong,
+   * and the previous field is kept. The field belongs to the parameters
+   * (saved and loaded with them).
+   */
+  bool SetViscosityField(vtkImageData* image, const char* arrayName);
+  vtkImageData* GetViscosityField();
+  void SetViscosityFieldMode(int mode);
+  int GetViscosityFieldMode();
+  void SetViscosityFieldOutsidePolicy(int policy, double outsideValue);
+  /// The field's value at the camera at the last step (1 without a field).
+  double GetViscosityFieldValue();
+  ///@}
+
+  /**
+   * A field for any parameter vtkPhysicalCameraParameters::FieldParameter
+   * names (viscous friction, its rotational twin, mass, thresholds), with
+   * the same rules as SetViscosityField.
+   */
+  bool SetParameterField(int parameter, vtkImageData* image, const char* arrayName);
 
   ///@{
   /**

@@ -2,9 +2,15 @@
 #include "vtkPhysicalCameraParameters.h"
 
 #include "PhysCamModel.h"
+#include "vtkPhysCamImageField.h"
 
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLImageDataWriter.h"
 #include "vtk_jsoncpp.h"
 
 #include <cmath>
@@ -86,10 +92,48 @@ std::string Format3(double x, double y, double z)
 
 constexpr const char* FileFormat = "physcam-parameters";
 constexpr int FileVersion = 1;
+
+// A parameter field: the image and array it reads, how it acts, and the
+// state of the array when it was taken (to notice changes).
+struct FieldSlot
+{
+  vtkSmartPointer<vtkImageData> Image;
+  std::string Array;
+  int Mode = vtkPhysicalCameraParameters::FIELD_MULTIPLIER;
+  int Outside = vtkPhysicalCameraParameters::FIELD_OUTSIDE_CLAMP;
+  double OutsideValue = 1.0;
+  std::shared_ptr<physcam::ScalarField> Field;
+  vtkMTimeType ImageTime = 0;
+  vtkMTimeType ArrayTime = 0;
+  const void* Pointer = nullptr;
+  vtkIdType Tuples = 0;
+
+  void Record()
+  {
+    vtkDataArray* a = physcam::FieldArray(this->Image, this->Array.c_str());
+    this->ImageTime = this->Image ? this->Image->GetMTime() : 0;
+    this->ArrayTime = a ? a->GetMTime() : 0;
+    this->Pointer = a ? a->GetVoidPointer(0) : nullptr;
+    this->Tuples = a ? a->GetNumberOfTuples() : 0;
+  }
+  bool Changed() const
+  {
+    vtkDataArray* a = physcam::FieldArray(this->Image, this->Array.c_str());
+    return !a || this->Image->GetMTime() != this->ImageTime || a->GetMTime() != this->ArrayTime ||
+      a->GetVoidPointer(0) != this->Pointer || a->GetNumberOfTuples() != this->Tuples;
+  }
+};
+
+const char* const FieldParameterNames[vtkPhysicalCameraParameters::NUMBER_OF_FIELD_PARAMETERS] = {
+  "ViscousFriction", "AngularViscousFriction", "Mass", "ThresholdForce", "ThresholdVelocity",
+  "ThresholdTorque", "ThresholdAngularVelocity"
+};
 } // namespace
 
 struct vtkPhysicalCameraParameters::Internals
 {
+  FieldSlot Fields[NUMBER_OF_FIELD_PARAMETERS];
+
   physcam::Preset Values;
   double CharacteristicLength = 1.0;
   double BrakeMultiplier = 8.0;
@@ -535,7 +579,205 @@ void vtkPhysicalCameraParameters::DeepCopy(vtkPhysicalCameraParameters* other)
   this->Impl->BrakeMultiplier = other->Impl->BrakeMultiplier;
   this->Impl->Metaphor = other->Impl->Metaphor;
   this->Impl->PristinePreset = other->Impl->PristinePreset;
+  for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
+  {
+    this->Impl->Fields[i] = other->Impl->Fields[i];
+  }
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+// Parameter fields.
+const char* vtkPhysicalCameraParameters::GetFieldParameterName(int parameter)
+{
+  return parameter >= 0 && parameter < NUMBER_OF_FIELD_PARAMETERS ? FieldParameterNames[parameter]
+                                                                  : nullptr;
+}
+
+std::string vtkPhysicalCameraParameters::TrySetParameterField(
+  int parameter, vtkImageData* image, const char* arrayName)
+{
+  if (parameter < 0 || parameter >= NUMBER_OF_FIELD_PARAMETERS)
+  {
+    return "parameter = " + std::to_string(parameter) + " is not a field parameter (0 to " +
+      std::to_string(NUMBER_OF_FIELD_PARAMETERS - 1) + ")";
+  }
+  FieldSlot& slot = this->Impl->Fields[parameter];
+  if (!image)
+  {
+    if (slot.Field)
+    {
+      slot.Image = nullptr;
+      slot.Array.clear();
+      slot.Field.reset();
+      this->Modified();
+    }
+    return {};
+  }
+  auto field = std::make_shared<physcam::ScalarField>();
+  field->Outside = slot.Outside == FIELD_OUTSIDE_DEFAULT
+    ? physcam::ScalarField::OutsidePolicy::Default
+    : physcam::ScalarField::OutsidePolicy::Clamp;
+  field->OutsideValue = slot.OutsideValue;
+  std::string error = physcam::FieldFromImage(image, arrayName, *field);
+  if (!error.empty())
+  {
+    return std::string("the ") + FieldParameterNames[parameter] + " field is refused: " + error +
+      "; the previous field is kept";
+  }
+  slot.Image = image;
+  slot.Array = arrayName;
+  slot.Field = field;
+  slot.Record();
+  this->Modified();
+  return {};
+}
+
+bool vtkPhysicalCameraParameters::SetParameterField(
+  int parameter, vtkImageData* image, const char* arrayName)
+{
+  const std::string error = this->TrySetParameterField(parameter, image, arrayName);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< "SetParameterField: " << error);
+    return false;
+  }
+  return true;
+}
+
+vtkImageData* vtkPhysicalCameraParameters::GetParameterField(int parameter)
+{
+  if (parameter < 0 || parameter >= NUMBER_OF_FIELD_PARAMETERS)
+  {
+    return nullptr;
+  }
+  return this->Impl->Fields[parameter].Image;
+}
+
+const char* vtkPhysicalCameraParameters::GetParameterFieldArrayName(int parameter)
+{
+  if (parameter < 0 || parameter >= NUMBER_OF_FIELD_PARAMETERS ||
+    !this->Impl->Fields[parameter].Field)
+  {
+    return nullptr;
+  }
+  return this->Impl->Fields[parameter].Array.c_str();
+}
+
+std::shared_ptr<const physcam::ScalarField> vtkPhysicalCameraParameters::GetScalarField(
+  int parameter) const
+{
+  if (parameter < 0 || parameter >= NUMBER_OF_FIELD_PARAMETERS)
+  {
+    return nullptr;
+  }
+  return this->Impl->Fields[parameter].Field;
+}
+
+void vtkPhysicalCameraParameters::SetParameterFieldMode(int parameter, int mode)
+{
+  if (parameter < 0 || parameter >= NUMBER_OF_FIELD_PARAMETERS)
+  {
+    vtkErrorMacro(<< "SetParameterFieldMode: refused, parameter = " << parameter
+                  << " is not a field parameter");
+    return;
+  }
+  if (mode != FIELD_MULTIPLIER && mode != FIELD_ABSOLUTE)
+  {
+    vtkErrorMacro(<< "SetParameterFieldMode: refused, mode = " << mode
+                  << " is not FIELD_MULTIPLIER (0) or FIELD_ABSOLUTE (1)");
+    return;
+  }
+  if (this->Impl->Fields[parameter].Mode != mode)
+  {
+    this->Impl->Fields[parameter].Mode = mode;
+    this->Modified();
+  }
+}
+
+int vtkPhysicalCameraParameters::GetParameterFieldMode(int parameter)
+{
+  return parameter >= 0 && parameter < NUMBER_OF_FIELD_PARAMETERS
+    ? this->Impl->Fields[parameter].Mode
+    : FIELD_MULTIPLIER;
+}
+
+void vtkPhysicalCameraParameters::SetParameterFieldOutsidePolicy(
+  int parameter, int policy, double outsideValue)
+{
+  if (parameter < 0 || parameter >= NUMBER_OF_FIELD_PARAMETERS)
+  {
+    vtkErrorMacro(<< "SetParameterFieldOutsidePolicy: refused, parameter = " << parameter
+                  << " is not a field parameter");
+    return;
+  }
+  if (policy != FIELD_OUTSIDE_CLAMP && policy != FIELD_OUTSIDE_DEFAULT)
+  {
+    vtkErrorMacro(<< "SetParameterFieldOutsidePolicy: refused, policy = " << policy
+                  << " is not FIELD_OUTSIDE_CLAMP (0) or FIELD_OUTSIDE_DEFAULT (1)");
+    return;
+  }
+  if (!std::isfinite(outsideValue) || outsideValue < 0.0)
+  {
+    vtkErrorMacro(<< "SetParameterFieldOutsidePolicy: refused, outside value = "
+                  << Format(outsideValue) << " is not a finite value >= 0");
+    return;
+  }
+  FieldSlot& slot = this->Impl->Fields[parameter];
+  slot.Outside = policy;
+  slot.OutsideValue = outsideValue;
+  if (slot.Field)
+  {
+    // A new field object: the one the model samples is never changed under it.
+    auto field = std::make_shared<physcam::ScalarField>(*slot.Field);
+    field->Outside = policy == FIELD_OUTSIDE_DEFAULT ? physcam::ScalarField::OutsidePolicy::Default
+                                                     : physcam::ScalarField::OutsidePolicy::Clamp;
+    field->OutsideValue = outsideValue;
+    slot.Field = field;
+  }
+  this->Modified();
+}
+
+int vtkPhysicalCameraParameters::GetParameterFieldOutsidePolicy(int parameter)
+{
+  return parameter >= 0 && parameter < NUMBER_OF_FIELD_PARAMETERS
+    ? this->Impl->Fields[parameter].Outside
+    : FIELD_OUTSIDE_CLAMP;
+}
+
+double vtkPhysicalCameraParameters::GetParameterFieldOutsideValue(int parameter)
+{
+  return parameter >= 0 && parameter < NUMBER_OF_FIELD_PARAMETERS
+    ? this->Impl->Fields[parameter].OutsideValue
+    : 1.0;
+}
+
+bool vtkPhysicalCameraParameters::UpdateFields()
+{
+  bool changed = false;
+  for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
+  {
+    FieldSlot& slot = this->Impl->Fields[i];
+    if (!slot.Field || !slot.Changed())
+    {
+      continue;
+    }
+    changed = true;
+    vtkSmartPointer<vtkImageData> image = slot.Image;
+    const std::string array = slot.Array;
+    const std::string error = this->TrySetParameterField(i, image, array.c_str());
+    if (!error.empty())
+    {
+      slot.Image = nullptr;
+      slot.Array.clear();
+      slot.Field.reset();
+      this->Modified();
+      vtkErrorMacro(<< "the " << FieldParameterNames[i] << " field's image changed and is no "
+                    << "longer valid (" << error.substr(error.find(": ") + 2)
+                    << "); the field is removed");
+    }
+  }
+  return changed;
 }
 
 //------------------------------------------------------------------------------
@@ -640,6 +882,34 @@ std::string ReadBool(const Json::Value& root, const char* key, bool& out)
 }
 } // namespace
 
+namespace
+{
+std::string DirectoryOf(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+std::string BaseName(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// camera.json -> camera.ViscousFriction.vti, beside it.
+std::string FieldFileName(const std::string& parameterFile, int parameter)
+{
+  std::string stem = parameterFile;
+  const size_t dot = stem.find_last_of('.');
+  const size_t slash = stem.find_last_of('/');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash))
+  {
+    stem = stem.substr(0, dot);
+  }
+  return stem + "." + FieldParameterNames[parameter] + ".vti";
+}
+} // namespace
+
 bool vtkPhysicalCameraParameters::Save(const char* fileName)
 {
   if (!fileName || !*fileName)
@@ -677,6 +947,36 @@ bool vtkPhysicalCameraParameters::Save(const char* fileName)
   root["maximumForce"] = v.MaxForce;
   root["maximumTorque"] = v.MaxTorque;
   root["brakeMultiplier"] = this->Impl->BrakeMultiplier;
+  Json::Value fields(Json::arrayValue);
+  for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
+  {
+    const FieldSlot& slot = this->Impl->Fields[i];
+    if (!slot.Field)
+    {
+      continue;
+    }
+    const std::string path = FieldFileName(fileName, i);
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(slot.Image);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    if (writer->Write() != 1)
+    {
+      vtkErrorMacro(<< "Save: cannot write the " << FieldParameterNames[i] << " field to '" << path
+                    << "'");
+      return false;
+    }
+    Json::Value entry(Json::objectValue);
+    entry["parameter"] = FieldParameterNames[i];
+    entry["file"] = BaseName(path);
+    entry["array"] = slot.Array;
+    entry["mode"] = slot.Mode == FIELD_ABSOLUTE ? "absolute" : "multiplier";
+    entry["outside"] = slot.Outside == FIELD_OUTSIDE_DEFAULT ? "default" : "clamp";
+    entry["outsideValue"] = slot.OutsideValue;
+    fields.append(entry);
+  }
+  root["fields"] = fields;
 
   Json::StreamWriterBuilder builder;
   builder["indentation"] = "  ";
@@ -842,6 +1142,111 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
   {
     return fail();
   }
+  // The fields: each image read and validated here; nothing is kept unless all are good.
+  field = "fields";
+  if (!root.isMember("fields") || !root["fields"].isArray())
+  {
+    problem = root.isMember("fields") ? "is not an array" : "is missing";
+    return fail();
+  }
+  FieldSlot slots[NUMBER_OF_FIELD_PARAMETERS];
+  for (Json::ArrayIndex n = 0; n < root["fields"].size(); ++n)
+  {
+    const Json::Value& entry = root["fields"][n];
+    field = "fields[" + std::to_string(n) + "]";
+    if (!entry.isObject())
+    {
+      problem = "is not an object";
+      return fail();
+    }
+    for (const char* key : { "parameter", "file", "array", "mode", "outside" })
+    {
+      if (!entry.isMember(key) || !entry[key].isString())
+      {
+        field += std::string(".") + key;
+        problem = entry.isMember(key) ? "is not a string" : "is missing";
+        return fail();
+      }
+    }
+    int parameter = -1;
+    for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
+    {
+      if (entry["parameter"].asString() == FieldParameterNames[i])
+      {
+        parameter = i;
+      }
+    }
+    if (parameter < 0 || slots[parameter].Field)
+    {
+      field += ".parameter";
+      problem = "= '" + entry["parameter"].asString() +
+        (parameter < 0 ? "' is not a field parameter" : "' has a field already");
+      return fail();
+    }
+    FieldSlot& slot = slots[parameter];
+    const std::string mode = entry["mode"].asString();
+    const std::string outside = entry["outside"].asString();
+    if (mode != "multiplier" && mode != "absolute")
+    {
+      field += ".mode";
+      problem = "= '" + mode + "' is not 'multiplier' or 'absolute'";
+      return fail();
+    }
+    if (outside != "clamp" && outside != "default")
+    {
+      field += ".outside";
+      problem = "= '" + outside + "' is not 'clamp' or 'default'";
+      return fail();
+    }
+    double outsideValue = 1.0;
+    if (!(problem = ReadNumber(entry, "outsideValue", outsideValue)).empty() || outsideValue < 0.0)
+    {
+      field += ".outsideValue";
+      if (problem.empty())
+      {
+        problem = "is negative";
+      }
+      return fail();
+    }
+    slot.Mode = mode == "absolute" ? FIELD_ABSOLUTE : FIELD_MULTIPLIER;
+    slot.Outside = outside == "default" ? FIELD_OUTSIDE_DEFAULT : FIELD_OUTSIDE_CLAMP;
+    slot.OutsideValue = outsideValue;
+    std::string path = entry["file"].asString();
+    if (path.empty() || path[0] != '/')
+    {
+      path = DirectoryOf(fileName) + path;
+    }
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe)
+    {
+      field += ".file";
+      problem = "names '" + path + "', which cannot be opened";
+      return fail();
+    }
+    probe.close();
+    vtkNew<vtkXMLImageDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkSmartPointer<vtkImageData> image = reader->GetOutput();
+    auto scalar = std::make_shared<physcam::ScalarField>();
+    scalar->Outside = slot.Outside == FIELD_OUTSIDE_DEFAULT
+      ? physcam::ScalarField::OutsidePolicy::Default
+      : physcam::ScalarField::OutsidePolicy::Clamp;
+    scalar->OutsideValue = outsideValue;
+    const std::string error = reader->GetErrorCode() != 0 || !image
+      ? std::string("is not a readable VTK image file")
+      : physcam::FieldFromImage(image, entry["array"].asString().c_str(), *scalar);
+    if (!error.empty())
+    {
+      field += ".file";
+      problem = "'" + path + "': " + error;
+      return fail();
+    }
+    slot.Image = image;
+    slot.Array = entry["array"].asString();
+    slot.Field = scalar;
+    slot.Record();
+  }
   field = "keepHeight";
   if (!(problem = ReadBool(root, "keepHeight", c.Model.KeepHeight)).empty())
   {
@@ -884,7 +1289,8 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
   {
     bool known = member == "format" || member == "version" || member == "metaphor" ||
       member == "inertiaTensor" || member == "worldUp" || member == "translationLock" ||
-      member == "rotationLock" || member == "keepHorizon" || member == "keepHeight";
+      member == "rotationLock" || member == "keepHorizon" || member == "keepHeight" ||
+      member == "fields";
     for (const NumberField& n : numberFields)
     {
       known = known || member == n.Key;
@@ -903,6 +1309,10 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
 
   c.Model.WorldUp = physcam::Normalized(c.Model.WorldUp);
   this->Impl->Values = c;
+  for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
+  {
+    this->Impl->Fields[i] = slots[i];
+  }
   this->Impl->CharacteristicLength = length;
   this->Impl->BrakeMultiplier = brake;
   this->Impl->Metaphor = metaphor;

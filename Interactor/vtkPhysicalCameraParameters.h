@@ -31,13 +31,17 @@
 #include "vtkPhysCamInteractorModule.h" // For export macro
 
 #include <memory> // For std::unique_ptr
+#include <string> // For std::string
 
 #ifndef __VTK_WRAP__
 namespace physcam
 {
 struct Preset;
+struct ScalarField;
 }
 #endif
+
+class vtkImageData;
 
 class VTKPHYSCAMINTERACTOR_EXPORT vtkPhysicalCameraParameters : public vtkObject
 {
@@ -293,9 +297,11 @@ public:
   ///@{
   /**
    * Saves to / loads from a JSON file (format "physcam-parameters", version
-   * 1; every field written, every field required on load). Return false with
-   * an error naming the file (and the field) on failure; Load then changes
-   * nothing.
+   * 1; every field written, every field required on load). Parameter fields
+   * are saved as VTK image files beside it (<name>.<Parameter>.vti) and named
+   * in its "fields" list; Load reads them relative to the file. Return false
+   * with an error naming the file (and the field) on failure; Load then
+   * changes nothing.
    */
   bool Save(const char* fileName);
   bool Load(const char* fileName);
@@ -304,6 +310,85 @@ public:
 #ifndef __VTK_WRAP__
   /// The parameters as the physics core uses them (C++ only).
   const physcam::Preset& GetPreset() const;
+#endif
+
+  /**
+   * The parameters a field can drive, and how.
+   */
+  enum FieldParameter
+  {
+    VISCOUS_FRICTION = 0,
+    ANGULAR_VISCOUS_FRICTION,
+    MASS,
+    THRESHOLD_FORCE,
+    THRESHOLD_VELOCITY,
+    THRESHOLD_TORQUE,
+    THRESHOLD_ANGULAR_VELOCITY,
+    NUMBER_OF_FIELD_PARAMETERS
+  };
+  enum FieldMode
+  {
+    FIELD_MULTIPLIER = 0, ///< the parameter times the field's value (default)
+    FIELD_ABSOLUTE = 1    ///< the field's value itself, on every axis
+  };
+  enum FieldOutside
+  {
+    FIELD_OUTSIDE_CLAMP = 0,  ///< outside the image: the value at its border (default)
+    FIELD_OUTSIDE_DEFAULT = 1 ///< outside the image: the outside value
+  };
+
+  ///@{
+  /**
+   * A parameter field: the named point-data array of a three-dimensional
+   * vtkImageData (any numeric type, one component, values finite and >= 0),
+   * sampled trilinearly at the camera's position every step, its origin,
+   * spacing, extent and direction matrix honoured. The values are read in
+   * place: after changing them, call this again (a change is also noticed at
+   * the next step, and a field whose values became invalid is removed with an
+   * error). nullptr removes the field. An invalid image or array is refused
+   * with an error naming what is wrong, and the previous field is kept.
+   * Returns whether the field was taken.
+   */
+  bool SetParameterField(int parameter, vtkImageData* image, const char* arrayName);
+  vtkImageData* GetParameterField(int parameter);
+  const char* GetParameterFieldArrayName(int parameter);
+  bool SetViscosityField(vtkImageData* image, const char* arrayName)
+  {
+    return this->SetParameterField(VISCOUS_FRICTION, image, arrayName);
+  }
+  ///@}
+
+  ///@{
+  /**
+   * How the field of a parameter acts (FIELD_MULTIPLIER or FIELD_ABSOLUTE),
+   * and what it gives outside the image (FIELD_OUTSIDE_CLAMP, or
+   * FIELD_OUTSIDE_DEFAULT with the outside value, finite and >= 0; default 1).
+   * They may be set before or after the field.
+   */
+  void SetParameterFieldMode(int parameter, int mode);
+  int GetParameterFieldMode(int parameter);
+  void SetParameterFieldOutsidePolicy(int parameter, int policy, double outsideValue);
+  int GetParameterFieldOutsidePolicy(int parameter);
+  double GetParameterFieldOutsideValue(int parameter);
+  ///@}
+
+  /// The name of a field parameter ("ViscousFriction", ...), or null.
+  static const char* GetFieldParameterName(int parameter);
+
+  /**
+   * Checks the arrays of the fields for changes (new values, a new size) and
+   * takes them again; a field whose values became invalid is removed with an
+   * error. The style calls this before every Advance. Returns true when a
+   * field changed.
+   */
+  bool UpdateFields();
+
+#ifndef __VTK_WRAP__
+  /// Whether a field parameter can take a field (C++ only, no error emitted):
+  /// "" or the reason.
+  std::string TrySetParameterField(int parameter, vtkImageData* image, const char* arrayName);
+  /// The field as the physics core samples it, or null (C++ only).
+  std::shared_ptr<const physcam::ScalarField> GetScalarField(int parameter) const;
 #endif
 
 protected:

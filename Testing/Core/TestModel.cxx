@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 using namespace physcam;
 
@@ -107,20 +109,34 @@ TEST(ModelValidation, RefusesNonFiniteInputsAndDurations)
 TEST(ModelValidation, RefusesBadFields)
 {
   Model m;
-  auto field = std::make_shared<ScalarField>();
-  EXPECT_NE(m.SetViscosityField(field).find("no points"), std::string::npos);
-  field->Dimensions[0] = field->Dimensions[1] = field->Dimensions[2] = 2;
-  field->Values.assign(8, 1.0);
-  field->Spacing = { 1.0, 0.0, 1.0 };
-  EXPECT_NE(m.SetViscosityField(field).find("spacing"), std::string::npos);
-  field->Spacing = { 1.0, 1.0, 1.0 };
-  field->Values[3] = -1.0;
-  EXPECT_NE(m.SetViscosityField(field).find("point 3"), std::string::npos);
-  field->Values[3] = NaN;
-  EXPECT_NE(m.SetViscosityField(field).find("point 3"), std::string::npos);
-  field->Values.assign(7, 1.0);
-  EXPECT_NE(m.SetViscosityField(field).find("7 values"), std::string::npos);
-  EXPECT_EQ(m.GetViscosityField(), nullptr);
+  ScalarField good;
+  good.Dimensions[0] = good.Dimensions[1] = good.Dimensions[2] = 2;
+  good.SetValues(std::vector<double>(8, 2.0));
+  ASSERT_EQ(m.SetViscosityField(&good), "");
+
+  ScalarField field;
+  EXPECT_NE(m.SetViscosityField(&field).find("no points"), std::string::npos);
+  field.Dimensions[0] = field.Dimensions[1] = field.Dimensions[2] = 2;
+  EXPECT_NE(m.SetViscosityField(&field).find("no values"), std::string::npos);
+  field.SetValues(std::vector<double>(8, 1.0));
+  field.Spacing = { 1.0, 0.0, 1.0 };
+  EXPECT_NE(m.SetViscosityField(&field).find("spacing along j"), std::string::npos);
+  field.Spacing = { 1.0, 1.0, 1.0 };
+  field.Direction.m[2][2] = 0.0;
+  EXPECT_NE(m.SetViscosityField(&field).find("singular"), std::string::npos);
+  field.Direction.m[2][2] = 1.0;
+  std::vector<double> values(8, 1.0);
+  values[3] = -1.0;
+  field.SetValues(values);
+  EXPECT_NE(m.SetViscosityField(&field).find("point (1, 1, 0)"), std::string::npos);
+  values[3] = NaN;
+  field.SetValues(values);
+  EXPECT_NE(m.SetViscosityField(&field).find("point (1, 1, 0)"), std::string::npos);
+  // The previous field is kept.
+  ASSERT_NE(m.GetParameterField(Model::FieldTarget::ViscousFriction), nullptr);
+  EXPECT_EQ(m.GetParameterField(Model::FieldTarget::ViscousFriction)->GetValue(0), 2.0);
+  ASSERT_EQ(m.SetViscosityField(nullptr), "");
+  EXPECT_EQ(m.GetParameterField(Model::FieldTarget::ViscousFriction), nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -131,15 +147,68 @@ TEST(Field, OutsidePolicies)
   f.Dimensions[0] = 2;
   f.Dimensions[1] = 1;
   f.Dimensions[2] = 1;
-  f.Values = { 2.0, 6.0 };
+  f.SetValues({ 2.0, 6.0 });
+  ASSERT_EQ(f.Validate(), "");
   EXPECT_DOUBLE_EQ(f.Sample({ 0.25, 0.0, 0.0 }), 3.0);
   EXPECT_DOUBLE_EQ(f.Sample({ -5.0, 3.0, 9.0 }), 2.0);
   EXPECT_DOUBLE_EQ(f.Sample({ 7.0, 0.0, 0.0 }), 6.0);
   f.Outside = ScalarField::OutsidePolicy::Default;
   f.OutsideValue = 1.5;
+  ASSERT_EQ(f.Validate(), "");
   EXPECT_DOUBLE_EQ(f.Sample({ 7.0, 0.0, 0.0 }), 1.5);
   EXPECT_DOUBLE_EQ(f.Sample({ 0.5, 0.0, 0.0 }), 4.0);
-  EXPECT_DOUBLE_EQ(f.Sample({ 0.5, 0.1, 0.0 }), 1.5); // off the flat y axis
+  EXPECT_DOUBLE_EQ(f.Sample({ 0.5, 0.1, 0.0 }), 1.5); // off the flat j axis
+}
+
+// Any numeric type, read in place with a stride; a rotated grid (direction matrix).
+TEST(Field, TypesStrideAndDirection)
+{
+  const std::uint16_t data[] = { 10, 99, 20, 99, 30, 99, 40, 99 }; // every other value
+  ScalarField f;
+  f.Dimensions[0] = 2;
+  f.Dimensions[1] = 2;
+  f.Dimensions[2] = 1;
+  f.Data = data;
+  f.Type = ScalarField::ValueType::UInt16;
+  f.Stride = 2;
+  f.Origin = { 1.0, 1.0, 0.0 };
+  f.Spacing = { 2.0, 4.0, 1.0 };
+  // i runs along world +y, j along world -x.
+  f.Direction = Mat3::FromColumns({ 0, 1, 0 }, { -1, 0, 0 }, { 0, 0, 1 });
+  ASSERT_EQ(f.Validate(), "");
+  EXPECT_DOUBLE_EQ(f.Sample({ 1.0, 1.0, 0.0 }), 10.0);  // point (0, 0)
+  EXPECT_DOUBLE_EQ(f.Sample({ 1.0, 3.0, 0.0 }), 20.0);  // point (1, 0): origin + 2·(+y)
+  EXPECT_DOUBLE_EQ(f.Sample({ -3.0, 1.0, 0.0 }), 30.0); // point (0, 1): origin + 4·(-x)
+  EXPECT_DOUBLE_EQ(f.Sample({ -1.0, 2.0, 0.0 }), 25.0); // the cell's centre
+}
+
+// Fields drive other parameters too: a mass field in absolute mode.
+TEST(Field, DrivesMassAndThresholds)
+{
+  ScalarField heavy;
+  heavy.Dimensions[0] = heavy.Dimensions[1] = heavy.Dimensions[2] = 2;
+  heavy.Origin = { -100.0, -100.0, -100.0 };
+  heavy.Spacing = { 200.0, 200.0, 200.0 };
+  heavy.SetValues(std::vector<double>(8, 4.0));
+  Model m;
+  ASSERT_EQ(m.SetParameterField(Model::FieldTarget::Mass, &heavy, Model::FieldMode::Absolute), "");
+  m.SetDrivingForce({ 2.0, 0.0, 0.0 });
+  m.Advance(1.0);
+  // m = 4 kg from the field: v = F·t/m.
+  EXPECT_NEAR(m.GetLinearVelocity().x, 2.0 * 1.0 / 4.0, 1e-12);
+
+  ScalarField sticky = heavy;
+  sticky.SetValues(std::vector<double>(8, 10.0));
+  Model s;
+  ModelParameters p;
+  p.ThresholdForce = { 0.1, 0.1, 0.1 };
+  p.ThresholdVelocity = { 0.1, 0.1, 0.1 };
+  ASSERT_EQ(s.SetParameters(p), "");
+  ASSERT_EQ(s.SetParameterField(Model::FieldTarget::ThresholdForce, &sticky), "");
+  s.SetDrivingForce({ 0.5, 0.0, 0.0 }); // above 0.1 but below 10·0.1
+  s.Advance(1.0);
+  EXPECT_EQ(s.GetPosition().x, 0.0);
+  EXPECT_TRUE(s.IsTranslationStatic(0));
 }
 
 //------------------------------------------------------------------------------

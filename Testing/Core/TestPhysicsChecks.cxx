@@ -523,16 +523,18 @@ TEST(PhysicsChecks, LinearFieldSampledExactly)
   field.Origin = { -1.0, 2.0, 0.5 };
   field.Spacing = { 0.5, 0.25, 2.0 };
   auto f = [](const Vec3& x) { return 7.0 + 0.5 * x.x - 1.25 * x.y + 0.75 * x.z; };
+  std::vector<double> values;
   for (int k = 0; k < 3; ++k)
   {
     for (int j = 0; j < 4; ++j)
     {
       for (int i = 0; i < 5; ++i)
       {
-        field.Values.push_back(f({ -1.0 + 0.5 * i, 2.0 + 0.25 * j, 0.5 + 2.0 * k }));
+        values.push_back(f({ -1.0 + 0.5 * i, 2.0 + 0.25 * j, 0.5 + 2.0 * k }));
       }
     }
   }
+  field.SetValues(values);
   ASSERT_EQ(field.Validate(), "");
   for (int k = 0; k < 3; ++k)
   {
@@ -561,11 +563,11 @@ TEST(PhysicsChecks, ProximityFieldStopsSooner)
 {
   for (double h : StepSizes)
   {
-    auto field = std::make_shared<ScalarField>();
-    field->Dimensions[0] = field->Dimensions[1] = field->Dimensions[2] = 2;
-    field->Origin = { -10.0, -10.0, -10.0 };
-    field->Spacing = { 20.0, 20.0, 20.0 };
-    field->Values.assign(8, 4.0); // four times the friction near the object
+    ScalarField field;
+    field.Dimensions[0] = field.Dimensions[1] = field.Dimensions[2] = 2;
+    field.Origin = { -10.0, -10.0, -10.0 };
+    field.Spacing = { 20.0, 20.0, 20.0 };
+    field.SetValues(std::vector<double>(8, 4.0)); // four times the friction near the object
     ModelParameters p = Bare(h);
     p.Mass = 2.0;
     p.ViscousFriction = { 1.0, 1.0, 1.0 };
@@ -575,7 +577,7 @@ TEST(PhysicsChecks, ProximityFieldStopsSooner)
     free.SetLinearVelocity({ 0.0, 0.0, -1.0 });
     Model slowed;
     ASSERT_EQ(slowed.SetParameters(p), "");
-    ASSERT_EQ(slowed.SetViscosityField(field), "");
+    ASSERT_EQ(slowed.SetViscosityField(&field), "");
     slowed.SetLinearVelocity({ 0.0, 0.0, -1.0 });
     Steps(free, StepsFor(60.0, h));
     Steps(slowed, StepsFor(60.0, h));

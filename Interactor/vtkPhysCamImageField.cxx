@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPhysCamImageField.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <memory>
+
+namespace physcam
+{
+
+vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName)
+{
+  if (!image || !arrayName)
+  {
+    return nullptr;
+  }
+  return vtkDataArray::SafeDownCast(image->GetPointData()->GetAbstractArray(arrayName));
+}
+
+std::string FieldFromImage(vtkImageData* image, const char* arrayName, ScalarField& field)
+{
+  if (!image)
+  {
+    return "no image";
+  }
+  const std::string name = arrayName ? arrayName : "";
+  if (name.empty())
+  {
+    return "no array name";
+  }
+  vtkAbstractArray* abstract = image->GetPointData()->GetAbstractArray(name.c_str());
+  if (!abstract)
+  {
+    return "the image has no point-data array '" + name + "'";
+  }
+  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+  if (!array)
+  {
+    return "the array '" + name + "' is not numeric";
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    return "the array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
+      " components; a field needs one";
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  int dims[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    dims[i] = extent[2 * i + 1] - extent[2 * i] + 1;
+  }
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+  {
+    return "the image's extent is empty";
+  }
+  if (image->GetDataDimension() != 3)
+  {
+    return "the image is " + std::to_string(image->GetDataDimension()) +
+      "-dimensional; a field needs a three-dimensional image (at least 2 points on each axis)";
+  }
+  const vtkIdType points = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  if (array->GetNumberOfTuples() != points)
+  {
+    return "the array '" + name + "' has " + std::to_string(array->GetNumberOfTuples()) +
+      " values for " + std::to_string(points) + " points";
+  }
+  ScalarField f;
+  f.Outside = field.Outside;
+  f.OutsideValue = field.OutsideValue;
+  switch (array->GetDataType())
+  {
+    case VTK_DOUBLE:
+      f.Type = ScalarField::ValueType::Float64;
+      break;
+    case VTK_FLOAT:
+      f.Type = ScalarField::ValueType::Float32;
+      break;
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+      f.Type = ScalarField::ValueType::Int8;
+      break;
+    case VTK_UNSIGNED_CHAR:
+      f.Type = ScalarField::ValueType::UInt8;
+      break;
+    case VTK_SHORT:
+      f.Type = ScalarField::ValueType::Int16;
+      break;
+    case VTK_UNSIGNED_SHORT:
+      f.Type = ScalarField::ValueType::UInt16;
+      break;
+    case VTK_INT:
+      f.Type = ScalarField::ValueType::Int32;
+      break;
+    case VTK_UNSIGNED_INT:
+      f.Type = ScalarField::ValueType::UInt32;
+      break;
+    case VTK_LONG:
+    case VTK_LONG_LONG:
+    case VTK_ID_TYPE:
+      f.Type = sizeof(long) == 8 || array->GetDataType() != VTK_LONG
+        ? ScalarField::ValueType::Int64
+        : ScalarField::ValueType::Int32;
+      break;
+    case VTK_UNSIGNED_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+      f.Type = sizeof(unsigned long) == 8 || array->GetDataType() != VTK_UNSIGNED_LONG
+        ? ScalarField::ValueType::UInt64
+        : ScalarField::ValueType::UInt32;
+      break;
+    default:
+      return "the array '" + name + "' has a value type (" + array->GetDataTypeAsString() +
+        ") a field cannot read";
+  }
+  double origin[3];
+  double spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  const double* direction = image->GetDirectionMatrix()->GetData();
+  for (int i = 0; i < 3; ++i)
+  {
+    f.Dimensions[i] = dims[i];
+    f.Spacing[i] = spacing[i];
+    for (int j = 0; j < 3; ++j)
+    {
+      f.Direction.m[i][j] = direction[3 * i + j];
+    }
+  }
+  // The first point of the extent, (e0, e2, e4), sits at origin + D·(spacing ⊙ e).
+  const Vec3 firstIndex{ extent[0] * spacing[0], extent[2] * spacing[1], extent[4] * spacing[2] };
+  f.Origin = Vec3{ origin[0], origin[1], origin[2] } + f.Direction * firstIndex;
+  f.Data = array->GetVoidPointer(0);
+  f.Stride = 1;
+  // Keeps the array (not the image) alive for as long as the field is used.
+  vtkSmartPointer<vtkDataArray> hold = array;
+  f.Keep = std::shared_ptr<const void>(array, [hold](const void*) mutable { hold = nullptr; });
+  std::string error = f.Validate();
+  if (!error.empty())
+  {
+    return error;
+  }
+  field = f;
+  return {};
+}
+
+} // namespace physcam

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * Private to PhysCam::Interactor: a vtkImageData point-data array seen as a
+ * physcam::ScalarField, read in place (no copy, no pipeline update).
+ */
+#ifndef vtkPhysCamImageField_h
+#define vtkPhysCamImageField_h
+
+#include "PhysCamField.h"
+
+#include <string>
+
+class vtkDataArray;
+class vtkImageData;
+
+namespace physcam
+{
+/**
+ * Fills field from the named point-data array of image: its extent, origin,
+ * spacing and direction matrix, and a pointer to its values, which the field
+ * keeps alive. Returns "" or what is wrong: no image, no such array, more than
+ * one component, not a numeric array, not three-dimensional, an empty extent,
+ * zero or negative spacing, negative or non-finite values. The outside policy
+ * of field is kept.
+ */
+std::string FieldFromImage(vtkImageData* image, const char* arrayName, ScalarField& field);
+
+/// The array the field reads, for change detection (null without one).
+vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
+}
+
+#endif
