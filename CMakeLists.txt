@@ -25,7 +25,7 @@ endif ()
 # IOXML and jsoncpp; the
 # examples and the tests render. All are asked for here, once: VTK's imported
 # targets are created by the first find_package(VTK).
-set(physcam_vtk_components CommonCore CommonDataModel CommonMath RenderingCore jsoncpp
+set(physcam_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMath RenderingCore jsoncpp
   FiltersCore FiltersGeometry FiltersSources InteractionStyle RenderingOpenGL2 RenderingFreeType
   IOImage IOGeometry IOLegacy IOPLY IOXML)
 if (BUILD_TESTING)

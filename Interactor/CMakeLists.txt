@@ -1,17 +1,19 @@
 set(classes
   vtkInteractorStylePhysicalCamera
-  vtkPhysicalCameraParameters)
+  vtkPhysicalCameraParameters
+  vtkProximityField)
 
 # The physics core: plain C++ with no VTK include, installed for C++ users
 # who want the model alone, and not wrapped.
 set(core_headers
+  PhysCamDistanceField.h
   PhysCamField.h
   PhysCamMath.h
   PhysCamModel.h)
 
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
-  SOURCES PhysCamModel.cxx PhysCamField.cxx vtkPhysCamImageField.cxx
+  SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
   PRIVATE_HEADERS vtkPhysCamImageField.h
   NOWRAP_HEADERS ${core_headers}
   HEADERS_SUBDIR "physcam")

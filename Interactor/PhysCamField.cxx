@@ -164,7 +164,9 @@ double ScalarField::Sample(const Vec3& position) const
   for (int i = 0; i < 3; ++i)
   {
     const int n = this->Dimensions[i];
-    if (!(u[i] >= 0.0 && u[i] <= n - 1) && this->Outside == OutsidePolicy::Default)
+    // Inside within 1e-9 of a cell: a point on the border, mapped to index
+    // space and back, is still on it.
+    if (!(u[i] >= -1e-9 && u[i] <= n - 1 + 1e-9) && this->Outside == OutsidePolicy::Default)
     {
       return this->OutsideValue;
     }

@@ -15,9 +15,11 @@ file(MAKE_DIRECTORY "${PHYSCAM_TEST_OUTPUT_DIR}")
 
 add_executable(PhysCamVtkTests
   Vtk/TestParameters.cxx
-  Vtk/TestStyle.cxx)
+  Vtk/TestStyle.cxx
+  Vtk/TestFields.cxx)
 target_link_libraries(PhysCamVtkTests PRIVATE
-  PhysCam::Interactor VTK::FiltersSources VTK::RenderingCore GTest::gtest_main)
+  PhysCam::Interactor VTK::FiltersSources VTK::RenderingCore VTK::CommonDataModel
+  GTest::gtest_main)
 target_compile_definitions(PhysCamVtkTests PRIVATE
   PHYSCAM_TEST_OUTPUT_DIR="${PHYSCAM_TEST_OUTPUT_DIR}")
 gtest_discover_tests(PhysCamVtkTests TEST_PREFIX "vtk." DISCOVERY_TIMEOUT 60)

@@ -8,9 +8,12 @@
 import vtkmodules.vtkCommonCore  # noqa: F401
 import vtkmodules.vtkRenderingCore  # noqa: F401
 
+import vtkmodules.vtkCommonExecutionModel  # noqa: F401
+
 from .vtkPhysCamInteractor import (  # noqa: F401
     vtkInteractorStylePhysicalCamera,
     vtkPhysicalCameraParameters,
+    vtkProximityField,
 )
 
-__all__ = ["vtkInteractorStylePhysicalCamera", "vtkPhysicalCameraParameters"]
+__all__ = ["vtkInteractorStylePhysicalCamera", "vtkPhysicalCameraParameters", "vtkProximityField"]

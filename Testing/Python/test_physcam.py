@@ -62,7 +62,11 @@ def viscous_distance(force, mass, friction, t):
 
 
 def test_package_exports_the_classes():
-    assert set(physcam.__all__) == {"vtkInteractorStylePhysicalCamera", "vtkPhysicalCameraParameters"}
+    assert set(physcam.__all__) == {
+        "vtkInteractorStylePhysicalCamera",
+        "vtkPhysicalCameraParameters",
+        "vtkProximityField",
+    }
     assert vtkInteractorStylePhysicalCamera().IsA("vtkInteractorStyle")
 
 

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkProximityField
+ * @brief   a parameter field from a scene: high near surfaces, 1 far away
+ *
+ * Samples the distance to the nearest surface of a scene on a regular grid and
+ * maps it to a parameter value, for vtkInteractorStylePhysicalCamera's
+ * SetViscosityField (or any parameter field): the camera slows near objects,
+ * as in the physical camera paper.
+ *
+ * The scene: the input (a vtkPolyData or any vtkDataSet: its surface is
+ * used), or, without an input, the visible actors of SetRenderer (with their
+ * transforms). The grid: the scene's bounds grown by Padding (a fraction of
+ * their diagonal) on every side, with SetDimensions points, or with points
+ * VoxelSize apart when that is > 0.
+ *
+ * The value: TransferFunction(distance) when a vtkPiecewiseFunction is set;
+ * otherwise the falloff 1 + (NearValue - 1)·exp(-distance / FalloffDistance)
+ * (FalloffDistance 0: 5% of the scene's diagonal), NearValue on the surfaces,
+ * falling to 1 far from them. The output has the value array (ArrayName,
+ * "Viscosity" by default, the active scalars) and the distance ("Distance").
+ *
+ * The distance is within half a grid-cell diagonal of the exact one (exact
+ * within that of the surfaces): see PhysCamDistanceField.h. It runs on all
+ * cores, reports progress and honours AbortExecute.
+ */
+#ifndef vtkProximityField_h
+#define vtkProximityField_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkPhysCamInteractorModule.h" // For export macro
+
+class vtkPiecewiseFunction;
+class vtkRenderer;
+
+class VTKPHYSCAMINTERACTOR_EXPORT vtkProximityField : public vtkImageAlgorithm
+{
+public:
+  static vtkProximityField* New();
+  vtkTypeMacro(vtkProximityField, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Without an input: the visible actors of this renderer are the scene.
+   */
+  void SetRenderer(vtkRenderer* renderer);
+  vtkRenderer* GetRenderer();
+  ///@}
+
+  ///@{
+  /**
+   * Grid points along x, y, z, each in [2, 2048]. Default 64 x 64 x 64.
+   */
+  vtkSetVector3Macro(Dimensions, int);
+  vtkGetVector3Macro(Dimensions, int);
+  ///@}
+
+  ///@{
+  /**
+   * Distance between grid points, scene units; > 0 overrides Dimensions.
+   * Default 0.
+   */
+  vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Margin around the scene's bounds, as a fraction of their diagonal, in
+   * [0, 10]. Default 0.05.
+   */
+  vtkSetClampMacro(Padding, double, 0.0, 10.0);
+  vtkGetMacro(Padding, double);
+  ///@}
+
+  ///@{
+  /**
+   * Maps the distance to the value; null (default) uses the falloff.
+   */
+  void SetTransferFunction(vtkPiecewiseFunction* function);
+  vtkPiecewiseFunction* GetTransferFunction();
+  ///@}
+
+  ///@{
+  /**
+   * The falloff: the value on the surfaces (>= 0, default 10) and the
+   * distance over which it falls by e (scene units, >= 0; 0, the default,
+   * means 5% of the scene's diagonal).
+   */
+  vtkSetClampMacro(NearValue, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NearValue, double);
+  vtkSetClampMacro(FalloffDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FalloffDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Name of the value array. Default "Viscosity".
+   */
+  vtkSetStringMacro(ArrayName);
+  vtkGetStringMacro(ArrayName);
+  ///@}
+
+  /**
+   * Number of triangles of the last scene sampled.
+   */
+  vtkGetMacro(NumberOfTriangles, vtkIdType);
+
+protected:
+  vtkProximityField();
+  ~vtkProximityField() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  vtkMTimeType GetMTime() override;
+
+private:
+  vtkProximityField(const vtkProximityField&) = delete;
+  void operator=(const vtkProximityField&) = delete;
+
+  bool ComputeGrid(vtkInformationVector** inputVector, int extent[6], double origin[3],
+    double spacing[3], double& diagonal);
+
+  int Dimensions[3] = { 64, 64, 64 };
+  double VoxelSize = 0.0;
+  double Padding = 0.05;
+  double NearValue = 10.0;
+  double FalloffDistance = 0.0;
+  char* ArrayName = nullptr;
+  vtkIdType NumberOfTriangles = 0;
+  vtkRenderer* Renderer = nullptr;
+  vtkPiecewiseFunction* TransferFunction = nullptr;
+};
+
+#endif
