@@ -61,14 +61,18 @@ set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
 # Benchmarks (Google Benchmark); run by hand or by the benchmark command.
 if (PHYSCAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(PhysCamBenchmarks Benchmarks/BenchPhysCam.cxx)
-  target_include_directories(PhysCamBenchmarks PRIVATE "${PROJECT_SOURCE_DIR}/Examples/Common")
+  add_executable(PhysCamBenchmarks Benchmarks/BenchPhysCam.cxx Benchmarks/BenchFields.cxx)
+  # The fields benchmark samples through the module's private image adapter.
+  target_include_directories(PhysCamBenchmarks PRIVATE
+    "${PROJECT_SOURCE_DIR}/Examples/Common" "${PROJECT_SOURCE_DIR}/Interactor")
   target_link_libraries(PhysCamBenchmarks PRIVATE
     PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle
-    VTK::RenderingCore benchmark::benchmark)
-  # A smoke run, so that the suite notices a broken benchmark; no timing is judged.
+    VTK::RenderingCore VTK::CommonDataModel benchmark::benchmark)
+  # A smoke run of the quick ones, so that the suite notices a broken
+  # benchmark; no timing is judged.
   add_test(NAME bench.smoke
-    COMMAND PhysCamBenchmarks --benchmark_min_time=0.001)
+    COMMAND PhysCamBenchmarks --benchmark_min_time=0.001
+      "--benchmark_filter=ModelStep|StyleTick|/128$|ProximityField128/10000|ImplicitDistance16Scaled/10000")
 endif ()
 
 # The examples run headless and produce their images.

@@ -13,10 +13,21 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkImageData.h"
+#include "vtkImageProperty.h"
+#include "vtkImageSlice.h"
+#include "vtkImageSliceMapper.h"
+#include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkProximityField.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -25,6 +36,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -199,6 +211,102 @@ TEST(StyleImages, PushBelowThresholdSpringsBack)
   EXPECT_NEAR(x[0], start[0], 1e-9 * L);
   EXPECT_TRUE(view.Style->IsAtRest());
   EXPECT_TRUE(MatchesBaseline(view.Window, "spring-released"));
+}
+
+// The viscosity field of the corridor, seen from above at eye height, with the
+// path of a walk through it. Walk preset (k_vd = 6 N·s/m, m = 1 kg) with the
+// proximity field as a multiplier (10 on the surfaces, falling to 1 over 5% of
+// the scene's diagonal): near the walls and pillars the friction grows, so the
+// same 8 s push covers less ground than the closed form without the field,
+// (F/k)(t - τ(1 - e^{-t/τ})), gives.
+TEST(StyleImages, ViscosityFieldAndPath)
+{
+  CorridorView view;
+  vtkPhysicalCameraParameters* p = view.Style->GetParameters();
+  ASSERT_TRUE(p->ApplyPreset("walk"));
+  vtkNew<vtkProximityField> field;
+  field->SetRenderer(view.Renderer);
+  field->SetVoxelSize(0.2);
+  field->SetPadding(0.02);
+  field->Update();
+  vtkImageData* image = field->GetOutput();
+  ASSERT_GT(image->GetNumberOfPoints(), 1000);
+  ASSERT_TRUE(view.Style->SetViscosityField(image, "Viscosity"));
+  ASSERT_TRUE(view.Style->Advance(0.0));
+  const double force = p->GetMaximumForce();
+  // Walk down the corridor, a little left of its middle.
+  view.Camera()->SetPosition(-0.3, 1.7, -0.5);
+  view.Camera()->SetFocalPoint(-0.3, 1.7, -5.5);
+  view.Style->SetDrivingForce(0.0, 0.0, -force);
+  vtkNew<vtkPoints> path;
+  double lowest = 1e300;
+  double highest = 0.0;
+  for (int n = 0; n < 80; ++n)
+  {
+    ASSERT_TRUE(view.Style->Advance(0.1));
+    path->InsertNextPoint(view.Camera()->GetPosition());
+    lowest = std::min(lowest, view.Style->GetViscosityFieldValue());
+    highest = std::max(highest, view.Style->GetViscosityFieldValue());
+  }
+  double x[3];
+  view.Camera()->GetPosition(x);
+  const double free = ViscousDistance(force, 1.0, 6.0, 8.0);
+  EXPECT_LT(-0.5 - x[2], 0.8 * free);
+  EXPECT_GT(-0.5 - x[2], 0.05 * free);
+  EXPECT_GE(lowest, 1.0);
+  EXPECT_GT(highest, 2.0);
+  EXPECT_LE(highest, 10.0);
+
+  // The picture: the field's slice at eye height, the path over it, from above.
+  vtkNew<vtkRenderer> top;
+  top->SetBackground(0.1, 0.1, 0.15);
+  int extent[6];
+  image->GetExtent(extent);
+  const int slice =
+    static_cast<int>(std::lround((1.7 - image->GetOrigin()[1]) / image->GetSpacing()[1]));
+  vtkNew<vtkImageSliceMapper> sliceMapper;
+  sliceMapper->SetInputData(image);
+  sliceMapper->SetOrientationToY();
+  sliceMapper->SetSliceNumber(slice);
+  vtkNew<vtkLookupTable> colors;
+  colors->SetRange(1.0, 10.0);
+  colors->SetHueRange(0.66, 0.0);
+  colors->Build();
+  vtkNew<vtkImageSlice> sliceActor;
+  sliceActor->SetMapper(sliceMapper);
+  sliceActor->GetProperty()->SetLookupTable(colors);
+  sliceActor->GetProperty()->UseLookupTableScalarRangeOn();
+  sliceActor->GetProperty()->SetInterpolationTypeToNearest();
+  top->AddViewProp(sliceActor);
+  vtkNew<vtkCellArray> line;
+  line->InsertNextCell(path->GetNumberOfPoints());
+  for (vtkIdType n = 0; n < path->GetNumberOfPoints(); ++n)
+  {
+    line->InsertCellPoint(n);
+  }
+  vtkNew<vtkPolyData> pathData;
+  pathData->SetPoints(path);
+  pathData->SetLines(line);
+  vtkNew<vtkPolyDataMapper> pathMapper;
+  pathMapper->SetInputData(pathData);
+  vtkNew<vtkActor> pathActor;
+  pathActor->SetMapper(pathMapper);
+  pathActor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  pathActor->GetProperty()->SetLineWidth(3.0);
+  pathActor->SetPosition(0.0, 0.5, 0.0); // above the slice
+  top->AddActor(pathActor);
+  vtkCamera* camera = top->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  // The corridor's first 12 m, entrance on the left, seen from above.
+  camera->SetPosition(0.0, 50.0, -6.0);
+  camera->SetFocalPoint(0.0, 0.0, -6.0);
+  camera->SetViewUp(-1.0, 0.0, 0.0);
+  camera->SetParallelScale(2.4);
+  top->ResetCameraClippingRange();
+  view.Window->RemoveRenderer(view.Renderer);
+  view.Window->AddRenderer(top);
+  view.Window->SetSize(600, 240);
+  EXPECT_TRUE(MatchesBaseline(view.Window, "viscosity-field-path"));
 }
 
 // The real-time path: a push starts the timer and the interactive frame rate;
