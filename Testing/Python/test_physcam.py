@@ -199,3 +199,71 @@ def test_parameter_file_round_trip_and_bad_files():
         assert not r.Load(path)
         assert "camera.json" in errors.last and "'mass'" in errors.last
         assert r.GetMass() == 5.0
+
+
+def make_field(value, name="Viscosity"):
+    from vtkmodules.vtkCommonCore import vtkFloatArray
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    image = vtkImageData()
+    image.SetOrigin(-50.0, -50.0, -50.0)
+    image.SetSpacing(50.0, 50.0, 50.0)
+    image.SetDimensions(3, 3, 3)
+    values = vtkFloatArray()
+    values.SetName(name)
+    values.SetNumberOfValues(27)
+    values.Fill(value)
+    image.GetPointData().AddArray(values)
+    return image
+
+
+def test_viscosity_field_slows_the_coast():
+    """A push F for T from rest travels F T / c in all; the field multiplies c."""
+
+    def coast(field):
+        renderer, style = make_scene()
+        p = style.GetParameters()
+        p.SetMass(2.0)
+        p.SetViscousFriction(0.5, 0.5, 0.5)
+        if field is not None:
+            assert style.SetViscosityField(field, "Viscosity")
+        style.SetDrivingForce(0.0, 0.0, -3.0)
+        style.Advance(1.0)
+        style.SetDrivingForce(0.0, 0.0, 0.0)
+        style.Advance(200.0)
+        return 20.0 - renderer.GetActiveCamera().GetPosition()[2]
+
+    assert coast(None) == pytest.approx(3.0 / 0.5, abs=1e-9)
+    assert coast(make_field(4.0)) == pytest.approx(3.0 / (4.0 * 0.5), abs=1e-9)
+
+
+def test_refused_fields_keep_the_previous_one():
+    renderer, style = make_scene()
+    errors = Errors(style)
+    good = make_field(2.0)
+    assert style.SetViscosityField(good, "Viscosity")
+    assert not style.SetViscosityField(good, "Missing")
+    assert "no point-data array 'Missing'" in errors.last
+    assert not style.SetViscosityField(make_field(-1.0), "Viscosity")
+    assert "finite and >= 0" in errors.last
+    assert style.GetViscosityField() is good
+    style.SetViscosityFieldMode(vtkPhysicalCameraParameters.FIELD_ABSOLUTE)
+    assert style.GetViscosityFieldMode() == vtkPhysicalCameraParameters.FIELD_ABSOLUTE
+    assert style.SetViscosityField(None, None)
+    assert style.GetViscosityField() is None
+
+
+def test_proximity_field_from_a_renderer():
+    renderer, style = make_scene()
+    field = physcam.vtkProximityField()
+    field.SetRenderer(renderer)
+    field.SetDimensions(24, 12, 12)
+    field.Update()
+    image = field.GetOutput()
+    assert image.GetNumberOfPoints() == 24 * 12 * 12
+    low, high = image.GetPointData().GetArray("Viscosity").GetRange()
+    assert low >= 1.0 and high > 5.0
+    assert style.SetViscosityField(image, "Viscosity")
+    style.SetDrivingForce(0.0, 0.0, -1.0)
+    assert style.Advance(0.5)
+    assert style.GetViscosityFieldValue() >= 1.0
