@@ -100,6 +100,9 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam/PhysCamConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam")
 
+# The device protocols: plain C++, the base of PhysCam::Devices.
+add_subdirectory(Devices/Protocols)
+
 add_subdirectory(Examples)
 if (BUILD_TESTING)
   add_subdirectory(Testing)

@@ -9,6 +9,11 @@ target_link_libraries(PhysCamCoreTests PRIVATE PhysCam::Interactor GTest::gtest_
 target_compile_options(PhysCamCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 gtest_discover_tests(PhysCamCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
+# The device protocols and the input pipeline: plain C++, no device needed.
+add_executable(PhysCamDeviceProtocolTests Devices/TestProtocols.cxx)
+target_link_libraries(PhysCamDeviceProtocolTests PRIVATE PhysCamDeviceProtocols GTest::gtest_main)
+gtest_discover_tests(PhysCamDeviceProtocolTests TEST_PREFIX "devices." DISCOVERY_TIMEOUT 60)
+
 # The VTK adapters, without a window.
 set(PHYSCAM_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${PHYSCAM_TEST_OUTPUT_DIR}")

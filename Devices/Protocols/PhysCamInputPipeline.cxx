@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhysCamInputPipeline.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace physcam
+{
+namespace devices
+{
+
+namespace
+{
+double Clamp1(double v)
+{
+  return std::max(-1.0, std::min(1.0, v));
+}
+} // namespace
+
+Axes Normalize(const RawAxes& raw, double translationFullScale, double rotationFullScale)
+{
+  Axes a{};
+  for (int i = 0; i < 6; ++i)
+  {
+    a[i] = Clamp1(raw[i] / (i < 3 ? translationFullScale : rotationFullScale));
+  }
+  return a;
+}
+
+double DeadZone(double v, double zone)
+{
+  const double m = std::fabs(v);
+  if (!(m > zone))
+  {
+    return 0.0;
+  }
+  return std::copysign(std::min(1.0, (m - zone) / (1.0 - zone)), v);
+}
+
+Axes DeadZone(const Axes& a, const Axes& zones)
+{
+  Axes r{};
+  for (int i = 0; i < 6; ++i)
+  {
+    r[i] = DeadZone(a[i], zones[i]);
+  }
+  return r;
+}
+
+Axes ToCameraFrame(const Axes& a, DeviceFrame frame)
+{
+  switch (frame)
+  {
+    case DeviceFrame::Hid:
+      // +y toward the user is camera +z; +z pressed down is camera -y.
+      return { a[0], -a[2], a[1], a[3], -a[5], a[4] };
+    case DeviceFrame::Spaceball:
+      // z away from the user: camera -z.
+      return { a[0], a[1], -a[2], a[3], a[4], -a[5] };
+    case DeviceFrame::Magellan:
+      break;
+  }
+  return a;
+}
+
+Axes Invert(const Axes& a, const std::array<bool, 6>& inverted)
+{
+  Axes r = a;
+  for (int i = 0; i < 6; ++i)
+  {
+    if (inverted[i])
+    {
+      r[i] = -r[i];
+    }
+  }
+  return r;
+}
+
+double Response(double v, double sensitivity, double exponent)
+{
+  return Clamp1(sensitivity * std::copysign(std::pow(std::fabs(v), exponent), v));
+}
+
+Axes Response(const Axes& a, const Axes& sensitivity, const Axes& exponent)
+{
+  Axes r{};
+  for (int i = 0; i < 6; ++i)
+  {
+    r[i] = Response(a[i], sensitivity[i], exponent[i]);
+  }
+  return r;
+}
+
+Axes DominantAxis(const Axes& a)
+{
+  int best = 0;
+  for (int i = 1; i < 6; ++i)
+  {
+    if (std::fabs(a[i]) > std::fabs(a[best]))
+    {
+      best = i;
+    }
+  }
+  Axes r{};
+  r[best] = a[best];
+  return r;
+}
+
+std::string PipelineSettings::Validate() const
+{
+  auto bad = [](const char* name, int axis, double v)
+  {
+    std::ostringstream s;
+    s << name;
+    if (axis >= 0)
+    {
+      s << "[" << axis << "]";
+    }
+    s << " = " << v << " is out of range";
+    return s.str();
+  };
+  if (!std::isfinite(this->TranslationFullScale) || !(this->TranslationFullScale > 0.0))
+  {
+    return bad("TranslationFullScale", -1, this->TranslationFullScale);
+  }
+  if (!std::isfinite(this->RotationFullScale) || !(this->RotationFullScale > 0.0))
+  {
+    return bad("RotationFullScale", -1, this->RotationFullScale);
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    if (!(this->DeadZones[i] >= 0.0 && this->DeadZones[i] < 1.0))
+    {
+      return bad("DeadZone", i, this->DeadZones[i]);
+    }
+    if (!(this->Sensitivity[i] >= 0.0 && this->Sensitivity[i] <= 100.0))
+    {
+      return bad("Sensitivity", i, this->Sensitivity[i]);
+    }
+    if (!(this->Exponent[i] >= 0.1 && this->Exponent[i] <= 10.0))
+    {
+      return bad("Exponent", i, this->Exponent[i]);
+    }
+  }
+  return {};
+}
+
+Axes Process(const RawAxes& raw, const PipelineSettings& s)
+{
+  Axes a = Normalize(raw, s.TranslationFullScale, s.RotationFullScale);
+  a = DeadZone(a, s.DeadZones);
+  a = Invert(ToCameraFrame(a, s.Frame), s.Inverted);
+  a = Response(a, s.Sensitivity, s.Exponent);
+  return s.Dominant ? DominantAxis(a) : a;
+}
+
+//------------------------------------------------------------------------------
+std::string FormatSessionHeader(const std::string& comment)
+{
+  std::string header = "physcam-session 1\n";
+  header += "# time tx ty tz rx ry rz buttons (axes after the pipeline, camera frame)\n";
+  if (!comment.empty())
+  {
+    header += "# " + comment + "\n";
+  }
+  return header;
+}
+
+std::string FormatSessionSample(const SessionSample& s)
+{
+  char line[512];
+  std::snprintf(line, sizeof(line), "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %x\n", s.Time,
+    s.Values[0], s.Values[1], s.Values[2], s.Values[3], s.Values[4], s.Values[5], s.Buttons);
+  return line;
+}
+
+std::string ParseSession(const std::string& text, std::vector<SessionSample>& samples)
+{
+  samples.clear();
+  std::vector<SessionSample> read;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  bool header = false;
+  double last = 0.0;
+  auto fail = [&](const std::string& what)
+  { return "line " + std::to_string(number) + ": " + what; };
+  while (std::getline(in, line))
+  {
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    if (!header)
+    {
+      if (line != "physcam-session 1")
+      {
+        return fail("the file does not start with 'physcam-session 1'");
+      }
+      header = true;
+      continue;
+    }
+    if (line.empty() || line[0] == '#')
+    {
+      continue;
+    }
+    if (line.size() > 400)
+    {
+      return fail("the line is too long for a sample");
+    }
+    SessionSample s;
+    const char* p = line.c_str();
+    char* end = nullptr;
+    double fields[7];
+    for (int i = 0; i < 7; ++i)
+    {
+      errno = 0;
+      fields[i] = std::strtod(p, &end);
+      if (end == p || errno == ERANGE || !std::isfinite(fields[i]))
+      {
+        return fail(i == 0 ? "the time is not a finite number"
+                           : "axis " + std::to_string(i - 1) + " is not a finite number");
+      }
+      p = end;
+    }
+    s.Time = fields[0];
+    if (s.Time < 0.0 || s.Time < last)
+    {
+      return fail("the time " + std::to_string(s.Time) + " goes backwards or is negative");
+    }
+    last = s.Time;
+    for (int i = 0; i < 6; ++i)
+    {
+      if (fields[i + 1] < -1.0 || fields[i + 1] > 1.0)
+      {
+        return fail("axis " + std::to_string(i) + " = " + std::to_string(fields[i + 1]) +
+          " is outside [-1, 1]");
+      }
+      s.Values[i] = fields[i + 1];
+    }
+    while (*p == ' ' || *p == '\t')
+    {
+      ++p;
+    }
+    errno = 0;
+    const unsigned long buttons = std::strtoul(p, &end, 16);
+    if (end == p || errno == ERANGE || buttons > 0xFFFFFFFFul || *p == '-')
+    {
+      return fail("the buttons are not a hexadecimal mask of 32 bits");
+    }
+    p = end;
+    while (*p == ' ' || *p == '\t')
+    {
+      ++p;
+    }
+    if (*p != '\0')
+    {
+      return fail("unexpected text after the buttons");
+    }
+    s.Buttons = static_cast<std::uint32_t>(buttons);
+    read.push_back(s);
+  }
+  if (!header)
+  {
+    return "line 1: the file is empty (no 'physcam-session 1')";
+  }
+  samples.swap(read);
+  return {};
+}
+
+} // namespace devices
+} // namespace physcam

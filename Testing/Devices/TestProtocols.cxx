@@ -1,0 +1,445 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The decoders against every test vector of DEVICES.md, round trips through
+// the encoders, refused input, the device table, the pipeline stages and the
+// session file.
+#include "PhysCamDeviceProtocols.h"
+#include "PhysCamInputPipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace physcam::devices;
+
+namespace
+{
+std::vector<std::uint8_t> Bytes(std::initializer_list<int> values)
+{
+  std::vector<std::uint8_t> b;
+  for (int v : values)
+  {
+    b.push_back(static_cast<std::uint8_t>(v));
+  }
+  return b;
+}
+
+std::vector<SerialEvent> FeedAll(SpaceballDecoder& d, const std::vector<std::uint8_t>& bytes)
+{
+  std::vector<SerialEvent> events;
+  for (std::uint8_t b : bytes)
+  {
+    SerialEvent e = d.Feed(b);
+    if (e.Type != SerialEvent::Kind::None)
+    {
+      events.push_back(e);
+    }
+  }
+  return events;
+}
+
+std::vector<SerialEvent> FeedAll(MagellanDecoder& d, const std::string& text)
+{
+  std::vector<SerialEvent> events;
+  for (char c : text)
+  {
+    SerialEvent e = d.Feed(static_cast<std::uint8_t>(c));
+    if (e.Type != SerialEvent::Kind::None)
+    {
+      events.push_back(e);
+    }
+  }
+  return events;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+// Vectors 1-3: SpaceNavigator captures (split reports, buttons).
+TEST(HidDecoder, Vector1To3SplitReportsAndButtons)
+{
+  HidDecoder d;
+  const auto t = Bytes({ 0x01, 0x76, 0x00, 0x00, 0x00, 0xFA, 0xFF });
+  ASSERT_EQ(d.Decode(t.data(), t.size()), HidReport::Translation);
+  EXPECT_EQ(d.GetAxes()[0], 118);
+  EXPECT_EQ(d.GetAxes()[1], 0);
+  EXPECT_EQ(d.GetAxes()[2], -6);
+  const auto r = Bytes({ 0x02, 0x00, 0x00, 0xE2, 0xFF, 0x00, 0x00 });
+  ASSERT_EQ(d.Decode(r.data(), r.size()), HidReport::Rotation);
+  EXPECT_EQ(d.GetAxes()[3], 0);
+  EXPECT_EQ(d.GetAxes()[4], -30);
+  EXPECT_EQ(d.GetAxes()[5], 0);
+  EXPECT_EQ(d.GetAxes()[0], 118) << "a rotation report keeps the translation";
+  const auto b1 = Bytes({ 0x03, 0x01, 0x00 });
+  ASSERT_EQ(d.Decode(b1.data(), b1.size()), HidReport::Buttons);
+  EXPECT_EQ(d.GetButtons(), 1u);
+  const auto b2 = Bytes({ 0x03, 0x03, 0x00 });
+  d.Decode(b2.data(), b2.size());
+  EXPECT_EQ(d.GetButtons(), 3u);
+  const auto b0 = Bytes({ 0x03, 0x00, 0x00 });
+  d.Decode(b0.data(), b0.size());
+  EXPECT_EQ(d.GetButtons(), 0u);
+}
+
+// Vector 4: a 13-byte combined report, and its camera frame T = (350, 0, -350),
+// R = (10, -100, -10). Vector 5: at rest. Vector 6: clamping to ±512 (500 stays).
+TEST(HidDecoder, Vector4To6Combined)
+{
+  HidDecoder d;
+  const auto m =
+    Bytes({ 0x01, 0x5E, 0x01, 0xA2, 0xFE, 0x00, 0x00, 0x0A, 0x00, 0xF6, 0xFF, 0x64, 0x00 });
+  ASSERT_EQ(d.Decode(m.data(), m.size()), HidReport::Motion);
+  const RawAxes expected = { 350, -350, 0, 10, -10, 100 };
+  EXPECT_EQ(d.GetAxes(), expected);
+  const Axes camera = ToCameraFrame(Normalize(d.GetAxes(), 350, 350), DeviceFrame::Hid);
+  const Axes cameraExpected = { 1.0, 0.0, -1.0, 10.0 / 350, -100.0 / 350, -10.0 / 350 };
+  for (int i = 0; i < 6; ++i)
+  {
+    EXPECT_DOUBLE_EQ(camera[i], cameraExpected[i]) << i;
+  }
+  std::vector<std::uint8_t> rest(13, 0);
+  rest[0] = 0x01;
+  d.Decode(rest.data(), rest.size());
+  EXPECT_EQ(d.GetAxes(), RawAxes{});
+  const auto big = Bytes({ 0x01, 0xF4, 0x01, 0x00, 0x00, 0x00, 0x00 });
+  d.Decode(big.data(), big.size());
+  EXPECT_EQ(d.GetAxes()[0], 500);
+  const auto huge = Bytes({ 0x01, 0xFF, 0x7F, 0x00, 0x80, 0x00, 0x00 });
+  d.Decode(huge.data(), huge.size());
+  EXPECT_EQ(d.GetAxes()[0], 512);
+  EXPECT_EQ(d.GetAxes()[1], -512);
+}
+
+TEST(HidDecoder, RefusesBadReportsAndKeepsState)
+{
+  HidDecoder d;
+  const auto good = EncodeHidCombined({ 1, 2, 3, 4, 5, 6 });
+  d.Decode(good.data(), good.size());
+  struct Case
+  {
+    std::vector<std::uint8_t> Bytes;
+    const char* Words;
+  };
+  const Case cases[] = {
+    { {}, "empty" },
+    { Bytes({ 0x01, 0x10, 0x00 }), "truncated motion" },
+    { Bytes({ 0x02, 0x10 }), "truncated rotation" },
+    { Bytes({ 0x03 }), "without buttons" },
+    { Bytes({ 0x17 }), "truncated battery" },
+    { Bytes({ 0x42, 1, 2, 3, 4, 5, 6 }), "unknown report id 66" },
+  };
+  for (const Case& c : cases)
+  {
+    EXPECT_EQ(d.Decode(c.Bytes.data(), c.Bytes.size()), HidReport::Refused) << c.Words;
+    EXPECT_NE(d.GetError().find(c.Words), std::string::npos) << d.GetError();
+    EXPECT_EQ(d.GetAxes(), (RawAxes{ 1, 2, 3, 4, 5, 6 }));
+  }
+  // Windows pads to the longest report: the trailing bytes are ignored.
+  auto padded = EncodeHidTranslation({ 7, 8, 9, 0, 0, 0 });
+  padded.resize(13 - 1, 0xEE);
+  EXPECT_EQ(d.Decode(padded.data(), padded.size()), HidReport::Translation);
+  EXPECT_EQ(d.GetAxes()[2], 9);
+  const auto battery = Bytes({ 0x17, 87, 0 });
+  EXPECT_EQ(d.Decode(battery.data(), battery.size()), HidReport::Battery);
+  EXPECT_EQ(d.GetBatteryPercent(), 87);
+}
+
+TEST(HidDecoder, RoundTrips)
+{
+  std::mt19937 random(1);
+  std::uniform_int_distribution<int> value(-512, 512);
+  for (int n = 0; n < 500; ++n)
+  {
+    RawAxes a;
+    for (int& v : a)
+    {
+      v = value(random);
+    }
+    HidDecoder combined;
+    const auto c = EncodeHidCombined(a);
+    combined.Decode(c.data(), c.size());
+    EXPECT_EQ(combined.GetAxes(), a);
+    HidDecoder split;
+    const auto t = EncodeHidTranslation(a);
+    const auto r = EncodeHidRotation(a);
+    split.Decode(t.data(), t.size());
+    split.Decode(r.data(), r.size());
+    EXPECT_EQ(split.GetAxes(), a);
+    const std::uint32_t buttons = static_cast<std::uint32_t>(random());
+    const auto b = EncodeHidButtons(buttons, 4);
+    split.Decode(b.data(), b.size());
+    EXPECT_EQ(split.GetButtons(), buttons);
+  }
+}
+
+TEST(DeviceTable, KnownModelsAndBlacklist)
+{
+  const UsbDevice* navigator = FindUsbDevice(0x046d, 0xc626);
+  ASSERT_NE(navigator, nullptr);
+  EXPECT_STREQ(navigator->Model, "SpaceNavigator");
+  EXPECT_EQ(navigator->Layout, ReportLayout::Split);
+  ASSERT_GE(navigator->Buttons.size(), 2u);
+  EXPECT_STREQ(navigator->Buttons[1], "Right");
+  const UsbDevice* pro = FindUsbDevice(0x256f, 0xc632);
+  ASSERT_NE(pro, nullptr);
+  EXPECT_EQ(pro->Layout, ReportLayout::Combined);
+  EXPECT_STREQ(pro->Buttons[26], "Lock");
+  EXPECT_STREQ(pro->Buttons[12], "1");
+  EXPECT_EQ(FindUsbDevice(0x256f, 0xc635)->Layout, ReportLayout::Either);
+  EXPECT_EQ(FindUsbDevice(0x256f, 0xc650), nullptr);
+  EXPECT_TRUE(IsBlacklisted(0x256f, 0xc650));
+  EXPECT_TRUE(IsBlacklisted(0x256f, 0xc668));
+  EXPECT_FALSE(IsBlacklisted(0x256f, 0xc62e));
+  EXPECT_FALSE(IsBlacklisted(0x046d, 0xc650));
+  EXPECT_EQ(UsbDevices().size(), 20u);
+}
+
+//------------------------------------------------------------------------------
+// Vector 7: a D packet exercising all three escapes.
+TEST(SpaceballDecoder, Vector7Escapes)
+{
+  SpaceballDecoder d;
+  const auto bytes = Bytes({ 0x44, 0x00, 0x10, 0x00, 0x64, 0xFF, 0x9C, 0x00, 0x00, 0x00, 0x5E, 0x4D,
+    0x00, 0x5E, 0x51, 0x00, 0x5E, 0x53, 0x0D });
+  const auto events = FeedAll(d, bytes);
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_EQ(events[0].Type, SerialEvent::Kind::Motion);
+  EXPECT_DOUBLE_EQ(events[0].PeriodMs, 1.0);
+  EXPECT_EQ(events[0].Axes, (RawAxes{ 100, -100, 0, 13, 17, 19 }));
+}
+
+TEST(SpaceballDecoder, ButtonsBannersAndModels)
+{
+  SpaceballDecoder d;
+  // K packet: b1 bits 0-3 are buttons 0-3, b0 bits 0-2 buttons 4-6, b0 bit 4 button 7.
+  auto events = FeedAll(d, Bytes({ 'K', 0x15, 0x05, '\r' }));
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].Type, SerialEvent::Kind::Buttons);
+  EXPECT_EQ(events[0].Buttons, 0x05u | (0x05u << 4) | (1u << 7));
+  // A '.' packet (4000FLX) for buttons 0-11; after it, K packets are ignored.
+  const auto dot = EncodeSpaceballButtons4000(0xABFu);
+  events = FeedAll(d, dot);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].Buttons, 0xABFu);
+  EXPECT_TRUE(FeedAll(d, Bytes({ 'K', 0x01, 0x01, '\r' })).empty());
+
+  const std::string banner = "@1 Spaceball alive and well after a reset.\r"
+                             "@2 Firmware version 2.43 created on 25-Feb-1999.\r";
+  events = FeedAll(d, std::vector<std::uint8_t>(banner.begin(), banner.end()));
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].Type, SerialEvent::Kind::Banner);
+  EXPECT_EQ(SpaceballModelFromBanner(events[1].Text), SpaceballModel::Spaceball4000FLX);
+  EXPECT_EQ(SpaceballModelFromBanner("@2 Firmware version 2.62"), SpaceballModel::Spaceball3003);
+  EXPECT_EQ(SpaceballModelFromBanner("@2 Firmware version 2.10"), SpaceballModel::Spaceball2003);
+  EXPECT_EQ(SpaceballModelFromBanner("@1 Spaceball alive"), SpaceballModel::Unknown);
+  EXPECT_STREQ(SpaceballModelName(SpaceballModel::Spaceball4000FLX), "Spaceball 4000FLX");
+}
+
+TEST(SpaceballDecoder, RoundTripsAndRefusals)
+{
+  SpaceballDecoder d;
+  std::mt19937 random(2);
+  std::uniform_int_distribution<int> value(-32768, 32767);
+  for (int n = 0; n < 500; ++n)
+  {
+    RawAxes a;
+    for (int& v : a)
+    {
+      v = value(random);
+    }
+    const auto events = FeedAll(d, EncodeSpaceballMotion(a, n * 7));
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].Axes, a);
+    EXPECT_DOUBLE_EQ(events[0].PeriodMs, n * 7 / 16.0);
+  }
+  auto events = FeedAll(d, Bytes({ 'D', 1, 2, 3, '\r' }));
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].Type, SerialEvent::Kind::Error);
+  EXPECT_NE(events[0].Text.find("truncated"), std::string::npos);
+  std::vector<std::uint8_t> flood(500, 'x');
+  flood.push_back('\r');
+  events = FeedAll(d, flood);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NE(events[0].Text.find("longer than"), std::string::npos);
+  events = FeedAll(d, Bytes({ 'Z', 'q', '\r', 'E', '\r', '?', '\r' }));
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_NE(events[0].Text.find("malformed"), std::string::npos);
+  EXPECT_NE(events[1].Text.find("error"), std::string::npos);
+  EXPECT_NE(events[2].Text.find("command"), std::string::npos);
+  // After garbage the stream resynchronizes at the next CR.
+  events = FeedAll(d, EncodeSpaceballMotion({ 1, 2, 3, 4, 5, 6 }, 16));
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].Axes, (RawAxes{ 1, 2, 3, 4, 5, 6 }));
+}
+
+//------------------------------------------------------------------------------
+// Vector 8: a Magellan motion packet.
+TEST(MagellanDecoder, Vector8)
+{
+  MagellanDecoder d;
+  const auto events = FeedAll(d, "dH06DG?9<H000H000H000H000\r");
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_EQ(events[0].Type, SerialEvent::Kind::Motion);
+  EXPECT_EQ(events[0].Axes, (RawAxes{ 100, -100, 0, 0, 0, 0 }));
+}
+
+TEST(MagellanDecoder, RoundTripsButtonsAndRefusals)
+{
+  MagellanDecoder d;
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> value(-32768, 32767);
+  for (int n = 0; n < 500; ++n)
+  {
+    RawAxes a;
+    for (int& v : a)
+    {
+      v = value(random);
+    }
+    const auto bytes = EncodeMagellanMotion(a);
+    const auto events = FeedAll(d, std::string(bytes.begin(), bytes.end()));
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].Axes, a);
+    const std::uint32_t buttons = static_cast<std::uint32_t>(random()) & 0xFFF;
+    const auto b = EncodeMagellanButtons(buttons);
+    const auto be = FeedAll(d, std::string(b.begin(), b.end()));
+    ASSERT_EQ(be.size(), 1u);
+    EXPECT_EQ(be[0].Buttons, buttons);
+  }
+  auto events = FeedAll(d, "vMagellan Version 6.70 3Dconnexion GmbH 05/11/00\r");
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].Type, SerialEvent::Kind::Banner);
+  events = FeedAll(d, "dH06D\rdH06DG?9<H000H000H000H00x\rkAAAA\re\rm3\r");
+  ASSERT_EQ(events.size(), 4u);
+  EXPECT_NE(events[0].Text.find("characters (25 expected)"), std::string::npos);
+  EXPECT_NE(events[1].Text.find("not a nibble"), std::string::npos);
+  EXPECT_NE(events[2].Text.find("button packet"), std::string::npos);
+  EXPECT_NE(events[3].Text.find("error"), std::string::npos);
+  events = FeedAll(d, std::string(300, 'd') + "\r");
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NE(events[0].Text.find("longer than"), std::string::npos);
+}
+
+//------------------------------------------------------------------------------
+TEST(Pipeline, Stages)
+{
+  EXPECT_EQ(DeadZone(0.02, 0.05), 0.0);
+  EXPECT_EQ(DeadZone(-0.05, 0.05), 0.0);
+  EXPECT_DOUBLE_EQ(DeadZone(0.525, 0.05), 0.5);
+  EXPECT_DOUBLE_EQ(DeadZone(-1.0, 0.05), -1.0);
+  EXPECT_DOUBLE_EQ(Response(0.5, 1.0, 2.0), 0.25);
+  EXPECT_DOUBLE_EQ(Response(-0.5, 2.0, 1.0), -1.0);
+  EXPECT_DOUBLE_EQ(Response(-0.9, 3.0, 1.0), -1.0); // clamped
+  const Axes a = { 0.1, -0.7, 0.3, 0.2, 0.0, -0.1 };
+  const Axes dominant = DominantAxis(a);
+  EXPECT_EQ(dominant, (Axes{ 0.0, -0.7, 0.0, 0.0, 0.0, 0.0 }));
+  EXPECT_EQ(Invert(a, { true, false, false, false, false, true })[5], 0.1);
+  const Axes sb = ToCameraFrame({ 1, 2, 3, 4, 5, 6 }, DeviceFrame::Spaceball);
+  EXPECT_EQ(sb, (Axes{ 1, 2, -3, 4, 5, -6 }));
+  EXPECT_EQ(ToCameraFrame({ 1, 2, 3, 4, 5, 6 }, DeviceFrame::Magellan), (Axes{ 1, 2, 3, 4, 5, 6 }));
+  EXPECT_EQ(ToCameraFrame({ 1, 2, 3, 4, 5, 6 }, DeviceFrame::Hid), (Axes{ 1, -3, 2, 4, -6, 5 }));
+  const Axes n = Normalize({ 700, -175, 0, 350, 0, -1000 }, 350, 350);
+  EXPECT_EQ(n, (Axes{ 1.0, -0.5, 0.0, 1.0, 0.0, -1.0 }));
+}
+
+// The whole pipeline: pushing the puck forward (HID +y, toward the user is
+// +y, so forward is -y) moves the camera forward (-z); every output is within
+// [-1, 1] whatever the input.
+TEST(Pipeline, ProcessAndSettings)
+{
+  PipelineSettings s;
+  s.DeadZones.fill(0.0);
+  s.Exponent.fill(1.0);
+  const Axes forward = Process({ 0, -350, 0, 0, 0, 0 }, s);
+  EXPECT_DOUBLE_EQ(forward[2], -1.0);
+  EXPECT_EQ(forward[0], 0.0);
+  std::mt19937 random(4);
+  std::uniform_int_distribution<int> any(-40000, 40000);
+  PipelineSettings loud;
+  loud.Sensitivity.fill(50.0);
+  for (int k = 0; k < 1000; ++k)
+  {
+    RawAxes raw;
+    for (int& v : raw)
+    {
+      v = any(random);
+    }
+    for (double v : Process(raw, loud))
+    {
+      ASSERT_TRUE(v >= -1.0 && v <= 1.0);
+    }
+  }
+  EXPECT_EQ(s.Validate(), "");
+  PipelineSettings bad = s;
+  bad.DeadZones[2] = 1.0;
+  EXPECT_NE(bad.Validate().find("DeadZone[2]"), std::string::npos);
+  bad = s;
+  bad.Exponent[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(bad.Validate().find("Exponent[0]"), std::string::npos);
+  bad = s;
+  bad.TranslationFullScale = 0.0;
+  EXPECT_NE(bad.Validate().find("TranslationFullScale"), std::string::npos);
+}
+
+//------------------------------------------------------------------------------
+TEST(SessionFile, RoundTripBitForBit)
+{
+  std::string text = FormatSessionHeader("a test");
+  std::vector<SessionSample> written;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double t = 0.0;
+  for (int n = 0; n < 200; ++n)
+  {
+    SessionSample s;
+    t += 0.008 + 0.001 * u(random);
+    s.Time = t;
+    for (double& v : s.Values)
+    {
+      v = u(random);
+    }
+    s.Buttons = static_cast<std::uint32_t>(random());
+    written.push_back(s);
+    text += FormatSessionSample(s);
+  }
+  std::vector<SessionSample> read;
+  ASSERT_EQ(ParseSession(text, read), "");
+  ASSERT_EQ(read.size(), written.size());
+  for (size_t i = 0; i < read.size(); ++i)
+  {
+    EXPECT_EQ(read[i].Time, written[i].Time);
+    EXPECT_EQ(read[i].Values, written[i].Values);
+    EXPECT_EQ(read[i].Buttons, written[i].Buttons);
+  }
+}
+
+TEST(SessionFile, ErrorsNameTheLine)
+{
+  const std::string header = "physcam-session 1\n# comment\n";
+  const std::string good = "0.5 0 0 -1 0 0 0 1\n";
+  struct Case
+  {
+    std::string Text;
+    const char* Words;
+  };
+  const Case cases[] = {
+    { "", "line 1" },
+    { "hello\n", "line 1: the file does not start" },
+    { header + good + "0.25 0 0 0 0 0 0 0\n", "line 4: the time" },
+    { header + "x 0 0 0 0 0 0 0\n", "line 3: the time is not" },
+    { header + "1 0 0 nan 0 0 0 0\n", "line 3: axis 2" },
+    { header + "1 0 0 0 0 2 0 0\n", "line 3: axis 4 = 2" },
+    { header + "1 0 0 0 0 0 0\n", "line 3: the buttons" },
+    { header + "1 0 0 0 0 0 0 1ffffffff\n", "line 3: the buttons" },
+    { header + "1 0 0 0 0 0 0 3 extra\n", "line 3: unexpected text" },
+    { header + "-1 0 0 0 0 0 0 3\n", "line 3: the time -1" },
+  };
+  for (const Case& c : cases)
+  {
+    std::vector<SessionSample> samples(3);
+    const std::string error = ParseSession(c.Text, samples);
+    EXPECT_NE(error.find(c.Words), std::string::npos) << "'" << error << "' for: " << c.Text;
+    EXPECT_TRUE(samples.empty());
+  }
+}
