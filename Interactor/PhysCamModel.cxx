@@ -949,7 +949,7 @@ void Model::ResetMotion()
 }
 
 //------------------------------------------------------------------------------
-long long Model::Advance(double seconds)
+long long Model::Advance(double seconds, const std::function<void(long long)>& beforeStep)
 {
   if (!std::isfinite(seconds) || seconds < 0.0 || seconds > ParameterLimits::MaxAdvanceSeconds)
   {
@@ -964,6 +964,10 @@ long long Model::Advance(double seconds)
   long long steps = 0;
   while (this->Accumulator >= h * (1.0 - 1e-8))
   {
+    if (beforeStep)
+    {
+      beforeStep(this->StepCount);
+    }
     this->Step();
     this->Accumulator -= h;
     ++steps;

@@ -17,6 +17,7 @@
 #include "PhysCamField.h"
 #include "PhysCamMath.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -246,10 +247,12 @@ public:
   /**
    * Simulates seconds (finite, in [0, ParameterLimits::MaxAdvanceSeconds]) of
    * real time: runs every whole step the accumulator then holds and keeps the
-   * remainder for the next call. Returns the number of steps, or -1 for an
-   * invalid duration (nothing changes).
+   * remainder for the next call. beforeStep, when given, is called before
+   * each step with the number of steps taken so far (inputs set there hold
+   * for that step). Returns the number of steps, or -1 for an invalid
+   * duration (nothing changes).
    */
-  long long Advance(double seconds);
+  long long Advance(double seconds, const std::function<void(long long)>& beforeStep = nullptr);
   /// Time accumulated but not yet simulated, in [0, h).
   double GetPendingTime() const { return this->Accumulator; }
   long long GetStepCount() const { return this->StepCount; }

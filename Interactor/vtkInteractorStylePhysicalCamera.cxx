@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <string>
 
 vtkStandardNewMacro(vtkInteractorStylePhysicalCamera);
@@ -139,6 +140,9 @@ struct vtkInteractorStylePhysicalCamera::Internals
   // The motion timer's ticks: TimerEvent carries the timer id as call data,
   // which OnTimer() does not receive.
   vtkSmartPointer<vtkCallbackCommand> TimerObserver;
+
+  std::function<void(long long)> StepCallback;
+  bool TDxInput = true;
 };
 
 //------------------------------------------------------------------------------
@@ -347,7 +351,7 @@ void vtkInteractorStylePhysicalCamera::WriteCamera(vtkRenderer* renderer)
 }
 
 //------------------------------------------------------------------------------
-void vtkInteractorStylePhysicalCamera::ApplyParametersAndInputs()
+void vtkInteractorStylePhysicalCamera::ApplyParameters()
 {
   Internals& impl = *this->Impl;
   vtkPhysicalCameraParameters* params = impl.Parameters;
@@ -368,6 +372,12 @@ void vtkInteractorStylePhysicalCamera::ApplyParametersAndInputs()
     impl.AppliedParametersObject = params;
     impl.AppliedParameters = params->GetMTime();
   }
+}
+
+void vtkInteractorStylePhysicalCamera::ApplyInputs()
+{
+  Internals& impl = *this->Impl;
+  vtkPhysicalCameraParameters* params = impl.Parameters;
   const bool braking = impl.BrakeOn || impl.BrakeKey;
   impl.Model.SetBrakeFactor(braking ? params->GetBrakeMultiplier() : 1.0);
 
@@ -476,18 +486,29 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
     return false;
   }
   Internals& impl = *this->Impl;
-  this->ApplyParametersAndInputs();
+  this->ApplyParameters();
+  this->ApplyInputs();
+  // With a step callback (a device), input may change before any step.
+  std::function<void(long long)> beforeStep;
+  if (impl.StepCallback)
+  {
+    beforeStep = [this](long long step)
+    {
+      this->Impl->StepCallback(step);
+      this->ApplyInputs();
+    };
+  }
   if (impl.WheelPulse > 0.0)
   {
     // The wheel's push ends inside this interval: simulate its part with the
     // push, then the rest without it.
     const double pushed = std::min(impl.WheelPulse, seconds);
-    impl.Model.Advance(pushed);
+    impl.Model.Advance(pushed, beforeStep);
     impl.WheelPulse -= pushed;
     seconds -= pushed;
-    this->ApplyParametersAndInputs();
+    this->ApplyInputs();
   }
-  impl.Model.Advance(seconds);
+  impl.Model.Advance(seconds, beforeStep);
   this->WriteCamera(renderer);
   return true;
 }
@@ -772,21 +793,7 @@ void vtkInteractorStylePhysicalCamera::OnKeyPress()
   }
   else if (lower == "Home")
   {
-    if (impl.HasHome && impl.Camera)
-    {
-      impl.Camera->SetPosition(impl.HomePosition);
-      impl.Camera->SetFocalPoint(impl.HomeFocalPoint);
-      impl.Camera->SetViewUp(impl.HomeViewUp);
-      this->ResetState();
-      if (vtkRenderer* renderer = this->ResolveRenderer())
-      {
-        if (this->AutoAdjustCameraClippingRange)
-        {
-          renderer->ResetCameraClippingRange();
-        }
-      }
-      this->Interactor->Render();
-    }
+    this->ResetView();
   }
   else if (lower == "Escape")
   {
@@ -924,7 +931,7 @@ void vtkInteractorStylePhysicalCamera::OnMouseWheelBackward()
 //------------------------------------------------------------------------------
 void vtkInteractorStylePhysicalCamera::OnTDxMotion(vtkTDxMotionEventInfo* motion)
 {
-  if (!motion)
+  if (!motion || !this->Impl->TDxInput)
   {
     return;
   }
@@ -934,6 +941,59 @@ void vtkInteractorStylePhysicalCamera::OnTDxMotion(vtkTDxMotionEventInfo* motion
     motion->Z / TDxFullScale, motion->Angle * motion->AxisX / TDxFullScale,
     motion->Angle * motion->AxisY / TDxFullScale, motion->Angle * motion->AxisZ / TDxFullScale };
   this->SetDeviceInput(axes);
+}
+
+//------------------------------------------------------------------------------
+void vtkInteractorStylePhysicalCamera::ResetView()
+{
+  Internals& impl = *this->Impl;
+  if (!impl.HasHome || !impl.Camera)
+  {
+    return;
+  }
+  impl.Camera->SetPosition(impl.HomePosition);
+  impl.Camera->SetFocalPoint(impl.HomeFocalPoint);
+  impl.Camera->SetViewUp(impl.HomeViewUp);
+  this->ResetState();
+  vtkRenderer* renderer = this->ResolveRenderer();
+  if (renderer && this->AutoAdjustCameraClippingRange)
+  {
+    renderer->ResetCameraClippingRange();
+  }
+  if (this->Interactor)
+  {
+    this->Interactor->Render();
+  }
+}
+
+void vtkInteractorStylePhysicalCamera::FitScene()
+{
+  vtkRenderer* renderer = this->ResolveRenderer();
+  if (!renderer)
+  {
+    return;
+  }
+  renderer->ResetCamera();
+  this->ResetState();
+  if (this->Interactor)
+  {
+    this->Interactor->Render();
+  }
+}
+
+void vtkInteractorStylePhysicalCamera::SetStepCallback(std::function<void(long long)> callback)
+{
+  this->Impl->StepCallback = std::move(callback);
+}
+
+void vtkInteractorStylePhysicalCamera::SetTDxInput(bool on)
+{
+  this->Impl->TDxInput = on;
+}
+
+bool vtkInteractorStylePhysicalCamera::GetTDxInput()
+{
+  return this->Impl->TDxInput;
 }
 
 //------------------------------------------------------------------------------

@@ -46,7 +46,8 @@
 #include "vtkInteractorStyle.h"
 #include "vtkPhysCamInteractorModule.h" // For export macro
 
-#include <memory> // For std::unique_ptr
+#include <functional> // For std::function
+#include <memory>     // For std::unique_ptr
 
 class vtkImageData;
 class vtkPhysicalCameraParameters;
@@ -134,6 +135,33 @@ public:
    * of the camera. Inputs stay as set.
    */
   void ResetState();
+
+  /**
+   * Back to the view the camera had when first attached, at rest (the Home
+   * key); and the whole scene in view (ResetCamera), at rest.
+   */
+  void ResetView();
+  void FitScene();
+
+  ///@{
+  /**
+   * Whether 3Dconnexion motion events (TDxMotionEvent) of the interactor
+   * drive the camera. On by default; a vtkSpaceballDevice that drives this
+   * style itself turns it off, so that its own events do not count twice.
+   */
+  void SetTDxInput(bool on);
+  bool GetTDxInput();
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /**
+   * Called before every fixed step with the number of steps taken so far
+   * (C++ only). A device applies its newest sample there: input reaches the
+   * camera within one step of its arrival, and a recorded session replays to
+   * the same trajectory, bit for bit.
+   */
+  void SetStepCallback(std::function<void(long long)> callback);
+#endif
 
   /**
    * Whether the camera is at rest: no input and speeds below 1e-4 of the
@@ -246,7 +274,8 @@ private:
   vtkRenderer* ResolveRenderer();
   bool SyncCamera(vtkRenderer* renderer);
   void WriteCamera(vtkRenderer* renderer);
-  void ApplyParametersAndInputs();
+  void ApplyParameters();
+  void ApplyInputs();
   bool HasInput();
   void StartTicking();
   bool ArmTimer();
