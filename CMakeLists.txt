@@ -42,7 +42,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${physcam_vtk_components})
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN;$ORIGIN/../../..")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
-# PhysCam::Interactor, and PhysCam::Devices (which depends on it) once it exists.
+# The device protocols: plain C++, the base of PhysCam::Devices.
+add_subdirectory(Devices/Protocols)
+
+# PhysCam::Interactor, and PhysCam::Devices (which depends on it).
 set(physcam_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Interactor/vtk.module")
 set(physcam_requested_modules PhysCam::Interactor)
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Devices/vtk.module")
@@ -99,9 +102,6 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam/PhysCamConfig.cmake"
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam/PhysCamConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam")
-
-# The device protocols: plain C++, the base of PhysCam::Devices.
-add_subdirectory(Devices/Protocols)
 
 add_subdirectory(Examples)
 if (BUILD_TESTING)

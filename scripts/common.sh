@@ -11,6 +11,7 @@ PHYSCAM_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 python3-pytest
   libgtest-dev libbenchmark-dev
+  libhidapi-dev libusb-1.0-0-dev libspnav-dev
   xvfb xauth libgl1-mesa-dri
 )
 

@@ -1,8 +1,11 @@
 """PhysCam: a physically-based camera for VTK.
 
-    from physcam import vtkInteractorStylePhysicalCamera
+    from physcam import vtkInteractorStylePhysicalCamera, vtkSpaceballDevice
     style = vtkInteractorStylePhysicalCamera()
     interactor.SetInteractorStyle(style)
+    device = vtkSpaceballDevice()
+    device.SetInteractorStyle(style)
+    device.Open()
 """
 # The VTK modules the wrapped classes derive from and return.
 import vtkmodules.vtkCommonCore  # noqa: F401
@@ -16,4 +19,11 @@ from .vtkPhysCamInteractor import (  # noqa: F401
     vtkProximityField,
 )
 
-__all__ = ["vtkInteractorStylePhysicalCamera", "vtkPhysicalCameraParameters", "vtkProximityField"]
+from .vtkPhysCamDevices import vtkSpaceballDevice  # noqa: F401
+
+__all__ = [
+    "vtkInteractorStylePhysicalCamera",
+    "vtkPhysicalCameraParameters",
+    "vtkProximityField",
+    "vtkSpaceballDevice",
+]

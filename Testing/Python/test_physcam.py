@@ -66,6 +66,7 @@ def test_package_exports_the_classes():
         "vtkInteractorStylePhysicalCamera",
         "vtkPhysicalCameraParameters",
         "vtkProximityField",
+        "vtkSpaceballDevice",
     }
     assert vtkInteractorStylePhysicalCamera().IsA("vtkInteractorStyle")
 

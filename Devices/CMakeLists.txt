@@ -1,0 +1,26 @@
+# PhysCam::Devices. hidapi (Debian ships no CMake config: pkg-config), the
+# hidraw backend by default so that spacenavd keeps working; libspnav when
+# found.
+find_package(PkgConfig REQUIRED)
+set(PHYSCAM_HIDAPI_BACKEND "hidraw" CACHE STRING "hidapi backend: hidraw or libusb")
+set_property(CACHE PHYSCAM_HIDAPI_BACKEND PROPERTY STRINGS hidraw libusb)
+pkg_check_modules(PHYSCAM_HIDAPI REQUIRED IMPORTED_TARGET "hidapi-${PHYSCAM_HIDAPI_BACKEND}")
+find_path(PHYSCAM_SPNAV_INCLUDE_DIR spnav.h)
+find_library(PHYSCAM_SPNAV_LIBRARY spnav)
+
+vtk_module_add_module(PhysCam::Devices
+  CLASSES vtkSpaceballDevice
+  SOURCES PhysCamHidBackend.cxx PhysCamSerialBackend.cxx PhysCamSpnavBackend.cxx
+  PRIVATE_HEADERS PhysCamDeviceBackend.h)
+vtk_module_link(PhysCam::Devices PRIVATE PhysCamDeviceProtocols PkgConfig::PHYSCAM_HIDAPI)
+vtk_module_definitions(PhysCam::Devices PRIVATE
+  "PHYSCAM_HIDAPI_BACKEND=\"${PHYSCAM_HIDAPI_BACKEND}\"")
+if (PHYSCAM_SPNAV_INCLUDE_DIR AND PHYSCAM_SPNAV_LIBRARY)
+  vtk_module_include(PhysCam::Devices PRIVATE "${PHYSCAM_SPNAV_INCLUDE_DIR}")
+  vtk_module_link(PhysCam::Devices PRIVATE "${PHYSCAM_SPNAV_LIBRARY}")
+  vtk_module_definitions(PhysCam::Devices PRIVATE PHYSCAM_HAVE_SPNAV)
+endif ()
+vtk_module_include(PhysCam::Devices PRIVATE
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Protocols>")
+find_package(Threads REQUIRED)
+vtk_module_link(PhysCam::Devices PRIVATE Threads::Threads)

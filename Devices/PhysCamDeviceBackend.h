@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * Private to PhysCam::Devices: one interface for every kind of device (USB HID
+ * through hidapi, serial Spaceball and Magellan through termios, spacenavd
+ * through libspnav), one file per backend. Plain C++: no VTK call, so the
+ * backends run on the device's reader thread.
+ */
+#ifndef PhysCamDeviceBackend_h
+#define PhysCamDeviceBackend_h
+
+#include "PhysCamDeviceProtocols.h"
+#include "PhysCamInputPipeline.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace physcam
+{
+namespace devices
+{
+
+/// What one read gave.
+struct Reading
+{
+  enum class Result
+  {
+    Data,    ///< HasAxes and/or HasButtons
+    Timeout, ///< nothing within the timeout
+    Skipped, ///< bytes that carried nothing usable (Message says why)
+    Gone     ///< the device went away (unplugged, daemon stopped): closed
+  };
+  Result State = Result::Timeout;
+  bool HasAxes = false;
+  RawAxes Axes{};
+  bool HasButtons = false;
+  std::uint32_t Buttons = 0;
+  std::string Message;
+};
+
+class Backend
+{
+public:
+  virtual ~Backend() = default;
+  /// "hid", "serial" or "spacenavd".
+  virtual const char* Kind() const = 0;
+  /// Opens the device: "" or why not, naming the node and the fix.
+  virtual std::string Open() = 0;
+  virtual void Close() = 0;
+  virtual bool IsOpen() const = 0;
+  /// Waits up to timeoutMs for input.
+  virtual Reading Read(int timeoutMs) = 0;
+  /// The model, once open (e.g. "SpaceNavigator", "Spaceball 4000FLX").
+  virtual std::string DeviceName() const = 0;
+  /// The frame and full scales of this device, for the pipeline.
+  virtual void ConfigurePipeline(PipelineSettings& settings) const = 0;
+};
+
+//------------------------------------------------------------------------------
+/// A HID device as enumeration reports it.
+struct HidDeviceInfo
+{
+  std::string Path;
+  std::uint16_t VendorId = 0;
+  std::uint16_t ProductId = 0;
+  std::string Product;
+  int UsagePage = 0;
+  int Usage = 0;
+  int Interface = -1;
+};
+
+/**
+ * The seam below the HID backend: the calls it makes to hidapi. The real one
+ * (MakeHidApi) calls hidapi; tests give one that returns short reads, -1 for
+ * an unplugged device, or no device at all.
+ */
+class HidApi
+{
+public:
+  virtual ~HidApi() = default;
+  virtual std::vector<HidDeviceInfo> Enumerate() = 0;
+  /// A handle, or null with error set (hid_error's text).
+  virtual void* OpenPath(const std::string& path, std::string& error) = 0;
+  /// hid_read_timeout: the byte count, 0 on timeout, -1 on error.
+  virtual int ReadTimeout(void* handle, std::uint8_t* buffer, std::size_t size, int ms) = 0;
+  /// hid_write: the byte count, -1 on error.
+  virtual int Write(void* handle, const std::uint8_t* data, std::size_t size) = 0;
+  virtual void Close(void* handle) = 0;
+};
+std::unique_ptr<HidApi> MakeHidApi();
+/// The hidapi backend the library was built with ("hidraw" or "libusb").
+const char* HidApiBackendName();
+
+/// The candidates among enumerated devices: known 6-DOF devices and other
+/// multi-axis controllers (usage page 1, usage 8), not blacklisted, one entry
+/// per device: on receivers, the multi-axis collection.
+std::vector<HidDeviceInfo> SixDofDevices(const std::vector<HidDeviceInfo>& all);
+
+/// The HID backend: a given path, or the first 6-DOF device found.
+std::unique_ptr<Backend> MakeHidBackend(std::shared_ptr<HidApi> api, const std::string& path);
+
+/// The serial protocols.
+enum class SerialProtocol
+{
+  Automatic, ///< a Spaceball's reset handshake, then a Magellan's version request
+  Spaceball,
+  Magellan
+};
+std::unique_ptr<Backend> MakeSerialBackend(const std::string& port, SerialProtocol protocol);
+
+/// spacenavd through libspnav (null when the library was built without it).
+std::unique_ptr<Backend> MakeSpnavBackend();
+bool HaveSpnav();
+
+/// What access a device node has, for messages: "" when it can be read and
+/// written, else the reason and the fix.
+std::string AccessProblem(const std::string& node, const std::string& fix);
+
+} // namespace devices
+} // namespace physcam
+
+#endif

@@ -1,0 +1,330 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Serial Spaceball 2003/3003/4000FLX (the paper's device) and Magellan /
+// SpaceMouse Classic, through termios.
+#include "PhysCamDeviceBackend.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <deque>
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+namespace physcam
+{
+namespace devices
+{
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+class SerialBackend : public Backend
+{
+public:
+  SerialBackend(std::string port, SerialProtocol protocol)
+    : Port(std::move(port))
+    , Protocol(protocol)
+  {
+  }
+  ~SerialBackend() override { this->Close(); }
+
+  const char* Kind() const override { return "serial"; }
+
+  std::string Open() override
+  {
+    this->Close();
+    const int fd = ::open(this->Port.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+    if (fd < 0)
+    {
+      const int error = errno;
+      if (error == EACCES)
+      {
+        return "cannot open " + this->Port +
+          ": permission denied; add yourself to the dialout group (sudo adduser $USER dialout) "
+          "and log in again";
+      }
+      return "cannot open " + this->Port + ": " + std::strerror(error);
+    }
+    this->Fd = fd;
+    if (!isatty(fd))
+    {
+      this->Close();
+      return this->Port + " is not a serial port";
+    }
+    std::string why;
+    if (this->Protocol != SerialProtocol::Magellan && this->StartSpaceball(why))
+    {
+      return {};
+    }
+    if (this->Protocol != SerialProtocol::Spaceball && this->StartMagellan(why))
+    {
+      return {};
+    }
+    this->Close();
+    return "no " +
+      std::string(this->Protocol == SerialProtocol::Spaceball ? "Spaceball"
+          : this->Protocol == SerialProtocol::Magellan        ? "Magellan"
+                                                              : "Spaceball or Magellan") +
+      " answers on " + this->Port + (why.empty() ? "" : " (" + why + ")");
+  }
+
+  void Close() override
+  {
+    if (this->Fd >= 0)
+    {
+      ::close(this->Fd);
+      this->Fd = -1;
+    }
+    this->Pending.clear();
+  }
+
+  bool IsOpen() const override { return this->Fd >= 0; }
+
+  Reading Read(int timeoutMs) override
+  {
+    Reading r;
+    if (this->Fd < 0)
+    {
+      r.State = Reading::Result::Gone;
+      return r;
+    }
+    if (this->Pending.empty())
+    {
+      const int got = this->Fill(timeoutMs);
+      if (got < 0)
+      {
+        this->Close();
+        r.State = Reading::Result::Gone;
+        r.Message = this->Name + " on " + this->Port + " was disconnected";
+        return r;
+      }
+    }
+    if (this->Pending.empty())
+    {
+      return r;
+    }
+    const SerialEvent e = this->Pending.front();
+    this->Pending.pop_front();
+    switch (e.Type)
+    {
+      case SerialEvent::Kind::Motion:
+        r.State = Reading::Result::Data;
+        r.HasAxes = true;
+        r.Axes = e.Axes;
+        break;
+      case SerialEvent::Kind::Buttons:
+        r.State = Reading::Result::Data;
+        r.HasButtons = true;
+        r.Buttons = e.Buttons;
+        break;
+      case SerialEvent::Kind::Error:
+        r.State = Reading::Result::Skipped;
+        r.Message = this->Port + ": " + e.Text;
+        break;
+      default:
+        r.State = Reading::Result::Skipped;
+        break;
+    }
+    return r;
+  }
+
+  std::string DeviceName() const override { return this->Name; }
+
+  void ConfigurePipeline(PipelineSettings& s) const override
+  {
+    if (this->IsSpaceball)
+    {
+      s.Frame = DeviceFrame::Spaceball;
+      s.TranslationFullScale = SpaceballDecoder::TranslationFullScale;
+      s.RotationFullScale = SpaceballDecoder::RotationFullScale;
+    }
+    else
+    {
+      s.Frame = DeviceFrame::Magellan;
+      s.TranslationFullScale = MagellanDecoder::FullScale;
+      s.RotationFullScale = MagellanDecoder::FullScale;
+    }
+  }
+
+private:
+  // 9600 baud raw; the Spaceball 8N1 with XON/XOFF, the Magellan 8N2 with RTS/CTS.
+  bool Configure(bool spaceball)
+  {
+    termios t;
+    if (tcgetattr(this->Fd, &t) != 0)
+    {
+      return false;
+    }
+    cfmakeraw(&t);
+    cfsetispeed(&t, B9600);
+    cfsetospeed(&t, B9600);
+    t.c_cflag |= CLOCAL | CREAD;
+    if (spaceball)
+    {
+      t.c_cflag &= ~(CSTOPB | CRTSCTS);
+      t.c_iflag |= IXON | IXOFF;
+    }
+    else
+    {
+      t.c_cflag |= CSTOPB | CRTSCTS;
+      t.c_iflag &= ~(IXON | IXOFF);
+    }
+    t.c_cc[VMIN] = 0;
+    t.c_cc[VTIME] = 0;
+    tcflush(this->Fd, TCIOFLUSH);
+    return tcsetattr(this->Fd, TCSANOW, &t) == 0;
+  }
+
+  bool Send(const char* text)
+  {
+    size_t left = std::strlen(text);
+    while (left > 0)
+    {
+      const ssize_t n = ::write(this->Fd, text, left);
+      if (n < 0)
+      {
+        if (errno == EAGAIN || errno == EINTR)
+        {
+          pollfd p{ this->Fd, POLLOUT, 0 };
+          ::poll(&p, 1, 100);
+          continue;
+        }
+        return false;
+      }
+      text += n;
+      left -= static_cast<size_t>(n);
+    }
+    return true;
+  }
+
+  // Reads what is there within timeoutMs into Pending; -1 when the port is gone.
+  int Fill(int timeoutMs)
+  {
+    pollfd p{ this->Fd, POLLIN, 0 };
+    const int ready = ::poll(&p, 1, timeoutMs);
+    if (ready < 0)
+    {
+      return errno == EINTR ? 0 : -1;
+    }
+    if (ready == 0)
+    {
+      return 0;
+    }
+    std::uint8_t buffer[256];
+    const ssize_t n = ::read(this->Fd, buffer, sizeof(buffer));
+    if (n < 0)
+    {
+      return (errno == EAGAIN || errno == EINTR) ? 0 : -1; // EIO: the other end is gone
+    }
+    if (n == 0)
+    {
+      return -1; // end of file: the other end closed
+    }
+    for (ssize_t i = 0; i < n; ++i)
+    {
+      const SerialEvent e =
+        this->IsSpaceball ? this->Spaceball.Feed(buffer[i]) : this->Magellan.Feed(buffer[i]);
+      if (e.Type != SerialEvent::Kind::None)
+      {
+        this->Pending.push_back(e);
+      }
+    }
+    return static_cast<int>(n);
+  }
+
+  // Waits up to ms for an event of the given kind; others are queued.
+  bool WaitFor(SerialEvent::Kind kind, int ms, SerialEvent& found)
+  {
+    const Clock::time_point end = Clock::now() + std::chrono::milliseconds(ms);
+    while (Clock::now() < end)
+    {
+      const int left = static_cast<int>(
+        std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count());
+      if (this->Fill(std::max(1, left)) < 0)
+      {
+        return false;
+      }
+      for (auto it = this->Pending.begin(); it != this->Pending.end(); ++it)
+      {
+        if (it->Type == kind)
+        {
+          found = *it;
+          this->Pending.erase(this->Pending.begin(), it + 1);
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  bool StartSpaceball(std::string& why)
+  {
+    this->IsSpaceball = true;
+    this->Spaceball = SpaceballDecoder();
+    if (!this->Configure(true) || !this->Send(SpaceballResetCommand))
+    {
+      why = "the port refused the Spaceball's settings";
+      return false;
+    }
+    // The reset banner: "@1 ..." then, on most firmware, "@2 Firmware version ...".
+    SerialEvent banner;
+    if (!this->WaitFor(SerialEvent::Kind::Banner, 2000, banner))
+    {
+      why = "no reset banner within 2 s";
+      return false;
+    }
+    std::string text = banner.Text;
+    SerialEvent more;
+    while (this->WaitFor(SerialEvent::Kind::Banner, 300, more))
+    {
+      text += "\n" + more.Text;
+    }
+    this->Model = SpaceballModelFromBanner(text);
+    this->Name = SpaceballModelName(this->Model);
+    this->Pending.clear();
+    return this->Send(SpaceballSetupCommand);
+  }
+
+  bool StartMagellan(std::string& why)
+  {
+    this->IsSpaceball = false;
+    this->Magellan = MagellanDecoder();
+    if (!this->Configure(false) || !this->Send(MagellanVersionCommand))
+    {
+      why = "the port refused the Magellan's settings";
+      return false;
+    }
+    SerialEvent version;
+    if (!this->WaitFor(SerialEvent::Kind::Banner, 1000, version))
+    {
+      why = why.empty() ? "no version reply within 1 s" : why + "; no Magellan version reply";
+      return false;
+    }
+    this->Name = "Magellan";
+    this->Pending.clear();
+    return this->Send(MagellanSetupCommands);
+  }
+
+  std::string Port;
+  SerialProtocol Protocol;
+  int Fd = -1;
+  bool IsSpaceball = true;
+  SpaceballModel Model = SpaceballModel::Unknown;
+  std::string Name = "serial device";
+  SpaceballDecoder Spaceball;
+  MagellanDecoder Magellan;
+  std::deque<SerialEvent> Pending;
+};
+} // namespace
+
+std::unique_ptr<Backend> MakeSerialBackend(const std::string& port, SerialProtocol protocol)
+{
+  return std::unique_ptr<Backend>(new SerialBackend(port, protocol));
+}
+
+} // namespace devices
+} // namespace physcam

@@ -1,0 +1,896 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSpaceballDevice.h"
+
+#include "PhysCamDeviceBackend.h"
+#include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraParameters.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkObjectFactory.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkSmartPointer.h"
+#include "vtkTDxMotionEventInfo.h"
+#include "vtkWeakPointer.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+vtkStandardNewMacro(vtkSpaceballDevice);
+
+namespace
+{
+using namespace physcam::devices;
+using Clock = std::chrono::steady_clock;
+
+// Reports are read with this timeout, so that the reader notices Close().
+constexpr int ReadTimeoutMs = 50;
+// A lost or missing device is looked for again this often.
+constexpr int RetryMs = 300;
+} // namespace
+
+struct vtkSpaceballDevice::Internals
+{
+  std::string SerialPort;
+  std::string HidPath;
+  std::string ReplayFile;
+  std::string RecordFile;
+  std::shared_ptr<HidApi> Hid;
+
+  // The pipeline, set on the main thread; the frame and scales come from the
+  // backend when it opens.
+  PipelineSettings Pipeline;
+  double DeadZone = 0.03;
+  double Exponent = 1.5;
+
+  // Shared with the reader thread, under Lock.
+  std::mutex Lock;
+  std::condition_variable Wake;
+  bool Running = false;
+  std::unique_ptr<Backend> Device;
+  bool Connected = false;
+  std::string Name;
+  PipelineSettings DevicePipeline;
+  RawAxes Raw{};
+  std::uint32_t RawButtons = 0;
+  Clock::time_point RawTime;
+  std::uint64_t Sequence = 0;
+  std::deque<std::string> Messages;
+  std::thread Reader;
+
+  // Main thread only.
+  bool WasConnected = false;
+  std::uint64_t SeenSequence = 0;
+  Clock::time_point SeenTime;
+  double Axes[6] = { 0, 0, 0, 0, 0, 0 };
+  std::uint32_t Buttons = 0;
+  double Applied[6] = { 0, 0, 0, 0, 0, 0 };
+  std::uint32_t AppliedButtons = 0;
+  bool AppliedOnce = false;
+  std::string LastMessage;
+  std::string DisplayName;
+  int Actions[32] = {};
+  vtkWeakPointer<vtkInteractorStylePhysicalCamera> Style;
+  vtkWeakPointer<vtkRenderWindowInteractor> Interactor;
+  vtkSmartPointer<vtkCallbackCommand> PollObserver;
+  int PollTimer = -1;
+  std::ofstream Record;
+  Clock::time_point OpenedAt;
+
+  // Replay.
+  bool Replaying = false;
+  std::vector<SessionSample> Session;
+  size_t Cursor = 0;
+
+  void Push(const std::string& message)
+  {
+    this->Messages.push_back(message);
+    while (this->Messages.size() > 32)
+    {
+      this->Messages.pop_front(); // a flooding device does not grow the queue
+    }
+  }
+
+  // The reader thread: reads, reconnects, never calls VTK.
+  void Run(std::function<std::unique_ptr<Backend>(std::string&)> search)
+  {
+    std::unique_lock<std::mutex> guard(this->Lock);
+    Clock::time_point lastSkipMessage;
+    while (this->Running)
+    {
+      if (!this->Device || !this->Device->IsOpen())
+      {
+        guard.unlock();
+        std::string why;
+        std::unique_ptr<Backend> found = search(why);
+        guard.lock();
+        if (!this->Running)
+        {
+          break;
+        }
+        if (found)
+        {
+          this->Device = std::move(found);
+          this->Connected = true;
+          this->Name = this->Device->DeviceName();
+          this->DevicePipeline = PipelineSettings();
+          this->Device->ConfigurePipeline(this->DevicePipeline);
+          this->Raw = RawAxes{};
+          this->RawTime = Clock::now();
+          ++this->Sequence;
+        }
+        else
+        {
+          this->Wake.wait_for(guard, std::chrono::milliseconds(RetryMs));
+        }
+        continue;
+      }
+      Backend* device = this->Device.get();
+      guard.unlock();
+      const Reading r = device->Read(ReadTimeoutMs);
+      guard.lock();
+      switch (r.State)
+      {
+        case Reading::Result::Data:
+          if (r.HasAxes)
+          {
+            this->Raw = r.Axes;
+          }
+          if (r.HasButtons)
+          {
+            this->RawButtons = r.Buttons;
+          }
+          this->RawTime = Clock::now();
+          ++this->Sequence;
+          break;
+        case Reading::Result::Gone:
+          this->Connected = false;
+          this->Raw = RawAxes{};
+          this->RawButtons = 0;
+          ++this->Sequence;
+          this->Push(r.Message.empty() ? this->Name + " was disconnected" : r.Message);
+          break;
+        case Reading::Result::Skipped:
+          // Refused bytes: said at most once a second.
+          if (!r.Message.empty() && Clock::now() - lastSkipMessage > std::chrono::seconds(1))
+          {
+            lastSkipMessage = Clock::now();
+            this->Push(r.Message + " (skipped)");
+          }
+          break;
+        case Reading::Result::Timeout:
+          break;
+      }
+    }
+    if (this->Device)
+    {
+      this->Device->Close();
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkSpaceballDevice::vtkSpaceballDevice()
+  : Impl(new Internals)
+{
+  this->Impl->Actions[0] = ACTION_BRAKE;
+  this->Impl->Actions[1] = ACTION_NEXT_PRESET;
+  this->Impl->PollObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Impl->PollObserver->SetClientData(this);
+  this->Impl->PollObserver->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* call)
+    {
+      auto* self = static_cast<vtkSpaceballDevice*>(client);
+      if (call && *static_cast<int*>(call) == self->Impl->PollTimer)
+      {
+        self->Poll();
+      }
+    });
+}
+
+vtkSpaceballDevice::~vtkSpaceballDevice()
+{
+  this->Close();
+  this->SetInteractorStyle(nullptr);
+  this->SetInteractor(nullptr);
+}
+
+void vtkSpaceballDevice::SetHidApi(std::shared_ptr<physcam::devices::HidApi> api)
+{
+  this->Impl->Hid = std::move(api);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSpaceballDevice::Open()
+{
+  this->Close();
+  Internals& impl = *this->Impl;
+  impl.OpenedAt = Clock::now();
+  if (!impl.RecordFile.empty())
+  {
+    impl.Record.open(impl.RecordFile, std::ios::trunc);
+    if (!impl.Record)
+    {
+      vtkErrorMacro(<< "Open: cannot write the record file '" << impl.RecordFile << "'");
+      return false;
+    }
+    impl.Record << FormatSessionHeader("recorded by vtkSpaceballDevice");
+  }
+
+  if (!impl.ReplayFile.empty())
+  {
+    std::ifstream in(impl.ReplayFile);
+    if (!in)
+    {
+      vtkErrorMacro(<< "Open: cannot read the replay file '" << impl.ReplayFile << "'");
+      return false;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    std::vector<SessionSample> samples;
+    const std::string error = ParseSession(text.str(), samples);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< "Open: the replay file '" << impl.ReplayFile << "', " << error);
+      return false;
+    }
+    impl.Session = std::move(samples);
+    impl.Cursor = 0;
+    impl.Replaying = true;
+    impl.DisplayName = "replay of " + impl.ReplayFile;
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    impl.Connected = true;
+    impl.Name = impl.DisplayName;
+    return true;
+  }
+
+  if (!impl.Hid)
+  {
+    impl.Hid = MakeHidApi();
+  }
+  // What to open: the chosen device, or the automatic search.
+  const std::string serial = impl.SerialPort;
+  const std::string hidPath = impl.HidPath;
+  const bool spnav = this->UseSpacenavd && HaveSpnav();
+  std::shared_ptr<HidApi> hid = impl.Hid;
+  auto search = [serial, hidPath, spnav, hid](std::string& why) -> std::unique_ptr<Backend>
+  {
+    std::unique_ptr<Backend> b;
+    if (!serial.empty())
+    {
+      b = MakeSerialBackend(serial, SerialProtocol::Automatic);
+    }
+    else if (!hidPath.empty())
+    {
+      b = MakeHidBackend(hid, hidPath);
+    }
+    if (b)
+    {
+      why = b->Open();
+      return why.empty() ? std::move(b) : nullptr;
+    }
+    b = MakeHidBackend(hid, "");
+    why = b->Open();
+    if (why.empty())
+    {
+      return b;
+    }
+    if (spnav)
+    {
+      std::unique_ptr<Backend> daemon = MakeSpnavBackend();
+      const std::string daemonWhy = daemon->Open();
+      if (daemonWhy.empty())
+      {
+        return daemon;
+      }
+      why += "; " + daemonWhy;
+    }
+    return nullptr;
+  };
+
+  std::string why;
+  std::unique_ptr<Backend> device = search(why);
+  const bool explicitChoice = !serial.empty() || !hidPath.empty();
+  if (!device)
+  {
+    impl.LastMessage = why;
+    if (explicitChoice)
+    {
+      vtkErrorMacro(<< "Open: " << why);
+    }
+    else
+    {
+      vtkWarningMacro(<< "Open: " << why << (this->AutoConnect ? "; still looking" : ""));
+    }
+    if (!this->AutoConnect)
+    {
+      return false;
+    }
+  }
+  {
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    impl.Running = true;
+    impl.Connected = device != nullptr;
+    if (device)
+    {
+      impl.Name = device->DeviceName();
+      impl.DevicePipeline = PipelineSettings();
+      device->ConfigurePipeline(impl.DevicePipeline);
+      impl.RawTime = Clock::now();
+      ++impl.Sequence;
+    }
+    impl.Device = std::move(device);
+  }
+  impl.Reader = std::thread([&impl, search]() { impl.Run(search); });
+  this->StartPolling();
+  return impl.Connected;
+}
+
+void vtkSpaceballDevice::Close()
+{
+  Internals& impl = *this->Impl;
+  {
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    impl.Running = false;
+    impl.Wake.notify_all();
+  }
+  if (impl.Reader.joinable())
+  {
+    impl.Reader.join();
+  }
+  std::lock_guard<std::mutex> guard(impl.Lock);
+  impl.Device.reset();
+  impl.Connected = false;
+  impl.Raw = RawAxes{};
+  impl.RawButtons = 0;
+  impl.Replaying = false;
+  impl.Session.clear();
+  if (impl.Record.is_open())
+  {
+    impl.Record.close();
+  }
+  for (double& a : impl.Axes)
+  {
+    a = 0.0;
+  }
+  impl.Buttons = 0;
+  impl.WasConnected = false;
+}
+
+bool vtkSpaceballDevice::IsConnected()
+{
+  std::lock_guard<std::mutex> guard(this->Impl->Lock);
+  return this->Impl->Connected;
+}
+
+const char* vtkSpaceballDevice::GetDeviceName()
+{
+  {
+    std::lock_guard<std::mutex> guard(this->Impl->Lock);
+    this->Impl->DisplayName = this->Impl->Connected ? this->Impl->Name : "";
+  }
+  return this->Impl->DisplayName.c_str();
+}
+
+//------------------------------------------------------------------------------
+#define PHYSCAM_PATH_SETTING(Name, Member)                                                         \
+  void vtkSpaceballDevice::Set##Name(const char* path)                                             \
+  {                                                                                                \
+    this->Impl->SerialPort.clear();                                                                \
+    this->Impl->HidPath.clear();                                                                   \
+    this->Impl->ReplayFile.clear();                                                                \
+    this->Impl->Member = path ? path : "";                                                         \
+    this->Modified();                                                                              \
+  }                                                                                                \
+  const char* vtkSpaceballDevice::Get##Name()                                                      \
+  {                                                                                                \
+    return this->Impl->Member.c_str();                                                             \
+  }
+
+PHYSCAM_PATH_SETTING(SerialPort, SerialPort)
+PHYSCAM_PATH_SETTING(HidPath, HidPath)
+PHYSCAM_PATH_SETTING(ReplayFile, ReplayFile)
+
+void vtkSpaceballDevice::SetRecordFile(const char* path)
+{
+  this->Impl->RecordFile = path ? path : "";
+  this->Modified();
+}
+
+const char* vtkSpaceballDevice::GetRecordFile()
+{
+  return this->Impl->RecordFile.c_str();
+}
+
+//------------------------------------------------------------------------------
+void vtkSpaceballDevice::Poll()
+{
+  Internals& impl = *this->Impl;
+  bool connected;
+  bool changed = false;
+  RawAxes raw{};
+  std::uint32_t buttons = 0;
+  Clock::time_point rawTime;
+  std::deque<std::string> messages;
+  PipelineSettings devicePipeline;
+  {
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    connected = impl.Connected;
+    if (impl.Sequence != impl.SeenSequence)
+    {
+      impl.SeenSequence = impl.Sequence;
+      changed = true;
+    }
+    raw = impl.Raw;
+    buttons = impl.RawButtons;
+    rawTime = impl.RawTime;
+    devicePipeline = impl.DevicePipeline;
+    messages.swap(impl.Messages);
+  }
+  for (const std::string& m : messages)
+  {
+    impl.LastMessage = m;
+    vtkWarningMacro(<< m);
+    this->InvokeEvent(DeviceMessageEvent, const_cast<char*>(m.c_str()));
+  }
+  if (connected != impl.WasConnected)
+  {
+    impl.WasConnected = connected;
+    if (!connected)
+    {
+      for (double& a : impl.Axes)
+      {
+        a = 0.0; // at once: the camera coasts as its friction says
+      }
+    }
+    this->InvokeEvent(connected ? DeviceConnectedEvent : DeviceDisconnectedEvent, nullptr);
+  }
+
+  if (impl.Replaying)
+  {
+    // Without a style the session plays in real time; with one, at its steps.
+    if (!impl.Style)
+    {
+      const double t = std::chrono::duration<double>(Clock::now() - impl.OpenedAt).count();
+      while (impl.Cursor < impl.Session.size() && impl.Session[impl.Cursor].Time <= t)
+      {
+        const SessionSample& s = impl.Session[impl.Cursor++];
+        std::copy(s.Values.begin(), s.Values.end(), impl.Axes);
+        buttons = s.Buttons;
+      }
+      this->ApplyButtons(buttons);
+    }
+  }
+  else if (connected)
+  {
+    // The pipeline's settings: the user's, with the device's frame and scales.
+    PipelineSettings s = impl.Pipeline;
+    s.Frame = devicePipeline.Frame;
+    s.TranslationFullScale = devicePipeline.TranslationFullScale;
+    s.RotationFullScale = devicePipeline.RotationFullScale;
+    const bool stale =
+      std::chrono::duration<double>(Clock::now() - rawTime).count() > this->StaleTimeout;
+    if (changed || stale)
+    {
+      const Axes a = stale ? Axes{} : Process(raw, s);
+      std::copy(a.begin(), a.end(), impl.Axes);
+    }
+    this->ApplyButtons(buttons);
+  }
+
+  // Other styles and observers: VTK's 3Dconnexion event, in device units
+  // (full deflection 350), the rotation as an angle about a unit axis.
+  if (vtkRenderWindowInteractor* interactor = this->GetInteractor())
+  {
+    const double* a = impl.Axes;
+    const double angle = std::sqrt(a[3] * a[3] + a[4] * a[4] + a[5] * a[5]);
+    vtkTDxMotionEventInfo motion;
+    motion.X = 350.0 * a[0];
+    motion.Y = 350.0 * a[1];
+    motion.Z = 350.0 * a[2];
+    motion.Angle = 350.0 * angle;
+    motion.AxisX = angle > 0.0 ? a[3] / angle : 0.0;
+    motion.AxisY = angle > 0.0 ? a[4] / angle : 1.0;
+    motion.AxisZ = angle > 0.0 ? a[5] / angle : 0.0;
+    if (changed || angle > 0.0 || a[0] != 0.0 || a[1] != 0.0 || a[2] != 0.0)
+    {
+      interactor->InvokeEvent(vtkCommand::TDxMotionEvent, &motion);
+    }
+  }
+  if (impl.Style)
+  {
+    this->ApplyToStyle(impl.Style->GetStepCount());
+  }
+}
+
+void vtkSpaceballDevice::ApplyButtons(unsigned int buttons)
+{
+  Internals& impl = *this->Impl;
+  const std::uint32_t before = impl.Buttons;
+  impl.Buttons = buttons;
+  if (before == buttons)
+  {
+    return;
+  }
+  vtkRenderWindowInteractor* interactor = this->GetInteractor();
+  for (int k = 0; k < 32; ++k)
+  {
+    const std::uint32_t bit = 1u << k;
+    if ((before & bit) == (buttons & bit))
+    {
+      continue;
+    }
+    const bool pressed = (buttons & bit) != 0;
+    int number = k;
+    if (interactor)
+    {
+      interactor->InvokeEvent(
+        pressed ? vtkCommand::TDxButtonPressEvent : vtkCommand::TDxButtonReleaseEvent, &number);
+    }
+    vtkInteractorStylePhysicalCamera* style = impl.Style;
+    if (!style)
+    {
+      continue;
+    }
+    vtkPhysicalCameraParameters* p = style->GetParameters();
+    const int presets = vtkPhysicalCameraParameters::GetNumberOfPresets();
+    int current = 0;
+    for (int i = 0; i < presets; ++i)
+    {
+      if (std::string(p->GetMetaphorName()) == vtkPhysicalCameraParameters::GetPresetName(i))
+      {
+        current = i;
+      }
+    }
+    switch (impl.Actions[k])
+    {
+      case ACTION_BRAKE:
+        style->SetBrake(pressed);
+        break;
+      case ACTION_NEXT_PRESET:
+        if (pressed)
+        {
+          p->ApplyPreset(vtkPhysicalCameraParameters::GetPresetName((current + 1) % presets));
+        }
+        break;
+      case ACTION_PREVIOUS_PRESET:
+        if (pressed)
+        {
+          p->ApplyPreset(
+            vtkPhysicalCameraParameters::GetPresetName((current + presets - 1) % presets));
+        }
+        break;
+      case ACTION_RESET_VIEW:
+        if (pressed)
+        {
+          style->ResetView();
+        }
+        break;
+      case ACTION_FIT_SCENE:
+        if (pressed)
+        {
+          style->FitScene();
+        }
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+// Hands the axes to the style from this step on, and records them.
+void vtkSpaceballDevice::ApplyToStyle(long long step)
+{
+  Internals& impl = *this->Impl;
+  vtkInteractorStylePhysicalCamera* style = impl.Style;
+  if (!style)
+  {
+    return;
+  }
+  const bool same = impl.AppliedOnce && impl.AppliedButtons == impl.Buttons &&
+    std::equal(impl.Axes, impl.Axes + 6, impl.Applied);
+  if (same)
+  {
+    return;
+  }
+  impl.AppliedOnce = true;
+  std::copy(impl.Axes, impl.Axes + 6, impl.Applied);
+  impl.AppliedButtons = impl.Buttons;
+  style->SetDeviceInput(impl.Axes);
+  if (impl.Record.is_open())
+  {
+    SessionSample s;
+    s.Time = step * style->GetParameters()->GetTimeStep();
+    std::copy(impl.Axes, impl.Axes + 6, s.Values.begin());
+    s.Buttons = impl.Buttons;
+    impl.Record << FormatSessionSample(s);
+    impl.Record.flush();
+  }
+}
+
+// Before every step of the style: the newest sample takes effect there.
+void vtkSpaceballDevice::StepCallback(long long step)
+{
+  Internals& impl = *this->Impl;
+  vtkInteractorStylePhysicalCamera* style = impl.Style;
+  if (!style)
+  {
+    return;
+  }
+  if (impl.Replaying)
+  {
+    const double h = style->GetParameters()->GetTimeStep();
+    bool any = false;
+    std::uint32_t buttons = impl.Buttons;
+    while (
+      impl.Cursor < impl.Session.size() && std::llround(impl.Session[impl.Cursor].Time / h) <= step)
+    {
+      const SessionSample& s = impl.Session[impl.Cursor++];
+      std::copy(s.Values.begin(), s.Values.end(), impl.Axes);
+      buttons = s.Buttons;
+      any = true;
+    }
+    if (any)
+    {
+      this->ApplyButtons(buttons);
+      this->ApplyToStyle(step);
+    }
+    return;
+  }
+  // Live: take the newest sample if one arrived since (cheap: a lock and a compare).
+  bool changed = false;
+  RawAxes raw{};
+  PipelineSettings devicePipeline;
+  bool connected;
+  {
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    connected = impl.Connected;
+    if (impl.Sequence != impl.SeenSequence)
+    {
+      impl.SeenSequence = impl.Sequence;
+      changed = true;
+      raw = impl.Raw;
+      devicePipeline = impl.DevicePipeline;
+    }
+  }
+  if (changed)
+  {
+    if (connected)
+    {
+      PipelineSettings s = impl.Pipeline;
+      s.Frame = devicePipeline.Frame;
+      s.TranslationFullScale = devicePipeline.TranslationFullScale;
+      s.RotationFullScale = devicePipeline.RotationFullScale;
+      const Axes a = Process(raw, s);
+      std::copy(a.begin(), a.end(), impl.Axes);
+    }
+    else
+    {
+      std::fill(impl.Axes, impl.Axes + 6, 0.0);
+    }
+  }
+  this->ApplyToStyle(step);
+}
+
+//------------------------------------------------------------------------------
+void vtkSpaceballDevice::GetAxes(double axes[6])
+{
+  std::copy(this->Impl->Axes, this->Impl->Axes + 6, axes);
+}
+
+unsigned int vtkSpaceballDevice::GetButtons()
+{
+  return this->Impl->Buttons;
+}
+
+void vtkSpaceballDevice::SetInteractorStyle(vtkInteractorStylePhysicalCamera* style)
+{
+  Internals& impl = *this->Impl;
+  if (impl.Style == style)
+  {
+    return;
+  }
+  if (impl.Style)
+  {
+    impl.Style->SetStepCallback(nullptr);
+    impl.Style->SetTDxInput(true);
+    const double zero[6] = { 0, 0, 0, 0, 0, 0 };
+    impl.Style->SetDeviceInput(zero);
+  }
+  impl.Style = style;
+  impl.AppliedOnce = false;
+  if (style)
+  {
+    style->SetTDxInput(false);
+    style->SetStepCallback([this](long long step) { this->StepCallback(step); });
+  }
+  this->StartPolling();
+  this->Modified();
+}
+
+vtkInteractorStylePhysicalCamera* vtkSpaceballDevice::GetInteractorStyle()
+{
+  return this->Impl->Style;
+}
+
+void vtkSpaceballDevice::SetInteractor(vtkRenderWindowInteractor* interactor)
+{
+  Internals& impl = *this->Impl;
+  if (impl.Interactor == interactor)
+  {
+    return;
+  }
+  this->StopPolling();
+  impl.Interactor = interactor;
+  this->StartPolling();
+  this->Modified();
+}
+
+vtkRenderWindowInteractor* vtkSpaceballDevice::GetInteractor()
+{
+  Internals& impl = *this->Impl;
+  if (impl.Interactor)
+  {
+    return impl.Interactor;
+  }
+  return impl.Style ? impl.Style->GetInteractor() : nullptr;
+}
+
+void vtkSpaceballDevice::StartPolling()
+{
+  Internals& impl = *this->Impl;
+  vtkRenderWindowInteractor* interactor = this->GetInteractor();
+  if (impl.PollTimer >= 0 || !interactor || !interactor->GetInitialized())
+  {
+    return;
+  }
+  interactor->AddObserver(vtkCommand::TimerEvent, impl.PollObserver);
+  impl.PollTimer = interactor->CreateRepeatingTimer(this->PollInterval);
+  if (impl.PollTimer == 0)
+  {
+    impl.PollTimer = -1;
+    interactor->RemoveObserver(impl.PollObserver);
+  }
+  else
+  {
+    impl.Interactor = interactor;
+  }
+}
+
+void vtkSpaceballDevice::StopPolling()
+{
+  Internals& impl = *this->Impl;
+  if (impl.PollTimer >= 0 && impl.Interactor)
+  {
+    impl.Interactor->DestroyTimer(impl.PollTimer);
+    impl.Interactor->RemoveObserver(impl.PollObserver);
+  }
+  impl.PollTimer = -1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSpaceballDevice::SetDeadZone(double zone)
+{
+  if (!(zone >= 0.0 && zone <= 0.9))
+  {
+    vtkErrorMacro(<< "SetDeadZone: refused, " << zone << " is outside [0, 0.9]");
+    return;
+  }
+  this->Impl->DeadZone = zone;
+  this->Impl->Pipeline.DeadZones.fill(zone);
+  this->Modified();
+}
+
+double vtkSpaceballDevice::GetDeadZone()
+{
+  return this->Impl->DeadZone;
+}
+
+void vtkSpaceballDevice::SetSensitivity(int axis, double sensitivity)
+{
+  if (axis < 0 || axis > 5 || !(sensitivity >= 0.0 && sensitivity <= 100.0))
+  {
+    vtkErrorMacro(<< "SetSensitivity: refused, axis " << axis << " sensitivity " << sensitivity
+                  << " (axis 0-5, sensitivity in [0, 100])");
+    return;
+  }
+  this->Impl->Pipeline.Sensitivity[axis] = sensitivity;
+  this->Modified();
+}
+
+double vtkSpaceballDevice::GetSensitivity(int axis)
+{
+  return axis >= 0 && axis < 6 ? this->Impl->Pipeline.Sensitivity[axis] : 0.0;
+}
+
+void vtkSpaceballDevice::SetResponseExponent(double exponent)
+{
+  if (!(exponent >= 0.1 && exponent <= 10.0))
+  {
+    vtkErrorMacro(<< "SetResponseExponent: refused, " << exponent << " is outside [0.1, 10]");
+    return;
+  }
+  this->Impl->Exponent = exponent;
+  this->Impl->Pipeline.Exponent.fill(exponent);
+  this->Modified();
+}
+
+double vtkSpaceballDevice::GetResponseExponent()
+{
+  return this->Impl->Exponent;
+}
+
+void vtkSpaceballDevice::SetAxisInverted(int axis, bool inverted)
+{
+  if (axis < 0 || axis > 5)
+  {
+    vtkErrorMacro(<< "SetAxisInverted: refused, axis " << axis << " is not 0-5");
+    return;
+  }
+  this->Impl->Pipeline.Inverted[axis] = inverted;
+  this->Modified();
+}
+
+bool vtkSpaceballDevice::GetAxisInverted(int axis)
+{
+  return axis >= 0 && axis < 6 && this->Impl->Pipeline.Inverted[axis];
+}
+
+void vtkSpaceballDevice::SetDominantAxis(bool on)
+{
+  this->Impl->Pipeline.Dominant = on;
+  this->Modified();
+}
+
+bool vtkSpaceballDevice::GetDominantAxis()
+{
+  return this->Impl->Pipeline.Dominant;
+}
+
+void vtkSpaceballDevice::SetButtonAction(int button, int action)
+{
+  if (button < 0 || button > 31 || action < ACTION_NONE || action > ACTION_FIT_SCENE)
+  {
+    vtkErrorMacro(<< "SetButtonAction: refused, button " << button << " action " << action
+                  << " (button 0-31, action 0-5)");
+    return;
+  }
+  this->Impl->Actions[button] = action;
+  this->Modified();
+}
+
+int vtkSpaceballDevice::GetButtonAction(int button)
+{
+  return button >= 0 && button < 32 ? this->Impl->Actions[button] : ACTION_NONE;
+}
+
+const char* vtkSpaceballDevice::GetLastMessage()
+{
+  return this->Impl->LastMessage.c_str();
+}
+
+void vtkSpaceballDevice::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const Internals& impl = *this->Impl;
+  os << indent << "SerialPort: " << impl.SerialPort << "\n";
+  os << indent << "HidPath: " << impl.HidPath << "\n";
+  os << indent << "ReplayFile: " << impl.ReplayFile << "\n";
+  os << indent << "RecordFile: " << impl.RecordFile << "\n";
+  os << indent << "UseSpacenavd: " << this->UseSpacenavd << "\n";
+  os << indent << "AutoConnect: " << this->AutoConnect << "\n";
+  os << indent << "PollInterval: " << this->PollInterval << " ms\n";
+  os << indent << "StaleTimeout: " << this->StaleTimeout << " s\n";
+  os << indent << "DeadZone: " << impl.DeadZone << "\n";
+  os << indent << "ResponseExponent: " << impl.Exponent << "\n";
+  os << indent << "DominantAxis: " << impl.Pipeline.Dominant << "\n";
+  os << indent << "HidApi backend: " << HidApiBackendName() << "\n";
+}

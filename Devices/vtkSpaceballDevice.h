@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSpaceballDevice
+ * @brief   a 6-DOF device (SpaceMouse, SpaceNavigator, serial Spaceball...) as VTK input
+ *
+ * Finds and reads the user's 6-DOF device and turns it into driving forces and
+ * torques of a vtkInteractorStylePhysicalCamera, and into VTK's 3Dconnexion
+ * events (TDxMotionEvent, TDxButtonPressEvent, TDxButtonReleaseEvent with
+ * vtkTDxMotionEventInfo) on an interactor, for other styles and observers.
+ *
+ * Backends: USB and Bluetooth HID through hidapi (its hidraw backend unless
+ * built with libusb), serial Spaceball 2003/3003/4000FLX and Magellan through
+ * termios, spacenavd through libspnav, and the replay of a recorded session.
+ * Open() with nothing set searches, in this order: the first 6-DOF HID device
+ * (known models and multi-axis controllers, not the blacklisted mice and
+ * keyboards), then spacenavd. SetSerialPort, SetHidPath or SetReplayFile
+ * choose one backend and one device.
+ *
+ * A reader thread per device takes the reports; the newest sample is handed
+ * to the main thread (Poll, and every step of the driven style) without data
+ * races, and no VTK call is made from the reader thread. The input pipeline:
+ * clamp, dead zone, the device's axes to the camera frame and the user's
+ * inversions, per-axis sensitivity and response curve, dominant-axis mode
+ * (optional); the style scales the result by its maximum force and torque. A
+ * device that stops reporting for StaleTimeout has its axes returned to zero.
+ *
+ * Hot-plug: unplugged, the axes go to zero at once and DeviceDisconnectedEvent
+ * is invoked (at the next Poll); the camera coasts as its friction says. The
+ * device is looked for again every 0.3 s: plugged back, or plugged in after
+ * an Open() that found nothing, it is used again and DeviceConnectedEvent is
+ * invoked.
+ *
+ * Recording (SetRecordFile): every sample the style applies, with its time
+ * (the step it took effect at, times the time step), in the text format of
+ * PhysCamInputPipeline.h. Replaying that file drives the camera to the same
+ * trajectory, bit for bit.
+ */
+#ifndef vtkSpaceballDevice_h
+#define vtkSpaceballDevice_h
+
+#include "vtkCommand.h" // For vtkCommand::UserEvent
+#include "vtkObject.h"
+#include "vtkPhysCamDevicesModule.h" // For export macro
+
+#include <memory> // For std::unique_ptr
+
+class vtkInteractorStylePhysicalCamera;
+class vtkRenderWindowInteractor;
+
+#ifndef __VTK_WRAP__
+namespace physcam
+{
+namespace devices
+{
+class HidApi;
+}
+}
+#endif
+
+class VTKPHYSCAMDEVICES_EXPORT vtkSpaceballDevice : public vtkObject
+{
+public:
+  static vtkSpaceballDevice* New();
+  vtkTypeMacro(vtkSpaceballDevice, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Events of this object.
+  enum
+  {
+    DeviceConnectedEvent = vtkCommand::UserEvent + 7301,
+    DeviceDisconnectedEvent,
+    DeviceMessageEvent ///< call data: the message (const char*)
+  };
+
+  /**
+   * Opens the device: the one chosen by SetSerialPort, SetHidPath or
+   * SetReplayFile, else the first found (HID, then spacenavd). Returns true
+   * when a device is open. When none is found the search goes on in the
+   * background (AutoConnect); a device that exists but cannot be opened gets
+   * a message naming the node and the fix.
+   */
+  bool Open();
+  void Close();
+  bool IsConnected();
+  /// The model ("SpaceNavigator", "Spaceball 4000FLX", "replay of FILE"), or "".
+  const char* GetDeviceName();
+
+  ///@{
+  /**
+   * Choose a backend and a device (setting one clears the others); none set:
+   * the automatic search.
+   */
+  void SetSerialPort(const char* path);
+  const char* GetSerialPort();
+  void SetHidPath(const char* path);
+  const char* GetHidPath();
+  void SetReplayFile(const char* path);
+  const char* GetReplayFile();
+  ///@}
+
+  ///@{
+  /**
+   * Record the session to this file while open (null: no recording).
+   */
+  void SetRecordFile(const char* path);
+  const char* GetRecordFile();
+  ///@}
+
+  ///@{
+  /**
+   * Whether the automatic search asks spacenavd (default on), and keeps
+   * looking for a device when none is found (default on).
+   */
+  vtkSetMacro(UseSpacenavd, bool);
+  vtkGetMacro(UseSpacenavd, bool);
+  vtkSetMacro(AutoConnect, bool);
+  vtkGetMacro(AutoConnect, bool);
+  ///@}
+
+  /**
+   * On the main thread: takes the newest sample, runs the pipeline, invokes
+   * the events (connection, messages, 3Dconnexion motion and buttons) and the
+   * button actions, and hands the axes to the style.
+   */
+  void Poll();
+
+  /**
+   * The axes after the pipeline, each within [-1, 1]: translation x, y, z,
+   * then rotation x, y, z, in the camera frame.
+   */
+  void GetAxes(double axes[6]);
+  /// The buttons: bit k is button k.
+  unsigned int GetButtons();
+
+  ///@{
+  /**
+   * The style the device drives from then on (null: none). Its own
+   * 3Dconnexion input is turned off, so that the device's events do not
+   * count twice.
+   */
+  void SetInteractorStyle(vtkInteractorStylePhysicalCamera* style);
+  vtkInteractorStylePhysicalCamera* GetInteractorStyle();
+  ///@}
+
+  ///@{
+  /**
+   * The interactor that gets the 3Dconnexion events (default: the style's).
+   * When it is initialized, the device polls itself on its timer every
+   * PollInterval ms; otherwise call Poll() yourself.
+   */
+  void SetInteractor(vtkRenderWindowInteractor* interactor);
+  vtkRenderWindowInteractor* GetInteractor();
+  vtkSetClampMacro(PollInterval, int, 1, 100);
+  vtkGetMacro(PollInterval, int);
+  ///@}
+
+  ///@{
+  /**
+   * The pipeline. Dead zone: |axis| below it reads 0, in [0, 0.9], default
+   * 0.03. Sensitivity per axis (0-5: translation x y z, rotation x y z), in
+   * [0, 100], default 1. Response exponent (1 linear, higher: finer near rest),
+   * in [0.1, 10], default 1.5. Inversion per axis. Dominant axis: only the
+   * largest axis moves the camera. Out-of-range values are refused with an
+   * error.
+   */
+  void SetDeadZone(double zone);
+  double GetDeadZone();
+  void SetSensitivity(int axis, double sensitivity);
+  double GetSensitivity(int axis);
+  void SetResponseExponent(double exponent);
+  double GetResponseExponent();
+  void SetAxisInverted(int axis, bool inverted);
+  bool GetAxisInverted(int axis);
+  void SetDominantAxis(bool on);
+  bool GetDominantAxis();
+  ///@}
+
+  ///@{
+  /**
+   * Seconds without a report after which the axes return to zero, in
+   * [0.01, 10]. Default 0.25.
+   */
+  vtkSetClampMacro(StaleTimeout, double, 0.01, 10.0);
+  vtkGetMacro(StaleTimeout, double);
+  ///@}
+
+  /// What a button does.
+  enum ButtonAction
+  {
+    ACTION_NONE = 0,
+    ACTION_NEXT_PRESET,     ///< the next preset of vtkPhysicalCameraParameters
+    ACTION_PREVIOUS_PRESET, ///< the previous one
+    ACTION_BRAKE,           ///< the brake, while held
+    ACTION_RESET_VIEW,      ///< back to the first view
+    ACTION_FIT_SCENE        ///< the whole scene in view
+  };
+
+  ///@{
+  /**
+   * The action of button k (0-31). Defaults: button 0 brakes, button 1
+   * selects the next preset; a SpaceMouse Pro's Fit key (button 1 there too)
+   * fits the scene and its Esc key (22) resets the view.
+   */
+  void SetButtonAction(int button, int action);
+  int GetButtonAction(int button);
+  ///@}
+
+  /// The last message of the device (connection, refused bytes), or "".
+  const char* GetLastMessage();
+
+#ifndef __VTK_WRAP__
+  /// The hidapi seam, for tests (C++ only); by default hidapi itself.
+  void SetHidApi(std::shared_ptr<physcam::devices::HidApi> api);
+#endif
+
+protected:
+  vtkSpaceballDevice();
+  ~vtkSpaceballDevice() override;
+
+private:
+  vtkSpaceballDevice(const vtkSpaceballDevice&) = delete;
+  void operator=(const vtkSpaceballDevice&) = delete;
+
+  void ApplyToStyle(long long step);
+  void StepCallback(long long step);
+  void ApplyButtons(unsigned int buttons);
+  void StartPolling();
+  void StopPolling();
+
+  bool UseSpacenavd = true;
+  bool AutoConnect = true;
+  int PollInterval = 8;
+  double StaleTimeout = 0.25;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif
