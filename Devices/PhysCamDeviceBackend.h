@@ -114,7 +114,7 @@ std::unique_ptr<Backend> MakeSpnavBackend();
 bool HaveSpnav();
 
 /// What access a device node has, for messages: "" when it can be read and
-/// written, else the reason and the fix.
+/// written (or does not exist), else the reason and the fix.
 std::string AccessProblem(const std::string& node, const std::string& fix);
 
 } // namespace devices

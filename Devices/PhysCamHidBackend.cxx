@@ -291,7 +291,7 @@ std::string AccessProblem(const std::string& node, const std::string& fix)
 {
   if (access(node.c_str(), F_OK) != 0)
   {
-    return "no such device node";
+    return {}; // gone, or not a file: the caller's own error says more
   }
   if (access(node.c_str(), R_OK | W_OK) != 0)
   {

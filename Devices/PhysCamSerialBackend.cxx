@@ -55,13 +55,16 @@ public:
       this->Close();
       return this->Port + " is not a serial port";
     }
+    // Once a protocol answered, it is the one tried when the device comes back.
     std::string why;
     if (this->Protocol != SerialProtocol::Magellan && this->StartSpaceball(why))
     {
+      this->Protocol = SerialProtocol::Spaceball;
       return {};
     }
     if (this->Protocol != SerialProtocol::Spaceball && this->StartMagellan(why))
     {
+      this->Protocol = SerialProtocol::Magellan;
       return {};
     }
     this->Close();

@@ -55,6 +55,7 @@ struct vtkSpaceballDevice::Internals
   std::mutex Lock;
   std::condition_variable Wake;
   bool Running = false;
+  bool Chosen = false; // a serial port or HID path was given
   std::unique_ptr<Backend> Device;
   bool Connected = false;
   std::string Name;
@@ -108,9 +109,31 @@ struct vtkSpaceballDevice::Internals
     {
       if (!this->Device || !this->Device->IsOpen())
       {
+        // A device that went away is opened again as it was (a serial one
+        // keeps the protocol it answered); one never found is searched for.
+        std::unique_ptr<Backend> found = std::move(this->Device);
         guard.unlock();
         std::string why;
-        std::unique_ptr<Backend> found = search(why);
+        if (found && !found->Open().empty())
+        {
+          // A chosen device is only ever that one; the automatic search may
+          // find another kind.
+          if (!this->Chosen)
+          {
+            found.reset();
+          }
+          else
+          {
+            guard.lock();
+            this->Device = std::move(found);
+            this->Wake.wait_for(guard, std::chrono::milliseconds(RetryMs));
+            continue;
+          }
+        }
+        if (!found)
+        {
+          found = search(why);
+        }
         guard.lock();
         if (!this->Running)
         {
@@ -318,6 +341,7 @@ bool vtkSpaceballDevice::Open()
   {
     std::lock_guard<std::mutex> guard(impl.Lock);
     impl.Running = true;
+    impl.Chosen = explicitChoice;
     impl.Connected = device != nullptr;
     if (device)
     {

@@ -14,6 +14,18 @@ add_executable(PhysCamDeviceProtocolTests Devices/TestProtocols.cxx)
 target_link_libraries(PhysCamDeviceProtocolTests PRIVATE PhysCamDeviceProtocols GTest::gtest_main)
 gtest_discover_tests(PhysCamDeviceProtocolTests TEST_PREFIX "devices." DISCOVERY_TIMEOUT 60)
 
+# vtkSpaceballDevice and its backends: a hidapi seam, devices on
+# pseudo-terminals, record and replay.
+add_executable(PhysCamDeviceTests Devices/TestDevices.cxx)
+target_include_directories(PhysCamDeviceTests PRIVATE "${PROJECT_SOURCE_DIR}/Devices")
+target_link_libraries(PhysCamDeviceTests PRIVATE
+  PhysCam::Devices PhysCam::Interactor PhysCamDeviceProtocols VTK::RenderingCore util
+  GTest::gtest_main)
+target_compile_definitions(PhysCamDeviceTests PRIVATE
+  PHYSCAM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+gtest_discover_tests(PhysCamDeviceTests TEST_PREFIX "devices." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120)
+
 # The VTK adapters, without a window.
 set(PHYSCAM_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${PHYSCAM_TEST_OUTPUT_DIR}")

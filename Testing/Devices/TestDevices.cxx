@@ -1,0 +1,459 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSpaceballDevice and its backends through their real code paths, with no
+// hardware: hidapi through a seam that returns reports, short reads and -1
+// (unplug); serial Spaceball 4000FLX and Magellan devices played on
+// pseudo-terminals (handshake, data, buttons, the device going away and
+// coming back); a recorded session replayed to the same trajectory.
+#include "PhysCamDeviceBackend.h"
+#include "SerialEmulator.h"
+#include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraParameters.h"
+#include "vtkSpaceballDevice.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstring>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+using namespace physcam::devices;
+
+namespace
+{
+std::string Temp(const std::string& name)
+{
+  return std::string(PHYSCAM_TEST_OUTPUT_DIR) + "/" + name;
+}
+
+// Waits until condition holds (polling the device), at most seconds.
+template <typename Condition>
+bool WaitUntil(vtkSpaceballDevice* device, double seconds, Condition condition)
+{
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end)
+  {
+    device->Poll();
+    if (condition())
+    {
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+struct EventCounter
+{
+  int Connected = 0;
+  int Disconnected = 0;
+  vtkNew<vtkCallbackCommand> Command;
+  explicit EventCounter(vtkSpaceballDevice* device)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long event, void* client, void*)
+      {
+        auto* self = static_cast<EventCounter*>(client);
+        if (event == vtkSpaceballDevice::DeviceConnectedEvent)
+        {
+          ++self->Connected;
+        }
+        else if (event == vtkSpaceballDevice::DeviceDisconnectedEvent)
+        {
+          ++self->Disconnected;
+        }
+      });
+    device->AddObserver(vtkSpaceballDevice::DeviceConnectedEvent, this->Command);
+    device->AddObserver(vtkSpaceballDevice::DeviceDisconnectedEvent, this->Command);
+  }
+};
+
+//------------------------------------------------------------------------------
+// hidapi's seam: a SpaceNavigator (and a CadMouse and a keyboard, which must
+// be passed over) whose reads are scripted.
+class FakeHid : public HidApi
+{
+public:
+  std::vector<HidDeviceInfo> Enumerate() override
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    std::vector<HidDeviceInfo> list;
+    list.push_back({ "/dev/hidraw0", 0x256f, 0xc650, "CadMouse", 1, 2, 0 });
+    list.push_back({ "/dev/hidraw1", 0x046d, 0xc31c, "Keyboard", 1, 6, 0 });
+    if (this->Present)
+    {
+      list.push_back({ "/dev/hidraw2", 0x046d, 0xc626, "SpaceNavigator", 1, 8, 0 });
+    }
+    return list;
+  }
+  void* OpenPath(const std::string& path, std::string& error) override
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    ++this->Opens;
+    this->OpenedPath = path;
+    if (!this->Present)
+    {
+      error = "No such device";
+      return nullptr;
+    }
+    if (this->Deny)
+    {
+      error = "Permission denied";
+      return nullptr;
+    }
+    return this;
+  }
+  int ReadTimeout(void*, std::uint8_t* buffer, std::size_t size, int ms) override
+  {
+    std::unique_lock<std::mutex> guard(this->Lock);
+    if (this->Reports.empty())
+    {
+      guard.unlock();
+      std::this_thread::sleep_for(std::chrono::milliseconds(std::min(ms, 5)));
+      return 0;
+    }
+    std::vector<std::uint8_t> r = this->Reports.front();
+    this->Reports.pop_front();
+    if (r.empty())
+    {
+      this->Present = false; // -1: unplugged
+      return -1;
+    }
+    const std::size_t n = std::min(size, r.size());
+    std::memcpy(buffer, r.data(), n);
+    return static_cast<int>(n);
+  }
+  int Write(void*, const std::uint8_t* data, std::size_t size) override
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    this->Written.assign(data, data + size);
+    return static_cast<int>(size);
+  }
+  void Close(void*) override {}
+
+  void Queue(const std::vector<std::uint8_t>& report)
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    this->Reports.push_back(report);
+  }
+  void Replug()
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    this->Present = true;
+  }
+
+  std::mutex Lock;
+  bool Present = true;
+  bool Deny = false;
+  int Opens = 0;
+  std::string OpenedPath;
+  std::vector<std::uint8_t> Written;
+  std::deque<std::vector<std::uint8_t>> Reports;
+};
+} // namespace
+
+TEST(HidBackend, FindsTheSixDofDeviceReadsAndSurvivesUnplug)
+{
+  auto hid = std::make_shared<FakeHid>();
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetHidApi(hid);
+  device->SetUseSpacenavd(false);
+  EventCounter events(device);
+  ASSERT_TRUE(device->Open());
+  EXPECT_STREQ(device->GetDeviceName(), "SpaceNavigator");
+  EXPECT_EQ(hid->OpenedPath, "/dev/hidraw2") << "the CadMouse and the keyboard are passed over";
+  EXPECT_EQ(hid->Written, (std::vector<std::uint8_t>{ 0x04, 0x01 })) << "the LED is switched on";
+  ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { return events.Connected == 1; }));
+
+  // Pushing forward: HID -y (toward the user is +y) is camera -z.
+  hid->Queue(EncodeHidTranslation({ 0, -350, 0, 0, 0, 0 }));
+  hid->Queue(EncodeHidButtons(0x2, 1));
+  double axes[6];
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[2] < -0.99 && device->GetButtons() == 2u;
+    }));
+  EXPECT_EQ(axes[0], 0.0);
+  // A short read is skipped with a message; the axes are kept.
+  hid->Queue({ 0x01, 0x10, 0x00 });
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    { return std::string(device->GetLastMessage()).find("truncated") != std::string::npos; }));
+  device->GetAxes(axes);
+  EXPECT_LT(axes[2], -0.99);
+
+  // Unplugged while pushed: axes zero at once, an event, no crash.
+  hid->Queue({});
+  ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { return events.Disconnected == 1; }));
+  EXPECT_FALSE(device->IsConnected());
+  device->GetAxes(axes);
+  for (double a : axes)
+  {
+    EXPECT_EQ(a, 0.0);
+  }
+  // Plugged back: found again within a second.
+  const auto replugged = std::chrono::steady_clock::now();
+  hid->Replug();
+  ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { return events.Connected == 2; }));
+  EXPECT_LT(
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - replugged).count(), 1.0);
+  EXPECT_TRUE(device->IsConnected());
+  device->Close();
+}
+
+TEST(HidBackend, StaleDeviceReturnsToZero)
+{
+  auto hid = std::make_shared<FakeHid>();
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetHidApi(hid);
+  device->SetUseSpacenavd(false);
+  device->SetStaleTimeout(0.1);
+  ASSERT_TRUE(device->Open());
+  hid->Queue(EncodeHidCombined({ 350, 0, 0, 0, 0, 0 }));
+  double axes[6];
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] > 0.99;
+    }));
+  // No final zero report: the staleness timeout returns the axes to zero.
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] == 0.0;
+    }));
+}
+
+TEST(HidBackend, PermissionProblemNamesTheNodeAndTheFix)
+{
+  auto hid = std::make_shared<FakeHid>();
+  hid->Deny = true;
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetHidApi(hid);
+  device->SetUseSpacenavd(false);
+  device->SetAutoConnect(false);
+  vtkNew<vtkCallbackCommand> quiet; // the warning is expected
+  device->AddObserver(vtkCommand::WarningEvent, quiet);
+  EXPECT_FALSE(device->Open());
+  const std::string message = device->GetLastMessage();
+  EXPECT_NE(message.find("/dev/hidraw2"), std::string::npos) << message;
+  EXPECT_NE(message.find("SpaceNavigator"), std::string::npos) << message;
+  EXPECT_NE(message.find("udev"), std::string::npos) << message;
+}
+
+// The real hidapi on a machine without a device: enumeration returns cleanly
+// and Open() says so.
+TEST(HidBackend, RealEnumerationWithoutDevice)
+{
+  std::unique_ptr<HidApi> api = MakeHidApi();
+  const std::vector<HidDeviceInfo> all = api->Enumerate();
+  EXPECT_TRUE(SixDofDevices(all).empty()) << "a 6-DOF device is plugged into this machine";
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetUseSpacenavd(false);
+  device->SetAutoConnect(false);
+  vtkNew<vtkCallbackCommand> quiet;
+  device->AddObserver(vtkCommand::WarningEvent, quiet);
+  EXPECT_FALSE(device->Open());
+  EXPECT_NE(std::string(device->GetLastMessage()).find("no 6-DOF"), std::string::npos);
+  EXPECT_STREQ(device->GetDeviceName(), "");
+}
+
+//------------------------------------------------------------------------------
+// Serial devices on pseudo-terminals.
+namespace
+{
+void SerialEndToEnd(SerialEmulator::Model model, const char* name, const char* expectedModel)
+{
+  const std::string link = Temp(name);
+  SerialEmulator emulator(model, link);
+  ASSERT_TRUE(emulator.Plug());
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetSerialPort(link.c_str());
+  EventCounter events(device);
+  ASSERT_TRUE(device->Open()) << device->GetLastMessage();
+  EXPECT_STREQ(device->GetDeviceName(), expectedModel);
+  ASSERT_TRUE(WaitUntil(device, 2.0, [&]() { return emulator.Handshakes() == 1; }));
+
+  // Right and up: the Spaceball's frame (z away) and the Magellan's (z toward
+  // the user) both map x and y straight through.
+  const int full = model == SerialEmulator::Model::Spaceball4000 ? 8000 : 350;
+  emulator.SetState({ full, full / 2, 0, 0, 0, 0 }, 0x5);
+  double axes[6];
+  ASSERT_TRUE(WaitUntil(device, 2.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] > 0.99 && axes[1] > 0.2 && device->GetButtons() == 0x5u;
+    }));
+  // Garbage in the stream is skipped with a message; data goes on.
+  emulator.Inject(std::string(200, 'Z') + "\r");
+  ASSERT_TRUE(WaitUntil(device, 2.0,
+    [&]()
+    { return std::string(device->GetLastMessage()).find("longer than") != std::string::npos; }));
+  // Pushing toward the screen: Spaceball +z (away) and Magellan -z are camera -z.
+  emulator.SetState(
+    { 0, 0, model == SerialEmulator::Model::Spaceball4000 ? full : -full, 0, 0, 0 }, 0);
+  ASSERT_TRUE(WaitUntil(device, 2.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[2] < -0.99;
+    }));
+
+  // The device goes away and comes back: the handshake is made again.
+  emulator.Unplug();
+  ASSERT_TRUE(WaitUntil(device, 2.0, [&]() { return events.Disconnected == 1; }));
+  device->GetAxes(axes);
+  EXPECT_EQ(axes[2], 0.0);
+  const auto replugged = std::chrono::steady_clock::now();
+  ASSERT_TRUE(emulator.Plug());
+  ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { return events.Connected == 2; }))
+    << "found again within a second";
+  EXPECT_LT(
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - replugged).count(), 1.0);
+  ASSERT_TRUE(WaitUntil(device, 2.0, [&]() { return emulator.Handshakes() == 1; }))
+    << "the handshake is made again with the device that came back";
+  emulator.SetState({ -full, 0, 0, 0, 0, 0 }, 0);
+  ASSERT_TRUE(WaitUntil(device, 2.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] < -0.99;
+    }));
+  device->Close();
+}
+} // namespace
+
+TEST(SerialBackend, Spaceball4000FLXOnAPseudoTerminal)
+{
+  SerialEndToEnd(SerialEmulator::Model::Spaceball4000, "spaceball", "Spaceball 4000FLX");
+}
+
+TEST(SerialBackend, MagellanOnAPseudoTerminal)
+{
+  SerialEndToEnd(SerialEmulator::Model::Magellan, "magellan", "Magellan");
+}
+
+TEST(SerialBackend, RefusesWhatIsNotADevice)
+{
+  vtkNew<vtkSpaceballDevice> device;
+  vtkNew<vtkCallbackCommand> quiet;
+  device->AddObserver(vtkCommand::ErrorEvent, quiet);
+  device->SetSerialPort("/nonexistent/ttyS9");
+  device->SetAutoConnect(false);
+  EXPECT_FALSE(device->Open());
+  EXPECT_NE(std::string(device->GetLastMessage()).find("/nonexistent/ttyS9"), std::string::npos);
+  const std::string file = Temp("not-a-tty");
+  std::ofstream(file) << "hello";
+  device->SetSerialPort(file.c_str());
+  EXPECT_FALSE(device->Open());
+  EXPECT_NE(std::string(device->GetLastMessage()).find("not a serial port"), std::string::npos);
+}
+
+//------------------------------------------------------------------------------
+// A live session with a Spaceball on a pty drives a camera and is recorded;
+// the recording replayed drives another camera to the same pose, bit for bit.
+TEST(Replay, RecordedSessionGivesTheSameTrajectory)
+{
+  const std::string link = Temp("spaceball-record");
+  const std::string record = Temp("session.txt");
+  SerialEmulator emulator(SerialEmulator::Model::Spaceball4000, link);
+  ASSERT_TRUE(emulator.Plug());
+
+  auto makeView = []()
+  {
+    auto renderer = vtkSmartPointer<vtkRenderer>::New();
+    renderer->GetActiveCamera()->SetPosition(0.0, 0.0, 10.0);
+    renderer->GetActiveCamera()->SetFocalPoint(0.0, 0.0, 0.0);
+    return renderer;
+  };
+  double live[9];
+  {
+    auto renderer = makeView();
+    vtkNew<vtkInteractorStylePhysicalCamera> style;
+    style->SetDefaultRenderer(renderer);
+    style->AutoCharacteristicLengthOff();
+    style->GetParameters()->ApplyPreset("velocity");
+    vtkNew<vtkSpaceballDevice> device;
+    device->SetSerialPort(link.c_str());
+    device->SetRecordFile(record.c_str());
+    ASSERT_TRUE(device->Open());
+    device->SetInteractorStyle(style);
+    // A varying input, sampled by the steps as it arrives.
+    for (int frame = 0; frame < 60; ++frame)
+    {
+      const int x = (frame % 20) * 300 - 3000;
+      emulator.SetState({ x, 0, 6000, 0, 200 * (frame % 5), 0 }, frame > 30 ? 1u : 0u);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      style->Advance(0.01);
+    }
+    device->Close();
+    renderer->GetActiveCamera()->GetPosition(live);
+    renderer->GetActiveCamera()->GetFocalPoint(live + 3);
+    renderer->GetActiveCamera()->GetViewUp(live + 6);
+    EXPECT_LT(live[2], 9.97) << "the live input moved the camera";
+  }
+  std::ifstream in(record);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::vector<SessionSample> samples;
+  ASSERT_EQ(ParseSession(text.str(), samples), "");
+  EXPECT_GT(samples.size(), 5u);
+
+  // Replayed with another frame schedule: the same total time.
+  auto renderer = makeView();
+  vtkNew<vtkInteractorStylePhysicalCamera> style;
+  style->SetDefaultRenderer(renderer);
+  style->AutoCharacteristicLengthOff();
+  style->GetParameters()->ApplyPreset("velocity");
+  vtkNew<vtkSpaceballDevice> replay;
+  replay->SetReplayFile(record.c_str());
+  ASSERT_TRUE(replay->Open());
+  EXPECT_NE(std::string(replay->GetDeviceName()).find("replay of"), std::string::npos);
+  replay->SetInteractorStyle(style);
+  for (int frame = 0; frame < 24; ++frame)
+  {
+    style->Advance(0.025);
+  }
+  double replayed[9];
+  renderer->GetActiveCamera()->GetPosition(replayed);
+  renderer->GetActiveCamera()->GetFocalPoint(replayed + 3);
+  renderer->GetActiveCamera()->GetViewUp(replayed + 6);
+  EXPECT_EQ(std::memcmp(live, replayed, sizeof(live)), 0);
+  for (int i = 0; i < 9; ++i)
+  {
+    EXPECT_EQ(live[i], replayed[i]) << i;
+  }
+}
+
+TEST(Replay, BadFilesNameTheLine)
+{
+  const std::string file = Temp("bad-session.txt");
+  std::ofstream(file) << "physcam-session 1\n0.1 0 0 0 0 0 0 0\n0.2 0 0 5 0 0 0 0\n";
+  vtkNew<vtkSpaceballDevice> device;
+  vtkNew<vtkCallbackCommand> errors;
+  std::string last;
+  errors->SetClientData(&last);
+  errors->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+    { *static_cast<std::string*>(client) = static_cast<const char*>(call); });
+  device->AddObserver(vtkCommand::ErrorEvent, errors);
+  device->SetReplayFile(file.c_str());
+  EXPECT_FALSE(device->Open());
+  EXPECT_NE(last.find("line 3: axis 2"), std::string::npos) << last;
+  EXPECT_NE(last.find("bad-session.txt"), std::string::npos) << last;
+  EXPECT_FALSE(device->IsConnected());
+}
