@@ -24,3 +24,10 @@ vtk_module_include(PhysCam::Devices PRIVATE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Protocols>")
 find_package(Threads REQUIRED)
 vtk_module_link(PhysCam::Devices PRIVATE Threads::Threads)
+
+# The command-line tool: list devices, show live input, record a session.
+add_executable(physcam-devices Tools/physcam-devices.cxx)
+target_include_directories(physcam-devices PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(physcam-devices PRIVATE PhysCam::Devices PhysCamDeviceProtocols)
+install(TARGETS physcam-devices RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES udev/69-physcam.rules DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/physcam")

@@ -483,6 +483,7 @@ void vtkSpaceballDevice::Poll()
     // Without a style the session plays in real time; with one, at its steps.
     if (!impl.Style)
     {
+      buttons = impl.Buttons; // held until a sample changes them
       const double t = std::chrono::duration<double>(Clock::now() - impl.OpenedAt).count();
       while (impl.Cursor < impl.Session.size() && impl.Session[impl.Cursor].Time <= t)
       {
