@@ -78,18 +78,19 @@ set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
 # Benchmarks (Google Benchmark); run by hand or by the benchmark command.
 if (PHYSCAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(PhysCamBenchmarks Benchmarks/BenchPhysCam.cxx Benchmarks/BenchFields.cxx)
+  add_executable(PhysCamBenchmarks
+    Benchmarks/BenchPhysCam.cxx Benchmarks/BenchFields.cxx Benchmarks/BenchDevices.cxx)
   # The fields benchmark samples through the module's private image adapter.
   target_include_directories(PhysCamBenchmarks PRIVATE
     "${PROJECT_SOURCE_DIR}/Examples/Common" "${PROJECT_SOURCE_DIR}/Interactor")
   target_link_libraries(PhysCamBenchmarks PRIVATE
     PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle
-    VTK::RenderingCore VTK::CommonDataModel benchmark::benchmark)
+    VTK::RenderingCore VTK::CommonDataModel PhysCamDeviceProtocols benchmark::benchmark)
   # A smoke run of the quick ones, so that the suite notices a broken
   # benchmark; no timing is judged.
   add_test(NAME bench.smoke
     COMMAND PhysCamBenchmarks --benchmark_min_time=0.001
-      "--benchmark_filter=ModelStep|StyleTick|/128$|ProximityField128/10000|ImplicitDistance16Scaled/10000")
+      "--benchmark_filter=ModelStep|StyleTick|AndPipeline|/128$|ProximityField128/10000|ImplicitDistance16Scaled/10000")
 endif ()
 
 # The examples run headless and produce their images.
@@ -123,4 +124,14 @@ if (PHYSCAM_WRAP_PYTHON)
   set_tests_properties(example.python.headless PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
     PASS_REGULAR_EXPRESSION "view written to")
+endif ()
+
+# libFuzzer (Debian's clang): the kept corpus replayed, and a short fuzzing
+# run of each decoder; scripts/fuzz SECONDS fuzzes longer.
+find_program(PHYSCAM_CLANGXX NAMES clang++ clang++-14)
+if (PHYSCAM_CLANGXX)
+  add_test(NAME fuzz.replay-corpus COMMAND "${PROJECT_SOURCE_DIR}/scripts/fuzz" --replay --ci)
+  add_test(NAME fuzz.short COMMAND "${PROJECT_SOURCE_DIR}/scripts/fuzz" 5 --ci)
+  set_tests_properties(fuzz.replay-corpus fuzz.short PROPERTIES
+    ENVIRONMENT "PHYSCAM_FUZZ_OUT=${CMAKE_CURRENT_BINARY_DIR}/fuzz" TIMEOUT 300 RUN_SERIAL ON)
 endif ()

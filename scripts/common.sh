@@ -6,12 +6,14 @@ PHYSCAM_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 PHYSCAM_BUILD=${PHYSCAM_BUILD_DIR:-$PHYSCAM_ROOT/build}
 
 # Debian 12 packages: the toolchain, VTK 9.1 with its Python, the test and
-# benchmark libraries, and an X server with Mesa for rendering without a screen.
+# benchmark libraries, the device libraries, clang for libFuzzer, and an X
+# server with Mesa for rendering without a screen.
 PHYSCAM_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 python3-pytest
   libgtest-dev libbenchmark-dev
   libhidapi-dev libusb-1.0-0-dev libspnav-dev
+  clang libclang-rt-14-dev
   xvfb xauth libgl1-mesa-dri
 )
 

@@ -41,13 +41,13 @@ int List()
   std::unique_ptr<HidApi> api = MakeHidApi();
   const std::vector<HidDeviceInfo> all = api->Enumerate();
   const std::vector<HidDeviceInfo> found = SixDofDevices(all);
-  std::printf("hidapi (%s): %zu HID devices, %zu 6-DOF\n", HidApiBackendName(), all.size(),
-    found.size());
+  std::printf(
+    "hidapi (%s): %zu HID devices, %zu 6-DOF\n", HidApiBackendName(), all.size(), found.size());
   for (const HidDeviceInfo& d : all)
   {
     const UsbDevice* known = FindUsbDevice(d.VendorId, d.ProductId);
-    const bool sixDof = std::any_of(found.begin(), found.end(),
-      [&d](const HidDeviceInfo& f) { return f.Path == d.Path; });
+    const bool sixDof = std::any_of(
+      found.begin(), found.end(), [&d](const HidDeviceInfo& f) { return f.Path == d.Path; });
     if (!sixDof && !IsBlacklisted(d.VendorId, d.ProductId) && d.VendorId != 0x256f &&
       d.VendorId != 0x046d)
     {
