@@ -457,3 +457,53 @@ TEST(Replay, BadFilesNameTheLine)
   EXPECT_NE(last.find("bad-session.txt"), std::string::npos) << last;
   EXPECT_FALSE(device->IsConnected());
 }
+
+// A device that floods: the reader keeps only the newest sample, the
+// messages stay bounded, and the axes are the last report's.
+TEST(HidBackend, FloodKeepsTheNewestSample)
+{
+  auto hid = std::make_shared<FakeHid>();
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetHidApi(hid);
+  device->SetUseSpacenavd(false);
+  vtkNew<vtkCallbackCommand> quiet;
+  device->AddObserver(vtkCommand::WarningEvent, quiet);
+  ASSERT_TRUE(device->Open());
+  for (int n = 0; n < 20000; ++n)
+  {
+    hid->Queue(n % 7 == 0 ? std::vector<std::uint8_t>{ 0x42, 0x00 } // unknown reports too
+                          : EncodeHidCombined({ n % 350, 0, 0, 0, 0, 0 }));
+  }
+  hid->Queue(EncodeHidCombined({ -175, 0, 0, 0, 0, 0 }));
+  double axes[6];
+  ASSERT_TRUE(WaitUntil(device, 10.0,
+    [&]()
+    {
+      std::lock_guard<std::mutex> guard(hid->Lock);
+      return hid->Reports.empty();
+    }));
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] < -0.1;
+    }));
+  EXPECT_NE(std::string(device->GetLastMessage()).find("unknown report id 66"), std::string::npos);
+}
+
+// spacenavd not running: Open() says where it looked and what to do.
+TEST(SpnavBackend, DaemonNotRunning)
+{
+  if (!HaveSpnav())
+  {
+    GTEST_SKIP() << "built without libspnav";
+  }
+  setenv("SPNAV_SOCKET", "/nonexistent/spnav.sock", 1);
+  std::unique_ptr<Backend> daemon = MakeSpnavBackend();
+  const std::string why = daemon->Open();
+  EXPECT_NE(why.find("/nonexistent/spnav.sock"), std::string::npos) << why;
+  EXPECT_NE(why.find("systemctl start spacenavd"), std::string::npos) << why;
+  EXPECT_FALSE(daemon->IsOpen());
+  EXPECT_EQ(daemon->Read(10).State, Reading::Result::Gone);
+  unsetenv("SPNAV_SOCKET");
+}

@@ -268,3 +268,48 @@ def test_proximity_field_from_a_renderer():
     style.SetDrivingForce(0.0, 0.0, -1.0)
     assert style.Advance(0.5)
     assert style.GetViscosityFieldValue() >= 1.0
+
+
+def test_spaceball_device_replays_a_session_into_the_style():
+    """A recorded session (the text format) drives the camera through the device."""
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "session.txt")
+        with open(path, "w") as f:
+            f.write("physcam-session 1\n")
+            f.write("0 0 0 -1 0 0 0 0\n")  # full push forward from the start
+            f.write("0.5 0 0 0 0 0 0 0\n")  # released after half a second
+        renderer, style = make_scene()
+        device = physcam.vtkSpaceballDevice()
+        device.SetReplayFile(path)
+        assert device.Open()
+        assert device.IsConnected()
+        assert "replay of" in device.GetDeviceName()
+        device.SetInteractorStyle(style)
+        assert not style.GetTDxInput()
+        style.Advance(2.0)
+        # Velocity preset (m = 1, k = 8): the push F = MaximumForce for 0.5 s,
+        # then the coast; total distance F·T/k once at rest, here to e^-12.
+        force = style.GetParameters().GetMaximumForce()
+        travelled = 20.0 - renderer.GetActiveCamera().GetPosition()[2]
+        assert travelled == pytest.approx(force * 0.5 / 8.0, rel=1e-4)
+        device.SetInteractorStyle(None)
+        assert style.GetTDxInput()
+
+
+def test_spaceball_device_refuses_bad_settings():
+    device = physcam.vtkSpaceballDevice()
+    errors = Errors(device)
+    device.SetDeadZone(2.0)
+    assert "SetDeadZone" in errors.last
+    device.SetSensitivity(9, 1.0)
+    assert "SetSensitivity" in errors.last
+    device.SetButtonAction(0, 99)
+    assert "SetButtonAction" in errors.last
+    assert device.GetDeadZone() == pytest.approx(0.03)
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "bad.txt")
+        with open(path, "w") as f:
+            f.write("physcam-session 1\n0 0 0 9 0 0 0 0\n")
+        device.SetReplayFile(path)
+        assert not device.Open()
+        assert "line 2" in errors.last and "bad.txt" in errors.last
