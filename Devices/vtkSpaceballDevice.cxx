@@ -91,6 +91,16 @@ struct vtkSpaceballDevice::Internals
   std::vector<SessionSample> Session;
   size_t Cursor = 0;
 
+  // The pipeline with the user's settings and the device's frame and scales.
+  physcam::devices::Axes Processed(const RawAxes& raw, const PipelineSettings& device) const
+  {
+    PipelineSettings s = this->Pipeline;
+    s.Frame = device.Frame;
+    s.TranslationFullScale = device.TranslationFullScale;
+    s.RotationFullScale = device.RotationFullScale;
+    return Process(raw, s);
+  }
+
   void Push(const std::string& message)
   {
     this->Messages.push_back(message);
@@ -496,16 +506,11 @@ void vtkSpaceballDevice::Poll()
   }
   else if (connected)
   {
-    // The pipeline's settings: the user's, with the device's frame and scales.
-    PipelineSettings s = impl.Pipeline;
-    s.Frame = devicePipeline.Frame;
-    s.TranslationFullScale = devicePipeline.TranslationFullScale;
-    s.RotationFullScale = devicePipeline.RotationFullScale;
     const bool stale =
       std::chrono::duration<double>(Clock::now() - rawTime).count() > this->StaleTimeout;
     if (changed || stale)
     {
-      const Axes a = stale ? Axes{} : Process(raw, s);
+      const Axes a = stale ? Axes{} : impl.Processed(raw, devicePipeline);
       std::copy(a.begin(), a.end(), impl.Axes);
     }
     this->ApplyButtons(buttons);
@@ -690,11 +695,7 @@ void vtkSpaceballDevice::StepCallback(long long step)
   {
     if (connected)
     {
-      PipelineSettings s = impl.Pipeline;
-      s.Frame = devicePipeline.Frame;
-      s.TranslationFullScale = devicePipeline.TranslationFullScale;
-      s.RotationFullScale = devicePipeline.RotationFullScale;
-      const Axes a = Process(raw, s);
+      const Axes a = impl.Processed(raw, devicePipeline);
       std::copy(a.begin(), a.end(), impl.Axes);
     }
     else

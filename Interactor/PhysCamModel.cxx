@@ -107,7 +107,8 @@ SmallMatrix Multiply(const SmallMatrix& x, const SmallMatrix& y)
   return r;
 }
 
-SmallMatrix Exponential(const SmallMatrix& m)
+// The largest row sum of absolute values (the matrix norm induced by max).
+double InfinityNorm(const SmallMatrix& m)
 {
   double norm = 0.0;
   for (int i = 0; i < m.n; ++i)
@@ -119,6 +120,12 @@ SmallMatrix Exponential(const SmallMatrix& m)
     }
     norm = std::max(norm, row);
   }
+  return norm;
+}
+
+SmallMatrix Exponential(const SmallMatrix& m)
+{
+  const double norm = InfinityNorm(m);
   int squarings = 0;
   if (norm > 0.5)
   {
@@ -216,17 +223,7 @@ bool SolveInPlace(SmallMatrix a, SmallMatrix& b)
 // brings the stiff modes to rest within the step, as the exact flow does.
 SmallMatrix StepMatrix(const SmallMatrix& m)
 {
-  double norm = 0.0;
-  for (int i = 0; i < m.n; ++i)
-  {
-    double row = 0.0;
-    for (int j = 0; j < m.n; ++j)
-    {
-      row += std::fabs(m.a[i][j]);
-    }
-    norm = std::max(norm, row);
-  }
-  if (norm <= 16.0)
+  if (InfinityNorm(m) <= 16.0)
   {
     return Exponential(m);
   }
