@@ -86,6 +86,7 @@ if (PHYSCAM_BUILD_BENCHMARKS)
   target_link_libraries(PhysCamBenchmarks PRIVATE
     PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle
     VTK::RenderingCore VTK::CommonDataModel PhysCamDeviceProtocols benchmark::benchmark)
+  vtk_module_autoinit(TARGETS PhysCamBenchmarks MODULES VTK::InteractionStyle)
   # A smoke run of the quick ones, so that the suite notices a broken
   # benchmark; no timing is judged.
   add_test(NAME bench.smoke
