@@ -45,9 +45,10 @@ gtest_discover_tests(PhysCamVtkTests TEST_PREFIX "vtk." DISCOVERY_TIMEOUT 60)
 # Image regression tests and the real-time path: they need an X display
 # (xvfb-run -a); the README's test command provides one.
 add_executable(PhysCamImageTests Vtk/TestStyleImages.cxx)
-target_include_directories(PhysCamImageTests PRIVATE "${PROJECT_SOURCE_DIR}/Examples/Common")
+target_include_directories(PhysCamImageTests PRIVATE
+  "${PROJECT_SOURCE_DIR}/Examples/Common" "${CMAKE_CURRENT_SOURCE_DIR}/Devices")
 target_link_libraries(PhysCamImageTests PRIVATE
-  PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::RenderingOpenGL2
+  PhysCam::Interactor PhysCam::Devices PhysCamDeviceProtocols util VTK::FiltersSources VTK::FiltersCore VTK::RenderingOpenGL2
   VTK::RenderingFreeType VTK::InteractionStyle VTK::TestingRendering VTK::IOImage
   GTest::gtest_main)
 target_compile_definitions(PhysCamImageTests PRIVATE
@@ -137,3 +138,10 @@ if (PHYSCAM_CLANGXX)
   set_tests_properties(fuzz.replay-corpus fuzz.short PROPERTIES
     ENVIRONMENT "PHYSCAM_FUZZ_OUT=${CMAKE_CURRENT_BINARY_DIR}/fuzz" TIMEOUT 300 RUN_SERIAL ON)
 endif ()
+
+# A fast subset of scripts/sanitize: the core and device tests under
+# AddressSanitizer and UndefinedBehaviorSanitizer, in a build of their own.
+add_test(NAME sanitize.quick COMMAND "${PROJECT_SOURCE_DIR}/scripts/sanitize" --quick)
+set_tests_properties(sanitize.quick PROPERTIES
+  ENVIRONMENT "PHYSCAM_SANITIZE_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+  TIMEOUT 1500 RUN_SERIAL ON)

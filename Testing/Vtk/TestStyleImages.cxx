@@ -7,6 +7,8 @@
 // Needs an X display (xvfb-run -a). Baselines: Testing/Baselines/*.png;
 // PHYSCAM_UPDATE_BASELINES=1 rewrites them from this build.
 #include "PhysCamCorridorScene.h"
+#include "SerialEmulator.h"
+#include "vtkSpaceballDevice.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 
@@ -399,4 +401,86 @@ TEST(StyleRealTime, TimerAndUpdateRates)
   double x[3];
   view.Camera()->GetPosition(x);
   EXPECT_LT(x[2], -0.6);
+}
+
+// A long real-time run: the interactor's event loop with the style's timer,
+// a Spaceball on a pseudo-terminal driving it (the device polls itself on
+// its own timer), unplugged and plugged back in the middle. Nothing crashes,
+// the camera stays finite, the device comes back; under the sanitizers
+// (scripts/sanitize) this run is also checked for leaks and races.
+TEST(StyleRealTime, DeviceUnpluggedAndBackWhileFlying)
+{
+  CorridorView view;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(view.Window);
+  interactor->SetInteractorStyle(view.Style);
+  interactor->Initialize();
+  ASSERT_TRUE(view.Style->Advance(0.0));
+  const std::string link = std::string(PHYSCAM_TEST_OUTPUT_DIR) + "/soak-spaceball";
+  SerialEmulator emulator(SerialEmulator::Model::Spaceball4000, link);
+  ASSERT_TRUE(emulator.Plug());
+  emulator.SetState({ 0, 0, 3000, 0, 300, 0 }, 0);
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetSerialPort(link.c_str());
+  ASSERT_TRUE(device->Open());
+  device->SetInteractorStyle(view.Style);
+  device->SetInteractor(interactor);
+  int connected = 0;
+  int disconnected = 0;
+  struct Counts
+  {
+    int* Connected;
+    int* Disconnected;
+  } counts{ &connected, &disconnected };
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&counts);
+  counter->SetCallback([](vtkObject*, unsigned long event, void* client, void*) {
+    auto* c = static_cast<Counts*>(client);
+    ++*(event == vtkSpaceballDevice::DeviceConnectedEvent ? c->Connected : c->Disconnected);
+  });
+  device->AddObserver(vtkSpaceballDevice::DeviceConnectedEvent, counter);
+  device->AddObserver(vtkSpaceballDevice::DeviceDisconnectedEvent, counter);
+  vtkNew<vtkCallbackCommand> quiet; // the disconnection's warning is expected
+  device->AddObserver(vtkCommand::WarningEvent, quiet);
+
+  struct Script
+  {
+    vtkRenderWindowInteractor* Interactor;
+    SerialEmulator* Emulator;
+    int Unplug;
+    int Replug;
+    int Quit;
+  } script{ interactor, &emulator, interactor->CreateOneShotTimer(1500),
+    interactor->CreateOneShotTimer(2500), interactor->CreateOneShotTimer(4500) };
+  vtkNew<vtkCallbackCommand> driver;
+  driver->SetClientData(&script);
+  driver->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    auto* s = static_cast<Script*>(client);
+    const int id = call ? *static_cast<int*>(call) : -1;
+    if (id == s->Unplug)
+    {
+      s->Emulator->Unplug();
+    }
+    else if (id == s->Replug)
+    {
+      s->Emulator->Plug();
+      s->Emulator->SetState({ 2000, 0, 0, 0, -300, 0 }, 1);
+    }
+    else if (id == s->Quit)
+    {
+      s->Interactor->TerminateApp();
+    }
+  });
+  interactor->AddObserver(vtkCommand::TimerEvent, driver);
+  interactor->Start();
+
+  EXPECT_EQ(disconnected, 1);
+  EXPECT_EQ(connected, 2) << "at the first poll, and when it came back";
+  EXPECT_TRUE(device->IsConnected());
+  double x[3];
+  view.Camera()->GetPosition(x);
+  EXPECT_TRUE(std::isfinite(x[0] + x[1] + x[2]));
+  EXPECT_GT(view.Style->GetStepCount(), 240);
+  device->SetInteractorStyle(nullptr);
+  device->Close();
 }
