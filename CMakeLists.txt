@@ -15,6 +15,7 @@ include(CTest)
 
 option(PHYSCAM_WRAP_PYTHON "Wrap the PhysCam modules for Python (package physcam)" ON)
 option(PHYSCAM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PHYSCAM_BUILD_FUZZERS "Build the libFuzzer programs (clang; scripts/fuzz)" OFF)
 
 # The Python that python3-vtk9 is built for: Debian's, not another one first on PATH.
 if (PHYSCAM_WRAP_PYTHON AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -104,6 +105,9 @@ install(FILES
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam")
 
 add_subdirectory(Examples)
+if (PHYSCAM_BUILD_FUZZERS)
+  add_subdirectory(Testing/Fuzz)
+endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
