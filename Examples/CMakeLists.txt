@@ -2,7 +2,7 @@
 add_executable(physcam-walkthrough PhysCamWalkthrough.cxx)
 target_include_directories(physcam-walkthrough PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 target_link_libraries(physcam-walkthrough PRIVATE
-  PhysCam::Interactor
+  PhysCam::Interactor PhysCam::Devices
   VTK::FiltersCore VTK::FiltersGeometry VTK::FiltersSources VTK::IOGeometry VTK::IOImage
   VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::InteractionStyle VTK::RenderingCore
   VTK::RenderingFreeType VTK::RenderingOpenGL2)

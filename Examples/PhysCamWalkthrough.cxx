@@ -16,10 +16,16 @@
  *                       corridor, explore for a file)
  *   --parameters FILE   load camera parameters from a JSON file
  *   --size WxH          window size (default 800x600)
+ *   --serial PORT       a serial Spaceball or Magellan on this port
+ *   --replay FILE       a recorded device session drives the camera (also headless:
+ *                       then instead of the built-in tour)
+ * With a display, a 6-DOF device (USB, Bluetooth, spacenavd) is used when one is
+ * found, now or when it is plugged in later.
  */
 #include "PhysCamCorridorScene.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
+#include "vtkSpaceballDevice.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -63,6 +69,8 @@ struct Options
   std::string Output = "walkthrough-frames";
   std::string Preset;
   std::string Parameters;
+  std::string Serial;
+  std::string Replay;
   bool Headless = false;
   int Width = 800;
   int Height = 600;
@@ -73,7 +81,8 @@ int Usage(const char* message)
   std::fprintf(stderr,
     "physcam-walkthrough: %s\n"
     "usage: physcam-walkthrough [--headless] [--output DIR] [--preset NAME]\n"
-    "                           [--parameters FILE] [--size WxH] [FILE]\n",
+    "                           [--parameters FILE] [--size WxH] [--serial PORT]\n"
+    "                           [--replay SESSION] [FILE]\n",
     message);
   return 2;
 }
@@ -228,7 +237,8 @@ int main(int argc, char* argv[])
     {
       options.Headless = true;
     }
-    else if (a == "--output" || a == "--preset" || a == "--parameters" || a == "--size")
+    else if (a == "--output" || a == "--preset" || a == "--parameters" || a == "--size" ||
+      a == "--serial" || a == "--replay")
     {
       const char* v = value(a.c_str());
       if (!v)
@@ -246,6 +256,14 @@ int main(int argc, char* argv[])
       else if (a == "--parameters")
       {
         options.Parameters = v;
+      }
+      else if (a == "--serial")
+      {
+        options.Serial = v;
+      }
+      else if (a == "--replay")
+      {
+        options.Replay = v;
       }
       else if (std::sscanf(v, "%dx%d", &options.Width, &options.Height) != 2 ||
         options.Width < 16 || options.Height < 16 || options.Width > 8192 || options.Height > 8192)
@@ -335,6 +353,30 @@ int main(int argc, char* argv[])
   window->SetMultiSamples(0);
   window->AddRenderer(renderer);
 
+  // A 6-DOF device: the one asked for, or the first found (quietly: most
+  // machines have none); a recorded session when one is given.
+  vtkNew<vtkSpaceballDevice> device;
+  vtkNew<vtkCallbackCommand> quiet;
+  if (!options.Replay.empty())
+  {
+    device->SetReplayFile(options.Replay.c_str());
+  }
+  else if (!options.Serial.empty())
+  {
+    device->SetSerialPort(options.Serial.c_str());
+  }
+  else
+  {
+    device->AddObserver(vtkCommand::WarningEvent, quiet);
+  }
+  const bool deviceAsked = !options.Replay.empty() || !options.Serial.empty();
+  if ((interactive || deviceAsked) && !device->Open() && deviceAsked)
+  {
+    std::fprintf(stderr, "physcam-walkthrough: %s\n", device->GetLastMessage());
+    return 1;
+  }
+  device->SetInteractorStyle(style);
+
   if (interactive)
   {
     vtkNew<vtkRenderWindowInteractor> interactor;
@@ -358,6 +400,7 @@ int main(int argc, char* argv[])
     style->AddObserver(vtkCommand::InteractionEvent, onMove);
     style->AddObserver(vtkCommand::EndInteractionEvent, onMove);
     interactor->Initialize();
+    device->SetInteractor(interactor); // the device polls itself from here on
     window->Render();
     interactor->Start();
     return 0;
@@ -388,7 +431,24 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "physcam-walkthrough: cannot write '%s'\n", path);
     return 1;
   }
-  for (const Segment& s : tour)
+  if (!options.Replay.empty())
+  {
+    // The recorded session drives the camera, step by step, for its length.
+    const double length = 10.0;
+    for (double t = 0.0; t + 1e-9 < length; t += frameInterval)
+    {
+      style->Advance(frameInterval);
+      clock += frameInterval;
+      UpdateStatus(style, status);
+      std::snprintf(path, sizeof(path), "%s/frame-%04d.png", options.Output.c_str(), frame++);
+      if (!WriteFrame(window, path))
+      {
+        std::fprintf(stderr, "physcam-walkthrough: cannot write '%s'\n", path);
+        return 1;
+      }
+    }
+  }
+  for (const Segment& s : options.Replay.empty() ? tour : std::vector<Segment>{})
   {
     double axes[6] = { s.Push[0], s.Push[1], s.Push[2], s.Turn[0], s.Turn[1], 0.0 };
     style->SetDeviceInput(axes);

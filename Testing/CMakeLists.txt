@@ -120,6 +120,16 @@ physcam_expect_failure(unknown-preset "unknown preset 'warp'" --preset warp)
 physcam_expect_failure(bad-size "--size takes WxH" --size 12)
 physcam_expect_failure(unwritable-output "cannot create the folder"
   --output /proc/no-such-folder/frames)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/bad-session.txt" "physcam-session 1\n0 0 0 7 0 0 0 0\n")
+physcam_expect_failure(bad-session "line 2: axis 2"
+  --replay "${CMAKE_CURRENT_BINARY_DIR}/bad-session.txt")
+# A recorded session drives the headless walkthrough.
+add_test(NAME example.walkthrough.replay
+  COMMAND physcam-walkthrough --headless --size 320x240
+    --replay "${PROJECT_SOURCE_DIR}/Data/sessions/corridor-walk.txt"
+    --output "${CMAKE_CURRENT_BINARY_DIR}/walkthrough-replay")
+set_tests_properties(example.walkthrough.replay PROPERTIES
+  PASS_REGULAR_EXPRESSION "21 frames of 10.0 s")
 if (PHYSCAM_WRAP_PYTHON)
   add_test(NAME example.python.headless
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/physical_camera.py"
