@@ -11,7 +11,8 @@ find_library(PHYSCAM_SPNAV_LIBRARY spnav)
 vtk_module_add_module(PhysCam::Devices
   CLASSES vtkSpaceballDevice
   SOURCES PhysCamHidBackend.cxx PhysCamSerialBackend.cxx PhysCamSpnavBackend.cxx
-  PRIVATE_HEADERS PhysCamDeviceBackend.h)
+  PRIVATE_HEADERS PhysCamDeviceBackend.h
+  HEADERS_SUBDIR "physcam")
 vtk_module_link(PhysCam::Devices PRIVATE PhysCamDeviceProtocols PkgConfig::PHYSCAM_HIDAPI)
 vtk_module_definitions(PhysCam::Devices PRIVATE
   "PHYSCAM_HIDAPI_BACKEND=\"${PHYSCAM_HIDAPI_BACKEND}\"")

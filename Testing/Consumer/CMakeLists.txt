@@ -5,4 +5,5 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(PhysCam REQUIRED)
 find_package(VTK REQUIRED COMPONENTS FiltersSources RenderingCore)
 add_executable(consumer consumer.cxx)
-target_link_libraries(consumer PRIVATE PhysCam::Interactor VTK::FiltersSources VTK::RenderingCore)
+target_link_libraries(consumer PRIVATE
+  PhysCam::Interactor PhysCam::Devices VTK::FiltersSources VTK::RenderingCore)

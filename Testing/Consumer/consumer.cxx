@@ -3,6 +3,7 @@
 // way for a second; the program checks it moved as the model says.
 #include <physcam/vtkInteractorStylePhysicalCamera.h>
 #include <physcam/vtkPhysicalCameraParameters.h>
+#include <physcam/vtkSpaceballDevice.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -40,5 +41,13 @@ int main()
   const double tau = 1.0 / 6.0;
   const double expected = 5.0 - force / 6.0 * (1.0 - tau * (1.0 - std::exp(-1.0 / tau)));
   std::printf("camera z = %.12f (expected %.12f)\n", x[2], expected);
-  return std::fabs(x[2] - expected) < 1e-9 ? 0 : 2;
+  if (std::fabs(x[2] - expected) >= 1e-9)
+  {
+    return 2;
+  }
+  // The installed device library: a session that does not exist is refused cleanly.
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetReplayFile("/nonexistent/session.txt");
+  device->GlobalWarningDisplayOff();
+  return device->Open() ? 3 : 0;
 }
