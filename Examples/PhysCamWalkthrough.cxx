@@ -100,6 +100,15 @@ bool EndsWith(const std::string& s, const std::string& suffix)
     s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+template <typename Reader>
+vtkSmartPointer<vtkDataObject> ReadWith(const std::string& file)
+{
+  vtkNew<Reader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  return reader->GetOutputDataObject(0);
+}
+
 // Reads FILE into surface geometry, or says why it cannot.
 vtkSmartPointer<vtkPolyData> ReadScene(const std::string& file, std::string& error)
 {
@@ -113,39 +122,24 @@ vtkSmartPointer<vtkPolyData> ReadScene(const std::string& file, std::string& err
   vtkSmartPointer<vtkDataObject> data;
   if (EndsWith(name, ".stl"))
   {
-    vtkNew<vtkSTLReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    data = r->GetOutput();
+    data = ReadWith<vtkSTLReader>(file);
   }
   else if (EndsWith(name, ".ply"))
   {
-    vtkNew<vtkPLYReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    data = r->GetOutput();
+    data = ReadWith<vtkPLYReader>(file);
   }
   else if (EndsWith(name, ".obj"))
   {
-    vtkNew<vtkOBJReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    data = r->GetOutput();
+    data = ReadWith<vtkOBJReader>(file);
   }
   else if (EndsWith(name, ".vtk"))
   {
-    vtkNew<vtkDataSetReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    data = r->GetOutput();
+    data = ReadWith<vtkDataSetReader>(file);
   }
   else if (EndsWith(name, ".vtp") || EndsWith(name, ".vtu") || EndsWith(name, ".vts") ||
     EndsWith(name, ".vtr") || EndsWith(name, ".vti"))
   {
-    vtkNew<vtkXMLGenericDataObjectReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    data = r->GetOutput();
+    data = ReadWith<vtkXMLGenericDataObjectReader>(file);
   }
   else
   {
