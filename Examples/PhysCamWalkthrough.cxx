@@ -369,7 +369,10 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "physcam-walkthrough: %s\n", device->GetLastMessage());
     return 1;
   }
-  device->SetInteractorStyle(style);
+  if (interactive || deviceAsked)
+  {
+    device->SetInteractorStyle(style); // the scripted tour below drives the style itself
+  }
 
   if (interactive)
   {

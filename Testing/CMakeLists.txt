@@ -100,8 +100,9 @@ endif ()
 add_test(NAME example.walkthrough.headless
   COMMAND physcam-walkthrough --headless --size 320x240
     --output "${CMAKE_CURRENT_BINARY_DIR}/walkthrough-frames")
+# The fixed step makes the tour's end the same on every run: walked 10.5 m down the corridor.
 set_tests_properties(example.walkthrough.headless PROPERTIES
-  PASS_REGULAR_EXPRESSION "21 frames of 10.0 s")
+  PASS_REGULAR_EXPRESSION "21 frames of 10.0 s .*camera at 0.15 1.70 -10.99")
 # What it refuses: a clear message and a non-zero exit.
 function (physcam_expect_failure name expect)
   add_test(NAME example.walkthrough.refuses.${name}
@@ -129,7 +130,7 @@ add_test(NAME example.walkthrough.replay
     --replay "${PROJECT_SOURCE_DIR}/Data/sessions/corridor-walk.txt"
     --output "${CMAKE_CURRENT_BINARY_DIR}/walkthrough-replay")
 set_tests_properties(example.walkthrough.replay PROPERTIES
-  PASS_REGULAR_EXPRESSION "21 frames of 10.0 s")
+  PASS_REGULAR_EXPRESSION "21 frames of 10.0 s .*camera at -0.42 1.70 -9.42")
 if (PHYSCAM_WRAP_PYTHON)
   add_test(NAME example.python.headless
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/physical_camera.py"
