@@ -218,15 +218,7 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto value = [&](const char* what) -> const char*
-    {
-      if (i + 1 >= argc)
-      {
-        return nullptr;
-      }
-      static_cast<void>(what);
-      return argv[++i];
-    };
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     if (a == "--headless")
     {
       options.Headless = true;
@@ -234,7 +226,7 @@ int main(int argc, char* argv[])
     else if (a == "--output" || a == "--preset" || a == "--parameters" || a == "--size" ||
       a == "--serial" || a == "--replay")
     {
-      const char* v = value(a.c_str());
+      const char* v = value();
       if (!v)
       {
         return Usage((a + " needs a value").c_str());
