@@ -8,9 +8,9 @@
 // PHYSCAM_UPDATE_BASELINES=1 rewrites them from this build.
 #include "PhysCamCorridorScene.h"
 #include "SerialEmulator.h"
-#include "vtkSpaceballDevice.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
+#include "vtkSpaceballDevice.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -434,10 +434,12 @@ TEST(StyleRealTime, DeviceUnpluggedAndBackWhileFlying)
   } counts{ &connected, &disconnected };
   vtkNew<vtkCallbackCommand> counter;
   counter->SetClientData(&counts);
-  counter->SetCallback([](vtkObject*, unsigned long event, void* client, void*) {
-    auto* c = static_cast<Counts*>(client);
-    ++*(event == vtkSpaceballDevice::DeviceConnectedEvent ? c->Connected : c->Disconnected);
-  });
+  counter->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void*)
+    {
+      auto* c = static_cast<Counts*>(client);
+      ++*(event == vtkSpaceballDevice::DeviceConnectedEvent ? c->Connected : c->Disconnected);
+    });
   device->AddObserver(vtkSpaceballDevice::DeviceConnectedEvent, counter);
   device->AddObserver(vtkSpaceballDevice::DeviceDisconnectedEvent, counter);
   vtkNew<vtkCallbackCommand> quiet; // the disconnection's warning is expected
@@ -454,23 +456,25 @@ TEST(StyleRealTime, DeviceUnpluggedAndBackWhileFlying)
     interactor->CreateOneShotTimer(2500), interactor->CreateOneShotTimer(4500) };
   vtkNew<vtkCallbackCommand> driver;
   driver->SetClientData(&script);
-  driver->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* s = static_cast<Script*>(client);
-    const int id = call ? *static_cast<int*>(call) : -1;
-    if (id == s->Unplug)
+  driver->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* call)
     {
-      s->Emulator->Unplug();
-    }
-    else if (id == s->Replug)
-    {
-      s->Emulator->Plug();
-      s->Emulator->SetState({ 2000, 0, 0, 0, -300, 0 }, 1);
-    }
-    else if (id == s->Quit)
-    {
-      s->Interactor->TerminateApp();
-    }
-  });
+      auto* s = static_cast<Script*>(client);
+      const int id = call ? *static_cast<int*>(call) : -1;
+      if (id == s->Unplug)
+      {
+        s->Emulator->Unplug();
+      }
+      else if (id == s->Replug)
+      {
+        s->Emulator->Plug();
+        s->Emulator->SetState({ 2000, 0, 0, 0, -300, 0 }, 1);
+      }
+      else if (id == s->Quit)
+      {
+        s->Interactor->TerminateApp();
+      }
+    });
   interactor->AddObserver(vtkCommand::TimerEvent, driver);
   interactor->Start();
 
@@ -483,4 +487,41 @@ TEST(StyleRealTime, DeviceUnpluggedAndBackWhileFlying)
   EXPECT_GT(view.Style->GetStepCount(), 240);
   device->SetInteractorStyle(nullptr);
   device->Close();
+}
+
+// The mouse as a virtual joystick: a left drag to the right turns the view to
+// the right (a negative torque about +y); the wheel gives a short forward push.
+TEST(StyleMouse, DragTurnsAndWheelPushes)
+{
+  CorridorView view;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(view.Window);
+  interactor->SetInteractorStyle(view.Style);
+  ASSERT_TRUE(view.Style->Advance(0.0));
+  interactor->SetEventPosition(200, 150);
+  interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent, nullptr);
+  interactor->SetEventPosition(275, 150); // a full deflection: a quarter of 300 pixels
+  interactor->InvokeEvent(vtkCommand::MouseMoveEvent, nullptr);
+  ASSERT_TRUE(view.Style->Advance(0.5));
+  interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, nullptr);
+  double w[3];
+  view.Style->GetAngularVelocity(w);
+  EXPECT_LT(w[1], -0.1);
+  double d[3];
+  view.Camera()->GetDirectionOfProjection(d);
+  EXPECT_GT(d[0], 0.05) << "turned to the right";
+
+  view.Style->ResetState();
+  double before[3];
+  view.Camera()->GetPosition(before);
+  interactor->InvokeEvent(vtkCommand::MouseWheelForwardEvent, nullptr);
+  ASSERT_TRUE(view.Style->Advance(1.0));
+  double after[3];
+  view.Camera()->GetPosition(after);
+  const double moved =
+    (after[0] - before[0]) * d[0] + (after[1] - before[1]) * d[1] + (after[2] - before[2]) * d[2];
+  // Velocity preset (m = 1, k = 8): a push F for T = 0.2 s travels F·T/k in
+  // all; after 1 s all but 1e-3 of it (the rest decays as e^{-8t}).
+  const double force = view.Style->GetParameters()->GetMaximumForce();
+  EXPECT_NEAR(moved, force * 0.2 / 8.0, 2e-3 * force * 0.2 / 8.0) << "the wheel pushed forward";
 }
