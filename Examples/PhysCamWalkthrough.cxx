@@ -413,43 +413,52 @@ int main(int argc, char* argv[])
   const double frameInterval = 0.5;
   int frame = 0;
   double clock = 0.0;
-  char path[4096];
-  std::snprintf(path, sizeof(path), "%s/frame-%04d.png", options.Output.c_str(), frame++);
-  if (!WriteFrame(window, path))
+  auto writeNext = [&]()
   {
-    std::fprintf(stderr, "physcam-walkthrough: cannot write '%s'\n", path);
+    char path[4096];
+    std::snprintf(path, sizeof(path), "%s/frame-%04d.png", options.Output.c_str(), frame++);
+    if (!WriteFrame(window, path))
+    {
+      std::fprintf(stderr, "physcam-walkthrough: cannot write '%s'\n", path);
+      return false;
+    }
+    return true;
+  };
+  // A frame every half second of simulated time, for the given seconds.
+  auto fly = [&](double seconds)
+  {
+    for (double t = 0.0; t + 1e-9 < seconds; t += frameInterval)
+    {
+      style->Advance(frameInterval);
+      clock += frameInterval;
+      UpdateStatus(style, status);
+      if (!writeNext())
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (!writeNext())
+  {
     return 1;
   }
   if (!options.Replay.empty())
   {
-    // The recorded session drives the camera, step by step, for its length.
-    const double length = 10.0;
-    for (double t = 0.0; t + 1e-9 < length; t += frameInterval)
+    // The recorded session drives the camera, step by step.
+    if (!fly(10.0))
     {
-      style->Advance(frameInterval);
-      clock += frameInterval;
-      UpdateStatus(style, status);
-      std::snprintf(path, sizeof(path), "%s/frame-%04d.png", options.Output.c_str(), frame++);
-      if (!WriteFrame(window, path))
-      {
-        std::fprintf(stderr, "physcam-walkthrough: cannot write '%s'\n", path);
-        return 1;
-      }
+      return 1;
     }
   }
-  for (const Segment& s : options.Replay.empty() ? tour : std::vector<Segment>{})
+  else
   {
-    double axes[6] = { s.Push[0], s.Push[1], s.Push[2], s.Turn[0], s.Turn[1], 0.0 };
-    style->SetDeviceInput(axes);
-    for (double t = 0.0; t + 1e-9 < s.Seconds; t += frameInterval)
+    for (const Segment& s : tour)
     {
-      style->Advance(frameInterval);
-      clock += frameInterval;
-      UpdateStatus(style, status);
-      std::snprintf(path, sizeof(path), "%s/frame-%04d.png", options.Output.c_str(), frame++);
-      if (!WriteFrame(window, path))
+      double axes[6] = { s.Push[0], s.Push[1], s.Push[2], s.Turn[0], s.Turn[1], 0.0 };
+      style->SetDeviceInput(axes);
+      if (!fly(s.Seconds))
       {
-        std::fprintf(stderr, "physcam-walkthrough: cannot write '%s'\n", path);
         return 1;
       }
     }
