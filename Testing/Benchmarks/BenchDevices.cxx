@@ -25,15 +25,12 @@ void HidReportAndPipeline(benchmark::State& state)
 }
 BENCHMARK(HidReportAndPipeline);
 
-void SpaceballPacketAndPipeline(benchmark::State& state)
+// One serial packet fed byte by byte, then the pipeline on its axes.
+template <typename Decoder>
+void SerialPacketAndPipeline(benchmark::State& state, const std::vector<std::uint8_t>& packet,
+  const PipelineSettings& settings)
 {
-  const std::vector<std::uint8_t> packet =
-    EncodeSpaceballMotion({ 3000, -1200, 13, 17, -250, 19 }, 128);
-  SpaceballDecoder decoder;
-  PipelineSettings settings;
-  settings.Frame = DeviceFrame::Spaceball;
-  settings.TranslationFullScale = SpaceballDecoder::TranslationFullScale;
-  settings.RotationFullScale = SpaceballDecoder::RotationFullScale;
+  Decoder decoder;
   for (auto _ : state)
   {
     SerialEvent e;
@@ -45,24 +42,24 @@ void SpaceballPacketAndPipeline(benchmark::State& state)
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+void SpaceballPacketAndPipeline(benchmark::State& state)
+{
+  PipelineSettings settings;
+  settings.Frame = DeviceFrame::Spaceball;
+  settings.TranslationFullScale = SpaceballDecoder::TranslationFullScale;
+  settings.RotationFullScale = SpaceballDecoder::RotationFullScale;
+  SerialPacketAndPipeline<SpaceballDecoder>(
+    state, EncodeSpaceballMotion({ 3000, -1200, 13, 17, -250, 19 }, 128), settings);
+}
 BENCHMARK(SpaceballPacketAndPipeline);
 
 void MagellanPacketAndPipeline(benchmark::State& state)
 {
-  const std::vector<std::uint8_t> packet = EncodeMagellanMotion({ 300, -120, 40, 12, -250, 90 });
-  MagellanDecoder decoder;
   PipelineSettings settings;
   settings.Frame = DeviceFrame::Magellan;
-  for (auto _ : state)
-  {
-    SerialEvent e;
-    for (std::uint8_t b : packet)
-    {
-      e = decoder.Feed(b);
-    }
-    benchmark::DoNotOptimize(Process(e.Axes, settings));
-  }
-  state.SetItemsProcessed(state.iterations());
+  SerialPacketAndPipeline<MagellanDecoder>(
+    state, EncodeMagellanMotion({ 300, -120, 40, 12, -250, 90 }), settings);
 }
 BENCHMARK(MagellanPacketAndPipeline);
 } // namespace
