@@ -93,6 +93,21 @@ std::string Format3(double x, double y, double z)
 constexpr const char* FileFormat = "physcam-parameters";
 constexpr int FileVersion = 1;
 
+// The ranges of the settings that are not model parameters, shared by the
+// setters and Load.
+bool ValidInputScale(double v)
+{
+  return std::isfinite(v) && v >= 0.0 && v <= physcam::ParameterLimits::MaxThreshold;
+}
+bool ValidBrakeMultiplier(double v)
+{
+  return std::isfinite(v) && v >= 1.0 && v <= 1e6;
+}
+bool ValidCharacteristicLength(double v)
+{
+  return std::isfinite(v) && v > 0.0 && v <= 1e15;
+}
+
 // A parameter field: the image and array it reads, how it acts, and the
 // state of the array when it was taken (to notice changes).
 struct FieldSlot
@@ -398,7 +413,7 @@ double vtkPhysicalCameraParameters::GetTimeStep()
 //------------------------------------------------------------------------------
 void vtkPhysicalCameraParameters::SetMaximumForce(double newtons)
 {
-  if (!std::isfinite(newtons) || newtons < 0.0 || newtons > physcam::ParameterLimits::MaxThreshold)
+  if (!ValidInputScale(newtons))
   {
     vtkErrorMacro(<< "SetMaximumForce: refused, MaximumForce = " << Format(newtons)
                   << " is not a finite value in [0, 1e30]; the previous value is kept");
@@ -416,8 +431,7 @@ double vtkPhysicalCameraParameters::GetMaximumForce()
 
 void vtkPhysicalCameraParameters::SetMaximumTorque(double newtonMetres)
 {
-  if (!std::isfinite(newtonMetres) || newtonMetres < 0.0 ||
-    newtonMetres > physcam::ParameterLimits::MaxThreshold)
+  if (!ValidInputScale(newtonMetres))
   {
     vtkErrorMacro(<< "SetMaximumTorque: refused, MaximumTorque = " << Format(newtonMetres)
                   << " is not a finite value in [0, 1e30]; the previous value is kept");
@@ -435,7 +449,7 @@ double vtkPhysicalCameraParameters::GetMaximumTorque()
 
 void vtkPhysicalCameraParameters::SetBrakeMultiplier(double factor)
 {
-  if (!std::isfinite(factor) || factor < 1.0 || factor > 1e6)
+  if (!ValidBrakeMultiplier(factor))
   {
     vtkErrorMacro(<< "SetBrakeMultiplier: refused, BrakeMultiplier = " << Format(factor)
                   << " is outside [1, 1e6]; the previous value is kept");
@@ -455,7 +469,7 @@ double vtkPhysicalCameraParameters::GetBrakeMultiplier()
 
 void vtkPhysicalCameraParameters::SetCharacteristicLength(double length)
 {
-  if (!std::isfinite(length) || !(length > 0.0) || length > 1e15)
+  if (!ValidCharacteristicLength(length))
   {
     vtkErrorMacro(<< "SetCharacteristicLength: refused, CharacteristicLength = " << Format(length)
                   << " is not a finite length in (0, 1e15]; the previous value is kept");
@@ -1255,25 +1269,25 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
 
   // Ranges: the same rules as the setters.
   field = "characteristicLength";
-  if (!(length > 0.0) || length > 1e15)
+  if (!ValidCharacteristicLength(length))
   {
     problem = "= " + Format(length) + " is not in (0, 1e15]";
     return fail();
   }
   field = "brakeMultiplier";
-  if (brake < 1.0 || brake > 1e6)
+  if (!ValidBrakeMultiplier(brake))
   {
     problem = "= " + Format(brake) + " is outside [1, 1e6]";
     return fail();
   }
   field = "maximumForce";
-  if (c.MaxForce < 0.0 || c.MaxForce > physcam::ParameterLimits::MaxThreshold)
+  if (!ValidInputScale(c.MaxForce))
   {
     problem = "= " + Format(c.MaxForce) + " is outside [0, 1e30]";
     return fail();
   }
   field = "maximumTorque";
-  if (c.MaxTorque < 0.0 || c.MaxTorque > physcam::ParameterLimits::MaxThreshold)
+  if (!ValidInputScale(c.MaxTorque))
   {
     problem = "= " + Format(c.MaxTorque) + " is outside [0, 1e30]";
     return fail();
