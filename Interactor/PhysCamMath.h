@@ -64,11 +64,23 @@ inline bool IsFinite(const Vec3& a)
 {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
-/// Unit vector along a; returns the zero vector for a zero (or subnormal) input.
+/// Unit vector along a; the zero vector for a zero or non-finite input. Where
+/// the squared length would overflow or underflow (components beyond about
+/// 1e150 or below 1e-150), a is first divided by its largest component.
 inline Vec3 Normalized(const Vec3& a)
 {
-  const double n = Norm(a);
-  return n > 1e-300 ? (1.0 / n) * a : Vec3{};
+  const double n2 = Dot(a, a);
+  if (n2 > 1e-300 && n2 < 1e300)
+  {
+    return (1.0 / std::sqrt(n2)) * a;
+  }
+  const double m = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+  if (!(m > 0.0) || !std::isfinite(m))
+  {
+    return {};
+  }
+  const Vec3 s{ a.x / m, a.y / m, a.z / m }; // largest component ±1
+  return (1.0 / Norm(s)) * s;
 }
 
 /// Row-major 3x3 matrix.

@@ -139,6 +139,21 @@ TEST(ModelValidation, RefusesBadFields)
   EXPECT_EQ(m.GetParameterField(Model::FieldTarget::ViscousFriction), nullptr);
 }
 
+// A world up of any finite length is a direction: huge components neither
+// overflow to a zero vector nor pass as valid and break the model.
+TEST(ModelValidation, HugeWorldUpIsNormalized)
+{
+  Model m;
+  ModelParameters p;
+  p.WorldUp = { 0.0, 0.0, 1e300 };
+  ASSERT_EQ(m.SetParameters(p), "");
+  EXPECT_EQ(m.GetParameters().WorldUp.z, 1.0);
+  p.WorldUp = { 3e200, 4e200, 0.0 };
+  ASSERT_EQ(m.SetParameters(p), "");
+  EXPECT_NEAR(m.GetParameters().WorldUp.x, 0.6, 1e-15);
+  EXPECT_NEAR(m.GetParameters().WorldUp.y, 0.8, 1e-15);
+}
+
 //------------------------------------------------------------------------------
 // A field outside its bounds: clamped to the border, or the default value.
 TEST(Field, OutsidePolicies)
