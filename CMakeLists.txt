@@ -28,7 +28,10 @@ endif ()
 # targets are created by the first find_package(VTK).
 set(physcam_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMath RenderingCore jsoncpp
   FiltersCore FiltersGeometry FiltersSources InteractionStyle RenderingOpenGL2 RenderingFreeType
-  IOImage IOGeometry IOLegacy IOPLY IOXML)
+  IOImage IOGeometry IOLegacy IOPLY IOXML
+  # The walkthrough: importers, volumes, widgets and charts.
+  IOImport RenderingVolume RenderingVolumeOpenGL2 InteractionWidgets RenderingAnnotation
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
 if (BUILD_TESTING)
   list(APPEND physcam_vtk_components TestingRendering)
 endif ()

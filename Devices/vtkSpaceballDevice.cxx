@@ -433,6 +433,12 @@ PHYSCAM_PATH_SETTING(SerialPort, SerialPort)
 PHYSCAM_PATH_SETTING(HidPath, HidPath)
 PHYSCAM_PATH_SETTING(ReplayFile, ReplayFile)
 
+double vtkSpaceballDevice::GetReplayDuration()
+{
+  const Internals& impl = *this->Impl;
+  return impl.Replaying && !impl.Session.empty() ? impl.Session.back().Time : 0.0;
+}
+
 void vtkSpaceballDevice::SetRecordFile(const char* path)
 {
   this->Impl->RecordFile = path ? path : "";

@@ -96,6 +96,8 @@ public:
   const char* GetHidPath();
   void SetReplayFile(const char* path);
   const char* GetReplayFile();
+  /// The time of the last sample of the replayed session, s (0 when none is open).
+  double GetReplayDuration();
   ///@}
 
   ///@{

@@ -1,191 +1,345 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * physcam-walkthrough: a scene with the physical camera.
+ * physcam-walkthrough: walk through a building, or explore your own data,
+ * with the physical camera.
  *
  *   physcam-walkthrough [options] [FILE]
  *
- * FILE: a VTK XML file (.vtp .vtu .vts .vtr .vti), a legacy .vtk file, .stl,
- * .ply or .obj. Without FILE, the built-in corridor. With a display the window
- * opens with the physical camera (keys: H); without one (or with --headless)
- * a scripted tour is simulated and its frames are written as PNG files.
+ * Without FILE: the built-in building of Data/ with its viscosity field (the
+ * camera glides through the halls and slows near walls and furniture). FILE:
+ * a surface, a scene or a volume (see PhysCamScene.h for the formats).
  *
- * Options:
- *   --headless          render off screen and write frames, even with a display
- *   --output DIR        where the frames go (default: walkthrough-frames)
- *   --preset NAME       the metaphor to start with (default: walk for the
- *                       corridor, explore for a file)
- *   --parameters FILE   load camera parameters from a JSON file
- *   --size WxH          window size (default 800x600)
- *   --serial PORT       a serial Spaceball or Magellan on this port
- *   --replay FILE       a recorded device session drives the camera (also headless:
- *                       then instead of the built-in tour)
- * With a display, a 6-DOF device (USB, Bluetooth, spacenavd) is used when one is
- * found, now or when it is plugged in later.
+ * With a display a window opens: the keys and mouse of the physical camera
+ * (H shows them), a 6-DOF device when one is found (now or later), the status
+ * line and the regime of each axis, sliders for the main parameters (V), P and
+ * O to save and load the parameters, C to record the camera path and export it.
+ *
+ * Without a display (or with --headless) a recorded input session drives the
+ * physics: Data/sessions/building-tour.txt on the building,
+ * volume-inspection.txt on a file, or the one given by --replay. Written to
+ * the output folder, all or nothing: frame-NNNN.png, speed-plot.png (speed
+ * against time, the regimes shaded), flight-log.csv, camera-path.txt
+ * (keyframes for vtkCameraInterpolator), camera-path.vtp (the polyline), and
+ * walkthrough.mp4 when ffmpeg is on the PATH.
+ *
+ * --play-path FILE plays a camera path back through vtkCameraInterpolator
+ * instead (in the window, or to frames).
  */
-#include "PhysCamCorridorScene.h"
+#include "PhysCamBuilding.h"
+#include "PhysCamHud.h"
+#include "PhysCamRecording.h"
+#include "PhysCamScene.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
+#include "vtkProximityField.h"
 #include "vtkSpaceballDevice.h"
 
-#include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCameraInterpolator.h"
 #include "vtkCommand.h"
-#include "vtkDataObject.h"
-#include "vtkDataSet.h"
-#include "vtkDataSetReader.h"
-#include "vtkDataSetSurfaceFilter.h"
+#include "vtkImageData.h"
+#include "vtkLightKit.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkPNGWriter.h"
-#include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
+#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
-#include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
-#include "vtkTextActor.h"
-#include "vtkTextProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLGenericDataObjectReader.h"
+#include "vtkXMLImageDataReader.h"
 
-#include <algorithm>
-#include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <spawn.h>
 #include <string>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
+
+extern char** environ;
 
 namespace
 {
+namespace wt = physcam::walkthrough;
+
 struct Options
 {
   std::string File;
-  std::string Output = "walkthrough-frames";
+  std::string Output = "walkthrough-output";
   std::string Preset;
   std::string Parameters;
+  std::string SaveParameters = "physcam-parameters.json";
   std::string Serial;
   std::string Replay;
+  std::string Field;
+  std::string FieldArray;
+  std::string PlayPath;
+  bool NoField = false;
   bool Headless = false;
-  int Width = 800;
+  bool Sliders = false;
+  bool NoHud = false;
+  bool Video = true;
+  double FrameRate = 10.0;
+  double Coast = 3.0;
+  int Width = 960;
   int Height = 600;
 };
 
-int Usage(const char* message)
+const char* const UsageText =
+  "usage: physcam-walkthrough [options] [FILE]\n"
+  "  FILE                 a surface, scene or volume (%s);\n"
+  "                       without it, the built-in building\n"
+  "  --headless           no window: replay a session and write frames (also\n"
+  "                       without a display)\n"
+  "  --replay SESSION     the recorded input session that drives the camera\n"
+  "  --output DIR         where the frames, plot and path go (walkthrough-output)\n"
+  "  --frame-rate N       frames per second of simulated time, 1-60 (10)\n"
+  "  --coast SECONDS      simulated after the session's last sample, 0-60 (3)\n"
+  "  --size WxH           the window or frame size (960x600)\n"
+  "  --preset NAME        the metaphor to start with (walk on the building,\n"
+  "                       velocity on a volume, explore on a surface)\n"
+  "  --parameters FILE    load camera parameters (JSON) at the start\n"
+  "  --save-parameters F  where P saves them (physcam-parameters.json)\n"
+  "  --field FILE.vti     a viscosity field for the scene (its first array, or\n"
+  "  --field-array NAME)  this one); a surface gets a proximity field otherwise\n"
+  "  --no-field           no viscosity field\n"
+  "  --sliders            show the sliders in headless frames too\n"
+  "  --no-hud             frames without the status line and regimes\n"
+  "  --no-video           no walkthrough.mp4 even when ffmpeg is there\n"
+  "  --play-path FILE     play a camera path (camera-path.txt) back instead\n"
+  "  --serial PORT        a serial Spaceball or Magellan on this port\n";
+
+int Usage(const std::string& message)
 {
-  std::fprintf(stderr,
-    "physcam-walkthrough: %s\n"
-    "usage: physcam-walkthrough [--headless] [--output DIR] [--preset NAME]\n"
-    "                           [--parameters FILE] [--size WxH] [--serial PORT]\n"
-    "                           [--replay SESSION] [FILE]\n",
-    message);
+  std::fprintf(stderr, "physcam-walkthrough: %s\n", message.c_str());
+  std::fprintf(stderr, UsageText, wt::ReadableFormats());
   return 2;
 }
 
-std::string Lower(std::string s)
+int Fail(const std::string& message)
 {
-  std::transform(s.begin(), s.end(), s.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
+  std::fprintf(stderr, "physcam-walkthrough: %s\n", message.c_str());
+  return 1;
 }
 
-bool EndsWith(const std::string& s, const std::string& suffix)
+// Keeps the first error (or warning) message VTK objects report, without
+// VTK's file-and-line prefix, instead of printing it.
+class ErrorText
 {
-  return s.size() >= suffix.size() &&
-    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+public:
+  ErrorText()
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* data)
+      {
+        auto* self = static_cast<ErrorText*>(client);
+        if (self->Text.empty() && data)
+        {
+          std::string t = static_cast<const char*>(data);
+          const std::size_t colon = t.rfind("): ");
+          t = colon == std::string::npos ? t : t.substr(colon + 3);
+          while (!t.empty() && (t.back() == '\n' || t.back() == ' '))
+          {
+            t.pop_back();
+          }
+          self->Text = t;
+        }
+      });
+  }
+  void Watch(vtkObject* object, bool warnings = false)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    if (warnings)
+    {
+      object->AddObserver(vtkCommand::WarningEvent, this->Command);
+    }
+  }
+  void Forget(vtkObject* object) { object->RemoveObserver(this->Command); }
+  const std::string& Get() const { return this->Text; }
+
+private:
+  vtkNew<vtkCallbackCommand> Command;
+  std::string Text;
+};
+
+bool ParseNumber(const char* text, double low, double high, double& value)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v) || v < low || v > high)
+  {
+    return false;
+  }
+  value = v;
+  return true;
 }
 
-template <typename Reader>
-vtkSmartPointer<vtkDataObject> ReadWith(const std::string& file)
+// Parses the command line; returns -1 to go on, else the exit code.
+int ParseOptions(int argc, char* argv[], Options& o)
 {
-  vtkNew<Reader> reader;
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  return reader->GetOutputDataObject(0);
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto flag = [&](const char* name, bool& target, bool value)
+    {
+      if (a == name)
+      {
+        target = value;
+        return true;
+      }
+      return false;
+    };
+    if (flag("--headless", o.Headless, true) || flag("--no-field", o.NoField, true) ||
+      flag("--sliders", o.Sliders, true) || flag("--no-hud", o.NoHud, true) ||
+      flag("--no-video", o.Video, false))
+    {
+      continue;
+    }
+    if (a == "--help" || a == "-h")
+    {
+      std::printf(UsageText, wt::ReadableFormats());
+      return 0;
+    }
+    struct Text
+    {
+      const char* Name;
+      std::string* Target;
+    };
+    const Text texts[] = { { "--output", &o.Output }, { "--preset", &o.Preset },
+      { "--parameters", &o.Parameters }, { "--save-parameters", &o.SaveParameters },
+      { "--serial", &o.Serial }, { "--replay", &o.Replay }, { "--field", &o.Field },
+      { "--field-array", &o.FieldArray }, { "--play-path", &o.PlayPath } };
+    bool taken = false;
+    for (const Text& t : texts)
+    {
+      if (a == t.Name)
+      {
+        if (i + 1 >= argc)
+        {
+          return Usage(a + " needs a value");
+        }
+        *t.Target = argv[++i];
+        taken = true;
+      }
+    }
+    if (taken)
+    {
+      continue;
+    }
+    if (a == "--size" || a == "--frame-rate" || a == "--coast")
+    {
+      if (i + 1 >= argc)
+      {
+        return Usage(a + " needs a value");
+      }
+      const char* v = argv[++i];
+      if (a == "--size")
+      {
+        char tail = 0;
+        if (std::sscanf(v, "%dx%d%c", &o.Width, &o.Height, &tail) != 2 || o.Width < 64 ||
+          o.Height < 64 || o.Width > 8192 || o.Height > 8192)
+        {
+          return Usage("--size takes WxH from 64x64 to 8192x8192, for example 960x600");
+        }
+      }
+      else if (a == "--frame-rate" && !ParseNumber(v, 1.0, 60.0, o.FrameRate))
+      {
+        return Usage("--frame-rate takes a number of frames per second from 1 to 60");
+      }
+      else if (a == "--coast" && !ParseNumber(v, 0.0, 60.0, o.Coast))
+      {
+        return Usage("--coast takes a number of seconds from 0 to 60");
+      }
+      continue;
+    }
+    if (!a.empty() && a[0] == '-')
+    {
+      return Usage("unknown option " + a);
+    }
+    if (!o.File.empty())
+    {
+      return Usage("only one file can be opened");
+    }
+    o.File = a;
+  }
+  if (!o.FieldArray.empty() && o.Field.empty())
+  {
+    return Usage("--field-array goes with --field");
+  }
+  if (o.NoField && !o.Field.empty())
+  {
+    return Usage("--field and --no-field contradict each other");
+  }
+  return -1;
 }
 
-// Reads FILE into surface geometry, or says why it cannot.
-vtkSmartPointer<vtkPolyData> ReadScene(const std::string& file, std::string& error)
+// The viscosity field asked for: the building's, a file, a proximity field
+// of a surface, or none.
+std::string SetUpField(
+  const Options& o, wt::Scene& scene, vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
 {
-  struct stat info;
-  if (stat(file.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
+  if (o.NoField)
   {
-    error = "cannot open '" + file + "': no such file";
-    return nullptr;
+    return "";
   }
-  const std::string name = Lower(file);
-  vtkSmartPointer<vtkDataObject> data;
-  if (EndsWith(name, ".stl"))
+  vtkSmartPointer<vtkImageData> field = scene.Viscosity;
+  std::string array = "Viscosity";
+  if (!o.Field.empty())
   {
-    data = ReadWith<vtkSTLReader>(file);
+    struct stat info;
+    if (stat(o.Field.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
+    {
+      return "cannot open the field '" + o.Field + "': no such file";
+    }
+    vtkNew<vtkXMLImageDataReader> reader;
+    vtkNew<vtkCallbackCommand> quiet;
+    reader->AddObserver(vtkCommand::ErrorEvent, quiet);
+    reader->SetFileName(o.Field.c_str());
+    reader->Update();
+    field = reader->GetOutput();
+    if (field->GetNumberOfPoints() == 0 || field->GetPointData()->GetNumberOfArrays() == 0)
+    {
+      return "the field '" + o.Field + "' holds no image with point data (a .vti is needed)";
+    }
+    array = o.FieldArray.empty() ? field->GetPointData()->GetArrayName(0) : o.FieldArray;
+    if (!field->GetPointData()->GetArray(array.c_str()))
+    {
+      return "the field '" + o.Field + "' has no point array '" + array + "'";
+    }
   }
-  else if (EndsWith(name, ".ply"))
+  else if (!field && (scene.Kind == wt::Scene::SURFACE || scene.Kind == wt::Scene::IMPORTED))
   {
-    data = ReadWith<vtkPLYReader>(file);
+    // The camera slows near the user's surfaces too.
+    vtkNew<vtkProximityField> proximity;
+    proximity->SetRenderer(renderer);
+    proximity->SetDimensions(96, 96, 96);
+    proximity->SetPadding(0.2);
+    proximity->SetNearValue(6.0);
+    proximity->Update();
+    field = proximity->GetOutput();
   }
-  else if (EndsWith(name, ".obj"))
+  if (!field)
   {
-    data = ReadWith<vtkOBJReader>(file);
+    return "";
   }
-  else if (EndsWith(name, ".vtk"))
+  ErrorText reason;
+  reason.Watch(style);
+  reason.Watch(style->GetParameters());
+  const bool ok = style->SetViscosityField(field, array.c_str());
+  reason.Forget(style);
+  reason.Forget(style->GetParameters());
+  if (!ok)
   {
-    data = ReadWith<vtkDataSetReader>(file);
+    return "the viscosity field was refused: " + reason.Get();
   }
-  else if (EndsWith(name, ".vtp") || EndsWith(name, ".vtu") || EndsWith(name, ".vts") ||
-    EndsWith(name, ".vtr") || EndsWith(name, ".vti"))
-  {
-    data = ReadWith<vtkXMLGenericDataObjectReader>(file);
-  }
-  else
-  {
-    error = "'" + file +
-      "' is not a format this program reads (.vtp .vtu .vts .vtr .vti .vtk "
-      ".stl .ply .obj)";
-    return nullptr;
-  }
-  auto* dataset = vtkDataSet::SafeDownCast(data);
-  if (!dataset || dataset->GetNumberOfPoints() == 0)
-  {
-    error = "'" + file + "' holds no geometry (unreadable or empty)";
-    return nullptr;
-  }
-  vtkNew<vtkDataSetSurfaceFilter> surface;
-  surface->SetInputData(dataset);
-  surface->Update();
-  vtkSmartPointer<vtkPolyData> result = surface->GetOutput();
-  if (result->GetNumberOfCells() == 0)
-  {
-    error = "'" + file + "' has no surface to show";
-    return nullptr;
-  }
-  return result;
-}
-
-// The status line: metaphor, speed and the regime of each axis.
-void UpdateStatus(vtkInteractorStylePhysicalCamera* style, vtkTextActor* status)
-{
-  double v[3];
-  style->GetLinearVelocity(v);
-  std::string regimes;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    regimes += style->GetTranslationStatic(axis) ? 'S' : 'D';
-  }
-  regimes += ' ';
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    regimes += style->GetRotationStatic(axis) ? 'S' : 'D';
-  }
-  char text[256];
-  std::snprintf(text, sizeof(text), "%s   speed %.2f /s   regimes (x y z, rx ry rz) %s   H: help",
-    style->GetParameters()->GetMetaphorName(), std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]),
-    regimes.c_str());
-  status->SetInput(text);
+  return "";
 }
 
 bool WriteFrame(vtkRenderWindow* window, const std::string& path)
@@ -202,270 +356,531 @@ bool WriteFrame(vtkRenderWindow* window, const std::string& path)
   return stat(path.c_str(), &info) == 0 && info.st_size > 0;
 }
 
-// One segment of the scripted tour: normalized push (x, y, z) and turn
-// (pitch, yaw) held for a duration.
-struct Segment
+std::string FindOnPath(const char* program)
 {
-  double Seconds;
-  double Push[3];
-  double Turn[2];
+  const char* path = std::getenv("PATH");
+  std::string all = path ? path : "";
+  std::size_t start = 0;
+  while (start <= all.size())
+  {
+    const std::size_t end = all.find(':', start);
+    const std::string dir = all.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + program;
+    if (access(candidate.c_str(), X_OK) == 0)
+    {
+      return candidate;
+    }
+    if (end == std::string::npos)
+    {
+      break;
+    }
+    start = end + 1;
+  }
+  return "";
+}
+
+// The frames as an H.264 video, when ffmpeg is there. Returns "" or the error.
+std::string MakeVideo(const std::string& ffmpeg, const wt::OutputFolder& out, double frameRate)
+{
+  const std::string rate = std::to_string(frameRate);
+  const std::string frames = out.Path("frame-%04d.png");
+  const std::string video = out.Path("walkthrough.mp4");
+  std::vector<std::string> args = { ffmpeg, "-loglevel", "error", "-y", "-framerate", rate, "-i",
+    frames, "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+    video };
+  std::vector<char*> argv;
+  for (std::string& a : args)
+  {
+    argv.push_back(&a[0]);
+  }
+  argv.push_back(nullptr);
+  pid_t pid;
+  if (posix_spawn(&pid, ffmpeg.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+  {
+    return "cannot run '" + ffmpeg + "'";
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  struct stat info;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || stat(video.c_str(), &info) != 0 ||
+    info.st_size == 0)
+  {
+    std::remove(video.c_str());
+    return "ffmpeg could not make the video (exit " +
+      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+  }
+  return "";
+}
+
+// Frames per second of the display, from the time between renders.
+struct FrameClock
+{
+  std::chrono::steady_clock::time_point Last;
+  double Rate = 0.0;
+  bool Started = false;
+  void Tick()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    if (this->Started)
+    {
+      const double dt = std::chrono::duration<double>(now - this->Last).count();
+      if (dt > 0.0 && dt < 1.0)
+      {
+        this->Rate = this->Rate > 0.0 ? 0.9 * this->Rate + 0.1 / dt : 1.0 / dt;
+      }
+    }
+    this->Last = now;
+    this->Started = true;
+  }
 };
+
+struct App
+{
+  Options Opt;
+  wt::Scene Scene;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkInteractorStylePhysicalCamera> Style;
+  vtkNew<vtkSpaceballDevice> Device;
+  wt::Hud Hud;
+  wt::FlightRecorder Path;
+  bool RecordingPath = false;
+  double PathStart = 0.0;
+  FrameClock Clock;
+  std::chrono::steady_clock::time_point Started = std::chrono::steady_clock::now();
+
+  double Now() const
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Started).count();
+  }
+
+  void OnKey(vtkRenderWindowInteractor* interactor)
+  {
+    const std::string key = interactor->GetKeySym() ? interactor->GetKeySym() : "";
+    if (key == "v" || key == "V")
+    {
+      this->Hud.SetSlidersVisible(!this->Hud.GetSlidersVisible());
+    }
+    else if (key == "p" || key == "P")
+    {
+      const bool ok = this->Style->GetParameters()->Save(this->Opt.SaveParameters.c_str());
+      this->Hud.SetMessage(ok ? "parameters saved to " + this->Opt.SaveParameters
+                              : "could not save " + this->Opt.SaveParameters + " (see the terminal)");
+    }
+    else if (key == "o" || key == "O")
+    {
+      const bool ok = this->Style->GetParameters()->Load(this->Opt.SaveParameters.c_str());
+      this->Hud.SetMessage(ok ? "parameters loaded from " + this->Opt.SaveParameters
+                              : "could not load " + this->Opt.SaveParameters + "; kept the parameters");
+    }
+    else if (key == "c" || key == "C")
+    {
+      this->TogglePathRecording();
+    }
+    else
+    {
+      return;
+    }
+    this->Window->Render();
+  }
+
+  void TogglePathRecording()
+  {
+    if (!this->RecordingPath)
+    {
+      this->Path.Clear();
+      this->RecordingPath = true;
+      this->PathStart = this->Now();
+      this->Hud.SetMessage("recording the camera path (C stops and exports it)");
+      return;
+    }
+    this->RecordingPath = false;
+    int keys = 0;
+    const double length = this->Style->GetParameters()->GetCharacteristicLength();
+    std::string error = this->Path.WriteKeyframes("camera-path.txt", 0.005 * length, 0.5, &keys);
+    if (error.empty())
+    {
+      error = this->Path.WritePolyline("camera-path.vtp");
+    }
+    this->Hud.SetMessage(error.empty()
+        ? "camera path: " + std::to_string(keys) + " keyframes in camera-path.txt, camera-path.vtp"
+        : error);
+  }
+
+  void BeforeRender()
+  {
+    this->Clock.Tick();
+    if (this->RecordingPath)
+    {
+      const double t = this->Now() - this->PathStart;
+      if (this->Path.Poses().empty() || t - this->Path.Poses().back().Time >= 1.0 / 30.0)
+      {
+        this->Path.Add(t, this->Style, this->Renderer->GetActiveCamera());
+      }
+    }
+    this->Hud.SetFrameRate(this->Clock.Rate);
+    this->Hud.Update();
+  }
+};
+
+int RunInteractive(App& app)
+{
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(app.Window);
+  interactor->SetInteractorStyle(app.Style);
+  interactor->SetDesiredUpdateRate(25.0); // volumes lower their sampling to keep this
+  interactor->SetStillUpdateRate(0.5);
+  app.Style->SetHelpVisible(true);
+  if (!app.Opt.NoHud)
+  {
+    app.Hud.CreateSliders(interactor);
+    app.Hud.SetSlidersVisible(true);
+  }
+  vtkNew<vtkCallbackCommand> keys;
+  keys->SetClientData(&app);
+  keys->SetCallback([](vtkObject* caller, unsigned long, void* client, void*)
+    { static_cast<App*>(client)->OnKey(static_cast<vtkRenderWindowInteractor*>(caller)); });
+  interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
+  vtkNew<vtkCallbackCommand> resize;
+  resize->SetClientData(&app);
+  resize->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void*)
+    {
+      auto* a = static_cast<App*>(client);
+      const int* size = a->Window->GetSize();
+      a->Hud.Resize(size[0], size[1]);
+    });
+  app.Window->AddObserver(vtkCommand::WindowResizeEvent, resize);
+
+  // A 6-DOF device: the one asked for, or the first found (quietly: most
+  // machines have none), now or when plugged in.
+  vtkNew<vtkCallbackCommand> quiet;
+  const bool asked = !app.Opt.Replay.empty() || !app.Opt.Serial.empty();
+  if (app.Opt.Replay.empty() && app.Opt.Serial.empty())
+  {
+    app.Device->AddObserver(vtkCommand::WarningEvent, quiet);
+  }
+  ErrorText reason;
+  reason.Watch(app.Device);
+  if (!app.Device->Open() && asked)
+  {
+    return Fail(!reason.Get().empty() ? reason.Get() : app.Device->GetLastMessage());
+  }
+  reason.Forget(app.Device);
+  vtkNew<vtkCallbackCommand> deviceMessage;
+  deviceMessage->SetClientData(&app);
+  deviceMessage->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void* data)
+    {
+      auto* a = static_cast<App*>(client);
+      if (event == vtkSpaceballDevice::DeviceConnectedEvent)
+      {
+        a->Hud.SetMessage(std::string("device: ") + a->Device->GetDeviceName());
+      }
+      else if (event == vtkSpaceballDevice::DeviceDisconnectedEvent)
+      {
+        a->Hud.SetMessage("device unplugged; the camera coasts");
+      }
+      else if (data)
+      {
+        a->Hud.SetMessage(static_cast<const char*>(data));
+      }
+    });
+  app.Device->AddObserver(vtkSpaceballDevice::DeviceConnectedEvent, deviceMessage);
+  app.Device->AddObserver(vtkSpaceballDevice::DeviceDisconnectedEvent, deviceMessage);
+  app.Device->SetInteractorStyle(app.Style);
+  interactor->Initialize();
+  app.Device->SetInteractor(interactor);
+  if (app.Device->IsConnected())
+  {
+    app.Hud.SetMessage(std::string("device: ") + app.Device->GetDeviceName());
+  }
+  app.Window->Render();
+  interactor->Start();
+  return 0;
+}
+
+// Plays a keyframe file back through vtkCameraInterpolator.
+int PlayPath(App& app, bool interactive)
+{
+  vtkNew<vtkCameraInterpolator> interpolator;
+  std::vector<wt::CameraPose> keyframes;
+  const std::string error = wt::ReadKeyframes(app.Opt.PlayPath, interpolator, &keyframes);
+  if (!error.empty())
+  {
+    return Fail(error);
+  }
+  const double t0 = interpolator->GetMinimumT(), t1 = interpolator->GetMaximumT();
+  vtkCamera* camera = app.Renderer->GetActiveCamera();
+  if (interactive)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    for (;;)
+    {
+      const double t =
+        t0 + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      interpolator->InterpolateCamera(std::min(t, t1), camera);
+      app.Renderer->ResetCameraClippingRange();
+      app.Window->Render();
+      if (t >= t1)
+      {
+        break;
+      }
+    }
+    std::printf("physcam-walkthrough: played %zu keyframes over %.1f s\n", keyframes.size(), t1 - t0);
+    return 0;
+  }
+  wt::OutputFolder out;
+  std::string problem = out.Open(app.Opt.Output);
+  if (!problem.empty())
+  {
+    return Fail(problem);
+  }
+  int frame = 0;
+  for (double t = t0; t <= t1 + 1e-9; t = t0 + frame / app.Opt.FrameRate)
+  {
+    interpolator->InterpolateCamera(t, camera);
+    app.Renderer->ResetCameraClippingRange();
+    char name[64];
+    std::snprintf(name, sizeof(name), "frame-%04d.png", frame++);
+    if (!WriteFrame(app.Window, out.Path(name)))
+    {
+      return Fail("cannot write '" + out.FinalPath(name) + "'");
+    }
+  }
+  problem = out.Commit({ "frame-" });
+  if (!problem.empty())
+  {
+    return Fail(problem);
+  }
+  std::printf("physcam-walkthrough: %d frames of the camera path (%zu keyframes, %.1f s) in %s/\n",
+    frame, keyframes.size(), t1 - t0, app.Opt.Output.c_str());
+  return 0;
+}
+
+int RunHeadless(App& app, const std::string& dataFolder)
+{
+  Options& o = app.Opt;
+  // The session: the one given, else the tour that fits the scene.
+  std::string session = o.Replay;
+  if (session.empty())
+  {
+    session = dataFolder + "/sessions/" +
+      (app.Scene.Kind == wt::Scene::BUILDING ? "building-tour.txt" : "volume-inspection.txt");
+  }
+  app.Device->SetReplayFile(session.c_str());
+  ErrorText reason;
+  reason.Watch(app.Device);
+  if (!app.Device->Open())
+  {
+    return Fail(!reason.Get().empty() ? reason.Get() : "cannot replay '" + session + "'");
+  }
+  reason.Forget(app.Device);
+  app.Device->SetInteractorStyle(app.Style);
+
+  wt::OutputFolder out;
+  std::string problem = out.Open(o.Output);
+  if (!problem.empty())
+  {
+    return Fail(problem);
+  }
+  // The sliders belong to an interactor, which is never started here.
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(app.Window);
+  if (!o.NoHud && o.Sliders)
+  {
+    app.Hud.CreateSliders(interactor);
+  }
+  app.Hud.SetFrameRate(o.FrameRate);
+
+  const double duration = app.Device->GetReplayDuration() + o.Coast;
+  const int frames = static_cast<int>(std::floor(duration * o.FrameRate + 1e-9)) + 1;
+  for (int frame = 0; frame < frames; ++frame)
+  {
+    const double t = frame / o.FrameRate;
+    if (frame > 0)
+    {
+      app.Style->Advance(1.0 / o.FrameRate);
+    }
+    app.Path.Add(t, app.Style, app.Renderer->GetActiveCamera());
+    if (!o.NoHud)
+    {
+      app.Hud.Update();
+    }
+    char name[64];
+    std::snprintf(name, sizeof(name), "frame-%04d.png", frame);
+    if (!WriteFrame(app.Window, out.Path(name)))
+    {
+      return Fail("cannot write '" + out.FinalPath(name) + "'");
+    }
+  }
+  const double length = app.Style->GetParameters()->GetCharacteristicLength();
+  int keys = 0;
+  for (const std::string& error :
+    { app.Path.WritePlot(out.Path("speed-plot.png"), 900, 420),
+      app.Path.WriteLog(out.Path("flight-log.csv")),
+      app.Path.WriteKeyframes(out.Path("camera-path.txt"), 0.005 * length, 0.5, &keys),
+      app.Path.WritePolyline(out.Path("camera-path.vtp")) })
+  {
+    if (!error.empty())
+    {
+      return Fail(error);
+    }
+  }
+  std::string video;
+  const std::string ffmpeg = o.Video ? FindOnPath("ffmpeg") : "";
+  if (!ffmpeg.empty())
+  {
+    problem = MakeVideo(ffmpeg, out, o.FrameRate);
+    if (!problem.empty())
+    {
+      return Fail(problem);
+    }
+    video = ", walkthrough.mp4";
+  }
+  problem = out.Commit({ "frame-", "speed-plot.png", "flight-log.csv", "camera-path.",
+    "walkthrough.mp4" });
+  if (!problem.empty())
+  {
+    return Fail(problem);
+  }
+  double x[3];
+  app.Renderer->GetActiveCamera()->GetPosition(x);
+  std::printf("physcam-walkthrough: %d frames of %.1f s in %s/ (camera at %.2f %.2f %.2f)\n",
+    frames, (frames - 1) / o.FrameRate, o.Output.c_str(), x[0], x[1], x[2]);
+  std::printf("physcam-walkthrough: speed-plot.png, flight-log.csv, camera-path.txt (%d "
+              "keyframes), camera-path.vtp%s\n",
+    keys, video.c_str());
+  return 0;
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  Options options;
-  for (int i = 1; i < argc; ++i)
+  App app;
+  Options& o = app.Opt;
+  const int parsed = ParseOptions(argc, argv, o);
+  if (parsed >= 0)
   {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--headless")
-    {
-      options.Headless = true;
-    }
-    else if (a == "--output" || a == "--preset" || a == "--parameters" || a == "--size" ||
-      a == "--serial" || a == "--replay")
-    {
-      const char* v = value();
-      if (!v)
-      {
-        return Usage((a + " needs a value").c_str());
-      }
-      if (a == "--output")
-      {
-        options.Output = v;
-      }
-      else if (a == "--preset")
-      {
-        options.Preset = v;
-      }
-      else if (a == "--parameters")
-      {
-        options.Parameters = v;
-      }
-      else if (a == "--serial")
-      {
-        options.Serial = v;
-      }
-      else if (a == "--replay")
-      {
-        options.Replay = v;
-      }
-      else if (std::sscanf(v, "%dx%d", &options.Width, &options.Height) != 2 ||
-        options.Width < 16 || options.Height < 16 || options.Width > 8192 || options.Height > 8192)
-      {
-        return Usage("--size takes WxH, for example 800x600");
-      }
-    }
-    else if (a == "--help" || a == "-h")
-    {
-      Usage("a scene with the physical camera");
-      return 0;
-    }
-    else if (!a.empty() && a[0] == '-')
-    {
-      return Usage(("unknown option " + a).c_str());
-    }
-    else if (options.File.empty())
-    {
-      options.File = a;
-    }
-    else
-    {
-      return Usage("only one file can be opened");
-    }
+    return parsed;
   }
   const char* display = std::getenv("DISPLAY");
-  const bool interactive = !options.Headless && display && *display;
+  const bool interactive = !o.Headless && display && *display;
+  if (!display || !*display)
+  {
+    // VTK renders through X here, also off screen.
+    return Fail("rendering needs an X display, also off screen; without a screen run it under "
+                "a virtual one: xvfb-run -a physcam-walkthrough ... (scripts/walkthrough does)");
+  }
+
+  const std::string dataFolder = wt::FindDataFolder(argv[0]);
+  app.Renderer->SetBackground(0.56, 0.66, 0.8);
+  app.Renderer->SetBackground2(0.2, 0.26, 0.4);
+  app.Renderer->GradientBackgroundOn();
+  app.Window->SetSize(o.Width, o.Height);
+  app.Window->SetWindowName("PhysCam walkthrough");
+  app.Window->SetMultiSamples(0);
+  app.Window->AddRenderer(app.Renderer);
+  if (!interactive)
+  {
+    app.Window->SetOffScreenRendering(1);
+  }
 
   // The scene.
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.1, 0.1, 0.15);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  const bool corridor = options.File.empty();
-  if (corridor)
+  std::string error;
+  if (o.File.empty())
   {
-    renderer->AddActor(physcam::MakeCorridorActor());
-    camera->SetViewAngle(60.0);
-    camera->SetPosition(0.0, 1.7, -0.5);
-    camera->SetFocalPoint(0.0, 1.7, -5.5);
-    camera->SetViewUp(0.0, 1.0, 0.0);
+    if (dataFolder.empty())
+    {
+      return Fail("the built-in building is not found: set PHYSCAM_DATA_DIR to the Data folder "
+                  "(physcam-make-data remakes it)");
+    }
+    error = wt::LoadBuilding(dataFolder, app.Renderer, app.Scene);
   }
   else
   {
-    std::string error;
-    vtkSmartPointer<vtkPolyData> geometry = ReadScene(options.File, error);
-    if (!geometry)
-    {
-      std::fprintf(stderr, "physcam-walkthrough: %s\n", error.c_str());
-      return 1;
-    }
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(geometry);
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetAmbient(0.3);
-    renderer->AddActor(actor);
-    renderer->ResetCamera();
+    error = wt::LoadFile(o.File, app.Renderer, app.Window, app.Scene);
   }
-
-  vtkNew<vtkInteractorStylePhysicalCamera> style;
-  style->SetDefaultRenderer(renderer);
-  vtkPhysicalCameraParameters* parameters = style->GetParameters();
-  const std::string preset =
-    !options.Preset.empty() ? options.Preset : (corridor ? "walk" : "explore");
+  if (!error.empty())
+  {
+    return Fail(error);
+  }
+  if (app.Scene.Kind != wt::Scene::VOLUME)
+  {
+    vtkNew<vtkLightKit> lights;
+    lights->SetKeyLightIntensity(0.9);
+    lights->AddLightsToRenderer(app.Renderer);
+  }
+  // The camera.
+  app.Style->SetDefaultRenderer(app.Renderer);
+  vtkPhysicalCameraParameters* parameters = app.Style->GetParameters();
+  if (app.Scene.Kind == wt::Scene::BUILDING)
+  {
+    // The presets fit a building of this size (walking at 1.3 m/s), not the
+    // diagonal of its grounds.
+    app.Style->AutoCharacteristicLengthOff();
+    parameters->SetCharacteristicLength(wt::BuildingCharacteristicLength);
+  }
+  const std::string preset = !o.Preset.empty()
+    ? o.Preset
+    : (app.Scene.Kind == wt::Scene::BUILDING ? "walk"
+                                             : (app.Scene.Kind == wt::Scene::VOLUME ? "velocity" : "explore"));
   if (!parameters->ApplyPreset(preset.c_str()))
   {
-    return Usage(("unknown preset '" + preset + "'").c_str());
+    std::string names;
+    for (int k = 0; k < vtkPhysicalCameraParameters::GetNumberOfPresets(); ++k)
+    {
+      names += std::string(k ? ", " : "") + vtkPhysicalCameraParameters::GetPresetName(k);
+    }
+    return Usage("unknown preset '" + preset + "' (the presets: " + names + ")");
   }
-  if (!options.Parameters.empty() && !parameters->Load(options.Parameters.c_str()))
+  parameters->SetWorldUp(app.Scene.WorldUp);
+  if (!o.Parameters.empty())
   {
-    std::fprintf(stderr, "physcam-walkthrough: the parameters in '%s' were refused\n",
-      options.Parameters.c_str());
-    return 1;
+    ErrorText reason;
+    reason.Watch(parameters);
+    if (!parameters->Load(o.Parameters.c_str()))
+    {
+      return Fail("the parameters in '" + o.Parameters + "' were refused: " + reason.Get());
+    }
+    reason.Forget(parameters);
   }
-  style->Advance(0.0); // attach: the characteristic length comes from the scene
-
-  vtkNew<vtkTextActor> status;
-  status->GetTextProperty()->SetFontSize(16);
-  status->GetTextProperty()->SetColor(1.0, 1.0, 0.85);
-  status->SetPosition(10, options.Height - 28);
-  renderer->AddViewProp(status);
-  UpdateStatus(style, status);
-
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(options.Width, options.Height);
-  window->SetWindowName("PhysCam walkthrough");
-  window->SetMultiSamples(0);
-  window->AddRenderer(renderer);
-
-  // A 6-DOF device: the one asked for, or the first found (quietly: most
-  // machines have none); a recorded session when one is given.
-  vtkNew<vtkSpaceballDevice> device;
-  vtkNew<vtkCallbackCommand> quiet;
-  if (!options.Replay.empty())
+  app.Style->Advance(0.0); // attach: the characteristic length comes from the scene
+  error = SetUpField(o, app.Scene, app.Renderer, app.Style);
+  if (!error.empty())
   {
-    device->SetReplayFile(options.Replay.c_str());
-  }
-  else if (!options.Serial.empty())
-  {
-    device->SetSerialPort(options.Serial.c_str());
-  }
-  else
-  {
-    device->AddObserver(vtkCommand::WarningEvent, quiet);
-  }
-  const bool deviceAsked = !options.Replay.empty() || !options.Serial.empty();
-  if ((interactive || deviceAsked) && !device->Open() && deviceAsked)
-  {
-    std::fprintf(stderr, "physcam-walkthrough: %s\n", device->GetLastMessage());
-    return 1;
-  }
-  if (interactive || deviceAsked)
-  {
-    device->SetInteractorStyle(style); // the scripted tour below drives the style itself
+    return Fail(error);
   }
 
+  // What is shown over the scene.
+  if (!o.NoHud)
+  {
+    app.Hud.Attach(app.Renderer, app.Style);
+    app.Hud.Resize(o.Width, o.Height);
+    app.Hud.SetSceneDescription(app.Scene.Description);
+    app.Hud.SetLengthUnit(app.Scene.LengthUnit);
+  }
+  vtkNew<vtkCallbackCommand> beforeRender;
+  beforeRender->SetClientData(&app);
+  beforeRender->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void*) { static_cast<App*>(client)->BeforeRender(); });
+  if (interactive && !o.NoHud)
+  {
+    app.Renderer->AddObserver(vtkCommand::StartEvent, beforeRender);
+  }
+
+  if (!o.PlayPath.empty())
+  {
+    return PlayPath(app, interactive);
+  }
   if (interactive)
   {
-    vtkNew<vtkRenderWindowInteractor> interactor;
-    interactor->SetRenderWindow(window);
-    interactor->SetInteractorStyle(style);
-    style->SetHelpVisible(true);
-    vtkNew<vtkCallbackCommand> onMove;
-    onMove->SetClientData(status.GetPointer());
-    struct Hud
-    {
-      vtkInteractorStylePhysicalCamera* Style;
-      vtkTextActor* Status;
-    } hud{ style, status };
-    onMove->SetClientData(&hud);
-    onMove->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void*)
-      {
-        auto* h = static_cast<Hud*>(client);
-        UpdateStatus(h->Style, h->Status);
-      });
-    style->AddObserver(vtkCommand::InteractionEvent, onMove);
-    style->AddObserver(vtkCommand::EndInteractionEvent, onMove);
-    interactor->Initialize();
-    device->SetInteractor(interactor); // the device polls itself from here on
-    window->Render();
-    interactor->Start();
-    return 0;
+    return RunInteractive(app);
   }
-
-  // Headless: a scripted tour through the physics, frames written as PNG.
-  window->SetOffScreenRendering(1);
-  if (mkdir(options.Output.c_str(), 0755) != 0 && errno != EEXIST)
+  if (dataFolder.empty() && o.Replay.empty())
   {
-    std::fprintf(
-      stderr, "physcam-walkthrough: cannot create the folder '%s'\n", options.Output.c_str());
-    return 1;
+    return Fail("no session to replay: give one with --replay, or set PHYSCAM_DATA_DIR to the Data "
+                "folder that has sessions/");
   }
-  const std::vector<Segment> tour = {
-    { 3.0, { 0.0, 0.0, -1.0 }, { 0.0, 0.0 } },  // walk ahead
-    { 1.5, { 0.0, 0.0, -0.5 }, { 0.0, 0.25 } }, // bear left while walking
-    { 1.5, { 0.0, 0.0, 0.0 }, { 0.0, -0.5 } },  // stop and look right
-    { 2.0, { 0.0, 0.0, -1.0 }, { 0.1, 0.25 } }, // on again, looking up a little
-    { 2.0, { 0.0, 0.0, 0.0 }, { 0.0, 0.0 } },   // coast to rest
-  };
-  const double frameInterval = 0.5;
-  int frame = 0;
-  double clock = 0.0;
-  auto writeNext = [&]()
-  {
-    char path[4096];
-    std::snprintf(path, sizeof(path), "%s/frame-%04d.png", options.Output.c_str(), frame++);
-    if (!WriteFrame(window, path))
-    {
-      std::fprintf(stderr, "physcam-walkthrough: cannot write '%s'\n", path);
-      return false;
-    }
-    return true;
-  };
-  // A frame every half second of simulated time, for the given seconds.
-  auto fly = [&](double seconds)
-  {
-    for (double t = 0.0; t + 1e-9 < seconds; t += frameInterval)
-    {
-      style->Advance(frameInterval);
-      clock += frameInterval;
-      UpdateStatus(style, status);
-      if (!writeNext())
-      {
-        return false;
-      }
-    }
-    return true;
-  };
-  if (!writeNext())
-  {
-    return 1;
-  }
-  if (!options.Replay.empty())
-  {
-    // The recorded session drives the camera, step by step.
-    if (!fly(10.0))
-    {
-      return 1;
-    }
-  }
-  else
-  {
-    for (const Segment& s : tour)
-    {
-      double axes[6] = { s.Push[0], s.Push[1], s.Push[2], s.Turn[0], s.Turn[1], 0.0 };
-      style->SetDeviceInput(axes);
-      if (!fly(s.Seconds))
-      {
-        return 1;
-      }
-    }
-  }
-  double x[3];
-  camera->GetPosition(x);
-  std::printf("physcam-walkthrough: %d frames of %.1f s in %s/ (camera at %.2f %.2f %.2f)\n", frame,
-    clock, options.Output.c_str(), x[0], x[1], x[2]);
-  return 0;
+  return RunHeadless(app, dataFolder);
 }

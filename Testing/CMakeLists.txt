@@ -96,41 +96,133 @@ if (PHYSCAM_BUILD_BENCHMARKS)
       "--benchmark_filter=ModelStep|StyleTick|AndPipeline|/128$|ProximityField128/10000|ImplicitDistance16Scaled/10000")
 endif ()
 
-# The examples run headless and produce their images.
-add_test(NAME example.walkthrough.headless
-  COMMAND physcam-walkthrough --headless --size 320x240
-    --output "${CMAKE_CURRENT_BINARY_DIR}/walkthrough-frames")
-# The fixed step makes the tour's end the same on every run: walked 10.5 m down the corridor.
-set_tests_properties(example.walkthrough.headless PROPERTIES
-  PASS_REGULAR_EXPRESSION "21 frames of 10.0 s .*camera at 0.15 1.70 -10.99")
-# What it refuses: a clear message and a non-zero exit.
+# The walkthrough's parts (needs a display: importers, sliders).
+add_executable(PhysCamWalkthroughTests Walkthrough/TestWalkthrough.cxx)
+target_link_libraries(PhysCamWalkthroughTests PRIVATE PhysCamWalkthroughKit VTK::IOExport
+  GTest::gtest_main)
+target_compile_definitions(PhysCamWalkthroughTests PRIVATE
+  PHYSCAM_TEST_OUTPUT_DIR="${PHYSCAM_TEST_OUTPUT_DIR}"
+  PHYSCAM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
+vtk_module_autoinit(TARGETS PhysCamWalkthroughTests
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
+    VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2)
+gtest_discover_tests(PhysCamWalkthroughTests TEST_PREFIX "walkthrough." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 300)
+
+add_executable(PhysCamCompareImage Walkthrough/CompareImage.cxx)
+target_link_libraries(PhysCamCompareImage PRIVATE VTK::TestingRendering VTK::IOImage)
+target_compile_definitions(PhysCamCompareImage PRIVATE
+  PHYSCAM_TEST_OUTPUT_DIR="${PHYSCAM_TEST_OUTPUT_DIR}"
+  PHYSCAM_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
+
+# The walkthrough program, headless: runs that write frames, then their images
+# compared with baselines (fixtures, so a compare runs after its run).
+set(walk $<TARGET_FILE:physcam-walkthrough>)
+set(sessions "${PROJECT_SOURCE_DIR}/Data/sessions")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/walkthrough")
+function (physcam_walkthrough_run name frames expect)
+  add_test(NAME example.walkthrough.${name}
+    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--no-video;--output;${out}/${name};${ARGN}"
+      "-DDIR=${out}/${name}" "-DFRAMES=${frames}" "-DEXPECT=${expect}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
+  set_tests_properties(example.walkthrough.${name} PROPERTIES
+    FIXTURES_SETUP walkthrough.${name} TIMEOUT 600)
+endfunction ()
+function (physcam_walkthrough_image run frame baseline)
+  add_test(NAME image.walkthrough.${baseline}
+    COMMAND PhysCamCompareImage "${out}/${run}/${frame}" ${baseline})
+  set_tests_properties(image.walkthrough.${baseline} PROPERTIES FIXTURES_REQUIRED walkthrough.${run})
+endfunction ()
+
+# The building tour at a small size: its end is the same on every run (the
+# fixed step), on the mezzanine; frames of the corridor, the office, the atrium.
+physcam_walkthrough_run(tour 105
+  "105 frames of 52.0 s .*camera at 2.95 4.87 -16.64"
+  --size 480x300 --frame-rate 2)
+physcam_walkthrough_image(tour frame-0016.png walkthrough-office)
+physcam_walkthrough_image(tour frame-0056.png walkthrough-corridor)
+physcam_walkthrough_image(tour frame-0078.png walkthrough-atrium)
+physcam_walkthrough_image(tour speed-plot.png walkthrough-speed-plot)
+# The HUD with the sliders, a few seconds in.
+physcam_walkthrough_run(hud 7 "7 frames of 6.0 s"
+  --size 800x500 --frame-rate 1 --sliders --coast 4
+  --replay "${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt"
+  "physcam-session 1\n0 0 0 -1 0 0.3 0 0\n2 0 0 -1 0 0 0 0\n")
+physcam_walkthrough_image(hud frame-0003.png walkthrough-hud-sliders)
+# The volume: the phantom, inspected (small and few frames: llvmpipe ray casts slowly).
+physcam_walkthrough_run(volume 21 "21 frames of 20.0 s"
+  --size 320x200 --frame-rate 1 --coast 0 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
+physcam_walkthrough_image(volume frame-0012.png walkthrough-volume)
+# A camera path played back through vtkCameraInterpolator.
+physcam_walkthrough_run(play-path 105 "105 frames of the camera path .67 keyframes, 52.0 s"
+  --size 320x200 --frame-rate 2 --play-path "${out}/tour/camera-path.txt")
+set_tests_properties(example.walkthrough.play-path PROPERTIES FIXTURES_REQUIRED walkthrough.tour)
+set_property(TEST example.walkthrough.play-path APPEND PROPERTY ENVIRONMENT PHYSCAM_FRAMES_ONLY=1)
+# A video when ffmpeg is there: a stand-in ffmpeg records how it was called;
+# a stale frame of an earlier run is removed.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/fake-ffmpeg/ffmpeg"
+  "#!/bin/sh\nfor last; do :; done\necho \"$@\" > \"$last\"\n")
+file(CHMOD "${CMAKE_CURRENT_BINARY_DIR}/fake-ffmpeg/ffmpeg"
+  PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+add_test(NAME example.walkthrough.video
+  COMMAND "${CMAKE_COMMAND}" -E env "PATH=${CMAKE_CURRENT_BINARY_DIR}/fake-ffmpeg:$ENV{PATH}"
+    "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--output;${out}/video;--size;160x100;--frame-rate;2;--coast;1;--replay;${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt"
+    "-DDIR=${out}/video" -DFRAMES=7 "-DEXPECT=walkthrough.mp4" -DSTALE=1
+    "-DVIDEO=-framerate 2.0+ -i .*frame-%04d.png .*libx264 .*walkthrough.mp4"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
+# The main job as the README runs it: no display, no arguments, the whole
+# building tour at full size.
+add_test(NAME example.walkthrough.main-job
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "PHYSCAM_WALKTHROUGH=${walk}"
+    "${CMAKE_COMMAND}" "-DCOMMAND=${PROJECT_SOURCE_DIR}/scripts/walkthrough;--no-build;--no-video;--output;${out}/main-job"
+    "-DDIR=${out}/main-job" -DFRAMES=524 "-DEXPECT=no display.*524 frames of 52.3 s"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
+set_tests_properties(example.walkthrough.main-job PROPERTIES TIMEOUT 900)
+
+# What it refuses: a clear message, a non-zero exit, and no output folder.
 function (physcam_expect_failure name expect)
   add_test(NAME example.walkthrough.refuses.${name}
-    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=$<TARGET_FILE:physcam-walkthrough>;--headless;${ARGN}"
-      "-DEXPECT=${expect}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--output;${out}/refused-${name};${ARGN}"
+      "-DEXPECT=${expect}" "-DABSENT=${out}/refused-${name}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 endfunction ()
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not-a-scene.vtp" "this is not VTK XML\n")
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/scene.xyz" "1 2 3\n")
-physcam_expect_failure(missing-file "cannot open .*no such file"
-  "${CMAKE_CURRENT_BINARY_DIR}/no-such-file.vtp")
-physcam_expect_failure(unreadable-file "holds no geometry"
-  "${CMAKE_CURRENT_BINARY_DIR}/not-a-scene.vtp")
-physcam_expect_failure(unknown-format "not a format this program reads"
-  "${CMAKE_CURRENT_BINARY_DIR}/scene.xyz")
+set(bad "${CMAKE_CURRENT_BINARY_DIR}/bad-inputs")
+file(MAKE_DIRECTORY "${bad}")
+file(WRITE "${bad}/not-a-scene.vtp" "this is not VTK XML\n")
+file(WRITE "${bad}/scene.xyz" "1 2 3\n")
+file(WRITE "${bad}/empty.vtk" "# vtk DataFile Version 3.0\nempty\nASCII\nDATASET POLYDATA\nPOINTS 0 float\n")
+file(WRITE "${bad}/no-scalars.vti" "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\">\n<ImageData WholeExtent=\"0 3 0 3 0 3\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"0 3 0 3 0 3\"><PointData></PointData><CellData></CellData></Piece>\n</ImageData>\n</VTKFile>\n")
+file(WRITE "${bad}/bad-session.txt" "physcam-session 1\n0 0 0 7 0 0 0 0\n")
+file(WRITE "${bad}/unsorted-session.txt" "physcam-session 1\n1 0 0 0 0 0 0 0\n0.5 0 0 0 0 0 0 0\n")
+file(WRITE "${bad}/bad-path.txt" "physcam-camera-path 1\n0 0 0 0 0 0 -1 0 1 0\n")
+file(WRITE "${bad}/bad-parameters.json" "{ \"mass\": -1 }\n")
+file(WRITE "${bad}/a-file" "not a folder\n")
+physcam_expect_failure(missing-file "cannot open .*no such file" "${bad}/no-such-file.vtp")
+physcam_expect_failure(unreadable-file "not-a-scene.vtp' holds no geometry" "${bad}/not-a-scene.vtp")
+physcam_expect_failure(empty-dataset "empty.vtk' holds no geometry" "${bad}/empty.vtk")
+physcam_expect_failure(unknown-format "not a format this program reads" "${bad}/scene.xyz")
+physcam_expect_failure(volume-without-scalars "no-scalars.vti' is a volume with no scalars"
+  "${bad}/no-scalars.vti")
 physcam_expect_failure(unknown-preset "unknown preset 'warp'" --preset warp)
 physcam_expect_failure(bad-size "--size takes WxH" --size 12)
-physcam_expect_failure(unwritable-output "cannot create the folder"
-  --output /proc/no-such-folder/frames)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/bad-session.txt" "physcam-session 1\n0 0 0 7 0 0 0 0\n")
-physcam_expect_failure(bad-session "line 2: axis 2"
-  --replay "${CMAKE_CURRENT_BINARY_DIR}/bad-session.txt")
-# A recorded session drives the headless walkthrough.
-add_test(NAME example.walkthrough.replay
-  COMMAND physcam-walkthrough --headless --size 320x240
-    --replay "${PROJECT_SOURCE_DIR}/Data/sessions/corridor-walk.txt"
-    --output "${CMAKE_CURRENT_BINARY_DIR}/walkthrough-replay")
-set_tests_properties(example.walkthrough.replay PROPERTIES
-  PASS_REGULAR_EXPRESSION "21 frames of 10.0 s .*camera at -0.42 1.70 -9.42")
+physcam_expect_failure(bad-frame-rate "--frame-rate takes" --frame-rate 0)
+physcam_expect_failure(unwritable-output "cannot create the folder" --output /proc/no-such-folder/frames)
+physcam_expect_failure(output-is-a-file "not a folder" --output "${bad}/a-file")
+physcam_expect_failure(bad-session "line 2: axis 2" --replay "${bad}/bad-session.txt")
+physcam_expect_failure(unsorted-session "line 3" --replay "${bad}/unsorted-session.txt")
+physcam_expect_failure(missing-session "cannot read the replay file" --replay "${bad}/no-such-session.txt")
+physcam_expect_failure(bad-camera-path "line 2: a keyframe is 11 numbers" --play-path "${bad}/bad-path.txt")
+physcam_expect_failure(bad-parameters "bad-parameters.json' were refused" --parameters "${bad}/bad-parameters.json")
+physcam_expect_failure(bad-field "has no point array 'Nope'"
+  --field "${PROJECT_SOURCE_DIR}/Data/building-viscosity.vti" --field-array Nope)
+physcam_expect_failure(field-not-an-image "holds no image" --field "${bad}/scene.xyz")
+# Without any X display (the program itself, not scripts/walkthrough).
+add_test(NAME example.walkthrough.refuses.no-display
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY
+    "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--output;${out}/refused-no-display"
+    "-DEXPECT=rendering needs an X display.*xvfb-run" "-DABSENT=${out}/refused-no-display"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 if (PHYSCAM_WRAP_PYTHON)
   add_test(NAME example.python.headless
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/physical_camera.py"

@@ -1,0 +1,526 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhysCamHud.h"
+
+#include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraParameters.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkCoordinate.h"
+#include "vtkNew.h"
+#include "vtkProperty2D.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkSliderRepresentation2D.h"
+#include "vtkSliderWidget.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace physcam
+{
+namespace walkthrough
+{
+namespace
+{
+using Parameters = vtkPhysicalCameraParameters;
+
+// A valuator: a parameter, the same on three axes or per axis.
+struct SliderSpec
+{
+  const char* Name;
+  const char* Unit;
+  bool ZeroMeansNone; ///< the left end sets 0 ("none")
+  void (*Get)(Parameters*, double[3]);
+  void (*Set)(Parameters*, const double[3]);
+  double (*Default)(Parameters*); ///< where the scale is centred when the value is 0
+};
+
+const SliderSpec Specs[] = {
+  { "mass", "kg", false,
+    [](Parameters* p, double v[3]) { v[0] = v[1] = v[2] = p->GetMass(); },
+    [](Parameters* p, const double v[3]) { p->SetMass(v[0]); },
+    [](Parameters*) { return 1.0; } },
+  { "viscous friction", "N s/m", false,
+    [](Parameters* p, double v[3]) { p->GetViscousFriction(v); },
+    [](Parameters* p, const double v[3]) { p->SetViscousFriction(v); },
+    [](Parameters* p) { return p->GetMass(); } },
+  { "threshold force", "N", true,
+    [](Parameters* p, double v[3]) { p->GetThresholdForce(v); },
+    [](Parameters* p, const double v[3]) { p->SetThresholdForce(v); },
+    [](Parameters* p) { return 0.1 * p->GetMaximumForce(); } },
+  { "stiffness", "N/m", true,
+    [](Parameters* p, double v[3]) { p->GetStaticStiffness(v); },
+    [](Parameters* p, const double v[3]) { p->SetStaticStiffness(v); },
+    [](Parameters* p) { return 10.0 * p->GetMass(); } },
+  { "moment of inertia", "kg m2", false,
+    [](Parameters* p, double v[3]) { p->GetInertia(v); },
+    [](Parameters* p, const double v[3]) { p->SetInertia(v); },
+    [](Parameters*) { return 1.0; } },
+  { "rotational friction", "N m s", false,
+    [](Parameters* p, double v[3]) { p->GetAngularViscousFriction(v); },
+    [](Parameters* p, const double v[3]) { p->SetAngularViscousFriction(v); },
+    [](Parameters* p) { return p->GetInertia()[0]; } },
+  { "threshold torque", "N m", true,
+    [](Parameters* p, double v[3]) { p->GetThresholdTorque(v); },
+    [](Parameters* p, const double v[3]) { p->SetThresholdTorque(v); },
+    [](Parameters* p) { return 0.1 * p->GetMaximumTorque(); } },
+  { "rotational stiffness", "N m/rad", true,
+    [](Parameters* p, double v[3]) { p->GetAngularStaticStiffness(v); },
+    [](Parameters* p, const double v[3]) { p->SetAngularStaticStiffness(v); },
+    [](Parameters* p) { return 10.0 * p->GetInertia()[0]; } },
+};
+constexpr int NumberOfSliders = sizeof(Specs) / sizeof(Specs[0]);
+constexpr double Decades = 4.0;     // the span of a slider
+constexpr double ZeroPosition = 0.02; // left of this: zero, where allowed
+
+double Largest(const double v[3])
+{
+  return std::max({ v[0], v[1], v[2] });
+}
+
+std::string FormatValue(double v)
+{
+  char text[64];
+  if (v == 0.0)
+  {
+    return "none";
+  }
+  if (v >= 1000.0 || v < 0.01)
+  {
+    std::snprintf(text, sizeof(text), "%.2g", v);
+  }
+  else
+  {
+    std::snprintf(text, sizeof(text), "%.3g", v);
+  }
+  return text;
+}
+
+struct Slider
+{
+  const SliderSpec* Spec = nullptr;
+  vtkSmartPointer<vtkSliderWidget> Widget;
+  vtkSmartPointer<vtkSliderRepresentation2D> Representation;
+  double Centre = 0.0; // log10 of the value in the middle
+  bool Centred = false;
+  bool Dragging = false;
+  double Shown = -1.0; // the value the title shows
+};
+} // namespace
+
+struct Hud::Internals
+{
+  vtkRenderer* Renderer = nullptr;
+  vtkInteractorStylePhysicalCamera* Style = nullptr;
+  vtkNew<vtkTextActor> Status;
+  vtkNew<vtkTextActor> RegimeLabel;
+  vtkSmartPointer<vtkTextActor> Tags[6];
+  vtkNew<vtkTextActor> Keys;
+  vtkNew<vtkTextActor> Message;
+  std::vector<Slider> Sliders;
+  vtkNew<vtkCallbackCommand> SliderCommand;
+  bool SlidersVisible = true;
+  double FrameRate = 0.0;
+  std::string Description;
+  std::string LengthUnit;
+  std::string StatusText;
+  std::chrono::steady_clock::time_point MessageTime;
+  int Width = 800, Height = 600;
+
+  double PositionOf(Slider& s, double value)
+  {
+    if (value <= 0.0)
+    {
+      return 0.0;
+    }
+    const double logValue = std::log10(value);
+    if (!s.Centred || logValue < s.Centre - 0.5 * Decades || logValue > s.Centre + 0.5 * Decades)
+    {
+      s.Centre = logValue;
+      s.Centred = true;
+    }
+    return (logValue - s.Centre) / Decades + 0.5;
+  }
+
+  double ValueAt(Slider& s, double position)
+  {
+    if (s.Spec->ZeroMeansNone && position < ZeroPosition)
+    {
+      return 0.0;
+    }
+    return std::pow(10.0, s.Centre + (position - 0.5) * Decades);
+  }
+
+  void Centre(Slider& s)
+  {
+    double v[3];
+    s.Spec->Get(this->Style->GetParameters(), v);
+    const double value = Largest(v);
+    if (value > 0.0)
+    {
+      s.Centre = std::log10(value);
+    }
+    else
+    {
+      s.Centre = std::log10(std::max(1e-9, s.Spec->Default(this->Style->GetParameters())));
+    }
+    s.Centred = true;
+  }
+
+  // A slider moved: all axes scaled together (their ratios kept), or all set
+  // when they were all zero.
+  void Apply(Slider& s)
+  {
+    Parameters* parameters = this->Style->GetParameters();
+    const double target = this->ValueAt(s, s.Representation->GetValue());
+    double v[3];
+    s.Spec->Get(parameters, v);
+    const double largest = Largest(v);
+    double next[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      next[i] = largest > 0.0 ? v[i] * (target / largest) : target;
+    }
+    s.Spec->Set(parameters, next); // a refused value leaves the parameters as they were
+    this->Title(s);
+  }
+
+  void Title(Slider& s)
+  {
+    double v[3];
+    s.Spec->Get(this->Style->GetParameters(), v);
+    const double value = Largest(v);
+    if (value != s.Shown)
+    {
+      const std::string title = std::string(s.Spec->Name) + "  " + FormatValue(value) +
+        (value > 0.0 ? std::string(" ") + s.Spec->Unit : std::string());
+      s.Representation->SetTitleText(title.c_str());
+      s.Shown = value;
+    }
+  }
+
+  void LayOut()
+  {
+    const double h = this->Height;
+    this->Status->SetPosition(10, h - 30);
+    this->Message->SetPosition(10, h - 78);
+    this->RegimeLabel->SetPosition(10, h - 54);
+    for (int a = 0; a < 6; ++a)
+    {
+      this->Tags[a]->SetPosition(84 + 34 * a, h - 54);
+    }
+    this->Keys->SetPosition(10, 150);
+    for (int k = 0; k < static_cast<int>(this->Sliders.size()); ++k)
+    {
+      vtkSliderRepresentation2D* r = this->Sliders[k].Representation;
+      const double y = 0.86 - 0.1 * k;
+      r->GetPoint1Coordinate()->SetValue(0.76, y);
+      r->GetPoint2Coordinate()->SetValue(0.97, y);
+    }
+  }
+};
+
+Hud::Hud()
+  : Impl(new Internals)
+{
+}
+
+Hud::~Hud()
+{
+  for (Slider& s : this->Impl->Sliders)
+  {
+    s.Widget->EnabledOff();
+  }
+}
+
+int Hud::GetNumberOfSliders()
+{
+  return NumberOfSliders;
+}
+
+const char* Hud::GetSliderName(int k)
+{
+  return k >= 0 && k < NumberOfSliders ? Specs[k].Name : "";
+}
+
+void Hud::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
+{
+  Internals& impl = *this->Impl;
+  impl.Renderer = renderer;
+  impl.Style = style;
+  auto styleText = [](vtkTextActor* actor, int size, double r, double g, double b)
+  {
+    vtkTextProperty* p = actor->GetTextProperty();
+    p->SetFontSize(size);
+    p->SetColor(r, g, b);
+    p->SetShadow(1);
+    p->SetFontFamilyToArial();
+  };
+  styleText(impl.Status, 17, 1.0, 1.0, 0.88);
+  styleText(impl.Message, 15, 0.6, 1.0, 0.6);
+  styleText(impl.RegimeLabel, 15, 1.0, 1.0, 0.88);
+  impl.RegimeLabel->SetInput("regimes");
+  styleText(impl.Keys, 14, 1.0, 1.0, 1.0);
+  impl.Keys->GetTextProperty()->SetFontFamilyToCourier();
+  impl.Keys->GetTextProperty()->SetBackgroundColor(0.0, 0.0, 0.0);
+  impl.Keys->GetTextProperty()->SetBackgroundOpacity(0.6);
+  impl.Keys->SetInput("Walkthrough\n"
+                      "V  sliders on/off     P  save parameters     O  load them\n"
+                      "C  record the camera path / stop and export it\n"
+                      "Device buttons: 1 brake, 2 next preset");
+  impl.Keys->SetVisibility(false);
+  const char* names[6] = { "x", "y", "z", "rx", "ry", "rz" };
+  for (int a = 0; a < 6; ++a)
+  {
+    impl.Tags[a] = vtkSmartPointer<vtkTextActor>::New();
+    styleText(impl.Tags[a], 15, 1.0, 1.0, 1.0);
+    impl.Tags[a]->GetTextProperty()->SetShadow(0);
+    impl.Tags[a]->GetTextProperty()->SetBackgroundOpacity(0.85);
+    impl.Tags[a]->GetTextProperty()->SetJustificationToCentered();
+    impl.Tags[a]->SetInput(names[a]);
+    renderer->AddViewProp(impl.Tags[a]);
+  }
+  renderer->AddViewProp(impl.Status);
+  renderer->AddViewProp(impl.Message);
+  renderer->AddViewProp(impl.RegimeLabel);
+  renderer->AddViewProp(impl.Keys);
+  impl.LayOut();
+}
+
+void Hud::CreateSliders(vtkRenderWindowInteractor* interactor)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Style || !impl.Sliders.empty())
+  {
+    return;
+  }
+  impl.SliderCommand->SetClientData(this->Impl.get());
+  impl.SliderCommand->SetCallback(
+    [](vtkObject* caller, unsigned long event, void* client, void*)
+    {
+      auto* self = static_cast<Internals*>(client);
+      for (Slider& s : self->Sliders)
+      {
+        if (s.Widget.Get() == caller)
+        {
+          s.Dragging = event != vtkCommand::EndInteractionEvent;
+          if (event == vtkCommand::InteractionEvent)
+          {
+            self->Apply(s);
+          }
+        }
+      }
+    });
+  impl.Sliders.resize(NumberOfSliders);
+  for (int k = 0; k < NumberOfSliders; ++k)
+  {
+    Slider& s = impl.Sliders[k];
+    s.Spec = &Specs[k];
+    s.Representation = vtkSmartPointer<vtkSliderRepresentation2D>::New();
+    vtkSliderRepresentation2D* r = s.Representation;
+    r->SetMinimumValue(0.0);
+    r->SetMaximumValue(1.0);
+    r->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    r->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    r->SetShowSliderLabel(false);
+    r->SetSliderLength(0.025);
+    r->SetSliderWidth(0.03);
+    r->SetTubeWidth(0.008);
+    r->SetEndCapLength(0.006);
+    r->SetEndCapWidth(0.03);
+    r->SetTitleHeight(0.022);
+    r->GetTitleProperty()->SetColor(1.0, 1.0, 0.88);
+    r->GetTitleProperty()->SetShadow(1);
+    r->GetTitleProperty()->SetBold(0);
+    r->GetTubeProperty()->SetColor(0.75, 0.75, 0.8);
+    r->GetSliderProperty()->SetColor(0.95, 0.6, 0.2);
+    r->GetCapProperty()->SetColor(0.75, 0.75, 0.8);
+    impl.Centre(s);
+    s.Widget = vtkSmartPointer<vtkSliderWidget>::New();
+    s.Widget->SetInteractor(interactor);
+    s.Widget->SetRepresentation(r);
+    s.Widget->SetAnimationModeToJump();
+    s.Widget->SetCurrentRenderer(impl.Renderer);
+    s.Widget->SetDefaultRenderer(impl.Renderer);
+    s.Widget->AddObserver(vtkCommand::StartInteractionEvent, impl.SliderCommand);
+    s.Widget->AddObserver(vtkCommand::InteractionEvent, impl.SliderCommand);
+    s.Widget->AddObserver(vtkCommand::EndInteractionEvent, impl.SliderCommand);
+  }
+  impl.LayOut();
+  this->SetSlidersVisible(impl.SlidersVisible);
+  this->Update();
+}
+
+void Hud::SetSlidersVisible(bool visible)
+{
+  Internals& impl = *this->Impl;
+  impl.SlidersVisible = visible;
+  for (Slider& s : impl.Sliders)
+  {
+    s.Widget->SetEnabled(visible ? 1 : 0);
+  }
+}
+
+bool Hud::GetSlidersVisible() const
+{
+  return this->Impl->SlidersVisible;
+}
+
+void Hud::SetSliderPosition(int k, double position)
+{
+  Internals& impl = *this->Impl;
+  if (k < 0 || k >= static_cast<int>(impl.Sliders.size()))
+  {
+    return;
+  }
+  Slider& s = impl.Sliders[k];
+  s.Representation->SetValue(std::max(0.0, std::min(1.0, position)));
+  impl.Apply(s);
+}
+
+double Hud::GetSliderPosition(int k) const
+{
+  const Internals& impl = *this->Impl;
+  if (k < 0 || k >= static_cast<int>(impl.Sliders.size()))
+  {
+    return 0.0;
+  }
+  return impl.Sliders[k].Representation->GetValue();
+}
+
+void Hud::SetFrameRate(double framesPerSecond)
+{
+  this->Impl->FrameRate = framesPerSecond;
+}
+
+void Hud::SetMessage(const std::string& message)
+{
+  this->Impl->Message->SetInput(message.c_str());
+  this->Impl->MessageTime = std::chrono::steady_clock::now();
+}
+
+void Hud::SetLengthUnit(const std::string& unit)
+{
+  this->Impl->LengthUnit = unit;
+}
+
+void Hud::SetSceneDescription(const std::string& description)
+{
+  this->Impl->Description = description;
+}
+
+void Hud::Resize(int width, int height)
+{
+  this->Impl->Width = width;
+  this->Impl->Height = height;
+  this->Impl->LayOut();
+}
+
+std::string Hud::GetStatusText() const
+{
+  return this->Impl->StatusText;
+}
+
+void Hud::Update()
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Style)
+  {
+    return;
+  }
+  vtkInteractorStylePhysicalCamera* style = impl.Style;
+  Parameters* parameters = style->GetParameters();
+  double v[3], w[3];
+  style->GetLinearVelocity(v);
+  style->GetAngularVelocity(w);
+  double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (speed < 1e-5 * parameters->GetCharacteristicLength())
+  {
+    speed = 0.0; // at rest, not a creep in the last digits
+  }
+  const double turn = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * 180.0 / M_PI;
+  char text[512];
+  int n = std::snprintf(text, sizeof(text), "%s   %.3g %s/s   %.0f deg/s",
+    parameters->GetMetaphorName(), speed, impl.LengthUnit.empty() ? "units" : impl.LengthUnit.c_str(),
+    turn);
+  if (style->GetViscosityField())
+  {
+    n += std::snprintf(text + n, sizeof(text) - n, "   viscosity x%.2f", style->GetViscosityFieldValue());
+  }
+  if (style->GetBrake())
+  {
+    n += std::snprintf(text + n, sizeof(text) - n, "   BRAKE");
+  }
+  if (impl.FrameRate > 0.0)
+  {
+    n += std::snprintf(text + n, sizeof(text) - n, "   %.0f fps", impl.FrameRate);
+  }
+  if (!impl.Description.empty())
+  {
+    std::snprintf(text + n, sizeof(text) - n, "   |  %s", impl.Description.c_str());
+  }
+  impl.StatusText = text;
+  impl.Status->SetInput(text);
+
+  // The regimes: static blue, dynamic orange, locked or kept grey.
+  for (int a = 0; a < 6; ++a)
+  {
+    const bool rotation = a >= 3;
+    const int axis = a % 3;
+    // Locked, or kept by keep-height (vertical travel) or keep-horizon (roll).
+    const bool locked = rotation
+      ? parameters->GetRotationLock(axis) || (axis == 2 && parameters->GetKeepHorizon())
+      : parameters->GetTranslationLock(axis) || (axis == 1 && parameters->GetKeepHeight());
+    const bool isStatic =
+      rotation ? style->GetRotationStatic(axis) : style->GetTranslationStatic(axis);
+    vtkTextProperty* p = impl.Tags[a]->GetTextProperty();
+    if (locked)
+    {
+      p->SetBackgroundColor(0.35, 0.35, 0.35);
+      p->SetColor(0.7, 0.7, 0.7);
+    }
+    else if (isStatic)
+    {
+      p->SetBackgroundColor(0.16, 0.32, 0.62);
+      p->SetColor(1.0, 1.0, 1.0);
+    }
+    else
+    {
+      p->SetBackgroundColor(0.92, 0.5, 0.1);
+      p->SetColor(0.0, 0.0, 0.0);
+    }
+  }
+  impl.Keys->SetVisibility(style->GetHelpVisible());
+  if (std::chrono::steady_clock::now() - impl.MessageTime > std::chrono::seconds(4))
+  {
+    impl.Message->SetInput("");
+  }
+
+  // The sliders follow the parameters (a preset, a loaded file), except the
+  // one being dragged.
+  for (Slider& s : impl.Sliders)
+  {
+    if (s.Dragging)
+    {
+      continue;
+    }
+    double values[3];
+    s.Spec->Get(parameters, values);
+    const double value = Largest(values);
+    if (value != s.Shown)
+    {
+      s.Representation->SetValue(impl.PositionOf(s, value));
+      impl.Title(s);
+    }
+  }
+}
+
+} // namespace walkthrough
+} // namespace physcam

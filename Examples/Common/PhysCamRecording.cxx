@@ -1,0 +1,616 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhysCamRecording.h"
+
+#include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraParameters.h"
+
+#include "vtkAxis.h"
+#include "vtkBrush.h"
+#include "vtkCamera.h"
+#include "vtkCameraInterpolator.h"
+#include "vtkCellArray.h"
+#include "vtkCharArray.h"
+#include "vtkChartLegend.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPen.h"
+#include "vtkPlot.h"
+#include "vtkPlotArea.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTable.h"
+#include "vtkTextProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace physcam
+{
+namespace walkthrough
+{
+namespace
+{
+double Norm(const double v[3])
+{
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+// Angle in degrees between two directions.
+double AngleBetween(const double a[3], const double b[3])
+{
+  const double na = Norm(a), nb = Norm(b);
+  if (na <= 0.0 || nb <= 0.0)
+  {
+    return 0.0;
+  }
+  double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (na * nb);
+  c = std::max(-1.0, std::min(1.0, c));
+  return std::acos(c) * 180.0 / M_PI;
+}
+
+void Direction(const CameraPose& p, double d[3])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    d[i] = p.FocalPoint[i] - p.Position[i];
+  }
+}
+
+bool AllFinite(const CameraPose& p)
+{
+  double values[11] = { p.Time, p.Position[0], p.Position[1], p.Position[2], p.FocalPoint[0],
+    p.FocalPoint[1], p.FocalPoint[2], p.ViewUp[0], p.ViewUp[1], p.ViewUp[2], p.ViewAngle };
+  return std::all_of(values, values + 11, [](double v) { return std::isfinite(v); });
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void ApplyPose(const CameraPose& pose, vtkCamera* camera)
+{
+  camera->SetPosition(pose.Position);
+  camera->SetFocalPoint(pose.FocalPoint);
+  camera->SetViewUp(pose.ViewUp);
+  camera->SetViewAngle(pose.ViewAngle);
+}
+
+CameraPose PoseOf(vtkCamera* camera, double time)
+{
+  CameraPose pose;
+  pose.Time = time;
+  camera->GetPosition(pose.Position);
+  camera->GetFocalPoint(pose.FocalPoint);
+  camera->GetViewUp(pose.ViewUp);
+  pose.ViewAngle = camera->GetViewAngle();
+  return pose;
+}
+
+void FlightRecorder::Add(double t, vtkInteractorStylePhysicalCamera* style, vtkCamera* camera)
+{
+  FlightSample s;
+  s.Time = t;
+  double v[3], w[3];
+  style->GetLinearVelocity(v);
+  style->GetAngularVelocity(w);
+  s.Speed = Norm(v);
+  s.TurnRate = Norm(w) * 180.0 / M_PI;
+  vtkPhysicalCameraParameters* p = style->GetParameters();
+  int held = 0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const bool ts = style->GetTranslationStatic(axis);
+    const bool rs = style->GetRotationStatic(axis);
+    s.StaticAxes += (ts ? 1 : 0) + (rs ? 1 : 0);
+    // Locked or kept (keep-height: vertical travel, keep-horizon: roll) counts as held.
+    const bool tk = p->GetTranslationLock(axis) || (axis == 1 && p->GetKeepHeight());
+    const bool rk = p->GetRotationLock(axis) || (axis == 2 && p->GetKeepHorizon());
+    held += (ts || tk ? 1 : 0) + (rs || rk ? 1 : 0);
+  }
+  s.Held = held == 6;
+  s.Viscosity = style->GetViscosityFieldValue();
+  s.Metaphor = p->GetMetaphorName();
+  this->Log.push_back(s);
+  this->Path.push_back(PoseOf(camera, t));
+}
+
+void FlightRecorder::Clear()
+{
+  this->Log.clear();
+  this->Path.clear();
+}
+
+std::string FlightRecorder::WriteLog(const std::string& path) const
+{
+  std::ofstream out(path);
+  out << "time,speed,turn_rate_deg_per_s,static_axes,held,viscosity,metaphor,x,y,z,dx,dy,dz\n";
+  char line[512];
+  for (std::size_t i = 0; i < this->Log.size(); ++i)
+  {
+    const FlightSample& s = this->Log[i];
+    const CameraPose& p = this->Path[i];
+    double d[3];
+    Direction(p, d);
+    const double n = Norm(d) > 0.0 ? Norm(d) : 1.0;
+    std::snprintf(line, sizeof(line), "%.4f,%.6g,%.6g,%d,%d,%.6g,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n",
+      s.Time, s.Speed, s.TurnRate, s.StaticAxes, s.Held ? 1 : 0, s.Viscosity, s.Metaphor.c_str(),
+      p.Position[0], p.Position[1], p.Position[2], d[0] / n, d[1] / n, d[2] / n);
+    out << line;
+  }
+  out.close();
+  return out ? "" : "cannot write '" + path + "'";
+}
+
+std::string FlightRecorder::WritePlot(const std::string& path, int width, int height) const
+{
+  if (this->Log.empty())
+  {
+    return "no flight to plot";
+  }
+  double top = 0.0, turnTop = 0.0;
+  for (const FlightSample& s : this->Log)
+  {
+    top = std::max(top, s.Speed);
+    turnTop = std::max(turnTop, s.TurnRate);
+  }
+  top = top > 0.0 ? 1.1 * top : 1.0;
+  turnTop = turnTop > 0.0 ? 1.1 * turnTop : 10.0;
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> time, speed, turn, lower, upper;
+  vtkNew<vtkCharArray> held;
+  time->SetName("time (s)");
+  speed->SetName("speed (m/s)");
+  turn->SetName("turn rate (deg/s)");
+  lower->SetName("lower");
+  upper->SetName("held by static friction");
+  held->SetName("held");
+  for (const FlightSample& s : this->Log)
+  {
+    time->InsertNextValue(s.Time);
+    speed->InsertNextValue(s.Speed);
+    turn->InsertNextValue(s.TurnRate);
+    lower->InsertNextValue(0.0);
+    upper->InsertNextValue(top);
+    held->InsertNextValue(s.Held ? 1 : 0);
+  }
+  table->AddColumn(time);
+  table->AddColumn(speed);
+  table->AddColumn(turn);
+  table->AddColumn(lower);
+  table->AddColumn(upper);
+  table->AddColumn(held);
+
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(width, height);
+  view->GetRenderWindow()->SetMultiSamples(0);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle("Speed against time; shaded: all axes in the static regime");
+  chart->GetTitleProperties()->SetFontSize(14);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+
+  auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+  area->SetInputData(table);
+  area->SetInputArray(0, "time (s)");
+  area->SetInputArray(1, "lower");
+  area->SetInputArray(2, "held by static friction");
+  area->SetValidPointMaskName("held");
+  area->SetColor(0.55, 0.65, 0.85);
+  area->SetLabel("held by static friction");
+  area->GetBrush()->SetOpacity(90);
+
+  vtkPlot* speedLine = chart->AddPlot(vtkChart::LINE);
+  speedLine->SetInputData(table, "time (s)", "speed (m/s)");
+  speedLine->SetColor(200, 60, 30, 255);
+  speedLine->SetWidth(2.5);
+
+  vtkPlot* turnLine = chart->AddPlot(vtkChart::LINE);
+  turnLine->SetInputData(table, "time (s)", "turn rate (deg/s)");
+  turnLine->SetColor(40, 130, 60, 255);
+  turnLine->SetWidth(1.5);
+  chart->SetPlotCorner(turnLine, 1); // the right axis
+
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("time (s)");
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle("speed (m/s)");
+  chart->GetAxis(vtkAxis::RIGHT)->SetTitle("turn rate (deg/s)");
+  chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, top);
+  chart->GetAxis(vtkAxis::RIGHT)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::RIGHT)->SetRange(0.0, turnTop);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetRange(this->Log.front().Time, this->Log.back().Time);
+
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(view->GetRenderWindow());
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  struct stat info;
+  if (stat(path.c_str(), &info) != 0 || info.st_size == 0)
+  {
+    return "cannot write '" + path + "'";
+  }
+  return "";
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::size_t> ChooseKeyframes(
+  const std::vector<CameraPose>& poses, double positionTolerance, double angleTolerance)
+{
+  std::vector<std::size_t> keys;
+  if (poses.empty())
+  {
+    return keys;
+  }
+  keys.push_back(0);
+  if (poses.size() > 1)
+  {
+    keys.push_back(poses.size() - 1);
+  }
+  vtkNew<vtkCameraInterpolator> interpolator;
+  interpolator->SetInterpolationTypeToSpline();
+  vtkNew<vtkCamera> camera;
+  vtkNew<vtkCamera> key;
+  for (;;)
+  {
+    interpolator->Initialize();
+    for (std::size_t k : keys)
+    {
+      ApplyPose(poses[k], key);
+      interpolator->AddCamera(poses[k].Time, key);
+    }
+    // In each stretch between two keyframes, the worst pose, if it is out of
+    // tolerance, becomes a keyframe; repeat until none is.
+    std::vector<std::size_t> added;
+    for (std::size_t j = 0; j + 1 < keys.size(); ++j)
+    {
+      double worst = 1.0;
+      std::size_t worstIndex = 0;
+      for (std::size_t i = keys[j] + 1; i < keys[j + 1]; ++i)
+      {
+        interpolator->InterpolateCamera(poses[i].Time, camera);
+        CameraPose at = PoseOf(camera, poses[i].Time);
+        double d = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          d += (at.Position[c] - poses[i].Position[c]) * (at.Position[c] - poses[i].Position[c]);
+        }
+        double da[3], db[3];
+        Direction(at, da);
+        Direction(poses[i], db);
+        const double error = std::max({ std::sqrt(d) / positionTolerance,
+          AngleBetween(da, db) / angleTolerance,
+          AngleBetween(at.ViewUp, poses[i].ViewUp) / angleTolerance });
+        if (error > worst)
+        {
+          worst = error;
+          worstIndex = i;
+        }
+      }
+      if (worstIndex != 0)
+      {
+        added.push_back(worstIndex);
+      }
+    }
+    if (added.empty())
+    {
+      break;
+    }
+    keys.insert(keys.end(), added.begin(), added.end());
+    std::sort(keys.begin(), keys.end());
+  }
+  return keys;
+}
+
+std::string FlightRecorder::WriteKeyframes(
+  const std::string& path, double positionTolerance, double angleTolerance, int* count) const
+{
+  if (this->Path.empty())
+  {
+    return "no camera path was recorded";
+  }
+  const std::vector<std::size_t> keys =
+    ChooseKeyframes(this->Path, positionTolerance, angleTolerance);
+  std::ofstream out(path);
+  out << "physcam-camera-path 1\n"
+      << "# Keyframes for vtkCameraInterpolator (spline), within " << positionTolerance
+      << " m and " << angleTolerance << " degrees of the flown path.\n"
+      << "# time px py pz fx fy fz ux uy uz view-angle\n";
+  char line[512];
+  for (std::size_t k : keys)
+  {
+    const CameraPose& p = this->Path[k];
+    std::snprintf(line, sizeof(line),
+      "%.6f %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", p.Time, p.Position[0],
+      p.Position[1], p.Position[2], p.FocalPoint[0], p.FocalPoint[1], p.FocalPoint[2], p.ViewUp[0],
+      p.ViewUp[1], p.ViewUp[2], p.ViewAngle);
+    out << line;
+  }
+  out.close();
+  if (!out)
+  {
+    return "cannot write '" + path + "'";
+  }
+  if (count)
+  {
+    *count = static_cast<int>(keys.size());
+  }
+  return "";
+}
+
+std::string FlightRecorder::WritePolyline(const std::string& path) const
+{
+  if (this->Path.empty())
+  {
+    return "no camera path was recorded";
+  }
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> time, direction;
+  time->SetName("Time");
+  direction->SetName("ViewDirection");
+  direction->SetNumberOfComponents(3);
+  vtkNew<vtkCellArray> line;
+  line->InsertNextCell(static_cast<vtkIdType>(this->Path.size()));
+  for (std::size_t i = 0; i < this->Path.size(); ++i)
+  {
+    const CameraPose& p = this->Path[i];
+    points->InsertNextPoint(p.Position);
+    time->InsertNextValue(p.Time);
+    double d[3];
+    Direction(p, d);
+    const double n = Norm(d);
+    direction->InsertNextTuple3(d[0] / n, d[1] / n, d[2] / n);
+    line->InsertCellPoint(static_cast<vtkIdType>(i));
+  }
+  vtkNew<vtkPolyData> polyline;
+  polyline->SetPoints(points);
+  polyline->SetLines(line);
+  polyline->GetPointData()->AddArray(time);
+  polyline->GetPointData()->AddArray(direction);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(polyline);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToAscii();
+  if (writer->Write() != 1)
+  {
+    return "cannot write '" + path + "'";
+  }
+  return "";
+}
+
+std::string ReadKeyframes(const std::string& path, vtkCameraInterpolator* interpolator,
+  std::vector<CameraPose>* keyframes)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    return "cannot open '" + path + "'";
+  }
+  std::string line;
+  if (!std::getline(in, line) || line != "physcam-camera-path 1")
+  {
+    return "'" + path + "' line 1: not a camera path (it must start with \"physcam-camera-path 1\")";
+  }
+  std::vector<CameraPose> poses;
+  int number = 1;
+  while (std::getline(in, line))
+  {
+    ++number;
+    if (line.empty() || line[0] == '#')
+    {
+      continue;
+    }
+    std::istringstream fields(line);
+    CameraPose p;
+    double* values[11] = { &p.Time, &p.Position[0], &p.Position[1], &p.Position[2],
+      &p.FocalPoint[0], &p.FocalPoint[1], &p.FocalPoint[2], &p.ViewUp[0], &p.ViewUp[1],
+      &p.ViewUp[2], &p.ViewAngle };
+    for (double* v : values)
+    {
+      std::string word;
+      char* end = nullptr;
+      if (!(fields >> word) || (*v = std::strtod(word.c_str(), &end), *end != '\0'))
+      {
+        return "'" + path + "' line " + std::to_string(number) +
+          ": a keyframe is 11 numbers (time, position, focal point, view up, view angle)";
+      }
+    }
+    std::string extra;
+    if (fields >> extra)
+    {
+      return "'" + path + "' line " + std::to_string(number) + ": more than 11 numbers";
+    }
+    if (!AllFinite(p))
+    {
+      return "'" + path + "' line " + std::to_string(number) + ": a value is not a finite number";
+    }
+    double d[3];
+    Direction(p, d);
+    if (Norm(d) <= 0.0 || Norm(p.ViewUp) <= 0.0 || AngleBetween(d, p.ViewUp) < 1e-3 ||
+      AngleBetween(d, p.ViewUp) > 180.0 - 1e-3)
+    {
+      return "'" + path + "' line " + std::to_string(number) +
+        ": the focal point must differ from the position and the view up from the view direction";
+    }
+    if (p.ViewAngle <= 0.0 || p.ViewAngle >= 180.0)
+    {
+      return "'" + path + "' line " + std::to_string(number) +
+        ": the view angle must be within (0, 180) degrees";
+    }
+    if (!poses.empty() && p.Time <= poses.back().Time)
+    {
+      return "'" + path + "' line " + std::to_string(number) + ": times must increase";
+    }
+    poses.push_back(p);
+  }
+  if (poses.empty())
+  {
+    return "'" + path + "' has no keyframes";
+  }
+  interpolator->Initialize();
+  interpolator->SetInterpolationTypeToSpline();
+  vtkNew<vtkCamera> camera;
+  for (const CameraPose& p : poses)
+  {
+    ApplyPose(p, camera);
+    interpolator->AddCamera(p.Time, camera);
+  }
+  if (keyframes)
+  {
+    *keyframes = poses;
+  }
+  return "";
+}
+
+//------------------------------------------------------------------------------
+OutputFolder::~OutputFolder()
+{
+  this->Abort();
+}
+
+std::string OutputFolder::Open(const std::string& folder)
+{
+  this->Abort();
+  struct stat info;
+  if (stat(folder.c_str(), &info) != 0)
+  {
+    if (mkdir(folder.c_str(), 0755) != 0)
+    {
+      return "cannot create the folder '" + folder + "': " + std::strerror(errno);
+    }
+  }
+  else if (!S_ISDIR(info.st_mode))
+  {
+    return "cannot write into '" + folder + "': not a folder";
+  }
+  if (access(folder.c_str(), W_OK | X_OK) != 0)
+  {
+    return "cannot write into the folder '" + folder + "': " + std::strerror(errno);
+  }
+  this->Folder = folder;
+  this->Staging = folder + "/.physcam-partial-" + std::to_string(getpid());
+  if (mkdir(this->Staging.c_str(), 0755) != 0 && errno != EEXIST)
+  {
+    const std::string error =
+      "cannot write into the folder '" + folder + "': " + std::strerror(errno);
+    this->Staging.clear();
+    return error;
+  }
+  return "";
+}
+
+std::string OutputFolder::Path(const std::string& name) const
+{
+  return this->Staging + "/" + name;
+}
+
+std::string OutputFolder::FinalPath(const std::string& name) const
+{
+  return this->Folder + "/" + name;
+}
+
+std::string OutputFolder::Commit(const std::vector<std::string>& stalePrefixes)
+{
+  if (this->Staging.empty())
+  {
+    return "no output folder is open";
+  }
+  std::vector<std::string> written;
+  if (DIR* dir = opendir(this->Staging.c_str()))
+  {
+    while (dirent* entry = readdir(dir))
+    {
+      if (entry->d_name[0] != '.')
+      {
+        written.push_back(entry->d_name);
+      }
+    }
+    closedir(dir);
+  }
+  // What an earlier run left and this one does not replace.
+  std::vector<std::string> stale;
+  if (DIR* dir = opendir(this->Folder.c_str()))
+  {
+    while (dirent* entry = readdir(dir))
+    {
+      const std::string name = entry->d_name;
+      for (const std::string& prefix : stalePrefixes)
+      {
+        if (name.compare(0, prefix.size(), prefix) == 0 &&
+          std::find(written.begin(), written.end(), name) == written.end())
+        {
+          stale.push_back(name);
+        }
+      }
+    }
+    closedir(dir);
+  }
+  for (const std::string& name : stale)
+  {
+    std::remove(this->FinalPath(name).c_str());
+  }
+  for (const std::string& name : written)
+  {
+    if (std::rename(this->Path(name).c_str(), this->FinalPath(name).c_str()) != 0)
+    {
+      const std::string error = "cannot move '" + name + "' into '" + this->Folder + "'";
+      this->Abort();
+      return error;
+    }
+  }
+  rmdir(this->Staging.c_str());
+  this->Staging.clear();
+  return "";
+}
+
+void OutputFolder::Abort()
+{
+  if (this->Staging.empty())
+  {
+    return;
+  }
+  if (DIR* dir = opendir(this->Staging.c_str()))
+  {
+    std::vector<std::string> names;
+    while (dirent* entry = readdir(dir))
+    {
+      if (entry->d_name[0] != '.')
+      {
+        names.push_back(entry->d_name);
+      }
+    }
+    closedir(dir);
+    for (const std::string& name : names)
+    {
+      std::remove(this->Path(name).c_str());
+    }
+  }
+  rmdir(this->Staging.c_str());
+  this->Staging.clear();
+}
+
+} // namespace walkthrough
+} // namespace physcam

@@ -1,0 +1,626 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhysCamScene.h"
+#include "PhysCamBuilding.h"
+
+#include "vtk3DSImporter.h"
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetReader.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkGLTFImporter.h"
+#include "vtkImageData.h"
+#include "vtkImporter.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkOBJImporter.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartVolumeMapper.h"
+#include "vtkVRMLImporter.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkXMLGenericDataObjectReader.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+#ifndef PHYSCAM_SOURCE_DATA_DIR
+#define PHYSCAM_SOURCE_DATA_DIR ""
+#endif
+
+namespace physcam
+{
+namespace walkthrough
+{
+namespace
+{
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool EndsWith(const std::string& s, const char* suffix)
+{
+  const std::string t(suffix);
+  return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
+}
+
+bool IsFile(const std::string& path)
+{
+  struct stat info;
+  return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+}
+
+// Collects the error messages VTK's readers report instead of printing them.
+struct ErrorCollector
+{
+  vtkNew<vtkCallbackCommand> Command;
+  std::string First;
+  ErrorCollector()
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* data)
+      {
+        auto* self = static_cast<ErrorCollector*>(client);
+        if (self->First.empty() && data)
+        {
+          std::string text = static_cast<const char*>(data);
+          // VTK prefixes "ERROR: In file, line N\nClass (0x...): "; keep the message.
+          const std::size_t colon = text.rfind("): ");
+          if (colon != std::string::npos)
+          {
+            text = text.substr(colon + 3);
+          }
+          while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+          {
+            text.pop_back();
+          }
+          self->First = text;
+        }
+      });
+  }
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    object->AddObserver(vtkCommand::WarningEvent, this->Command);
+  }
+  std::string Reason() const { return this->First.empty() ? "" : " (" + this->First + ")"; }
+};
+
+// A volume's transfer functions, from its histogram: transparent up to the
+// threshold that best separates background from object (Otsu's), then rising
+// in opacity and from deep red through tan to white up to the 99.5th
+// percentile: soft tissue shows as a veil, dense matter denser, and what is
+// inside stays visible through it.
+void MakeTransferFunctions(vtkDataArray* scalars, vtkColorTransferFunction* color,
+  vtkPiecewiseFunction* opacity, double range[2])
+{
+  scalars->GetRange(range, 0);
+  const double lo = range[0], hi = range[1] > range[0] ? range[1] : range[0] + 1.0;
+  const int bins = 256;
+  std::vector<double> histogram(bins, 0.0);
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  const vtkIdType stride = std::max<vtkIdType>(1, n / 2000000); // a sample is enough
+  double count = 0.0;
+  for (vtkIdType i = 0; i < n; i += stride)
+  {
+    const double v = scalars->GetComponent(i, 0);
+    if (std::isfinite(v))
+    {
+      const int b = std::min(bins - 1, std::max(0, static_cast<int>((v - lo) / (hi - lo) * bins)));
+      histogram[b] += 1.0;
+      count += 1.0;
+    }
+  }
+  // Otsu's threshold: the split that maximizes the between-class variance.
+  double total = 0.0;
+  for (int b = 0; b < bins; ++b)
+  {
+    total += b * histogram[b];
+  }
+  double weight = 0.0, sum = 0.0, best = -1.0;
+  int threshold = 0;
+  for (int b = 0; b < bins; ++b)
+  {
+    weight += histogram[b];
+    if (weight <= 0.0 || weight >= count)
+    {
+      continue;
+    }
+    sum += b * histogram[b];
+    const double m0 = sum / weight, m1 = (total - sum) / (count - weight);
+    const double between = weight * (count - weight) * (m0 - m1) * (m0 - m1);
+    if (between > best)
+    {
+      best = between;
+      threshold = b;
+    }
+  }
+  double cumulative = 0.0;
+  int top = bins - 1;
+  for (int b = 0; b < bins; ++b)
+  {
+    cumulative += histogram[b];
+    if (cumulative >= 0.995 * count)
+    {
+      top = b;
+      break;
+    }
+  }
+  const double t = lo + (threshold + 1.0) * (hi - lo) / bins;
+  double h = lo + (top + 1.0) * (hi - lo) / bins;
+  if (h <= t)
+  {
+    h = hi > t ? hi : t + (hi - lo) / bins;
+  }
+  range[0] = t;
+  range[1] = h;
+  const double w = h - t;
+  opacity->RemoveAllPoints();
+  opacity->AddPoint(lo, 0.0);
+  opacity->AddPoint(t, 0.0);
+  opacity->AddPoint(t + 0.1 * w, 0.03);
+  opacity->AddPoint(t + 0.5 * w, 0.08);
+  opacity->AddPoint(h, 0.25);
+  opacity->AddPoint(std::max(h, hi), 0.25);
+  color->RemoveAllPoints();
+  color->AddRGBPoint(t, 0.55, 0.12, 0.08);
+  color->AddRGBPoint(t + 0.3 * w, 0.85, 0.45, 0.3);
+  color->AddRGBPoint(t + 0.7 * w, 0.95, 0.85, 0.7);
+  color->AddRGBPoint(h, 1.0, 1.0, 1.0);
+}
+
+// Looks at the middle of the bounds from the front (-y for volumes with z up,
+// +z for the rest), far enough to see all of it.
+void FrameCamera(vtkRenderer* renderer, const double bounds[6], bool zUp)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double c[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  camera->SetFocalPoint(c);
+  if (zUp)
+  {
+    camera->SetPosition(c[0], c[1] - 1.0, c[2]);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+  }
+  else
+  {
+    camera->SetPosition(c[0], c[1], c[2] + 1.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+  }
+  camera->SetViewAngle(30.0);
+  renderer->ResetCamera(bounds);
+}
+
+std::string LoadVolume(const std::string& file, const std::string& name, vtkRenderer* renderer,
+  Scene& scene)
+{
+  ErrorCollector errors;
+  vtkSmartPointer<vtkImageData> image;
+  vtkSmartPointer<vtkMatrix4x4> orientation;
+  if (EndsWith(name, ".vti"))
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    errors.Watch(reader);
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
+  {
+    vtkNew<vtkNIFTIImageReader> reader;
+    errors.Watch(reader);
+    if (!reader->CanReadFile(file.c_str()))
+    {
+      return "'" + file + "' is not a NIfTI file";
+    }
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+    scene.LengthUnit = "mm";
+    // The scanner's frame (RAS, millimetres): the sform, else the qform.
+    if (reader->GetSFormMatrix())
+    {
+      orientation = reader->GetSFormMatrix();
+    }
+    else if (reader->GetQFormMatrix())
+    {
+      orientation = reader->GetQFormMatrix();
+    }
+  }
+  else
+  {
+    vtkNew<vtkMetaImageReader> reader;
+    errors.Watch(reader);
+    if (!reader->CanReadFile(file.c_str()))
+    {
+      return "'" + file + "' is not a MetaImage file";
+    }
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    return "'" + file + "' holds no volume (unreadable or empty)" + errors.Reason();
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    return "'" + file + "' is a " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+      " x " + std::to_string(dims[2]) + " image, not a volume";
+  }
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars)
+  {
+    // A .vti whose arrays are not marked as scalars: its first array will do.
+    scalars = image->GetPointData()->GetArray(0);
+    if (scalars)
+    {
+      image->GetPointData()->SetActiveScalars(scalars->GetName());
+    }
+  }
+  if (!scalars)
+  {
+    return "'" + file + "' is a volume with no scalars to render";
+  }
+  vtkNew<vtkColorTransferFunction> color;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  double window[2];
+  MakeTransferFunctions(scalars, color, opacity, window);
+  vtkNew<vtkSmartVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetBlendModeToComposite();
+  // While the camera moves the window asks for the interactor's desired
+  // update rate, and the mapper samples more coarsely to keep it
+  // (InteractiveAdjustSampleDistances, on by default); at rest, one sample
+  // a voxel.
+  mapper->InteractiveAdjustSampleDistancesOn();
+  vtkNew<vtkVolumeProperty> property;
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOn();
+  property->SetAmbient(0.3);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(0.2);
+  double spacing[3];
+  image->GetSpacing(spacing);
+  const double voxel = std::min({ spacing[0], spacing[1], spacing[2] });
+  mapper->SetSampleDistance(static_cast<float>(voxel));
+  property->SetScalarOpacityUnitDistance(2.0 * voxel);
+  auto volume = vtkSmartPointer<vtkVolume>::New();
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  if (orientation)
+  {
+    volume->SetUserMatrix(orientation);
+  }
+  renderer->AddVolume(volume);
+  double bounds[6];
+  volume->GetBounds(bounds);
+  FrameCamera(renderer, bounds, true);
+  scene.Kind = Scene::VOLUME;
+  scene.WorldUp[0] = 0.0;
+  scene.WorldUp[1] = 0.0;
+  scene.WorldUp[2] = 1.0;
+  scene.Volume = volume;
+  scene.Image = image;
+  scene.Description = "volume " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+    std::to_string(dims[2]) + " " + scalars->GetDataTypeAsString();
+  return "";
+}
+
+std::string LoadImported(const std::string& file, const std::string& name, vtkRenderer* renderer,
+  vtkRenderWindow* window, Scene& scene)
+{
+  ErrorCollector errors;
+  vtkSmartPointer<vtkImporter> importer;
+  if (EndsWith(name, ".obj"))
+  {
+    auto obj = vtkSmartPointer<vtkOBJImporter>::New();
+    obj->SetFileName(file.c_str());
+    const std::string mtl = file.substr(0, file.size() - 4) + ".mtl";
+    if (!IsFile(mtl))
+    {
+      return "";
+    }
+    obj->SetFileNameMTL(mtl.c_str());
+    const std::size_t slash = file.find_last_of('/');
+    obj->SetTexturePath(slash == std::string::npos ? "." : file.substr(0, slash + 1).c_str());
+    importer = obj;
+  }
+  else if (EndsWith(name, ".gltf") || EndsWith(name, ".glb"))
+  {
+    auto gltf = vtkSmartPointer<vtkGLTFImporter>::New();
+    gltf->SetFileName(file.c_str());
+    importer = gltf;
+  }
+  else if (EndsWith(name, ".3ds"))
+  {
+    auto tds = vtkSmartPointer<vtk3DSImporter>::New();
+    tds->SetFileName(file.c_str());
+    tds->ComputeNormalsOn();
+    importer = tds;
+  }
+  else
+  {
+    auto vrml = vtkSmartPointer<vtkVRMLImporter>::New();
+    vrml->SetFileName(file.c_str());
+    importer = vrml;
+  }
+  errors.Watch(importer);
+  // The importer adds to the window's first renderer: ours, which is there.
+  const int before = renderer->GetActors()->GetNumberOfItems();
+  importer->SetRenderWindow(window);
+  importer->Update();
+  vtkActorCollection* actors = renderer->GetActors();
+  const int after = actors->GetNumberOfItems();
+  vtkIdType cells = 0;
+  actors->InitTraversal();
+  for (int i = 0; i < after; ++i)
+  {
+    vtkActor* actor = actors->GetNextActor();
+    if (i >= before && actor->GetMapper())
+    {
+      actor->GetMapper()->Update();
+      if (auto* data = vtkDataSet::SafeDownCast(actor->GetMapper()->GetInput()))
+      {
+        cells += data->GetNumberOfCells();
+      }
+    }
+  }
+  if (after == before || cells == 0)
+  {
+    // Take back what it added, so that nothing half-read stays.
+    std::vector<vtkActor*> added;
+    actors->InitTraversal();
+    for (int i = 0; i < after; ++i)
+    {
+      vtkActor* actor = actors->GetNextActor();
+      if (i >= before)
+      {
+        added.push_back(actor);
+      }
+    }
+    for (vtkActor* actor : added)
+    {
+      renderer->RemoveActor(actor);
+    }
+    return "'" + file + "' holds no geometry (unreadable or empty)" + errors.Reason();
+  }
+  double bounds[6];
+  renderer->ComputeVisiblePropBounds(bounds);
+  FrameCamera(renderer, bounds, false);
+  scene.Kind = Scene::IMPORTED;
+  scene.Description = "scene of " + std::to_string(after - before) + " parts, " +
+    std::to_string(cells) + " cells";
+  return "ok";
+}
+
+template <typename Reader>
+vtkSmartPointer<vtkDataObject> ReadWith(const std::string& file, ErrorCollector& errors)
+{
+  vtkNew<Reader> reader;
+  errors.Watch(reader);
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  return reader->GetOutputDataObject(0);
+}
+} // namespace
+
+const char* ReadableFormats()
+{
+  return ".vtp .vtu .vts .vtr .pvtp .pvtu .vtk .stl .ply .obj .gltf .glb .3ds .wrl "
+         ".vti .nii .nii.gz .mha .mhd";
+}
+
+std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, Scene& scene)
+{
+  const std::string surface = dataFolder + "/building.vtp";
+  const std::string field = dataFolder + "/building-viscosity.vti";
+  ErrorCollector errors;
+  vtkNew<vtkXMLPolyDataReader> reader;
+  errors.Watch(reader);
+  reader->SetFileName(surface.c_str());
+  reader->Update();
+  vtkPolyData* building = reader->GetOutput();
+  if (!IsFile(surface) || building->GetNumberOfCells() == 0)
+  {
+    return "the building '" + surface + "' cannot be read" + errors.Reason() +
+      "; physcam-make-data remakes it";
+  }
+  vtkNew<vtkXMLImageDataReader> fieldReader;
+  errors.Watch(fieldReader);
+  fieldReader->SetFileName(field.c_str());
+  fieldReader->Update();
+  vtkImageData* viscosity = fieldReader->GetOutput();
+  if (!IsFile(field) || !viscosity->GetPointData()->GetArray("Viscosity"))
+  {
+    return "the viscosity field '" + field + "' cannot be read" + errors.Reason() +
+      "; physcam-make-data remakes it";
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(building);
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetColorModeToDirectScalars();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  // Enough ambient light that walls seen edge-on under the headlight keep
+  // their colour.
+  actor->GetProperty()->SetAmbient(0.4);
+  actor->GetProperty()->SetDiffuse(0.7);
+  renderer->AddActor(actor);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double position[3], focal[3], up[3];
+  BuildingEntrance(position, focal, up);
+  camera->SetPosition(position);
+  camera->SetFocalPoint(focal);
+  camera->SetViewUp(up);
+  camera->SetViewAngle(65.0);
+  renderer->ResetCameraClippingRange();
+  scene.Kind = Scene::BUILDING;
+  scene.LengthUnit = "m";
+  scene.Description = "building, " + std::to_string(building->GetNumberOfCells()) + " polygons";
+  scene.Viscosity = viscosity;
+  return "";
+}
+
+std::string LoadFile(
+  const std::string& file, vtkRenderer* renderer, vtkRenderWindow* window, Scene& scene)
+{
+  if (access(file.c_str(), F_OK) != 0)
+  {
+    return "cannot open '" + file + "': no such file";
+  }
+  if (!IsFile(file))
+  {
+    return "cannot open '" + file + "': not a file";
+  }
+  if (access(file.c_str(), R_OK) != 0)
+  {
+    return "cannot open '" + file + "': permission denied";
+  }
+  const std::string name = Lower(file);
+  if (EndsWith(name, ".vti") || EndsWith(name, ".nii") || EndsWith(name, ".nii.gz") ||
+    EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+  {
+    return LoadVolume(file, name, renderer, scene);
+  }
+  if (EndsWith(name, ".gltf") || EndsWith(name, ".glb") || EndsWith(name, ".3ds") ||
+    EndsWith(name, ".wrl") || EndsWith(name, ".obj"))
+  {
+    // OBJ goes through the importer when it has materials, else the reader.
+    std::string result = LoadImported(file, name, renderer, window, scene);
+    if (result == "ok")
+    {
+      return "";
+    }
+    if (!result.empty() || !EndsWith(name, ".obj"))
+    {
+      return result;
+    }
+  }
+  ErrorCollector errors;
+  vtkSmartPointer<vtkDataObject> data;
+  if (EndsWith(name, ".stl"))
+  {
+    data = ReadWith<vtkSTLReader>(file, errors);
+  }
+  else if (EndsWith(name, ".ply"))
+  {
+    data = ReadWith<vtkPLYReader>(file, errors);
+  }
+  else if (EndsWith(name, ".obj"))
+  {
+    data = ReadWith<vtkOBJReader>(file, errors);
+  }
+  else if (EndsWith(name, ".vtk"))
+  {
+    data = ReadWith<vtkDataSetReader>(file, errors);
+  }
+  else if (EndsWith(name, ".vtp") || EndsWith(name, ".vtu") || EndsWith(name, ".vts") ||
+    EndsWith(name, ".vtr") || EndsWith(name, ".pvtp") || EndsWith(name, ".pvtu"))
+  {
+    data = ReadWith<vtkXMLGenericDataObjectReader>(file, errors);
+  }
+  else
+  {
+    return "'" + file + "' is not a format this program reads (" + ReadableFormats() + ")";
+  }
+  auto* dataset = vtkDataSet::SafeDownCast(data);
+  if (!dataset || dataset->GetNumberOfPoints() == 0)
+  {
+    return "'" + file + "' holds no geometry (unreadable or empty)" + errors.Reason();
+  }
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputData(dataset);
+  surface->Update();
+  vtkSmartPointer<vtkPolyData> geometry = surface->GetOutput();
+  if (geometry->GetNumberOfCells() == 0)
+  {
+    return "'" + file + "' has no surface to show";
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(geometry);
+  // Colours the file gives (RGB arrays) are shown; other scalars are not
+  // mapped through a lookup table the user did not choose.
+  mapper->SetColorModeToDirectScalars();
+  vtkDataArray* scalars = geometry->GetCellData()->GetScalars()
+    ? geometry->GetCellData()->GetScalars()
+    : geometry->GetPointData()->GetScalars();
+  if (!scalars || scalars->GetDataType() != VTK_UNSIGNED_CHAR || scalars->GetNumberOfComponents() < 3)
+  {
+    mapper->ScalarVisibilityOff();
+  }
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.85, 0.82, 0.75);
+  actor->GetProperty()->SetAmbient(0.25);
+  actor->GetProperty()->SetSpecular(0.2);
+  renderer->AddActor(actor);
+  FrameCamera(renderer, geometry->GetBounds(), false);
+  scene.Kind = Scene::SURFACE;
+  scene.Description = "surface of " + std::to_string(geometry->GetNumberOfCells()) + " cells";
+  return "";
+}
+
+std::string FindDataFolder(const char* argv0)
+{
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("PHYSCAM_DATA_DIR"))
+  {
+    if (*env)
+    {
+      return env; // the user's choice, checked when it is read
+    }
+  }
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  std::string program = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string(argv0);
+  const std::size_t slash = program.find_last_of('/');
+  if (slash != std::string::npos)
+  {
+    candidates.push_back(program.substr(0, slash) + "/../share/physcam/Data");
+  }
+  candidates.push_back(PHYSCAM_SOURCE_DATA_DIR);
+  for (const std::string& folder : candidates)
+  {
+    if (!folder.empty() && IsFile(folder + "/building.vtp"))
+    {
+      return folder;
+    }
+  }
+  return "";
+}
+
+} // namespace walkthrough
+} // namespace physcam
