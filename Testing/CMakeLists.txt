@@ -148,7 +148,7 @@ physcam_walkthrough_run(hud 7 "7 frames of 6.0 s"
   --size 800x500 --frame-rate 1 --sliders --coast 4
   --replay "${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt"
-  "physcam-session 1\n0 0 0 -1 0 0.3 0 0\n2 0 0 -1 0 0 0 0\n")
+  "physcam-session 1\n0 0 0 -1 0 0.1 0 0\n2 0 0 -1 0 0 0 0\n")
 physcam_walkthrough_image(hud frame-0003.png walkthrough-hud-sliders)
 # The volume: the phantom, inspected (small and few frames: llvmpipe ray casts slowly).
 physcam_walkthrough_run(volume 21 "21 frames of 20.0 s"
@@ -230,6 +230,13 @@ if (PHYSCAM_WRAP_PYTHON)
   set_tests_properties(example.python.headless PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
     PASS_REGULAR_EXPRESSION "view written to")
+  # The Python walkthrough replays the tour to the same end as the C++ one.
+  add_test(NAME example.python.walkthrough
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/walkthrough.py"
+      --headless "${out}/python" --frame-rate 2 --size 480x300)
+  set_tests_properties(example.python.walkthrough PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
+    PASS_REGULAR_EXPRESSION "105 frames in .*camera at 2.95 4.87 -16.64")
 endif ()
 
 # libFuzzer (Debian's clang): the kept corpus replayed, and a short fuzzing

@@ -6,7 +6,12 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkActor2D.h"
+#include "vtkCellArray.h"
 #include "vtkCoordinate.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper2D.h"
 #include "vtkNew.h"
 #include "vtkProperty2D.h"
 #include "vtkRenderWindowInteractor.h"
@@ -125,6 +130,7 @@ struct Hud::Internals
   vtkNew<vtkTextActor> Keys;
   vtkNew<vtkTextActor> Message;
   std::vector<Slider> Sliders;
+  vtkNew<vtkActor2D> Panel; // a dark veil behind the sliders, for their titles
   vtkNew<vtkCallbackCommand> SliderCommand;
   bool SlidersVisible = true;
   double FrameRate = 0.0;
@@ -353,6 +359,26 @@ void Hud::CreateSliders(vtkRenderWindowInteractor* interactor)
     s.Widget->AddObserver(vtkCommand::InteractionEvent, impl.SliderCommand);
     s.Widget->AddObserver(vtkCommand::EndInteractionEvent, impl.SliderCommand);
   }
+  vtkNew<vtkPoints> corners;
+  corners->InsertNextPoint(0.745, 0.085, 0.0);
+  corners->InsertNextPoint(0.985, 0.085, 0.0);
+  corners->InsertNextPoint(0.985, 0.895, 0.0);
+  corners->InsertNextPoint(0.745, 0.895, 0.0);
+  vtkNew<vtkCellArray> quad;
+  const vtkIdType ids[4] = { 0, 1, 2, 3 };
+  quad->InsertNextCell(4, ids);
+  vtkNew<vtkPolyData> panel;
+  panel->SetPoints(corners);
+  panel->SetPolys(quad);
+  vtkNew<vtkCoordinate> normalized;
+  normalized->SetCoordinateSystemToNormalizedViewport();
+  vtkNew<vtkPolyDataMapper2D> panelMapper;
+  panelMapper->SetInputData(panel);
+  panelMapper->SetTransformCoordinate(normalized);
+  impl.Panel->SetMapper(panelMapper);
+  impl.Panel->GetProperty()->SetColor(0.0, 0.0, 0.0);
+  impl.Panel->GetProperty()->SetOpacity(0.45);
+  impl.Renderer->AddViewProp(impl.Panel);
   impl.LayOut();
   this->SetSlidersVisible(impl.SlidersVisible);
   this->Update();
@@ -362,6 +388,7 @@ void Hud::SetSlidersVisible(bool visible)
 {
   Internals& impl = *this->Impl;
   impl.SlidersVisible = visible;
+  impl.Panel->SetVisibility(visible && !impl.Sliders.empty());
   for (Slider& s : impl.Sliders)
   {
     s.Widget->SetEnabled(visible ? 1 : 0);

@@ -112,7 +112,7 @@ void FlightRecorder::Add(double t, vtkInteractorStylePhysicalCamera* style, vtkC
   s.Speed = Norm(v);
   s.TurnRate = Norm(w) * 180.0 / M_PI;
   vtkPhysicalCameraParameters* p = style->GetParameters();
-  int held = 0;
+  int held = 0, translationHeld = 0, rotationHeld = 0;
   for (int axis = 0; axis < 3; ++axis)
   {
     const bool ts = style->GetTranslationStatic(axis);
@@ -122,8 +122,12 @@ void FlightRecorder::Add(double t, vtkInteractorStylePhysicalCamera* style, vtkC
     const bool tk = p->GetTranslationLock(axis) || (axis == 1 && p->GetKeepHeight());
     const bool rk = p->GetRotationLock(axis) || (axis == 2 && p->GetKeepHorizon());
     held += (ts || tk ? 1 : 0) + (rs || rk ? 1 : 0);
+    translationHeld += ts || tk ? 1 : 0;
+    rotationHeld += rs || rk ? 1 : 0;
   }
   s.Held = held == 6;
+  s.TranslationHeld = translationHeld == 3;
+  s.RotationHeld = rotationHeld == 3;
   s.Viscosity = style->GetViscosityFieldValue();
   s.Metaphor = p->GetMetaphorName();
   this->Log.push_back(s);
@@ -139,7 +143,8 @@ void FlightRecorder::Clear()
 std::string FlightRecorder::WriteLog(const std::string& path) const
 {
   std::ofstream out(path);
-  out << "time,speed,turn_rate_deg_per_s,static_axes,held,viscosity,metaphor,x,y,z,dx,dy,dz\n";
+  out << "time,speed,turn_rate_deg_per_s,static_axes,held,translation_held,rotation_held,"
+         "viscosity,metaphor,x,y,z,dx,dy,dz\n";
   char line[512];
   for (std::size_t i = 0; i < this->Log.size(); ++i)
   {
@@ -148,8 +153,10 @@ std::string FlightRecorder::WriteLog(const std::string& path) const
     double d[3];
     Direction(p, d);
     const double n = Norm(d) > 0.0 ? Norm(d) : 1.0;
-    std::snprintf(line, sizeof(line), "%.4f,%.6g,%.6g,%d,%d,%.6g,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n",
-      s.Time, s.Speed, s.TurnRate, s.StaticAxes, s.Held ? 1 : 0, s.Viscosity, s.Metaphor.c_str(),
+    std::snprintf(line, sizeof(line),
+      "%.4f,%.6g,%.6g,%d,%d,%d,%d,%.6g,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", s.Time, s.Speed,
+      s.TurnRate, s.StaticAxes, s.Held ? 1 : 0, s.TranslationHeld ? 1 : 0, s.RotationHeld ? 1 : 0,
+      s.Viscosity, s.Metaphor.c_str(),
       p.Position[0], p.Position[1], p.Position[2], d[0] / n, d[1] / n, d[2] / n);
     out << line;
   }
@@ -172,14 +179,16 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
   top = top > 0.0 ? 1.1 * top : 1.0;
   turnTop = turnTop > 0.0 ? 1.1 * turnTop : 10.0;
   vtkNew<vtkTable> table;
-  vtkNew<vtkDoubleArray> time, speed, turn, lower, upper;
-  vtkNew<vtkCharArray> held;
+  vtkNew<vtkDoubleArray> time, speed, turn, lower, upper, middle;
+  vtkNew<vtkCharArray> held, turning;
   time->SetName("time (s)");
   speed->SetName("speed (m/s)");
   turn->SetName("turn rate (deg/s)");
   lower->SetName("lower");
-  upper->SetName("held by static friction");
-  held->SetName("held");
+  upper->SetName("upper");
+  middle->SetName("middle");
+  held->SetName("translation held");
+  turning->SetName("rotation held");
   for (const FlightSample& s : this->Log)
   {
     time->InsertNextValue(s.Time);
@@ -187,14 +196,18 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
     turn->InsertNextValue(s.TurnRate);
     lower->InsertNextValue(0.0);
     upper->InsertNextValue(top);
-    held->InsertNextValue(s.Held ? 1 : 0);
+    middle->InsertNextValue(0.5 * top);
+    held->InsertNextValue(s.TranslationHeld ? 1 : 0);
+    turning->InsertNextValue(s.RotationHeld ? 1 : 0);
   }
   table->AddColumn(time);
   table->AddColumn(speed);
   table->AddColumn(turn);
   table->AddColumn(lower);
   table->AddColumn(upper);
+  table->AddColumn(middle);
   table->AddColumn(held);
+  table->AddColumn(turning);
 
   vtkNew<vtkContextView> view;
   view->GetRenderWindow()->SetOffScreenRendering(1);
@@ -203,21 +216,29 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
   view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   vtkNew<vtkChartXY> chart;
   view->GetScene()->AddItem(chart);
-  chart->SetTitle("Speed against time; shaded: all axes in the static regime");
+  chart->SetTitle("Speed and turn rate against time, with the static regime shaded");
   chart->GetTitleProperties()->SetFontSize(14);
   chart->SetShowLegend(true);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
 
-  auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
-  area->SetInputData(table);
-  area->SetInputArray(0, "time (s)");
-  area->SetInputArray(1, "lower");
-  area->SetInputArray(2, "held by static friction");
-  area->SetValidPointMaskName("held");
-  area->SetColor(0.55, 0.65, 0.85);
-  area->SetLabel("held by static friction");
-  area->GetBrush()->SetOpacity(90);
+  // The regimes as bands: the upper half where static friction (or a lock)
+  // holds the translation, the lower half where it holds the rotation.
+  auto band = [&](const char* from, const char* to, const char* mask, const char* label,
+                double r, double g, double b)
+  {
+    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+    area->SetInputData(table);
+    area->SetInputArray(0, "time (s)");
+    area->SetInputArray(1, from);
+    area->SetInputArray(2, to);
+    area->SetValidPointMaskName(mask);
+    area->SetColor(r, g, b);
+    area->SetLabel(label);
+    area->GetBrush()->SetOpacity(110);
+  };
+  band("middle", "upper", "translation held", "translation held (static)", 0.55, 0.65, 0.9);
+  band("lower", "middle", "rotation held", "rotation held (static)", 0.65, 0.85, 0.6);
 
   vtkPlot* speedLine = chart->AddPlot(vtkChart::LINE);
   speedLine->SetInputData(table, "time (s)", "speed (m/s)");

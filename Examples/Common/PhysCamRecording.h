@@ -45,6 +45,8 @@ struct FlightSample
   double TurnRate = 0.0;    ///< degrees per second
   int StaticAxes = 0;       ///< how many of the six axes are in the static regime
   bool Held = false;        ///< all six static (or locked): the camera is held
+  bool TranslationHeld = false; ///< the three translation axes static or locked
+  bool RotationHeld = false;    ///< the three rotation axes static or locked
   double Viscosity = 1.0;   ///< the field's value at the camera
   std::string Metaphor;
 };
@@ -63,7 +65,8 @@ public:
 
   /**
    * The plot of speed (left axis) and turn rate (right axis) against time,
-   * with the stretches where the camera is held by static friction shaded,
+   * with the regimes shaded: where static friction (or a lock) holds the
+   * translation, and where it holds the rotation,
    * as a PNG of width x height. Returns "" or what went wrong.
    */
   std::string WritePlot(const std::string& path, int width, int height) const;

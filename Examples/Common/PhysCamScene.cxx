@@ -197,8 +197,9 @@ void MakeTransferFunctions(vtkDataArray* scalars, vtkColorTransferFunction* colo
   color->AddRGBPoint(h, 1.0, 1.0, 1.0);
 }
 
-// Looks at the middle of the bounds from the front (-y for volumes with z up,
-// +z for the rest), far enough to see all of it.
+// Looks at the middle of the bounds from the front (from +y, anterior in
+// NIfTI's RAS frame, for volumes with z up; from +z for the rest), far
+// enough to see all of it.
 void FrameCamera(vtkRenderer* renderer, const double bounds[6], bool zUp)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -207,7 +208,7 @@ void FrameCamera(vtkRenderer* renderer, const double bounds[6], bool zUp)
   camera->SetFocalPoint(c);
   if (zUp)
   {
-    camera->SetPosition(c[0], c[1] - 1.0, c[2]);
+    camera->SetPosition(c[0], c[1] + 1.0, c[2]);
     camera->SetViewUp(0.0, 0.0, 1.0);
   }
   else
