@@ -26,6 +26,7 @@
  * instead (in the window, or to frames).
  */
 #include "PhysCamBuilding.h"
+#include "PhysCamErrorText.h"
 #include "PhysCamHud.h"
 #include "PhysCamRecording.h"
 #include "PhysCamScene.h"
@@ -41,13 +42,11 @@
 #include "vtkImageData.h"
 #include "vtkLightKit.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
 
 #include <chrono>
@@ -67,6 +66,7 @@ extern char** environ;
 namespace
 {
 namespace wt = physcam::walkthrough;
+using wt::ErrorText;
 
 struct Options
 {
@@ -127,47 +127,6 @@ int Fail(const std::string& message)
   std::fprintf(stderr, "physcam-walkthrough: %s\n", message.c_str());
   return 1;
 }
-
-// Keeps the first error (or warning) message VTK objects report, without
-// VTK's file-and-line prefix, instead of printing it.
-class ErrorText
-{
-public:
-  ErrorText()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void* data)
-      {
-        auto* self = static_cast<ErrorText*>(client);
-        if (self->Text.empty() && data)
-        {
-          std::string t = static_cast<const char*>(data);
-          const std::size_t colon = t.rfind("): ");
-          t = colon == std::string::npos ? t : t.substr(colon + 3);
-          while (!t.empty() && (t.back() == '\n' || t.back() == ' '))
-          {
-            t.pop_back();
-          }
-          self->Text = t;
-        }
-      });
-  }
-  void Watch(vtkObject* object, bool warnings = false)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    if (warnings)
-    {
-      object->AddObserver(vtkCommand::WarningEvent, this->Command);
-    }
-  }
-  void Forget(vtkObject* object) { object->RemoveObserver(this->Command); }
-  const std::string& Get() const { return this->Text; }
-
-private:
-  vtkNew<vtkCallbackCommand> Command;
-  std::string Text;
-};
 
 bool ParseNumber(const char* text, double low, double high, double& value)
 {
@@ -340,20 +299,6 @@ std::string SetUpField(
     return "the viscosity field was refused: " + reason.Get();
   }
   return "";
-}
-
-bool WriteFrame(vtkRenderWindow* window, const std::string& path)
-{
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  struct stat info;
-  return stat(path.c_str(), &info) == 0 && info.st_size > 0;
 }
 
 std::string FindOnPath(const char* program)
@@ -643,7 +588,7 @@ int PlayPath(App& app, bool interactive)
     app.Renderer->ResetCameraClippingRange();
     char name[64];
     std::snprintf(name, sizeof(name), "frame-%04d.png", frame++);
-    if (!WriteFrame(app.Window, out.Path(name)))
+    if (!wt::WriteWindowImage(app.Window, out.Path(name)))
     {
       return Fail("cannot write '" + out.FinalPath(name) + "'");
     }
@@ -709,7 +654,7 @@ int RunHeadless(App& app, const std::string& dataFolder)
     }
     char name[64];
     std::snprintf(name, sizeof(name), "frame-%04d.png", frame);
-    if (!WriteFrame(app.Window, out.Path(name)))
+    if (!wt::WriteWindowImage(app.Window, out.Path(name)))
     {
       return Fail("cannot write '" + out.FinalPath(name) + "'");
     }

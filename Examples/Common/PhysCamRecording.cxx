@@ -261,20 +261,21 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
   chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
   chart->GetAxis(vtkAxis::BOTTOM)->SetRange(this->Log.front().Time, this->Log.back().Time);
 
-  view->GetRenderWindow()->Render();
+  return WriteWindowImage(view->GetRenderWindow(), path) ? "" : "cannot write '" + path + "'";
+}
+
+bool WriteWindowImage(vtkRenderWindow* window, const std::string& path)
+{
+  window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(view->GetRenderWindow());
+  grab->SetInput(window);
   grab->ReadFrontBufferOff();
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(path.c_str());
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
   struct stat info;
-  if (stat(path.c_str(), &info) != 0 || info.st_size == 0)
-  {
-    return "cannot write '" + path + "'";
-  }
-  return "";
+  return stat(path.c_str(), &info) == 0 && info.st_size > 0;
 }
 
 //------------------------------------------------------------------------------

@@ -23,6 +23,7 @@
 class vtkCamera;
 class vtkCameraInterpolator;
 class vtkInteractorStylePhysicalCamera;
+class vtkRenderWindow;
 
 namespace physcam
 {
@@ -96,6 +97,9 @@ std::vector<std::size_t> ChooseKeyframes(
  */
 std::string ReadKeyframes(const std::string& path, vtkCameraInterpolator* interpolator,
   std::vector<CameraPose>* keyframes = nullptr);
+
+/// Renders window and writes it as a PNG; false when the file was not written.
+bool WriteWindowImage(vtkRenderWindow* window, const std::string& path);
 
 /// Sets the camera to pose; fills pose from camera.
 void ApplyPose(const CameraPose& pose, vtkCamera* camera);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamScene.h"
 #include "PhysCamBuilding.h"
+#include "PhysCamErrorText.h"
 
 #include "vtk3DSImporter.h"
 #include "vtkActor.h"
@@ -76,43 +77,6 @@ bool IsFile(const std::string& path)
   struct stat info;
   return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
 }
-
-// Collects the error messages VTK's readers report instead of printing them.
-struct ErrorCollector
-{
-  vtkNew<vtkCallbackCommand> Command;
-  std::string First;
-  ErrorCollector()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void* data)
-      {
-        auto* self = static_cast<ErrorCollector*>(client);
-        if (self->First.empty() && data)
-        {
-          std::string text = static_cast<const char*>(data);
-          // VTK prefixes "ERROR: In file, line N\nClass (0x...): "; keep the message.
-          const std::size_t colon = text.rfind("): ");
-          if (colon != std::string::npos)
-          {
-            text = text.substr(colon + 3);
-          }
-          while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
-          {
-            text.pop_back();
-          }
-          self->First = text;
-        }
-      });
-  }
-  void Watch(vtkObject* object)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    object->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-  std::string Reason() const { return this->First.empty() ? "" : " (" + this->First + ")"; }
-};
 
 // A volume's transfer functions, from its histogram: transparent up to the
 // threshold that best separates background from object (Otsu's), then rising
@@ -223,13 +187,13 @@ void FrameCamera(vtkRenderer* renderer, const double bounds[6], bool zUp)
 std::string LoadVolume(const std::string& file, const std::string& name, vtkRenderer* renderer,
   Scene& scene)
 {
-  ErrorCollector errors;
+  ErrorText errors;
   vtkSmartPointer<vtkImageData> image;
   vtkSmartPointer<vtkMatrix4x4> orientation;
   if (EndsWith(name, ".vti"))
   {
     vtkNew<vtkXMLImageDataReader> reader;
-    errors.Watch(reader);
+    errors.Watch(reader, true);
     reader->SetFileName(file.c_str());
     reader->Update();
     image = reader->GetOutput();
@@ -237,7 +201,7 @@ std::string LoadVolume(const std::string& file, const std::string& name, vtkRend
   else if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
   {
     vtkNew<vtkNIFTIImageReader> reader;
-    errors.Watch(reader);
+    errors.Watch(reader, true);
     if (!reader->CanReadFile(file.c_str()))
     {
       return "'" + file + "' is not a NIfTI file";
@@ -259,7 +223,7 @@ std::string LoadVolume(const std::string& file, const std::string& name, vtkRend
   else
   {
     vtkNew<vtkMetaImageReader> reader;
-    errors.Watch(reader);
+    errors.Watch(reader, true);
     if (!reader->CanReadFile(file.c_str()))
     {
       return "'" + file + "' is not a MetaImage file";
@@ -343,7 +307,7 @@ std::string LoadVolume(const std::string& file, const std::string& name, vtkRend
 std::string LoadImported(const std::string& file, const std::string& name, vtkRenderer* renderer,
   vtkRenderWindow* window, Scene& scene)
 {
-  ErrorCollector errors;
+  ErrorText errors;
   vtkSmartPointer<vtkImporter> importer;
   if (EndsWith(name, ".obj"))
   {
@@ -378,7 +342,7 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
     vrml->SetFileName(file.c_str());
     importer = vrml;
   }
-  errors.Watch(importer);
+  errors.Watch(importer, true);
   // The importer adds to the window's first renderer: ours, which is there.
   const int before = renderer->GetActors()->GetNumberOfItems();
   importer->SetRenderWindow(window);
@@ -428,10 +392,10 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
 }
 
 template <typename Reader>
-vtkSmartPointer<vtkDataObject> ReadWith(const std::string& file, ErrorCollector& errors)
+vtkSmartPointer<vtkDataObject> ReadWith(const std::string& file, ErrorText& errors)
 {
   vtkNew<Reader> reader;
-  errors.Watch(reader);
+  errors.Watch(reader, true);
   reader->SetFileName(file.c_str());
   reader->Update();
   return reader->GetOutputDataObject(0);
@@ -448,9 +412,9 @@ std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, S
 {
   const std::string surface = dataFolder + "/building.vtp";
   const std::string field = dataFolder + "/building-viscosity.vti";
-  ErrorCollector errors;
+  ErrorText errors;
   vtkNew<vtkXMLPolyDataReader> reader;
-  errors.Watch(reader);
+  errors.Watch(reader, true);
   reader->SetFileName(surface.c_str());
   reader->Update();
   vtkPolyData* building = reader->GetOutput();
@@ -460,7 +424,7 @@ std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, S
       "; physcam-make-data remakes it";
   }
   vtkNew<vtkXMLImageDataReader> fieldReader;
-  errors.Watch(fieldReader);
+  errors.Watch(fieldReader, true);
   fieldReader->SetFileName(field.c_str());
   fieldReader->Update();
   vtkImageData* viscosity = fieldReader->GetOutput();
@@ -530,7 +494,7 @@ std::string LoadFile(
       return result;
     }
   }
-  ErrorCollector errors;
+  ErrorText errors;
   vtkSmartPointer<vtkDataObject> data;
   if (EndsWith(name, ".stl"))
   {
