@@ -120,6 +120,7 @@ target_compile_definitions(PhysCamCompareImage PRIVATE
 set(walk $<TARGET_FILE:physcam-walkthrough>)
 set(sessions "${PROJECT_SOURCE_DIR}/Data/sessions")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/walkthrough")
+file(MAKE_DIRECTORY "${out}")
 function (physcam_walkthrough_run name frames expect)
   add_test(NAME example.walkthrough.${name}
     COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--no-video;--output;${out}/${name};${ARGN}"
