@@ -80,6 +80,8 @@ struct Options
   std::string Field;
   std::string FieldArray;
   std::string PlayPath;
+  std::string Screenshot;
+  double QuitAfter = 0.0;
   bool NoField = false;
   bool Headless = false;
   bool Sliders = false;
@@ -113,7 +115,9 @@ const char* const UsageText =
   "  --no-hud             frames without the status line and regimes\n"
   "  --no-video           no walkthrough.mp4 even when ffmpeg is there\n"
   "  --play-path FILE     play a camera path (camera-path.txt) back instead\n"
-  "  --serial PORT        a serial Spaceball or Magellan on this port\n";
+  "  --serial PORT        a serial Spaceball or Magellan on this port\n"
+  "  --quit-after SECONDS close the window after this long (demos, tests)\n"
+  "  --screenshot FILE    write the window to this PNG when it closes\n";
 
 int Usage(const std::string& message)
 {
@@ -174,7 +178,8 @@ int ParseOptions(int argc, char* argv[], Options& o)
     const Text texts[] = { { "--output", &o.Output }, { "--preset", &o.Preset },
       { "--parameters", &o.Parameters }, { "--save-parameters", &o.SaveParameters },
       { "--serial", &o.Serial }, { "--replay", &o.Replay }, { "--field", &o.Field },
-      { "--field-array", &o.FieldArray }, { "--play-path", &o.PlayPath } };
+      { "--field-array", &o.FieldArray }, { "--play-path", &o.PlayPath },
+      { "--screenshot", &o.Screenshot } };
     bool taken = false;
     for (const Text& t : texts)
     {
@@ -192,7 +197,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
     {
       continue;
     }
-    if (a == "--size" || a == "--frame-rate" || a == "--coast")
+    if (a == "--size" || a == "--frame-rate" || a == "--coast" || a == "--quit-after")
     {
       if (i + 1 >= argc)
       {
@@ -215,6 +220,10 @@ int ParseOptions(int argc, char* argv[], Options& o)
       else if (a == "--coast" && !ParseNumber(v, 0.0, 60.0, o.Coast))
       {
         return Usage("--coast takes a number of seconds from 0 to 60");
+      }
+      else if (a == "--quit-after" && !ParseNumber(v, 0.1, 86400.0, o.QuitAfter))
+      {
+        return Usage("--quit-after takes a number of seconds from 0.1 to 86400");
       }
       continue;
     }
@@ -392,6 +401,8 @@ struct App
   bool RecordingPath = false;
   double PathStart = 0.0;
   FrameClock Clock;
+  long long FramesRendered = 0;
+  int QuitTimer = -1;
   std::chrono::steady_clock::time_point Started = std::chrono::steady_clock::now();
 
   double Now() const
@@ -455,6 +466,7 @@ struct App
   void BeforeRender()
   {
     this->Clock.Tick();
+    ++this->FramesRendered;
     if (this->RecordingPath)
     {
       const double t = this->Now() - this->PathStart;
@@ -501,7 +513,15 @@ int RunInteractive(App& app)
   // machines have none), now or when plugged in.
   vtkNew<vtkCallbackCommand> quiet;
   const bool asked = !app.Opt.Replay.empty() || !app.Opt.Serial.empty();
-  if (app.Opt.Replay.empty() && app.Opt.Serial.empty())
+  if (!app.Opt.Replay.empty())
+  {
+    app.Device->SetReplayFile(app.Opt.Replay.c_str());
+  }
+  else if (!app.Opt.Serial.empty())
+  {
+    app.Device->SetSerialPort(app.Opt.Serial.c_str());
+  }
+  else
   {
     app.Device->AddObserver(vtkCommand::WarningEvent, quiet);
   }
@@ -540,8 +560,37 @@ int RunInteractive(App& app)
   {
     app.Hud.SetMessage(std::string("device: ") + app.Device->GetDeviceName());
   }
+  // Closing by itself after --quit-after seconds, with a screenshot if asked.
+  vtkNew<vtkCallbackCommand> quit;
+  quit->SetClientData(&app);
+  quit->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void* data)
+    {
+      auto* a = static_cast<App*>(client);
+      if (data && *static_cast<int*>(data) == a->QuitTimer)
+      {
+        static_cast<vtkRenderWindowInteractor*>(caller)->TerminateApp();
+      }
+    });
+  if (app.Opt.QuitAfter > 0.0)
+  {
+    interactor->AddObserver(vtkCommand::TimerEvent, quit);
+    app.QuitTimer = interactor->CreateOneShotTimer(
+      static_cast<unsigned long>(std::lround(1000.0 * app.Opt.QuitAfter)));
+  }
   app.Window->Render();
   interactor->Start();
+  if (!app.Opt.Screenshot.empty() && !wt::WriteWindowImage(app.Window, app.Opt.Screenshot))
+  {
+    return Fail("cannot write the screenshot '" + app.Opt.Screenshot + "'");
+  }
+  double x[3];
+  app.Renderer->GetActiveCamera()->GetPosition(x);
+  const double seconds = app.Now();
+  std::printf("physcam-walkthrough: window closed after %.1f s, %lld frames rendered (%.0f fps), "
+              "camera at %.2f %.2f %.2f\n",
+    seconds, app.FramesRendered, seconds > 0.0 ? app.FramesRendered / seconds : 0.0, x[0], x[1],
+    x[2]);
   return 0;
 }
 

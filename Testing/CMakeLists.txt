@@ -172,6 +172,13 @@ add_test(NAME example.walkthrough.video
     "-DDIR=${out}/video" -DFRAMES=7 "-DEXPECT=walkthrough.mp4" -DSTALE=1
     "-DVIDEO=-framerate 2.0+ -i .*frame-%04d.png .*libx264 .*walkthrough.mp4"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
+# The window, in real time: the short walk replayed through the device, the
+# HUD and sliders drawn at every tick, closed by itself after 4 s.
+add_test(NAME example.walkthrough.window
+  COMMAND physcam-walkthrough --size 640x400 --quit-after 4
+    --replay "${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt" --screenshot "${out}/window.png")
+set_tests_properties(example.walkthrough.window PROPERTIES
+  PASS_REGULAR_EXPRESSION "closed after 4.[0-9] s, [1-9][0-9]+ frames rendered .*camera at -?0.[0-9]+ 1.70 -[2-9]\\.")
 # The main job as the README runs it: no display, no arguments, the whole
 # building tour at full size.
 add_test(NAME example.walkthrough.main-job
@@ -234,7 +241,7 @@ if (PHYSCAM_WRAP_PYTHON)
   # The Python walkthrough replays the tour to the same end as the C++ one.
   add_test(NAME example.python.walkthrough
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/walkthrough.py"
-      --headless "${out}/python" --frame-rate 2 --size 480x300)
+      --headless "${out}/python" --frame-rate 2 --size 480x300 --sliders)
   set_tests_properties(example.python.walkthrough PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
     PASS_REGULAR_EXPRESSION "105 frames in .*camera at 2.95 4.87 -16.64")

@@ -3,7 +3,7 @@
 
     /usr/bin/python3 walkthrough.py                      # a window (H: keys, V: sliders)
     /usr/bin/python3 walkthrough.py --headless OUT       # replay the tour, frames into OUT
-    /usr/bin/python3 walkthrough.py --headless OUT --replay SESSION --frame-rate 2
+    /usr/bin/python3 walkthrough.py --headless OUT --replay SESSION --frame-rate 2 --sliders
 
 What physcam-walkthrough does for the building, in Python with the physcam
 package: the building and its viscosity field from Data/, the walk preset,
@@ -230,6 +230,7 @@ def main():
     parser.add_argument("--replay", metavar="SESSION", help="the session (default: the building tour)")
     parser.add_argument("--frame-rate", type=float, default=10.0, help="frames per simulated second")
     parser.add_argument("--size", default="960x600", help="window size WxH")
+    parser.add_argument("--sliders", action="store_true", help="show the sliders in headless frames too")
     parser.add_argument("--parameters", default="physcam-parameters.json",
                         help="the file P saves to and O loads from")
     args = parser.parse_args()
@@ -275,6 +276,9 @@ def main():
         if not device.Open():
             sys.exit("walkthrough.py: the session %s was refused" % session)
         device.SetInteractorStyle(style)
+        if args.sliders:
+            hud.sliders = [Slider(interactor, renderer, parameters, i, spec)
+                           for i, spec in enumerate(SLIDERS)]
         os.makedirs(args.headless, exist_ok=True)
         frames = int(math.floor((device.GetReplayDuration() + 3.0) * args.frame_rate + 1e-9)) + 1
         for frame in range(frames):

@@ -1,6 +1,7 @@
 # ctest -P script: install the build into a fresh prefix, build the consumer
 # project against it with find_package(PhysCam), run it, and import physcam
-# with Debian's Python from that prefix, outside the build tree.
+# with Debian's Python from that prefix, outside the build tree; run the
+# installed walkthroughs (C++ and Python) on their installed data.
 foreach (var BUILD_DIR SOURCE_DIR WORK_DIR PYTHON PYTHON_DESTINATION)
   if (NOT DEFINED ${var})
     message(FATAL_ERROR "${var} is not set")
@@ -38,3 +39,23 @@ assert physcam.__file__.startswith('${prefix}'); \
 s = physcam.vtkInteractorStylePhysicalCamera(); \
 assert s.GetParameters().ApplyPreset('walk')"
   WORKING_DIRECTORY "${WORK_DIR}")
+
+# The installed walkthrough finds its data next to it (share/physcam/Data),
+# outside the source tree, and so does the installed Python walkthrough.
+foreach (f "bin/physcam-walkthrough" "bin/physcam-make-data" "share/physcam/Data/building.vtp"
+    "share/physcam/Data/sessions/building-tour.txt"
+    "share/physcam/Examples/Python/walkthrough.py")
+  if (NOT EXISTS "${prefix}/${f}")
+    message(FATAL_ERROR "the install lacks ${f}")
+  endif ()
+endforeach ()
+file(WRITE "${WORK_DIR}/short.txt" "physcam-session 1\n0 0 0 -1 0 0 0 0\n1 0 0 0 0 0 0 0\n")
+run("${CMAKE_COMMAND}" -E env --unset=PHYSCAM_DATA_DIR "${prefix}/bin/physcam-walkthrough"
+  --headless --no-video --size 96x64 --frame-rate 1 --coast 0 --replay "${WORK_DIR}/short.txt"
+  --output "${WORK_DIR}/frames")
+if (NOT EXISTS "${WORK_DIR}/frames/frame-0001.png")
+  message(FATAL_ERROR "the installed walkthrough wrote no frames")
+endif ()
+run("${CMAKE_COMMAND}" -E env --unset=PHYSCAM_DATA_DIR "PYTHONPATH=${prefix}/${PYTHON_DESTINATION}"
+  "${PYTHON}" "${prefix}/share/physcam/Examples/Python/walkthrough.py" --headless "${WORK_DIR}/py"
+  --replay "${WORK_DIR}/short.txt" --frame-rate 1 --size 96x64)
