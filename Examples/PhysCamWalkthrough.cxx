@@ -105,7 +105,7 @@ const char* const UsageText =
   "  --coast SECONDS      simulated after the session's last sample, 0-60 (3)\n"
   "  --size WxH           the window or frame size (960x600)\n"
   "  --preset NAME        the metaphor to start with (walk on the building,\n"
-  "                       velocity on a volume, explore on a surface)\n"
+  "                       velocity on a file)\n"
   "  --parameters FILE    load camera parameters (JSON) at the start\n"
   "  --save-parameters F  where P saves them (physcam-parameters.json)\n"
   "  --field FILE.vti     a viscosity field for the scene (its first array, or\n"
@@ -817,8 +817,7 @@ int main(int argc, char* argv[])
   }
   const std::string preset = !o.Preset.empty()
     ? o.Preset
-    : (app.Scene.Kind == wt::Scene::BUILDING ? "walk"
-                                             : (app.Scene.Kind == wt::Scene::VOLUME ? "velocity" : "explore"));
+    : (app.Scene.Kind == wt::Scene::BUILDING ? "walk" : "velocity");
   if (!parameters->ApplyPreset(preset.c_str()))
   {
     std::string names;
