@@ -913,12 +913,46 @@ double Model::GetPotentialEnergy() const
 
 bool Model::IsTranslationStatic(int axis) const
 {
-  return axis >= 0 && axis < 3 && this->TranslationStatic[axis];
+  if (axis < 0 || axis >= 3)
+  {
+    return false;
+  }
+  if (this->Stepped)
+  {
+    return this->TranslationStatic[axis];
+  }
+  // What the first step's rule (StepTranslation) will decide for a dynamic axis.
+  const ModelParameters& p = this->Params;
+  if (p.TranslationLock[axis] || (p.KeepHeight && axis == 1))
+  {
+    return false;
+  }
+  const Vec3 v = TransposeTimes(this->TranslationFrame(), this->Velocity);
+  return std::fabs(this->Force[axis]) <
+    this->Effective(FieldTarget::ThresholdForce, p.ThresholdForce[axis]) &&
+    std::fabs(v[axis]) < this->Effective(FieldTarget::ThresholdVelocity, p.ThresholdVelocity[axis]);
 }
 
 bool Model::IsRotationStatic(int axis) const
 {
-  return axis >= 0 && axis < 3 && this->RotationStatic[axis];
+  if (axis < 0 || axis >= 3)
+  {
+    return false;
+  }
+  if (this->Stepped)
+  {
+    return this->RotationStatic[axis];
+  }
+  // What the first step's rule (StepRotation) will decide for a dynamic axis.
+  const ModelParameters& p = this->Params;
+  if (p.RotationLock[axis] || (p.KeepHorizon && axis == 2))
+  {
+    return false;
+  }
+  return std::fabs(this->Torque[axis]) <
+    this->Effective(FieldTarget::ThresholdTorque, p.ThresholdTorque[axis]) &&
+    std::fabs(this->AngularVelocity[axis]) <
+    this->Effective(FieldTarget::ThresholdAngularVelocity, p.ThresholdAngularVelocity[axis]);
 }
 
 double Model::GetSpringStretch(int axis) const
@@ -942,6 +976,7 @@ void Model::ResetMotion()
     this->TranslationStatic[i] = false;
     this->RotationStatic[i] = false;
   }
+  this->Stepped = false;
   this->Accumulator = 0.0;
 }
 
@@ -984,6 +1019,7 @@ void Model::Step()
   // held constant, and each is passive on its own, so the step is.
   this->StepTranslation();
   this->StepRotation();
+  this->Stepped = true;
   ++this->StepCount;
 }
 

@@ -262,8 +262,16 @@ public:
   Vec3 GetAngularMomentum() const;                                  ///< body frame, I·w
   double GetKineticEnergy() const;
   double GetPotentialEnergy() const; ///< the static springs
+  ///@{
+  /**
+   * The regime of an axis at the last step. Before the first step since the
+   * motion was reset, the regime the first step will find: an axis below its
+   * force and velocity thresholds (at rest, unpushed, with static friction)
+   * is static; a locked or kept axis is not.
+   */
   bool IsTranslationStatic(int axis) const;
   bool IsRotationStatic(int axis) const;
+  ///@}
   /// Stretch of a static axis's mount spring (0 in the dynamic regime).
   double GetSpringStretch(int axis) const;
   double GetSpringAngle(int axis) const;
@@ -272,8 +280,9 @@ public:
   /// heading frame (x right, y world up, z horizontal backward). Columns in world.
   Mat3 TranslationFrame() const;
 
-  /// Stops all motion: velocities zero, springs relaxed, every axis dynamic,
-  /// no pending time. The pose and the inputs are kept.
+  /// Stops all motion: velocities zero, springs relaxed, no pending time; the
+  /// regimes are left to the next step (see IsTranslationStatic). The pose and
+  /// the inputs are kept.
   void ResetMotion();
 
 private:
@@ -321,6 +330,7 @@ private:
 
   bool TranslationStatic[3] = { false, false, false };
   bool RotationStatic[3] = { false, false, false };
+  bool Stepped = false; // a step since the motion was reset: the flags above hold
   Vec3 SpringStretch; // s_i, along the translation frame axes
   Vec3 SpringAngle;   // theta_i, about the body axes
 

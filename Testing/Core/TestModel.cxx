@@ -396,6 +396,43 @@ TEST(Regimes, HugeThresholdActsAsLock)
   EXPECT_GT(m.GetPosition().y, 1000.0); // y was free: accelerates
 }
 
+// Before the first step the regime is the one that step will find, and the
+// step agrees: at rest with static friction an axis is static, without it or
+// pushed past its threshold dynamic, locked or kept never static.
+TEST(Regimes, BeforeTheFirstStepTheRegimeIsTheFirstStepOne)
+{
+  ModelParameters p;
+  p.ThresholdForce = { 0.5, 0.0, 0.5 };
+  p.ThresholdVelocity = { 0.1, 0.0, 0.1 };
+  p.ThresholdTorque = { 0.5, 0.5, 0.5 };
+  p.ThresholdAngularVelocity = { 0.1, 0.1, 0.1 };
+  p.KeepHorizon = true;
+  Model m;
+  ASSERT_EQ(m.SetParameters(p), "");
+  m.SetDrivingForce({ 0.0, 0.0, 0.7 }); // z pushed past its threshold
+  m.SetDrivingTorque({ 0.2, 0.0, 0.0 }); // pitch pushed below it
+  const bool translation[3] = { true, false, false };
+  const bool rotation[3] = { true, true, false }; // roll is kept level
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      EXPECT_EQ(m.IsTranslationStatic(i), translation[i]) << "pass " << pass << " axis " << i;
+      EXPECT_EQ(m.IsRotationStatic(i), rotation[i]) << "pass " << pass << " axis " << i;
+    }
+    m.Advance(m.GetParameters().TimeStep); // one step: it finds the same
+  }
+  // After ResetMotion, again the next step's regime; an angular velocity
+  // past the threshold makes that axis dynamic.
+  m.ResetMotion();
+  ASSERT_TRUE(m.SetAngularVelocity({ 0.0, 0.3, 0.0 }));
+  EXPECT_TRUE(m.IsRotationStatic(0));
+  EXPECT_FALSE(m.IsRotationStatic(1));
+  m.Advance(m.GetParameters().TimeStep);
+  EXPECT_TRUE(m.IsRotationStatic(0));
+  EXPECT_FALSE(m.IsRotationStatic(1));
+}
+
 // Rotation regimes are per axis too: a torque past the threshold on yaw does
 // not release pitch or roll.
 TEST(Regimes, RotationAxesAreIndependent)
