@@ -33,7 +33,7 @@ set(physcam_vtk_components CommonCore CommonDataModel CommonExecutionModel Commo
   IOImport RenderingVolume RenderingVolumeOpenGL2 InteractionWidgets RenderingAnnotation
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
 if (BUILD_TESTING)
-  list(APPEND physcam_vtk_components TestingRendering)
+  list(APPEND physcam_vtk_components TestingRendering IOExport)
 endif ()
 if (PHYSCAM_WRAP_PYTHON)
   list(APPEND physcam_vtk_components Python)
