@@ -1384,7 +1384,7 @@ void Model::CoupledAngularStep(
   // as an extra state that stays 1, the step is the matrix exponential of the
   // augmented linear system z = (θ_f, w_f, 1) (see StepMatrix for stiff mounts).
   const ModelParameters& p = this->Params;
-  int free[3];
+  int free[3] = { 0, 0, 0 };
   int n = 0;
   for (int i = 0; i < 3; ++i)
   {
