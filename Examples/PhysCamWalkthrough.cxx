@@ -82,6 +82,9 @@ struct Options
   std::string PlayPath;
   std::string Screenshot;
   double QuitAfter = 0.0;
+  double DeadZone = -1.0;                      // -1: the device's default
+  double Sensitivity[2] = { -1.0, -1.0 };      // translation, rotation
+  bool DominantAxis = false;
   bool NoField = false;
   bool Headless = false;
   bool Sliders = false;
@@ -116,6 +119,9 @@ const char* const UsageText =
   "  --no-video           no walkthrough.mp4 even when ffmpeg is there\n"
   "  --play-path FILE     play a camera path (camera-path.txt) back instead\n"
   "  --serial PORT        a serial Spaceball or Magellan on this port\n"
+  "  --dead-zone X        a live device's dead zone, 0-0.9 (0.03)\n"
+  "  --sensitivity T[,R]  its sensitivity, translation and rotation, 0-100 (1)\n"
+  "  --dominant-axis      only its largest axis moves the camera\n"
   "  --quit-after SECONDS close the window after this long (demos, tests)\n"
   "  --screenshot FILE    write the window to this PNG when it closes\n";
 
@@ -161,7 +167,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
     };
     if (flag("--headless", o.Headless, true) || flag("--no-field", o.NoField, true) ||
       flag("--sliders", o.Sliders, true) || flag("--no-hud", o.NoHud, true) ||
-      flag("--no-video", o.Video, false))
+      flag("--no-video", o.Video, false) || flag("--dominant-axis", o.DominantAxis, true))
     {
       continue;
     }
@@ -197,7 +203,8 @@ int ParseOptions(int argc, char* argv[], Options& o)
     {
       continue;
     }
-    if (a == "--size" || a == "--frame-rate" || a == "--coast" || a == "--quit-after")
+    if (a == "--size" || a == "--frame-rate" || a == "--coast" || a == "--quit-after" ||
+      a == "--dead-zone" || a == "--sensitivity")
     {
       if (i + 1 >= argc)
       {
@@ -224,6 +231,22 @@ int ParseOptions(int argc, char* argv[], Options& o)
       else if (a == "--quit-after" && !ParseNumber(v, 0.1, 86400.0, o.QuitAfter))
       {
         return Usage("--quit-after takes a number of seconds from 0.1 to 86400");
+      }
+      else if (a == "--dead-zone" && !ParseNumber(v, 0.0, 0.9, o.DeadZone))
+      {
+        return Usage("--dead-zone takes a number from 0 to 0.9");
+      }
+      else if (a == "--sensitivity")
+      {
+        const std::string text = v;
+        const std::size_t comma = text.find(',');
+        const std::string t = text.substr(0, comma);
+        const std::string r = comma == std::string::npos ? t : text.substr(comma + 1);
+        if (!ParseNumber(t.c_str(), 0.0, 100.0, o.Sensitivity[0]) ||
+          !ParseNumber(r.c_str(), 0.0, 100.0, o.Sensitivity[1]))
+        {
+          return Usage("--sensitivity takes T or T,R, numbers from 0 to 100");
+        }
       }
       continue;
     }
@@ -532,6 +555,20 @@ int RunInteractive(App& app)
     return Fail(!reason.Get().empty() ? reason.Get() : app.Device->GetLastMessage());
   }
   reason.Forget(app.Device);
+  // The user's pipeline settings, for a live device (a replay is recorded
+  // after the pipeline).
+  if (app.Opt.DeadZone >= 0.0)
+  {
+    app.Device->SetDeadZone(app.Opt.DeadZone);
+  }
+  for (int axis = 0; axis < 6; ++axis)
+  {
+    if (app.Opt.Sensitivity[axis / 3] >= 0.0)
+    {
+      app.Device->SetSensitivity(axis, app.Opt.Sensitivity[axis / 3]);
+    }
+  }
+  app.Device->SetDominantAxis(app.Opt.DominantAxis);
   vtkNew<vtkCallbackCommand> deviceMessage;
   deviceMessage->SetClientData(&app);
   deviceMessage->SetCallback(

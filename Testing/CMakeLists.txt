@@ -215,6 +215,8 @@ physcam_expect_failure(volume-without-scalars "no-scalars.vti' is a volume with 
 physcam_expect_failure(unknown-preset "unknown preset 'warp'" --preset warp)
 physcam_expect_failure(bad-size "--size takes WxH" --size 12)
 physcam_expect_failure(bad-frame-rate "--frame-rate takes" --frame-rate 0)
+physcam_expect_failure(bad-dead-zone "--dead-zone takes a number from 0 to 0.9" --dead-zone 1.5)
+physcam_expect_failure(bad-sensitivity "--sensitivity takes T or T,R" --sensitivity 2,nan)
 physcam_expect_failure(unwritable-output "cannot create the folder" --output /proc/no-such-folder/frames)
 physcam_expect_failure(output-is-a-file "not a folder" --output "${bad}/a-file")
 physcam_expect_failure(bad-session "line 2: axis 2" --replay "${bad}/bad-session.txt")
