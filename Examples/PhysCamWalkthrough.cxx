@@ -645,20 +645,57 @@ int PlayPath(App& app, bool interactive)
   vtkCamera* camera = app.Renderer->GetActiveCamera();
   if (interactive)
   {
-    const auto start = std::chrono::steady_clock::now();
-    for (;;)
+    // In the window, in real time: a one-shot timer re-armed at every frame
+    // keeps the window responsive (Esc or closing it stops the playback).
+    struct Playback
     {
-      const double t =
-        t0 + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      interpolator->InterpolateCamera(std::min(t, t1), camera);
-      app.Renderer->ResetCameraClippingRange();
-      app.Window->Render();
-      if (t >= t1)
+      vtkCameraInterpolator* Interpolator;
+      App* Application;
+      double T0, T1;
+      std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+    } playback{ interpolator, &app, t0, t1 };
+    vtkNew<vtkRenderWindowInteractor> interactor;
+    interactor->SetRenderWindow(app.Window);
+    interactor->SetInteractorStyle(nullptr); // the path moves the camera, nothing else
+    vtkNew<vtkCallbackCommand> tick;
+    tick->SetClientData(&playback);
+    tick->SetCallback(
+      [](vtkObject* caller, unsigned long, void* client, void*)
       {
-        break;
-      }
-    }
-    std::printf("physcam-walkthrough: played %zu keyframes over %.1f s\n", keyframes.size(), t1 - t0);
+        auto* p = static_cast<Playback*>(client);
+        auto* iren = static_cast<vtkRenderWindowInteractor*>(caller);
+        const double t = p->T0 +
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - p->Start).count();
+        p->Interpolator->InterpolateCamera(std::min(t, p->T1),
+          p->Application->Renderer->GetActiveCamera());
+        p->Application->Renderer->ResetCameraClippingRange();
+        iren->Render();
+        if (t < p->T1)
+        {
+          iren->CreateOneShotTimer(10);
+        }
+        else
+        {
+          iren->TerminateApp();
+        }
+      });
+    vtkNew<vtkCallbackCommand> escape;
+    escape->SetCallback(
+      [](vtkObject* caller, unsigned long, void*, void*)
+      {
+        auto* iren = static_cast<vtkRenderWindowInteractor*>(caller);
+        if (iren->GetKeySym() && std::string(iren->GetKeySym()) == "Escape")
+        {
+          iren->TerminateApp();
+        }
+      });
+    interactor->AddObserver(vtkCommand::TimerEvent, tick);
+    interactor->AddObserver(vtkCommand::KeyPressEvent, escape);
+    interactor->Initialize();
+    interactor->CreateOneShotTimer(10);
+    interactor->Start();
+    std::printf("physcam-walkthrough: played %zu keyframes over %.1f s\n", keyframes.size(),
+      t1 - t0);
     return 0;
   }
   wt::OutputFolder out;

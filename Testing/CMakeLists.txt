@@ -179,6 +179,13 @@ add_test(NAME example.walkthrough.window
     --replay "${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt" --screenshot "${out}/window.png")
 set_tests_properties(example.walkthrough.window PROPERTIES
   PASS_REGULAR_EXPRESSION "closed after 4.[0-9] s, [1-9][0-9]+ frames rendered .*camera at -?0.[0-9]+ 1.70 -[2-9]\\.")
+# A camera path played in the window, in real time, through vtkCameraInterpolator.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/short-path.txt" "physcam-camera-path 1\n"
+  "0 0 1.7 -0.8 0 1.7 -5.8 0 1 0 65\n1 0 1.7 -2 0 1.7 -7 0 1 0 65\n2 0 1.7 -3 -1 1.7 -7.9 0 1 0 65\n")
+add_test(NAME example.walkthrough.window-play-path
+  COMMAND physcam-walkthrough --size 320x200 --play-path "${CMAKE_CURRENT_BINARY_DIR}/short-path.txt")
+set_tests_properties(example.walkthrough.window-play-path PROPERTIES
+  PASS_REGULAR_EXPRESSION "played 3 keyframes over 2.0 s")
 # The main job as the README runs it: no display, no arguments, the whole
 # building tour at full size.
 add_test(NAME example.walkthrough.main-job
