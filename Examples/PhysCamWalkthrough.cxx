@@ -290,14 +290,15 @@ std::string SetUpField(
       return "cannot open the field '" + o.Field + "': no such file";
     }
     vtkNew<vtkXMLImageDataReader> reader;
-    vtkNew<vtkCallbackCommand> quiet;
-    reader->AddObserver(vtkCommand::ErrorEvent, quiet);
+    ErrorText readError;
+    readError.Watch(reader, true);
     reader->SetFileName(o.Field.c_str());
     reader->Update();
     field = reader->GetOutput();
     if (field->GetNumberOfPoints() == 0 || field->GetPointData()->GetNumberOfArrays() == 0)
     {
-      return "the field '" + o.Field + "' holds no image with point data (a .vti is needed)";
+      return "the field '" + o.Field + "' holds no image with point data (a .vti is needed)" +
+        readError.Reason();
     }
     array = o.FieldArray.empty() ? field->GetPointData()->GetArrayName(0) : o.FieldArray;
     if (!field->GetPointData()->GetArray(array.c_str()))

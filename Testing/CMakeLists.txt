@@ -234,6 +234,9 @@ physcam_expect_failure(bad-parameters "bad-parameters.json' were refused" --para
 physcam_expect_failure(bad-field "has no point array 'Nope'"
   --field "${PROJECT_SOURCE_DIR}/Data/building-viscosity.vti" --field-array Nope)
 physcam_expect_failure(field-not-an-image "holds no image" --field "${bad}/scene.xyz")
+file(WRITE "${bad}/flat-field.vti" "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\">\n<ImageData WholeExtent=\"0 1 0 1 0 0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"0 1 0 1 0 0\"><PointData Scalars=\"v\"><DataArray type=\"Float32\" Name=\"v\" format=\"ascii\">1 2 3 4</DataArray></PointData><CellData></CellData></Piece>\n</ImageData>\n</VTKFile>\n")
+physcam_expect_failure(field-refused "the viscosity field was refused: .*three-dimensional"
+  --field "${bad}/flat-field.vti")
 # Without any X display (the program itself, not scripts/walkthrough).
 add_test(NAME example.walkthrough.refuses.no-display
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY
