@@ -48,8 +48,6 @@ struct vtkSpaceballDevice::Internals
   // The pipeline, set on the main thread; the frame and scales come from the
   // backend when it opens.
   PipelineSettings Pipeline;
-  double DeadZone = 0.03;
-  double Exponent = 1.5;
 
   // Shared with the reader thread, under Lock.
   std::mutex Lock;
@@ -816,14 +814,13 @@ void vtkSpaceballDevice::SetDeadZone(double zone)
     vtkErrorMacro(<< "SetDeadZone: refused, " << zone << " is outside [0, 0.9]");
     return;
   }
-  this->Impl->DeadZone = zone;
   this->Impl->Pipeline.DeadZones.fill(zone);
   this->Modified();
 }
 
 double vtkSpaceballDevice::GetDeadZone()
 {
-  return this->Impl->DeadZone;
+  return this->Impl->Pipeline.DeadZones[0]; // one zone for every axis
 }
 
 void vtkSpaceballDevice::SetSensitivity(int axis, double sensitivity)
@@ -850,14 +847,13 @@ void vtkSpaceballDevice::SetResponseExponent(double exponent)
     vtkErrorMacro(<< "SetResponseExponent: refused, " << exponent << " is outside [0.1, 10]");
     return;
   }
-  this->Impl->Exponent = exponent;
   this->Impl->Pipeline.Exponent.fill(exponent);
   this->Modified();
 }
 
 double vtkSpaceballDevice::GetResponseExponent()
 {
-  return this->Impl->Exponent;
+  return this->Impl->Pipeline.Exponent[0]; // one exponent for every axis
 }
 
 void vtkSpaceballDevice::SetAxisInverted(int axis, bool inverted)
@@ -921,8 +917,8 @@ void vtkSpaceballDevice::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutoConnect: " << this->AutoConnect << "\n";
   os << indent << "PollInterval: " << this->PollInterval << " ms\n";
   os << indent << "StaleTimeout: " << this->StaleTimeout << " s\n";
-  os << indent << "DeadZone: " << impl.DeadZone << "\n";
-  os << indent << "ResponseExponent: " << impl.Exponent << "\n";
+  os << indent << "DeadZone: " << impl.Pipeline.DeadZones[0] << "\n";
+  os << indent << "ResponseExponent: " << impl.Pipeline.Exponent[0] << "\n";
   os << indent << "DominantAxis: " << impl.Pipeline.Dominant << "\n";
   os << indent << "HidApi backend: " << HidApiBackendName() << "\n";
 }
