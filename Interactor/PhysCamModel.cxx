@@ -922,15 +922,12 @@ bool Model::IsTranslationStatic(int axis) const
     return this->TranslationStatic[axis];
   }
   // What the first step's rule (StepTranslation) will decide for a dynamic axis.
-  const ModelParameters& p = this->Params;
-  if (p.TranslationLock[axis] || (p.KeepHeight && axis == 1))
+  if (IsTranslationConstrained(this->Params, axis))
   {
     return false;
   }
   const Vec3 v = TransposeTimes(this->TranslationFrame(), this->Velocity);
-  return std::fabs(this->Force[axis]) <
-    this->Effective(FieldTarget::ThresholdForce, p.ThresholdForce[axis]) &&
-    std::fabs(v[axis]) < this->Effective(FieldTarget::ThresholdVelocity, p.ThresholdVelocity[axis]);
+  return this->BelowForceThreshold(axis) && this->BelowVelocityThreshold(axis, v[axis]);
 }
 
 bool Model::IsRotationStatic(int axis) const
@@ -944,15 +941,12 @@ bool Model::IsRotationStatic(int axis) const
     return this->RotationStatic[axis];
   }
   // What the first step's rule (StepRotation) will decide for a dynamic axis.
-  const ModelParameters& p = this->Params;
-  if (p.RotationLock[axis] || (p.KeepHorizon && axis == 2))
+  if (IsRotationConstrained(this->Params, axis))
   {
     return false;
   }
-  return std::fabs(this->Torque[axis]) <
-    this->Effective(FieldTarget::ThresholdTorque, p.ThresholdTorque[axis]) &&
-    std::fabs(this->AngularVelocity[axis]) <
-    this->Effective(FieldTarget::ThresholdAngularVelocity, p.ThresholdAngularVelocity[axis]);
+  return this->BelowTorqueThreshold(axis) &&
+    this->BelowAngularVelocityThreshold(axis, this->AngularVelocity[axis]);
 }
 
 double Model::GetSpringStretch(int axis) const
@@ -1054,8 +1048,7 @@ void Model::StepTranslation()
   Vec3 moved;
   for (int i = 0; i < 3; ++i)
   {
-    const bool locked = p.TranslationLock[i] || (p.KeepHeight && i == 1);
-    if (locked)
+    if (IsTranslationConstrained(p, i))
     {
       // Exact lock: no velocity, no travel along the axis.
       v[i] = 0.0;
@@ -1068,10 +1061,8 @@ void Model::StepTranslation()
     // the speed and the driving force are below their thresholds, with a
     // relaxed spring; stay while the force is below F_s, whatever the spring's
     // own motion; leave (dropping the spring) once |F| >= F_s.
-    const bool belowThreshold =
-      std::fabs(f) < this->Effective(FieldTarget::ThresholdForce, p.ThresholdForce[i]);
-    if (!this->TranslationStatic[i] && belowThreshold &&
-      std::fabs(v[i]) < this->Effective(FieldTarget::ThresholdVelocity, p.ThresholdVelocity[i]))
+    const bool belowThreshold = this->BelowForceThreshold(i);
+    if (!this->TranslationStatic[i] && belowThreshold && this->BelowVelocityThreshold(i, v[i]))
     {
       this->TranslationStatic[i] = true;
       this->SpringStretch[i] = 0.0;
@@ -1122,8 +1113,7 @@ void Model::StepRotation()
   Vec3 stiffness;
   for (int i = 0; i < 3; ++i)
   {
-    const bool locked = p.RotationLock[i] || (p.KeepHorizon && i == 2);
-    if (locked)
+    if (IsRotationConstrained(p, i))
     {
       held[i] = true;
       this->RotationStatic[i] = false;
@@ -1132,11 +1122,8 @@ void Model::StepRotation()
     }
     // The same static-friction rule as for translation, with torques.
     const double t = this->Torque[i];
-    const bool belowThreshold =
-      std::fabs(t) < this->Effective(FieldTarget::ThresholdTorque, p.ThresholdTorque[i]);
-    if (!this->RotationStatic[i] && belowThreshold &&
-      std::fabs(w[i]) <
-        this->Effective(FieldTarget::ThresholdAngularVelocity, p.ThresholdAngularVelocity[i]))
+    const bool belowThreshold = this->BelowTorqueThreshold(i);
+    if (!this->RotationStatic[i] && belowThreshold && this->BelowAngularVelocityThreshold(i, w[i]))
     {
       this->RotationStatic[i] = true;
       this->SpringAngle[i] = 0.0;

@@ -66,6 +66,22 @@ struct ModelParameters
 /// Returns "" when p is valid, else a message that names the first bad parameter and its value.
 std::string ValidateParameters(const ModelParameters& p);
 
+///@{
+/**
+ * Whether the model holds an axis fixed whatever the input: a translation axis
+ * when locked, or y (vertical travel) under KeepHeight; a rotation axis when
+ * locked, or z (roll) under KeepHorizon. Such an axis is in neither regime.
+ */
+inline bool IsTranslationConstrained(const ModelParameters& p, int axis)
+{
+  return axis >= 0 && axis < 3 && (p.TranslationLock[axis] || (p.KeepHeight && axis == 1));
+}
+inline bool IsRotationConstrained(const ModelParameters& p, int axis)
+{
+  return axis >= 0 && axis < 3 && (p.RotationLock[axis] || (p.KeepHorizon && axis == 2));
+}
+///@}
+
 /// True when every parameter of a equals that of b.
 bool SameParameters(const ModelParameters& a, const ModelParameters& b);
 
@@ -286,6 +302,29 @@ public:
   void ResetMotion();
 
 private:
+  // The two tests of the static-friction rule (PHYSICS.md) on an axis: the
+  // driving force (torque) below its threshold, the speed along (about) it
+  // below its own; both with the fields' values at the last step.
+  bool BelowForceThreshold(int axis) const
+  {
+    return std::fabs(this->Force[axis]) <
+      this->Effective(FieldTarget::ThresholdForce, this->Params.ThresholdForce[axis]);
+  }
+  bool BelowVelocityThreshold(int axis, double speed) const
+  {
+    return std::fabs(speed) <
+      this->Effective(FieldTarget::ThresholdVelocity, this->Params.ThresholdVelocity[axis]);
+  }
+  bool BelowTorqueThreshold(int axis) const
+  {
+    return std::fabs(this->Torque[axis]) <
+      this->Effective(FieldTarget::ThresholdTorque, this->Params.ThresholdTorque[axis]);
+  }
+  bool BelowAngularVelocityThreshold(int axis, double speed) const
+  {
+    return std::fabs(speed) < this->Effective(
+      FieldTarget::ThresholdAngularVelocity, this->Params.ThresholdAngularVelocity[axis]);
+  }
   void StepTranslation();
   void StepRotation();
   void RemoveAngularVelocity(const bool axes[3]);

@@ -348,6 +348,16 @@ bool vtkPhysicalCameraParameters::GetRotationLock(int axis)
   return axis >= 0 && axis < 3 && this->Impl->Values.Model.RotationLock[axis];
 }
 
+bool vtkPhysicalCameraParameters::IsTranslationConstrained(int axis)
+{
+  return physcam::IsTranslationConstrained(this->Impl->Values.Model, axis);
+}
+
+bool vtkPhysicalCameraParameters::IsRotationConstrained(int axis)
+{
+  return physcam::IsRotationConstrained(this->Impl->Values.Model, axis);
+}
+
 void vtkPhysicalCameraParameters::SetKeepHorizon(bool on)
 {
   physcam::Preset c = this->Impl->Values;

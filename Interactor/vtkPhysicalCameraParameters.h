@@ -192,6 +192,16 @@ public:
 
   ///@{
   /**
+   * Whether an axis is held fixed whatever the input: locked, or kept by
+   * keep-height (translation y) or keep-horizon (rotation z, roll). Such an
+   * axis is in neither the static nor the dynamic regime.
+   */
+  bool IsTranslationConstrained(int axis);
+  bool IsRotationConstrained(int axis);
+  ///@}
+
+  ///@{
+  /**
    * Keep-horizon: no roll relative to world up (yaw turns about world up, pitch
    * about the camera's right axis, pitch within ±89°). Default off.
    */

@@ -501,10 +501,8 @@ void Hud::Update()
   {
     const bool rotation = a >= 3;
     const int axis = a % 3;
-    // Locked, or kept by keep-height (vertical travel) or keep-horizon (roll).
-    const bool locked = rotation
-      ? parameters->GetRotationLock(axis) || (axis == 2 && parameters->GetKeepHorizon())
-      : parameters->GetTranslationLock(axis) || (axis == 1 && parameters->GetKeepHeight());
+    const bool locked = rotation ? parameters->IsRotationConstrained(axis)
+                                 : parameters->IsTranslationConstrained(axis);
     const bool isStatic =
       rotation ? style->GetRotationStatic(axis) : style->GetTranslationStatic(axis);
     vtkTextProperty* p = impl.Tags[a]->GetTextProperty();

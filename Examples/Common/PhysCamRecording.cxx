@@ -118,9 +118,9 @@ void FlightRecorder::Add(double t, vtkInteractorStylePhysicalCamera* style, vtkC
     const bool ts = style->GetTranslationStatic(axis);
     const bool rs = style->GetRotationStatic(axis);
     s.StaticAxes += (ts ? 1 : 0) + (rs ? 1 : 0);
-    // Locked or kept (keep-height: vertical travel, keep-horizon: roll) counts as held.
-    const bool tk = p->GetTranslationLock(axis) || (axis == 1 && p->GetKeepHeight());
-    const bool rk = p->GetRotationLock(axis) || (axis == 2 && p->GetKeepHorizon());
+    // Locked or kept (keep-height, keep-horizon) counts as held.
+    const bool tk = p->IsTranslationConstrained(axis);
+    const bool rk = p->IsRotationConstrained(axis);
     held += (ts || tk ? 1 : 0) + (rs || rk ? 1 : 0);
     translationHeld += ts || tk ? 1 : 0;
     rotationHeld += rs || rk ? 1 : 0;

@@ -122,13 +122,9 @@ class Hud:
             return "-" if locked else ("S" if static else "D")
 
         tags = "".join(
-            regime(self.style.GetTranslationStatic(a),
-                   p.GetTranslationLock(a) or (a == 1 and p.GetKeepHeight()))
-            for a in range(3))
+            regime(self.style.GetTranslationStatic(a), p.IsTranslationConstrained(a)) for a in range(3))
         tags += " " + "".join(
-            regime(self.style.GetRotationStatic(a),
-                   p.GetRotationLock(a) or (a == 2 and p.GetKeepHorizon()))
-            for a in range(3))
+            regime(self.style.GetRotationStatic(a), p.IsRotationConstrained(a)) for a in range(3))
         text = "%s   %.2f m/s   %.0f deg/s   viscosity x%.2f   regimes %s" % (
             p.GetMetaphorName(), speed, turn, self.style.GetViscosityFieldValue(), tags)
         if self.frame_rate > 0:

@@ -227,6 +227,31 @@ TEST(Parameters, PresetsByNameScaleWithTheScene)
   EXPECT_EQ(errors.Count(), 0u) << errors.Last();
 }
 
+// An axis held fixed whatever the input: locked, or kept level or at height.
+TEST(Parameters, ConstrainedAxes)
+{
+  vtkNew<vtkPhysicalCameraParameters> p;
+  ASSERT_TRUE(p->ApplyPreset("walk")); // keep-height and keep-horizon
+  EXPECT_FALSE(p->IsTranslationConstrained(0));
+  EXPECT_TRUE(p->IsTranslationConstrained(1));
+  EXPECT_FALSE(p->IsTranslationConstrained(2));
+  EXPECT_FALSE(p->IsRotationConstrained(0));
+  EXPECT_FALSE(p->IsRotationConstrained(1));
+  EXPECT_TRUE(p->IsRotationConstrained(2));
+  ASSERT_TRUE(p->ApplyPreset("velocity"));
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    EXPECT_FALSE(p->IsTranslationConstrained(axis));
+    EXPECT_FALSE(p->IsRotationConstrained(axis));
+  }
+  p->SetTranslationLock(2, true);
+  p->SetRotationLock(0, true);
+  EXPECT_TRUE(p->IsTranslationConstrained(2));
+  EXPECT_TRUE(p->IsRotationConstrained(0));
+  EXPECT_FALSE(p->IsTranslationConstrained(3)); // not an axis
+  EXPECT_FALSE(p->IsRotationConstrained(-1));
+}
+
 TEST(Parameters, Blend)
 {
   vtkNew<vtkPhysicalCameraParameters> a;
