@@ -514,8 +514,7 @@ int RunInteractive(App& app)
   app.Style->SetHelpVisible(true);
   if (!app.Opt.NoHud)
   {
-    app.Hud.CreateSliders(interactor);
-    app.Hud.SetSlidersVisible(true);
+    app.Hud.CreateSliders(interactor); // shown: V hides them
   }
   vtkNew<vtkCallbackCommand> keys;
   keys->SetClientData(&app);

@@ -304,6 +304,12 @@ std::string LoadVolume(const std::string& file, const std::string& name, vtkRend
   return "";
 }
 
+// The materials of an OBJ file: the .mtl beside it, of the same name.
+std::string MaterialsOf(const std::string& obj)
+{
+  return obj.substr(0, obj.size() - 4) + ".mtl";
+}
+
 std::string LoadImported(const std::string& file, const std::string& name, vtkRenderer* renderer,
   vtkRenderWindow* window, Scene& scene)
 {
@@ -313,12 +319,7 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
   {
     auto obj = vtkSmartPointer<vtkOBJImporter>::New();
     obj->SetFileName(file.c_str());
-    const std::string mtl = file.substr(0, file.size() - 4) + ".mtl";
-    if (!IsFile(mtl))
-    {
-      return "";
-    }
-    obj->SetFileNameMTL(mtl.c_str());
+    obj->SetFileNameMTL(MaterialsOf(file).c_str());
     const std::size_t slash = file.find_last_of('/');
     obj->SetTexturePath(slash == std::string::npos ? "." : file.substr(0, slash + 1).c_str());
     importer = obj;
@@ -388,7 +389,7 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
   scene.Kind = Scene::IMPORTED;
   scene.Description = "scene of " + std::to_string(after - before) + " parts, " +
     std::to_string(cells) + " cells";
-  return "ok";
+  return "";
 }
 
 template <typename Reader>
@@ -480,19 +481,11 @@ std::string LoadFile(
   {
     return LoadVolume(file, name, renderer, scene);
   }
+  // OBJ goes through the importer when it has materials, else the reader.
   if (EndsWith(name, ".gltf") || EndsWith(name, ".glb") || EndsWith(name, ".3ds") ||
-    EndsWith(name, ".wrl") || EndsWith(name, ".obj"))
+    EndsWith(name, ".wrl") || (EndsWith(name, ".obj") && IsFile(MaterialsOf(file))))
   {
-    // OBJ goes through the importer when it has materials, else the reader.
-    std::string result = LoadImported(file, name, renderer, window, scene);
-    if (result == "ok")
-    {
-      return "";
-    }
-    if (!result.empty() || !EndsWith(name, ".obj"))
-    {
-      return result;
-    }
+    return LoadImported(file, name, renderer, window, scene);
   }
   ErrorText errors;
   vtkSmartPointer<vtkDataObject> data;
