@@ -554,45 +554,45 @@ std::string OutputFolder::FinalPath(const std::string& name) const
   return this->Folder + "/" + name;
 }
 
+namespace
+{
+// The names in a folder, hidden ones (and . and ..) left out.
+std::vector<std::string> FileNames(const std::string& folder)
+{
+  std::vector<std::string> names;
+  if (DIR* dir = opendir(folder.c_str()))
+  {
+    while (dirent* entry = readdir(dir))
+    {
+      if (entry->d_name[0] != '.')
+      {
+        names.push_back(entry->d_name);
+      }
+    }
+    closedir(dir);
+  }
+  return names;
+}
+} // namespace
+
 std::string OutputFolder::Commit(const std::vector<std::string>& stalePrefixes)
 {
   if (this->Staging.empty())
   {
     return "no output folder is open";
   }
-  std::vector<std::string> written;
-  if (DIR* dir = opendir(this->Staging.c_str()))
-  {
-    while (dirent* entry = readdir(dir))
-    {
-      if (entry->d_name[0] != '.')
-      {
-        written.push_back(entry->d_name);
-      }
-    }
-    closedir(dir);
-  }
+  const std::vector<std::string> written = FileNames(this->Staging);
   // What an earlier run left and this one does not replace.
-  std::vector<std::string> stale;
-  if (DIR* dir = opendir(this->Folder.c_str()))
+  for (const std::string& name : FileNames(this->Folder))
   {
-    while (dirent* entry = readdir(dir))
+    for (const std::string& prefix : stalePrefixes)
     {
-      const std::string name = entry->d_name;
-      for (const std::string& prefix : stalePrefixes)
+      if (name.compare(0, prefix.size(), prefix) == 0 &&
+        std::find(written.begin(), written.end(), name) == written.end())
       {
-        if (name.compare(0, prefix.size(), prefix) == 0 &&
-          std::find(written.begin(), written.end(), name) == written.end())
-        {
-          stale.push_back(name);
-        }
+        std::remove(this->FinalPath(name).c_str());
       }
     }
-    closedir(dir);
-  }
-  for (const std::string& name : stale)
-  {
-    std::remove(this->FinalPath(name).c_str());
   }
   for (const std::string& name : written)
   {
@@ -614,21 +614,9 @@ void OutputFolder::Abort()
   {
     return;
   }
-  if (DIR* dir = opendir(this->Staging.c_str()))
+  for (const std::string& name : FileNames(this->Staging))
   {
-    std::vector<std::string> names;
-    while (dirent* entry = readdir(dir))
-    {
-      if (entry->d_name[0] != '.')
-      {
-        names.push_back(entry->d_name);
-      }
-    }
-    closedir(dir);
-    for (const std::string& name : names)
-    {
-      std::remove(this->Path(name).c_str());
-    }
+    std::remove(this->Path(name).c_str());
   }
   rmdir(this->Staging.c_str());
   this->Staging.clear();
