@@ -112,22 +112,17 @@ void FlightRecorder::Add(double t, vtkInteractorStylePhysicalCamera* style, vtkC
   s.Speed = Norm(v);
   s.TurnRate = Norm(w) * 180.0 / M_PI;
   vtkPhysicalCameraParameters* p = style->GetParameters();
-  int held = 0, translationHeld = 0, rotationHeld = 0;
+  s.TranslationHeld = true;
+  s.RotationHeld = true;
   for (int axis = 0; axis < 3; ++axis)
   {
     const bool ts = style->GetTranslationStatic(axis);
     const bool rs = style->GetRotationStatic(axis);
     s.StaticAxes += (ts ? 1 : 0) + (rs ? 1 : 0);
     // Locked or kept (keep-height, keep-horizon) counts as held.
-    const bool tk = p->IsTranslationConstrained(axis);
-    const bool rk = p->IsRotationConstrained(axis);
-    held += (ts || tk ? 1 : 0) + (rs || rk ? 1 : 0);
-    translationHeld += ts || tk ? 1 : 0;
-    rotationHeld += rs || rk ? 1 : 0;
+    s.TranslationHeld = s.TranslationHeld && (ts || p->IsTranslationConstrained(axis));
+    s.RotationHeld = s.RotationHeld && (rs || p->IsRotationConstrained(axis));
   }
-  s.Held = held == 6;
-  s.TranslationHeld = translationHeld == 3;
-  s.RotationHeld = rotationHeld == 3;
   s.Viscosity = style->GetViscosityFieldValue();
   s.Metaphor = p->GetMetaphorName();
   this->Log.push_back(s);
@@ -155,7 +150,7 @@ std::string FlightRecorder::WriteLog(const std::string& path) const
     const double n = Norm(d) > 0.0 ? Norm(d) : 1.0;
     std::snprintf(line, sizeof(line),
       "%.4f,%.6g,%.6g,%d,%d,%d,%d,%.6g,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", s.Time, s.Speed,
-      s.TurnRate, s.StaticAxes, s.Held ? 1 : 0, s.TranslationHeld ? 1 : 0, s.RotationHeld ? 1 : 0,
+      s.TurnRate, s.StaticAxes, s.Held() ? 1 : 0, s.TranslationHeld ? 1 : 0, s.RotationHeld ? 1 : 0,
       s.Viscosity, s.Metaphor.c_str(),
       p.Position[0], p.Position[1], p.Position[2], d[0] / n, d[1] / n, d[2] / n);
     out << line;

@@ -45,9 +45,10 @@ struct FlightSample
   double Speed = 0.0;       ///< m/s (scene units per second)
   double TurnRate = 0.0;    ///< degrees per second
   int StaticAxes = 0;       ///< how many of the six axes are in the static regime
-  bool Held = false;        ///< all six static (or locked): the camera is held
   bool TranslationHeld = false; ///< the three translation axes static or locked
   bool RotationHeld = false;    ///< the three rotation axes static or locked
+  /// All six static (or locked): the camera is held.
+  bool Held() const { return this->TranslationHeld && this->RotationHeld; }
   double Viscosity = 1.0;   ///< the field's value at the camera
   std::string Metaphor;
 };
