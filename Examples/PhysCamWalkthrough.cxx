@@ -882,12 +882,11 @@ int main(int argc, char* argv[])
   // The camera.
   app.Style->SetDefaultRenderer(app.Renderer);
   vtkPhysicalCameraParameters* parameters = app.Style->GetParameters();
-  if (app.Scene.Kind == wt::Scene::BUILDING)
+  if (app.Scene.CharacteristicLength > 0.0)
   {
-    // The presets fit a building of this size (walking at 1.3 m/s), not the
-    // diagonal of its grounds.
+    // The presets fit the scene's own size (the building: walking at 1.3 m/s).
     app.Style->AutoCharacteristicLengthOff();
-    parameters->SetCharacteristicLength(wt::BuildingCharacteristicLength);
+    parameters->SetCharacteristicLength(app.Scene.CharacteristicLength);
   }
   const std::string preset = !o.Preset.empty()
     ? o.Preset

@@ -455,6 +455,7 @@ std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, S
   renderer->ResetCameraClippingRange();
   scene.Kind = Scene::BUILDING;
   scene.LengthUnit = "m";
+  scene.CharacteristicLength = BuildingCharacteristicLength;
   scene.Description = "building, " + std::to_string(building->GetNumberOfCells()) + " polygons";
   scene.Viscosity = viscosity;
   return "";

@@ -44,6 +44,10 @@ struct Scene
   /// World up of the data: +y for the building and surfaces, +z for volumes
   /// (NIfTI's superior direction).
   double WorldUp[3] = { 0.0, 1.0, 0.0 };
+  /// The length the presets are scaled by, when the scene knows it better than
+  /// the diagonal of its bounds (the building, whose grounds are far larger);
+  /// 0: the style takes the diagonal.
+  double CharacteristicLength = 0.0;
   /// The viscosity field that comes with the scene (the building's), or null.
   vtkSmartPointer<vtkImageData> Viscosity;
   /// The volume and its image, for volumes.

@@ -338,6 +338,7 @@ TEST(Scene, ReadsEveryClaimedFormat)
     wt::Scene scene;
     EXPECT_EQ(view.Load(c.File, scene), "");
     EXPECT_EQ(scene.Kind, c.Kind);
+    EXPECT_EQ(scene.CharacteristicLength, 0.0); // the presets fit the file's bounds
     EXPECT_GE(view.Props(), 1);
     if (c.Kind == wt::Scene::VOLUME)
     {
@@ -415,6 +416,7 @@ TEST(Scene, BuildingComesWithItsField)
   wt::Scene scene;
   ASSERT_EQ(wt::LoadBuilding(PHYSCAM_DATA_DIR, renderer, scene), "");
   EXPECT_EQ(scene.Kind, wt::Scene::BUILDING);
+  EXPECT_EQ(scene.CharacteristicLength, wt::BuildingCharacteristicLength); // not its grounds'
   ASSERT_NE(scene.Viscosity, nullptr);
   double x[3];
   renderer->GetActiveCamera()->GetPosition(x);
