@@ -11,6 +11,7 @@
 #include "PhysCamDeviceProtocols.h"
 #include "PhysCamInputPipeline.h"
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -55,6 +56,17 @@ public:
   virtual std::string DeviceName() const = 0;
   /// The frame and full scales of this device, for the pipeline.
   virtual void ConfigurePipeline(PipelineSettings& settings) const = 0;
+
+  /// A flag that, once true, makes Open() and Read() return at their next
+  /// check (every few milliseconds): Close() of the device never waits on a
+  /// handshake or a flood. Null (the default) never stops them.
+  void SetStopFlag(const std::atomic<bool>* stop) { this->Stop = stop; }
+
+protected:
+  bool StopRequested() const { return this->Stop && this->Stop->load(); }
+
+private:
+  const std::atomic<bool>* Stop = nullptr;
 };
 
 //------------------------------------------------------------------------------

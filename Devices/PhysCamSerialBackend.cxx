@@ -22,6 +22,16 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
+// Every wait of the handshake has a deadline, and every buffer a bound: a
+// device that answers with banners without end, floods, or holds the line
+// with XOFF makes Open() fail within these, never hang or grow.
+constexpr int SpaceballHandshakeMs = 3000; // the whole Spaceball handshake
+constexpr int MagellanHandshakeMs = 1500;  // the whole Magellan handshake
+constexpr int SendTimeoutMs = 500;         // one command written
+constexpr std::size_t MaxPendingEvents = 64;
+constexpr std::size_t MaxBannerBytes = 1024;
+constexpr int MaxBannerLines = 8;
+
 class SerialBackend : public Backend
 {
 public:
@@ -79,6 +89,9 @@ public:
   {
     if (this->Fd >= 0)
     {
+      // Output still queued (a device that holds the line with XOFF) would
+      // make close() wait for it to drain: drop it first.
+      ::tcflush(this->Fd, TCIOFLUSH);
       ::close(this->Fd);
       this->Fd = -1;
     }
@@ -182,18 +195,21 @@ private:
     return tcsetattr(this->Fd, TCSANOW, &t) == 0;
   }
 
+  // Writes a command within SendTimeoutMs (a line held by XOFF or a full
+  // output queue fails it, never blocks).
   bool Send(const char* text)
   {
+    const Clock::time_point end = Clock::now() + std::chrono::milliseconds(SendTimeoutMs);
     size_t left = std::strlen(text);
     while (left > 0)
     {
       const ssize_t n = ::write(this->Fd, text, left);
       if (n < 0)
       {
-        if (errno == EAGAIN || errno == EINTR)
+        if ((errno == EAGAIN || errno == EINTR) && Clock::now() < end && !this->StopRequested())
         {
           pollfd p{ this->Fd, POLLOUT, 0 };
-          ::poll(&p, 1, 100);
+          ::poll(&p, 1, 10);
           continue;
         }
         return false;
@@ -202,6 +218,15 @@ private:
       left -= static_cast<size_t>(n);
     }
     return true;
+  }
+
+  void Queue(const SerialEvent& e)
+  {
+    this->Pending.push_back(e);
+    while (this->Pending.size() > MaxPendingEvents)
+    {
+      this->Pending.pop_front(); // a flood keeps the newest events, in bounded memory
+    }
   }
 
   // Reads what is there within timeoutMs into Pending; -1 when the port is gone.
@@ -233,21 +258,22 @@ private:
         this->IsSpaceball ? this->Spaceball.Feed(buffer[i]) : this->Magellan.Feed(buffer[i]);
       if (e.Type != SerialEvent::Kind::None)
       {
-        this->Pending.push_back(e);
+        this->Queue(e);
       }
     }
     return static_cast<int>(n);
   }
 
-  // Waits up to ms for an event of the given kind; others are queued.
-  bool WaitFor(SerialEvent::Kind kind, int ms, SerialEvent& found)
+  // Waits up to ms, and never past deadline, for an event of the given kind;
+  // others are queued (boundedly).
+  bool WaitFor(SerialEvent::Kind kind, int ms, Clock::time_point deadline, SerialEvent& found)
   {
-    const Clock::time_point end = Clock::now() + std::chrono::milliseconds(ms);
-    while (Clock::now() < end)
+    const Clock::time_point end = std::min(deadline, Clock::now() + std::chrono::milliseconds(ms));
+    while (Clock::now() < end && !this->StopRequested())
     {
       const int left = static_cast<int>(
         std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count());
-      if (this->Fill(std::max(1, left)) < 0)
+      if (this->Fill(std::max(1, std::min(left, 20))) < 0)
       {
         return false;
       }
@@ -268,28 +294,53 @@ private:
   {
     this->IsSpaceball = true;
     this->Spaceball = SpaceballDecoder();
-    if (!this->Configure(true) || !this->Send(SpaceballResetCommand))
+    if (!this->Configure(true))
     {
       why = "the port refused the Spaceball's settings";
       return false;
     }
-    // The reset banner: "@1 ..." then, on most firmware, "@2 Firmware version ...".
-    SerialEvent banner;
-    if (!this->WaitFor(SerialEvent::Kind::Banner, 2000, banner))
+    if (!this->Send(SpaceballResetCommand))
     {
-      why = "no reset banner within 2 s";
+      why = "the device does not take the reset command within " +
+        std::to_string(SendTimeoutMs) + " ms (the line is held, XOFF?)";
       return false;
     }
-    std::string text = banner.Text;
-    SerialEvent more;
-    while (this->WaitFor(SerialEvent::Kind::Banner, 300, more))
+    // The reset banner: "@1 ..." then, on most firmware, "@2 Firmware version ...".
+    const Clock::time_point deadline =
+      Clock::now() + std::chrono::milliseconds(SpaceballHandshakeMs);
+    SerialEvent banner;
+    if (!this->WaitFor(SerialEvent::Kind::Banner, 2000, deadline, banner))
     {
-      text += "\n" + more.Text;
+      why = this->StopRequested() ? "stopped" : "no reset banner within 2 s";
+      return false;
+    }
+    std::string text = banner.Text.substr(0, MaxBannerBytes);
+    SerialEvent more;
+    int lines = 1;
+    while (this->WaitFor(SerialEvent::Kind::Banner, 300, deadline, more))
+    {
+      if (++lines > MaxBannerLines)
+      {
+        why = "the device answers the reset with banners without end (more than " +
+          std::to_string(MaxBannerLines) + " lines)";
+        return false;
+      }
+      text += "\n" + more.Text.substr(0, MaxBannerBytes - std::min(MaxBannerBytes, text.size()));
+    }
+    if (this->StopRequested())
+    {
+      why = "stopped";
+      return false;
     }
     this->Model = SpaceballModelFromBanner(text);
     this->Name = SpaceballModelName(this->Model);
     this->Pending.clear();
-    return this->Send(SpaceballSetupCommand);
+    if (!this->Send(SpaceballSetupCommand))
+    {
+      why = "the device does not take commands (the line is held, XOFF?)";
+      return false;
+    }
+    return true;
   }
 
   bool StartMagellan(std::string& why)
@@ -298,18 +349,26 @@ private:
     this->Magellan = MagellanDecoder();
     if (!this->Configure(false) || !this->Send(MagellanVersionCommand))
     {
-      why = "the port refused the Magellan's settings";
+      why = why.empty() ? "the port refused the Magellan's settings or its version request"
+                        : why + "; the Magellan's version request was not taken";
       return false;
     }
+    const Clock::time_point deadline =
+      Clock::now() + std::chrono::milliseconds(MagellanHandshakeMs);
     SerialEvent version;
-    if (!this->WaitFor(SerialEvent::Kind::Banner, 1000, version))
+    if (!this->WaitFor(SerialEvent::Kind::Banner, 1000, deadline, version))
     {
       why = why.empty() ? "no version reply within 1 s" : why + "; no Magellan version reply";
       return false;
     }
     this->Name = "Magellan";
     this->Pending.clear();
-    return this->Send(MagellanSetupCommands);
+    if (!this->Send(MagellanSetupCommands))
+    {
+      why = "the Magellan does not take its setup commands (the line is held)";
+      return false;
+    }
+    return true;
   }
 
   std::string Port;

@@ -2,6 +2,7 @@
 #include "vtkSpaceballDevice.h"
 
 #include "PhysCamDeviceBackend.h"
+#include "PhysCamFiles.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 
@@ -22,6 +23,7 @@
 #include <functional>
 #include <mutex>
 #include <sstream>
+#include <sys/stat.h>
 #include <thread>
 
 vtkStandardNewMacro(vtkSpaceballDevice);
@@ -53,6 +55,7 @@ struct vtkSpaceballDevice::Internals
   std::mutex Lock;
   std::condition_variable Wake;
   bool Running = false;
+  std::atomic<bool> Stopping{ false }; // read without the lock by the reader and the backends
   bool Chosen = false; // a serial port or HID path was given
   std::unique_ptr<Backend> Device;
   bool Connected = false;
@@ -113,7 +116,7 @@ struct vtkSpaceballDevice::Internals
   {
     std::unique_lock<std::mutex> guard(this->Lock);
     Clock::time_point lastSkipMessage;
-    while (this->Running)
+    while (this->Running && !this->Stopping)
     {
       if (!this->Device || !this->Device->IsOpen())
       {
@@ -242,35 +245,92 @@ void vtkSpaceballDevice::SetHidApi(std::shared_ptr<physcam::devices::HidApi> api
 //------------------------------------------------------------------------------
 bool vtkSpaceballDevice::Open()
 {
+  // No exception of a dependency (the standard library's allocator, a
+  // thread that cannot start) leaves this call.
+  try
+  {
+    return this->OpenDevice();
+  }
+  catch (const std::exception& e)
+  {
+    this->Close();
+    vtkErrorMacro(<< "Open: " << e.what());
+    return false;
+  }
+}
+
+namespace
+{
+// "" when path may be recorded into: absent, or a regular file that is not the
+// replay file (which a record would truncate before it is read).
+std::string CheckRecordFile(const std::string& path, const std::string& replay)
+{
+  struct stat target;
+  if (::stat(path.c_str(), &target) != 0)
+  {
+    return "";
+  }
+  if (!S_ISREG(target.st_mode))
+  {
+    return "the record file '" + path + "' is not a regular file (a folder, a FIFO or a device)";
+  }
+  struct stat played;
+  if (!replay.empty() && ::stat(replay.c_str(), &played) == 0 &&
+    played.st_dev == target.st_dev && played.st_ino == target.st_ino)
+  {
+    return "the record file '" + path + "' is the replay file; recording would erase it";
+  }
+  return "";
+}
+
+// Sessions are text of about 100 bytes a sample: 64 MiB is days of input.
+constexpr std::uint64_t MaxSessionFileBytes = 64u << 20;
+} // namespace
+
+bool vtkSpaceballDevice::OpenDevice()
+{
   this->Close();
   Internals& impl = *this->Impl;
   impl.OpenedAt = Clock::now();
+  // The record file is checked now and opened only once the device is: a
+  // failed Open() leaves the previous recording as it was.
   if (!impl.RecordFile.empty())
   {
-    impl.Record.open(impl.RecordFile, std::ios::trunc);
-    if (!impl.Record)
+    const std::string bad = CheckRecordFile(impl.RecordFile, impl.ReplayFile);
+    if (!bad.empty())
     {
-      vtkErrorMacro(<< "Open: cannot write the record file '" << impl.RecordFile << "'");
+      impl.LastMessage = bad;
+      vtkErrorMacro(<< "Open: " << bad);
       return false;
     }
-    impl.Record << FormatSessionHeader("recorded by vtkSpaceballDevice");
   }
 
   if (!impl.ReplayFile.empty())
   {
-    std::ifstream in(impl.ReplayFile);
-    if (!in)
-    {
-      vtkErrorMacro(<< "Open: cannot read the replay file '" << impl.ReplayFile << "'");
-      return false;
-    }
-    std::stringstream text;
-    text << in.rdbuf();
-    std::vector<SessionSample> samples;
-    const std::string error = ParseSession(text.str(), samples);
+    std::string text;
+    std::string error = physcam::files::ReadRegularFile(
+      impl.ReplayFile, MaxSessionFileBytes, "a session file", text);
     if (!error.empty())
     {
-      vtkErrorMacro(<< "Open: the replay file '" << impl.ReplayFile << "', " << error);
+      error = "cannot read the replay file: " + error;
+    }
+    std::vector<SessionSample> samples;
+    if (error.empty())
+    {
+      error = ParseSession(text, samples);
+      if (!error.empty())
+      {
+        error = "the replay file '" + impl.ReplayFile + "', " + error;
+      }
+    }
+    if (!error.empty())
+    {
+      impl.LastMessage = error;
+      vtkErrorMacro(<< "Open: " << error);
+      return false;
+    }
+    if (!this->StartRecording())
+    {
       return false;
     }
     impl.Session = std::move(samples);
@@ -292,7 +352,8 @@ bool vtkSpaceballDevice::Open()
   const std::string hidPath = impl.HidPath;
   const bool spnav = this->UseSpacenavd && HaveSpnav();
   std::shared_ptr<HidApi> hid = impl.Hid;
-  auto search = [serial, hidPath, spnav, hid](std::string& why) -> std::unique_ptr<Backend>
+  const std::atomic<bool>* stop = &impl.Stopping;
+  auto search = [serial, hidPath, spnav, hid, stop](std::string& why) -> std::unique_ptr<Backend>
   {
     std::unique_ptr<Backend> b;
     if (!serial.empty())
@@ -305,10 +366,12 @@ bool vtkSpaceballDevice::Open()
     }
     if (b)
     {
+      b->SetStopFlag(stop);
       why = b->Open();
       return why.empty() ? std::move(b) : nullptr;
     }
     b = MakeHidBackend(hid, "");
+    b->SetStopFlag(stop);
     why = b->Open();
     if (why.empty())
     {
@@ -317,6 +380,7 @@ bool vtkSpaceballDevice::Open()
     if (spnav)
     {
       std::unique_ptr<Backend> daemon = MakeSpnavBackend();
+      daemon->SetStopFlag(stop);
       const std::string daemonWhy = daemon->Open();
       if (daemonWhy.empty())
       {
@@ -346,6 +410,10 @@ bool vtkSpaceballDevice::Open()
       return false;
     }
   }
+  if (!this->StartRecording())
+  {
+    return false;
+  }
   {
     std::lock_guard<std::mutex> guard(impl.Lock);
     impl.Running = true;
@@ -366,9 +434,35 @@ bool vtkSpaceballDevice::Open()
   return impl.Connected;
 }
 
+bool vtkSpaceballDevice::StartRecording()
+{
+  Internals& impl = *this->Impl;
+  if (impl.RecordFile.empty())
+  {
+    return true;
+  }
+  impl.Record.open(impl.RecordFile, std::ios::trunc);
+  if (impl.Record)
+  {
+    impl.Record << FormatSessionHeader("recorded by vtkSpaceballDevice");
+    impl.Record.flush();
+  }
+  if (!impl.Record)
+  {
+    impl.Record.close();
+    impl.LastMessage = "cannot write the record file '" + impl.RecordFile + "'";
+    vtkErrorMacro(<< "Open: " << impl.LastMessage);
+    return false;
+  }
+  return true;
+}
+
 void vtkSpaceballDevice::Close()
 {
   Internals& impl = *this->Impl;
+  // The flag first, without the lock: a reader busy with a flood or a
+  // handshake sees it at its next check and lets go of the lock.
+  impl.Stopping = true;
   {
     std::lock_guard<std::mutex> guard(impl.Lock);
     impl.Running = false;
@@ -378,6 +472,7 @@ void vtkSpaceballDevice::Close()
   {
     impl.Reader.join();
   }
+  impl.Stopping = false;
   std::lock_guard<std::mutex> guard(impl.Lock);
   impl.Device.reset();
   impl.Connected = false;

@@ -223,6 +223,8 @@ private:
   vtkSpaceballDevice(const vtkSpaceballDevice&) = delete;
   void operator=(const vtkSpaceballDevice&) = delete;
 
+  bool OpenDevice();
+  bool StartRecording();
   void ApplyToStyle(long long step);
   void StepCallback(long long step);
   void ApplyButtons(unsigned int buttons);

@@ -5,6 +5,7 @@
 add_library(PhysCamWalkthroughKit STATIC
   Common/PhysCamBuilding.cxx
   Common/PhysCamHud.cxx
+  Common/PhysCamProgress.cxx
   Common/PhysCamRecording.cxx
   Common/PhysCamScene.cxx)
 target_include_directories(PhysCamWalkthroughKit PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Common")

@@ -27,7 +27,9 @@
  */
 #include "PhysCamBuilding.h"
 #include "PhysCamErrorText.h"
+#include "PhysCamFiles.h"
 #include "PhysCamHud.h"
+#include "PhysCamProgress.h"
 #include "PhysCamRecording.h"
 #include "PhysCamScene.h"
 #include "vtkInteractorStylePhysicalCamera.h"
@@ -150,6 +152,45 @@ bool ParseNumber(const char* text, double low, double high, double& value)
   return true;
 }
 
+// WxH, each a whole number in [64, 8192]. Read as digits, checked before any
+// conversion to int: sscanf's %d would wrap 4294967360 to 64.
+bool ParseSize(const char* text, int& width, int& height)
+{
+  auto whole = [](const char*& p, int& out)
+  {
+    long long v = 0;
+    const char* start = p;
+    while (*p >= '0' && *p <= '9')
+    {
+      v = v * 10 + (*p - '0');
+      if (v > 8192)
+      {
+        return false;
+      }
+      ++p;
+    }
+    if (p == start || v < 64)
+    {
+      return false;
+    }
+    out = static_cast<int>(v);
+    return true;
+  };
+  const char* p = text;
+  int w = 0;
+  int h = 0;
+  if (!whole(p, w) || *p++ != 'x' || !whole(p, h) || *p != '\0')
+  {
+    return false;
+  }
+  width = w;
+  height = h;
+  return true;
+}
+
+// The most frames a headless run writes (3 hours at 10 frames a second).
+constexpr int MaxFrames = 100000;
+
 // Parses the command line; returns -1 to go on, else the exit code.
 int ParseOptions(int argc, char* argv[], Options& o)
 {
@@ -213,9 +254,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       const char* v = argv[++i];
       if (a == "--size")
       {
-        char tail = 0;
-        if (std::sscanf(v, "%dx%d%c", &o.Width, &o.Height, &tail) != 2 || o.Width < 64 ||
-          o.Height < 64 || o.Width > 8192 || o.Height > 8192)
+        if (!ParseSize(v, o.Width, o.Height))
         {
           return Usage("--size takes WxH from 64x64 to 8192x8192, for example 960x600");
         }
@@ -284,10 +323,16 @@ std::string SetUpField(
   std::string array = "Viscosity";
   if (!o.Field.empty())
   {
-    struct stat info;
-    if (stat(o.Field.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
+    std::uint64_t size = 0;
+    const std::string unreadable = physcam::files::CheckRegularFile(
+      o.Field, std::uint64_t(4) << 30, "a field file", &size);
+    if (!unreadable.empty())
     {
-      return "cannot open the field '" + o.Field + "': no such file";
+      return "the field is refused: " + unreadable;
+    }
+    if (size == 0)
+    {
+      return "the field '" + o.Field + "' is an empty file, not a VTK image (.vti)";
     }
     vtkNew<vtkXMLImageDataReader> reader;
     ErrorText readError;
@@ -295,9 +340,14 @@ std::string SetUpField(
     reader->SetFileName(o.Field.c_str());
     reader->Update();
     field = reader->GetOutput();
-    if (field->GetNumberOfPoints() == 0 || field->GetPointData()->GetNumberOfArrays() == 0)
+    if (field->GetNumberOfPoints() == 0)
     {
-      return "the field '" + o.Field + "' holds no image with point data (a .vti is needed)" +
+      return "the field '" + o.Field + "' holds no image that can be read (a .vti is needed)" +
+        readError.Reason();
+    }
+    if (field->GetPointData()->GetNumberOfArrays() == 0)
+    {
+      return "the field '" + o.Field + "' is an image without point data; a field needs an array" +
         readError.Reason();
     }
     array = o.FieldArray.empty() ? field->GetPointData()->GetArrayName(0) : o.FieldArray;
@@ -314,8 +364,15 @@ std::string SetUpField(
     proximity->SetDimensions(96, 96, 96);
     proximity->SetPadding(0.2);
     proximity->SetNearValue(6.0);
+    ErrorText proximityError;
+    proximityError.Watch(proximity, true);
+    wt::ReportProgress(proximity, "computing the viscosity field");
     proximity->Update();
     field = proximity->GetOutput();
+    if (!field->GetPointData()->GetArray("Viscosity"))
+    {
+      return "no viscosity field could be made from the surfaces" + proximityError.Reason();
+    }
   }
   if (!field)
   {
@@ -716,7 +773,7 @@ int PlayPath(App& app, bool interactive)
       return Fail("cannot write '" + out.FinalPath(name) + "'");
     }
   }
-  problem = out.Commit({ "frame-" });
+  problem = out.Commit();
   if (!problem.empty())
   {
     return Fail(problem);
@@ -762,9 +819,19 @@ int RunHeadless(App& app, const std::string& dataFolder)
   app.Hud.SetFrameRate(o.FrameRate);
 
   const double duration = app.Device->GetReplayDuration() + o.Coast;
-  const int frames = static_cast<int>(std::floor(duration * o.FrameRate + 1e-9)) + 1;
+  const double frameCount = std::floor(duration * o.FrameRate + 1e-9) + 1.0;
+  if (!(frameCount <= MaxFrames))
+  {
+    return Fail("the session '" + session + "' lasts " + std::to_string(duration) + " s: " +
+      std::to_string(frameCount) + " frames at " + std::to_string(o.FrameRate) +
+      " a second, more than the " + std::to_string(MaxFrames) + " this program writes");
+  }
+  const int frames = static_cast<int>(frameCount);
+  wt::ProgressLine progress("rendering");
   for (int frame = 0; frame < frames; ++frame)
   {
+    progress.Update(static_cast<double>(frame) / frames,
+      "frame " + std::to_string(frame + 1) + " of " + std::to_string(frames));
     const double t = frame / o.FrameRate;
     if (frame > 0)
     {
@@ -806,8 +873,7 @@ int RunHeadless(App& app, const std::string& dataFolder)
     }
     video = ", walkthrough.mp4";
   }
-  problem = out.Commit({ "frame-", "speed-plot.png", "flight-log.csv", "camera-path.",
-    "walkthrough.mp4" });
+  problem = out.Commit();
   if (!problem.empty())
   {
     return Fail(problem);

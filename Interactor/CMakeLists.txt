@@ -8,12 +8,14 @@ set(classes
 set(core_headers
   PhysCamDistanceField.h
   PhysCamField.h
+  PhysCamFiles.h
+  PhysCamMemory.h
   PhysCamMath.h
   PhysCamModel.h)
 
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
-  SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
+  SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamFiles.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
   PRIVATE_HEADERS vtkPhysCamImageField.h
   NOWRAP_HEADERS ${core_headers}
   HEADERS_SUBDIR "physcam")

@@ -77,6 +77,35 @@ double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const 
   return Norm(ap - v * ab - w * ac); // face
 }
 
+std::string ValidateMesh(const TriangleMesh& mesh)
+{
+  const std::int64_t points = static_cast<std::int64_t>(mesh.Points.size());
+  for (std::size_t n = 0; n < mesh.Triangles.size(); ++n)
+  {
+    for (std::int64_t id : mesh.Triangles[n])
+    {
+      if (id < 0 || id >= points)
+      {
+        return "triangle " + std::to_string(n) + " names point " + std::to_string(id) +
+          ", but the mesh has " + std::to_string(points) + " points";
+      }
+    }
+  }
+  return "";
+}
+
+std::uint64_t DistanceFieldBytes(const Grid& grid)
+{
+  // The distances, the squared distances and the transform's scratch: three
+  // floats a point, and a float of headroom for the transform's line buffers.
+  std::uint64_t points = 1;
+  for (int d : grid.Dimensions)
+  {
+    points *= static_cast<std::uint64_t>(std::max(d, 0));
+  }
+  return 16 * points;
+}
+
 namespace
 {
 constexpr float Infinity = std::numeric_limits<float>::infinity();
@@ -146,6 +175,74 @@ void Transform1D(const float* f, std::int64_t stride, int n, double s, float* ou
   }
 }
 
+using Piece = std::array<Vec3, 3>;
+
+// Whether the box of triangle (a, b, c) grown by r holds many more grid
+// points than the points within r of the triangle: about
+// (2r·area + (π/2)r²·perimeter + (4/3)πr³) / cell volume of them (the slab over
+// the face, the half cylinders along the edges, the corners' ball).
+bool BoxIsWasteful(
+  const Vec3& a, const Vec3& b, const Vec3& c, double perimeter, double r, const Vec3& s)
+{
+  double box = 1.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double extent = std::max(a[i], std::max(b[i], c[i])) - std::min(a[i], std::min(b[i], c[i]));
+    box *= (extent + 2.0 * r) / s[i] + 1.0;
+  }
+  const double area = 0.5 * Norm(Cross(b - a, c - a));
+  const double pi = 3.14159265358979323846;
+  const double near = (2.0 * r * area + 0.5 * pi * r * r * perimeter + 4.0 / 3.0 * pi * r * r * r) /
+    (s.x * s.y * s.z);
+  return box > 8.0 * near + 27.0;
+}
+
+// The seeds of one triangle: every grid point of the slab [zBegin, zEnd)
+// within r of it gets its exact distance, if smaller than the one it has.
+void SeedTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Grid& grid, double r,
+  int zBegin, int zEnd, float* out)
+{
+  const Vec3& o = grid.Origin;
+  const Vec3& s = grid.Spacing;
+  const int nx = grid.Dimensions[0];
+  const int ny = grid.Dimensions[1];
+  int lo[3];
+  int hi[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const double mn = std::min(a[i], std::min(b[i], c[i])) - r;
+    const double mx = std::max(a[i], std::max(b[i], c[i])) + r;
+    // In double, clamped to the grid before any conversion to int.
+    const double first = std::max(0.0, std::ceil((mn - o[i]) / s[i]));
+    const double last =
+      std::min(static_cast<double>(grid.Dimensions[i] - 1), std::floor((mx - o[i]) / s[i]));
+    if (!(first <= last))
+    {
+      return;
+    }
+    lo[i] = static_cast<int>(first);
+    hi[i] = static_cast<int>(last);
+  }
+  lo[2] = std::max(lo[2], zBegin);
+  hi[2] = std::min(hi[2], zEnd - 1);
+  for (int k = lo[2]; k <= hi[2]; ++k)
+  {
+    for (int j = lo[1]; j <= hi[1]; ++j)
+    {
+      float* row = out + (static_cast<std::int64_t>(k) * ny + j) * nx;
+      for (int i = lo[0]; i <= hi[0]; ++i)
+      {
+        const Vec3 p{ o.x + i * s.x, o.y + j * s.y, o.z + k * s.z };
+        const double d = PointTriangleDistance(p, a, b, c);
+        if (d <= r && d < row[i])
+        {
+          row[i] = static_cast<float>(d);
+        }
+      }
+    }
+  }
+}
+
 template <typename Work>
 void Parallel(int threads, std::int64_t count, const Work& work)
 {
@@ -191,71 +288,84 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   const Vec3& s = grid.Spacing;
   const double r = 0.5 * Norm(s); // half the cell diagonal
   std::atomic<bool> aborted{ false };
+  if (!ValidateMesh(mesh).empty())
+  {
+    distance.clear();
+    return false; // never read beyond the points
+  }
 
-  // Pass 1: the seeds, exact near the surface. Each thread keeps its own
-  // minimum, merged afterwards (no atomics in the inner loop).
-  std::vector<std::vector<float>> partial(static_cast<size_t>(threads - 1));
+  // Pass 1: the seeds, exact near the surface. Each thread owns a slab of
+  // z-planes and writes only there, so no two threads share a point and no
+  // thread needs a copy of the grid: every thread walks all the triangles
+  // and keeps the part of each one's box that lies in its slab.
   const std::int64_t triangles = static_cast<std::int64_t>(mesh.Triangles.size());
-  Parallel(threads, triangles,
-    [&](int t, std::int64_t begin, std::int64_t end)
+  const double minimumPiece = std::min(s.x, std::min(s.y, s.z));
+  const double minimumPiece2 = minimumPiece * minimumPiece;
+  const int slabs = static_cast<int>(std::min<std::int64_t>(threads, nz));
+  Parallel(slabs, nz,
+    [&](int t, std::int64_t zBegin, std::int64_t zEnd)
     {
-      std::vector<float>* target = &distance;
-      if (t > 0)
+      float* out = distance.data();
+      std::vector<Piece> pieces;
+      for (std::int64_t n = 0; n < triangles; ++n)
       {
-        partial[t - 1].assign(static_cast<size_t>(count), Infinity);
-        target = &partial[t - 1];
-      }
-      float* out = target->data();
-      for (std::int64_t n = begin; n < end; ++n)
-      {
-        if (t == 0 && ((n - begin) & 4095) == 0)
+        if ((n & 4095) == 0)
         {
-          if (aborted.load(std::memory_order_relaxed) ||
-            (progress && !progress(0.8 * (n - begin) / std::max<std::int64_t>(1, end - begin))))
+          if (aborted.load(std::memory_order_relaxed))
+          {
+            return;
+          }
+          if (t == 0 && progress && !progress(0.8 * n / std::max<std::int64_t>(1, triangles)))
           {
             aborted = true;
             return;
           }
         }
-        else if (((n - begin) & 4095) == 0 && aborted.load(std::memory_order_relaxed))
-        {
-          return;
-        }
         const auto& tri = mesh.Triangles[static_cast<size_t>(n)];
-        const Vec3& a = mesh.Points[static_cast<size_t>(tri[0])];
-        const Vec3& b = mesh.Points[static_cast<size_t>(tri[1])];
-        const Vec3& c = mesh.Points[static_cast<size_t>(tri[2])];
-        int lo[3];
-        int hi[3];
-        bool outside = false;
-        for (int i = 0; i < 3; ++i)
+        // A triangle whose box holds far more grid points than lie within r
+        // of it (a sliver across the grid's axes, a large slanted face) is
+        // cut by longest-edge bisection: the union of the pieces is the
+        // triangle, so the distance to it is the smallest over the pieces,
+        // and the pieces' boxes hold only points near them. Without this, the
+        // box of each of 10⁶ long slivers held a plane of the grid (minutes).
+        pieces.clear();
+        pieces.push_back({ mesh.Points[static_cast<size_t>(tri[0])],
+          mesh.Points[static_cast<size_t>(tri[1])], mesh.Points[static_cast<size_t>(tri[2])] });
+        while (!pieces.empty())
         {
-          const double mn = std::min(a[i], std::min(b[i], c[i])) - r;
-          const double mx = std::max(a[i], std::max(b[i], c[i])) + r;
-          lo[i] = static_cast<int>(std::max(0.0, std::ceil((mn - o[i]) / s[i])));
-          const double top = std::floor((mx - o[i]) / s[i]);
-          hi[i] = static_cast<int>(std::min(static_cast<double>(grid.Dimensions[i] - 1), top));
-          outside = outside || lo[i] > hi[i] || !std::isfinite(mn) || !std::isfinite(mx);
-        }
-        if (outside)
-        {
-          continue;
-        }
-        for (int k = lo[2]; k <= hi[2]; ++k)
-        {
-          for (int j = lo[1]; j <= hi[1]; ++j)
+          const Piece piece = pieces.back();
+          pieces.pop_back();
+          const Vec3& a = piece[0];
+          const Vec3& b = piece[1];
+          const Vec3& c = piece[2];
+          const double ab = Dot(b - a, b - a);
+          const double bc = Dot(c - b, c - b);
+          const double ca = Dot(a - c, a - c);
+          const double longest = std::max(ab, std::max(bc, ca));
+          if (longest > minimumPiece2 && pieces.size() < 4096 &&
+            BoxIsWasteful(a, b, c, std::sqrt(ab) + std::sqrt(bc) + std::sqrt(ca), r, s))
           {
-            float* row = out + (static_cast<std::int64_t>(k) * ny + j) * nx;
-            for (int i = lo[0]; i <= hi[0]; ++i)
+            if (longest == ab)
             {
-              const Vec3 p{ o.x + i * s.x, o.y + j * s.y, o.z + k * s.z };
-              const double d = PointTriangleDistance(p, a, b, c);
-              if (d <= r && d < row[i])
-              {
-                row[i] = static_cast<float>(d);
-              }
+              const Vec3 m = 0.5 * (a + b);
+              pieces.push_back({ a, m, c });
+              pieces.push_back({ m, b, c });
             }
+            else if (longest == bc)
+            {
+              const Vec3 m = 0.5 * (b + c);
+              pieces.push_back({ a, b, m });
+              pieces.push_back({ a, m, c });
+            }
+            else
+            {
+              const Vec3 m = 0.5 * (c + a);
+              pieces.push_back({ a, b, m });
+              pieces.push_back({ m, b, c });
+            }
+            continue;
           }
+          SeedTriangle(a, b, c, grid, r, static_cast<int>(zBegin), static_cast<int>(zEnd), out);
         }
       }
     });
@@ -263,14 +373,6 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   {
     return false;
   }
-  for (const std::vector<float>& part : partial)
-  {
-    for (std::int64_t n = 0; n < count; ++n)
-    {
-      distance[n] = std::min(distance[n], part[n]);
-    }
-  }
-  partial.clear();
 
   // Pass 2: squared distance to the nearest seed, one axis at a time.
   std::vector<float> squared(static_cast<size_t>(count));

@@ -16,8 +16,9 @@
  * transform + r. The distance is within half a cell diagonal of the exact one
  * (the surface inside the grid), and exact within r of the surface.
  *
- * Both passes run on several threads; the seed pass reports progress and can
- * be aborted.
+ * Both passes run on several threads (the seed pass on slabs of the grid,
+ * so that no thread needs a copy of it); the seed pass reports progress and
+ * can be aborted.
  */
 #ifndef PhysCamDistanceField_h
 #define PhysCamDistanceField_h
@@ -27,6 +28,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace physcam
@@ -49,12 +51,19 @@ struct TriangleMesh
 /// Exact distance from p to the triangle (a, b, c), degenerate triangles included.
 double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
+/// "" when every triangle names points of the mesh, else the first that does not.
+std::string ValidateMesh(const TriangleMesh& mesh);
+
+/// The memory ComputeDistanceField needs for grid, bytes (its result included).
+std::uint64_t DistanceFieldBytes(const Grid& grid);
+
 /**
  * Fills distance (x fastest) with the distance of every grid point to the
  * mesh; points farther than the grid allows to tell (no triangle at all) get
  * +infinity. progress(fraction in [0, 1]) is called now and then from the
  * calling thread; when it returns false the computation stops and the
- * function returns false. threads <= 0: as many as the hardware has.
+ * function returns false. threads <= 0: as many as the hardware has. A mesh
+ * that ValidateMesh refuses gives false and an empty distance.
  */
 bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
   const std::function<bool(double)>& progress = nullptr, int threads = 0);

@@ -382,10 +382,14 @@ std::string ValidateParameters(const ModelParameters& p)
       return e;
     }
   }
-  if (!IsFinite(p.WorldUp) || !(Norm(p.WorldUp) > 1e-12))
+  // Any finite direction is one: Normalized scales before it divides, so a
+  // tiny (even denormal) or a huge vector keeps its direction.
+  if (!IsFinite(p.WorldUp) || Norm(Normalized(p.WorldUp)) == 0.0)
   {
-    return "WorldUp = (" + FormatValue(p.WorldUp.x) + ", " + FormatValue(p.WorldUp.y) + ", " +
-      FormatValue(p.WorldUp.z) + ") is not a finite non-zero vector";
+    const std::string value = "WorldUp = (" + FormatValue(p.WorldUp.x) + ", " +
+      FormatValue(p.WorldUp.y) + ", " + FormatValue(p.WorldUp.z) + ")";
+    return value + (IsFinite(p.WorldUp) ? " is the zero vector: it has no direction"
+                                        : " has a component that is not finite");
   }
   return CheckRange("TimeStep", p.TimeStep, L::MinTimeStep, L::MaxTimeStep);
 }
@@ -412,14 +416,42 @@ AxisStep ViscousAxisStep(double v0, double force, double mass, double friction, 
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// P(h) = ∫0^h E1(t) dt for E1'' + a·E1' + b·E1 = 0, E1(0) = 0, E1'(0) = 1, by
+// its Taylor series: E1 = Σ e_n t^n with e_0 = 0, e_1 = 1 and (from the ODE)
+// (n + 2)(n + 1)·e_{n+2} = -a(n + 1)·e_{n+1} - b·e_n; P = Σ e_n h^{n+1}/(n + 1).
+// Used where a·h <= 2 and b·h² is small (see SpringAxisStep), so the terms
+// fall at least as fast as 2^n/n! and 40 of them are exact to rounding.
+double SpringForceResponseSeries(double a, double b, double h)
+{
+  double previous = 0.0; // e_{n-1}·h^{n-1}, scaled by powers of h to stay in range
+  double current = h;    // e_1·h
+  double sum = 0.0;
+  for (int n = 1; n < 40; ++n)
+  {
+    sum += current * h / (n + 1);
+    const double next = (-a * h * n * current - b * h * h * previous) / ((n + 1.0) * n);
+    previous = current;
+    current = next;
+  }
+  return sum;
+}
+} // namespace
+
 AxisStep SpringAxisStep(
   double s0, double v0, double force, double mass, double damping, double stiffness, double h)
 {
-  // With y = s - F/k the system is homogeneous: d/dt (y, v) = A (y, v),
-  // A = [[0, 1], [-b, -a]], a = c/m, b = k/m. A's eigenvalues are τ ± r with
-  // τ = -a/2 and r² = τ² - b, and (Cayley-Hamilton) e^{Ah} = E0·I + E1·(A - τI)
-  // with E0 = e^{τh}·cosh(rh) and E1 = e^{τh}·sinh(rh)/r; for r² < 0 the same with
-  // cos and sin of ω = sqrt(-r²). A - τI = [[a/2, 1], [-b, -a/2]].
+  // d/dt (s, v) = A (s, v) + (0, f), A = [[0, 1], [-b, -a]], a = c/m, b = k/m,
+  // f = F/m. A's eigenvalues are τ ± r with τ = -a/2 and r² = τ² - b, and
+  // (Cayley-Hamilton) e^{Ah} = E0·I + E1·(A - τI) with E0 = e^{τh}·cosh(rh) and
+  // E1 = e^{τh}·sinh(rh)/r; for r² < 0 the same with cos and sin of
+  // ω = sqrt(-r²). A - τI = [[a/2, 1], [-b, -a/2]]. The constant input adds
+  // ∫0^h e^{At}(0, f) dt = (P·f, E1·f) with P = ∫0^h E1 dt; and since
+  // d/dt [e^{At}]_22 = -b·E1 - a·[e^{At}]_22, b·P = 1 - E0 - (a/2)·E1. So
+  //   Δs = P·(f - b·s0) + E1·v0,   v1 = E1·(f - b·s0) + (E0 - (a/2)·E1)·v0,
+  // which never divides by k: it holds for every stiffness, a denormal one
+  // included, and tends to the viscous step as k → 0.
   const double a = damping / mass;
   const double b = stiffness / mass;
   const double tau = -0.5 * a;
@@ -431,7 +463,7 @@ AxisStep SpringAxisStep(
     const double omega = std::sqrt(-d2);
     const double g = std::exp(tau * h);
     e0 = g * std::cos(omega * h);
-    e1 = g * std::sin(omega * h) / omega;
+    e1 = omega * h > 1e-8 ? g * std::sin(omega * h) / omega : g * h;
   }
   else
   {
@@ -454,11 +486,33 @@ AxisStep SpringAxisStep(
       e1 = g2 * h * Phi1(2.0 * r * h);
     }
   }
-  const double equilibrium = force / stiffness;
-  const double y0 = s0 - equilibrium;
-  const double y1 = (e0 + 0.5 * a * e1) * y0 + e1 * v0;
-  const double v1 = -b * e1 * y0 + (e0 - 0.5 * a * e1) * v0;
-  return { v1, y1 - y0 };
+  // P, three ways, each where it keeps full precision:
+  // - b·P = 1 - E0 - (a/2)·E1 when that difference is not small: with
+  //   P ≈ h²·φ2(-ah) (the spring's pull within the step is weak), the
+  //   rounding of the difference is below 1e-12 of P once b·h²·φ2(-ah) >= 1e-4;
+  // - overdamped with well separated eigenvalues (2rh > 0.5): E1 is
+  //   (e^{λ1 t} - e^{λ2 t})/(λ1 - λ2), so P = h·(φ1(λ1·h) - φ1(λ2·h))/(λ1 - λ2),
+  //   a difference of two numbers of different size;
+  // - otherwise a·h and b·h² are small and the series converges at once.
+  const double weakP = h * h * Phi2(-a * h);
+  double P;
+  if (b * weakP >= 1e-4)
+  {
+    P = (1.0 - e0 - 0.5 * a * e1) / b;
+  }
+  else if (d2 >= 0.0 && 2.0 * std::sqrt(d2) * h > 0.5)
+  {
+    const double r = std::sqrt(d2);
+    const double lambda2 = tau - r;
+    const double lambda1 = -b / (r - tau);
+    P = h * (Phi1(lambda1 * h) - Phi1(lambda2 * h)) / (lambda1 - lambda2);
+  }
+  else
+  {
+    P = SpringForceResponseSeries(a, b, h);
+  }
+  const double drive = force / mass - b * s0;
+  return { e1 * drive + (e0 - 0.5 * a * e1) * v0, P * drive + e1 * v0 };
 }
 
 //------------------------------------------------------------------------------
@@ -722,12 +776,16 @@ Preset BlendPresets(const Preset& a, const Preset& b, double t)
 //------------------------------------------------------------------------------
 namespace
 {
-// Inputs and initial conditions: a non-finite vector is refused, the old one kept.
-bool AssignFinite(Vec3& target, const Vec3& value)
+// Inputs and initial conditions: a vector that is not finite, or has a
+// component beyond ParameterLimits::MaxInput, is refused, the old one kept.
+bool AssignBounded(Vec3& target, const Vec3& value)
 {
-  if (!IsFinite(value))
+  for (int i = 0; i < 3; ++i)
   {
-    return false;
+    if (!(std::fabs(value[i]) <= ParameterLimits::MaxInput))
+    {
+      return false;
+    }
   }
   target = value;
   return true;
@@ -776,12 +834,12 @@ void Model::SetPose(const Vec3& position, const Quat& orientation)
 
 bool Model::SetDrivingForce(const Vec3& f)
 {
-  return AssignFinite(this->Force, f);
+  return AssignBounded(this->Force, f);
 }
 
 bool Model::SetDrivingTorque(const Vec3& t)
 {
-  return AssignFinite(this->Torque, t);
+  return AssignBounded(this->Torque, t);
 }
 
 bool Model::SetBrakeFactor(double factor)
@@ -874,12 +932,12 @@ void Model::SampleFields()
 
 bool Model::SetLinearVelocity(const Vec3& v)
 {
-  return AssignFinite(this->Velocity, v);
+  return AssignBounded(this->Velocity, v);
 }
 
 bool Model::SetAngularVelocity(const Vec3& w)
 {
-  return AssignFinite(this->AngularVelocity, w);
+  return AssignBounded(this->AngularVelocity, w);
 }
 
 Vec3 Model::GetAngularMomentum() const
@@ -971,7 +1029,7 @@ void Model::ResetMotion()
     this->RotationStatic[i] = false;
   }
   this->Stepped = false;
-  this->Accumulator = 0.0;
+  this->PendingTicks = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -981,28 +1039,45 @@ long long Model::Advance(double seconds, const std::function<void(long long)>& b
   {
     return -1;
   }
-  // Whole steps only. A schedule of frames that adds up to the same total gives
-  // the same sum to within a few ulps; a step is taken when the accumulator is
-  // within 1e-8·h of a whole step, so those ulps never change the step count
-  // and the trajectory is bit-identical whatever the frame schedule.
-  const double h = this->Params.TimeStep;
-  this->Accumulator += seconds;
+  // Whole steps only, counted in integer ticks (TicksPerSecond): any split of
+  // the same total into calls adds the same integer, so it takes the same
+  // steps and gives the same trajectory bit for bit. A step is taken when the
+  // ticks fall short of it by at most 1e-4 of a step (0.4 µs at 240 Hz): the
+  // frames of a schedule that add up to a whole number of steps in real
+  // numbers, each rounded to a double and then to a tick, land within that.
+  const long long step = StepTicks(this->Params.TimeStep);
+  const long long tolerance = step / 10000;
+  this->PendingTicks += SecondsToTicks(seconds);
   long long steps = 0;
-  while (this->Accumulator >= h * (1.0 - 1e-8))
+  while (this->PendingTicks >= step - tolerance)
   {
     if (beforeStep)
     {
       beforeStep(this->StepCount);
     }
     this->Step();
-    this->Accumulator -= h;
+    this->PendingTicks -= step;
     ++steps;
   }
-  if (this->Accumulator < 0.0)
-  {
-    this->Accumulator = 0.0;
-  }
   return steps;
+}
+
+long long Model::SecondsToTicks(double seconds)
+{
+  // seconds is within [0, MaxAdvanceSeconds] here: at most 2.5e12 ticks.
+  return std::llround(seconds * static_cast<double>(TicksPerSecond));
+}
+
+long long Model::StepTicks(double timeStep)
+{
+  // h is within [MinTimeStep, MaxTimeStep]: 7 056 to 70 560 000 ticks.
+  return std::max(1LL, SecondsToTicks(timeStep));
+}
+
+double Model::GetPendingTime() const
+{
+  return static_cast<double>(std::max(0LL, this->PendingTicks)) /
+    static_cast<double>(TicksPerSecond);
 }
 
 void Model::Step()
@@ -1011,8 +1086,26 @@ void Model::Step()
   // Lie splitting: translation with the orientation at the start of the step,
   // then rotation. Each part is exact for its own equations with the inputs
   // held constant, and each is passive on its own, so the step is.
+  const Vec3 position = this->Position;
+  const Quat orientation = this->Orientation;
   this->StepTranslation();
   this->StepRotation();
+  if (!IsFinite(this->Position) || !IsFinite(this->Velocity) ||
+    !IsFinite(this->AngularVelocity) ||
+    !(std::isfinite(this->Orientation.w) && std::isfinite(this->Orientation.x) &&
+      std::isfinite(this->Orientation.y) && std::isfinite(this->Orientation.z)))
+  {
+    // The inputs are bounded (MaxInput), so only a body pushed at the limit
+    // for ages could leave the range of doubles: the pose stays where it was
+    // and the motion stops, rather than becoming infinite or NaN.
+    this->Position = position;
+    this->Orientation = orientation;
+    this->Velocity = {};
+    this->AngularVelocity = {};
+    this->SpringStretch = {};
+    this->SpringAngle = {};
+    ++this->Overflows;
+  }
   this->Stepped = true;
   ++this->StepCount;
 }

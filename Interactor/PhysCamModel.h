@@ -35,6 +35,10 @@ struct ParameterLimits
   static constexpr double MinTimeStep = 1e-5;         ///< s
   static constexpr double MaxTimeStep = 0.1;          ///< s
   static constexpr double MaxAdvanceSeconds = 3600.0; ///< s, one call of Model::Advance
+  /// N, N·m, m/s and rad/s: the largest component of a driving force or torque
+  /// or of a velocity set directly. With it, an hour's push on the lightest body
+  /// (1e30 N on 1e-9 kg) moves it 6e45 m: far inside the range of doubles.
+  static constexpr double MaxInput = 1e30;
 };
 
 /**
@@ -154,10 +158,10 @@ private:
 /**
  * The rigid body and its integrator.
  *
- * Time stepping: a fixed step h; Advance() adds real time to an accumulator and
- * runs the whole steps it holds, inputs held constant over each step. The state
- * after a given number of steps does not depend on how the time was split into
- * calls: bit-identical for any frame schedule.
+ * Time stepping: a fixed step h; Advance() adds real time, in integer ticks,
+ * to an accumulator and runs the whole steps it holds, inputs held constant
+ * over each step. Any split of the same total time into calls gives the same
+ * ticks, so the same steps: bit-identical for any frame schedule.
  */
 class Model
 {
@@ -175,7 +179,8 @@ public:
   const Quat& GetOrientation() const { return this->Orientation; }
 
   /// Driving force (body frame, N) and torque (body frame, N·m), held until changed.
-  /// A non-finite value is refused (returns false, the previous input stays).
+  /// A value that is not finite or has a component beyond ParameterLimits::MaxInput
+  /// is refused (returns false, the previous input stays).
   bool SetDrivingForce(const Vec3& f);
   bool SetDrivingTorque(const Vec3& t);
   const Vec3& GetDrivingForce() const { return this->Force; }
@@ -253,7 +258,8 @@ public:
     return this->GetParameterFieldValue(FieldTarget::ViscousFriction);
   }
 
-  /// Initial conditions for scripted motion and tests. Non-finite values are refused.
+  /// Initial conditions for scripted motion and tests. Values that are not finite or
+  /// beyond ParameterLimits::MaxInput are refused.
   bool SetLinearVelocity(const Vec3& worldVelocity);
   bool SetAngularVelocity(const Vec3& bodyAngularVelocity);
 
@@ -270,8 +276,21 @@ public:
    */
   long long Advance(double seconds, const std::function<void(long long)>& beforeStep = nullptr);
   /// Time accumulated but not yet simulated, in [0, h).
-  double GetPendingTime() const { return this->Accumulator; }
+  double GetPendingTime() const;
+
+  /**
+   * The clock of Advance: 705 600 000 ticks a second (a "flick"), so that
+   * the frame periods of 24, 25, 30, 48, 50, 60, 90, 100, 120, 144 and 240 Hz
+   * and the usual steps (1/240 s, 1/1000 s) are whole numbers of ticks. A
+   * duration is rounded to the nearest tick (at most 0.7 ns).
+   */
+  static constexpr long long TicksPerSecond = 705600000LL;
+  /// seconds (in [0, MaxAdvanceSeconds]) as ticks; a time step as ticks (at least 1).
+  static long long SecondsToTicks(double seconds);
+  static long long StepTicks(double timeStep);
   long long GetStepCount() const { return this->StepCount; }
+  /// Steps whose result left the range of doubles, undone (the body stopped where it was).
+  long long GetOverflowCount() const { return this->Overflows; }
 
   Vec3 GetLinearVelocity() const { return this->Velocity; }         ///< world frame
   Vec3 GetAngularVelocity() const { return this->AngularVelocity; } ///< body frame
@@ -373,8 +392,9 @@ private:
   Vec3 SpringStretch; // s_i, along the translation frame axes
   Vec3 SpringAngle;   // theta_i, about the body axes
 
-  double Accumulator = 0.0;
+  long long PendingTicks = 0; // within a step's tolerance below 0, and below a step, after Advance
   long long StepCount = 0;
+  long long Overflows = 0;
 
   AxisPropagator TranslationAxes[3];
   AxisPropagator RotationAxes[3];

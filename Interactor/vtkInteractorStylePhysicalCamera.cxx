@@ -254,13 +254,24 @@ bool ReadCameraPose(vtkCamera* camera, Vec3& position, physcam::Quat& orientatio
   camera->GetPosition(p);
   camera->GetFocalPoint(f);
   camera->GetViewUp(u);
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!std::isfinite(p[i]) || !std::isfinite(f[i]) || !std::isfinite(u[i]))
+    {
+      return false;
+    }
+  }
   const Vec3 d = physcam::Normalized(Vec3{ f[0] - p[0], f[1] - p[1], f[2] - p[2] });
-  Vec3 up{ u[0], u[1], u[2] };
-  up = physcam::Normalized(up - physcam::Dot(up, d) * d);
-  if (physcam::Norm(d) == 0.0 || physcam::Norm(up) == 0.0)
+  const Vec3 given = physcam::Normalized(Vec3{ u[0], u[1], u[2] });
+  // The part of the view up across the view direction: a view up along it (at
+  // any angle, not only along an axis) leaves only rounding, whose direction is
+  // arbitrary. Below sin 1e-6 rad the frame is refused as degenerate.
+  const Vec3 across = given - physcam::Dot(given, d) * d;
+  if (physcam::Norm(d) == 0.0 || physcam::Norm(given) == 0.0 || !(physcam::Norm(across) > 1e-6))
   {
     return false;
   }
+  const Vec3 up = physcam::Normalized(across);
   const Vec3 right = physcam::Cross(d, up);
   position = { p[0], p[1], p[2] };
   orientation = physcam::FromMatrix(physcam::Mat3::FromColumns(right, up, -d));
@@ -298,8 +309,9 @@ bool vtkInteractorStylePhysicalCamera::SyncCamera(vtkRenderer* renderer)
   physcam::Quat orientation;
   if (!ReadCameraPose(camera, position, orientation))
   {
-    vtkErrorMacro(<< "the active camera has a degenerate pose (the focal point on the position, "
-                     "or view up along the view direction); the camera is not driven");
+    vtkErrorMacro(<< "the active camera has a degenerate pose (a coordinate that is not "
+                     "finite, the focal point on the position, or a view up that is zero or "
+                     "along the view direction); the camera is not driven");
     return false;
   }
   const bool first = !impl.HasHome;
@@ -405,10 +417,18 @@ void vtkInteractorStylePhysicalCamera::ApplyInputs()
   }
   const double fmax = params->GetMaximumForce();
   const double tmax = params->GetMaximumTorque();
-  impl.Model.SetDrivingForce({ impl.ExplicitForce.x + fmax * input[0],
-    impl.ExplicitForce.y + fmax * input[1], impl.ExplicitForce.z + fmax * input[2] });
-  impl.Model.SetDrivingTorque({ impl.ExplicitTorque.x + tmax * input[3],
-    impl.ExplicitTorque.y + tmax * input[4], impl.ExplicitTorque.z + tmax * input[5] });
+  // Each part is within MaxInput; their sum is bounded to it as well.
+  auto bounded = [](double v)
+  {
+    const double limit = physcam::ParameterLimits::MaxInput;
+    return std::max(-limit, std::min(limit, v));
+  };
+  impl.Model.SetDrivingForce({ bounded(impl.ExplicitForce.x + fmax * input[0]),
+    bounded(impl.ExplicitForce.y + fmax * input[1]),
+    bounded(impl.ExplicitForce.z + fmax * input[2]) });
+  impl.Model.SetDrivingTorque({ bounded(impl.ExplicitTorque.x + tmax * input[3]),
+    bounded(impl.ExplicitTorque.y + tmax * input[4]),
+    bounded(impl.ExplicitTorque.z + tmax * input[5]) });
 }
 
 void vtkInteractorStylePhysicalCamera::AddMouseInput(double input[6])
@@ -516,10 +536,12 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
 //------------------------------------------------------------------------------
 void vtkInteractorStylePhysicalCamera::SetDrivingForce(double fx, double fy, double fz)
 {
-  if (!std::isfinite(fx) || !std::isfinite(fy) || !std::isfinite(fz))
+  const double limit = physcam::ParameterLimits::MaxInput;
+  if (!(std::fabs(fx) <= limit && std::fabs(fy) <= limit && std::fabs(fz) <= limit))
   {
     vtkErrorMacro(<< "SetDrivingForce: refused, (" << fx << ", " << fy << ", " << fz
-                  << ") is not finite; the previous force is kept");
+                  << ") is not finite or has a component beyond " << limit
+                  << "; the previous force is kept");
     return;
   }
   this->Impl->ExplicitForce = { fx, fy, fz };
@@ -528,10 +550,12 @@ void vtkInteractorStylePhysicalCamera::SetDrivingForce(double fx, double fy, dou
 
 void vtkInteractorStylePhysicalCamera::SetDrivingTorque(double tx, double ty, double tz)
 {
-  if (!std::isfinite(tx) || !std::isfinite(ty) || !std::isfinite(tz))
+  const double limit = physcam::ParameterLimits::MaxInput;
+  if (!(std::fabs(tx) <= limit && std::fabs(ty) <= limit && std::fabs(tz) <= limit))
   {
     vtkErrorMacro(<< "SetDrivingTorque: refused, (" << tx << ", " << ty << ", " << tz
-                  << ") is not finite; the previous torque is kept");
+                  << ") is not finite or has a component beyond " << limit
+                  << "; the previous torque is kept");
     return;
   }
   this->Impl->ExplicitTorque = { tx, ty, tz };

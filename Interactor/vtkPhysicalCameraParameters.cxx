@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysicalCameraParameters.h"
 
+#include "PhysCamFiles.h"
 #include "PhysCamModel.h"
 #include "vtkPhysCamImageField.h"
 
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -91,6 +93,11 @@ std::string Format3(double x, double y, double z)
 }
 
 constexpr const char* FileFormat = "physcam-parameters";
+// A parameter file is a few kilobytes; its fields' images are bounded by what
+// a field may sensibly hold in memory.
+constexpr std::uint64_t MaxParameterFileBytes = 16u << 20;
+constexpr int MaxJsonDepth = 64;
+constexpr std::uint64_t MaxFieldFileBytes = std::uint64_t(4) << 30;
 constexpr int FileVersion = 1;
 
 // The ranges of the settings that are not model parameters, shared by the
@@ -936,11 +943,51 @@ std::string FieldFileName(const std::string& parameterFile, int parameter)
 
 bool vtkPhysicalCameraParameters::Save(const char* fileName)
 {
-  if (!fileName || !*fileName)
+  // No exception of a dependency (the JSON library, VTK's writer, the
+  // standard library's allocator) leaves this call: it is a refusal.
+  try
+  {
+    return this->SaveFile(fileName);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Save: '" << (fileName ? fileName : "") << "' was not written: " << e.what());
+    return false;
+  }
+}
+
+bool vtkPhysicalCameraParameters::Load(const char* fileName)
+{
+  try
+  {
+    return this->LoadFile(fileName);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Load: '" << (fileName ? fileName : "") << "' cannot be read: " << e.what()
+                  << "; nothing was changed");
+    return false;
+  }
+}
+
+bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
+{
+  if (!requestedName || !*requestedName)
   {
     vtkErrorMacro(<< "Save: no file name given");
     return false;
   }
+  // Through a symbolic link: the link's target is the file, and its fields go beside it.
+  std::string linkError;
+  const std::string resolved = physcam::files::ResolveLinks(requestedName, linkError);
+  if (resolved.empty())
+  {
+    vtkErrorMacro(<< "Save: " << linkError);
+    return false;
+  }
+  const char* fileName = resolved.c_str();
+  // Every file of the save is staged and committed together: all or nothing.
+  physcam::files::FileSet files;
   const physcam::Preset& v = this->Impl->Values;
   Json::Value root(Json::objectValue);
   root["format"] = FileFormat;
@@ -980,15 +1027,26 @@ bool vtkPhysicalCameraParameters::Save(const char* fileName)
       continue;
     }
     const std::string path = FieldFileName(fileName, i);
+    std::string temporary;
+    const std::string staged = files.Add(path, temporary);
+    if (!staged.empty())
+    {
+      vtkErrorMacro(<< "Save: the " << FieldParameterNames[i] << " field: " << staged
+                    << "; nothing was written");
+      return false;
+    }
     vtkNew<vtkXMLImageDataWriter> writer;
-    writer->SetFileName(path.c_str());
+    writer->SetFileName(temporary.c_str());
     writer->SetInputData(slot.Image);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1)
+    if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError)
     {
+      const unsigned long code = writer->GetErrorCode();
       vtkErrorMacro(<< "Save: cannot write the " << FieldParameterNames[i] << " field to '" << path
-                    << "'");
+                    << "'"
+                    << (code == vtkErrorCode::OutOfDiskSpaceError ? ": the disk is full" : "")
+                    << "; nothing was written, the previous files are kept");
       return false;
     }
     Json::Value entry(Json::objectValue);
@@ -1006,51 +1064,48 @@ bool vtkPhysicalCameraParameters::Save(const char* fileName)
   builder["indentation"] = "  ";
   builder["precision"] = 17;
   const std::string text = Json::writeString(builder, root) + "\n";
-  // Write beside the target and rename, so that a failed write never leaves a
-  // half-written parameter file in place of a good one.
-  const std::string temporary = std::string(fileName) + ".tmp";
+  std::string error = files.AddContents(requestedName, text);
+  if (error.empty())
   {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-    {
-      vtkErrorMacro(<< "Save: cannot open '" << fileName << "' for writing");
-      return false;
-    }
-    out << text;
-    out.flush();
-    if (!out)
-    {
-      out.close();
-      std::remove(temporary.c_str());
-      vtkErrorMacro(<< "Save: writing '" << fileName << "' failed");
-      return false;
-    }
+    error = files.Commit();
   }
-  if (std::rename(temporary.c_str(), fileName) != 0)
+  if (!error.empty())
   {
-    std::remove(temporary.c_str());
-    vtkErrorMacro(<< "Save: cannot replace '" << fileName << "'");
+    vtkErrorMacro(<< "Save: " << error << "; nothing was written, the previous files are kept");
     return false;
   }
   return true;
 }
 
-bool vtkPhysicalCameraParameters::Load(const char* fileName)
+bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
 {
-  if (!fileName || !*fileName)
+  if (!requestedName || !*requestedName)
   {
     vtkErrorMacro(<< "Load: no file name given");
     return false;
   }
-  std::ifstream in(fileName, std::ios::binary);
-  if (!in)
+  std::string linkError;
+  const std::string resolved = physcam::files::ResolveLinks(requestedName, linkError);
+  if (resolved.empty())
   {
-    vtkErrorMacro(<< "Load: cannot open '" << fileName << "'");
+    vtkErrorMacro(<< "Load: " << linkError << "; nothing was changed");
     return false;
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const char* fileName = resolved.c_str();
+  // Shared with other readers, never amid a save of the set by another process.
+  physcam::files::FolderLock lock;
+  std::string text;
+  std::string readError = lock.Acquire(physcam::files::FolderOf(resolved), false);
+  if (readError.empty())
+  {
+    readError =
+      physcam::files::ReadRegularFile(resolved, MaxParameterFileBytes, "a parameter file", text);
+  }
+  if (!readError.empty())
+  {
+    vtkErrorMacro(<< "Load: " << readError << "; nothing was changed");
+    return false;
+  }
 
   Json::CharReaderBuilder builder;
   builder["collectComments"] = false;
@@ -1058,10 +1113,28 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
   builder["allowSpecialFloats"] = false;
   builder["rejectDupKeys"] = true;
   builder["failIfExtra"] = true;
+  builder["stackLimit"] = MaxJsonDepth;
   std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
   Json::Value root;
   std::string parseErrors;
-  if (!reader->parse(text.data(), text.data() + text.size(), &root, &parseErrors))
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+  {
+    vtkErrorMacro(<< "Load: '" << fileName << "' is empty, not a parameter file");
+    return false;
+  }
+  bool parsed = false;
+  try
+  {
+    parsed = reader->parse(text.data(), text.data() + text.size(), &root, &parseErrors);
+  }
+  catch (const std::exception&)
+  {
+    // jsoncpp throws past its stack limit. A parameter file nests 3 levels.
+    vtkErrorMacro(<< "Load: '" << fileName << "' is not a parameter file: its JSON nests deeper "
+                  << "than " << MaxJsonDepth << " levels");
+    return false;
+  }
+  if (!parsed)
   {
     vtkErrorMacro(<< "Load: '" << fileName << "' is not valid JSON: " << parseErrors);
     return false;
@@ -1240,14 +1313,14 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
     {
       path = DirectoryOf(fileName) + path;
     }
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe)
+    const std::string unreadable =
+      physcam::files::CheckRegularFile(path, MaxFieldFileBytes, "a field file");
+    if (!unreadable.empty())
     {
       field += ".file";
-      problem = "names '" + path + "', which cannot be opened";
+      problem = "names a file that cannot be read: " + unreadable;
       return fail();
     }
-    probe.close();
     vtkNew<vtkXMLImageDataReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();

@@ -312,6 +312,14 @@ public:
    * in its "fields" list; Load reads them relative to the file. Return false
    * with an error naming the file (and the field) on failure; Load then
    * changes nothing.
+   *
+   * Save writes all of its files or none: each goes to a temporary file of a
+   * unique name beside it, every write and the flush are checked, and they
+   * are renamed into place together (a full disk leaves the previous save as
+   * it was). A symbolic link is written through, a read-only file is
+   * refused, the mode and owner of a replaced file are kept. Load reads only
+   * regular files (a parameter file of at most 16 MiB); saves and loads of
+   * one folder by several processes never interleave.
    */
   bool Save(const char* fileName);
   bool Load(const char* fileName);
@@ -408,6 +416,9 @@ protected:
 private:
   vtkPhysicalCameraParameters(const vtkPhysicalCameraParameters&) = delete;
   void operator=(const vtkPhysicalCameraParameters&) = delete;
+
+  bool SaveFile(const char* fileName);
+  bool LoadFile(const char* fileName);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

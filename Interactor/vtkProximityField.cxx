@@ -2,6 +2,7 @@
 #include "vtkProximityField.h"
 
 #include "PhysCamDistanceField.h"
+#include "PhysCamMemory.h"
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
@@ -25,9 +26,14 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <new>
+#include <string>
 
 vtkStandardNewMacro(vtkProximityField);
 vtkCxxSetObjectMacro(vtkProximityField, TransferFunction, vtkPiecewiseFunction);
@@ -35,16 +41,64 @@ vtkCxxSetObjectMacro(vtkProximityField, TransferFunction, vtkPiecewiseFunction);
 namespace
 {
 // Appends the triangles of a surface (polygons fanned, strips split), its
-// points through matrix (null: as they are).
-void AppendSurface(vtkPolyData* surface, vtkMatrix4x4* matrix, physcam::TriangleMesh& mesh)
+// points through matrix (null: as they are). Returns "" or the first cell that
+// names a point the surface does not have (nothing is appended then).
+std::string AppendSurface(vtkPolyData* surface, vtkMatrix4x4* matrix, physcam::TriangleMesh& mesh)
 {
   const std::int64_t base = static_cast<std::int64_t>(mesh.Points.size());
+  const std::size_t firstTriangle = mesh.Triangles.size();
   vtkPoints* points = surface->GetPoints();
   if (!points)
   {
-    return;
+    return "";
   }
   const vtkIdType n = points->GetNumberOfPoints();
+  auto check = [n](vtkIdType cell, vtkIdType size, const vtkIdType* ids, const char* kind)
+  {
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= n)
+      {
+        return std::string(kind) + " " + std::to_string(cell) + " names point " +
+          std::to_string(ids[k]) + ", but the surface has " + std::to_string(n) + " points";
+      }
+    }
+    return std::string();
+  };
+  auto polys = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    polys->GetCurrentCell(size, ids);
+    const std::string bad = check(polys->GetCurrentCellId(), size, ids, "polygon");
+    if (!bad.empty())
+    {
+      mesh.Triangles.resize(firstTriangle);
+      return bad;
+    }
+    for (vtkIdType k = 1; k + 1 < size; ++k)
+    {
+      mesh.Triangles.push_back({ base + ids[0], base + ids[k], base + ids[k + 1] });
+    }
+  }
+  auto strips = vtk::TakeSmartPointer(surface->GetStrips()->NewIterator());
+  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    strips->GetCurrentCell(size, ids);
+    const std::string bad = check(strips->GetCurrentCellId(), size, ids, "triangle strip");
+    if (!bad.empty())
+    {
+      mesh.Triangles.resize(firstTriangle);
+      return bad;
+    }
+    for (vtkIdType k = 0; k + 2 < size; ++k)
+    {
+      mesh.Triangles.push_back({ base + ids[k], base + ids[k + 1], base + ids[k + 2] });
+    }
+  }
   mesh.Points.reserve(mesh.Points.size() + static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -59,28 +113,7 @@ void AppendSurface(vtkPolyData* surface, vtkMatrix4x4* matrix, physcam::Triangle
     }
     mesh.Points.push_back({ p[0], p[1], p[2] });
   }
-  auto polys = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polys->GetCurrentCell(size, ids);
-    for (vtkIdType k = 1; k + 1 < size; ++k)
-    {
-      mesh.Triangles.push_back({ base + ids[0], base + ids[k], base + ids[k + 1] });
-    }
-  }
-  auto strips = vtk::TakeSmartPointer(surface->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    strips->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k + 2 < size; ++k)
-    {
-      mesh.Triangles.push_back({ base + ids[k], base + ids[k + 1], base + ids[k + 2] });
-    }
-  }
+  return "";
 }
 
 vtkSmartPointer<vtkPolyData> SurfaceOf(vtkDataSet* data)
@@ -110,11 +143,12 @@ vtkProximityField::~vtkProximityField()
 
 void vtkProximityField::SetRenderer(vtkRenderer* renderer)
 {
-  // Not reference counted: a renderer often holds the camera style that
-  // holds this filter's output.
+  // A weak reference: a renderer often holds the camera style that holds this
+  // filter's output, and one deleted meanwhile reads as null, never dangles.
   if (this->Renderer != renderer)
   {
     this->Renderer = renderer;
+    this->RendererWasSet = renderer != nullptr;
     this->Modified();
   }
 }
@@ -147,48 +181,154 @@ int vtkProximityField::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-bool vtkProximityField::ComputeGrid(vtkInformationVector** inputVector, int extent[6],
-  double origin[3], double spacing[3], double& diagonal)
+namespace
 {
-  double bounds[6];
-  vtkMath::UninitializeBounds(bounds);
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
-  if (input && input->GetNumberOfPoints() > 0)
+std::string FormatNumber(double v)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.6g", v);
+  return text;
+}
+
+// The first cell of cells (named kind) that names a point outside [0, points).
+std::string CheckCells(vtkCellArray* cells, vtkIdType points, const char* kind)
+{
+  if (!cells || cells->GetNumberOfConnectivityIds() == 0)
   {
-    input->GetBounds(bounds);
+    return "";
   }
-  else if (!input && this->Renderer)
+  double range[2];
+  cells->GetConnectivityArray()->GetRange(range, 0);
+  if (range[0] >= 0.0 && range[1] < static_cast<double>(points))
   {
-    this->Renderer->ComputeVisiblePropBounds(bounds);
+    return "";
   }
-  if (!vtkMath::AreBoundsInitialized(bounds))
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
-    return false;
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= points)
+      {
+        return std::string(kind) + " " + std::to_string(it->GetCurrentCellId()) +
+          " names point " + std::to_string(ids[k]) + ", but the data set has " +
+          std::to_string(points) + " points";
+      }
+    }
+  }
+  return "";
+}
+} // namespace
+
+std::string vtkProximityField::CheckConnectivity(vtkDataSet* data)
+{
+  if (!data)
+  {
+    return "";
+  }
+  const vtkIdType points = data->GetNumberOfPoints();
+  if (auto* poly = vtkPolyData::SafeDownCast(data))
+  {
+    std::string bad = CheckCells(poly->GetVerts(), points, "vertex cell");
+    if (bad.empty())
+    {
+      bad = CheckCells(poly->GetLines(), points, "line");
+    }
+    if (bad.empty())
+    {
+      bad = CheckCells(poly->GetPolys(), points, "polygon");
+    }
+    if (bad.empty())
+    {
+      bad = CheckCells(poly->GetStrips(), points, "triangle strip");
+    }
+    return bad;
+  }
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    return CheckCells(grid->GetCells(), points, "cell");
+  }
+  return ""; // structured data sets name their points implicitly
+}
+
+//------------------------------------------------------------------------------
+std::string vtkProximityField::ComputeGrid(
+  const double bounds[6], int extent[6], double origin[3], double spacing[3], double& diagonal)
+{
+  if (!vtkMath::AreBoundsInitialized(const_cast<double*>(bounds)))
+  {
+    return "the scene has no points";
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    if (!std::isfinite(bounds[i]))
+    {
+      return "the scene's bounds are not finite (a point at infinity or NaN)";
+    }
   }
   diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   if (!(diagonal > 0.0) || !std::isfinite(diagonal))
   {
-    return false;
+    return "the scene's bounds are empty or too large (diagonal " + FormatNumber(diagonal) + ")";
   }
   const double pad = this->Padding * diagonal;
   for (int i = 0; i < 3; ++i)
   {
     const double lo = bounds[2 * i] - pad;
     const double length = std::max(bounds[2 * i + 1] + pad - lo, 1e-9 * diagonal);
-    int n = this->Dimensions[i];
+    double n = std::max(2, std::min(this->Dimensions[i], MaximumDimension));
     if (this->VoxelSize > 0.0)
     {
-      n = static_cast<int>(std::ceil(length / this->VoxelSize)) + 1;
+      // In double first: a tiny voxel size must not overflow an int.
+      n = std::ceil(length / this->VoxelSize) + 1.0;
+      if (!(n <= MaximumDimension))
+      {
+        return "a VoxelSize of " + FormatNumber(this->VoxelSize) + " gives " + FormatNumber(n) +
+          " grid points along " + "xyz"[i] + ", more than " + std::to_string(MaximumDimension) +
+          "; give a larger VoxelSize";
+      }
+      n = std::max(2.0, n);
     }
-    n = std::max(2, std::min(n, 2048));
     extent[2 * i] = 0;
-    extent[2 * i + 1] = n - 1;
+    extent[2 * i + 1] = static_cast<int>(n) - 1;
     origin[i] = lo;
-    spacing[i] = this->VoxelSize > 0.0 && n < 2048 ? this->VoxelSize : length / (n - 1);
+    spacing[i] = this->VoxelSize > 0.0 ? this->VoxelSize : length / (n - 1);
   }
-  return true;
+  physcam::Grid grid;
+  for (int i = 0; i < 3; ++i)
+  {
+    grid.Dimensions[i] = extent[2 * i + 1] + 1;
+  }
+  // The distance field's work, and the two float arrays of the output.
+  const std::uint64_t points = static_cast<std::uint64_t>(grid.Dimensions[0]) *
+    static_cast<std::uint64_t>(grid.Dimensions[1]) * static_cast<std::uint64_t>(grid.Dimensions[2]);
+  return physcam::CheckMemory(physcam::DistanceFieldBytes(grid) + 8 * points,
+    "a grid of " + std::to_string(grid.Dimensions[0]) + " x " +
+      std::to_string(grid.Dimensions[1]) + " x " + std::to_string(grid.Dimensions[2]) +
+      " points");
+}
+
+bool vtkProximityField::SceneBounds(vtkDataSet* input, double bounds[6])
+{
+  vtkMath::UninitializeBounds(bounds);
+  if (input && input->GetNumberOfPoints() > 0)
+  {
+    input->GetBounds(bounds);
+  }
+  else if (!input)
+  {
+    vtkSmartPointer<vtkRenderer> renderer = this->Renderer.GetPointer();
+    if (renderer)
+    {
+      renderer->ComputeVisiblePropBounds(bounds);
+    }
+  }
+  return vtkMath::AreBoundsInitialized(bounds);
 }
 
 int vtkProximityField::RequestInformation(
@@ -199,14 +339,17 @@ int vtkProximityField::RequestInformation(
   double origin[3];
   double spacing[3];
   double diagonal;
-  if (!this->ComputeGrid(inputVector, extent, origin, spacing, diagonal))
+  double bounds[6];
+  // The input's data may still be to come (an upstream filter runs after this
+  // pass): then the grid is announced from Dimensions, and RequestData gives
+  // the output the grid of the data it finds, whole extent included.
+  if (!this->SceneBounds(vtkDataSet::GetData(inputVector[0], 0), bounds) ||
+    !this->ComputeGrid(bounds, extent, origin, spacing, diagonal).empty())
   {
-    // The scene is not known yet (an input still to be computed): the grid's
-    // size comes from Dimensions, its place is set when the data is there.
     for (int i = 0; i < 3; ++i)
     {
       extent[2 * i] = 0;
-      extent[2 * i + 1] = std::max(2, std::min(this->Dimensions[i], 2048)) - 1;
+      extent[2 * i + 1] = std::max(2, std::min(this->Dimensions[i], MaximumDimension)) - 1;
       origin[i] = 0.0;
       spacing[i] = 1.0;
     }
@@ -219,6 +362,26 @@ int vtkProximityField::RequestInformation(
 }
 
 int vtkProximityField::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The boundary of the filter: an allocation that fails (or any exception of
+  // a dependency) is an error of this filter, never a crash of the program.
+  try
+  {
+    return this->ComputeField(request, inputVector, outputVector);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< "out of memory while computing the field; give a smaller grid");
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "the field was not computed: " << e.what());
+  }
+  return 0;
+}
+
+int vtkProximityField::ComputeField(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -228,13 +391,23 @@ int vtkProximityField::RequestData(
   // The scene's triangles.
   physcam::TriangleMesh mesh;
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkSmartPointer<vtkRenderer> renderer = this->Renderer.GetPointer();
   if (input)
   {
-    AppendSurface(SurfaceOf(input), nullptr, mesh);
+    std::string bad = CheckConnectivity(input);
+    if (bad.empty())
+    {
+      bad = AppendSurface(SurfaceOf(input), nullptr, mesh);
+    }
+    if (!bad.empty())
+    {
+      vtkErrorMacro(<< "the input is refused: " << bad);
+      return 0;
+    }
   }
-  else if (this->Renderer)
+  else if (renderer)
   {
-    vtkActorCollection* actors = this->Renderer->GetActors();
+    vtkActorCollection* actors = renderer->GetActors();
     vtkCollectionSimpleIterator it;
     actors->InitTraversal(it);
     while (vtkActor* actor = actors->GetNextActor(it))
@@ -252,39 +425,54 @@ int vtkProximityField::RequestData(
       data = vtkDataSet::SafeDownCast(actor->GetMapper()->GetInputDataObject(0, 0));
       if (data && data->GetNumberOfPoints() > 0)
       {
+        std::string bad = CheckConnectivity(data);
         vtkNew<vtkMatrix4x4> matrix;
         actor->GetMatrix(matrix);
-        AppendSurface(SurfaceOf(data), matrix, mesh);
+        if (bad.empty())
+        {
+          bad = AppendSurface(SurfaceOf(data), matrix, mesh);
+        }
+        if (!bad.empty())
+        {
+          vtkErrorMacro(<< "an actor's data is refused: " << bad);
+          return 0;
+        }
       }
     }
   }
   else
   {
-    vtkErrorMacro(<< "no scene: set an input or a renderer");
+    vtkErrorMacro(<< (this->RendererWasSet ? "no scene: the renderer was deleted"
+                                           : "no scene: set an input or a renderer"));
     return 0;
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(mesh.Triangles.size());
+  if (mesh.Triangles.empty())
+  {
+    vtkErrorMacro(<< "the scene has no surface (no polygons or triangle strips)");
+    return 0;
+  }
   int extent[6];
   double origin[3];
   double spacing[3];
   double diagonal = 0.0;
-  if (mesh.Triangles.empty() || !this->ComputeGrid(inputVector, extent, origin, spacing, diagonal))
+  double bounds[6];
+  if (!this->SceneBounds(input, bounds))
   {
-    vtkErrorMacro(<< "the scene has no surface (no triangles, or empty bounds)");
+    vtkErrorMacro(<< "the scene has no surface (empty bounds)");
     return 0;
   }
-  // The extent was announced in RequestInformation; keep it.
-  int announced[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), announced);
-  for (int i = 0; i < 3; ++i)
+  const std::string refused = this->ComputeGrid(bounds, extent, origin, spacing, diagonal);
+  if (!refused.empty())
   {
-    const int n = announced[2 * i + 1] - announced[2 * i] + 1;
-    if (n != extent[2 * i + 1] + 1)
-    {
-      spacing[i] = spacing[i] * extent[2 * i + 1] / std::max(1, n - 1);
-      extent[2 * i + 1] = n - 1;
-    }
+    vtkErrorMacro(<< "the grid is refused: " << refused);
+    return 0;
   }
+  // The grid follows the data found now, also when RequestInformation could
+  // not see it yet (the first update of a pipeline).
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
   physcam::Grid grid;
   for (int i = 0; i < 3; ++i)
   {
@@ -314,14 +502,18 @@ int vtkProximityField::RequestData(
   values->SetName(name);
   values->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
+  // Values are floats: a transfer function's value beyond float range is
+  // held at the largest float, never written as infinity.
+  const double largest = std::numeric_limits<float>::max();
   for (size_t n = 0; n < distance.size(); ++n)
   {
     const double d = distance[n];
-    distances->SetValue(static_cast<vtkIdType>(n), static_cast<float>(d));
+    distances->SetValue(static_cast<vtkIdType>(n), static_cast<float>(std::min(d, largest)));
     const double v = this->TransferFunction
       ? this->TransferFunction->GetValue(d)
       : 1.0 + (this->NearValue - 1.0) * std::exp(-d / falloff);
-    values->SetValue(static_cast<vtkIdType>(n), static_cast<float>(std::max(0.0, v)));
+    values->SetValue(static_cast<vtkIdType>(n),
+      static_cast<float>(std::isnan(v) ? 1.0 : std::max(0.0, std::min(v, largest))));
   }
   output->GetPointData()->AddArray(distances);
   output->GetPointData()->SetScalars(values);
@@ -339,7 +531,7 @@ void vtkProximityField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NearValue: " << this->NearValue << "\n";
   os << indent << "FalloffDistance: " << this->FalloffDistance << "\n";
   os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(none)") << "\n";
-  os << indent << "Renderer: " << this->Renderer << "\n";
+  os << indent << "Renderer: " << this->Renderer.GetPointer() << "\n";
   os << indent << "TransferFunction: " << this->TransferFunction << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
 }

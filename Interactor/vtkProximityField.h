@@ -22,14 +22,20 @@
  *
  * The distance is within half a grid-cell diagonal of the exact one (exact
  * within that of the surfaces): see PhysCamDistanceField.h. It runs on all
- * cores, reports progress and honours AbortExecute.
+ * cores, reports progress and honours AbortExecute. Input whose cells name
+ * points it does not have, and grids beyond the machine's memory, are
+ * refused with an error that says which.
  */
 #ifndef vtkProximityField_h
 #define vtkProximityField_h
 
 #include "vtkImageAlgorithm.h"
 #include "vtkPhysCamInteractorModule.h" // For export macro
+#include "vtkWeakPointer.h"             // For the renderer
 
+#include <string> // For CheckConnectivity
+
+class vtkDataSet;
 class vtkPiecewiseFunction;
 class vtkRenderer;
 
@@ -42,15 +48,22 @@ public:
 
   ///@{
   /**
-   * Without an input: the visible actors of this renderer are the scene.
+   * Without an input: the visible actors of this renderer are the scene. The
+   * renderer is held weakly: once it is deleted, Update() reports that there
+   * is no scene.
    */
   void SetRenderer(vtkRenderer* renderer);
   vtkRenderer* GetRenderer();
   ///@}
 
+  /// The most grid points along an axis.
+  static constexpr int MaximumDimension = 2048;
+
   ///@{
   /**
-   * Grid points along x, y, z, each in [2, 2048]. Default 64 x 64 x 64.
+   * Grid points along x, y, z, each in [2, 2048]. Default 64 x 64 x 64. A grid
+   * that needs more memory than the machine has available is refused with
+   * its size in the error (2048³ needs 192 GiB).
    */
   vtkSetVector3Macro(Dimensions, int);
   vtkGetVector3Macro(Dimensions, int);
@@ -58,8 +71,8 @@ public:
 
   ///@{
   /**
-   * Distance between grid points, scene units; > 0 overrides Dimensions.
-   * Default 0.
+   * Distance between grid points, scene units; > 0 overrides Dimensions (a
+   * size that gives more than 2048 points along an axis is refused). Default 0.
    */
   vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(VoxelSize, double);
@@ -84,11 +97,11 @@ public:
 
   ///@{
   /**
-   * The falloff: the value on the surfaces (>= 0, default 10) and the
-   * distance over which it falls by e (scene units, >= 0; 0, the default,
-   * means 5% of the scene's diagonal).
+   * The falloff: the value on the surfaces (in [0, VTK_FLOAT_MAX]: the
+   * output is float; default 10) and the distance over which it falls by e
+   * (scene units, >= 0; 0, the default, means 5% of the scene's diagonal).
    */
-  vtkSetClampMacro(NearValue, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(NearValue, double, 0.0, VTK_FLOAT_MAX);
   vtkGetMacro(NearValue, double);
   vtkSetClampMacro(FalloffDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(FalloffDistance, double);
@@ -107,6 +120,14 @@ public:
    */
   vtkGetMacro(NumberOfTriangles, vtkIdType);
 
+  /**
+   * "" when every cell of data names points that data has; else the first
+   * cell that does not, and the point. Such data crashes VTK's filters, so it
+   * is refused before any of them sees it (vtkPolyData and
+   * vtkUnstructuredGrid; other data sets name their points implicitly).
+   */
+  static std::string CheckConnectivity(vtkDataSet* data);
+
 protected:
   vtkProximityField();
   ~vtkProximityField() override;
@@ -122,7 +143,11 @@ private:
   vtkProximityField(const vtkProximityField&) = delete;
   void operator=(const vtkProximityField&) = delete;
 
-  bool ComputeGrid(vtkInformationVector** inputVector, int extent[6], double origin[3],
+  int ComputeField(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+  bool SceneBounds(vtkDataSet* input, double bounds[6]);
+  // "" or why the grid over bounds is refused (too many points, too much memory).
+  std::string ComputeGrid(const double bounds[6], int extent[6], double origin[3],
     double spacing[3], double& diagonal);
 
   int Dimensions[3] = { 64, 64, 64 };
@@ -132,7 +157,8 @@ private:
   double FalloffDistance = 0.0;
   char* ArrayName = nullptr;
   vtkIdType NumberOfTriangles = 0;
-  vtkRenderer* Renderer = nullptr;
+  vtkWeakPointer<vtkRenderer> Renderer;
+  bool RendererWasSet = false;
   vtkPiecewiseFunction* TransferFunction = nullptr;
 };
 

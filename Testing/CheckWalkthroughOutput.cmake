@@ -2,12 +2,18 @@
 # print a summary matching EXPECT, and leave in DIR: FRAMES PNG frames (no
 # more), the speed plot, the log, the camera path and its polyline, and no
 # staging folder (frames only with PHYSCAM_FRAMES_ONLY=1 in the environment).
+# With STALE, a frame of an earlier run is removed and the user's files kept.
 # With VIDEO, walkthrough.mp4 too.
 file(REMOVE_RECURSE "${DIR}")
 if (STALE)
-  # A frame from an earlier, longer run: it must be gone afterwards.
+  # A frame from an earlier, longer run (in the list of the files that run
+  # wrote): it must be gone afterwards. The user's own files beside it, named
+  # like the program's, must stay as they are.
   file(MAKE_DIRECTORY "${DIR}")
   file(WRITE "${DIR}/frame-9999.png" "old")
+  file(WRITE "${DIR}/.physcam-walkthrough-files" "frame-9999.png\n")
+  file(WRITE "${DIR}/frame-budget.xlsx" "the user's")
+  file(WRITE "${DIR}/camera-path.notes.txt" "the user's")
 endif ()
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "exit: ${result}\n${out}${err}")
@@ -35,6 +41,17 @@ foreach (name IN LISTS products)
     message(FATAL_ERROR "${name} is empty")
   endif ()
 endforeach ()
+if (STALE)
+  foreach (name frame-budget.xlsx camera-path.notes.txt)
+    if (NOT EXISTS "${DIR}/${name}")
+      message(FATAL_ERROR "the user's ${name} was removed from ${DIR}")
+    endif ()
+    file(READ "${DIR}/${name}" kept)
+    if (NOT kept STREQUAL "the user's")
+      message(FATAL_ERROR "the user's ${name} was changed")
+    endif ()
+  endforeach ()
+endif ()
 file(GLOB staging "${DIR}/.physcam-partial-*")
 if (staging)
   message(FATAL_ERROR "a staging folder was left: ${staging}")

@@ -178,6 +178,16 @@ std::string FormatSessionSample(const SessionSample& s)
   return line;
 }
 
+namespace
+{
+std::string FormatTime(double t)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%g", t);
+  return text;
+}
+} // namespace
+
 std::string ParseSession(const std::string& text, std::vector<SessionSample>& samples)
 {
   samples.clear();
@@ -231,7 +241,13 @@ std::string ParseSession(const std::string& text, std::vector<SessionSample>& sa
     s.Time = fields[0];
     if (s.Time < 0.0 || s.Time < last)
     {
-      return fail("the time " + std::to_string(s.Time) + " goes backwards or is negative");
+      return fail("the time " + FormatTime(s.Time) + " goes backwards or is negative");
+    }
+    if (s.Time > MaxSessionSeconds)
+    {
+      // Replay turns a time into a step count: beyond this it would not fit.
+      return fail("the time " + FormatTime(s.Time) + " s is beyond the longest session, " +
+        FormatTime(MaxSessionSeconds) + " s");
     }
     last = s.Time;
     for (int i = 0; i < 6; ++i)

@@ -85,10 +85,12 @@ struct SessionSample
  * The session file, a text format: a first line "physcam-session 1", lines
  * starting with # are comments, then one sample a line,
  *   time tx ty tz rx ry rz buttons
- * time in seconds (non-decreasing), axes in [-1, 1] written with 17
+ * time in seconds (non-decreasing, at most MaxSessionSeconds), axes in [-1, 1] written with 17
  * significant digits (so a replay is bit for bit), buttons as hexadecimal.
  */
 std::string FormatSessionHeader(const std::string& comment);
+/// The latest time a session may have, s (eleven and a half days).
+constexpr double MaxSessionSeconds = 1e6;
 std::string FormatSessionSample(const SessionSample& sample);
 
 /**

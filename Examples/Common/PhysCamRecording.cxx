@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamRecording.h"
 
+#include "PhysCamFiles.h"
+
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 
@@ -38,6 +40,7 @@
 #include <cstring>
 #include <dirent.h>
 #include <fstream>
+#include <sstream>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -421,11 +424,14 @@ std::string FlightRecorder::WritePolyline(const std::string& path) const
 std::string ReadKeyframes(const std::string& path, vtkCameraInterpolator* interpolator,
   std::vector<CameraPose>* keyframes)
 {
-  std::ifstream in(path);
-  if (!in)
+  std::string text;
+  const std::string unreadable =
+    files::ReadRegularFile(path, MaxCameraPathBytes, "a camera path", text);
+  if (!unreadable.empty())
   {
-    return "cannot open '" + path + "'";
+    return unreadable;
   }
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line != "physcam-camera-path 1")
   {
@@ -471,6 +477,11 @@ std::string ReadKeyframes(const std::string& path, vtkCameraInterpolator* interp
     {
       return "'" + path + "' line " + std::to_string(number) +
         ": the focal point must differ from the position and the view up from the view direction";
+    }
+    if (std::fabs(p.Time) > MaxCameraPathSeconds)
+    {
+      return "'" + path + "' line " + std::to_string(number) + ": the time is beyond " +
+        std::to_string(static_cast<long long>(MaxCameraPathSeconds)) + " s";
     }
     if (p.ViewAngle <= 0.0 || p.ViewAngle >= 180.0)
     {
@@ -570,37 +581,128 @@ std::vector<std::string> FileNames(const std::string& folder)
 }
 } // namespace
 
-std::string OutputFolder::Commit(const std::vector<std::string>& stalePrefixes)
+namespace
+{
+// The list, inside the folder, of the files the last run wrote there: the
+// only files a later run may replace or remove.
+constexpr const char* ManifestName = ".physcam-walkthrough-files";
+
+std::vector<std::string> ReadManifest(const std::string& folder)
+{
+  std::vector<std::string> names;
+  std::string text;
+  if (!files::ReadRegularFile(folder + "/" + ManifestName, 1u << 20, "a file list", text).empty())
+  {
+    return names;
+  }
+  std::istringstream lines(text);
+  std::string name;
+  while (std::getline(lines, name))
+  {
+    // Plain names only: a list edited to name ../something is not followed.
+    if (!name.empty() && name[0] != '.' && name.find('/') == std::string::npos)
+    {
+      names.push_back(name);
+    }
+  }
+  return names;
+}
+
+bool Contains(const std::vector<std::string>& names, const std::string& name)
+{
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool IsRegularFile(const std::string& path)
+{
+  struct stat info;
+  return lstat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+}
+
+bool Exists(const std::string& path)
+{
+  struct stat info;
+  return lstat(path.c_str(), &info) == 0;
+}
+} // namespace
+
+std::string OutputFolder::Commit()
 {
   if (this->Staging.empty())
   {
     return "no output folder is open";
   }
   const std::vector<std::string> written = FileNames(this->Staging);
-  // What an earlier run left and this one does not replace.
-  for (const std::string& name : FileNames(this->Folder))
+  const std::vector<std::string> previous = ReadManifest(this->Folder);
+  // A file of the same name that this program did not write is the user's:
+  // it is neither replaced nor removed, and nothing of this run is moved in.
+  for (const std::string& name : written)
   {
-    for (const std::string& prefix : stalePrefixes)
+    const std::string target = this->FinalPath(name);
+    if (Exists(target) && !(Contains(previous, name) && IsRegularFile(target)))
     {
-      if (name.compare(0, prefix.size(), prefix) == 0 &&
-        std::find(written.begin(), written.end(), name) == written.end())
-      {
-        std::remove(this->FinalPath(name).c_str());
-      }
+      const std::string error = "'" + target +
+        "' was not written by physcam-walkthrough; it is kept and nothing was written (move it, "
+        "or give another --output)";
+      this->Abort();
+      return error;
     }
+  }
+  // The new list first, so that a run stopped half way still knows its files.
+  std::string list;
+  for (const std::string& name : previous)
+  {
+    list += name + "\n";
+  }
+  for (const std::string& name : written)
+  {
+    if (!Contains(previous, name))
+    {
+      list += name + "\n";
+    }
+  }
+  files::FileSet manifest;
+  std::string error = manifest.AddContents(this->FinalPath(ManifestName), list);
+  if (error.empty())
+  {
+    error = manifest.Commit();
+  }
+  if (!error.empty())
+  {
+    this->Abort();
+    return error;
   }
   for (const std::string& name : written)
   {
     if (std::rename(this->Path(name).c_str(), this->FinalPath(name).c_str()) != 0)
     {
-      const std::string error = "cannot move '" + name + "' into '" + this->Folder + "'";
+      error = "cannot move '" + name + "' into '" + this->Folder + "'";
       this->Abort();
       return error;
     }
   }
+  // What the last run wrote and this one did not write again.
+  for (const std::string& name : previous)
+  {
+    if (!Contains(written, name) && IsRegularFile(this->FinalPath(name)))
+    {
+      std::remove(this->FinalPath(name).c_str());
+    }
+  }
+  list.clear();
+  for (const std::string& name : written)
+  {
+    list += name + "\n";
+  }
+  files::FileSet final;
+  error = final.AddContents(this->FinalPath(ManifestName), list);
+  if (error.empty())
+  {
+    error = final.Commit();
+  }
   rmdir(this->Staging.c_str());
   this->Staging.clear();
-  return "";
+  return error;
 }
 
 void OutputFolder::Abort()

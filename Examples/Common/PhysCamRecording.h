@@ -17,6 +17,7 @@
 #ifndef PhysCamRecording_h
 #define PhysCamRecording_h
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,10 @@ private:
 std::vector<std::size_t> ChooseKeyframes(
   const std::vector<CameraPose>& poses, double positionTolerance, double angleTolerance);
 
+/// The largest keyframe file read, bytes, and the latest time in it, s.
+constexpr std::uint64_t MaxCameraPathBytes = 64u << 20;
+constexpr double MaxCameraPathSeconds = 1e6;
+
 /**
  * Reads a keyframe file into interpolator (cleared first) and, when given,
  * keyframes. Returns "" or an error naming the line and what is wrong.
@@ -109,9 +114,11 @@ CameraPose PoseOf(vtkCamera* camera, double time);
 /**
  * An output folder written all or nothing: files go to a hidden staging
  * folder inside it and are moved into place by Commit(); Abort() (or the
- * destructor without Commit) removes them. Files of an earlier run that
- * this run does not write again are removed at Commit when they match
- * the prefixes given (frame-*.png and the like).
+ * destructor without Commit) removes them. The folder keeps a list of the
+ * files the program wrote there (.physcam-walkthrough-files): at Commit,
+ * the files of the last run that this run does not write again are removed,
+ * and only those. Every other file is the user's and is kept; one with the
+ * name of a file of this run makes Commit fail with nothing written.
  */
 class OutputFolder
 {
@@ -123,7 +130,7 @@ public:
   std::string Path(const std::string& name) const;
   /// The final path of name, for messages.
   std::string FinalPath(const std::string& name) const;
-  std::string Commit(const std::vector<std::string>& stalePrefixes);
+  std::string Commit();
   void Abort();
 
 private:

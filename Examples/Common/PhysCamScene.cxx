@@ -2,9 +2,13 @@
 #include "PhysCamScene.h"
 #include "PhysCamBuilding.h"
 #include "PhysCamErrorText.h"
+#include "PhysCamFiles.h"
+#include "PhysCamMemory.h"
+#include "PhysCamProgress.h"
 
 #include "vtk3DSImporter.h"
 #include "vtkActor.h"
+#include "vtkProximityField.h"
 #include "vtkActorCollection.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -344,6 +348,7 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
     importer = vrml;
   }
   errors.Watch(importer, true);
+  ReportProgress(importer, "reading " + file);
   // The importer adds to the window's first renderer: ours, which is there.
   const int before = renderer->GetActors()->GetNumberOfItems();
   importer->SetRenderWindow(window);
@@ -351,12 +356,21 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
   vtkActorCollection* actors = renderer->GetActors();
   const int after = actors->GetNumberOfItems();
   vtkIdType cells = 0;
+  std::string broken;
   actors->InitTraversal();
   for (int i = 0; i < after; ++i)
   {
     vtkActor* actor = actors->GetNextActor();
-    if (i >= before && actor->GetMapper())
+    if (i >= before && actor->GetMapper() && broken.empty())
     {
+      // Cells that name points the part does not have crash VTK's filters:
+      // checked before the mapper runs any.
+      auto* input = vtkDataSet::SafeDownCast(actor->GetMapper()->GetInputDataObject(0, 0));
+      broken = vtkProximityField::CheckConnectivity(input);
+      if (!broken.empty())
+      {
+        break;
+      }
       actor->GetMapper()->Update();
       if (auto* data = vtkDataSet::SafeDownCast(actor->GetMapper()->GetInput()))
       {
@@ -364,7 +378,7 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
       }
     }
   }
-  if (after == before || cells == 0)
+  if (after == before || cells == 0 || !broken.empty())
   {
     // Take back what it added, so that nothing half-read stays.
     std::vector<vtkActor*> added;
@@ -381,7 +395,9 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
     {
       renderer->RemoveActor(actor);
     }
-    return "'" + file + "' holds no geometry (unreadable or empty)" + errors.Reason();
+    return broken.empty()
+      ? "'" + file + "' holds no geometry (unreadable or empty)" + errors.Reason()
+      : "'" + file + "' is refused: " + broken;
   }
   double bounds[6];
   renderer->ComputeVisiblePropBounds(bounds);
@@ -398,6 +414,7 @@ vtkSmartPointer<vtkDataObject> ReadWith(const std::string& file, ErrorText& erro
   vtkNew<Reader> reader;
   errors.Watch(reader, true);
   reader->SetFileName(file.c_str());
+  ReportProgress(reader, "reading " + file);
   reader->Update();
   return reader->GetOutputDataObject(0);
 }
@@ -464,17 +481,13 @@ std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, S
 std::string LoadFile(
   const std::string& file, vtkRenderer* renderer, vtkRenderWindow* window, Scene& scene)
 {
-  if (access(file.c_str(), F_OK) != 0)
+  // Only a regular file is handed to a reader (a FIFO or a device would make
+  // it wait or read for ever), and only one that fits in memory.
+  const std::string unreadable = physcam::files::CheckRegularFile(
+    file, physcam::AvailableMemoryBytes(), "a data file (the memory this machine has available)");
+  if (!unreadable.empty())
   {
-    return "cannot open '" + file + "': no such file";
-  }
-  if (!IsFile(file))
-  {
-    return "cannot open '" + file + "': not a file";
-  }
-  if (access(file.c_str(), R_OK) != 0)
-  {
-    return "cannot open '" + file + "': permission denied";
+    return unreadable;
   }
   const std::string name = Lower(file);
   if (EndsWith(name, ".vti") || EndsWith(name, ".nii") || EndsWith(name, ".nii.gz") ||
@@ -519,6 +532,12 @@ std::string LoadFile(
   if (!dataset || dataset->GetNumberOfPoints() == 0)
   {
     return "'" + file + "' holds no geometry (unreadable or empty)" + errors.Reason();
+  }
+  // Cells that name points the file does not have crash VTK's filters.
+  const std::string broken = vtkProximityField::CheckConnectivity(dataset);
+  if (!broken.empty())
+  {
+    return "'" + file + "' is refused: " + broken;
   }
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputData(dataset);

@@ -329,7 +329,7 @@ TEST(ParameterFile, BadFilesChangeNothing)
     Replace(t, from, to);
     cases.push_back({ name, t, words });
   };
-  cases.push_back({ "empty", "", { "not valid JSON" } });
+  cases.push_back({ "empty", "", { "is empty" } });
   cases.push_back({ "truncated", text.substr(0, text.size() / 2), { "not valid JSON" } });
   cases.push_back({ "array", "[1, 2, 3]", { "JSON object" } });
   variant("mass missing", "\"mass\"", "\"massive\"", { "'mass'", "missing" });

@@ -49,6 +49,7 @@
 #include <cstring>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/stat.h>
 #include <vector>
@@ -69,6 +70,14 @@ void WriteText(const std::string& path, const std::string& text)
 {
   std::ofstream out(path, std::ios::binary);
   out << text;
+}
+
+std::string ReadText(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // Compares two arrays value by value.
@@ -388,7 +397,7 @@ TEST(Scene, RefusesWhatItCannotShow)
 
   const std::vector<std::pair<std::string, std::string>> cases = {
     { Out + "/no-such-file.vtp", "no such file" },
-    { Out, "not a file" },
+    { Out, "is a folder, not a regular file" },
     { Out + "/scene.xyz", "not a format this program reads" },
     { Out + "/garbage.vtp", "holds no geometry" },
     { Out + "/empty.vtp", "holds no geometry" },
@@ -587,12 +596,17 @@ TEST(CameraPath, RefusesBadKeyframeFiles)
 }
 
 //------------------------------------------------------------------------------
-// All or nothing: files appear at Commit, an aborted run leaves nothing.
+// All or nothing: files appear at Commit, an aborted run leaves nothing. The
+// files of an earlier run that this one does not write again are removed; the
+// user's files are kept, whatever their names.
 TEST(OutputFolder, WritesAllOrNothing)
 {
   const std::string folder = Out + "/output-folder";
-  std::remove((folder + "/frame-0000.png").c_str());
-  std::remove((folder + "/frame-0005.png").c_str());
+  for (const char* name : { "frame-0000.png", "frame-0005.png", "frame-budget.xlsx",
+         "camera-path.notes.txt", "walkthrough.mp4", "notes.txt", ".physcam-walkthrough-files" })
+  {
+    std::remove((folder + "/" + name).c_str());
+  }
   {
     wt::OutputFolder out;
     ASSERT_EQ(out.Open(folder), "");
@@ -600,15 +614,43 @@ TEST(OutputFolder, WritesAllOrNothing)
     EXPECT_FALSE(Exists(folder + "/frame-0000.png"));
   } // not committed: gone
   EXPECT_FALSE(Exists(folder + "/frame-0000.png"));
-  WriteText(folder + "/frame-0005.png", "an earlier run's");
+  {
+    // An earlier run wrote six frames and a video.
+    wt::OutputFolder earlier;
+    ASSERT_EQ(earlier.Open(folder), "");
+    WriteText(earlier.Path("frame-0000.png"), "an earlier run's");
+    WriteText(earlier.Path("frame-0005.png"), "an earlier run's");
+    WriteText(earlier.Path("walkthrough.mp4"), "an earlier run's");
+    ASSERT_EQ(earlier.Commit(), "");
+  }
+  // The user's files, named like ours.
   WriteText(folder + "/notes.txt", "the user's");
+  WriteText(folder + "/frame-budget.xlsx", "the user's");
+  WriteText(folder + "/camera-path.notes.txt", "the user's");
   wt::OutputFolder out;
   ASSERT_EQ(out.Open(folder), "");
   WriteText(out.Path("frame-0000.png"), "x");
-  ASSERT_EQ(out.Commit({ "frame-" }), "");
-  EXPECT_TRUE(Exists(folder + "/frame-0000.png"));
-  EXPECT_FALSE(Exists(folder + "/frame-0005.png")); // stale, removed
-  EXPECT_TRUE(Exists(folder + "/notes.txt"));       // not ours, kept
+  ASSERT_EQ(out.Commit(), "");
+  EXPECT_EQ(ReadText(folder + "/frame-0000.png"), "x");
+  EXPECT_FALSE(Exists(folder + "/frame-0005.png"));  // the earlier run's, not written again
+  EXPECT_FALSE(Exists(folder + "/walkthrough.mp4")); // the same (a run with --no-video)
+  for (const char* name : { "notes.txt", "frame-budget.xlsx", "camera-path.notes.txt" })
+  {
+    EXPECT_EQ(ReadText(folder + "/" + name), "the user's") << name;
+  }
+
+  // A user's walkthrough.mp4 (not in the list) is never replaced: the run is refused whole.
+  WriteText(folder + "/walkthrough.mp4", "the user's video");
+  wt::OutputFolder clash;
+  ASSERT_EQ(clash.Open(folder), "");
+  WriteText(clash.Path("frame-0000.png"), "y");
+  WriteText(clash.Path("walkthrough.mp4"), "ours");
+  const std::string refused = clash.Commit();
+  EXPECT_NE(refused.find("walkthrough.mp4"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("not written by"), std::string::npos) << refused;
+  EXPECT_EQ(ReadText(folder + "/walkthrough.mp4"), "the user's video");
+  EXPECT_EQ(ReadText(folder + "/frame-0000.png"), "x"); // nothing of the refused run moved in
+  std::remove((folder + "/walkthrough.mp4").c_str());
 
   wt::OutputFolder bad;
   EXPECT_NE(bad.Open("/proc/no-such-folder/frames").find("cannot create the folder"),
