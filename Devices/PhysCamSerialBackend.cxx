@@ -4,6 +4,7 @@
 #include "PhysCamDeviceBackend.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -359,6 +360,21 @@ private:
     if (!this->WaitFor(SerialEvent::Kind::Banner, 1000, deadline, version))
     {
       why = why.empty() ? "no version reply within 1 s" : why + "; no Magellan version reply";
+      return false;
+    }
+    // The reply names the device ("vMAGELLAN Version 5.79 ...", "vMagellan
+    // Version 6.70 3Dconnexion ..."): a line that merely starts with 'v' (the
+    // tail of another device's banner, cut by the flush) is no Magellan.
+    std::string reply = version.Text.substr(0, 80);
+    std::string lower = reply;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (lower.find("magellan") == std::string::npos &&
+      lower.find("space mouse") == std::string::npos &&
+      lower.find("spacemouse") == std::string::npos)
+    {
+      why = (why.empty() ? "" : why + "; ") + "the reply to the Magellan's version request ('" +
+        reply + "') names no Magellan";
       return false;
     }
     this->Name = "Magellan";

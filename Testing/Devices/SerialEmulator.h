@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <fcntl.h>
 #include <mutex>
 #include <poll.h>
 #include <pty.h>
@@ -27,6 +28,16 @@ public:
     Spaceball4000,
     Magellan
   };
+
+  /// How the device behaves: as a device should, or as a broken one does.
+  enum class Behaviour
+  {
+    Normal,
+    EndlessBanners, ///< answers a reset with banner lines that never end
+    HoldsTheLine,   ///< sends XOFF and never XON: the host cannot write
+    Floods          ///< streams motion packets as fast as the line takes them, from the start
+  };
+  void SetBehaviour(Behaviour b) { this->Mode = b; }
 
   SerialEmulator(Model model, std::string link)
     : Kind(model)
@@ -113,13 +124,58 @@ private:
     }
   }
 
+  // Writes what the line takes now, without waiting (a flood never blocks the emulator).
+  void SendSome(const std::string& s) const
+  {
+    pollfd p{ this->Master, POLLOUT, 0 };
+    if (::poll(&p, 1, 1) > 0)
+    {
+      const int flags = ::fcntl(this->Master, F_GETFL);
+      ::fcntl(this->Master, F_SETFL, flags | O_NONBLOCK);
+      const ssize_t n = ::write(this->Master, s.data(), s.size());
+      (void)n;
+      ::fcntl(this->Master, F_SETFL, flags);
+    }
+  }
+
+  // Reads and forgets what the host sent (so that its writes never fill the line).
+  void DrainHost() const
+  {
+    pollfd p{ this->Master, POLLIN, 0 };
+    while (::poll(&p, 1, 0) > 0 && (p.revents & POLLIN))
+    {
+      char buffer[256];
+      if (::read(this->Master, buffer, sizeof(buffer)) <= 0)
+      {
+        return;
+      }
+    }
+  }
+
   void Serve()
   {
     std::string heard;
     bool streaming = false;
     auto next = std::chrono::steady_clock::now();
+    if (this->Mode == Behaviour::HoldsTheLine)
+    {
+      this->Send("\x13"); // XOFF
+    }
     while (this->Running)
     {
+      if (this->Mode == Behaviour::Floods)
+      {
+        const std::vector<std::uint8_t> packet =
+          physcam::devices::EncodeSpaceballMotion(this->Axes, 128);
+        std::string out;
+        for (int i = 0; i < 64; ++i)
+        {
+          out.append(packet.begin(), packet.end());
+        }
+        this->SendSome(out);
+        this->DrainHost();
+        continue;
+      }
       // Commands from the host.
       pollfd p{ this->Master, POLLIN, 0 };
       if (::poll(&p, 1, 2) > 0 && (p.revents & POLLIN))
@@ -139,6 +195,11 @@ private:
           streaming = false;
           this->Send("@1 Spaceball alive and well after a reset.\r"
                      "@2 Firmware version 2.43 created on 25-Feb-1999.\r");
+          while (this->Mode == Behaviour::EndlessBanners && this->Running)
+          {
+            this->SendSome("@2 Firmware version 2.43 created on 25-Feb-1999.\r");
+            this->DrainHost();
+          }
         }
         if (heard.find("MSSV\r") != std::string::npos)
         {
@@ -190,6 +251,7 @@ private:
   }
 
   Model Kind;
+  std::atomic<Behaviour> Mode{ Behaviour::Normal };
   std::string Link;
   int Master = -1;
   int Slave = -1;

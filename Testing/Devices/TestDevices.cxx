@@ -24,7 +24,9 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 
 using namespace physcam::devices;
 
@@ -506,4 +508,193 @@ TEST(SpnavBackend, DaemonNotRunning)
   EXPECT_FALSE(daemon->IsOpen());
   EXPECT_EQ(daemon->Read(10).State, Reading::Result::Gone);
   unsetenv("SPNAV_SOCKET");
+}
+
+//------------------------------------------------------------------------------
+// Broken serial devices: every wait of the handshake has a deadline and every
+// buffer a bound, so Open() fails in bounded time with a reason, and Close()
+// always returns, whatever the device does.
+namespace
+{
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Open() of a chosen serial port that misbehaves, without retrying.
+std::string OpenBroken(SerialEmulator::Behaviour behaviour, const char* name, double& seconds)
+{
+  const std::string link = Temp(name);
+  SerialEmulator emulator(SerialEmulator::Model::Spaceball4000, link);
+  emulator.SetBehaviour(behaviour);
+  EXPECT_TRUE(emulator.Plug());
+  vtkNew<vtkSpaceballDevice> device;
+  vtkNew<vtkCallbackCommand> quiet;
+  device->AddObserver(vtkCommand::ErrorEvent, quiet);
+  device->SetSerialPort(link.c_str());
+  device->SetAutoConnect(false);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(device->Open());
+  seconds = SecondsSince(start);
+  return device->GetLastMessage();
+}
+} // namespace
+
+TEST(SerialBackend, EndlessBannersFailTheHandshakeInBoundedTime)
+{
+  // The Spaceball's handshake is bounded by 3 s, then the Magellan's version
+  // request by 1.5 s: 4.5 s at most, with a margin for a loaded machine.
+  double seconds = 0.0;
+  const std::string why = OpenBroken(SerialEmulator::Behaviour::EndlessBanners, "banners", seconds);
+  EXPECT_LT(seconds, 8.0);
+  EXPECT_NE(why.find("banners without end"), std::string::npos) << why;
+}
+
+TEST(SerialBackend, XoffDuringTheHandshakeFailsInBoundedTime)
+{
+  double seconds = 0.0;
+  const std::string why = OpenBroken(SerialEmulator::Behaviour::HoldsTheLine, "xoff", seconds);
+  EXPECT_LT(seconds, 8.0);
+  EXPECT_NE(why.find("no Spaceball or Magellan answers"), std::string::npos) << why;
+  EXPECT_NE(why.find("the line is held"), std::string::npos) << why;
+}
+
+TEST(SerialBackend, FloodFailsTheHandshakeInBoundedTime)
+{
+  double seconds = 0.0;
+  const std::string why = OpenBroken(SerialEmulator::Behaviour::Floods, "flood", seconds);
+  EXPECT_LT(seconds, 8.0);
+  EXPECT_NE(why.find("no Spaceball or Magellan answers"), std::string::npos) << why;
+}
+
+// A device that comes back broken (flooding banners, or holding the line)
+// while the reader tries it again: Close() returns at once all the same.
+TEST(SerialBackend, CloseReturnsWhileADeviceThatCameBackMisbehaves)
+{
+  for (auto behaviour : { SerialEmulator::Behaviour::EndlessBanners,
+         SerialEmulator::Behaviour::Floods, SerialEmulator::Behaviour::HoldsTheLine })
+  {
+    const std::string link = Temp("comes-back");
+    SerialEmulator emulator(SerialEmulator::Model::Spaceball4000, link);
+    ASSERT_TRUE(emulator.Plug());
+    vtkNew<vtkSpaceballDevice> device;
+    vtkNew<vtkCallbackCommand> quiet;
+    device->AddObserver(vtkCommand::ErrorEvent, quiet);
+    device->AddObserver(vtkCommand::WarningEvent, quiet);
+    EventCounter events(device);
+    device->SetSerialPort(link.c_str());
+    ASSERT_TRUE(device->Open()) << device->GetLastMessage();
+    emulator.Unplug();
+    ASSERT_TRUE(WaitUntil(device, 2.0, [&]() { return events.Disconnected == 1; }));
+    emulator.SetBehaviour(behaviour);
+    ASSERT_TRUE(emulator.Plug());
+    // Let the reader get into the broken handshake.
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    const auto start = std::chrono::steady_clock::now();
+    device->Close();
+    // The reader checks the stop flag every 20 ms at most; 1 s leaves a margin.
+    EXPECT_LT(SecondsSince(start), 1.0) << static_cast<int>(behaviour);
+    EXPECT_FALSE(device->IsConnected());
+  }
+}
+
+//------------------------------------------------------------------------------
+// Recording never harms a file: the record file is opened only once the
+// device is, and never when it is the replay file.
+TEST(Replay, RecordingNeverTruncatesTheReplayOrAPreviousRecording)
+{
+  const std::string session = Temp("keep-session.txt");
+  const std::string text = "physcam-session 1\n0 0 0 -0.5 0 0 0 0\n0.5 0 0 0 0 0 0 0\n";
+  std::ofstream(session) << text;
+  auto read = [](const std::string& path)
+  {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  vtkNew<vtkCallbackCommand> quiet;
+  {
+    // The same file, and the same file through a symbolic link.
+    const std::string link = Temp("keep-session-link.txt");
+    std::remove(link.c_str());
+    ASSERT_EQ(symlink(session.c_str(), link.c_str()), 0);
+    for (const std::string& record : { session, link })
+    {
+      vtkNew<vtkSpaceballDevice> device;
+      device->AddObserver(vtkCommand::ErrorEvent, quiet);
+      device->SetReplayFile(session.c_str());
+      device->SetRecordFile(record.c_str());
+      EXPECT_FALSE(device->Open());
+      EXPECT_NE(std::string(device->GetLastMessage()).find("is the replay file"),
+        std::string::npos)
+        << device->GetLastMessage();
+      EXPECT_EQ(read(session), text);
+    }
+  }
+  {
+    // A failed Open() (a bad replay file) leaves the previous recording.
+    const std::string recording = Temp("previous-recording.txt");
+    std::ofstream(recording) << "the previous recording\n";
+    const std::string bad = Temp("bad-replay.txt");
+    std::ofstream(bad) << "not a session\n";
+    vtkNew<vtkSpaceballDevice> device;
+    device->AddObserver(vtkCommand::ErrorEvent, quiet);
+    device->SetReplayFile(bad.c_str());
+    device->SetRecordFile(recording.c_str());
+    EXPECT_FALSE(device->Open());
+    EXPECT_EQ(read(recording), "the previous recording\n");
+    // A failed Open() of a missing serial port, too.
+    device->SetSerialPort("/nonexistent/ttyS9");
+    device->SetAutoConnect(false);
+    EXPECT_FALSE(device->Open());
+    EXPECT_EQ(read(recording), "the previous recording\n");
+    // A record file that is a folder or a FIFO is refused before anything is opened.
+    const std::string fifo = Temp("record-fifo");
+    std::remove(fifo.c_str());
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    for (const std::string& record : { Temp(""), fifo })
+    {
+      device->SetReplayFile(session.c_str());
+      device->SetRecordFile(record.c_str());
+      EXPECT_FALSE(device->Open());
+      EXPECT_NE(std::string(device->GetLastMessage()).find("not a regular file"),
+        std::string::npos)
+        << device->GetLastMessage();
+    }
+  }
+}
+
+// A replay file that is a FIFO, a device or a folder is refused at once, and
+// one beyond the size limit with the limit.
+TEST(Replay, SpecialAndHugeFilesAreRefusedAtOnce)
+{
+  const std::string fifo = Temp("replay-fifo");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const std::string huge = Temp("replay-huge.txt");
+  {
+    std::ofstream(huge) << "physcam-session 1\n";
+    ASSERT_EQ(truncate(huge.c_str(), (64 << 20) + 1), 0); // sparse: no disk used
+  }
+  const std::pair<std::string, std::string> cases[] = {
+    { fifo, "FIFO" },
+    { "/dev/zero", "character device" },
+    { "/dev/urandom", "character device" },
+    { Temp(""), "folder" },
+    { huge, "64 MiB" },
+  };
+  for (const auto& c : cases)
+  {
+    vtkNew<vtkSpaceballDevice> device;
+    vtkNew<vtkCallbackCommand> quiet;
+    device->AddObserver(vtkCommand::ErrorEvent, quiet);
+    device->SetReplayFile(c.first.c_str());
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_FALSE(device->Open()) << c.first;
+    EXPECT_LT(SecondsSince(start), 1.0) << c.first;
+    const std::string why = device->GetLastMessage();
+    EXPECT_NE(why.find(c.second), std::string::npos) << why;
+    EXPECT_NE(why.find("cannot read the replay file"), std::string::npos) << why;
+  }
 }
