@@ -59,8 +59,10 @@ std::string KindError(const std::string& path, mode_t mode)
 std::string TooLarge(const std::string& path, std::uint64_t size, std::uint64_t limit,
   const char* what, bool grew)
 {
-  return Quoted(path) + (grew ? " grows past " : " is " + FormatBytes(size) + ", more than ") +
-    FormatBytes(limit) + ", the limit for " + what;
+  auto both = [](std::uint64_t n)
+  { return n < 1024 ? FormatBytes(n) : FormatBytes(n) + " (" + std::to_string(n) + " bytes)"; };
+  return Quoted(path) + (grew ? " grows past " : " is " + both(size) + ", more than ") +
+    both(limit) + ", the limit for " + what;
 }
 
 // The process's umask, read without changing it (umask() would race with

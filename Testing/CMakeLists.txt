@@ -5,7 +5,8 @@ include(GoogleTest)
 add_executable(PhysCamCoreTests
   Core/TestPhysicsChecks.cxx
   Core/TestModel.cxx
-  Core/TestSoak.cxx)
+  Core/TestSoak.cxx
+  Core/TestBadInput.cxx)
 target_link_libraries(PhysCamCoreTests PRIVATE PhysCam::Interactor GTest::gtest_main)
 target_compile_options(PhysCamCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 gtest_discover_tests(PhysCamCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
@@ -34,7 +35,8 @@ file(MAKE_DIRECTORY "${PHYSCAM_TEST_OUTPUT_DIR}")
 add_executable(PhysCamVtkTests
   Vtk/TestParameters.cxx
   Vtk/TestStyle.cxx
-  Vtk/TestFields.cxx)
+  Vtk/TestFields.cxx
+  Vtk/TestBadInput.cxx)
 target_link_libraries(PhysCamVtkTests PRIVATE
   PhysCam::Interactor VTK::FiltersSources VTK::RenderingCore VTK::CommonDataModel
   GTest::gtest_main)
