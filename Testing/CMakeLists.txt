@@ -239,6 +239,53 @@ physcam_expect_failure(field-not-an-image "holds no image" --field "${bad}/scene
 file(WRITE "${bad}/flat-field.vti" "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\">\n<ImageData WholeExtent=\"0 1 0 1 0 0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"0 1 0 1 0 0\"><PointData Scalars=\"v\"><DataArray type=\"Float32\" Name=\"v\" format=\"ascii\">1 2 3 4</DataArray></PointData><CellData></CellData></Piece>\n</ImageData>\n</VTKFile>\n")
 physcam_expect_failure(field-refused "the viscosity field was refused: .*three-dimensional"
   --field "${bad}/flat-field.vti")
+# The second round: special files (each refused at once: a test that hangs
+# fails on its timeout), huge sessions, integer overflows, broken meshes.
+if (NOT EXISTS "${bad}/fifo")
+  execute_process(COMMAND mkfifo "${bad}/fifo")
+endif ()
+file(WRITE "${bad}/endless-session.txt" "physcam-session 1\n0 0 0 0 0 0 0 0\n1e300 0 0 -1 0 0 0 0\n")
+file(WRITE "${bad}/endless-path.txt" "physcam-camera-path 1\n0 0 0 5 0 0 0 0 1 0 30\n1e300 0 0 4 0 0 0 0 1 0 30\n")
+file(WRITE "${bad}/bad-index.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n")
+file(WRITE "${bad}/bad-index-with-materials.mtl" "newmtl red\nKd 1 0 0\n")
+file(WRITE "${bad}/bad-index-with-materials.obj"
+  "mtllib bad-index-with-materials.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")
+file(WRITE "${bad}/empty.vti" "")
+physcam_expect_failure(fifo-file "fifo' is a FIFO \\(named pipe\\), not a regular file" "${bad}/fifo")
+physcam_expect_failure(device-file "'/dev/zero' is a character device" /dev/zero)
+physcam_expect_failure(folder-file "is a folder, not a regular file" "${bad}")
+physcam_expect_failure(fifo-session "cannot read the replay file: .*FIFO" --replay "${bad}/fifo")
+physcam_expect_failure(device-session "cannot read the replay file: .*character device"
+  --replay /dev/urandom)
+physcam_expect_failure(endless-session "line 3: the time 1e\\+300 s is beyond the longest session"
+  --replay "${bad}/endless-session.txt")
+physcam_expect_failure(fifo-parameters "FIFO" --parameters "${bad}/fifo")
+physcam_expect_failure(device-parameters "character device" --parameters /dev/zero)
+physcam_expect_failure(fifo-camera-path "FIFO" --play-path "${bad}/fifo")
+physcam_expect_failure(device-camera-path "character device" --play-path /dev/zero)
+physcam_expect_failure(endless-camera-path "line 3: the time is beyond" --play-path "${bad}/endless-path.txt")
+physcam_expect_failure(fifo-field "the field is refused: .*FIFO" --field "${bad}/fifo")
+physcam_expect_failure(device-field "the field is refused: .*character device" --field /dev/zero)
+physcam_expect_failure(folder-field "the field is refused: .*is a folder" --field "${bad}")
+physcam_expect_failure(empty-field "is an empty file, not a VTK image" --field "${bad}/empty.vti")
+physcam_expect_failure(wrapping-size "--size takes WxH" --size 4294967360x64)
+physcam_expect_failure(huge-size "--size takes WxH" --size 99999999999999999999x64)
+physcam_expect_failure(obj-bad-index "bad-index.obj' is refused: polygon 0 names point 6, but the data set has 3 points"
+  "${bad}/bad-index.obj")
+physcam_expect_failure(obj-with-materials-bad-index
+  "bad-index-with-materials.obj' is refused: polygon 0 names point 8, but the data set has 3 points"
+  "${bad}/bad-index-with-materials.obj")
+foreach (name fifo-file device-file fifo-session device-session fifo-parameters device-parameters
+    fifo-camera-path device-camera-path fifo-field device-field)
+  set_tests_properties(example.walkthrough.refuses.${name} PROPERTIES TIMEOUT 30)
+endforeach ()
+# One triangle (it crashed the proximity field): a walkthrough like any other.
+file(WRITE "${bad}/one-triangle.stl"
+  "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n")
+add_test(NAME example.walkthrough.one-triangle
+  COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--no-video;--output;${out}/one-triangle;--size;160x100;--frame-rate;2;--coast;0;--replay;${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt;${bad}/one-triangle.stl"
+    "-DDIR=${out}/one-triangle" -DFRAMES=5 "-DEXPECT=5 frames"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
 # Without any X display (the program itself, not scripts/walkthrough).
 add_test(NAME example.walkthrough.refuses.no-display
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY
