@@ -37,14 +37,18 @@
 #include "vtkProximityField.h"
 #include "vtkSpaceballDevice.h"
 
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCameraInterpolator.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkLightKit.h"
+#include "vtkMapper.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -310,6 +314,25 @@ int ParseOptions(int argc, char* argv[], Options& o)
   return -1;
 }
 
+// Whether a visible actor shows polygons or triangle strips.
+bool HasSurfaces(vtkRenderer* renderer)
+{
+  vtkActorCollection* actors = renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    auto* data = actor->GetVisibility() && actor->GetMapper()
+      ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputDataObject(0, 0))
+      : nullptr;
+    if (data && (data->GetNumberOfPolys() > 0 || data->GetNumberOfStrips() > 0))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // The viscosity field asked for: the building's, a file, a proximity field
 // of a surface, or none.
 std::string SetUpField(
@@ -359,6 +382,13 @@ std::string SetUpField(
   else if (!field && (scene.Kind == wt::Scene::SURFACE || scene.Kind == wt::Scene::IMPORTED))
   {
     // The camera slows near the user's surfaces too.
+    // A scene of points or lines only has no surface to slow near: it is
+    // shown and flown all the same, without a field.
+    if (!HasSurfaces(renderer))
+    {
+      std::printf("physcam-walkthrough: no viscosity field: the scene has no surfaces\n");
+      return "";
+    }
     vtkNew<vtkProximityField> proximity;
     proximity->SetRenderer(renderer);
     proximity->SetDimensions(96, 96, 96);

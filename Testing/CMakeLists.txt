@@ -194,6 +194,7 @@ add_test(NAME example.walkthrough.main-job
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "PHYSCAM_WALKTHROUGH=${walk}"
     "${CMAKE_COMMAND}" "-DCOMMAND=${PROJECT_SOURCE_DIR}/scripts/walkthrough;--no-build;--no-video;--output;${out}/main-job"
     "-DDIR=${out}/main-job" -DFRAMES=524 "-DEXPECT=no display.*524 frames of 52.3 s"
+    "-DEXPECT_PROGRESS=physcam-walkthrough: rendering frame [0-9]+ of 524"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
 set_tests_properties(example.walkthrough.main-job PROPERTIES TIMEOUT 900)
 
@@ -279,6 +280,12 @@ foreach (name fifo-file device-file fifo-session device-session fifo-parameters 
     fifo-camera-path device-camera-path fifo-field device-field)
   set_tests_properties(example.walkthrough.refuses.${name} PROPERTIES TIMEOUT 30)
 endforeach ()
+# A cloud of points (no surface to slow near): shown and flown without a field.
+file(WRITE "${bad}/points.vtp" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\">\n<PolyData><Piece NumberOfPoints=\"4\" NumberOfVerts=\"1\">\n<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n<Verts><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 3</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray></Verts>\n</Piece></PolyData>\n</VTKFile>\n")
+add_test(NAME example.walkthrough.point-cloud
+  COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--no-video;--output;${out}/point-cloud;--size;160x100;--frame-rate;2;--coast;0;--replay;${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt;${bad}/points.vtp"
+    "-DDIR=${out}/point-cloud" -DFRAMES=5 "-DEXPECT=no viscosity field: the scene has no surfaces.*5 frames"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
 # One triangle (it crashed the proximity field): a walkthrough like any other.
 file(WRITE "${bad}/one-triangle.stl"
   "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n")

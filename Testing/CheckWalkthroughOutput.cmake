@@ -3,7 +3,8 @@
 # more), the speed plot, the log, the camera path and its polyline, and no
 # staging folder (frames only with PHYSCAM_FRAMES_ONLY=1 in the environment).
 # With STALE, a frame of an earlier run is removed and the user's files kept.
-# With VIDEO, walkthrough.mp4 too.
+# With VIDEO, walkthrough.mp4 too. With EXPECT_PROGRESS, standard error has a
+# progress line that matches it.
 file(REMOVE_RECURSE "${DIR}")
 if (STALE)
   # A frame from an earlier, longer run (in the list of the files that run
@@ -22,6 +23,9 @@ if (NOT result EQUAL 0)
 endif ()
 if (NOT "${out}" MATCHES "${EXPECT}")
   message(FATAL_ERROR "the summary does not say '${EXPECT}'")
+endif ()
+if (EXPECT_PROGRESS AND NOT "${err}" MATCHES "${EXPECT_PROGRESS}")
+  message(FATAL_ERROR "no progress line saying '${EXPECT_PROGRESS}'")
 endif ()
 file(GLOB frames "${DIR}/frame-*.png")
 list(LENGTH frames count)
