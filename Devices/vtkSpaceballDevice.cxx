@@ -59,6 +59,8 @@ struct vtkSpaceballDevice::Internals
   bool Chosen = false; // a serial port or HID path was given
   std::unique_ptr<Backend> Device;
   bool Connected = false;
+  std::uint64_t Connections = 0; // how often the device was found, and went away:
+  std::uint64_t Losses = 0;      // a poll sees both even between two of its calls
   std::string Name;
   PipelineSettings DevicePipeline;
   RawAxes Raw{};
@@ -70,6 +72,8 @@ struct vtkSpaceballDevice::Internals
 
   // Main thread only.
   bool WasConnected = false;
+  std::uint64_t SeenConnections = 0;
+  std::uint64_t SeenLosses = 0;
   std::uint64_t SeenSequence = 0;
   Clock::time_point SeenTime;
   double Axes[6] = { 0, 0, 0, 0, 0, 0 };
@@ -154,6 +158,7 @@ struct vtkSpaceballDevice::Internals
         {
           this->Device = std::move(found);
           this->Connected = true;
+          ++this->Connections;
           this->Name = this->Device->DeviceName();
           this->DevicePipeline = PipelineSettings();
           this->Device->ConfigurePipeline(this->DevicePipeline);
@@ -187,6 +192,7 @@ struct vtkSpaceballDevice::Internals
           break;
         case Reading::Result::Gone:
           this->Connected = false;
+          ++this->Losses;
           this->Raw = RawAxes{};
           this->RawButtons = 0;
           ++this->Sequence;
@@ -339,6 +345,7 @@ bool vtkSpaceballDevice::OpenDevice()
     impl.DisplayName = "replay of " + impl.ReplayFile;
     std::lock_guard<std::mutex> guard(impl.Lock);
     impl.Connected = true;
+    ++impl.Connections;
     impl.Name = impl.DisplayName;
     return true;
   }
@@ -419,6 +426,7 @@ bool vtkSpaceballDevice::OpenDevice()
     impl.Running = true;
     impl.Chosen = explicitChoice;
     impl.Connected = device != nullptr;
+    impl.Connections += impl.Connected ? 1 : 0;
     if (device)
     {
       impl.Name = device->DeviceName();
@@ -429,9 +437,10 @@ bool vtkSpaceballDevice::OpenDevice()
     }
     impl.Device = std::move(device);
   }
+  const bool connected = impl.Connected; // before the reader may change it
   impl.Reader = std::thread([&impl, search]() { impl.Run(search); });
   this->StartPolling();
-  return impl.Connected;
+  return connected;
 }
 
 bool vtkSpaceballDevice::StartRecording()
@@ -490,6 +499,8 @@ void vtkSpaceballDevice::Close()
   }
   impl.Buttons = 0;
   impl.WasConnected = false;
+  impl.SeenConnections = impl.Connections;
+  impl.SeenLosses = impl.Losses;
 }
 
 bool vtkSpaceballDevice::IsConnected()
@@ -548,6 +559,8 @@ void vtkSpaceballDevice::Poll()
 {
   Internals& impl = *this->Impl;
   bool connected;
+  std::uint64_t connections = 0;
+  std::uint64_t losses = 0;
   bool changed = false;
   RawAxes raw{};
   std::uint32_t buttons = 0;
@@ -557,6 +570,8 @@ void vtkSpaceballDevice::Poll()
   {
     std::lock_guard<std::mutex> guard(impl.Lock);
     connected = impl.Connected;
+    connections = impl.Connections;
+    losses = impl.Losses;
     if (impl.Sequence != impl.SeenSequence)
     {
       impl.SeenSequence = impl.Sequence;
@@ -574,17 +589,30 @@ void vtkSpaceballDevice::Poll()
     vtkWarningMacro(<< m);
     this->InvokeEvent(DeviceMessageEvent, const_cast<char*>(m.c_str()));
   }
-  if (connected != impl.WasConnected)
+  // Every change since the last poll, in the order it happened (found, lost,
+  // found again), also when it came and went between two polls.
+  const bool found = connections != impl.SeenConnections;
+  const bool lost = losses != impl.SeenLosses;
+  impl.SeenConnections = connections;
+  impl.SeenLosses = losses;
+  if (found && !impl.WasConnected && (connected || lost))
   {
-    impl.WasConnected = connected;
-    if (!connected)
+    impl.WasConnected = true;
+    this->InvokeEvent(DeviceConnectedEvent, nullptr);
+  }
+  if (impl.WasConnected && (lost || !connected))
+  {
+    impl.WasConnected = false;
+    for (double& a : impl.Axes)
     {
-      for (double& a : impl.Axes)
-      {
-        a = 0.0; // at once: the camera coasts as its friction says
-      }
+      a = 0.0; // at once: the camera coasts as its friction says
     }
-    this->InvokeEvent(connected ? DeviceConnectedEvent : DeviceDisconnectedEvent, nullptr);
+    this->InvokeEvent(DeviceDisconnectedEvent, nullptr);
+  }
+  if (connected && !impl.WasConnected)
+  {
+    impl.WasConnected = true;
+    this->InvokeEvent(DeviceConnectedEvent, nullptr);
   }
 
   if (impl.Replaying)

@@ -36,7 +36,9 @@ std::string FieldFromImage(vtkImageData* image, const char* arrayName, ScalarFie
   vtkAbstractArray* abstract = image->GetPointData()->GetAbstractArray(name.c_str());
   if (!abstract)
   {
-    return "the image has no point-data array '" + name + "'";
+    return image->GetNumberOfPoints() == 0
+      ? "the image is empty (no points, no arrays: an empty or unreadable file?)"
+      : "the image has no point-data array '" + name + "'";
   }
   vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
   if (!array)

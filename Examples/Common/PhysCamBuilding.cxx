@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamBuilding.h"
 
+#include "PhysCamFiles.h"
+
 #include "vtkProximityField.h"
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellData.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
+#include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -531,25 +534,26 @@ vtkSmartPointer<vtkImageData> MakePhantomVolume()
 
 namespace
 {
-// Writes through a temporary file renamed into place.
+// Stages data for path in files (a temporary file of a unique name beside
+// it, every write checked). "" or the error.
 template <typename Writer, typename Data>
-std::string WriteAtomically(Data* data, const std::string& path)
+std::string Stage(files::FileSet& files, Data* data, const std::string& path)
 {
-  const std::string temporary = path + ".partial";
+  std::string temporary;
+  const std::string error = files.Add(path, temporary);
+  if (!error.empty())
+  {
+    return error;
+  }
   vtkNew<Writer> writer;
   writer->SetInputData(data);
   writer->SetFileName(temporary.c_str());
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1)
+  if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError)
   {
-    std::remove(temporary.c_str());
-    return "cannot write '" + path + "'";
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    return "cannot write '" + path + "'";
+    return "cannot write '" + path + "'" +
+      (writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError ? ": the disk is full" : "");
   }
   return "";
 }
@@ -563,19 +567,20 @@ std::string WriteBuiltInData(const std::string& folder)
   {
     return "'" + folder + "' is not a folder that can be written";
   }
+  // The three files together or none: a full disk leaves the previous ones.
+  files::FileSet files;
   vtkSmartPointer<vtkPolyData> building = MakeBuilding();
-  std::string error = WriteAtomically<vtkXMLPolyDataWriter>(building.Get(), folder + "/building.vtp");
+  std::string error = Stage<vtkXMLPolyDataWriter>(files, building.Get(), folder + "/building.vtp");
   if (error.empty())
   {
-    error = WriteAtomically<vtkXMLImageDataWriter>(
-      MakeBuildingViscosity(building).Get(), folder + "/building-viscosity.vti");
+    error = Stage<vtkXMLImageDataWriter>(
+      files, MakeBuildingViscosity(building).Get(), folder + "/building-viscosity.vti");
   }
   if (error.empty())
   {
-    error = WriteAtomically<vtkXMLImageDataWriter>(
-      MakePhantomVolume().Get(), folder + "/phantom.vti");
+    error = Stage<vtkXMLImageDataWriter>(files, MakePhantomVolume().Get(), folder + "/phantom.vti");
   }
-  return error;
+  return error.empty() ? files.Commit() : error;
 }
 
 } // namespace walkthrough

@@ -56,7 +56,7 @@ vtkSmartPointer<vtkImageData> MakePhantomVolume();
 
 /**
  * Writes the three into folder (building.vtp, building-viscosity.vti,
- * phantom.vti), each through a temporary file renamed into place. Returns ""
+ * phantom.vti), all three or none (physcam::files::FileSet). Returns ""
  * or what went wrong.
  */
 std::string WriteBuiltInData(const std::string& folder);

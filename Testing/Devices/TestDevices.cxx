@@ -585,7 +585,9 @@ TEST(SerialBackend, CloseReturnsWhileADeviceThatCameBackMisbehaves)
     device->SetSerialPort(link.c_str());
     ASSERT_TRUE(device->Open()) << device->GetLastMessage();
     emulator.Unplug();
-    ASSERT_TRUE(WaitUntil(device, 2.0, [&]() { return events.Disconnected == 1; }));
+    ASSERT_TRUE(WaitUntil(device, 2.0, [&]() { return events.Disconnected == 1; }))
+      << static_cast<int>(behaviour) << ": " << events.Disconnected << " " << events.Connected
+      << " " << device->GetLastMessage();
     emulator.SetBehaviour(behaviour);
     ASSERT_TRUE(emulator.Plug());
     // Let the reader get into the broken handshake.
