@@ -9,6 +9,8 @@
 #include "PhysCamMemory.h"
 #include "PhysCamModel.h"
 
+#include "../TestFiles.h"
+
 #include <gtest/gtest.h>
 
 #include <cfloat>
@@ -41,18 +43,8 @@ std::string Folder(const std::string& name)
   return folder;
 }
 
-std::string Read(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Write(const std::string& path, const std::string& text)
-{
-  std::ofstream(path, std::ios::binary) << text;
-}
+const auto& Read = physcam::testing::ReadText;
+const auto& Write = physcam::testing::WriteText;
 
 // Every name in folder, hidden ones too (not . and ..).
 std::vector<std::string> Names(const std::string& folder)

@@ -26,6 +26,8 @@
 #include "vtkSphereSource.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "../TestFiles.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -47,18 +49,8 @@ std::string Temp(const std::string& name)
   return std::string(PHYSCAM_TEST_OUTPUT_DIR) + "/bad-input-" + name;
 }
 
-std::string Read(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Write(const std::string& path, const std::string& text)
-{
-  std::ofstream(path, std::ios::binary) << text;
-}
+const auto& Read = physcam::testing::ReadText;
+const auto& Write = physcam::testing::WriteText;
 
 vtkSmartPointer<vtkPolyData> OneTriangle(vtkIdType third = 2)
 {

@@ -42,6 +42,8 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include "../TestFiles.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,13 +74,7 @@ void WriteText(const std::string& path, const std::string& text)
   out << text;
 }
 
-std::string ReadText(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using physcam::testing::ReadText;
 
 // Compares two arrays value by value.
 double MaxDifference(vtkDataArray* a, vtkDataArray* b)
