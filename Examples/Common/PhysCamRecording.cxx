@@ -407,7 +407,16 @@ std::string FlightRecorder::WritePolyline(const std::string& path) const
   }
   vtkNew<vtkPolyData> polyline;
   polyline->SetPoints(points);
-  polyline->SetLines(line);
+  // A line needs two points: a path of one pose (recorded without a frame
+  // in between) is a vertex.
+  if (this->Path.size() > 1)
+  {
+    polyline->SetLines(line);
+  }
+  else
+  {
+    polyline->SetVerts(line);
+  }
   polyline->GetPointData()->AddArray(time);
   polyline->GetPointData()->AddArray(direction);
   vtkNew<vtkXMLPolyDataWriter> writer;

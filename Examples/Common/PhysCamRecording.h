@@ -81,7 +81,7 @@ public:
   std::string WriteKeyframes(const std::string& path, double positionTolerance,
     double angleTolerance, int* count = nullptr) const;
 
-  /// The path as a polyline (.vtp) with "Time" and "ViewDirection" point data.
+  /// The path as a polyline (.vtp; one pose: a vertex) with "Time" and "ViewDirection" point data.
   std::string WritePolyline(const std::string& path) const;
 
 private:

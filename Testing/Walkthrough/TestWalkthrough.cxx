@@ -653,3 +653,34 @@ TEST(OutputFolder, WritesAllOrNothing)
     std::string::npos);
   EXPECT_NE(bad.Open(folder + "/notes.txt").find("not a folder"), std::string::npos);
 }
+
+// C pressed twice without moving: a path of one pose, or of a few poses at
+// one place. Both files are written (the keyframe file with one keyframe,
+// the polyline with its one point as a vertex), never a crash.
+TEST(CameraPath, APathThatNeverMovedIsWritten)
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkInteractorStylePhysicalCamera> style;
+  style->SetDefaultRenderer(renderer);
+  ASSERT_TRUE(style->Advance(0.0));
+  for (int poses : { 1, 3 })
+  {
+    wt::FlightRecorder path;
+    for (int i = 0; i < poses; ++i)
+    {
+      path.Add(0.01 * i, style, renderer->GetActiveCamera());
+    }
+    int keys = 0;
+    const std::string text = Out + "/still-path.txt";
+    const std::string polyline = Out + "/still-path.vtp";
+    ASSERT_EQ(path.WriteKeyframes(text, 0.01, 0.5, &keys), "");
+    EXPECT_GE(keys, 1);
+    ASSERT_EQ(path.WritePolyline(polyline), "");
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(polyline.c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), poses);
+    vtkNew<vtkCameraInterpolator> interpolator;
+    EXPECT_EQ(wt::ReadKeyframes(text, interpolator), "");
+  }
+}
