@@ -37,6 +37,13 @@ using Clock = std::chrono::steady_clock;
 constexpr int ReadTimeoutMs = 50;
 // A lost or missing device is looked for again this often.
 constexpr int RetryMs = 300;
+// The main thread polls this often without a device, and with one at rest
+// (no report for a second, axes and buttons zero). VTK 9.1's X event loop
+// wakes every millisecond while any timer shorter than a second exists
+// (about 800 wake-ups a second, 3-4% of a core): without a device the poll
+// timer stays at a second, so that nothing spins.
+constexpr int IdlePollIntervalMs = 1000;
+constexpr int RestingPollIntervalMs = 50;
 } // namespace
 
 struct vtkSpaceballDevice::Internals
@@ -88,6 +95,7 @@ struct vtkSpaceballDevice::Internals
   vtkWeakPointer<vtkRenderWindowInteractor> Interactor;
   vtkSmartPointer<vtkCallbackCommand> PollObserver;
   int PollTimer = -1;
+  vtkWeakPointer<vtkRenderWindowInteractor> Polling; // whose timers poll
   std::ofstream Record;
   Clock::time_point OpenedAt;
 
@@ -231,7 +239,9 @@ vtkSpaceballDevice::vtkSpaceballDevice()
       auto* self = static_cast<vtkSpaceballDevice*>(client);
       if (call && *static_cast<int*>(call) == self->Impl->PollTimer)
       {
+        self->Impl->PollTimer = -1; // one shot: gone once it has fired
         self->Poll();
+        self->ArmPollTimer();
       }
     });
 }
@@ -583,6 +593,10 @@ void vtkSpaceballDevice::Poll()
     devicePipeline = impl.DevicePipeline;
     messages.swap(impl.Messages);
   }
+  if (changed)
+  {
+    impl.SeenTime = Clock::now();
+  }
   for (const std::string& m : messages)
   {
     impl.LastMessage = m;
@@ -901,32 +915,63 @@ void vtkSpaceballDevice::StartPolling()
 {
   Internals& impl = *this->Impl;
   vtkRenderWindowInteractor* interactor = this->GetInteractor();
-  if (impl.PollTimer >= 0 || !interactor || !interactor->GetInitialized())
+  if (impl.Polling || !interactor || !interactor->GetInitialized())
   {
     return;
   }
   interactor->AddObserver(vtkCommand::TimerEvent, impl.PollObserver);
-  impl.PollTimer = interactor->CreateRepeatingTimer(this->PollInterval);
-  if (impl.PollTimer == 0)
+  impl.Polling = interactor;
+  this->ArmPollTimer();
+}
+
+int vtkSpaceballDevice::CurrentPollInterval()
+{
+  Internals& impl = *this->Impl;
+  if (impl.Replaying)
   {
-    impl.PollTimer = -1;
-    interactor->RemoveObserver(impl.PollObserver);
+    return this->PollInterval;
   }
-  else
+  if (!impl.WasConnected)
   {
-    impl.Interactor = interactor;
+    return IdlePollIntervalMs; // nothing to read: hot-plug is noticed by the reader
   }
+  bool moving = impl.Buttons != 0;
+  for (double a : impl.Axes)
+  {
+    moving = moving || a != 0.0;
+  }
+  // A device at rest sends nothing: poll slowly until it reports again.
+  const bool recent = Clock::now() - impl.SeenTime < std::chrono::seconds(1);
+  return moving || recent ? this->PollInterval : RestingPollIntervalMs;
+}
+
+void vtkSpaceballDevice::ArmPollTimer()
+{
+  // One-shot timers, armed again at every poll with the interval the device
+  // needs now: fast while it moves, slow at rest and without a device, so
+  // that nothing spins while the user does nothing.
+  Internals& impl = *this->Impl;
+  if (!impl.Polling || impl.PollTimer >= 0)
+  {
+    return;
+  }
+  const int id = impl.Polling->CreateOneShotTimer(this->CurrentPollInterval());
+  impl.PollTimer = id == 0 ? -1 : id;
 }
 
 void vtkSpaceballDevice::StopPolling()
 {
   Internals& impl = *this->Impl;
-  if (impl.PollTimer >= 0 && impl.Interactor)
+  if (impl.Polling)
   {
-    impl.Interactor->DestroyTimer(impl.PollTimer);
-    impl.Interactor->RemoveObserver(impl.PollObserver);
+    if (impl.PollTimer >= 0)
+    {
+      impl.Polling->DestroyTimer(impl.PollTimer);
+    }
+    impl.Polling->RemoveObserver(impl.PollObserver);
   }
   impl.PollTimer = -1;
+  impl.Polling = nullptr;
 }
 
 //------------------------------------------------------------------------------

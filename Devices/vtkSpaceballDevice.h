@@ -147,8 +147,11 @@ public:
   ///@{
   /**
    * The interactor that gets the 3Dconnexion events (default: the style's).
-   * When it is initialized, the device polls itself on its timer every
-   * PollInterval ms; otherwise call Poll() yourself.
+   * When it is initialized, the device polls itself on its timer: every
+   * PollInterval ms while the device moves or replays, every 50 ms once it
+   * has been at rest for a second, every second without a device (so that
+   * nothing spins while there is none); otherwise call Poll()
+   * yourself.
    */
   void SetInteractor(vtkRenderWindowInteractor* interactor);
   vtkRenderWindowInteractor* GetInteractor();
@@ -230,6 +233,8 @@ private:
   void ApplyButtons(unsigned int buttons);
   void StartPolling();
   void StopPolling();
+  void ArmPollTimer();
+  int CurrentPollInterval();
 
   bool UseSpacenavd = true;
   bool AutoConnect = true;
