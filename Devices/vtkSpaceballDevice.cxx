@@ -931,9 +931,20 @@ int vtkSpaceballDevice::CurrentPollInterval()
   {
     return this->PollInterval;
   }
-  if (!impl.WasConnected)
+  bool connected;
+  bool news;
   {
-    return IdlePollIntervalMs; // nothing to read: hot-plug is noticed by the reader
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    connected = impl.Connected;
+    news = impl.Connections != impl.SeenConnections || impl.Losses != impl.SeenLosses;
+  }
+  if (news)
+  {
+    return this->PollInterval; // found or lost since the last poll: say so at once
+  }
+  if (!connected)
+  {
+    return IdlePollIntervalMs; // nothing to read: the reader looks for the device
   }
   bool moving = impl.Buttons != 0;
   for (double a : impl.Axes)
