@@ -199,7 +199,7 @@ bool BoxIsWasteful(
 
 // The seeds of one triangle: every grid point of the slab [zBegin, zEnd)
 // within r of it gets its exact distance, if smaller than the one it has.
-void SeedTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Grid& grid, double r,
+inline void SeedTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Grid& grid, double r,
   int zBegin, int zEnd, float* out)
 {
   const Vec3& o = grid.Origin;
@@ -208,7 +208,8 @@ void SeedTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Grid& grid,
   const int ny = grid.Dimensions[1];
   int lo[3];
   int hi[3];
-  for (int i = 0; i < 3; ++i)
+  // z first: most triangles lie outside a thread's slab.
+  for (int i = 2; i >= 0; --i)
   {
     const double mn = std::min(a[i], std::min(b[i], c[i])) - r;
     const double mx = std::max(a[i], std::max(b[i], c[i])) + r;
@@ -222,9 +223,16 @@ void SeedTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Grid& grid,
     }
     lo[i] = static_cast<int>(first);
     hi[i] = static_cast<int>(last);
+    if (i == 2)
+    {
+      lo[2] = std::max(lo[2], zBegin);
+      hi[2] = std::min(hi[2], zEnd - 1);
+      if (lo[2] > hi[2])
+      {
+        return;
+      }
+    }
   }
-  lo[2] = std::max(lo[2], zBegin);
-  hi[2] = std::min(hi[2], zEnd - 1);
   for (int k = lo[2]; k <= hi[2]; ++k)
   {
     for (int j = lo[1]; j <= hi[1]; ++j)
@@ -299,23 +307,55 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   // thread needs a copy of the grid: every thread walks all the triangles
   // and keeps the part of each one's box that lies in its slab.
   const std::int64_t triangles = static_cast<std::int64_t>(mesh.Triangles.size());
-  const double minimumPiece = std::min(s.x, std::min(s.y, s.z));
-  const double minimumPiece2 = minimumPiece * minimumPiece;
+  const double smallPiece = 2.0 * std::max(s.x, std::max(s.y, s.z));
+  const double smallPiece2 = smallPiece * smallPiece;
   const int slabs = static_cast<int>(std::min<std::int64_t>(threads, nz));
+  // The slabs are Parallel's shares of the z-planes; each triangle is listed
+  // for the slabs its box (grown by r) reaches, by all threads at once (bins
+  // of binner b for slab t), so that each slab thread reads only its own.
+  const std::int64_t slabPlanes = (nz + slabs - 1) / slabs;
+  std::vector<std::vector<std::vector<std::int64_t>>> bins(static_cast<size_t>(slabs),
+    std::vector<std::vector<std::int64_t>>(static_cast<size_t>(slabs)));
+  Parallel(slabs, triangles,
+    [&](int b, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t n = begin; n < end; ++n)
+      {
+        const auto& tri = mesh.Triangles[static_cast<size_t>(n)];
+        const double z0 = mesh.Points[static_cast<size_t>(tri[0])].z;
+        const double z1 = mesh.Points[static_cast<size_t>(tri[1])].z;
+        const double z2 = mesh.Points[static_cast<size_t>(tri[2])].z;
+        const double first = std::ceil((std::min(z0, std::min(z1, z2)) - r - o.z) / s.z);
+        const double last = std::floor((std::max(z0, std::max(z1, z2)) + r - o.z) / s.z);
+        if (!(first <= last) || last < 0.0 || first > nz - 1)
+        {
+          continue; // outside the grid (or not finite)
+        }
+        const std::int64_t k0 = static_cast<std::int64_t>(std::max(0.0, first));
+        const std::int64_t k1 = static_cast<std::int64_t>(std::min<double>(nz - 1, last));
+        for (std::int64_t t = k0 / slabPlanes; t <= k1 / slabPlanes; ++t)
+        {
+          bins[static_cast<size_t>(b)][static_cast<size_t>(t)].push_back(n);
+        }
+      }
+    });
   Parallel(slabs, nz,
     [&](int t, std::int64_t zBegin, std::int64_t zEnd)
     {
       float* out = distance.data();
       std::vector<Piece> pieces;
-      for (std::int64_t n = 0; n < triangles; ++n)
+      std::int64_t done = 0;
+      for (const auto& binner : bins)
       {
-        if ((n & 4095) == 0)
+        for (std::int64_t n : binner[static_cast<size_t>(t)])
+        {
+        if ((++done & 4095) == 0)
         {
           if (aborted.load(std::memory_order_relaxed))
           {
             return;
           }
-          if (t == 0 && progress && !progress(0.8 * n / std::max<std::int64_t>(1, triangles)))
+          if (t == 0 && progress && !progress(0.8 * done / std::max<std::int64_t>(1, triangles / slabs)))
           {
             aborted = true;
             return;
@@ -328,9 +368,18 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         // triangle, so the distance to it is the smallest over the pieces,
         // and the pieces' boxes hold only points near them. Without this, the
         // box of each of 10⁶ long slivers held a plane of the grid (minutes).
+        const Vec3& ta = mesh.Points[static_cast<size_t>(tri[0])];
+        const Vec3& tb = mesh.Points[static_cast<size_t>(tri[1])];
+        const Vec3& tc = mesh.Points[static_cast<size_t>(tri[2])];
+        if (std::max(Dot(tb - ta, tb - ta), std::max(Dot(tc - tb, tc - tb), Dot(ta - tc, ta - tc))) <=
+          smallPiece2)
+        {
+          // The common case, a triangle within two cells: seeded as it is.
+          SeedTriangle(ta, tb, tc, grid, r, static_cast<int>(zBegin), static_cast<int>(zEnd), out);
+          continue;
+        }
         pieces.clear();
-        pieces.push_back({ mesh.Points[static_cast<size_t>(tri[0])],
-          mesh.Points[static_cast<size_t>(tri[1])], mesh.Points[static_cast<size_t>(tri[2])] });
+        pieces.push_back({ ta, tb, tc });
         while (!pieces.empty())
         {
           const Piece piece = pieces.back();
@@ -342,7 +391,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           const double bc = Dot(c - b, c - b);
           const double ca = Dot(a - c, a - c);
           const double longest = std::max(ab, std::max(bc, ca));
-          if (longest > minimumPiece2 && pieces.size() < 4096 &&
+          // A triangle within two cells is never cut: its box holds few points.
+          if (longest > smallPiece2 && pieces.size() < 4096 &&
             BoxIsWasteful(a, b, c, std::sqrt(ab) + std::sqrt(bc) + std::sqrt(ca), r, s))
           {
             if (longest == ab)
@@ -366,6 +416,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             continue;
           }
           SeedTriangle(a, b, c, grid, r, static_cast<int>(zBegin), static_cast<int>(zEnd), out);
+        }
         }
       }
     });
