@@ -418,10 +418,12 @@ bool vtkSpaceballDevice::OpenDevice()
     {
       vtkErrorMacro(<< "Open: " << why);
     }
-    else
+    else if (!this->AutoConnect)
     {
-      vtkWarningMacro(<< "Open: " << why << (this->AutoConnect ? "; still looking" : ""));
+      vtkWarningMacro(<< "Open: " << why);
     }
+    // With AutoConnect, no device is the usual state, not a warning: the
+    // reason stays in GetLastMessage() and the device is found when plugged in.
     if (!this->AutoConnect)
     {
       return false;

@@ -477,12 +477,16 @@ std::string MakeVideo(const std::string& ffmpeg, const wt::OutputFolder& out, do
   return "";
 }
 
-// Frames per second of the display, from the time between renders.
+// Frames per second of the display, from the time between renders; and the
+// mean while moving (frames one after the other, less than a second apart),
+// which idle time does not dilute.
 struct FrameClock
 {
   std::chrono::steady_clock::time_point Last;
   double Rate = 0.0;
   bool Started = false;
+  double MovingSeconds = 0.0;
+  long long MovingFrames = 0;
   void Tick()
   {
     const auto now = std::chrono::steady_clock::now();
@@ -492,10 +496,16 @@ struct FrameClock
       if (dt > 0.0 && dt < 1.0)
       {
         this->Rate = this->Rate > 0.0 ? 0.9 * this->Rate + 0.1 / dt : 1.0 / dt;
+        this->MovingSeconds += dt;
+        ++this->MovingFrames;
       }
     }
     this->Last = now;
     this->Started = true;
+  }
+  double MovingRate() const
+  {
+    return this->MovingSeconds > 0.0 ? this->MovingFrames / this->MovingSeconds : 0.0;
   }
 };
 
@@ -711,10 +721,9 @@ int RunInteractive(App& app)
   double x[3];
   app.Renderer->GetActiveCamera()->GetPosition(x);
   const double seconds = app.Now();
-  std::printf("physcam-walkthrough: window closed after %.1f s, %lld frames rendered (%.0f fps), "
-              "camera at %.2f %.2f %.2f\n",
-    seconds, app.FramesRendered, seconds > 0.0 ? app.FramesRendered / seconds : 0.0, x[0], x[1],
-    x[2]);
+  std::printf("physcam-walkthrough: window closed after %.1f s, %lld frames rendered "
+              "(%.0f fps while moving), camera at %.2f %.2f %.2f\n",
+    seconds, app.FramesRendered, app.Clock.MovingRate(), x[0], x[1], x[2]);
   return 0;
 }
 

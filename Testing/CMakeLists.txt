@@ -180,7 +180,7 @@ add_test(NAME example.walkthrough.window
   COMMAND physcam-walkthrough --size 640x400 --quit-after 4
     --replay "${CMAKE_CURRENT_BINARY_DIR}/short-walk.txt" --screenshot "${out}/window.png")
 set_tests_properties(example.walkthrough.window PROPERTIES
-  PASS_REGULAR_EXPRESSION "closed after 4.[0-9] s, [1-9][0-9]+ frames rendered .*camera at -?0.[0-9]+ 1.70 -[2-9]\\.")
+  PASS_REGULAR_EXPRESSION "closed after 4.[0-9] s, [1-9][0-9]+ frames rendered \\([1-9][0-9]* fps while moving\\), camera at -?0.[0-9]+ 1.70 -[2-9]\\.")
 # A camera path played in the window, in real time, through vtkCameraInterpolator.
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/short-path.txt" "physcam-camera-path 1\n"
   "0 0 1.7 -0.8 0 1.7 -5.8 0 1 0 65\n1 0 1.7 -2 0 1.7 -7 0 1 0 65\n2 0 1.7 -3 -1 1.7 -7.9 0 1 0 65\n")
@@ -306,6 +306,18 @@ if (PHYSCAM_WRAP_PYTHON)
   set_tests_properties(example.python.headless PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
     PASS_REGULAR_EXPRESSION "view written to")
+  # Without any display: run again under a virtual one when xvfb-run is
+  # there, else a clear message and a non-zero exit (never an abort).
+  add_test(NAME example.python.no-display
+    COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
+      "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/physical_camera.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/physical_camera-no-display.png")
+  set_tests_properties(example.python.no-display PROPERTIES PASS_REGULAR_EXPRESSION "view written to")
+  add_test(NAME example.python.no-display-no-xvfb
+    COMMAND "${CMAKE_COMMAND}"
+      "-DCOMMAND=${CMAKE_COMMAND};-E;env;--unset=DISPLAY;PATH=/nonexistent;PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};${Python3_EXECUTABLE};${PROJECT_SOURCE_DIR}/Examples/Python/physical_camera.py;${CMAKE_CURRENT_BINARY_DIR}/physical_camera-no-xvfb.png"
+      "-DEXPECT=rendering needs an X display.*xvfb-run -a"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
   # The Python walkthrough replays the tour to the same end as the C++ one.
   add_test(NAME example.python.walkthrough
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/walkthrough.py"

@@ -8,6 +8,7 @@ The application below is an ordinary VTK pipeline; the three lines marked
 PhysCam are all it takes to fly it with the physical camera.
 """
 import os
+import shutil
 import sys
 
 from vtkmodules.vtkFiltersSources import vtkSphereSource
@@ -46,11 +47,27 @@ def build_scene():
     renderer.ResetCameraClippingRange()
     window = vtkRenderWindow()
     window.SetSize(640, 480)
+    window.SetWindowName("PhysCam: the physical camera in a VTK application")
     window.AddRenderer(renderer)
     return renderer, window
 
 
+def ensure_display(argv):
+    """Debian's VTK renders through X only, also off screen: without a display,
+    run again under a virtual one (xvfb-run), or say so and stop."""
+    if os.environ.get("DISPLAY"):
+        return
+    xvfb = shutil.which("xvfb-run")
+    if xvfb and not os.environ.get("PHYSCAM_UNDER_XVFB"):
+        os.environ["PHYSCAM_UNDER_XVFB"] = "1"
+        os.execv(xvfb, [xvfb, "-a", sys.executable] + argv)
+    sys.exit("physical_camera.py: rendering needs an X display, also off screen; without a "
+             "screen run it under a virtual one: xvfb-run -a /usr/bin/python3 "
+             "physical_camera.py OUT.png (Debian: apt-get install xvfb)")
+
+
 def main(argv):
+    ensure_display(argv)
     renderer, window = build_scene()
 
     style = vtkInteractorStylePhysicalCamera()  # PhysCam

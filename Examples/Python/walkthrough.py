@@ -245,6 +245,7 @@ def main():
     field = load_building(data, renderer)
     window = vtkRenderWindow()
     window.SetSize(width, height)
+    window.SetWindowName("PhysCam walkthrough (Python)")
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
 
@@ -306,7 +307,9 @@ def main():
     interactor.AddObserver(vtkCommand.KeyPressEvent, on_key)
     renderer.AddObserver(vtkCommand.StartEvent, lambda caller, event: hud.update())
     device.SetInteractorStyle(style)
-    device.Open()  # the first 6-DOF device found, now or when plugged in
+    if not device.Open():  # the first 6-DOF device found, now or when plugged in
+        print("no 6-DOF device for now (keys and mouse fly the camera; a device plugged in "
+              "later is found)")
     interactor.Initialize()
     device.SetInteractor(interactor)
     window.Render()

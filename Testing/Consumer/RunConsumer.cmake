@@ -29,10 +29,14 @@ foreach (f
     message(FATAL_ERROR "the install lacks ${f}")
   endif ()
 endforeach ()
-run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G Ninja
-  "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
-run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
-run("${WORK_DIR}/build/consumer")
+# Both orders of find_package: PhysCam first, and VTK first (whose
+# VTK_LIBRARIES the application links).
+foreach (order IN ITEMS OFF ON)
+  run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build-${order}" -G Ninja
+    "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release "-DPHYSCAM_FIND_VTK_FIRST=${order}")
+  run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build-${order}")
+  run("${WORK_DIR}/build-${order}/consumer")
+endforeach ()
 run("${CMAKE_COMMAND}" -E env "PYTHONPATH=${prefix}/${PYTHON_DESTINATION}"
   "${PYTHON}" -c "import physcam, os; print(physcam.__file__); \
 assert physcam.__file__.startswith('${prefix}'); \

@@ -34,7 +34,7 @@ public:
   {
     Normal,
     EndlessBanners, ///< answers a reset with banner lines that never end
-    HoldsTheLine,   ///< sends XOFF and never XON: the host cannot write
+    HoldsTheLine,   ///< answers the reset, then sends XOFF and never XON: the host cannot write
     Floods          ///< streams motion packets as fast as the line takes them, from the start
   };
   void SetBehaviour(Behaviour b) { this->Mode = b; }
@@ -157,10 +157,6 @@ private:
     std::string heard;
     bool streaming = false;
     auto next = std::chrono::steady_clock::now();
-    if (this->Mode == Behaviour::HoldsTheLine)
-    {
-      this->Send("\x13"); // XOFF
-    }
     while (this->Running)
     {
       if (this->Mode == Behaviour::Floods)
@@ -195,6 +191,12 @@ private:
           streaming = false;
           this->Send("@1 Spaceball alive and well after a reset.\r"
                      "@2 Firmware version 2.43 created on 25-Feb-1999.\r");
+          if (this->Mode == Behaviour::HoldsTheLine)
+          {
+            // XOFF once the host has set up its flow control: it must not
+            // send again until XON, which never comes.
+            this->Send("\x13");
+          }
           while (this->Mode == Behaviour::EndlessBanners && this->Running)
           {
             this->SendSome("@2 Firmware version 2.43 created on 25-Feb-1999.\r");
