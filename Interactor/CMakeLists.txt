@@ -9,13 +9,14 @@ set(core_headers
   PhysCamDistanceField.h
   PhysCamField.h
   PhysCamFiles.h
+  PhysCamKeyTimeline.h
   PhysCamMemory.h
   PhysCamMath.h
   PhysCamModel.h)
 
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
-  SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamFiles.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
+  SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
   PRIVATE_HEADERS vtkPhysCamImageField.h
   NOWRAP_HEADERS ${core_headers}
   HEADERS_SUBDIR "physcam")

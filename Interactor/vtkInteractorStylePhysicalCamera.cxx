@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkInteractorStylePhysicalCamera.h"
 
+#include "PhysCamKeyTimeline.h"
+
 #include "PhysCamModel.h"
 #include "vtkPhysicalCameraParameters.h"
 
@@ -32,9 +34,10 @@ namespace
 using physcam::Vec3;
 using Clock = std::chrono::steady_clock;
 
-// A real-time tick never simulates more than this: after a stall (a debugger,
-// a modal dialog) the camera continues instead of leaping.
-constexpr double MaxTickSeconds = 0.25;
+// A real-time tick catches up at most this much: a slow frame (a volume at
+// 2 fps) loses nothing, and after a stall (a debugger, a modal dialog) the
+// camera continues instead of leaping.
+constexpr double MaxTickSeconds = 1.0;
 // The wheel gives a push of full deflection for this long.
 constexpr double WheelPulseSeconds = 0.2;
 // Mouse drags: full deflection at a quarter of the smaller window side, with
@@ -119,7 +122,18 @@ struct vtkInteractorStylePhysicalCamera::Internals
   Vec3 ExplicitForce;
   Vec3 ExplicitTorque;
   double Device[6] = { 0, 0, 0, 0, 0, 0 };
-  bool KeyHeld[NumberOfKeyBindings] = {};
+  // The keys' presses and releases on the style's clock, and the push they
+  // give the step being taken (set before each step from the timeline).
+  physcam::KeyTimeline Keys;
+  double KeyInput[6] = { 0, 0, 0, 0, 0, 0 };
+  // The style's clock, s: the time the simulation has reached (Advance adds
+  // to it), and where the next fixed step starts (the model keeps the rest,
+  // less than a step, pending). While ticking in real time, an instant r of
+  // the steady clock is the style's time RealBaseTime + (r - RealBase).
+  double StyleTime = 0.0;
+  double StepStart = 0.0;
+  Clock::time_point RealBase;
+  double RealBaseTime = 0.0;
   bool Shift = false;
   bool BrakeKey = false;
   bool BrakeOn = false;
@@ -394,12 +408,9 @@ void vtkInteractorStylePhysicalCamera::ApplyInputs()
   impl.Model.SetBrakeFactor(braking ? params->GetBrakeMultiplier() : 1.0);
 
   double input[6] = { 0, 0, 0, 0, 0, 0 };
-  for (int k = 0; k < NumberOfKeyBindings; ++k)
+  for (int i = 0; i < 6; ++i)
   {
-    if (impl.KeyHeld[k])
-    {
-      input[KeyBindings[k].Axis] += KeyBindings[k].Sign;
-    }
+    input[i] = impl.KeyInput[i];
   }
   const double keyGain = impl.Shift ? 3.0 : 1.0;
   for (double& v : input)
@@ -466,12 +477,9 @@ void vtkInteractorStylePhysicalCamera::AddMouseInput(double input[6])
 bool vtkInteractorStylePhysicalCamera::HasInput()
 {
   const Internals& impl = *this->Impl;
-  for (bool held : impl.KeyHeld)
+  if (impl.Keys.PushesAfter(impl.StepStart))
   {
-    if (held)
-    {
-      return true;
-    }
+    return true;
   }
   for (double v : impl.Device)
   {
@@ -508,16 +516,32 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
   Internals& impl = *this->Impl;
   this->ApplyParameters();
   this->ApplyInputs();
-  // With a step callback (a device), input may change before any step.
-  std::function<void(long long)> beforeStep;
-  if (impl.StepCallback)
+  // Before each step: the keys' push over the step's own interval of the
+  // style's clock, and the device's sample for it.
+  const double h = impl.Model.GetParameters().TimeStep;
+  std::function<void(long long)> beforeStep = [this, h](long long step)
   {
-    beforeStep = [this](long long step)
+    Internals& in = *this->Impl;
+    const double t0 = in.StepStart;
+    in.StepStart = t0 + h;
+    for (double& v : in.KeyInput)
     {
-      this->Impl->StepCallback(step);
-      this->ApplyInputs();
-    };
-  }
+      v = 0.0;
+    }
+    for (int k = 0; k < NumberOfKeyBindings; ++k)
+    {
+      const double held = in.Keys.HeldWithin(k, t0, t0 + h);
+      if (held > 0.0)
+      {
+        in.KeyInput[KeyBindings[k].Axis] += KeyBindings[k].Sign * held / h;
+      }
+    }
+    if (in.StepCallback)
+    {
+      in.StepCallback(step);
+    }
+    this->ApplyInputs();
+  };
   if (impl.WheelPulse > 0.0)
   {
     // The wheel's push ends inside this interval: simulate its part with the
@@ -529,8 +553,22 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
     this->ApplyInputs();
   }
   impl.Model.Advance(seconds, beforeStep);
+  impl.StyleTime = impl.StepStart + impl.Model.GetPendingTime();
+  impl.Keys.Forget(impl.StepStart);
   this->WriteCamera(renderer);
   return true;
+}
+
+double vtkInteractorStylePhysicalCamera::EventTime()
+{
+  // Ticking in real time: the steady clock mapped to the style's; otherwise
+  // (scripted Advance) events happen at the time the simulation has reached.
+  Internals& impl = *this->Impl;
+  if (!impl.Ticking)
+  {
+    return impl.StyleTime;
+  }
+  return impl.RealBaseTime + std::chrono::duration<double>(Clock::now() - impl.RealBase).count();
 }
 
 //------------------------------------------------------------------------------
@@ -702,6 +740,8 @@ void vtkInteractorStylePhysicalCamera::StartTicking()
   }
   impl.Ticking = true;
   impl.LastTick = Clock::now();
+  impl.RealBase = impl.LastTick;
+  impl.RealBaseTime = impl.StyleTime;
   // Moving: ask for the interactive frame rate, so level-of-detail mappers
   // and volume mappers keep up.
   this->Interactor->GetRenderWindow()->SetDesiredUpdateRate(
@@ -753,9 +793,19 @@ void vtkInteractorStylePhysicalCamera::OnMotionTimer()
     return;
   }
   const Clock::time_point now = Clock::now();
-  const double elapsed = std::chrono::duration<double>(now - impl.LastTick).count();
   impl.LastTick = now;
-  if (!this->Advance(std::min(std::max(elapsed, 0.0), MaxTickSeconds)))
+  // Up to now less the autorepeat gap: a release younger than that may yet
+  // be taken back by a press of the same key queued behind it.
+  const double target = physcam::KeyTimeline::SettledUntil(
+    impl.RealBaseTime + std::chrono::duration<double>(now - impl.RealBase).count());
+  double elapsed = std::max(0.0, target - impl.StyleTime);
+  if (elapsed > MaxTickSeconds)
+  {
+    // A stall: the time beyond the catch-up is dropped from the clock.
+    impl.RealBaseTime -= elapsed - MaxTickSeconds;
+    elapsed = MaxTickSeconds;
+  }
+  if (!this->Advance(elapsed))
   {
     this->StopTicking();
     return;
@@ -789,8 +839,9 @@ void vtkInteractorStylePhysicalCamera::OnKeyPress()
   {
     if (lower == KeyBindings[k].KeySym)
     {
-      impl.KeyHeld[k] = true;
+      // Ticking first, so that the press is stamped on the running clock.
       this->StartTicking();
+      impl.Keys.Press(k, this->EventTime());
       return;
     }
   }
@@ -846,7 +897,7 @@ void vtkInteractorStylePhysicalCamera::OnKeyRelease()
   {
     if (lower == KeyBindings[k].KeySym)
     {
-      impl.KeyHeld[k] = false;
+      impl.Keys.Release(k, this->EventTime());
     }
   }
   if (lower == "space")

@@ -278,6 +278,8 @@ private:
   void ApplyInputs();
   bool HasInput();
   void StartTicking();
+  // The style's time of an input event now (see Internals::StyleTime).
+  double EventTime();
   bool ArmTimer();
   void StopTicking();
   void AddMouseInput(double input[6]);

@@ -6,7 +6,8 @@ add_executable(PhysCamCoreTests
   Core/TestPhysicsChecks.cxx
   Core/TestModel.cxx
   Core/TestSoak.cxx
-  Core/TestBadInput.cxx)
+  Core/TestBadInput.cxx
+  Core/TestKeyTimeline.cxx)
 target_link_libraries(PhysCamCoreTests PRIVATE PhysCam::Interactor GTest::gtest_main)
 target_compile_options(PhysCamCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 gtest_discover_tests(PhysCamCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

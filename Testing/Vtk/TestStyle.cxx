@@ -3,6 +3,7 @@
 // default renderer, the camera it writes, the state it reports, its inputs
 // (driving force, keys, 3Dconnexion events) and what it refuses.
 #include "ErrorCapture.h"
+#include "PhysCamModel.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 
@@ -20,6 +21,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <random>
 #include <vector>
@@ -289,6 +291,85 @@ TEST(Style, KeyboardDrivesForces)
   EXPECT_TRUE(s.Style->GetHelpVisible());
   key("h", vtkCommand::KeyPressEvent);
   EXPECT_FALSE(s.Style->GetHelpVisible());
+}
+
+// Keys count by their times, not by whether they are down when a frame is
+// taken. The expectations come from the model itself, stepped by hand with
+// the same parameters: the style may differ from it only by the rounding of
+// held time / step (1e-9 of the distance).
+namespace
+{
+// The distance the camera's model travels along -z under full forward push
+// for pushSteps steps of the total.
+double PushedDistance(vtkInteractorStylePhysicalCamera* style, int pushSteps, int totalSteps)
+{
+  physcam::Model m;
+  EXPECT_EQ(m.SetParameters(style->GetParameters()->GetPreset().Model), "");
+  const double fmax = style->GetParameters()->GetMaximumForce();
+  for (int i = 0; i < totalSteps; ++i)
+  {
+    m.SetDrivingForce({ 0.0, 0.0, i < pushSteps ? -fmax : 0.0 });
+    m.Step();
+  }
+  return -m.GetPosition().z;
+}
+} // namespace
+
+TEST(Style, TapsAndAutorepeatCountByTheirTimes)
+{
+  auto run = [](const std::function<void(vtkRenderWindowInteractor*, vtkInteractorStylePhysicalCamera*)>& act)
+  {
+    Scene s;
+    vtkNew<vtkRenderWindowInteractor> interactor;
+    s.Style->SetInteractor(interactor);
+    EXPECT_TRUE(s.Style->Advance(0.0));
+    act(interactor, s.Style);
+    double x[3];
+    s.Camera()->GetPosition(x);
+    return 20.0 - x[2];
+  };
+  auto key = [](vtkRenderWindowInteractor* i, const char* sym, unsigned long event)
+  {
+    i->SetKeySym(sym);
+    i->InvokeEvent(event, nullptr);
+  };
+  const double h = 1.0 / 240.0;
+  Scene reference;
+  ASSERT_TRUE(reference.Style->Advance(0.0)); // attached: the scene's characteristic length
+  ASSERT_EQ(reference.Style->GetParameters()->GetTimeStep(), h);
+
+  // A tap whose press and release fall between two frames: the minimal push,
+  // MinimumPress = 0.05 s = 12 steps, then 708 steps of coasting.
+  const double tap = run(
+    [&](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
+    {
+      key(i, "w", vtkCommand::KeyPressEvent);
+      key(i, "w", vtkCommand::KeyReleaseEvent);
+      EXPECT_TRUE(style->Advance(3.0));
+    });
+  const double expected = PushedDistance(reference.Style, 12, 720);
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(tap, expected, 1e-9 * expected);
+
+  // A hold of 1.5 s with X's autorepeat pairs (a release and a press at one
+  // instant) between the frames moves as one hold of 1.5 s.
+  const double repeated = run(
+    [&](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
+    {
+      key(i, "w", vtkCommand::KeyPressEvent);
+      for (int frame = 0; frame < 3; ++frame)
+      {
+        EXPECT_TRUE(style->Advance(0.5));
+        key(i, "w", vtkCommand::KeyReleaseEvent);
+        if (frame < 2)
+        {
+          key(i, "w", vtkCommand::KeyPressEvent);
+        }
+      }
+      EXPECT_TRUE(style->Advance(1.5));
+    });
+  const double held = PushedDistance(reference.Style, 360, 720);
+  EXPECT_NEAR(repeated, held, 1e-9 * held);
 }
 
 // 3Dconnexion events become driving input of the physics; the default TDx

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhysCamKeyTimeline.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace physcam
+{
+
+namespace
+{
+bool ValidKey(int key)
+{
+  return key >= 0 && key < KeyTimeline::MaxKeys;
+}
+} // namespace
+
+void KeyTimeline::Press(int key, double t)
+{
+  if (!ValidKey(key) || !std::isfinite(t))
+  {
+    return;
+  }
+  std::vector<Interval>& k = this->Keys[key];
+  if (!k.empty())
+  {
+    Interval& last = k.back();
+    if (!std::isfinite(last.Released))
+    {
+      return; // held already
+    }
+    if (t - last.Released <= AutorepeatGap)
+    {
+      last.Released = std::numeric_limits<double>::infinity(); // autorepeat: still held
+      return;
+    }
+  }
+  if (k.size() >= MaxIntervals)
+  {
+    k.erase(k.begin());
+  }
+  Interval i;
+  i.Start = t;
+  k.push_back(i);
+}
+
+void KeyTimeline::Release(int key, double t)
+{
+  if (!ValidKey(key) || !std::isfinite(t) || this->Keys[key].empty())
+  {
+    return;
+  }
+  Interval& last = this->Keys[key].back();
+  if (std::isfinite(last.Released))
+  {
+    return; // not held
+  }
+  last.Released = std::max(t, last.Start);
+}
+
+bool KeyTimeline::IsHeld(int key) const
+{
+  return ValidKey(key) && !this->Keys[key].empty() &&
+    !std::isfinite(this->Keys[key].back().Released);
+}
+
+double KeyTimeline::HeldWithin(int key, double t0, double t1) const
+{
+  if (!ValidKey(key) || !(t1 > t0))
+  {
+    return 0.0;
+  }
+  double held = 0.0;
+  for (const Interval& i : this->Keys[key])
+  {
+    const double from = std::max(t0, i.Start);
+    const double to = std::min(t1, i.End());
+    if (to > from)
+    {
+      held += to - from;
+    }
+  }
+  return std::min(held, t1 - t0);
+}
+
+bool KeyTimeline::PushesAfter(double t) const
+{
+  for (const std::vector<Interval>& k : this->Keys)
+  {
+    if (!k.empty() && k.back().End() > t)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void KeyTimeline::Forget(double t)
+{
+  for (std::vector<Interval>& k : this->Keys)
+  {
+    // The last interval stays: a release that autorepeat may take back needs it.
+    while (k.size() > 1 && k.front().End() < t)
+    {
+      k.erase(k.begin());
+    }
+  }
+}
+
+void KeyTimeline::Clear()
+{
+  for (std::vector<Interval>& k : this->Keys)
+  {
+    k.clear();
+  }
+}
+
+} // namespace physcam

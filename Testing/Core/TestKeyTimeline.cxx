@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The key timeline: held time within intervals, taps, autorepeat, bounds.
+#include "PhysCamKeyTimeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using physcam::KeyTimeline;
+
+TEST(KeyTimeline, HeldTimeWithinAnyInterval)
+{
+  KeyTimeline keys;
+  keys.Press(3, 1.0);
+  EXPECT_TRUE(keys.IsHeld(3));
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(3, 0.0, 2.0), 1.0); // held from 1 s on
+  keys.Release(3, 2.5);
+  EXPECT_FALSE(keys.IsHeld(3));
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(3, 0.0, 10.0), 1.5);
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(3, 2.0, 2.25), 0.25);
+  // Split into steps, the parts add up to the whole: what a frame schedule cannot change.
+  double sum = 0.0;
+  for (int i = 0; i < 1000; ++i)
+  {
+    sum += keys.HeldWithin(3, 0.003 * i, 0.003 * (i + 1));
+  }
+  EXPECT_NEAR(sum, 1.5, 1e-12);
+  EXPECT_EQ(keys.HeldWithin(4, 0.0, 10.0), 0.0);
+}
+
+// A tap shorter than MinimumPress pushes for MinimumPress from its press,
+// even when press and release fall between two frames.
+TEST(KeyTimeline, ATapGivesTheMinimalPush)
+{
+  KeyTimeline keys;
+  keys.Press(0, 2.0);
+  keys.Release(0, 2.006); // 6 ms, as a quick tap
+  // (2.0 + 0.05) - 2.0 carries the rounding of times near 2 s: 1e-15.
+  EXPECT_NEAR(keys.HeldWithin(0, 0.0, 5.0), KeyTimeline::MinimumPress, 1e-14);
+  EXPECT_TRUE(keys.PushesAfter(2.02));
+  EXPECT_FALSE(keys.PushesAfter(2.0 + KeyTimeline::MinimumPress));
+  // A longer press is its own length.
+  keys.Press(1, 3.0);
+  keys.Release(1, 3.2);
+  EXPECT_NEAR(keys.HeldWithin(1, 0.0, 5.0), 0.2, 1e-14);
+}
+
+// X autorepeat: release/press pairs of a held key at one instant are no
+// releases; a real release and press 30 ms apart are.
+TEST(KeyTimeline, AutorepeatIsNoRelease)
+{
+  KeyTimeline keys;
+  keys.Press(2, 0.0);
+  for (int i = 1; i <= 36; ++i) // a 2 s hold: 36 pairs, 50 ms apart
+  {
+    keys.Release(2, 0.05 * i);
+    keys.Press(2, 0.05 * i);
+  }
+  keys.Release(2, 2.0);
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(2, 0.0, 3.0), 2.0);
+  // Pairs spaced by less than the gap (events queued behind a slow frame).
+  keys.Press(5, 4.0);
+  keys.Release(5, 4.3);
+  keys.Press(5, 4.3 + 0.5 * KeyTimeline::AutorepeatGap);
+  keys.Release(5, 5.0);
+  EXPECT_NEAR(keys.HeldWithin(5, 0.0, 6.0), 1.0, 1e-12);
+  // A real re-press, 30 ms after the release: two presses.
+  keys.Press(6, 7.0);
+  keys.Release(6, 7.1);
+  keys.Press(6, 7.13);
+  keys.Release(6, 7.23);
+  EXPECT_NEAR(keys.HeldWithin(6, 0.0, 8.0), 0.2, 1e-12);
+  EXPECT_NEAR(keys.HeldWithin(6, 7.1, 7.13), 0.0, 1e-12);
+}
+
+TEST(KeyTimeline, BadKeysAndTimesAreIgnoredAndMemoryIsBounded)
+{
+  KeyTimeline keys;
+  keys.Press(-1, 0.0);
+  keys.Press(KeyTimeline::MaxKeys, 0.0);
+  keys.Press(0, std::nan(""));
+  keys.Release(0, 1.0); // never pressed
+  EXPECT_FALSE(keys.IsHeld(0));
+  EXPECT_FALSE(keys.PushesAfter(-1.0));
+  for (int i = 0; i < 10000; ++i)
+  {
+    keys.Press(1, i);
+    keys.Release(1, i + 0.5);
+  }
+  // At most MaxIntervals kept: the last ones.
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(1, 0.0, 1e9), 0.5 * KeyTimeline::MaxIntervals);
+  keys.Forget(9999.0);
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(1, 0.0, 1e9), 0.5);
+  keys.Clear();
+  EXPECT_EQ(keys.HeldWithin(1, 0.0, 1e9), 0.0);
+}
