@@ -543,6 +543,9 @@ struct App
       const bool ok = this->Style->GetParameters()->Save(this->Opt.SaveParameters.c_str());
       this->Hud.SetMessage(ok ? "parameters saved to " + this->Opt.SaveParameters
                               : "could not save " + this->Opt.SaveParameters + " (see the terminal)");
+      std::printf("physcam-walkthrough: %s %s\n", ok ? "parameters saved to" : "could not save",
+        this->Opt.SaveParameters.c_str());
+      std::fflush(stdout);
     }
     else if (key == "o" || key == "O")
     {
@@ -600,6 +603,19 @@ struct App
     this->Hud.Update();
   }
 };
+
+// "physcam-walkthrough: <what>: position x y z focal x y z up x y z", flushed.
+void PrintPose(const char* what, vtkCamera* camera)
+{
+  double p[3], f[3], u[3];
+  camera->GetPosition(p);
+  camera->GetFocalPoint(f);
+  camera->GetViewUp(u);
+  std::printf("physcam-walkthrough: %s: position %.17g %.17g %.17g focal %.17g %.17g %.17g up "
+              "%.17g %.17g %.17g\n",
+    what, p[0], p[1], p[2], f[0], f[1], f[2], u[0], u[1], u[2]);
+  std::fflush(stdout);
+}
 
 int RunInteractive(App& app)
 {
@@ -712,7 +728,15 @@ int RunInteractive(App& app)
     app.QuitTimer = interactor->CreateOneShotTimer(
       static_cast<unsigned long>(std::lround(1000.0 * app.Opt.QuitAfter)));
   }
+  // What the window does, on standard output for scripts and tests: the pose
+  // when it opens and each time the camera comes to rest, in full precision.
+  vtkNew<vtkCallbackCommand> rest;
+  rest->SetClientData(&app);
+  rest->SetCallback([](vtkObject*, unsigned long, void* client, void*)
+    { PrintPose("at rest", static_cast<App*>(client)->Renderer->GetActiveCamera()); });
+  app.Style->AddObserver(vtkCommand::EndInteractionEvent, rest);
   app.Window->Render();
+  PrintPose("window open", app.Renderer->GetActiveCamera());
   interactor->Start();
   if (!app.Opt.Screenshot.empty() && !wt::WriteWindowImage(app.Window, app.Opt.Screenshot))
   {

@@ -319,6 +319,13 @@ if (PHYSCAM_WRAP_PYTHON)
       "-DCOMMAND=${CMAKE_COMMAND};-E;env;--unset=DISPLAY;PATH=/nonexistent;PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};${Python3_EXECUTABLE};${PROJECT_SOURCE_DIR}/Examples/Python/physical_camera.py;${CMAKE_CURRENT_BINARY_DIR}/physical_camera-no-xvfb.png"
       "-DEXPECT=rendering needs an X display.*xvfb-run -a"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+  # Real X input (xdotool) into the real window, outcomes read from what the
+  # program prints.
+  add_test(NAME x.window.keys
+    COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_keys.py")
+  set_tests_properties(x.window.keys PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
   # The Python walkthrough replays the tour to the same end as the C++ one.
   add_test(NAME example.python.walkthrough
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/walkthrough.py"

@@ -7,14 +7,15 @@ PHYSCAM_BUILD=${PHYSCAM_BUILD_DIR:-$PHYSCAM_ROOT/build}
 
 # Debian 12 packages: the toolchain, VTK 9.1 with its Python, the test and
 # benchmark libraries, the device libraries, clang for libFuzzer, and an X
-# server with Mesa for rendering without a screen.
+# server with Mesa for rendering without a screen, and xdotool for the tests
+# that type into the real window.
 PHYSCAM_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 python3-pytest
   libgtest-dev libbenchmark-dev
   libhidapi-dev libusb-1.0-0-dev libspnav-dev
   clang libclang-rt-14-dev
-  xvfb xauth libgl1-mesa-dri
+  xvfb xauth libgl1-mesa-dri xdotool
 )
 
 physcam_install_missing() {

@@ -1,0 +1,176 @@
+"""Real X input into the real walkthrough window: xdotool's key events
+(through the XTEST extension, as a keyboard gives them) under the test's X
+server, the outcome read from what the program prints (its pose when the
+window opens and each time the camera comes to rest, in full precision).
+
+Every wait is on observable state (a line of the program's output, a window
+that exists), with a deadline; no fixed sleep decides an outcome.
+
+The expectation of a tap is the model's own: the parameters the program
+used (saved with P, loaded here), a camera in the same pose, and a tap
+given to the library's style through synthetic events. The real run may
+differ from it only by where the press falls inside the fixed step (the
+push is the same 0.05 s, shifted by a fraction of one 1/240 s step), which
+moves the end point by far less than 1e-3 of the distance.
+"""
+import math
+import os
+import queue
+import shutil
+import subprocess
+import threading
+import time
+
+import pytest
+
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindowInteractor
+
+from physcam import vtkInteractorStylePhysicalCamera, vtkPhysicalCameraParameters
+
+WALKTHROUGH = os.environ.get("PHYSCAM_WALKTHROUGH", "")
+
+
+class Program:
+    """The walkthrough in a window, its output read line by line."""
+
+    def __init__(self, folder, *args):
+        self.parameters = os.path.join(folder, "saved-parameters.json")
+        self.process = subprocess.Popen(
+            [WALKTHROUGH, "--size", "480x300", "--quit-after", "120",
+             "--save-parameters", self.parameters, *args],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=folder)
+        self.lines = queue.Queue()
+        self.seen = []
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self):
+        for line in self.process.stdout:
+            self.lines.put(line.rstrip("\n"))
+        self.lines.put(None)
+
+    def wait_for(self, prefix, timeout=60.0):
+        """The next line that starts with 'physcam-walkthrough: ' + prefix."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            try:
+                line = self.lines.get(timeout=max(0.01, end - time.monotonic()))
+            except queue.Empty:
+                break
+            if line is None:
+                break
+            self.seen.append(line)
+            if line.startswith("physcam-walkthrough: " + prefix):
+                return line
+        raise AssertionError("no '%s' within %.0f s; the program said:\n%s"
+                             % (prefix, timeout, "\n".join(self.seen)))
+
+    def close(self):
+        if self.process.poll() is None:
+            self.process.kill()
+        self.process.wait(timeout=30)
+
+
+def pose(line):
+    """(position, focal point, view up) of a pose line."""
+    words = line.split()
+    at = words.index("position")
+    numbers = [float(w) for w in words[at + 1:at + 4] + words[at + 5:at + 8] + words[at + 9:at + 12]]
+    return numbers[0:3], numbers[3:6], numbers[6:9]
+
+
+def xdotool(*args):
+    subprocess.run(["xdotool", *args], check=True, timeout=30)
+
+
+def window_of_program():
+    """The walkthrough's window, focused: the pointer inside it (VTK takes the
+    keyboard focus on entering) and the keyboard focus given."""
+    found = subprocess.run(["xdotool", "search", "--sync", "--name", "PhysCam walkthrough"],
+                           check=True, timeout=60, capture_output=True, text=True)
+    window = found.stdout.split()[0]
+    xdotool("mousemove", "--window", window, "240", "150")
+    xdotool("windowfocus", "--sync", window)
+    return window
+
+
+def model_tap(parameters_file, start):
+    """Where the library's style puts a camera in pose start after a tap of W,
+    once it is at rest."""
+    renderer = vtkRenderer()
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(*start[0])
+    camera.SetFocalPoint(*start[1])
+    camera.SetViewUp(*start[2])
+    style = vtkInteractorStylePhysicalCamera()
+    style.SetAutoCharacteristicLength(False)
+    style.SetDefaultRenderer(renderer)
+    parameters = vtkPhysicalCameraParameters()
+    assert parameters.Load(parameters_file)
+    style.SetParameters(parameters)
+    interactor = vtkRenderWindowInteractor()
+    style.SetInteractor(interactor)
+    assert style.Advance(0.0)
+    for event in (vtkCommand.KeyPressEvent, vtkCommand.KeyReleaseEvent):
+        interactor.SetKeySym("w")
+        interactor.InvokeEvent(event)
+    for _ in range(600):  # at most 60 s of coasting
+        assert style.Advance(0.1)
+        if style.IsAtRest():
+            break
+    assert style.IsAtRest()
+    return camera.GetPosition()
+
+
+@pytest.fixture
+def folder(tmp_path):
+    assert shutil.which("xdotool"), "xdotool is missing (scripts/test installs it)"
+    assert os.environ.get("DISPLAY"), "no X display (scripts/test runs the tests under Xvfb)"
+    assert os.access(WALKTHROUGH, os.X_OK), "PHYSCAM_WALKTHROUGH is not the walkthrough"
+    return str(tmp_path)
+
+
+def test_a_tap_moves_the_camera_by_the_minimal_push(folder):
+    program = Program(folder)
+    try:
+        start = pose(program.wait_for("window open"))
+        window_of_program()
+        # The press and the release come a few milliseconds apart, between two frames.
+        xdotool("key", "--delay", "0", "w")
+        end = pose(program.wait_for("at rest"))
+        xdotool("key", "p")
+        program.wait_for("parameters saved to")
+        xdotool("key", "Escape")
+        program.wait_for("window closed")
+        assert program.process.wait(timeout=30) == 0
+    finally:
+        program.close()
+    moved = math.dist(start[0], end[0])
+    expected = math.dist(start[0], model_tap(program.parameters, start))
+    assert expected > 0.0
+    print("tap: moved %.9f, the model %.9f" % (moved, expected))
+    assert moved == pytest.approx(expected, rel=1e-3), (moved, expected)
+
+
+def test_a_held_key_pushes_for_as_long_as_it_is_held(folder):
+    program = Program(folder)
+    try:
+        start = pose(program.wait_for("window open"))
+        window_of_program()
+        # Held about 1 s: X's autorepeat sends release/press pairs meanwhile.
+        xdotool("keydown", "w")
+        time.sleep(1.0)
+        xdotool("keyup", "w")
+        end = pose(program.wait_for("at rest"))
+        xdotool("key", "p")
+        program.wait_for("parameters saved to")
+        xdotool("key", "Escape")
+        assert program.process.wait(timeout=30) == 0
+    finally:
+        program.close()
+    moved = math.dist(start[0], end[0])
+    tap = math.dist(start[0], model_tap(program.parameters, start))
+    # A hold of about 1 s against a push of 0.05 s: far more than one tap
+    # (walk: the speed saturates within about a second, so at least 4 taps' worth).
+    print("hold: moved %.6f, a tap %.6f" % (moved, tap))
+    assert moved > 4.0 * tap, (moved, tap)
