@@ -299,7 +299,9 @@ std::string FolderLock::Acquire(const std::string& folder, bool exclusive, doubl
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0)
   {
-    return SystemError("open the folder", folder);
+    // A folder that may be entered but not listed (mode 711) cannot be
+    // locked: its files are read or written without the lock.
+    return errno == EACCES ? "" : SystemError("open the folder", folder);
   }
   const auto end = std::chrono::steady_clock::now() +
     std::chrono::duration_cast<std::chrono::steady_clock::duration>(

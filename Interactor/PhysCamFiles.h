@@ -65,7 +65,8 @@ std::string NameOf(const std::string& path);
 /**
  * A lock of a folder between processes (flock on the folder): exclusive for
  * writers that replace files in it, shared for readers of a set of files.
- * Waits at most timeoutSeconds for another process's lock.
+ * Waits at most timeoutSeconds for another process's lock. A folder that
+ * cannot be listed (or a file system without locks) is not locked.
  */
 class FolderLock
 {
