@@ -16,11 +16,19 @@ set(core_headers
 
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
-  SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
-  PRIVATE_HEADERS vtkPhysCamImageField.h
+  SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
+  PRIVATE_HEADERS vtkPhysCamImageField.h PhysCamXKeyTimes.h
   NOWRAP_HEADERS ${core_headers}
   HEADERS_SUBDIR "physcam")
 # Determinism: no fused multiply-add contraction, so that every build of the
 # model computes the same bits for the same inputs.
 vtk_module_compile_options(PhysCam::Interactor PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+
+# The X server's times of key events (PhysCamXKeyTimes.h), where VTK renders
+# through X.
+find_package(X11)
+if (X11_FOUND)
+  vtk_module_link(PhysCam::Interactor PRIVATE X11::X11)
+  vtk_module_definitions(PhysCam::Interactor PRIVATE PHYSCAM_HAVE_X11)
+endif ()

@@ -2,6 +2,7 @@
 #include "vtkInteractorStylePhysicalCamera.h"
 
 #include "PhysCamKeyTimeline.h"
+#include "PhysCamXKeyTimes.h"
 
 #include "PhysCamModel.h"
 #include "vtkPhysicalCameraParameters.h"
@@ -559,6 +560,38 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
   return true;
 }
 
+void* vtkInteractorStylePhysicalCamera::XDisplay()
+{
+  // Only an X render window's generic display id is an X Display.
+  vtkRenderWindow* window = this->Interactor ? this->Interactor->GetRenderWindow() : nullptr;
+  if (!window || std::string(window->GetClassName()).find("XOpenGL") == std::string::npos)
+  {
+    return nullptr;
+  }
+  return window->GetGenericDisplayId();
+}
+
+bool vtkInteractorStylePhysicalCamera::KeyServerTime(bool press, const char* keysym, double& steady)
+{
+  void* display = this->XDisplay();
+  physcam::xkeys::Watch(display); // from now on; the first event may come without its time
+  return keysym && physcam::xkeys::Take(display, press, keysym, steady);
+}
+
+double vtkInteractorStylePhysicalCamera::StyleTimeOf(double steady)
+{
+  // On the style's clock, never after the event was handled (a release
+  // handled after a slow frame keeps its own, earlier time).
+  Internals& impl = *this->Impl;
+  const double handled = this->EventTime();
+  if (!impl.Ticking)
+  {
+    return handled;
+  }
+  const double base = std::chrono::duration<double>(impl.RealBase.time_since_epoch()).count();
+  return std::min(handled, impl.RealBaseTime + (steady - base));
+}
+
 double vtkInteractorStylePhysicalCamera::EventTime()
 {
   // Ticking in real time: the steady clock mapped to the style's; otherwise
@@ -839,9 +872,19 @@ void vtkInteractorStylePhysicalCamera::OnKeyPress()
   {
     if (lower == KeyBindings[k].KeySym)
     {
-      // Ticking first, so that the press is stamped on the running clock.
+      // Ticking first, so that the press is stamped on the running clock;
+      // a press that sets the camera going starts the clock at its own time
+      // (the X server's), however late it is handled.
+      double seen = 0.0;
+      const bool stamped = this->KeyServerTime(true, sym, seen);
+      const bool wasTicking = impl.Ticking;
       this->StartTicking();
-      impl.Keys.Press(k, this->EventTime());
+      if (stamped && !wasTicking && impl.Ticking)
+      {
+        impl.RealBase = Clock::time_point(std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(seen)));
+      }
+      impl.Keys.Press(k, stamped ? this->StyleTimeOf(seen) : this->EventTime());
       return;
     }
   }
@@ -897,7 +940,9 @@ void vtkInteractorStylePhysicalCamera::OnKeyRelease()
   {
     if (lower == KeyBindings[k].KeySym)
     {
-      impl.Keys.Release(k, this->EventTime());
+      double seen = 0.0;
+      impl.Keys.Release(k,
+        this->KeyServerTime(false, sym, seen) ? this->StyleTimeOf(seen) : this->EventTime());
     }
   }
   if (lower == "space")
@@ -919,12 +964,24 @@ void vtkInteractorStylePhysicalCamera::OnChar()
 
 //------------------------------------------------------------------------------
 // Mouse.
+void vtkInteractorStylePhysicalCamera::OnExpose()
+{
+  // The window is on screen: from here on key events carry the X server's
+  // time (Xlib reads several events at once, so waiting for the first key
+  // would miss it).
+  physcam::xkeys::Watch(this->XDisplay());
+  this->Superclass::OnExpose();
+}
+
 void vtkInteractorStylePhysicalCamera::OnMouseMove()
 {
   if (!this->Interactor)
   {
     return;
   }
+  // The pointer usually comes into the window before the first key: from
+  // here on key events carry the server's time.
+  physcam::xkeys::Watch(this->XDisplay());
   this->Interactor->GetEventPosition(this->Impl->MousePosition);
 }
 

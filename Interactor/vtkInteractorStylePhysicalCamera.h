@@ -244,6 +244,7 @@ public:
   void OnKeyPress() override;
   void OnKeyRelease() override;
   void OnChar() override;
+  void OnExpose() override;
   void OnMouseMove() override;
   void OnLeftButtonDown() override;
   void OnLeftButtonUp() override;
@@ -278,8 +279,13 @@ private:
   void ApplyInputs();
   bool HasInput();
   void StartTicking();
-  // The style's time of an input event now (see Internals::StyleTime).
+  // The style's time of an input event now (see Internals::StyleTime); the
+  // steady-clock time at which the X server saw a key event, when it is known;
+  // that time on the style's clock.
   double EventTime();
+  bool KeyServerTime(bool press, const char* keysym, double& steady);
+  double StyleTimeOf(double steady);
+  void* XDisplay();
   bool ArmTimer();
   void StopTicking();
   void AddMouseInput(double input[6]);

@@ -320,9 +320,11 @@ if (PHYSCAM_WRAP_PYTHON)
       "-DEXPECT=rendering needs an X display.*xvfb-run -a"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
   # Real X input (xdotool) into the real window, outcomes read from what the
-  # program prints.
+  # program prints; on an X server of its own, so that no other test's window
+  # takes the keyboard focus meanwhile.
   add_test(NAME x.window.keys
-    COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+      "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
       "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_keys.py")
   set_tests_properties(x.window.keys PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")

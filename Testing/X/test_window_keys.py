@@ -18,6 +18,7 @@ import os
 import queue
 import shutil
 import subprocess
+import sys
 import threading
 import time
 
@@ -32,14 +33,16 @@ WALKTHROUGH = os.environ.get("PHYSCAM_WALKTHROUGH", "")
 
 
 class Program:
-    """The walkthrough in a window, its output read line by line."""
+    """A program in a window (the walkthrough by default), its output read line by line."""
 
-    def __init__(self, folder, *args):
+    def __init__(self, folder, *args, command=None, name="physcam-walkthrough"):
         self.parameters = os.path.join(folder, "saved-parameters.json")
+        self.name = name
+        if command is None:
+            command = [WALKTHROUGH, "--size", "480x300", "--quit-after", "120",
+                       "--save-parameters", self.parameters, *args]
         self.process = subprocess.Popen(
-            [WALKTHROUGH, "--size", "480x300", "--quit-after", "120",
-             "--save-parameters", self.parameters, *args],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=folder)
+            command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=folder)
         self.lines = queue.Queue()
         self.seen = []
         threading.Thread(target=self._read, daemon=True).start()
@@ -50,7 +53,7 @@ class Program:
         self.lines.put(None)
 
     def wait_for(self, prefix, timeout=60.0):
-        """The next line that starts with 'physcam-walkthrough: ' + prefix."""
+        """The next line that starts with the program's name, ': ' and prefix."""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             try:
@@ -60,7 +63,7 @@ class Program:
             if line is None:
                 break
             self.seen.append(line)
-            if line.startswith("physcam-walkthrough: " + prefix):
+            if line.startswith(self.name + ": " + prefix):
                 return line
         raise AssertionError("no '%s' within %.0f s; the program said:\n%s"
                              % (prefix, timeout, "\n".join(self.seen)))
@@ -83,10 +86,10 @@ def xdotool(*args):
     subprocess.run(["xdotool", *args], check=True, timeout=30)
 
 
-def window_of_program():
-    """The walkthrough's window, focused: the pointer inside it (VTK takes the
+def window_of_program(name="PhysCam walkthrough"):
+    """The program's window, focused: the pointer inside it (VTK takes the
     keyboard focus on entering) and the keyboard focus given."""
-    found = subprocess.run(["xdotool", "search", "--sync", "--name", "PhysCam walkthrough"],
+    found = subprocess.run(["xdotool", "search", "--sync", "--name", name],
                            check=True, timeout=60, capture_output=True, text=True)
     window = found.stdout.split()[0]
     xdotool("mousemove", "--window", window, "240", "150")
@@ -174,3 +177,41 @@ def test_a_held_key_pushes_for_as_long_as_it_is_held(folder):
     # (walk: the speed saturates within about a second, so at least 4 taps' worth).
     print("hold: moved %.6f, a tap %.6f" % (moved, tap))
     assert moved > 4.0 * tap, (moved, tap)
+
+
+def turn_of_a_held_left(folder, delay):
+    """The angle (degrees) a 2 s hold of Left turns the slow-frames
+    application whose frames take delay seconds, and its frame rate."""
+    app = os.path.join(os.path.dirname(os.path.abspath(__file__)), "slow_frames_app.py")
+    program = Program(folder, command=[sys.executable, app, str(delay)], name="slow-frames")
+    try:
+        start = pose(program.wait_for("window open"))
+        window_of_program("PhysCam slow frames")
+        xdotool("keydown", "Left")
+        time.sleep(2.0)  # the user's hold, not a wait for the program
+        xdotool("keyup", "Left")
+        end = pose(program.wait_for("at rest", timeout=90.0))
+        xdotool("key", "Escape")
+        closed = program.wait_for("closed")
+        assert program.process.wait(timeout=30) == 0
+    finally:
+        program.close()
+    d0 = [f - p for f, p in zip(start[1], start[0])]
+    d1 = [f - p for f, p in zip(end[1], end[0])]
+    cosine = sum(a * b for a, b in zip(d0, d1)) / math.hypot(*d0) / math.hypot(*d1)
+    fps = float(closed.split(",")[-1].split()[0])
+    return math.degrees(math.acos(max(-1.0, min(1.0, cosine)))), fps
+
+
+# A hold is a hold at any frame rate: the same 2 s of Left turn the camera by
+# the same angle at full speed and at about 3 frames a second, within 5%
+# (the hold itself, timed by this test, varies by a few milliseconds; key
+# events queued behind a slow frame keep the X server's times).
+def test_a_hold_turns_the_same_at_a_slow_frame_rate(folder):
+    light, light_fps = turn_of_a_held_left(folder, 0.0)
+    slow, slow_fps = turn_of_a_held_left(folder, 0.3)
+    print("2 s of Left: %.2f degrees at %.0f fps, %.2f degrees at %.1f fps"
+          % (light, light_fps, slow, slow_fps))
+    assert slow_fps < 5.0, "the slow run was not slow"
+    assert light > 10.0
+    assert slow == pytest.approx(light, rel=0.05), (light, slow)

@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhysCamXKeyTimes.h"
+
+#ifdef PHYSCAM_HAVE_X11
+// The standard headers first: Xlibint.h defines min and max as macros.
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <mutex>
+#include <vector>
+
+#include <X11/Xlib.h>
+#include <X11/Xlibint.h>
+#undef min
+#undef max
+#endif
+
+namespace physcam
+{
+namespace xkeys
+{
+
+#ifdef PHYSCAM_HAVE_X11
+namespace
+{
+using WireToEvent = Bool (*)(Display*, XEvent*, xEvent*);
+
+struct Stamp
+{
+  bool Press;
+  unsigned int KeyCode;
+  Time ServerTime; // ms, wraps every 49.7 days
+  double Read;     // steady clock when Xlib read it
+};
+
+struct Watched
+{
+  Display* Dpy = nullptr;
+  WireToEvent Previous[2] = { nullptr, nullptr }; // KeyPress, KeyRelease
+  std::deque<Stamp> Stamps;
+  double Offset = std::numeric_limits<double>::infinity(); // steady - server, s
+  bool HaveServerBase = false;
+  Time LastServer = 0;
+  double Unwrapped = 0.0; // server time in s, unwrapped
+};
+
+// Xlib's hooks carry no user data: the watched displays are found by pointer.
+std::mutex Lock;
+std::vector<Watched>& Displays()
+{
+  static std::vector<Watched> displays;
+  return displays;
+}
+
+double SteadyNow()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+Watched* Find(Display* dpy)
+{
+  for (Watched& w : Displays())
+  {
+    if (w.Dpy == dpy)
+    {
+      return &w;
+    }
+  }
+  return nullptr;
+}
+
+// At most this many stamps wait (events of other windows of the display that
+// no style takes); the oldest go first.
+constexpr std::size_t MaxStamps = 256;
+
+Bool Hook(Display* dpy, XEvent* re, xEvent* event)
+{
+  const bool press = (event->u.u.type & 0x7f) == KeyPress;
+  WireToEvent previous = nullptr;
+  {
+    std::lock_guard<std::mutex> guard(Lock);
+    if (Watched* w = Find(dpy))
+    {
+      previous = w->Previous[press ? 0 : 1];
+    }
+  }
+  const Bool kept = previous ? previous(dpy, re, event) : False;
+  if (kept && (re->type == KeyPress || re->type == KeyRelease))
+  {
+    std::lock_guard<std::mutex> guard(Lock);
+    if (Watched* w = Find(dpy))
+    {
+      w->Stamps.push_back(
+        { re->type == KeyPress, re->xkey.keycode, re->xkey.time, SteadyNow() });
+      while (w->Stamps.size() > MaxStamps)
+      {
+        w->Stamps.pop_front();
+      }
+    }
+  }
+  return kept;
+}
+} // namespace
+
+bool Watch(void* display)
+{
+  Display* dpy = static_cast<Display*>(display);
+  if (!dpy)
+  {
+    return false;
+  }
+  std::lock_guard<std::mutex> guard(Lock);
+  if (Find(dpy))
+  {
+    return true;
+  }
+  Watched w;
+  w.Dpy = dpy;
+  Displays().push_back(w);
+  Watched& added = Displays().back();
+  XLockDisplay(dpy);
+  added.Previous[0] = XESetWireToEvent(dpy, KeyPress, Hook);
+  added.Previous[1] = XESetWireToEvent(dpy, KeyRelease, Hook);
+  XUnlockDisplay(dpy);
+  return true;
+}
+
+bool Take(void* display, bool press, const char* keysym, double& steadySeconds)
+{
+  Display* dpy = static_cast<Display*>(display);
+  if (!dpy || !keysym)
+  {
+    return false;
+  }
+  const KeySym sym = XStringToKeysym(keysym);
+  // The keysym VTK reports may be the shifted one ("W"): match the key itself.
+  const unsigned int code = sym == NoSymbol ? 0 : XKeysymToKeycode(dpy, sym);
+  std::lock_guard<std::mutex> guard(Lock);
+  Watched* w = Find(dpy);
+  if (!w || code == 0)
+  {
+    return false;
+  }
+  for (auto it = w->Stamps.begin(); it != w->Stamps.end(); ++it)
+  {
+    if (it->Press == press && it->KeyCode == code)
+    {
+      // Server time in seconds, unwrapped across the 32-bit millisecond wrap.
+      if (!w->HaveServerBase)
+      {
+        w->Unwrapped = it->ServerTime / 1000.0;
+        w->HaveServerBase = true;
+      }
+      else
+      {
+        const std::int64_t step =
+          static_cast<std::int32_t>(static_cast<std::uint32_t>(it->ServerTime - w->LastServer));
+        w->Unwrapped += step / 1000.0;
+      }
+      w->LastServer = it->ServerTime;
+      // The offset. Xorg, Xvfb and Xwayland stamp events with the system's
+      // monotonic clock in milliseconds, the steady clock's own: a stamp
+      // within the last minute before it was read means one clock (offset
+      // 0, so that even a first key read late keeps its time). Otherwise
+      // (a remote server) the smallest (read - stamp) seen: an upper bound
+      // that events read at once make tight.
+      const double now = SteadyNow();
+      const double lag = std::min(it->Read, now) - w->Unwrapped;
+      w->Offset = lag >= 0.0 && lag < 60.0 ? 0.0 : std::min(w->Offset, lag);
+      steadySeconds = std::min(now, w->Unwrapped + w->Offset);
+      w->Stamps.erase(it);
+      return true;
+    }
+  }
+  return false;
+}
+
+#else
+
+bool Watch(void*)
+{
+  return false;
+}
+
+bool Take(void*, bool, const char*, double&)
+{
+  return false;
+}
+
+#endif
+
+} // namespace xkeys
+} // namespace physcam
