@@ -68,6 +68,15 @@ class Program:
         raise AssertionError("no '%s' within %.0f s; the program said:\n%s"
                              % (prefix, timeout, "\n".join(self.seen)))
 
+    def wait_for_rest_away_from(self, start, timeout=60.0):
+        """The pose of the first rest at another place than start (the window
+        may also come to rest once after it opens, before any input)."""
+        end = time.monotonic() + timeout
+        while True:
+            at = pose(self.wait_for("at rest", timeout=max(0.1, end - time.monotonic())))
+            if at[0] != start[0] or at[1] != start[1]:
+                return at
+
     def close(self):
         if self.process.poll() is None:
             self.process.kill()
@@ -140,7 +149,7 @@ def test_a_tap_moves_the_camera_by_the_minimal_push(folder):
         window_of_program()
         # The press and the release come a few milliseconds apart, between two frames.
         xdotool("key", "--delay", "0", "w")
-        end = pose(program.wait_for("at rest"))
+        end = program.wait_for_rest_away_from(start)
         xdotool("key", "p")
         program.wait_for("parameters saved to")
         xdotool("key", "Escape")
@@ -164,7 +173,7 @@ def test_a_held_key_pushes_for_as_long_as_it_is_held(folder):
         xdotool("keydown", "w")
         time.sleep(1.0)
         xdotool("keyup", "w")
-        end = pose(program.wait_for("at rest"))
+        end = program.wait_for_rest_away_from(start)
         xdotool("key", "p")
         program.wait_for("parameters saved to")
         xdotool("key", "Escape")
@@ -190,7 +199,7 @@ def turn_of_a_held_left(folder, delay):
         xdotool("keydown", "Left")
         time.sleep(2.0)  # the user's hold, not a wait for the program
         xdotool("keyup", "Left")
-        end = pose(program.wait_for("at rest", timeout=90.0))
+        end = program.wait_for_rest_away_from(start, timeout=90.0)
         xdotool("key", "Escape")
         closed = program.wait_for("closed")
         assert program.process.wait(timeout=30) == 0
@@ -215,3 +224,4 @@ def test_a_hold_turns_the_same_at_a_slow_frame_rate(folder):
     assert slow_fps < 5.0, "the slow run was not slow"
     assert light > 10.0
     assert slow == pytest.approx(light, rel=0.05), (light, slow)
+
