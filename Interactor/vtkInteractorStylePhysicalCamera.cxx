@@ -35,6 +35,12 @@ namespace
 using physcam::Vec3;
 using Clock = std::chrono::steady_clock;
 
+// Now on the steady clock, in seconds since its epoch.
+double SteadyNow()
+{
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
 // A real-time tick catches up at most this much: a slow frame (a volume at
 // 2 fps) loses nothing, and after a stall (a debugger, a modal dialog) the
 // camera continues instead of leaping.
@@ -130,11 +136,13 @@ struct vtkInteractorStylePhysicalCamera::Internals
   // The style's clock, s: the time the simulation has reached (Advance adds
   // to it), and where the next fixed step starts (the model keeps the rest,
   // less than a step, pending). While ticking in real time, an instant r of
-  // the steady clock is the style's time RealBaseTime + (r - RealBase).
+  // the steady clock (seconds since its epoch, as the X key times are) is the
+  // style's time RealBaseTime + (r - RealBase): StyleTimeAt(r).
   double StyleTime = 0.0;
   double StepStart = 0.0;
-  Clock::time_point RealBase;
+  double RealBase = 0.0;
   double RealBaseTime = 0.0;
+  double StyleTimeAt(double steady) const { return this->RealBaseTime + (steady - this->RealBase); }
   bool Shift = false;
   bool BrakeKey = false;
   bool BrakeOn = false;
@@ -146,7 +154,6 @@ struct vtkInteractorStylePhysicalCamera::Internals
 
   int TimerId = -1; // the armed one-shot motion timer, or -1
   bool Ticking = false;
-  Clock::time_point LastTick;
 
   vtkSmartPointer<vtkTextActor> Help;
   vtkWeakPointer<vtkRenderer> HelpRenderer;
@@ -588,8 +595,7 @@ double vtkInteractorStylePhysicalCamera::StyleTimeOf(double steady)
   {
     return handled;
   }
-  const double base = std::chrono::duration<double>(impl.RealBase.time_since_epoch()).count();
-  return std::min(handled, impl.RealBaseTime + (steady - base));
+  return std::min(handled, impl.StyleTimeAt(steady));
 }
 
 double vtkInteractorStylePhysicalCamera::EventTime()
@@ -601,7 +607,7 @@ double vtkInteractorStylePhysicalCamera::EventTime()
   {
     return impl.StyleTime;
   }
-  return impl.RealBaseTime + std::chrono::duration<double>(Clock::now() - impl.RealBase).count();
+  return impl.StyleTimeAt(SteadyNow());
 }
 
 //------------------------------------------------------------------------------
@@ -772,8 +778,7 @@ void vtkInteractorStylePhysicalCamera::StartTicking()
     return;
   }
   impl.Ticking = true;
-  impl.LastTick = Clock::now();
-  impl.RealBase = impl.LastTick;
+  impl.RealBase = SteadyNow();
   impl.RealBaseTime = impl.StyleTime;
   // Moving: ask for the interactive frame rate, so level-of-detail mappers
   // and volume mappers keep up.
@@ -825,12 +830,9 @@ void vtkInteractorStylePhysicalCamera::OnMotionTimer()
   {
     return;
   }
-  const Clock::time_point now = Clock::now();
-  impl.LastTick = now;
   // Up to now less the autorepeat gap: a release younger than that may yet
   // be taken back by a press of the same key queued behind it.
-  const double target = physcam::KeyTimeline::SettledUntil(
-    impl.RealBaseTime + std::chrono::duration<double>(now - impl.RealBase).count());
+  const double target = physcam::KeyTimeline::SettledUntil(impl.StyleTimeAt(SteadyNow()));
   double elapsed = std::max(0.0, target - impl.StyleTime);
   if (elapsed > MaxTickSeconds)
   {
@@ -881,8 +883,7 @@ void vtkInteractorStylePhysicalCamera::OnKeyPress()
       this->StartTicking();
       if (stamped && !wasTicking && impl.Ticking)
       {
-        impl.RealBase = Clock::time_point(std::chrono::duration_cast<Clock::duration>(
-          std::chrono::duration<double>(seen)));
+        impl.RealBase = seen;
       }
       impl.Keys.Press(k, stamped ? this->StyleTimeOf(seen) : this->EventTime());
       return;
