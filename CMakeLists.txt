@@ -67,7 +67,9 @@ vtk_module_build(
   PACKAGE             PhysCam
   INSTALL_EXPORT      PhysCam
   INSTALL_HEADERS     ON
-  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+  # include/physcam: on the include path, so that VTK-style bare includes
+  # work; include/ is on it too (each module adds it), for <physcam/...>.
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/physcam"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/PhysCam"
   VERSION             "${PROJECT_VERSION}"
   SOVERSION           "0"

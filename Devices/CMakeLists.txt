@@ -10,9 +10,9 @@ find_library(PHYSCAM_SPNAV_LIBRARY spnav)
 
 vtk_module_add_module(PhysCam::Devices
   CLASSES vtkSpaceballDevice
-  SOURCES PhysCamHidBackend.cxx PhysCamSerialBackend.cxx PhysCamSpnavBackend.cxx
-  PRIVATE_HEADERS PhysCamDeviceBackend.h
-  HEADERS_SUBDIR "physcam")
+  SOURCES PhysCamHidBackend.cxx PhysCamSerialBackend.cxx PhysCamSpnavBackend.cxx PhysCamXWake.cxx
+  PRIVATE_HEADERS PhysCamDeviceBackend.h PhysCamXWake.h)
+vtk_module_include(PhysCam::Devices INTERFACE "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 vtk_module_link(PhysCam::Devices PRIVATE PhysCamDeviceProtocols PkgConfig::PHYSCAM_HIDAPI)
 vtk_module_definitions(PhysCam::Devices PRIVATE
   "PHYSCAM_HIDAPI_BACKEND=\"${PHYSCAM_HIDAPI_BACKEND}\"")
@@ -23,6 +23,13 @@ if (PHYSCAM_SPNAV_INCLUDE_DIR AND PHYSCAM_SPNAV_LIBRARY)
 endif ()
 vtk_module_include(PhysCam::Devices PRIVATE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Protocols>")
+# A device at rest wakes VTK's X event loop from its reader thread
+# (PhysCamXWake.h) instead of polling with a short timer.
+find_package(X11)
+if (X11_FOUND AND X11_xcb_FOUND)
+  vtk_module_link(PhysCam::Devices PRIVATE X11::X11 X11::xcb)
+  vtk_module_definitions(PhysCam::Devices PRIVATE PHYSCAM_HAVE_XCB)
+endif ()
 find_package(Threads REQUIRED)
 vtk_module_link(PhysCam::Devices PRIVATE Threads::Threads)
 

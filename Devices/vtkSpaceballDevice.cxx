@@ -3,11 +3,13 @@
 
 #include "PhysCamDeviceBackend.h"
 #include "PhysCamFiles.h"
+#include "PhysCamXWake.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkObjectFactory.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkSmartPointer.h"
 #include "vtkTDxMotionEventInfo.h"
@@ -17,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -40,8 +43,10 @@ constexpr int RetryMs = 300;
 // The main thread polls this often without a device, and with one at rest
 // (no report for a second, axes and buttons zero). VTK 9.1's X event loop
 // wakes every millisecond while any timer shorter than a second exists
-// (about 800 wake-ups a second, 3-4% of a core): without a device the poll
-// timer stays at a second, so that nothing spins.
+// (about 800 wake-ups a second, 3-4% of a core): at rest the poll timer
+// stays at a second, so that nothing spins, and the reader thread wakes the
+// loop (an Expose through XWaker) as soon as the device reports or is found
+// or lost. Where it cannot (no X), a device at rest is polled every 50 ms.
 constexpr int IdlePollIntervalMs = 1000;
 constexpr int RestingPollIntervalMs = 50;
 } // namespace
@@ -77,6 +82,11 @@ struct vtkSpaceballDevice::Internals
   std::deque<std::string> Messages;
   std::thread Reader;
 
+  // Waking the main thread's X event loop while it polls slowly (at rest).
+  XWaker Waker;
+  std::atomic<bool> WakeOnReport{ false }; // set by the main thread when it polls slowly
+  std::atomic<bool> Woken{ false };        // set by the reader when it woke the loop
+
   // Main thread only.
   bool WasConnected = false;
   std::uint64_t SeenConnections = 0;
@@ -94,6 +104,7 @@ struct vtkSpaceballDevice::Internals
   vtkWeakPointer<vtkInteractorStylePhysicalCamera> Style;
   vtkWeakPointer<vtkRenderWindowInteractor> Interactor;
   vtkSmartPointer<vtkCallbackCommand> PollObserver;
+  vtkSmartPointer<vtkCallbackCommand> WakeObserver;
   int PollTimer = -1;
   vtkWeakPointer<vtkRenderWindowInteractor> Polling; // whose timers poll
   std::ofstream Record;
@@ -120,6 +131,19 @@ struct vtkSpaceballDevice::Internals
     while (this->Messages.size() > 32)
     {
       this->Messages.pop_front(); // a flooding device does not grow the queue
+    }
+  }
+
+  // The reader has news for a main thread that polls slowly: wake its event
+  // loop (without the lock: the main thread may poll meanwhile).
+  void WakeMain(std::unique_lock<std::mutex>& guard)
+  {
+    if (this->WakeOnReport.exchange(false))
+    {
+      this->Woken = true;
+      guard.unlock();
+      this->Waker.Wake();
+      guard.lock();
     }
   }
 
@@ -173,6 +197,7 @@ struct vtkSpaceballDevice::Internals
           this->Raw = RawAxes{};
           this->RawTime = Clock::now();
           ++this->Sequence;
+          this->WakeMain(guard);
         }
         else
         {
@@ -217,6 +242,10 @@ struct vtkSpaceballDevice::Internals
         case Reading::Result::Timeout:
           break;
       }
+      if (r.State == Reading::Result::Data || r.State == Reading::Result::Gone)
+      {
+        this->WakeMain(guard);
+      }
     }
     if (this->Device)
     {
@@ -243,6 +272,26 @@ vtkSpaceballDevice::vtkSpaceballDevice()
         self->Poll();
         self->ArmPollTimer();
       }
+    });
+  // The Expose the reader thread sent to wake the event loop: poll now.
+  this->Impl->WakeObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Impl->WakeObserver->SetClientData(this);
+  this->Impl->WakeObserver->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void*)
+    {
+      auto* self = static_cast<vtkSpaceballDevice*>(client);
+      Internals& impl = *self->Impl;
+      if (!impl.Woken.exchange(false) || !impl.Polling)
+      {
+        return;
+      }
+      if (impl.PollTimer >= 0)
+      {
+        impl.Polling->DestroyTimer(impl.PollTimer);
+        impl.PollTimer = -1;
+      }
+      self->Poll();
+      self->ArmPollTimer();
     });
 }
 
@@ -923,39 +972,67 @@ void vtkSpaceballDevice::StartPolling()
   }
   interactor->AddObserver(vtkCommand::TimerEvent, impl.PollObserver);
   impl.Polling = interactor;
+  vtkRenderWindow* window = interactor->GetRenderWindow();
+  std::string why;
+  if (window &&
+    impl.Waker.Open(window->GetGenericDisplayId(),
+      reinterpret_cast<std::uintptr_t>(window->GetGenericWindowId()), why))
+  {
+    interactor->AddObserver(vtkCommand::ExposeEvent, impl.WakeObserver);
+  }
   this->ArmPollTimer();
 }
 
 int vtkSpaceballDevice::CurrentPollInterval()
 {
   Internals& impl = *this->Impl;
+  impl.WakeOnReport = false;
   if (impl.Replaying)
   {
     return this->PollInterval;
-  }
-  bool connected;
-  bool news;
-  {
-    std::lock_guard<std::mutex> guard(impl.Lock);
-    connected = impl.Connected;
-    news = impl.Connections != impl.SeenConnections || impl.Losses != impl.SeenLosses;
-  }
-  if (news)
-  {
-    return this->PollInterval; // found or lost since the last poll: say so at once
-  }
-  if (!connected)
-  {
-    return IdlePollIntervalMs; // nothing to read: the reader looks for the device
   }
   bool moving = impl.Buttons != 0;
   for (double a : impl.Axes)
   {
     moving = moving || a != 0.0;
   }
-  // A device at rest sends nothing: poll slowly until it reports again.
   const bool recent = Clock::now() - impl.SeenTime < std::chrono::seconds(1);
-  return moving || recent ? this->PollInterval : RestingPollIntervalMs;
+  if (moving || recent)
+  {
+    return this->PollInterval;
+  }
+  // At rest or without a device: from here on the reader wakes the loop
+  // when anything happens, so a report that comes after the check below is
+  // not left waiting for the slow timer.
+  const bool canWake = impl.Waker.IsOpen();
+  if (vtkRenderWindowInteractor* interactor = impl.Polling)
+  {
+    if (vtkRenderWindow* window = interactor->GetRenderWindow())
+    {
+      const int* size = window->GetSize();
+      impl.Waker.SetSize(size[0], size[1]);
+    }
+  }
+  impl.WakeOnReport = canWake;
+  bool connected;
+  bool news;
+  {
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    connected = impl.Connected;
+    news = impl.Connections != impl.SeenConnections || impl.Losses != impl.SeenLosses ||
+      impl.Sequence != impl.SeenSequence;
+  }
+  if (news)
+  {
+    impl.WakeOnReport = false;
+    return this->PollInterval; // found, lost or moved since the last poll: at once
+  }
+  if (!connected)
+  {
+    return IdlePollIntervalMs; // nothing to read: the reader looks for the device
+  }
+  // A device at rest sends nothing until it is touched.
+  return canWake ? IdlePollIntervalMs : RestingPollIntervalMs;
 }
 
 void vtkSpaceballDevice::ArmPollTimer()
@@ -982,7 +1059,11 @@ void vtkSpaceballDevice::StopPolling()
       impl.Polling->DestroyTimer(impl.PollTimer);
     }
     impl.Polling->RemoveObserver(impl.PollObserver);
+    impl.Polling->RemoveObserver(impl.WakeObserver);
   }
+  impl.WakeOnReport = false;
+  impl.Woken = false;
+  impl.Waker.Close();
   impl.PollTimer = -1;
   impl.Polling = nullptr;
 }

@@ -526,9 +526,20 @@ struct App
   int QuitTimer = -1;
   std::chrono::steady_clock::time_point Started = std::chrono::steady_clock::now();
 
+  bool Windowed = false;  // in a window, where what happens is told on standard output
+  bool HelpShown = false; // as last told (the first frame tells)
+
   double Now() const
   {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Started).count();
+  }
+
+  // The status line's message, also on standard output (for scripts and tests).
+  void Tell(const std::string& message)
+  {
+    this->Hud.SetMessage(message);
+    std::printf("physcam-walkthrough: %s\n", message.c_str());
+    std::fflush(stdout);
   }
 
   void OnKey(vtkRenderWindowInteractor* interactor)
@@ -541,17 +552,14 @@ struct App
     else if (key == "p" || key == "P")
     {
       const bool ok = this->Style->GetParameters()->Save(this->Opt.SaveParameters.c_str());
-      this->Hud.SetMessage(ok ? "parameters saved to " + this->Opt.SaveParameters
-                              : "could not save " + this->Opt.SaveParameters + " (see the terminal)");
-      std::printf("physcam-walkthrough: %s %s\n", ok ? "parameters saved to" : "could not save",
-        this->Opt.SaveParameters.c_str());
-      std::fflush(stdout);
+      this->Tell(ok ? "parameters saved to " + this->Opt.SaveParameters
+                    : "could not save " + this->Opt.SaveParameters + " (see the terminal)");
     }
     else if (key == "o" || key == "O")
     {
       const bool ok = this->Style->GetParameters()->Load(this->Opt.SaveParameters.c_str());
-      this->Hud.SetMessage(ok ? "parameters loaded from " + this->Opt.SaveParameters
-                              : "could not load " + this->Opt.SaveParameters + "; kept the parameters");
+      this->Tell(ok ? "parameters loaded from " + this->Opt.SaveParameters
+                    : "could not load " + this->Opt.SaveParameters + "; kept the parameters");
     }
     else if (key == "c" || key == "C")
     {
@@ -571,7 +579,7 @@ struct App
       this->Path.Clear();
       this->RecordingPath = true;
       this->PathStart = this->Now();
-      this->Hud.SetMessage("recording the camera path (C stops and exports it)");
+      this->Tell("recording the camera path (C stops and exports it)");
       return;
     }
     this->RecordingPath = false;
@@ -582,7 +590,7 @@ struct App
     {
       error = this->Path.WritePolyline("camera-path.vtp");
     }
-    this->Hud.SetMessage(error.empty()
+    this->Tell(error.empty()
         ? "camera path: " + std::to_string(keys) + " keyframes in camera-path.txt, camera-path.vtp"
         : error);
   }
@@ -601,6 +609,12 @@ struct App
     }
     this->Hud.SetFrameRate(this->Clock.Rate);
     this->Hud.Update();
+    if (this->Windowed && this->Style->GetHelpVisible() != this->HelpShown)
+    {
+      this->HelpShown = this->Style->GetHelpVisible();
+      std::printf("physcam-walkthrough: help %s\n", this->HelpShown ? "shown" : "hidden");
+      std::fflush(stdout);
+    }
   }
 };
 
@@ -625,6 +639,7 @@ int RunInteractive(App& app)
   interactor->SetDesiredUpdateRate(25.0); // volumes lower their sampling to keep this
   interactor->SetStillUpdateRate(0.5);
   app.Style->SetHelpVisible(true);
+  app.Windowed = true;
   if (!app.Opt.NoHud)
   {
     app.Hud.CreateSliders(interactor); // shown: V hides them
@@ -690,15 +705,15 @@ int RunInteractive(App& app)
       auto* a = static_cast<App*>(client);
       if (event == vtkSpaceballDevice::DeviceConnectedEvent)
       {
-        a->Hud.SetMessage(std::string("device: ") + a->Device->GetDeviceName());
+        a->Tell(std::string("device: ") + a->Device->GetDeviceName());
       }
       else if (event == vtkSpaceballDevice::DeviceDisconnectedEvent)
       {
-        a->Hud.SetMessage("device unplugged; the camera coasts");
+        a->Tell("device unplugged; the camera coasts");
       }
       else if (data)
       {
-        a->Hud.SetMessage(static_cast<const char*>(data));
+        a->Tell(static_cast<const char*>(data));
       }
     });
   app.Device->AddObserver(vtkSpaceballDevice::DeviceConnectedEvent, deviceMessage);
@@ -708,7 +723,7 @@ int RunInteractive(App& app)
   app.Device->SetInteractor(interactor);
   if (app.Device->IsConnected())
   {
-    app.Hud.SetMessage(std::string("device: ") + app.Device->GetDeviceName());
+    app.Tell(std::string("device: ") + app.Device->GetDeviceName());
   }
   // Closing by itself after --quit-after seconds, with a screenshot if asked.
   vtkNew<vtkCallbackCommand> quit;

@@ -18,8 +18,8 @@ vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
   SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
   PRIVATE_HEADERS vtkPhysCamImageField.h PhysCamXKeyTimes.h
-  NOWRAP_HEADERS ${core_headers}
-  HEADERS_SUBDIR "physcam")
+  NOWRAP_HEADERS ${core_headers})
+vtk_module_include(PhysCam::Interactor INTERFACE "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 # Determinism: no fused multiply-add contraction, so that every build of the
 # model computes the same bits for the same inputs.
 vtk_module_compile_options(PhysCam::Interactor PRIVATE

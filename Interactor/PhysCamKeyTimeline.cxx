@@ -58,6 +58,38 @@ void KeyTimeline::Release(int key, double t)
   last.Released = std::max(t, last.Start);
 }
 
+void KeyTimeline::Pulse(int key, double t, double seconds, double maxAhead)
+{
+  if (!ValidKey(key) || !std::isfinite(t) || !std::isfinite(seconds) || !(seconds > 0.0) ||
+    !(maxAhead >= 0.0))
+  {
+    return;
+  }
+  std::vector<Interval>& k = this->Keys[key];
+  double start = t;
+  if (!k.empty())
+  {
+    if (!std::isfinite(k.back().Released))
+    {
+      return; // held
+    }
+    start = std::max(start, k.back().End());
+  }
+  if (start - t > maxAhead)
+  {
+    return;
+  }
+  if (k.size() >= MaxIntervals)
+  {
+    k.erase(k.begin());
+  }
+  Interval i;
+  i.Start = start;
+  // At least MinimumPress long, as every interval; exactly seconds when longer.
+  i.Released = start + seconds;
+  k.push_back(i);
+}
+
 bool KeyTimeline::IsHeld(int key) const
 {
   return ValidKey(key) && !this->Keys[key].empty() &&

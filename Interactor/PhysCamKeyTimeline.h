@@ -40,6 +40,14 @@ public:
   void Press(int key, double t);
   /// A release of a key that is not held is ignored.
   void Release(int key, double t);
+  /**
+   * A push of seconds (> 0) given at t, as a wheel click gives: it starts at
+   * t, or when the key's pushes still to come end, so that clicks in quick
+   * succession add up; a push that would start more than maxAhead seconds
+   * after t is dropped (a wheel spun hard does not queue a long flight).
+   * Never taken for autorepeat. A key that is held is not pulsed.
+   */
+  void Pulse(int key, double t, double seconds, double maxAhead);
 
   /// Pressed and not released (a release that autorepeat may yet take back counts as held).
   bool IsHeld(int key) const;

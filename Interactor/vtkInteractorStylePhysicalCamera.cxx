@@ -76,6 +76,12 @@ const KeyBinding KeyBindings[] = {
   { "e", 5, -1.0 },
 };
 constexpr int NumberOfKeyBindings = sizeof(KeyBindings) / sizeof(KeyBindings[0]);
+// The wheel's clicks: pushes on the key timeline after the keys' own.
+constexpr int WheelForwardKey = NumberOfKeyBindings;
+constexpr int WheelBackwardKey = NumberOfKeyBindings + 1;
+static_assert(WheelBackwardKey < physcam::KeyTimeline::MaxKeys, "the key timeline holds the wheel");
+// Clicks in quick succession add up to at most this much push to come.
+constexpr double WheelQueueSeconds = 1.0;
 
 const char* const HelpText = "Physical camera\n"
                              "W/S  forward/back     A/D  left/right     R/F  up/down\n"
@@ -132,7 +138,10 @@ struct vtkInteractorStylePhysicalCamera::Internals
   // The keys' presses and releases on the style's clock, and the push they
   // give the step being taken (set before each step from the timeline).
   physcam::KeyTimeline Keys;
-  double KeyInput[6] = { 0, 0, 0, 0, 0, 0 };
+  double KeyInput[6] = { 0, 0, 0, 0, 0, 0 }; // Shift's gain included
+  // Whether each key was last pressed with Shift: a Shift+W tap is released
+  // before its push is over, and pushes three times as hard all the same.
+  bool KeyShifted[NumberOfKeyBindings] = {};
   // The style's clock, s: the time the simulation has reached (Advance adds
   // to it), and where the next fixed step starts (the model keeps the rest,
   // less than a step, pending). While ticking in real time, an instant r of
@@ -149,8 +158,6 @@ struct vtkInteractorStylePhysicalCamera::Internals
   MouseDrag Drag = MouseDrag::None;
   int PressPosition[2] = { 0, 0 };
   int MousePosition[2] = { 0, 0 };
-  double WheelPulse = 0.0;     // seconds of wheel push left
-  double WheelDirection = 0.0; // -1 forward, +1 backward (camera z)
 
   int TimerId = -1; // the armed one-shot motion timer, or -1
   bool Ticking = false;
@@ -162,6 +169,11 @@ struct vtkInteractorStylePhysicalCamera::Internals
   // The motion timer's ticks: TimerEvent carries the timer id as call data,
   // which OnTimer() does not receive.
   vtkSmartPointer<vtkCallbackCommand> TimerObserver;
+
+  // Key events, observed apart from vtkInteractorStyle's other events so
+  // that they can come first (ConsumeKeys).
+  vtkSmartPointer<vtkCallbackCommand> KeyObserver;
+  bool ConsumeKeys = true;
 
   std::function<void(long long)> StepCallback;
   bool TDxInput = true;
@@ -186,6 +198,11 @@ vtkInteractorStylePhysicalCamera::vtkInteractorStylePhysicalCamera()
         self->OnTDxMotion(static_cast<vtkTDxMotionEventInfo*>(callData));
       }
     });
+  this->Impl->KeyObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Impl->KeyObserver->SetClientData(this);
+  this->Impl->KeyObserver->SetCallback(
+    [](vtkObject*, unsigned long event, void* clientData, void*)
+    { static_cast<vtkInteractorStylePhysicalCamera*>(clientData)->HandleKeyEvent(event); });
   this->Impl->TimerObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->Impl->TimerObserver->SetClientData(this);
   this->Impl->TimerObserver->SetCallback(
@@ -254,13 +271,111 @@ void vtkInteractorStylePhysicalCamera::SetInteractor(vtkRenderWindowInteractor* 
     this->Impl->Ticking = false;
     this->Interactor->RemoveObserver(this->Impl->TDxObserver);
     this->Interactor->RemoveObserver(this->Impl->TimerObserver);
+    this->Interactor->RemoveObserver(this->Impl->KeyObserver);
   }
   this->Superclass::SetInteractor(interactor);
   if (interactor)
   {
     interactor->AddObserver(vtkCommand::TDxMotionEvent, this->Impl->TDxObserver, this->Priority);
     interactor->AddObserver(vtkCommand::TimerEvent, this->Impl->TimerObserver, this->Priority);
+    this->ObserveKeys();
   }
+}
+
+namespace
+{
+const unsigned long KeyEvents[] = { vtkCommand::KeyPressEvent, vtkCommand::KeyReleaseEvent,
+  vtkCommand::CharEvent };
+// Above every observer VTK or an application adds at the default priorities
+// (styles 0, widgets 0.5).
+constexpr float KeysFirstPriority = 10.0f;
+} // namespace
+
+void vtkInteractorStylePhysicalCamera::ObserveKeys()
+{
+  vtkRenderWindowInteractor* interactor = this->Interactor;
+  if (!interactor)
+  {
+    return;
+  }
+  // vtkInteractorStyle observes the keys with its other events; they come
+  // here instead, first when ConsumeKeys is on.
+  interactor->RemoveObserver(this->Impl->KeyObserver);
+  for (unsigned long event : KeyEvents)
+  {
+    interactor->RemoveObservers(event, this->EventCallbackCommand);
+    interactor->AddObserver(event, this->Impl->KeyObserver,
+      this->Impl->ConsumeKeys ? std::max(KeysFirstPriority, this->Priority + 1.0f) : this->Priority);
+  }
+}
+
+void vtkInteractorStylePhysicalCamera::HandleKeyEvent(unsigned long event)
+{
+  if (!this->Interactor)
+  {
+    return;
+  }
+  // As vtkInteractorStyle dispatches them: to the style's own observers if
+  // it has any (HandleObservers), else to its handlers.
+  if (this->HandleObservers && this->HasObserver(event))
+  {
+    this->InvokeEvent(event, nullptr);
+  }
+  else if (event == vtkCommand::KeyPressEvent)
+  {
+    this->OnKeyDown();
+    this->OnKeyPress();
+  }
+  else if (event == vtkCommand::KeyReleaseEvent)
+  {
+    this->OnKeyUp();
+    this->OnKeyRelease();
+  }
+  else
+  {
+    this->OnChar();
+  }
+  // The interactor may be gone (Escape ends some applications at once).
+  if (this->Impl->ConsumeKeys && this->Interactor && IsOwnKey(this->Interactor->GetKeySym()))
+  {
+    this->Impl->KeyObserver->AbortFlagOn(); // no other observer sees this key
+  }
+}
+
+bool vtkInteractorStylePhysicalCamera::IsOwnKey(const char* keysym)
+{
+  std::string key = keysym ? keysym : "";
+  if (key.size() == 1)
+  {
+    key[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(key[0])));
+    if (key[0] >= '0' && key[0] <= '9')
+    {
+      return true; // the presets
+    }
+  }
+  for (const KeyBinding& binding : KeyBindings)
+  {
+    if (key == binding.KeySym)
+    {
+      return true;
+    }
+  }
+  return key == "space" || key == "h" || key == "F1" || key == "Home" || key == "Escape";
+}
+
+void vtkInteractorStylePhysicalCamera::SetConsumeKeys(bool on)
+{
+  if (on != this->Impl->ConsumeKeys)
+  {
+    this->Impl->ConsumeKeys = on;
+    this->ObserveKeys();
+    this->Modified();
+  }
+}
+
+bool vtkInteractorStylePhysicalCamera::GetConsumeKeys()
+{
+  return this->Impl->ConsumeKeys;
 }
 
 //------------------------------------------------------------------------------
@@ -420,16 +535,7 @@ void vtkInteractorStylePhysicalCamera::ApplyInputs()
   {
     input[i] = impl.KeyInput[i];
   }
-  const double keyGain = impl.Shift ? 3.0 : 1.0;
-  for (double& v : input)
-  {
-    v *= keyGain;
-  }
   this->AddMouseInput(input);
-  if (impl.WheelPulse > 0.0)
-  {
-    input[2] += impl.WheelDirection;
-  }
   for (int i = 0; i < 6; ++i)
   {
     input[i] += impl.Device[i];
@@ -496,7 +602,7 @@ bool vtkInteractorStylePhysicalCamera::HasInput()
       return true;
     }
   }
-  return impl.Drag != MouseDrag::None || impl.WheelPulse > 0.0 ||
+  return impl.Drag != MouseDrag::None ||
     physcam::Norm(impl.ExplicitForce) > 0.0 || physcam::Norm(impl.ExplicitTorque) > 0.0;
 }
 
@@ -541,25 +647,19 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
       const double held = in.Keys.HeldWithin(k, t0, t0 + h);
       if (held > 0.0)
       {
-        in.KeyInput[KeyBindings[k].Axis] += KeyBindings[k].Sign * held / h;
+        const double gain = in.Shift || in.KeyShifted[k] ? 3.0 : 1.0;
+        in.KeyInput[KeyBindings[k].Axis] += gain * KeyBindings[k].Sign * held / h;
       }
     }
+    // The wheel: forward along the camera's -z, backward along +z.
+    in.KeyInput[2] += (in.Keys.HeldWithin(WheelBackwardKey, t0, t0 + h) -
+                        in.Keys.HeldWithin(WheelForwardKey, t0, t0 + h)) / h;
     if (in.StepCallback)
     {
       in.StepCallback(step);
     }
     this->ApplyInputs();
   };
-  if (impl.WheelPulse > 0.0)
-  {
-    // The wheel's push ends inside this interval: simulate its part with the
-    // push, then the rest without it.
-    const double pushed = std::min(impl.WheelPulse, seconds);
-    impl.Model.Advance(pushed, beforeStep);
-    impl.WheelPulse -= pushed;
-    seconds -= pushed;
-    this->ApplyInputs();
-  }
   impl.Model.Advance(seconds, beforeStep);
   impl.StyleTime = impl.StepStart + impl.Model.GetPendingTime();
   impl.Keys.Forget(impl.StepStart);
@@ -847,7 +947,15 @@ void vtkInteractorStylePhysicalCamera::OnMotionTimer()
   }
   this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
   this->Interactor->Render();
-  if (this->IsAtRest() || !this->ArmTimer())
+  if (this->IsAtRest())
+  {
+    // At rest the body is still: what is left of its speeds (below the rest
+    // thresholds) is dropped, so that the next push does not resume a drift
+    // of the last motion.
+    impl.Model.ResetMotion();
+    this->StopTicking();
+  }
+  else if (!this->ArmTimer())
   {
     this->StopTicking();
   }
@@ -885,6 +993,7 @@ void vtkInteractorStylePhysicalCamera::OnKeyPress()
       {
         impl.RealBase = seen;
       }
+      impl.KeyShifted[k] = impl.Shift;
       impl.Keys.Press(k, stamped ? this->StyleTimeOf(seen) : this->EventTime());
       return;
     }
@@ -1049,16 +1158,16 @@ void vtkInteractorStylePhysicalCamera::OnRightButtonUp()
 
 void vtkInteractorStylePhysicalCamera::OnMouseWheelForward()
 {
-  this->Impl->WheelPulse = WheelPulseSeconds;
-  this->Impl->WheelDirection = -1.0;
+  // On the running clock, as a key press: the push lasts WheelPulseSeconds
+  // of the style's time from the click, whatever the frame rate.
   this->StartTicking();
+  this->Impl->Keys.Pulse(WheelForwardKey, this->EventTime(), WheelPulseSeconds, WheelQueueSeconds);
 }
 
 void vtkInteractorStylePhysicalCamera::OnMouseWheelBackward()
 {
-  this->Impl->WheelPulse = WheelPulseSeconds;
-  this->Impl->WheelDirection = +1.0;
   this->StartTicking();
+  this->Impl->Keys.Pulse(WheelBackwardKey, this->EventTime(), WheelPulseSeconds, WheelQueueSeconds);
 }
 
 //------------------------------------------------------------------------------

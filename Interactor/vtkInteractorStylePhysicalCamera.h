@@ -153,6 +153,21 @@ public:
   bool GetTDxInput();
   ///@}
 
+  ///@{
+  /**
+   * Whether the style takes its own keys first (on by default). Applications
+   * and viewers often bind keys of their own on the interactor (vedo: w
+   * wireframe, space quits, a changes the style); with this on, the key
+   * events of this style's keys (the table above, Shift excepted) reach the
+   * style before any other observer of the interactor's key events and go
+   * no further, and every other key passes on as before. Off: the style
+   * observes keys at its Priority, as any vtkInteractorStyle, and observers
+   * added later also see its keys.
+   */
+  void SetConsumeKeys(bool on);
+  bool GetConsumeKeys();
+  ///@}
+
 #ifndef __VTK_WRAP__
   /**
    * Called before every fixed step with the number of steps taken so far
@@ -289,6 +304,9 @@ private:
   bool ArmTimer();
   void StopTicking();
   void AddMouseInput(double input[6]);
+  void ObserveKeys();
+  void HandleKeyEvent(unsigned long event);
+  static bool IsOwnKey(const char* keysym);
 
   bool AutoCharacteristicLength = true;
   int TickInterval = 10;

@@ -328,6 +328,20 @@ if (PHYSCAM_WRAP_PYTHON)
       "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_keys.py")
   set_tests_properties(x.window.keys PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
+  # Every key, the mouse, coasting, the walkthrough's own keys, the presets,
+  # and the CPU at rest with and without a device; and vedo.
+  add_test(NAME x.window.use
+    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+      "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_use.py")
+  set_tests_properties(x.window.use PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
+  add_test(NAME x.vedo
+    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+      "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/X/test_vedo.py")
+  set_tests_properties(x.vedo PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
   # The Python walkthrough replays the tour to the same end as the C++ one.
   add_test(NAME example.python.walkthrough
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/walkthrough.py"

@@ -20,6 +20,22 @@ function (run)
 endfunction ()
 
 run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
+# Every header the installed module properties name is installed.
+file(GLOB properties "${prefix}/lib/cmake/PhysCam/*-vtk-module-properties.cmake")
+if (NOT properties)
+  message(FATAL_ERROR "the install lacks the VTK module properties")
+endif ()
+file(READ "${properties}" text)
+string(REGEX MATCHALL "[$]{_vtk_module_import_prefix}/[^;\"]+[.]h" named "${text}")
+if (NOT named)
+  message(FATAL_ERROR "the module properties name no headers")
+endif ()
+foreach (header IN LISTS named)
+  string(REPLACE "\${_vtk_module_import_prefix}" "${prefix}" path "${header}")
+  if (NOT EXISTS "${path}")
+    message(FATAL_ERROR "the module properties name ${header}, which the install lacks")
+  endif ()
+endforeach ()
 foreach (f
     "lib/cmake/PhysCam/PhysCamConfig.cmake"
     "include/physcam/vtkInteractorStylePhysicalCamera.h"

@@ -1,9 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Drives a camera with the installed PhysCam: the walk preset pushes it one
 // way for a second; the program checks it moved as the model says.
+// Both spellings of the includes work against the install: bare, as VTK's
+// own classes are included, and under physcam/.
+#include <PhysCamModel.h>
+#include <vtkInteractorStylePhysicalCamera.h>
+#include <vtkPhysicalCameraParameters.h>
+#include <physcam/PhysCamModel.h>
 #include <physcam/vtkInteractorStylePhysicalCamera.h>
 #include <physcam/vtkPhysicalCameraParameters.h>
 #include <physcam/vtkSpaceballDevice.h>
+#include <vtkSpaceballDevice.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using physcam::KeyTimeline;
 
@@ -93,4 +94,42 @@ TEST(KeyTimeline, BadKeysAndTimesAreIgnoredAndMemoryIsBounded)
   EXPECT_DOUBLE_EQ(keys.HeldWithin(1, 0.0, 1e9), 0.5);
   keys.Clear();
   EXPECT_EQ(keys.HeldWithin(1, 0.0, 1e9), 0.0);
+}
+
+// A pulse: a push of its own length from its time, or after the pushes still
+// to come; none beyond maxAhead; a held key is not pulsed; bad values change nothing.
+TEST(KeyTimeline, PulsesQueueUpWithinTheirBound)
+{
+  physcam::KeyTimeline k;
+  k.Pulse(3, 1.0, 0.2, 1.0);
+  EXPECT_DOUBLE_EQ(k.HeldWithin(3, 0.0, 5.0), 0.2);
+  EXPECT_NEAR(k.HeldWithin(3, 1.1, 1.15), 0.05, 1e-12);
+  EXPECT_FALSE(k.IsHeld(3));
+  EXPECT_TRUE(k.PushesAfter(1.19));
+  EXPECT_FALSE(k.PushesAfter(1.2));
+  k.Pulse(3, 1.05, 0.2, 1.0); // queued: 1.2 to 1.4
+  EXPECT_NEAR(k.HeldWithin(3, 0.0, 5.0), 0.4, 1e-12);
+  EXPECT_NEAR(k.HeldWithin(3, 1.2, 1.4), 0.2, 1e-12);
+  for (int i = 0; i < 10; ++i)
+  {
+    k.Pulse(3, 1.05, 0.2, 1.0); // up to a start of 2.0 at most: 1.4 ... 2.0
+  }
+  EXPECT_NEAR(k.HeldWithin(3, 0.0, 10.0), 1.2, 1e-12);
+  // A later pulse after a gap starts at its own time; a tiny one is as long
+  // as a tap's minimal push.
+  k.Pulse(3, 5.0, 0.001, 1.0);
+  EXPECT_NEAR(k.HeldWithin(3, 4.0, 6.0), physcam::KeyTimeline::MinimumPress, 1e-12);
+  // Held keys are not pulsed; refused values change nothing.
+  k.Press(4, 0.0);
+  k.Pulse(4, 0.5, 0.2, 1.0);
+  EXPECT_TRUE(k.IsHeld(4));
+  const double before = k.HeldWithin(3, 0.0, 10.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  k.Pulse(3, nan, 0.2, 1.0);
+  k.Pulse(3, 7.0, nan, 1.0);
+  k.Pulse(3, 7.0, -1.0, 1.0);
+  k.Pulse(3, 7.0, 0.2, nan);
+  k.Pulse(-1, 7.0, 0.2, 1.0);
+  k.Pulse(physcam::KeyTimeline::MaxKeys, 7.0, 0.2, 1.0);
+  EXPECT_EQ(k.HeldWithin(3, 0.0, 10.0), before);
 }

@@ -8,6 +8,7 @@
 #include "vtkPhysicalCameraParameters.h"
 
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkCubeSource.h"
@@ -19,11 +20,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
@@ -301,11 +304,12 @@ namespace
 {
 // The distance the camera's model travels along -z under full forward push
 // for pushSteps steps of the total.
-double PushedDistance(vtkInteractorStylePhysicalCamera* style, int pushSteps, int totalSteps)
+double PushedDistance(
+  vtkInteractorStylePhysicalCamera* style, int pushSteps, int totalSteps, double gain = 1.0)
 {
   physcam::Model m;
   EXPECT_EQ(m.SetParameters(style->GetParameters()->GetPreset().Model), "");
-  const double fmax = style->GetParameters()->GetMaximumForce();
+  const double fmax = gain * style->GetParameters()->GetMaximumForce();
   for (int i = 0; i < totalSteps; ++i)
   {
     m.SetDrivingForce({ 0.0, 0.0, i < pushSteps ? -fmax : 0.0 });
@@ -422,4 +426,168 @@ TEST(Style, LiveParameters)
   other->ApplyPreset("rail");
   s.Style->SetParameters(other);
   EXPECT_EQ(s.Style->GetParameters(), other.GetPointer());
+}
+
+namespace
+{
+// Distance forward after act, from a fresh scene with an interactor.
+double ForwardAfter(
+  const std::function<void(vtkRenderWindowInteractor*, vtkInteractorStylePhysicalCamera*)>& act)
+{
+  Scene s;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  s.Style->SetInteractor(interactor);
+  EXPECT_TRUE(s.Style->Advance(0.0));
+  act(interactor, s.Style);
+  double x[3];
+  s.Camera()->GetPosition(x);
+  return 20.0 - x[2];
+}
+
+void Send(vtkRenderWindowInteractor* i, const char* sym, unsigned long event, bool shift = false)
+{
+  i->SetKeySym(sym);
+  i->SetShiftKey(shift ? 1 : 0);
+  i->InvokeEvent(event, nullptr);
+}
+
+// Advance seconds in frames of the given lengths, repeated.
+void AdvanceInFrames(vtkInteractorStylePhysicalCamera* style, double seconds, double frame)
+{
+  double done = 0.0;
+  while (done < seconds - 1e-12)
+  {
+    const double dt = std::min(frame, seconds - done);
+    EXPECT_TRUE(style->Advance(dt));
+    done += dt;
+  }
+}
+} // namespace
+
+// A wheel click is a push of 0.2 s (48 steps) on the style's clock, as a key
+// held that long: the same distance whatever the frames; quick clicks add
+// up, queued one after the other, to at most 1 s of push to come.
+TEST(Style, WheelClicksArePushesOnTheClockAndAddUp)
+{
+  Scene reference;
+  ASSERT_TRUE(reference.Style->Advance(0.0));
+  const double one = PushedDistance(reference.Style, 48, 720);
+  for (double frame : { 3.0, 1.0 / 60.0, 0.37, 0.001 })
+  {
+    const double moved = ForwardAfter(
+      [&](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
+      {
+        i->InvokeEvent(vtkCommand::MouseWheelForwardEvent, nullptr);
+        AdvanceInFrames(style, 3.0, frame);
+      });
+    EXPECT_NEAR(moved, one, 1e-9 * one) << "frames of " << frame << " s";
+  }
+  const double two = ForwardAfter(
+    [](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
+    {
+      i->InvokeEvent(vtkCommand::MouseWheelForwardEvent, nullptr);
+      i->InvokeEvent(vtkCommand::MouseWheelForwardEvent, nullptr);
+      EXPECT_TRUE(style->Advance(3.0));
+    });
+  const double expectedTwo = PushedDistance(reference.Style, 96, 720);
+  EXPECT_NEAR(two, expectedTwo, 1e-9 * expectedTwo);
+  // Twenty clicks at once: pushes start at 0, 0.2, ..., 1.0 s, the rest are
+  // dropped: 1.2 s of push.
+  const double spun = ForwardAfter(
+    [](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
+    {
+      for (int k = 0; k < 20; ++k)
+      {
+        i->InvokeEvent(vtkCommand::MouseWheelForwardEvent, nullptr);
+      }
+      EXPECT_TRUE(style->Advance(3.0));
+    });
+  const double expectedSpun = PushedDistance(reference.Style, 288, 720);
+  EXPECT_NEAR(spun, expectedSpun, 1e-9 * expectedSpun);
+  // Backward is the same push the other way.
+  const double back = ForwardAfter(
+    [](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
+    {
+      i->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, nullptr);
+      EXPECT_TRUE(style->Advance(3.0));
+    });
+  EXPECT_NEAR(back, -one, 1e-9 * one);
+}
+
+// Shift+W released before its push is over still pushes three times as hard.
+TEST(Style, ShiftCountsForTheKeysPressedWithIt)
+{
+  Scene reference;
+  ASSERT_TRUE(reference.Style->Advance(0.0));
+  const double moved = ForwardAfter(
+    [](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
+    {
+      Send(i, "Shift_L", vtkCommand::KeyPressEvent, true);
+      Send(i, "W", vtkCommand::KeyPressEvent, true);
+      Send(i, "W", vtkCommand::KeyReleaseEvent, true);
+      Send(i, "Shift_L", vtkCommand::KeyReleaseEvent, false);
+      EXPECT_TRUE(style->Advance(3.0));
+    });
+  const double expected = PushedDistance(reference.Style, 12, 720, 3.0);
+  EXPECT_NEAR(moved, expected, 1e-9 * expected);
+}
+
+// The style takes its own keys first: an application's key observer (at the
+// default priority, added after the style, as vedo's) sees every other key,
+// and the style's keys only with ConsumeKeys off; an observer placed above
+// the style still sees all.
+TEST(Style, TakesItsOwnKeysFirst)
+{
+  Scene s;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  s.Style->SetInteractor(interactor);
+  ASSERT_TRUE(s.Style->Advance(0.0));
+  EXPECT_TRUE(s.Style->GetConsumeKeys());
+  std::vector<std::string> seen;
+  std::vector<std::string> seenFirst;
+  auto record = [](vtkObject* caller, unsigned long event, void* client, void*)
+  {
+    auto* i = static_cast<vtkRenderWindowInteractor*>(caller);
+    static_cast<std::vector<std::string>*>(client)->push_back(
+      std::string(event == vtkCommand::CharEvent ? "char " : "key ") + i->GetKeySym());
+  };
+  vtkNew<vtkCallbackCommand> app;
+  app->SetClientData(&seen);
+  app->SetCallback(record);
+  interactor->AddObserver(vtkCommand::KeyPressEvent, app);
+  interactor->AddObserver(vtkCommand::CharEvent, app);
+  vtkNew<vtkCallbackCommand> first;
+  first->SetClientData(&seenFirst);
+  first->SetCallback(record);
+  interactor->AddObserver(vtkCommand::KeyPressEvent, first, 100.0f);
+
+  for (const char* key : { "w", "W", "space", "Left", "1", "h", "F1", "Home", "x", "v", "Shift_L" })
+  {
+    Send(interactor, key, vtkCommand::KeyPressEvent);
+    Send(interactor, key, vtkCommand::CharEvent);
+    Send(interactor, key, vtkCommand::KeyReleaseEvent);
+  }
+  const std::vector<std::string> others = { "key x", "char x", "key v", "char v", "key Shift_L",
+    "char Shift_L" };
+  EXPECT_EQ(seen, others);
+  EXPECT_EQ(seenFirst.size(), 11u);
+  // The style did act on its keys: W pushed, 1 chose the velocity preset.
+  EXPECT_TRUE(s.Style->Advance(1.0));
+  double x[3];
+  s.Camera()->GetPosition(x);
+  EXPECT_LT(x[2], 20.0);
+
+  seen.clear();
+  s.Style->SetConsumeKeys(false);
+  Send(interactor, "w", vtkCommand::KeyPressEvent);
+  Send(interactor, "w", vtkCommand::KeyReleaseEvent);
+  EXPECT_EQ(seen, std::vector<std::string>{ "key w" });
+  s.Style->SetConsumeKeys(true);
+  seen.clear();
+  Send(interactor, "w", vtkCommand::KeyPressEvent);
+  EXPECT_TRUE(seen.empty());
+  // Detached: the interactor's key events reach the application alone.
+  s.Style->SetInteractor(nullptr);
+  Send(interactor, "w", vtkCommand::KeyPressEvent);
+  EXPECT_EQ(seen, std::vector<std::string>{ "key w" });
 }

@@ -15,11 +15,8 @@ moves the end point by far less than 1e-3 of the distance.
 """
 import math
 import os
-import queue
 import shutil
-import subprocess
 import sys
-import threading
 import time
 
 import pytest
@@ -29,82 +26,8 @@ from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindowInteractor
 
 from physcam import vtkInteractorStylePhysicalCamera, vtkPhysicalCameraParameters
 
-WALKTHROUGH = os.environ.get("PHYSCAM_WALKTHROUGH", "")
-
-
-class Program:
-    """A program in a window (the walkthrough by default), its output read line by line."""
-
-    def __init__(self, folder, *args, command=None, name="physcam-walkthrough"):
-        self.parameters = os.path.join(folder, "saved-parameters.json")
-        self.name = name
-        if command is None:
-            command = [WALKTHROUGH, "--size", "480x300", "--quit-after", "120",
-                       "--save-parameters", self.parameters, *args]
-        self.process = subprocess.Popen(
-            command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=folder)
-        self.lines = queue.Queue()
-        self.seen = []
-        threading.Thread(target=self._read, daemon=True).start()
-
-    def _read(self):
-        for line in self.process.stdout:
-            self.lines.put(line.rstrip("\n"))
-        self.lines.put(None)
-
-    def wait_for(self, prefix, timeout=60.0):
-        """The next line that starts with the program's name, ': ' and prefix."""
-        end = time.monotonic() + timeout
-        while time.monotonic() < end:
-            try:
-                line = self.lines.get(timeout=max(0.01, end - time.monotonic()))
-            except queue.Empty:
-                break
-            if line is None:
-                break
-            self.seen.append(line)
-            if line.startswith(self.name + ": " + prefix):
-                return line
-        raise AssertionError("no '%s' within %.0f s; the program said:\n%s"
-                             % (prefix, timeout, "\n".join(self.seen)))
-
-    def wait_for_rest_away_from(self, start, timeout=60.0):
-        """The pose of the first rest at another place than start (the window
-        may also come to rest once after it opens, before any input)."""
-        end = time.monotonic() + timeout
-        while True:
-            at = pose(self.wait_for("at rest", timeout=max(0.1, end - time.monotonic())))
-            if at[0] != start[0] or at[1] != start[1]:
-                return at
-
-    def close(self):
-        if self.process.poll() is None:
-            self.process.kill()
-        self.process.wait(timeout=30)
-
-
-def pose(line):
-    """(position, focal point, view up) of a pose line."""
-    words = line.split()
-    at = words.index("position")
-    numbers = [float(w) for w in words[at + 1:at + 4] + words[at + 5:at + 8] + words[at + 9:at + 12]]
-    return numbers[0:3], numbers[3:6], numbers[6:9]
-
-
-def xdotool(*args):
-    subprocess.run(["xdotool", *args], check=True, timeout=30)
-
-
-def window_of_program(name="PhysCam walkthrough"):
-    """The program's window, focused: the pointer inside it (VTK takes the
-    keyboard focus on entering) and the keyboard focus given."""
-    found = subprocess.run(["xdotool", "search", "--sync", "--name", name],
-                           check=True, timeout=60, capture_output=True, text=True)
-    window = found.stdout.split()[0]
-    xdotool("mousemove", "--window", window, "240", "150")
-    xdotool("windowfocus", "--sync", window)
-    return window
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from xwindow import WALKTHROUGH, Program, pose, window_of_program, xdotool  # noqa: E402
 
 def model_tap(parameters_file, start):
     """Where the library's style puts a camera in pose start after a tap of W,

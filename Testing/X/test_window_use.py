@@ -1,0 +1,446 @@
+"""The walkthrough's window used as a user uses it, with real X input
+(xdotool, through XTEST) under the test's own X server: every key of the
+style's table tapped and held, the mouse dragged and its wheel turned,
+coasting and the brake, the walkthrough's own keys (H, C, P, O, V), the
+presets 1...0, Escape, the CPU it takes at rest with and without a 6-DOF
+device (a serial Magellan played through a pseudo-terminal). Outcomes come
+from what the program prints (its pose at each rest, in full precision, and
+what its status line says), from the files it writes and from its
+screenshot; every wait is on such output, with a deadline.
+"""
+import json
+import math
+import os
+import shutil
+import sys
+import time
+
+import pytest
+
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+from physcam import vtkPhysicalCameraParameters
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from xwindow import (  # noqa: E402
+    WALKTHROUGH, Magellan, Program, cpu_share_over, direction, dot, pose, window_of_program,
+    xdotool)
+
+
+@pytest.fixture
+def folder(tmp_path):
+    assert shutil.which("xdotool"), "xdotool is missing (scripts/test installs it)"
+    assert os.environ.get("DISPLAY"), "no X display (scripts/test runs the tests under Xvfb)"
+    assert os.access(WALKTHROUGH, os.X_OK), "PHYSCAM_WALKTHROUGH is not the walkthrough"
+    return str(tmp_path)
+
+
+def walkthrough(folder, *args):
+    return Program(folder, *args)
+
+
+def close(program):
+    xdotool("key", "Escape")
+    closed = program.wait_for("window closed")
+    assert program.process.wait(timeout=30) == 0
+    return closed
+
+
+def hold(key, seconds):
+    xdotool("keydown", key)
+    time.sleep(seconds)  # the user's hold, not a wait for the program
+    xdotool("keyup", key)
+
+
+def moved(a, b):
+    return math.dist(a[0], b[0])
+
+
+def turned(a, b):
+    """The angle between the view directions of two poses, in degrees."""
+    da, ua, _ = direction(a)
+    db, ub, _ = direction(b)
+    return math.degrees(math.acos(max(-1.0, min(1.0, dot(da, db)))))
+
+
+def rolled(a, b):
+    _, ua, _ = direction(a)
+    _, ub, _ = direction(b)
+    return math.degrees(math.acos(max(-1.0, min(1.0, dot(ua, ub)))))
+
+
+# What each key does, in the frame of the pose it starts from: (key, what
+# moves, the vector of the start frame the motion goes along).
+TRANSLATIONS = [("w", "forward"), ("s", "back"), ("a", "left"), ("d", "right"),
+                ("r", "up"), ("f", "down")]
+ROTATIONS = [("Left", "yaw left"), ("Right", "yaw right"), ("Up", "pitch up"),
+             ("Down", "pitch down"), ("q", "roll left"), ("e", "roll right")]
+
+
+def along(start, what):
+    d, u, right = direction(start)
+    return {
+        "forward": d, "back": [-v for v in d], "left": [-v for v in right], "right": right,
+        "up": u, "down": [-v for v in u]}[what]
+
+
+def check_translation(start, end, what):
+    step = [b - a for a, b in zip(start[0], end[0])]
+    length = math.hypot(*step)
+    assert length > 0.0, "%s: the camera did not move" % what
+    # Along the key's axis, within the model's rounding (no other push).
+    assert dot(step, along(start, what)) > 0.999 * length, (what, step)
+    return length
+
+
+def check_rotation(start, end, what):
+    d0, u0, right0 = direction(start)
+    d1, u1, _ = direction(end)
+    assert moved(start, end) < 1e-9, "%s moved the camera's position" % what
+    if what.startswith("yaw"):
+        side = dot(d1, right0)
+        angle = turned(start, end)
+        assert (side < 0.0) == (what == "yaw left") and abs(dot(u1, u0) - 1.0) < 1e-9, what
+    elif what.startswith("pitch"):
+        side = dot(d1, u0)
+        angle = turned(start, end)
+        assert (side > 0.0) == (what == "pitch up"), what
+    else:
+        side = dot(u1, right0)
+        angle = rolled(start, end)
+        assert (side < 0.0) == (what == "roll left") and abs(dot(d1, d0) - 1.0) < 1e-9, what
+    assert angle > 0.0, "%s: the camera did not turn" % what
+    return angle
+
+
+# Each key of the README's table, tapped and then held: a tap moves the
+# camera along the key's own axis, a hold of 0.4 s much further (8 times the
+# 0.05 s of a tap's minimal push: at least 3 times as far once friction
+# has its share).
+def test_every_key_tapped_and_held(folder):
+    program = walkthrough(folder, "--preset", "velocity")
+    try:
+        at = pose(program.wait_for("window open"))
+        window_of_program()
+        report = []
+        for key, what in TRANSLATIONS + ROTATIONS:
+            check = check_translation if (key, what) in TRANSLATIONS else check_rotation
+            xdotool("key", "--delay", "0", key)
+            tapped = program.wait_for_rest_away_from(at)
+            tap = check(at, tapped, what)
+            hold(key, 0.4)
+            held = program.wait_for_rest_away_from(tapped)
+            far = check(tapped, held, what)
+            report.append("%-5s %-10s tap %.4f, hold %.4f" % (key, what, tap, far))
+            assert far > 3.0 * tap, (key, tap, far)
+            at = held
+        print("\n".join(report))
+        close(program)
+    finally:
+        program.close()
+
+
+# Shift triples the push: the same tap goes further with Shift held.
+def test_shift_pushes_harder(folder):
+    program = walkthrough(folder, "--preset", "velocity")
+    try:
+        start = pose(program.wait_for("window open"))
+        window_of_program()
+        xdotool("key", "--delay", "0", "w")
+        plain_end = program.wait_for_rest_away_from(start)
+        xdotool("key", "--delay", "0", "shift+w")
+        shifted_end = program.wait_for_rest_away_from(plain_end)
+        close(program)
+    finally:
+        program.close()
+    plain = check_translation(start, plain_end, "forward")
+    shifted = check_translation(plain_end, shifted_end, "forward")
+    print("tap %.5f, with Shift %.5f" % (plain, shifted))
+    assert shifted > 2.0 * plain, (plain, shifted)
+
+
+def hide_sliders(program):
+    # The sliders are on by default; the mouse tests drag in the view.
+    xdotool("key", "v")
+
+
+def drag(window, button, dx, dy, seconds=0.5):
+    xdotool("mousemove", "--window", window, "240", "150")
+    xdotool("mousedown", str(button))
+    xdotool("mousemove_relative", "--", str(dx), str(dy))
+    time.sleep(seconds)  # the user's drag, not a wait for the program
+    xdotool("mouseup", str(button))
+
+
+# The mouse: left drag turns, right drag pushes, middle drag pans, the
+# wheel gives a short push.
+def test_mouse_drags_and_wheel(folder):
+    # Without the viscosity field, so that forward and back are symmetric.
+    program = walkthrough(folder, "--preset", "velocity", "--no-field")
+    try:
+        at = pose(program.wait_for("window open"))
+        window = window_of_program()
+        parameters = saved(program)
+        hide_sliders(program)
+        drag(window, 1, 60, 0)  # left drag to the right: turns right
+        turned_right = program.wait_for_rest_away_from(at)
+        angle = check_rotation(at, turned_right, "yaw right")
+        drag(window, 3, 0, -60)  # right drag up: forward
+        pushed = program.wait_for_rest_away_from(turned_right)
+        forward = check_translation(turned_right, pushed, "forward")
+        drag(window, 2, 60, 0)  # middle drag to the right: pans right
+        panned = program.wait_for_rest_away_from(pushed)
+        right = check_translation(pushed, panned, "right")
+        xdotool("click", "4")  # the wheel forward: a short push forward
+        wheeled = program.wait_for_rest_away_from(panned)
+        wheel = check_translation(panned, wheeled, "forward")
+        xdotool("click", "5")  # and back
+        back = check_translation(wheeled, program.wait_for_rest_away_from(wheeled), "back")
+        close(program)
+    finally:
+        program.close()
+    print("drags: turn %.2f degrees, forward %.4f, pan %.4f; wheel %.4f forward, %.4f back"
+          % (angle, forward, right, wheel, back))
+    # The same pulse either way, on the style's clock, whenever the frames
+    # come; the two ends may differ only by where each coast was found at
+    # rest: below 1e-4 L/s, which friction would have carried on by at most
+    # that speed times the time constant m / k.
+    length = parameters["characteristicLength"]
+    tau = parameters["mass"] / parameters["viscousFriction"][2]
+    assert abs(back - wheel) <= 2.0 * 1e-4 * length * tau, (wheel, back)
+
+
+def coast(folder, brake):
+    """Distance from the start to the rest after a push, in the
+    flying-vehicle metaphor (little friction: the camera coasts for
+    seconds), and how long after the release the rest came, with or without
+    the brake (Space) held while it coasts."""
+    program = walkthrough(folder, "--preset", "flying-vehicle")
+    try:
+        start = pose(program.wait_for("window open"))
+        window_of_program()
+        hold("w", 0.3)
+        released = time.monotonic()
+        if brake:
+            xdotool("keydown", "space")
+        end = program.wait_for_rest_away_from(start, timeout=90.0)
+        coasted = time.monotonic() - released
+        if brake:
+            xdotool("keyup", "space")
+        close(program)
+    finally:
+        program.close()
+    return check_translation(start, end, "forward"), coasted
+
+
+# Coasting after a release, then rest; the brake shortens it.
+def test_coasting_comes_to_rest_and_the_brake_shortens_it(folder):
+    free, free_time = coast(folder, brake=False)
+    braked, braked_time = coast(folder, brake=True)
+    print("coasting: %.3f in %.1f s; braking: %.3f in %.1f s"
+          % (free, free_time, braked, braked_time))
+    # The model, for 0.3 s of W: 0.72 further in 4.7 s coasting, 0.09 in 0.6 s braking.
+    assert free_time > 1.0, "the camera did not coast"
+    assert braked < 0.8 * free, (free, braked)
+    assert braked_time < free_time, (free_time, braked_time)
+
+
+def bright_pixels(png, x0, y0, x1, y1):
+    """Pixels brighter than 230 in all channels in a box (x right, y down from the top)."""
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    image = reader.GetOutput()
+    height = image.GetDimensions()[1]
+    scalars = image.GetPointData().GetScalars()
+    width = image.GetDimensions()[0]
+    count = 0
+    for y in range(y0, y1):
+        row = (height - 1 - y) * width  # VTK's rows go up from the bottom
+        for x in range(x0, x1):
+            pixel = scalars.GetTuple(row + x)
+            if min(pixel[:3]) > 230:
+                count += 1
+    return count
+
+
+# H hides and shows the help overlay: told on standard output and seen in
+# the window's last frame.
+def test_help_key(folder):
+    shots = []
+    for presses in (0, 1, 2):
+        shot = os.path.join(folder, "help-%d.png" % presses)
+        program = walkthrough(folder, "--screenshot", shot)
+        try:
+            program.wait_for("window open")
+            window_of_program()
+            assert "physcam-walkthrough: help shown" in program.seen  # at the first frame
+            for k in range(presses):
+                xdotool("key", "h")
+                program.wait_for("help hidden" if k % 2 == 0 else "help shown")
+            close(program)
+        finally:
+            program.close()
+        # The help is drawn from (10, 10) at the bottom left, white on dark.
+        shots.append(bright_pixels(shot, 10, 300 - 150, 470, 300 - 12))
+    print("bright pixels in the help's corner: shown %d, hidden %d, shown again %d" % tuple(shots))
+    assert shots[0] > 500 and shots[2] > 500
+    assert shots[1] < 0.2 * shots[0]
+
+
+def keyframes(path):
+    """The keyframe lines of a camera path file (after its header line)."""
+    with open(path) as f:
+        lines = [line for line in f if line.strip() and not line.startswith("#")]
+    assert lines[0].startswith("physcam-camera-path"), lines[:1]
+    return lines[1:]
+
+
+def polyline(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+# C starts recording the camera path and C again exports it: also when the
+# camera did not move meanwhile (a one-pose path, which once crashed).
+def test_camera_path_twice_with_and_without_moving(folder):
+    program = walkthrough(folder)
+    try:
+        start = pose(program.wait_for("window open"))
+        window_of_program()
+        xdotool("key", "c")
+        program.wait_for("recording the camera path")
+        xdotool("key", "c")
+        still = program.wait_for("camera path:")
+        still_path = polyline(os.path.join(folder, "camera-path.vtp"))
+        still_keys = keyframes(os.path.join(folder, "camera-path.txt"))
+        xdotool("key", "c")
+        program.wait_for("recording the camera path")
+        hold("w", 0.6)
+        program.wait_for_rest_away_from(start)
+        xdotool("key", "c")
+        walked = program.wait_for("camera path:")
+        walked_path = polyline(os.path.join(folder, "camera-path.vtp"))
+        walked_keys = keyframes(os.path.join(folder, "camera-path.txt"))
+        close(program)
+    finally:
+        program.close()
+    print(still)
+    print(walked)
+    assert "1 keyframes" in still and len(still_keys) == 1
+    assert still_path.GetNumberOfPoints() == 1 and still_path.GetNumberOfLines() == 0
+    assert len(walked_keys) >= 2 and walked_path.GetNumberOfPoints() >= 2
+    assert walked_path.GetNumberOfLines() == 1
+    assert walked_path.GetCell(0).GetNumberOfPoints() == walked_path.GetNumberOfPoints()
+
+
+def without_file_names(parameters):
+    """Parameters as saved, without the names of the field files (named
+    after the parameter file)."""
+    for field in parameters.get("fields", []):
+        field.pop("file", None)
+    return parameters
+
+
+def saved(program):
+    xdotool("key", "p")
+    program.wait_for("parameters saved to")
+    with open(program.parameters) as f:
+        return without_file_names(json.load(f))
+
+
+def preset_as_saved(base_file, name, folder):
+    """What the walkthrough saves after the preset name: the parameters it
+    saved before (its characteristic length among them) with the preset applied."""
+    parameters = vtkPhysicalCameraParameters()
+    assert parameters.Load(base_file)
+    assert parameters.ApplyPreset(name)
+    out = os.path.join(folder, "expected-%s.json" % name)
+    assert parameters.Save(out)
+    with open(out) as f:
+        return without_file_names(json.load(f))
+
+
+# The presets on keys 1...0, and P and O: each key gives its preset (as
+# saved by P), O loads what P saved, a file edited meanwhile included.
+def test_presets_and_saving_and_loading(folder):
+    program = walkthrough(folder)
+    try:
+        program.wait_for("window open")
+        window_of_program()
+        walk = saved(program)
+        base = os.path.join(folder, "walk.json")
+        shutil.copy(program.parameters, base)
+        for index, key in enumerate("1234567890"):
+            name = vtkPhysicalCameraParameters.GetPresetName(index)
+            xdotool("key", key)
+            assert saved(program) == preset_as_saved(base, name, folder), (key, name)
+        # The user puts the walk parameters back in the file; O loads them.
+        shutil.copy(base, program.parameters)
+        xdotool("key", "o")
+        program.wait_for("parameters loaded from")
+        assert saved(program) == walk
+        # A broken file: O keeps the parameters and says so.
+        with open(program.parameters, "w") as f:
+            f.write("{ not json")
+        xdotool("key", "o")
+        program.wait_for("could not load")
+        assert saved(program) == walk
+        close(program)
+    finally:
+        program.close()
+
+
+# Escape closes the window at once, with the usual exit line.
+def test_escape_closes(folder):
+    program = walkthrough(folder)
+    try:
+        program.wait_for("window open")
+        window_of_program()
+        closed = close(program)
+    finally:
+        program.close()
+    assert "frames rendered" in closed
+
+
+# At rest the program sleeps: below 0.5% of a core, after the camera has
+# moved and come to rest, without a device and with one (a Magellan on a
+# pseudo-terminal that reports nothing while untouched). A touch of the
+# device at rest still moves the camera at once: its reader wakes the
+# window's event loop (three short pushes, each of which would most likely
+# be missed entirely by a poll once a second).
+@pytest.mark.parametrize("device", [False, True], ids=["no-device", "magellan"])
+def test_cpu_at_rest(folder, device):
+    magellan = None
+    args = []
+    if device:
+        link = os.path.join(folder, "magellan")
+        magellan = Magellan(link)
+        args = ["--serial", link]
+    program = walkthrough(folder, *args)
+    try:
+        start = pose(program.wait_for("window open"))
+        if device:
+            program.wait_for("device: Magellan")
+        window_of_program()
+        xdotool("key", "--delay", "0", "w")
+        at = program.wait_for_rest_away_from(start)
+        time.sleep(1.5)  # the device's poll slows down a second after its last report
+        share = cpu_share_over(program.process.pid, 6.0)
+        print("CPU at rest (%s): %.2f%% of a core" % ("Magellan" if device else "no device",
+                                                      100.0 * share))
+        assert share < 0.005, share
+        if device:
+            for _ in range(3):
+                magellan.push([0, 0, -300, 0, 0, 0], 0.15)  # pushed forward
+                end = program.wait_for_rest_away_from(at)
+                check_translation(at, end, "forward")
+                at = end
+        close(program)
+    finally:
+        program.close()
+        if magellan:
+            magellan.close()

@@ -1,0 +1,186 @@
+"""What the real-X tests share: the program in its window, read line by line;
+poses; xdotool; the program's CPU time; and a serial Magellan played
+through a pseudo-terminal, for a device the program really reads.
+"""
+import math
+import os
+import pty
+import queue
+import subprocess
+import threading
+import time
+import tty
+
+WALKTHROUGH = os.environ.get("PHYSCAM_WALKTHROUGH", "")
+
+
+class Program:
+    """A program in a window (the walkthrough by default), its output read line by line."""
+
+    def __init__(self, folder, *args, command=None, name="physcam-walkthrough"):
+        self.parameters = os.path.join(folder, "saved-parameters.json")
+        self.name = name
+        if command is None:
+            command = [WALKTHROUGH, "--size", "480x300", "--quit-after", "120",
+                       "--save-parameters", self.parameters, *args]
+        self.process = subprocess.Popen(
+            command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=folder)
+        self.lines = queue.Queue()
+        self.seen = []
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self):
+        for line in self.process.stdout:
+            self.lines.put(line.rstrip("\n"))
+        self.lines.put(None)
+
+    def wait_for(self, prefix, timeout=60.0):
+        """The next line that starts with the program's name, ': ' and prefix."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            try:
+                line = self.lines.get(timeout=max(0.01, end - time.monotonic()))
+            except queue.Empty:
+                break
+            if line is None:
+                break
+            self.seen.append(line)
+            if line.startswith(self.name + ": " + prefix):
+                return line
+        raise AssertionError("no '%s' within %.0f s; the program said:\n%s"
+                             % (prefix, timeout, "\n".join(self.seen)))
+
+    def wait_for_rest_away_from(self, start, timeout=60.0):
+        """The pose of the first rest at another place than start (the window
+        may also come to rest once after it opens, before any input)."""
+        end = time.monotonic() + timeout
+        while True:
+            at = pose(self.wait_for("at rest", timeout=max(0.1, end - time.monotonic())))
+            if at != start:
+                return at
+
+    def close(self):
+        if self.process.poll() is None:
+            self.process.kill()
+        self.process.wait(timeout=30)
+
+
+def pose(line):
+    """(position, focal point, view up) of a pose line."""
+    words = line.split()
+    at = words.index("position")
+    numbers = [float(w) for w in words[at + 1:at + 4] + words[at + 5:at + 8] + words[at + 9:at + 12]]
+    return numbers[0:3], numbers[3:6], numbers[6:9]
+
+
+def xdotool(*args):
+    subprocess.run(["xdotool", *args], check=True, timeout=30)
+
+
+def window_of_program(name="PhysCam walkthrough"):
+    """The program's window, focused: the pointer inside it (VTK takes the
+    keyboard focus on entering) and the keyboard focus given."""
+    found = subprocess.run(["xdotool", "search", "--sync", "--name", name],
+                           check=True, timeout=60, capture_output=True, text=True)
+    window = found.stdout.split()[0]
+    xdotool("mousemove", "--window", window, "240", "150")
+    xdotool("windowfocus", "--sync", window)
+    return window
+
+
+def cpu_seconds(pid):
+    """User and system CPU time of a process and all its threads, in seconds."""
+    with open("/proc/%d/stat" % pid) as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    # Fields 14 and 15 of proc(5) (utime, stime), counted after the command name.
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def cpu_share_over(pid, seconds):
+    """The share of one core the process used over the next seconds."""
+    before, t0 = cpu_seconds(pid), time.monotonic()
+    time.sleep(seconds)  # the measured interval itself, not a wait for the program
+    return (cpu_seconds(pid) - before) / (time.monotonic() - t0)
+
+
+def direction(start):
+    """The unit view direction, view up and right vector of a pose."""
+    d = [f - p for f, p in zip(start[1], start[0])]
+    n = math.hypot(*d)
+    d = [v / n for v in d]
+    u = start[2]
+    right = [d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0]]
+    return d, u, right
+
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+NIBBLES = "0AB3D56GH9:K<MN?"
+
+
+def magellan_motion(axes):
+    """A Magellan motion packet: 'd', four characters per axis, carriage return."""
+    out = "d"
+    for v in axes:
+        u = max(0, min(65535, int(v) + 32768))
+        out += "".join(NIBBLES[(u >> s) & 0xF] for s in (12, 8, 4, 0))
+    return out + "\r"
+
+
+class Magellan:
+    """A serial Magellan on a pseudo-terminal, at a stable path (a symbolic
+    link to the slave side): it answers the version request and, once the
+    host turns it on, reports motion only while it is touched, as the
+    device does."""
+
+    def __init__(self, link):
+        self.master, self.slave = pty.openpty()
+        tty.setraw(self.master)
+        self.link = link
+        if os.path.lexists(link):
+            os.unlink(link)
+        os.symlink(os.ttyname(self.slave), link)
+        self.streaming = threading.Event()
+        self.running = True
+        self.lock = threading.Lock()
+        threading.Thread(target=self._serve, daemon=True).start()
+
+    def _serve(self):
+        heard = b""
+        while self.running:
+            try:
+                chunk = os.read(self.master, 256)
+            except OSError:
+                return
+            heard += chunk
+            if b"vQ\r" in heard:
+                heard = heard.split(b"vQ\r", 1)[1]
+                self.send("vMagellan Version 6.70 3Dconnexion GmbH 05/11/00\r")
+            if b"m3\r" in heard:
+                heard = b""
+                self.send(magellan_motion([0] * 6))
+                self.streaming.set()
+
+    def send(self, text):
+        with self.lock:
+            os.write(self.master, text.encode("ascii"))
+
+    def push(self, axes, seconds):
+        """Deflected as axes (device units) for seconds, a report every 16 ms, then let go."""
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.send(magellan_motion(axes))
+            time.sleep(0.016)  # the device's report rate
+        self.send(magellan_motion([0] * 6))
+
+    def close(self):
+        self.running = False
+        for fd in (self.master, self.slave):
+            try:
+                os.close(fd)
+            except OSError:
+                pass
+        if os.path.lexists(self.link):
+            os.unlink(self.link)
