@@ -42,9 +42,10 @@ double SteadyNow()
 }
 
 // A real-time tick catches up at most this much: a slow frame (a volume at
-// 2 fps) loses nothing, and after a stall (a debugger, a modal dialog) the
-// camera continues instead of leaping.
-constexpr double MaxTickSeconds = 1.0;
+// half a frame a second, the first frames of a large volume) loses nothing,
+// and after a stall (a debugger, a modal dialog) the camera continues
+// instead of leaping.
+constexpr double MaxTickSeconds = 5.0;
 // The wheel gives a push of full deflection for this long.
 constexpr double WheelPulseSeconds = 0.2;
 // Mouse drags: full deflection at a quarter of the smaller window side, with
@@ -152,6 +153,9 @@ struct vtkInteractorStylePhysicalCamera::Internals
   double RealBase = 0.0;
   double RealBaseTime = 0.0;
   double StyleTimeAt(double steady) const { return this->RealBaseTime + (steady - this->RealBase); }
+  // Ticking, and no step taken on the clock yet: its start may still move
+  // back to an earlier event (the camera was at rest until then).
+  bool ClockFresh = false;
   bool Shift = false;
   bool BrakeKey = false;
   bool BrakeOn = false;
@@ -878,6 +882,7 @@ void vtkInteractorStylePhysicalCamera::StartTicking()
     return;
   }
   impl.Ticking = true;
+  impl.ClockFresh = true;
   impl.RealBase = SteadyNow();
   impl.RealBaseTime = impl.StyleTime;
   // Moving: ask for the interactive frame rate, so level-of-detail mappers
@@ -940,6 +945,7 @@ void vtkInteractorStylePhysicalCamera::OnMotionTimer()
     impl.RealBaseTime -= elapsed - MaxTickSeconds;
     elapsed = MaxTickSeconds;
   }
+  impl.ClockFresh = false;
   if (!this->Advance(elapsed))
   {
     this->StopTicking();
@@ -982,14 +988,15 @@ void vtkInteractorStylePhysicalCamera::OnKeyPress()
   {
     if (lower == KeyBindings[k].KeySym)
     {
-      // Ticking first, so that the press is stamped on the running clock;
-      // a press that sets the camera going starts the clock at its own time
-      // (the X server's), however late it is handled.
+      // Ticking first, so that the press is stamped on the running clock.
+      // A press handled before the clock's first step (it set the camera
+      // going, or came in the same batch of events as what did) starts the
+      // clock at its own time (the X server's), however late it is handled:
+      // the camera was at rest until then, so nothing else moves.
       double seen = 0.0;
       const bool stamped = this->KeyServerTime(true, sym, seen);
-      const bool wasTicking = impl.Ticking;
       this->StartTicking();
-      if (stamped && !wasTicking && impl.Ticking)
+      if (stamped && impl.Ticking && impl.ClockFresh && seen < impl.RealBase)
       {
         impl.RealBase = seen;
       }
@@ -1051,8 +1058,8 @@ void vtkInteractorStylePhysicalCamera::OnKeyRelease()
     if (lower == KeyBindings[k].KeySym)
     {
       double seen = 0.0;
-      impl.Keys.Release(k,
-        this->KeyServerTime(false, sym, seen) ? this->StyleTimeOf(seen) : this->EventTime());
+      const bool st = this->KeyServerTime(false, sym, seen);
+      impl.Keys.Release(k, st ? this->StyleTimeOf(seen) : this->EventTime());
     }
   }
   if (lower == "space")
@@ -1353,3 +1360,4 @@ void vtkInteractorStylePhysicalCamera::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Parameters:\n";
   impl.Parameters->PrintSelf(os, indent.GetNextIndent());
 }
+

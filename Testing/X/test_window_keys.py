@@ -148,3 +148,39 @@ def test_a_hold_turns_the_same_at_a_slow_frame_rate(folder):
     assert light > 10.0
     assert slow == pytest.approx(light, rel=0.05), (light, slow)
 
+
+
+def turn_on_the_volume(folder):
+    """The angle a 2 s hold of Left turns the walkthrough on the phantom
+    volume in a large window, held from the moment the window opens (its
+    first frames take seconds here: the key events wait behind them)."""
+    volume = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data",
+                          "phantom.vti")
+    program = Program(folder, command=[WALKTHROUGH, "--size", "1200x900", "--quit-after", "120",
+                                       volume])
+    try:
+        start = pose(program.wait_for("window open", timeout=120.0))
+        window_of_program()
+        xdotool("keydown", "Left")
+        time.sleep(2.0)  # the user's hold, not a wait for the program
+        xdotool("keyup", "Left")
+        end = program.wait_for_rest_away_from(start, timeout=120.0)
+        xdotool("key", "Escape")
+        closed = program.wait_for("window closed")
+        assert program.process.wait(timeout=30) == 0
+    finally:
+        program.close()
+    d0 = [f - p for f, p in zip(start[1], start[0])]
+    d1 = [f - p for f, p in zip(end[1], end[0])]
+    cosine = sum(a * b for a, b in zip(d0, d1)) / math.hypot(*d0) / math.hypot(*d1)
+    return math.degrees(math.acos(max(-1.0, min(1.0, cosine)))), closed
+
+
+# The same on the volume: the hold counts from its press also when the press
+# waits behind the window's first, slow frames and the camera starts from rest.
+def test_a_hold_turns_the_same_on_the_volume(folder):
+    light, _ = turn_of_a_held_left(folder, 0.0)
+    volume, closed = turn_on_the_volume(folder)
+    print("2 s of Left: %.2f degrees in the light scene, %.2f on the volume (%s)"
+          % (light, volume, closed.split("(")[-1].split(")")[0]))
+    assert volume == pytest.approx(light, rel=0.05), (light, volume)
