@@ -29,8 +29,8 @@ using WireToEvent = Bool (*)(Display*, XEvent*, xEvent*);
 
 struct Stamp
 {
-  bool Press;
-  unsigned int KeyCode;
+  int Type;          // KeyPress, KeyRelease, ButtonPress or ButtonRelease
+  unsigned int Code; // the keycode, or the button
   Time ServerTime; // ms, wraps every 49.7 days
   double Read;     // steady clock when Xlib read it
 };
@@ -38,8 +38,11 @@ struct Stamp
 struct Watched
 {
   Display* Dpy = nullptr;
-  WireToEvent Previous[2] = { nullptr, nullptr }; // KeyPress, KeyRelease
+  // Xlib's converters before ours: KeyPress, KeyRelease, ButtonPress,
+  // ButtonRelease, MotionNotify.
+  WireToEvent Previous[5] = { nullptr, nullptr, nullptr, nullptr, nullptr };
   std::deque<Stamp> Stamps;
+  std::deque<Stamp> Motions; // apart: a stream of motion never pushes out a key
   double Offset = std::numeric_limits<double>::infinity(); // steady - server, s
   bool HaveServerBase = false;
   Time LastServer = 0;
@@ -75,25 +78,44 @@ Watched* Find(Display* dpy)
 // no style takes); the oldest go first.
 constexpr std::size_t MaxStamps = 256;
 
+// The event types watched, from KeyPress (2) to MotionNotify (6).
+constexpr int FirstType = KeyPress;
+constexpr int LastType = MotionNotify;
+static_assert(LastType - FirstType == 4, "five event types");
+constexpr std::size_t MaxMotions = 64;
+
 Bool Hook(Display* dpy, XEvent* re, xEvent* event)
 {
-  const bool press = (event->u.u.type & 0x7f) == KeyPress;
+  const int type = event->u.u.type & 0x7f;
   WireToEvent previous = nullptr;
   {
     std::lock_guard<std::mutex> guard(Lock);
-    if (Watched* w = Find(dpy))
+    Watched* w = Find(dpy);
+    if (w && type >= FirstType && type <= LastType)
     {
-      previous = w->Previous[press ? 0 : 1];
+      previous = w->Previous[type - FirstType];
     }
   }
   const Bool kept = previous ? previous(dpy, re, event) : False;
-  if (kept && (re->type == KeyPress || re->type == KeyRelease))
+  // The wheel's buttons (4 to 7) count on press only: their releases are not kept.
+  const bool wheelRelease = kept && re->type == ButtonRelease && re->xbutton.button >= 4;
+  if (kept && re->type >= FirstType && re->type <= LastType && !wheelRelease)
   {
+    const bool key = re->type == KeyPress || re->type == KeyRelease;
     std::lock_guard<std::mutex> guard(Lock);
-    if (Watched* w = Find(dpy))
+    Watched* w = Find(dpy);
+    if (w && re->type == MotionNotify)
     {
-      w->Stamps.push_back(
-        { re->type == KeyPress, re->xkey.keycode, re->xkey.time, SteadyNow() });
+      w->Motions.push_back({ MotionNotify, 0, re->xmotion.time, SteadyNow() });
+      while (w->Motions.size() > MaxMotions)
+      {
+        w->Motions.pop_front();
+      }
+    }
+    else if (w)
+    {
+      w->Stamps.push_back({ re->type, key ? re->xkey.keycode : re->xbutton.button,
+        key ? re->xkey.time : re->xbutton.time, SteadyNow() });
       while (w->Stamps.size() > MaxStamps)
       {
         w->Stamps.pop_front();
@@ -121,31 +143,24 @@ bool Watch(void* display)
   Displays().push_back(w);
   Watched& added = Displays().back();
   XLockDisplay(dpy);
-  added.Previous[0] = XESetWireToEvent(dpy, KeyPress, Hook);
-  added.Previous[1] = XESetWireToEvent(dpy, KeyRelease, Hook);
+  for (int type = FirstType; type <= LastType; ++type)
+  {
+    added.Previous[type - FirstType] = XESetWireToEvent(dpy, type, Hook);
+  }
   XUnlockDisplay(dpy);
   return true;
 }
 
-bool Take(void* display, bool press, const char* keysym, double& steadySeconds)
+namespace
 {
-  Display* dpy = static_cast<Display*>(display);
-  if (!dpy || !keysym)
+// The oldest stamp of that type and code, taken, on the steady clock.
+bool TakeStamp(Watched& watched, int type, unsigned int code, double& steadySeconds)
+{
+  Watched* w = &watched;
+  std::deque<Stamp>& stamps = type == MotionNotify ? w->Motions : w->Stamps;
+  for (auto it = stamps.begin(); it != stamps.end(); ++it)
   {
-    return false;
-  }
-  const KeySym sym = XStringToKeysym(keysym);
-  // The keysym VTK reports may be the shifted one ("W"): match the key itself.
-  const unsigned int code = sym == NoSymbol ? 0 : XKeysymToKeycode(dpy, sym);
-  std::lock_guard<std::mutex> guard(Lock);
-  Watched* w = Find(dpy);
-  if (!w || code == 0)
-  {
-    return false;
-  }
-  for (auto it = w->Stamps.begin(); it != w->Stamps.end(); ++it)
-  {
-    if (it->Press == press && it->KeyCode == code)
+    if (it->Type == type && it->Code == code)
     {
       // Server time in seconds, unwrapped across the 32-bit millisecond wrap.
       if (!w->HaveServerBase)
@@ -163,18 +178,62 @@ bool Take(void* display, bool press, const char* keysym, double& steadySeconds)
       // The offset. Xorg, Xvfb and Xwayland stamp events with the system's
       // monotonic clock in milliseconds, the steady clock's own: a stamp
       // within the last minute before it was read means one clock (offset
-      // 0, so that even a first key read late keeps its time). Otherwise
+      // 0, so that even a first event read late keeps its time). Otherwise
       // (a remote server) the smallest (read - stamp) seen: an upper bound
       // that events read at once make tight.
       const double now = SteadyNow();
       const double lag = std::min(it->Read, now) - w->Unwrapped;
       w->Offset = lag >= 0.0 && lag < 60.0 ? 0.0 : std::min(w->Offset, lag);
       steadySeconds = std::min(now, w->Unwrapped + w->Offset);
-      w->Stamps.erase(it);
+      stamps.erase(it);
       return true;
     }
   }
   return false;
+}
+} // namespace
+
+bool Take(void* display, bool press, const char* keysym, double& steadySeconds)
+{
+  Display* dpy = static_cast<Display*>(display);
+  if (!dpy || !keysym)
+  {
+    return false;
+  }
+  const KeySym sym = XStringToKeysym(keysym);
+  // The keysym VTK reports may be the shifted one ("W"): match the key itself.
+  const unsigned int code = sym == NoSymbol ? 0 : XKeysymToKeycode(dpy, sym);
+  std::lock_guard<std::mutex> guard(Lock);
+  Watched* w = Find(dpy);
+  if (!w || code == 0)
+  {
+    return false;
+  }
+  return TakeStamp(*w, press ? KeyPress : KeyRelease, code, steadySeconds);
+}
+
+bool TakeMotion(void* display, double& steadySeconds)
+{
+  Display* dpy = static_cast<Display*>(display);
+  if (!dpy)
+  {
+    return false;
+  }
+  std::lock_guard<std::mutex> guard(Lock);
+  Watched* w = Find(dpy);
+  return w && TakeStamp(*w, MotionNotify, 0, steadySeconds);
+}
+
+bool TakeButton(void* display, bool press, unsigned int button, double& steadySeconds)
+{
+  Display* dpy = static_cast<Display*>(display);
+  if (!dpy || button == 0)
+  {
+    return false;
+  }
+  std::lock_guard<std::mutex> guard(Lock);
+  Watched* w = Find(dpy);
+  return w && TakeStamp(*w, press ? ButtonPress : ButtonRelease, button, steadySeconds);
 }
 
 #else
@@ -185,6 +244,16 @@ bool Watch(void*)
 }
 
 bool Take(void*, bool, const char*, double&)
+{
+  return false;
+}
+
+bool TakeButton(void*, bool, unsigned int, double&)
+{
+  return false;
+}
+
+bool TakeMotion(void*, double&)
 {
   return false;
 }

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * When the X server saw each key go down and up, for the style's key
- * timeline. A key event waits in the queue while a frame renders (half a
+ * When the X server saw each key and mouse button go down and up, for the
+ * style's key timeline and mouse drags. A key event waits in the queue while a frame renders (half a
  * second on a volume in software); handled after it, it would be stamped
  * half a second late. X stamps every key event with the server's time in
  * milliseconds: these functions record that stamp as Xlib reads each event
- * from the connection (Xlib's wire-to-event hook for KeyPress and
- * KeyRelease, which hands the event on unchanged), and give it back, mapped
+ * from the connection (Xlib's wire-to-event hook for KeyPress, KeyRelease,
+ * ButtonPress, ButtonRelease and MotionNotify, which hands the event on
+ * unchanged), and
+ * give it back, mapped
  * to the steady clock, when the event is handled.
  *
  * The mapping: the steady clock's time of a server stamp s is s + offset.
@@ -38,6 +40,12 @@ bool Watch(void* display);
  * event came before Watch, or the display is not watched).
  */
 bool Take(void* display, bool press, const char* keysym, double& steadySeconds);
+
+/// The same for a mouse button (X's numbers: 1 left, 2 middle, 3 right, 4 and 5 the wheel).
+bool TakeButton(void* display, bool press, unsigned int button, double& steadySeconds);
+
+/// The same for the pointer's motion (the oldest motion event not taken yet).
+bool TakeMotion(void* display, double& steadySeconds);
 
 } // namespace xkeys
 } // namespace physcam

@@ -25,7 +25,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <functional>
+#include <limits>
 #include <string>
 
 vtkStandardNewMacro(vtkInteractorStylePhysicalCamera);
@@ -46,6 +48,8 @@ double SteadyNow()
 // and after a stall (a debugger, a modal dialog) the camera continues
 // instead of leaping.
 constexpr double MaxTickSeconds = 5.0;
+// The deflections of a drag kept at most (motion faster than the steps).
+constexpr std::size_t MaxDragSamples = 256;
 // The wheel gives a push of full deflection for this long.
 constexpr double WheelPulseSeconds = 0.2;
 // Mouse drags: full deflection at a quarter of the smaller window side, with
@@ -159,7 +163,23 @@ struct vtkInteractorStylePhysicalCamera::Internals
   bool Shift = false;
   bool BrakeKey = false;
   bool BrakeOn = false;
+  // A drag: its kind, from its press to its release on the style's clock
+  // (the X times of the button events), and its deflection (the pointer's
+  // offset from the press point, dead zone applied) over time: each sample
+  // holds from its time (the X time of the motion) to the next one's. The
+  // current step gets the deflection averaged over its interval.
+  struct DragSample
+  {
+    double Time;
+    double Dx;
+    double Dy;
+  };
   MouseDrag Drag = MouseDrag::None;
+  unsigned int DragButton = 0;
+  double DragStart = 0.0;
+  double DragEnd = std::numeric_limits<double>::infinity();
+  std::deque<DragSample> DragSamples;
+  double StepDrag[2] = { 0.0, 0.0 };
   int PressPosition[2] = { 0, 0 };
   int MousePosition[2] = { 0, 0 };
 
@@ -565,14 +585,8 @@ void vtkInteractorStylePhysicalCamera::AddMouseInput(double input[6])
   // The mouse acts as a virtual joystick: the offset of the pointer from the
   // press point, over a quarter of the smaller window side, is the deflection.
   const Internals& impl = *this->Impl;
-  if (impl.Drag == MouseDrag::None || !this->Interactor || !this->Interactor->GetRenderWindow())
-  {
-    return;
-  }
-  const int* size = this->Interactor->GetRenderWindow()->GetSize();
-  const double scale = DragFullScale * std::max(1, std::min(size[0], size[1]));
-  const double dx = DeadZone((impl.MousePosition[0] - impl.PressPosition[0]) / scale);
-  const double dy = DeadZone((impl.MousePosition[1] - impl.PressPosition[1]) / scale);
+  const double dx = impl.StepDrag[0];
+  const double dy = impl.StepDrag[1];
   switch (impl.Drag)
   {
     case MouseDrag::Turn:
@@ -606,7 +620,7 @@ bool vtkInteractorStylePhysicalCamera::HasInput()
       return true;
     }
   }
-  return impl.Drag != MouseDrag::None ||
+  return (impl.Drag != MouseDrag::None && impl.DragEnd > impl.StepStart) ||
     physcam::Norm(impl.ExplicitForce) > 0.0 || physcam::Norm(impl.ExplicitTorque) > 0.0;
 }
 
@@ -655,6 +669,36 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
         in.KeyInput[KeyBindings[k].Axis] += gain * KeyBindings[k].Sign * held / h;
       }
     }
+    // The drag's deflection averaged over this step; a drag released
+    // before it is over.
+    in.StepDrag[0] = in.StepDrag[1] = 0.0;
+    if (in.Drag != MouseDrag::None)
+    {
+      const double begin = std::max(t0, in.DragStart);
+      const double end = std::min(t0 + h, in.DragEnd);
+      for (std::size_t i = 0; i < in.DragSamples.size(); ++i)
+      {
+        const double from = std::max(begin, in.DragSamples[i].Time);
+        const double to = i + 1 < in.DragSamples.size()
+          ? std::min(end, in.DragSamples[i + 1].Time)
+          : end;
+        if (to > from)
+        {
+          in.StepDrag[0] += (to - from) / h * in.DragSamples[i].Dx;
+          in.StepDrag[1] += (to - from) / h * in.DragSamples[i].Dy;
+        }
+      }
+      // Samples superseded before the next step are no longer needed.
+      while (in.DragSamples.size() > 1 && in.DragSamples[1].Time <= t0 + h)
+      {
+        in.DragSamples.pop_front();
+      }
+      if (in.DragEnd <= t0)
+      {
+        in.Drag = MouseDrag::None;
+        in.DragSamples.clear();
+      }
+    }
     // The wheel: forward along the camera's -z, backward along +z.
     in.KeyInput[2] += (in.Keys.HeldWithin(WheelBackwardKey, t0, t0 + h) -
                         in.Keys.HeldWithin(WheelForwardKey, t0, t0 + h)) / h;
@@ -687,6 +731,24 @@ bool vtkInteractorStylePhysicalCamera::KeyServerTime(bool press, const char* key
   void* display = this->XDisplay();
   physcam::xkeys::Watch(display); // from now on; the first event may come without its time
   return keysym && physcam::xkeys::Take(display, press, keysym, steady);
+}
+
+bool vtkInteractorStylePhysicalCamera::ButtonServerTime(
+  bool press, unsigned int button, double& steady)
+{
+  void* display = this->XDisplay();
+  physcam::xkeys::Watch(display);
+  return physcam::xkeys::TakeButton(display, press, button, steady);
+}
+
+double vtkInteractorStylePhysicalCamera::InputTime(bool stamped, double steady, bool press)
+{
+  Internals& impl = *this->Impl;
+  if (stamped && press && impl.Ticking && impl.ClockFresh && steady < impl.RealBase)
+  {
+    impl.RealBase = steady;
+  }
+  return stamped ? this->StyleTimeOf(steady) : this->EventTime();
 }
 
 double vtkInteractorStylePhysicalCamera::StyleTimeOf(double steady)
@@ -996,12 +1058,8 @@ void vtkInteractorStylePhysicalCamera::OnKeyPress()
       double seen = 0.0;
       const bool stamped = this->KeyServerTime(true, sym, seen);
       this->StartTicking();
-      if (stamped && impl.Ticking && impl.ClockFresh && seen < impl.RealBase)
-      {
-        impl.RealBase = seen;
-      }
       impl.KeyShifted[k] = impl.Shift;
-      impl.Keys.Press(k, stamped ? this->StyleTimeOf(seen) : this->EventTime());
+      impl.Keys.Press(k, this->InputTime(stamped, seen, true));
       return;
     }
   }
@@ -1058,8 +1116,8 @@ void vtkInteractorStylePhysicalCamera::OnKeyRelease()
     if (lower == KeyBindings[k].KeySym)
     {
       double seen = 0.0;
-      const bool st = this->KeyServerTime(false, sym, seen);
-      impl.Keys.Release(k, st ? this->StyleTimeOf(seen) : this->EventTime());
+      const bool stamped = this->KeyServerTime(false, sym, seen);
+      impl.Keys.Release(k, this->InputTime(stamped, seen, false));
     }
   }
   if (lower == "space")
@@ -1099,82 +1157,127 @@ void vtkInteractorStylePhysicalCamera::OnMouseMove()
   // The pointer usually comes into the window before the first key: from
   // here on key events carry the server's time.
   physcam::xkeys::Watch(this->XDisplay());
-  this->Interactor->GetEventPosition(this->Impl->MousePosition);
+  Internals& impl = *this->Impl;
+  double seen = 0.0;
+  const bool stamped = physcam::xkeys::TakeMotion(this->XDisplay(), seen);
+  this->Interactor->GetEventPosition(impl.MousePosition);
+  if (impl.Drag == MouseDrag::None || !std::isinf(impl.DragEnd))
+  {
+    return;
+  }
+  // The new deflection, from the motion's own time (never before what the
+  // simulation has passed, nor before the last sample).
+  double t = this->InputTime(stamped, seen, false);
+  t = std::max(t, impl.StepStart);
+  if (!impl.DragSamples.empty())
+  {
+    t = std::max(t, impl.DragSamples.back().Time);
+  }
+  double d[2] = { 0.0, 0.0 };
+  if (this->Interactor->GetRenderWindow())
+  {
+    const int* size = this->Interactor->GetRenderWindow()->GetSize();
+    const double scale = DragFullScale * std::max(1, std::min(size[0], size[1]));
+    d[0] = DeadZone((impl.MousePosition[0] - impl.PressPosition[0]) / scale);
+    d[1] = DeadZone((impl.MousePosition[1] - impl.PressPosition[1]) / scale);
+  }
+  if (!impl.DragSamples.empty() && impl.DragSamples.back().Time == t)
+  {
+    impl.DragSamples.back().Dx = d[0];
+    impl.DragSamples.back().Dy = d[1];
+    return;
+  }
+  impl.DragSamples.push_back({ t, d[0], d[1] });
+  while (impl.DragSamples.size() > MaxDragSamples)
+  {
+    impl.DragSamples.pop_front(); // bounded: a flood of motion keeps the newest
+  }
 }
 
-namespace
-{
-void BeginDrag(vtkRenderWindowInteractor* interactor, int press[2], int position[2])
-{
-  interactor->GetEventPosition(press);
-  position[0] = press[0];
-  position[1] = press[1];
-}
-} // namespace
-
-void vtkInteractorStylePhysicalCamera::OnLeftButtonDown()
+void vtkInteractorStylePhysicalCamera::BeginDrag(int kind, unsigned int button)
 {
   if (!this->Interactor)
   {
     return;
   }
-  BeginDrag(this->Interactor, this->Impl->PressPosition, this->Impl->MousePosition);
-  this->FindPokedRenderer(this->Impl->PressPosition[0], this->Impl->PressPosition[1]);
-  this->Impl->Drag = MouseDrag::Turn;
+  Internals& impl = *this->Impl;
+  double seen = 0.0;
+  const bool stamped = this->ButtonServerTime(true, button, seen);
   this->StartTicking();
+  impl.DragStart = this->InputTime(stamped, seen, true);
+  impl.DragEnd = std::numeric_limits<double>::infinity();
+  impl.DragButton = button;
+  impl.DragSamples.clear();
+  impl.DragSamples.push_back({ impl.DragStart, 0.0, 0.0 });
+  this->Interactor->GetEventPosition(impl.PressPosition);
+  impl.MousePosition[0] = impl.PressPosition[0];
+  impl.MousePosition[1] = impl.PressPosition[1];
+  this->FindPokedRenderer(impl.PressPosition[0], impl.PressPosition[1]);
+  impl.Drag = static_cast<MouseDrag>(kind);
+}
+
+void vtkInteractorStylePhysicalCamera::EndDrag(int kind, unsigned int button)
+{
+  Internals& impl = *this->Impl;
+  double seen = 0.0;
+  const bool stamped = this->ButtonServerTime(false, button, seen);
+  if (impl.Drag != static_cast<MouseDrag>(kind) || !std::isinf(impl.DragEnd))
+  {
+    return; // not this drag, or over already
+  }
+  // Released at its own time: a release queued behind a slow frame ends the
+  // push when the user let go, not when the frame was done.
+  impl.DragEnd = std::max(impl.DragStart, this->InputTime(stamped, seen, false));
+}
+
+void vtkInteractorStylePhysicalCamera::OnLeftButtonDown()
+{
+  this->BeginDrag(static_cast<int>(MouseDrag::Turn), 1);
 }
 
 void vtkInteractorStylePhysicalCamera::OnLeftButtonUp()
 {
-  this->Impl->Drag = MouseDrag::None;
+  this->EndDrag(static_cast<int>(MouseDrag::Turn), 1);
 }
 
 void vtkInteractorStylePhysicalCamera::OnMiddleButtonDown()
 {
-  if (!this->Interactor)
-  {
-    return;
-  }
-  BeginDrag(this->Interactor, this->Impl->PressPosition, this->Impl->MousePosition);
-  this->FindPokedRenderer(this->Impl->PressPosition[0], this->Impl->PressPosition[1]);
-  this->Impl->Drag = MouseDrag::Pan;
-  this->StartTicking();
+  this->BeginDrag(static_cast<int>(MouseDrag::Pan), 2);
 }
 
 void vtkInteractorStylePhysicalCamera::OnMiddleButtonUp()
 {
-  this->Impl->Drag = MouseDrag::None;
+  this->EndDrag(static_cast<int>(MouseDrag::Pan), 2);
 }
 
 void vtkInteractorStylePhysicalCamera::OnRightButtonDown()
 {
-  if (!this->Interactor)
-  {
-    return;
-  }
-  BeginDrag(this->Interactor, this->Impl->PressPosition, this->Impl->MousePosition);
-  this->FindPokedRenderer(this->Impl->PressPosition[0], this->Impl->PressPosition[1]);
-  this->Impl->Drag = MouseDrag::Push;
-  this->StartTicking();
+  this->BeginDrag(static_cast<int>(MouseDrag::Push), 3);
 }
 
 void vtkInteractorStylePhysicalCamera::OnRightButtonUp()
 {
-  this->Impl->Drag = MouseDrag::None;
+  this->EndDrag(static_cast<int>(MouseDrag::Push), 3);
 }
 
 void vtkInteractorStylePhysicalCamera::OnMouseWheelForward()
 {
   // On the running clock, as a key press: the push lasts WheelPulseSeconds
   // of the style's time from the click, whatever the frame rate.
+  double seen = 0.0;
+  const bool stamped = this->ButtonServerTime(true, 4, seen);
   this->StartTicking();
-  this->Impl->Keys.Pulse(WheelForwardKey, this->EventTime(), WheelPulseSeconds, WheelQueueSeconds);
+  this->Impl->Keys.Pulse(
+    WheelForwardKey, this->InputTime(stamped, seen, true), WheelPulseSeconds, WheelQueueSeconds);
 }
 
 void vtkInteractorStylePhysicalCamera::OnMouseWheelBackward()
 {
+  double seen = 0.0;
+  const bool stamped = this->ButtonServerTime(true, 5, seen);
   this->StartTicking();
-  this->Impl->Keys.Pulse(WheelBackwardKey, this->EventTime(), WheelPulseSeconds, WheelQueueSeconds);
+  this->Impl->Keys.Pulse(
+    WheelBackwardKey, this->InputTime(stamped, seen, true), WheelPulseSeconds, WheelQueueSeconds);
 }
 
 //------------------------------------------------------------------------------

@@ -299,6 +299,15 @@ private:
   // that time on the style's clock.
   double EventTime();
   bool KeyServerTime(bool press, const char* keysym, double& steady);
+  bool ButtonServerTime(bool press, unsigned int button, double& steady);
+  // The style's time of an input event: its X time when stamped, else now. A
+  // press handled before the clock's first step moves the clock's start back
+  // to it (the camera was at rest until then).
+  double InputTime(bool stamped, double steady, bool press);
+  // Mouse drags: kind (1 turn, 2 push, 3 pan) from a press of X button
+  // button, until its release.
+  void BeginDrag(int kind, unsigned int button);
+  void EndDrag(int kind, unsigned int button);
   double StyleTimeOf(double steady);
   void* XDisplay();
   bool ArmTimer();

@@ -14,6 +14,7 @@
 #include "vtkCubeSource.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkTDxMotionEventInfo.h"
@@ -590,4 +591,42 @@ TEST(Style, TakesItsOwnKeysFirst)
   s.Style->SetInteractor(nullptr);
   Send(interactor, "w", vtkCommand::KeyPressEvent);
   EXPECT_EQ(seen, std::vector<std::string>{ "key w" });
+}
+
+// A drag is a deflection over the style's time: the same press, motion and
+// release give the same turn whatever the frames between them, and the
+// deflection counts from the motion, not from the press.
+TEST(Style, DragsCountByTheirTimes)
+{
+  auto turn = [](double frame, double moveAt)
+  {
+    Scene s;
+    vtkNew<vtkRenderWindow> window; // for its size: never rendered
+    window->SetSize(400, 300);
+    window->AddRenderer(s.Renderer);
+    vtkNew<vtkRenderWindowInteractor> interactor;
+    interactor->SetRenderWindow(window);
+    s.Style->SetInteractor(interactor);
+    EXPECT_TRUE(s.Style->Advance(0.0));
+    interactor->SetEventPosition(200, 150);
+    interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent, nullptr);
+    AdvanceInFrames(s.Style, moveAt, frame);
+    interactor->SetEventPosition(240, 150); // to the right: yaw right
+    interactor->InvokeEvent(vtkCommand::MouseMoveEvent, nullptr);
+    AdvanceInFrames(s.Style, 0.5, frame);
+    interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, nullptr);
+    AdvanceInFrames(s.Style, 3.0, frame);
+    double d[3];
+    s.Camera()->GetDirectionOfProjection(d);
+    return std::atan2(d[0], -d[2]);
+  };
+  const double once = turn(0.5, 0.5);
+  EXPECT_GT(once, 0.01) << "the drag to the right turned right";
+  for (double frame : { 0.1, 1.0 / 60.0, 0.025 })
+  {
+    EXPECT_NEAR(turn(frame, 0.5), once, 1e-9) << "frames of " << frame << " s";
+  }
+  // Moved at once or after half a second of holding still: the same 0.5 s
+  // of deflection.
+  EXPECT_NEAR(turn(0.1, 0.0), once, 1e-9);
 }

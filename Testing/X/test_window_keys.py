@@ -135,6 +135,47 @@ def turn_of_a_held_left(folder, delay):
     return math.degrees(math.acos(max(-1.0, min(1.0, cosine)))), fps
 
 
+def turn_of_a_drag(folder, delay):
+    """The angle a left drag (40 pixels to the right, held 1 s) turns the
+    slow-frames application whose frames take delay seconds."""
+    app = os.path.join(os.path.dirname(os.path.abspath(__file__)), "slow_frames_app.py")
+    program = Program(folder, command=[sys.executable, app, str(delay)], name="slow-frames")
+    try:
+        start = pose(program.wait_for("window open"))
+        window = window_of_program("PhysCam slow frames")
+        xdotool("mousemove", "--window", window, "160", "120")
+        xdotool("mousedown", "1")
+        xdotool("mousemove_relative", "--", "40", "0")
+        time.sleep(1.0)  # the user's drag, not a wait for the program
+        xdotool("mouseup", "1")
+        end = program.wait_for_rest_away_from(start, timeout=90.0)
+        xdotool("key", "Escape")
+        closed = program.wait_for("closed")
+        assert program.process.wait(timeout=30) == 0
+    finally:
+        program.close()
+    d0 = [f - p for f, p in zip(start[1], start[0])]
+    d1 = [f - p for f, p in zip(end[1], end[0])]
+    cosine = sum(a * b for a, b in zip(d0, d1)) / math.hypot(*d0) / math.hypot(*d1)
+    fps = float(closed.split(",")[-1].split()[0])
+    return math.degrees(math.acos(max(-1.0, min(1.0, cosine)))), fps
+
+
+# A drag as well: the button's press and release and the pointer's motion
+# keep the X server's times, so a slow frame neither lengthens nor shortens
+# it. Within 2%: the drag's own length, timed by this test, varies by up to
+# 20 ms of its second on a loaded machine; taken at the times the events
+# were handled, a drag at 3 fps is off by up to a frame (0.3 s).
+def test_a_drag_turns_the_same_at_a_slow_frame_rate(folder):
+    light, light_fps = turn_of_a_drag(folder, 0.0)
+    slow, slow_fps = turn_of_a_drag(folder, 0.3)
+    print("a 1 s drag: %.2f degrees at %.0f fps, %.2f degrees at %.1f fps"
+          % (light, light_fps, slow, slow_fps))
+    assert slow_fps < 5.0, "the slow run was not slow"
+    assert light > 5.0
+    assert slow == pytest.approx(light, rel=0.02), (light, slow)
+
+
 # A hold is a hold at any frame rate: the same 2 s of Left turn the camera by
 # the same angle at full speed and at about 3 frames a second, within 5%
 # (the hold itself, timed by this test, varies by a few milliseconds; key
