@@ -10,8 +10,9 @@ find_library(PHYSCAM_SPNAV_LIBRARY spnav)
 
 vtk_module_add_module(PhysCam::Devices
   CLASSES vtkSpaceballDevice
-  SOURCES PhysCamHidBackend.cxx PhysCamSerialBackend.cxx PhysCamSpnavBackend.cxx PhysCamXWake.cxx
-  PRIVATE_HEADERS PhysCamDeviceBackend.h PhysCamXWake.h)
+  SOURCES PhysCamDeviceReader.cxx PhysCamHidBackend.cxx PhysCamSerialBackend.cxx PhysCamSpnavBackend.cxx
+    PhysCamXWake.cxx
+  PRIVATE_HEADERS PhysCamDeviceBackend.h PhysCamDeviceReader.h PhysCamXWake.h)
 vtk_module_include(PhysCam::Devices INTERFACE "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 vtk_module_link(PhysCam::Devices PRIVATE PhysCamDeviceProtocols PkgConfig::PHYSCAM_HIDAPI)
 vtk_module_definitions(PhysCam::Devices PRIVATE

@@ -2,10 +2,9 @@
 #include "vtkSpaceballDevice.h"
 
 #include "PhysCamDeviceBackend.h"
+#include "PhysCamDeviceReader.h"
 #include "PhysCamFiles.h"
 #include "PhysCamXWake.h"
-#include "vtkInteractorStylePhysicalCamera.h"
-#include "vtkPhysicalCameraParameters.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkObjectFactory.h"
@@ -36,10 +35,6 @@ namespace
 using namespace physcam::devices;
 using Clock = std::chrono::steady_clock;
 
-// Reports are read with this timeout, so that the reader notices Close().
-constexpr int ReadTimeoutMs = 50;
-// A lost or missing device is looked for again this often.
-constexpr int RetryMs = 300;
 // The main thread polls this often without a device, and with one at rest
 // (no report for a second, axes and buttons zero). VTK 9.1's X event loop
 // wakes every millisecond while any timer shorter than a second exists
@@ -51,7 +46,9 @@ constexpr int IdlePollIntervalMs = 1000;
 constexpr int RestingPollIntervalMs = 50;
 } // namespace
 
-struct vtkSpaceballDevice::Internals
+// The state the reader thread shares with the main thread lives in
+// DeviceReader (PhysCamDeviceReader.h); the rest is the main thread's.
+struct vtkSpaceballDevice::Internals : public DeviceReader
 {
   std::string SerialPort;
   std::string HidPath;
@@ -62,30 +59,6 @@ struct vtkSpaceballDevice::Internals
   // The pipeline, set on the main thread; the frame and scales come from the
   // backend when it opens.
   PipelineSettings Pipeline;
-
-  // Shared with the reader thread, under Lock.
-  std::mutex Lock;
-  std::condition_variable Wake;
-  bool Running = false;
-  std::atomic<bool> Stopping{ false }; // read without the lock by the reader and the backends
-  bool Chosen = false; // a serial port or HID path was given
-  std::unique_ptr<Backend> Device;
-  bool Connected = false;
-  std::uint64_t Connections = 0; // how often the device was found, and went away:
-  std::uint64_t Losses = 0;      // a poll sees both even between two of its calls
-  std::string Name;
-  PipelineSettings DevicePipeline;
-  RawAxes Raw{};
-  std::uint32_t RawButtons = 0;
-  Clock::time_point RawTime;
-  std::uint64_t Sequence = 0;
-  std::deque<std::string> Messages;
-  std::thread Reader;
-
-  // Waking the main thread's X event loop while it polls slowly (at rest).
-  XWaker Waker;
-  std::atomic<bool> WakeOnReport{ false }; // set by the main thread when it polls slowly
-  std::atomic<bool> Woken{ false };        // set by the reader when it woke the loop
 
   // Main thread only.
   bool WasConnected = false;
@@ -100,8 +73,6 @@ struct vtkSpaceballDevice::Internals
   bool AppliedOnce = false;
   std::string LastMessage;
   std::string DisplayName;
-  int Actions[32] = {};
-  vtkWeakPointer<vtkInteractorStylePhysicalCamera> Style;
   vtkWeakPointer<vtkRenderWindowInteractor> Interactor;
   vtkSmartPointer<vtkCallbackCommand> PollObserver;
   vtkSmartPointer<vtkCallbackCommand> WakeObserver;
@@ -124,142 +95,12 @@ struct vtkSpaceballDevice::Internals
     s.RotationFullScale = device.RotationFullScale;
     return Process(raw, s);
   }
-
-  void Push(const std::string& message)
-  {
-    this->Messages.push_back(message);
-    while (this->Messages.size() > 32)
-    {
-      this->Messages.pop_front(); // a flooding device does not grow the queue
-    }
-  }
-
-  // The reader has news for a main thread that polls slowly: wake its event
-  // loop (without the lock: the main thread may poll meanwhile).
-  void WakeMain(std::unique_lock<std::mutex>& guard)
-  {
-    if (this->WakeOnReport.exchange(false))
-    {
-      this->Woken = true;
-      guard.unlock();
-      this->Waker.Wake();
-      guard.lock();
-    }
-  }
-
-  // The reader thread: reads, reconnects, never calls VTK.
-  void Run(std::function<std::unique_ptr<Backend>(std::string&)> search)
-  {
-    std::unique_lock<std::mutex> guard(this->Lock);
-    Clock::time_point lastSkipMessage;
-    while (this->Running && !this->Stopping)
-    {
-      if (!this->Device || !this->Device->IsOpen())
-      {
-        // A device that went away is opened again as it was (a serial one
-        // keeps the protocol it answered); one never found is searched for.
-        std::unique_ptr<Backend> found = std::move(this->Device);
-        guard.unlock();
-        std::string why;
-        if (found && !found->Open().empty())
-        {
-          // A chosen device is only ever that one; the automatic search may
-          // find another kind.
-          if (!this->Chosen)
-          {
-            found.reset();
-          }
-          else
-          {
-            guard.lock();
-            this->Device = std::move(found);
-            this->Wake.wait_for(guard, std::chrono::milliseconds(RetryMs));
-            continue;
-          }
-        }
-        if (!found)
-        {
-          found = search(why);
-        }
-        guard.lock();
-        if (!this->Running)
-        {
-          break;
-        }
-        if (found)
-        {
-          this->Device = std::move(found);
-          this->Connected = true;
-          ++this->Connections;
-          this->Name = this->Device->DeviceName();
-          this->DevicePipeline = PipelineSettings();
-          this->Device->ConfigurePipeline(this->DevicePipeline);
-          this->Raw = RawAxes{};
-          this->RawTime = Clock::now();
-          ++this->Sequence;
-          this->WakeMain(guard);
-        }
-        else
-        {
-          this->Wake.wait_for(guard, std::chrono::milliseconds(RetryMs));
-        }
-        continue;
-      }
-      Backend* device = this->Device.get();
-      guard.unlock();
-      const Reading r = device->Read(ReadTimeoutMs);
-      guard.lock();
-      switch (r.State)
-      {
-        case Reading::Result::Data:
-          if (r.HasAxes)
-          {
-            this->Raw = r.Axes;
-          }
-          if (r.HasButtons)
-          {
-            this->RawButtons = r.Buttons;
-          }
-          this->RawTime = Clock::now();
-          ++this->Sequence;
-          break;
-        case Reading::Result::Gone:
-          this->Connected = false;
-          ++this->Losses;
-          this->Raw = RawAxes{};
-          this->RawButtons = 0;
-          ++this->Sequence;
-          this->Push(r.Message.empty() ? this->Name + " was disconnected" : r.Message);
-          break;
-        case Reading::Result::Skipped:
-          // Refused bytes: said at most once a second.
-          if (!r.Message.empty() && Clock::now() - lastSkipMessage > std::chrono::seconds(1))
-          {
-            lastSkipMessage = Clock::now();
-            this->Push(r.Message + " (skipped)");
-          }
-          break;
-        case Reading::Result::Timeout:
-          break;
-      }
-      if (r.State == Reading::Result::Data || r.State == Reading::Result::Gone)
-      {
-        this->WakeMain(guard);
-      }
-    }
-    if (this->Device)
-    {
-      this->Device->Close();
-    }
-  }
 };
 
 //------------------------------------------------------------------------------
 vtkSpaceballDevice::vtkSpaceballDevice()
   : Impl(new Internals)
 {
-  this->Impl->Actions[0] = ACTION_BRAKE;
-  this->Impl->Actions[1] = ACTION_NEXT_PRESET;
   this->Impl->PollObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->Impl->PollObserver->SetClientData(this);
   this->Impl->PollObserver->SetCallback(
@@ -298,7 +139,6 @@ vtkSpaceballDevice::vtkSpaceballDevice()
 vtkSpaceballDevice::~vtkSpaceballDevice()
 {
   this->Close();
-  this->SetInteractorStyle(nullptr);
   this->SetInteractor(nullptr);
 }
 
@@ -314,7 +154,12 @@ bool vtkSpaceballDevice::Open()
   // thread that cannot start) leaves this call.
   try
   {
-    return this->OpenDevice();
+    const bool opened = this->OpenDevice();
+    if (this->GetNumberOfSamplers() > 0)
+    {
+      this->InvokeEvent(InputEvent, nullptr); // a style samples it: from now on
+    }
+    return opened;
   }
   catch (const std::exception& e)
   {
@@ -682,8 +527,9 @@ void vtkSpaceballDevice::Poll()
 
   if (impl.Replaying)
   {
-    // Without a style the session plays in real time; with one, at its steps.
-    if (!impl.Style)
+    // Without a style sampling it the session plays in real time; with one,
+    // at the style's steps (Sample).
+    if (this->GetNumberOfSamplers() == 0)
     {
       buttons = impl.Buttons; // held until a sample changes them
       const double t = std::chrono::duration<double>(Clock::now() - impl.OpenedAt).count();
@@ -727,9 +573,13 @@ void vtkSpaceballDevice::Poll()
       interactor->InvokeEvent(vtkCommand::TDxMotionEvent, &motion);
     }
   }
-  if (impl.Style)
+  // A style that samples this device may be at rest: news makes it step again.
+  const bool news = !impl.AppliedOnce || impl.AppliedButtons != impl.Buttons ||
+    !std::equal(impl.Axes, impl.Axes + 6, impl.Applied);
+  // A session being replayed keeps it stepping (a style at rest samples nothing).
+  if (this->GetNumberOfSamplers() > 0 && (this->IsActive() || (news && !impl.Replaying)))
   {
-    this->ApplyToStyle(impl.Style->GetStepCount());
+    this->InvokeEvent(InputEvent, nullptr);
   }
 }
 
@@ -757,66 +607,13 @@ void vtkSpaceballDevice::ApplyButtons(unsigned int buttons)
       interactor->InvokeEvent(
         pressed ? vtkCommand::TDxButtonPressEvent : vtkCommand::TDxButtonReleaseEvent, &number);
     }
-    vtkInteractorStylePhysicalCamera* style = impl.Style;
-    if (!style)
-    {
-      continue;
-    }
-    vtkPhysicalCameraParameters* p = style->GetParameters();
-    const int presets = vtkPhysicalCameraParameters::GetNumberOfPresets();
-    int current = 0;
-    for (int i = 0; i < presets; ++i)
-    {
-      if (std::string(p->GetMetaphorName()) == vtkPhysicalCameraParameters::GetPresetName(i))
-      {
-        current = i;
-      }
-    }
-    switch (impl.Actions[k])
-    {
-      case ACTION_BRAKE:
-        style->SetBrake(pressed);
-        break;
-      case ACTION_NEXT_PRESET:
-        if (pressed)
-        {
-          p->ApplyPreset(vtkPhysicalCameraParameters::GetPresetName((current + 1) % presets));
-        }
-        break;
-      case ACTION_PREVIOUS_PRESET:
-        if (pressed)
-        {
-          p->ApplyPreset(
-            vtkPhysicalCameraParameters::GetPresetName((current + presets - 1) % presets));
-        }
-        break;
-      case ACTION_RESET_VIEW:
-        if (pressed)
-        {
-          style->ResetView();
-        }
-        break;
-      case ACTION_FIT_SCENE:
-        if (pressed)
-        {
-          style->FitScene();
-        }
-        break;
-      default:
-        break;
-    }
   }
 }
 
-// Hands the axes to the style from this step on, and records them.
-void vtkSpaceballDevice::ApplyToStyle(long long step)
+// The sample a style takes at step, recorded when it changed.
+void vtkSpaceballDevice::Record(long long step, double stepLength)
 {
   Internals& impl = *this->Impl;
-  vtkInteractorStylePhysicalCamera* style = impl.Style;
-  if (!style)
-  {
-    return;
-  }
   const bool same = impl.AppliedOnce && impl.AppliedButtons == impl.Buttons &&
     std::equal(impl.Axes, impl.Axes + 6, impl.Applied);
   if (same)
@@ -826,11 +623,10 @@ void vtkSpaceballDevice::ApplyToStyle(long long step)
   impl.AppliedOnce = true;
   std::copy(impl.Axes, impl.Axes + 6, impl.Applied);
   impl.AppliedButtons = impl.Buttons;
-  style->SetDeviceInput(impl.Axes);
   if (impl.Record.is_open())
   {
     SessionSample s;
-    s.Time = step * style->GetParameters()->GetTimeStep();
+    s.Time = step * stepLength;
     std::copy(impl.Axes, impl.Axes + 6, s.Values.begin());
     s.Buttons = impl.Buttons;
     impl.Record << FormatSessionSample(s);
@@ -838,64 +634,74 @@ void vtkSpaceballDevice::ApplyToStyle(long long step)
   }
 }
 
-// Before every step of the style: the newest sample takes effect there.
-void vtkSpaceballDevice::StepCallback(long long step)
+// Before every step of a style: the newest sample takes effect there.
+void vtkSpaceballDevice::Sample(
+  long long step, double stepLength, double axes[6], unsigned int& buttons)
 {
   Internals& impl = *this->Impl;
-  vtkInteractorStylePhysicalCamera* style = impl.Style;
-  if (!style)
-  {
-    return;
-  }
   if (impl.Replaying)
   {
-    const double h = style->GetParameters()->GetTimeStep();
+    const double h = stepLength;
     bool any = false;
-    std::uint32_t buttons = impl.Buttons;
+    std::uint32_t replayed = impl.Buttons;
     while (
       impl.Cursor < impl.Session.size() && std::llround(impl.Session[impl.Cursor].Time / h) <= step)
     {
       const SessionSample& s = impl.Session[impl.Cursor++];
       std::copy(s.Values.begin(), s.Values.end(), impl.Axes);
-      buttons = s.Buttons;
+      replayed = s.Buttons;
       any = true;
     }
     if (any)
     {
-      this->ApplyButtons(buttons);
-      this->ApplyToStyle(step);
+      this->ApplyButtons(replayed);
     }
-    return;
   }
-  // Live: take the newest sample if one arrived since (cheap: a lock and a compare).
-  bool changed = false;
-  RawAxes raw{};
-  PipelineSettings devicePipeline;
-  bool connected;
+  else
   {
-    std::lock_guard<std::mutex> guard(impl.Lock);
-    connected = impl.Connected;
-    if (impl.Sequence != impl.SeenSequence)
+    // Live: take the newest sample if one arrived since (cheap: a lock and a compare).
+    bool changed = false;
+    RawAxes raw{};
+    PipelineSettings devicePipeline;
+    bool connected;
     {
-      impl.SeenSequence = impl.Sequence;
-      changed = true;
-      raw = impl.Raw;
-      devicePipeline = impl.DevicePipeline;
+      std::lock_guard<std::mutex> guard(impl.Lock);
+      connected = impl.Connected;
+      if (impl.Sequence != impl.SeenSequence)
+      {
+        impl.SeenSequence = impl.Sequence;
+        changed = true;
+        raw = impl.Raw;
+        devicePipeline = impl.DevicePipeline;
+      }
+    }
+    if (changed)
+    {
+      if (connected)
+      {
+        const Axes a = impl.Processed(raw, devicePipeline);
+        std::copy(a.begin(), a.end(), impl.Axes);
+      }
+      else
+      {
+        std::fill(impl.Axes, impl.Axes + 6, 0.0);
+      }
     }
   }
-  if (changed)
-  {
-    if (connected)
-    {
-      const Axes a = impl.Processed(raw, devicePipeline);
-      std::copy(a.begin(), a.end(), impl.Axes);
-    }
-    else
-    {
-      std::fill(impl.Axes, impl.Axes + 6, 0.0);
-    }
-  }
-  this->ApplyToStyle(step);
+  this->Record(step, stepLength);
+  std::copy(impl.Axes, impl.Axes + 6, axes);
+  buttons = impl.Buttons;
+}
+
+bool vtkSpaceballDevice::IsActive()
+{
+  const Internals& impl = *this->Impl;
+  return impl.Replaying && impl.Cursor < impl.Session.size();
+}
+
+bool vtkSpaceballDevice::GetEmitsTDxEvents()
+{
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -909,41 +715,12 @@ unsigned int vtkSpaceballDevice::GetButtons()
   return this->Impl->Buttons;
 }
 
-void vtkSpaceballDevice::SetInteractorStyle(vtkInteractorStylePhysicalCamera* style)
-{
-  Internals& impl = *this->Impl;
-  if (impl.Style == style)
-  {
-    return;
-  }
-  if (impl.Style)
-  {
-    impl.Style->SetStepCallback(nullptr);
-    impl.Style->SetTDxInput(true);
-    const double zero[6] = { 0, 0, 0, 0, 0, 0 };
-    impl.Style->SetDeviceInput(zero);
-  }
-  impl.Style = style;
-  impl.AppliedOnce = false;
-  if (style)
-  {
-    style->SetTDxInput(false);
-    style->SetStepCallback([this](long long step) { this->StepCallback(step); });
-  }
-  this->StartPolling();
-  this->Modified();
-}
-
-vtkInteractorStylePhysicalCamera* vtkSpaceballDevice::GetInteractorStyle()
-{
-  return this->Impl->Style;
-}
-
 void vtkSpaceballDevice::SetInteractor(vtkRenderWindowInteractor* interactor)
 {
   Internals& impl = *this->Impl;
   if (impl.Interactor == interactor)
   {
+    this->StartPolling(); // initialized since it was set: polling can start now
     return;
   }
   this->StopPolling();
@@ -955,11 +732,7 @@ void vtkSpaceballDevice::SetInteractor(vtkRenderWindowInteractor* interactor)
 vtkRenderWindowInteractor* vtkSpaceballDevice::GetInteractor()
 {
   Internals& impl = *this->Impl;
-  if (impl.Interactor)
-  {
-    return impl.Interactor;
-  }
-  return impl.Style ? impl.Style->GetInteractor() : nullptr;
+  return impl.Interactor;
 }
 
 void vtkSpaceballDevice::StartPolling()
@@ -1069,15 +842,25 @@ void vtkSpaceballDevice::StopPolling()
 }
 
 //------------------------------------------------------------------------------
+bool vtkSpaceballDevice::SetPipeline(const char* setter, const PipelineSettings& settings)
+{
+  // The one check of the pipeline's ranges: PipelineSettings::Validate.
+  const std::string problem = settings.Validate();
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< setter << ": refused, " << problem << "; the setting is kept");
+    return false;
+  }
+  this->Impl->Pipeline = settings;
+  this->Modified();
+  return true;
+}
+
 void vtkSpaceballDevice::SetDeadZone(double zone)
 {
-  if (!(zone >= 0.0 && zone <= 0.9))
-  {
-    vtkErrorMacro(<< "SetDeadZone: refused, " << zone << " is outside [0, 0.9]");
-    return;
-  }
-  this->Impl->Pipeline.DeadZones.fill(zone);
-  this->Modified();
+  PipelineSettings s = this->Impl->Pipeline;
+  s.DeadZones.fill(zone);
+  this->SetPipeline("SetDeadZone", s);
 }
 
 double vtkSpaceballDevice::GetDeadZone()
@@ -1087,14 +870,14 @@ double vtkSpaceballDevice::GetDeadZone()
 
 void vtkSpaceballDevice::SetSensitivity(int axis, double sensitivity)
 {
-  if (axis < 0 || axis > 5 || !(sensitivity >= 0.0 && sensitivity <= 100.0))
+  if (axis < 0 || axis > 5)
   {
-    vtkErrorMacro(<< "SetSensitivity: refused, axis " << axis << " sensitivity " << sensitivity
-                  << " (axis 0-5, sensitivity in [0, 100])");
+    vtkErrorMacro(<< "SetSensitivity: refused, axis " << axis << " is not 0-5");
     return;
   }
-  this->Impl->Pipeline.Sensitivity[axis] = sensitivity;
-  this->Modified();
+  PipelineSettings s = this->Impl->Pipeline;
+  s.Sensitivity[axis] = sensitivity;
+  this->SetPipeline("SetSensitivity", s);
 }
 
 double vtkSpaceballDevice::GetSensitivity(int axis)
@@ -1104,13 +887,9 @@ double vtkSpaceballDevice::GetSensitivity(int axis)
 
 void vtkSpaceballDevice::SetResponseExponent(double exponent)
 {
-  if (!(exponent >= 0.1 && exponent <= 10.0))
-  {
-    vtkErrorMacro(<< "SetResponseExponent: refused, " << exponent << " is outside [0.1, 10]");
-    return;
-  }
-  this->Impl->Pipeline.Exponent.fill(exponent);
-  this->Modified();
+  PipelineSettings s = this->Impl->Pipeline;
+  s.Exponent.fill(exponent);
+  this->SetPipeline("SetResponseExponent", s);
 }
 
 double vtkSpaceballDevice::GetResponseExponent()
@@ -1143,23 +922,6 @@ void vtkSpaceballDevice::SetDominantAxis(bool on)
 bool vtkSpaceballDevice::GetDominantAxis()
 {
   return this->Impl->Pipeline.Dominant;
-}
-
-void vtkSpaceballDevice::SetButtonAction(int button, int action)
-{
-  if (button < 0 || button > 31 || action < ACTION_NONE || action > ACTION_FIT_SCENE)
-  {
-    vtkErrorMacro(<< "SetButtonAction: refused, button " << button << " action " << action
-                  << " (button 0-31, action 0-5)");
-    return;
-  }
-  this->Impl->Actions[button] = action;
-  this->Modified();
-}
-
-int vtkSpaceballDevice::GetButtonAction(int button)
-{
-  return button >= 0 && button < 32 ? this->Impl->Actions[button] : ACTION_NONE;
 }
 
 const char* vtkSpaceballDevice::GetLastMessage()

@@ -3,10 +3,13 @@
  * @class   vtkSpaceballDevice
  * @brief   a 6-DOF device (SpaceMouse, SpaceNavigator, serial Spaceball...) as VTK input
  *
- * Finds and reads the user's 6-DOF device and turns it into driving forces and
- * torques of a vtkInteractorStylePhysicalCamera, and into VTK's 3Dconnexion
- * events (TDxMotionEvent, TDxButtonPressEvent, TDxButtonReleaseEvent with
- * vtkTDxMotionEventInfo) on an interactor, for other styles and observers.
+ * Finds and reads the user's 6-DOF device. It is an input source of the
+ * physical camera (style->AddInputSource(device): the style samples it
+ * before each fixed step, and maps its buttons to the style's button
+ * actions), and it reports itself as VTK's 3Dconnexion events
+ * (TDxMotionEvent, TDxButtonPressEvent, TDxButtonReleaseEvent with
+ * vtkTDxMotionEventInfo) on its interactor, for other styles and observers.
+ * It knows no style.
  *
  * Backends: USB and Bluetooth HID through hidapi (its hidraw backend unless
  * built with libusb), serial Spaceball 2003/3003/4000FLX and Magellan through
@@ -16,9 +19,10 @@
  * keyboards), then spacenavd. SetSerialPort, SetHidPath or SetReplayFile
  * choose one backend and one device.
  *
- * A reader thread per device takes the reports; the newest sample is handed
- * to the main thread (Poll, and every step of the driven style) without data
- * races, and no VTK call is made from the reader thread. The input pipeline:
+ * A reader thread per device (PhysCamDeviceReader.h) takes the reports; the
+ * newest sample is handed to the main thread (Poll, and Sample at every step
+ * of a style) without data races, and no VTK call is made from the reader
+ * thread. The input pipeline:
  * clamp, dead zone, the device's axes to the camera frame and the user's
  * inversions, per-axis sensitivity and response curve, dominant-axis mode
  * (optional); the style scales the result by its maximum force and torque. A
@@ -30,7 +34,7 @@
  * an Open() that found nothing, it is used again and DeviceConnectedEvent is
  * invoked.
  *
- * Recording (SetRecordFile): every sample the style applies, with its time
+ * Recording (SetRecordFile): every sample a style takes, with its time
  * (the step it took effect at, times the time step), in the text format of
  * PhysCamInputPipeline.h. Replaying that file drives the camera to the same
  * trajectory, bit for bit.
@@ -38,13 +42,12 @@
 #ifndef vtkSpaceballDevice_h
 #define vtkSpaceballDevice_h
 
-#include "vtkCommand.h" // For vtkCommand::UserEvent
-#include "vtkObject.h"
-#include "vtkPhysCamDevicesModule.h" // For export macro
+#include "vtkCommand.h"                  // For vtkCommand::UserEvent
+#include "vtkPhysCamDevicesModule.h"     // For export macro
+#include "vtkPhysicalCameraInputSource.h"
 
 #include <memory> // For std::unique_ptr
 
-class vtkInteractorStylePhysicalCamera;
 class vtkRenderWindowInteractor;
 
 #ifndef __VTK_WRAP__
@@ -53,15 +56,16 @@ namespace physcam
 namespace devices
 {
 class HidApi;
+struct PipelineSettings;
 }
 }
 #endif
 
-class VTKPHYSCAMDEVICES_EXPORT vtkSpaceballDevice : public vtkObject
+class VTKPHYSCAMDEVICES_EXPORT vtkSpaceballDevice : public vtkPhysicalCameraInputSource
 {
 public:
   static vtkSpaceballDevice* New();
-  vtkTypeMacro(vtkSpaceballDevice, vtkObject);
+  vtkTypeMacro(vtkSpaceballDevice, vtkPhysicalCameraInputSource);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Events of this object.
@@ -121,10 +125,21 @@ public:
 
   /**
    * On the main thread: takes the newest sample, runs the pipeline, invokes
-   * the events (connection, messages, 3Dconnexion motion and buttons) and the
-   * button actions, and hands the axes to the style.
+   * the events (connection, messages, 3Dconnexion motion and buttons), and
+   * InputEvent when the input changed since a style last sampled it.
    */
   void Poll();
+
+  /**
+   * The input source: the newest sample at this step (a replayed session:
+   * the samples due by this step), recorded when it changed. Without a style
+   * sampling it, a replay plays in real time through Poll.
+   */
+  void Sample(long long step, double stepLength, double axes[6], unsigned int& buttons) override;
+  /// A session being replayed that has samples to come.
+  bool IsActive() override;
+  /// True: the device also reports itself as 3Dconnexion events.
+  bool GetEmitsTDxEvents() override;
 
   /**
    * The axes after the pipeline, each within [-1, 1]: translation x, y, z,
@@ -136,24 +151,14 @@ public:
 
   ///@{
   /**
-   * The style the device drives from then on (null: none). Its own
-   * 3Dconnexion input is turned off, so that the device's events do not
-   * count twice.
+   * The interactor that gets the 3Dconnexion events (a style that samples
+   * the device hands it its own). When it is initialized, the device polls
+   * itself on its timer: every PollInterval ms while the device moves or
+   * replays; at rest and without a device once a second, its reader waking
+   * the window's X event loop as soon as the device reports (where there is
+   * no X, every 50 ms at rest); otherwise call Poll() yourself.
    */
-  void SetInteractorStyle(vtkInteractorStylePhysicalCamera* style);
-  vtkInteractorStylePhysicalCamera* GetInteractorStyle();
-  ///@}
-
-  ///@{
-  /**
-   * The interactor that gets the 3Dconnexion events (default: the style's).
-   * When it is initialized, the device polls itself on its timer: every
-   * PollInterval ms while the device moves or replays, every 50 ms once it
-   * has been at rest for a second, every second without a device (so that
-   * nothing spins while there is none); otherwise call Poll()
-   * yourself.
-   */
-  void SetInteractor(vtkRenderWindowInteractor* interactor);
+  void SetInteractor(vtkRenderWindowInteractor* interactor) override;
   vtkRenderWindowInteractor* GetInteractor();
   vtkSetClampMacro(PollInterval, int, 1, 100);
   vtkGetMacro(PollInterval, int);
@@ -189,27 +194,6 @@ public:
   vtkGetMacro(StaleTimeout, double);
   ///@}
 
-  /// What a button does.
-  enum ButtonAction
-  {
-    ACTION_NONE = 0,
-    ACTION_NEXT_PRESET,     ///< the next preset of vtkPhysicalCameraParameters
-    ACTION_PREVIOUS_PRESET, ///< the previous one
-    ACTION_BRAKE,           ///< the brake, while held
-    ACTION_RESET_VIEW,      ///< back to the first view
-    ACTION_FIT_SCENE        ///< the whole scene in view
-  };
-
-  ///@{
-  /**
-   * The action of button k (0-31). Defaults: button 0 brakes, button 1
-   * selects the next preset; a SpaceMouse Pro's Fit key (button 1 there too)
-   * fits the scene and its Esc key (22) resets the view.
-   */
-  void SetButtonAction(int button, int action);
-  int GetButtonAction(int button);
-  ///@}
-
   /// The last message of the device (connection, refused bytes), or "".
   const char* GetLastMessage();
 
@@ -228,8 +212,8 @@ private:
 
   bool OpenDevice();
   bool StartRecording();
-  void ApplyToStyle(long long step);
-  void StepCallback(long long step);
+  void Record(long long step, double stepLength);
+  bool SetPipeline(const char* setter, const physcam::devices::PipelineSettings& settings);
   void ApplyButtons(unsigned int buttons);
   void StartPolling();
   void StopPolling();

@@ -718,7 +718,7 @@ int RunInteractive(App& app)
     });
   app.Device->AddObserver(vtkSpaceballDevice::DeviceConnectedEvent, deviceMessage);
   app.Device->AddObserver(vtkSpaceballDevice::DeviceDisconnectedEvent, deviceMessage);
-  app.Device->SetInteractorStyle(app.Style);
+  app.Style->AddInputSource(app.Device);
   interactor->Initialize();
   app.Device->SetInteractor(interactor);
   if (app.Device->IsConnected())
@@ -879,7 +879,7 @@ int RunHeadless(App& app, const std::string& dataFolder)
     return Fail(!reason.Get().empty() ? reason.Get() : "cannot replay '" + session + "'");
   }
   reason.Forget(app.Device);
-  app.Device->SetInteractorStyle(app.Style);
+  app.Style->AddInputSource(app.Device);
 
   wt::OutputFolder out;
   std::string problem = out.Open(o.Output);

@@ -1,5 +1,6 @@
 set(classes
   vtkInteractorStylePhysicalCamera
+  vtkPhysicalCameraInputSource
   vtkPhysicalCameraParameters
   vtkProximityField)
 

@@ -5,6 +5,7 @@
 #include "PhysCamXKeyTimes.h"
 
 #include "PhysCamModel.h"
+#include "vtkPhysicalCameraInputSource.h"
 #include "vtkPhysicalCameraParameters.h"
 
 #include "vtkCallbackCommand.h"
@@ -29,6 +30,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkInteractorStylePhysicalCamera);
 
@@ -199,7 +201,19 @@ struct vtkInteractorStylePhysicalCamera::Internals
   vtkSmartPointer<vtkCallbackCommand> KeyObserver;
   bool ConsumeKeys = true;
 
-  std::function<void(long long)> StepCallback;
+  // The input sources, each with the buttons it held at its last sample.
+  struct Source
+  {
+    vtkSmartPointer<vtkPhysicalCameraInputSource> Object;
+    unsigned int Buttons = 0;
+    unsigned long Observer = 0;
+  };
+  std::vector<Source> Sources;
+  double SourceInput[6] = { 0, 0, 0, 0, 0, 0 }; // their sum for the current step
+  int ButtonActions[32] = { vtkInteractorStylePhysicalCamera::ACTION_BRAKE,
+    vtkInteractorStylePhysicalCamera::ACTION_NEXT_PRESET };
+  bool ButtonBrake = false; // a source's brake button held
+  vtkSmartPointer<vtkCallbackCommand> SourceObserver;
   bool TDxInput = true;
 };
 
@@ -222,6 +236,11 @@ vtkInteractorStylePhysicalCamera::vtkInteractorStylePhysicalCamera()
         self->OnTDxMotion(static_cast<vtkTDxMotionEventInfo*>(callData));
       }
     });
+  // A source's input changed while the camera may be at rest: step again.
+  this->Impl->SourceObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Impl->SourceObserver->SetClientData(this);
+  this->Impl->SourceObserver->SetCallback([](vtkObject*, unsigned long, void* clientData, void*)
+    { static_cast<vtkInteractorStylePhysicalCamera*>(clientData)->StartTicking(); });
   this->Impl->KeyObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->Impl->KeyObserver->SetClientData(this);
   this->Impl->KeyObserver->SetCallback(
@@ -242,6 +261,13 @@ vtkInteractorStylePhysicalCamera::vtkInteractorStylePhysicalCamera()
 
 vtkInteractorStylePhysicalCamera::~vtkInteractorStylePhysicalCamera()
 {
+  for (Internals::Source& source : this->Impl->Sources)
+  {
+    source.Object->RemoveObserver(source.Observer);
+    source.Object->RemoveSampler();
+    source.Object->SetInteractor(nullptr);
+  }
+  this->Impl->Sources.clear();
   this->SetHelpVisible(false);
   this->SetInteractor(nullptr);
 }
@@ -303,6 +329,10 @@ void vtkInteractorStylePhysicalCamera::SetInteractor(vtkRenderWindowInteractor* 
     interactor->AddObserver(vtkCommand::TDxMotionEvent, this->Impl->TDxObserver, this->Priority);
     interactor->AddObserver(vtkCommand::TimerEvent, this->Impl->TimerObserver, this->Priority);
     this->ObserveKeys();
+  }
+  for (Internals::Source& source : this->Impl->Sources)
+  {
+    source.Object->SetInteractor(interactor);
   }
 }
 
@@ -551,7 +581,7 @@ void vtkInteractorStylePhysicalCamera::ApplyInputs()
 {
   Internals& impl = *this->Impl;
   vtkPhysicalCameraParameters* params = impl.Parameters;
-  const bool braking = impl.BrakeOn || impl.BrakeKey;
+  const bool braking = impl.BrakeOn || impl.BrakeKey || impl.ButtonBrake;
   impl.Model.SetBrakeFactor(braking ? params->GetBrakeMultiplier() : 1.0);
 
   double input[6] = { 0, 0, 0, 0, 0, 0 };
@@ -563,6 +593,7 @@ void vtkInteractorStylePhysicalCamera::ApplyInputs()
   for (int i = 0; i < 6; ++i)
   {
     input[i] += impl.Device[i];
+    input[i] += impl.SourceInput[i];
   }
   const double fmax = params->GetMaximumForce();
   const double tmax = params->GetMaximumTorque();
@@ -616,6 +647,20 @@ bool vtkInteractorStylePhysicalCamera::HasInput()
   for (double v : impl.Device)
   {
     if (v != 0.0)
+    {
+      return true;
+    }
+  }
+  for (double v : impl.SourceInput)
+  {
+    if (v != 0.0)
+    {
+      return true;
+    }
+  }
+  for (const Internals::Source& source : impl.Sources)
+  {
+    if (source.Object->IsActive())
     {
       return true;
     }
@@ -702,10 +747,7 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
     // The wheel: forward along the camera's -z, backward along +z.
     in.KeyInput[2] += (in.Keys.HeldWithin(WheelBackwardKey, t0, t0 + h) -
                         in.Keys.HeldWithin(WheelForwardKey, t0, t0 + h)) / h;
-    if (in.StepCallback)
-    {
-      in.StepCallback(step);
-    }
+    this->SampleSources(step, h);
     this->ApplyInputs();
   };
   impl.Model.Advance(seconds, beforeStep);
@@ -1145,6 +1187,12 @@ void vtkInteractorStylePhysicalCamera::OnExpose()
   // time (Xlib reads several events at once, so waiting for the first key
   // would miss it).
   physcam::xkeys::Watch(this->XDisplay());
+  // The interactor is initialized by now: sources that need its event loop
+  // (a device's polling) can start, also when added before Initialize().
+  for (Internals::Source& source : this->Impl->Sources)
+  {
+    source.Object->SetInteractor(this->Interactor);
+  }
   this->Superclass::OnExpose();
 }
 
@@ -1287,6 +1335,13 @@ void vtkInteractorStylePhysicalCamera::OnTDxMotion(vtkTDxMotionEventInfo* motion
   {
     return;
   }
+  for (const Internals::Source& source : this->Impl->Sources)
+  {
+    if (source.Object->GetEmitsTDxEvents())
+    {
+      return; // that source's own input, sampled at the steps already
+    }
+  }
   // VTK's 3Dconnexion events carry the translation in eye coordinates and the
   // rotation as an angle about a unit axis; the rotation vector is angle·axis.
   const double axes[6] = { motion->X / TDxFullScale, motion->Y / TDxFullScale,
@@ -1333,9 +1388,179 @@ void vtkInteractorStylePhysicalCamera::FitScene()
   }
 }
 
-void vtkInteractorStylePhysicalCamera::SetStepCallback(std::function<void(long long)> callback)
+//------------------------------------------------------------------------------
+// Input sources.
+void vtkInteractorStylePhysicalCamera::AddInputSource(vtkPhysicalCameraInputSource* source)
 {
-  this->Impl->StepCallback = std::move(callback);
+  Internals& impl = *this->Impl;
+  if (!source)
+  {
+    vtkErrorMacro(<< "AddInputSource: refused, the source is null");
+    return;
+  }
+  for (const Internals::Source& s : impl.Sources)
+  {
+    if (s.Object == source)
+    {
+      return;
+    }
+  }
+  Internals::Source added;
+  added.Object = source;
+  added.Observer =
+    source->AddObserver(vtkPhysicalCameraInputSource::InputEvent, impl.SourceObserver);
+  impl.Sources.push_back(added);
+  source->AddSampler();
+  source->SetInteractor(this->Interactor);
+  this->StartTicking();
+  this->Modified();
+}
+
+void vtkInteractorStylePhysicalCamera::RemoveInputSource(vtkPhysicalCameraInputSource* source)
+{
+  Internals& impl = *this->Impl;
+  for (auto it = impl.Sources.begin(); it != impl.Sources.end(); ++it)
+  {
+    if (it->Object == source)
+    {
+      // Keep it alive until it has been told; its buttons let go.
+      vtkSmartPointer<vtkPhysicalCameraInputSource> gone = it->Object;
+      const unsigned int buttons = it->Buttons;
+      gone->RemoveObserver(it->Observer);
+      impl.Sources.erase(it);
+      for (int k = 0; k < 32; ++k)
+      {
+        if (buttons & (1u << k))
+        {
+          this->ApplyButtonAction(impl.ButtonActions[k], false);
+        }
+      }
+      gone->RemoveSampler();
+      gone->SetInteractor(nullptr);
+      std::fill(impl.SourceInput, impl.SourceInput + 6, 0.0);
+      this->StartTicking(); // the camera coasts as its friction says
+      this->Modified();
+      return;
+    }
+  }
+}
+
+void vtkInteractorStylePhysicalCamera::RemoveAllInputSources()
+{
+  while (!this->Impl->Sources.empty())
+  {
+    this->RemoveInputSource(this->Impl->Sources.back().Object);
+  }
+}
+
+int vtkInteractorStylePhysicalCamera::GetNumberOfInputSources()
+{
+  return static_cast<int>(this->Impl->Sources.size());
+}
+
+vtkPhysicalCameraInputSource* vtkInteractorStylePhysicalCamera::GetInputSource(int index)
+{
+  const auto& sources = this->Impl->Sources;
+  return index >= 0 && index < static_cast<int>(sources.size()) ? sources[index].Object.Get()
+                                                                : nullptr;
+}
+
+void vtkInteractorStylePhysicalCamera::SampleSources(long long step, double stepLength)
+{
+  Internals& impl = *this->Impl;
+  std::fill(impl.SourceInput, impl.SourceInput + 6, 0.0);
+  // By index: a button action may add or remove sources.
+  for (std::size_t n = 0; n < impl.Sources.size(); ++n)
+  {
+    double axes[6] = { 0, 0, 0, 0, 0, 0 };
+    unsigned int buttons = 0;
+    vtkSmartPointer<vtkPhysicalCameraInputSource> source = impl.Sources[n].Object;
+    source->Sample(step, stepLength, axes, buttons);
+    for (int i = 0; i < 6; ++i)
+    {
+      // A source's values are its own business: anything but [-1, 1] is clamped, NaN is 0.
+      impl.SourceInput[i] += std::isfinite(axes[i]) ? Clamp1(axes[i]) : 0.0;
+    }
+    const unsigned int before = impl.Sources[n].Buttons;
+    impl.Sources[n].Buttons = buttons;
+    for (int k = 0; k < 32 && before != buttons; ++k)
+    {
+      const unsigned int bit = 1u << k;
+      if ((before & bit) != (buttons & bit))
+      {
+        this->ApplyButtonAction(impl.ButtonActions[k], (buttons & bit) != 0);
+      }
+    }
+    if (n >= impl.Sources.size() || impl.Sources[n].Object != source)
+    {
+      break; // the sources changed under the action: sampled again at the next step
+    }
+  }
+}
+
+void vtkInteractorStylePhysicalCamera::ApplyButtonAction(int action, bool pressed)
+{
+  Internals& impl = *this->Impl;
+  vtkPhysicalCameraParameters* p = impl.Parameters;
+  const int presets = vtkPhysicalCameraParameters::GetNumberOfPresets();
+  int current = 0;
+  for (int i = 0; i < presets; ++i)
+  {
+    if (std::string(p->GetMetaphorName()) == vtkPhysicalCameraParameters::GetPresetName(i))
+    {
+      current = i;
+    }
+  }
+  switch (action)
+  {
+    case ACTION_BRAKE:
+      impl.ButtonBrake = pressed;
+      break;
+    case ACTION_NEXT_PRESET:
+      if (pressed)
+      {
+        p->ApplyPreset(vtkPhysicalCameraParameters::GetPresetName((current + 1) % presets));
+      }
+      break;
+    case ACTION_PREVIOUS_PRESET:
+      if (pressed)
+      {
+        p->ApplyPreset(
+          vtkPhysicalCameraParameters::GetPresetName((current + presets - 1) % presets));
+      }
+      break;
+    case ACTION_RESET_VIEW:
+      if (pressed)
+      {
+        this->ResetView();
+      }
+      break;
+    case ACTION_FIT_SCENE:
+      if (pressed)
+      {
+        this->FitScene();
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+void vtkInteractorStylePhysicalCamera::SetButtonAction(int button, int action)
+{
+  if (button < 0 || button > 31 || action < ACTION_NONE || action > ACTION_FIT_SCENE)
+  {
+    vtkErrorMacro(<< "SetButtonAction: refused, button " << button << " action " << action
+                  << " (buttons 0-31, actions " << ACTION_NONE << "-" << ACTION_FIT_SCENE << ")");
+    return;
+  }
+  this->Impl->ButtonActions[button] = action;
+  this->Modified();
+}
+
+int vtkInteractorStylePhysicalCamera::GetButtonAction(int button)
+{
+  return button >= 0 && button < 32 ? this->Impl->ButtonActions[button] : ACTION_NONE;
 }
 
 void vtkInteractorStylePhysicalCamera::SetTDxInput(bool on)

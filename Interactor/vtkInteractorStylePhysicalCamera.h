@@ -50,6 +50,7 @@
 #include <memory>     // For std::unique_ptr
 
 class vtkImageData;
+class vtkPhysicalCameraInputSource;
 class vtkPhysicalCameraParameters;
 class vtkTDxMotionEventInfo;
 
@@ -145,9 +146,49 @@ public:
 
   ///@{
   /**
+   * Input sources (vtkPhysicalCameraInputSource: a vtkSpaceballDevice, a
+   * program's own controller), sampled before every fixed step and added to
+   * the keys, the mouse and SetDeviceInput: input reaches the camera at the
+   * next step after it arrives, and a recorded session replays to the same
+   * trajectory, bit for bit. One call sets a device up:
+   * style->AddInputSource(device). The style hands its interactor to its
+   * sources (a device polls with its timers). A source added twice counts once.
+   */
+  void AddInputSource(vtkPhysicalCameraInputSource* source);
+  void RemoveInputSource(vtkPhysicalCameraInputSource* source);
+  void RemoveAllInputSources();
+  int GetNumberOfInputSources();
+  vtkPhysicalCameraInputSource* GetInputSource(int index);
+  ///@}
+
+  /// What a source's button does (SetButtonAction).
+  enum
+  {
+    ACTION_NONE = 0,
+    ACTION_NEXT_PRESET,     ///< the next preset of vtkPhysicalCameraParameters, on press
+    ACTION_PREVIOUS_PRESET, ///< the previous one, on press
+    ACTION_BRAKE,           ///< the brake, while held
+    ACTION_RESET_VIEW,      ///< back to the first view, on press
+    ACTION_FIT_SCENE        ///< the whole scene in view, on press
+  };
+
+  ///@{
+  /**
+   * The action of button (0-31) of any input source, next to the style's
+   * key bindings. Defaults: button 0 brakes, button 1 selects the next
+   * preset, the others do nothing. A button or action out of range is
+   * refused with an error.
+   */
+  void SetButtonAction(int button, int action);
+  int GetButtonAction(int button);
+  ///@}
+
+  ///@{
+  /**
    * Whether 3Dconnexion motion events (TDxMotionEvent) of the interactor
-   * drive the camera. On by default; a vtkSpaceballDevice that drives this
-   * style itself turns it off, so that its own events do not count twice.
+   * drive the camera (on by default). While an input source that also
+   * reports itself as such events (a vtkSpaceballDevice) is sampled, they
+   * are ignored, so that its input does not count twice.
    */
   void SetTDxInput(bool on);
   bool GetTDxInput();
@@ -167,16 +208,6 @@ public:
   void SetConsumeKeys(bool on);
   bool GetConsumeKeys();
   ///@}
-
-#ifndef __VTK_WRAP__
-  /**
-   * Called before every fixed step with the number of steps taken so far
-   * (C++ only). A device applies its newest sample there: input reaches the
-   * camera within one step of its arrival, and a recorded session replays to
-   * the same trajectory, bit for bit.
-   */
-  void SetStepCallback(std::function<void(long long)> callback);
-#endif
 
   /**
    * Whether the camera is at rest: no input and speeds below 1e-4 of the
@@ -314,6 +345,8 @@ private:
   void StopTicking();
   void AddMouseInput(double input[6]);
   void ObserveKeys();
+  void SampleSources(long long step, double stepLength);
+  void ApplyButtonAction(int action, bool pressed);
   void HandleKeyEvent(unsigned long event);
   static bool IsOwnKey(const char* keysym);
 

@@ -120,7 +120,9 @@ std::string PipelineSettings::Validate() const
     {
       s << "[" << axis << "]";
     }
-    s << " = " << v << " is out of range";
+    s << " = " << v << " is out of range (dead zones in [0, " << MaxDeadZone
+      << "], sensitivities in [0, " << MaxSensitivity << "], exponents in [" << MinExponent
+      << ", " << MaxExponent << "], full scales > 0)";
     return s.str();
   };
   if (!std::isfinite(this->TranslationFullScale) || !(this->TranslationFullScale > 0.0))
@@ -133,15 +135,15 @@ std::string PipelineSettings::Validate() const
   }
   for (int i = 0; i < 6; ++i)
   {
-    if (!(this->DeadZones[i] >= 0.0 && this->DeadZones[i] < 1.0))
+    if (!(this->DeadZones[i] >= 0.0 && this->DeadZones[i] <= MaxDeadZone))
     {
       return bad("DeadZone", i, this->DeadZones[i]);
     }
-    if (!(this->Sensitivity[i] >= 0.0 && this->Sensitivity[i] <= 100.0))
+    if (!(this->Sensitivity[i] >= 0.0 && this->Sensitivity[i] <= MaxSensitivity))
     {
       return bad("Sensitivity", i, this->Sensitivity[i]);
     }
-    if (!(this->Exponent[i] >= 0.1 && this->Exponent[i] <= 10.0))
+    if (!(this->Exponent[i] >= MinExponent && this->Exponent[i] <= MaxExponent))
     {
       return bad("Exponent", i, this->Exponent[i]);
     }

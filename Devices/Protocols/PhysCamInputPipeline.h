@@ -64,8 +64,14 @@ struct PipelineSettings
   Axes Exponent{ 1.5, 1.5, 1.5, 1.5, 1.5, 1.5 };
   bool Dominant = false;
 
-  /// "" or what is out of range (full scales > 0, dead zones in [0, 1),
-  /// sensitivities in [0, 100], exponents in [0.1, 10], all finite).
+  /// The ranges, the one place that states them (the device's setters check through Validate).
+  static constexpr double MaxDeadZone = 0.9;
+  static constexpr double MaxSensitivity = 100.0;
+  static constexpr double MinExponent = 0.1;
+  static constexpr double MaxExponent = 10.0;
+
+  /// "" or what is out of range (full scales > 0, dead zones in [0, MaxDeadZone],
+  /// sensitivities in [0, MaxSensitivity], exponents in [MinExponent, MaxExponent], all finite).
   std::string Validate() const;
 };
 

@@ -272,7 +272,7 @@ def main():
         device.SetReplayFile(session)
         if not device.Open():
             sys.exit("walkthrough.py: the session %s was refused" % session)
-        device.SetInteractorStyle(style)
+        style.AddInputSource(device)
         if args.sliders:
             hud.sliders = [Slider(interactor, renderer, parameters, i, spec)
                            for i, spec in enumerate(SLIDERS)]
@@ -306,7 +306,7 @@ def main():
 
     interactor.AddObserver(vtkCommand.KeyPressEvent, on_key)
     renderer.AddObserver(vtkCommand.StartEvent, lambda caller, event: hud.update())
-    device.SetInteractorStyle(style)
+    style.AddInputSource(device)
     if not device.Open():  # the first 6-DOF device found, now or when plugged in
         print("no 6-DOF device for now (keys and mouse fly the camera; a device plugged in "
               "later is found)")

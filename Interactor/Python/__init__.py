@@ -4,7 +4,7 @@
     style = vtkInteractorStylePhysicalCamera()
     interactor.SetInteractorStyle(style)
     device = vtkSpaceballDevice()
-    device.SetInteractorStyle(style)
+    style.AddInputSource(device)
     device.Open()
 """
 # The VTK modules the wrapped classes derive from and return.

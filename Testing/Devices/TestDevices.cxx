@@ -394,7 +394,7 @@ TEST(Replay, RecordedSessionGivesTheSameTrajectory)
     device->SetSerialPort(link.c_str());
     device->SetRecordFile(record.c_str());
     ASSERT_TRUE(device->Open());
-    device->SetInteractorStyle(style);
+    style->AddInputSource(device);
     // A varying input, sampled by the steps as it arrives.
     for (int frame = 0; frame < 60; ++frame)
     {
@@ -426,7 +426,7 @@ TEST(Replay, RecordedSessionGivesTheSameTrajectory)
   replay->SetReplayFile(record.c_str());
   ASSERT_TRUE(replay->Open());
   EXPECT_NE(std::string(replay->GetDeviceName()).find("replay of"), std::string::npos);
-  replay->SetInteractorStyle(style);
+  style->AddInputSource(replay);
   for (int frame = 0; frame < 24; ++frame)
   {
     style->Advance(0.025);

@@ -374,6 +374,8 @@ TEST(Pipeline, ProcessAndSettings)
   PipelineSettings bad = s;
   bad.DeadZones[2] = 1.0;
   EXPECT_NE(bad.Validate().find("DeadZone[2]"), std::string::npos);
+  bad.DeadZones[2] = 0.95; // beyond MaxDeadZone, as the device's setter says
+  EXPECT_NE(bad.Validate().find("DeadZone[2]"), std::string::npos);
   bad = s;
   bad.Exponent[0] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(bad.Validate().find("Exponent[0]"), std::string::npos);

@@ -284,16 +284,20 @@ def test_spaceball_device_replays_a_session_into_the_style():
         assert device.Open()
         assert device.IsConnected()
         assert "replay of" in device.GetDeviceName()
-        device.SetInteractorStyle(style)
-        assert not style.GetTDxInput()
+        style.AddInputSource(device)
+        # The style samples the device; the device's own 3Dconnexion events
+        # are not counted a second time.
+        assert style.GetNumberOfInputSources() == 1 and style.GetInputSource(0) is device
+        assert device.GetEmitsTDxEvents() and device.GetNumberOfSamplers() == 1
         style.Advance(2.0)
         # Velocity preset (m = 1, k = 8): the push F = MaximumForce for 0.5 s,
         # then the coast; total distance F·T/k once at rest, here to e^-12.
         force = style.GetParameters().GetMaximumForce()
         travelled = 20.0 - renderer.GetActiveCamera().GetPosition()[2]
         assert travelled == pytest.approx(force * 0.5 / 8.0, rel=1e-4)
-        device.SetInteractorStyle(None)
-        assert style.GetTDxInput()
+        style.RemoveInputSource(device)
+        assert style.GetTDxInput() and style.GetNumberOfInputSources() == 0
+        assert device.GetNumberOfSamplers() == 0
 
 
 def test_spaceball_device_refuses_bad_settings():
@@ -303,8 +307,11 @@ def test_spaceball_device_refuses_bad_settings():
     assert "SetDeadZone" in errors.last
     device.SetSensitivity(9, 1.0)
     assert "SetSensitivity" in errors.last
-    device.SetButtonAction(0, 99)
-    assert "SetButtonAction" in errors.last
+    style = physcam.vtkInteractorStylePhysicalCamera()
+    style_errors = Errors(style)
+    style.SetButtonAction(0, 99)
+    assert "SetButtonAction" in style_errors.last
+    assert style.GetButtonAction(0) == style.ACTION_BRAKE
     assert device.GetDeadZone() == pytest.approx(0.03)
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "bad.txt")

@@ -423,7 +423,7 @@ TEST(StyleRealTime, DeviceUnpluggedAndBackWhileFlying)
   vtkNew<vtkSpaceballDevice> device;
   device->SetSerialPort(link.c_str());
   ASSERT_TRUE(device->Open());
-  device->SetInteractorStyle(view.Style);
+  view.Style->AddInputSource(device);
   device->SetInteractor(interactor);
   int connected = 0;
   int disconnected = 0;
@@ -485,7 +485,7 @@ TEST(StyleRealTime, DeviceUnpluggedAndBackWhileFlying)
   view.Camera()->GetPosition(x);
   EXPECT_TRUE(std::isfinite(x[0] + x[1] + x[2]));
   EXPECT_GT(view.Style->GetStepCount(), 240);
-  device->SetInteractorStyle(nullptr);
+  view.Style->RemoveInputSource(device);
   device->Close();
 }
 

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhysCamDeviceReader.h"
+
+namespace physcam
+{
+namespace devices
+{
+
+void DeviceReader::Push(const std::string& message)
+{
+  this->Messages.push_back(message);
+  while (this->Messages.size() > MaxMessages)
+  {
+    this->Messages.pop_front();
+  }
+}
+
+void DeviceReader::WakeMain(std::unique_lock<std::mutex>& guard)
+{
+  if (this->WakeOnReport.exchange(false))
+  {
+    this->Woken = true;
+    guard.unlock();
+    this->Waker.Wake();
+    guard.lock();
+  }
+}
+
+void DeviceReader::Run(std::function<std::unique_ptr<Backend>(std::string&)> search)
+{
+  std::unique_lock<std::mutex> guard(this->Lock);
+  Clock::time_point lastSkipMessage;
+  while (this->Running && !this->Stopping)
+  {
+    if (!this->Device || !this->Device->IsOpen())
+    {
+      // A device that went away is opened again as it was (a serial one
+      // keeps the protocol it answered); one never found is searched for.
+      std::unique_ptr<Backend> found = std::move(this->Device);
+      guard.unlock();
+      std::string why;
+      if (found && !found->Open().empty())
+      {
+        // A chosen device is only ever that one; the automatic search may
+        // find another kind.
+        if (!this->Chosen)
+        {
+          found.reset();
+        }
+        else
+        {
+          guard.lock();
+          this->Device = std::move(found);
+          this->Wake.wait_for(guard, std::chrono::milliseconds(RetryMs));
+          continue;
+        }
+      }
+      if (!found)
+      {
+        found = search(why);
+      }
+      guard.lock();
+      if (!this->Running)
+      {
+        break;
+      }
+      if (found)
+      {
+        this->Device = std::move(found);
+        this->Connected = true;
+        ++this->Connections;
+        this->Name = this->Device->DeviceName();
+        this->DevicePipeline = PipelineSettings();
+        this->Device->ConfigurePipeline(this->DevicePipeline);
+        this->Raw = RawAxes{};
+        this->RawTime = Clock::now();
+        ++this->Sequence;
+        this->WakeMain(guard);
+      }
+      else
+      {
+        this->Wake.wait_for(guard, std::chrono::milliseconds(RetryMs));
+      }
+      continue;
+    }
+    Backend* device = this->Device.get();
+    guard.unlock();
+    const Reading r = device->Read(ReadTimeoutMs);
+    guard.lock();
+    switch (r.State)
+    {
+      case Reading::Result::Data:
+        if (r.HasAxes)
+        {
+          this->Raw = r.Axes;
+        }
+        if (r.HasButtons)
+        {
+          this->RawButtons = r.Buttons;
+        }
+        this->RawTime = Clock::now();
+        ++this->Sequence;
+        break;
+      case Reading::Result::Gone:
+        this->Connected = false;
+        ++this->Losses;
+        this->Raw = RawAxes{};
+        this->RawButtons = 0;
+        ++this->Sequence;
+        this->Push(r.Message.empty() ? this->Name + " was disconnected" : r.Message);
+        break;
+      case Reading::Result::Skipped:
+        // Refused bytes: said at most once a second.
+        if (!r.Message.empty() && Clock::now() - lastSkipMessage > std::chrono::seconds(1))
+        {
+          lastSkipMessage = Clock::now();
+          this->Push(r.Message + " (skipped)");
+        }
+        break;
+      case Reading::Result::Timeout:
+        break;
+    }
+    if (r.State == Reading::Result::Data || r.State == Reading::Result::Gone)
+    {
+      this->WakeMain(guard);
+    }
+  }
+  if (this->Device)
+  {
+    this->Device->Close();
+  }
+}
+
+} // namespace devices
+} // namespace physcam

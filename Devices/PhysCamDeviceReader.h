@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * The reader thread of a 6-DOF device and what it shares with the main
+ * thread. The thread reads the backend's reports (with a timeout, so that it
+ * notices a stop), opens the device again when it went away (a chosen one as
+ * it was, else by the automatic search), and hands the newest sample, the
+ * connection changes and the messages over under Lock; it never calls VTK.
+ * When the main thread polls slowly (the device at rest), the reader wakes
+ * the window's event loop as soon as anything happens (XWaker). Plain C++.
+ */
+#ifndef PhysCamDeviceReader_h
+#define PhysCamDeviceReader_h
+
+#include "PhysCamDeviceBackend.h"
+#include "PhysCamInputPipeline.h"
+#include "PhysCamXWake.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace physcam
+{
+namespace devices
+{
+
+struct DeviceReader
+{
+  using Clock = std::chrono::steady_clock;
+
+  /// Reports are read with this timeout, so that the reader notices a stop.
+  static constexpr int ReadTimeoutMs = 50;
+  /// A lost or missing device is looked for again this often.
+  static constexpr int RetryMs = 300;
+  /// Messages kept for the main thread at most (a flooding device does not grow the queue).
+  static constexpr std::size_t MaxMessages = 32;
+
+  // Shared by the reader thread and the main thread, under Lock.
+  std::mutex Lock;
+  std::condition_variable Wake;
+  bool Running = false;
+  std::atomic<bool> Stopping{ false }; // read without the lock by the reader and the backends
+  bool Chosen = false; // a serial port or HID path was given
+  std::unique_ptr<Backend> Device;
+  bool Connected = false;
+  std::uint64_t Connections = 0; // how often the device was found, and went away:
+  std::uint64_t Losses = 0;      // a poll sees both even between two of its calls
+  std::string Name;
+  PipelineSettings DevicePipeline;
+  RawAxes Raw{};
+  std::uint32_t RawButtons = 0;
+  Clock::time_point RawTime;
+  std::uint64_t Sequence = 0;
+  std::deque<std::string> Messages;
+  std::thread Reader;
+
+  // Waking the main thread's X event loop while it polls slowly (at rest).
+  XWaker Waker;
+  std::atomic<bool> WakeOnReport{ false }; // set by the main thread when it polls slowly
+  std::atomic<bool> Woken{ false };        // set by the reader when it woke the loop
+
+
+  /// A message for the main thread (under Lock).
+  void Push(const std::string& message);
+
+  /// The reader has news for a main thread that polls slowly: wakes its
+  /// event loop (without the lock: the main thread may poll meanwhile).
+  void WakeMain(std::unique_lock<std::mutex>& guard);
+
+  /// The thread's body: reads, reconnects (search finds a device, or says
+  /// why not), until Running is false or Stopping is set.
+  void Run(std::function<std::unique_ptr<Backend>(std::string&)> search);
+};
+
+} // namespace devices
+} // namespace physcam
+
+#endif
