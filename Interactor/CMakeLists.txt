@@ -13,7 +13,8 @@ set(core_headers
   PhysCamKeyTimeline.h
   PhysCamMemory.h
   PhysCamMath.h
-  PhysCamModel.h)
+  PhysCamModel.h
+  PhysCamParameterTable.h)
 
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}

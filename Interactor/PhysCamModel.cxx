@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamModel.h"
+#include "PhysCamParameterTable.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -307,15 +308,15 @@ bool SameParameters(const ModelParameters& a, const ModelParameters& b)
       return false;
     }
   }
-  return a.Mass == b.Mass && same(a.ViscousFriction, b.ViscousFriction) &&
-    same(a.ThresholdForce, b.ThresholdForce) && same(a.ThresholdVelocity, b.ThresholdVelocity) &&
-    same(a.StaticDamping, b.StaticDamping) && same(a.StaticStiffness, b.StaticStiffness) &&
-    same(a.AngularViscousFriction, b.AngularViscousFriction) &&
-    same(a.ThresholdTorque, b.ThresholdTorque) &&
-    same(a.ThresholdAngularVelocity, b.ThresholdAngularVelocity) &&
-    same(a.AngularStaticDamping, b.AngularStaticDamping) &&
-    same(a.AngularStaticStiffness, b.AngularStaticStiffness) && a.KeepHorizon == b.KeepHorizon &&
-    a.KeepHeight == b.KeepHeight && same(a.WorldUp, b.WorldUp) && a.TimeStep == b.TimeStep;
+  for (const AxisParameter& q : AxisParameters)
+  {
+    if (!same(a.*q.Member, b.*q.Member))
+    {
+      return false;
+    }
+  }
+  return a.Mass == b.Mass && a.KeepHorizon == b.KeepHorizon && a.KeepHeight == b.KeepHeight &&
+    same(a.WorldUp, b.WorldUp) && a.TimeStep == b.TimeStep;
 }
 
 //------------------------------------------------------------------------------
@@ -358,26 +359,9 @@ std::string ValidateParameters(const ModelParameters& p)
         " is outside [" + FormatLimit(L::MinMass) + ", " + FormatLimit(L::MaxMass) + "]";
     }
   }
-  const struct
+  for (const AxisParameter& a : AxisParameters)
   {
-    const char* Name;
-    const Vec3* Value;
-    double Max;
-  } axes[] = {
-    { "ViscousFriction", &p.ViscousFriction, L::MaxCoefficient },
-    { "ThresholdForce", &p.ThresholdForce, L::MaxThreshold },
-    { "ThresholdVelocity", &p.ThresholdVelocity, L::MaxThreshold },
-    { "StaticDamping", &p.StaticDamping, L::MaxCoefficient },
-    { "StaticStiffness", &p.StaticStiffness, L::MaxCoefficient },
-    { "AngularViscousFriction", &p.AngularViscousFriction, L::MaxCoefficient },
-    { "ThresholdTorque", &p.ThresholdTorque, L::MaxThreshold },
-    { "ThresholdAngularVelocity", &p.ThresholdAngularVelocity, L::MaxThreshold },
-    { "AngularStaticDamping", &p.AngularStaticDamping, L::MaxCoefficient },
-    { "AngularStaticStiffness", &p.AngularStaticStiffness, L::MaxCoefficient },
-  };
-  for (const auto& a : axes)
-  {
-    if (!(e = CheckAxes(a.Name, *a.Value, 0.0, a.Max)).empty())
+    if (!(e = CheckAxes(a.Name, p.*a.Member, 0.0, a.Max)).empty())
     {
       return e;
     }
@@ -759,17 +743,10 @@ Preset BlendPresets(const Preset& a, const Preset& b, double t)
       }
     }
   }
-  p.ViscousFriction = BlendPositive(pa.ViscousFriction, pb.ViscousFriction, t);
-  p.ThresholdForce = BlendPositive(pa.ThresholdForce, pb.ThresholdForce, t);
-  p.ThresholdVelocity = BlendPositive(pa.ThresholdVelocity, pb.ThresholdVelocity, t);
-  p.StaticDamping = BlendPositive(pa.StaticDamping, pb.StaticDamping, t);
-  p.StaticStiffness = BlendPositive(pa.StaticStiffness, pb.StaticStiffness, t);
-  p.AngularViscousFriction = BlendPositive(pa.AngularViscousFriction, pb.AngularViscousFriction, t);
-  p.ThresholdTorque = BlendPositive(pa.ThresholdTorque, pb.ThresholdTorque, t);
-  p.ThresholdAngularVelocity =
-    BlendPositive(pa.ThresholdAngularVelocity, pb.ThresholdAngularVelocity, t);
-  p.AngularStaticDamping = BlendPositive(pa.AngularStaticDamping, pb.AngularStaticDamping, t);
-  p.AngularStaticStiffness = BlendPositive(pa.AngularStaticStiffness, pb.AngularStaticStiffness, t);
+  for (const AxisParameter& q : AxisParameters)
+  {
+    p.*q.Member = BlendPositive(pa.*q.Member, pb.*q.Member, t);
+  }
   return r;
 }
 
@@ -849,16 +826,6 @@ bool Model::SetBrakeFactor(double factor)
     return false;
   }
   this->BrakeFactor = factor;
-  return true;
-}
-
-bool Model::SetViscousFrictionScale(double scale)
-{
-  if (!std::isfinite(scale) || scale < 0.0 || scale > 1e12)
-  {
-    return false;
-  }
-  this->ViscousScale = scale;
   return true;
 }
 
@@ -1131,6 +1098,29 @@ Mat3 Model::TranslationFrame() const
   return Mat3::FromColumns(Cross(up, z), up, z);
 }
 
+// The static-friction rule (Documentation/PHYSICS.md, "Regimes"), the one
+// place it is written: an axis enters the static regime when both the speed
+// and the driving force (torque) are below their thresholds, with a relaxed
+// spring; it stays while the force is below its threshold, whatever the
+// spring's own motion; it leaves, dropping the spring, once the force reaches
+// the threshold.
+namespace
+{
+void UpdateRegime(bool& isStatic, double& spring, bool inputBelowThreshold, bool speedBelowThreshold)
+{
+  if (!isStatic && inputBelowThreshold && speedBelowThreshold)
+  {
+    isStatic = true;
+    spring = 0.0;
+  }
+  else if (isStatic && !inputBelowThreshold)
+  {
+    isStatic = false;
+    spring = 0.0;
+  }
+}
+} // namespace
+
 void Model::StepTranslation()
 {
   const ModelParameters& p = this->Params;
@@ -1150,21 +1140,8 @@ void Model::StepTranslation()
       continue;
     }
     const double f = this->Force[i];
-    // The static-friction rule (PHYSICS.md): enter the static regime when both
-    // the speed and the driving force are below their thresholds, with a
-    // relaxed spring; stay while the force is below F_s, whatever the spring's
-    // own motion; leave (dropping the spring) once |F| >= F_s.
-    const bool belowThreshold = this->BelowForceThreshold(i);
-    if (!this->TranslationStatic[i] && belowThreshold && this->BelowVelocityThreshold(i, v[i]))
-    {
-      this->TranslationStatic[i] = true;
-      this->SpringStretch[i] = 0.0;
-    }
-    else if (this->TranslationStatic[i] && !belowThreshold)
-    {
-      this->TranslationStatic[i] = false;
-      this->SpringStretch[i] = 0.0;
-    }
+    UpdateRegime(this->TranslationStatic[i], this->SpringStretch[i], this->BelowForceThreshold(i),
+      this->BelowVelocityThreshold(i, v[i]));
     AxisStep r;
     if (this->TranslationStatic[i])
     {
@@ -1181,7 +1158,7 @@ void Model::StepTranslation()
     else
     {
       double friction =
-        this->Effective(FieldTarget::ViscousFriction, p.ViscousFriction[i]) * this->ViscousScale;
+        this->Effective(FieldTarget::ViscousFriction, p.ViscousFriction[i]);
       if (this->BrakeFactor > 1.0)
       {
         friction = this->BrakeFactor * std::max(friction, mass);
@@ -1215,17 +1192,8 @@ void Model::StepRotation()
     }
     // The same static-friction rule as for translation, with torques.
     const double t = this->Torque[i];
-    const bool belowThreshold = this->BelowTorqueThreshold(i);
-    if (!this->RotationStatic[i] && belowThreshold && this->BelowAngularVelocityThreshold(i, w[i]))
-    {
-      this->RotationStatic[i] = true;
-      this->SpringAngle[i] = 0.0;
-    }
-    else if (this->RotationStatic[i] && !belowThreshold)
-    {
-      this->RotationStatic[i] = false;
-      this->SpringAngle[i] = 0.0;
-    }
+    UpdateRegime(this->RotationStatic[i], this->SpringAngle[i], this->BelowTorqueThreshold(i),
+      this->BelowAngularVelocityThreshold(i, w[i]));
     held[i] = this->RotationStatic[i] && p.AngularStaticStiffness[i] == 0.0;
     if (held[i])
     {
@@ -1539,6 +1507,52 @@ void Model::CoupledAngularStep(
   }
 }
 
+// Keep-horizon, in one place: the roll axis is held (IsRotationConstrained),
+// and the orientation turns by turned (the body rotation vector of a step)
+// without rolling relative to world up.
+namespace
+{
+Quat TurnKeepingHorizon(const Quat& orientation, const Vec3& turned, const Vec3& up,
+  bool& pitchStopped)
+{
+  // Yaw about world up (a world-frame rotation, applied on the
+  // left), pitch about the camera's right axis (body frame, on the right), no
+  // roll. Both turns keep the right vector perpendicular to world up, so a
+  // level camera stays level up to rounding; the frame is rebuilt from the
+  // view direction (right = forward × up) only when it is not level to 1e-14:
+  // at the first step of a rolled camera, and now and then against rounding.
+  // The pitch stays within ±89°: past the vertical the horizon would turn
+  // upside down.
+  Quat q = Normalized(ExpMap(turned.y * up) * orientation * ExpMap({ turned.x, 0.0, 0.0 }));
+  Vec3 forward = Rotate(q, { 0, 0, -1 });
+  constexpr double maxSine = 0.99984769515639124;    // sin 89°
+  constexpr double maxCosine = 0.017452406437283513; // cos 89°
+  const double sine = Dot(forward, up);
+  const bool tooSteep = std::fabs(sine) > maxSine;
+  if (!tooSteep && std::fabs(Dot(Rotate(q, { 1, 0, 0 }), up)) <= 1e-14)
+  {
+    return q;
+  }
+  Vec3 right = Cross(forward, up);
+  if (Norm(right) < 1e-9)
+  {
+    const Vec3 oldRight = Rotate(orientation, { 1, 0, 0 });
+    right = oldRight - Dot(oldRight, up) * up;
+  }
+  right = Normalized(right);
+  if (tooSteep)
+  {
+    const Vec3 heading = Cross(up, right);
+    const double s = sine > 0.0 ? maxSine : -maxSine;
+    forward = maxCosine * heading + s * up;
+    pitchStopped = true; // the pitch speed goes: the camera stops at the limit
+  }
+  forward = Normalized(forward);
+  const Vec3 camUp = Normalized(Cross(right, forward));
+  return FromMatrix(Mat3::FromColumns(right, camUp, -forward));
+}
+} // namespace
+
 void Model::UpdateOrientation(const Vec3& turned)
 {
   const ModelParameters& p = this->Params;
@@ -1550,44 +1564,32 @@ void Model::UpdateOrientation(const Vec3& turned)
     this->Orientation = Normalized(this->Orientation * ExpMap(turned));
     return;
   }
-  // Keep-horizon: yaw about world up (a world-frame rotation, applied on the
-  // left), pitch about the camera's right axis (body frame, on the right), no
-  // roll. Both turns keep the right vector perpendicular to world up, so a
-  // level camera stays level up to rounding; the frame is rebuilt from the
-  // view direction (right = forward × up) only when it is not level to 1e-14:
-  // at the first step of a rolled camera, and now and then against rounding.
-  // The pitch stays within ±89°: past the vertical the horizon would turn
-  // upside down.
-  const Vec3& up = p.WorldUp;
-  Quat q = Normalized(ExpMap(turned.y * up) * this->Orientation * ExpMap({ turned.x, 0.0, 0.0 }));
-  Vec3 forward = Rotate(q, { 0, 0, -1 });
-  constexpr double maxSine = 0.99984769515639124;    // sin 89°
-  constexpr double maxCosine = 0.017452406437283513; // cos 89°
-  const double sine = Dot(forward, up);
-  const bool tooSteep = std::fabs(sine) > maxSine;
-  if (!tooSteep && std::fabs(Dot(Rotate(q, { 1, 0, 0 }), up)) <= 1e-14)
+  bool pitchStopped = false;
+  this->Orientation = TurnKeepingHorizon(this->Orientation, turned, p.WorldUp, pitchStopped);
+  if (pitchStopped)
   {
-    this->Orientation = q;
-    return;
-  }
-  Vec3 right = Cross(forward, up);
-  if (Norm(right) < 1e-9)
-  {
-    const Vec3 oldRight = Rotate(this->Orientation, { 1, 0, 0 });
-    right = oldRight - Dot(oldRight, up) * up;
-  }
-  right = Normalized(right);
-  if (tooSteep)
-  {
-    const Vec3 heading = Cross(up, right);
-    const double s = sine > 0.0 ? maxSine : -maxSine;
-    forward = maxCosine * heading + s * up;
     const bool pitch[3] = { true, false, false };
     this->RemoveAngularVelocity(pitch);
   }
-  forward = Normalized(forward);
-  const Vec3 camUp = Normalized(Cross(right, forward));
-  this->Orientation = FromMatrix(Mat3::FromColumns(right, camUp, -forward));
 }
 
+} // namespace physcam
+
+namespace physcam
+{
+const AxisParameter* FindAxisParameter(const char* name)
+{
+  if (!name)
+  {
+    return nullptr;
+  }
+  for (const AxisParameter& q : AxisParameters)
+  {
+    if (std::string(q.Name) == name)
+    {
+      return &q;
+    }
+  }
+  return nullptr;
+}
 } // namespace physcam

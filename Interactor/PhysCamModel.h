@@ -25,6 +25,23 @@
 namespace physcam
 {
 
+/**
+ * The parameters a parameter field can drive (Documentation/PHYSICS.md,
+ * "Parameter fields"), the one enum of them: vtkPhysicalCameraParameters'
+ * FieldParameter constants are its values, checked at compile time.
+ */
+enum class FieldTarget : int
+{
+  ViscousFriction = 0,
+  AngularViscousFriction,
+  Mass,
+  ThresholdForce,
+  ThresholdVelocity,
+  ThresholdTorque,
+  ThresholdAngularVelocity
+};
+constexpr int NumberOfFieldTargets = 7;
+
 /// Limits of the valid parameter ranges (PHYSICS.md requires stability over all of them).
 struct ParameterLimits
 {
@@ -194,9 +211,6 @@ public:
   bool SetBrakeFactor(double factor);
   double GetBrakeFactor() const { return this->BrakeFactor; }
 
-  /// Multiplies the linear viscous friction (a parameter field's value); 1 by default.
-  bool SetViscousFrictionScale(double scale);
-  double GetViscousFrictionScale() const { return this->ViscousScale; }
 
   /// How a field's value acts on its parameter.
   enum class FieldMode
@@ -205,18 +219,9 @@ public:
     Absolute    ///< parameter(X) = field(X), on every axis
   };
 
-  /// The parameters a field can drive (PHYSICS.md, "Parameter fields").
-  enum class FieldTarget
-  {
-    ViscousFriction,
-    AngularViscousFriction,
-    Mass,
-    ThresholdForce,
-    ThresholdVelocity,
-    ThresholdTorque,
-    ThresholdAngularVelocity
-  };
-  static constexpr int NumberOfFieldTargets = 7;
+  /// The parameters a field can drive: physcam::FieldTarget (the one enum of them).
+  using FieldTarget = physcam::FieldTarget;
+  static constexpr int NumberOfFieldTargets = physcam::NumberOfFieldTargets;
   /// The parameter's name, as the setters spell it ("ViscousFriction", ...).
   static const char* GetFieldTargetName(FieldTarget target);
 
@@ -364,7 +369,6 @@ private:
   Vec3 Force;
   Vec3 Torque;
   double BrakeFactor = 1.0;
-  double ViscousScale = 1.0;
 
   struct FieldBinding
   {

@@ -566,7 +566,7 @@ void vtkInteractorStylePhysicalCamera::ApplyParameters()
     impl.Model.SetParameters(params->GetPreset().Model);
     for (int i = 0; i < vtkPhysicalCameraParameters::NUMBER_OF_FIELD_PARAMETERS; ++i)
     {
-      impl.Model.SetValidatedParameterField(static_cast<physcam::Model::FieldTarget>(i),
+      impl.Model.SetValidatedParameterField(vtkPhysicalCameraParameters::GetFieldTarget(i),
         params->GetScalarField(i),
         params->GetParameterFieldMode(i) == vtkPhysicalCameraParameters::FIELD_ABSOLUTE
           ? physcam::Model::FieldMode::Absolute

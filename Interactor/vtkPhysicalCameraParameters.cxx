@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysicalCameraParameters.h"
 
+#include "PhysCamParameterTable.h"
+
 #include "PhysCamFiles.h"
 #include "PhysCamModel.h"
 #include "vtkPhysCamImageField.h"
@@ -27,57 +29,35 @@ namespace
 {
 using physcam::Vec3;
 
-// The per-axis vector parameters, with the names their setters and the JSON
-// file use. The order is the order of the file.
-enum VectorField
+// The per-axis parameters: PhysCamParameterTable.h. Their setters are
+// generated below by name from that table.
+constexpr int NumberOfVectorFields = static_cast<int>(physcam::NumberOfAxisParameters);
+
+constexpr bool SameName(const char* a, const char* b)
 {
-  ViscousFriction,
-  ThresholdForce,
-  ThresholdVelocity,
-  StaticDamping,
-  StaticStiffness,
-  AngularViscousFriction,
-  ThresholdTorque,
-  ThresholdAngularVelocity,
-  AngularStaticDamping,
-  AngularStaticStiffness,
-  NumberOfVectorFields
-};
+  return *a == *b && (*a == '\0' || SameName(a + 1, b + 1));
+}
 
-const char* const VectorSetterNames[NumberOfVectorFields] = { "SetViscousFriction",
-  "SetThresholdForce", "SetThresholdVelocity", "SetStaticDamping", "SetStaticStiffness",
-  "SetAngularViscousFriction", "SetThresholdTorque", "SetThresholdAngularVelocity",
-  "SetAngularStaticDamping", "SetAngularStaticStiffness" };
-
-const char* const VectorKeys[NumberOfVectorFields] = { "viscousFriction", "thresholdForce",
-  "thresholdVelocity", "staticDamping", "staticStiffness", "angularViscousFriction",
-  "thresholdTorque", "thresholdAngularVelocity", "angularStaticDamping", "angularStaticStiffness" };
+constexpr int AxisParameterIndex(const char* name)
+{
+  for (int i = 0; i < NumberOfVectorFields; ++i)
+  {
+    if (SameName(physcam::AxisParameters[i].Name, name))
+    {
+      return i;
+    }
+  }
+  return -1;
+}
 
 Vec3& Field(physcam::ModelParameters& p, int f)
 {
-  switch (f)
-  {
-    case ViscousFriction:
-      return p.ViscousFriction;
-    case ThresholdForce:
-      return p.ThresholdForce;
-    case ThresholdVelocity:
-      return p.ThresholdVelocity;
-    case StaticDamping:
-      return p.StaticDamping;
-    case StaticStiffness:
-      return p.StaticStiffness;
-    case AngularViscousFriction:
-      return p.AngularViscousFriction;
-    case ThresholdTorque:
-      return p.ThresholdTorque;
-    case ThresholdAngularVelocity:
-      return p.ThresholdAngularVelocity;
-    case AngularStaticDamping:
-      return p.AngularStaticDamping;
-    default:
-      return p.AngularStaticStiffness;
-  }
+  return p.*physcam::AxisParameters[f].Member;
+}
+
+std::string SetterName(int f)
+{
+  return std::string("Set") + physcam::AxisParameters[f].Name;
 }
 
 std::string Format(double v)
@@ -146,11 +126,47 @@ struct FieldSlot
   }
 };
 
-const char* const FieldParameterNames[vtkPhysicalCameraParameters::NUMBER_OF_FIELD_PARAMETERS] = {
-  "ViscousFriction", "AngularViscousFriction", "Mass", "ThresholdForce", "ThresholdVelocity",
-  "ThresholdTorque", "ThresholdAngularVelocity"
-};
+// The public FieldParameter constants are the core's field targets.
+using P = vtkPhysicalCameraParameters;
+using T = physcam::FieldTarget;
+static_assert(P::VISCOUS_FRICTION == static_cast<int>(T::ViscousFriction), "one enum");
+static_assert(P::ANGULAR_VISCOUS_FRICTION == static_cast<int>(T::AngularViscousFriction), "");
+static_assert(P::MASS == static_cast<int>(T::Mass), "one enum");
+static_assert(P::THRESHOLD_FORCE == static_cast<int>(T::ThresholdForce), "one enum");
+static_assert(P::THRESHOLD_VELOCITY == static_cast<int>(T::ThresholdVelocity), "one enum");
+static_assert(P::THRESHOLD_TORQUE == static_cast<int>(T::ThresholdTorque), "one enum");
+static_assert(P::THRESHOLD_ANGULAR_VELOCITY == static_cast<int>(T::ThresholdAngularVelocity), "");
+static_assert(P::NUMBER_OF_FIELD_PARAMETERS == physcam::NumberOfFieldTargets, "one enum");
+
+// A field's name (as the setters spell it), from the core's one table.
+const char* FieldName(int parameter)
+{
+  return physcam::Model::GetFieldTargetName(static_cast<physcam::FieldTarget>(parameter));
+}
+
+// The outside policy, mapped once: the public constant, the core's policy,
+// and the word in the parameter file.
+physcam::ScalarField::OutsidePolicy OutsidePolicyOf(int policy)
+{
+  return policy == vtkPhysicalCameraParameters::FIELD_OUTSIDE_DEFAULT
+    ? physcam::ScalarField::OutsidePolicy::Default
+    : physcam::ScalarField::OutsidePolicy::Clamp;
+}
+const char* OutsideWord(int policy)
+{
+  return policy == vtkPhysicalCameraParameters::FIELD_OUTSIDE_DEFAULT ? "default" : "clamp";
+}
+int OutsideFromWord(const std::string& word)
+{
+  return word == "default" ? vtkPhysicalCameraParameters::FIELD_OUTSIDE_DEFAULT
+                           : vtkPhysicalCameraParameters::FIELD_OUTSIDE_CLAMP;
+}
 } // namespace
+
+physcam::FieldTarget vtkPhysicalCameraParameters::GetFieldTarget(int parameter)
+{
+  return static_cast<physcam::FieldTarget>(parameter);
+}
 
 struct vtkPhysicalCameraParameters::Internals
 {
@@ -285,11 +301,13 @@ void vtkPhysicalCameraParameters::GetInertiaTensor(double t[9])
 
 //------------------------------------------------------------------------------
 #define PHYSCAM_VECTOR_PARAMETER(name)                                                             \
+  static_assert(AxisParameterIndex(#name) >= 0, #name " is in the parameter table");              \
   void vtkPhysicalCameraParameters::Set##name(double x, double y, double z)                        \
   {                                                                                                \
+    constexpr int index = AxisParameterIndex(#name);                                               \
     physcam::Preset c = this->Impl->Values;                                                        \
-    Field(c.Model, name) = { x, y, z };                                                            \
-    this->Impl->Commit(this, VectorSetterNames[name], c);                                          \
+    Field(c.Model, index) = { x, y, z };                                                           \
+    this->Impl->Commit(this, SetterName(index).c_str(), c);                                        \
   }                                                                                                \
   void vtkPhysicalCameraParameters::Set##name(const double v[3])                                   \
   {                                                                                                \
@@ -297,11 +315,12 @@ void vtkPhysicalCameraParameters::GetInertiaTensor(double t[9])
   }                                                                                                \
   double* vtkPhysicalCameraParameters::Get##name()                                                 \
   {                                                                                                \
-    return this->Impl->Return(name, Field(this->Impl->Values.Model, name));                        \
+    constexpr int index = AxisParameterIndex(#name);                                               \
+    return this->Impl->Return(index, Field(this->Impl->Values.Model, index));                      \
   }                                                                                                \
   void vtkPhysicalCameraParameters::Get##name(double v[3])                                         \
   {                                                                                                \
-    const Vec3& f = Field(this->Impl->Values.Model, name);                                         \
+    const Vec3& f = Field(this->Impl->Values.Model, AxisParameterIndex(#name));                    \
     v[0] = f.x;                                                                                    \
     v[1] = f.y;                                                                                    \
     v[2] = f.z;                                                                                    \
@@ -532,6 +551,54 @@ bool vtkPhysicalCameraParameters::ApplyPreset(const char* name)
   return true;
 }
 
+int vtkPhysicalCameraParameters::GetNumberOfAxisParameters()
+{
+  return NumberOfVectorFields;
+}
+
+const char* vtkPhysicalCameraParameters::GetAxisParameterName(int index)
+{
+  return index >= 0 && index < NumberOfVectorFields ? physcam::AxisParameters[index].Name
+                                                    : nullptr;
+}
+
+const char* vtkPhysicalCameraParameters::GetAxisParameterUnit(int index)
+{
+  return index >= 0 && index < NumberOfVectorFields ? physcam::AxisParameters[index].Unit
+                                                    : nullptr;
+}
+
+void vtkPhysicalCameraParameters::SetAxisParameter(const char* name, const double v[3])
+{
+  const physcam::AxisParameter* parameter = physcam::FindAxisParameter(name);
+  if (!parameter || !v)
+  {
+    vtkErrorMacro(<< "SetAxisParameter: refused, " << (name ? name : "(null)")
+                  << " is not a per-axis parameter");
+    return;
+  }
+  const int index = static_cast<int>(parameter - physcam::AxisParameters);
+  physcam::Preset c = this->Impl->Values;
+  Field(c.Model, index) = { v[0], v[1], v[2] };
+  this->Impl->Commit(this, SetterName(index).c_str(), c);
+}
+
+bool vtkPhysicalCameraParameters::GetAxisParameter(const char* name, double v[3])
+{
+  const physcam::AxisParameter* parameter = physcam::FindAxisParameter(name);
+  if (!parameter || !v)
+  {
+    vtkErrorMacro(<< "GetAxisParameter: " << (name ? name : "(null)")
+                  << " is not a per-axis parameter");
+    return false;
+  }
+  const Vec3& f = this->Impl->Values.Model.*parameter->Member;
+  v[0] = f.x;
+  v[1] = f.y;
+  v[2] = f.z;
+  return true;
+}
+
 int vtkPhysicalCameraParameters::GetNumberOfPresets()
 {
   return static_cast<int>(physcam::PresetNames().size());
@@ -621,7 +688,7 @@ void vtkPhysicalCameraParameters::DeepCopy(vtkPhysicalCameraParameters* other)
 // Parameter fields.
 const char* vtkPhysicalCameraParameters::GetFieldParameterName(int parameter)
 {
-  return parameter >= 0 && parameter < NUMBER_OF_FIELD_PARAMETERS ? FieldParameterNames[parameter]
+  return parameter >= 0 && parameter < NUMBER_OF_FIELD_PARAMETERS ? FieldName(parameter)
                                                                   : nullptr;
 }
 
@@ -646,14 +713,12 @@ std::string vtkPhysicalCameraParameters::TrySetParameterField(
     return {};
   }
   auto field = std::make_shared<physcam::ScalarField>();
-  field->Outside = slot.Outside == FIELD_OUTSIDE_DEFAULT
-    ? physcam::ScalarField::OutsidePolicy::Default
-    : physcam::ScalarField::OutsidePolicy::Clamp;
+  field->Outside = OutsidePolicyOf(slot.Outside);
   field->OutsideValue = slot.OutsideValue;
   std::string error = physcam::FieldFromImage(image, arrayName, *field);
   if (!error.empty())
   {
-    return std::string("the ") + FieldParameterNames[parameter] + " field is refused: " + error +
+    return std::string("the ") + FieldName(parameter) + " field is refused: " + error +
       "; the previous field is kept";
   }
   slot.Image = image;
@@ -761,8 +826,7 @@ void vtkPhysicalCameraParameters::SetParameterFieldOutsidePolicy(
   {
     // A new field object: the one the model samples is never changed under it.
     auto field = std::make_shared<physcam::ScalarField>(*slot.Field);
-    field->Outside = policy == FIELD_OUTSIDE_DEFAULT ? physcam::ScalarField::OutsidePolicy::Default
-                                                     : physcam::ScalarField::OutsidePolicy::Clamp;
+    field->Outside = OutsidePolicyOf(policy);
     field->OutsideValue = outsideValue;
     slot.Field = field;
   }
@@ -803,7 +867,7 @@ bool vtkPhysicalCameraParameters::UpdateFields()
       slot.Array.clear();
       slot.Field.reset();
       this->Modified();
-      vtkErrorMacro(<< "the " << FieldParameterNames[i] << " field's image changed and is no "
+      vtkErrorMacro(<< "the " << FieldName(i) << " field's image changed and is no "
                     << "longer valid (" << error.substr(error.find(": ") + 2)
                     << "); the field is removed");
     }
@@ -937,7 +1001,7 @@ std::string FieldFileName(const std::string& parameterFile, int parameter)
   {
     stem = stem.substr(0, dot);
   }
-  return stem + "." + FieldParameterNames[parameter] + ".vti";
+  return stem + "." + FieldName(parameter) + ".vti";
 }
 } // namespace
 
@@ -1007,7 +1071,7 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
   physcam::ModelParameters model = v.Model;
   for (int f = 0; f < NumberOfVectorFields; ++f)
   {
-    root[VectorKeys[f]] = ToJson(Field(model, f));
+    root[physcam::AxisParameters[f].Key] = ToJson(Field(model, f));
   }
   root["translationLock"] = ToJson(v.Model.TranslationLock);
   root["rotationLock"] = ToJson(v.Model.RotationLock);
@@ -1031,7 +1095,7 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
     const std::string staged = files.Add(path, temporary);
     if (!staged.empty())
     {
-      vtkErrorMacro(<< "Save: the " << FieldParameterNames[i] << " field: " << staged
+      vtkErrorMacro(<< "Save: the " << FieldName(i) << " field: " << staged
                     << "; nothing was written");
       return false;
     }
@@ -1043,18 +1107,18 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
     if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError)
     {
       const unsigned long code = writer->GetErrorCode();
-      vtkErrorMacro(<< "Save: cannot write the " << FieldParameterNames[i] << " field to '" << path
+      vtkErrorMacro(<< "Save: cannot write the " << FieldName(i) << " field to '" << path
                     << "'"
                     << (code == vtkErrorCode::OutOfDiskSpaceError ? ": the disk is full" : "")
                     << "; nothing was written, the previous files are kept");
       return false;
     }
     Json::Value entry(Json::objectValue);
-    entry["parameter"] = FieldParameterNames[i];
+    entry["parameter"] = FieldName(i);
     entry["file"] = BaseName(path);
     entry["array"] = slot.Array;
     entry["mode"] = slot.Mode == FIELD_ABSOLUTE ? "absolute" : "multiplier";
-    entry["outside"] = slot.Outside == FIELD_OUTSIDE_DEFAULT ? "default" : "clamp";
+    entry["outside"] = OutsideWord(slot.Outside);
     entry["outsideValue"] = slot.OutsideValue;
     fields.append(entry);
   }
@@ -1211,8 +1275,8 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
   }
   for (int f = 0; f < NumberOfVectorFields; ++f)
   {
-    field = VectorKeys[f];
-    if (!(problem = ReadNumbers(root, VectorKeys[f], 3, numbers)).empty())
+    field = physcam::AxisParameters[f].Key;
+    if (!(problem = ReadNumbers(root, physcam::AxisParameters[f].Key, 3, numbers)).empty())
     {
       return fail();
     }
@@ -1268,7 +1332,7 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
     int parameter = -1;
     for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
     {
-      if (entry["parameter"].asString() == FieldParameterNames[i])
+      if (entry["parameter"].asString() == FieldName(i))
       {
         parameter = i;
       }
@@ -1306,7 +1370,7 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
       return fail();
     }
     slot.Mode = mode == "absolute" ? FIELD_ABSOLUTE : FIELD_MULTIPLIER;
-    slot.Outside = outside == "default" ? FIELD_OUTSIDE_DEFAULT : FIELD_OUTSIDE_CLAMP;
+    slot.Outside = OutsideFromWord(outside);
     slot.OutsideValue = outsideValue;
     std::string path = entry["file"].asString();
     if (path.empty() || path[0] != '/')
@@ -1326,9 +1390,7 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
     reader->Update();
     vtkSmartPointer<vtkImageData> image = reader->GetOutput();
     auto scalar = std::make_shared<physcam::ScalarField>();
-    scalar->Outside = slot.Outside == FIELD_OUTSIDE_DEFAULT
-      ? physcam::ScalarField::OutsidePolicy::Default
-      : physcam::ScalarField::OutsidePolicy::Clamp;
+    scalar->Outside = OutsidePolicyOf(slot.Outside);
     scalar->OutsideValue = outsideValue;
     const std::string error = reader->GetErrorCode() != 0 || !image
       ? std::string("is not a readable VTK image file")
@@ -1392,9 +1454,9 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
     {
       known = known || member == n.Key;
     }
-    for (const char* key : VectorKeys)
+    for (const physcam::AxisParameter& parameter : physcam::AxisParameters)
     {
-      known = known || member == key;
+      known = known || member == parameter.Key;
     }
     if (!known)
     {
@@ -1439,7 +1501,8 @@ void vtkPhysicalCameraParameters::PrintSelf(ostream& os, vtkIndent indent)
   for (int f = 0; f < NumberOfVectorFields; ++f)
   {
     const Vec3& x = Field(model, f);
-    os << indent << (VectorSetterNames[f] + 3) << ": " << Format3(x.x, x.y, x.z) << "\n";
+    os << indent << physcam::AxisParameters[f].Name << ": " << Format3(x.x, x.y, x.z) << " "
+       << physcam::AxisParameters[f].Unit << "\n";
   }
   os << indent << "TranslationLock: " << model.TranslationLock[0] << " " << model.TranslationLock[1]
      << " " << model.TranslationLock[2] << "\n";

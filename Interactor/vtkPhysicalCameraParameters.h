@@ -38,6 +38,7 @@ namespace physcam
 {
 struct Preset;
 struct ScalarField;
+enum class FieldTarget : int;
 }
 #endif
 
@@ -283,6 +284,20 @@ public:
   bool ApplyPreset(const char* name);
 
   /// Number of presets, and the name of preset i (the order of the number keys 1..9, 0).
+  ///@{
+  /**
+   * The ten per-axis parameters by name ("ViscousFriction", as their setters
+   * spell them), from the one table of them (PhysCamParameterTable.h): for
+   * programs that walk them all (sliders, editors). Set checks as the named
+   * setter does; an unknown name is refused with an error (Get: false).
+   */
+  static int GetNumberOfAxisParameters();
+  static const char* GetAxisParameterName(int index);
+  static const char* GetAxisParameterUnit(int index);
+  void SetAxisParameter(const char* name, const double v[3]);
+  bool GetAxisParameter(const char* name, double v[3]);
+  ///@}
+
   static int GetNumberOfPresets();
   static const char* GetPresetName(int index);
 
@@ -392,6 +407,10 @@ public:
 
   /// The name of a field parameter ("ViscousFriction", ...), or null.
   static const char* GetFieldParameterName(int parameter);
+#ifndef __VTK_WRAP__
+  /// The core's field target of a FieldParameter (C++ only); parameter must be valid.
+  static physcam::FieldTarget GetFieldTarget(int parameter);
+#endif
 
   /**
    * Checks the arrays of the fields for changes (new values, a new size) and

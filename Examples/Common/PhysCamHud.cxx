@@ -36,51 +36,80 @@ namespace
 {
 using Parameters = vtkPhysicalCameraParameters;
 
-// A valuator: a parameter, the same on three axes or per axis.
+// A valuator: a parameter, the same on three axes or per axis. The per-axis
+// ones are named as in the parameter table (their unit comes from there);
+// mass and the moments of inertia are read and set on their own.
 struct SliderSpec
 {
   const char* Name;
-  const char* Unit;
-  bool ZeroMeansNone; ///< the left end sets 0 ("none")
-  void (*Get)(Parameters*, double[3]);
-  void (*Set)(Parameters*, const double[3]);
+  const char* Parameter; ///< the table's name, or nullptr (mass, inertia)
+  bool ZeroMeansNone;    ///< the left end sets 0 ("none")
   double (*Default)(Parameters*); ///< where the scale is centred when the value is 0
+  const char* OwnUnit = nullptr;  ///< mass and inertia
 };
 
 const SliderSpec Specs[] = {
-  { "mass", "kg", false,
-    [](Parameters* p, double v[3]) { v[0] = v[1] = v[2] = p->GetMass(); },
-    [](Parameters* p, const double v[3]) { p->SetMass(v[0]); },
-    [](Parameters*) { return 1.0; } },
-  { "viscous friction", "N s/m", false,
-    [](Parameters* p, double v[3]) { p->GetViscousFriction(v); },
-    [](Parameters* p, const double v[3]) { p->SetViscousFriction(v); },
-    [](Parameters* p) { return p->GetMass(); } },
-  { "threshold force", "N", true,
-    [](Parameters* p, double v[3]) { p->GetThresholdForce(v); },
-    [](Parameters* p, const double v[3]) { p->SetThresholdForce(v); },
+  { "mass", nullptr, false, [](Parameters*) { return 1.0; }, "kg" },
+  { "viscous friction", "ViscousFriction", false, [](Parameters* p) { return p->GetMass(); } },
+  { "threshold force", "ThresholdForce", true,
     [](Parameters* p) { return 0.1 * p->GetMaximumForce(); } },
-  { "stiffness", "N/m", true,
-    [](Parameters* p, double v[3]) { p->GetStaticStiffness(v); },
-    [](Parameters* p, const double v[3]) { p->SetStaticStiffness(v); },
-    [](Parameters* p) { return 10.0 * p->GetMass(); } },
-  { "moment of inertia", "kg m2", false,
-    [](Parameters* p, double v[3]) { p->GetInertia(v); },
-    [](Parameters* p, const double v[3]) { p->SetInertia(v); },
-    [](Parameters*) { return 1.0; } },
-  { "rotational friction", "N m s", false,
-    [](Parameters* p, double v[3]) { p->GetAngularViscousFriction(v); },
-    [](Parameters* p, const double v[3]) { p->SetAngularViscousFriction(v); },
+  { "stiffness", "StaticStiffness", true, [](Parameters* p) { return 10.0 * p->GetMass(); } },
+  { "moment of inertia", nullptr, false, [](Parameters*) { return 1.0; }, "kg m2" },
+  { "rotational friction", "AngularViscousFriction", false,
     [](Parameters* p) { return p->GetInertia()[0]; } },
-  { "threshold torque", "N m", true,
-    [](Parameters* p, double v[3]) { p->GetThresholdTorque(v); },
-    [](Parameters* p, const double v[3]) { p->SetThresholdTorque(v); },
+  { "threshold torque", "ThresholdTorque", true,
     [](Parameters* p) { return 0.1 * p->GetMaximumTorque(); } },
-  { "rotational stiffness", "N m/rad", true,
-    [](Parameters* p, double v[3]) { p->GetAngularStaticStiffness(v); },
-    [](Parameters* p, const double v[3]) { p->SetAngularStaticStiffness(v); },
+  { "rotational stiffness", "AngularStaticStiffness", true,
     [](Parameters* p) { return 10.0 * p->GetInertia()[0]; } },
 };
+
+void GetValue(const SliderSpec& spec, Parameters* p, double v[3])
+{
+  if (spec.Parameter)
+  {
+    p->GetAxisParameter(spec.Parameter, v);
+  }
+  else if (spec.OwnUnit == std::string("kg"))
+  {
+    v[0] = v[1] = v[2] = p->GetMass();
+  }
+  else
+  {
+    p->GetInertia(v);
+  }
+}
+
+void SetValue(const SliderSpec& spec, Parameters* p, const double v[3])
+{
+  if (spec.Parameter)
+  {
+    p->SetAxisParameter(spec.Parameter, v);
+  }
+  else if (spec.OwnUnit == std::string("kg"))
+  {
+    p->SetMass(v[0]);
+  }
+  else
+  {
+    p->SetInertia(v);
+  }
+}
+
+const char* UnitOf(const SliderSpec& spec)
+{
+  if (!spec.Parameter)
+  {
+    return spec.OwnUnit;
+  }
+  for (int i = 0; i < Parameters::GetNumberOfAxisParameters(); ++i)
+  {
+    if (std::string(Parameters::GetAxisParameterName(i)) == spec.Parameter)
+    {
+      return Parameters::GetAxisParameterUnit(i);
+    }
+  }
+  return "";
+}
 constexpr int NumberOfSliders = sizeof(Specs) / sizeof(Specs[0]);
 constexpr double Decades = 4.0;     // the span of a slider
 constexpr double ZeroPosition = 0.02; // left of this: zero, where allowed
@@ -167,7 +196,7 @@ struct Hud::Internals
   void Centre(Slider& s)
   {
     double v[3];
-    s.Spec->Get(this->Style->GetParameters(), v);
+    GetValue(*s.Spec, this->Style->GetParameters(), v);
     const double value = Largest(v);
     if (value > 0.0)
     {
@@ -187,26 +216,26 @@ struct Hud::Internals
     Parameters* parameters = this->Style->GetParameters();
     const double target = this->ValueAt(s, s.Representation->GetValue());
     double v[3];
-    s.Spec->Get(parameters, v);
+    GetValue(*s.Spec, parameters, v);
     const double largest = Largest(v);
     double next[3];
     for (int i = 0; i < 3; ++i)
     {
       next[i] = largest > 0.0 ? v[i] * (target / largest) : target;
     }
-    s.Spec->Set(parameters, next); // a refused value leaves the parameters as they were
+    SetValue(*s.Spec, parameters, next); // a refused value leaves the parameters as they were
     this->Title(s);
   }
 
   void Title(Slider& s)
   {
     double v[3];
-    s.Spec->Get(this->Style->GetParameters(), v);
+    GetValue(*s.Spec, this->Style->GetParameters(), v);
     const double value = Largest(v);
     if (value != s.Shown)
     {
       const std::string title = std::string(s.Spec->Name) + "  " + FormatValue(value) +
-        (value > 0.0 ? std::string(" ") + s.Spec->Unit : std::string());
+        (value > 0.0 ? std::string(" ") + UnitOf(*s.Spec) : std::string());
       s.Representation->SetTitleText(title.c_str());
       s.Shown = value;
     }
@@ -537,7 +566,7 @@ void Hud::Update()
       continue;
     }
     double values[3];
-    s.Spec->Get(parameters, values);
+    GetValue(*s.Spec, parameters, values);
     const double value = Largest(values);
     if (value != s.Shown)
     {
