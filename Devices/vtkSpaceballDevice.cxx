@@ -72,6 +72,7 @@ struct vtkSpaceballDevice::Internals : public DeviceReader
   std::uint32_t AppliedButtons = 0;
   bool AppliedOnce = false;
   std::string LastMessage;
+  std::string LastError; // why the last Open failed
   std::string DisplayName;
   vtkWeakPointer<vtkRenderWindowInteractor> Interactor;
   vtkSmartPointer<vtkCallbackCommand> PollObserver;
@@ -154,7 +155,13 @@ bool vtkSpaceballDevice::Open()
   // thread that cannot start) leaves this call.
   try
   {
+    this->Impl->LastError.clear();
     const bool opened = this->OpenDevice();
+    if (!opened)
+    {
+      // Every way OpenDevice fails says why in LastMessage.
+      this->Impl->LastError = this->Impl->LastMessage;
+    }
     if (this->GetNumberOfSamplers() > 0)
     {
       this->InvokeEvent(InputEvent, nullptr); // a style samples it: from now on
@@ -164,6 +171,7 @@ bool vtkSpaceballDevice::Open()
   catch (const std::exception& e)
   {
     this->Close();
+    this->Impl->LastError = e.what();
     vtkErrorMacro(<< "Open: " << e.what());
     return false;
   }
@@ -922,6 +930,11 @@ void vtkSpaceballDevice::SetDominantAxis(bool on)
 bool vtkSpaceballDevice::GetDominantAxis()
 {
   return this->Impl->Pipeline.Dominant;
+}
+
+const char* vtkSpaceballDevice::GetLastError()
+{
+  return this->Impl->LastError.c_str();
 }
 
 const char* vtkSpaceballDevice::GetLastMessage()

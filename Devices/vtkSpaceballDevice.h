@@ -196,6 +196,8 @@ public:
 
   /// The last message of the device (connection, refused bytes), or "".
   const char* GetLastMessage();
+  /// Why the last Open() returned false ("" after one that found a device), for programs.
+  const char* GetLastError();
 
 #ifndef __VTK_WRAP__
   /// The hidapi seam, for tests (C++ only); by default hidapi itself.

@@ -676,13 +676,10 @@ int RunInteractive(App& app)
   {
     app.Device->AddObserver(vtkCommand::WarningEvent, quiet);
   }
-  ErrorText reason;
-  reason.Watch(app.Device);
   if (!app.Device->Open() && asked)
   {
-    return Fail(!reason.Get().empty() ? reason.Get() : app.Device->GetLastMessage());
+    return Fail(app.Device->GetLastError());
   }
-  reason.Forget(app.Device);
   // The user's pipeline settings, for a live device (a replay is recorded
   // after the pipeline).
   if (app.Opt.DeadZone >= 0.0)
@@ -872,13 +869,11 @@ int RunHeadless(App& app, const std::string& dataFolder)
       (app.Scene.Kind == wt::Scene::BUILDING ? "building-tour.txt" : "volume-inspection.txt");
   }
   app.Device->SetReplayFile(session.c_str());
-  ErrorText reason;
-  reason.Watch(app.Device);
   if (!app.Device->Open())
   {
-    return Fail(!reason.Get().empty() ? reason.Get() : "cannot replay '" + session + "'");
+    const std::string why = app.Device->GetLastError();
+    return Fail(!why.empty() ? why : "cannot replay '" + session + "'");
   }
-  reason.Forget(app.Device);
   app.Style->AddInputSource(app.Device);
 
   wt::OutputFolder out;
@@ -1047,13 +1042,11 @@ int main(int argc, char* argv[])
   parameters->SetWorldUp(app.Scene.WorldUp);
   if (!o.Parameters.empty())
   {
-    ErrorText reason;
-    reason.Watch(parameters);
     if (!parameters->Load(o.Parameters.c_str()))
     {
-      return Fail("the parameters in '" + o.Parameters + "' were refused: " + reason.Get());
+      return Fail(
+        "the parameters in '" + o.Parameters + "' were refused: " + parameters->GetLastError());
     }
-    reason.Forget(parameters);
   }
   app.Style->Advance(0.0); // attach: the characteristic length comes from the scene
   error = SetUpField(o, app.Scene, app.Renderer, app.Style);

@@ -14,11 +14,15 @@ set(core_headers
   PhysCamMemory.h
   PhysCamMath.h
   PhysCamModel.h
-  PhysCamParameterTable.h)
+  PhysCamAxisStep.h
+  PhysCamParameters.h
+  PhysCamParameterTable.h
+  PhysCamPresets.h)
 
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
-  SOURCES PhysCamModel.cxx PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
+  SOURCES PhysCamModel.cxx PhysCamParameters.cxx PhysCamPresets.cxx PhysCamAxisStep.cxx PhysCamRotation.cxx
+    PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
   PRIVATE_HEADERS vtkPhysCamImageField.h PhysCamXKeyTimes.h
   NOWRAP_HEADERS ${core_headers})
 vtk_module_include(PhysCam::Interactor INTERFACE "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")

@@ -14,8 +14,11 @@
 #ifndef PhysCamModel_h
 #define PhysCamModel_h
 
+#include "PhysCamAxisStep.h"
 #include "PhysCamField.h"
 #include "PhysCamMath.h"
+#include "PhysCamParameters.h"
+#include "PhysCamPresets.h"
 
 #include <functional>
 #include <memory>
@@ -26,151 +29,13 @@ namespace physcam
 {
 
 /**
- * The parameters a parameter field can drive (Documentation/PHYSICS.md,
- * "Parameter fields"), the one enum of them: vtkPhysicalCameraParameters'
- * FieldParameter constants are its values, checked at compile time.
+ * The static-friction rule for one axis (Documentation/PHYSICS.md,
+ * "Regimes"), the one place it is written: given whether the driving force
+ * (torque) and the speed are below their thresholds, the axis enters or
+ * leaves the static regime, and its spring (stretch or angle) is dropped when
+ * it does.
  */
-enum class FieldTarget : int
-{
-  ViscousFriction = 0,
-  AngularViscousFriction,
-  Mass,
-  ThresholdForce,
-  ThresholdVelocity,
-  ThresholdTorque,
-  ThresholdAngularVelocity
-};
-constexpr int NumberOfFieldTargets = 7;
-
-/// Limits of the valid parameter ranges (PHYSICS.md requires stability over all of them).
-struct ParameterLimits
-{
-  static constexpr double MinMass = 1e-9;             ///< kg, and kg·m² for inertia moments
-  static constexpr double MaxMass = 1e9;              ///< kg, and kg·m² for inertia moments
-  static constexpr double MaxCoefficient = 1e12;      ///< friction, damping, stiffness
-  static constexpr double MaxThreshold = 1e30;        ///< threshold forces, torques, speeds
-  static constexpr double MinTimeStep = 1e-5;         ///< s
-  static constexpr double MaxTimeStep = 0.1;          ///< s
-  static constexpr double MaxAdvanceSeconds = 3600.0; ///< s, one call of Model::Advance
-  /// N, N·m, m/s and rad/s: the largest component of a driving force or torque
-  /// or of a velocity set directly. With it, an hour's push on the lightest body
-  /// (1e30 N on 1e-9 kg) moves it 6e45 m: far inside the range of doubles.
-  static constexpr double MaxInput = 1e30;
-};
-
-/**
- * Every parameter of the model. Per-axis quantities are indexed by body axis
- * (x, y, z). Units are SI with the scene unit as the metre.
- */
-struct ModelParameters
-{
-  double Mass = 1.0;                                ///< m, kg
-  Mat3 Inertia = Mat3::Diagonal({ 1.0, 1.0, 1.0 }); ///< I, body frame, SPD, kg·m²
-  Vec3 ViscousFriction;                             ///< k_vd, N·s/m (dynamic regime)
-  Vec3 ThresholdForce;                              ///< F_s, N: static only while |F_d| < F_s
-  Vec3 ThresholdVelocity;                           ///< v_s, m/s: enters static below it
-  Vec3 StaticDamping;                               ///< k_vs, N·s/m: damper of the mount spring
-  Vec3 StaticStiffness;                             ///< k_ss, N/m: the mount spring (0: rigid)
-  Vec3 AngularViscousFriction;                      ///< k_vd_rot, N·m·s/rad
-  Vec3 ThresholdTorque;                             ///< T_s, N·m
-  Vec3 ThresholdAngularVelocity;                    ///< w_s, rad/s
-  Vec3 AngularStaticDamping;                        ///< k_vs_rot, N·m·s/rad
-  Vec3 AngularStaticStiffness;                      ///< k_ss_rot, N·m/rad
-  bool TranslationLock[3] = { false, false, false };
-  bool RotationLock[3] = { false, false, false };
-  bool KeepHorizon = false;      ///< no roll about the view axis relative to WorldUp
-  bool KeepHeight = false;       ///< no motion along WorldUp
-  Vec3 WorldUp{ 0.0, 1.0, 0.0 }; ///< a property of the scene, normalized on validation
-  double TimeStep = 1.0 / 240.0; ///< h, s: the fixed internal step
-};
-
-/// Returns "" when p is valid, else a message that names the first bad parameter and its value.
-std::string ValidateParameters(const ModelParameters& p);
-
-///@{
-/**
- * Whether the model holds an axis fixed whatever the input: a translation axis
- * when locked, or y (vertical travel) under KeepHeight; a rotation axis when
- * locked, or z (roll) under KeepHorizon. Such an axis is in neither regime.
- */
-inline bool IsTranslationConstrained(const ModelParameters& p, int axis)
-{
-  return axis >= 0 && axis < 3 && (p.TranslationLock[axis] || (p.KeepHeight && axis == 1));
-}
-inline bool IsRotationConstrained(const ModelParameters& p, int axis)
-{
-  return axis >= 0 && axis < 3 && (p.RotationLock[axis] || (p.KeepHorizon && axis == 2));
-}
-///@}
-
-/// True when every parameter of a equals that of b.
-bool SameParameters(const ModelParameters& a, const ModelParameters& b);
-
-/// True when m is symmetric and positive definite (Cholesky succeeds).
-bool IsSymmetricPositiveDefinite(const Mat3& m);
-
-/**
- * A preset: the model parameters of a metaphor and the input scale (the force
- * and torque that full deflection of a device or a held key gives).
- */
-struct Preset
-{
-  ModelParameters Model;
-  double MaxForce = 1.0;  ///< N
-  double MaxTorque = 1.0; ///< N·m
-};
-
-/// The preset names, in the order of the number keys 1, 2, ..., 9, 0.
-const std::vector<std::string>& PresetNames();
-
-/**
- * Fills out with the named preset for a scene of characteristic length L (scene
- * units): lengths, speeds and forces scale with L, so that one preset feels the
- * same in a 1 m room and a 10 km terrain. WorldUp and TimeStep of out are kept.
- * Returns false (out unchanged) for an unknown name or a non-positive L.
- */
-bool MakePreset(const std::string& name, double characteristicLength, Preset& out);
-
-/**
- * Interpolates two presets: positive quantities in log space (so half way
- * between friction 1 and 100 is 10), a quantity that is zero on either side
- * linearly, locks and flags taken from a for t < 0.5 and from b otherwise.
- * t is clamped to [0, 1]. WorldUp and TimeStep come from a.
- */
-Preset BlendPresets(const Preset& a, const Preset& b, double t);
-
-/// Result of one step of a single axis: new velocity and the distance travelled.
-struct AxisStep
-{
-  double Velocity;
-  double Displacement;
-};
-
-/**
- * One step of a single axis with constant coefficients is linear in the
- * spring's stretch s0, the velocity v0 and the force F:
- *   v1 = Vs·s0 + Vv·v0 + Vf·F,   Δx = Xs·s0 + Xv·v0 + Xf·F.
- * The six coefficients come from the exact solutions (ViscousAxisStep,
- * SpringAxisStep) applied to unit inputs, and are kept until the mass, the
- * damping, the stiffness or the step changes: a step then costs a few
- * multiplications instead of exponentials.
- */
-struct AxisPropagator
-{
-  void Update(double mass, double damping, double stiffness, double h);
-  AxisStep Apply(double s0, double v0, double force) const
-  {
-    return { this->Vs * s0 + this->Vv * v0 + this->Vf * force,
-      this->Xs * s0 + this->Xv * v0 + this->Xf * force };
-  }
-
-private:
-  double Mass = -1.0;
-  double Damping = -1.0;
-  double Stiffness = -1.0;
-  double TimeStep = -1.0;
-  double Vs = 0.0, Vv = 0.0, Vf = 0.0, Xs = 0.0, Xv = 0.0, Xf = 0.0;
-};
+void UpdateRegime(bool& isStatic, double& spring, bool inputBelowThreshold, bool speedBelowThreshold);
 
 /**
  * The rigid body and its integrator.
@@ -403,20 +268,6 @@ private:
   AxisPropagator TranslationAxes[3];
   AxisPropagator RotationAxes[3];
 };
-
-/**
- * Exact step of m·dv/dt = F - c·v over h (the dynamic regime, c >= 0).
- * Solution: v(h) = v0·e^{-ah} + (F/m)·h·φ1(-ah), x(h) = v0·h·φ1(-ah) + (F/m)·h²·φ2(-ah)
- * with a = c/m, φ1(z) = (e^z - 1)/z and φ2(z) = (e^z - 1 - z)/z².
- */
-AxisStep ViscousAxisStep(double v0, double force, double mass, double friction, double h);
-
-/**
- * Exact step of the damped mount spring m·dv/dt = F - c·v - k·s, ds/dt = v
- * (the static regime, k > 0, c >= 0) from (s0, v0) over h.
- */
-AxisStep SpringAxisStep(
-  double s0, double v0, double force, double mass, double damping, double stiffness, double h);
 
 } // namespace physcam
 

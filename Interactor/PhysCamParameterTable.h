@@ -10,7 +10,7 @@
 #ifndef PhysCamParameterTable_h
 #define PhysCamParameterTable_h
 
-#include "PhysCamModel.h"
+#include "PhysCamParameters.h"
 
 #include <cstddef>
 

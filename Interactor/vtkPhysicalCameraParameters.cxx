@@ -171,6 +171,7 @@ physcam::FieldTarget vtkPhysicalCameraParameters::GetFieldTarget(int parameter)
 struct vtkPhysicalCameraParameters::Internals
 {
   FieldSlot Fields[NUMBER_OF_FIELD_PARAMETERS];
+  std::string LastError; // of the last Save or Load
 
   physcam::Preset Values;
   double CharacteristicLength = 1.0;
@@ -1005,30 +1006,47 @@ std::string FieldFileName(const std::string& parameterFile, int parameter)
 }
 } // namespace
 
+// An error of Save or Load: a VTK error, and the text GetLastError() gives.
+#define PHYSCAM_FILE_ERROR(message)                                                                \
+  do                                                                                               \
+  {                                                                                                \
+    std::ostringstream physcamText;                                                                \
+    physcamText message;                                                                           \
+    this->Impl->LastError = physcamText.str();                                                     \
+    vtkErrorMacro(<< this->Impl->LastError);                                                       \
+  } while (false)
+
+const char* vtkPhysicalCameraParameters::GetLastError()
+{
+  return this->Impl->LastError.c_str();
+}
+
 bool vtkPhysicalCameraParameters::Save(const char* fileName)
 {
   // No exception of a dependency (the JSON library, VTK's writer, the
   // standard library's allocator) leaves this call: it is a refusal.
+  this->Impl->LastError.clear();
   try
   {
     return this->SaveFile(fileName);
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< "Save: '" << (fileName ? fileName : "") << "' was not written: " << e.what());
+    PHYSCAM_FILE_ERROR(<< "Save: '" << (fileName ? fileName : "") << "' was not written: " << e.what());
     return false;
   }
 }
 
 bool vtkPhysicalCameraParameters::Load(const char* fileName)
 {
+  this->Impl->LastError.clear();
   try
   {
     return this->LoadFile(fileName);
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< "Load: '" << (fileName ? fileName : "") << "' cannot be read: " << e.what()
+    PHYSCAM_FILE_ERROR(<< "Load: '" << (fileName ? fileName : "") << "' cannot be read: " << e.what()
                   << "; nothing was changed");
     return false;
   }
@@ -1038,7 +1056,7 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
 {
   if (!requestedName || !*requestedName)
   {
-    vtkErrorMacro(<< "Save: no file name given");
+    PHYSCAM_FILE_ERROR(<< "Save: no file name given");
     return false;
   }
   // Through a symbolic link: the link's target is the file, and its fields go beside it.
@@ -1046,7 +1064,7 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
   const std::string resolved = physcam::files::ResolveLinks(requestedName, linkError);
   if (resolved.empty())
   {
-    vtkErrorMacro(<< "Save: " << linkError);
+    PHYSCAM_FILE_ERROR(<< "Save: " << linkError);
     return false;
   }
   const char* fileName = resolved.c_str();
@@ -1095,7 +1113,7 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
     const std::string staged = files.Add(path, temporary);
     if (!staged.empty())
     {
-      vtkErrorMacro(<< "Save: the " << FieldName(i) << " field: " << staged
+      PHYSCAM_FILE_ERROR(<< "Save: the " << FieldName(i) << " field: " << staged
                     << "; nothing was written");
       return false;
     }
@@ -1107,7 +1125,7 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
     if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError)
     {
       const unsigned long code = writer->GetErrorCode();
-      vtkErrorMacro(<< "Save: cannot write the " << FieldName(i) << " field to '" << path
+      PHYSCAM_FILE_ERROR(<< "Save: cannot write the " << FieldName(i) << " field to '" << path
                     << "'"
                     << (code == vtkErrorCode::OutOfDiskSpaceError ? ": the disk is full" : "")
                     << "; nothing was written, the previous files are kept");
@@ -1135,7 +1153,7 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
   }
   if (!error.empty())
   {
-    vtkErrorMacro(<< "Save: " << error << "; nothing was written, the previous files are kept");
+    PHYSCAM_FILE_ERROR(<< "Save: " << error << "; nothing was written, the previous files are kept");
     return false;
   }
   return true;
@@ -1145,14 +1163,14 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
 {
   if (!requestedName || !*requestedName)
   {
-    vtkErrorMacro(<< "Load: no file name given");
+    PHYSCAM_FILE_ERROR(<< "Load: no file name given");
     return false;
   }
   std::string linkError;
   const std::string resolved = physcam::files::ResolveLinks(requestedName, linkError);
   if (resolved.empty())
   {
-    vtkErrorMacro(<< "Load: " << linkError << "; nothing was changed");
+    PHYSCAM_FILE_ERROR(<< "Load: " << linkError << "; nothing was changed");
     return false;
   }
   const char* fileName = resolved.c_str();
@@ -1167,7 +1185,7 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
   }
   if (!readError.empty())
   {
-    vtkErrorMacro(<< "Load: " << readError << "; nothing was changed");
+    PHYSCAM_FILE_ERROR(<< "Load: " << readError << "; nothing was changed");
     return false;
   }
 
@@ -1183,7 +1201,7 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
   std::string parseErrors;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
   {
-    vtkErrorMacro(<< "Load: '" << fileName << "' is empty, not a parameter file");
+    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' is empty, not a parameter file");
     return false;
   }
   bool parsed = false;
@@ -1194,18 +1212,18 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
   catch (const std::exception&)
   {
     // jsoncpp throws past its stack limit. A parameter file nests 3 levels.
-    vtkErrorMacro(<< "Load: '" << fileName << "' is not a parameter file: its JSON nests deeper "
+    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' is not a parameter file: its JSON nests deeper "
                   << "than " << MaxJsonDepth << " levels");
     return false;
   }
   if (!parsed)
   {
-    vtkErrorMacro(<< "Load: '" << fileName << "' is not valid JSON: " << parseErrors);
+    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' is not valid JSON: " << parseErrors);
     return false;
   }
   if (!root.isObject())
   {
-    vtkErrorMacro(<< "Load: '" << fileName << "' does not hold a JSON object");
+    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' does not hold a JSON object");
     return false;
   }
 
@@ -1213,7 +1231,7 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
   std::string problem;
   auto fail = [&]()
   {
-    vtkErrorMacro(<< "Load: '" << fileName << "', field '" << field << "' " << problem
+    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "', field '" << field << "' " << problem
                   << "; nothing was changed");
     return false;
   };
@@ -1484,6 +1502,8 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
 }
 
 //------------------------------------------------------------------------------
+#undef PHYSCAM_FILE_ERROR
+
 void vtkPhysicalCameraParameters::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -338,6 +338,8 @@ public:
    */
   bool Save(const char* fileName);
   bool Load(const char* fileName);
+  /// Why the last Save or Load failed ("" after one that succeeded), as the error said it.
+  const char* GetLastError();
   ///@}
 
 #ifndef __VTK_WRAP__

@@ -320,3 +320,34 @@ def test_spaceball_device_refuses_bad_settings():
         device.SetReplayFile(path)
         assert not device.Open()
         assert "line 2" in errors.last and "bad.txt" in errors.last
+
+
+def test_failures_say_why_as_a_string():
+    """Load, Save and Open give their reason as a value too (GetLastError), the
+    same text as their error, and "" after a call that succeeded."""
+    with tempfile.TemporaryDirectory() as folder:
+        parameters = vtkPhysicalCameraParameters()
+        errors = Errors(parameters)
+        missing = os.path.join(folder, "missing.json")
+        assert not parameters.Load(missing)
+        assert "missing.json" in parameters.GetLastError()
+        assert parameters.GetLastError() in errors.last
+        assert not parameters.Save(folder)  # a folder is no parameter file
+        assert parameters.GetLastError() != ""
+        good = os.path.join(folder, "good.json")
+        assert parameters.Save(good)
+        assert parameters.GetLastError() == ""
+        assert parameters.Load(good) and parameters.GetLastError() == ""
+
+        device = physcam.vtkSpaceballDevice()
+        Errors(device)
+        device.SetSerialPort(os.path.join(folder, "no-such-port"))
+        assert not device.Open()
+        assert "no-such-port" in device.GetLastError()
+        device.Close()
+        session = os.path.join(folder, "session.txt")
+        with open(session, "w") as f:
+            f.write("physcam-session 1\n0 0 0 0 0 0 0 0\n")
+        device.SetReplayFile(session)
+        assert device.Open() and device.GetLastError() == ""
+        device.Close()

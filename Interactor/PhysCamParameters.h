@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * The parameters of the physical camera model: their ranges, the fields a
+ * parameter field can drive, which axes the constraints hold, and the checks
+ * (validation, equality, the inertia tensor). The per-axis parameters are
+ * listed once, in PhysCamParameterTable.h. Plain C++, no VTK include; the
+ * model and its derivations: Documentation/PHYSICS.md.
+ */
+#ifndef PhysCamParameters_h
+#define PhysCamParameters_h
+
+#include "PhysCamMath.h"
+
+#include <string>
+
+namespace physcam
+{
+
+/**
+ * The parameters a parameter field can drive (Documentation/PHYSICS.md,
+ * "Parameter fields"), the one enum of them: vtkPhysicalCameraParameters'
+ * FieldParameter constants are its values, checked at compile time.
+ */
+enum class FieldTarget : int
+{
+  ViscousFriction = 0,
+  AngularViscousFriction,
+  Mass,
+  ThresholdForce,
+  ThresholdVelocity,
+  ThresholdTorque,
+  ThresholdAngularVelocity
+};
+constexpr int NumberOfFieldTargets = 7;
+
+/// Limits of the valid parameter ranges (PHYSICS.md requires stability over all of them).
+struct ParameterLimits
+{
+  static constexpr double MinMass = 1e-9;             ///< kg, and kg·m² for inertia moments
+  static constexpr double MaxMass = 1e9;              ///< kg, and kg·m² for inertia moments
+  static constexpr double MaxCoefficient = 1e12;      ///< friction, damping, stiffness
+  static constexpr double MaxThreshold = 1e30;        ///< threshold forces, torques, speeds
+  static constexpr double MinTimeStep = 1e-5;         ///< s
+  static constexpr double MaxTimeStep = 0.1;          ///< s
+  static constexpr double MaxAdvanceSeconds = 3600.0; ///< s, one call of Model::Advance
+  /// N, N·m, m/s and rad/s: the largest component of a driving force or torque
+  /// or of a velocity set directly. With it, an hour's push on the lightest body
+  /// (1e30 N on 1e-9 kg) moves it 6e45 m: far inside the range of doubles.
+  static constexpr double MaxInput = 1e30;
+};
+
+/**
+ * Every parameter of the model. Per-axis quantities are indexed by body axis
+ * (x, y, z). Units are SI with the scene unit as the metre.
+ */
+struct ModelParameters
+{
+  double Mass = 1.0;                                ///< m, kg
+  Mat3 Inertia = Mat3::Diagonal({ 1.0, 1.0, 1.0 }); ///< I, body frame, SPD, kg·m²
+  Vec3 ViscousFriction;                             ///< k_vd, N·s/m (dynamic regime)
+  Vec3 ThresholdForce;                              ///< F_s, N: static only while |F_d| < F_s
+  Vec3 ThresholdVelocity;                           ///< v_s, m/s: enters static below it
+  Vec3 StaticDamping;                               ///< k_vs, N·s/m: damper of the mount spring
+  Vec3 StaticStiffness;                             ///< k_ss, N/m: the mount spring (0: rigid)
+  Vec3 AngularViscousFriction;                      ///< k_vd_rot, N·m·s/rad
+  Vec3 ThresholdTorque;                             ///< T_s, N·m
+  Vec3 ThresholdAngularVelocity;                    ///< w_s, rad/s
+  Vec3 AngularStaticDamping;                        ///< k_vs_rot, N·m·s/rad
+  Vec3 AngularStaticStiffness;                      ///< k_ss_rot, N·m/rad
+  bool TranslationLock[3] = { false, false, false };
+  bool RotationLock[3] = { false, false, false };
+  bool KeepHorizon = false;      ///< no roll about the view axis relative to WorldUp
+  bool KeepHeight = false;       ///< no motion along WorldUp
+  Vec3 WorldUp{ 0.0, 1.0, 0.0 }; ///< a property of the scene, normalized on validation
+  double TimeStep = 1.0 / 240.0; ///< h, s: the fixed internal step
+};
+
+/// Returns "" when p is valid, else a message that names the first bad parameter and its value.
+std::string ValidateParameters(const ModelParameters& p);
+
+///@{
+/**
+ * Whether the model holds an axis fixed whatever the input: a translation axis
+ * when locked, or y (vertical travel) under KeepHeight; a rotation axis when
+ * locked, or z (roll) under KeepHorizon. Such an axis is in neither regime.
+ */
+inline bool IsTranslationConstrained(const ModelParameters& p, int axis)
+{
+  return axis >= 0 && axis < 3 && (p.TranslationLock[axis] || (p.KeepHeight && axis == 1));
+}
+inline bool IsRotationConstrained(const ModelParameters& p, int axis)
+{
+  return axis >= 0 && axis < 3 && (p.RotationLock[axis] || (p.KeepHorizon && axis == 2));
+}
+///@}
+
+/// True when every parameter of a equals that of b.
+bool SameParameters(const ModelParameters& a, const ModelParameters& b);
+
+/// True when m is symmetric and positive definite (Cholesky succeeds).
+bool IsSymmetricPositiveDefinite(const Mat3& m);
+
+} // namespace physcam
+
+#endif
