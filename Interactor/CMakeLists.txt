@@ -16,12 +16,13 @@ set(core_headers
   PhysCamModel.h
   PhysCamAxisStep.h
   PhysCamParameters.h
+  PhysCamParameterFile.h
   PhysCamParameterTable.h
   PhysCamPresets.h)
 
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
-  SOURCES PhysCamModel.cxx PhysCamParameters.cxx PhysCamPresets.cxx PhysCamAxisStep.cxx PhysCamRotation.cxx
+  SOURCES PhysCamModel.cxx PhysCamParameters.cxx PhysCamParameterFile.cxx PhysCamPresets.cxx PhysCamAxisStep.cxx PhysCamRotation.cxx
     PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
   PRIVATE_HEADERS vtkPhysCamImageField.h PhysCamXKeyTimes.h
   NOWRAP_HEADERS ${core_headers})

@@ -90,11 +90,7 @@ bool Model::SetBrakeFactor(double factor)
 
 const char* Model::GetFieldTargetName(FieldTarget target)
 {
-  static const char* const names[NumberOfFieldTargets] = { "ViscousFriction",
-    "AngularViscousFriction", "Mass", "ThresholdForce", "ThresholdVelocity", "ThresholdTorque",
-    "ThresholdAngularVelocity" };
-  const int i = static_cast<int>(target);
-  return i >= 0 && i < NumberOfFieldTargets ? names[i] : "unknown";
+  return FieldTargetName(target);
 }
 
 std::string Model::SetParameterField(FieldTarget target, const ScalarField* field, FieldMode mode)
@@ -413,12 +409,8 @@ void Model::StepTranslation()
     }
     else
     {
-      double friction =
-        this->Effective(FieldTarget::ViscousFriction, p.ViscousFriction[i]);
-      if (this->BrakeFactor > 1.0)
-      {
-        friction = this->BrakeFactor * std::max(friction, mass);
-      }
+      const double friction =
+        this->Braked(this->Effective(FieldTarget::ViscousFriction, p.ViscousFriction[i]), mass);
       this->TranslationAxes[i].Update(mass, friction, 0.0, h);
       r = this->TranslationAxes[i].Apply(0.0, v[i], f);
     }

@@ -6,7 +6,7 @@
  *
  * Plain C++, no VTK include: vtkInteractorStylePhysicalCamera is a thin
  * adapter over this class. The model, its regime rules and its time stepping
- * are specified in PHYSICS.md; the comments here give the derivations.
+ * are documented in Documentation/PHYSICS.md; the comments here give the derivations.
  *
  * Frames: the body frame is VTK's eye frame (+x right, +y up, +z toward the
  * viewer; the view direction is -z). The orientation q maps body to world.
@@ -20,6 +20,7 @@
 #include "PhysCamParameters.h"
 #include "PhysCamPresets.h"
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -191,7 +192,15 @@ public:
   void ResetMotion();
 
 private:
-  // The two tests of the static-friction rule (PHYSICS.md) on an axis: the
+  // The brake, in one place: while it is on, the viscous friction of an axis
+  // is the brake factor times the larger of its friction and its inertia (mass,
+  // or moment), so that braking also stops a body that had no friction.
+  double Braked(double friction, double inertia) const
+  {
+    return this->BrakeFactor > 1.0 ? this->BrakeFactor * std::max(friction, inertia) : friction;
+  }
+
+  // The two tests of the static-friction rule (Documentation/PHYSICS.md) on an axis: the
   // driving force (torque) below its threshold, the speed along (about) it
   // below its own; both with the fields' values at the last step.
   bool BelowForceThreshold(int axis) const

@@ -58,6 +58,16 @@ std::string CheckAxes(const char* name, const Vec3& v, double lo, double hi)
 } // namespace
 
 //------------------------------------------------------------------------------
+const char* FieldTargetName(FieldTarget target)
+{
+  static const char* const names[NumberOfFieldTargets] = { "ViscousFriction",
+    "AngularViscousFriction", "Mass", "ThresholdForce", "ThresholdVelocity", "ThresholdTorque",
+    "ThresholdAngularVelocity" };
+  const int i = static_cast<int>(target);
+  return i >= 0 && i < NumberOfFieldTargets ? names[i] : "unknown";
+}
+
+//------------------------------------------------------------------------------
 bool IsSymmetricPositiveDefinite(const Mat3& m)
 {
   for (int i = 0; i < 3; ++i)

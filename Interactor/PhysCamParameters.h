@@ -33,7 +33,10 @@ enum class FieldTarget : int
 };
 constexpr int NumberOfFieldTargets = 7;
 
-/// Limits of the valid parameter ranges (PHYSICS.md requires stability over all of them).
+/// The target's name, as the setters spell it ("ViscousFriction", ...), or "unknown".
+const char* FieldTargetName(FieldTarget target);
+
+/// Limits of the valid parameter ranges (Documentation/PHYSICS.md: the model is stable over all of them).
 struct ParameterLimits
 {
   static constexpr double MinMass = 1e-9;             ///< kg, and kg·m² for inertia moments

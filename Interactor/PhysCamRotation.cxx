@@ -215,13 +215,9 @@ void Model::StepRotation()
     }
     else
     {
-      double friction =
-        this->Effective(FieldTarget::AngularViscousFriction, p.AngularViscousFriction[i]);
-      if (this->BrakeFactor > 1.0)
-      {
-        friction = this->BrakeFactor * std::max(friction, p.Inertia.m[i][i]);
-      }
-      damping[i] = friction;
+      damping[i] = this->Braked(
+        this->Effective(FieldTarget::AngularViscousFriction, p.AngularViscousFriction[i]),
+        p.Inertia.m[i][i]);
       stiffness[i] = 0.0;
     }
   }

@@ -217,7 +217,7 @@ public:
 
   ///@{
   /**
-   * The viscosity field (PHYSICS.md, "Parameter fields"): the named point-data
+   * The viscosity field (Documentation/PHYSICS.md, "Parameter fields"): the named point-data
    * array of a three-dimensional vtkImageData, sampled trilinearly at the
    * camera's position every step, as a multiplier of the viscous friction by
    * default (SetViscosityFieldMode with vtkPhysicalCameraParameters::

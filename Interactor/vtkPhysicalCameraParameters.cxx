@@ -4,6 +4,7 @@
 #include "PhysCamParameterTable.h"
 
 #include "PhysCamFiles.h"
+#include "PhysCamParameterFile.h"
 #include "PhysCamModel.h"
 #include "vtkPhysCamImageField.h"
 
@@ -15,7 +16,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
-#include "vtk_jsoncpp.h"
 
 #include <cmath>
 #include <cstdio>
@@ -72,28 +72,16 @@ std::string Format3(double x, double y, double z)
   return "(" + Format(x) + ", " + Format(y) + ", " + Format(z) + ")";
 }
 
-constexpr const char* FileFormat = "physcam-parameters";
 // A parameter file is a few kilobytes; its fields' images are bounded by what
 // a field may sensibly hold in memory.
 constexpr std::uint64_t MaxParameterFileBytes = 16u << 20;
-constexpr int MaxJsonDepth = 64;
 constexpr std::uint64_t MaxFieldFileBytes = std::uint64_t(4) << 30;
-constexpr int FileVersion = 1;
 
 // The ranges of the settings that are not model parameters, shared by the
-// setters and Load.
-bool ValidInputScale(double v)
-{
-  return std::isfinite(v) && v >= 0.0 && v <= physcam::ParameterLimits::MaxThreshold;
-}
-bool ValidBrakeMultiplier(double v)
-{
-  return std::isfinite(v) && v >= 1.0 && v <= 1e6;
-}
-bool ValidCharacteristicLength(double v)
-{
-  return std::isfinite(v) && v > 0.0 && v <= 1e15;
-}
+// setters and the file: PhysCamParameterFile.h.
+using physcam::ValidBrakeMultiplier;
+using physcam::ValidCharacteristicLength;
+using physcam::ValidInputScale;
 
 // A parameter field: the image and array it reads, how it acts, and the
 // state of the array when it was taken (to notice changes).
@@ -876,108 +864,6 @@ bool vtkPhysicalCameraParameters::UpdateFields()
   return changed;
 }
 
-//------------------------------------------------------------------------------
-namespace
-{
-Json::Value ToJson(const Vec3& v)
-{
-  Json::Value a(Json::arrayValue);
-  a.append(v.x);
-  a.append(v.y);
-  a.append(v.z);
-  return a;
-}
-
-Json::Value ToJson(const bool v[3])
-{
-  Json::Value a(Json::arrayValue);
-  for (int i = 0; i < 3; ++i)
-  {
-    a.append(v[i]);
-  }
-  return a;
-}
-
-// Reading: each helper returns "" or the reason the field is refused.
-std::string ReadNumber(const Json::Value& root, const char* key, double& out)
-{
-  if (!root.isMember(key))
-  {
-    return "is missing";
-  }
-  const Json::Value& v = root[key];
-  if (!v.isNumeric() || v.isBool())
-  {
-    return "is not a number";
-  }
-  out = v.asDouble();
-  if (!std::isfinite(out))
-  {
-    return "is not finite";
-  }
-  return {};
-}
-
-std::string ReadNumbers(const Json::Value& root, const char* key, int count, double* out)
-{
-  if (!root.isMember(key))
-  {
-    return "is missing";
-  }
-  const Json::Value& v = root[key];
-  if (!v.isArray() || static_cast<int>(v.size()) != count)
-  {
-    return "is not an array of " + std::to_string(count) + " numbers";
-  }
-  for (int i = 0; i < count; ++i)
-  {
-    const Json::Value& e = v[static_cast<Json::ArrayIndex>(i)];
-    if (!e.isNumeric() || e.isBool() || !std::isfinite(e.asDouble()))
-    {
-      return "[" + std::to_string(i) + "] is not a finite number";
-    }
-    out[i] = e.asDouble();
-  }
-  return {};
-}
-
-std::string ReadBools(const Json::Value& root, const char* key, bool out[3])
-{
-  if (!root.isMember(key))
-  {
-    return "is missing";
-  }
-  const Json::Value& v = root[key];
-  if (!v.isArray() || v.size() != 3)
-  {
-    return "is not an array of 3 booleans";
-  }
-  for (Json::ArrayIndex i = 0; i < 3; ++i)
-  {
-    if (!v[i].isBool())
-    {
-      return "[" + std::to_string(i) + "] is not a boolean";
-    }
-    out[i] = v[i].asBool();
-  }
-  return {};
-}
-
-std::string ReadBool(const Json::Value& root, const char* key, bool& out)
-{
-  if (!root.isMember(key))
-  {
-    return "is missing";
-  }
-  if (!root[key].isBool())
-  {
-    return "is not a boolean";
-  }
-  out = root[key].asBool();
-  return {};
-}
-} // namespace
-
 namespace
 {
 std::string DirectoryOf(const std::string& path)
@@ -1070,37 +956,11 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
   const char* fileName = resolved.c_str();
   // Every file of the save is staged and committed together: all or nothing.
   physcam::files::FileSet files;
-  const physcam::Preset& v = this->Impl->Values;
-  Json::Value root(Json::objectValue);
-  root["format"] = FileFormat;
-  root["version"] = FileVersion;
-  root["metaphor"] = this->Impl->Metaphor;
-  root["characteristicLength"] = this->Impl->CharacteristicLength;
-  root["mass"] = v.Model.Mass;
-  Json::Value inertia(Json::arrayValue);
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      inertia.append(v.Model.Inertia.m[i][j]);
-    }
-  }
-  root["inertiaTensor"] = inertia;
-  physcam::ModelParameters model = v.Model;
-  for (int f = 0; f < NumberOfVectorFields; ++f)
-  {
-    root[physcam::AxisParameters[f].Key] = ToJson(Field(model, f));
-  }
-  root["translationLock"] = ToJson(v.Model.TranslationLock);
-  root["rotationLock"] = ToJson(v.Model.RotationLock);
-  root["keepHorizon"] = v.Model.KeepHorizon;
-  root["keepHeight"] = v.Model.KeepHeight;
-  root["worldUp"] = ToJson(v.Model.WorldUp);
-  root["timeStep"] = v.Model.TimeStep;
-  root["maximumForce"] = v.MaxForce;
-  root["maximumTorque"] = v.MaxTorque;
-  root["brakeMultiplier"] = this->Impl->BrakeMultiplier;
-  Json::Value fields(Json::arrayValue);
+  physcam::ParameterFileContents contents;
+  contents.Metaphor = this->Impl->Metaphor;
+  contents.CharacteristicLength = this->Impl->CharacteristicLength;
+  contents.BrakeMultiplier = this->Impl->BrakeMultiplier;
+  contents.Values = this->Impl->Values;
   for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
   {
     const FieldSlot& slot = this->Impl->Fields[i];
@@ -1131,21 +991,16 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
                     << "; nothing was written, the previous files are kept");
       return false;
     }
-    Json::Value entry(Json::objectValue);
-    entry["parameter"] = FieldName(i);
-    entry["file"] = BaseName(path);
-    entry["array"] = slot.Array;
-    entry["mode"] = slot.Mode == FIELD_ABSOLUTE ? "absolute" : "multiplier";
-    entry["outside"] = OutsideWord(slot.Outside);
-    entry["outsideValue"] = slot.OutsideValue;
-    fields.append(entry);
+    physcam::FieldEntry entry;
+    entry.Parameter = GetFieldTarget(i);
+    entry.File = BaseName(path);
+    entry.Array = slot.Array;
+    entry.Absolute = slot.Mode == FIELD_ABSOLUTE;
+    entry.OutsideDefault = slot.Outside == FIELD_OUTSIDE_DEFAULT;
+    entry.OutsideValue = slot.OutsideValue;
+    contents.Fields.push_back(entry);
   }
-  root["fields"] = fields;
-
-  Json::StreamWriterBuilder builder;
-  builder["indentation"] = "  ";
-  builder["precision"] = 17;
-  const std::string text = Json::writeString(builder, root) + "\n";
+  const std::string text = physcam::WriteParameterText(contents);
   std::string error = files.AddContents(requestedName, text);
   if (error.empty())
   {
@@ -1189,219 +1044,47 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
     return false;
   }
 
-  Json::CharReaderBuilder builder;
-  builder["collectComments"] = false;
-  builder["strictRoot"] = true;
-  builder["allowSpecialFloats"] = false;
-  builder["rejectDupKeys"] = true;
-  builder["failIfExtra"] = true;
-  builder["stackLimit"] = MaxJsonDepth;
-  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
-  Json::Value root;
-  std::string parseErrors;
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+  physcam::ParameterFileContents contents;
+  const physcam::ParameterFileError refused = physcam::ReadParameterText(text, contents);
+  if (!refused.Empty())
   {
-    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' is empty, not a parameter file");
-    return false;
-  }
-  bool parsed = false;
-  try
-  {
-    parsed = reader->parse(text.data(), text.data() + text.size(), &root, &parseErrors);
-  }
-  catch (const std::exception&)
-  {
-    // jsoncpp throws past its stack limit. A parameter file nests 3 levels.
-    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' is not a parameter file: its JSON nests deeper "
-                  << "than " << MaxJsonDepth << " levels");
-    return false;
-  }
-  if (!parsed)
-  {
-    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' is not valid JSON: " << parseErrors);
-    return false;
-  }
-  if (!root.isObject())
-  {
-    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' does not hold a JSON object");
-    return false;
-  }
-
-  std::string field;
-  std::string problem;
-  auto fail = [&]()
-  {
-    PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "', field '" << field << "' " << problem
-                  << "; nothing was changed");
-    return false;
-  };
-
-  field = "format";
-  if (!root.isMember("format") || !root["format"].isString() ||
-    root["format"].asString() != FileFormat)
-  {
-    problem = std::string("is not \"") + FileFormat + "\"";
-    return fail();
-  }
-  field = "version";
-  if (!root.isMember("version") || !root["version"].isInt() ||
-    root["version"].asInt() != FileVersion)
-  {
-    problem = "is not " + std::to_string(FileVersion);
-    return fail();
-  }
-  field = "metaphor";
-  if (!root.isMember("metaphor") || !root["metaphor"].isString())
-  {
-    problem = root.isMember("metaphor") ? "is not a string" : "is missing";
-    return fail();
-  }
-  const std::string metaphor = root["metaphor"].asString();
-
-  physcam::Preset c;
-  double length = 0.0;
-  double brake = 0.0;
-  double numbers[9];
-  struct NumberField
-  {
-    const char* Key;
-    double* Target;
-  } numberFields[] = {
-    { "characteristicLength", &length },
-    { "mass", &c.Model.Mass },
-    { "timeStep", &c.Model.TimeStep },
-    { "maximumForce", &c.MaxForce },
-    { "maximumTorque", &c.MaxTorque },
-    { "brakeMultiplier", &brake },
-  };
-  for (const NumberField& n : numberFields)
-  {
-    field = n.Key;
-    if (!(problem = ReadNumber(root, n.Key, *n.Target)).empty())
+    if (refused.Member.empty())
     {
-      return fail();
+      PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "' " << refused.Problem);
     }
-  }
-  field = "inertiaTensor";
-  if (!(problem = ReadNumbers(root, "inertiaTensor", 9, numbers)).empty())
-  {
-    return fail();
-  }
-  for (int i = 0; i < 9; ++i)
-  {
-    c.Model.Inertia.m[i / 3][i % 3] = numbers[i];
-  }
-  for (int f = 0; f < NumberOfVectorFields; ++f)
-  {
-    field = physcam::AxisParameters[f].Key;
-    if (!(problem = ReadNumbers(root, physcam::AxisParameters[f].Key, 3, numbers)).empty())
+    else
     {
-      return fail();
+      PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "', field '" << refused.Member << "' "
+                         << refused.Problem << "; nothing was changed");
     }
-    Field(c.Model, f) = { numbers[0], numbers[1], numbers[2] };
+    return false;
   }
-  field = "worldUp";
-  if (!(problem = ReadNumbers(root, "worldUp", 3, numbers)).empty())
-  {
-    return fail();
-  }
-  c.Model.WorldUp = { numbers[0], numbers[1], numbers[2] };
-  field = "translationLock";
-  if (!(problem = ReadBools(root, "translationLock", c.Model.TranslationLock)).empty())
-  {
-    return fail();
-  }
-  field = "rotationLock";
-  if (!(problem = ReadBools(root, "rotationLock", c.Model.RotationLock)).empty())
-  {
-    return fail();
-  }
-  field = "keepHorizon";
-  if (!(problem = ReadBool(root, "keepHorizon", c.Model.KeepHorizon)).empty())
-  {
-    return fail();
-  }
-  // The fields: each image read and validated here; nothing is kept unless all are good.
-  field = "fields";
-  if (!root.isMember("fields") || !root["fields"].isArray())
-  {
-    problem = root.isMember("fields") ? "is not an array" : "is missing";
-    return fail();
-  }
+  // The fields' images: each read and validated here; nothing is kept unless all are good.
   FieldSlot slots[NUMBER_OF_FIELD_PARAMETERS];
-  for (Json::ArrayIndex n = 0; n < root["fields"].size(); ++n)
+  for (std::size_t n = 0; n < contents.Fields.size(); ++n)
   {
-    const Json::Value& entry = root["fields"][n];
-    field = "fields[" + std::to_string(n) + "]";
-    if (!entry.isObject())
-    {
-      problem = "is not an object";
-      return fail();
-    }
-    for (const char* key : { "parameter", "file", "array", "mode", "outside" })
-    {
-      if (!entry.isMember(key) || !entry[key].isString())
-      {
-        field += std::string(".") + key;
-        problem = entry.isMember(key) ? "is not a string" : "is missing";
-        return fail();
-      }
-    }
-    int parameter = -1;
-    for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
-    {
-      if (entry["parameter"].asString() == FieldName(i))
-      {
-        parameter = i;
-      }
-    }
-    if (parameter < 0 || slots[parameter].Field)
-    {
-      field += ".parameter";
-      problem = "= '" + entry["parameter"].asString() +
-        (parameter < 0 ? "' is not a field parameter" : "' has a field already");
-      return fail();
-    }
+    const physcam::FieldEntry& entry = contents.Fields[n];
+    const int parameter = static_cast<int>(entry.Parameter);
     FieldSlot& slot = slots[parameter];
-    const std::string mode = entry["mode"].asString();
-    const std::string outside = entry["outside"].asString();
-    if (mode != "multiplier" && mode != "absolute")
-    {
-      field += ".mode";
-      problem = "= '" + mode + "' is not 'multiplier' or 'absolute'";
-      return fail();
-    }
-    if (outside != "clamp" && outside != "default")
-    {
-      field += ".outside";
-      problem = "= '" + outside + "' is not 'clamp' or 'default'";
-      return fail();
-    }
-    double outsideValue = 1.0;
-    if (!(problem = ReadNumber(entry, "outsideValue", outsideValue)).empty() || outsideValue < 0.0)
-    {
-      field += ".outsideValue";
-      if (problem.empty())
-      {
-        problem = "is negative";
-      }
-      return fail();
-    }
-    slot.Mode = mode == "absolute" ? FIELD_ABSOLUTE : FIELD_MULTIPLIER;
-    slot.Outside = OutsideFromWord(outside);
-    slot.OutsideValue = outsideValue;
-    std::string path = entry["file"].asString();
+    slot.Mode = entry.Absolute ? FIELD_ABSOLUTE : FIELD_MULTIPLIER;
+    slot.Outside = entry.OutsideDefault ? FIELD_OUTSIDE_DEFAULT : FIELD_OUTSIDE_CLAMP;
+    slot.OutsideValue = entry.OutsideValue;
+    std::string path = entry.File;
     if (path.empty() || path[0] != '/')
     {
       path = DirectoryOf(fileName) + path;
     }
+    auto fail = [&](const std::string& problem)
+    {
+      PHYSCAM_FILE_ERROR(<< "Load: '" << fileName << "', field 'fields[" << n << "].file' "
+                         << problem << "; nothing was changed");
+      return false;
+    };
     const std::string unreadable =
       physcam::files::CheckRegularFile(path, MaxFieldFileBytes, "a field file");
     if (!unreadable.empty())
     {
-      field += ".file";
-      problem = "names a file that cannot be read: " + unreadable;
-      return fail();
+      return fail("names a file that cannot be read: " + unreadable);
     }
     vtkNew<vtkXMLImageDataReader> reader;
     reader->SetFileName(path.c_str());
@@ -1409,82 +1092,24 @@ bool vtkPhysicalCameraParameters::LoadFile(const char* requestedName)
     vtkSmartPointer<vtkImageData> image = reader->GetOutput();
     auto scalar = std::make_shared<physcam::ScalarField>();
     scalar->Outside = OutsidePolicyOf(slot.Outside);
-    scalar->OutsideValue = outsideValue;
+    scalar->OutsideValue = entry.OutsideValue;
     const std::string error = reader->GetErrorCode() != 0 || !image
       ? std::string("is not a readable VTK image file")
-      : physcam::FieldFromImage(image, entry["array"].asString().c_str(), *scalar);
+      : physcam::FieldFromImage(image, entry.Array.c_str(), *scalar);
     if (!error.empty())
     {
-      field += ".file";
-      problem = "'" + path + "': " + error;
-      return fail();
+      return fail("'" + path + "': " + error);
     }
     slot.Image = image;
-    slot.Array = entry["array"].asString();
+    slot.Array = entry.Array;
     slot.Field = scalar;
     slot.Record();
   }
-  field = "keepHeight";
-  if (!(problem = ReadBool(root, "keepHeight", c.Model.KeepHeight)).empty())
-  {
-    return fail();
-  }
 
-  // Ranges: the same rules as the setters.
-  field = "characteristicLength";
-  if (!ValidCharacteristicLength(length))
-  {
-    problem = "= " + Format(length) + " is not in (0, 1e15]";
-    return fail();
-  }
-  field = "brakeMultiplier";
-  if (!ValidBrakeMultiplier(brake))
-  {
-    problem = "= " + Format(brake) + " is outside [1, 1e6]";
-    return fail();
-  }
-  field = "maximumForce";
-  if (!ValidInputScale(c.MaxForce))
-  {
-    problem = "= " + Format(c.MaxForce) + " is outside [0, 1e30]";
-    return fail();
-  }
-  field = "maximumTorque";
-  if (!ValidInputScale(c.MaxTorque))
-  {
-    problem = "= " + Format(c.MaxTorque) + " is outside [0, 1e30]";
-    return fail();
-  }
-  const std::string invalid = physcam::ValidateParameters(c.Model);
-  if (!invalid.empty())
-  {
-    field = invalid.substr(0, invalid.find_first_of(" [="));
-    problem = "is refused: " + invalid;
-    return fail();
-  }
-  for (const auto& member : root.getMemberNames())
-  {
-    bool known = member == "format" || member == "version" || member == "metaphor" ||
-      member == "inertiaTensor" || member == "worldUp" || member == "translationLock" ||
-      member == "rotationLock" || member == "keepHorizon" || member == "keepHeight" ||
-      member == "fields";
-    for (const NumberField& n : numberFields)
-    {
-      known = known || member == n.Key;
-    }
-    for (const physcam::AxisParameter& parameter : physcam::AxisParameters)
-    {
-      known = known || member == parameter.Key;
-    }
-    if (!known)
-    {
-      field = member;
-      problem = "is not a parameter of this format";
-      return fail();
-    }
-  }
-
-  c.Model.WorldUp = physcam::Normalized(c.Model.WorldUp);
+  const physcam::Preset& c = contents.Values;
+  const double length = contents.CharacteristicLength;
+  const double brake = contents.BrakeMultiplier;
+  const std::string& metaphor = contents.Metaphor;
   this->Impl->Values = c;
   for (int i = 0; i < NUMBER_OF_FIELD_PARAMETERS; ++i)
   {

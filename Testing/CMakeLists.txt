@@ -1,13 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The helpers and fixtures the tests share: files made hostile, error
+# capture, devices played on pseudo-terminals, the corridor scene.
+include_directories("${CMAKE_CURRENT_SOURCE_DIR}/Common")
+
 # The physics core: plain C++, no VTK include, no window.
 add_executable(PhysCamCoreTests
   Core/TestPhysicsChecks.cxx
   Core/TestModel.cxx
   Core/TestSoak.cxx
   Core/TestBadInput.cxx
-  Core/TestKeyTimeline.cxx)
+  Core/TestKeyTimeline.cxx
+  Core/TestParameterFile.cxx)
 target_link_libraries(PhysCamCoreTests PRIVATE PhysCam::Interactor GTest::gtest_main)
 target_compile_options(PhysCamCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 gtest_discover_tests(PhysCamCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
@@ -48,8 +53,7 @@ gtest_discover_tests(PhysCamVtkTests TEST_PREFIX "vtk." DISCOVERY_TIMEOUT 60)
 # Image regression tests and the real-time path: they need an X display
 # (xvfb-run -a); the README's test command provides one.
 add_executable(PhysCamImageTests Vtk/TestStyleImages.cxx)
-target_include_directories(PhysCamImageTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Examples/Common" "${CMAKE_CURRENT_SOURCE_DIR}/Devices")
+target_include_directories(PhysCamImageTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Devices")
 target_link_libraries(PhysCamImageTests PRIVATE
   PhysCam::Interactor PhysCam::Devices PhysCamDeviceProtocols util VTK::FiltersSources VTK::FiltersCore VTK::RenderingOpenGL2
   VTK::RenderingFreeType VTK::InteractionStyle VTK::TestingRendering VTK::IOImage
@@ -87,7 +91,7 @@ if (PHYSCAM_BUILD_BENCHMARKS)
     Benchmarks/BenchPhysCam.cxx Benchmarks/BenchFields.cxx Benchmarks/BenchDevices.cxx)
   # The fields benchmark samples through the module's private image adapter.
   target_include_directories(PhysCamBenchmarks PRIVATE
-    "${PROJECT_SOURCE_DIR}/Examples/Common" "${PROJECT_SOURCE_DIR}/Interactor")
+    "${PROJECT_SOURCE_DIR}/Interactor")
   target_link_libraries(PhysCamBenchmarks PRIVATE
     PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle
     VTK::RenderingCore VTK::CommonDataModel PhysCamDeviceProtocols benchmark::benchmark)
@@ -344,7 +348,7 @@ if (PHYSCAM_WRAP_PYTHON)
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
   # The Python walkthrough replays the tour to the same end as the C++ one.
   add_test(NAME example.python.walkthrough
-    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/walkthrough.py"
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Walkthrough/walkthrough.py"
       --headless "${out}/python" --frame-rate 2 --size 480x300 --sliders)
   set_tests_properties(example.python.walkthrough PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"

@@ -64,7 +64,7 @@ assert s.GetParameters().ApplyPreset('walk')"
 # outside the source tree, and so does the installed Python walkthrough.
 foreach (f "bin/physcam-walkthrough" "bin/physcam-make-data" "share/physcam/Data/building.vtp"
     "share/physcam/Data/sessions/building-tour.txt"
-    "share/physcam/Examples/Python/walkthrough.py")
+    "share/physcam/Examples/Walkthrough/walkthrough.py")
   if (NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "the install lacks ${f}")
   endif ()
@@ -77,5 +77,21 @@ if (NOT EXISTS "${WORK_DIR}/frames/frame-0001.png")
   message(FATAL_ERROR "the installed walkthrough wrote no frames")
 endif ()
 run("${CMAKE_COMMAND}" -E env --unset=PHYSCAM_DATA_DIR "PYTHONPATH=${prefix}/${PYTHON_DESTINATION}"
-  "${PYTHON}" "${prefix}/share/physcam/Examples/Python/walkthrough.py" --headless "${WORK_DIR}/py"
+  "${PYTHON}" "${prefix}/share/physcam/Examples/Walkthrough/walkthrough.py" --headless "${WORK_DIR}/py"
   --replay "${WORK_DIR}/short.txt" --frame-rate 1 --size 96x64)
+
+# The C++ example, as a user copies it: the installed folder, built on its
+# own against the install, and run in a window for a second.
+set(example "${prefix}/share/physcam/Examples/Cxx/PhysicalCamera")
+if (NOT EXISTS "${example}/CMakeLists.txt")
+  message(FATAL_ERROR "the install lacks the C++ example")
+endif ()
+run("${CMAKE_COMMAND}" -S "${example}" -B "${WORK_DIR}/example" -G Ninja
+  "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
+run("${CMAKE_COMMAND}" --build "${WORK_DIR}/example")
+execute_process(COMMAND "${WORK_DIR}/example/PhysicalCamera" --seconds 1
+  RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "the C++ example: ${out}${err}")
+if (NOT result EQUAL 0 OR NOT out MATCHES "PhysicalCamera: closed")
+  message(FATAL_ERROR "the C++ example failed (${result})")
+endif ()

@@ -9,7 +9,7 @@
 #include "PhysCamMemory.h"
 #include "PhysCamModel.h"
 
-#include "../TestFiles.h"
+#include "TestFiles.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The ten checks of PHYSICS.md, each with its derivation, each at several step
+// The ten checks of Documentation/PHYSICS.md, each with its derivation, each at several step
 // sizes. Only the plain C++ core is used: no VTK, no window.
 #include "PhysCamField.h"
 #include "PhysCamModel.h"

@@ -1,52 +1,51 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer: any text as a parameter file. Load either refuses it with an
-// error naming the file, leaving the parameters as they were, or takes it;
-// what it takes is always valid (the model accepts it).
+// libFuzzer: any text as a parameter file, straight into the file's reader
+// (PhysCamParameterFile.h). It either refuses the text, saying which member
+// is wrong and how, or takes it; what it takes is always valid (the model
+// accepts it), and written out and read back it is the same.
 #include "PhysCamModel.h"
-#include "vtkPhysicalCameraParameters.h"
+#include "PhysCamParameterFile.h"
 
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
-#include "vtkNew.h"
-#include "vtkObject.h"
-
-#include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
-#include <unistd.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  static const std::string path = "/tmp/physcam-fuzz-" + std::to_string(getpid()) + ".json";
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f)
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  physcam::ParameterFileContents contents;
+  contents.Metaphor = "untouched";
+  const physcam::ParameterFileError refused = physcam::ReadParameterText(text, contents);
+  if (!refused.Empty())
   {
+    if (contents.Metaphor != "untouched")
+    {
+      std::abort(); // a refusal changes nothing
+    }
     return 0;
   }
-  std::fwrite(data, 1, size, f);
-  std::fclose(f);
-  vtkNew<vtkPhysicalCameraParameters> p;
-  p->ApplyPreset("walk");
-  const vtkMTimeType before = p->GetMTime();
-  std::string error;
-  vtkNew<vtkCallbackCommand> capture;
-  capture->SetClientData(&error);
-  capture->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    *static_cast<std::string*>(client) = call ? static_cast<const char*>(call) : "";
-  });
-  p->AddObserver(vtkCommand::ErrorEvent, capture);
-  if (p->Load(path.c_str()))
+  physcam::Model model;
+  if (!model.SetParameters(contents.Values.Model).empty() ||
+    !physcam::ValidInputScale(contents.Values.MaxForce) ||
+    !physcam::ValidInputScale(contents.Values.MaxTorque) ||
+    !physcam::ValidBrakeMultiplier(contents.BrakeMultiplier) ||
+    !physcam::ValidCharacteristicLength(contents.CharacteristicLength))
   {
-    physcam::Model model;
-    if (!model.SetParameters(p->GetPreset().Model).empty())
-    {
-      std::abort(); // a loaded file must hold valid parameters
-    }
+    std::abort(); // an accepted file holds valid parameters
   }
-  else if (error.find(path) == std::string::npos || p->GetMTime() != before ||
-    std::string(p->GetMetaphorName()) != "walk")
+  physcam::ParameterFileContents again;
+  if (!physcam::ReadParameterText(physcam::WriteParameterText(contents), again).Empty())
   {
-    std::abort(); // a refusal names the file and changes nothing
+    std::abort(); // what was taken is written as a file that is taken
+  }
+  // World up is normalized on reading: again, to rounding.
+  const physcam::Vec3 up = again.Values.Model.WorldUp - contents.Values.Model.WorldUp;
+  again.Values.Model.WorldUp = contents.Values.Model.WorldUp;
+  if (physcam::Norm(up) > 1e-15 ||
+    !physcam::SameParameters(again.Values.Model, contents.Values.Model) ||
+    again.Fields.size() != contents.Fields.size() || again.Metaphor != contents.Metaphor)
+  {
+    std::abort(); // what was taken is written and read back the same
   }
   return 0;
 }

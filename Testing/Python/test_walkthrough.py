@@ -1,11 +1,11 @@
-"""The Python walkthrough's valuators (Examples/Python/walkthrough.py), off screen."""
+"""The Python walkthrough's valuators (Examples/Walkthrough/walkthrough.py), off screen."""
 import importlib.util
 import os
 
 import pytest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SOURCE = os.path.join(HERE, "..", "..", "Examples", "Python", "walkthrough.py")
+SOURCE = os.path.join(HERE, "..", "..", "Examples", "Walkthrough", "walkthrough.py")
 
 pytestmark = pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs an X display")
 

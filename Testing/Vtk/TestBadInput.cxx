@@ -26,7 +26,7 @@
 #include "vtkSphereSource.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "../TestFiles.h"
+#include "TestFiles.h"
 
 #include <gtest/gtest.h>
 

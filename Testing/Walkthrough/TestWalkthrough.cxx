@@ -42,7 +42,7 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
-#include "../TestFiles.h"
+#include "TestFiles.h"
 
 #include <gtest/gtest.h>
 

@@ -15,7 +15,6 @@ moves the end point by far less than 1e-3 of the distance.
 """
 import math
 import os
-import shutil
 import sys
 import time
 
@@ -27,7 +26,7 @@ from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindowInteractor
 from physcam import vtkInteractorStylePhysicalCamera, vtkPhysicalCameraParameters
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from xwindow import WALKTHROUGH, Program, pose, window_of_program, xdotool  # noqa: E402
+from xwindow import WALKTHROUGH, Program, pose, turned, window_of_program, xdotool  # noqa: E402
 
 def model_tap(parameters_file, start):
     """Where the library's style puts a camera in pose start after a tap of W,
@@ -55,14 +54,6 @@ def model_tap(parameters_file, start):
             break
     assert style.IsAtRest()
     return camera.GetPosition()
-
-
-@pytest.fixture
-def folder(tmp_path):
-    assert shutil.which("xdotool"), "xdotool is missing (scripts/test installs it)"
-    assert os.environ.get("DISPLAY"), "no X display (scripts/test runs the tests under Xvfb)"
-    assert os.access(WALKTHROUGH, os.X_OK), "PHYSCAM_WALKTHROUGH is not the walkthrough"
-    return str(tmp_path)
 
 
 def test_a_tap_moves_the_camera_by_the_minimal_push(folder):
@@ -111,54 +102,39 @@ def test_a_held_key_pushes_for_as_long_as_it_is_held(folder):
     assert moved > 4.0 * tap, (moved, tap)
 
 
-def turn_of_a_held_left(folder, delay):
-    """The angle (degrees) a 2 s hold of Left turns the slow-frames
-    application whose frames take delay seconds, and its frame rate."""
-    app = os.path.join(os.path.dirname(os.path.abspath(__file__)), "slow_frames_app.py")
-    program = Program(folder, command=[sys.executable, app, str(delay)], name="slow-frames")
+SLOW_FRAMES_APP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "slow_frames_app.py")
+
+
+def turn_in_slow_frames(folder, delay, act):
+    """The angle (degrees) that act(window) turns the slow-frames application
+    whose frames take delay seconds, and its frame rate while moving."""
+    program = Program(folder, command=[sys.executable, SLOW_FRAMES_APP, str(delay)],
+                      name="slow-frames")
     try:
         start = pose(program.wait_for("window open"))
-        window_of_program("PhysCam slow frames")
-        xdotool("keydown", "Left")
-        time.sleep(2.0)  # the user's hold, not a wait for the program
-        xdotool("keyup", "Left")
+        act(window_of_program("PhysCam slow frames"))
         end = program.wait_for_rest_away_from(start, timeout=90.0)
         xdotool("key", "Escape")
         closed = program.wait_for("closed")
         assert program.process.wait(timeout=30) == 0
     finally:
         program.close()
-    d0 = [f - p for f, p in zip(start[1], start[0])]
-    d1 = [f - p for f, p in zip(end[1], end[0])]
-    cosine = sum(a * b for a, b in zip(d0, d1)) / math.hypot(*d0) / math.hypot(*d1)
-    fps = float(closed.split(",")[-1].split()[0])
-    return math.degrees(math.acos(max(-1.0, min(1.0, cosine)))), fps
+    return turned(start, end), float(closed.split(",")[-1].split()[0])
 
 
-def turn_of_a_drag(folder, delay):
-    """The angle a left drag (40 pixels to the right, held 1 s) turns the
-    slow-frames application whose frames take delay seconds."""
-    app = os.path.join(os.path.dirname(os.path.abspath(__file__)), "slow_frames_app.py")
-    program = Program(folder, command=[sys.executable, app, str(delay)], name="slow-frames")
-    try:
-        start = pose(program.wait_for("window open"))
-        window = window_of_program("PhysCam slow frames")
-        xdotool("mousemove", "--window", window, "160", "120")
-        xdotool("mousedown", "1")
-        xdotool("mousemove_relative", "--", "40", "0")
-        time.sleep(1.0)  # the user's drag, not a wait for the program
-        xdotool("mouseup", "1")
-        end = program.wait_for_rest_away_from(start, timeout=90.0)
-        xdotool("key", "Escape")
-        closed = program.wait_for("closed")
-        assert program.process.wait(timeout=30) == 0
-    finally:
-        program.close()
-    d0 = [f - p for f, p in zip(start[1], start[0])]
-    d1 = [f - p for f, p in zip(end[1], end[0])]
-    cosine = sum(a * b for a, b in zip(d0, d1)) / math.hypot(*d0) / math.hypot(*d1)
-    fps = float(closed.split(",")[-1].split()[0])
-    return math.degrees(math.acos(max(-1.0, min(1.0, cosine)))), fps
+def hold_left(window):
+    xdotool("keydown", "Left")
+    time.sleep(2.0)  # the user's hold, not a wait for the program
+    xdotool("keyup", "Left")
+
+
+def drag_right(window):
+    """A left drag, 40 pixels to the right, held 1 s."""
+    xdotool("mousemove", "--window", window, "160", "120")
+    xdotool("mousedown", "1")
+    xdotool("mousemove_relative", "--", "40", "0")
+    time.sleep(1.0)  # the user's drag, not a wait for the program
+    xdotool("mouseup", "1")
 
 
 # A drag as well: the button's press and release and the pointer's motion
@@ -167,8 +143,8 @@ def turn_of_a_drag(folder, delay):
 # 20 ms of its second on a loaded machine; taken at the times the events
 # were handled, a drag at 3 fps is off by up to a frame (0.3 s).
 def test_a_drag_turns_the_same_at_a_slow_frame_rate(folder):
-    light, light_fps = turn_of_a_drag(folder, 0.0)
-    slow, slow_fps = turn_of_a_drag(folder, 0.3)
+    light, light_fps = turn_in_slow_frames(folder, 0.0, drag_right)
+    slow, slow_fps = turn_in_slow_frames(folder, 0.3, drag_right)
     print("a 1 s drag: %.2f degrees at %.0f fps, %.2f degrees at %.1f fps"
           % (light, light_fps, slow, slow_fps))
     assert slow_fps < 5.0, "the slow run was not slow"
@@ -181,8 +157,8 @@ def test_a_drag_turns_the_same_at_a_slow_frame_rate(folder):
 # (the hold itself, timed by this test, varies by a few milliseconds; key
 # events queued behind a slow frame keep the X server's times).
 def test_a_hold_turns_the_same_at_a_slow_frame_rate(folder):
-    light, light_fps = turn_of_a_held_left(folder, 0.0)
-    slow, slow_fps = turn_of_a_held_left(folder, 0.3)
+    light, light_fps = turn_in_slow_frames(folder, 0.0, hold_left)
+    slow, slow_fps = turn_in_slow_frames(folder, 0.3, hold_left)
     print("2 s of Left: %.2f degrees at %.0f fps, %.2f degrees at %.1f fps"
           % (light, light_fps, slow, slow_fps))
     assert slow_fps < 5.0, "the slow run was not slow"
@@ -201,26 +177,20 @@ def turn_on_the_volume(folder):
                                        volume])
     try:
         start = pose(program.wait_for("window open", timeout=120.0))
-        window_of_program()
-        xdotool("keydown", "Left")
-        time.sleep(2.0)  # the user's hold, not a wait for the program
-        xdotool("keyup", "Left")
+        hold_left(window_of_program())
         end = program.wait_for_rest_away_from(start, timeout=120.0)
         xdotool("key", "Escape")
         closed = program.wait_for("window closed")
         assert program.process.wait(timeout=30) == 0
     finally:
         program.close()
-    d0 = [f - p for f, p in zip(start[1], start[0])]
-    d1 = [f - p for f, p in zip(end[1], end[0])]
-    cosine = sum(a * b for a, b in zip(d0, d1)) / math.hypot(*d0) / math.hypot(*d1)
-    return math.degrees(math.acos(max(-1.0, min(1.0, cosine)))), closed
+    return turned(start, end), closed
 
 
 # The same on the volume: the hold counts from its press also when the press
 # waits behind the window's first, slow frames and the camera starts from rest.
 def test_a_hold_turns_the_same_on_the_volume(folder):
-    light, _ = turn_of_a_held_left(folder, 0.0)
+    light, _ = turn_in_slow_frames(folder, 0.0, hold_left)
     volume, closed = turn_on_the_volume(folder)
     print("2 s of Left: %.2f degrees in the light scene, %.2f on the volume (%s)"
           % (light, volume, closed.split("(")[-1].split(")")[0]))

@@ -24,16 +24,7 @@ from physcam import vtkPhysicalCameraParameters
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from xwindow import (  # noqa: E402
-    WALKTHROUGH, Magellan, Program, cpu_share_over, direction, dot, pose, window_of_program,
-    xdotool)
-
-
-@pytest.fixture
-def folder(tmp_path):
-    assert shutil.which("xdotool"), "xdotool is missing (scripts/test installs it)"
-    assert os.environ.get("DISPLAY"), "no X display (scripts/test runs the tests under Xvfb)"
-    assert os.access(WALKTHROUGH, os.X_OK), "PHYSCAM_WALKTHROUGH is not the walkthrough"
-    return str(tmp_path)
+    Magellan, Program, cpu_share_over, direction, dot, pose, turned, window_of_program, xdotool)
 
 
 def walkthrough(folder, *args):
@@ -55,13 +46,6 @@ def hold(key, seconds):
 
 def moved(a, b):
     return math.dist(a[0], b[0])
-
-
-def turned(a, b):
-    """The angle between the view directions of two poses, in degrees."""
-    da, ua, _ = direction(a)
-    db, ub, _ = direction(b)
-    return math.degrees(math.acos(max(-1.0, min(1.0, dot(da, db)))))
 
 
 def rolled(a, b):

@@ -117,6 +117,13 @@ def dot(a, b):
     return sum(x * y for x, y in zip(a, b))
 
 
+def turned(a, b):
+    """The angle between the view directions of two poses, in degrees."""
+    da, _, _ = direction(a)
+    db, _, _ = direction(b)
+    return math.degrees(math.acos(max(-1.0, min(1.0, dot(da, db)))))
+
+
 NIBBLES = "0AB3D56GH9:K<MN?"
 
 

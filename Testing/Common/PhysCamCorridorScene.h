@@ -5,7 +5,7 @@
  * a far wall, as one vtkPolyData with RGB cell colours ("Colors"). World up is
  * +y, the floor is at y = 0 and the corridor starts at z = 0.
  *
- * Header-only, used by the example application and by the image tests.
+ * A test fixture, header-only: the image tests and the benchmarks fly it.
  */
 #ifndef PhysCamCorridorScene_h
 #define PhysCamCorridorScene_h
