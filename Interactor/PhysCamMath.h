@@ -180,6 +180,24 @@ inline bool Solve3(Mat3 a, Vec3 b, Vec3& x)
   return IsFinite(x);
 }
 
+/// The inverse of a (nonsingular, e.g. SPD) matrix, a column at a time with Solve3.
+inline Mat3 InverseByColumns(const Mat3& a)
+{
+  Mat3 inverse;
+  for (int j = 0; j < 3; ++j)
+  {
+    Vec3 e;
+    e[j] = 1.0;
+    Vec3 column;
+    Solve3(a, e, column);
+    for (int i = 0; i < 3; ++i)
+    {
+      inverse.m[i][j] = column[i];
+    }
+  }
+  return inverse;
+}
+
 /**
  * Solves a·x = b by Cramer's rule: no branches and one division, for the
  * small, well-conditioned systems of Newton's method (a close to an SPD

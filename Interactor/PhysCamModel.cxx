@@ -48,17 +48,7 @@ std::string Model::SetParameters(const ModelParameters& p)
   this->InertiaIsDiagonal = I.IsDiagonal();
   this->InertiaIsIsotropic =
     this->InertiaIsDiagonal && I.m[0][0] == I.m[1][1] && I.m[1][1] == I.m[2][2];
-  for (int j = 0; j < 3; ++j)
-  {
-    Vec3 e;
-    e[j] = 1.0;
-    Vec3 column;
-    Solve3(I, e, column);
-    for (int i = 0; i < 3; ++i)
-    {
-      this->InertiaInverse.m[i][j] = column[i];
-    }
-  }
+  this->InertiaInverse = InverseByColumns(I);
   return {};
 }
 

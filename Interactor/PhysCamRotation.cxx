@@ -459,18 +459,7 @@ void Model::CoupledAngularStep(
     }
   }
   // Columns of M⁻¹ (restricted to the free block).
-  Mat3 minv;
-  for (int j = 0; j < 3; ++j)
-  {
-    Vec3 e;
-    e[j] = 1.0;
-    Vec3 column;
-    Solve3(m, e, column);
-    for (int i = 0; i < 3; ++i)
-    {
-      minv.m[i][j] = column[i];
-    }
-  }
+  const Mat3 minv = InverseByColumns(m);
   const double h = p.TimeStep;
   SmallMatrix A;
   A.n = 2 * n + 1;
