@@ -31,6 +31,11 @@ vtk_module_include(PhysCam::Interactor INTERFACE "$<INSTALL_INTERFACE:${CMAKE_IN
 # model computes the same bits for the same inputs.
 vtk_module_compile_options(PhysCam::Interactor PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# The core's files call one another at every step (the model, its rotation,
+# its axis steps): calls inside the library go straight to their functions,
+# not through the dynamic linker's tables (nothing interposes them).
+vtk_module_compile_options(PhysCam::Interactor PRIVATE
+  $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 
 # The X server's times of key events (PhysCamXKeyTimes.h), where VTK renders
 # through X.

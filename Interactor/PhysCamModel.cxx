@@ -343,26 +343,6 @@ Mat3 Model::TranslationFrame() const
   return Mat3::FromColumns(Cross(up, z), up, z);
 }
 
-// The static-friction rule (Documentation/PHYSICS.md, "Regimes"), the one
-// place it is written: an axis enters the static regime when both the speed
-// and the driving force (torque) are below their thresholds, with a relaxed
-// spring; it stays while the force is below its threshold, whatever the
-// spring's own motion; it leaves, dropping the spring, once the force reaches
-// the threshold.
-void UpdateRegime(bool& isStatic, double& spring, bool inputBelowThreshold, bool speedBelowThreshold)
-{
-  if (!isStatic && inputBelowThreshold && speedBelowThreshold)
-  {
-    isStatic = true;
-    spring = 0.0;
-  }
-  else if (isStatic && !inputBelowThreshold)
-  {
-    isStatic = false;
-    spring = 0.0;
-  }
-}
-
 void Model::StepTranslation()
 {
   const ModelParameters& p = this->Params;

@@ -36,7 +36,20 @@ namespace physcam
  * leaves the static regime, and its spring (stretch or angle) is dropped when
  * it does.
  */
-void UpdateRegime(bool& isStatic, double& spring, bool inputBelowThreshold, bool speedBelowThreshold);
+inline void UpdateRegime(
+  bool& isStatic, double& spring, bool inputBelowThreshold, bool speedBelowThreshold)
+{
+  if (!isStatic && inputBelowThreshold && speedBelowThreshold)
+  {
+    isStatic = true;
+    spring = 0.0;
+  }
+  else if (isStatic && !inputBelowThreshold)
+  {
+    isStatic = false;
+    spring = 0.0;
+  }
+}
 
 /**
  * The rigid body and its integrator.
@@ -228,6 +241,9 @@ private:
   void RemoveAngularVelocity(const bool axes[3]);
   void GyroscopicStep(const bool held[3]);
   void UpdateOrientation(const Vec3& turned);
+  // Keep-horizon, the one function of it: turns by turned without rolling
+  // relative to world up (PhysCamRotation.cxx).
+  void TurnKeepingHorizon(const Vec3& turned);
   void CoupledAngularStep(
     const bool held[3], const Vec3& damping, const Vec3& stiffness, Vec3& turned);
 

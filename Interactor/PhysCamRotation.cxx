@@ -504,11 +504,9 @@ void Model::CoupledAngularStep(
 // Keep-horizon, in one place: the roll axis is held (IsRotationConstrained),
 // and the orientation turns by turned (the body rotation vector of a step)
 // without rolling relative to world up.
-namespace
+void Model::TurnKeepingHorizon(const Vec3& turned)
 {
-Quat TurnKeepingHorizon(const Quat& orientation, const Vec3& turned, const Vec3& up,
-  bool& pitchStopped)
-{
+  const Vec3& up = this->Params.WorldUp;
   // Yaw about world up (a world-frame rotation, applied on the
   // left), pitch about the camera's right axis (body frame, on the right), no
   // roll. Both turns keep the right vector perpendicular to world up, so a
@@ -517,7 +515,7 @@ Quat TurnKeepingHorizon(const Quat& orientation, const Vec3& turned, const Vec3&
   // at the first step of a rolled camera, and now and then against rounding.
   // The pitch stays within ±89°: past the vertical the horizon would turn
   // upside down.
-  Quat q = Normalized(ExpMap(turned.y * up) * orientation * ExpMap({ turned.x, 0.0, 0.0 }));
+  Quat q = Normalized(ExpMap(turned.y * up) * this->Orientation * ExpMap({ turned.x, 0.0, 0.0 }));
   Vec3 forward = Rotate(q, { 0, 0, -1 });
   constexpr double maxSine = 0.99984769515639124;    // sin 89°
   constexpr double maxCosine = 0.017452406437283513; // cos 89°
@@ -525,12 +523,13 @@ Quat TurnKeepingHorizon(const Quat& orientation, const Vec3& turned, const Vec3&
   const bool tooSteep = std::fabs(sine) > maxSine;
   if (!tooSteep && std::fabs(Dot(Rotate(q, { 1, 0, 0 }), up)) <= 1e-14)
   {
-    return q;
+    this->Orientation = q;
+    return;
   }
   Vec3 right = Cross(forward, up);
   if (Norm(right) < 1e-9)
   {
-    const Vec3 oldRight = Rotate(orientation, { 1, 0, 0 });
+    const Vec3 oldRight = Rotate(this->Orientation, { 1, 0, 0 });
     right = oldRight - Dot(oldRight, up) * up;
   }
   right = Normalized(right);
@@ -539,13 +538,14 @@ Quat TurnKeepingHorizon(const Quat& orientation, const Vec3& turned, const Vec3&
     const Vec3 heading = Cross(up, right);
     const double s = sine > 0.0 ? maxSine : -maxSine;
     forward = maxCosine * heading + s * up;
-    pitchStopped = true; // the pitch speed goes: the camera stops at the limit
+    const bool pitch[3] = { true, false, false };
+    this->RemoveAngularVelocity(pitch); // the pitch speed goes: the camera stops at the limit
   }
   forward = Normalized(forward);
   const Vec3 camUp = Normalized(Cross(right, forward));
-  return FromMatrix(Mat3::FromColumns(right, camUp, -forward));
+  this->Orientation = FromMatrix(Mat3::FromColumns(right, camUp, -forward));
 }
-} // namespace
+
 
 void Model::UpdateOrientation(const Vec3& turned)
 {
@@ -558,13 +558,7 @@ void Model::UpdateOrientation(const Vec3& turned)
     this->Orientation = Normalized(this->Orientation * ExpMap(turned));
     return;
   }
-  bool pitchStopped = false;
-  this->Orientation = TurnKeepingHorizon(this->Orientation, turned, p.WorldUp, pitchStopped);
-  if (pitchStopped)
-  {
-    const bool pitch[3] = { true, false, false };
-    this->RemoveAngularVelocity(pitch);
-  }
+  this->TurnKeepingHorizon(turned);
 }
 
 } // namespace physcam
