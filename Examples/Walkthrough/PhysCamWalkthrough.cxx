@@ -715,9 +715,8 @@ int RunInteractive(App& app)
     });
   app.Device->AddObserver(vtkSpaceballDevice::DeviceConnectedEvent, deviceMessage);
   app.Device->AddObserver(vtkSpaceballDevice::DeviceDisconnectedEvent, deviceMessage);
-  app.Style->AddInputSource(app.Device);
+  app.Style->AddInputSource(app.Device); // the style hands it its interactor
   interactor->Initialize();
-  app.Device->SetInteractor(interactor);
   if (app.Device->IsConnected())
   {
     app.Tell(std::string("device: ") + app.Device->GetDeviceName());

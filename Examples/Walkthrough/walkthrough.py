@@ -311,7 +311,6 @@ def main():
         print("no 6-DOF device for now (keys and mouse fly the camera; a device plugged in "
               "later is found)")
     interactor.Initialize()
-    device.SetInteractor(interactor)
     window.Render()
     interactor.Start()
 
