@@ -265,7 +265,10 @@ vtkInteractorStylePhysicalCamera::~vtkInteractorStylePhysicalCamera()
   {
     source.Object->RemoveObserver(source.Observer);
     source.Object->RemoveSampler();
-    source.Object->SetInteractor(nullptr);
+    if (this->Interactor)
+    {
+      source.Object->SetInteractor(nullptr);
+    }
   }
   this->Impl->Sources.clear();
   this->SetHelpVisible(false);
@@ -892,7 +895,7 @@ void vtkInteractorStylePhysicalCamera::SetBrake(bool on)
 
 bool vtkInteractorStylePhysicalCamera::GetBrake()
 {
-  return this->Impl->BrakeOn || this->Impl->BrakeKey;
+  return this->Impl->BrakeOn || this->Impl->BrakeKey || this->Impl->ButtonBrake;
 }
 
 //------------------------------------------------------------------------------
@@ -1411,7 +1414,10 @@ void vtkInteractorStylePhysicalCamera::AddInputSource(vtkPhysicalCameraInputSour
     source->AddObserver(vtkPhysicalCameraInputSource::InputEvent, impl.SourceObserver);
   impl.Sources.push_back(added);
   source->AddSampler();
-  source->SetInteractor(this->Interactor);
+  if (this->Interactor)
+  {
+    source->SetInteractor(this->Interactor); // else the one the application gave it stays
+  }
   this->StartTicking();
   this->Modified();
 }
@@ -1436,7 +1442,10 @@ void vtkInteractorStylePhysicalCamera::RemoveInputSource(vtkPhysicalCameraInputS
         }
       }
       gone->RemoveSampler();
-      gone->SetInteractor(nullptr);
+      if (this->Interactor)
+      {
+        gone->SetInteractor(nullptr);
+      }
       std::fill(impl.SourceInput, impl.SourceInput + 6, 0.0);
       this->StartTicking(); // the camera coasts as its friction says
       this->Modified();

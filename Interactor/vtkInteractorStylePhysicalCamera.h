@@ -105,7 +105,8 @@ public:
   ///@{
   /**
    * The brake, as the held Space key: while on, viscous friction is multiplied
-   * by the parameters' brake multiplier.
+   * by the parameters' brake multiplier. GetBrake is also on while the Space
+   * key or an input source's brake button (SetButtonAction) is held.
    */
   void SetBrake(bool on);
   bool GetBrake();

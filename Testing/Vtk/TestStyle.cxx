@@ -5,6 +5,7 @@
 #include "ErrorCapture.h"
 #include "PhysCamModel.h"
 #include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraInputSource.h"
 #include "vtkPhysicalCameraParameters.h"
 
 #include "vtkActor.h"
@@ -13,6 +14,7 @@
 #include "vtkCommand.h"
 #include "vtkCubeSource.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -629,4 +631,91 @@ TEST(Style, DragsCountByTheirTimes)
   // Moved at once or after half a second of holding still: the same 0.5 s
   // of deflection.
   EXPECT_NEAR(turn(0.1, 0.0), once, 1e-9);
+}
+
+namespace
+{
+// A source of its own, as an application writes one: a push forward for the
+// first Steps steps it is sampled, button 0 held from step BrakeFrom on.
+class TestSource : public vtkPhysicalCameraInputSource
+{
+public:
+  static TestSource* New();
+  vtkTypeMacro(TestSource, vtkPhysicalCameraInputSource);
+  void Sample(long long step, double stepLength, double axes[6], unsigned int& buttons) override
+  {
+    if (this->First < 0)
+    {
+      this->First = step;
+    }
+    this->Length = stepLength;
+    ++this->Samples;
+    axes[2] = step - this->First < this->Steps ? -1.0 : 0.0;
+    buttons = step - this->First >= this->BrakeFrom ? 1u : 0u;
+  }
+  long long First = -1;
+  long long Steps = 48;
+  long long BrakeFrom = 1000000;
+  int Samples = 0;
+  double Length = 0.0;
+};
+vtkStandardNewMacro(TestSource);
+} // namespace
+
+// Sources are sampled before every step and drive the camera as a held key
+// would; their buttons map to the style's actions (button 0: the brake).
+TEST(Style, InputSourcesAreSampledBeforeEachStep)
+{
+  Scene reference;
+  ASSERT_TRUE(reference.Style->Advance(0.0));
+  const double pushed = PushedDistance(reference.Style, 48, 720);
+
+  Scene s;
+  ASSERT_TRUE(s.Style->Advance(0.0));
+  vtkNew<TestSource> source;
+  s.Style->AddInputSource(source);
+  s.Style->AddInputSource(source); // counts once
+  EXPECT_EQ(s.Style->GetNumberOfInputSources(), 1);
+  EXPECT_EQ(source->GetNumberOfSamplers(), 1);
+  AdvanceInFrames(s.Style, 3.0, 0.37);
+  EXPECT_EQ(source->Samples, 720) << "one sample a step";
+  EXPECT_EQ(source->Length, s.Style->GetParameters()->GetTimeStep());
+  double x[3];
+  s.Camera()->GetPosition(x);
+  EXPECT_NEAR(20.0 - x[2], pushed, 1e-9 * pushed);
+
+  // The brake button: the same push coasts a shorter way.
+  Scene b;
+  ASSERT_TRUE(b.Style->Advance(0.0));
+  vtkNew<TestSource> braking;
+  braking->BrakeFrom = 48;
+  b.Style->AddInputSource(braking);
+  EXPECT_EQ(b.Style->GetButtonAction(0), vtkInteractorStylePhysicalCamera::ACTION_BRAKE);
+  ASSERT_TRUE(b.Style->Advance(3.0));
+  EXPECT_TRUE(b.Style->GetBrake()) << "held through the source's button";
+  b.Camera()->GetPosition(x);
+  // Pushed for T = 0.2 s from rest (m dv/dt = F - k v, tau = m/k): it travels
+  // (F/k)(T - tau(1 - e^{-T/tau})) meanwhile and reaches v = (F/k)(1 - e^{-T/tau});
+  // braked, the friction is the multiplier times max(k, m), so it coasts
+  // v·m/(multiplier·max(k, m)) more (3 s is tens of braked time constants).
+  vtkPhysicalCameraParameters* p = b.Style->GetParameters();
+  const double m = p->GetMass();
+  const double k = p->GetViscousFriction()[2];
+  const double f = p->GetMaximumForce();
+  const double tau = m / k;
+  const double during = f / k * (0.2 - tau * (1.0 - std::exp(-0.2 / tau)));
+  const double v = f / k * (1.0 - std::exp(-0.2 / tau));
+  const double braked = during + v * m / (p->GetBrakeMultiplier() * std::max(k, m));
+  EXPECT_NEAR(20.0 - x[2], braked, 1e-6 * braked);
+  b.Style->RemoveInputSource(braking);
+  EXPECT_FALSE(b.Style->GetBrake()) << "a removed source lets go of its buttons";
+  EXPECT_EQ(braking->GetNumberOfSamplers(), 0);
+
+  // A null source and a bad button action are refused.
+  ErrorCapture errors(b.Style);
+  b.Style->AddInputSource(nullptr);
+  EXPECT_TRUE(errors.LastContains({ "AddInputSource", "null" }));
+  b.Style->SetButtonAction(32, vtkInteractorStylePhysicalCamera::ACTION_BRAKE);
+  EXPECT_TRUE(errors.LastContains({ "SetButtonAction", "32" }));
+  EXPECT_EQ(b.Style->GetNumberOfInputSources(), 0);
 }
