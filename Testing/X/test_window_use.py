@@ -428,3 +428,33 @@ def test_cpu_at_rest(folder, device):
         program.close()
         if magellan:
             magellan.close()
+
+
+# Home: back to the first view, at rest (a tap from there goes where the
+# first tap went); F1 toggles the help as H does.
+def test_home_and_f1(folder):
+    program = walkthrough(folder, "--preset", "velocity")
+    try:
+        start = pose(program.wait_for("window open"))
+        window_of_program()
+        xdotool("key", "--delay", "0", "w")
+        first = program.wait_for_rest_away_from(start)
+        hold("Left", 0.3)
+        hold("w", 0.5)
+        away = program.wait_for_rest_away_from(first)
+        xdotool("key", "Home")
+        xdotool("key", "--delay", "0", "w")
+        again = program.wait_for_rest_away_from(away)
+        xdotool("key", "F1")
+        program.wait_for("help hidden")
+        xdotool("key", "F1")
+        program.wait_for("help shown")
+        close(program)
+    finally:
+        program.close()
+    tap = check_translation(start, first, "forward")
+    assert moved(start, away) > 3.0 * tap
+    # From the first view, the same tap: the same end, to the model's rounding
+    # and where the press falls inside a step (1e-3 of the distance).
+    assert math.dist(again[0], first[0]) < 1e-3 * tap, (again, first)
+    assert turned(again, first) < 1e-6
