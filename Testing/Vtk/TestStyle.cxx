@@ -485,35 +485,29 @@ TEST(Style, WheelClicksArePushesOnTheClockAndAddUp)
       });
     EXPECT_NEAR(moved, one, 1e-9 * one) << "frames of " << frame << " s";
   }
-  const double two = ForwardAfter(
-    [](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
-    {
-      i->InvokeEvent(vtkCommand::MouseWheelForwardEvent, nullptr);
-      i->InvokeEvent(vtkCommand::MouseWheelForwardEvent, nullptr);
-      EXPECT_TRUE(style->Advance(3.0));
-    });
+  // Clicks at once, then 3 s: the distance forward.
+  auto clicked = [](int clicks, unsigned long event)
+  {
+    return ForwardAfter(
+      [clicks, event](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
+      {
+        for (int k = 0; k < clicks; ++k)
+        {
+          i->InvokeEvent(event, nullptr);
+        }
+        EXPECT_TRUE(style->Advance(3.0));
+      });
+  };
+  const double two = clicked(2, vtkCommand::MouseWheelForwardEvent);
   const double expectedTwo = PushedDistance(reference.Style, 96, 720);
   EXPECT_NEAR(two, expectedTwo, 1e-9 * expectedTwo);
   // Twenty clicks at once: pushes start at 0, 0.2, ..., 1.0 s, the rest are
   // dropped: 1.2 s of push.
-  const double spun = ForwardAfter(
-    [](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
-    {
-      for (int k = 0; k < 20; ++k)
-      {
-        i->InvokeEvent(vtkCommand::MouseWheelForwardEvent, nullptr);
-      }
-      EXPECT_TRUE(style->Advance(3.0));
-    });
+  const double spun = clicked(20, vtkCommand::MouseWheelForwardEvent);
   const double expectedSpun = PushedDistance(reference.Style, 288, 720);
   EXPECT_NEAR(spun, expectedSpun, 1e-9 * expectedSpun);
   // Backward is the same push the other way.
-  const double back = ForwardAfter(
-    [](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
-    {
-      i->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, nullptr);
-      EXPECT_TRUE(style->Advance(3.0));
-    });
+  const double back = clicked(1, vtkCommand::MouseWheelBackwardEvent);
   EXPECT_NEAR(back, -one, 1e-9 * one);
 }
 
