@@ -322,24 +322,44 @@ double PushedDistance(
 }
 } // namespace
 
+namespace
+{
+// Distance forward after act, from a fresh scene with an interactor.
+double ForwardAfter(
+  const std::function<void(vtkRenderWindowInteractor*, vtkInteractorStylePhysicalCamera*)>& act)
+{
+  Scene s;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  s.Style->SetInteractor(interactor);
+  EXPECT_TRUE(s.Style->Advance(0.0));
+  act(interactor, s.Style);
+  double x[3];
+  s.Camera()->GetPosition(x);
+  return 20.0 - x[2];
+}
+
+void Send(vtkRenderWindowInteractor* i, const char* sym, unsigned long event, bool shift = false)
+{
+  i->SetKeySym(sym);
+  i->SetShiftKey(shift ? 1 : 0);
+  i->InvokeEvent(event, nullptr);
+}
+
+// Advance seconds in frames of the given lengths, repeated.
+void AdvanceInFrames(vtkInteractorStylePhysicalCamera* style, double seconds, double frame)
+{
+  double done = 0.0;
+  while (done < seconds - 1e-12)
+  {
+    const double dt = std::min(frame, seconds - done);
+    EXPECT_TRUE(style->Advance(dt));
+    done += dt;
+  }
+}
+} // namespace
+
 TEST(Style, TapsAndAutorepeatCountByTheirTimes)
 {
-  auto run = [](const std::function<void(vtkRenderWindowInteractor*, vtkInteractorStylePhysicalCamera*)>& act)
-  {
-    Scene s;
-    vtkNew<vtkRenderWindowInteractor> interactor;
-    s.Style->SetInteractor(interactor);
-    EXPECT_TRUE(s.Style->Advance(0.0));
-    act(interactor, s.Style);
-    double x[3];
-    s.Camera()->GetPosition(x);
-    return 20.0 - x[2];
-  };
-  auto key = [](vtkRenderWindowInteractor* i, const char* sym, unsigned long event)
-  {
-    i->SetKeySym(sym);
-    i->InvokeEvent(event, nullptr);
-  };
   const double h = 1.0 / 240.0;
   Scene reference;
   ASSERT_TRUE(reference.Style->Advance(0.0)); // attached: the scene's characteristic length
@@ -347,11 +367,11 @@ TEST(Style, TapsAndAutorepeatCountByTheirTimes)
 
   // A tap whose press and release fall between two frames: the minimal push,
   // MinimumPress = 0.05 s = 12 steps, then 708 steps of coasting.
-  const double tap = run(
+  const double tap = ForwardAfter(
     [&](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
     {
-      key(i, "w", vtkCommand::KeyPressEvent);
-      key(i, "w", vtkCommand::KeyReleaseEvent);
+      Send(i, "w", vtkCommand::KeyPressEvent);
+      Send(i, "w", vtkCommand::KeyReleaseEvent);
       EXPECT_TRUE(style->Advance(3.0));
     });
   const double expected = PushedDistance(reference.Style, 12, 720);
@@ -360,17 +380,17 @@ TEST(Style, TapsAndAutorepeatCountByTheirTimes)
 
   // A hold of 1.5 s with X's autorepeat pairs (a release and a press at one
   // instant) between the frames moves as one hold of 1.5 s.
-  const double repeated = run(
+  const double repeated = ForwardAfter(
     [&](vtkRenderWindowInteractor* i, vtkInteractorStylePhysicalCamera* style)
     {
-      key(i, "w", vtkCommand::KeyPressEvent);
+      Send(i, "w", vtkCommand::KeyPressEvent);
       for (int frame = 0; frame < 3; ++frame)
       {
         EXPECT_TRUE(style->Advance(0.5));
-        key(i, "w", vtkCommand::KeyReleaseEvent);
+        Send(i, "w", vtkCommand::KeyReleaseEvent);
         if (frame < 2)
         {
-          key(i, "w", vtkCommand::KeyPressEvent);
+          Send(i, "w", vtkCommand::KeyPressEvent);
         }
       }
       EXPECT_TRUE(style->Advance(1.5));
@@ -431,41 +451,6 @@ TEST(Style, LiveParameters)
   EXPECT_EQ(s.Style->GetParameters(), other.GetPointer());
 }
 
-namespace
-{
-// Distance forward after act, from a fresh scene with an interactor.
-double ForwardAfter(
-  const std::function<void(vtkRenderWindowInteractor*, vtkInteractorStylePhysicalCamera*)>& act)
-{
-  Scene s;
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  s.Style->SetInteractor(interactor);
-  EXPECT_TRUE(s.Style->Advance(0.0));
-  act(interactor, s.Style);
-  double x[3];
-  s.Camera()->GetPosition(x);
-  return 20.0 - x[2];
-}
-
-void Send(vtkRenderWindowInteractor* i, const char* sym, unsigned long event, bool shift = false)
-{
-  i->SetKeySym(sym);
-  i->SetShiftKey(shift ? 1 : 0);
-  i->InvokeEvent(event, nullptr);
-}
-
-// Advance seconds in frames of the given lengths, repeated.
-void AdvanceInFrames(vtkInteractorStylePhysicalCamera* style, double seconds, double frame)
-{
-  double done = 0.0;
-  while (done < seconds - 1e-12)
-  {
-    const double dt = std::min(frame, seconds - done);
-    EXPECT_TRUE(style->Advance(dt));
-    done += dt;
-  }
-}
-} // namespace
 
 // A wheel click is a push of 0.2 s (48 steps) on the style's clock, as a key
 // held that long: the same distance whatever the frames; quick clicks add
