@@ -10,7 +10,7 @@ import sys
 import pytest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from xwindow import Program, pose, xdotool, window_of_program, direction, dot  # noqa: E402
+from xwindow import Program, xdotool, direction, dot  # noqa: E402
 
 EXAMPLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Examples",
                        "Python", "vedo_physical_camera.py")
@@ -22,8 +22,7 @@ def test_vedo_with_the_physical_camera(tmp_path, vedo_keys):
     command = [sys.executable, EXAMPLE] + (["--vedo-keys"] if vedo_keys else [])
     program = Program(str(tmp_path), command=command, name="vedo-physcam")
     try:
-        at = pose(program.wait_for("window open"))
-        window_of_program("PhysCam in vedo")
+        at = program.open_window("PhysCam in vedo")
         steps = []
         for key in ("w", "space", "F1", "a", "F1"):
             xdotool("key", "--delay", "0", key)
@@ -31,9 +30,7 @@ def test_vedo_with_the_physical_camera(tmp_path, vedo_keys):
                 end = program.wait_for_rest_away_from(at)
                 steps.append((key, at, end))
                 at = end
-        xdotool("key", "Escape")
-        closed = program.wait_for("closed")
-        assert program.process.wait(timeout=30) == 0
+        closed = program.escape("closed")
     finally:
         program.close()
     # w went forward and a to the left, each along its own axis.

@@ -26,7 +26,7 @@ from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindowInteractor
 from physcam import vtkInteractorStylePhysicalCamera, vtkPhysicalCameraParameters
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from xwindow import WALKTHROUGH, Program, pose, turned, window_of_program, xdotool  # noqa: E402
+from xwindow import WALKTHROUGH, Program, turned, xdotool  # noqa: E402
 
 def model_tap(parameters_file, start):
     """Where the library's style puts a camera in pose start after a tap of W,
@@ -59,16 +59,12 @@ def model_tap(parameters_file, start):
 def test_a_tap_moves_the_camera_by_the_minimal_push(folder):
     program = Program(folder)
     try:
-        start = pose(program.wait_for("window open"))
-        window_of_program()
+        start = program.open_window()
         # The press and the release come a few milliseconds apart, between two frames.
-        xdotool("key", "--delay", "0", "w")
-        end = program.wait_for_rest_away_from(start)
+        end = program.tap("w", start)
         xdotool("key", "p")
         program.wait_for("parameters saved to")
-        xdotool("key", "Escape")
-        program.wait_for("window closed")
-        assert program.process.wait(timeout=30) == 0
+        program.escape()
     finally:
         program.close()
     moved = math.dist(start[0], end[0])
@@ -81,8 +77,7 @@ def test_a_tap_moves_the_camera_by_the_minimal_push(folder):
 def test_a_held_key_pushes_for_as_long_as_it_is_held(folder):
     program = Program(folder)
     try:
-        start = pose(program.wait_for("window open"))
-        window_of_program()
+        start = program.open_window()
         # Held about 1 s: X's autorepeat sends release/press pairs meanwhile.
         xdotool("keydown", "w")
         time.sleep(1.0)
@@ -90,8 +85,7 @@ def test_a_held_key_pushes_for_as_long_as_it_is_held(folder):
         end = program.wait_for_rest_away_from(start)
         xdotool("key", "p")
         program.wait_for("parameters saved to")
-        xdotool("key", "Escape")
-        assert program.process.wait(timeout=30) == 0
+        program.escape()
     finally:
         program.close()
     moved = math.dist(start[0], end[0])
@@ -111,12 +105,10 @@ def turn_in_slow_frames(folder, delay, act):
     program = Program(folder, command=[sys.executable, SLOW_FRAMES_APP, str(delay)],
                       name="slow-frames")
     try:
-        start = pose(program.wait_for("window open"))
-        act(window_of_program("PhysCam slow frames"))
+        start = program.open_window("PhysCam slow frames")
+        act(program.window)
         end = program.wait_for_rest_away_from(start, timeout=90.0)
-        xdotool("key", "Escape")
-        closed = program.wait_for("closed")
-        assert program.process.wait(timeout=30) == 0
+        closed = program.escape("closed")
     finally:
         program.close()
     return turned(start, end), float(closed.split(",")[-1].split()[0])
@@ -137,17 +129,24 @@ def drag_right(window):
     xdotool("mouseup", "1")
 
 
+def light_and_slow(folder, act, what):
+    """The turns act gives in the light scene and at about 3 frames a second
+    (each frame 0.3 s slower), printed."""
+    light, light_fps = turn_in_slow_frames(folder, 0.0, act)
+    slow, slow_fps = turn_in_slow_frames(folder, 0.3, act)
+    print("%s: %.2f degrees at %.0f fps, %.2f degrees at %.1f fps"
+          % (what, light, light_fps, slow, slow_fps))
+    assert slow_fps < 5.0, "the slow run was not slow"
+    return light, slow
+
+
 # A drag as well: the button's press and release and the pointer's motion
 # keep the X server's times, so a slow frame neither lengthens nor shortens
 # it. Within 2%: the drag's own length, timed by this test, varies by up to
 # 20 ms of its second on a loaded machine; taken at the times the events
 # were handled, a drag at 3 fps is off by up to a frame (0.3 s).
 def test_a_drag_turns_the_same_at_a_slow_frame_rate(folder):
-    light, light_fps = turn_in_slow_frames(folder, 0.0, drag_right)
-    slow, slow_fps = turn_in_slow_frames(folder, 0.3, drag_right)
-    print("a 1 s drag: %.2f degrees at %.0f fps, %.2f degrees at %.1f fps"
-          % (light, light_fps, slow, slow_fps))
-    assert slow_fps < 5.0, "the slow run was not slow"
+    light, slow = light_and_slow(folder, drag_right, "a 1 s drag")
     assert light > 5.0
     assert slow == pytest.approx(light, rel=0.02), (light, slow)
 
@@ -157,14 +156,9 @@ def test_a_drag_turns_the_same_at_a_slow_frame_rate(folder):
 # (the hold itself, timed by this test, varies by a few milliseconds; key
 # events queued behind a slow frame keep the X server's times).
 def test_a_hold_turns_the_same_at_a_slow_frame_rate(folder):
-    light, light_fps = turn_in_slow_frames(folder, 0.0, hold_left)
-    slow, slow_fps = turn_in_slow_frames(folder, 0.3, hold_left)
-    print("2 s of Left: %.2f degrees at %.0f fps, %.2f degrees at %.1f fps"
-          % (light, light_fps, slow, slow_fps))
-    assert slow_fps < 5.0, "the slow run was not slow"
+    light, slow = light_and_slow(folder, hold_left, "2 s of Left")
     assert light > 10.0
     assert slow == pytest.approx(light, rel=0.05), (light, slow)
-
 
 
 def turn_on_the_volume(folder):
@@ -176,12 +170,10 @@ def turn_on_the_volume(folder):
     program = Program(folder, command=[WALKTHROUGH, "--size", "1200x900", "--quit-after", "120",
                                        volume])
     try:
-        start = pose(program.wait_for("window open", timeout=120.0))
-        hold_left(window_of_program())
+        start = program.open_window(timeout=120.0)
+        hold_left(program.window)
         end = program.wait_for_rest_away_from(start, timeout=120.0)
-        xdotool("key", "Escape")
-        closed = program.wait_for("window closed")
-        assert program.process.wait(timeout=30) == 0
+        closed = program.escape()
     finally:
         program.close()
     return turned(start, end), closed

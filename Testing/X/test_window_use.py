@@ -24,18 +24,11 @@ from physcam import vtkPhysicalCameraParameters
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from xwindow import (  # noqa: E402
-    Magellan, Program, cpu_share_over, direction, dot, pose, turned, window_of_program, xdotool)
+    Magellan, Program, cpu_share_over, direction, dot, turned, xdotool)
 
 
 def walkthrough(folder, *args):
     return Program(folder, *args)
-
-
-def close(program):
-    xdotool("key", "Escape")
-    closed = program.wait_for("window closed")
-    assert program.process.wait(timeout=30) == 0
-    return closed
 
 
 def hold(key, seconds):
@@ -105,13 +98,11 @@ def check_rotation(start, end, what):
 def test_every_key_tapped_and_held(folder):
     program = walkthrough(folder, "--preset", "velocity")
     try:
-        at = pose(program.wait_for("window open"))
-        window_of_program()
+        at = program.open_window()
         report = []
         for key, what in TRANSLATIONS + ROTATIONS:
             check = check_translation if (key, what) in TRANSLATIONS else check_rotation
-            xdotool("key", "--delay", "0", key)
-            tapped = program.wait_for_rest_away_from(at)
+            tapped = program.tap(key, at)
             tap = check(at, tapped, what)
             hold(key, 0.4)
             held = program.wait_for_rest_away_from(tapped)
@@ -120,7 +111,7 @@ def test_every_key_tapped_and_held(folder):
             assert far > 3.0 * tap, (key, tap, far)
             at = held
         print("\n".join(report))
-        close(program)
+        program.escape()
     finally:
         program.close()
 
@@ -129,13 +120,10 @@ def test_every_key_tapped_and_held(folder):
 def test_shift_pushes_harder(folder):
     program = walkthrough(folder, "--preset", "velocity")
     try:
-        start = pose(program.wait_for("window open"))
-        window_of_program()
-        xdotool("key", "--delay", "0", "w")
-        plain_end = program.wait_for_rest_away_from(start)
-        xdotool("key", "--delay", "0", "shift+w")
-        shifted_end = program.wait_for_rest_away_from(plain_end)
-        close(program)
+        start = program.open_window()
+        plain_end = program.tap("w", start)
+        shifted_end = program.tap("shift+w", plain_end)
+        program.escape()
     finally:
         program.close()
     plain = check_translation(start, plain_end, "forward")
@@ -163,8 +151,8 @@ def test_mouse_drags_and_wheel(folder):
     # Without the viscosity field, so that forward and back are symmetric.
     program = walkthrough(folder, "--preset", "velocity", "--no-field")
     try:
-        at = pose(program.wait_for("window open"))
-        window = window_of_program()
+        at = program.open_window()
+        window = program.window
         parameters = saved(program)
         hide_sliders(program)
         drag(window, 1, 60, 0)  # left drag to the right: turns right
@@ -181,7 +169,7 @@ def test_mouse_drags_and_wheel(folder):
         wheel = check_translation(panned, wheeled, "forward")
         xdotool("click", "5")  # and back
         back = check_translation(wheeled, program.wait_for_rest_away_from(wheeled), "back")
-        close(program)
+        program.escape()
     finally:
         program.close()
     print("drags: turn %.2f degrees, forward %.4f, pan %.4f; wheel %.4f forward, %.4f back"
@@ -202,8 +190,7 @@ def coast(folder, brake):
     the brake (Space) held while it coasts."""
     program = walkthrough(folder, "--preset", "flying-vehicle")
     try:
-        start = pose(program.wait_for("window open"))
-        window_of_program()
+        start = program.open_window()
         hold("w", 0.3)
         released = time.monotonic()
         if brake:
@@ -212,7 +199,7 @@ def coast(folder, brake):
         coasted = time.monotonic() - released
         if brake:
             xdotool("keyup", "space")
-        close(program)
+        program.escape()
     finally:
         program.close()
     return check_translation(start, end, "forward"), coasted
@@ -257,13 +244,12 @@ def test_help_key(folder):
         shot = os.path.join(folder, "help-%d.png" % presses)
         program = walkthrough(folder, "--screenshot", shot)
         try:
-            program.wait_for("window open")
-            window_of_program()
+            program.open_window()
             assert "physcam-walkthrough: help shown" in program.seen  # at the first frame
             for k in range(presses):
                 xdotool("key", "h")
                 program.wait_for("help hidden" if k % 2 == 0 else "help shown")
-            close(program)
+            program.escape()
         finally:
             program.close()
         # The help is drawn from (10, 10) at the bottom left, white on dark.
@@ -293,8 +279,7 @@ def polyline(path):
 def test_camera_path_twice_with_and_without_moving(folder):
     program = walkthrough(folder)
     try:
-        start = pose(program.wait_for("window open"))
-        window_of_program()
+        start = program.open_window()
         xdotool("key", "c")
         program.wait_for("recording the camera path")
         xdotool("key", "c")
@@ -309,7 +294,7 @@ def test_camera_path_twice_with_and_without_moving(folder):
         walked = program.wait_for("camera path:")
         walked_path = polyline(os.path.join(folder, "camera-path.vtp"))
         walked_keys = keyframes(os.path.join(folder, "camera-path.txt"))
-        close(program)
+        program.escape()
     finally:
         program.close()
     print(still)
@@ -353,8 +338,7 @@ def preset_as_saved(base_file, name, folder):
 def test_presets_and_saving_and_loading(folder):
     program = walkthrough(folder)
     try:
-        program.wait_for("window open")
-        window_of_program()
+        program.open_window()
         walk = saved(program)
         base = os.path.join(folder, "walk.json")
         shutil.copy(program.parameters, base)
@@ -373,7 +357,7 @@ def test_presets_and_saving_and_loading(folder):
         xdotool("key", "o")
         program.wait_for("could not load")
         assert saved(program) == walk
-        close(program)
+        program.escape()
     finally:
         program.close()
 
@@ -382,9 +366,8 @@ def test_presets_and_saving_and_loading(folder):
 def test_escape_closes(folder):
     program = walkthrough(folder)
     try:
-        program.wait_for("window open")
-        window_of_program()
-        closed = close(program)
+        program.open_window()
+        closed = program.escape()
     finally:
         program.close()
     assert "frames rendered" in closed
@@ -406,12 +389,10 @@ def test_cpu_at_rest(folder, device):
         args = ["--serial", link]
     program = walkthrough(folder, *args)
     try:
-        start = pose(program.wait_for("window open"))
+        start = program.open_window()
         if device:
             program.wait_for("device: Magellan")
-        window_of_program()
-        xdotool("key", "--delay", "0", "w")
-        at = program.wait_for_rest_away_from(start)
+        at = program.tap("w", start)
         time.sleep(1.5)  # the device's poll slows down a second after its last report
         share = cpu_share_over(program.process.pid, 6.0)
         print("CPU at rest (%s): %.2f%% of a core" % ("Magellan" if device else "no device",
@@ -423,7 +404,7 @@ def test_cpu_at_rest(folder, device):
                 end = program.wait_for_rest_away_from(at)
                 check_translation(at, end, "forward")
                 at = end
-        close(program)
+        program.escape()
     finally:
         program.close()
         if magellan:
@@ -435,21 +416,18 @@ def test_cpu_at_rest(folder, device):
 def test_home_and_f1(folder):
     program = walkthrough(folder, "--preset", "velocity")
     try:
-        start = pose(program.wait_for("window open"))
-        window_of_program()
-        xdotool("key", "--delay", "0", "w")
-        first = program.wait_for_rest_away_from(start)
+        start = program.open_window()
+        first = program.tap("w", start)
         hold("Left", 0.3)
         hold("w", 0.5)
         away = program.wait_for_rest_away_from(first)
         xdotool("key", "Home")
-        xdotool("key", "--delay", "0", "w")
-        again = program.wait_for_rest_away_from(away)
+        again = program.tap("w", away)
         xdotool("key", "F1")
         program.wait_for("help hidden")
         xdotool("key", "F1")
         program.wait_for("help shown")
-        close(program)
+        program.escape()
     finally:
         program.close()
     tap = check_translation(start, first, "forward")

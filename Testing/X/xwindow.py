@@ -59,6 +59,25 @@ class Program:
             if at != start:
                 return at
 
+    def open_window(self, title="PhysCam walkthrough", timeout=60.0):
+        """The pose when the window opened, with the window found and focused."""
+        start = pose(self.wait_for("window open", timeout=timeout))
+        self.window = window_of_program(title)
+        return start
+
+    def tap(self, key, since):
+        """A tap of key (press and release a few milliseconds apart, between
+        two frames); the pose of the next rest away from since."""
+        xdotool("key", "--delay", "0", key)
+        return self.wait_for_rest_away_from(since)
+
+    def escape(self, closed="window closed"):
+        """Escape closes the window: its closing line, the program's exit status 0."""
+        xdotool("key", "Escape")
+        line = self.wait_for(closed)
+        assert self.process.wait(timeout=30) == 0
+        return line
+
     def close(self):
         if self.process.poll() is None:
             self.process.kill()
