@@ -51,7 +51,8 @@ bool XWaker::Open(void* xlibDisplay, unsigned long window, std::string& why)
   xcb_connection_t* connection = xcb_connect(name, nullptr);
   if (!connection || xcb_connection_has_error(connection))
   {
-    why = std::string("the X display ") + (name ? name : "(unnamed)") + " refused a second connection";
+    why = std::string("the X display ") + (name ? name : "(unnamed)") +
+      " refused a second connection";
     if (connection)
     {
       xcb_disconnect(connection);

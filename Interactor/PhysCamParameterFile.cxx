@@ -18,13 +18,6 @@ namespace
 constexpr const char* FileFormat = "physcam-parameters";
 constexpr int FileVersion = 1;
 
-std::string Format(double v)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
-  return buffer;
-}
-
 Json::Value ToJson(const Vec3& v)
 {
   Json::Value a(Json::arrayValue);
@@ -131,7 +124,13 @@ bool ValidUtf8(const std::string& text)
   while (i < text.size())
   {
     const auto c = static_cast<unsigned char>(text[i]);
-    const int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    // The bytes that follow a lead byte: 0 (ASCII), 1, 2 or 3; -1 for a byte
+    // that cannot start a character.
+    const int extra = c < 0x80 ? 0
+      : (c >> 5) == 0x6        ? 1
+      : (c >> 4) == 0xE        ? 2
+      : (c >> 3) == 0x1E       ? 3
+                               : -1;
     if (extra < 0 || i + extra >= text.size() + (extra == 0 ? 1 : 0))
     {
       return false;
@@ -394,19 +393,19 @@ ParameterFileError ReadRoot(const Json::Value& root, ParameterFileContents& out)
   if (!ValidCharacteristicLength(c.CharacteristicLength))
   {
     return { "characteristicLength",
-      "= " + Format(c.CharacteristicLength) + " is not in (0, 1e15]" };
+      "= " + FormatExact(c.CharacteristicLength) + " is not in (0, 1e15]" };
   }
   if (!ValidBrakeMultiplier(c.BrakeMultiplier))
   {
-    return { "brakeMultiplier", "= " + Format(c.BrakeMultiplier) + " is outside [1, 1e6]" };
+    return { "brakeMultiplier", "= " + FormatExact(c.BrakeMultiplier) + " is outside [1, 1e6]" };
   }
   if (!ValidInputScale(v.MaxForce))
   {
-    return { "maximumForce", "= " + Format(v.MaxForce) + " is outside [0, 1e30]" };
+    return { "maximumForce", "= " + FormatExact(v.MaxForce) + " is outside [0, 1e30]" };
   }
   if (!ValidInputScale(v.MaxTorque))
   {
-    return { "maximumTorque", "= " + Format(v.MaxTorque) + " is outside [0, 1e30]" };
+    return { "maximumTorque", "= " + FormatExact(v.MaxTorque) + " is outside [0, 1e30]" };
   }
   const std::string invalid = ValidateParameters(v.Model);
   if (!invalid.empty())

@@ -18,13 +18,6 @@ namespace
 const char* const AxisNames[3] = { "x", "y", "z" };
 
 // Values as given, to the last digit; limits as written in ParameterLimits.
-std::string FormatValue(double v)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
-  return buffer;
-}
-
 std::string FormatLimit(double v)
 {
   char buffer[64];
@@ -36,7 +29,7 @@ std::string CheckRange(const char* name, double v, double lo, double hi)
 {
   if (!std::isfinite(v) || v < lo || v > hi)
   {
-    return std::string(name) + " = " + FormatValue(v) + " is outside [" + FormatLimit(lo) + ", " +
+    return std::string(name) + " = " + FormatExact(v) + " is outside [" + FormatLimit(lo) + ", " +
       FormatLimit(hi) + "]";
   }
   return {};
@@ -48,7 +41,7 @@ std::string CheckAxes(const char* name, const Vec3& v, double lo, double hi)
   {
     if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
     {
-      return std::string(name) + "[" + AxisNames[i] + "] = " + FormatValue(v[i]) + " is outside [" +
+      return std::string(name) + "[" + AxisNames[i] + "] = " + FormatExact(v[i]) + " is outside [" +
         FormatLimit(lo) + ", " + FormatLimit(hi) + "]";
     }
   }
@@ -56,6 +49,14 @@ std::string CheckAxes(const char* name, const Vec3& v, double lo, double hi)
 }
 
 } // namespace
+
+//------------------------------------------------------------------------------
+std::string FormatExact(double v)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
+  return buffer;
+}
 
 //------------------------------------------------------------------------------
 const char* FieldTargetName(FieldTarget target)
@@ -156,7 +157,7 @@ std::string ValidateParameters(const ModelParameters& p)
       if (!std::isfinite(p.Inertia.m[i][j]))
       {
         return "Inertia[" + std::to_string(i) + "][" + std::to_string(j) +
-          "] = " + FormatValue(p.Inertia.m[i][j]) + " is not finite";
+          "] = " + FormatExact(p.Inertia.m[i][j]) + " is not finite";
       }
     }
   }
@@ -167,7 +168,7 @@ std::string ValidateParameters(const ModelParameters& p)
     {
       for (int j = 0; j < 3; ++j)
       {
-        tensor += FormatValue(p.Inertia.m[i][j]) + (j < 2 ? " " : (i < 2 ? "; " : ""));
+        tensor += FormatExact(p.Inertia.m[i][j]) + (j < 2 ? " " : (i < 2 ? "; " : ""));
       }
     }
     return "Inertia = [" + tensor + "] is not a symmetric positive definite tensor";
@@ -176,7 +177,7 @@ std::string ValidateParameters(const ModelParameters& p)
   {
     if (p.Inertia.m[i][i] < L::MinMass || p.Inertia.m[i][i] > L::MaxMass)
     {
-      return std::string("Inertia[") + AxisNames[i] + "] = " + FormatValue(p.Inertia.m[i][i]) +
+      return std::string("Inertia[") + AxisNames[i] + "] = " + FormatExact(p.Inertia.m[i][i]) +
         " is outside [" + FormatLimit(L::MinMass) + ", " + FormatLimit(L::MaxMass) + "]";
     }
   }
@@ -191,8 +192,8 @@ std::string ValidateParameters(const ModelParameters& p)
   // tiny (even denormal) or a huge vector keeps its direction.
   if (!IsFinite(p.WorldUp) || Norm(Normalized(p.WorldUp)) == 0.0)
   {
-    const std::string value = "WorldUp = (" + FormatValue(p.WorldUp.x) + ", " +
-      FormatValue(p.WorldUp.y) + ", " + FormatValue(p.WorldUp.z) + ")";
+    const std::string value = "WorldUp = (" + FormatExact(p.WorldUp.x) + ", " +
+      FormatExact(p.WorldUp.y) + ", " + FormatExact(p.WorldUp.z) + ")";
     return value + (IsFinite(p.WorldUp) ? " is the zero vector: it has no direction"
                                         : " has a component that is not finite");
   }

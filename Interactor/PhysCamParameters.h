@@ -36,7 +36,8 @@ constexpr int NumberOfFieldTargets = 7;
 /// The target's name, as the setters spell it ("ViscousFriction", ...), or "unknown".
 const char* FieldTargetName(FieldTarget target);
 
-/// Limits of the valid parameter ranges (Documentation/PHYSICS.md: the model is stable over all of them).
+/// Limits of the valid parameter ranges (the model is stable over all of them:
+/// Documentation/PHYSICS.md).
 struct ParameterLimits
 {
   static constexpr double MinMass = 1e-9;             ///< kg, and kg·m² for inertia moments
@@ -77,6 +78,9 @@ struct ModelParameters
   Vec3 WorldUp{ 0.0, 1.0, 0.0 }; ///< a property of the scene, normalized on validation
   double TimeStep = 1.0 / 240.0; ///< h, s: the fixed internal step
 };
+
+/// v in full precision ("%.17g"), as messages about parameters name values.
+std::string FormatExact(double v);
 
 /// Returns "" when p is valid, else a message that names the first bad parameter and its value.
 std::string ValidateParameters(const ModelParameters& p);

@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * When the X server saw each key and mouse button go down and up, for the
- * style's key timeline and mouse drags. A key event waits in the queue while a frame renders (half a
- * second on a volume in software); handled after it, it would be stamped
- * half a second late. X stamps every key event with the server's time in
- * milliseconds: these functions record that stamp as Xlib reads each event
- * from the connection (Xlib's wire-to-event hook for KeyPress, KeyRelease,
- * ButtonPress, ButtonRelease and MotionNotify, which hands the event on
- * unchanged), and
- * give it back, mapped
- * to the steady clock, when the event is handled.
+ * When the X server saw each key and mouse button go down and up, and the
+ * pointer move, for the style's key timeline and mouse drags. An event
+ * waits in the queue while a frame renders (half a second on a volume in
+ * software); handled after it, it would be stamped half a second late. X
+ * stamps every input event with the server's time in milliseconds: these
+ * functions record that stamp as Xlib reads each event from the connection
+ * (Xlib's wire-to-event hook for KeyPress, KeyRelease, ButtonPress,
+ * ButtonRelease and MotionNotify, which hands the event on unchanged), and
+ * give it back, mapped to the steady clock, when the event is handled.
  *
  * The mapping: the steady clock's time of a server stamp s is s + offset.
  * Local X servers (Xorg, Xvfb, Xwayland) stamp with the system's monotonic

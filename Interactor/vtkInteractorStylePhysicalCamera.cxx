@@ -361,8 +361,9 @@ void vtkInteractorStylePhysicalCamera::ObserveKeys()
   for (unsigned long event : KeyEvents)
   {
     interactor->RemoveObservers(event, this->EventCallbackCommand);
-    interactor->AddObserver(event, this->Impl->KeyObserver,
-      this->Impl->ConsumeKeys ? std::max(KeysFirstPriority, this->Priority + 1.0f) : this->Priority);
+    const float priority =
+      this->Impl->ConsumeKeys ? std::max(KeysFirstPriority, this->Priority + 1.0f) : this->Priority;
+    interactor->AddObserver(event, this->Impl->KeyObserver, priority);
   }
 }
 

@@ -27,6 +27,7 @@ vtkStandardNewMacro(vtkPhysicalCameraParameters);
 
 namespace
 {
+using physcam::FormatExact;
 using physcam::Vec3;
 
 // The per-axis parameters: PhysCamParameterTable.h. Their setters are
@@ -60,16 +61,9 @@ std::string SetterName(int f)
   return std::string("Set") + physcam::AxisParameters[f].Name;
 }
 
-std::string Format(double v)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
-  return buffer;
-}
-
 std::string Format3(double x, double y, double z)
 {
-  return "(" + Format(x) + ", " + Format(y) + ", " + Format(z) + ")";
+  return "(" + FormatExact(x) + ", " + FormatExact(y) + ", " + FormatExact(z) + ")";
 }
 
 // A parameter file is a few kilobytes; its fields' images are bounded by what
@@ -440,7 +434,7 @@ void vtkPhysicalCameraParameters::SetMaximumForce(double newtons)
 {
   if (!ValidInputScale(newtons))
   {
-    vtkErrorMacro(<< "SetMaximumForce: refused, MaximumForce = " << Format(newtons)
+    vtkErrorMacro(<< "SetMaximumForce: refused, MaximumForce = " << FormatExact(newtons)
                   << " is not a finite value in [0, 1e30]; the previous value is kept");
     return;
   }
@@ -458,7 +452,7 @@ void vtkPhysicalCameraParameters::SetMaximumTorque(double newtonMetres)
 {
   if (!ValidInputScale(newtonMetres))
   {
-    vtkErrorMacro(<< "SetMaximumTorque: refused, MaximumTorque = " << Format(newtonMetres)
+    vtkErrorMacro(<< "SetMaximumTorque: refused, MaximumTorque = " << FormatExact(newtonMetres)
                   << " is not a finite value in [0, 1e30]; the previous value is kept");
     return;
   }
@@ -476,7 +470,7 @@ void vtkPhysicalCameraParameters::SetBrakeMultiplier(double factor)
 {
   if (!ValidBrakeMultiplier(factor))
   {
-    vtkErrorMacro(<< "SetBrakeMultiplier: refused, BrakeMultiplier = " << Format(factor)
+    vtkErrorMacro(<< "SetBrakeMultiplier: refused, BrakeMultiplier = " << FormatExact(factor)
                   << " is outside [1, 1e6]; the previous value is kept");
     return;
   }
@@ -496,7 +490,8 @@ void vtkPhysicalCameraParameters::SetCharacteristicLength(double length)
 {
   if (!ValidCharacteristicLength(length))
   {
-    vtkErrorMacro(<< "SetCharacteristicLength: refused, CharacteristicLength = " << Format(length)
+    vtkErrorMacro(<< "SetCharacteristicLength: refused, CharacteristicLength = "
+                  << FormatExact(length)
                   << " is not a finite length in (0, 1e15]; the previous value is kept");
     return;
   }
@@ -618,14 +613,14 @@ void vtkPhysicalCameraParameters::Blend(
   }
   if (!std::isfinite(t) || t < 0.0 || t > 1.0)
   {
-    vtkErrorMacro(<< "Blend: refused, t = " << Format(t) << " is outside [0, 1]");
+    vtkErrorMacro(<< "Blend: refused, t = " << FormatExact(t) << " is outside [0, 1]");
     return;
   }
   physcam::Preset c = physcam::BlendPresets(a->Impl->Values, b->Impl->Values, t);
   c.Model.WorldUp = this->Impl->Values.Model.WorldUp;
   c.Model.TimeStep = this->Impl->Values.Model.TimeStep;
   const std::string name = std::string(a->GetMetaphorName()) + "+" + b->GetMetaphorName() + "@" +
-    Format(std::round(t * 1000.0) / 1000.0);
+    FormatExact(std::round(t * 1000.0) / 1000.0);
   if (this->Impl->Commit(this, "Blend", c))
   {
     this->Impl->Metaphor = name;
@@ -648,7 +643,7 @@ bool vtkPhysicalCameraParameters::BlendPresets(const char* a, const char* b, dou
   }
   if (!std::isfinite(t) || t < 0.0 || t > 1.0)
   {
-    vtkErrorMacro(<< "BlendPresets: refused, t = " << Format(t) << " is outside [0, 1]");
+    vtkErrorMacro(<< "BlendPresets: refused, t = " << FormatExact(t) << " is outside [0, 1]");
     return false;
   }
   this->Blend(ends[0], ends[1], t);
@@ -805,7 +800,7 @@ void vtkPhysicalCameraParameters::SetParameterFieldOutsidePolicy(
   if (!std::isfinite(outsideValue) || outsideValue < 0.0)
   {
     vtkErrorMacro(<< "SetParameterFieldOutsidePolicy: refused, outside value = "
-                  << Format(outsideValue) << " is not a finite value >= 0");
+                  << FormatExact(outsideValue) << " is not a finite value >= 0");
     return;
   }
   FieldSlot& slot = this->Impl->Fields[parameter];
@@ -872,12 +867,6 @@ std::string DirectoryOf(const std::string& path)
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
-std::string BaseName(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 // camera.json -> camera.ViscousFriction.vti, beside it.
 std::string FieldFileName(const std::string& parameterFile, int parameter)
 {
@@ -918,7 +907,8 @@ bool vtkPhysicalCameraParameters::Save(const char* fileName)
   }
   catch (const std::exception& e)
   {
-    PHYSCAM_FILE_ERROR(<< "Save: '" << (fileName ? fileName : "") << "' was not written: " << e.what());
+    PHYSCAM_FILE_ERROR(
+      << "Save: '" << (fileName ? fileName : "") << "' was not written: " << e.what());
     return false;
   }
 }
@@ -932,7 +922,8 @@ bool vtkPhysicalCameraParameters::Load(const char* fileName)
   }
   catch (const std::exception& e)
   {
-    PHYSCAM_FILE_ERROR(<< "Load: '" << (fileName ? fileName : "") << "' cannot be read: " << e.what()
+    PHYSCAM_FILE_ERROR(<< "Load: '" << (fileName ? fileName : "") << "' cannot be read: "
+                       << e.what()
                   << "; nothing was changed");
     return false;
   }
@@ -993,7 +984,7 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
     }
     physcam::FieldEntry entry;
     entry.Parameter = GetFieldTarget(i);
-    entry.File = BaseName(path);
+    entry.File = physcam::files::NameOf(path);
     entry.Array = slot.Array;
     entry.Absolute = slot.Mode == FIELD_ABSOLUTE;
     entry.OutsideDefault = slot.Outside == FIELD_OUTSIDE_DEFAULT;
@@ -1008,7 +999,8 @@ bool vtkPhysicalCameraParameters::SaveFile(const char* requestedName)
   }
   if (!error.empty())
   {
-    PHYSCAM_FILE_ERROR(<< "Save: " << error << "; nothing was written, the previous files are kept");
+    PHYSCAM_FILE_ERROR(
+      << "Save: " << error << "; nothing was written, the previous files are kept");
     return false;
   }
   return true;
