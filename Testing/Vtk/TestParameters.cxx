@@ -372,3 +372,47 @@ TEST(ParameterFile, BadFilesChangeNothing)
   EXPECT_FALSE(p->Save("/nonexistent-directory/p.json"));
   EXPECT_TRUE(errors.LastContains({ "/nonexistent-directory/p.json" }));
 }
+
+// The per-axis parameters by name: the table's names and units, the same
+// checks as the named setters, and refusals for names that are not there.
+TEST(Parameters, AxisParametersByName)
+{
+  vtkNew<vtkPhysicalCameraParameters> p;
+  ErrorCapture errors(p);
+  ASSERT_EQ(vtkPhysicalCameraParameters::GetNumberOfAxisParameters(), 10);
+  EXPECT_STREQ(vtkPhysicalCameraParameters::GetAxisParameterName(0), "ViscousFriction");
+  EXPECT_STREQ(vtkPhysicalCameraParameters::GetAxisParameterUnit(0), "N s/m");
+  EXPECT_EQ(vtkPhysicalCameraParameters::GetAxisParameterName(10), nullptr);
+  EXPECT_EQ(vtkPhysicalCameraParameters::GetAxisParameterName(-1), nullptr);
+
+  const double v[3] = { 2.0, 3.0, 4.0 };
+  p->SetAxisParameter("ThresholdTorque", v);
+  double got[3];
+  p->GetThresholdTorque(got);
+  EXPECT_EQ(got[0], 2.0);
+  EXPECT_EQ(got[2], 4.0);
+  ASSERT_TRUE(p->GetAxisParameter("ThresholdTorque", got));
+  EXPECT_EQ(got[1], 3.0);
+  // A denormal is a valid (tiny) value; NaN, a negative and 1e308 are refused
+  // as by SetThresholdTorque, naming it, and the value is kept.
+  const double tiny[3] = { 4.9e-324, 0.0, 0.0 };
+  p->SetAxisParameter("ThresholdTorque", tiny);
+  EXPECT_EQ(p->GetThresholdTorque()[0], 4.9e-324);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double bad[][3] = { { nan, 1.0, 1.0 }, { -1.0, 1.0, 1.0 }, { 1e308, 1.0, 1.0 } };
+  for (const auto& b : bad)
+  {
+    const size_t before = errors.Count();
+    p->SetAxisParameter("ThresholdTorque", b);
+    EXPECT_EQ(errors.Count(), before + 1);
+    EXPECT_TRUE(errors.LastContains({ "SetThresholdTorque" }));
+    EXPECT_EQ(p->GetThresholdTorque()[0], 4.9e-324);
+  }
+  p->SetAxisParameter("Nope", v);
+  EXPECT_TRUE(errors.LastContains({ "SetAxisParameter", "Nope" }));
+  p->SetAxisParameter(nullptr, v);
+  EXPECT_TRUE(errors.LastContains({ "SetAxisParameter" }));
+  p->SetAxisParameter("ViscousFriction", nullptr);
+  EXPECT_TRUE(errors.LastContains({ "SetAxisParameter" }));
+  EXPECT_FALSE(p->GetAxisParameter("Mass", got)) << "the mass is no per-axis parameter";
+}

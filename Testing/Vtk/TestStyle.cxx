@@ -641,6 +641,21 @@ public:
 vtkStandardNewMacro(TestSource);
 } // namespace
 
+class HostileSource : public vtkPhysicalCameraInputSource
+{
+public:
+  static HostileSource* New();
+  vtkTypeMacro(HostileSource, vtkPhysicalCameraInputSource);
+  void Sample(long long, double, double axes[6], unsigned int& buttons) override
+  {
+    const double values[6] = { std::numeric_limits<double>::quiet_NaN(), 4.9e-324, -1e308, -7.0,
+      std::numeric_limits<double>::infinity(), 1e-310 };
+    std::copy(values, values + 6, axes);
+    buttons = 0xFFFFFFFEu; // every button but the brake's, all unmapped
+  }
+};
+vtkStandardNewMacro(HostileSource);
+
 // Sources are sampled before every step and drive the camera as a held key
 // would; their buttons map to the style's actions (button 0: the brake).
 TEST(Style, InputSourcesAreSampledBeforeEachStep)
@@ -689,6 +704,26 @@ TEST(Style, InputSourcesAreSampledBeforeEachStep)
   b.Style->RemoveInputSource(braking);
   EXPECT_FALSE(b.Style->GetBrake()) << "a removed source lets go of its buttons";
   EXPECT_EQ(braking->GetNumberOfSamplers(), 0);
+
+  // A hostile source (NaN, 1e308, denormals, beyond [-1, 1]): each axis is
+  // clamped to [-1, 1], NaN counts as 0, and the camera stays finite.
+  Scene h;
+  ASSERT_TRUE(h.Style->Advance(0.0));
+  vtkNew<HostileSource> hostile;
+  h.Style->AddInputSource(hostile);
+  ASSERT_TRUE(h.Style->Advance(1.0));
+  double w[3];
+  h.Style->GetAngularVelocity(w);
+  h.Camera()->GetPosition(x);
+  EXPECT_TRUE(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]));
+  const double travelled = std::sqrt(x[0] * x[0] + x[1] * x[1] + (x[2] - 20.0) * (x[2] - 20.0));
+  EXPECT_GT(travelled, 0.0) << "1e308 forward pushes as full deflection";
+  // Full deflection is the maximum force F: whatever the friction and the
+  // turning, |a| <= F/m, so in 1 s from rest the camera travels at most F/(2m).
+  vtkPhysicalCameraParameters* hp = h.Style->GetParameters();
+  EXPECT_LE(travelled, hp->GetMaximumForce() / (2.0 * hp->GetMass()))
+    << "and no more than full deflection gives";
+  EXPECT_TRUE(std::isfinite(w[0]) && std::isfinite(w[1]) && std::isfinite(w[2]));
 
   // A null source and a bad button action are refused.
   ErrorCapture errors(b.Style);
