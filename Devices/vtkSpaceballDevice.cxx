@@ -14,6 +14,7 @@
 #include "vtkTDxMotionEventInfo.h"
 #include "vtkWeakPointer.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -68,9 +69,15 @@ struct vtkSpaceballDevice::Internals : public DeviceReader
   Clock::time_point SeenTime;
   double Axes[6] = { 0, 0, 0, 0, 0, 0 };
   std::uint32_t Buttons = 0;
+  // The sample a style last took (Record), and whether the device's now differs.
   double Applied[6] = { 0, 0, 0, 0, 0, 0 };
   std::uint32_t AppliedButtons = 0;
   bool AppliedOnce = false;
+  bool ChangedSinceSampled() const
+  {
+    return !this->AppliedOnce || this->AppliedButtons != this->Buttons ||
+      !std::equal(this->Axes, this->Axes + 6, this->Applied);
+  }
   std::string LastMessage;
   std::string LastError; // why the last Open failed
   std::string DisplayName;
@@ -582,8 +589,7 @@ void vtkSpaceballDevice::Poll()
     }
   }
   // A style that samples this device may be at rest: news makes it step again.
-  const bool news = !impl.AppliedOnce || impl.AppliedButtons != impl.Buttons ||
-    !std::equal(impl.Axes, impl.Axes + 6, impl.Applied);
+  const bool news = impl.ChangedSinceSampled();
   // A session being replayed keeps it stepping (a style at rest samples nothing).
   if (this->GetNumberOfSamplers() > 0 && (this->IsActive() || (news && !impl.Replaying)))
   {
@@ -622,9 +628,7 @@ void vtkSpaceballDevice::ApplyButtons(unsigned int buttons)
 void vtkSpaceballDevice::Record(long long step, double stepLength)
 {
   Internals& impl = *this->Impl;
-  const bool same = impl.AppliedOnce && impl.AppliedButtons == impl.Buttons &&
-    std::equal(impl.Axes, impl.Axes + 6, impl.Applied);
-  if (same)
+  if (!impl.ChangedSinceSampled())
   {
     return;
   }
