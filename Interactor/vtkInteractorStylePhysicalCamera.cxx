@@ -83,6 +83,64 @@ const KeyBinding KeyBindings[] = {
   { "e", 5, -1.0 },
 };
 constexpr int NumberOfKeyBindings = sizeof(KeyBindings) / sizeof(KeyBindings[0]);
+// A key as the bindings spell it: a single character lowered ("W" is "w"),
+// other keysyms as they are ("Left", "space").
+std::string KeyName(const char* keysym)
+{
+  std::string key = keysym ? keysym : "";
+  if (key.size() == 1)
+  {
+    key[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(key[0])));
+  }
+  return key;
+}
+
+// The binding a key pushes with, or -1.
+int BindingOf(const std::string& key)
+{
+  for (int k = 0; k < NumberOfKeyBindings; ++k)
+  {
+    if (key == KeyBindings[k].KeySym)
+    {
+      return k;
+    }
+  }
+  return -1;
+}
+
+// The style's other keys (the help text's), each with what it does: the one
+// list of them, for handling them and for taking them first (ConsumeKeys).
+enum class KeyCommand
+{
+  None,
+  Brake,  // space, held
+  Preset, // 1 ... 9, 0
+  Help,   // h, F1
+  Home,
+  Quit    // Escape
+};
+
+KeyCommand CommandOf(const std::string& key)
+{
+  if (key.size() == 1 && key[0] >= '0' && key[0] <= '9')
+  {
+    return KeyCommand::Preset;
+  }
+  if (key == "space")
+  {
+    return KeyCommand::Brake;
+  }
+  if (key == "h" || key == "F1")
+  {
+    return KeyCommand::Help;
+  }
+  if (key == "Home")
+  {
+    return KeyCommand::Home;
+  }
+  return key == "Escape" ? KeyCommand::Quit : KeyCommand::None;
+}
+
 // The wheel's clicks: pushes on the key timeline after the keys' own.
 constexpr int WheelForwardKey = NumberOfKeyBindings;
 constexpr int WheelBackwardKey = NumberOfKeyBindings + 1;
@@ -402,23 +460,8 @@ void vtkInteractorStylePhysicalCamera::HandleKeyEvent(unsigned long event)
 
 bool vtkInteractorStylePhysicalCamera::IsOwnKey(const char* keysym)
 {
-  std::string key = keysym ? keysym : "";
-  if (key.size() == 1)
-  {
-    key[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(key[0])));
-    if (key[0] >= '0' && key[0] <= '9')
-    {
-      return true; // the presets
-    }
-  }
-  for (const KeyBinding& binding : KeyBindings)
-  {
-    if (key == binding.KeySym)
-    {
-      return true;
-    }
-  }
-  return key == "space" || key == "h" || key == "F1" || key == "Home" || key == "Escape";
+  const std::string key = KeyName(keysym);
+  return BindingOf(key) >= 0 || CommandOf(key) != KeyCommand::None;
 }
 
 void vtkInteractorStylePhysicalCamera::SetConsumeKeys(bool on)
@@ -1085,62 +1128,57 @@ void vtkInteractorStylePhysicalCamera::OnKeyPress()
   }
   Internals& impl = *this->Impl;
   const char* sym = this->Interactor->GetKeySym();
-  const std::string key = sym ? sym : "";
-  std::string lower = key;
-  if (lower.size() == 1)
-  {
-    lower[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lower[0])));
-  }
+  const std::string key = KeyName(sym);
   impl.Shift = this->Interactor->GetShiftKey() != 0;
-  for (int k = 0; k < NumberOfKeyBindings; ++k)
+  const int k = BindingOf(key);
+  if (k >= 0)
   {
-    if (lower == KeyBindings[k].KeySym)
-    {
-      // Ticking first, so that the press is stamped on the running clock.
-      // A press handled before the clock's first step (it set the camera
-      // going, or came in the same batch of events as what did) starts the
-      // clock at its own time (the X server's), however late it is handled:
-      // the camera was at rest until then, so nothing else moves.
-      double seen = 0.0;
-      const bool stamped = this->KeyServerTime(true, sym, seen);
-      this->StartTicking();
-      impl.KeyShifted[k] = impl.Shift;
-      impl.Keys.Press(k, this->InputTime(stamped, seen, true));
-      return;
-    }
-  }
-  if (lower == "space")
-  {
-    impl.BrakeKey = true;
+    // Ticking first, so that the press is stamped on the running clock.
+    // A press handled before the clock's first step (it set the camera
+    // going, or came in the same batch of events as what did) starts the
+    // clock at its own time (the X server's), however late it is handled:
+    // the camera was at rest until then, so nothing else moves.
+    double seen = 0.0;
+    const bool stamped = this->KeyServerTime(true, sym, seen);
     this->StartTicking();
+    impl.KeyShifted[k] = impl.Shift;
+    impl.Keys.Press(k, this->InputTime(stamped, seen, true));
+    return;
   }
-  else if (lower.size() == 1 && lower[0] >= '0' && lower[0] <= '9')
+  switch (CommandOf(key))
   {
-    // Keys 1..9 select presets 0..8, key 0 the tenth.
-    const int index = lower[0] == '0' ? 9 : lower[0] - '1';
-    if (const char* name = vtkPhysicalCameraParameters::GetPresetName(index))
-    {
-      impl.Parameters->ApplyPreset(name);
+    case KeyCommand::Brake:
+      impl.BrakeKey = true;
       this->StartTicking();
-      this->Interactor->Render();
+      break;
+    case KeyCommand::Preset:
+    {
+      // Keys 1..9 select presets 0..8, key 0 the tenth.
+      const int index = key[0] == '0' ? 9 : key[0] - '1';
+      if (const char* name = vtkPhysicalCameraParameters::GetPresetName(index))
+      {
+        impl.Parameters->ApplyPreset(name);
+        this->StartTicking();
+        this->Interactor->Render();
+      }
+      break;
     }
-  }
-  else if (lower == "h" || lower == "F1")
-  {
-    this->SetHelpVisible(!this->GetHelpVisible());
-    this->Interactor->Render();
-  }
-  else if (lower == "Home")
-  {
-    this->ResetView();
-  }
-  else if (lower == "Escape")
-  {
-    this->Interactor->ExitCallback();
-  }
-  else if (lower == "Shift_L" || lower == "Shift_R")
-  {
-    impl.Shift = true;
+    case KeyCommand::Help:
+      this->SetHelpVisible(!this->GetHelpVisible());
+      this->Interactor->Render();
+      break;
+    case KeyCommand::Home:
+      this->ResetView();
+      break;
+    case KeyCommand::Quit:
+      this->Interactor->ExitCallback();
+      break;
+    case KeyCommand::None:
+      if (key == "Shift_L" || key == "Shift_R")
+      {
+        impl.Shift = true;
+      }
+      break;
   }
 }
 
@@ -1152,25 +1190,19 @@ void vtkInteractorStylePhysicalCamera::OnKeyRelease()
   }
   Internals& impl = *this->Impl;
   const char* sym = this->Interactor->GetKeySym();
-  std::string lower = sym ? sym : "";
-  if (lower.size() == 1)
+  const std::string key = KeyName(sym);
+  const int k = BindingOf(key);
+  if (k >= 0)
   {
-    lower[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lower[0])));
+    double seen = 0.0;
+    const bool stamped = this->KeyServerTime(false, sym, seen);
+    impl.Keys.Release(k, this->InputTime(stamped, seen, false));
   }
-  for (int k = 0; k < NumberOfKeyBindings; ++k)
-  {
-    if (lower == KeyBindings[k].KeySym)
-    {
-      double seen = 0.0;
-      const bool stamped = this->KeyServerTime(false, sym, seen);
-      impl.Keys.Release(k, this->InputTime(stamped, seen, false));
-    }
-  }
-  if (lower == "space")
+  if (CommandOf(key) == KeyCommand::Brake)
   {
     impl.BrakeKey = false;
   }
-  if (lower == "Shift_L" || lower == "Shift_R")
+  if (key == "Shift_L" || key == "Shift_R")
   {
     impl.Shift = false;
   }
