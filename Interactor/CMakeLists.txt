@@ -7,6 +7,7 @@ set(classes
 # The physics core: plain C++ with no VTK include, installed for C++ users
 # who want the model alone, and not wrapped.
 set(core_headers
+  PhysCamCollision.h
   PhysCamDistanceField.h
   PhysCamField.h
   PhysCamFiles.h
@@ -23,8 +24,8 @@ set(core_headers
 vtk_module_add_module(PhysCam::Interactor
   CLASSES ${classes}
   SOURCES PhysCamModel.cxx PhysCamParameters.cxx PhysCamParameterFile.cxx PhysCamPresets.cxx PhysCamAxisStep.cxx PhysCamRotation.cxx
-    PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx vtkPhysCamImageField.cxx
-  PRIVATE_HEADERS vtkPhysCamImageField.h PhysCamXKeyTimes.h
+    PhysCamField.cxx PhysCamFiles.cxx PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx PhysCamCollision.cxx vtkPhysCamImageField.cxx vtkPhysCamCollisionScene.cxx
+  PRIVATE_HEADERS vtkPhysCamImageField.h vtkPhysCamCollisionScene.h PhysCamXKeyTimes.h
   NOWRAP_HEADERS ${core_headers})
 vtk_module_include(PhysCam::Interactor INTERFACE "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 # Determinism: no fused multiply-add contraction, so that every build of the

@@ -2,6 +2,7 @@
 #include "PhysCamDistanceField.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -10,59 +11,23 @@
 namespace physcam
 {
 
-double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+double PointTriangleDistance(
+  const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleFeature* feature)
 {
+  TriangleFeature unused;
+  TriangleFeature& where = feature ? *feature : unused;
   // The closest point by Voronoi regions of the triangle (vertices, edges,
   // face), in barycentric terms: with ab = b - a, ac = c - a, ap = p - a,
   // d1 = ab·ap, d2 = ac·ap, ...; each region's test is a sign of these dots.
   const Vec3 ab = b - a;
   const Vec3 ac = c - a;
   const Vec3 ap = p - a;
-  const double d1 = Dot(ab, ap);
-  const double d2 = Dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
+  // A degenerate triangle (two vertices in one place, or all three on a
+  // line) is the union of its edges: the region tests below assume a
+  // proper triangle and would misplace p.
+  const Vec3 normal = Cross(ab, ac);
+  if (Dot(normal, normal) <= 1e-24 * Dot(ab, ab) * Dot(ac, ac))
   {
-    return Norm(ap); // vertex a
-  }
-  const Vec3 bp = p - b;
-  const double d3 = Dot(ab, bp);
-  const double d4 = Dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3)
-  {
-    return Norm(bp); // vertex b
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    const double denominator = d1 - d3;
-    const double v = denominator > 0.0 ? d1 / denominator : 0.0;
-    return Norm(ap - v * ab); // edge ab
-  }
-  const Vec3 cp = p - c;
-  const double d5 = Dot(ab, cp);
-  const double d6 = Dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6)
-  {
-    return Norm(cp); // vertex c
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    const double denominator = d2 - d6;
-    const double w = denominator > 0.0 ? d2 / denominator : 0.0;
-    return Norm(ap - w * ac); // edge ac
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-  {
-    const double denominator = (d4 - d3) + (d5 - d6);
-    const double w = denominator > 0.0 ? (d4 - d3) / denominator : 0.0;
-    return Norm(bp - w * (c - b)); // edge bc
-  }
-  const double sum = va + vb + vc;
-  if (!(sum > 0.0))
-  {
-    // Degenerate (collinear) triangle: the nearest of its three edges.
     auto segment = [&p](const Vec3& s, const Vec3& e)
     {
       const Vec3 d = e - s;
@@ -70,11 +35,61 @@ double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const 
       const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - s, d) / l2)) : 0.0;
       return Norm(p - (s + t * d));
     };
+    where = TriangleFeature::Degenerate;
     return std::min(segment(a, b), std::min(segment(b, c), segment(a, c)));
   }
+  const double d1 = Dot(ab, ap);
+  const double d2 = Dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    where = TriangleFeature::VertexA;
+    return Norm(ap);
+  }
+  const Vec3 bp = p - b;
+  const double d3 = Dot(ab, bp);
+  const double d4 = Dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    where = TriangleFeature::VertexB;
+    return Norm(bp);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    const double denominator = d1 - d3;
+    const double v = denominator > 0.0 ? d1 / denominator : 0.0;
+    where = TriangleFeature::EdgeAB;
+    return Norm(ap - v * ab);
+  }
+  const Vec3 cp = p - c;
+  const double d5 = Dot(ab, cp);
+  const double d6 = Dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    where = TriangleFeature::VertexC;
+    return Norm(cp);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    const double denominator = d2 - d6;
+    const double w = denominator > 0.0 ? d2 / denominator : 0.0;
+    where = TriangleFeature::EdgeCA;
+    return Norm(ap - w * ac);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    const double denominator = (d4 - d3) + (d5 - d6);
+    const double w = denominator > 0.0 ? (d4 - d3) / denominator : 0.0;
+    where = TriangleFeature::EdgeBC;
+    return Norm(bp - w * (c - b));
+  }
+  const double sum = va + vb + vc;
   const double v = vb / sum;
   const double w = vc / sum;
-  return Norm(ap - v * ab - w * ac); // face
+  where = TriangleFeature::Face;
+  return Norm(ap - v * ab - w * ac);
 }
 
 std::string ValidateMesh(const TriangleMesh& mesh)
@@ -96,14 +111,15 @@ std::string ValidateMesh(const TriangleMesh& mesh)
 
 std::uint64_t DistanceFieldBytes(const Grid& grid)
 {
-  // The distances, the squared distances and the transform's scratch: three
-  // floats a point, and a float of headroom for the transform's line buffers.
+  // The distances, the squared distances and the transform's scratch (three
+  // floats a point), the features and their copy (two 32-bit ids), a byte for
+  // the seeds, and headroom for the transform's line buffers.
   std::uint64_t points = 1;
   for (int d : grid.Dimensions)
   {
     points *= static_cast<std::uint64_t>(std::max(d, 0));
   }
-  return 16 * points;
+  return 28 * points;
 }
 
 namespace
@@ -113,9 +129,11 @@ constexpr float Infinity = std::numeric_limits<float>::infinity();
 // One line of the squared distance transform: f holds n samples spaced by s
 // (f = 0 at seeds, +inf elsewhere, or the previous pass's squared distances);
 // out(p) = min_q s²(p - q)² + f(q). Lower envelope of the parabolas rooted
-// at each finite sample; v and z are scratch of size n and n + 1.
-void Transform1D(const float* f, std::int64_t stride, int n, double s, float* out,
-  std::vector<int>& v, std::vector<double>& z)
+// at each finite sample; v and z are scratch of size n and n + 1. idOut(p)
+// is idIn of the minimizing q: after the three axes, the nearest seed's
+// triangle (a feature transform).
+void Transform1D(const float* f, const std::int32_t* idIn, std::int64_t stride, int n, double s,
+  float* out, std::int32_t* idOut, std::vector<int>& v, std::vector<double>& z)
 {
   const double s2 = s * s;
   int k = -1;
@@ -160,6 +178,7 @@ void Transform1D(const float* f, std::int64_t stride, int n, double s, float* ou
     for (int p = 0; p < n; ++p)
     {
       out[p * stride] = Infinity;
+      idOut[p * stride] = -1;
     }
     return;
   }
@@ -172,6 +191,8 @@ void Transform1D(const float* f, std::int64_t stride, int n, double s, float* ou
     }
     const int q = v[j];
     out[p * stride] = static_cast<float>(s2 * (p - q) * (p - q) + f[q * stride]);
+    // The feature: the nearest seed's triangle travels with its parabola.
+    idOut[p * stride] = idIn[q * stride];
   }
 }
 
@@ -200,7 +221,7 @@ bool BoxIsWasteful(
 // The seeds of one triangle: every grid point of the slab [zBegin, zEnd)
 // within r of it gets its exact distance, if smaller than the one it has.
 inline void SeedTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Grid& grid, double r,
-  int zBegin, int zEnd, float* out)
+  int zBegin, int zEnd, float* out, std::int32_t* nearest, std::int32_t id)
 {
   const Vec3& o = grid.Origin;
   const Vec3& s = grid.Spacing;
@@ -237,14 +258,19 @@ inline void SeedTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Grid
   {
     for (int j = lo[1]; j <= hi[1]; ++j)
     {
-      float* row = out + (static_cast<std::int64_t>(k) * ny + j) * nx;
+      const std::int64_t first = (static_cast<std::int64_t>(k) * ny + j) * nx;
+      float* row = out + first;
+      std::int32_t* ids = nearest + first;
       for (int i = lo[0]; i <= hi[0]; ++i)
       {
         const Vec3 p{ o.x + i * s.x, o.y + j * s.y, o.z + k * s.z };
         const double d = PointTriangleDistance(p, a, b, c);
-        if (d <= r && d < row[i])
+        if (d <= r && (d < row[i] || (d == row[i] && id < ids[i])))
         {
+          // Ties go to the lower triangle: the result does not depend on
+          // the order the threads see the triangles in.
           row[i] = static_cast<float>(d);
+          ids[i] = id;
         }
       }
     }
@@ -278,6 +304,15 @@ void Parallel(int threads, std::int64_t count, const Work& work)
 bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
   const std::function<bool(double)>& progress, int threads)
 {
+  DistanceFieldOptions options;
+  options.Threads = threads;
+  return ComputeDistanceField(mesh, grid, distance, progress, options);
+}
+
+bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
+  const std::function<bool(double)>& progress, const DistanceFieldOptions& options)
+{
+  int threads = options.Threads;
   const int nx = grid.Dimensions[0];
   const int ny = grid.Dimensions[1];
   const int nz = grid.Dimensions[2];
@@ -294,14 +329,124 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   threads = std::min(threads, 16);
   const Vec3& o = grid.Origin;
   const Vec3& s = grid.Spacing;
-  const double r = 0.5 * Norm(s); // half the cell diagonal
+  // Every point within the band gets its exact distance from the seeds: at
+  // least half the cell diagonal (so that every surface point has a seed
+  // within reach), more when asked.
+  const double halfDiagonal = 0.5 * Norm(s);
+  const double r = std::isfinite(options.ExactBand) ? std::max(halfDiagonal, options.ExactBand)
+                                                    : halfDiagonal;
   std::atomic<bool> aborted{ false };
-  if (!ValidateMesh(mesh).empty())
+  if (!ValidateMesh(mesh).empty() ||
+    mesh.Triangles.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
   {
     distance.clear();
     return false; // never read beyond the points
   }
+  // The feature: the triangle nearest each seed, then each point.
+  std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
 
+  const std::size_t triangleCount = mesh.Triangles.size();
+  // The triangles around each vertex (the mesh's own connectivity), for the
+  // walk below.
+  const std::size_t vertices = mesh.Points.size();
+  std::vector<std::int64_t> around(vertices + 1, 0);
+  std::vector<std::int32_t> aroundList(3 * mesh.Triangles.size());
+  for (const auto& t : mesh.Triangles)
+  {
+    for (std::int64_t v : t)
+    {
+      ++around[static_cast<size_t>(v) + 1];
+    }
+  }
+  for (std::size_t v = 0; v < vertices; ++v)
+  {
+    around[v + 1] += around[v];
+  }
+  {
+    std::vector<std::int64_t> fill(around.begin(), around.end() - 1);
+    for (std::size_t n = 0; n < mesh.Triangles.size(); ++n)
+    {
+      for (std::int64_t v : mesh.Triangles[n])
+      {
+        aroundList[static_cast<size_t>(fill[static_cast<size_t>(v)]++)] =
+          static_cast<std::int32_t>(n);
+      }
+    }
+  }
+  // Across each edge of each triangle, the triangle on the other side (-1 on
+  // a border): found in the fan of the edge's first vertex.
+  std::vector<std::array<std::int32_t, 3>> across(triangleCount, { -1, -1, -1 });
+  Parallel(threads, static_cast<std::int64_t>(triangleCount),
+    [&](int, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t t = begin; t < end; ++t)
+      {
+        const auto& tri = mesh.Triangles[static_cast<size_t>(t)];
+        for (int e = 0; e < 3; ++e)
+        {
+          const std::int64_t u = tri[e];
+          const std::int64_t v = tri[(e + 1) % 3];
+          if (u == v)
+          {
+            continue;
+          }
+          for (std::int64_t a = around[static_cast<size_t>(u)];
+               a < around[static_cast<size_t>(u) + 1]; ++a)
+          {
+            const std::int32_t other = aroundList[static_cast<size_t>(a)];
+            const auto& o = mesh.Triangles[static_cast<size_t>(other)];
+            if (other != t && (o[0] == v || o[1] == v || o[2] == v))
+            {
+              across[static_cast<size_t>(t)][e] = other;
+              break;
+            }
+          }
+        }
+      }
+    });
+  // A triangle with an open edge (no triangle across it: a soup, a border)
+  // is seeded a cell further: beyond the band its points cannot walk over
+  // the mesh, and the rounds alone find its neighbours' triangles.
+  const double openBand = std::max(r, halfDiagonal + std::max(s.x, std::max(s.y, s.z)));
+  std::vector<std::uint8_t> openTriangle(triangleCount, 0);
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    const auto& e = across[t];
+    openTriangle[t] = e[0] < 0 || e[1] < 0 || e[2] < 0;
+  }
+  // The pieces of the surface a walk can cross (triangles joined by edges):
+  // far from the surface only a piece other than a point's own can hold a
+  // nearer triangle that its walk did not reach.
+  std::vector<std::int32_t> piece(triangleCount, -1);
+  bool onePiece = true;
+  {
+    std::vector<std::int32_t> stack;
+    std::int32_t pieces = 0;
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
+      if (piece[t] >= 0)
+      {
+        continue;
+      }
+      piece[t] = pieces;
+      stack.assign(1, static_cast<std::int32_t>(t));
+      while (!stack.empty())
+      {
+        const std::int32_t u = stack.back();
+        stack.pop_back();
+        for (std::int32_t v : across[static_cast<size_t>(u)])
+        {
+          if (v >= 0 && piece[static_cast<size_t>(v)] < 0)
+          {
+            piece[static_cast<size_t>(v)] = pieces;
+            stack.push_back(v);
+          }
+        }
+      }
+      ++pieces;
+    }
+    onePiece = pieces <= 1;
+  }
   // Pass 1: the seeds, exact near the surface. Each thread owns a slab of
   // z-planes and writes only there, so no two threads share a point and no
   // thread needs a copy of the grid: every thread walks all the triangles
@@ -325,8 +470,9 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         const double z0 = mesh.Points[static_cast<size_t>(tri[0])].z;
         const double z1 = mesh.Points[static_cast<size_t>(tri[1])].z;
         const double z2 = mesh.Points[static_cast<size_t>(tri[2])].z;
-        const double first = std::ceil((std::min(z0, std::min(z1, z2)) - r - o.z) / s.z);
-        const double last = std::floor((std::max(z0, std::max(z1, z2)) + r - o.z) / s.z);
+        const double band = openTriangle[static_cast<size_t>(n)] ? openBand : r;
+        const double first = std::ceil((std::min(z0, std::min(z1, z2)) - band - o.z) / s.z);
+        const double last = std::floor((std::max(z0, std::max(z1, z2)) + band - o.z) / s.z);
         if (!(first <= last) || last < 0.0 || first > nz - 1)
         {
           continue; // outside the grid (or not finite)
@@ -362,6 +508,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           }
         }
         const auto& tri = mesh.Triangles[static_cast<size_t>(n)];
+        const double band = openTriangle[static_cast<size_t>(n)] ? openBand : r;
         // A triangle whose box holds far more grid points than lie within r
         // of it (a sliver across the grid's axes, a large slanted face) is
         // cut by longest-edge bisection: the union of the pieces is the
@@ -375,7 +522,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           smallPiece2)
         {
           // The common case, a triangle within two cells: seeded as it is.
-          SeedTriangle(ta, tb, tc, grid, r, static_cast<int>(zBegin), static_cast<int>(zEnd), out);
+          SeedTriangle(ta, tb, tc, grid, band, static_cast<int>(zBegin), static_cast<int>(zEnd), out,
+            nearest.data(), static_cast<std::int32_t>(n));
           continue;
         }
         pieces.clear();
@@ -393,7 +541,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           const double longest = std::max(ab, std::max(bc, ca));
           // A triangle within two cells is never cut: its box holds few points.
           if (longest > smallPiece2 && pieces.size() < 4096 &&
-            BoxIsWasteful(a, b, c, std::sqrt(ab) + std::sqrt(bc) + std::sqrt(ca), r, s))
+            BoxIsWasteful(a, b, c, std::sqrt(ab) + std::sqrt(bc) + std::sqrt(ca), band, s))
           {
             if (longest == ab)
             {
@@ -415,7 +563,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             }
             continue;
           }
-          SeedTriangle(a, b, c, grid, r, static_cast<int>(zBegin), static_cast<int>(zEnd), out);
+          SeedTriangle(a, b, c, grid, band, static_cast<int>(zBegin), static_cast<int>(zEnd), out,
+            nearest.data(), static_cast<std::int32_t>(n));
         }
         }
       }
@@ -425,13 +574,29 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
     return false;
   }
 
-  // Pass 2: squared distance to the nearest seed, one axis at a time.
+  // Beyond r only the open triangles seeded: what they gave there is a
+  // candidate, not yet the distance.
+  std::vector<std::int32_t> prior;
+  if (openBand > r)
+  {
+    prior.assign(static_cast<size_t>(count), -1);
+    for (std::int64_t n = 0; n < count; ++n)
+    {
+      if (distance[n] > r && distance[n] < Infinity)
+      {
+        prior[static_cast<size_t>(n)] = nearest[n];
+      }
+    }
+  }
+  // Pass 2: squared distance to the nearest seed, one axis at a time, and
+  // that seed's triangle.
   std::vector<float> squared(static_cast<size_t>(count));
   for (std::int64_t n = 0; n < count; ++n)
   {
-    squared[n] = distance[n] < Infinity ? 0.0f : Infinity;
+    squared[n] = distance[n] <= r ? 0.0f : Infinity;
   }
   std::vector<float> scratch(static_cast<size_t>(count));
+  std::vector<std::int32_t> features(static_cast<size_t>(count));
   const int dims[3] = { nx, ny, nz };
   const std::int64_t strides[3] = { 1, nx, static_cast<std::int64_t>(nx) * ny };
   for (int axis = 0; axis < 3; ++axis)
@@ -452,20 +617,572 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           const std::int64_t u1 = line % dims[a1];
           const std::int64_t u2 = line / dims[a1];
           const std::int64_t first = u1 * strides[a1] + u2 * strides[a2];
-          Transform1D(squared.data() + first, stride, n, s[axis], scratch.data() + first, v, z);
+          Transform1D(squared.data() + first, nearest.data() + first, stride, n, s[axis],
+            scratch.data() + first, features.data() + first, v, z);
         }
       });
     squared.swap(scratch);
+    nearest.swap(features);
     if (progress && !progress(0.8 + 0.2 * (axis + 1) / 3.0))
     {
       return false;
     }
   }
+  // Pass 3: every point beyond the band gets the exact distance to its
+  // nearest seed's triangle, and then to those of its six neighbours when
+  // one is nearer (twice, each round reading the last one's features: the
+  // result does not depend on the threads). Each is the distance to a
+  // triangle of the mesh, so never below the exact one.
+  squared.clear();
+  squared.shrink_to_fit();
+  scratch.clear();
+  scratch.shrink_to_fit();
+  // The seeds stay as they are: mark the others.
+  std::vector<std::uint8_t> seeded(static_cast<size_t>(count));
   for (std::int64_t n = 0; n < count; ++n)
   {
-    if (!(distance[n] < Infinity))
+    seeded[n] = distance[n] <= r ? 1 : 0;
+  }
+  // The nearest seed's triangle is off to the side of the foot of p: a seed
+  // deeper in the band's shell, laterally ℓ away, is nearer than the seed on
+  // the normal, and its triangle costs about ℓ²/(2d), up to the shell's
+  // thickness far away. So each point walks on the mesh from the better of
+  // its seed's triangle and the triangle its predecessor on the x line ended
+  // on, to the nearest of the three triangles across its edges (and around
+  // a vertex that is the nearest point, when its fan is small) while one is
+  // nearer. On a surface of many small triangles this reaches the triangle
+  // under p in a few moves; on a soup it stays, and the rounds below work.
+  //
+  // The walks and the rounds read each triangle as one cache line: its
+  // corners relative to the grid's origin in float (the field is a float:
+  // 6e-8 of the scene relative, far below what it stores beyond the band)
+  // and the triangles across its edges.
+  struct alignas(64) Compact // 61 bytes: one cache line
+  {
+    float Corner[3][3];
+    std::int32_t Across[3];
+    std::int32_t Vertex[3];
+    // Per edge: bit e when the triangle across it bends to the side its
+    // normal points to, bit e + 3 when it bends to the other (neither: flat).
+    std::uint8_t Bends;
+  };
+  // In the order of their centroids along a Morton curve over the grid's
+  // cells, so that triangles near in space are near in memory: the walks of
+  // neighbouring grid points then read the same cache lines.
+  std::vector<std::int32_t> order(triangleCount);
+  std::vector<std::int32_t> rank(triangleCount);
+  {
+    std::vector<std::uint64_t> keys(triangleCount);
+    const auto spread = [](std::uint64_t v)
     {
-      distance[n] = std::sqrt(squared[n]);
+      // 21 bits to every third of 63.
+      v &= 0x1fffff;
+      v = (v | v << 32) & 0x1f00000000ffffULL;
+      v = (v | v << 16) & 0x1f0000ff0000ffULL;
+      v = (v | v << 8) & 0x100f00f00f00f00fULL;
+      v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+      v = (v | v << 2) & 0x1249249249249249ULL;
+      return v;
+    };
+    Parallel(threads, static_cast<std::int64_t>(triangleCount),
+      [&](int, std::int64_t begin, std::int64_t end)
+      {
+        for (std::int64_t t = begin; t < end; ++t)
+        {
+          const auto& tri = mesh.Triangles[static_cast<size_t>(t)];
+          std::uint64_t code = 0;
+          for (int a = 0; a < 3; ++a)
+          {
+            const double centroid = (mesh.Points[static_cast<size_t>(tri[0])][a] +
+                                      mesh.Points[static_cast<size_t>(tri[1])][a] +
+                                      mesh.Points[static_cast<size_t>(tri[2])][a]) / 3.0;
+            const double cell = (centroid - o[a]) / s[a];
+            const double clamped = std::min(1023.0, std::max(0.0, cell));
+            code |= spread(static_cast<std::uint64_t>(clamped)) << a;
+          }
+          keys[static_cast<size_t>(t)] = code << 32 | static_cast<std::uint64_t>(t);
+        }
+      });
+    // Least significant digit first, 16 bits at a time, on the 30 code bits
+    // and the index (a stable order: the result does not depend on threads).
+    std::vector<std::uint64_t> sorted(triangleCount);
+    for (int shift = 0; shift < 64; shift += 16)
+    {
+      std::vector<std::size_t> start(65537, 0);
+      for (std::uint64_t k : keys)
+      {
+        ++start[((k >> shift) & 0xffff) + 1];
+      }
+      for (std::size_t d = 0; d < 65536; ++d)
+      {
+        start[d + 1] += start[d];
+      }
+      for (std::uint64_t k : keys)
+      {
+        sorted[start[(k >> shift) & 0xffff]++] = k;
+      }
+      keys.swap(sorted);
+    }
+    for (std::size_t i = 0; i < triangleCount; ++i)
+    {
+      const std::int32_t old = static_cast<std::int32_t>(keys[i] & 0xffffffffULL);
+      order[i] = old;
+      rank[static_cast<size_t>(old)] = static_cast<std::int32_t>(i);
+    }
+  }
+  static_assert(sizeof(Compact) == 64, "a triangle is one cache line");
+  std::vector<Compact> compact(triangleCount);
+  Parallel(threads, static_cast<std::int64_t>(triangleCount),
+    [&](int, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t t = begin; t < end; ++t)
+      {
+        Compact& c = compact[static_cast<size_t>(t)];
+        const std::int32_t old = order[static_cast<size_t>(t)];
+        for (int v = 0; v < 3; ++v)
+        {
+          const std::int64_t vertex = mesh.Triangles[static_cast<size_t>(old)][v];
+          const Vec3& x = mesh.Points[static_cast<size_t>(vertex)];
+          for (int a = 0; a < 3; ++a)
+          {
+            c.Corner[v][a] = static_cast<float>(x[a] - o[a]);
+          }
+          const std::int32_t other = across[static_cast<size_t>(old)][v];
+          c.Across[v] = other < 0 ? -1 : rank[static_cast<size_t>(other)];
+          c.Vertex[v] = static_cast<std::int32_t>(vertex);
+        }
+      }
+    });
+  // How each edge bends, from the triangle's own side.
+  Parallel(threads, static_cast<std::int64_t>(triangleCount),
+    [&](int, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t t = begin; t < end; ++t)
+      {
+        Compact& c = compact[static_cast<size_t>(t)];
+        c.Bends = 0;
+        const Vec3 a{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
+        const Vec3 b{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
+        const Vec3 e{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+        const Vec3 n = Cross(b - a, e - a);
+        for (int edge = 0; edge < 3; ++edge)
+        {
+          if (c.Across[edge] < 0)
+          {
+            continue;
+          }
+          const Compact& o2 = compact[static_cast<size_t>(c.Across[edge])];
+          // The other triangle's vertex off the shared edge.
+          const std::int32_t u = c.Vertex[edge];
+          const std::int32_t w = c.Vertex[(edge + 1) % 3];
+          for (int v = 0; v < 3; ++v)
+          {
+            if (o2.Vertex[v] != u && o2.Vertex[v] != w)
+            {
+              const Vec3 x{ o2.Corner[v][0], o2.Corner[v][1], o2.Corner[v][2] };
+              const double side = Dot(x - a, n);
+              c.Bends |= side > 0.0 ? (1u << edge) : (side < 0.0 ? (8u << edge) : 0u);
+              break;
+            }
+          }
+        }
+      }
+    });
+  // The pieces again, in that order, in an array of their own (read for
+  // many neighbours at once, far from the surface).
+  std::vector<std::int32_t> pieceOf(triangleCount);
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    pieceOf[t] = piece[static_cast<size_t>(order[t])];
+  }
+  // From here on a triangle is named by its place in that order.
+  for (std::int32_t& id : aroundList)
+  {
+    id = rank[static_cast<size_t>(id)];
+  }
+  for (std::int64_t n = 0; n < count; ++n)
+  {
+    if (nearest[n] >= 0)
+    {
+      nearest[n] = rank[static_cast<size_t>(nearest[n])];
+    }
+  }
+  for (std::int32_t& id : prior)
+  {
+    id = id >= 0 ? rank[static_cast<size_t>(id)] : -1;
+  }
+  across.clear();
+  across.shrink_to_fit();
+  // p relative to the grid's origin.
+  const auto featureDistance = [&](const Vec3& p, std::int32_t id, TriangleFeature& feature)
+  {
+    const Compact& c = compact[static_cast<size_t>(id)];
+    const Vec3 a{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
+    const Vec3 b{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
+    const Vec3 e{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+    return PointTriangleDistance(p, a, b, e, &feature);
+  };
+  const auto triangleDistance = [&](const Vec3& p, std::int32_t id)
+  {
+    TriangleFeature unused;
+    return featureDistance(p, id, unused);
+  };
+  const auto relativeAt = [&](std::int64_t n)
+  {
+    const std::int64_t i = n % nx;
+    const std::int64_t j = (n / nx) % ny;
+    const std::int64_t k = n / (static_cast<std::int64_t>(nx) * ny);
+    return Vec3{ i * s.x, j * s.y, k * s.z };
+  };
+  constexpr std::int64_t SmallFan = 16;
+  const double walkGain = 1e-4 * halfDiagonal;
+  constexpr int maxMoves = 256;
+  const auto walk = [&](const Vec3& p, std::int32_t id, double d, TriangleFeature feature,
+                      double& out)
+  {
+    std::int32_t from = -1; // the triangle the last move left: known to be farther
+    for (int move = 0; move < maxMoves; ++move)
+    {
+      std::int32_t next = id;
+      double nextDistance = d;
+      TriangleFeature nextFeature = feature;
+      const auto consider = [&](std::int32_t other)
+      {
+        if (other < 0 || other == id || other == from)
+        {
+          return;
+        }
+        TriangleFeature of;
+        const double e = featureDistance(p, other, of);
+        if (e < nextDistance || (e == nextDistance && next != id && other < next))
+        {
+          nextDistance = e;
+          next = other;
+          nextFeature = of;
+        }
+      };
+      const Compact& here = compact[static_cast<size_t>(id)];
+      int vertex = -1;
+      switch (feature)
+      {
+        // Nearest on an edge: only the triangle across it can be nearer
+        // (the others are on the far side of their own edges).
+        case TriangleFeature::EdgeAB:
+          consider(here.Across[0]);
+          break;
+        case TriangleFeature::EdgeBC:
+          consider(here.Across[1]);
+          break;
+        case TriangleFeature::EdgeCA:
+          consider(here.Across[2]);
+          break;
+        case TriangleFeature::VertexA:
+          vertex = 0;
+          break;
+        case TriangleFeature::VertexB:
+          vertex = 1;
+          break;
+        case TriangleFeature::VertexC:
+          vertex = 2;
+          break;
+        case TriangleFeature::Face:
+        {
+          // On the face: the foot of p on the triangle's plane. A neighbour
+          // that bends away from p lies wholly beyond that plane, so it is
+          // farther; only one that bends toward p (the surface curving
+          // around p, as inside a sphere) can be nearer.
+          const Vec3 a{ here.Corner[0][0], here.Corner[0][1], here.Corner[0][2] };
+          const Vec3 b{ here.Corner[1][0], here.Corner[1][1], here.Corner[1][2] };
+          const Vec3 e{ here.Corner[2][0], here.Corner[2][1], here.Corner[2][2] };
+          const double side = Dot(p - a, Cross(b - a, e - a));
+          const unsigned toward = side > 0.0 ? 1u : 8u;
+          for (int edge = 0; edge < 3; ++edge)
+          {
+            if (here.Bends & (toward << edge))
+            {
+              consider(here.Across[edge]);
+            }
+          }
+          break;
+        }
+        default:
+          // A degenerate triangle: all three.
+          for (std::int32_t other : here.Across)
+          {
+            consider(other);
+          }
+          break;
+      }
+      if (vertex >= 0)
+      {
+        // Nearest at a vertex: the triangles around it (a large fan, as at
+        // a sphere's pole, through the edges' neighbours only).
+        const std::int64_t v = here.Vertex[vertex];
+        const std::int64_t first = around[static_cast<size_t>(v)];
+        const std::int64_t last = around[static_cast<size_t>(v) + 1];
+        if (last - first <= SmallFan)
+        {
+          for (std::int64_t a = first; a < last; ++a)
+          {
+            consider(aroundList[static_cast<size_t>(a)]);
+          }
+        }
+        else
+        {
+          consider(here.Across[vertex]);
+          consider(here.Across[(vertex + 2) % 3]);
+        }
+      }
+      if (next == id || !(nextDistance < d))
+      {
+        break;
+      }
+      // Where the distance hardly changes over the mesh (far inside a
+      // round shape, whose feet race over it), a move that gains less than
+      // walkGain ends the walk: its result is already that close.
+      const bool small = d - nextDistance < walkGain;
+      from = id;
+      id = next;
+      d = nextDistance;
+      feature = nextFeature;
+      if (small)
+      {
+        break;
+      }
+    }
+    out = d;
+    return id;
+  };
+  const std::int64_t lines = count / nx;
+  Parallel(threads, lines,
+    [&](int, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t line = begin; line < end; ++line)
+      {
+        std::int32_t previous = -1;
+        const std::int64_t lineEnd = (line + 1) * nx;
+        for (std::int64_t n = line * nx; n < lineEnd; ++n)
+        {
+          // The seeds' triangles of the points ahead are scattered over the
+          // mesh: fetched ahead, so that their loads overlap this point's work.
+          if (n + 8 < lineEnd && nearest[n + 8] >= 0)
+          {
+            __builtin_prefetch(&compact[static_cast<size_t>(nearest[n + 8])]);
+          }
+          if (nearest[n] < 0)
+          {
+            continue;
+          }
+          if (seeded[n])
+          {
+            previous = nearest[n];
+            continue;
+          }
+          const Vec3 p = relativeAt(n);
+          TriangleFeature feature;
+          double d = featureDistance(p, nearest[n], feature);
+          std::int32_t id = nearest[n];
+          const std::int32_t candidates[2] = { previous,
+            prior.empty() ? -1 : prior[static_cast<size_t>(n)] };
+          for (std::int32_t candidate : candidates)
+          {
+            if (candidate >= 0 && candidate != id)
+            {
+              TriangleFeature other;
+              const double e = featureDistance(p, candidate, other);
+              if (e < d)
+              {
+                d = e;
+                id = candidate;
+                feature = other;
+              }
+            }
+          }
+          id = walk(p, id, d, feature, d);
+          nearest[n] = id;
+          distance[n] = static_cast<float>(d);
+          previous = id;
+        }
+      }
+    });
+  const double shell = 8.0 * halfDiagonal;
+  // The neighbours whose triangles are candidates: the 26 around a point
+  // first, then the 98 of the next shell (for open triangles, first round).
+  std::int64_t steps[124];
+  int offsets[124][3];
+  {
+    int e = 0;
+    for (int ring = 1; ring <= 2; ++ring)
+    {
+      for (int dk = -ring; dk <= ring; ++dk)
+      {
+        for (int dj = -ring; dj <= ring; ++dj)
+        {
+          for (int di = -ring; di <= ring; ++di)
+          {
+            if (std::max({ std::abs(di), std::abs(dj), std::abs(dk) }) != ring)
+            {
+              continue;
+            }
+            offsets[e][0] = di;
+            offsets[e][1] = dj;
+            offsets[e][2] = dk;
+            steps[e] =
+              di + static_cast<std::int64_t>(nx) * (dj + static_cast<std::int64_t>(ny) * dk);
+            ++e;
+          }
+        }
+      }
+    }
+  }
+  // Rounds until nothing changes, at most MaxRounds. The first visits every
+  // point beyond the band with its neighbours' triangles; each later one
+  // only the neighbours of the points that changed, with those points'
+  // triangles. Every round reads the last round's features and writes its
+  // changes after it, so the result does not depend on the threads.
+  constexpr int MaxRounds = 32;
+  const double gain = 1e-3 * halfDiagonal;
+  bool faceNeighbour[124];
+  for (int e = 0; e < 124; ++e)
+  {
+    faceNeighbour[e] = std::abs(offsets[e][0]) + std::abs(offsets[e][1]) + std::abs(offsets[e][2]) == 1;
+  }
+  struct Change
+  {
+    std::int64_t Point;
+    std::int32_t Id;
+    float Distance;
+  };
+  std::vector<std::uint8_t> changed(static_cast<size_t>(count), 0);
+  std::vector<std::int64_t> active;
+  std::vector<std::int64_t> changedList;
+  std::vector<std::int32_t> stamp;
+  for (int round = 0; round < MaxRounds; ++round)
+  {
+    if (round > 0)
+    {
+      if (changedList.empty())
+      {
+        break;
+      }
+      // The neighbours of what changed, each once, in order.
+      if (stamp.empty())
+      {
+        stamp.assign(static_cast<size_t>(count), -1);
+      }
+      active.clear();
+      for (std::int64_t c : changedList)
+      {
+        const std::int64_t index[3] = { c % nx, (c / nx) % ny,
+          c / (static_cast<std::int64_t>(nx) * ny) };
+        for (int e = 0; e < 26; ++e)
+        {
+          bool inside = true;
+          for (int a = 0; a < 3; ++a)
+          {
+            const std::int64_t u = index[a] + offsets[e][a];
+            inside = inside && u >= 0 && u < dims[a];
+          }
+          const std::int64_t n = c + steps[e];
+          if (inside && !seeded[n] && stamp[n] != round)
+          {
+            stamp[n] = round;
+            active.push_back(n);
+          }
+        }
+      }
+      std::sort(active.begin(), active.end());
+    }
+    const std::int64_t work = round == 0 ? count : static_cast<std::int64_t>(active.size());
+    std::vector<std::vector<Change>> found(static_cast<size_t>(threads));
+    Parallel(threads, work,
+      [&](int t, std::int64_t begin, std::int64_t end)
+      {
+        std::vector<Change>& mine = found[static_cast<size_t>(t)];
+        for (std::int64_t w = begin; w < end; ++w)
+        {
+          const std::int64_t n = round == 0 ? w : active[static_cast<size_t>(w)];
+          if (seeded[n] || nearest[n] < 0)
+          {
+            continue;
+          }
+          // A triangle with an open edge (a soup, a border) is where the
+          // walk could not go on: its points ask all 26 neighbours, at any
+          // distance. On a closed surface the walk did the work, and the
+          // rounds only look near it, at the six face neighbours first.
+          const Compact& mine0 = compact[static_cast<size_t>(nearest[n])];
+          const bool open = mine0.Across[0] < 0 || mine0.Across[1] < 0 || mine0.Across[2] < 0;
+          // Beyond the shell, on a closed piece: only other pieces' triangles
+          // (none when the surface is one piece).
+          const bool far = !open && !(distance[n] < shell);
+          if (far && onePiece)
+          {
+            continue;
+          }
+          const std::int32_t ownPiece = pieceOf[static_cast<size_t>(nearest[n])];
+          const std::int64_t index[3] = { n % nx, (n / nx) % ny,
+            n / (static_cast<std::int64_t>(nx) * ny) };
+          const Vec3 p = relativeAt(n);
+          // Compared in double: the stored float would let a triangle at the
+          // same distance (a fan around the nearest vertex) look nearer.
+          double best = -1.0;
+          std::int32_t bestId = nearest[n];
+          const int neighbours = round == 0 && open ? 124 : 26;
+          for (int e = 0; e < neighbours; ++e)
+          {
+            bool inside = true;
+            for (int a = 0; a < 3; ++a)
+            {
+              const std::int64_t u = index[a] + offsets[e][a];
+              inside = inside && u >= 0 && u < dims[a];
+            }
+            // The first round asks the six face neighbours; the later ones
+            // every neighbour that changed.
+            if (!inside ||
+              (round == 0 ? !(open || faceNeighbour[e]) : !changed[n + steps[e]]))
+            {
+              continue;
+            }
+            const std::int32_t id = nearest[n + steps[e]];
+            if (id < 0 || id == bestId ||
+              (far && pieceOf[static_cast<size_t>(id)] == ownPiece))
+            {
+              continue;
+            }
+            if (best < 0.0)
+            {
+              best = triangleDistance(p, bestId);
+            }
+            const double d = triangleDistance(p, id);
+            // Only a gain above Gain counts: on a fine mesh each neighbour's
+            // triangle is a hair nearer, and following those hairs would
+            // take a round per cell for nothing the field can show.
+            if (d < best - gain)
+            {
+              best = d;
+              bestId = id;
+            }
+          }
+          if (bestId != nearest[n])
+          {
+            mine.push_back({ n, bestId, static_cast<float>(best) });
+          }
+        }
+      });
+    for (std::int64_t c : changedList)
+    {
+      changed[static_cast<size_t>(c)] = 0;
+    }
+    changedList.clear();
+    for (const auto& mine : found)
+    {
+      for (const Change& c : mine)
+      {
+        nearest[static_cast<size_t>(c.Point)] = c.Id;
+        distance[static_cast<size_t>(c.Point)] = c.Distance;
+        changed[static_cast<size_t>(c.Point)] = 1;
+        changedList.push_back(c.Point);
+      }
     }
   }
   return true;

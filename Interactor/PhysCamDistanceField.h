@@ -1,24 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * Distance from the points of a regular grid to the nearest surface of a
- * triangle mesh. Plain C++ (no VTK), in two passes:
+ * triangle mesh. Plain C++ (no VTK), in three passes:
  *
  * 1. Seeds: for every triangle, the exact point-triangle distance of each grid
- *    point within r of it, r the half diagonal of a grid cell. Those points
- *    (every point within r of the surface) keep their exact distance.
- * 2. Everywhere else: the exact Euclidean distance transform to the seed
- *    points (Felzenszwalb and Huttenlocher's lower envelope of parabolas, one
- *    axis at a time, with the grid's spacing).
+ *    point within the band b of it (b at least r, the half diagonal of a grid
+ *    cell), and which triangle is nearest. Every point within b of the
+ *    surface is a seed and keeps its exact distance.
+ * 2. The feature transform: the exact Euclidean distance transform to the
+ *    seed points (Felzenszwalb and Huttenlocher's lower envelope of
+ *    parabolas, one axis at a time, with the grid's spacing), carrying along
+ *    the nearest seed's triangle.
+ * 3. Every other point gets the exact distance to that triangle, then to the
+ *    triangles of its six neighbours when one is nearer (two rounds).
  *
- * Error bound: let q be the surface point nearest to p and c the grid point
- * nearest to q; |c - q| <= r, so c is a seed and the transform gives at most
- * |p - c| <= d(p) + r. Every seed lies within r of the surface, so d(p) <= the
- * transform + r. The distance is within half a cell diagonal of the exact one
- * (the surface inside the grid), and exact within r of the surface.
+ * Error bound beyond the band: the result is the distance to a triangle of
+ * the mesh, so never below the exact distance d(p). Let q be the surface
+ * point nearest to p and c* the grid point nearest to q (|c* - q| <= r, a
+ * seed). The transform's seed c has |p - c| <= |p - c*| <= d(p) + r, and c's
+ * triangle is within r of c, so the result is at most d(p) + 2r. In practice
+ * the seed's triangle is the nearest one or its neighbour, and the result is
+ * within 1e-3 r (Testing/Vtk/TestFields.cxx measures it against brute force
+ * on triangle soups and on the building).
  *
- * Both passes run on several threads (the seed pass on slabs of the grid,
+ * Every pass runs on several threads (the seed pass on slabs of the grid,
  * so that no thread needs a copy of it); the seed pass reports progress and
- * can be aborted.
+ * can be aborted. The result does not depend on the number of threads
+ * beyond ties between triangles at the same distance.
  */
 #ifndef PhysCamDistanceField_h
 #define PhysCamDistanceField_h
@@ -48,8 +56,23 @@ struct TriangleMesh
   std::vector<std::array<std::int64_t, 3>> Triangles;
 };
 
-/// Exact distance from p to the triangle (a, b, c), degenerate triangles included.
-double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+/// Where on a triangle the point nearest to p lies.
+enum class TriangleFeature
+{
+  Face,
+  VertexA,
+  VertexB,
+  VertexC,
+  EdgeAB,
+  EdgeBC,
+  EdgeCA,
+  Degenerate ///< the triangle has no area: the nearest of its edges
+};
+
+/// Exact distance from p to the triangle (a, b, c), degenerate triangles
+/// included; feature, when given, tells where the nearest point lies.
+double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+  TriangleFeature* feature = nullptr);
 
 /// "" when every triangle names points of the mesh, else the first that does not.
 std::string ValidateMesh(const TriangleMesh& mesh);
@@ -67,6 +90,20 @@ std::uint64_t DistanceFieldBytes(const Grid& grid);
  */
 bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
   const std::function<bool(double)>& progress = nullptr, int threads = 0);
+
+/// How ComputeDistanceField works.
+struct DistanceFieldOptions
+{
+  /// Scene units: every point within this distance of the surface gets its
+  /// exact distance (at least half a cell diagonal, whatever is asked).
+  double ExactBand = 0.0;
+  /// threads <= 0: as many as the hardware has.
+  int Threads = 0;
+};
+
+/// As above, with options.
+bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
+  const std::function<bool(double)>& progress, const DistanceFieldOptions& options);
 
 } // namespace physcam
 

@@ -137,17 +137,18 @@ std::string ScalarField::Validate()
   for (std::int64_t p = 0; p < n; ++p)
   {
     const double v = this->GetValue(p);
-    if (!std::isfinite(v) || v < 0.0)
+    if (!std::isfinite(v) || (v < 0.0 && !this->AllowNegative))
     {
       const std::int64_t nx = this->Dimensions[0];
       const std::int64_t ny = this->Dimensions[1];
       return "the field's value at point (" + std::to_string(p % nx) + ", " +
         std::to_string((p / nx) % ny) + ", " + std::to_string(p / (nx * ny)) + ") is " +
-        std::to_string(v) + ": values must be finite and >= 0";
+        std::to_string(v) + (this->AllowNegative ? ": values must be finite"
+                                                 : ": values must be finite and >= 0");
     }
   }
   if (this->Outside == OutsidePolicy::Default &&
-    (!std::isfinite(this->OutsideValue) || this->OutsideValue < 0.0))
+    (!std::isfinite(this->OutsideValue) || (this->OutsideValue < 0.0 && !this->AllowNegative)))
   {
     return "the field's outside value " + std::to_string(this->OutsideValue) +
       " is negative or not finite";
@@ -219,6 +220,72 @@ double ScalarField::Sample(const Vec3& position) const
         static_cast<const std::uint64_t*>(this->Data) + first, this->Stride, offsets, t);
   }
   return this->OutsideValue;
+}
+
+double ScalarField::SampleWithGradient(const Vec3& position, Vec3& gradient) const
+{
+  const Vec3 u = this->WorldToIndex * (position - this->Origin);
+  std::int64_t base[3];
+  double t[3];
+  bool inside[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const int n = this->Dimensions[i];
+    if (!(u[i] >= -1e-9 && u[i] <= n - 1 + 1e-9) && this->Outside == OutsidePolicy::Default)
+    {
+      gradient = {};
+      return this->OutsideValue;
+    }
+    // The cell as Sample finds it; an axis clamped to the border has no slope.
+    inside[i] = n > 1 && u[i] >= 0.0 && u[i] <= static_cast<double>(n - 1);
+    const double c = std::min(std::max(u[i], 0.0), static_cast<double>(n - 1));
+    std::int64_t cell = static_cast<std::int64_t>(c);
+    if (cell >= n - 1)
+    {
+      cell = std::max(n - 2, 0);
+    }
+    base[i] = cell;
+    t[i] = n > 1 ? c - static_cast<double>(cell) : 0.0;
+  }
+  const std::int64_t nx = this->Dimensions[0];
+  const std::int64_t nxy = nx * this->Dimensions[1];
+  const std::int64_t dx = this->Dimensions[0] > 1 ? 1 : 0;
+  const std::int64_t dy = this->Dimensions[1] > 1 ? nx : 0;
+  const std::int64_t dz = this->Dimensions[2] > 1 ? nxy : 0;
+  const std::int64_t first = base[0] + nx * base[1] + nxy * base[2];
+  const double v000 = this->GetValue(first);
+  const double v100 = this->GetValue(first + dx);
+  const double v010 = this->GetValue(first + dy);
+  const double v110 = this->GetValue(first + dy + dx);
+  const double v001 = this->GetValue(first + dz);
+  const double v101 = this->GetValue(first + dz + dx);
+  const double v011 = this->GetValue(first + dz + dy);
+  const double v111 = this->GetValue(first + dz + dy + dx);
+  const double x = t[0], y = t[1], z = t[2];
+  // The partial derivatives of the trilinear form in index units.
+  Vec3 d;
+  d.x = (1 - y) * (1 - z) * (v100 - v000) + y * (1 - z) * (v110 - v010) +
+    (1 - y) * z * (v101 - v001) + y * z * (v111 - v011);
+  d.y = (1 - x) * (1 - z) * (v010 - v000) + x * (1 - z) * (v110 - v100) +
+    (1 - x) * z * (v011 - v001) + x * z * (v111 - v101);
+  d.z = (1 - x) * (1 - y) * (v001 - v000) + x * (1 - y) * (v101 - v100) +
+    (1 - x) * y * (v011 - v010) + x * y * (v111 - v110);
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!inside[i])
+    {
+      d[i] = 0.0;
+    }
+  }
+  // index = W·(world - Origin), so grad_world = Wᵀ·grad_index.
+  gradient = TransposeTimes(this->WorldToIndex, d);
+  const double c00 = v000 + x * (v100 - v000);
+  const double c10 = v010 + x * (v110 - v010);
+  const double c01 = v001 + x * (v101 - v001);
+  const double c11 = v011 + x * (v111 - v011);
+  const double c0 = c00 + y * (c10 - c00);
+  const double c1 = c01 + y * (c11 - c01);
+  return c0 + z * (c1 - c0);
 }
 
 } // namespace physcam

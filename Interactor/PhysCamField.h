@@ -52,6 +52,8 @@ struct ScalarField
   Mat3 Direction = Mat3::Diagonal({ 1.0, 1.0, 1.0 });
   OutsidePolicy Outside = OutsidePolicy::Clamp;
   double OutsideValue = 1.0;
+  /// Whether values may be negative (a signed distance); parameter fields may not.
+  bool AllowNegative = false;
 
   /// The values, point i + nx·(j + ny·k) at Data[(i + nx·(j + ny·k))·Stride].
   const void* Data = nullptr;
@@ -73,6 +75,18 @@ struct ScalarField
 
   /// Trilinear interpolation at a world position (the field must be valid).
   double Sample(const Vec3& position) const;
+
+  /**
+   * The trilinear value and its gradient (world frame) at a world position.
+   * On a face between cells the gradient is the one of the cell Sample
+   * reads; along an axis where the position is outside the grid (clamped) its
+   * component is 0. Outside the grid under OutsidePolicy::Default: the
+   * outside value and a zero gradient.
+   */
+  double SampleWithGradient(const Vec3& position, Vec3& gradient) const;
+
+  /// The world-to-index transform that Validate prepared: index = W·(world - Origin).
+  const Mat3& GetWorldToIndex() const { return this->WorldToIndex; }
 
   /// The number of points.
   std::int64_t GetNumberOfPoints() const

@@ -49,13 +49,62 @@ std::string Model::SetParameters(const ModelParameters& p)
   this->InertiaIsIsotropic =
     this->InertiaIsDiagonal && I.m[0][0] == I.m[1][1] && I.m[1][1] == I.m[2][2];
   this->InertiaInverse = InverseByColumns(I);
+  this->BodyShape.Radius = this->Params.CollisionRadius;
+  this->BodyShape.Offsets = this->Params.Gravity > 0.0
+    ? CapsuleOffsets(this->Params.CollisionRadius, this->Params.EyeHeight, this->Params.StepHeight,
+        this->Params.WorldUp)
+    : std::vector<Vec3>{ Vec3{} };
+  this->FloorMeasured = false;
   return {};
+}
+
+std::string Model::SetCollisionField(const ScalarField* field)
+{
+  if (!field)
+  {
+    this->SetValidatedCollisionField(nullptr);
+    return {};
+  }
+  auto copy = std::make_shared<ScalarField>(*field);
+  copy->AllowNegative = true;
+  std::string error = copy->Validate();
+  if (!error.empty())
+  {
+    return error;
+  }
+  this->SetValidatedCollisionField(std::move(copy));
+  return {};
+}
+
+void Model::SetValidatedCollisionField(std::shared_ptr<const ScalarField> field)
+{
+  this->Collision = std::move(field);
+  this->FloorMeasured = false;
+  this->InContact = false;
+  this->Clearance = std::numeric_limits<double>::infinity();
+  this->OnFloor = false;
+  this->FloorDistance = std::numeric_limits<double>::infinity();
+}
+
+bool Model::IsSettling() const
+{
+  if (!this->GravityActs())
+  {
+    return false;
+  }
+  if (!this->OnFloor)
+  {
+    return true;
+  }
+  // Standing: until the legs hold the eye at its height.
+  return std::fabs(this->FloorDistance - this->Params.EyeHeight) > 1e-6 * this->Params.EyeHeight;
 }
 
 void Model::SetPose(const Vec3& position, const Quat& orientation)
 {
   this->Position = position;
   this->Orientation = Normalized(orientation);
+  this->FloorMeasured = false;
 }
 
 bool Model::SetDrivingForce(const Vec3& f)
@@ -324,7 +373,7 @@ void Model::Step()
 
 Mat3 Model::TranslationFrame() const
 {
-  if (!this->Params.KeepHeight)
+  if (!this->Params.KeepHeight && !(this->Params.Gravity > 0.0))
   {
     return ToMatrix(this->Orientation);
   }
@@ -343,6 +392,66 @@ Mat3 Model::TranslationFrame() const
   return Mat3::FromColumns(Cross(up, z), up, z);
 }
 
+double Model::MeasureFloor() const
+{
+  // The foot: a sphere of half the body's radius dropped from the eye along
+  // -up until it meets a surface. Its centre then is its radius (the field's
+  // value there) above the floor, so the eye's height is the drop plus that.
+  // A round foot rolls over the noses of stairs and the edges of ledges: the
+  // floor it finds is continuous, and a stair's rise comes over half a radius.
+  const ModelParameters& p = this->Params;
+  const ScalarField& field = *this->Collision;
+  const double foot = 0.5 * p.CollisionRadius;
+  const double reach = 2.0 * p.EyeHeight + p.StepHeight + p.CollisionRadius;
+  const double threshold = std::min(foot, field.Sample(this->Position)) - 1e-9 * foot;
+  const double s = FreeFraction(field, this->Position, -reach * p.WorldUp, threshold);
+  if (!(s < 1.0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  return s * reach + threshold;
+}
+
+void Model::UpdateFloor()
+{
+  // Standing while the eye is not above its height; a body already standing
+  // keeps its feet on the floor up to 1e-6 of the eye height above it, so the
+  // rounding of a settled stance does not lift it off.
+  const double contact = this->OnFloor ? 1e-6 * this->Params.EyeHeight : 0.0;
+  this->FloorDistance = this->MeasureFloor();
+  this->OnFloor = this->FloorDistance - this->Params.EyeHeight <= contact;
+  this->FloorMeasured = true;
+}
+
+AxisStep Model::StepVertical(double v)
+{
+  const ModelParameters& p = this->Params;
+  const double h = p.TimeStep;
+  if (!this->FloorMeasured)
+  {
+    this->UpdateFloor();
+  }
+  const double e = this->FloorDistance - p.EyeHeight;
+  if (!this->OnFloor)
+  {
+    // Falling (no floor within the legs' reach): v' = -g exactly, no friction.
+    return { v - p.Gravity * h, v * h - 0.5 * p.Gravity * h * h };
+  }
+  // Standing: the legs carry the weight and are a critically damped spring
+  // on the eye's height, e'' = -w² e - 2 w e' (k = m w², c = 2 m w), solved
+  // exactly over the step. From below (a stair's rise, a landing) it returns
+  // to the eye height without overshoot unless it moves up faster than w·|e|.
+  const double m = this->EffectiveMass;
+  const double w = p.LegFrequency;
+  if (std::fabs(e) <= 1e-9 * p.EyeHeight && std::fabs(v) <= 1e-9 * p.EyeHeight * w)
+  {
+    // Settled to rounding: the legs hold the eye exactly, and stop.
+    return { 0.0, -e };
+  }
+  this->Legs.Update(m, 2.0 * m * w, m * w * w, h);
+  return this->Legs.Apply(e, v, 0.0);
+}
+
 void Model::StepTranslation()
 {
   const ModelParameters& p = this->Params;
@@ -350,9 +459,18 @@ void Model::StepTranslation()
   const Mat3 frame = this->TranslationFrame();
   Vec3 v = TransposeTimes(frame, this->Velocity);
   const double mass = this->EffectiveMass;
+  const bool gravity = this->GravityActs();
   Vec3 moved;
   for (int i = 0; i < 3; ++i)
   {
+    if (gravity && i == 1)
+    {
+      // Under gravity the frame's y is world up, and gravity and the legs own it.
+      const AxisStep r = this->StepVertical(v[1]);
+      v[1] = r.Velocity;
+      moved[1] = r.Displacement;
+      continue;
+    }
     if (IsTranslationConstrained(p, i))
     {
       // Exact lock: no velocity, no travel along the axis.
@@ -387,8 +505,44 @@ void Model::StepTranslation()
     v[i] = r.Velocity;
     moved[i] = r.Displacement;
   }
-  this->Position = this->Position + frame * moved;
-  this->Velocity = frame * v;
+  const Vec3 displacement = frame * moved;
+  if (!this->HasBody())
+  {
+    this->Position = this->Position + displacement;
+    this->Velocity = frame * v;
+    return;
+  }
+  // The body: the free move of the step, then what the surfaces allow of it
+  // (PhysCamCollision.h). Rotation does not change the body (a sphere, or a
+  // vertical capsule), so contacts never touch it.
+  const BodyMove move = MoveBody(
+    *this->Collision, this->BodyShape, p.WallFriction, this->Position, displacement, frame * v);
+  if (move.Hit)
+  {
+    // A mount spring stretches only by what the body really moved.
+    const Vec3 blocked = TransposeTimes(frame, displacement - move.Displacement);
+    for (int i = 0; i < 3; ++i)
+    {
+      if (this->TranslationStatic[i])
+      {
+        this->SpringStretch[i] -= blocked[i];
+      }
+    }
+  }
+  this->Position = this->Position + move.Displacement;
+  this->Velocity = move.Velocity;
+  this->Clearance = move.Clearance;
+  this->InContact = move.Hit || move.Clearance <= 1e-6 * p.CollisionRadius;
+  if (this->InContact)
+  {
+    this->ContactNormal = move.Normal;
+  }
+  if (gravity)
+  {
+    // The floor where the step ended: what the next step's legs stand on, and
+    // what GetOnFloor tells now.
+    this->UpdateFloor();
+  }
 }
 
 } // namespace physcam

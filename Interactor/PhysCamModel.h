@@ -15,6 +15,7 @@
 #define PhysCamModel_h
 
 #include "PhysCamAxisStep.h"
+#include "PhysCamCollision.h"
 #include "PhysCamField.h"
 #include "PhysCamMath.h"
 #include "PhysCamParameters.h"
@@ -22,6 +23,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -142,6 +144,35 @@ public:
     return this->GetParameterFieldValue(FieldTarget::ViscousFriction);
   }
 
+  /**
+   * The scene the body collides with: a distance field (scene units, signed
+   * or not; 1-Lipschitz, as an exact distance is), or null for none. Copied
+   * and validated as SetParameterField does: returns "" or what is wrong
+   * (the previous field kept). The body collides while CollisionRadius > 0
+   * and the field is set; gravity and the legs need it too (its floors).
+   */
+  std::string SetCollisionField(const ScalarField* field);
+  /// As SetCollisionField, for a field validated with AllowNegative (not copied).
+  void SetValidatedCollisionField(std::shared_ptr<const ScalarField> field);
+  const ScalarField* GetCollisionField() const { return this->Collision.get(); }
+  /// Whether the body collides: a collision field and a radius.
+  bool HasBody() const { return this->Collision && this->Params.CollisionRadius > 0.0; }
+
+  /// A surface stopped or turned the last step's move, or the body touches one
+  /// (its clearance is within 1e-6 r).
+  bool GetInContact() const { return this->InContact; }
+  /// The normal of the last surface touched (unit, world), when GetInContact().
+  const Vec3& GetContactNormal() const { return this->ContactNormal; }
+  /// The body's clearance at the last step: min over its spheres of distance - r
+  /// (+inf without a body).
+  double GetClearance() const { return this->Clearance; }
+  /// Under gravity: whether the legs stood on a floor at the last step, and the
+  /// eye's height above that floor (+inf when none is within reach).
+  bool GetOnFloor() const { return this->OnFloor; }
+  double GetFloorDistance() const { return this->FloorDistance; }
+  /// Whether gravity moves the body: it falls, or its legs have not settled.
+  bool IsSettling() const;
+
   /// Initial conditions for scripted motion and tests. Values that are not finite or
   /// beyond ParameterLimits::MaxInput are refused.
   bool SetLinearVelocity(const Vec3& worldVelocity);
@@ -237,6 +268,14 @@ private:
       FieldTarget::ThresholdAngularVelocity, this->Params.ThresholdAngularVelocity[axis]);
   }
   void StepTranslation();
+  // The vertical axis under gravity: free fall, or the legs (velocity along
+  // world up, and what the step moves along it).
+  AxisStep StepVertical(double velocity);
+  // The eye's height above the floor under the foot (+inf when none is within reach).
+  double MeasureFloor() const;
+  // Measures the floor at the position and decides whether the legs stand on it.
+  void UpdateFloor();
+  bool GravityActs() const { return this->HasBody() && this->Params.Gravity > 0.0; }
   void StepRotation();
   void RemoveAngularVelocity(const bool axes[3]);
   void GyroscopicStep(const bool held[3]);
@@ -292,6 +331,16 @@ private:
 
   AxisPropagator TranslationAxes[3];
   AxisPropagator RotationAxes[3];
+
+  std::shared_ptr<const ScalarField> Collision;
+  Body BodyShape;
+  bool InContact = false;
+  Vec3 ContactNormal;
+  double Clearance = std::numeric_limits<double>::infinity();
+  bool OnFloor = false;
+  double FloorDistance = std::numeric_limits<double>::infinity();
+  bool FloorMeasured = false; // FloorDistance and OnFloor hold for the position
+  AxisPropagator Legs;
 };
 
 } // namespace physcam

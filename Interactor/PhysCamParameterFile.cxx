@@ -16,7 +16,9 @@ namespace physcam
 namespace
 {
 constexpr const char* FileFormat = "physcam-parameters";
-constexpr int FileVersion = 1;
+// Version 2 added the body (collisionRadius ... legFrequency); a version 1
+// file has none of them and loads with the body off.
+constexpr int FileVersion = 2;
 
 Json::Value ToJson(const Vec3& v)
 {
@@ -208,6 +210,10 @@ std::string WriteParameterText(const ParameterFileContents& contents)
   root["keepHeight"] = v.Model.KeepHeight;
   root["worldUp"] = ToJson(v.Model.WorldUp);
   root["timeStep"] = v.Model.TimeStep;
+  for (const BodyParameter& q : BodyParameters)
+  {
+    root[q.Key] = v.Model.*q.Member;
+  }
   root["maximumForce"] = v.MaxForce;
   root["maximumTorque"] = v.MaxTorque;
   root["brakeMultiplier"] = contents.BrakeMultiplier;
@@ -304,10 +310,11 @@ ParameterFileError ReadRoot(const Json::Value& root, ParameterFileContents& out)
     return { "format", std::string("is not \"") + FileFormat + "\"" };
   }
   if (!root.isMember("version") || !root["version"].isInt() ||
-    root["version"].asInt() != FileVersion)
+    (root["version"].asInt() != FileVersion && root["version"].asInt() != 1))
   {
-    return { "version", "is not " + std::to_string(FileVersion) };
+    return { "version", "is not 1 or " + std::to_string(FileVersion) };
   }
+  const bool hasBody = root["version"].asInt() >= 2;
   if (!root.isMember("metaphor") || !root["metaphor"].isString())
   {
     return { "metaphor", root.isMember("metaphor") ? "is not a string" : "is missing" };
@@ -333,6 +340,17 @@ ParameterFileError ReadRoot(const Json::Value& root, ParameterFileContents& out)
     if (!(problem = ReadNumber(root, n.Key, *n.Target)).empty())
     {
       return { n.Key, problem };
+    }
+  }
+  for (const BodyParameter& q : BodyParameters)
+  {
+    if (!hasBody)
+    {
+      v.Model.*q.Member = q.Default;
+    }
+    else if (!(problem = ReadNumber(root, q.Key, v.Model.*q.Member)).empty())
+    {
+      return { q.Key, problem };
     }
   }
   double values[9];
@@ -425,6 +443,10 @@ ParameterFileError ReadRoot(const Json::Value& root, ParameterFileContents& out)
     for (const AxisParameter& q : AxisParameters)
     {
       known = known || member == q.Key;
+    }
+    for (const BodyParameter& q : BodyParameters)
+    {
+      known = known || (hasBody && member == q.Key);
     }
     if (!known)
     {

@@ -57,6 +57,37 @@ inline constexpr std::size_t NumberOfAxisParameters =
 /// The table's entry of a name ("ViscousFriction"), or nullptr.
 const AxisParameter* FindAxisParameter(const char* name);
 
+/// The body's scalar parameters (Documentation/PHYSICS.md, "The body").
+struct BodyParameter
+{
+  const char* Name;                ///< "CollisionRadius"
+  const char* Key;                 ///< "collisionRadius", in the parameter file
+  double ModelParameters::*Member; ///< where the value lives
+  double Min;                      ///< the range is [Min, Max]
+  double Max;
+  double Default;                  ///< for files that predate the body
+  const char* Unit;
+  bool ScalesWithLength;           ///< a length or an acceleration: presets scale it with L
+};
+
+/// The six body parameters, in the order of the parameter file.
+inline constexpr BodyParameter BodyParameters[] = {
+  { "CollisionRadius", "collisionRadius", &ModelParameters::CollisionRadius, 0.0, 1e15, 0.0, "m",
+    true },
+  { "WallFriction", "wallFriction", &ModelParameters::WallFriction, 0.0, 1e3, 0.0, "", false },
+  { "Gravity", "gravity", &ModelParameters::Gravity, 0.0, 1e15, 0.0, "m/s2", true },
+  { "EyeHeight", "eyeHeight", &ModelParameters::EyeHeight, 0.0, 1e15, 0.0, "m", true },
+  { "StepHeight", "stepHeight", &ModelParameters::StepHeight, 0.0, 1e15, 0.0, "m", true },
+  { "LegFrequency", "legFrequency", &ModelParameters::LegFrequency, 1e-3, 1e4, 40.0, "rad/s",
+    false },
+};
+
+inline constexpr std::size_t NumberOfBodyParameters =
+  sizeof(BodyParameters) / sizeof(BodyParameters[0]);
+
+/// The table's entry of a name ("Gravity"), or nullptr.
+const BodyParameter* FindBodyParameter(const char* name);
+
 } // namespace physcam
 
 #endif

@@ -137,6 +137,13 @@ bool SameParameters(const ModelParameters& a, const ModelParameters& b)
       return false;
     }
   }
+  for (const BodyParameter& q : BodyParameters)
+  {
+    if (!(a.*q.Member == b.*q.Member))
+    {
+      return false;
+    }
+  }
   return a.Mass == b.Mass && a.KeepHorizon == b.KeepHorizon && a.KeepHeight == b.KeepHeight &&
     same(a.WorldUp, b.WorldUp) && a.TimeStep == b.TimeStep;
 }
@@ -197,6 +204,18 @@ std::string ValidateParameters(const ModelParameters& p)
     return value + (IsFinite(p.WorldUp) ? " is the zero vector: it has no direction"
                                         : " has a component that is not finite");
   }
+  for (const BodyParameter& b : BodyParameters)
+  {
+    if (!(e = CheckRange(b.Name, p.*b.Member, b.Min, b.Max)).empty())
+    {
+      return e;
+    }
+  }
+  if (p.StepHeight > p.EyeHeight)
+  {
+    return "StepHeight = " + FormatExact(p.StepHeight) + " is above EyeHeight = " +
+      FormatExact(p.EyeHeight) + ": the legs cannot climb higher than the eye";
+  }
   return CheckRange("TimeStep", p.TimeStep, L::MinTimeStep, L::MaxTimeStep);
 }
 
@@ -208,6 +227,22 @@ const AxisParameter* FindAxisParameter(const char* name)
     return nullptr;
   }
   for (const AxisParameter& q : AxisParameters)
+  {
+    if (std::string(q.Name) == name)
+    {
+      return &q;
+    }
+  }
+  return nullptr;
+}
+
+const BodyParameter* FindBodyParameter(const char* name)
+{
+  if (!name)
+  {
+    return nullptr;
+  }
+  for (const BodyParameter& q : BodyParameters)
   {
     if (std::string(q.Name) == name)
     {

@@ -77,6 +77,16 @@ struct ModelParameters
   bool KeepHeight = false;       ///< no motion along WorldUp
   Vec3 WorldUp{ 0.0, 1.0, 0.0 }; ///< a property of the scene, normalized on validation
   double TimeStep = 1.0 / 240.0; ///< h, s: the fixed internal step
+
+  /// The body (Documentation/PHYSICS.md, "The body"); it collides with a
+  /// collision field only. Listed once, with their ranges, in
+  /// PhysCamParameterTable.h (BodyParameters).
+  double CollisionRadius = 0.0; ///< r, m: the body's radius; 0, no collision
+  double WallFriction = 0.0;    ///< μ: Coulomb friction of the walls
+  double Gravity = 0.0;         ///< g, m/s², along -WorldUp; 0, none
+  double EyeHeight = 0.0;       ///< m: where the legs hold the eye above the floor
+  double StepHeight = 0.0;      ///< m: the highest rise the legs climb (<= EyeHeight)
+  double LegFrequency = 40.0;   ///< ω, rad/s: the legs' critically damped spring
 };
 
 /// v in full precision ("%.17g"), as messages about parameters name values.
@@ -88,12 +98,14 @@ std::string ValidateParameters(const ModelParameters& p);
 ///@{
 /**
  * Whether the model holds an axis fixed whatever the input: a translation axis
- * when locked, or y (vertical travel) under KeepHeight; a rotation axis when
+ * when locked, or y (vertical travel) under KeepHeight or gravity (gravity and
+ * the legs move it, never a push); a rotation axis when
  * locked, or z (roll) under KeepHorizon. Such an axis is in neither regime.
  */
 inline bool IsTranslationConstrained(const ModelParameters& p, int axis)
 {
-  return axis >= 0 && axis < 3 && (p.TranslationLock[axis] || (p.KeepHeight && axis == 1));
+  return axis >= 0 && axis < 3 &&
+    (p.TranslationLock[axis] || ((p.KeepHeight || p.Gravity > 0.0) && axis == 1));
 }
 inline bool IsRotationConstrained(const ModelParameters& p, int axis)
 {

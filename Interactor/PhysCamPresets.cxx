@@ -62,6 +62,17 @@ void SetStaticFriction(Preset& p, double fraction, double speedFraction, double 
     p.Model.AngularStaticDamping[i] = 2.0 * std::sqrt(kssRot * inertia);
   }
 }
+
+// The body, given for the 25 m building of the presets' examples and scaled
+// to L: radius, eye height and step height (m), gravity (m/s²).
+void SetBody(Preset& p, double radius, double eye, double step, double gravity, double L)
+{
+  const double scale = L / 25.0;
+  p.Model.CollisionRadius = radius * scale;
+  p.Model.EyeHeight = eye * scale;
+  p.Model.StepHeight = step * scale;
+  p.Model.Gravity = gravity * scale;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -114,6 +125,12 @@ bool MakePreset(const std::string& name, double L, Preset& out)
     SetStaticFriction(p, 0.05, 0.02, 0.002, 0.01, L);
     p.Model.KeepHeight = true;
     p.Model.KeepHorizon = true;
+    // A body on legs, in the same 25 m building: a 0.25 m radius, the eye at
+    // 1.7 m, steps up to 0.35 m climbed, gravity 9.81 m/s², walls that rub a
+    // little. Gravity is an acceleration, so it scales with L too: the fall
+    // from a ledge takes the same time in any scene.
+    SetBody(p, 0.25, 1.7, 0.35, 9.81, L);
+    p.Model.WallFriction = 0.1;
   }
   else if (name == "flying-vehicle")
   {
@@ -121,6 +138,8 @@ bool MakePreset(const std::string& name, double L, Preset& out)
     SetVelocityControl(p, 1.0, 2.0 / 3.0, 0.3, 1.0, 0.25, 0.7, L);
     p.Model.TranslationLock[0] = true;
     p.Model.TranslationLock[1] = true;
+    // It collides (a 0.25 m body in the 25 m scene), without gravity.
+    SetBody(p, 0.25, 0.0, 0.0, 0.0, L);
   }
   else if (name == "tripod")
   {
@@ -156,6 +175,7 @@ bool MakePreset(const std::string& name, double L, Preset& out)
   {
     // High mass, low friction: long smooth moves (tau = 5 s) for surveying.
     SetVelocityControl(p, 4.0, 5.0, 0.5, 2.0, 0.5, 0.6, L);
+    SetBody(p, 0.25, 0.0, 0.0, 0.0, L);
   }
   else if (name == "inspect")
   {
@@ -223,6 +243,13 @@ Preset BlendPresets(const Preset& a, const Preset& b, double t)
   {
     p.*q.Member = BlendPositive(pa.*q.Member, pb.*q.Member, t);
   }
+  // The body too; a step height below the eye height on both sides stays
+  // below it (both blends are monotone in each side).
+  for (const BodyParameter& q : BodyParameters)
+  {
+    p.*q.Member = BlendPositive(pa.*q.Member, pb.*q.Member, t);
+  }
+  p.StepHeight = std::min(p.StepHeight, p.EyeHeight);
   return r;
 }
 

@@ -6,6 +6,7 @@
 
 #include "PhysCamModel.h"
 #include "vtkPhysicalCameraInputSource.h"
+#include "vtkPhysCamCollisionScene.h"
 #include "vtkPhysicalCameraParameters.h"
 
 #include "vtkCallbackCommand.h"
@@ -183,6 +184,11 @@ enum class MouseDrag
 struct vtkInteractorStylePhysicalCamera::Internals
 {
   physcam::Model Model;
+  // What the body collides with, and the last error it gave (said once).
+  physcam::CollisionScene Collision;
+  std::string CollisionError;
+  bool ContactBegan = false;
+  bool WasInContact = false;
   vtkSmartPointer<vtkPhysicalCameraParameters> Parameters;
   vtkMTimeType AppliedParameters = 0;
   vtkPhysicalCameraParameters* AppliedParametersObject = nullptr;
@@ -624,6 +630,27 @@ void vtkInteractorStylePhysicalCamera::ApplyParameters()
   }
 }
 
+void vtkInteractorStylePhysicalCamera::ApplyCollision(vtkRenderer* renderer)
+{
+  Internals& impl = *this->Impl;
+  const double radius = impl.Model.GetParameters().CollisionRadius;
+  std::shared_ptr<const physcam::ScalarField> field;
+  std::string error;
+  if (radius > 0.0)
+  {
+    field = impl.Collision.Update(renderer, 0.5 * radius, this, error);
+  }
+  if (!error.empty() && error != impl.CollisionError)
+  {
+    vtkErrorMacro(<< error);
+  }
+  impl.CollisionError = error;
+  if (field.get() != impl.Model.GetCollisionField())
+  {
+    impl.Model.SetValidatedCollisionField(std::move(field));
+  }
+}
+
 void vtkInteractorStylePhysicalCamera::ApplyInputs()
 {
   Internals& impl = *this->Impl;
@@ -739,7 +766,10 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
   }
   Internals& impl = *this->Impl;
   this->ApplyParameters();
+  this->ApplyCollision(renderer);
   this->ApplyInputs();
+  impl.ContactBegan = false;
+  impl.WasInContact = impl.Model.GetInContact();
   // Before each step: the keys' push over the step's own interval of the
   // style's clock, and the device's sample for it.
   const double h = impl.Model.GetParameters().TimeStep;
@@ -796,8 +826,23 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
                         in.Keys.HeldWithin(WheelForwardKey, t0, t0 + h)) / h;
     this->SampleSources(step, h);
     this->ApplyInputs();
+    // Contact as the last step left it.
+    const bool contact = in.Model.GetInContact();
+    in.ContactBegan = in.ContactBegan || (contact && !in.WasInContact);
+    in.WasInContact = contact;
   };
   impl.Model.Advance(seconds, beforeStep);
+  if (impl.Model.GetInContact() && !impl.WasInContact)
+  {
+    impl.ContactBegan = true;
+  }
+  impl.WasInContact = impl.Model.GetInContact();
+  if (impl.ContactBegan)
+  {
+    const Vec3& n = impl.Model.GetContactNormal();
+    double normal[3] = { n.x, n.y, n.z };
+    this->InvokeEvent(ContactEvent, normal);
+  }
   impl.StyleTime = impl.StepStart + impl.Model.GetPendingTime();
   impl.Keys.Forget(impl.StepStart);
   this->WriteCamera(renderer);
@@ -1005,7 +1050,7 @@ bool vtkInteractorStylePhysicalCamera::IsAtRest()
   const physcam::Model& m = this->Impl->Model;
   const double length = this->Impl->Parameters->GetCharacteristicLength();
   if (physcam::Norm(m.GetLinearVelocity()) >= 1e-4 * length ||
-    physcam::Norm(m.GetAngularVelocity()) >= 1e-4)
+    physcam::Norm(m.GetAngularVelocity()) >= 1e-4 || m.IsSettling())
   {
     return false;
   }
@@ -1617,6 +1662,60 @@ bool vtkInteractorStylePhysicalCamera::GetTDxInput()
 
 //------------------------------------------------------------------------------
 // Parameter fields: held by the parameters, refused here with the style's error.
+bool vtkInteractorStylePhysicalCamera::SetCollisionField(vtkImageData* image, const char* arrayName)
+{
+  const std::string error = this->Impl->Collision.SetField(image, arrayName);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< "SetCollisionField: refused, " << error << "; the previous field is kept");
+    return false;
+  }
+  this->Modified();
+  return true;
+}
+
+vtkImageData* vtkInteractorStylePhysicalCamera::GetCollisionField()
+{
+  return this->Impl->Collision.GetImage();
+}
+
+void vtkInteractorStylePhysicalCamera::SetCollideWithScene(bool on)
+{
+  if (on != this->Impl->Collision.GetFromScene())
+  {
+    this->Impl->Collision.SetFromScene(on);
+    this->Modified();
+  }
+}
+
+bool vtkInteractorStylePhysicalCamera::GetCollideWithScene()
+{
+  return this->Impl->Collision.GetFromScene();
+}
+
+bool vtkInteractorStylePhysicalCamera::GetInContact()
+{
+  return this->Impl->Model.GetInContact();
+}
+
+void vtkInteractorStylePhysicalCamera::GetContactNormal(double normal[3])
+{
+  const Vec3& n = this->Impl->Model.GetContactNormal();
+  normal[0] = n.x;
+  normal[1] = n.y;
+  normal[2] = n.z;
+}
+
+bool vtkInteractorStylePhysicalCamera::GetOnFloor()
+{
+  return this->Impl->Model.GetOnFloor();
+}
+
+double vtkInteractorStylePhysicalCamera::GetFloorDistance()
+{
+  return this->Impl->Model.GetFloorDistance();
+}
+
 bool vtkInteractorStylePhysicalCamera::SetParameterField(
   int parameter, vtkImageData* image, const char* arrayName)
 {

@@ -43,6 +43,7 @@
 #ifndef vtkInteractorStylePhysicalCamera_h
 #define vtkInteractorStylePhysicalCamera_h
 
+#include "vtkCommand.h"                 // For UserEvent
 #include "vtkInteractorStyle.h"
 #include "vtkPhysCamInteractorModule.h" // For export macro
 
@@ -247,6 +248,59 @@ public:
 
   ///@{
   /**
+   * The scene the camera's body collides with (Documentation/PHYSICS.md,
+   * "The body"; its radius, gravity, eye and step heights are parameters:
+   * vtkPhysicalCameraParameters::SetCollisionRadius and the rest). The named
+   * point-data array of a three-dimensional vtkImageData that holds the
+   * distance to the nearest surface in scene units, signed (negative inside)
+   * or not: vtkProximityField's "Distance" array is one. It is sampled
+   * trilinearly, read in place and read again when it changes. nullptr
+   * removes it. An invalid image is refused with an error naming what is
+   * wrong, and the previous field is kept.
+   */
+  bool SetCollisionField(vtkImageData* image, const char* arrayName);
+  vtkImageData* GetCollisionField();
+  ///@}
+
+  ///@{
+  /**
+   * Collide with the renderer's visible actors (off by default): while the
+   * body has a radius and no collision field is given, their distance field
+   * is computed with vtkProximityField (voxels of half the radius, or of the
+   * visible bounds' diagonal / 256 when that is larger) before the camera
+   * moves, and again when an actor is shown, hidden, moved or its data
+   * changes. The computation's progress is this style's ProgressEvent (call
+   * data: the fraction, a double).
+   */
+  void SetCollideWithScene(bool on);
+  bool GetCollideWithScene();
+  ///@}
+
+  /**
+   * Invoked when the body comes into contact with a surface during an
+   * Advance (once per Advance); the call data is the surface normal, a
+   * double[3] in world coordinates.
+   */
+  enum
+  {
+    ContactEvent = vtkCommand::UserEvent + 5171
+  };
+
+  ///@{
+  /**
+   * The body at the last step: whether it touches a surface, that surface's
+   * normal (unit, world), whether its legs stand on a floor (with gravity),
+   * and the eye's height above that floor (scene units; infinite when no
+   * floor is within reach, or without gravity).
+   */
+  bool GetInContact();
+  void GetContactNormal(double normal[3]);
+  bool GetOnFloor();
+  double GetFloorDistance();
+  ///@}
+
+  ///@{
+  /**
    * When on (default), the characteristic length of the parameters is set to
    * the diagonal of the renderer's visible prop bounds when the camera is
    * attached, so that presets fit the scene.
@@ -324,6 +378,8 @@ private:
   void WriteCamera(vtkRenderer* renderer);
   void ApplyParameters();
   void ApplyInputs();
+  // Brings the collision field up to date (a changed image, changed actors) for the model.
+  void ApplyCollision(vtkRenderer* renderer);
   bool HasInput();
   void StartTicking();
   // The style's time of an input event now (see Internals::StyleTime); the

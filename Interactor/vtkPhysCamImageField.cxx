@@ -75,6 +75,7 @@ std::string FieldFromImage(vtkImageData* image, const char* arrayName, ScalarFie
   ScalarField f;
   f.Outside = field.Outside;
   f.OutsideValue = field.OutsideValue;
+  f.AllowNegative = field.AllowNegative;
   switch (array->GetDataType())
   {
     case VTK_DOUBLE:
@@ -148,6 +149,22 @@ std::string FieldFromImage(vtkImageData* image, const char* arrayName, ScalarFie
   }
   field = f;
   return {};
+}
+
+void ImageFieldRecord::Record(vtkImageData* image, const char* arrayName)
+{
+  vtkDataArray* a = FieldArray(image, arrayName);
+  this->ImageTime = image ? image->GetMTime() : 0;
+  this->ArrayTime = a ? a->GetMTime() : 0;
+  this->Pointer = a ? a->GetVoidPointer(0) : nullptr;
+  this->Tuples = a ? a->GetNumberOfTuples() : 0;
+}
+
+bool ImageFieldRecord::Changed(vtkImageData* image, const char* arrayName) const
+{
+  vtkDataArray* a = FieldArray(image, arrayName);
+  return !a || image->GetMTime() != this->ImageTime || a->GetMTime() != this->ArrayTime ||
+    a->GetVoidPointer(0) != this->Pointer || a->GetNumberOfTuples() != this->Tuples;
 }
 
 } // namespace physcam

@@ -20,13 +20,30 @@ namespace physcam
  * spacing and direction matrix, and a pointer to its values, which the field
  * keeps alive. Returns "" or what is wrong: no image, no such array, more than
  * one component, not a numeric array, not three-dimensional, an empty extent,
- * zero or negative spacing, negative or non-finite values. The outside policy
- * of field is kept.
+ * zero or negative spacing, negative (unless field.AllowNegative) or
+ * non-finite values. The outside policy and AllowNegative of field are kept.
  */
 std::string FieldFromImage(vtkImageData* image, const char* arrayName, ScalarField& field);
 
 /// The array the field reads, for change detection (null without one).
 vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
+
+/**
+ * What a field read from an image depends on, to notice a change behind its
+ * back: the image's and the array's modification times, the array's memory
+ * and its length.
+ */
+struct ImageFieldRecord
+{
+  void Record(vtkImageData* image, const char* arrayName);
+  bool Changed(vtkImageData* image, const char* arrayName) const;
+
+private:
+  unsigned long long ImageTime = 0;
+  unsigned long long ArrayTime = 0;
+  const void* Pointer = nullptr;
+  long long Tuples = 0;
+};
 }
 
 #endif

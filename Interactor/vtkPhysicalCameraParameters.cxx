@@ -87,25 +87,10 @@ struct FieldSlot
   int Outside = vtkPhysicalCameraParameters::FIELD_OUTSIDE_CLAMP;
   double OutsideValue = 1.0;
   std::shared_ptr<physcam::ScalarField> Field;
-  vtkMTimeType ImageTime = 0;
-  vtkMTimeType ArrayTime = 0;
-  const void* Pointer = nullptr;
-  vtkIdType Tuples = 0;
+  physcam::ImageFieldRecord Taken;
 
-  void Record()
-  {
-    vtkDataArray* a = physcam::FieldArray(this->Image, this->Array.c_str());
-    this->ImageTime = this->Image ? this->Image->GetMTime() : 0;
-    this->ArrayTime = a ? a->GetMTime() : 0;
-    this->Pointer = a ? a->GetVoidPointer(0) : nullptr;
-    this->Tuples = a ? a->GetNumberOfTuples() : 0;
-  }
-  bool Changed() const
-  {
-    vtkDataArray* a = physcam::FieldArray(this->Image, this->Array.c_str());
-    return !a || this->Image->GetMTime() != this->ImageTime || a->GetMTime() != this->ArrayTime ||
-      a->GetVoidPointer(0) != this->Pointer || a->GetNumberOfTuples() != this->Tuples;
-  }
+  void Record() { this->Taken.Record(this->Image, this->Array.c_str()); }
+  bool Changed() const { return this->Taken.Changed(this->Image, this->Array.c_str()); }
 };
 
 // The public FieldParameter constants are the core's field targets.
@@ -428,6 +413,42 @@ double vtkPhysicalCameraParameters::GetTimeStep()
 {
   return this->Impl->Values.Model.TimeStep;
 }
+
+//------------------------------------------------------------------------------
+namespace
+{
+constexpr int BodyParameterIndex(const char* name)
+{
+  for (int i = 0; i < static_cast<int>(physcam::NumberOfBodyParameters); ++i)
+  {
+    if (SameName(physcam::BodyParameters[i].Name, name))
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+} // namespace
+
+#define PHYSCAM_BODY_PARAMETER(name)                                                               \
+  static_assert(BodyParameterIndex(#name) >= 0, #name " is in the body table");                   \
+  void vtkPhysicalCameraParameters::Set##name(double value)                                        \
+  {                                                                                                \
+    physcam::Preset c = this->Impl->Values;                                                        \
+    c.Model.*physcam::BodyParameters[BodyParameterIndex(#name)].Member = value;                    \
+    this->Impl->Commit(this, "Set" #name, c);                                                      \
+  }                                                                                                \
+  double vtkPhysicalCameraParameters::Get##name()                                                  \
+  {                                                                                                \
+    return this->Impl->Values.Model.*physcam::BodyParameters[BodyParameterIndex(#name)].Member;    \
+  }
+
+PHYSCAM_BODY_PARAMETER(CollisionRadius)
+PHYSCAM_BODY_PARAMETER(WallFriction)
+PHYSCAM_BODY_PARAMETER(Gravity)
+PHYSCAM_BODY_PARAMETER(EyeHeight)
+PHYSCAM_BODY_PARAMETER(StepHeight)
+PHYSCAM_BODY_PARAMETER(LegFrequency)
 
 //------------------------------------------------------------------------------
 void vtkPhysicalCameraParameters::SetMaximumForce(double newtons)
@@ -1149,6 +1170,10 @@ void vtkPhysicalCameraParameters::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepHeight: " << model.KeepHeight << "\n";
   os << indent << "WorldUp: " << Format3(model.WorldUp.x, model.WorldUp.y, model.WorldUp.z) << "\n";
   os << indent << "TimeStep: " << model.TimeStep << "\n";
+  for (const physcam::BodyParameter& b : physcam::BodyParameters)
+  {
+    os << indent << b.Name << ": " << model.*b.Member << (*b.Unit ? " " : "") << b.Unit << "\n";
+  }
   os << indent << "MaximumForce: " << v.MaxForce << "\n";
   os << indent << "MaximumTorque: " << v.MaxTorque << "\n";
   os << indent << "BrakeMultiplier: " << this->Impl->BrakeMultiplier << "\n";

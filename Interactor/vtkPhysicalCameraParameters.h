@@ -244,6 +244,41 @@ public:
 
   ///@{
   /**
+   * The body (the camera collides with the interactor style's collision
+   * field, see vtkInteractorStylePhysicalCamera::SetCollisionField):
+   * - CollisionRadius r, scene units, in [0, 1e15]: a sphere at the eye, or
+   *   with gravity a vertical capsule from the step height above the floor
+   *   up to the eye. 0 (the default) means no collision.
+   * - WallFriction μ in [0, 1000]: sliding along a wall loses at most μ times
+   *   the normal speed the wall removed (Coulomb). Default 0.
+   * - Gravity g, scene units/s², in [0, 1e15], along minus WorldUp. 0 (the
+   *   default) is none. Gravity needs a collision field (its floors); under
+   *   it the vertical axis belongs to gravity and the legs, not to pushes.
+   * - EyeHeight, scene units, in [0, 1e15]: the legs hold the eye this far
+   *   above the floor under the foot.
+   * - StepHeight, scene units, in [0, EyeHeight]: a rise up to it is climbed
+   *   (stairs); a higher one is a wall.
+   * - LegFrequency ω, rad/s, in [1e-3, 1e4]: the legs are a critically damped
+   *   spring of this natural frequency (they settle in about 6.6/ω). Default 40.
+   * The "walk" preset sets them all; "flying-vehicle" and "explore" collide
+   * without gravity. A value out of range is refused, the previous kept.
+   */
+  void SetCollisionRadius(double radius);
+  double GetCollisionRadius();
+  void SetWallFriction(double mu);
+  double GetWallFriction();
+  void SetGravity(double acceleration);
+  double GetGravity();
+  void SetEyeHeight(double height);
+  double GetEyeHeight();
+  void SetStepHeight(double height);
+  double GetStepHeight();
+  void SetLegFrequency(double radiansPerSecond);
+  double GetLegFrequency();
+  ///@}
+
+  ///@{
+  /**
    * Input scale: the driving force (N) and torque (N·m) that full deflection
    * of a device axis or a held key gives, >= 0. Presets set them from the
    * characteristic length.

@@ -481,12 +481,15 @@ int vtkProximityField::ComputeField(
     grid.Spacing[i] = spacing[i];
   }
   std::vector<float> distance;
+  physcam::DistanceFieldOptions options;
+  options.ExactBand = this->ExactBand;
   const bool done = physcam::ComputeDistanceField(mesh, grid, distance,
     [this](double fraction)
     {
       this->UpdateProgress(0.95 * fraction);
       return !this->GetAbortExecute();
-    });
+    },
+    options);
   if (!done)
   {
     return 1; // aborted: an empty output
@@ -528,6 +531,7 @@ void vtkProximityField::PrintSelf(ostream& os, vtkIndent indent)
      << this->Dimensions[2] << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "Padding: " << this->Padding << "\n";
+  os << indent << "ExactBand: " << this->ExactBand << "\n";
   os << indent << "NearValue: " << this->NearValue << "\n";
   os << indent << "FalloffDistance: " << this->FalloffDistance << "\n";
   os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(none)") << "\n";

@@ -20,8 +20,11 @@
  * falling to 1 far from them. The output has the value array (ArrayName,
  * "Viscosity" by default, the active scalars) and the distance ("Distance").
  *
- * The distance is within half a grid-cell diagonal of the exact one (exact
- * within that of the surfaces): see PhysCamDistanceField.h. It runs on all
+ * The distance is exact (to float precision) within ExactBand of the
+ * surfaces (at least half a grid-cell diagonal), and beyond it the distance
+ * to a triangle of the scene, never below the exact one and in practice
+ * within a few hundredths of a half diagonal above it: see
+ * PhysCamDistanceField.h. It runs on all
  * cores, reports progress and honours AbortExecute. Input whose cells name
  * points it does not have, and grids beyond the machine's memory, are
  * refused with an error that says which.
@@ -109,6 +112,17 @@ public:
 
   ///@{
   /**
+   * The band, in scene units, within which every grid point gets the exact
+   * distance to the nearest triangle (to float precision). At least half a
+   * grid-cell diagonal is always exact, whatever is asked (0, the default).
+   * A collision field for a body of radius r wants r plus a cell.
+   */
+  vtkSetClampMacro(ExactBand, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ExactBand, double);
+  ///@}
+
+  ///@{
+  /**
    * Name of the value array. Default "Viscosity".
    */
   vtkSetStringMacro(ArrayName);
@@ -153,6 +167,7 @@ private:
   int Dimensions[3] = { 64, 64, 64 };
   double VoxelSize = 0.0;
   double Padding = 0.05;
+  double ExactBand = 0.0;
   double NearValue = 10.0;
   double FalloffDistance = 0.0;
   char* ArrayName = nullptr;

@@ -12,7 +12,8 @@ add_executable(PhysCamCoreTests
   Core/TestSoak.cxx
   Core/TestBadInput.cxx
   Core/TestKeyTimeline.cxx
-  Core/TestParameterFile.cxx)
+  Core/TestParameterFile.cxx
+  Core/TestCollision.cxx)
 target_link_libraries(PhysCamCoreTests PRIVATE PhysCam::Interactor GTest::gtest_main)
 target_compile_options(PhysCamCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 gtest_discover_tests(PhysCamCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
@@ -96,6 +97,18 @@ if (PHYSCAM_BUILD_BENCHMARKS)
     PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle
     VTK::RenderingCore VTK::CommonDataModel PhysCamDeviceProtocols benchmark::benchmark)
   vtk_module_autoinit(TARGETS PhysCamBenchmarks MODULES VTK::InteractionStyle)
+  # OpenVDB's mesh-to-level-set beside vtkProximityField, when OpenVDB is here
+  # (Debian's libopenvdb-dev; not a dependency of the project).
+  find_path(PHYSCAM_OPENVDB_INCLUDE openvdb/tools/MeshToVolume.h)
+  find_library(PHYSCAM_OPENVDB_LIBRARY openvdb)
+  find_library(PHYSCAM_TBB_LIBRARY tbb)
+  if (PHYSCAM_OPENVDB_INCLUDE AND PHYSCAM_OPENVDB_LIBRARY AND PHYSCAM_TBB_LIBRARY)
+    target_sources(PhysCamBenchmarks PRIVATE Benchmarks/BenchOpenVdb.cxx)
+    target_include_directories(PhysCamBenchmarks SYSTEM PRIVATE "${PHYSCAM_OPENVDB_INCLUDE}")
+    target_link_libraries(PhysCamBenchmarks PRIVATE
+      "${PHYSCAM_OPENVDB_LIBRARY}" "${PHYSCAM_TBB_LIBRARY}" VTK::FiltersCore)
+    message(STATUS "Benchmarks: OpenVDB found, its mesh-to-level-set is benchmarked")
+  endif ()
   # A smoke run of the quick ones, so that the suite notices a broken
   # benchmark; no timing is judged.
   add_test(NAME bench.smoke

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <string>
 
 namespace
@@ -58,6 +59,13 @@ TEST(ParameterFile, RoundTripKeepsEveryParameter)
   {
     EXPECT_NE(text.find(std::string("\"") + q.Key + "\""), std::string::npos) << q.Key;
   }
+  for (const physcam::BodyParameter& q : physcam::BodyParameters)
+  {
+    EXPECT_NE(text.find(std::string("\"") + q.Key + "\""), std::string::npos) << q.Key;
+  }
+  // The walk has a body, and the file keeps it.
+  EXPECT_GT(read.Values.Model.CollisionRadius, 0.0);
+  EXPECT_EQ(read.Values.Model.Gravity, walk.Values.Model.Gravity);
 }
 
 TEST(ParameterFile, BadTextIsRefusedWithTheMemberThatIsWrong)
@@ -102,4 +110,36 @@ TEST(ParameterFile, BadTextIsRefusedWithTheMemberThatIsWrong)
     EXPECT_NE(e.Problem.find(c.Problem), std::string::npos) << e.Member << " " << e.Problem;
     EXPECT_EQ(out.Metaphor, "untouched") << "a refusal changes nothing";
   }
+}
+
+// A version 1 file has no body: it loads with the body's defaults (no
+// collision, no gravity, the legs' default frequency) and the rest as written.
+TEST(ParameterFile, VersionOneLoadsWithoutABody)
+{
+  std::string text = physcam::WriteParameterText(Walk());
+  const auto cut = [&](const std::string& key) {
+    const std::size_t at = text.find("\"" + key + "\"");
+    ASSERT_NE(at, std::string::npos) << key;
+    const std::size_t end = text.find('\n', at);
+    text.erase(at, end + 1 - at);
+  };
+  for (const physcam::BodyParameter& q : physcam::BodyParameters)
+  {
+    cut(q.Key);
+  }
+  // A member cut before the closing brace leaves the comma before it.
+  text = std::regex_replace(text, std::regex(",(\\s*)\\}"), "$1}");
+  text.replace(text.find("\"version\" : 2"), 13, "\"version\" : 1");
+  physcam::ParameterFileContents read;
+  const physcam::ParameterFileError e = physcam::ReadParameterText(text, read);
+  ASSERT_TRUE(e.Empty()) << e.Member << " " << e.Problem;
+  EXPECT_EQ(read.Values.Model.CollisionRadius, 0.0);
+  EXPECT_EQ(read.Values.Model.Gravity, 0.0);
+  EXPECT_EQ(read.Values.Model.LegFrequency, 40.0);
+  EXPECT_EQ(read.Values.Model.Mass, Walk().Values.Model.Mass);
+  // The same text as version 2 lacks the body's members.
+  text.replace(text.find("\"version\" : 1"), 13, "\"version\" : 2");
+  const physcam::ParameterFileError missing = physcam::ReadParameterText(text, read);
+  EXPECT_EQ(missing.Member, "collisionRadius");
+  EXPECT_NE(missing.Problem.find("missing"), std::string::npos) << missing.Problem;
 }

@@ -1,0 +1,479 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The body against a distance field (PhysCamCollision.h).
+#include "PhysCamCollision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace physcam
+{
+
+namespace
+{
+// A polynomial of degree <= 3 in the piece's parameter, c[0] + c[1]·σ + ...
+struct Cubic
+{
+  double c[4] = { 0.0, 0.0, 0.0, 0.0 };
+  double operator()(double s) const { return ((c[3] * s + c[2]) * s + c[1]) * s + c[0]; }
+};
+
+// Product of polynomials whose degrees add up to at most 3.
+Cubic Times(const Cubic& a, const Cubic& b)
+{
+  Cubic r;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; i + j < 4; ++j)
+    {
+      r.c[i + j] += a.c[i] * b.c[j];
+    }
+  }
+  return r;
+}
+
+Cubic Linear(double a, double b)
+{
+  Cubic r;
+  r.c[0] = a;
+  r.c[1] = b;
+  return r;
+}
+
+Cubic Plus(const Cubic& a, double k, const Cubic& b)
+{
+  Cubic r = a;
+  for (int i = 0; i < 4; ++i)
+  {
+    r.c[i] += k * b.c[i];
+  }
+  return r;
+}
+
+// Roots of c1 + 2 c2 s + 3 c3 s² in (0, length), ascending: where the cubic
+// turns. Between them (and the ends) it is monotone.
+int TurningPoints(const Cubic& g, double length, double out[2])
+{
+  const double a = 3.0 * g.c[3];
+  const double b = 2.0 * g.c[2];
+  const double c = g.c[1];
+  double roots[2];
+  int n = 0;
+  if (a == 0.0)
+  {
+    if (b != 0.0)
+    {
+      roots[n++] = -c / b;
+    }
+  }
+  else
+  {
+    const double disc = b * b - 4.0 * a * c;
+    if (disc >= 0.0)
+    {
+      // The stable form: no cancellation between -b and the root.
+      const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+      if (q != 0.0)
+      {
+        roots[n++] = q / a;
+        roots[n++] = c / q;
+      }
+      else
+      {
+        roots[n++] = 0.0;
+      }
+    }
+  }
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    if (roots[i] > 0.0 && roots[i] < length)
+    {
+      out[m++] = roots[i];
+    }
+  }
+  if (m == 2 && out[0] > out[1])
+  {
+    std::swap(out[0], out[1]);
+  }
+  return m;
+}
+
+// The first σ in [0, length] where g < 0, closed from below: returns the
+// largest evaluated σ with g >= 0 before it, or -1 when g >= 0 on the piece.
+// g(0) >= 0 on entry.
+double FirstCrossing(const Cubic& g, double length)
+{
+  double turns[2];
+  const int n = TurningPoints(g, length, turns);
+  double points[4];
+  int count = 0;
+  points[count++] = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    points[count++] = turns[i];
+  }
+  points[count++] = length;
+  for (int k = 0; k + 1 < count; ++k)
+  {
+    if (g(points[k + 1]) < 0.0)
+    {
+      // Monotone (decreasing) on [lo, hi], g(lo) >= 0 > g(hi).
+      double lo = points[k];
+      double hi = points[k + 1];
+      for (int it = 0; it < 80 && hi - lo > 0.0; ++it)
+      {
+        const double mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi)
+        {
+          break;
+        }
+        (g(mid) >= 0.0 ? lo : hi) = mid;
+      }
+      return lo;
+    }
+  }
+  return -1.0;
+}
+
+// The next parameter after s where coordinate u0 + s·du crosses an integer
+// of [0, n - 1] (or +inf): the grid's cell faces, where the trilinear form
+// changes its cubic.
+double NextFace(double u0, double du, double s, int n)
+{
+  if (du == 0.0 || n < 2)
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double u = u0 + s * du;
+  const double last = static_cast<double>(n - 1);
+  double k;
+  if (du > 0.0)
+  {
+    if (u >= last)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    k = u < 0.0 ? 0.0 : std::floor(u) + 1.0;
+  }
+  else
+  {
+    if (u <= 0.0)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    k = u > last ? last : std::ceil(u) - 1.0;
+  }
+  double t = (k - u0) / du;
+  if (!(t > s))
+  {
+    // Rounding put u on the face itself: the one after it.
+    k += du > 0.0 ? 1.0 : -1.0;
+    if (k < 0.0 || k > last)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    t = (k - u0) / du;
+  }
+  return t > s ? t : std::numeric_limits<double>::infinity();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+double FreeFraction(
+  const ScalarField& f, const Vec3& start, const Vec3& displacement, double threshold)
+{
+  if (!(f.Sample(start) >= threshold))
+  {
+    return 0.0;
+  }
+  const Mat3& W = f.GetWorldToIndex();
+  const Vec3 u0 = W * (start - f.Origin);
+  const Vec3 du = W * displacement;
+  if (!IsFinite(u0) || !IsFinite(du))
+  {
+    return 0.0;
+  }
+  const std::int64_t nx = f.Dimensions[0];
+  const std::int64_t nxy = nx * f.Dimensions[1];
+  // A segment crosses at most n - 1 faces along each axis inside the grid;
+  // outside it the clamped coordinate is constant. The bound only guards
+  // against rounding.
+  const long long maxPieces =
+    static_cast<long long>(f.Dimensions[0]) + f.Dimensions[1] + f.Dimensions[2] + 16;
+  double s = 0.0;
+  for (long long piece = 0; piece < maxPieces && s < 1.0; ++piece)
+  {
+    double next = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      next = std::min(next, NextFace(u0[a], du[a], s, f.Dimensions[a]));
+    }
+    if (piece + 1 == maxPieces)
+    {
+      next = 1.0;
+    }
+    const double length = next - s;
+    const double mid = s + 0.5 * length;
+    // The piece's cell and each coordinate's local value as a linear function
+    // of σ = parameter - s (constant where the coordinate is clamped).
+    Cubic local[3];
+    std::int64_t base[3];
+    bool outside = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int n = f.Dimensions[a];
+      const double um = u0[a] + mid * du[a];
+      if (!(um >= -1e-9 && um <= n - 1 + 1e-9))
+      {
+        outside = true;
+      }
+      if (n < 2)
+      {
+        base[a] = 0;
+        local[a] = Linear(0.0, 0.0);
+        continue;
+      }
+      const double last = static_cast<double>(n - 1);
+      if (um <= 0.0)
+      {
+        base[a] = 0;
+        local[a] = Linear(0.0, 0.0);
+      }
+      else if (um >= last)
+      {
+        base[a] = n - 2;
+        local[a] = Linear(1.0, 0.0);
+      }
+      else
+      {
+        base[a] = std::min<std::int64_t>(static_cast<std::int64_t>(um), n - 2);
+        local[a] = Linear(u0[a] + s * du[a] - static_cast<double>(base[a]), du[a]);
+      }
+    }
+    if (outside && f.Outside == ScalarField::OutsidePolicy::Default)
+    {
+      if (!(f.OutsideValue >= threshold))
+      {
+        return s;
+      }
+      s = next;
+      continue;
+    }
+    const std::int64_t dx = f.Dimensions[0] > 1 ? 1 : 0;
+    const std::int64_t dy = f.Dimensions[1] > 1 ? nx : 0;
+    const std::int64_t dz = f.Dimensions[2] > 1 ? nxy : 0;
+    const std::int64_t o = base[0] + nx * base[1] + nxy * base[2];
+    const double v000 = f.GetValue(o), v100 = f.GetValue(o + dx);
+    const double v010 = f.GetValue(o + dy), v110 = f.GetValue(o + dy + dx);
+    const double v001 = f.GetValue(o + dz), v101 = f.GetValue(o + dz + dx);
+    const double v011 = f.GetValue(o + dz + dy), v111 = f.GetValue(o + dz + dy + dx);
+    // The trilinear form as a polynomial in x, y, z:
+    // a0 + ax x + ay y + az z + axy xy + axz xz + ayz yz + axyz xyz.
+    const Cubic& X = local[0];
+    const Cubic& Y = local[1];
+    const Cubic& Z = local[2];
+    const Cubic XY = Times(X, Y);
+    Cubic g = Linear(v000 - threshold, 0.0);
+    g = Plus(g, v100 - v000, X);
+    g = Plus(g, v010 - v000, Y);
+    g = Plus(g, v001 - v000, Z);
+    g = Plus(g, v110 - v100 - v010 + v000, XY);
+    g = Plus(g, v101 - v100 - v001 + v000, Times(X, Z));
+    g = Plus(g, v011 - v010 - v001 + v000, Times(Y, Z));
+    g = Plus(g, v111 - v110 - v101 - v011 + v100 + v010 + v001 - v000, Times(XY, Z));
+    if (!(g(0.0) >= 0.0))
+    {
+      return s;
+    }
+    const double hit = FirstCrossing(g, length);
+    if (hit >= 0.0)
+    {
+      return std::min(1.0, s + hit);
+    }
+    s = next;
+  }
+  return 1.0;
+}
+
+//------------------------------------------------------------------------------
+std::vector<Vec3> CapsuleOffsets(double r, double eyeHeight, double stepHeight, const Vec3& up)
+{
+  std::vector<Vec3> offsets{ Vec3{} };
+  const double length = eyeHeight - stepHeight - r;
+  if (!(r > 0.0) || !(length > 0.0) || !std::isfinite(length))
+  {
+    return offsets;
+  }
+  const int intervals =
+    std::min(MaxBodySpheres - 1, std::max(1, static_cast<int>(std::ceil(length / (0.5 * r)))));
+  for (int i = 1; i <= intervals; ++i)
+  {
+    offsets.push_back(-(length * i / intervals) * up);
+  }
+  return offsets;
+}
+
+double BodyClearance(const ScalarField& field, const Body& body, const Vec3& eye)
+{
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const Vec3& o : body.Offsets)
+  {
+    clearance = std::min(clearance, field.Sample(eye + o) - body.Radius);
+  }
+  return clearance;
+}
+
+namespace
+{
+// Removes from w its component into the surfaces seen this step (w·n < 0),
+// keeping it on the intersection of their tangent planes: one normal, the
+// plane; two, their common line; three, nothing.
+Vec3 Tangential(const Vec3& w, const Vec3* normals, int count)
+{
+  Vec3 r = w;
+  const Vec3& last = normals[count - 1];
+  if (Dot(r, last) < 0.0)
+  {
+    r = r - Dot(r, last) * last;
+  }
+  for (int i = 0; i + 1 < count; ++i)
+  {
+    if (Dot(r, normals[i]) < -1e-12 * Norm(r))
+    {
+      if (count >= 3)
+      {
+        return {};
+      }
+      const Vec3 line = Cross(normals[i], last);
+      const double n2 = Dot(line, line);
+      if (n2 < 1e-24)
+      {
+        return {};
+      }
+      return (Dot(w, line) / n2) * line;
+    }
+  }
+  return r;
+}
+} // namespace
+
+BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const Vec3& eye,
+  const Vec3& displacement, const Vec3& velocity)
+{
+  BodyMove out;
+  out.Velocity = velocity;
+  const double r = body.Radius;
+  const double margin = 1e-9 * r;
+  Vec3 p = eye;
+
+  // Undo the rounding of earlier contacts: the sphere deepest inside its
+  // radius, by no more than 1e-6 r, back onto it.
+  {
+    double worst = 0.0;
+    Vec3 normal;
+    for (const Vec3& o : body.Offsets)
+    {
+      Vec3 g;
+      const double d = field.SampleWithGradient(p + o, g) - r;
+      if (d < worst && d > -1e-6 * r && Norm(g) > 0.0)
+      {
+        worst = d;
+        normal = Normalized(g);
+      }
+    }
+    if (worst < 0.0)
+    {
+      p = p + (-worst) * normal;
+    }
+  }
+
+  // The thresholds: a sphere that starts inside its radius may not go deeper.
+  double thresholds[MaxBodySpheres];
+  const int count = std::min<int>(static_cast<int>(body.Offsets.size()), MaxBodySpheres);
+  for (int i = 0; i < count; ++i)
+  {
+    thresholds[i] = std::min(r, field.Sample(p + body.Offsets[i])) - margin;
+  }
+
+  Vec3 rest = displacement;
+  Vec3 normals[3];
+  int normalCount = 0;
+  for (int contact = 0; contact < 4 && Dot(rest, rest) > 0.0; ++contact)
+  {
+    double best = 1.0;
+    int which = -1;
+    for (int i = 0; i < count; ++i)
+    {
+      const double s = FreeFraction(field, p + body.Offsets[i], rest, thresholds[i]);
+      if (s < best)
+      {
+        best = s;
+        which = i;
+      }
+    }
+    p = p + best * rest;
+    if (which < 0)
+    {
+      rest = {};
+      break;
+    }
+    out.Hit = true;
+    Vec3 g;
+    field.SampleWithGradient(p + body.Offsets[which], g);
+    const Vec3 n = Norm(g) > 0.0 ? Normalized(g) : -Normalized(rest);
+    out.Normal = n;
+    rest = (1.0 - best) * rest;
+    // The sphere that touched goes on from where it stopped: its threshold
+    // follows its value there (a margin lower), so that sliding along the
+    // surface is not stopped by the rounding of the contact itself.
+    thresholds[which] = std::min(thresholds[which], field.Sample(p + body.Offsets[which]) - margin);
+    bool known = false;
+    for (int i = 0; i < normalCount; ++i)
+    {
+      known = known || Dot(normals[i], n) > 1.0 - 1e-9;
+    }
+    if (!known)
+    {
+      if (normalCount == 3)
+      {
+        // A fourth surface in one step: a corner that holds the body.
+        rest = {};
+        out.Velocity = {};
+        break;
+      }
+      normals[normalCount++] = n;
+    }
+    else
+    {
+      // The same surface again: its normal goes last, the one projected first.
+      for (int i = 0; i < normalCount; ++i)
+      {
+        if (Dot(normals[i], n) > 1.0 - 1e-9)
+        {
+          std::swap(normals[i], normals[normalCount - 1]);
+          break;
+        }
+      }
+    }
+
+    // The velocity: its normal part into the surface goes; the tangential part
+    // loses at most mu times the normal speed removed (and never reverses).
+    const double vn = Dot(out.Velocity, n);
+    const Vec3 tangential = Tangential(out.Velocity, normals, normalCount);
+    double keep = 1.0;
+    if (vn < 0.0 && mu > 0.0)
+    {
+      const double vt = Norm(tangential);
+      keep = vt > 0.0 ? std::max(0.0, 1.0 - mu * (-vn) / vt) : 0.0;
+    }
+    out.Velocity = keep * tangential;
+    // The rest of the move slides the same way.
+    rest = keep * Tangential(rest, normals, normalCount);
+  }
+  out.Displacement = p - eye;
+  out.Clearance = BodyClearance(field, body, p);
+  return out;
+}
+
+} // namespace physcam

@@ -1,0 +1,723 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The body against the scene (Documentation/PHYSICS.md, "The body"): walls,
+// thin walls, passivity, stairs, ledges and frame schedules, each with the
+// derivation of what it expects. Plain C++ core only.
+#include "PhysCamCollision.h"
+#include "PhysCamDistanceField.h"
+#include "PhysCamModel.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <vector>
+
+using namespace physcam;
+
+namespace
+{
+const double StepSizes[] = { 1.0 / 30.0, 1.0 / 240.0, 1.0 / 1000.0, 0.1 };
+
+// A field of the distance function d on a grid (world = origin + spacing·index).
+ScalarField MakeField(const int dims[3], const Vec3& origin, double spacing,
+  const std::function<double(const Vec3&)>& d)
+{
+  ScalarField f;
+  std::vector<double> values;
+  values.reserve(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2]);
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        values.push_back(d(origin + Vec3{ spacing * i, spacing * j, spacing * k }));
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    f.Dimensions[a] = dims[a];
+  }
+  f.Origin = origin;
+  f.Spacing = { spacing, spacing, spacing };
+  f.SetValues(std::move(values));
+  f.AllowNegative = true;
+  EXPECT_EQ(f.Validate(), "");
+  return f;
+}
+
+// Exact distance from p to an axis-aligned box [lo, hi] (0 inside).
+double BoxDistance(const Vec3& p, const Vec3& lo, const Vec3& hi)
+{
+  Vec3 d;
+  for (int a = 0; a < 3; ++a)
+  {
+    d[a] = std::max({ lo[a] - p[a], 0.0, p[a] - hi[a] });
+  }
+  return Norm(d);
+}
+
+struct Box
+{
+  Vec3 Lo, Hi;
+};
+
+double BoxesDistance(const Vec3& p, const std::vector<Box>& boxes)
+{
+  double d = std::numeric_limits<double>::infinity();
+  for (const Box& b : boxes)
+  {
+    d = std::min(d, BoxDistance(p, b.Lo, b.Hi));
+  }
+  return d;
+}
+
+// A body without friction or input: only the walls change its motion.
+ModelParameters Ballistic(double h, double radius)
+{
+  ModelParameters p;
+  p.TimeStep = h;
+  p.CollisionRadius = radius;
+  return p;
+}
+
+// Facing +x: the view direction (body -z) along world +x.
+Quat FacingPlusX()
+{
+  return ExpMap({ 0.0, -0.5 * M_PI, 0.0 });
+}
+
+// A walker: velocity control horizontally (terminal speed F/k), gravity, legs.
+ModelParameters Walker(double h)
+{
+  ModelParameters p;
+  p.TimeStep = h;
+  p.Mass = 1.0;
+  p.ViscousFriction = { 6.0, 6.0, 6.0 };
+  p.AngularViscousFriction = { 6.0, 6.0, 6.0 };
+  p.KeepHeight = true;
+  p.KeepHorizon = true;
+  p.CollisionRadius = 0.25;
+  p.Gravity = 9.81;
+  p.EyeHeight = 1.7;
+  p.StepHeight = 0.35;
+  p.LegFrequency = 40.0;
+  return p;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+// Walls. A wall fills x >= 2 and the field is the exact distance to it, 2 - x
+// (0 inside). Sampled trilinearly it is exact: a linear function is its own
+// interpolant. A sphere of radius r flown at it from a random start, in a
+// random direction, at up to 100 m/s, must
+// - never have its sampled distance below r (to 1e-6, the rounding the
+//   contact leaves: PhysCamCollision.h), so never cross x = 2 - r;
+// - once stopped, touch at r within 1e-6;
+// - keep its velocity along y and z exactly (the wall's normal is x; with
+//   μ = 0 only the normal component goes), and have none left into the wall.
+TEST(Collision, WallsStopAtTheRadiusAndKeepTheTangentialVelocity)
+{
+  const int dims[3] = { 61, 101, 101 };
+  const ScalarField wall =
+    MakeField(dims, { -2.0, -5.0, -5.0 }, 0.1, [](const Vec3& p) { return std::max(0.0, 2.0 - p.x); });
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> speedOf(0.1, 100.0);
+  const double r = 0.3;
+  int contacts = 0;
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    const double h = StepSizes[trial % 4];
+    Model m;
+    ASSERT_EQ(m.SetParameters(Ballistic(h, r)), "");
+    ASSERT_EQ(m.SetCollisionField(&wall), "");
+    Vec3 dir;
+    do
+    {
+      dir = { unit(random), unit(random), unit(random) };
+    } while (Norm(dir) < 0.1 || Norm(dir) > 1.0);
+    dir = Normalized(dir);
+    if (dir.x < 0.0)
+    {
+      dir.x = -dir.x; // toward the wall
+    }
+    const Vec3 v0 = speedOf(random) * dir;
+    m.SetPose({ 0.5 * unit(random), 0.5 * unit(random), 0.5 * unit(random) }, Quat{});
+    ASSERT_TRUE(m.SetLinearVelocity(v0));
+    bool touched = false;
+    // Long enough to reach the wall (at least 1.2 m away at >= 0.1·(x share) m/s),
+    // bounded by the grid along y and z: the check stops there.
+    for (int step = 0; step < 4000; ++step)
+    {
+      m.Step();
+      const Vec3& x = m.GetPosition();
+      ASSERT_GE(wall.Sample(x), r - 1e-6) << "trial " << trial << " step " << step;
+      ASSERT_LT(x.x, 2.0 - r + 1e-6);
+      if (m.GetInContact())
+      {
+        touched = true;
+        EXPECT_NEAR(wall.Sample(x), r, 1e-6);
+        const Vec3 v = m.GetLinearVelocity();
+        EXPECT_LE(v.x, 1e-12 * Norm(v0)) << "no velocity into the wall is left";
+        EXPECT_NEAR(v.y, v0.y, 1e-12 * Norm(v0));
+        EXPECT_NEAR(v.z, v0.z, 1e-12 * Norm(v0));
+        break;
+      }
+      if (std::fabs(x.y) > 4.7 || std::fabs(x.z) > 4.7)
+      {
+        break;
+      }
+    }
+    contacts += touched ? 1 : 0;
+  }
+  // A direction reaches the wall (at most 2.2 m ahead) before the grid's side
+  // (at least 4.2 m aside) when its x share is above about 0.45: most do.
+  EXPECT_GT(contacts, 600);
+}
+
+// At 45°, v = s·(cos 45°, sin 45°, 0): the wall removes s·cos 45° along x and
+// keeps s·sin 45° = s·cos 45° along y, exactly. With Coulomb friction μ the
+// tangential speed loses μ times the normal speed removed: s·cos 45°·(1 - μ).
+TEST(Collision, FortyFiveDegreesSlidesAtVCos45)
+{
+  const int dims[3] = { 61, 61, 21 };
+  const ScalarField wall =
+    MakeField(dims, { -2.0, -2.0, -1.0 }, 0.1, [](const Vec3& p) { return std::max(0.0, 2.0 - p.x); });
+  for (double mu : { 0.0, 0.25, 0.5 })
+  {
+    for (double h : StepSizes)
+    {
+      ModelParameters p = Ballistic(h, 0.4);
+      p.WallFriction = mu;
+      Model m;
+      ASSERT_EQ(m.SetParameters(p), "");
+      ASSERT_EQ(m.SetCollisionField(&wall), "");
+      const double s = 10.0;
+      const double c = std::cos(M_PI / 4.0);
+      m.SetPose({ 0.0, -1.5, 0.0 }, Quat{});
+      m.SetLinearVelocity({ s * c, s * c, 0.0 });
+      for (int step = 0; step < 100000 && !m.GetInContact(); ++step)
+      {
+        m.Step();
+      }
+      ASSERT_TRUE(m.GetInContact());
+      const Vec3 v = m.GetLinearVelocity();
+      EXPECT_NEAR(v.x, 0.0, 1e-12 * s);
+      EXPECT_NEAR(v.y, s * c * (1.0 - mu), 1e-12 * s) << "mu " << mu << " h " << h;
+      // Sliding on: the tangential speed stays (no friction of the body's own).
+      m.Step();
+      EXPECT_NEAR(m.GetLinearVelocity().y, s * c * (1.0 - mu), 1e-9 * s)
+        << "every step in contact with v·n = 0 removes nothing more (μ·0)";
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Thin walls. The wall is one grid plane, i = 20 (x = 0): its points have
+// distance 0 and the field grows by the spacing per point on either side. A
+// sphere centre that crossed x = 0 would have passed through the sampled
+// value 0 < threshold, which the exact search along the segment cannot miss
+// (PhysCamCollision.h), at any speed and step.
+TEST(Collision, ThinWallsAreNeverTunnelled)
+{
+  const int dims[3] = { 41, 21, 21 };
+  const ScalarField sheet =
+    MakeField(dims, { -2.0, -1.0, -1.0 }, 0.1, [](const Vec3& p) { return std::fabs(p.x); });
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (double speed : { 1.0, 100.0, 1e4, 1e8 })
+  {
+    for (double h : StepSizes)
+    {
+      for (double r : { 0.01, 0.05, 0.25 })
+      {
+        Model m;
+        ASSERT_EQ(m.SetParameters(Ballistic(h, r)), "");
+        ASSERT_EQ(m.SetCollisionField(&sheet), "");
+        m.SetPose({ -1.5, 0.3 * unit(random), 0.3 * unit(random) }, Quat{});
+        m.SetLinearVelocity(speed * Normalized(Vec3{ 1.0, 0.2 * unit(random), 0.2 * unit(random) }));
+        for (int step = 0; step < 200; ++step)
+        {
+          m.Step();
+          ASSERT_LT(m.GetPosition().x, 0.0) << "speed " << speed << " h " << h << " r " << r;
+          ASSERT_GE(sheet.Sample(m.GetPosition()), r - 1e-6);
+        }
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Passive. Without input and friction the body's kinetic energy is constant in
+// free flight (v' = 0); a contact only removes the velocity's normal part and
+// shrinks the tangential one (|P v| <= |v|), so the energy can never rise:
+// over random scenes of spheres and boxes and random throws it is
+// non-increasing at every step (to rounding, 1e-12 relative).
+TEST(Collision, ContactNeverAddsEnergy)
+{
+  std::mt19937 random(2026);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const int dims[3] = { 41, 41, 41 };
+  for (int scene = 0; scene < 20; ++scene)
+  {
+    std::vector<Box> boxes;
+    for (int b = 0; b < 6; ++b)
+    {
+      const Vec3 c{ 1.5 * unit(random), 1.5 * unit(random), 1.5 * unit(random) };
+      const Vec3 e{ 0.1 + 0.4 * std::fabs(unit(random)), 0.1 + 0.4 * std::fabs(unit(random)),
+        0.1 + 0.4 * std::fabs(unit(random)) };
+      boxes.push_back({ c - e, c + e });
+    }
+    // The room's walls too: outside [-1.9, 1.9]³.
+    boxes.push_back({ { -9, -9, -9 }, { -1.9, 9, 9 } });
+    boxes.push_back({ { 1.9, -9, -9 }, { 9, 9, 9 } });
+    boxes.push_back({ { -9, -9, -9 }, { 9, -1.9, 9 } });
+    boxes.push_back({ { -9, 1.9, -9 }, { 9, 9, 9 } });
+    boxes.push_back({ { -9, -9, -9 }, { 9, 9, -1.9 } });
+    boxes.push_back({ { -9, -9, 1.9 }, { 9, 9, 9 } });
+    const ScalarField field = MakeField(
+      dims, { -2.0, -2.0, -2.0 }, 0.1, [&](const Vec3& p) { return BoxesDistance(p, boxes); });
+    for (int throwing = 0; throwing < 5; ++throwing)
+    {
+      ModelParameters p = Ballistic(StepSizes[throwing % 4], 0.05 + 0.1 * std::fabs(unit(random)));
+      p.WallFriction = throwing % 2 ? 0.3 : 0.0;
+      Model m;
+      ASSERT_EQ(m.SetParameters(p), "");
+      ASSERT_EQ(m.SetCollisionField(&field), "");
+      Vec3 start;
+      do
+      {
+        start = { 1.6 * unit(random), 1.6 * unit(random), 1.6 * unit(random) };
+      } while (field.Sample(start) < p.CollisionRadius + 0.01);
+      m.SetPose(start, Quat{});
+      m.SetLinearVelocity({ 20.0 * unit(random), 20.0 * unit(random), 20.0 * unit(random) });
+      m.SetAngularVelocity({ unit(random), unit(random), unit(random) });
+      double energy = m.GetKineticEnergy();
+      int contacts = 0;
+      for (int step = 0; step < 400; ++step)
+      {
+        m.Step();
+        const double now = m.GetKineticEnergy();
+        ASSERT_LE(now, energy * (1.0 + 1e-12) + 1e-300) << "scene " << scene << " step " << step;
+        ASSERT_GE(field.Sample(m.GetPosition()), p.CollisionRadius - 1e-6);
+        energy = now;
+        contacts += m.GetInContact() ? 1 : 0;
+      }
+      EXPECT_GT(contacts, 0) << "a throw in a closed room meets its walls";
+    }
+  }
+}
+
+// Rotation is not touched by contact: the same spin with and without a wall.
+TEST(Collision, ContactLeavesRotationAlone)
+{
+  const int dims[3] = { 41, 21, 21 };
+  const ScalarField wall =
+    MakeField(dims, { -2.0, -1.0, -1.0 }, 0.1, [](const Vec3& p) { return std::max(0.0, 1.0 - p.x); });
+  ModelParameters p = Ballistic(1.0 / 240.0, 0.3);
+  p.AngularViscousFriction = { 0.5, 0.5, 0.5 };
+  Model with, without;
+  with.SetParameters(p);
+  without.SetParameters(p);
+  ASSERT_EQ(with.SetCollisionField(&wall), "");
+  for (Model* m : { &with, &without })
+  {
+    m->SetPose({ 0.0, 0.0, 0.0 }, Quat{});
+    m->SetLinearVelocity({ 5.0, 1.0, 0.0 });
+    m->SetAngularVelocity({ 0.3, -2.0, 1.0 });
+    m->SetDrivingTorque({ 0.1, 0.2, -0.3 });
+  }
+  bool touched = false;
+  for (int step = 0; step < 240; ++step)
+  {
+    with.Step();
+    without.Step();
+    touched = touched || with.GetInContact();
+    const Quat a = with.GetOrientation();
+    const Quat b = without.GetOrientation();
+    ASSERT_TRUE(a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z);
+  }
+  EXPECT_TRUE(touched);
+}
+
+//------------------------------------------------------------------------------
+// Stairs. A floor at y = 0 and, from x = 2, eight steps of 0.17 m risers and
+// 0.28 m treads, then a landing at 1.36 m. The walker pushes forward at
+// 1.2 m/s (F = k·v). Each rise (0.17 m) is below the step height (0.35 m):
+// the capsule's lowest point clears the nose and the foot finds the higher
+// tread. The legs are a critically damped spring that tracks the floor the
+// foot sees: while climbing, the eye stays within 1 cm of its height above
+// the tread under it (derivation: at 1.2 m/s a rise of 0.17 m comes over the
+// foot's half radius, and with ω = 40 s⁻¹ the legs' error is about
+// a/ω² plus the ramp's lag, a few millimetres, sampled where the foot is fully
+// on a tread). Then the walker stands on the landing at the eye height.
+// (The foot rolls over a nose: the floor it finds rises over half a radius,
+// so the eye is lifted while the foot crosses the nose, not at once.)
+TEST(Collision, StairsAreClimbedWithTheEyeHeightHeld)
+{
+  std::vector<Box> scene;
+  scene.push_back({ { -3.0, -1.0, -3.0 }, { 12.0, 0.0, 3.0 } }); // the floor
+  const double rise = 0.17;
+  const double tread = 0.28;
+  for (int s = 0; s < 8; ++s)
+  {
+    scene.push_back({ { 2.0 + s * tread, 0.0, -3.0 }, { 12.0, rise * (s + 1), 3.0 } });
+  }
+  const int dims[3] = { 201, 101, 41 };
+  const ScalarField field = MakeField(
+    dims, { -3.0, -1.0, -2.0 }, 0.05, [&](const Vec3& p) { return BoxesDistance(p, scene); });
+  for (double h : { 1.0 / 240.0, 1.0 / 1000.0, 1.0 / 60.0 })
+  {
+    ModelParameters p = Walker(h);
+    Model m;
+    ASSERT_EQ(m.SetParameters(p), "");
+    ASSERT_EQ(m.SetCollisionField(&field), "");
+    m.SetPose({ 0.0, p.EyeHeight, 0.0 }, FacingPlusX());
+    m.SetDrivingForce({ 0.0, 0.0, -6.0 * 1.2 });
+    double worst = 0.0;
+    int treadsChecked = 0;
+    for (int step = 0; step < static_cast<int>(8.0 / h); ++step)
+    {
+      m.Step();
+      const Vec3& x = m.GetPosition();
+      // The tread under the eye, where the foot (r/2 = 0.125 m) is on it alone
+      // (its front short of the next nose: within + 0.125 < 0.28) and the
+      // legs have had 0.1 m at 1.2 m/s (3.3/ω) since the rise ended.
+      const double along = x.x - 2.0;
+      if (along > 0.0 && along < 8 * tread)
+      {
+        const int s = static_cast<int>(along / tread);
+        const double within = along - s * tread;
+        if (within > 0.12 && within < 0.155)
+        {
+          worst = std::max(worst, std::fabs(x.y - rise * (s + 1) - p.EyeHeight));
+          ++treadsChecked;
+        }
+      }
+    }
+    EXPECT_GT(treadsChecked, 8) << "h " << h;
+    EXPECT_LT(worst, 0.01) << "h " << h;
+    const Vec3& x = m.GetPosition();
+    EXPECT_GT(x.x, 2.0 + 8 * tread + 1.0) << "the walker reached the landing";
+    EXPECT_NEAR(x.y, 8 * rise + p.EyeHeight, 1e-3) << "and stands on it";
+    EXPECT_TRUE(m.GetOnFloor());
+  }
+}
+
+// A 0.5 m box is higher than the step height (0.35 m): the capsule, whose
+// lowest point is 0.35 m above the floor, meets its side, so it is a wall.
+// The walker stops against it, on the floor at its eye height.
+TEST(Collision, AHalfMetreBoxIsAWall)
+{
+  std::vector<Box> scene;
+  scene.push_back({ { -3.0, -1.0, -3.0 }, { 6.0, 0.0, 3.0 } });
+  scene.push_back({ { 2.0, 0.0, -1.0 }, { 3.0, 0.5, 1.0 } });
+  const int dims[3] = { 121, 61, 41 };
+  const ScalarField field = MakeField(
+    dims, { -3.0, -1.0, -2.0 }, 0.05, [&](const Vec3& p) { return BoxesDistance(p, scene); });
+  ModelParameters p = Walker(1.0 / 240.0);
+  Model m;
+  ASSERT_EQ(m.SetParameters(p), "");
+  ASSERT_EQ(m.SetCollisionField(&field), "");
+  m.SetPose({ 0.0, p.EyeHeight, 0.0 }, FacingPlusX());
+  m.SetDrivingForce({ 0.0, 0.0, -6.0 * 1.2 });
+  bool contact = false;
+  for (int step = 0; step < 240 * 5; ++step)
+  {
+    m.Step();
+    contact = contact || m.GetInContact();
+  }
+  EXPECT_TRUE(contact);
+  // The capsule's lowest sphere (centre StepHeight + r = 0.6 m above the
+  // floor) meets the box's top edge (0.5 m) first: it stops where that edge
+  // is r from its centre, x = 2 - sqrt(r² - 0.1²).
+  // (The edge's normal leans up, so the push lifts the body a little against
+  // its legs: the lowest centre's height is taken from the eye's.)
+  const Vec3& x = m.GetPosition();
+  const double r = p.CollisionRadius;
+  const double lowest = x.y - p.EyeHeight + p.StepHeight + r;
+  const double stop = 2.0 - std::sqrt(r * r - std::pow(lowest - 0.5, 2));
+  // The sampled field holds the lowest sphere at r exactly; the exact edge
+  // distance is a cone about the edge, which trilinear samples 0.05 m apart
+  // follow to spacing²·κ/8 = 0.0025·4/8 = 1.25e-3 (κ = 1/r, its curvature
+  // at r), so the stop is that close to the geometric one.
+  const Vec3 lowestCentre{ x.x, lowest, x.z };
+  EXPECT_NEAR(field.Sample(lowestCentre), r, 1e-6);
+  EXPECT_NEAR(x.x, stop, 1.25e-3) << "it walked up to the box";
+  EXPECT_NEAR(x.y, p.EyeHeight, 1e-3);
+}
+
+//------------------------------------------------------------------------------
+// Ledge. Held at rest with the eye H = eyeHeight + h above a floor, the body
+// falls freely: y = H - g t²/2 reaches the standing height after
+// t = sqrt(2h/g). The landing (the first step that ends on the floor) comes
+// within one step after it. The legs then stop the fall: critically damped from e = 0 with
+// the landing speed v = sqrt(2gh), the eye dips by at most v/(ω·e) and comes
+// back to the eye height; after 10/ω more (0.25 s at ω = 40 s⁻¹) plus the
+// settling to rounding, it stands at the eye height, at rest.
+TEST(Collision, OffALedgeItFallsLandsAndStands)
+{
+  std::vector<Box> scene;
+  scene.push_back({ { -3.0, -1.0, -3.0 }, { 6.0, 0.0, 3.0 } });
+  scene.push_back({ { -3.0, 0.0, -3.0 }, { 0.0, 1.0, 3.0 } }); // a 1 m ledge ends at x = 0
+  const int dims[3] = { 91, 101, 41 };
+  const ScalarField field = MakeField(
+    dims, { -3.0, -1.0, -2.0 }, 0.1, [&](const Vec3& p) { return BoxesDistance(p, scene); });
+  const double g = 9.81;
+  for (double h : StepSizes)
+  {
+    ModelParameters p = Walker(h);
+    if (h == 0.1)
+    {
+      continue; // a step longer than the legs' time constant: no settle time to check
+    }
+    Model m;
+    ASSERT_EQ(m.SetParameters(p), "");
+    ASSERT_EQ(m.SetCollisionField(&field), "");
+    const double drop = 1.0;
+    m.SetPose({ 1.5, p.EyeHeight + drop, 0.0 }, FacingPlusX());
+    long long landed = -1;
+    for (long long step = 1; step < static_cast<long long>(3.0 / h); ++step)
+    {
+      m.Step();
+      if (landed < 0 && m.GetOnFloor())
+      {
+        landed = step;
+      }
+    }
+    ASSERT_GT(landed, 0);
+    const double expected = std::sqrt(2.0 * drop / g);
+    EXPECT_GE(landed * h, expected - 1e-9) << "h " << h;
+    EXPECT_LT(landed * h, expected + h) << "h " << h;
+    EXPECT_NEAR(m.GetPosition().y, p.EyeHeight, 1e-6);
+    EXPECT_FALSE(m.IsSettling());
+    EXPECT_LT(Norm(m.GetLinearVelocity()), 1e-6);
+
+    // Walking off the ledge: from the upper floor, forward, it falls the
+    // metre, lands and stands on the ground at its eye height.
+    Model w;
+    ASSERT_EQ(w.SetParameters(p), "");
+    ASSERT_EQ(w.SetCollisionField(&field), "");
+    w.SetPose({ -1.0, 1.0 + p.EyeHeight, 0.0 }, FacingPlusX());
+    w.SetDrivingForce({ 0.0, 0.0, -6.0 * 1.2 });
+    bool fell = false;
+    for (long long step = 0; step < static_cast<long long>(3.0 / h); ++step)
+    {
+      w.Step();
+      fell = fell || !w.GetOnFloor();
+    }
+    w.SetDrivingForce({});
+    for (long long step = 0; step < static_cast<long long>(2.0 / h); ++step)
+    {
+      w.Step();
+    }
+    EXPECT_TRUE(fell);
+    EXPECT_GT(w.GetPosition().x, 0.0);
+    EXPECT_NEAR(w.GetPosition().y, p.EyeHeight, 1e-6) << "h " << h;
+  }
+}
+
+//------------------------------------------------------------------------------
+// Schedules. Contact and floors are inside the fixed step, so Advance with
+// any frame schedule (30, 60, 144 Hz, jittered) runs the same steps with the
+// same inputs: the trajectory is bit-identical to stepping directly.
+TEST(Collision, SameTrajectoryAtAnyFrameSchedule)
+{
+  std::vector<Box> scene;
+  scene.push_back({ { -3.0, -1.0, -3.0 }, { 8.0, 0.0, 3.0 } });
+  for (int s = 0; s < 4; ++s)
+  {
+    scene.push_back({ { 1.0 + 0.28 * s, 0.0, -3.0 }, { 8.0, 0.17 * (s + 1), 3.0 } });
+  }
+  scene.push_back({ { 3.0, 0.0, 0.5 }, { 4.0, 3.0, 3.0 } }); // a wall to slide along
+  const int dims[3] = { 111, 81, 61 };
+  const ScalarField field = MakeField(
+    dims, { -3.0, -1.0, -3.0 }, 0.1, [&](const Vec3& p) { return BoxesDistance(p, scene); });
+  ModelParameters p = Walker(1.0 / 240.0);
+  auto start = [&](Model& m) {
+    ASSERT_EQ(m.SetParameters(p), "");
+    ASSERT_EQ(m.SetCollisionField(&field), "");
+    m.SetPose({ -1.0, p.EyeHeight + 0.3, 0.0 }, ExpMap({ 0.0, -0.4 * M_PI, 0.0 }));
+    m.SetDrivingForce({ 1.0, 0.0, -8.0 });
+    m.SetDrivingTorque({ 0.0, 0.05, 0.0 });
+  };
+  // Reference: 6 s of direct steps.
+  Model reference;
+  start(reference);
+  const long long steps = 6 * 240;
+  for (long long i = 0; i < steps; ++i)
+  {
+    reference.Step();
+  }
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> jitter(0.2, 1.8);
+  for (double hz : { 30.0, 60.0, 144.0, 0.0 })
+  {
+    Model m;
+    start(m);
+    double remaining = 6.0;
+    long long frames = 0;
+    while (m.GetStepCount() < steps)
+    {
+      const double frame = hz > 0.0 ? 1.0 / hz : jitter(random) / 90.0;
+      // The last frame stops at the same total (a schedule of whole steps).
+      const double dt = std::min(frame, remaining);
+      ASSERT_GE(m.Advance(dt), 0);
+      remaining -= dt;
+      if (remaining <= 0.0 && m.GetStepCount() < steps)
+      {
+        m.Advance((steps - m.GetStepCount()) * p.TimeStep);
+      }
+      ++frames;
+    }
+    ASSERT_EQ(m.GetStepCount(), steps) << hz;
+    const Vec3 a = m.GetPosition();
+    const Vec3 b = reference.GetPosition();
+    EXPECT_EQ(0, std::memcmp(&a, &b, sizeof(Vec3))) << "hz " << hz << " frames " << frames;
+    const Vec3 va = m.GetLinearVelocity();
+    const Vec3 vb = reference.GetLinearVelocity();
+    EXPECT_EQ(0, std::memcmp(&va, &vb, sizeof(Vec3)));
+  }
+  EXPECT_GT(reference.GetPosition().y, p.EyeHeight + 0.3) << "the path climbed";
+}
+
+//------------------------------------------------------------------------------
+// Bad input: a collision field with a NaN, and body parameters out of range,
+// are refused with what is wrong, and the model keeps what it had.
+TEST(Collision, BadInputIsRefused)
+{
+  const int dims[3] = { 4, 4, 4 };
+  ScalarField f = MakeField(dims, {}, 1.0, [](const Vec3& p) { return p.x; });
+  std::vector<double> values(64, 1.0);
+  values[5] = std::nan("");
+  f.SetValues(values);
+  Model m;
+  const std::string e = m.SetCollisionField(&f);
+  EXPECT_NE(e.find("is nan: values must be finite"), std::string::npos) << e;
+  EXPECT_EQ(m.GetCollisionField(), nullptr);
+
+  const auto refused = [](void (*change)(ModelParameters&), const char* name) {
+    ModelParameters p;
+    change(p);
+    const std::string error = ValidateParameters(p);
+    EXPECT_EQ(error.rfind(name, 0), 0u) << error;
+  };
+  refused([](ModelParameters& p) { p.CollisionRadius = -1.0; }, "CollisionRadius");
+  refused([](ModelParameters& p) { p.CollisionRadius = std::nan(""); }, "CollisionRadius");
+  refused([](ModelParameters& p) { p.Gravity = 1e300; }, "Gravity");
+  refused([](ModelParameters& p) { p.WallFriction = -0.1; }, "WallFriction");
+  refused([](ModelParameters& p) { p.LegFrequency = 0.0; }, "LegFrequency");
+  refused([](ModelParameters& p) { p.EyeHeight = INFINITY; }, "EyeHeight");
+  refused(
+    [](ModelParameters& p) {
+      p.EyeHeight = 1.0;
+      p.StepHeight = 2.0;
+    },
+    "StepHeight");
+  ModelParameters p;
+  p.CollisionRadius = 4.9e-324; // a denormal radius is a radius
+  EXPECT_EQ(ValidateParameters(p), "");
+}
+
+//------------------------------------------------------------------------------
+// The distance field (PhysCamDistanceField.h) against brute force: every grid
+// point's distance to every triangle. Within the exact band the field is the
+// exact distance, up to the float it is stored in (relative 2⁻²⁴ = 6e-8);
+// beyond it, never below the exact distance (it is the distance to a real
+// triangle) and within 0.1 of the half cell diagonal r above it.
+namespace
+{
+struct Soup
+{
+  TriangleMesh Mesh;
+  Grid Box;
+};
+
+double BruteForce(const TriangleMesh& mesh, const Vec3& p)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : mesh.Triangles)
+  {
+    best = std::min(best,
+      PointTriangleDistance(p, mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]));
+  }
+  return best;
+}
+
+void CheckAgainstBruteForce(const Soup& soup, double band, const char* what)
+{
+  std::vector<float> field;
+  DistanceFieldOptions options;
+  options.ExactBand = band;
+  options.Threads = 2;
+  ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, field, nullptr, options));
+  const Grid& g = soup.Box;
+  const double r = 0.5 * Norm(g.Spacing);
+  double worst = 0.0;
+  std::int64_t n = 0;
+  std::int64_t inBand = 0;
+  for (int k = 0; k < g.Dimensions[2]; ++k)
+  {
+    for (int j = 0; j < g.Dimensions[1]; ++j)
+    {
+      for (int i = 0; i < g.Dimensions[0]; ++i, ++n)
+      {
+        const Vec3 p = g.Origin + Vec3{ g.Spacing.x * i, g.Spacing.y * j, g.Spacing.z * k };
+        const double exact = BruteForce(soup.Mesh, p);
+        const double got = field[static_cast<size_t>(n)];
+        if (exact <= std::max(band, r))
+        {
+          ++inBand;
+          ASSERT_NEAR(got, exact, 1e-7 * std::max(1.0, exact)) << what << " point " << n;
+        }
+        else
+        {
+          // Beyond the band the triangles are read as floats relative to the
+          // grid's origin: each corner moves by at most sqrt(3)·2⁻²⁴·E (E
+          // the grid's extent, 2.7 here), and so does the distance: 3e-7.
+          ASSERT_GE(got, exact - 3e-7 - 1e-7 * exact) << what << " point " << n;
+          worst = std::max(worst, got - exact);
+        }
+      }
+    }
+  }
+  EXPECT_LE(worst, 0.1 * r) << what;
+  EXPECT_GT(inBand, 0) << what;
+}
+} // namespace
+
+TEST(DistanceField, ExactInTheBandAndCloseBeyondOnTriangleSoups)
+{
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 12; ++trial)
+  {
+    Soup soup;
+    const int triangles = 1 + trial * 4;
+    for (int t = 0; t < triangles; ++t)
+    {
+      const Vec3 centre{ 0.7 * unit(random), 0.7 * unit(random), 0.7 * unit(random) };
+      const double size = trial % 3 == 0 ? 1.0 : 0.2; // large and small ones
+      for (int v = 0; v < 3; ++v)
+      {
+        soup.Mesh.Points.push_back(
+          centre + size * Vec3{ unit(random), unit(random), unit(random) });
+      }
+      const std::int64_t b = 3 * t;
+      soup.Mesh.Triangles.push_back({ b, b + 1, b + 2 });
+    }
+    soup.Box.Dimensions[0] = 21 + trial % 3;
+    soup.Box.Dimensions[1] = 19;
+    soup.Box.Dimensions[2] = 23;
+    soup.Box.Origin = { -1.2, -1.1, -1.3 };
+    soup.Box.Spacing = { 0.12, 0.125, 0.115 };
+    // The band of a body of radius 0.25 plus a cell.
+    CheckAgainstBruteForce(soup, 0.25 + 0.125, ("soup " + std::to_string(trial)).c_str());
+    CheckAgainstBruteForce(soup, 0.0, ("soup (no band) " + std::to_string(trial)).c_str());
+  }
+}
