@@ -638,7 +638,9 @@ void vtkInteractorStylePhysicalCamera::ApplyCollision(vtkRenderer* renderer)
   std::string error;
   if (radius > 0.0)
   {
-    field = impl.Collision.Update(renderer, 0.5 * radius, this, error);
+    const Vec3& x = impl.Model.GetPosition();
+    const double eye[3] = { x.x, x.y, x.z };
+    field = impl.Collision.Update(renderer, eye, 0.5 * radius, this, error);
   }
   if (!error.empty() && error != impl.CollisionError)
   {

@@ -20,10 +20,7 @@
 namespace physcam
 {
 
-CollisionScene::CollisionScene()
-{
-  this->Proximity->SetPadding(0.05);
-}
+CollisionScene::CollisionScene() = default;
 
 CollisionScene::~CollisionScene() = default;
 
@@ -88,8 +85,8 @@ std::vector<std::uintptr_t> CollisionScene::SceneSignature(vtkRenderer* renderer
   return signature;
 }
 
-std::shared_ptr<const ScalarField> CollisionScene::Update(
-  vtkRenderer* renderer, double voxelSize, vtkObject* reporter, std::string& error)
+std::shared_ptr<const ScalarField> CollisionScene::Update(vtkRenderer* renderer,
+  const double eye[3], double voxelSize, vtkObject* reporter, std::string& error)
 {
   error.clear();
   if (this->Image)
@@ -123,12 +120,26 @@ std::shared_ptr<const ScalarField> CollisionScene::Update(
     this->Signature.clear();
     return nullptr;
   }
+  // The grid: the visible bounds and the eye, grown by twice the body's
+  // diameter (at least 5% of the diagonal). Beyond it the field is its
+  // border's value, at least that margin, so a body out there is free.
   double bounds[6];
   renderer->ComputeVisiblePropBounds(bounds);
+  for (int i = 0; i < 3; ++i)
+  {
+    bounds[2 * i] = std::min(bounds[2 * i], eye[i]);
+    bounds[2 * i + 1] = std::max(bounds[2 * i + 1], eye[i]);
+  }
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double voxel = std::max(voxelSize, diagonal / 256.0);
+  const double margin = std::max(0.05 * diagonal, 8.0 * voxelSize);
+  for (int i = 0; i < 3; ++i)
+  {
+    bounds[2 * i] -= margin;
+    bounds[2 * i + 1] += margin;
+  }
   if (this->Computed && signature == this->Signature && voxel == this->BuiltVoxel)
   {
     return this->Computed;
@@ -136,6 +147,8 @@ std::shared_ptr<const ScalarField> CollisionScene::Update(
   this->Signature = signature;
   this->BuiltVoxel = voxel;
   this->Proximity->SetRenderer(renderer);
+  this->Proximity->SetModelBounds(bounds);
+  this->Proximity->SetPadding(0.0);
   this->Proximity->SetVoxelSize(voxel);
   // Exact where the body can be: within its radius (twice voxelSize, which
   // the style asks for as half of it) and a cell.

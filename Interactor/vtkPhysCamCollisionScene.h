@@ -46,13 +46,13 @@ public:
   /**
    * The field to collide with now: re-reads a given image that changed, or
    * recomputes the scene's field when its actors changed (voxels of
-   * voxelSize at most, the scene's diagonal / 256 at least), reporting its
-   * progress as ProgressEvent of reporter. Null when there is none. error is
-   * set when a changed image or the scene cannot be read (the last good
-   * field is then kept).
+   * voxelSize, or the diagonal / 256 when larger; over the visible bounds
+   * and the eye, with a margin), reporting its progress as ProgressEvent of
+   * reporter. Null when there is none. error is set when a changed image or
+   * the scene cannot be read (the last good field is then kept).
    */
-  std::shared_ptr<const ScalarField> Update(
-    vtkRenderer* renderer, double voxelSize, vtkObject* reporter, std::string& error);
+  std::shared_ptr<const ScalarField> Update(vtkRenderer* renderer, const double eye[3],
+    double voxelSize, vtkObject* reporter, std::string& error);
 
   /// How many times the scene's field was computed.
   int GetSceneBuilds() const { return this->Builds; }

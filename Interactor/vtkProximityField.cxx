@@ -316,6 +316,14 @@ std::string vtkProximityField::ComputeGrid(
 bool vtkProximityField::SceneBounds(vtkDataSet* input, double bounds[6])
 {
   vtkMath::UninitializeBounds(bounds);
+  const double* m = this->ModelBounds;
+  if (!(m[0] > m[1]) && !(m[2] > m[3]) && !(m[4] > m[5]))
+  {
+    // Set (a NaN counts as set): bounds that are not finite are refused
+    // where the grid is made, with what is wrong.
+    std::copy(m, m + 6, bounds);
+    return true;
+  }
   if (input && input->GetNumberOfPoints() > 0)
   {
     input->GetBounds(bounds);
@@ -532,6 +540,9 @@ void vtkProximityField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "Padding: " << this->Padding << "\n";
   os << indent << "ExactBand: " << this->ExactBand << "\n";
+  os << indent << "ModelBounds: " << this->ModelBounds[0] << " " << this->ModelBounds[1] << " "
+     << this->ModelBounds[2] << " " << this->ModelBounds[3] << " " << this->ModelBounds[4] << " "
+     << this->ModelBounds[5] << "\n";
   os << indent << "NearValue: " << this->NearValue << "\n";
   os << indent << "FalloffDistance: " << this->FalloffDistance << "\n";
   os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(none)") << "\n";

@@ -112,6 +112,17 @@ public:
 
   ///@{
   /**
+   * The box the grid covers (xmin, xmax, ymin, ymax, zmin, zmax), grown by
+   * Padding, instead of the scene's bounds: a part of a large scene (the
+   * inside of a building on a wide site). Surfaces outside the grid are not
+   * seen. Unset (min > max, the default): the scene's bounds.
+   */
+  vtkSetVector6Macro(ModelBounds, double);
+  vtkGetVector6Macro(ModelBounds, double);
+  ///@}
+
+  ///@{
+  /**
    * The band, in scene units, within which every grid point gets the exact
    * distance to the nearest triangle (to float precision). At least half a
    * grid-cell diagonal is always exact, whatever is asked (0, the default).
@@ -168,6 +179,7 @@ private:
   double VoxelSize = 0.0;
   double Padding = 0.05;
   double ExactBand = 0.0;
+  double ModelBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
   double NearValue = 10.0;
   double FalloffDistance = 0.0;
   char* ArrayName = nullptr;

@@ -43,7 +43,8 @@ add_executable(PhysCamVtkTests
   Vtk/TestParameters.cxx
   Vtk/TestStyle.cxx
   Vtk/TestFields.cxx
-  Vtk/TestBadInput.cxx)
+  Vtk/TestBadInput.cxx
+  Vtk/TestBody.cxx)
 target_link_libraries(PhysCamVtkTests PRIVATE
   PhysCam::Interactor VTK::FiltersSources VTK::RenderingCore VTK::CommonDataModel
   GTest::gtest_main)

@@ -351,3 +351,32 @@ def test_failures_say_why_as_a_string():
         device.SetReplayFile(session)
         assert device.Open() and device.GetLastError() == ""
         device.Close()
+
+
+def test_the_body_stops_at_the_scene_and_says_so():
+    # Velocity control at 3 m/s (F = k v) toward the box's face z = 2 with a
+    # body of radius 1: it stops with its centre at z = 3, exactly (the face
+    # is a plane, which the trilinear field holds exactly), and says so.
+    renderer, style = make_scene()
+    assert style.Advance(0.0)
+    parameters = style.GetParameters()
+    parameters.SetCollisionRadius(1.0)
+    assert parameters.GetCollisionRadius() == 1.0
+    style.SetCollideWithScene(True)
+    contacts = []
+    style.AddObserver(vtkInteractorStylePhysicalCamera.ContactEvent, lambda *a: contacts.append(1))
+    style.SetDrivingForce(0.0, 0.0, -3.0 * parameters.GetViscousFriction()[2])
+    assert style.Advance(10.0)
+    assert renderer.GetActiveCamera().GetPosition()[2] == pytest.approx(3.0, abs=1e-5)
+    assert style.GetInContact()
+    assert len(contacts) == 1
+    normal = [0.0, 0.0, 0.0]
+    style.GetContactNormal(normal)
+    assert normal[2] == pytest.approx(1.0, abs=1e-6)
+    # The walk preset stands on legs: a body, gravity, the eye and step heights.
+    assert parameters.ApplyPreset("walk")
+    assert parameters.GetGravity() > 0.0
+    assert 0.0 < parameters.GetStepHeight() < parameters.GetEyeHeight()
+    errors = Errors(parameters)
+    parameters.SetStepHeight(2.0 * parameters.GetEyeHeight())
+    assert "StepHeight" in errors.last and "EyeHeight" in errors.last

@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The camera's body through the vtk classes: collision with the renderer's
+// actors and with a given field, the contact event and state, the body's
+// parameters in the presets and the file, and what is refused.
+#include "ErrorCapture.h"
+#include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraParameters.h"
+#include "vtkProximityField.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace
+{
+// A 10 x 4 x 4 box at the origin (its +z face at z = 2) and a camera at z = 20
+// looking down -z at it.
+struct BoxScene
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkInteractorStylePhysicalCamera> Style;
+  int Contacts = 0;
+  int Progress = 0;
+  double Normal[3] = { 0, 0, 0 };
+
+  BoxScene()
+  {
+    vtkNew<vtkCubeSource> box;
+    box->SetXLength(10.0);
+    box->SetYLength(4.0);
+    box->SetZLength(4.0);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(box->GetOutputPort());
+    this->Actor->SetMapper(mapper);
+    this->Renderer->AddActor(this->Actor);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(0.0, 0.0, 20.0);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    this->Style->SetDefaultRenderer(this->Renderer);
+    vtkNew<vtkCallbackCommand> contact;
+    contact->SetClientData(this);
+    contact->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
+      auto* self = static_cast<BoxScene*>(client);
+      ++self->Contacts;
+      const double* n = static_cast<const double*>(data);
+      for (int i = 0; i < 3; ++i)
+      {
+        self->Normal[i] = n[i];
+      }
+    });
+    this->Style->AddObserver(vtkInteractorStylePhysicalCamera::ContactEvent, contact);
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetClientData(this);
+    progress->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+      ++static_cast<BoxScene*>(client)->Progress;
+    });
+    this->Style->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  double Z() { return this->Renderer->GetActiveCamera()->GetPosition()[2]; }
+};
+} // namespace
+
+// Pushed at the box from 18 m away, at a terminal speed of 3 m/s (velocity
+// control, F/k), the body of radius 1 stops with its centre 1 from the face
+// z = 2: z = 3. The face is a plane, whose distance is linear, so the
+// trilinear field is exact there (it is in the exact band: radius + a cell)
+// and the stop is exact up to the contact's rounding (1e-6 r).
+TEST(Body, StopsAtTheActorsOfTheScene)
+{
+  BoxScene s;
+  ASSERT_TRUE(s.Style->Advance(0.0));
+  vtkPhysicalCameraParameters* p = s.Style->GetParameters();
+  p->ApplyPreset("velocity");
+  p->SetCollisionRadius(1.0);
+  s.Style->SetCollideWithScene(true);
+  EXPECT_TRUE(s.Style->GetCollideWithScene());
+  s.Style->SetDrivingForce(0.0, 0.0, -3.0 * p->GetViscousFriction()[2]);
+  ASSERT_TRUE(s.Style->Advance(10.0));
+  EXPECT_NEAR(s.Z(), 3.0, 1e-5);
+  EXPECT_TRUE(s.Style->GetInContact());
+  EXPECT_EQ(s.Contacts, 1) << "one contact began";
+  EXPECT_NEAR(s.Normal[2], 1.0, 1e-6) << "the face's normal, +z";
+  EXPECT_GT(s.Progress, 0) << "the scene's field reported its progress";
+  // Pushing on keeps it there (no second event: the contact goes on).
+  ASSERT_TRUE(s.Style->Advance(2.0));
+  EXPECT_NEAR(s.Z(), 3.0, 1e-5);
+  EXPECT_EQ(s.Contacts, 1);
+
+  // The actor moves back 1: the field is computed again and the body follows.
+  s.Actor->SetPosition(0.0, 0.0, -1.0);
+  ASSERT_TRUE(s.Style->Advance(3.0));
+  EXPECT_NEAR(s.Z(), 2.0, 1e-5);
+  // Hidden, it is no obstacle: the camera goes on into the box.
+  s.Actor->VisibilityOff();
+  ASSERT_TRUE(s.Style->Advance(1.0));
+  EXPECT_LT(s.Z(), 0.0);
+  EXPECT_FALSE(s.Style->GetInContact());
+}
+
+// A field given by the application: vtkProximityField's Distance array of the
+// same box. Refused images (a 2D image, no such array, two components) name
+// what is wrong and keep the field there was.
+TEST(Body, AGivenFieldAndWhatIsRefused)
+{
+  BoxScene s;
+  vtkNew<vtkCubeSource> box;
+  box->SetXLength(10.0);
+  box->SetYLength(4.0);
+  box->SetZLength(4.0);
+  vtkNew<vtkProximityField> field;
+  field->SetInputConnection(box->GetOutputPort());
+  field->SetModelBounds(-8.0, 8.0, -5.0, 5.0, -4.0, 24.0);
+  field->SetPadding(0.0);
+  field->SetVoxelSize(0.25);
+  field->SetExactBand(1.5);
+  field->Update();
+  ErrorCapture errors(s.Style);
+  ASSERT_TRUE(s.Style->SetCollisionField(field->GetOutput(), "Distance"));
+  EXPECT_EQ(s.Style->GetCollisionField(), field->GetOutput());
+
+  vtkNew<vtkImageData> flat;
+  flat->SetDimensions(4, 4, 1);
+  flat->AllocateScalars(VTK_DOUBLE, 1);
+  EXPECT_FALSE(s.Style->SetCollisionField(flat, "ImageScalars"));
+  EXPECT_TRUE(errors.LastContains({ "SetCollisionField", "2-dimensional" })) << errors.Last();
+  EXPECT_FALSE(s.Style->SetCollisionField(field->GetOutput(), "Nothing"));
+  EXPECT_TRUE(errors.LastContains({ "SetCollisionField", "Nothing" })) << errors.Last();
+  vtkNew<vtkImageData> pairs;
+  pairs->SetDimensions(4, 4, 4);
+  pairs->AllocateScalars(VTK_DOUBLE, 2);
+  EXPECT_FALSE(s.Style->SetCollisionField(pairs, "ImageScalars"));
+  EXPECT_TRUE(errors.LastContains({ "SetCollisionField", "component" })) << errors.Last();
+  EXPECT_EQ(s.Style->GetCollisionField(), field->GetOutput()) << "the good one is kept";
+
+  ASSERT_TRUE(s.Style->Advance(0.0));
+  vtkPhysicalCameraParameters* p = s.Style->GetParameters();
+  p->ApplyPreset("velocity");
+  p->SetCollisionRadius(0.5);
+  s.Style->SetDrivingForce(0.0, 0.0, -3.0 * p->GetViscousFriction()[2]);
+  ASSERT_TRUE(s.Style->Advance(10.0));
+  EXPECT_NEAR(s.Z(), 2.5, 1e-5);
+
+  // A NaN written into the field behind its back: noticed, refused, the last
+  // good field kept (the body still stops).
+  vtkDataArray* d = field->GetOutput()->GetPointData()->GetArray("Distance");
+  d->SetTuple1(3, std::nan(""));
+  d->Modified();
+  const std::size_t before = errors.Count();
+  ASSERT_TRUE(s.Style->Advance(1.0));
+  EXPECT_GT(errors.Count(), before);
+  EXPECT_TRUE(errors.LastContains({ "collision field", "nan" })) << errors.Last();
+  EXPECT_NEAR(s.Z(), 2.5, 1e-5);
+}
+
+// The presets: walk has a body on legs, scaled to the scene (0.25 m of
+// radius, 1.7 m eye, 0.35 m steps and 9.81 m/s² in a 25 m scene); the
+// flying vehicle and explore collide without gravity; velocity has none.
+// Saved and loaded, the body comes back; out of range, it is refused.
+TEST(Body, PresetsFileAndRefusals)
+{
+  vtkNew<vtkPhysicalCameraParameters> p;
+  p->SetCharacteristicLength(50.0);
+  ASSERT_TRUE(p->ApplyPreset("walk"));
+  EXPECT_DOUBLE_EQ(p->GetCollisionRadius(), 0.5);
+  EXPECT_DOUBLE_EQ(p->GetEyeHeight(), 3.4);
+  EXPECT_DOUBLE_EQ(p->GetStepHeight(), 0.7);
+  EXPECT_DOUBLE_EQ(p->GetGravity(), 2.0 * 9.81);
+  EXPECT_GT(p->GetLegFrequency(), 0.0);
+  ASSERT_TRUE(p->ApplyPreset("flying-vehicle"));
+  EXPECT_GT(p->GetCollisionRadius(), 0.0);
+  EXPECT_EQ(p->GetGravity(), 0.0);
+  ASSERT_TRUE(p->ApplyPreset("explore"));
+  EXPECT_GT(p->GetCollisionRadius(), 0.0);
+  ASSERT_TRUE(p->ApplyPreset("velocity"));
+  EXPECT_EQ(p->GetCollisionRadius(), 0.0);
+
+  ASSERT_TRUE(p->ApplyPreset("walk"));
+  p->SetWallFriction(0.3);
+  const std::string path = std::string(PHYSCAM_TEST_OUTPUT_DIR) + "/body.json";
+  ASSERT_TRUE(p->Save(path.c_str()));
+  vtkNew<vtkPhysicalCameraParameters> q;
+  ASSERT_TRUE(q->Load(path.c_str()));
+  EXPECT_EQ(q->GetWallFriction(), 0.3);
+  EXPECT_EQ(q->GetEyeHeight(), p->GetEyeHeight());
+  EXPECT_EQ(q->GetGravity(), p->GetGravity());
+
+  ErrorCapture errors(q);
+  q->SetCollisionRadius(-1.0);
+  EXPECT_TRUE(errors.LastContains({ "SetCollisionRadius", "CollisionRadius = -1" })) << errors.Last();
+  q->SetGravity(std::nan(""));
+  EXPECT_TRUE(errors.LastContains({ "SetGravity", "nan" })) << errors.Last();
+  q->SetStepHeight(10.0);
+  EXPECT_TRUE(errors.LastContains({ "SetStepHeight", "EyeHeight" })) << errors.Last();
+  q->SetLegFrequency(0.0);
+  EXPECT_TRUE(errors.LastContains({ "SetLegFrequency" })) << errors.Last();
+  EXPECT_EQ(q->GetStepHeight(), p->GetStepHeight()) << "the refused values changed nothing";
+  EXPECT_EQ(q->GetGravity(), p->GetGravity());
+}
+
+// Falling is not rest: a walker dropped above the box's top (no floor within
+// reach at first) keeps the camera moving until it stands on it, at its eye
+// height above the top (y = 2).
+TEST(Body, FallingIsNotRest)
+{
+  BoxScene s;
+  s.Renderer->GetActiveCamera()->SetPosition(0.0, 8.0, 0.0);
+  s.Renderer->GetActiveCamera()->SetFocalPoint(0.0, 8.0, -1.0);
+  ASSERT_TRUE(s.Style->Advance(0.0));
+  vtkPhysicalCameraParameters* p = s.Style->GetParameters();
+  p->ApplyPreset("walk");
+  s.Style->SetCollideWithScene(true);
+  ASSERT_TRUE(s.Style->Advance(0.01));
+  EXPECT_FALSE(s.Style->GetOnFloor());
+  EXPECT_FALSE(s.Style->IsAtRest());
+  ASSERT_TRUE(s.Style->Advance(5.0));
+  EXPECT_TRUE(s.Style->GetOnFloor());
+  EXPECT_NEAR(s.Renderer->GetActiveCamera()->GetPosition()[1], 2.0 + p->GetEyeHeight(), 1e-4);
+  EXPECT_NEAR(s.Style->GetFloorDistance(), p->GetEyeHeight(), 1e-4);
+  EXPECT_TRUE(s.Style->IsAtRest());
+}
