@@ -101,9 +101,15 @@ int TurningPoints(const Cubic& g, double length, double out[2])
 
 // The first σ in [0, length] where g < 0, closed from below: returns the
 // largest evaluated σ with g >= 0 before it, or -1 when g >= 0 on the piece.
-// g(0) >= 0 on entry.
-double FirstCrossing(const Cubic& g, double length)
+// g(0) >= 0 on entry. A σ whose g is within tolerance above 0 is close
+// enough: the contact is then that near the threshold.
+double FirstCrossing(const Cubic& g, double length, double tolerance)
 {
+  // Already at the threshold and going down: the crossing is here.
+  if (g(0.0) <= tolerance && g.c[1] < 0.0)
+  {
+    return 0.0;
+  }
   double turns[2];
   const int n = TurningPoints(g, length, turns);
   double points[4];
@@ -116,19 +122,49 @@ double FirstCrossing(const Cubic& g, double length)
   points[count++] = length;
   for (int k = 0; k + 1 < count; ++k)
   {
-    if (g(points[k + 1]) < 0.0)
+    const double gEnd = g(points[k + 1]);
+    if (gEnd < 0.0)
     {
-      // Monotone (decreasing) on [lo, hi], g(lo) >= 0 > g(hi).
+      // Monotone (decreasing) on [lo, hi], g(lo) >= 0 > g(hi): regula falsi
+      // with the Illinois rule (the kept end's value halved when the same
+      // end moves twice), bisection when a secant point falls outside.
       double lo = points[k];
       double hi = points[k + 1];
-      for (int it = 0; it < 80 && hi - lo > 0.0; ++it)
+      double gLo = g(lo);
+      double gHi = gEnd;
+      int side = 0;
+      for (int it = 0; it < 100 && gLo > tolerance; ++it)
       {
-        const double mid = 0.5 * (lo + hi);
-        if (mid <= lo || mid >= hi)
+        double mid = lo + gLo * (hi - lo) / (gLo - gHi);
+        if (!(mid > lo && mid < hi))
         {
-          break;
+          mid = 0.5 * (lo + hi);
+          if (!(mid > lo && mid < hi))
+          {
+            break;
+          }
         }
-        (g(mid) >= 0.0 ? lo : hi) = mid;
+        const double gMid = g(mid);
+        if (gMid >= 0.0)
+        {
+          lo = mid;
+          gLo = gMid;
+          if (side == 1)
+          {
+            gHi *= 0.5;
+          }
+          side = 1;
+        }
+        else
+        {
+          hi = mid;
+          gHi = gMid;
+          if (side == -1)
+          {
+            gLo *= 0.5;
+          }
+          side = -1;
+        }
       }
       return lo;
     }
@@ -183,10 +219,49 @@ double NextFace(double u0, double du, double s, int n)
 double FreeFraction(
   const ScalarField& f, const Vec3& start, const Vec3& displacement, double threshold)
 {
-  if (!(f.Sample(start) >= threshold))
+  const double here = f.Sample(start);
+  if (!(here >= threshold))
   {
     return 0.0;
   }
+  // Far enough: the field drops by at most B·|D| along the move (B =
+  // GetSteepest(), PhysCamField.h), so a start that much above the threshold
+  // meets nothing. Nearer, the part of the move shorter than (value -
+  // threshold)/B is free too: a few such safe advances (sphere tracing)
+  // bring a long cast, as the foot's down to the floor, close to where it
+  // meets something; the cells are walked exactly from there.
+  const double length = Norm(displacement);
+  const double steepest = f.GetSteepest();
+  double advanced = 0.0;
+  double gap = here - threshold;
+  for (int jump = 0; jump < 8 && std::isfinite(steepest) && steepest > 0.0; ++jump)
+  {
+    const double free = gap / steepest; // world length
+    if (advanced * length + free >= length)
+    {
+      return 1.0;
+    }
+    if (free < 0.05 * length)
+    {
+      break; // near a surface: the exact walk is cheaper than more jumps
+    }
+    advanced += free / length;
+    gap = f.Sample(start + advanced * displacement) - threshold;
+    if (!(gap >= 0.0))
+    {
+      // Rounding of the bound's own sample: walk from the last safe place.
+      advanced -= free / length;
+      break;
+    }
+  }
+  if (advanced > 0.0)
+  {
+    const double rest = FreeFraction(f, start + advanced * displacement,
+      (1.0 - advanced) * displacement, threshold);
+    return advanced + (1.0 - advanced) * rest;
+  }
+  // The contact's tolerance: 1e-3 of the margin a body keeps (MoveBody).
+  const double tolerance = 1e-12 * std::max(std::fabs(threshold), 1e-300);
   const Mat3& W = f.GetWorldToIndex();
   const Vec3 u0 = W * (start - f.Origin);
   const Vec3 du = W * displacement;
@@ -286,7 +361,7 @@ double FreeFraction(
     {
       return s;
     }
-    const double hit = FirstCrossing(g, length);
+    const double hit = FirstCrossing(g, length, tolerance);
     if (hit >= 0.0)
     {
       return std::min(1.0, s + hit);

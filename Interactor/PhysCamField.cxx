@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace physcam
 {
@@ -145,6 +146,45 @@ std::string ScalarField::Validate()
         std::to_string((p / nx) % ny) + ", " + std::to_string(p / (nx * ny)) + ") is " +
         std::to_string(v) + (this->AllowNegative ? ": values must be finite"
                                                  : ": values must be finite and >= 0");
+    }
+  }
+  this->Steepest = std::numeric_limits<double>::infinity();
+  if (this->AllowNegative)
+  {
+    const std::int64_t nx = this->Dimensions[0];
+    const std::int64_t ny = this->Dimensions[1];
+    const std::int64_t nz = this->Dimensions[2];
+    const std::int64_t step[3] = { 1, nx, nx * ny };
+    double largest[3] = { 0.0, 0.0, 0.0 };
+    for (std::int64_t k = 0; k < nz; ++k)
+    {
+      for (std::int64_t j = 0; j < ny; ++j)
+      {
+        for (std::int64_t i = 0; i < nx; ++i)
+        {
+          const std::int64_t p = i + nx * (j + ny * k);
+          const double v = this->GetValue(p);
+          const bool next[3] = { i + 1 < nx, j + 1 < ny, k + 1 < nz };
+          for (int a = 0; a < 3; ++a)
+          {
+            if (next[a])
+            {
+              largest[a] = std::max(largest[a], std::fabs(this->GetValue(p + step[a]) - v));
+            }
+          }
+        }
+      }
+    }
+    this->Steepest = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const Vec3 row{ this->WorldToIndex.m[a][0], this->WorldToIndex.m[a][1],
+        this->WorldToIndex.m[a][2] };
+      this->Steepest += largest[a] * Norm(row);
+    }
+    if (!std::isfinite(this->Steepest))
+    {
+      this->Steepest = std::numeric_limits<double>::infinity();
     }
   }
   if (this->Outside == OutsidePolicy::Default &&

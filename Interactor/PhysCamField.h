@@ -88,6 +88,16 @@ struct ScalarField
   /// The world-to-index transform that Validate prepared: index = W·(world - Origin).
   const Mat3& GetWorldToIndex() const { return this->WorldToIndex; }
 
+  /**
+   * A bound on how fast the trilinear field changes along any world
+   * direction (per scene unit), for a field validated with AllowNegative (a
+   * distance: about 1); +infinity for other fields. Each partial derivative
+   * along an index axis a is a blend of differences of neighbouring samples,
+   * at most Δ_a = max |v(i + e_a) - v(i)|; the world gradient is Wᵀ times
+   * those partials, so its length is at most Σ_a Δ_a·|row a of W|.
+   */
+  double GetSteepest() const { return this->Steepest; }
+
   /// The number of points.
   std::int64_t GetNumberOfPoints() const
   {
@@ -99,6 +109,7 @@ struct ScalarField
 
 private:
   Mat3 WorldToIndex = Mat3::Diagonal({ 1.0, 1.0, 1.0 });
+  double Steepest = 0.0;
 };
 
 } // namespace physcam

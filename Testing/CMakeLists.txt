@@ -157,13 +157,15 @@ function (physcam_walkthrough_image run frame baseline)
 endfunction ()
 
 # The building tour at a small size: its end is the same on every run (the
-# fixed step), on the mezzanine; frames of the corridor, the office, the atrium.
-physcam_walkthrough_run(tour 105
-  "105 frames of 52.0 s .*camera at 2.95 4.87 -16.64"
+# fixed step), back at the foot of the stairs; frames of the corridor (the
+# body against its wall), the atrium, the stairs and the mezzanine.
+physcam_walkthrough_run(tour 151
+  "151 frames of 75.0 s .*camera at 9.52 1.70 -7.10"
   --size 480x300 --frame-rate 2)
-physcam_walkthrough_image(tour frame-0016.png walkthrough-office)
-physcam_walkthrough_image(tour frame-0056.png walkthrough-corridor)
-physcam_walkthrough_image(tour frame-0078.png walkthrough-atrium)
+physcam_walkthrough_image(tour frame-0009.png walkthrough-corridor)
+physcam_walkthrough_image(tour frame-0033.png walkthrough-atrium)
+physcam_walkthrough_image(tour frame-0088.png walkthrough-stairs)
+physcam_walkthrough_image(tour frame-0106.png walkthrough-mezzanine)
 physcam_walkthrough_image(tour speed-plot.png walkthrough-speed-plot)
 # The HUD with the sliders, a few seconds in.
 physcam_walkthrough_run(hud 7 "7 frames of 6.0 s"
@@ -177,7 +179,7 @@ physcam_walkthrough_run(volume 21 "21 frames of 20.0 s"
   --size 320x200 --frame-rate 1 --coast 0 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 physcam_walkthrough_image(volume frame-0012.png walkthrough-volume)
 # A camera path played back through vtkCameraInterpolator.
-physcam_walkthrough_run(play-path 105 "105 frames of the camera path .67 keyframes, 52.0 s"
+physcam_walkthrough_run(play-path 151 "151 frames of the camera path .68 keyframes, 75.0 s"
   --size 320x200 --frame-rate 2 --play-path "${out}/tour/camera-path.txt")
 set_tests_properties(example.walkthrough.play-path PROPERTIES FIXTURES_REQUIRED walkthrough.tour)
 set_property(TEST example.walkthrough.play-path APPEND PROPERTY ENVIRONMENT PHYSCAM_FRAMES_ONLY=1)
@@ -212,8 +214,8 @@ set_tests_properties(example.walkthrough.window-play-path PROPERTIES
 add_test(NAME example.walkthrough.main-job
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "PHYSCAM_WALKTHROUGH=${walk}"
     "${CMAKE_COMMAND}" "-DCOMMAND=${PROJECT_SOURCE_DIR}/scripts/walkthrough;--no-build;--no-video;--output;${out}/main-job"
-    "-DDIR=${out}/main-job" -DFRAMES=524 "-DEXPECT=no display.*524 frames of 52.3 s"
-    "-DEXPECT_PROGRESS=physcam-walkthrough: rendering frame [0-9]+ of 524"
+    "-DDIR=${out}/main-job" -DFRAMES=752 "-DEXPECT=no display.*752 frames of 75.1 s"
+    "-DEXPECT_PROGRESS=physcam-walkthrough: rendering frame [0-9]+ of 752"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
 set_tests_properties(example.walkthrough.main-job PROPERTIES TIMEOUT 900)
 
@@ -366,7 +368,7 @@ if (PHYSCAM_WRAP_PYTHON)
       --headless "${out}/python" --frame-rate 2 --size 480x300 --sliders)
   set_tests_properties(example.python.walkthrough PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
-    PASS_REGULAR_EXPRESSION "105 frames in .*camera at 2.95 4.87 -16.64")
+    PASS_REGULAR_EXPRESSION "151 frames in .*camera at 9.52 1.70 -7.10")
 endif ()
 
 # libFuzzer (Debian's clang): the kept corpus replayed, and a short fuzzing

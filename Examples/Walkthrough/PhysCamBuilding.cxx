@@ -435,6 +435,18 @@ vtkSmartPointer<vtkImageData> MakeBuildingViscosity(vtkPolyData* building)
   return image;
 }
 
+vtkSmartPointer<vtkImageData> MakeBuildingCollision(vtkPolyData* building)
+{
+  vtkNew<vtkProximityField> field;
+  field->SetInputData(building);
+  field->SetModelBounds(-HalfWidth - 1.0, HalfWidth + 1.0, -0.5, Roof + 0.5, -Depth - 1.0, 4.0);
+  field->SetPadding(0.0);
+  field->SetVoxelSize(0.1);
+  field->SetExactBand(0.5);
+  field->Update();
+  return field->GetOutput();
+}
+
 vtkSmartPointer<vtkImageData> MakePhantomVolume()
 {
   // The ellipsoids of the 3D Shepp-Logan phantom (the "modified" contrasts):

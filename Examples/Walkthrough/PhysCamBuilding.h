@@ -30,8 +30,8 @@ namespace walkthrough
 {
 
 /// The length the presets are scaled by in the building, m: walking is 6% of
-/// it per second (1.3 m/s).
-constexpr double BuildingCharacteristicLength = 22.0;
+/// it per second (1.5 m/s), the eye 1.7 m above the floor.
+constexpr double BuildingCharacteristicLength = 25.0;
 
 /// The building, as described above.
 vtkSmartPointer<vtkPolyData> MakeBuilding();
@@ -44,6 +44,13 @@ void BuildingEntrance(double position[3], double focalPoint[3], double viewUp[3]
 /// NearValue (8) on surfaces with a falloff of 0.35 m, on a 0.2 m grid
 /// (vtkProximityField). The array is "Viscosity".
 vtkSmartPointer<vtkImageData> MakeBuildingViscosity(vtkPolyData* building);
+
+/**
+ * The building's collision field: the distance to its surfaces ("Distance")
+ * every 0.1 m over the building and the street before its door (not the
+ * whole site), exact within half a metre of them.
+ */
+vtkSmartPointer<vtkImageData> MakeBuildingCollision(vtkPolyData* building);
 
 /**
  * A CT-like scientific volume: the three-dimensional Shepp-Logan head phantom

@@ -15,12 +15,14 @@
 #include "vtkNew.h"
 #include "vtkProperty2D.h"
 #include "vtkRenderWindowInteractor.h"
+#include "vtkCamera.h"
 #include "vtkRenderer.h"
 #include "vtkSliderRepresentation2D.h"
 #include "vtkSliderWidget.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -152,10 +154,14 @@ struct Slider
 struct Hud::Internals
 {
   vtkRenderer* Renderer = nullptr;
-  vtkInteractorStylePhysicalCamera* Style = nullptr;
+  vtkWeakPointer<vtkInteractorStylePhysicalCamera> Style;
   vtkNew<vtkTextActor> Status;
   vtkNew<vtkTextActor> RegimeLabel;
   vtkSmartPointer<vtkTextActor> Tags[6];
+  vtkNew<vtkTextActor> ContactTag; // red while the body touches a surface
+  // Contacts begun since the HUD last drew: a touch shorter than a frame is shown too.
+  bool ContactSinceUpdate = false;
+  vtkNew<vtkCallbackCommand> ContactObserver;
   vtkNew<vtkTextActor> Keys;
   vtkNew<vtkTextActor> Message;
   std::vector<Slider> Sliders;
@@ -251,6 +257,7 @@ struct Hud::Internals
     {
       this->Tags[a]->SetPosition(84 + 34 * a, h - 54);
     }
+    this->ContactTag->SetPosition(84 + 34 * 6 + 24, h - 54);
     this->Keys->SetPosition(10, 150);
     for (int k = 0; k < static_cast<int>(this->Sliders.size()); ++k)
     {
@@ -273,6 +280,10 @@ Hud::~Hud()
   {
     s.Widget->EnabledOff();
   }
+  if (this->Impl->Style)
+  {
+    this->Impl->Style->RemoveObserver(this->Impl->ContactObserver);
+  }
 }
 
 int Hud::GetNumberOfSliders()
@@ -290,6 +301,10 @@ void Hud::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
   Internals& impl = *this->Impl;
   impl.Renderer = renderer;
   impl.Style = style;
+  impl.ContactObserver->SetClientData(&impl);
+  impl.ContactObserver->SetCallback([](vtkObject*, unsigned long, void* client, void*)
+    { static_cast<Internals*>(client)->ContactSinceUpdate = true; });
+  style->AddObserver(vtkInteractorStylePhysicalCamera::ContactEvent, impl.ContactObserver);
   auto styleText = [](vtkTextActor* actor, int size, double r, double g, double b)
   {
     vtkTextProperty* p = actor->GetTextProperty();
@@ -322,6 +337,13 @@ void Hud::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
     impl.Tags[a]->SetInput(names[a]);
     renderer->AddViewProp(impl.Tags[a]);
   }
+  styleText(impl.ContactTag, 15, 1.0, 1.0, 1.0);
+  impl.ContactTag->GetTextProperty()->SetShadow(0);
+  impl.ContactTag->GetTextProperty()->SetBackgroundOpacity(0.85);
+  impl.ContactTag->GetTextProperty()->SetJustificationToCentered();
+  impl.ContactTag->SetInput("contact");
+  impl.ContactTag->SetVisibility(false);
+  renderer->AddViewProp(impl.ContactTag);
   renderer->AddViewProp(impl.Status);
   renderer->AddViewProp(impl.Message);
   renderer->AddViewProp(impl.RegimeLabel);
@@ -510,6 +532,30 @@ void Hud::Update()
   {
     n += std::snprintf(text + n, sizeof(text) - n, "   viscosity x%.2f", style->GetViscosityFieldValue());
   }
+  if (parameters->GetGravity() > 0.0 && parameters->GetCollisionRadius() > 0.0 &&
+    (style->GetCollisionField() != nullptr || style->GetCollideWithScene()))
+  {
+    // The floor under the foot: its height along world up.
+    const double floor = style->GetFloorDistance();
+    if (std::isfinite(floor))
+    {
+      double eye[3], up[3];
+      impl.Renderer->GetActiveCamera()->GetPosition(eye);
+      parameters->GetWorldUp(up);
+      double height = eye[0] * up[0] + eye[1] * up[1] + eye[2] * up[2] - floor;
+      if (std::fabs(height) < 0.005)
+      {
+        height = 0.0; // not "-0.00"
+      }
+      n += std::snprintf(text + n, sizeof(text) - n, "   floor %.2f %s%s", height,
+        impl.LengthUnit.empty() ? "units" : impl.LengthUnit.c_str(),
+        style->GetOnFloor() ? "" : " (falling)");
+    }
+    else
+    {
+      n += std::snprintf(text + n, sizeof(text) - n, "   no floor (falling)");
+    }
+  }
   if (style->GetBrake())
   {
     n += std::snprintf(text + n, sizeof(text) - n, "   BRAKE");
@@ -550,6 +596,24 @@ void Hud::Update()
       p->SetBackgroundColor(0.92, 0.5, 0.1);
       p->SetColor(0.0, 0.0, 0.0);
     }
+  }
+  // The body: shown while it has a radius and something to collide with;
+  // red while it touches a surface, grey otherwise.
+  const bool body = parameters->GetCollisionRadius() > 0.0 &&
+    (style->GetCollisionField() != nullptr || style->GetCollideWithScene());
+  impl.ContactTag->SetVisibility(body);
+  vtkTextProperty* contact = impl.ContactTag->GetTextProperty();
+  const bool touching = style->GetInContact() || impl.ContactSinceUpdate;
+  impl.ContactSinceUpdate = false;
+  if (touching)
+  {
+    contact->SetBackgroundColor(0.8, 0.15, 0.12);
+    contact->SetColor(1.0, 1.0, 1.0);
+  }
+  else
+  {
+    contact->SetBackgroundColor(0.35, 0.35, 0.35);
+    contact->SetColor(0.7, 0.7, 0.7);
   }
   impl.Keys->SetVisibility(style->GetHelpVisible());
   if (std::chrono::steady_clock::now() - impl.MessageTime > std::chrono::seconds(4))

@@ -127,6 +127,10 @@ void FlightRecorder::Add(double t, vtkInteractorStylePhysicalCamera* style, vtkC
     s.RotationHeld = s.RotationHeld && (rs || p->IsRotationConstrained(axis));
   }
   s.Viscosity = style->GetViscosityFieldValue();
+  s.Contact = style->GetInContact() || this->ContactSinceSample;
+  this->ContactSinceSample = false;
+  const double floor = style->GetFloorDistance();
+  s.FloorDistance = std::isfinite(floor) && p->GetGravity() > 0.0 ? floor : -1.0;
   s.Metaphor = p->GetMetaphorName();
   this->Log.push_back(s);
   this->Path.push_back(PoseOf(camera, t));
@@ -142,7 +146,7 @@ std::string FlightRecorder::WriteLog(const std::string& path) const
 {
   std::ofstream out(path);
   out << "time,speed,turn_rate_deg_per_s,static_axes,held,translation_held,rotation_held,"
-         "viscosity,metaphor,x,y,z,dx,dy,dz\n";
+         "viscosity,metaphor,x,y,z,dx,dy,dz,contact,floor_distance\n";
   char line[512];
   for (std::size_t i = 0; i < this->Log.size(); ++i)
   {
@@ -152,10 +156,10 @@ std::string FlightRecorder::WriteLog(const std::string& path) const
     Direction(p, d);
     const double n = Norm(d) > 0.0 ? Norm(d) : 1.0;
     std::snprintf(line, sizeof(line),
-      "%.4f,%.6g,%.6g,%d,%d,%d,%d,%.6g,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", s.Time, s.Speed,
-      s.TurnRate, s.StaticAxes, s.Held() ? 1 : 0, s.TranslationHeld ? 1 : 0, s.RotationHeld ? 1 : 0,
-      s.Viscosity, s.Metaphor.c_str(),
-      p.Position[0], p.Position[1], p.Position[2], d[0] / n, d[1] / n, d[2] / n);
+      "%.4f,%.6g,%.6g,%d,%d,%d,%d,%.6g,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.4f\n", s.Time,
+      s.Speed, s.TurnRate, s.StaticAxes, s.Held() ? 1 : 0, s.TranslationHeld ? 1 : 0,
+      s.RotationHeld ? 1 : 0, s.Viscosity, s.Metaphor.c_str(), p.Position[0], p.Position[1],
+      p.Position[2], d[0] / n, d[1] / n, d[2] / n, s.Contact ? 1 : 0, s.FloorDistance);
     out << line;
   }
   out.close();
@@ -177,8 +181,8 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
   top = top > 0.0 ? 1.1 * top : 1.0;
   turnTop = turnTop > 0.0 ? 1.1 * turnTop : 10.0;
   vtkNew<vtkTable> table;
-  vtkNew<vtkDoubleArray> time, speed, turn, lower, upper, middle;
-  vtkNew<vtkCharArray> held, turning;
+  vtkNew<vtkDoubleArray> time, speed, turn, lower, upper, middle, contactTop;
+  vtkNew<vtkCharArray> held, turning, touching;
   time->SetName("time (s)");
   speed->SetName("speed (m/s)");
   turn->SetName("turn rate (deg/s)");
@@ -187,8 +191,14 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
   middle->SetName("middle");
   held->SetName("translation held");
   turning->SetName("rotation held");
-  for (const FlightSample& s : this->Log)
+  contactTop->SetName("contact top");
+  touching->SetName("in contact");
+  for (std::size_t i = 0; i < this->Log.size(); ++i)
   {
+    const FlightSample& s = this->Log[i];
+    // A contact marks the interval up to the next sample too: a shaded area
+    // needs two points, and a touch may last less than a frame.
+    const bool contact = s.Contact || (i > 0 && this->Log[i - 1].Contact);
     time->InsertNextValue(s.Time);
     speed->InsertNextValue(s.Speed);
     turn->InsertNextValue(s.TurnRate);
@@ -197,6 +207,8 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
     middle->InsertNextValue(0.5 * top);
     held->InsertNextValue(s.TranslationHeld ? 1 : 0);
     turning->InsertNextValue(s.RotationHeld ? 1 : 0);
+    contactTop->InsertNextValue(0.12 * top);
+    touching->InsertNextValue(contact ? 1 : 0);
   }
   table->AddColumn(time);
   table->AddColumn(speed);
@@ -206,6 +218,8 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
   table->AddColumn(middle);
   table->AddColumn(held);
   table->AddColumn(turning);
+  table->AddColumn(contactTop);
+  table->AddColumn(touching);
 
   vtkNew<vtkContextView> view;
   view->GetRenderWindow()->SetOffScreenRendering(1);
@@ -214,7 +228,14 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
   view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   vtkNew<vtkChartXY> chart;
   view->GetScene()->AddItem(chart);
-  chart->SetTitle("Speed and turn rate against time, with the static regime shaded");
+  bool anyContact = false;
+  for (const FlightSample& s : this->Log)
+  {
+    anyContact = anyContact || s.Contact;
+  }
+  chart->SetTitle(anyContact
+      ? "Speed and turn rate against time, with the static regime and contact shaded"
+      : "Speed and turn rate against time, with the static regime shaded");
   chart->GetTitleProperties()->SetFontSize(14);
   chart->SetShowLegend(true);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
@@ -237,6 +258,11 @@ std::string FlightRecorder::WritePlot(const std::string& path, int width, int he
   };
   band("middle", "upper", "translation held", "translation held (static)", 0.55, 0.65, 0.9);
   band("lower", "middle", "rotation held", "rotation held (static)", 0.65, 0.85, 0.6);
+  if (anyContact)
+  {
+    // Contact with a wall or a floor's edge: a strip along the bottom.
+    band("lower", "contact top", "in contact", "in contact (a surface)", 0.85, 0.3, 0.25);
+  }
 
   vtkPlot* speedLine = chart->AddPlot(vtkChart::LINE);
   speedLine->SetInputData(table, "time (s)", "speed (m/s)");

@@ -51,6 +51,8 @@ struct FlightSample
   /// All six static (or locked): the camera is held.
   bool Held() const { return this->TranslationHeld && this->RotationHeld; }
   double Viscosity = 1.0;   ///< the field's value at the camera
+  bool Contact = false;     ///< the body touched a surface since the last sample
+  double FloorDistance = -1.0; ///< the eye's height above the floor (-1: none, or no gravity)
   std::string Metaphor;
 };
 
@@ -59,6 +61,9 @@ class FlightRecorder
 public:
   /// Records the style's state and its camera at time t.
   void Add(double t, vtkInteractorStylePhysicalCamera* style, vtkCamera* camera);
+  /// A contact began (the style's ContactEvent): the next sample has it too,
+  /// however short it was.
+  void MarkContact() { this->ContactSinceSample = true; }
   void Clear();
   const std::vector<FlightSample>& Samples() const { return this->Log; }
   const std::vector<CameraPose>& Poses() const { return this->Path; }
@@ -69,7 +74,8 @@ public:
   /**
    * The plot of speed (left axis) and turn rate (right axis) against time,
    * with the regimes shaded: where static friction (or a lock) holds the
-   * translation, and where it holds the rotation,
+   * translation, and where it holds the rotation, and where the body is in
+   * contact with a surface,
    * as a PNG of width x height. Returns "" or what went wrong.
    */
   std::string WritePlot(const std::string& path, int width, int height) const;
@@ -87,6 +93,7 @@ public:
 private:
   std::vector<FlightSample> Log;
   std::vector<CameraPose> Path;
+  bool ContactSinceSample = false;
 };
 
 /// The keyframes chosen (indices into poses) for the tolerances.

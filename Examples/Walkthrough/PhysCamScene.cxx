@@ -475,6 +475,7 @@ std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, S
   scene.CharacteristicLength = BuildingCharacteristicLength;
   scene.Description = "building, " + std::to_string(building->GetNumberOfCells()) + " polygons";
   scene.Viscosity = viscosity;
+  scene.Collision = MakeBuildingCollision(building);
   return "";
 }
 

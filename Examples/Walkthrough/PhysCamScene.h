@@ -50,6 +50,10 @@ struct Scene
   double CharacteristicLength = 0.0;
   /// The viscosity field that comes with the scene (the building's), or null.
   vtkSmartPointer<vtkImageData> Viscosity;
+  /// The distance field the body collides with, made for the scene (the
+  /// building's, with its "Distance" array), or null: then a surface or an
+  /// imported scene collides with its own actors.
+  vtkSmartPointer<vtkImageData> Collision;
   /// The volume and its image, for volumes.
   vtkSmartPointer<vtkVolume> Volume;
   vtkSmartPointer<vtkImageData> Image;

@@ -92,6 +92,7 @@ struct Options
   double Sensitivity[2] = { -1.0, -1.0 };      // translation, rotation
   bool DominantAxis = false;
   bool NoField = false;
+  bool NoCollision = false;
   bool Headless = false;
   bool Sliders = false;
   bool NoHud = false;
@@ -120,6 +121,8 @@ const char* const UsageText =
   "  --field FILE.vti     a viscosity field for the scene (its first array, or\n"
   "  --field-array NAME)  this one); a surface gets a proximity field otherwise\n"
   "  --no-field           no viscosity field\n"
+  "  --no-collision       the camera's body passes through the scene (it\n"
+  "                       collides with it in walk, flying-vehicle, explore)\n"
   "  --sliders            show the sliders in headless frames too\n"
   "  --no-hud             frames without the status line and regimes\n"
   "  --no-video           no walkthrough.mp4 even when ffmpeg is there\n"
@@ -211,6 +214,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       return false;
     };
     if (flag("--headless", o.Headless, true) || flag("--no-field", o.NoField, true) ||
+      flag("--no-collision", o.NoCollision, true) ||
       flag("--sliders", o.Sliders, true) || flag("--no-hud", o.NoHud, true) ||
       flag("--no-video", o.Video, false) || flag("--dominant-axis", o.DominantAxis, true))
     {
@@ -748,6 +752,9 @@ int RunInteractive(App& app)
   app.Style->AddObserver(vtkCommand::EndInteractionEvent, rest);
   app.Window->Render();
   PrintPose("window open", app.Renderer->GetActiveCamera());
+  // The window's time counts from here: loading the scene (and making its
+  // collision field) is not part of it.
+  app.Started = std::chrono::steady_clock::now();
   interactor->Start();
   if (!app.Opt.Screenshot.empty() && !wt::WriteWindowImage(app.Window, app.Opt.Screenshot))
   {
@@ -1022,7 +1029,7 @@ int main(int argc, char* argv[])
   vtkPhysicalCameraParameters* parameters = app.Style->GetParameters();
   if (app.Scene.CharacteristicLength > 0.0)
   {
-    // The presets fit the scene's own size (the building: walking at 1.3 m/s).
+    // The presets fit the scene's own size (the building: walking at 1.5 m/s).
     app.Style->AutoCharacteristicLengthOff();
     parameters->SetCharacteristicLength(app.Scene.CharacteristicLength);
   }
@@ -1047,6 +1054,28 @@ int main(int argc, char* argv[])
         "the parameters in '" + o.Parameters + "' were refused: " + parameters->GetLastError());
     }
   }
+  // The body collides with the building's own field, or with a file's
+  // actors (their field is made when the camera first moves with a body);
+  // a volume has no surfaces to collide with.
+  if (!o.NoCollision)
+  {
+    if (app.Scene.Collision)
+    {
+      if (!app.Style->SetCollisionField(app.Scene.Collision, "Distance"))
+      {
+        return Fail("the building's collision field was refused");
+      }
+    }
+    else if (app.Scene.Kind == wt::Scene::SURFACE || app.Scene.Kind == wt::Scene::IMPORTED)
+    {
+      app.Style->SetCollideWithScene(true);
+    }
+  }
+  vtkNew<vtkCallbackCommand> contact;
+  contact->SetClientData(&app);
+  contact->SetCallback([](vtkObject*, unsigned long, void* client, void*)
+    { static_cast<App*>(client)->Path.MarkContact(); });
+  app.Style->AddObserver(vtkInteractorStylePhysicalCamera::ContactEvent, contact);
   app.Style->Advance(0.0); // attach: the characteristic length comes from the scene
   error = SetUpField(o, app.Scene, app.Renderer, app.Style);
   if (!error.empty())

@@ -35,7 +35,7 @@ import vtkmodules.vtkInteractionStyle  # noqa: F401  (default interactor styles)
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the render window)
 
-from physcam import vtkInteractorStylePhysicalCamera, vtkSpaceballDevice
+from physcam import vtkInteractorStylePhysicalCamera, vtkProximityField, vtkSpaceballDevice
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA_CANDIDATES = [
@@ -90,7 +90,16 @@ def load_building(data, renderer):
     camera.SetFocalPoint(0.0, 1.7, -5.8)
     camera.SetViewUp(0.0, 1.0, 0.0)
     camera.SetViewAngle(65.0)
-    return field.GetOutput()
+    # The body's walls and floors: the distance to the building every 0.1 m
+    # over the building and the street before its door, exact within 0.5 m.
+    collision = vtkProximityField()
+    collision.SetInputConnection(reader.GetOutputPort())
+    collision.SetModelBounds(-11.0, 11.0, -0.5, 6.5, -21.0, 4.0)
+    collision.SetPadding(0.0)
+    collision.SetVoxelSize(0.1)
+    collision.SetExactBand(0.5)
+    collision.Update()
+    return field.GetOutput(), collision.GetOutput()
 
 
 class Hud:
@@ -242,20 +251,23 @@ def main():
     data = find_data()
     renderer = vtkRenderer()
     renderer.SetBackground(0.56, 0.66, 0.8)
-    field = load_building(data, renderer)
+    field, collision = load_building(data, renderer)
     window = vtkRenderWindow()
     window.SetSize(width, height)
     window.SetWindowName("PhysCam walkthrough (Python)")
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
 
-    # The physical camera: walking in a 22 m building, slowed near furniture.
+    # The physical camera: walking in a 25 m building, slowed near furniture,
+    # stopped by its walls, carried up its stairs.
     style = vtkInteractorStylePhysicalCamera()
     style.SetDefaultRenderer(renderer)
     style.SetAutoCharacteristicLength(False)
     parameters = style.GetParameters()
-    parameters.SetCharacteristicLength(22.0)
+    parameters.SetCharacteristicLength(25.0)
     parameters.ApplyPreset("walk")
+    if not style.SetCollisionField(collision, "Distance"):
+        sys.exit("walkthrough.py: the collision field was refused")
     style.Advance(0.0)
     if not style.SetViscosityField(field, "Viscosity"):
         sys.exit("walkthrough.py: the viscosity field was refused")

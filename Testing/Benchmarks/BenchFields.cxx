@@ -93,6 +93,29 @@ void FieldSample(benchmark::State& state)
 }
 BENCHMARK(FieldSample)->Arg(128)->Arg(512);
 
+// The sample with its gradient, as a contact reads it, beside FieldSample.
+void FieldSampleWithGradient(benchmark::State& state)
+{
+  vtkSmartPointer<vtkImageData> image = MakeImage(static_cast<int>(state.range(0)));
+  physcam::ScalarField field;
+  if (!physcam::FieldFromImage(image, "Viscosity", field).empty())
+  {
+    state.SkipWithError("the field was refused");
+    return;
+  }
+  const std::vector<double> p = RandomPositions();
+  size_t n = 0;
+  physcam::Vec3 gradient;
+  for (auto _ : state)
+  {
+    const double* x = &p[3 * (n++ & 4095)];
+    benchmark::DoNotOptimize(field.SampleWithGradient({ x[0], x[1], x[2] }, gradient));
+    benchmark::DoNotOptimize(gradient);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(FieldSampleWithGradient)->Arg(128)->Arg(512);
+
 void ProbeFilterOnePoint(benchmark::State& state)
 {
   vtkSmartPointer<vtkImageData> image = MakeImage(static_cast<int>(state.range(0)));

@@ -17,6 +17,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <vector>
+
 namespace
 {
 physcam::Model MakeModel(const char* preset, bool asymmetric)
@@ -51,6 +54,69 @@ BENCHMARK_CAPTURE(ModelStep, velocity, "velocity", false);
 BENCHMARK_CAPTURE(ModelStep, walk_keep_horizon_height, "walk", false);
 BENCHMARK_CAPTURE(ModelStep, inspect_static_springs, "inspect", false);
 BENCHMARK_CAPTURE(ModelStep, explore_asymmetric_inertia, "explore", true);
+
+// A step with the body against a wall: the walker in a corridor 2.6 m wide
+// with a floor, pushed forward and into its right wall, so that every step
+// meets the wall and slides along it, on legs, beside the same walker
+// without a field (no contact) in one run. The field is the exact distance
+// to the floor and the walls, every 0.1 m.
+physcam::ScalarField CorridorField()
+{
+  physcam::ScalarField f;
+  f.Dimensions[0] = 33;
+  f.Dimensions[1] = 31;
+  f.Dimensions[2] = 401;
+  f.Origin = { -1.6, -0.5, -39.0 };
+  f.Spacing = { 0.1, 0.1, 0.1 };
+  std::vector<double> values;
+  for (int k = 0; k < f.Dimensions[2]; ++k)
+  {
+    for (int j = 0; j < f.Dimensions[1]; ++j)
+    {
+      for (int i = 0; i < f.Dimensions[0]; ++i)
+      {
+        const double x = f.Origin.x + 0.1 * i;
+        const double y = f.Origin.y + 0.1 * j;
+        values.push_back(std::max(0.0, std::min({ 1.3 - x, x + 1.3, y })));
+      }
+    }
+  }
+  f.SetValues(std::move(values));
+  f.AllowNegative = true;
+  f.Validate();
+  return f;
+}
+
+void ModelStepAgainstAWall(benchmark::State& state)
+{
+  physcam::Preset p;
+  physcam::MakePreset("walk", 25.0, p);
+  physcam::Model m;
+  m.SetParameters(p.Model);
+  const physcam::ScalarField field = CorridorField();
+  if (state.range(0) && !m.SetCollisionField(&field).empty())
+  {
+    state.SkipWithError("the field was refused");
+    return;
+  }
+  m.SetPose({ 0.0, 1.7, 0.0 }, physcam::Quat{});
+  m.SetDrivingForce({ 0.5 * p.MaxForce, 0.0, -p.MaxForce });
+  long long contacts = 0;
+  long long steps = 0;
+  for (auto _ : state)
+  {
+    if (++steps % 4000 == 0)
+    {
+      m.SetPose({ m.GetPosition().x, m.GetPosition().y, 0.0 }, m.GetOrientation());
+    }
+    m.Step();
+    contacts += m.GetInContact() ? 1 : 0;
+    benchmark::DoNotOptimize(m.GetPosition());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["in_contact"] = static_cast<double>(contacts) / std::max<long long>(1, steps);
+}
+BENCHMARK(ModelStepAgainstAWall)->Arg(0)->Arg(1)->ArgName("body");
 
 // The corridor scene in a renderer whose window is never rendered.
 struct View
