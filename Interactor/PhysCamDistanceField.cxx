@@ -301,6 +301,119 @@ void Parallel(int threads, std::int64_t count, const Work& work)
 }
 } // namespace
 
+namespace
+{
+// The sign of every point's distance, for a closed and consistently oriented
+// mesh (CheckClosed): negative inside. The nearest point of the point's
+// triangle is on its face, an edge or a vertex; the sign is that of (p - x)·n
+// for x on that feature and n its angle-weighted pseudo-normal: the face's
+// normal, the sum of the two faces' normals along an edge, the sum of the
+// faces' normals around a vertex weighted by their angles there (Bærentzen
+// and Aanæs: (p - x)·n > 0 exactly outside, at the nearest point). A mesh
+// whose triangles turn inward (a negative volume) is read the other way.
+template <typename AcrossOf>
+void ApplySign(const TriangleMesh& mesh, const Grid& grid, const std::vector<std::int32_t>& order,
+  std::size_t triangleCount, const std::vector<std::int32_t>& nearest, std::vector<float>& distance,
+  int threads, const AcrossOf& acrossOf)
+{
+  std::vector<Vec3> faceNormal(triangleCount);
+  std::vector<Vec3> vertexNormal(mesh.Points.size());
+  double volume = 0.0;
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    const auto& tri = mesh.Triangles[t];
+    const Vec3& a = mesh.Points[static_cast<size_t>(tri[0])];
+    const Vec3& b = mesh.Points[static_cast<size_t>(tri[1])];
+    const Vec3& c = mesh.Points[static_cast<size_t>(tri[2])];
+    const Vec3 n = Cross(b - a, c - a);
+    volume += Dot(a, Cross(b, c)) / 6.0;
+    const double length = Norm(n);
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const Vec3 unit = (1.0 / length) * n;
+    faceNormal[t] = unit;
+    const Vec3* corner[3] = { &a, &b, &c };
+    for (int v = 0; v < 3; ++v)
+    {
+      const Vec3 e1 = *corner[(v + 1) % 3] - *corner[v];
+      const Vec3 e2 = *corner[(v + 2) % 3] - *corner[v];
+      const double angle = std::atan2(Norm(Cross(e1, e2)), Dot(e1, e2));
+      Vec3& sum = vertexNormal[static_cast<size_t>(tri[v])];
+      sum = sum + angle * unit;
+    }
+  }
+  const double orientation = volume < 0.0 ? -1.0 : 1.0;
+  const int nx = grid.Dimensions[0];
+  const int ny = grid.Dimensions[1];
+  const std::int64_t count = static_cast<std::int64_t>(distance.size());
+  Parallel(threads, count,
+    [&](int, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t n = begin; n < end; ++n)
+      {
+        const std::int32_t rank = nearest[static_cast<size_t>(n)];
+        if (rank < 0 || !(distance[static_cast<size_t>(n)] > 0.0f))
+        {
+          continue;
+        }
+        const std::int32_t t = order[static_cast<size_t>(rank)];
+        const auto& tri = mesh.Triangles[static_cast<size_t>(t)];
+        const std::int64_t i = n % nx;
+        const std::int64_t j = (n / nx) % ny;
+        const std::int64_t k = n / (static_cast<std::int64_t>(nx) * ny);
+        const Vec3 p{ grid.Origin.x + i * grid.Spacing.x, grid.Origin.y + j * grid.Spacing.y,
+          grid.Origin.z + k * grid.Spacing.z };
+        const Vec3* corner[3] = { &mesh.Points[static_cast<size_t>(tri[0])],
+          &mesh.Points[static_cast<size_t>(tri[1])], &mesh.Points[static_cast<size_t>(tri[2])] };
+        TriangleFeature feature;
+        PointTriangleDistance(p, *corner[0], *corner[1], *corner[2], &feature);
+        Vec3 normal = faceNormal[static_cast<size_t>(t)];
+        Vec3 anchor = *corner[0];
+        const auto alongEdge = [&](int edge)
+        {
+          const std::int32_t other = acrossOf(rank, edge);
+          if (other >= 0)
+          {
+            normal = normal + faceNormal[static_cast<size_t>(other)];
+          }
+          anchor = *corner[edge];
+        };
+        switch (feature)
+        {
+          case TriangleFeature::VertexA:
+          case TriangleFeature::VertexB:
+          case TriangleFeature::VertexC:
+          {
+            const int v = feature == TriangleFeature::VertexA
+              ? 0
+              : (feature == TriangleFeature::VertexB ? 1 : 2);
+            normal = vertexNormal[static_cast<size_t>(tri[v])];
+            anchor = *corner[v];
+            break;
+          }
+          case TriangleFeature::EdgeAB:
+            alongEdge(0);
+            break;
+          case TriangleFeature::EdgeBC:
+            alongEdge(1);
+            break;
+          case TriangleFeature::EdgeCA:
+            alongEdge(2);
+            break;
+          default:
+            break;
+        }
+        if (orientation * Dot(p - anchor, normal) < 0.0)
+        {
+          distance[static_cast<size_t>(n)] = -distance[static_cast<size_t>(n)];
+        }
+      }
+    });
+}
+} // namespace
+
 bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
   const std::function<bool(double)>& progress, int threads)
 {
@@ -1185,7 +1298,119 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       }
     }
   }
+  if (options.Signed)
+  {
+    ApplySign(mesh, grid, order, compact.size(), nearest, distance, threads,
+      [&](std::int32_t t, int edge)
+      {
+        const std::int32_t other = compact[static_cast<size_t>(t)].Across[edge];
+        return other < 0 ? -1 : order[static_cast<size_t>(other)];
+      });
+  }
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::string CheckClosed(const TriangleMesh& mesh)
+{
+  // Every edge, directed as its triangle runs it: a closed, consistently
+  // oriented surface runs each edge once each way.
+  struct Edge
+  {
+    std::int64_t From, To;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(3 * mesh.Triangles.size());
+  for (const auto& t : mesh.Triangles)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      if (t[e] != t[(e + 1) % 3])
+      {
+        edges.push_back({ t[e], t[(e + 1) % 3] });
+      }
+    }
+  }
+  const auto key = [](const Edge& e)
+  { return std::make_pair(std::min(e.From, e.To), std::max(e.From, e.To)); };
+  std::sort(edges.begin(), edges.end(),
+    [&](const Edge& a, const Edge& b) { return key(a) < key(b); });
+  std::int64_t open = 0, shared = 0, flipped = 0;
+  for (std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    int forward = 0;
+    while (j < edges.size() && key(edges[j]) == key(edges[i]))
+    {
+      forward += edges[j].From < edges[j].To ? 1 : 0;
+      ++j;
+    }
+    const std::size_t count = j - i;
+    if (count == 1)
+    {
+      ++open;
+    }
+    else if (count > 2)
+    {
+      ++shared;
+    }
+    else if (forward != 1)
+    {
+      ++flipped;
+    }
+    i = j;
+  }
+  if (open > 0)
+  {
+    return "the surface is not closed: " + std::to_string(open) +
+      " of its edges border only one triangle";
+  }
+  if (shared > 0)
+  {
+    return "the surface is not a closed manifold: " + std::to_string(shared) +
+      " of its edges are shared by more than two triangles";
+  }
+  if (flipped > 0)
+  {
+    return "the surface is not consistently oriented: " + std::to_string(flipped) +
+      " of its edges are run the same way by both their triangles";
+  }
+  return "";
+}
+
+TriangleMesh MergeCoincidentPoints(const TriangleMesh& mesh)
+{
+  std::vector<std::int64_t> byPlace(mesh.Points.size());
+  for (std::size_t i = 0; i < byPlace.size(); ++i)
+  {
+    byPlace[i] = static_cast<std::int64_t>(i);
+  }
+  const auto less = [&](std::int64_t a, std::int64_t b)
+  {
+    const Vec3& p = mesh.Points[static_cast<size_t>(a)];
+    const Vec3& q = mesh.Points[static_cast<size_t>(b)];
+    return p.x != q.x ? p.x < q.x : (p.y != q.y ? p.y < q.y : (p.z != q.z ? p.z < q.z : a < b));
+  };
+  std::sort(byPlace.begin(), byPlace.end(), less);
+  TriangleMesh merged;
+  std::vector<std::int64_t> target(mesh.Points.size());
+  for (std::size_t i = 0; i < byPlace.size(); ++i)
+  {
+    const Vec3& p = mesh.Points[static_cast<size_t>(byPlace[i])];
+    if (i == 0 || !(merged.Points.back().x == p.x && merged.Points.back().y == p.y &&
+                    merged.Points.back().z == p.z))
+    {
+      merged.Points.push_back(p);
+    }
+    target[static_cast<size_t>(byPlace[i])] = static_cast<std::int64_t>(merged.Points.size()) - 1;
+  }
+  merged.Triangles.reserve(mesh.Triangles.size());
+  for (const auto& t : mesh.Triangles)
+  {
+    merged.Triangles.push_back({ target[static_cast<size_t>(t[0])],
+      target[static_cast<size_t>(t[1])], target[static_cast<size_t>(t[2])] });
+  }
+  return merged;
 }
 
 } // namespace physcam

@@ -99,7 +99,20 @@ struct DistanceFieldOptions
   double ExactBand = 0.0;
   /// threads <= 0: as many as the hardware has.
   int Threads = 0;
+  /// Negative inside: the mesh must be closed and consistently oriented
+  /// (CheckClosed says so; MergeCoincidentPoints joins faces that only share
+  /// places). The sign comes from the pseudo-normal at the nearest feature.
+  bool Signed = false;
 };
+
+/// "" when every edge of the mesh is shared by exactly two triangles that run
+/// it in opposite directions (a closed, consistently oriented surface), else
+/// what is wrong, with how many edges.
+std::string CheckClosed(const TriangleMesh& mesh);
+
+/// The mesh with points at exactly the same place made one (faces of boxes
+/// that repeat their corners, as vtkCubeSource's, then share their edges).
+TriangleMesh MergeCoincidentPoints(const TriangleMesh& mesh);
 
 /// As above, with options.
 bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,

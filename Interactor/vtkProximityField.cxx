@@ -491,6 +491,19 @@ int vtkProximityField::ComputeField(
   std::vector<float> distance;
   physcam::DistanceFieldOptions options;
   options.ExactBand = this->ExactBand;
+  if (this->Signed)
+  {
+    // Faces that only share places (a box's repeated corners) share edges.
+    mesh = physcam::MergeCoincidentPoints(mesh);
+    const std::string open = physcam::CheckClosed(mesh);
+    if (!open.empty())
+    {
+      vtkErrorMacro(<< "a signed distance is refused: " << open
+                    << "; it needs a closed surface (SignedOff gives the distance)");
+      return 0;
+    }
+    options.Signed = true;
+  }
   const bool done = physcam::ComputeDistanceField(mesh, grid, distance,
     [this](double fraction)
     {
@@ -519,10 +532,13 @@ int vtkProximityField::ComputeField(
   for (size_t n = 0; n < distance.size(); ++n)
   {
     const double d = distance[n];
-    distances->SetValue(static_cast<vtkIdType>(n), static_cast<float>(std::min(d, largest)));
+    distances->SetValue(
+      static_cast<vtkIdType>(n), static_cast<float>(std::max(-largest, std::min(d, largest))));
+    // Inside (a signed distance below 0) is on the surface for the value.
+    const double outside = std::max(d, 0.0);
     const double v = this->TransferFunction
-      ? this->TransferFunction->GetValue(d)
-      : 1.0 + (this->NearValue - 1.0) * std::exp(-d / falloff);
+      ? this->TransferFunction->GetValue(outside)
+      : 1.0 + (this->NearValue - 1.0) * std::exp(-outside / falloff);
     values->SetValue(static_cast<vtkIdType>(n),
       static_cast<float>(std::isnan(v) ? 1.0 : std::max(0.0, std::min(v, largest))));
   }
@@ -540,6 +556,7 @@ void vtkProximityField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "Padding: " << this->Padding << "\n";
   os << indent << "ExactBand: " << this->ExactBand << "\n";
+  os << indent << "Signed: " << this->Signed << "\n";
   os << indent << "ModelBounds: " << this->ModelBounds[0] << " " << this->ModelBounds[1] << " "
      << this->ModelBounds[2] << " " << this->ModelBounds[3] << " " << this->ModelBounds[4] << " "
      << this->ModelBounds[5] << "\n";

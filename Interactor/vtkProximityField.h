@@ -112,6 +112,19 @@ public:
 
   ///@{
   /**
+   * A signed distance (off by default): negative inside the scene's surface,
+   * which must then be closed and consistently oriented (points at the same
+   * place are joined first, so boxes whose faces repeat their corners count);
+   * an open surface is refused with how many edges are open. The value array
+   * takes the inside as the surface (NearValue).
+   */
+  vtkSetMacro(Signed, bool);
+  vtkGetMacro(Signed, bool);
+  vtkBooleanMacro(Signed, bool);
+  ///@}
+
+  ///@{
+  /**
    * The box the grid covers (xmin, xmax, ymin, ymax, zmin, zmax), grown by
    * Padding, instead of the scene's bounds: a part of a large scene (the
    * inside of a building on a wide site). Surfaces outside the grid are not
@@ -179,6 +192,7 @@ private:
   double VoxelSize = 0.0;
   double Padding = 0.05;
   double ExactBand = 0.0;
+  bool Signed = false;
   double ModelBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
   double NearValue = 10.0;
   double FalloffDistance = 0.0;

@@ -721,3 +721,101 @@ TEST(DistanceField, ExactInTheBandAndCloseBeyondOnTriangleSoups)
     CheckAgainstBruteForce(soup, 0.0, ("soup (no band) " + std::to_string(trial)).c_str());
   }
 }
+
+// The signed distance of a closed box, 8 corners and 12 triangles turned
+// outward: inside, minus the distance to the nearest face; outside, the
+// distance to the box (exact everywhere on this grid: every point's nearest
+// face is found, the box being convex). The same box turned inward gives the
+// same field (its volume is negative, so its normals are read reversed); its
+// 24-corner form (each face its own corners, as vtkCubeSource makes it)
+// merges into the closed one. A box without a face, or with one triangle
+// turned the wrong way, is refused by CheckClosed with what is wrong.
+TEST(DistanceField, SignedInsideAClosedBox)
+{
+  const double h[3] = { 0.6, 0.4, 0.5 };
+  TriangleMesh box;
+  for (int c = 0; c < 8; ++c)
+  {
+    box.Points.push_back({ (c & 1) ? h[0] : -h[0], (c & 2) ? h[1] : -h[1], (c & 4) ? h[2] : -h[2] });
+  }
+  // Faces as corner quads, counter-clockwise seen from outside.
+  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (const auto& q : quads)
+  {
+    box.Triangles.push_back({ q[0], q[1], q[2] });
+    box.Triangles.push_back({ q[0], q[2], q[3] });
+  }
+  ASSERT_EQ(CheckClosed(box), "");
+  Grid grid;
+  grid.Dimensions[0] = 23;
+  grid.Dimensions[1] = 19;
+  grid.Dimensions[2] = 21;
+  grid.Origin = { -1.1, -0.9, -1.0 };
+  grid.Spacing = { 0.1, 0.1, 0.1 };
+  const auto exact = [&](const Vec3& p)
+  {
+    double outside = 0.0, inside = 1e300;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = std::fabs(p[a]) - h[a];
+      outside += d > 0.0 ? d * d : 0.0;
+      inside = std::min(inside, -d);
+    }
+    return outside > 0.0 ? std::sqrt(outside) : -inside;
+  };
+  const auto check = [&](const TriangleMesh& mesh, const char* what)
+  {
+    std::vector<float> field;
+    DistanceFieldOptions options;
+    options.Signed = true;
+    options.Threads = 2;
+    ASSERT_TRUE(ComputeDistanceField(mesh, grid, field, nullptr, options));
+    std::int64_t n = 0, inside = 0;
+    for (int k = 0; k < grid.Dimensions[2]; ++k)
+    {
+      for (int j = 0; j < grid.Dimensions[1]; ++j)
+      {
+        for (int i = 0; i < grid.Dimensions[0]; ++i, ++n)
+        {
+          const Vec3 p = grid.Origin + Vec3{ 0.1 * i, 0.1 * j, 0.1 * k };
+          const double e = exact(p);
+          inside += e < 0.0 ? 1 : 0;
+          ASSERT_NEAR(field[static_cast<size_t>(n)], e, 3e-7 + 1e-7 * std::fabs(e))
+            << what << " at " << p.x << " " << p.y << " " << p.z;
+        }
+      }
+    }
+    EXPECT_GT(inside, 100) << what;
+  };
+  check(box, "outward");
+  TriangleMesh inward = box;
+  for (auto& t : inward.Triangles)
+  {
+    std::swap(t[1], t[2]);
+  }
+  check(inward, "inward");
+  TriangleMesh separate;
+  for (const auto& t : box.Triangles)
+  {
+    const std::int64_t b = static_cast<std::int64_t>(separate.Points.size());
+    for (int v = 0; v < 3; ++v)
+    {
+      separate.Points.push_back(box.Points[static_cast<size_t>(t[v])]);
+    }
+    separate.Triangles.push_back({ b, b + 1, b + 2 });
+  }
+  EXPECT_NE(CheckClosed(separate).find("not closed"), std::string::npos);
+  const TriangleMesh merged = MergeCoincidentPoints(separate);
+  EXPECT_EQ(merged.Points.size(), 8u);
+  ASSERT_EQ(CheckClosed(merged), "");
+  check(merged, "merged");
+
+  TriangleMesh open = box;
+  open.Triangles.resize(10);
+  EXPECT_EQ(CheckClosed(open), "the surface is not closed: 4 of its edges border only one triangle");
+  TriangleMesh twisted = box;
+  std::swap(twisted.Triangles[0][1], twisted.Triangles[0][2]);
+  EXPECT_NE(CheckClosed(twisted).find("not consistently oriented"), std::string::npos)
+    << CheckClosed(twisted);
+}

@@ -12,6 +12,8 @@
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkCubeSource.h"
+#include "vtkPlaneSource.h"
+#include "vtkSphereSource.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -232,4 +234,63 @@ TEST(Body, FallingIsNotRest)
   EXPECT_NEAR(s.Renderer->GetActiveCamera()->GetPosition()[1], 2.0 + p->GetEyeHeight(), 1e-4);
   EXPECT_NEAR(s.Style->GetFloorDistance(), p->GetEyeHeight(), 1e-4);
   EXPECT_TRUE(s.Style->IsAtRest());
+}
+
+// vtkProximityField's signed distance: a sphere of radius 1 (vtkSphereSource,
+// closed) is about -1 at its centre (a facet spans π/32 of longitude and π/31
+// of latitude, so its plane is inside the sphere by at most
+// (1 - cos(π/32)) + (1 - cos(π/31)) = 0.0099) and +|x| - 1 outside; a box of
+// vtkCubeSource (faces with their own corners) is closed once its corners
+// are joined; a plane is open and refused with what is wrong.
+TEST(Body, SignedProximityField)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(32);
+  vtkNew<vtkProximityField> field;
+  field->SetInputConnection(sphere->GetOutputPort());
+  field->SetSigned(true);
+  field->SetDimensions(41, 41, 41);
+  field->Update();
+  vtkImageData* out = field->GetOutput();
+  vtkDataArray* d = out->GetPointData()->GetArray("Distance");
+  ASSERT_NE(d, nullptr);
+  double centre[3] = { 0.0, 0.0, 0.0 };
+  const vtkIdType c = out->FindPoint(centre);
+  EXPECT_NEAR(d->GetTuple1(c), -1.0, 0.0099);
+  int inside = 0, outside = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    out->GetPoint(i, x);
+    const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    if (std::fabs(r - 1.0) > 0.05)
+    {
+      EXPECT_EQ(d->GetTuple1(i) < 0.0, r < 1.0) << "at radius " << r;
+      (r < 1.0 ? inside : outside) += 1;
+    }
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkProximityField> boxField;
+  boxField->SetInputConnection(cube->GetOutputPort());
+  boxField->SignedOn();
+  boxField->SetDimensions(21, 21, 21);
+  boxField->Update();
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  vtkImageData* box = boxField->GetOutput();
+  EXPECT_NEAR(box->GetPointData()->GetArray("Distance")->GetTuple1(box->FindPoint(origin)), -0.5,
+    1e-6);
+
+  vtkNew<vtkPlaneSource> plane;
+  vtkNew<vtkProximityField> open;
+  open->SetInputConnection(plane->GetOutputPort());
+  open->SignedOn();
+  ErrorCapture errors(open);
+  open->Update();
+  EXPECT_TRUE(errors.LastContains({ "signed distance is refused", "not closed", "edges" }))
+    << errors.Last();
 }

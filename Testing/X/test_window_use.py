@@ -436,3 +436,56 @@ def test_home_and_f1(folder):
     # and where the press falls inside a step (1e-3 of the distance).
     assert math.dist(again[0], first[0]) < 1e-3 * tap, (again, first)
     assert turned(again, first) < 1e-6
+
+
+# The body in the window, on the walk preset of the building: held D (right)
+# from the entrance, the camera walks into the corridor's east wall (its face
+# at x = 1.3) and stays there, its centre the body's radius (0.25 m) away:
+# x = 1.05. The face is a plane, whose distance the field holds exactly, so
+# the rest is there to the contact's rounding. The eye stays 1.7 m up.
+def test_a_wall_stops_the_walk(folder):
+    program = walkthrough(folder)
+    try:
+        start = program.open_window()
+        assert start[0] == [0.0, 1.7, -0.8], start
+        hold("d", 2.5)
+        end = program.wait_for_rest_away_from(start)
+        program.escape()
+    finally:
+        program.close()
+    print("against the wall at x = %.9f (y %.9f)" % (end[0][0], end[0][1]))
+    assert abs(end[0][0] - 1.05) < 1e-5, end
+    assert abs(end[0][1] - 1.7) < 1e-6, end
+    assert abs(end[0][2] - start[0][2]) < 0.05, "the push went along x only"
+
+
+# A file of the user's gets a body too: a 2 m cube seen from 10 m, explore
+# preset (a body without gravity, radius 0.25·L/25 for L the scene's diagonal),
+# and W held toward it: the camera stops the radius away from its face.
+def test_a_file_collides_with_its_own_geometry(folder):
+    from vtkmodules.vtkFiltersSources import vtkCubeSource
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    cube = vtkCubeSource()
+    cube.SetXLength(2.0)
+    cube.SetYLength(2.0)
+    cube.SetZLength(2.0)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(os.path.join(folder, "cube.vtp"))
+    writer.SetInputConnection(cube.GetOutputPort())
+    assert writer.Write() == 1
+    program = walkthrough(folder, "--preset", "explore", "--no-field", "cube.vtp")
+    try:
+        start = program.open_window()
+        d, _, _ = direction(start)
+        hold("w", 6.0)
+        end = program.wait_for_rest_away_from(start, timeout=120.0)
+        program.escape()
+    finally:
+        program.close()
+    # The explore preset's radius: 0.25·L/25, L the cube's diagonal (2·sqrt 3).
+    radius = 0.25 * 2.0 * math.sqrt(3.0) / 25.0
+    # The distance from the eye to the cube (its nearest point).
+    gap = math.sqrt(sum(max(abs(c) - 1.0, 0.0) ** 2 for c in end[0]))
+    print("stopped %.6f from the cube (radius %.6f); moved %.3f" % (gap, radius, moved(start, end)))
+    assert moved(start, end) > 1.0, "the camera flew toward the cube"
+    assert abs(gap - radius) < 1e-3 * radius, (gap, radius, end)
