@@ -196,12 +196,10 @@ std::string ScalarField::Validate()
   return {};
 }
 
-double ScalarField::Sample(const Vec3& position) const
+bool ScalarField::Locate(
+  const Vec3& position, std::int64_t base[3], double t[3], bool inside[3]) const
 {
   const Vec3 u = this->WorldToIndex * (position - this->Origin);
-  std::int64_t base[3];
-  double t[3];
-  std::int64_t offsets[3];
   for (int i = 0; i < 3; ++i)
   {
     const int n = this->Dimensions[i];
@@ -209,10 +207,12 @@ double ScalarField::Sample(const Vec3& position) const
     // space and back, is still on it.
     if (!(u[i] >= -1e-9 && u[i] <= n - 1 + 1e-9) && this->Outside == OutsidePolicy::Default)
     {
-      return this->OutsideValue;
+      return false;
     }
     // Clamped to the grid (a NaN position clamps to 0); the last point is the
-    // end of the last cell, with weight 1.
+    // end of the last cell, with weight 1. An axis clamped to the border has
+    // no slope there.
+    inside[i] = n > 1 && u[i] >= 0.0 && u[i] <= static_cast<double>(n - 1);
     const double c = std::min(std::max(u[i], 0.0), static_cast<double>(n - 1));
     std::int64_t cell = static_cast<std::int64_t>(c);
     if (cell >= n - 1)
@@ -221,6 +221,19 @@ double ScalarField::Sample(const Vec3& position) const
     }
     base[i] = cell;
     t[i] = n > 1 ? c - static_cast<double>(cell) : 0.0;
+  }
+  return true;
+}
+
+double ScalarField::Sample(const Vec3& position) const
+{
+  std::int64_t base[3];
+  double t[3];
+  bool inside[3];
+  std::int64_t offsets[3];
+  if (!this->Locate(position, base, t, inside))
+  {
+    return this->OutsideValue;
   }
   const std::int64_t nx = this->Dimensions[0];
   const std::int64_t nxy = nx * this->Dimensions[1];
@@ -264,28 +277,13 @@ double ScalarField::Sample(const Vec3& position) const
 
 double ScalarField::SampleWithGradient(const Vec3& position, Vec3& gradient) const
 {
-  const Vec3 u = this->WorldToIndex * (position - this->Origin);
   std::int64_t base[3];
   double t[3];
   bool inside[3];
-  for (int i = 0; i < 3; ++i)
+  if (!this->Locate(position, base, t, inside))
   {
-    const int n = this->Dimensions[i];
-    if (!(u[i] >= -1e-9 && u[i] <= n - 1 + 1e-9) && this->Outside == OutsidePolicy::Default)
-    {
-      gradient = {};
-      return this->OutsideValue;
-    }
-    // The cell as Sample finds it; an axis clamped to the border has no slope.
-    inside[i] = n > 1 && u[i] >= 0.0 && u[i] <= static_cast<double>(n - 1);
-    const double c = std::min(std::max(u[i], 0.0), static_cast<double>(n - 1));
-    std::int64_t cell = static_cast<std::int64_t>(c);
-    if (cell >= n - 1)
-    {
-      cell = std::max(n - 2, 0);
-    }
-    base[i] = cell;
-    t[i] = n > 1 ? c - static_cast<double>(cell) : 0.0;
+    gradient = {};
+    return this->OutsideValue;
   }
   const std::int64_t nx = this->Dimensions[0];
   const std::int64_t nxy = nx * this->Dimensions[1];

@@ -108,6 +108,11 @@ struct ScalarField
   double GetValue(std::int64_t n) const;
 
 private:
+  // The cell of a world position (its first point's index per axis), the
+  // fractions within it, and whether each axis is inside the grid (not
+  // clamped); false outside the grid under OutsidePolicy::Default.
+  bool Locate(const Vec3& position, std::int64_t base[3], double t[3], bool inside[3]) const;
+
   Mat3 WorldToIndex = Mat3::Diagonal({ 1.0, 1.0, 1.0 });
   double Steepest = 0.0;
 };

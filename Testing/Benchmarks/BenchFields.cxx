@@ -73,13 +73,25 @@ std::vector<double> RandomPositions()
   return p;
 }
 
-void FieldSample(benchmark::State& state)
+// The benchmarks' field of n³ points (false: refused, the benchmark skipped).
+bool MakeField(benchmark::State& state, vtkSmartPointer<vtkImageData>& image,
+  physcam::ScalarField& field)
 {
-  vtkSmartPointer<vtkImageData> image = MakeImage(static_cast<int>(state.range(0)));
-  physcam::ScalarField field;
+  image = MakeImage(static_cast<int>(state.range(0)));
   if (!physcam::FieldFromImage(image, "Viscosity", field).empty())
   {
     state.SkipWithError("the field was refused");
+    return false;
+  }
+  return true;
+}
+
+void FieldSample(benchmark::State& state)
+{
+  vtkSmartPointer<vtkImageData> image;
+  physcam::ScalarField field;
+  if (!MakeField(state, image, field))
+  {
     return;
   }
   const std::vector<double> p = RandomPositions();
@@ -96,11 +108,10 @@ BENCHMARK(FieldSample)->Arg(128)->Arg(512);
 // The sample with its gradient, as a contact reads it, beside FieldSample.
 void FieldSampleWithGradient(benchmark::State& state)
 {
-  vtkSmartPointer<vtkImageData> image = MakeImage(static_cast<int>(state.range(0)));
+  vtkSmartPointer<vtkImageData> image;
   physcam::ScalarField field;
-  if (!physcam::FieldFromImage(image, "Viscosity", field).empty())
+  if (!MakeField(state, image, field))
   {
-    state.SkipWithError("the field was refused");
     return;
   }
   const std::vector<double> p = RandomPositions();

@@ -4,6 +4,7 @@
 // parameters at the edges of their ranges (denormals included), inputs that
 // would overflow the state, splits of time, degenerate directions; meshes
 // that name points they do not have.
+#include "BruteForceDistance.h"
 #include "PhysCamDistanceField.h"
 #include "PhysCamFiles.h"
 #include "PhysCamMemory.h"
@@ -525,16 +526,6 @@ TEST(EdgeValues, WorldUpAnyFiniteDirection)
 //------------------------------------------------------------------------------
 namespace
 {
-double BruteForce(const TriangleMesh& mesh, const Vec3& p)
-{
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& t : mesh.Triangles)
-  {
-    best = std::min(best,
-      PointTriangleDistance(p, mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]));
-  }
-  return best;
-}
 
 // Checks field against brute force: exact (to float rounding) where the
 // distance is within r = half a cell diagonal, within r elsewhere.
@@ -549,7 +540,7 @@ void ExpectTheBound(const TriangleMesh& mesh, const Grid& grid, const std::vecto
       {
         const Vec3 p{ grid.Origin.x + i * grid.Spacing.x, grid.Origin.y + j * grid.Spacing.y,
           grid.Origin.z + k * grid.Spacing.z };
-        const double exact = BruteForce(mesh, p);
+        const double exact = BruteForceDistance(mesh, p);
         const double d = field[(static_cast<size_t>(k) * grid.Dimensions[1] + j) * grid.Dimensions[0] + i];
         if (exact <= r)
         {

@@ -3,6 +3,7 @@
 // thin walls, passivity, stairs, ledges and frame schedules, each with the
 // derivation of what it expects. Plain C++ core only.
 #include "PhysCamCollision.h"
+#include "BruteForceDistance.h"
 #include "PhysCamDistanceField.h"
 #include "PhysCamModel.h"
 
@@ -638,18 +639,8 @@ struct Soup
   Grid Box;
 };
 
-double BruteForce(const TriangleMesh& mesh, const Vec3& p)
-{
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& t : mesh.Triangles)
-  {
-    best = std::min(best,
-      PointTriangleDistance(p, mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]));
-  }
-  return best;
-}
 
-void CheckAgainstBruteForce(const Soup& soup, double band, const char* what)
+void CheckAgainstBruteForceDistance(const Soup& soup, double band, const char* what)
 {
   std::vector<float> field;
   DistanceFieldOptions options;
@@ -668,7 +659,7 @@ void CheckAgainstBruteForce(const Soup& soup, double band, const char* what)
       for (int i = 0; i < g.Dimensions[0]; ++i, ++n)
       {
         const Vec3 p = g.Origin + Vec3{ g.Spacing.x * i, g.Spacing.y * j, g.Spacing.z * k };
-        const double exact = BruteForce(soup.Mesh, p);
+        const double exact = BruteForceDistance(soup.Mesh, p);
         const double got = field[static_cast<size_t>(n)];
         if (exact <= std::max(band, r))
         {
@@ -717,8 +708,8 @@ TEST(DistanceField, ExactInTheBandAndCloseBeyondOnTriangleSoups)
     soup.Box.Origin = { -1.2, -1.1, -1.3 };
     soup.Box.Spacing = { 0.12, 0.125, 0.115 };
     // The band of a body of radius 0.25 plus a cell.
-    CheckAgainstBruteForce(soup, 0.25 + 0.125, ("soup " + std::to_string(trial)).c_str());
-    CheckAgainstBruteForce(soup, 0.0, ("soup (no band) " + std::to_string(trial)).c_str());
+    CheckAgainstBruteForceDistance(soup, 0.25 + 0.125, ("soup " + std::to_string(trial)).c_str());
+    CheckAgainstBruteForceDistance(soup, 0.0, ("soup (no band) " + std::to_string(trial)).c_str());
   }
 }
 
