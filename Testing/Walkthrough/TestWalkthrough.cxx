@@ -18,6 +18,7 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkGLTFExporter.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkMetaImageWriter.h"
 #include "vtkNIFTIImageWriter.h"
@@ -42,9 +43,12 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include "BruteForceDistance.h"
 #include "TestFiles.h"
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include <cmath>
 #include <cstdint>
@@ -683,4 +687,70 @@ TEST(CameraPath, APathThatNeverMovedIsWritten)
     vtkNew<vtkCameraInterpolator> interpolator;
     EXPECT_EQ(wt::ReadKeyframes(text, interpolator), "");
   }
+}
+
+//------------------------------------------------------------------------------
+// The building's collision field against brute force (every triangle, for
+// 4 000 of its points chosen at random): within its exact band (0.5 m) the
+// distance is exact to float precision; beyond it, never below the exact one
+// and within 0.1 of the half cell diagonal r above it (PhysCamDistanceField.h:
+// the walk and the rounds find each point's nearest triangle). The field's
+// trilinear samples then hold the body at its radius from the walls.
+TEST(Building, CollisionFieldAgainstBruteForce)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(PHYSCAM_DATA_DIR "/building.vtp");
+  reader->Update();
+  vtkSmartPointer<vtkImageData> field = wt::MakeBuildingCollision(reader->GetOutput());
+  vtkDataArray* distance = field->GetPointData()->GetArray("Distance");
+  ASSERT_NE(distance, nullptr);
+  // The building's triangles, as vtkProximityField reads them (polygons fanned).
+  physcam::TriangleMesh mesh;
+  vtkPolyData* building = reader->GetOutput();
+  for (vtkIdType i = 0; i < building->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    building->GetPoint(i, p);
+    mesh.Points.push_back({ p[0], p[1], p[2] });
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < building->GetNumberOfCells(); ++c)
+  {
+    building->GetCellPoints(c, ids);
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      mesh.Triangles.push_back({ ids->GetId(0), ids->GetId(k), ids->GetId(k + 1) });
+    }
+  }
+  double spacing[3];
+  field->GetSpacing(spacing);
+  const double r = 0.5 * std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] +
+    spacing[2] * spacing[2]);
+  std::mt19937 random(25);
+  std::uniform_int_distribution<vtkIdType> pick(0, field->GetNumberOfPoints() - 1);
+  double worst = 0.0;
+  int inBand = 0;
+  for (int n = 0; n < 4000; ++n)
+  {
+    const vtkIdType id = pick(random);
+    double x[3];
+    field->GetPoint(id, x);
+    const double exact = BruteForceDistance(mesh, { x[0], x[1], x[2] });
+    const double got = distance->GetTuple1(id);
+    if (exact <= 0.5)
+    {
+      ++inBand;
+      ASSERT_NEAR(got, exact, 1e-6) << "at " << x[0] << " " << x[1] << " " << x[2];
+    }
+    else
+    {
+      // Float corners relative to the grid's origin (extent 25 m): 3e-6.
+      ASSERT_GE(got, exact - 3e-6 - 1e-7 * exact);
+      worst = std::max(worst, got - exact);
+    }
+  }
+  std::printf("building: %d of 4000 points in the band; beyond it at most %.4f r above\n",
+    inBand, worst / r);
+  EXPECT_GT(inBand, 200);
+  EXPECT_LE(worst, 0.1 * r);
 }
