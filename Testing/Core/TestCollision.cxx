@@ -810,3 +810,56 @@ TEST(DistanceField, SignedInsideAClosedBox)
   EXPECT_NE(CheckClosed(twisted).find("not consistently oriented"), std::string::npos)
     << CheckClosed(twisted);
 }
+
+// Hostile bodies and fields: a radius, gravity or eye height at the top of
+// their ranges, a field of 1e300s or of denormals, a body far outside its
+// field. Every step ends (bounded work), the pose stays finite, and a body
+// that starts clear of the wall is never taken through it.
+TEST(Collision, HostileBodiesAndFieldsStayFinite)
+{
+  const int dims[3] = { 21, 21, 21 };
+  const ScalarField wall =
+    MakeField(dims, { -1.0, -1.0, -1.0 }, 0.1, [](const Vec3& p) { return std::max(0.0, 0.5 - p.x); });
+  const ScalarField huge = MakeField(dims, { -1.0, -1.0, -1.0 }, 0.1,
+    [](const Vec3& p) { return 1e300 * (1.5 + p.x); });
+  const ScalarField tiny = MakeField(dims, { -1.0, -1.0, -1.0 }, 0.1,
+    [](const Vec3& p) { return 4.9e-324 * (1.0 + std::fabs(p.y)); });
+  struct Case
+  {
+    const char* Name;
+    double Radius, Gravity, Eye, Step;
+    const ScalarField* Field;
+    Vec3 Start;
+  };
+  const Case cases[] = {
+    { "radius 1e15", 1e15, 0.0, 0.0, 0.0, &wall, { 0.0, 0.0, 0.0 } },
+    { "gravity 1e15", 0.1, 1e15, 0.3, 0.1, &wall, { 0.0, 0.0, 0.0 } },
+    { "eye 1e15", 0.1, 9.81, 1e15, 1e14, &wall, { 0.0, 0.0, 0.0 } },
+    { "values 1e300", 0.2, 9.81, 0.5, 0.1, &huge, { 0.0, 0.0, 0.0 } },
+    { "denormal values", 0.2, 9.81, 0.5, 0.1, &tiny, { 0.0, 0.0, 0.0 } },
+    { "far outside", 0.2, 0.0, 0.0, 0.0, &wall, { -1e6, 3e5, 1e7 } },
+  };
+  for (const Case& c : cases)
+  {
+    ModelParameters p = Ballistic(1.0 / 240.0, c.Radius);
+    p.Gravity = c.Gravity;
+    p.EyeHeight = c.Eye;
+    p.StepHeight = c.Step;
+    Model m;
+    ASSERT_EQ(m.SetParameters(p), "") << c.Name;
+    ASSERT_EQ(m.SetCollisionField(c.Field), "") << c.Name;
+    m.SetPose(c.Start, Quat{});
+    m.SetLinearVelocity({ 50.0, -20.0, 3.0 });
+    m.SetDrivingForce({ 1e6, 0.0, 0.0 });
+    for (int step = 0; step < 480; ++step)
+    {
+      m.Step();
+      ASSERT_TRUE(IsFinite(m.GetPosition())) << c.Name << " step " << step;
+      ASSERT_TRUE(IsFinite(m.GetLinearVelocity())) << c.Name << " step " << step;
+    }
+    if (c.Field == &wall && c.Radius < 1.0 && c.Start.x == 0.0)
+    {
+      EXPECT_LT(m.GetPosition().x, 0.5) << c.Name << ": not through the wall";
+    }
+  }
+}
