@@ -2,7 +2,8 @@ set(classes
   vtkInteractorStylePhysicalCamera
   vtkPhysicalCameraInputSource
   vtkPhysicalCameraParameters
-  vtkProximityField)
+  vtkProximityField
+  vtkVolumeProximityField)
 
 # The physics core: plain C++ with no VTK include, installed for C++ users
 # who want the model alone, and not wrapped.

@@ -948,8 +948,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
     return Vec3{ i * s.x, j * s.y, k * s.z };
   };
   constexpr std::int64_t SmallFan = 16;
-  const double walkGain = 1e-4 * halfDiagonal;
   constexpr int maxMoves = 256;
+  constexpr int longWalk = 16;
   const auto walk = [&](const Vec3& p, std::int32_t id, double d, TriangleFeature feature,
                       double& out)
   {
@@ -1050,15 +1050,16 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       {
         break;
       }
-      // Where the distance hardly changes over the mesh (far inside a
-      // round shape, whose feet race over it), a move that gains less than
-      // walkGain ends the walk: its result is already that close.
-      const bool small = d - nextDistance < walkGain;
+      const double gained = d - nextDistance;
       from = id;
       id = next;
       d = nextDistance;
       feature = nextFeature;
-      if (small)
+      // A long walk whose moves gain almost nothing crosses a surface that
+      // is nearly at the same distance all over (deep inside a round shape,
+      // near its centre): what is left to gain there is below what the field
+      // can show.
+      if (move >= longWalk && gained < 1e-6 * halfDiagonal)
       {
         break;
       }

@@ -44,7 +44,8 @@ add_executable(PhysCamVtkTests
   Vtk/TestStyle.cxx
   Vtk/TestFields.cxx
   Vtk/TestBadInput.cxx
-  Vtk/TestBody.cxx)
+  Vtk/TestBody.cxx
+  Vtk/TestVolumeField.cxx)
 target_link_libraries(PhysCamVtkTests PRIVATE
   PhysCam::Interactor VTK::FiltersSources VTK::RenderingCore VTK::CommonDataModel
   GTest::gtest_main)
@@ -178,6 +179,15 @@ physcam_walkthrough_image(hud frame-0003.png walkthrough-hud-sliders)
 physcam_walkthrough_run(volume 21 "21 frames of 20.0 s"
   --size 320x200 --frame-rate 1 --coast 0 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 physcam_walkthrough_image(volume frame-0012.png walkthrough-volume)
+# Inside the phantom's left ventricle (dark: below the iso-value 30, where the
+# brain is 51), with a body: pushed about for 16 s it slides along the
+# ventricle's walls and stays in it (the same end on every run).
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt" "physcam-session 1\n"
+  "0 0 0 -1 0 0 0 0\n4 0 0 0 0 1 0 0\n6 0 0 -1 0 0 0 0\n10 1 0 0 0 0 0 0\n"
+  "13 0 0.8 -0.5 0 0 0 0\n16 0 0 0 0 0 0 0\n")
+physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.16 7.46"
+  --size 160x100 --frame-rate 4 --replay "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt"
+  --inside 22,1,1 --iso 30 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 # A camera path played back through vtkCameraInterpolator.
 physcam_walkthrough_run(play-path 151 "151 frames of the camera path .68 keyframes, 75.0 s"
   --size 320x200 --frame-rate 2 --play-path "${out}/tour/camera-path.txt")
@@ -248,6 +258,10 @@ physcam_expect_failure(bad-size "--size takes WxH" --size 12)
 physcam_expect_failure(bad-frame-rate "--frame-rate takes" --frame-rate 0)
 physcam_expect_failure(bad-dead-zone "--dead-zone takes a number from 0 to 0.9" --dead-zone 1.5)
 physcam_expect_failure(bad-sensitivity "--sensitivity takes T or T,R" --sensitivity 2,nan)
+physcam_expect_failure(bad-inside "--inside takes X,Y,Z" --inside 1,nan,2)
+physcam_expect_failure(iso-on-the-building "--iso is for a volume" --iso 3)
+physcam_expect_failure(iso-outside-the-volume "IsoValue = 1000 is outside the data's range"
+  --iso 1000 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 physcam_expect_failure(unwritable-output "cannot create the folder" --output /proc/no-such-folder/frames)
 physcam_expect_failure(output-is-a-file "not a folder" --output "${bad}/a-file")
 physcam_expect_failure(bad-session "line 2: axis 2" --replay "${bad}/bad-session.txt")

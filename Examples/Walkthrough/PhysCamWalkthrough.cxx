@@ -35,6 +35,10 @@
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 #include "vtkProximityField.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkVolumeProximityField.h"
+#include "vtkVolumeProximityField.h"
 #include "vtkSpaceballDevice.h"
 
 #include "vtkActor.h"
@@ -93,6 +97,10 @@ struct Options
   bool DominantAxis = false;
   bool NoField = false;
   bool NoCollision = false;
+  bool HasIso = false;
+  double Iso = 0.0;
+  bool HasInside = false;
+  double Inside[3] = { 0.0, 0.0, 0.0 };
   bool Headless = false;
   bool Sliders = false;
   bool NoHud = false;
@@ -121,6 +129,10 @@ const char* const UsageText =
   "  --field FILE.vti     a viscosity field for the scene (its first array, or\n"
   "  --field-array NAME)  this one); a surface gets a proximity field otherwise\n"
   "  --no-field           no viscosity field\n"
+  "  --iso VALUE          a volume's field from this iso-value (by default from\n"
+  "                       its transfer function: what is visible)\n"
+  "  --inside X,Y,Z       start the camera there with a body that collides with\n"
+  "                       the volume's walls (inside a cavity, it stays in it)\n"
   "  --no-collision       the camera's body passes through the scene (it\n"
   "                       collides with it in walk, flying-vehicle, explore)\n"
   "  --sliders            show the sliders in headless frames too\n"
@@ -253,7 +265,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       continue;
     }
     if (a == "--size" || a == "--frame-rate" || a == "--coast" || a == "--quit-after" ||
-      a == "--dead-zone" || a == "--sensitivity")
+      a == "--dead-zone" || a == "--sensitivity" || a == "--iso" || a == "--inside")
     {
       if (i + 1 >= argc)
       {
@@ -278,6 +290,28 @@ int ParseOptions(int argc, char* argv[], Options& o)
       else if (a == "--quit-after" && !ParseNumber(v, 0.1, 86400.0, o.QuitAfter))
       {
         return Usage("--quit-after takes a number of seconds from 0.1 to 86400");
+      }
+      else if (a == "--inside")
+      {
+        const std::string text = v;
+        const std::size_t c1 = text.find(',');
+        const std::size_t c2 = c1 == std::string::npos ? c1 : text.find(',', c1 + 1);
+        if (c2 == std::string::npos ||
+          !ParseNumber(text.substr(0, c1).c_str(), -1e15, 1e15, o.Inside[0]) ||
+          !ParseNumber(text.substr(c1 + 1, c2 - c1 - 1).c_str(), -1e15, 1e15, o.Inside[1]) ||
+          !ParseNumber(text.substr(c2 + 1).c_str(), -1e15, 1e15, o.Inside[2]))
+        {
+          return Usage("--inside takes X,Y,Z, three numbers (a point in the scene)");
+        }
+        o.HasInside = true;
+      }
+      else if (a == "--iso")
+      {
+        if (!ParseNumber(v, -1e30, 1e30, o.Iso))
+        {
+          return Usage("--iso takes a number (a value of the volume's scalars)");
+        }
+        o.HasIso = true;
       }
       else if (a == "--dead-zone" && !ParseNumber(v, 0.0, 0.9, o.DeadZone))
       {
@@ -407,6 +441,36 @@ std::string SetUpField(
     {
       return "no viscosity field could be made from the surfaces" + proximityError.Reason();
     }
+  }
+  else if (!field && scene.Kind == wt::Scene::VOLUME && scene.Image)
+  {
+    // A volume's own field: the signed distance to what is visible (its
+    // transfer function, or --iso), slow inside it and near it.
+    vtkNew<vtkVolumeProximityField> volumeField;
+    volumeField->SetInputData(scene.Image);
+    if (o.HasIso)
+    {
+      volumeField->SetIsoValue(o.Iso);
+    }
+    else
+    {
+      volumeField->SetOpacityFunction(scene.Volume->GetProperty()->GetScalarOpacity());
+    }
+    volumeField->SetNearValue(6.0);
+    ErrorText volumeError;
+    volumeError.Watch(volumeField, true);
+    wt::ReportProgress(volumeField, "computing the volume's field");
+    volumeField->Update();
+    field = volumeField->GetOutput();
+    if (!field->GetPointData()->GetArray("Viscosity"))
+    {
+      return "no field could be made from the volume" + volumeError.Reason();
+    }
+    scene.Collision = field; // its Distance: the walls of what is visible
+  }
+  else if (o.HasIso)
+  {
+    return "--iso is for a volume; the scene is not one";
   }
   if (!field)
   {
@@ -1081,6 +1145,33 @@ int main(int argc, char* argv[])
   if (!error.empty())
   {
     return Fail(error);
+  }
+  if (app.Scene.Kind == wt::Scene::VOLUME && app.Scene.Collision && !o.NoCollision &&
+    !app.Style->SetCollisionField(app.Scene.Collision, "Distance"))
+  {
+    return Fail("the volume's collision field was refused");
+  }
+  if (o.HasInside)
+  {
+    // There, looking the same way, with a body (explore's size when the
+    // preset has none) that the scene's walls hold.
+    if (o.NoCollision || !(app.Scene.Collision || app.Style->GetCollideWithScene()))
+    {
+      return Fail("--inside needs the scene's walls: a volume's field or a surface's collision");
+    }
+    if (!(parameters->GetCollisionRadius() > 0.0))
+    {
+      parameters->SetCollisionRadius(0.01 * parameters->GetCharacteristicLength());
+    }
+    vtkCamera* camera = app.Renderer->GetActiveCamera();
+    double position[3], focal[3];
+    camera->GetPosition(position);
+    camera->GetFocalPoint(focal);
+    camera->SetPosition(o.Inside);
+    camera->SetFocalPoint(o.Inside[0] + focal[0] - position[0],
+      o.Inside[1] + focal[1] - position[1], o.Inside[2] + focal[2] - position[2]);
+    app.Renderer->ResetCameraClippingRange();
+    app.Style->Advance(0.0);
   }
 
   // What is shown over the scene.

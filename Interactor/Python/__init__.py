@@ -17,6 +17,7 @@ from .vtkPhysCamInteractor import (  # noqa: F401
     vtkInteractorStylePhysicalCamera,
     vtkPhysicalCameraParameters,
     vtkProximityField,
+    vtkVolumeProximityField,
 )
 
 from .vtkPhysCamDevices import vtkSpaceballDevice  # noqa: F401
@@ -26,4 +27,5 @@ __all__ = [
     "vtkPhysicalCameraParameters",
     "vtkProximityField",
     "vtkSpaceballDevice",
+    "vtkVolumeProximityField",
 ]

@@ -67,6 +67,7 @@ def test_package_exports_the_classes():
         "vtkPhysicalCameraParameters",
         "vtkProximityField",
         "vtkSpaceballDevice",
+        "vtkVolumeProximityField",
     }
     assert vtkInteractorStylePhysicalCamera().IsA("vtkInteractorStyle")
 
