@@ -381,3 +381,36 @@ def test_the_body_stops_at_the_scene_and_says_so():
     errors = Errors(parameters)
     parameters.SetStepHeight(2.0 * parameters.GetEyeHeight())
     assert "StepHeight" in errors.last and "EyeHeight" in errors.last
+
+
+def test_volume_field_from_python():
+    # A ball of radius 6 (values 6 - |x|, visible above 0) in a 25³ image of
+    # spacing 0.5: the signed distance is -6 at its centre and |x| - 6
+    # outside, within the iso-surface's sag (0.5²/(8·6) per edge, twice: 0.011).
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from physcam import vtkVolumeProximityField
+
+    image = vtkImageData()
+    image.SetDimensions(25, 25, 25)
+    image.SetSpacing(0.5, 0.5, 0.5)
+    image.SetOrigin(-6.0, -6.0, -6.0)
+    values = vtkDoubleArray()
+    values.SetNumberOfValues(image.GetNumberOfPoints())
+    for n in range(image.GetNumberOfPoints()):
+        x = image.GetPoint(n)
+        values.SetValue(n, 6.0 - math.sqrt(sum(c * c for c in x)) + 1e-9)
+    image.GetPointData().SetScalars(values)
+    field = vtkVolumeProximityField()
+    field.SetInputData(image)
+    field.SetIsoValue(0.0)
+    field.Update()
+    distance = field.GetOutput().GetPointData().GetArray("Distance")
+    centre = field.GetOutput().FindPoint(0.0, 0.0, 0.0)
+    assert distance.GetTuple1(centre) == pytest.approx(-6.0, abs=0.012)
+    corner = field.GetOutput().FindPoint(-6.0, -6.0, -6.0)
+    assert distance.GetTuple1(corner) == pytest.approx(6.0 * math.sqrt(3.0) - 6.0, abs=0.012)
+    errors = Errors(field)
+    field.SetIsoValue(100.0)
+    field.Update()
+    assert "outside the data's range" in errors.last
