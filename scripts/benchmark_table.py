@@ -34,7 +34,9 @@ def row(label, name, baseline=None, baseline_label="", baseline_ns=None):
     if baseline_ns is None and baseline in mean:
         baseline_ns = ns(baseline)
     if baseline_ns:
-        rows.append("| %s | %s | %s %s | %.0f× |" % (label, show(t), baseline_label, show(baseline_ns), baseline_ns / t))
+        ratio = baseline_ns / t
+        rows.append("| %s | %s | %s %s | %s× |" % (label, show(t), baseline_label, show(baseline_ns),
+                                                   ("%.2f" % ratio) if ratio < 10 else ("%.0f" % ratio)))
     else:
         rows.append("| %s | %s | | |" % (label, show(t)))
 
@@ -50,6 +52,17 @@ for n, label in (("10000", "10⁴"), ("100000", "10⁵"), ("1000000", "10⁶")):
     base = mean[name]["seconds_for_128_cubed"] * 1e9 if name in mean else None
     row("128³ proximity field, %s triangles" % label, "ProximityField128/%s/real_time" % n,
         baseline_label="`vtkImplicitPolyDataDistance` per point ×128³", baseline_ns=base)
+row("one model step of the walker, no field", "ModelStepAgainstAWall/body:0")
+row("one model step of the walker sliding along a wall (body, legs, contact)",
+    "ModelStepAgainstAWall/body:1")
+for n in ("128", "512"):
+    row("one sample and gradient of a %s³ field" % n, "FieldSampleWithGradient/" + n,
+        "FieldSample/" + n, "the sample alone")
+for w in ("3", "20"):
+    name = "OpenVdbMeshToLevelSet/%s/real_time" % w
+    if name in mean:
+        row("128³ proximity field, 10⁶ triangles, the whole grid", "ProximityField128/1000000/real_time",
+            name, "OpenVDB's mesh-to-level-set, a band of %s voxels," % w)
 row("decode a HID report and run the pipeline", "HidReportAndPipeline")
 row("decode a Spaceball packet and run the pipeline", "SpaceballPacketAndPipeline")
 row("decode a Magellan packet and run the pipeline", "MagellanPacketAndPipeline")
