@@ -9,7 +9,8 @@
  * form is multilinear). FreeFraction walks the cells the segment crosses and
  * finds, in each, the first root of that cubic minus the threshold exactly
  * (between the roots of its derivative the cubic is monotone, so a sign
- * change brackets the first crossing and bisection closes it). So a sphere
+ * change brackets the first crossing and regula falsi closes it from the
+ * side where the field is above the threshold). So a sphere
  * centre moved along its step can never pass a place where the sampled
  * distance is below the body's radius, whatever the speed and the step: no
  * tunnelling, a one-cell wall included.

@@ -11,17 +11,20 @@
  *    seed points (Felzenszwalb and Huttenlocher's lower envelope of
  *    parabolas, one axis at a time, with the grid's spacing), carrying along
  *    the nearest seed's triangle.
- * 3. Every other point gets the exact distance to that triangle, then to the
- *    triangles of its six neighbours when one is nearer (two rounds).
+ * 3. Every other point walks on the mesh from the better of its seed's
+ *    triangle and the one its x-neighbour ended on, to nearer triangles across
+ *    edges and around vertices, while one is nearer; where triangles have open
+ *    edges (soups, borders), rounds take the triangles of the neighbouring
+ *    points (Documentation/PHYSICS.md, "Distances to a mesh").
  *
  * Error bound beyond the band: the result is the distance to a triangle of
  * the mesh, so never below the exact distance d(p). Let q be the surface
  * point nearest to p and c* the grid point nearest to q (|c* - q| <= r, a
  * seed). The transform's seed c has |p - c| <= |p - c*| <= d(p) + r, and c's
- * triangle is within r of c, so the result is at most d(p) + 2r. In practice
- * the seed's triangle is the nearest one or its neighbour, and the result is
- * within 1e-3 r (Testing/Vtk/TestFields.cxx measures it against brute force
- * on triangle soups and on the building).
+ * triangle is within r of c, so the result is at most d(p) + 2r; the walk
+ * only lowers it. Measured against brute force (Testing/Core/TestCollision.cxx
+ * on triangle soups, Testing/Walkthrough on the building) it is within 0.1 r,
+ * and within 0.03 r on a sphere of 10⁶ triangles.
  *
  * Every pass runs on several threads (the seed pass on slabs of the grid,
  * so that no thread needs a copy of it); the seed pass reports progress and
