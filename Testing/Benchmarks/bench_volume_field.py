@@ -1,10 +1,9 @@
-"""vtkVolumeProximityField beside the tools a scientist would use instead, in
+"""vtkVolumeProximityField beside the tool a scientist would use instead, in
 one run: SciPy's Euclidean distance transform of the thresholded mask
 (scipy.ndimage.distance_transform_edt, signed from the mask and its
-complement, with the image's spacing) and, when Debian's ITK is there, its
-signed Maurer distance. SciPy's and ITK's distances are to voxel centres of
-the mask: whole-voxel steps, where vtkVolumeProximityField's is to the
-iso-surface interpolated within the cells.
+complement, with the image's spacing). SciPy's distances are to voxel
+centres of the mask: whole-voxel steps, where vtkVolumeProximityField's is to
+the iso-surface interpolated within the cells.
 
   /usr/bin/python3 Testing/Benchmarks/bench_volume_field.py [ch2.nii.gz] [--synthetic N]
 """
@@ -52,11 +51,6 @@ def compare(name, image, iso, runs):
         line += "   SciPy EDT (signed) %7.2f s   ratio %.2fx" % (theirs, theirs / ours)
     except ImportError:
         line += "   (SciPy not installed: apt install python3-scipy)"
-    try:
-        import itk  # noqa: F401  (not in Debian 12: reported when found)
-        line += "   ITK found"
-    except ImportError:
-        pass
     print(line)
 
 
