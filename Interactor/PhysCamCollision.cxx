@@ -254,12 +254,6 @@ double FreeFraction(
       break;
     }
   }
-  if (advanced > 0.0)
-  {
-    const double rest = FreeFraction(f, start + advanced * displacement,
-      (1.0 - advanced) * displacement, threshold);
-    return advanced + (1.0 - advanced) * rest;
-  }
   // The contact's tolerance: 1e-3 of the margin a body keeps (MoveBody).
   const double tolerance = 1e-12 * std::max(std::fabs(threshold), 1e-300);
   const Mat3& W = f.GetWorldToIndex();
@@ -269,14 +263,13 @@ double FreeFraction(
   {
     return 0.0;
   }
-  const std::int64_t nx = f.Dimensions[0];
-  const std::int64_t nxy = nx * f.Dimensions[1];
   // A segment crosses at most n - 1 faces along each axis inside the grid;
   // outside it the clamped coordinate is constant. The bound only guards
   // against rounding.
   const long long maxPieces =
     static_cast<long long>(f.Dimensions[0]) + f.Dimensions[1] + f.Dimensions[2] + 16;
-  double s = 0.0;
+  // The exact walk goes on from the last safe advance.
+  double s = advanced;
   for (long long piece = 0; piece < maxPieces && s < 1.0; ++piece)
   {
     double next = 1.0;
@@ -335,14 +328,10 @@ double FreeFraction(
       s = next;
       continue;
     }
-    const std::int64_t dx = f.Dimensions[0] > 1 ? 1 : 0;
-    const std::int64_t dy = f.Dimensions[1] > 1 ? nx : 0;
-    const std::int64_t dz = f.Dimensions[2] > 1 ? nxy : 0;
-    const std::int64_t o = base[0] + nx * base[1] + nxy * base[2];
-    const double v000 = f.GetValue(o), v100 = f.GetValue(o + dx);
-    const double v010 = f.GetValue(o + dy), v110 = f.GetValue(o + dy + dx);
-    const double v001 = f.GetValue(o + dz), v101 = f.GetValue(o + dz + dx);
-    const double v011 = f.GetValue(o + dz + dy), v111 = f.GetValue(o + dz + dy + dx);
+    double v[8];
+    f.CornerValues(base, v);
+    const double v000 = v[0], v100 = v[1], v010 = v[2], v110 = v[3];
+    const double v001 = v[4], v101 = v[5], v011 = v[6], v111 = v[7];
     // The trilinear form as a polynomial in x, y, z:
     // a0 + ax x + ay y + az z + axy xy + axz xz + ayz yz + axyz xyz.
     const Cubic& X = local[0];

@@ -285,20 +285,10 @@ double ScalarField::SampleWithGradient(const Vec3& position, Vec3& gradient) con
     gradient = {};
     return this->OutsideValue;
   }
-  const std::int64_t nx = this->Dimensions[0];
-  const std::int64_t nxy = nx * this->Dimensions[1];
-  const std::int64_t dx = this->Dimensions[0] > 1 ? 1 : 0;
-  const std::int64_t dy = this->Dimensions[1] > 1 ? nx : 0;
-  const std::int64_t dz = this->Dimensions[2] > 1 ? nxy : 0;
-  const std::int64_t first = base[0] + nx * base[1] + nxy * base[2];
-  const double v000 = this->GetValue(first);
-  const double v100 = this->GetValue(first + dx);
-  const double v010 = this->GetValue(first + dy);
-  const double v110 = this->GetValue(first + dy + dx);
-  const double v001 = this->GetValue(first + dz);
-  const double v101 = this->GetValue(first + dz + dx);
-  const double v011 = this->GetValue(first + dz + dy);
-  const double v111 = this->GetValue(first + dz + dy + dx);
+  double v[8];
+  this->CornerValues(base, v);
+  const double v000 = v[0], v100 = v[1], v010 = v[2], v110 = v[3];
+  const double v001 = v[4], v101 = v[5], v011 = v[6], v111 = v[7];
   const double x = t[0], y = t[1], z = t[2];
   // The partial derivatives of the trilinear form in index units.
   Vec3 d;
@@ -324,6 +314,21 @@ double ScalarField::SampleWithGradient(const Vec3& position, Vec3& gradient) con
   const double c0 = c00 + y * (c10 - c00);
   const double c1 = c01 + y * (c11 - c01);
   return c0 + z * (c1 - c0);
+}
+
+void ScalarField::CornerValues(const std::int64_t base[3], double v[8]) const
+{
+  const std::int64_t nx = this->Dimensions[0];
+  const std::int64_t nxy = nx * this->Dimensions[1];
+  // A flat axis (one point) has its cell's two corners in one place.
+  const std::int64_t step[3] = { this->Dimensions[0] > 1 ? 1 : 0,
+    this->Dimensions[1] > 1 ? nx : 0, this->Dimensions[2] > 1 ? nxy : 0 };
+  const std::int64_t first = base[0] + nx * base[1] + nxy * base[2];
+  for (int c = 0; c < 8; ++c)
+  {
+    v[c] = this->GetValue(
+      first + ((c & 1) ? step[0] : 0) + ((c & 2) ? step[1] : 0) + ((c & 4) ? step[2] : 0));
+  }
 }
 
 } // namespace physcam

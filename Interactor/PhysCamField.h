@@ -85,6 +85,13 @@ struct ScalarField
    */
   double SampleWithGradient(const Vec3& position, Vec3& gradient) const;
 
+  /**
+   * The values at the 8 corners of the cell whose first point is base, corner
+   * c at base + (c & 1, (c >> 1) & 1, (c >> 2) & 1): v000, v100, v010, v110,
+   * v001, v101, v011, v111.
+   */
+  void CornerValues(const std::int64_t base[3], double v[8]) const;
+
   /// The world-to-index transform that Validate prepared: index = W·(world - Origin).
   const Mat3& GetWorldToIndex() const { return this->WorldToIndex; }
 
