@@ -123,6 +123,10 @@ std::shared_ptr<const ScalarField> CollisionScene::Update(vtkRenderer* renderer,
   // The grid: the visible bounds and the eye, grown by twice the body's
   // diameter (at least 5% of the diagonal). Beyond it the field is its
   // border's value, at least that margin, so a body out there is free.
+  if (this->Computed && signature == this->Signature && voxelSize == this->BuiltVoxel)
+  {
+    return this->Computed; // the actors as they were: no bounds to compute on every tick
+  }
   double bounds[6];
   renderer->ComputeVisiblePropBounds(bounds);
   for (int i = 0; i < 3; ++i)
@@ -140,12 +144,8 @@ std::shared_ptr<const ScalarField> CollisionScene::Update(vtkRenderer* renderer,
     bounds[2 * i] -= margin;
     bounds[2 * i + 1] += margin;
   }
-  if (this->Computed && signature == this->Signature && voxel == this->BuiltVoxel)
-  {
-    return this->Computed;
-  }
   this->Signature = signature;
-  this->BuiltVoxel = voxel;
+  this->BuiltVoxel = voxelSize;
   this->Proximity->SetRenderer(renderer);
   this->Proximity->SetModelBounds(bounds);
   this->Proximity->SetPadding(0.0);

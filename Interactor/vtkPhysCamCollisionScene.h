@@ -70,7 +70,7 @@ private:
   bool FromScene = false;
   vtkNew<vtkProximityField> Proximity;
   std::vector<std::uintptr_t> Signature;
-  double BuiltVoxel = 0.0;
+  double BuiltVoxel = 0.0; // the voxel size asked for when the field was made
   std::shared_ptr<ScalarField> Computed;
   int Builds = 0;
 };
