@@ -1,5 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysCamImageField.h"
+#include <cmath>
+#include <algorithm>
+#include <limits>
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkFloatArray.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -165,6 +171,33 @@ bool ImageFieldRecord::Changed(vtkImageData* image, const char* arrayName) const
   vtkDataArray* a = FieldArray(image, arrayName);
   return !a || image->GetMTime() != this->ImageTime || a->GetMTime() != this->ArrayTime ||
     a->GetVoidPointer(0) != this->Pointer || a->GetNumberOfTuples() != this->Tuples;
+}
+
+void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
+  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff)
+{
+  vtkNew<vtkFloatArray> distances;
+  distances->SetName("Distance");
+  distances->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
+  vtkNew<vtkFloatArray> values;
+  values->SetName(name);
+  values->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
+  // Values are floats: a transfer function's value beyond float range is
+  // held at the largest float, never written as infinity.
+  const double largest = std::numeric_limits<float>::max();
+  for (std::size_t n = 0; n < distance.size(); ++n)
+  {
+    const double d = distance[n];
+    distances->SetValue(
+      static_cast<vtkIdType>(n), static_cast<float>(std::max(-largest, std::min(d, largest))));
+    const double outside = std::max(d, 0.0);
+    const double v = transferFunction ? transferFunction->GetValue(outside)
+                                      : 1.0 + (nearValue - 1.0) * std::exp(-outside / falloff);
+    values->SetValue(static_cast<vtkIdType>(n),
+      static_cast<float>(std::isnan(v) ? 1.0 : std::max(0.0, std::min(v, largest))));
+  }
+  output->GetPointData()->AddArray(distances);
+  output->GetPointData()->SetScalars(values);
 }
 
 } // namespace physcam

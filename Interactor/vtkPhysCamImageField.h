@@ -9,9 +9,11 @@
 #include "PhysCamField.h"
 
 #include <string>
+#include <vector>
 
 class vtkDataArray;
 class vtkImageData;
+class vtkPiecewiseFunction;
 
 namespace physcam
 {
@@ -27,6 +29,17 @@ std::string FieldFromImage(vtkImageData* image, const char* arrayName, ScalarFie
 
 /// The array the field reads, for change detection (null without one).
 vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
+
+/**
+ * The two arrays of a proximity field, added to output (whose grid is set):
+ * "Distance", the distance (signed or not) held within the float range, and
+ * the value array name, the active scalars: transferFunction(d) when given,
+ * else 1 + (nearValue - 1)·exp(-d / falloff), with d the distance outside
+ * and 0 inside (inside counts as on the surface); NaN gives 1, and values are
+ * held within [0, the largest float].
+ */
+void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
+  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff);
 
 /**
  * What a field read from an image depends on, to notice a change behind its

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkProximityField.h"
+#include "vtkPhysCamImageField.h"
 
 #include "PhysCamDistanceField.h"
 #include "PhysCamMemory.h"
@@ -519,31 +520,9 @@ int vtkProximityField::ComputeField(
   output->SetExtent(extent);
   output->SetOrigin(origin);
   output->SetSpacing(spacing);
-  vtkNew<vtkFloatArray> distances;
-  distances->SetName("Distance");
-  distances->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
-  vtkNew<vtkFloatArray> values;
-  values->SetName(name);
-  values->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
-  // Values are floats: a transfer function's value beyond float range is
-  // held at the largest float, never written as infinity.
-  const double largest = std::numeric_limits<float>::max();
-  for (size_t n = 0; n < distance.size(); ++n)
-  {
-    const double d = distance[n];
-    distances->SetValue(
-      static_cast<vtkIdType>(n), static_cast<float>(std::max(-largest, std::min(d, largest))));
-    // Inside (a signed distance below 0) is on the surface for the value.
-    const double outside = std::max(d, 0.0);
-    const double v = this->TransferFunction
-      ? this->TransferFunction->GetValue(outside)
-      : 1.0 + (this->NearValue - 1.0) * std::exp(-outside / falloff);
-    values->SetValue(static_cast<vtkIdType>(n),
-      static_cast<float>(std::isnan(v) ? 1.0 : std::max(0.0, std::min(v, largest))));
-  }
-  output->GetPointData()->AddArray(distances);
-  output->GetPointData()->SetScalars(values);
+  physcam::AddProximityArrays(
+    output, distance, name, this->TransferFunction, this->NearValue, falloff);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkVolumeProximityField.h"
+#include "vtkPhysCamImageField.h"
 
 #include "PhysCamDistanceField.h"
 #include "PhysCamParameters.h"
@@ -340,32 +341,22 @@ int vtkVolumeProximityField::ComputeField(
     return 1; // aborted: an empty output
   }
   output->CopyStructure(input);
-  vtkNew<vtkFloatArray> distances;
-  distances->SetName("Distance");
-  distances->SetNumberOfValues(count);
-  vtkNew<vtkFloatArray> values;
-  values->SetName(this->ArrayName && *this->ArrayName ? this->ArrayName : "Viscosity");
-  values->SetNumberOfValues(count);
+  // Negative where visible.
+  for (vtkIdType n = 0; n < count; ++n)
+  {
+    if (level[static_cast<size_t>(n)] >= 0.0f)
+    {
+      distance[static_cast<size_t>(n)] = -distance[static_cast<size_t>(n)];
+    }
+  }
   double bounds[6];
   input->GetBounds(bounds);
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
-  const double largest = std::numeric_limits<float>::max();
-  for (vtkIdType n = 0; n < count; ++n)
-  {
-    const double unsigned_ = distance[static_cast<size_t>(n)];
-    const double d = level[static_cast<size_t>(n)] >= 0.0f ? -unsigned_ : unsigned_;
-    distances->SetValue(n, static_cast<float>(std::max(-largest, std::min(d, largest))));
-    // Inside counts as on the surface.
-    const double outside = std::max(d, 0.0);
-    const double v = this->TransferFunction
-      ? this->TransferFunction->GetValue(outside)
-      : 1.0 + (this->NearValue - 1.0) * std::exp(-outside / falloff);
-    values->SetValue(n, static_cast<float>(std::isnan(v) ? 1.0 : std::max(0.0, std::min(v, largest))));
-  }
-  output->GetPointData()->AddArray(distances);
-  output->GetPointData()->SetScalars(values);
+  physcam::AddProximityArrays(output, distance,
+    this->ArrayName && *this->ArrayName ? this->ArrayName : "Viscosity", this->TransferFunction,
+    this->NearValue, falloff);
   this->UpdateProgress(1.0);
   return 1;
 }
