@@ -532,8 +532,10 @@ void Hud::Update()
   {
     n += std::snprintf(text + n, sizeof(text) - n, "   viscosity x%.2f", style->GetViscosityFieldValue());
   }
-  if (parameters->GetGravity() > 0.0 && parameters->GetCollisionRadius() > 0.0 &&
-    (style->GetCollisionField() != nullptr || style->GetCollideWithScene()))
+  // The body: it has a radius and something to collide with.
+  const bool body = parameters->GetCollisionRadius() > 0.0 &&
+    (style->GetCollisionField() != nullptr || style->GetCollideWithScene());
+  if (body && parameters->GetGravity() > 0.0)
   {
     // The floor under the foot: its height along world up.
     const double floor = style->GetFloorDistance();
@@ -597,10 +599,8 @@ void Hud::Update()
       p->SetColor(0.0, 0.0, 0.0);
     }
   }
-  // The body: shown while it has a radius and something to collide with;
-  // red while it touches a surface, grey otherwise.
-  const bool body = parameters->GetCollisionRadius() > 0.0 &&
-    (style->GetCollisionField() != nullptr || style->GetCollideWithScene());
+  // The contact tag, while there is a body: red while it touches a surface,
+  // grey otherwise.
   impl.ContactTag->SetVisibility(body);
   vtkTextProperty* contact = impl.ContactTag->GetTextProperty();
   const bool touching = style->GetInContact() || impl.ContactSinceUpdate;

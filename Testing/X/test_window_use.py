@@ -219,6 +219,11 @@ def test_coasting_comes_to_rest_and_the_brake_shortens_it(folder):
 
 def bright_pixels(png, x0, y0, x1, y1):
     """Pixels brighter than 230 in all channels in a box (x right, y down from the top)."""
+    return pixels(png, x0, y0, x1, y1, lambda p: min(p[:3]) > 230)
+
+
+def pixels(png, x0, y0, x1, y1, keep):
+    """Pixels of a box (x right, y down from the top) for which keep(rgb) holds."""
     reader = vtkPNGReader()
     reader.SetFileName(png)
     reader.Update()
@@ -230,8 +235,7 @@ def bright_pixels(png, x0, y0, x1, y1):
     for y in range(y0, y1):
         row = (height - 1 - y) * width  # VTK's rows go up from the bottom
         for x in range(x0, x1):
-            pixel = scalars.GetTuple(row + x)
-            if min(pixel[:3]) > 230:
+            if keep(scalars.GetTuple(row + x)):
                 count += 1
     return count
 
@@ -443,8 +447,20 @@ def test_home_and_f1(folder):
 # at x = 1.3) and stays there, its centre the body's radius (0.25 m) away:
 # x = 1.05. The face is a plane, whose distance the field holds exactly, so
 # the rest is there to the contact's rounding. The eye stays 1.7 m up.
+# The HUD's contact tag (about x 285-340, 36-54 px below the top of the 480 x 300
+# window) is red while the body rests against the wall, and absent before
+# the camera moves (it is grey then, or hidden: no red there).
 def test_a_wall_stops_the_walk(folder):
-    program = walkthrough(folder)
+    before = os.path.join(folder, "before.png")
+    against = os.path.join(folder, "against.png")
+    red = lambda p: p[0] > 150 and p[1] < 100 and p[2] < 100  # noqa: E731
+    program = walkthrough(folder, "--screenshot", before)
+    try:
+        program.open_window()
+        program.escape()
+    finally:
+        program.close()
+    program = walkthrough(folder, "--screenshot", against)
     try:
         start = program.open_window()
         assert start[0] == [0.0, 1.7, -0.8], start
@@ -457,6 +473,11 @@ def test_a_wall_stops_the_walk(folder):
     assert abs(end[0][0] - 1.05) < 1e-5, end
     assert abs(end[0][1] - 1.7) < 1e-6, end
     assert abs(end[0][2] - start[0][2]) < 0.05, "the push went along x only"
+    tag_before = pixels(before, 285, 34, 340, 56, red)
+    tag_against = pixels(against, 285, 34, 340, 56, red)
+    print("red pixels in the contact tag: before %d, against the wall %d" % (tag_before, tag_against))
+    assert tag_before == 0
+    assert tag_against > 100
 
 
 # A file of the user's gets a body too: a 2 m cube seen from 10 m, explore
