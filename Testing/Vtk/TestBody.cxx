@@ -3,6 +3,7 @@
 // actors and with a given field, the contact event and state, the body's
 // parameters in the presets and the file, and what is refused.
 #include "ErrorCapture.h"
+#include "PhysCamBoxScene.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 #include "vtkProximityField.h"
@@ -28,36 +29,20 @@
 
 namespace
 {
-// A 10 x 4 x 4 box at the origin (its +z face at z = 2) and a camera at z = 20
-// looking down -z at it.
-struct BoxScene
+// The box and the camera looking at it (PhysCamBoxScene.h), with the
+// style's contact and progress events counted.
+struct ContactScene : BoxScene
 {
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkActor> Actor;
-  vtkNew<vtkInteractorStylePhysicalCamera> Style;
   int Contacts = 0;
   int Progress = 0;
   double Normal[3] = { 0, 0, 0 };
 
-  BoxScene()
+  ContactScene()
   {
-    vtkNew<vtkCubeSource> box;
-    box->SetXLength(10.0);
-    box->SetYLength(4.0);
-    box->SetZLength(4.0);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(box->GetOutputPort());
-    this->Actor->SetMapper(mapper);
-    this->Renderer->AddActor(this->Actor);
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    camera->SetPosition(0.0, 0.0, 20.0);
-    camera->SetFocalPoint(0.0, 0.0, 0.0);
-    camera->SetViewUp(0.0, 1.0, 0.0);
-    this->Style->SetDefaultRenderer(this->Renderer);
     vtkNew<vtkCallbackCommand> contact;
     contact->SetClientData(this);
     contact->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
-      auto* self = static_cast<BoxScene*>(client);
+      auto* self = static_cast<ContactScene*>(client);
       ++self->Contacts;
       const double* n = static_cast<const double*>(data);
       for (int i = 0; i < 3; ++i)
@@ -69,7 +54,7 @@ struct BoxScene
     vtkNew<vtkCallbackCommand> progress;
     progress->SetClientData(this);
     progress->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-      ++static_cast<BoxScene*>(client)->Progress;
+      ++static_cast<ContactScene*>(client)->Progress;
     });
     this->Style->AddObserver(vtkCommand::ProgressEvent, progress);
   }
@@ -84,7 +69,7 @@ struct BoxScene
 // and the stop is exact up to the contact's rounding (1e-6 r).
 TEST(Body, StopsAtTheActorsOfTheScene)
 {
-  BoxScene s;
+  ContactScene s;
   ASSERT_TRUE(s.Style->Advance(0.0));
   vtkPhysicalCameraParameters* p = s.Style->GetParameters();
   p->ApplyPreset("velocity");
@@ -119,7 +104,7 @@ TEST(Body, StopsAtTheActorsOfTheScene)
 // what is wrong and keep the field there was.
 TEST(Body, AGivenFieldAndWhatIsRefused)
 {
-  BoxScene s;
+  ContactScene s;
   vtkNew<vtkCubeSource> box;
   box->SetXLength(10.0);
   box->SetYLength(4.0);
@@ -219,7 +204,7 @@ TEST(Body, PresetsFileAndRefusals)
 // height above the top (y = 2).
 TEST(Body, FallingIsNotRest)
 {
-  BoxScene s;
+  ContactScene s;
   s.Renderer->GetActiveCamera()->SetPosition(0.0, 8.0, 0.0);
   s.Renderer->GetActiveCamera()->SetFocalPoint(0.0, 8.0, -1.0);
   ASSERT_TRUE(s.Style->Advance(0.0));

@@ -3,6 +3,7 @@
 // default renderer, the camera it writes, the state it reports, its inputs
 // (driving force, keys, 3Dconnexion events) and what it refuses.
 #include "ErrorCapture.h"
+#include "PhysCamBoxScene.h"
 #include "PhysCamModel.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraInputSource.h"
@@ -34,32 +35,8 @@
 
 namespace
 {
-// A renderer with a 10 x 4 x 4 box (diagonal 12) and a camera at z = 20
-// looking down -z at the origin.
-struct Scene
-{
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkInteractorStylePhysicalCamera> Style;
-
-  Scene()
-  {
-    vtkNew<vtkCubeSource> box;
-    box->SetXLength(10.0);
-    box->SetYLength(4.0);
-    box->SetZLength(4.0);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(box->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    this->Renderer->AddActor(actor);
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    camera->SetPosition(0.0, 0.0, 20.0);
-    camera->SetFocalPoint(0.0, 0.0, 0.0);
-    camera->SetViewUp(0.0, 1.0, 0.0);
-    this->Style->SetDefaultRenderer(this->Renderer);
-  }
-  vtkCamera* Camera() { return this->Renderer->GetActiveCamera(); }
-};
+// The box and the camera looking at it (PhysCamBoxScene.h).
+using Scene = BoxScene;
 
 struct Pose
 {
