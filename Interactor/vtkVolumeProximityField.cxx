@@ -257,7 +257,11 @@ int vtkVolumeProximityField::ComputeField(
   // The boundary: the level's zero iso-surface, in the frame of the grid's
   // index axes scaled by the spacing (the first point at 0). A border of
   // "not visible" around the image closes it where the visible reaches the
-  // image's faces.
+  // image's faces: each border point takes minus the level of the image's
+  // point next to it, so that the closing surface passes half a spacing out,
+  // where that point's voxel ends. Every point of it is then within half a
+  // cell diagonal of a point of the image, as inside, and has a seed within
+  // the band.
   double spacing[3];
   input->GetSpacing(spacing);
   vtkNew<vtkImageData> padded;
@@ -267,20 +271,23 @@ int vtkVolumeProximityField::ComputeField(
   vtkNew<vtkFloatArray> levels;
   levels->SetName("level");
   levels->SetNumberOfValues(padded->GetNumberOfPoints());
-  levels->Fill(-1.0f);
-  for (int k = 0; k < dims[2]; ++k)
+  vtkIdType to = 0;
+  for (int k = -1; k <= dims[2]; ++k)
   {
-    for (int j = 0; j < dims[1]; ++j)
+    const int kk = std::min(std::max(k, 0), dims[2] - 1);
+    for (int j = -1; j <= dims[1]; ++j)
     {
-      for (int i = 0; i < dims[0]; ++i)
+      const int jj = std::min(std::max(j, 0), dims[1] - 1);
+      for (int i = -1; i <= dims[0]; ++i, ++to)
       {
-        const vtkIdType from = i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
-        const vtkIdType to = (i + 1) +
-          static_cast<vtkIdType>(dims[0] + 2) * ((j + 1) + static_cast<vtkIdType>(dims[1] + 2) * (k + 1));
+        const int ii = std::min(std::max(i, 0), dims[0] - 1);
+        const vtkIdType from = ii + static_cast<vtkIdType>(dims[0]) * (jj + static_cast<vtkIdType>(dims[1]) * kk);
         // A level exactly 0 is visible: nudged up, so that the surface
         // passes beside the point rather than through it, on its outer side.
-        const float l = level[static_cast<size_t>(from)];
-        levels->SetValue(to, l == 0.0f ? std::numeric_limits<float>::min() : l);
+        float l = level[static_cast<size_t>(from)];
+        l = l == 0.0f ? std::numeric_limits<float>::min() : l;
+        const bool border = i != ii || j != jj || k != kk;
+        levels->SetValue(to, border ? -std::fabs(l) : l);
       }
     }
   }

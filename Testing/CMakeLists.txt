@@ -47,10 +47,15 @@ add_executable(PhysCamVtkTests
   Vtk/TestBody.cxx
   Vtk/TestVolumeField.cxx)
 target_link_libraries(PhysCamVtkTests PRIVATE
-  PhysCam::Interactor VTK::FiltersSources VTK::RenderingCore VTK::CommonDataModel
+  PhysCam::Interactor VTK::FiltersSources VTK::RenderingCore VTK::CommonDataModel VTK::IOImage
   GTest::gtest_main)
+# The Colin27 T1 image (ch2.nii.gz), from Debian's mricron-data, which the
+# test command installs: the MRI the volume checks fly in.
+set(PHYSCAM_COLIN27 "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH
+  "The Colin27 T1 image (Debian's mricron-data) for the volume tests and sessions")
 target_compile_definitions(PhysCamVtkTests PRIVATE
-  PHYSCAM_TEST_OUTPUT_DIR="${PHYSCAM_TEST_OUTPUT_DIR}")
+  PHYSCAM_TEST_OUTPUT_DIR="${PHYSCAM_TEST_OUTPUT_DIR}"
+  PHYSCAM_COLIN27="${PHYSCAM_COLIN27}")
 gtest_discover_tests(PhysCamVtkTests TEST_PREFIX "vtk." DISCOVERY_TIMEOUT 60)
 
 # Image regression tests and the real-time path: they need an X display

@@ -8,8 +8,9 @@ PHYSCAM_BUILD=${PHYSCAM_BUILD_DIR:-$PHYSCAM_ROOT/build}
 # Debian 12 packages: the toolchain, VTK 9.1 with its Python, the test and
 # benchmark libraries, the device libraries, clang for libFuzzer, and an X
 # server with Mesa for rendering without a screen, xdotool for the tests
-# that type into the real window, and vedo (a viewer the tests fly with the
-# camera).
+# that type into the real window, vedo (a viewer the tests fly with the
+# camera), and mricron-data for the Colin27 T1 image (ch2.nii.gz) that the
+# volume tests and sessions fly into.
 PHYSCAM_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 python3-pytest
@@ -17,7 +18,7 @@ PHYSCAM_PACKAGES=(
   libhidapi-dev libusb-1.0-0-dev libspnav-dev
   clang libclang-rt-14-dev
   libx11-dev xvfb xauth libgl1-mesa-dri xdotool
-  python3-vedo
+  python3-vedo mricron-data
 )
 
 physcam_install_missing() {

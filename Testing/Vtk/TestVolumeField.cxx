@@ -4,19 +4,27 @@
 // in an image with spacing, origin and a rotated direction matrix; the
 // viscosity from it; what it refuses.
 #include "ErrorCapture.h"
+#include "PhysCamModel.h"
+#include "vtkPhysCamImageField.h"
 #include "vtkVolumeProximityField.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -87,6 +95,133 @@ void CheckBall(const Ball& ball, vtkImageData* out)
   }
   EXPECT_LT(worst, 0.09) << "worst " << worst;
   EXPECT_GT(inside, 1000);
+}
+
+// An image of the values f(x) (visible where f >= 0) on n points a side with
+// spacing h, centred on the world origin, its index axes turned 25° about x.
+vtkSmartPointer<vtkImageData> ImageOf(const int n[3], double h, double (*f)(const double x[3]))
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n[0], n[1], n[2]);
+  image->SetSpacing(h, h, h);
+  const double a = 25.0 * M_PI / 180.0;
+  const double d[9] = { 1.0, 0.0, 0.0, 0.0, std::cos(a), -std::sin(a), 0.0, std::sin(a),
+    std::cos(a) };
+  image->SetDirectionMatrix(d);
+  // The origin that puts the middle index at the world origin.
+  const double middle[3] = { 0.5 * h * (n[0] - 1), 0.5 * h * (n[1] - 1), 0.5 * h * (n[2] - 1) };
+  double turned[3];
+  image->GetDirectionMatrix()->MultiplyPoint(middle, turned);
+  image->SetOrigin(-turned[0], -turned[1], -turned[2]);
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("density");
+  values->SetNumberOfValues(image->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    image->GetPoint(p, x);
+    values->SetValue(p, f(x));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+// A hollow sphere: a shell of high values from radius 6 to 8 about the origin.
+constexpr double ShellInner = 6.0;
+double HollowSphere(const double x[3])
+{
+  const double rho = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  return std::min(rho - ShellInner, 8.0 - rho);
+}
+
+// A torus's tube (radius 2.5 about the circle of radius 5 in the z = 0 plane)
+// is empty; everything around it is visible.
+constexpr double TorusRadius = 5.0;
+constexpr double TubeRadius = 2.5;
+double TubeDistance(const double x[3])
+{
+  const double ring = std::sqrt(x[0] * x[0] + x[1] * x[1]) - TorusRadius;
+  return std::sqrt(ring * ring + x[2] * x[2]);
+}
+double AroundATorus(const double x[3])
+{
+  return TubeDistance(x) - TubeRadius;
+}
+
+// The collision field of a volume: its signed Distance, exact within the
+// body's radius and a cell of the boundary (as the style asks of it).
+physcam::ScalarField WallsOf(vtkImageData* image, double radius)
+{
+  vtkNew<vtkVolumeProximityField> field;
+  field->SetInputData(image);
+  field->SetIsoValue(0.0);
+  field->SetExactBand(radius + std::sqrt(3.0) * image->GetSpacing()[0]);
+  field->Update();
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->ShallowCopy(field->GetOutput());
+  physcam::ScalarField walls;
+  walls.AllowNegative = true;
+  EXPECT_EQ(physcam::FieldFromImage(out, "Distance", walls), "");
+  return walls;
+}
+
+// Pushes in 1000 random directions from random starts inside a cavity: the
+// start at speed s (up to 100 m/s) along the direction, and held there by a
+// force that keeps s as the terminal speed (F = k·s against the friction
+// k = 1), for 0.6 s at one of four step sizes. clearance(x) is the exact
+// distance from x to the cavity's wall (positive inside); the body of radius
+// r never leaves clearance >= r - tolerance, and its field value stays at
+// least r (to float rounding).
+void PushAboutInside(const physcam::ScalarField& walls, double r, double tolerance,
+  double (*clearance)(const physcam::Vec3&), const physcam::Vec3& centre, double spread)
+{
+  const double steps[] = { 1.0 / 30.0, 1.0 / 240.0, 1.0 / 1000.0, 0.1 };
+  std::mt19937 random(2024);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> speedOf(0.1, 100.0);
+  double worst = std::numeric_limits<double>::infinity();
+  int contacts = 0;
+  for (int trial = 0; trial < 1000; ++trial)
+  {
+    physcam::ModelParameters p;
+    p.TimeStep = steps[trial % 4];
+    p.Mass = 1.0;
+    p.ViscousFriction = { 1.0, 1.0, 1.0 };
+    p.CollisionRadius = r;
+    physcam::Model m;
+    ASSERT_EQ(m.SetParameters(p), "");
+    ASSERT_EQ(m.SetCollisionField(&walls), "");
+    physcam::Vec3 start;
+    do
+    {
+      start = centre + spread * physcam::Vec3{ unit(random), unit(random), unit(random) };
+    } while (clearance(start) < r + 0.2 || walls.Sample(start) < r + 0.1);
+    physcam::Vec3 dir;
+    do
+    {
+      dir = { unit(random), unit(random), unit(random) };
+    } while (physcam::Norm(dir) < 0.1 || physcam::Norm(dir) > 1.0);
+    dir = physcam::Normalized(dir);
+    const double speed = speedOf(random);
+    m.SetPose(start, physcam::Quat{});
+    ASSERT_TRUE(m.SetLinearVelocity(speed * dir));
+    ASSERT_TRUE(m.SetDrivingForce(speed * dir));
+    bool touched = false;
+    const int count = static_cast<int>(std::ceil(0.6 / p.TimeStep));
+    for (int step = 0; step < count; ++step)
+    {
+      m.Step();
+      const physcam::Vec3& x = m.GetPosition();
+      ASSERT_GE(walls.Sample(x), r - 1e-5) << "trial " << trial << " step " << step;
+      ASSERT_GE(clearance(x), r - tolerance) << "trial " << trial << " step " << step;
+      worst = std::min(worst, clearance(x) - r);
+      touched = touched || m.GetInContact();
+    }
+    contacts += touched ? 1 : 0;
+  }
+  // Most pushes reach a wall within 0.6 s (the slowest, 0.1 m/s, do not).
+  EXPECT_GT(contacts, 900);
+  std::cout << "closest to the wall beyond the radius: " << worst << "\n";
 }
 } // namespace
 
@@ -207,4 +342,263 @@ TEST(VolumeField, Refusals)
       EXPECT_NE(errors.Last().find(word), std::string::npos) << c.Name << ": " << errors.Last();
     }
   }
+}
+
+// Inside a hollow sphere. The boundary is the iso-surface of the sampled
+// values: its vertices on the cells' edges, where the linear interpolation
+// of the convex rho - 6 crosses 0, are nearer the centre than the sphere
+// (a chord of a convex function lies above it), and its facets between them
+// are chords of the sphere: the whole boundary lies inside the sphere. The
+// distance to it is the exact distance inside the band, and inside a convex
+// polyhedron it is the least distance to its faces' planes, a concave
+// function: the trilinear interpolation of a concave function (a convex
+// combination of corner values whose weights give back the point) is below
+// it (Jensen). So the sampled field never exceeds the distance to the
+// boundary, which never exceeds the distance to the sphere: holding the
+// field at r holds the body r inside the sphere, up to the float field's
+// rounding (1e-5 of a 20-unit image).
+TEST(VolumeField, AHollowSphereHoldsTheBodyInside)
+{
+  const int n[3] = { 41, 41, 41 };
+  vtkSmartPointer<vtkImageData> image = ImageOf(n, 0.5, HollowSphere);
+  const double r = 1.0;
+  const physcam::ScalarField walls = WallsOf(image, r);
+  PushAboutInside(walls, r, 1e-5,
+    [](const physcam::Vec3& x) { return ShellInner - physcam::Norm(x); }, {}, 4.0);
+}
+
+// Inside a torus's tube. Its boundary is off the true tube by the sag of the
+// cells' chords and facets, (edge)²/(8·radius of curvature) each, the
+// smallest radius being the tube's, 2.5: 2 · 0.4² / 20 = 0.016. The sampled
+// field sags below or above the distance by at most (3/8)·h²·|curvature of
+// the level set| = (3/8)·0.16/(2.5 - 0.8) = 0.035 at the body's radius. So
+// the body stays within 0.1 of a voxel (0.04), plus its rounding, of r from
+// the tube's wall.
+TEST(VolumeField, ATorusHoldsTheBodyInItsTube)
+{
+  const int n[3] = { 46, 46, 46 };
+  vtkSmartPointer<vtkImageData> image = ImageOf(n, 0.4, AroundATorus);
+  const double r = 0.8;
+  const physcam::ScalarField walls = WallsOf(image, r);
+  PushAboutInside(walls, r, 0.04 + 1e-5,
+    [](const physcam::Vec3& x)
+    {
+      const double at[3] = { x.x, x.y, x.z };
+      return TubeRadius - TubeDistance(at);
+    },
+    { TorusRadius, 0.0, 0.0 }, 1.5);
+}
+
+// Inside the left lateral ventricle of the Colin27 T1 image (ch2.nii.gz, 1 mm
+// voxels, placed by its sform at (-90, -125, -71) mm). The ventricle is dark
+// (cerebrospinal fluid, about 30) inside white matter (about 90): below the
+// iso-value 45 it is one connected region of 8 903 voxels, 90 mm long and
+// closed (at 45 it does not join the outside). From a point on its body
+// (-16, -24, 25) mm, 4 mm from its walls, a body of radius 1.5 mm is pushed
+// for 10 s in each of the 26 directions to a cube's faces, edges and
+// corners, at up to 30 mm/s (velocity control, k = 1).
+//
+// The body keeps the field at r, and the field is the distance to the
+// iso-surface, exact within the band: every point within r of the centre is
+// on the dark side of the surface. The nearest voxel of the centre is within
+// half a voxel diagonal (0.87 mm < r) of it, so it is dark: its value is
+// below the iso-value (FlyingEdges puts every voxel at or above it on the
+// visible side). The motion is continuous and never crosses the surface, so
+// that voxel stays in the ventricle's connected region: the camera does not
+// leave the region below the iso-value at all, let alone by r.
+TEST(VolumeField, TheBodyStaysInAVentricleOfColin27)
+{
+  vtkNew<vtkNIFTIImageReader> reader;
+  ASSERT_TRUE(reader->CanReadFile(PHYSCAM_COLIN27))
+    << PHYSCAM_COLIN27 << " is not there: install Debian's mricron-data";
+  reader->SetFileName(PHYSCAM_COLIN27);
+  reader->Update();
+  vtkNew<vtkImageData> image;
+  image->ShallowCopy(reader->GetOutput());
+  ASSERT_NE(reader->GetSFormMatrix(), nullptr);
+  image->SetOrigin(reader->GetSFormMatrix()->GetElement(0, 3),
+    reader->GetSFormMatrix()->GetElement(1, 3), reader->GetSFormMatrix()->GetElement(2, 3));
+  int dims[3];
+  image->GetDimensions(dims);
+  ASSERT_EQ(dims[0], 181);
+  ASSERT_EQ(dims[1], 217);
+  ASSERT_EQ(dims[2], 181);
+  const double iso = 45.0;
+  const double r = 1.5;
+  vtkNew<vtkVolumeProximityField> field;
+  field->SetInputData(image);
+  field->SetIsoValue(iso);
+  field->SetExactBand(r + std::sqrt(3.0));
+  field->Update();
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->ShallowCopy(field->GetOutput());
+  physcam::ScalarField walls;
+  walls.AllowNegative = true;
+  ASSERT_EQ(physcam::FieldFromImage(out, "Distance", walls), "");
+
+  // The dark region's connected part that holds the start (6-connected
+  // voxels below the iso-value).
+  vtkDataArray* values = image->GetPointData()->GetScalars();
+  const auto index = [&](int i, int j, int k)
+  { return i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k); };
+  const physcam::Vec3 start{ -16.0, -24.0, 25.0 };
+  const double origin[3] = { -90.0, -125.0, -71.0 };
+  std::vector<char> region(static_cast<size_t>(image->GetNumberOfPoints()), 0);
+  std::vector<vtkIdType> queue{ index(static_cast<int>(start.x - origin[0]),
+    static_cast<int>(start.y - origin[1]), static_cast<int>(start.z - origin[2])) };
+  ASSERT_LT(values->GetTuple1(queue[0]), iso);
+  region[static_cast<size_t>(queue[0])] = 1;
+  for (size_t q = 0; q < queue.size(); ++q)
+  {
+    const vtkIdType n = queue[q];
+    const int at[3] = { static_cast<int>(n % dims[0]), static_cast<int>((n / dims[0]) % dims[1]),
+      static_cast<int>(n / (static_cast<vtkIdType>(dims[0]) * dims[1])) };
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int side : { -1, 1 })
+      {
+        int next[3] = { at[0], at[1], at[2] };
+        next[a] += side;
+        if (next[a] < 0 || next[a] >= dims[a])
+        {
+          continue;
+        }
+        const vtkIdType m = index(next[0], next[1], next[2]);
+        if (!region[static_cast<size_t>(m)] && values->GetTuple1(m) < iso)
+        {
+          region[static_cast<size_t>(m)] = 1;
+          queue.push_back(m);
+        }
+      }
+    }
+  }
+  // A ventricle, not the outside: closed, of about the size measured.
+  EXPECT_GT(queue.size(), 8000u);
+  EXPECT_LT(queue.size(), 10000u);
+
+  int contacts = 0;
+  double travelled = 0.0;
+  for (int dz = -1; dz <= 1; ++dz)
+  {
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        if (dx == 0 && dy == 0 && dz == 0)
+        {
+          continue;
+        }
+        physcam::ModelParameters p;
+        p.TimeStep = 1.0 / 240.0;
+        p.Mass = 1.0;
+        p.ViscousFriction = { 1.0, 1.0, 1.0 };
+        p.CollisionRadius = r;
+        physcam::Model m;
+        ASSERT_EQ(m.SetParameters(p), "");
+        ASSERT_EQ(m.SetCollisionField(&walls), "");
+        m.SetPose(start, physcam::Quat{});
+        ASSERT_GE(walls.Sample(start), r);
+        const physcam::Vec3 push = 30.0 * physcam::Normalized(physcam::Vec3{ double(dx), double(dy), double(dz) });
+        ASSERT_TRUE(m.SetDrivingForce(push));
+        bool touched = false;
+        physcam::Vec3 last = start;
+        for (int step = 0; step < 2400; ++step)
+        {
+          m.Step();
+          const physcam::Vec3& x = m.GetPosition();
+          travelled += physcam::Norm(x - last);
+          last = x;
+          ASSERT_GE(walls.Sample(x), r - 1e-5);
+          const int i = static_cast<int>(std::lround(x.x - origin[0]));
+          const int j = static_cast<int>(std::lround(x.y - origin[1]));
+          const int k = static_cast<int>(std::lround(x.z - origin[2]));
+          ASSERT_TRUE(i >= 0 && i < dims[0] && j >= 0 && j < dims[1] && k >= 0 && k < dims[2]);
+          ASSERT_TRUE(region[static_cast<size_t>(index(i, j, k))])
+            << "push (" << dx << ", " << dy << ", " << dz << ") left the ventricle at step " << step
+            << ": (" << x.x << ", " << x.y << ", " << x.z << ")";
+          touched = touched || m.GetInContact();
+        }
+        contacts += touched ? 1 : 0;
+      }
+    }
+  }
+  // Every push meets a wall (the ventricle is at most 4 mm from its walls
+  // across, 90 mm long) and slides on along it.
+  EXPECT_EQ(contacts, 26);
+  EXPECT_GT(travelled, 26 * 5.0);
+  std::cout << "travelled " << travelled << " mm in 26 pushes\n";
+}
+
+// What is visible reaches the image's faces: the boundary closes it half a
+// spacing beyond them, where the voxels of the outer points end. An image of
+// 20 points a side with spacing (0.8, 1, 1.2), visible where the index
+// i >= 5.5 (values i - 5.5): the visible is the box from i = 5.5 to 19.5 and
+// from -0.5 to 19.5 in j and k, in index units. Along the box's edges the
+// iso-surface cuts the cells' corners (a chamfer of half a voxel), and
+// elsewhere its faces are flat: a point whose nearest face is nearer by at
+// least a voxel (1.2) than the next has the exact distance to the box
+// (negative inside it), up to float rounding; at an image face's points,
+// -0.5 spacing. Every other point's distance moves by at most how far the
+// chamfers are from the box (a distance moves no more than the surface): an
+// edge between half spacings a and b is cut a·b/sqrt(a² + b²) deep, at most
+// 0.5·0.6/sqrt(0.25 + 0.36) = 0.384 here, and a corner less.
+TEST(VolumeField, TheImagesFacesCloseWhatIsVisibleHalfAVoxelOut)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(20, 20, 20);
+  const double h[3] = { 0.8, 1.0, 1.2 };
+  image->SetSpacing(h);
+  image->SetOrigin(3.0, -2.0, 1.0);
+  vtkNew<vtkDoubleArray> values;
+  values->SetNumberOfValues(image->GetNumberOfPoints());
+  for (vtkIdType n = 0; n < image->GetNumberOfPoints(); ++n)
+  {
+    values->SetValue(n, static_cast<double>(n % 20) - 5.5);
+  }
+  image->GetPointData()->SetScalars(values);
+  vtkNew<vtkVolumeProximityField> field;
+  field->SetInputData(image);
+  field->SetIsoValue(0.0);
+  field->Update();
+  vtkDataArray* d = field->GetOutput()->GetPointData()->GetArray("Distance");
+  ASSERT_NE(d, nullptr);
+  const double lo[3] = { 5.5, -0.5, -0.5 };
+  const double hi[3] = { 19.5, 19.5, 19.5 };
+  double worst = 0.0;
+  int flat = 0;
+  for (vtkIdType n = 0; n < image->GetNumberOfPoints(); ++n)
+  {
+    const int index[3] = { static_cast<int>(n % 20), static_cast<int>((n / 20) % 20),
+      static_cast<int>(n / 400) };
+    double outside = 0.0;
+    std::vector<double> faces;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double below = (lo[a] - index[a]) * h[a];
+      const double above = (index[a] - hi[a]) * h[a];
+      const double out = std::max({ below, above, 0.0 });
+      outside += out * out;
+      faces.push_back(-below);
+      faces.push_back(-above);
+    }
+    std::sort(faces.begin(), faces.end());
+    const bool in = outside == 0.0;
+    const double exact = in ? -faces[0] : std::sqrt(outside);
+    const double error = std::fabs(d->GetTuple1(n) - exact);
+    if (in ? faces[1] - faces[0] >= 1.2 : index[1] >= 2 && index[1] <= 17 && index[2] >= 2 && index[2] <= 17)
+    {
+      worst = std::max(worst, error);
+      ++flat;
+    }
+    else
+    {
+      EXPECT_LT(error, 0.385) << "at " << index[0] << " " << index[1] << " " << index[2];
+    }
+    if (index[0] == 19 && index[1] > 1 && index[1] < 18 && index[2] > 1 && index[2] < 18)
+    {
+      EXPECT_NEAR(d->GetTuple1(n), -0.5 * h[0], 1e-5);
+    }
+  }
+  EXPECT_LT(worst, 1e-5) << "worst " << worst;
+  EXPECT_GT(flat, 4000);
 }
