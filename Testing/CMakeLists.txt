@@ -193,6 +193,29 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt" "physcam-session 1\n"
 physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.16 7.46"
   --size 160x100 --frame-rate 4 --replay "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt"
   --inside 22,1,1 --iso 30 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
+# The recorded sessions in the Colin27 head (ch2.nii.gz, from mricron-data),
+# small. Into the head with explore's body: the air's field is 1, the face's
+# 5, and the skin stops the body in contact at the face. Along the left
+# lateral ventricle from --inside at the iso-value 45: a body that fits
+# (half the 3.53 mm to the walls there) slides along its walls, in contact
+# and not, 45 mm back to where it narrows (the same end on every run).
+foreach (colin27 head ventricle)
+  if (colin27 STREQUAL "head")
+    set(args --preset explore)
+    set(expect "27 frames of 13.0 s .*camera at 2.11 82.79 28.59")
+    set(frames 27)
+  else ()
+    set(args --inside -5,4,18 --iso 45)
+    set(expect "a body of radius 1.76 mm.*35 frames of 17.0 s .*camera at -22.00 -40.66 22.89")
+    set(frames 35)
+  endif ()
+  add_test(NAME example.walkthrough.colin27-${colin27}
+    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--no-video;--output;${out}/colin27-${colin27};--size;160x100;--frame-rate;2;${args};--replay;${sessions}/colin27-${colin27}.txt;${PHYSCAM_COLIN27}"
+      "-DDIR=${out}/colin27-${colin27}" "-DFRAMES=${frames}" "-DEXPECT=${expect}"
+      "-DLOG_MATCHES=,1,-1.0000$"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
+  set_tests_properties(example.walkthrough.colin27-${colin27} PROPERTIES TIMEOUT 600)
+endforeach ()
 # A camera path played back through vtkCameraInterpolator.
 physcam_walkthrough_run(play-path 151 "151 frames of the camera path .68 keyframes, 75.0 s"
   --size 320x200 --frame-rate 2 --play-path "${out}/tour/camera-path.txt")
@@ -265,6 +288,12 @@ physcam_expect_failure(bad-dead-zone "--dead-zone takes a number from 0 to 0.9" 
 physcam_expect_failure(bad-sensitivity "--sensitivity takes T or T,R" --sensitivity 2,nan)
 physcam_expect_failure(bad-inside "--inside takes X,Y,Z" --inside 1,nan,2)
 physcam_expect_failure(iso-on-the-building "--iso is for a volume" --iso 3)
+# A start in the phantom's brain (51, visible at the iso-value 30) or off the
+# volume: no cavity to stay in.
+physcam_expect_failure(inside-in-matter "--inside 0,0,0 is in what the volume shows \\([0-9.]+ deep\\), not in a cavity"
+  --inside 0,0,0 --iso 30 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
+physcam_expect_failure(inside-off-the-volume "--inside 1000,0,0 is outside the volume"
+  --inside 1000,0,0 --iso 30 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 physcam_expect_failure(iso-outside-the-volume "IsoValue = 1000 is outside the data's range"
   --iso 1000 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 physcam_expect_failure(unwritable-output "cannot create the folder" --output /proc/no-such-folder/frames)

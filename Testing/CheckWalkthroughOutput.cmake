@@ -4,7 +4,8 @@
 # staging folder (frames only with PHYSCAM_FRAMES_ONLY=1 in the environment).
 # With STALE, a frame of an earlier run is removed and the user's files kept.
 # With VIDEO, walkthrough.mp4 too. With EXPECT_PROGRESS, standard error has a
-# progress line that matches it.
+# progress line that matches it. With LOG_MATCHES, the flight log has a line
+# that matches it.
 file(REMOVE_RECURSE "${DIR}")
 if (STALE)
   # A frame from an earlier, longer run (in the list of the files that run
@@ -67,5 +68,11 @@ if (VIDEO)
   file(READ "${DIR}/walkthrough.mp4" made)
   if (NOT made MATCHES "${VIDEO}")
     message(FATAL_ERROR "ffmpeg was not called as expected: ${made}")
+  endif ()
+endif ()
+if (LOG_MATCHES)
+  file(STRINGS "${DIR}/flight-log.csv" matching REGEX "${LOG_MATCHES}")
+  if (NOT matching)
+    message(FATAL_ERROR "no line of ${DIR}/flight-log.csv matches '${LOG_MATCHES}'")
   endif ()
 endif ()

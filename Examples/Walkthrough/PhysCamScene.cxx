@@ -302,7 +302,32 @@ std::string LoadVolume(const std::string& file, const std::string& name, vtkRend
   scene.WorldUp[1] = 0.0;
   scene.WorldUp[2] = 1.0;
   scene.Volume = volume;
+  // The image where the scene shows it, for its fields and walls: the
+  // orientation (a rotation or reflection and a translation of the data's
+  // coordinates) becomes its origin and direction matrix. The renderer keeps
+  // the volume's user matrix.
   scene.Image = image;
+  if (orientation)
+  {
+    auto placed = vtkSmartPointer<vtkImageData>::New();
+    placed->ShallowCopy(image);
+    double origin[3];
+    image->GetOrigin(origin);
+    double world[3];
+    double direction[9];
+    for (int r = 0; r < 3; ++r)
+    {
+      world[r] = orientation->GetElement(r, 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        world[r] += orientation->GetElement(r, c) * origin[c];
+        direction[3 * r + c] = orientation->GetElement(r, c);
+      }
+    }
+    placed->SetOrigin(world);
+    placed->SetDirectionMatrix(direction);
+    scene.Image = placed;
+  }
   scene.Description = "volume " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
     std::to_string(dims[2]) + " " + scalars->GetDataTypeAsString();
   return "";

@@ -35,9 +35,9 @@
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 #include "vtkProximityField.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkVolumeProximityField.h"
 #include "vtkVolumeProximityField.h"
 #include "vtkSpaceballDevice.h"
 
@@ -52,7 +52,9 @@
 #include "vtkMapper.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkProbeFilter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -60,6 +62,7 @@
 #include "vtkXMLImageDataReader.h"
 
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -382,6 +385,7 @@ std::string SetUpField(
   }
   vtkSmartPointer<vtkImageData> field = scene.Viscosity;
   std::string array = "Viscosity";
+  bool volumesOwn = false; // the field made from the volume's data
   if (!o.Field.empty())
   {
     std::uint64_t size = 0;
@@ -451,6 +455,20 @@ std::string SetUpField(
     if (o.HasIso)
     {
       volumeField->SetIsoValue(o.Iso);
+      // What is shown is what the field's walls are: the scalars at or
+      // above the iso-value, opaque from a little above it (a ramp over 8%
+      // of the data's range: a sharper one shows the ray caster's steps as
+      // rings, seen from a voxel or two away inside a cavity), the rest
+      // transparent.
+      double range[2];
+      scene.Image->GetPointData()->GetScalars()->GetRange(range, 0);
+      const double ramp = 0.08 * (range[1] - range[0]);
+      vtkPiecewiseFunction* opacity = scene.Volume->GetProperty()->GetScalarOpacity();
+      opacity->RemoveAllPoints();
+      opacity->AddPoint(std::min(range[0], o.Iso), 0.0);
+      opacity->AddPoint(o.Iso, 0.0);
+      opacity->AddPoint(o.Iso + ramp, 0.9);
+      opacity->AddPoint(std::max(range[1], o.Iso + ramp), 0.9);
     }
     else
     {
@@ -467,6 +485,7 @@ std::string SetUpField(
       return "no field could be made from the volume" + volumeError.Reason();
     }
     scene.Collision = field; // its Distance: the walls of what is visible
+    volumesOwn = true;
   }
   else if (o.HasIso)
   {
@@ -480,6 +499,12 @@ std::string SetUpField(
   reason.Watch(style);
   reason.Watch(style->GetParameters());
   const bool ok = style->SetViscosityField(field, array.c_str());
+  if (ok && volumesOwn)
+  {
+    // A volume's own field ends at the image, which holds its data tightly:
+    // beyond it is the air, far from what is visible.
+    style->SetViscosityFieldOutsidePolicy(vtkPhysicalCameraParameters::FIELD_OUTSIDE_DEFAULT, 1.0);
+  }
   reason.Forget(style);
   reason.Forget(style->GetParameters());
   if (!ok)
@@ -1159,10 +1184,56 @@ int main(int argc, char* argv[])
     {
       return Fail("--inside needs the scene's walls: a volume's field or a surface's collision");
     }
-    if (!(parameters->GetCollisionRadius() > 0.0))
+    // How far the walls are there: a start inside what is visible (or on
+    // its surface) has no cavity to stay in.
+    const auto measure = [&](double v)
     {
-      parameters->SetCollisionRadius(0.01 * parameters->GetCharacteristicLength());
+      char text[64];
+      std::snprintf(text, sizeof(text), "%.3g%s%s", v, app.Scene.LengthUnit.empty() ? "" : " ",
+        app.Scene.LengthUnit.c_str());
+      return std::string(text);
+    };
+    char insideText[96];
+    std::snprintf(insideText, sizeof(insideText), "%g,%g,%g", o.Inside[0], o.Inside[1], o.Inside[2]);
+    double clearance = std::numeric_limits<double>::infinity();
+    if (app.Scene.Collision)
+    {
+      vtkNew<vtkPoints> at;
+      at->InsertNextPoint(o.Inside);
+      vtkNew<vtkPolyData> probe;
+      probe->SetPoints(at);
+      vtkNew<vtkProbeFilter> sample;
+      sample->SetInputData(probe);
+      sample->SetSourceData(app.Scene.Collision);
+      sample->Update();
+      vtkDataArray* d = sample->GetOutput()->GetPointData()->GetArray("Distance");
+      vtkDataArray* valid = sample->GetOutput()->GetPointData()->GetArray(sample->GetValidPointMaskArrayName());
+      if (!d || !valid || valid->GetTuple1(0) == 0.0)
+      {
+        return Fail(std::string("--inside ") + insideText + " is outside the volume");
+      }
+      clearance = d->GetTuple1(0);
+      if (!(clearance > 0.0))
+      {
+        return Fail(std::string("--inside ") + insideText + " is in what the volume shows (" + measure(-clearance) +
+          " deep), not in a cavity: choose a point where the values are below the iso-value");
+      }
     }
+    // A body that fits where it starts: the preset's (explore's size when it
+    // has none), at most half the distance to the walls there.
+    double radius = parameters->GetCollisionRadius();
+    if (!(radius > 0.0))
+    {
+      radius = 0.01 * parameters->GetCharacteristicLength();
+    }
+    if (radius > 0.5 * clearance)
+    {
+      radius = 0.5 * clearance;
+      std::printf("physcam-walkthrough: a body of radius %s, to fit where it starts (%s from the "
+                  "walls)\n",
+        measure(radius).c_str(), measure(clearance).c_str());
+    }
+    parameters->SetCollisionRadius(radius);
     vtkCamera* camera = app.Renderer->GetActiveCamera();
     double position[3], focal[3];
     camera->GetPosition(position);
