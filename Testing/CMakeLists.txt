@@ -116,6 +116,17 @@ if (PHYSCAM_BUILD_BENCHMARKS)
       "${PHYSCAM_OPENVDB_LIBRARY}" "${PHYSCAM_TBB_LIBRARY}" VTK::FiltersCore)
     message(STATUS "Benchmarks: OpenVDB found, its mesh-to-level-set is benchmarked")
   endif ()
+  # ITK's signed Maurer distance map beside vtkVolumeProximityField, when ITK
+  # is here (Debian's libinsighttoolkit5-dev; not a dependency of the project).
+  find_package(ITK QUIET COMPONENTS ITKCommon ITKDistanceMap)
+  if (ITK_FOUND)
+    target_sources(PhysCamBenchmarks PRIVATE Benchmarks/BenchItk.cxx)
+    # Its targets carry their include folders (no UseITK, which would change
+    # every target of this folder).
+    target_link_libraries(PhysCamBenchmarks PRIVATE ${ITK_LIBRARIES} VTK::IOImage)
+    target_compile_definitions(PhysCamBenchmarks PRIVATE PHYSCAM_COLIN27="${PHYSCAM_COLIN27}")
+    message(STATUS "Benchmarks: ITK found, its signed Maurer distance map is benchmarked")
+  endif ()
   # A smoke run of the quick ones, so that the suite notices a broken
   # benchmark; no timing is judged.
   add_test(NAME bench.smoke
