@@ -150,11 +150,11 @@ double AroundATorus(const double x[3])
 
 // The collision field of a volume: its signed Distance, exact within the
 // body's radius and a cell of the boundary (as the style asks of it).
-physcam::ScalarField WallsOf(vtkImageData* image, double radius)
+physcam::ScalarField WallsOf(vtkImageData* image, double radius, double iso = 0.0)
 {
   vtkNew<vtkVolumeProximityField> field;
   field->SetInputData(image);
-  field->SetIsoValue(0.0);
+  field->SetIsoValue(iso);
   field->SetExactBand(radius + std::sqrt(3.0) * image->GetSpacing()[0]);
   field->Update();
   auto out = vtkSmartPointer<vtkImageData>::New();
@@ -425,16 +425,7 @@ TEST(VolumeField, TheBodyStaysInAVentricleOfColin27)
   ASSERT_EQ(dims[2], 181);
   const double iso = 45.0;
   const double r = 1.5;
-  vtkNew<vtkVolumeProximityField> field;
-  field->SetInputData(image);
-  field->SetIsoValue(iso);
-  field->SetExactBand(r + std::sqrt(3.0));
-  field->Update();
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->ShallowCopy(field->GetOutput());
-  physcam::ScalarField walls;
-  walls.AllowNegative = true;
-  ASSERT_EQ(physcam::FieldFromImage(out, "Distance", walls), "");
+  const physcam::ScalarField walls = WallsOf(image, r, iso);
 
   // The dark region's connected part that holds the start (6-connected
   // voxels below the iso-value).
