@@ -510,3 +510,47 @@ def test_a_file_collides_with_its_own_geometry(folder):
     print("stopped %.6f from the cube (radius %.6f); moved %.3f" % (gap, radius, moved(start, end)))
     assert moved(start, end) > 1.0, "the camera flew toward the cube"
     assert abs(gap - radius) < 1e-3 * radius, (gap, radius, end)
+
+
+# Inside a volume's cavity: the phantom's left ventricle (dark: below the
+# iso-value 30, where the brain is 51), with --inside and a body that fits
+# there. W held, then D: the body goes forward until a wall stops it, then
+# slides along the walls; where it comes to rest the phantom's value at the
+# eye is below 30 (it did not leave the cavity) and the contact tag is red.
+def test_the_body_stays_in_a_volumes_cavity(folder):
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkFiltersCore import vtkProbeFilter
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    volume = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data",
+                          "phantom.vti")
+    shot = os.path.join(folder, "inside.png")
+    red = lambda p: p[0] > 150 and p[1] < 100 and p[2] < 100  # noqa: E731
+    program = walkthrough(folder, "--inside", "22,1,1", "--iso", "30", "--screenshot", shot, volume)
+    try:
+        start = program.open_window(timeout=120.0)
+        assert start[0] == [22.0, 1.0, 1.0], start
+        hold("w", 3.0)
+        hold("d", 3.0)
+        end = program.wait_for_rest_away_from(start, timeout=120.0)
+        program.escape()
+    finally:
+        program.close()
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(volume)
+    reader.Update()
+    at = vtkPoints()
+    at.InsertNextPoint(end[0])
+    probe = vtkPolyData()
+    probe.SetPoints(at)
+    sample = vtkProbeFilter()
+    sample.SetInputData(probe)
+    sample.SetSourceData(reader.GetOutput())
+    sample.Update()
+    value = sample.GetOutput().GetPointData().GetScalars().GetTuple1(0)
+    tag = pixels(shot, 285 // 2, 34 // 2, 340 // 2, 56 // 2, red)
+    print("rested at %s, moved %.2f, the phantom's value there %.1f; red pixels in the "
+          "contact tag %d" % (end[0], moved(start, end), value, tag))
+    assert moved(start, end) > 2.0, "the pushes moved the camera"
+    assert value < 30.0, "the eye is still in the dark cavity"
+    assert tag > 20
