@@ -324,6 +324,38 @@ std::string LoadVolume(const std::string& file, const std::string& name, vtkRend
         direction[3 * r + c] = orientation->GetElement(r, c);
       }
     }
+    // Orthogonal columns that are not of unit length (a matrix that also
+    // scales the voxels): the scale goes into the spacing, the rest is a
+    // rotation or reflection. A shear stays in the direction matrix, and the
+    // volume's field then says why it cannot be made.
+    double length[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      length[c] = std::sqrt(direction[c] * direction[c] + direction[3 + c] * direction[3 + c] +
+        direction[6 + c] * direction[6 + c]);
+    }
+    bool orthogonal = length[0] > 0.0 && length[1] > 0.0 && length[2] > 0.0;
+    for (int a = 0; a < 3 && orthogonal; ++a)
+    {
+      const int b = (a + 1) % 3;
+      const double dot = direction[a] * direction[b] + direction[3 + a] * direction[3 + b] +
+        direction[6 + a] * direction[6 + b];
+      orthogonal = std::fabs(dot) <= 1e-9 * length[a] * length[b];
+    }
+    if (orthogonal)
+    {
+      double spacing[3];
+      image->GetSpacing(spacing);
+      for (int c = 0; c < 3; ++c)
+      {
+        spacing[c] *= length[c];
+        for (int r = 0; r < 3; ++r)
+        {
+          direction[3 * r + c] /= length[c];
+        }
+      }
+      placed->SetSpacing(spacing);
+    }
     placed->SetOrigin(world);
     placed->SetDirectionMatrix(direction);
     scene.Image = placed;

@@ -35,6 +35,7 @@
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 #include "vtkProximityField.h"
+#include "vtkExecutive.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -477,12 +478,22 @@ std::string SetUpField(
     volumeField->SetNearValue(6.0);
     ErrorText volumeError;
     volumeError.Watch(volumeField, true);
+    // The pipeline's own "returned failure" after the filter's error says
+    // nothing more: kept off the console.
+    ErrorText pipelineError;
+    pipelineError.Watch(volumeField->GetExecutive());
     wt::ReportProgress(volumeField, "computing the volume's field");
     volumeField->Update();
     field = volumeField->GetOutput();
     if (!field->GetPointData()->GetArray("Viscosity"))
     {
-      return "no field could be made from the volume" + volumeError.Reason();
+      if (o.HasIso || o.HasInside)
+      {
+        return "no field could be made from the volume" + volumeError.Reason();
+      }
+      // Shown and flown all the same, without a field of its own.
+      std::printf("physcam-walkthrough: no field for the volume%s\n", volumeError.Reason().c_str());
+      return "";
     }
     scene.Collision = field; // its Distance: the walls of what is visible
     volumesOwn = true;

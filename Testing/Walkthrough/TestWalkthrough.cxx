@@ -36,6 +36,8 @@
 #include "vtkSTLWriter.h"
 #include "vtkSphereSource.h"
 #include "vtkVRMLExporter.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
 #include "vtkVolume.h"
 #include "vtkVolumeCollection.h"
 #include "vtkXMLImageDataReader.h"
@@ -363,6 +365,70 @@ TEST(Scene, ReadsEveryClaimedFormat)
     {
       EXPECT_NEAR(focal[i], 0.5 * (bounds[2 * i] + bounds[2 * i + 1]), 1e-6 + 1e-6 * std::fabs(focal[i]));
     }
+  }
+}
+
+// A NIfTI volume is drawn where its sform puts it, and its image (what its
+// field and walls are made from) is placed there too: a point of the image
+// goes to the same world point as the drawn volume's. A rotation and
+// translation become the image's direction and origin; a sform that also
+// scales (orthogonal columns of length 2 and 0.5) puts the scale into the
+// spacing; a shear stays in the direction matrix (the volume's field then
+// refuses it, naming why).
+TEST(Scene, ANiftiVolumesImageIsWhereItIsDrawn)
+{
+  struct Case
+  {
+    const char* Name;
+    double Matrix[16];
+    bool Rotation; // the image's direction is a rotation
+  };
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const Case cases[] = {
+    { "rigid", { c, -s, 0, -90, s, c, 0, -125, 0, 0, 1, -71, 0, 0, 0, 1 }, true },
+    { "scaled", { 2 * c, -0.5 * s, 0, 10, 2 * s, 0.5 * c, 0, 20, 0, 0, 1, 30, 0, 0, 0, 1 }, true },
+    { "sheared", { 1, 0.5, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 }, false },
+  };
+  for (const Case& k : cases)
+  {
+    SCOPED_TRACE(k.Name);
+    vtkNew<vtkMatrix4x4> sform;
+    sform->DeepCopy(k.Matrix);
+    vtkNew<vtkNIFTIImageWriter> nii;
+    nii->SetInputData(SmallVolume(true));
+    nii->SetSFormMatrix(sform);
+    const std::string file = Out + "/placed-" + k.Name + ".nii.gz";
+    nii->SetFileName(file.c_str());
+    nii->Write();
+    View view;
+    wt::Scene scene;
+    ASSERT_EQ(view.Load(file, scene), "");
+    ASSERT_TRUE(scene.Image && scene.Volume);
+    const double indices[3][3] = { { 0, 0, 0 }, { 7, 0, 0 }, { 3, 5, 7 } };
+    for (const auto& index : indices)
+    {
+      double imagePoint[3];
+      scene.Image->TransformContinuousIndexToPhysicalPoint(index, imagePoint);
+      // The drawn volume: its user matrix applied to the data's coordinates.
+      const double data[4] = { index[0], index[1], index[2], 1.0 };
+      double drawn[4];
+      scene.Volume->GetUserMatrix()->MultiplyPoint(data, drawn);
+      for (int a = 0; a < 3; ++a)
+      {
+        EXPECT_NEAR(imagePoint[a], drawn[a], 1e-9) << "index " << index[0] << " " << index[1] << " " << index[2];
+      }
+    }
+    const double* d = scene.Image->GetDirectionMatrix()->GetData();
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        const double dot = d[i] * d[j] + d[3 + i] * d[3 + j] + d[6 + i] * d[6 + j];
+        worst = std::max(worst, std::fabs(dot - (i == j ? 1.0 : 0.0)));
+      }
+    }
+    EXPECT_EQ(worst < 1e-12, k.Rotation) << worst;
   }
 }
 
