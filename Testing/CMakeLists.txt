@@ -134,6 +134,20 @@ if (PHYSCAM_BUILD_BENCHMARKS)
       "--benchmark_filter=ModelStep|StyleTick|AndPipeline|/128$|ProximityField128/10000|ImplicitDistance16Scaled/10000")
 endif ()
 
+# ParaView's plugin (ParaView/), which scripts/test builds into
+# PHYSCAM_PARAVIEW_DIR against Debian's ParaView 5.11: pvpython loads it and
+# flies a view's camera, the same as the library, bit for bit.
+set(PHYSCAM_PARAVIEW_DIR "" CACHE PATH
+  "Where the ParaView plugin is built (scripts/test sets it; empty: no ParaView tests)")
+if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
+  add_test(NAME paraview.pvpython.flight
+    COMMAND "${PHYSCAM_PARAVIEW_DIR}/prefix/bin/pvpython"
+      "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_pvpython.py")
+  # ParaView's own Python modules first: /usr's are Debian's VTK 9.1.
+  set_tests_properties(paraview.pvpython.flight PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
+endif ()
+
 # The walkthrough's parts (needs a display: importers, sliders).
 add_executable(PhysCamWalkthroughTests Walkthrough/TestWalkthrough.cxx)
 target_link_libraries(PhysCamWalkthroughTests PRIVATE PhysCamWalkthroughKit VTK::IOExport

@@ -21,9 +21,14 @@ PHYSCAM_PACKAGES=(
   python3-vedo mricron-data
 )
 
+# physcam_install_missing [PACKAGE...]: those (PHYSCAM_PACKAGES by default)
+# that are not installed yet.
 physcam_install_missing() {
-  local missing=() p
-  for p in "${PHYSCAM_PACKAGES[@]}"; do
+  local missing=() p wanted=("$@")
+  if ((${#wanted[@]} == 0)); then
+    wanted=("${PHYSCAM_PACKAGES[@]}")
+  fi
+  for p in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi
@@ -32,12 +37,17 @@ physcam_install_missing() {
     return 0
   fi
   echo "physcam: installing ${missing[*]}"
-  local sudo=""
+  physcam_apt update -qq
+  physcam_apt install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# apt-get, with sudo when not root.
+physcam_apt() {
   if [ "$(id -u)" -ne 0 ]; then
-    sudo=sudo
+    sudo DEBIAN_FRONTEND=noninteractive apt-get "$@"
+  else
+    DEBIAN_FRONTEND=noninteractive apt-get "$@"
   fi
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
 # Two parallel jobs: the build stays light on a 2-core machine.
@@ -55,4 +65,35 @@ physcam_with_display() {
   else
     xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
   fi
+}
+
+# ParaView's plugin (ParaView/): Debian's ParaView 5.11 and what its CMake
+# package needs. Its python3-paraview conflicts with python3-vtk9 (installing
+# it removes libvtk9-dev): it is never installed, only unpacked into the
+# build tree, and seen through an overlay prefix (scripts/paraview_prefix.py).
+PHYSCAM_PARAVIEW_PACKAGES=(
+  paraview paraview-dev
+  qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev libqt5x11extras5-dev
+)
+PHYSCAM_PARAVIEW=$PHYSCAM_BUILD/paraview
+
+physcam_paraview_build() {
+  physcam_install_missing "${PHYSCAM_PARAVIEW_PACKAGES[@]}"
+  local unpacked=$PHYSCAM_PARAVIEW/python3-paraview
+  if [ ! -x "$unpacked/usr/bin/pvpython" ]; then
+    local download
+    download=$(mktemp -d)
+    # The package lists may be older than the archive: read them again once.
+    (cd "$download" && { apt-get download python3-paraview >/dev/null 2>&1 ||
+      { physcam_apt update -qq && apt-get download python3-paraview; }; })
+    rm -rf "$unpacked"
+    mkdir -p "$unpacked"
+    dpkg -x "$download"/python3-paraview_*.deb "$unpacked"
+    rm -rf "$download"
+  fi
+  /usr/bin/python3 "$PHYSCAM_ROOT/scripts/paraview_prefix.py" "$unpacked" "$PHYSCAM_PARAVIEW/prefix"
+  cmake -S "$PHYSCAM_ROOT/ParaView" -B "$PHYSCAM_PARAVIEW/build" -G Ninja \
+    -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
+    -DParaView_DIR="$PHYSCAM_PARAVIEW/prefix/lib/x86_64-linux-gnu/cmake/paraview-5.11"
+  cmake --build "$PHYSCAM_PARAVIEW/build" --parallel 2
 }
