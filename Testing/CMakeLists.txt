@@ -140,12 +140,20 @@ endif ()
 set(PHYSCAM_PARAVIEW_DIR "" CACHE PATH
   "Where the ParaView plugin is built (scripts/test sets it; empty: no ParaView tests)")
 if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
-  add_test(NAME paraview.pvpython.flight
-    COMMAND "${PHYSCAM_PARAVIEW_DIR}/prefix/bin/pvpython"
-      "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_pvpython.py")
-  # ParaView's own Python modules first: /usr's are Debian's VTK 9.1.
-  set_tests_properties(paraview.pvpython.flight PROPERTIES TIMEOUT 300 ENVIRONMENT
-    "PYTHONPATH=${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
+  # The flight; the "Physical Camera Field" filter built in and on a pvserver.
+  foreach (test IN ITEMS flight field)
+    if (test STREQUAL "flight")
+      set(script test_pvpython.py)
+    else ()
+      set(script test_field.py)
+    endif ()
+    add_test(NAME paraview.pvpython.${test}
+      COMMAND "${PHYSCAM_PARAVIEW_DIR}/prefix/bin/pvpython"
+        "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/${script}")
+    # ParaView's own Python modules first: /usr's are Debian's VTK 9.1.
+    set_tests_properties(paraview.pvpython.${test} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
+  endforeach ()
 endif ()
 
 # The walkthrough's parts (needs a display: importers, sliders).

@@ -1,0 +1,91 @@
+"""pvpython with the PhysCamParaView plugin (run by pvpython, not pytest): the
+"Physical Camera Field" filter on a sphere, in the built-in session and on a
+pvserver (the plugin loaded on both sides, the field computed where the data
+is, only the image fetched to the client). The sphere of radius 0.5 is cut
+into 64 steps of longitude (2π/64) and 63 of latitude (π/63); each facet lies
+inside the sphere, by at most r·(1 - cos ρ) with ρ its angular circumradius,
+at most half the diagonal of a step, ½·sqrt((2π/64)² + (π/63)²): 7.58e-4.
+Within the exact band the distance at every grid point is | |x| - 0.5 | to
+within that sag (plus the float field's rounding)."""
+import math
+import os
+import socket
+import subprocess
+import sys
+import time
+
+from paraview import servermanager
+from paraview.simple import Connect, Disconnect, LoadPlugin, Sphere
+
+PLUGIN = os.environ["PHYSCAM_PARAVIEW_PLUGIN"]
+
+
+def check(image, dimensions):
+    assert image.GetDimensions() == dimensions, image.GetDimensions()
+    distance = image.GetPointData().GetArray("Distance")
+    viscosity = image.GetPointData().GetArray("Viscosity")
+    assert distance is not None and viscosity is not None
+    spacing = image.GetSpacing()
+    band = 0.5 * math.sqrt(sum(s * s for s in spacing))
+    worst = 0.0
+    inside = 0
+    for n in range(image.GetNumberOfPoints()):
+        x = image.GetPoint(n)
+        exact = abs(math.sqrt(sum(c * c for c in x)) - 0.5)
+        if exact < band:
+            inside += 1
+            worst = max(worst, abs(distance.GetValue(n) - exact))
+    assert inside > 100, inside
+    rho = 0.5 * math.hypot(2.0 * math.pi / 64.0, math.pi / 63.0)
+    assert worst < 0.5 * (1.0 - math.cos(rho)) + 1e-6, worst
+    return worst
+
+
+def field_of_a_sphere(dimensions):
+    sphere = Sphere(Radius=0.5, ThetaResolution=64, PhiResolution=64)
+    # The filter comes with the plugin (LoadPlugin puts it in this namespace).
+    field = globals()["PhysicalCameraField"](Input=sphere, Dimensions=list(dimensions))
+    start = time.perf_counter()
+    field.UpdatePipeline()
+    seconds = time.perf_counter() - start
+    return servermanager.Fetch(field), seconds
+
+
+# Built in: the plugin in this process.
+LoadPlugin(PLUGIN, remote=False, ns=globals())
+image, _ = field_of_a_sphere((32, 32, 32))
+print("built-in: worst %.2e within the band" % check(image, (32, 32, 32)))
+
+# Client-server: a pvserver on a free port, the plugin on both sides.
+with socket.socket() as s:
+    s.bind(("localhost", 0))
+    port = s.getsockname()[1]
+server = subprocess.Popen(["pvserver", "--server-port=%d" % port],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+try:
+    # Its "Accepting connection(s)" line says it listens.
+    deadline = time.monotonic() + 60.0
+    for line in server.stdout:
+        if "Accepting connection" in line:
+            break
+        if time.monotonic() > deadline:
+            raise AssertionError("pvserver did not start listening")
+    Disconnect()
+    Connect("localhost", port)
+    LoadPlugin(PLUGIN, remote=True, ns=globals())
+    LoadPlugin(PLUGIN, remote=False, ns=globals())
+    image, _ = field_of_a_sphere((32, 32, 32))
+    print("on the server: worst %.2e within the band" % check(image, (32, 32, 32)))
+    # The largest field this test computes there: 256³ points (64 MiB a float array).
+    sphere = Sphere(Radius=0.5, ThetaResolution=64, PhiResolution=64)
+    big = globals()["PhysicalCameraField"](Input=sphere, Dimensions=[256, 256, 256])
+    start = time.perf_counter()
+    big.UpdatePipeline()
+    print("256³ on the server: %.2f s" % (time.perf_counter() - start))
+    info = big.GetDataInformation()
+    assert info.GetNumberOfPoints() == 256 ** 3, info.GetNumberOfPoints()
+    Disconnect()
+finally:
+    server.terminate()
+    server.wait(timeout=30)
+print("PhysCamParaView's field: built in and on a pvserver")
