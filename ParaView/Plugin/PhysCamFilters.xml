@@ -61,5 +61,51 @@
         <Documentation>The name of the value array.</Documentation>
       </StringVectorProperty>
     </SourceProxy>
+    <SourceProxy name="PhysicalCameraVolumeField" class="vtkVolumeProximityField"
+      label="Physical Camera Volume Field">
+      <Documentation
+        long_help="A viscosity and collision field for the physical camera from a volume's own data: the signed distance to its iso-surface."
+        short_help="The physical camera's field of a volume.">
+        The signed distance from every point of the volume to the boundary of what is visible
+        (the scalars at or above IsoValue, the iso-surface interpolated within the cells:
+        sub-voxel; negative inside), as "Distance", and a value from it ("Viscosity" by default):
+        NearValue on and inside the boundary, falling by e over the falloff distance outside. The
+        output has the input's grid. Computed where the data is.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
+        <Documentation>A three-dimensional image with one-component point scalars.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="IsoValue" command="SetIsoValue" number_of_elements="1"
+        default_values="0">
+        <Documentation>The scalars at or above it are visible.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NearValue" command="SetNearValue" number_of_elements="1"
+        default_values="10">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>The value on and inside the boundary.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FalloffDistance" command="SetFalloffDistance"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>The distance over which the value falls by e (0: 5% of the diagonal).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ExactBand" command="SetExactBand" number_of_elements="1"
+        default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>The distance from the boundary within which the distance is exact (at least half a cell diagonal).</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ArrayName" command="SetArrayName" number_of_elements="1"
+        default_values="Viscosity">
+        <Documentation>The name of the value array.</Documentation>
+      </StringVectorProperty>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

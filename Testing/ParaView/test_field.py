@@ -15,7 +15,7 @@ import sys
 import time
 
 from paraview import servermanager
-from paraview.simple import Connect, Disconnect, LoadPlugin, Sphere
+from paraview.simple import Connect, Disconnect, LoadPlugin, Sphere, Wavelet
 
 PLUGIN = os.environ["PHYSCAM_PARAVIEW_PLUGIN"]
 
@@ -55,6 +55,29 @@ def field_of_a_sphere(dimensions):
 LoadPlugin(PLUGIN, remote=False, ns=globals())
 image, _ = field_of_a_sphere((32, 32, 32))
 print("built-in: worst %.2e within the band" % check(image, (32, 32, 32)))
+
+# A volume's own field: the wavelet's 21³ image at the iso-value 150, the same
+# within the exact band as the library's (the same boundary, the same exact
+# distances: to float rounding), and refusals with the library's errors.
+wavelet = Wavelet()
+volume = globals()["PhysicalCameraVolumeField"](Input=wavelet, IsoValue=150.0)
+volume.UpdatePipeline()
+mine = servermanager.Fetch(volume).GetPointData().GetArray("Distance")
+library = subprocess.run(
+    ["/usr/bin/python3", os.path.join(os.path.dirname(os.path.abspath(__file__)), "wavelet_field.py")],
+    env=dict(os.environ, PYTHONPATH=os.environ["PHYSCAM_LIBRARY_PYTHONPATH"]),
+    capture_output=True, text=True, check=True)
+compared = 0
+for line in library.stdout.split("\n"):
+    if line:
+        n, value = line.split()
+        assert abs(mine.GetValue(int(n)) - float.fromhex(value)) <= 1e-6, (n, mine.GetValue(int(n)), value)
+        compared += 1
+assert compared > 100, compared
+print("volume field: %d points within the band, the library's" % compared)
+outside = globals()["PhysicalCameraVolumeField"](Input=wavelet, IsoValue=1e6)
+outside.UpdatePipeline()
+assert outside.GetDataInformation().GetNumberOfPoints() == 0, "refused: nothing is visible"
 
 # Client-server: a pvserver on a free port, the plugin on both sides.
 with socket.socket() as s:
