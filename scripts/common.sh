@@ -63,7 +63,10 @@ physcam_with_display() {
   if [ -n "${DISPLAY:-}" ]; then
     "$@"
   else
-    xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
+    # -noreset: the server keeps running when its last client leaves, so
+    # that a program connecting just then (tests run two at a time) is not
+    # turned away while it resets.
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"
   fi
 }
 

@@ -1,30 +1,20 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# The sources of Interactor/, unchanged, with the same compile options as the
-# VTK 9.1 build (Interactor/CMakeLists.txt), so that both compute the same
-# bits for the same inputs.
+# The files of Interactor/, unchanged, with the same compile options as the
+# build against Debian's VTK, so that both compute the same bits for the same
+# inputs (Interactor/PhysCamInteractorSources.cmake lists them, once).
 set(source "${PHYSCAM_SOURCE_DIR}/Interactor")
-set(classes
-  vtkInteractorStylePhysicalCamera
-  vtkPhysicalCameraInputSource
-  vtkPhysicalCameraParameters
-  vtkProximityField
-  vtkVolumeProximityField)
+include("${source}/PhysCamInteractorSources.cmake")
 set(sources)
 set(headers)
-foreach (class IN LISTS classes)
+foreach (class IN LISTS physcam_interactor_classes)
   list(APPEND sources "${source}/${class}.cxx")
   list(APPEND headers "${source}/${class}.h")
 endforeach ()
-foreach (name IN ITEMS PhysCamModel PhysCamParameters PhysCamParameterFile PhysCamPresets
-    PhysCamAxisStep PhysCamRotation PhysCamField PhysCamFiles PhysCamKeyTimeline PhysCamXKeyTimes
-    PhysCamMemory PhysCamDistanceField PhysCamCollision vtkPhysCamImageField vtkPhysCamCollisionScene)
-  list(APPEND sources "${source}/${name}.cxx")
+foreach (name IN LISTS physcam_interactor_sources)
+  list(APPEND sources "${source}/${name}")
 endforeach ()
 vtk_module_add_module(PhysCamParaView::Interactor
   SOURCES ${sources}
   HEADERS ${headers})
 vtk_module_include(PhysCamParaView::Interactor PUBLIC "$<BUILD_INTERFACE:${source}>")
-vtk_module_compile_options(PhysCamParaView::Interactor PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
-vtk_module_compile_options(PhysCamParaView::Interactor PRIVATE
-  $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+vtk_module_compile_options(PhysCamParaView::Interactor PRIVATE ${physcam_interactor_compile_options})

@@ -165,6 +165,18 @@ physcam::ScalarField WallsOf(vtkImageData* image, double radius, double iso = 0.
   return walls;
 }
 
+// A body of radius r under velocity control (m = 1, k = 1: the terminal
+// speed is the force), held by walls.
+physcam::ModelParameters PushedBody(double timeStep, double r)
+{
+  physcam::ModelParameters p;
+  p.TimeStep = timeStep;
+  p.Mass = 1.0;
+  p.ViscousFriction = { 1.0, 1.0, 1.0 };
+  p.CollisionRadius = r;
+  return p;
+}
+
 // Pushes in 1000 random directions from random starts inside a cavity: the
 // start at speed s (up to 100 m/s) along the direction, and held there by a
 // force that keeps s as the terminal speed (F = k·s against the friction
@@ -183,11 +195,7 @@ void PushAboutInside(const physcam::ScalarField& walls, double r, double toleran
   int contacts = 0;
   for (int trial = 0; trial < 1000; ++trial)
   {
-    physcam::ModelParameters p;
-    p.TimeStep = steps[trial % 4];
-    p.Mass = 1.0;
-    p.ViscousFriction = { 1.0, 1.0, 1.0 };
-    p.CollisionRadius = r;
+    const physcam::ModelParameters p = PushedBody(steps[trial % 4], r);
     physcam::Model m;
     ASSERT_EQ(m.SetParameters(p), "");
     ASSERT_EQ(m.SetCollisionField(&walls), "");
@@ -479,13 +487,8 @@ TEST(VolumeField, TheBodyStaysInAVentricleOfColin27)
         {
           continue;
         }
-        physcam::ModelParameters p;
-        p.TimeStep = 1.0 / 240.0;
-        p.Mass = 1.0;
-        p.ViscousFriction = { 1.0, 1.0, 1.0 };
-        p.CollisionRadius = r;
         physcam::Model m;
-        ASSERT_EQ(m.SetParameters(p), "");
+        ASSERT_EQ(m.SetParameters(PushedBody(1.0 / 240.0, r)), "");
         ASSERT_EQ(m.SetCollisionField(&walls), "");
         m.SetPose(start, physcam::Quat{});
         ASSERT_GE(walls.Sample(start), r);
