@@ -39,7 +39,9 @@ vtk_module_wrap_python(
   TARGET PhysCamParaViewPython
   PYTHON_PACKAGE "physcam_paraview"
   MODULE_DESTINATION "${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  # Where the module's library is installed: the plugin's folder (the
+  # Python module finds it there by its run path).
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/PhysCamParaView"
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)
 file(WRITE "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/__init__.py"

@@ -141,19 +141,33 @@ set(PHYSCAM_PARAVIEW_DIR "" CACHE PATH
   "Where the ParaView plugin is built (scripts/test sets it; empty: no ParaView tests)")
 if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
   # The flight; the "Physical Camera Field" filter built in and on a pvserver.
-  foreach (test IN ITEMS flight field)
+  # The plugin as `cmake --install` puts it into a prefix of its own.
+  set(paraview_install "${CMAKE_CURRENT_BINARY_DIR}/paraview-install")
+  add_test(NAME paraview.install.clean
+    COMMAND "${CMAKE_COMMAND}" -E rm -rf "${paraview_install}")
+  add_test(NAME paraview.install.files
+    COMMAND "${CMAKE_COMMAND}" --install "${PHYSCAM_PARAVIEW_DIR}/build" --prefix "${paraview_install}")
+  set_tests_properties(paraview.install.clean PROPERTIES FIXTURES_SETUP paraview.clean)
+  set_tests_properties(paraview.install.files PROPERTIES
+    FIXTURES_REQUIRED paraview.clean FIXTURES_SETUP paraview.installed)
+  foreach (test IN ITEMS flight field installed)
     if (test STREQUAL "flight")
       set(script test_pvpython.py)
-    else ()
+    elseif (test STREQUAL "field")
       set(script test_field.py)
+    else ()
+      set(script test_installed.py)
     endif ()
     add_test(NAME paraview.pvpython.${test}
       COMMAND "${PHYSCAM_PARAVIEW_DIR}/prefix/bin/pvpython"
         "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/${script}")
     # ParaView's own Python modules first: /usr's are Debian's VTK 9.1.
     set_tests_properties(paraview.pvpython.${test} PROPERTIES TIMEOUT 300 ENVIRONMENT
-      "PYTHONPATH=${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
+      "PYTHONPATH=${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_PARAVIEW_PREFIX=${paraview_install}")
   endforeach ()
+  # The installed plugin alone: ParaView's modules on the path, not the build's.
+  set_tests_properties(paraview.pvpython.installed PROPERTIES FIXTURES_REQUIRED paraview.installed
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PREFIX=${paraview_install}")
 endif ()
 
 # The walkthrough's parts (needs a display: importers, sliders).
