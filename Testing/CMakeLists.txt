@@ -150,24 +150,18 @@ if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
   set_tests_properties(paraview.install.clean PROPERTIES FIXTURES_SETUP paraview.clean)
   set_tests_properties(paraview.install.files PROPERTIES
     FIXTURES_REQUIRED paraview.clean FIXTURES_SETUP paraview.installed)
+  # ParaView's own Python modules first: /usr's are Debian's VTK 9.1.
+  set(paraview_python "${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages")
   foreach (test IN ITEMS flight field installed)
-    if (test STREQUAL "flight")
-      set(script test_pvpython.py)
-    elseif (test STREQUAL "field")
-      set(script test_field.py)
-    else ()
-      set(script test_installed.py)
-    endif ()
     add_test(NAME paraview.pvpython.${test}
       COMMAND "${PHYSCAM_PARAVIEW_DIR}/prefix/bin/pvpython"
-        "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/${script}")
-    # ParaView's own Python modules first: /usr's are Debian's VTK 9.1.
+        "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_${test}.py")
     set_tests_properties(paraview.pvpython.${test} PROPERTIES TIMEOUT 300 ENVIRONMENT
-      "PYTHONPATH=${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_PARAVIEW_PREFIX=${paraview_install}")
+      "PYTHONPATH=${paraview_python}:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
   endforeach ()
   # The installed plugin alone: ParaView's modules on the path, not the build's.
   set_tests_properties(paraview.pvpython.installed PROPERTIES FIXTURES_REQUIRED paraview.installed
-    ENVIRONMENT "PYTHONPATH=${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PREFIX=${paraview_install}")
+    ENVIRONMENT "PYTHONPATH=${paraview_python};PHYSCAM_PARAVIEW_PREFIX=${paraview_install}")
 endif ()
 
 # The walkthrough's parts (needs a display: importers, sliders).
@@ -195,10 +189,14 @@ set(walk $<TARGET_FILE:physcam-walkthrough>)
 set(sessions "${PROJECT_SOURCE_DIR}/Data/sessions")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/walkthrough")
 file(MAKE_DIRECTORY "${out}")
+# physcam_walkthrough_run(name frames expect [LOG_MATCHES regex] walkthrough arguments...)
 function (physcam_walkthrough_run name frames expect)
+  cmake_parse_arguments(PARSE_ARGV 3 run "" "LOG_MATCHES" "")
   add_test(NAME example.walkthrough.${name}
-    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--no-video;--output;${out}/${name};${ARGN}"
+    COMMAND "${CMAKE_COMMAND}"
+      "-DCOMMAND=${walk};--headless;--no-video;--output;${out}/${name};${run_UNPARSED_ARGUMENTS}"
       "-DDIR=${out}/${name}" "-DFRAMES=${frames}" "-DEXPECT=${expect}"
+      "-DLOG_MATCHES=${run_LOG_MATCHES}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
   set_tests_properties(example.walkthrough.${name} PROPERTIES
     FIXTURES_SETUP walkthrough.${name} TIMEOUT 600)
@@ -245,24 +243,15 @@ physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.
 # 5, and the skin stops the body in contact at the face. Along the left
 # lateral ventricle from --inside at the iso-value 45: a body that fits
 # (half the 3.53 mm to the walls there) slides along its walls, in contact
-# and not, 45 mm back to where it narrows (the same end on every run).
-foreach (colin27 head ventricle)
-  if (colin27 STREQUAL "head")
-    set(args --preset explore)
-    set(expect "27 frames of 13.0 s .*camera at 2.11 82.79 28.59")
-    set(frames 27)
-  else ()
-    set(args --inside -5,4,18 --iso 45)
-    set(expect "a body of radius 1.76 mm.*35 frames of 17.0 s .*camera at -22.00 -40.66 22.89")
-    set(frames 35)
-  endif ()
-  add_test(NAME example.walkthrough.colin27-${colin27}
-    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${walk};--headless;--no-video;--output;${out}/colin27-${colin27};--size;160x100;--frame-rate;2;${args};--replay;${sessions}/colin27-${colin27}.txt;${PHYSCAM_COLIN27}"
-      "-DDIR=${out}/colin27-${colin27}" "-DFRAMES=${frames}" "-DEXPECT=${expect}"
-      "-DLOG_MATCHES=,1,-1.0000$"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
-  set_tests_properties(example.walkthrough.colin27-${colin27} PROPERTIES TIMEOUT 600)
-endforeach ()
+# and not, 45 mm back to where it narrows (the same end on every run). Each
+# log has a line in contact (contact 1, no floor: -1).
+physcam_walkthrough_run(colin27-head 27 "27 frames of 13.0 s .*camera at 2.11 82.79 28.59"
+  LOG_MATCHES ",1,-1.0000$" --size 160x100 --frame-rate 2 --preset explore
+  --replay "${sessions}/colin27-head.txt" "${PHYSCAM_COLIN27}")
+physcam_walkthrough_run(colin27-ventricle 35
+  "a body of radius 1.76 mm.*35 frames of 17.0 s .*camera at -22.00 -40.66 22.89"
+  LOG_MATCHES ",1,-1.0000$" --size 160x100 --frame-rate 2 --inside -5,4,18 --iso 45
+  --replay "${sessions}/colin27-ventricle.txt" "${PHYSCAM_COLIN27}")
 # A camera path played back through vtkCameraInterpolator.
 physcam_walkthrough_run(play-path 151 "151 frames of the camera path .68 keyframes, 75.0 s"
   --size 320x200 --frame-rate 2 --play-path "${out}/tour/camera-path.txt")

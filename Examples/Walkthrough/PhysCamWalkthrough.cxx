@@ -35,10 +35,6 @@
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 #include "vtkProximityField.h"
-#include "vtkExecutive.h"
-#include "vtkPiecewiseFunction.h"
-#include "vtkVolume.h"
-#include "vtkVolumeProperty.h"
 #include "vtkVolumeProximityField.h"
 #include "vtkSpaceballDevice.h"
 
@@ -48,10 +44,12 @@
 #include "vtkCamera.h"
 #include "vtkCameraInterpolator.h"
 #include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkLightKit.h"
 #include "vtkMapper.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -60,14 +58,16 @@
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 #include "vtkXMLImageDataReader.h"
 
 #include <chrono>
-#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <spawn.h>
 #include <string>
 #include <sys/stat.h>

@@ -222,6 +222,11 @@ def bright_pixels(png, x0, y0, x1, y1):
     return pixels(png, x0, y0, x1, y1, lambda p: min(p[:3]) > 230)
 
 
+def red(pixel):
+    """The contact tag's red (the HUD's touching colour)."""
+    return pixel[0] > 150 and pixel[1] < 100 and pixel[2] < 100
+
+
 def pixels(png, x0, y0, x1, y1, keep):
     """Pixels of a box (x right, y down from the top) for which keep(rgb) holds."""
     reader = vtkPNGReader()
@@ -453,7 +458,6 @@ def test_home_and_f1(folder):
 def test_a_wall_stops_the_walk(folder):
     before = os.path.join(folder, "before.png")
     against = os.path.join(folder, "against.png")
-    red = lambda p: p[0] > 150 and p[1] < 100 and p[2] < 100  # noqa: E731
     program = walkthrough(folder, "--screenshot", before)
     try:
         program.open_window()
@@ -525,7 +529,6 @@ def test_the_body_stays_in_a_volumes_cavity(folder):
     volume = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data",
                           "phantom.vti")
     shot = os.path.join(folder, "inside.png")
-    red = lambda p: p[0] > 150 and p[1] < 100 and p[2] < 100  # noqa: E731
     program = walkthrough(folder, "--inside", "22,1,1", "--iso", "30", "--screenshot", shot, volume)
     try:
         start = program.open_window(timeout=120.0)
