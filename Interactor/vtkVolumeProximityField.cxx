@@ -74,6 +74,12 @@ void vtkVolumeProximityField::SetOpacityFunction(vtkPiecewiseFunction* function)
   this->Modified();
 }
 
+bool vtkVolumeProximityField::GetUseIsoValue()
+{
+  return this->VisibleBy == VISIBLE_BY_LAST_SET ? this->UseIsoValue
+                                                : this->VisibleBy == VISIBLE_BY_ISO_VALUE;
+}
+
 vtkMTimeType vtkVolumeProximityField::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
@@ -137,6 +143,12 @@ int vtkVolumeProximityField::ComputeField(
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro(<< "no volume: the input is empty");
+    return 0;
+  }
+  if (!this->GetUseIsoValue() && !this->OpacityFunction)
+  {
+    vtkErrorMacro(<< "VisibleBy is the opacity function, but no opacity function is set "
+                     "(SetOpacityFunction)");
     return 0;
   }
   int dims[3];
@@ -203,7 +215,7 @@ int vtkVolumeProximityField::ComputeField(
 
   // The level whose zero set is the boundary: >= 0 where visible.
   std::vector<float> level(static_cast<size_t>(count));
-  if (this->UseIsoValue)
+  if (this->GetUseIsoValue())
   {
     if (!(this->IsoValue > low && this->IsoValue <= high))
     {
@@ -371,7 +383,8 @@ int vtkVolumeProximityField::ComputeField(
 void vtkVolumeProximityField::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "UseIsoValue: " << this->UseIsoValue << "\n";
+  os << indent << "VisibleBy: " << this->VisibleBy << "\n";
+  os << indent << "UseIsoValue: " << this->GetUseIsoValue() << "\n";
   os << indent << "IsoValue: " << this->IsoValue << "\n";
   os << indent << "OpacityFunction: " << this->OpacityFunction << "\n";
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";

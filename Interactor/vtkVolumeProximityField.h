@@ -50,12 +50,28 @@ public:
   ///@{
   /**
    * The iso-value: the scalars at or above it are visible. Setting it makes
-   * the filter use it (rather than an opacity function).
+   * the filter use it (rather than an opacity function) unless VisibleBy says
+   * otherwise. GetUseIsoValue: whether the iso-value decides now.
    */
   void SetIsoValue(double value);
   vtkGetMacro(IsoValue, double);
-  vtkGetMacro(UseIsoValue, bool);
+  bool GetUseIsoValue();
   ///@}
+
+  /**
+   * Which of the two says what is visible: the one set last (the default:
+   * SetIsoValue or SetOpacityFunction chooses), or always the iso-value, or
+   * always the opacity function (then the setters only set their value,
+   * whatever order they come in, as an application's properties do).
+   */
+  enum VisibleByModes
+  {
+    VISIBLE_BY_LAST_SET = 0,
+    VISIBLE_BY_ISO_VALUE = 1,
+    VISIBLE_BY_OPACITY_FUNCTION = 2
+  };
+  vtkSetClampMacro(VisibleBy, int, VISIBLE_BY_LAST_SET, VISIBLE_BY_OPACITY_FUNCTION);
+  vtkGetMacro(VisibleBy, int);
 
   ///@{
   /**
@@ -109,7 +125,8 @@ private:
   int ComputeField(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   double IsoValue = 0.0;
-  bool UseIsoValue = true;
+  bool UseIsoValue = true; // the one set last
+  int VisibleBy = VISIBLE_BY_LAST_SET;
   vtkPiecewiseFunction* OpacityFunction = nullptr;
   double OpacityThreshold = 0.0;
   double NearValue = 10.0;

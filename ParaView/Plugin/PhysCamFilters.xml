@@ -64,10 +64,11 @@
     <SourceProxy name="PhysicalCameraVolumeField" class="vtkVolumeProximityField"
       label="Physical Camera Volume Field">
       <Documentation
-        long_help="A viscosity and collision field for the physical camera from a volume's own data: the signed distance to its iso-surface."
+        long_help="A viscosity and collision field for the physical camera from a volume's own data: the signed distance to the boundary of what it shows."
         short_help="The physical camera's field of a volume.">
         The signed distance from every point of the volume to the boundary of what is visible
-        (the scalars at or above IsoValue, the iso-surface interpolated within the cells:
+        (the scalars at or above IsoValue, or where the volume's opacity function reaches
+        OpacityThreshold; the boundary interpolated within the cells:
         sub-voxel; negative inside), as "Distance", and a value from it ("Viscosity" by default):
         NearValue on and inside the boundary, falling by e over the falloff distance outside. The
         output has the input's grid. Computed where the data is.
@@ -83,9 +84,44 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
         <Documentation>A three-dimensional image with one-component point scalars.</Documentation>
       </InputProperty>
+      <IntVectorProperty name="VisibleBy" command="SetVisibleBy" number_of_elements="1"
+        default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Iso-value" />
+          <Entry value="2" text="Opacity function" />
+        </EnumerationDomain>
+        <Documentation>What says what is visible: the scalars at or above IsoValue, or where
+          OpacityFunction (the volume's scalar opacity, as the color map editor shows it) gives
+          at least OpacityThreshold.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="IsoValue" command="SetIsoValue" number_of_elements="1"
         default_values="0">
         <Documentation>The scalars at or above it are visible.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="VisibleBy" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <ProxyProperty name="OpacityFunction" command="SetOpacityFunction">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions" />
+        </ProxyGroupDomain>
+        <Documentation>The opacity transfer function, for instance the volume's own: in
+          pvpython GetOpacityTransferFunction('array name').</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="VisibleBy" value="2" />
+        </Hints>
+      </ProxyProperty>
+      <DoubleVectorProperty name="OpacityThreshold" command="SetOpacityThreshold"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>The opacity from which on the volume is visible (0: half the
+          function's largest opacity over the data's range).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="VisibleBy" value="2" />
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="NearValue" command="SetNearValue" number_of_elements="1"
         default_values="10">

@@ -15,7 +15,8 @@ import sys
 import time
 
 from paraview import servermanager
-from paraview.simple import Connect, Disconnect, LoadPlugin, Sphere, Wavelet
+from paraview.simple import (Connect, Disconnect, GetOpacityTransferFunction, LoadPlugin, Sphere,
+                             Wavelet)
 
 PLUGIN = os.environ["PHYSCAM_PARAVIEW_PLUGIN"]
 
@@ -67,14 +68,46 @@ library = subprocess.run(
     ["/usr/bin/python3", os.path.join(os.path.dirname(os.path.abspath(__file__)), "wavelet_field.py")],
     env=dict(os.environ, PYTHONPATH=os.environ["PHYSCAM_LIBRARY_PYTHONPATH"]),
     capture_output=True, text=True, check=True)
-compared = 0
-for line in library.stdout.split("\n"):
-    if line:
-        n, value = line.split()
-        assert abs(mine.GetValue(int(n)) - float.fromhex(value)) <= 1e-6, (n, mine.GetValue(int(n)), value)
-        compared += 1
-assert compared > 100, compared
-print("volume field: %d points within the band, the library's" % compared)
+
+def compare_with_library(distance, tolerance):
+    compared = 0
+    for line in library.stdout.split("\n"):
+        if line:
+            n, value = line.split()
+            assert abs(distance.GetValue(int(n)) - float.fromhex(value)) <= tolerance, \
+                (n, distance.GetValue(int(n)), value)
+            compared += 1
+    assert compared > 100, compared
+    return compared
+
+
+print("volume field: %d points within the band, the library's" % compare_with_library(mine, 1e-6))
+
+
+def opacity_field(source, **properties):
+    """The volume field from the wavelet's own opacity transfer function (the one the color
+    map editor shows): 0 at the value 0 rising linearly to 1 at 300, and the threshold 0.5.
+    Its level, opacity - 0.5 = (v - 150) / 300, is the iso-value's v - 150 scaled: the same
+    boundary, where the cells' edges are cut at l0 / (l0 - l1), the same fraction, to the
+    rounding of the level to float (1e-7 relative; the band's distances, below a cell's half
+    diagonal, within 1e-5 of the library's)."""
+    function = GetOpacityTransferFunction("RTData")
+    function.Points = [0.0, 0.0, 0.5, 0.0, 300.0, 1.0, 0.5, 0.0]
+    field = globals()["PhysicalCameraVolumeField"](
+        Input=source, VisibleBy="Opacity function", OpacityFunction=function,
+        OpacityThreshold=0.5, **properties)
+    field.UpdatePipeline()
+    return field
+
+
+# An iso-value set beside the function (1e6: nothing would be visible, and refused) does not
+# decide: VisibleBy does, in whatever order ParaView pushes the properties.
+by_opacity = opacity_field(wavelet, IsoValue=1e6)
+print("volume field from the opacity function: %d points within the band, the library's"
+      % compare_with_library(servermanager.Fetch(by_opacity).GetPointData().GetArray("Distance"), 1e-5))
+no_function = globals()["PhysicalCameraVolumeField"](Input=wavelet, VisibleBy="Opacity function")
+no_function.UpdatePipeline()
+assert no_function.GetDataInformation().GetNumberOfPoints() == 0, "refused: no opacity function"
 outside = globals()["PhysicalCameraVolumeField"](Input=wavelet, IsoValue=1e6)
 outside.UpdatePipeline()
 assert outside.GetDataInformation().GetNumberOfPoints() == 0, "refused: nothing is visible"
@@ -99,6 +132,10 @@ try:
     LoadPlugin(PLUGIN, remote=False, ns=globals())
     image, _ = field_of_a_sphere((32, 32, 32))
     print("on the server: worst %.2e within the band" % check(image, (32, 32, 32)))
+    # The opacity function goes to the server with the filter that uses it.
+    remote = opacity_field(Wavelet())
+    print("on the server, from the opacity function: %d points within the band, the library's"
+          % compare_with_library(servermanager.Fetch(remote).GetPointData().GetArray("Distance"), 1e-5))
     # The largest field this test computes there: 256³ points (64 MiB a float array).
     sphere = Sphere(Radius=0.5, ThetaResolution=64, PhiResolution=64)
     big = globals()["PhysicalCameraField"](Input=sphere, Dimensions=[256, 256, 256])

@@ -281,6 +281,52 @@ TEST(VolumeField, OpacityFunctionOnARotatedBall)
   CheckBall(ball, field->GetOutput());
 }
 
+// VisibleBy fixes which of the two decides, whatever order the values are set
+// in (an application's properties come in any order): the iso-value 50 would
+// make all of the ball (densities 12 minus the distance to its centre)
+// invisible and be refused, so the ball's own boundary proves that the
+// opacity function decided.
+TEST(VolumeField, VisibleByDecidesWhateverTheOrder)
+{
+  Ball ball;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(-100.0, 0.0);
+  opacity->AddPoint(-1.0, 0.0);
+  opacity->AddPoint(1.0, 0.8);
+  opacity->AddPoint(100.0, 0.8);
+  for (bool isoLast : { false, true })
+  {
+    vtkNew<vtkVolumeProximityField> field;
+    field->SetInputData(ball.Image);
+    field->SetVisibleBy(vtkVolumeProximityField::VISIBLE_BY_OPACITY_FUNCTION);
+    if (isoLast)
+    {
+      field->SetOpacityFunction(opacity);
+      field->SetIsoValue(50.0);
+    }
+    else
+    {
+      field->SetIsoValue(50.0);
+      field->SetOpacityFunction(opacity);
+    }
+    EXPECT_FALSE(field->GetUseIsoValue()) << "iso-value set last: " << isoLast;
+    field->Update();
+    CheckBall(ball, field->GetOutput());
+  }
+  // And the other way: the iso-value decides although a function came last.
+  vtkNew<vtkVolumeProximityField> field;
+  field->SetInputData(ball.Image);
+  field->SetVisibleBy(vtkVolumeProximityField::VISIBLE_BY_ISO_VALUE);
+  field->SetIsoValue(0.0);
+  vtkNew<vtkPiecewiseFunction> clear;
+  clear->AddPoint(-100.0, 0.0);
+  clear->AddPoint(100.0, 0.0);
+  field->SetOpacityFunction(clear); // transparent: refused if it decided
+  EXPECT_TRUE(field->GetUseIsoValue());
+  field->Update();
+  CheckBall(ball, field->GetOutput());
+}
+
 // Refused, each with what is wrong, and no crash.
 TEST(VolumeField, Refusals)
 {
@@ -317,6 +363,11 @@ TEST(VolumeField, Refusals)
         f->SetOpacityFunction(clear);
       },
       { "transparent", "nothing is visible" } },
+    { "opacity decides, but none",
+      [](vtkImageData*, vtkVolumeProximityField* f) {
+        f->SetVisibleBy(vtkVolumeProximityField::VISIBLE_BY_OPACITY_FUNCTION);
+      },
+      { "VisibleBy is the opacity function", "no opacity function is set" } },
     { "flat image",
       [](vtkImageData* image, vtkVolumeProximityField*) {
         image->SetDimensions(41, 37, 1);
