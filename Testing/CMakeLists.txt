@@ -159,6 +159,14 @@ if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
     set_tests_properties(paraview.pvpython.${test} PROPERTIES TIMEOUT 300 ENVIRONMENT
       "PYTHONPATH=${paraview_python}:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
   endforeach ()
+  # The GUI with real X input (xdotool): keys, toolbar, settings; on an X
+  # server of its own, so that no other test's window takes the focus.
+  add_test(NAME paraview.gui
+    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+      "${Python3_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_gui.py")
+  set_tests_properties(paraview.gui PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_PARAVIEW_PLUGIN_DIR=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView;PHYSCAM_PARAVIEW_PYTHON=${paraview_python}")
   # The installed plugin alone: ParaView's modules on the path, not the build's.
   set_tests_properties(paraview.pvpython.installed PROPERTIES FIXTURES_REQUIRED paraview.installed
     ENVIRONMENT "PYTHONPATH=${paraview_python};PHYSCAM_PARAVIEW_PREFIX=${paraview_install}")

@@ -79,6 +79,7 @@ PHYSCAM_PARAVIEW_PACKAGES=(
   paraview paraview-dev
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev libqt5x11extras5-dev
   qtxmlpatterns5-dev-tools
+  python3-pil
 )
 PHYSCAM_PARAVIEW=$PHYSCAM_BUILD/paraview
 

@@ -1,9 +1,28 @@
 # SPDX-License-Identifier: BSD-3-Clause
+# The client's side: the physical camera in every render view (an auto-start
+# that follows the active view) and its toolbar.
+paraview_plugin_add_auto_start(
+  CLASS_NAME pqPhysCamNavigation
+  INTERFACES navigation_interfaces
+  SOURCES navigation_sources)
+paraview_plugin_add_toolbar(
+  CLASS_NAME pqPhysCamToolBar
+  INTERFACES toolbar_interfaces
+  SOURCES toolbar_sources)
+
 paraview_add_plugin(PhysCamParaView
   VERSION "${PROJECT_VERSION}"
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   SERVER_MANAGER_XML PhysCamFilters.xml
+  UI_INTERFACES ${navigation_interfaces} ${toolbar_interfaces}
+  SOURCES
+    pqPhysCamNavigation.cxx pqPhysCamNavigation.h
+    pqPhysCamToolBar.cxx pqPhysCamToolBar.h
+    ${navigation_sources} ${toolbar_sources}
   MODULES PhysCamParaView::Interactor
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Interactor/vtk.module"
   MODULE_ARGS LIBRARY_NAME_SUFFIX "pv${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}")
+# The navigation drives the model of the plugin's own module, and ParaView's
+# Qt classes (pqComponents comes with the UI interfaces).
+target_link_libraries(PhysCamParaView PRIVATE PhysCamParaView::Interactor)

@@ -1,0 +1,595 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pqPhysCamNavigation.h"
+
+#include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraInputSource.h"
+#include "vtkPhysicalCameraParameters.h"
+
+#include <pqActiveObjects.h>
+#include <pqApplicationCore.h>
+#include <pqDataRepresentation.h>
+#include <pqQVTKWidgetBase.h>
+#include <pqRenderView.h>
+#include <pqSettings.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkMath.h>
+#include <vtkObjectFactory.h>
+#include <vtkPVDataInformation.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSMRenderViewProxy.h>
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QKeyEvent>
+#include <QTextStream>
+#include <QWidget>
+#include <QWindow>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+/**
+ * The keys as an input source of the model: each binding's presses and
+ * releases on the navigation's clock, and for each fixed step the fraction
+ * of it that the key was held (a key held for a third of a step pushes a
+ * third as hard), the steps numbered from an epoch set when motion starts.
+ */
+class vtkPhysCamQtKeySource : public vtkPhysicalCameraInputSource
+{
+public:
+  static vtkPhysCamQtKeySource* New();
+  vtkTypeMacro(vtkPhysCamQtKeySource, vtkPhysicalCameraInputSource);
+
+  static constexpr int Bindings = 12;
+
+  /// Step number step starts at time seconds on the clock.
+  void SetEpoch(long long step, double seconds)
+  {
+    this->EpochStep = step;
+    this->EpochTime = seconds;
+    // What ended before the epoch cannot count again.
+    for (auto& intervals : this->Held)
+    {
+      intervals.erase(std::remove_if(intervals.begin(), intervals.end(),
+                        [seconds](const Interval& i) { return i.End <= seconds; }),
+        intervals.end());
+    }
+  }
+  void Press(int binding, double seconds)
+  {
+    if (!this->IsHeld(binding))
+    {
+      this->Held[static_cast<size_t>(binding)].push_back({ seconds, Open });
+    }
+  }
+  void Release(int binding, double seconds)
+  {
+    if (this->IsHeld(binding))
+    {
+      this->Held[static_cast<size_t>(binding)].back().End = std::max(seconds,
+        this->Held[static_cast<size_t>(binding)].back().Begin);
+    }
+  }
+  void ReleaseAll(double seconds)
+  {
+    for (int b = 0; b < Bindings; ++b)
+    {
+      this->Release(b, seconds);
+    }
+  }
+  bool IsHeld(int binding) const
+  {
+    const auto& intervals = this->Held[static_cast<size_t>(binding)];
+    return !intervals.empty() && intervals.back().End == Open;
+  }
+  bool AnyHeld() const
+  {
+    for (int b = 0; b < Bindings; ++b)
+    {
+      if (this->IsHeld(b))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  /// Whether a press or its release is still to be stepped through.
+  bool AnyPending() const
+  {
+    for (const auto& intervals : this->Held)
+    {
+      if (!intervals.empty())
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void Sample(long long step, double stepLength, double axes[6], unsigned int& buttons) override
+  {
+    buttons = 0;
+    const double t0 = this->EpochTime + static_cast<double>(step - this->EpochStep) * stepLength;
+    const double t1 = t0 + stepLength;
+    for (int b = 0; b < Bindings; ++b)
+    {
+      double held = 0.0;
+      auto& intervals = this->Held[static_cast<size_t>(b)];
+      for (const Interval& i : intervals)
+      {
+        held += std::max(0.0, std::min(t1, i.End) - std::max(t0, i.Begin));
+      }
+      axes[Axis[b]] += Sign[b] * held / stepLength;
+      // Stepped through: forgotten.
+      intervals.erase(std::remove_if(intervals.begin(), intervals.end(),
+                        [t1](const Interval& i) { return i.End <= t1; }),
+        intervals.end());
+    }
+  }
+
+  // The style's bindings: W/S along z, A/D along x, R/F along y, the arrows
+  // about x and y, Q/E about z.
+  static constexpr int Axis[Bindings] = { 2, 2, 0, 0, 1, 1, 3, 3, 4, 4, 5, 5 };
+  static constexpr double Sign[Bindings] = { -1, +1, -1, +1, +1, -1, +1, -1, +1, -1, +1, -1 };
+
+protected:
+  vtkPhysCamQtKeySource() = default;
+  ~vtkPhysCamQtKeySource() override = default;
+
+private:
+  static constexpr double Open = 1e300;
+  struct Interval
+  {
+    double Begin;
+    double End;
+  };
+  std::array<std::vector<Interval>, Bindings> Held;
+  long long EpochStep = 0;
+  double EpochTime = 0.0;
+};
+vtkStandardNewMacro(vtkPhysCamQtKeySource);
+constexpr int vtkPhysCamQtKeySource::Axis[];
+constexpr double vtkPhysCamQtKeySource::Sign[];
+
+namespace
+{
+pqPhysCamNavigation* Instance = nullptr;
+
+// The binding of a Qt key, in the order of vtkPhysCamQtKeySource's, or -1.
+int BindingOf(int key)
+{
+  switch (key)
+  {
+    case Qt::Key_W:
+      return 0;
+    case Qt::Key_S:
+      return 1;
+    case Qt::Key_A:
+      return 2;
+    case Qt::Key_D:
+      return 3;
+    case Qt::Key_R:
+      return 4;
+    case Qt::Key_F:
+      return 5;
+    case Qt::Key_Up:
+      return 6;
+    case Qt::Key_Down:
+      return 7;
+    case Qt::Key_Left:
+      return 8;
+    case Qt::Key_Right:
+      return 9;
+    case Qt::Key_Q:
+      return 10;
+    case Qt::Key_E:
+      return 11;
+    default:
+      return -1;
+  }
+}
+
+// The camera's position, focal point and view up.
+std::array<double, 9> PoseOf(vtkCamera* camera)
+{
+  std::array<double, 9> pose;
+  camera->GetPosition(pose.data());
+  camera->GetFocalPoint(pose.data() + 3);
+  camera->GetViewUp(pose.data() + 6);
+  return pose;
+}
+} // namespace
+
+pqPhysCamNavigation::pqPhysCamNavigation(QObject* parent)
+  : QObject(parent)
+{
+  this->Engine = vtkSmartPointer<vtkInteractorStylePhysicalCamera>::New();
+  this->Engine->AutoCharacteristicLengthOff();
+  this->Keys = vtkSmartPointer<vtkPhysCamQtKeySource>::New();
+  this->Engine->AddInputSource(this->Keys);
+  this->Timer.setTimerType(Qt::PreciseTimer);
+  this->Timer.setInterval(16);
+  connect(&this->Timer, &QTimer::timeout, this, &pqPhysCamNavigation::tick);
+  this->Clock.start();
+  this->ReportFile = QString::fromLocal8Bit(qgetenv("PHYSCAM_PARAVIEW_REPORT"));
+}
+
+pqPhysCamNavigation::~pqPhysCamNavigation()
+{
+  if (Instance == this)
+  {
+    Instance = nullptr;
+  }
+}
+
+pqPhysCamNavigation* pqPhysCamNavigation::instance()
+{
+  return Instance;
+}
+
+vtkInteractorStylePhysicalCamera* pqPhysCamNavigation::model() const
+{
+  return this->Engine;
+}
+
+bool pqPhysCamNavigation::isMoving() const
+{
+  return this->Moving;
+}
+
+void pqPhysCamNavigation::startup()
+{
+  Instance = this;
+  pqSettings* settings = pqApplicationCore::instance()->settings();
+  this->Enabled = settings->value("PhysCam/Enabled", true).toBool();
+  const QString preset = settings->value("PhysCam/Preset", "flying-vehicle").toString();
+  if (!this->setPreset(preset))
+  {
+    this->setPreset("flying-vehicle");
+  }
+  connect(&pqActiveObjects::instance(), &pqActiveObjects::viewChanged, this,
+    &pqPhysCamNavigation::onViewChanged);
+  this->onViewChanged(pqActiveObjects::instance().activeView());
+  this->report(QString("started enabled %1 preset %2").arg(this->Enabled).arg(this->Preset));
+}
+
+void pqPhysCamNavigation::shutdown()
+{
+  this->stopMoving();
+  this->onViewChanged(nullptr);
+  if (Instance == this)
+  {
+    Instance = nullptr;
+  }
+}
+
+void pqPhysCamNavigation::setEnabled(bool on)
+{
+  if (on == this->Enabled)
+  {
+    return;
+  }
+  this->Enabled = on;
+  if (!on)
+  {
+    this->Keys->ReleaseAll(this->Clock.nsecsElapsed() * 1e-9);
+    this->Engine->SetBrake(false);
+    this->BrakeHeld = false;
+  }
+  pqApplicationCore::instance()->settings()->setValue("PhysCam/Enabled", on);
+  this->report(QString("enabled %1").arg(on));
+  Q_EMIT this->enabledChanged(on);
+}
+
+bool pqPhysCamNavigation::setPreset(const QString& name)
+{
+  const QByteArray bytes = name.toUtf8();
+  if (!this->Engine->GetParameters()->ApplyPreset(bytes.constData()))
+  {
+    return false;
+  }
+  const bool changed = name != this->Preset;
+  this->Preset = name;
+  pqApplicationCore::instance()->settings()->setValue("PhysCam/Preset", name);
+  if (changed)
+  {
+    this->report(QString("preset %1").arg(name));
+    Q_EMIT this->presetChanged(name);
+  }
+  return true;
+}
+
+void pqPhysCamNavigation::setBrake(bool on)
+{
+  this->BrakeButton = on;
+  this->Engine->SetBrake(this->BrakeButton || this->BrakeHeld);
+}
+
+void pqPhysCamNavigation::onViewChanged(pqView* view)
+{
+  this->stopMoving();
+  if (this->Widget)
+  {
+    this->Widget->removeEventFilter(this);
+    if (QWindow* window = this->Widget->windowHandle())
+    {
+      window->removeEventFilter(this);
+    }
+    for (QObject* child : this->Widget->findChildren<QObject*>())
+    {
+      child->removeEventFilter(this);
+    }
+  }
+  this->View = qobject_cast<pqRenderView*>(view);
+  this->Widget = this->View ? this->View->widget() : nullptr;
+  if (!this->Widget)
+  {
+    return;
+  }
+  // The keys reach the widget, or the OpenGL window it embeds: both watched.
+  this->Widget->installEventFilter(this);
+#if PARAVIEW_USING_QVTKOPENGLSTEREOWIDGET
+  if (auto* stereo = qobject_cast<pqQVTKWidgetBase*>(this->Widget.data()))
+  {
+    if (QWindow* window = stereo->embeddedOpenGLWindow())
+    {
+      window->installEventFilter(this);
+    }
+  }
+#endif
+  for (QObject* child : this->Widget->findChildren<QObject*>())
+  {
+    child->installEventFilter(this);
+  }
+  this->Engine->SetDefaultRenderer(this->View->getRenderViewProxy()->GetRenderer());
+  this->reportView();
+}
+
+void pqPhysCamNavigation::reportView()
+{
+  // Where the view is on the screen (for scripts that click into it).
+  const QPoint corner = this->Widget->mapToGlobal(QPoint(0, 0));
+  this->report(QString("view %1 %2 %3 %4")
+                 .arg(corner.x())
+                 .arg(corner.y())
+                 .arg(this->Widget->width())
+                 .arg(this->Widget->height()));
+}
+
+bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched == this->Widget && (event->type() == QEvent::Resize || event->type() == QEvent::Show))
+  {
+    QTimer::singleShot(0, this, [this]() { if (this->Widget) { this->reportView(); } });
+  }
+  if (!this->Enabled || !this->View ||
+    (event->type() != QEvent::KeyPress && event->type() != QEvent::KeyRelease))
+  {
+    return QObject::eventFilter(watched, event);
+  }
+  auto* key = static_cast<QKeyEvent*>(event);
+  const bool press = event->type() == QEvent::KeyPress;
+  const double now = this->Clock.nsecsElapsed() * 1e-9;
+  const int binding = BindingOf(key->key());
+  if (key->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier))
+  {
+    return QObject::eventFilter(watched, event); // the application's shortcuts
+  }
+  if (binding >= 0)
+  {
+    // A held key's repeats are neither presses nor releases.
+    if (!key->isAutoRepeat())
+    {
+      if (press)
+      {
+        if (!this->Moving)
+        {
+          this->startMoving();
+        }
+        this->Keys->Press(binding, now);
+      }
+      else
+      {
+        this->Keys->Release(binding, now);
+      }
+    }
+    return true;
+  }
+  if (key->key() == Qt::Key_Space)
+  {
+    if (!key->isAutoRepeat())
+    {
+      this->BrakeHeld = press;
+      this->Engine->SetBrake(this->BrakeButton || this->BrakeHeld);
+    }
+    return true;
+  }
+  if (press && key->key() >= Qt::Key_0 && key->key() <= Qt::Key_9 && !key->isAutoRepeat())
+  {
+    // 1 ... 9, then 0: the presets in their order.
+    const int index = key->key() == Qt::Key_0 ? 9 : key->key() - Qt::Key_1;
+    if (index < vtkPhysicalCameraParameters::GetNumberOfPresets())
+    {
+      this->setPreset(vtkPhysicalCameraParameters::GetPresetName(index));
+      if (!this->Moving)
+      {
+        this->startMoving(); // the new preset's spring may move the camera
+      }
+    }
+    return true;
+  }
+  return QObject::eventFilter(watched, event);
+}
+
+void pqPhysCamNavigation::fitToData()
+{
+  // The bounds of what the view shows, from the data's information (the
+  // client's renderer holds nothing when the server renders).
+  double bounds[6];
+  vtkMath::UninitializeBounds(bounds);
+  for (pqRepresentation* r : this->View->getRepresentations())
+  {
+    auto* data = qobject_cast<pqDataRepresentation*>(r);
+    if (!data || !data->isVisible() || !data->getInputDataInformation())
+    {
+      continue;
+    }
+    double b[6];
+    data->getInputDataInformation()->GetBounds(b);
+    if (!vtkMath::AreBoundsInitialized(b))
+    {
+      continue;
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      bounds[2 * i] = vtkMath::AreBoundsInitialized(bounds) ? std::min(bounds[2 * i], b[2 * i]) : b[2 * i];
+      bounds[2 * i + 1] =
+        vtkMath::AreBoundsInitialized(bounds) ? std::max(bounds[2 * i + 1], b[2 * i + 1]) : b[2 * i + 1];
+    }
+  }
+  if (!vtkMath::AreBoundsInitialized(bounds))
+  {
+    return;
+  }
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  vtkPhysicalCameraParameters* parameters = this->Engine->GetParameters();
+  if (diagonal > 0.0 && std::isfinite(diagonal) && diagonal != parameters->GetCharacteristicLength())
+  {
+    parameters->SetCharacteristicLength(diagonal);
+    // The preset's values scale with it.
+    const QByteArray preset = this->Preset.toUtf8();
+    parameters->ApplyPreset(preset.constData());
+  }
+}
+
+bool pqPhysCamNavigation::cameraMovedByOthers()
+{
+  vtkCamera* camera = this->View->getRenderViewProxy()->GetActiveCamera();
+  return PoseOf(camera) != this->Written;
+}
+
+void pqPhysCamNavigation::startMoving()
+{
+  if (!this->View)
+  {
+    return;
+  }
+  this->fitToData();
+  // From the pose the camera has now, at rest (ParaView or the user may have
+  // moved it since the last motion).
+  this->Engine->ResetState();
+  this->Engine->Advance(0.0);
+  const double now = this->Clock.nsecsElapsed() * 1e-9;
+  this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
+  this->LastTick = now;
+  this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());
+  this->Moving = true;
+  this->report("moving " + this->poseText());
+  this->View->getRenderViewProxy()->GetInteractor()->InvokeEvent(vtkCommand::StartInteractionEvent);
+  this->Timer.start();
+  Q_EMIT this->movingChanged(true);
+}
+
+void pqPhysCamNavigation::stopMoving()
+{
+  if (!this->Moving)
+  {
+    return;
+  }
+  this->Moving = false;
+  this->Timer.stop();
+  this->Keys->ReleaseAll(this->Clock.nsecsElapsed() * 1e-9);
+  if (this->View)
+  {
+    vtkRenderWindowInteractor* interactor = this->View->getRenderViewProxy()->GetInteractor();
+    interactor->InvokeEvent(vtkCommand::EndInteractionEvent);
+    this->View->render();
+    this->report("rest " + this->poseText() +
+      QString(" steps %1").arg(this->Engine->GetStepCount()));
+  }
+  Q_EMIT this->movingChanged(false);
+}
+
+void pqPhysCamNavigation::tick()
+{
+  if (!this->View)
+  {
+    this->stopMoving();
+    return;
+  }
+  const double now = this->Clock.nsecsElapsed() * 1e-9;
+  if (this->cameraMovedByOthers())
+  {
+    // ParaView moved the camera (reset camera, a link, an animation, undo):
+    // the motion stops there, and goes on from there if a key is held.
+    const bool held = this->Keys->AnyHeld();
+    this->Engine->ResetState();
+    this->Engine->Advance(0.0);
+    this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
+    this->LastTick = now;
+    this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());
+    if (!held)
+    {
+      this->stopMoving();
+    }
+    return;
+  }
+  // The whole time since the last frame (the model steps it in fixed steps
+  // and keeps the remainder), at most the model's longest call.
+  const double elapsed = std::min(now - this->LastTick, 3600.0);
+  this->LastTick = now;
+  this->Engine->Advance(elapsed);
+  vtkSMRenderViewProxy* proxy = this->View->getRenderViewProxy();
+  this->Written = PoseOf(proxy->GetActiveCamera());
+  vtkRenderWindowInteractor* interactor = proxy->GetInteractor();
+  interactor->InvokeEvent(vtkCommand::InteractionEvent);
+  interactor->Render();
+  if (!this->Keys->AnyHeld() && !this->Keys->AnyPending() && this->Engine->IsAtRest())
+  {
+    this->stopMoving();
+  }
+}
+
+QString pqPhysCamNavigation::poseText() const
+{
+  vtkCamera* camera = this->View->getRenderViewProxy()->GetActiveCamera();
+  const double* p = camera->GetPosition();
+  const double* f = camera->GetFocalPoint();
+  const double* u = camera->GetViewUp();
+  QString text = "position";
+  for (int i = 0; i < 3; ++i)
+  {
+    text += QString(" %1").arg(p[i], 0, 'g', 17);
+  }
+  text += " focal";
+  for (int i = 0; i < 3; ++i)
+  {
+    text += QString(" %1").arg(f[i], 0, 'g', 17);
+  }
+  text += " up";
+  for (int i = 0; i < 3; ++i)
+  {
+    text += QString(" %1").arg(u[i], 0, 'g', 17);
+  }
+  return text + QString(" length %1 preset %2")
+                  .arg(this->Engine->GetParameters()->GetCharacteristicLength(), 0, 'g', 17)
+                  .arg(this->Preset);
+}
+
+void pqPhysCamNavigation::report(const QString& line)
+{
+  if (this->ReportFile.isEmpty())
+  {
+    return;
+  }
+  QFile file(this->ReportFile);
+  if (file.open(QIODevice::Append | QIODevice::Text))
+  {
+    QTextStream(&file) << line << "\n";
+  }
+}

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * The physical camera in ParaView's render views (client side).
+ *
+ * One navigation for the application, started with the plugin (an
+ * auto-start): it follows the active view and drives that view's camera from
+ * the physical model, the way ParaView's own camera tools do. ParaView's
+ * interactor style and the user's mouse bindings are left alone:
+ *
+ * - The keys come through an event filter on the view's widget: W/S, A/D, R/F
+ *   push along the camera's axes, the arrows and Q/E turn, Shift pushes three
+ *   times as hard, Space brakes while held, 1 ... 9 and 0 choose the presets.
+ *   A held key's auto-repeat is not a new press (QKeyEvent::isAutoRepeat).
+ *   They reach the model as an input source (vtkPhysicalCameraInputSource),
+ *   each press and release at the time it came, so a push lasts as long as
+ *   the key was held, whatever the frame times.
+ * - A timer steps the model while something moves, and only then.
+ * - Every frame goes through the view's interactor (its interaction events,
+ *   then a render), so ParaView's level of detail and remote rendering apply.
+ * - The characteristic length comes from the bounds of the data shown in the
+ *   view (the client's renderer is empty when the server renders).
+ * - When ParaView moves the camera itself (reset camera, a camera link, an
+ *   animation, undo), the model's motion stops and starts from there.
+ *
+ * PHYSCAM_PARAVIEW_REPORT=FILE appends a line to FILE whenever the camera
+ * comes to rest (and when the navigation starts), for scripts and tests.
+ */
+#ifndef pqPhysCamNavigation_h
+#define pqPhysCamNavigation_h
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QPointer>
+#include <QString>
+#include <QTimer>
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+
+class pqView;
+class pqRenderView;
+class vtkInteractorStylePhysicalCamera;
+class vtkPhysCamQtKeySource;
+
+class pqPhysCamNavigation : public QObject
+{
+  Q_OBJECT
+
+public:
+  pqPhysCamNavigation(QObject* parent = nullptr);
+  ~pqPhysCamNavigation() override;
+
+  /// The application's navigation (nullptr before the plugin started).
+  static pqPhysCamNavigation* instance();
+
+  /// The auto-start's calls.
+  void startup();
+  void shutdown();
+
+  bool isEnabled() const { return this->Enabled; }
+  /// The preset in use ("" before one was chosen).
+  QString preset() const { return this->Preset; }
+  /// Whether the camera moves now.
+  bool isMoving() const;
+  /// The model (its parameters, its state), for the panels.
+  vtkInteractorStylePhysicalCamera* model() const;
+  /// A line for PHYSCAM_PARAVIEW_REPORT's file (nothing without it).
+  void report(const QString& line);
+
+public Q_SLOTS:
+  void setEnabled(bool on);
+  /// One of vtkPhysicalCameraParameters' presets, by name.
+  bool setPreset(const QString& name);
+  void setBrake(bool on);
+
+Q_SIGNALS:
+  void enabledChanged(bool on);
+  void presetChanged(const QString& name);
+  void movingChanged(bool moving);
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+private Q_SLOTS:
+  void onViewChanged(pqView* view);
+  void tick();
+
+private:
+  void reportView();
+  QString poseText() const;
+  void startMoving();
+  void stopMoving();
+  bool cameraMovedByOthers();
+  void fitToData();
+
+  bool Enabled = true;
+  bool Moving = false;
+  bool BrakeHeld = false;
+  bool BrakeButton = false;
+  QString Preset;
+  QPointer<pqRenderView> View;
+  QPointer<QWidget> Widget;
+  QTimer Timer;
+  QElapsedTimer Clock;
+  double LastTick = 0.0;
+  std::array<double, 9> Written{}; ///< the pose the model wrote last
+  vtkSmartPointer<vtkInteractorStylePhysicalCamera> Engine;
+  vtkSmartPointer<vtkPhysCamQtKeySource> Keys;
+  QString ReportFile;
+};
+
+#endif

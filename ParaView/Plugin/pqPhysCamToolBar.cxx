@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pqPhysCamToolBar.h"
+
+#include "pqPhysCamNavigation.h"
+#include "vtkPhysicalCameraParameters.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QEvent>
+#include <QSignalBlocker>
+#include <QTimer>
+
+pqPhysCamToolBar::pqPhysCamToolBar(QWidget* parent)
+  : QToolBar("Physical Camera", parent)
+{
+  this->setObjectName("PhysCamToolBar");
+  this->Enable = this->addAction("PhysCam");
+  this->Enable->setObjectName("PhysCamEnable");
+  this->Enable->setCheckable(true);
+  this->Enable->setToolTip("The physical camera in the active render view: W/S, A/D, R/F push, "
+                           "the arrows and Q/E turn, Space brakes, 1 ... 0 choose the preset");
+  this->Presets = new QComboBox(this);
+  this->Presets->setObjectName("PhysCamPresets");
+  this->Presets->setToolTip("The physical camera's preset (the keys 1 ... 9 and 0)");
+  for (int i = 0; i < vtkPhysicalCameraParameters::GetNumberOfPresets(); ++i)
+  {
+    this->Presets->addItem(vtkPhysicalCameraParameters::GetPresetName(i));
+  }
+  this->addWidget(this->Presets);
+  this->Brake = this->addAction("Brake");
+  this->Brake->setObjectName("PhysCamBrake");
+  this->Brake->setCheckable(true);
+  this->Brake->setToolTip("Holds the camera still (as Space held in the view)");
+  // The toolbar may come before the navigation has started: joined once the
+  // event loop runs.
+  QTimer::singleShot(0, this, &pqPhysCamToolBar::connectToNavigation);
+}
+
+pqPhysCamToolBar::~pqPhysCamToolBar() = default;
+
+void pqPhysCamToolBar::connectToNavigation()
+{
+  pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance();
+  if (!navigation)
+  {
+    this->setEnabled(false);
+    return;
+  }
+  {
+    const QSignalBlocker a(this->Enable);
+    const QSignalBlocker b(this->Presets);
+    this->Enable->setChecked(navigation->isEnabled());
+    this->Presets->setCurrentText(navigation->preset());
+  }
+  for (QWidget* w : { this->widgetForAction(this->Enable), this->widgetForAction(this->Brake),
+         static_cast<QWidget*>(this->Presets), static_cast<QWidget*>(this) })
+  {
+    if (w)
+    {
+      w->installEventFilter(this);
+    }
+  }
+  this->reportPlaces();
+  connect(this->Enable, &QAction::toggled, navigation, &pqPhysCamNavigation::setEnabled);
+  connect(this->Brake, &QAction::toggled, navigation, &pqPhysCamNavigation::setBrake);
+  connect(this->Presets, &QComboBox::currentTextChanged, navigation,
+    [navigation](const QString& name) { navigation->setPreset(name); });
+  connect(navigation, &pqPhysCamNavigation::enabledChanged, this,
+    [this](bool on)
+    {
+      const QSignalBlocker block(this->Enable);
+      this->Enable->setChecked(on);
+    });
+  connect(navigation, &pqPhysCamNavigation::presetChanged, this,
+    [this](const QString& name)
+    {
+      const QSignalBlocker block(this->Presets);
+      this->Presets->setCurrentText(name);
+    });
+}
+
+bool pqPhysCamToolBar::eventFilter(QObject* watched, QEvent* event)
+{
+  if (event->type() == QEvent::Move || event->type() == QEvent::Resize ||
+    event->type() == QEvent::Show)
+  {
+    QTimer::singleShot(0, this, &pqPhysCamToolBar::reportPlaces);
+  }
+  return QToolBar::eventFilter(watched, event);
+}
+
+void pqPhysCamToolBar::reportPlaces()
+{
+  // Where the toolbar's controls are on the screen (for scripts that click).
+  pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance();
+  if (!navigation)
+  {
+    return;
+  }
+  const auto place = [](const char* name, QWidget* w)
+  {
+    if (!w || !w->isVisible())
+    {
+      return QString("%1 hidden").arg(name);
+    }
+    const QPoint corner = w->mapToGlobal(QPoint(0, 0));
+    return QString("%1 %2 %3 %4 %5").arg(name).arg(corner.x()).arg(corner.y()).arg(w->width()).arg(w->height());
+  };
+  navigation->report("toolbar " + place("enable", this->widgetForAction(this->Enable)) + " " +
+    place("presets", this->Presets) + " " + place("brake", this->widgetForAction(this->Brake)));
+}

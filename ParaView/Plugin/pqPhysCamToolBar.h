@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * The physical camera's toolbar: on and off, the preset, and the brake. It
+ * follows the navigation (pqPhysCamNavigation): a preset chosen by its key
+ * shows here, and what is chosen here is kept in ParaView's settings.
+ */
+#ifndef pqPhysCamToolBar_h
+#define pqPhysCamToolBar_h
+
+#include <QToolBar>
+
+class QAction;
+class QComboBox;
+
+class pqPhysCamToolBar : public QToolBar
+{
+  Q_OBJECT
+
+public:
+  pqPhysCamToolBar(QWidget* parent = nullptr);
+  ~pqPhysCamToolBar() override;
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+  void connectToNavigation();
+  void reportPlaces();
+
+  QAction* Enable = nullptr;
+  QAction* Brake = nullptr;
+  QComboBox* Presets = nullptr;
+};
+
+#endif

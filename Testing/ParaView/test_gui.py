@@ -1,0 +1,276 @@
+"""The PhysCamParaView plugin in ParaView's GUI, with real X input (xdotool under
+Xvfb): the keys in the render view drive its camera through the physical
+model, as long as they are held; the toolbar turns it off and chooses the
+preset, and ParaView's settings keep both; the timer stops at rest. What the
+plugin does is read from the lines it reports (PHYSCAM_PARAVIEW_REPORT) and
+from screenshots; every wait is on such a line, with a deadline.
+
+Run by /usr/bin/python3 (pytest) with the library's physcam on the path, for
+the reference flights; ParaView itself is the GUI binary, with the plugin on
+PV_PLUGIN_PATH."""
+import math
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "X"))
+from xwindow import cpu_share_over, xdotool  # noqa: E402
+
+PLUGIN_DIR = os.environ.get("PHYSCAM_PARAVIEW_PLUGIN_DIR", "")
+PARAVIEW_PYTHON = os.environ.get("PHYSCAM_PARAVIEW_PYTHON", "")
+
+SCENE = """
+from paraview.simple import GetActiveViewOrCreate, ResetCamera, Render, Show, Sphere
+sphere = Sphere(Radius=2.0, ThetaResolution=32, PhiResolution=32)
+Show(sphere)
+GetActiveViewOrCreate("RenderView")
+ResetCamera()
+Render()
+"""
+
+
+class ParaView:
+    """ParaView's GUI with the plugin, on a home folder of its own (its
+    settings), and the plugin's report read line by line."""
+
+    def __init__(self, folder, home):
+        self.report = os.path.join(folder, "report.txt")
+        self.read = 0
+        self.seen = []
+        scene = os.path.join(folder, "scene.py")
+        with open(scene, "w") as f:
+            f.write(SCENE)
+        env = dict(os.environ, HOME=home, PV_PLUGIN_PATH=PLUGIN_DIR, PYTHONPATH=PARAVIEW_PYTHON,
+                   PHYSCAM_PARAVIEW_REPORT=self.report, XDG_RUNTIME_DIR=home)
+        self.log = open(os.path.join(folder, "paraview.log"), "w")
+        self.process = subprocess.Popen(["paraview", "--script=" + scene], env=env,
+                                        stdout=self.log, stderr=subprocess.STDOUT)
+
+    def lines(self):
+        if not os.path.exists(self.report):
+            return []
+        with open(self.report) as f:
+            return f.read().splitlines()
+
+    def wait_for(self, prefix, timeout=60.0, where=lambda line: True):
+        """The next reported line (after those already read) that starts with prefix."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            lines = self.lines()
+            while self.read < len(lines):
+                line = lines[self.read]
+                self.read += 1
+                self.seen.append(line)
+                if line.startswith(prefix) and where(line):
+                    return line
+            if self.process.poll() is not None:
+                break
+            time.sleep(0.05)
+        raise AssertionError("no '%s' within %.0f s; the plugin said:\n%s"
+                             % (prefix, timeout, "\n".join(self.seen)))
+
+    def last(self, prefix, timeout=60.0, where=lambda line: True):
+        """The latest reported line so far that starts with prefix (a place
+        on the screen: the last one reported is where it is now)."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            found = [l for l in self.lines() if l.startswith(prefix) and where(l)]
+            if found:
+                return found[-1]
+            time.sleep(0.05)
+        raise AssertionError("no '%s' within %.0f s" % (prefix, timeout))
+
+    def close(self):
+        self.process.terminate()
+        try:
+            self.process.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait()
+        self.log.close()
+
+
+def fields(line):
+    """The numbers of a reported line by name: position, focal, up (three each), length."""
+    words = line.split()
+    out = {}
+    for name, count in (("position", 3), ("focal", 3), ("up", 3), ("length", 1)):
+        if name in words:
+            i = words.index(name)
+            out[name] = [float(v) for v in words[i + 1:i + 1 + count]]
+    if "preset" in words:
+        out["preset"] = words[words.index("preset") + 1]
+    return out
+
+
+def box(line):
+    """x, y, width, height of a reported place."""
+    return [int(v) for v in line.split()[1:5]]
+
+
+def home_without_welcome(path):
+    """A home whose ParaView settings skip the modal welcome dialog (it would
+    take the keys)."""
+    settings = os.path.join(path, ".config", "ParaView")
+    os.makedirs(settings, exist_ok=True)
+    with open(os.path.join(settings, "ParaView5.11.0.ini"), "w") as f:
+        f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
+    return path
+
+
+def screenshot(path=None):
+    """The screen (the X display's root window), saved to path when given."""
+    from PIL import ImageGrab
+    image = ImageGrab.grab(xdisplay=os.environ["DISPLAY"])
+    if path:
+        image.save(path)
+    return image
+
+
+def sphere_pixels(image, view):
+    """The sphere's pixels in the view: bright (its surface is near white, the
+    background a dark blue-grey)."""
+    x, y, w, h = view
+    crop = image.crop((x, y, x + w, y + h)).convert("L")
+    return sum(1 for v in crop.getdata() if v > 150)
+
+
+def focused_view(paraview):
+    """The render view, laid out, drawn and with the keyboard focus (a click
+    in it: ParaView's own click does not move the camera)."""
+    view = box(paraview.last("view", where=lambda l: box(l)[2] > 640))
+    window = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "ParaView 5"],
+                            check=True, timeout=60, capture_output=True, text=True).stdout.split()[0]
+    xdotool("windowfocus", "--sync", window)
+    # Drawn: the sphere's pixels are there (polled, with a deadline).
+    end = time.monotonic() + 60.0
+    while sphere_pixels(screenshot(), view) == 0:
+        assert time.monotonic() < end, "the view never showed the sphere"
+        time.sleep(0.2)
+    xdotool("mousemove", str(view[0] + view[2] // 2), str(view[1] + view[3] // 2), "click", "1")
+    return view
+
+
+def reference_rest(start, length, preset, held):
+    """Where the library's model comes to rest from the pose start after W
+    (full push along -z of the camera) held for `held` seconds: the same
+    model, parameters and steps as the plugin's."""
+    from physcam import vtkInteractorStylePhysicalCamera
+    from vtkmodules.vtkRenderingCore import vtkRenderer
+    renderer = vtkRenderer()
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(*start["position"])
+    camera.SetFocalPoint(*start["focal"])
+    camera.SetViewUp(*start["up"])
+    style = vtkInteractorStylePhysicalCamera()
+    style.AutoCharacteristicLengthOff()
+    style.SetDefaultRenderer(renderer)
+    parameters = style.GetParameters()
+    parameters.SetCharacteristicLength(length)
+    assert parameters.ApplyPreset(preset)
+    assert style.Advance(0.0)
+    style.SetDeviceInput([0.0, 0.0, -1.0, 0.0, 0.0, 0.0])
+    assert style.Advance(held)
+    style.SetDeviceInput([0.0] * 6)
+    for _ in range(6000):
+        assert style.Advance(0.01)
+        if style.IsAtRest():
+            break
+    return camera.GetPosition()
+
+
+@pytest.fixture
+def folder(tmp_path):
+    assert os.path.isdir(PLUGIN_DIR), "PHYSCAM_PARAVIEW_PLUGIN_DIR is not the plugin's folder"
+    assert os.environ.get("DISPLAY"), "no X display (the suite runs this under Xvfb)"
+    return str(tmp_path)
+
+
+def test_a_held_key_flies_the_view_for_as_long_as_it_is_held(folder):
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        before = screenshot(os.path.join(folder, "before.png"))
+        # Held 1.5 s: longer than X's auto-repeat delay (0.66 s), so that
+        # repeats come; they are not presses or releases of their own.
+        pressed = time.monotonic()
+        xdotool("keydown", "w")
+        start = fields(paraview.wait_for("moving"))
+        time.sleep(1.5)  # the input itself: the key held
+        xdotool("keyup", "w")
+        held = time.monotonic() - pressed
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        after = screenshot(os.path.join(folder, "after.png"))
+    finally:
+        paraview.close()
+    # The characteristic length is the diagonal of the data's bounds: the
+    # sphere's, [-2, 2] on each axis (its points reach the poles on z and,
+    # with 32 steps of longitude, ±2 on x and ±2·cos(π/32)... on y: within 1%).
+    assert abs(start["length"][0] - 4.0 * math.sqrt(3.0)) < 0.01 * 4.0 * math.sqrt(3.0), start
+    # Straight ahead: ParaView's reset camera looks down -z at the sphere, and
+    # W pushes along the view direction only.
+    moved = [b - a for a, b in zip(start["position"], rest["position"])]
+    assert abs(moved[0]) < 1e-9 and abs(moved[1]) < 1e-9, moved
+    assert moved[2] < 0.0, moved
+    assert rest["up"] == start["up"], (start, rest)
+    # As far as the library's model goes for the time the key was held: the
+    # key's press and release reach the plugin within 0.1 s of xdotool's
+    # calls (which bracket them here), and the distance grows with the time
+    # held. A release at the first auto-repeat (0.66 s) would fall short.
+    near = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15))
+    far = reference_rest(start, start["length"][0], start["preset"], held + 0.05)
+    travelled = -moved[2]
+    print("travelled %.4f within [%.4f, %.4f], held %.3f s" % (travelled, start["position"][2] - near[2], start["position"][2] - far[2], held))
+    assert start["position"][2] - near[2] <= travelled <= start["position"][2] - far[2], \
+        (travelled, start["position"][2] - near[2], start["position"][2] - far[2], held)
+    # The screenshots: nearer, the sphere covers more of the view.
+    assert sphere_pixels(after, view) > 1.2 * sphere_pixels(before, view), \
+        (sphere_pixels(before, view), sphere_pixels(after, view))
+
+
+def test_the_toolbar_turns_it_off_and_the_settings_keep_it(folder):
+    home = home_without_welcome(os.path.join(folder, "home"))
+    paraview = ParaView(folder, home)
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        # A preset by its key: 3 is the third of the library's presets.
+        from physcam import vtkPhysicalCameraParameters
+        xdotool("key", "3")
+        third = vtkPhysicalCameraParameters.GetPresetName(2)
+        paraview.wait_for("preset " + third)
+        paraview.wait_for("rest")  # a new preset may move the camera, to rest again
+        # Off, from the toolbar's button.
+        enable = box(paraview.last("toolbar enable", where=lambda l: "enable hidden" not in l)[len("toolbar"):])
+        xdotool("mousemove", str(enable[0] + enable[2] // 2), str(enable[1] + enable[3] // 2),
+                "click", "1")
+        paraview.wait_for("enabled 0")
+        # Off: W reaches ParaView (which does nothing with it), not the model.
+        xdotool("mousemove", str(view[0] + view[2] // 2), str(view[1] + view[3] // 2), "click", "1")
+        xdotool("key", "--delay", "200", "w")
+        xdotool("key", "2")
+        # Nothing moved: the next line reported, after an "on" again, is that "on".
+        xdotool("mousemove", str(enable[0] + enable[2] // 2), str(enable[1] + enable[3] // 2),
+                "click", "1")
+        line = paraview.wait_for("", where=lambda l: not l.startswith(("toolbar", "view")))
+        assert line == "enabled 1", paraview.seen
+        # At rest the timer is stopped: ParaView's process is idle.
+        assert cpu_share_over(paraview.process.pid, 2.0) < 0.05
+        xdotool("mousemove", str(enable[0] + enable[2] // 2), str(enable[1] + enable[3] // 2),
+                "click", "1")
+        paraview.wait_for("enabled 0")
+    finally:
+        paraview.close()
+    # ParaView's settings kept both: the next ParaView starts off, with that preset.
+    again = os.path.join(folder, "again")
+    os.makedirs(again)
+    paraview = ParaView(again, home)
+    try:
+        line = paraview.wait_for("started")
+        assert line == "started enabled 0 preset " + third, line
+    finally:
+        paraview.close()
