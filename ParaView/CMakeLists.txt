@@ -21,6 +21,9 @@ endif ()
 set(BUILD_SHARED_LIBS ON)
 set(PHYSCAM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/..")
 
+# The devices' protocols (plain C++, no VTK), for the Devices module.
+add_subdirectory("${PHYSCAM_SOURCE_DIR}/Devices/Protocols" protocols)
+
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
   PROVIDES_PLUGINS plugins

@@ -20,9 +20,11 @@ paraview_add_plugin(PhysCamParaView
     pqPhysCamNavigation.cxx pqPhysCamNavigation.h
     pqPhysCamToolBar.cxx pqPhysCamToolBar.h
     ${navigation_sources} ${toolbar_sources}
-  MODULES PhysCamParaView::Interactor
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Interactor/vtk.module"
+  MODULES PhysCamParaView::Interactor PhysCamParaView::Devices
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Interactor/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Devices/vtk.module"
   MODULE_ARGS LIBRARY_NAME_SUFFIX "pv${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}")
 # The navigation drives the model of the plugin's own module, and ParaView's
 # Qt classes (pqComponents comes with the UI interfaces).
-target_link_libraries(PhysCamParaView PRIVATE PhysCamParaView::Interactor)
+target_link_libraries(PhysCamParaView PRIVATE PhysCamParaView::Interactor PhysCamParaView::Devices)

@@ -4,13 +4,16 @@
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraInputSource.h"
 #include "vtkPhysicalCameraParameters.h"
+#include "vtkSpaceballDevice.h"
 
 #include <pqActiveObjects.h>
 #include <pqApplicationCore.h>
+#include <pqCoreUtilities.h>
 #include <pqDataRepresentation.h>
 #include <pqQVTKWidgetBase.h>
 #include <pqRenderView.h>
 #include <pqSettings.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkMath.h>
@@ -20,9 +23,12 @@
 #include <vtkRenderer.h>
 #include <vtkSMRenderViewProxy.h>
 
+#include <QChildEvent>
 #include <QCoreApplication>
 #include <QFile>
 #include <QKeyEvent>
+#include <QMainWindow>
+#include <QStatusBar>
 #include <QTextStream>
 #include <QWidget>
 #include <QWindow>
@@ -255,10 +261,121 @@ void pqPhysCamNavigation::startup()
     &pqPhysCamNavigation::onViewChanged);
   this->onViewChanged(pqActiveObjects::instance().activeView());
   this->report(QString("started enabled %1 preset %2").arg(this->Enabled).arg(this->Preset));
+  this->openDevice();
+}
+
+QString pqPhysCamNavigation::deviceName() const
+{
+  return this->Device && this->Device->IsConnected()
+    ? QString::fromUtf8(this->Device->GetDeviceName())
+    : QString();
+}
+
+void pqPhysCamNavigation::openDevice()
+{
+  this->Device = vtkSmartPointer<vtkSpaceballDevice>::New();
+  const QString port =
+    pqApplicationCore::instance()->settings()->value("PhysCam/SerialPort").toString();
+  this->DeviceAsked = !port.isEmpty();
+  if (this->DeviceAsked)
+  {
+    const QByteArray bytes = port.toLocal8Bit();
+    this->Device->SetSerialPort(bytes.constData());
+  }
+  // The device's messages (found, unplugged, refused bytes) come as events;
+  // its warnings about finding none are not errors of the application.
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(this);
+  observer->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void* data)
+    {
+      static_cast<pqPhysCamNavigation*>(client)->onDeviceEvent(
+        event, static_cast<const char*>(data));
+    });
+  for (unsigned long event : { static_cast<unsigned long>(vtkSpaceballDevice::DeviceConnectedEvent),
+         static_cast<unsigned long>(vtkSpaceballDevice::DeviceDisconnectedEvent),
+         static_cast<unsigned long>(vtkSpaceballDevice::DeviceMessageEvent),
+         static_cast<unsigned long>(vtkPhysicalCameraInputSource::InputEvent),
+         static_cast<unsigned long>(vtkCommand::WarningEvent),
+         static_cast<unsigned long>(vtkCommand::ErrorEvent) })
+  {
+    this->Device->AddObserver(event, observer);
+  }
+  const QString before = this->DeviceMessage;
+  const bool found = this->Device->Open();
+  this->Engine->AddInputSource(this->Device);
+  if (found && this->DeviceMessage == before) // unless Open told it itself
+  {
+    this->onDeviceEvent(vtkSpaceballDevice::DeviceConnectedEvent, nullptr);
+  }
+  else if (!port.isEmpty())
+  {
+    this->onDeviceEvent(vtkSpaceballDevice::DeviceMessageEvent, this->Device->GetLastError());
+  }
+  connect(&this->DeviceTimer, &QTimer::timeout, this, &pqPhysCamNavigation::pollDevice);
+  this->DeviceTimer.start(found ? 50 : 1000);
+}
+
+void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message)
+{
+  QString text;
+  if (event == vtkSpaceballDevice::DeviceConnectedEvent)
+  {
+    text = "device " + QString::fromUtf8(this->Device->GetDeviceName());
+    this->DeviceTimer.setInterval(50);
+  }
+  else if (event == vtkSpaceballDevice::DeviceDisconnectedEvent)
+  {
+    text = "device unplugged; the camera coasts";
+    this->DeviceTimer.setInterval(1000);
+  }
+  else if (event == vtkPhysicalCameraInputSource::InputEvent)
+  {
+    // Touched while at rest: the motion starts, and samples it.
+    if (this->Enabled && !this->Moving)
+    {
+      this->startMoving();
+    }
+    return;
+  }
+  else if (event == vtkCommand::WarningEvent && !this->DeviceAsked)
+  {
+    return; // the search found none: most machines have no device
+  }
+  else
+  {
+    text = message ? QString::fromUtf8(message).trimmed() : QString();
+  }
+  if (text.isEmpty())
+  {
+    return;
+  }
+  this->DeviceMessage = text;
+  this->report(text);
+  if (auto* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
+  {
+    window->statusBar()->showMessage("PhysCam: " + text, 10000);
+  }
+  Q_EMIT this->deviceChanged(this->deviceName(), text);
+}
+
+void pqPhysCamNavigation::pollDevice()
+{
+  // At rest only: while moving, every frame polls.
+  if (this->Device && !this->Moving)
+  {
+    this->Device->Poll();
+  }
 }
 
 void pqPhysCamNavigation::shutdown()
 {
+  this->DeviceTimer.stop();
+  if (this->Device)
+  {
+    this->Engine->RemoveInputSource(this->Device);
+    this->Device->Close();
+  }
   this->stopMoving();
   this->onViewChanged(nullptr);
   if (Instance == this)
@@ -276,6 +393,7 @@ void pqPhysCamNavigation::setEnabled(bool on)
   this->Enabled = on;
   if (!on)
   {
+    this->stopMoving();
     this->Keys->ReleaseAll(this->Clock.nsecsElapsed() * 1e-9);
     this->Engine->SetBrake(false);
     this->BrakeHeld = false;
@@ -362,6 +480,17 @@ void pqPhysCamNavigation::reportView()
 
 bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
 {
+  if (event->type() == QEvent::ChildAdded)
+  {
+    // The view's widget makes its parts late (the OpenGL widget that gets
+    // the keys may come after the view became active): watched as they come.
+    QObject* child = static_cast<QChildEvent*>(event)->child();
+    child->installEventFilter(this);
+    for (QObject* grandchild : child->findChildren<QObject*>())
+    {
+      grandchild->installEventFilter(this);
+    }
+  }
   if (watched == this->Widget && (event->type() == QEvent::Resize || event->type() == QEvent::Show))
   {
     QTimer::singleShot(0, this, [this]() { if (this->Widget) { this->reportView(); } });
@@ -543,13 +672,24 @@ void pqPhysCamNavigation::tick()
   // and keeps the remainder), at most the model's longest call.
   const double elapsed = std::min(now - this->LastTick, 3600.0);
   this->LastTick = now;
+  if (this->Device)
+  {
+    this->Device->Poll(); // its newest sample, for the steps to come
+  }
   this->Engine->Advance(elapsed);
   vtkSMRenderViewProxy* proxy = this->View->getRenderViewProxy();
   this->Written = PoseOf(proxy->GetActiveCamera());
   vtkRenderWindowInteractor* interactor = proxy->GetInteractor();
   interactor->InvokeEvent(vtkCommand::InteractionEvent);
   interactor->Render();
-  if (!this->Keys->AnyHeld() && !this->Keys->AnyPending() && this->Engine->IsAtRest())
+  double axes[6] = { 0, 0, 0, 0, 0, 0 };
+  if (this->Device)
+  {
+    this->Device->GetAxes(axes);
+  }
+  const bool deviceHeld = std::any_of(axes, axes + 6, [](double a) { return a != 0.0; });
+  if (!this->Keys->AnyHeld() && !this->Keys->AnyPending() && !deviceHeld &&
+    this->Engine->IsAtRest())
   {
     this->stopMoving();
   }

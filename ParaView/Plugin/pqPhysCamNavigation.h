@@ -22,6 +22,13 @@
  * - When ParaView moves the camera itself (reset camera, a camera link, an
  *   animation, undo), the model's motion stops and starts from there.
  *
+ * - A 6-DOF device (vtkSpaceballDevice: a SpaceMouse through hidapi,
+ *   spacenavd, or the serial port in ParaView's settings, PhysCam/SerialPort)
+ *   is another input source of the same model, found when plugged in and let
+ *   go when unplugged (the camera coasts). While the camera moves it is read
+ *   at every frame; at rest 20 times a second (once a second without one),
+ *   and its first report starts the motion.
+ *
  * PHYSCAM_PARAVIEW_REPORT=FILE appends a line to FILE whenever the camera
  * comes to rest (and when the navigation starts), for scripts and tests.
  */
@@ -42,6 +49,7 @@ class pqView;
 class pqRenderView;
 class vtkInteractorStylePhysicalCamera;
 class vtkPhysCamQtKeySource;
+class vtkSpaceballDevice;
 
 class pqPhysCamNavigation : public QObject
 {
@@ -63,6 +71,9 @@ public:
   QString preset() const { return this->Preset; }
   /// Whether the camera moves now.
   bool isMoving() const;
+  /// The 6-DOF device in use ("" when none), and its last message.
+  QString deviceName() const;
+  QString deviceMessage() const { return this->DeviceMessage; }
   /// The model (its parameters, its state), for the panels.
   vtkInteractorStylePhysicalCamera* model() const;
   /// A line for PHYSCAM_PARAVIEW_REPORT's file (nothing without it).
@@ -78,6 +89,8 @@ Q_SIGNALS:
   void enabledChanged(bool on);
   void presetChanged(const QString& name);
   void movingChanged(bool moving);
+  /// The device was found, unplugged, or said something (its name: "" when none).
+  void deviceChanged(const QString& name, const QString& message);
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -85,6 +98,7 @@ protected:
 private Q_SLOTS:
   void onViewChanged(pqView* view);
   void tick();
+  void pollDevice();
 
 private:
   void reportView();
@@ -93,6 +107,8 @@ private:
   void stopMoving();
   bool cameraMovedByOthers();
   void fitToData();
+  void openDevice();
+  void onDeviceEvent(unsigned long event, const char* message);
 
   bool Enabled = true;
   bool Moving = false;
@@ -107,6 +123,10 @@ private:
   std::array<double, 9> Written{}; ///< the pose the model wrote last
   vtkSmartPointer<vtkInteractorStylePhysicalCamera> Engine;
   vtkSmartPointer<vtkPhysCamQtKeySource> Keys;
+  vtkSmartPointer<vtkSpaceballDevice> Device;
+  QTimer DeviceTimer;
+  QString DeviceMessage;
+  bool DeviceAsked = false; ///< a serial port was set: its troubles are told
   QString ReportFile;
 };
 

@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QEvent>
+#include <QLabel>
 #include <QSignalBlocker>
 #include <QTimer>
 
@@ -31,6 +32,11 @@ pqPhysCamToolBar::pqPhysCamToolBar(QWidget* parent)
   this->Brake->setObjectName("PhysCamBrake");
   this->Brake->setCheckable(true);
   this->Brake->setToolTip("Holds the camera still (as Space held in the view)");
+  this->Device = new QLabel("no device", this);
+  this->Device->setObjectName("PhysCamDevice");
+  this->Device->setToolTip("The 6-DOF device the physical camera reads (a SpaceMouse, "
+                           "spacenavd, or the serial port of the setting PhysCam/SerialPort)");
+  this->addWidget(this->Device);
   // The toolbar may come before the navigation has started: joined once the
   // event loop runs.
   QTimer::singleShot(0, this, &pqPhysCamToolBar::connectToNavigation);
@@ -71,6 +77,13 @@ void pqPhysCamToolBar::connectToNavigation()
       const QSignalBlocker block(this->Enable);
       this->Enable->setChecked(on);
     });
+  const auto showDevice = [this](const QString& name, const QString& message)
+  {
+    this->Device->setText(name.isEmpty() ? "no device" : name);
+    this->Device->setToolTip(message);
+  };
+  showDevice(navigation->deviceName(), navigation->deviceMessage());
+  connect(navigation, &pqPhysCamNavigation::deviceChanged, this, showDevice);
   connect(navigation, &pqPhysCamNavigation::presetChanged, this,
     [this](const QString& name)
     {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * The physical camera's toolbar: on and off, the preset, and the brake. It
+ * The physical camera's toolbar: on and off, the preset, the brake, and the
+ * 6-DOF device's status (its name, or what went wrong with it). It
  * follows the navigation (pqPhysCamNavigation): a preset chosen by its key
  * shows here, and what is chosen here is kept in ParaView's settings.
  */
@@ -11,6 +12,7 @@
 
 class QAction;
 class QComboBox;
+class QLabel;
 
 class pqPhysCamToolBar : public QToolBar
 {
@@ -30,6 +32,7 @@ private:
   QAction* Enable = nullptr;
   QAction* Brake = nullptr;
   QComboBox* Presets = nullptr;
+  QLabel* Device = nullptr;
 };
 
 #endif

@@ -10,6 +10,7 @@ the reference flights; ParaView itself is the GUI binary, with the plugin on
 PV_PLUGIN_PATH."""
 import math
 import os
+import socket
 import subprocess
 import sys
 import time
@@ -17,37 +18,58 @@ import time
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "X"))
-from xwindow import cpu_share_over, xdotool  # noqa: E402
+from xwindow import Magellan, cpu_share_over, xdotool  # noqa: E402
 
 PLUGIN_DIR = os.environ.get("PHYSCAM_PARAVIEW_PLUGIN_DIR", "")
 PARAVIEW_PYTHON = os.environ.get("PHYSCAM_PARAVIEW_PYTHON", "")
 
+# The scene, and a file that says it is there (the script runs in ParaView's
+# Python after the GUI and, in client-server mode, the connection are up).
 SCENE = """
+import os
 from paraview.simple import GetActiveViewOrCreate, ResetCamera, Render, Show, Sphere
 sphere = Sphere(Radius=2.0, ThetaResolution=32, PhiResolution=32)
 Show(sphere)
 GetActiveViewOrCreate("RenderView")
 ResetCamera()
 Render()
+with open(os.environ["PHYSCAM_SCENE_READY"], "w") as ready:
+    ready.write("ready")
 """
+
+
+def paraview_environment(home, report=None):
+    env = dict(os.environ, HOME=home, PV_PLUGIN_PATH=PLUGIN_DIR, PYTHONPATH=PARAVIEW_PYTHON,
+               XDG_RUNTIME_DIR=home)
+    if report:
+        env["PHYSCAM_PARAVIEW_REPORT"] = report
+    return env
 
 
 class ParaView:
     """ParaView's GUI with the plugin, on a home folder of its own (its
     settings), and the plugin's report read line by line."""
 
-    def __init__(self, folder, home):
+    def __init__(self, folder, home, scene=SCENE, arguments=()):
         self.report = os.path.join(folder, "report.txt")
         self.read = 0
         self.seen = []
-        scene = os.path.join(folder, "scene.py")
-        with open(scene, "w") as f:
-            f.write(SCENE)
-        env = dict(os.environ, HOME=home, PV_PLUGIN_PATH=PLUGIN_DIR, PYTHONPATH=PARAVIEW_PYTHON,
-                   PHYSCAM_PARAVIEW_REPORT=self.report, XDG_RUNTIME_DIR=home)
+        script = os.path.join(folder, "scene.py")
+        with open(script, "w") as f:
+            f.write(scene)
+        self.ready = os.path.join(folder, "scene-ready")
         self.log = open(os.path.join(folder, "paraview.log"), "w")
-        self.process = subprocess.Popen(["paraview", "--script=" + scene], env=env,
+        self.process = subprocess.Popen(["paraview", *arguments, "--script=" + script],
+                                        env=dict(paraview_environment(home, self.report),
+                                                 PHYSCAM_SCENE_READY=self.ready),
                                         stdout=self.log, stderr=subprocess.STDOUT)
+
+    def wait_for_scene(self, timeout=120.0):
+        end = time.monotonic() + timeout
+        while not os.path.exists(self.ready):
+            assert self.process.poll() is None, "ParaView ended before its scene was up"
+            assert time.monotonic() < end, "ParaView's scene script did not finish"
+            time.sleep(0.05)
 
     def lines(self):
         if not os.path.exists(self.report):
@@ -71,6 +93,24 @@ class ParaView:
             time.sleep(0.05)
         raise AssertionError("no '%s' within %.0f s; the plugin said:\n%s"
                              % (prefix, timeout, "\n".join(self.seen)))
+
+    def wait_for_quiet(self, timeout=60.0):
+        """Until the camera is at rest: every "moving" reported so far has its "rest"."""
+        end = time.monotonic() + timeout
+        while True:
+            lines = self.lines()
+            moving = sum(1 for l in lines if l.startswith("moving"))
+            rest = sum(1 for l in lines if l.startswith("rest"))
+            if moving == rest:
+                return
+            assert time.monotonic() < end, "the camera did not come to rest:\n" + "\n".join(lines)
+            time.sleep(0.05)
+
+    def skip(self):
+        """Lines reported so far are not waited for (what came before an action)."""
+        lines = self.lines()
+        self.seen.extend(lines[self.read:])
+        self.read = len(lines)
 
     def last(self, prefix, timeout=60.0, where=lambda line: True):
         """The latest reported line so far that starts with prefix (a place
@@ -111,13 +151,15 @@ def box(line):
     return [int(v) for v in line.split()[1:5]]
 
 
-def home_without_welcome(path):
+def home_without_welcome(path, physcam=None):
     """A home whose ParaView settings skip the modal welcome dialog (it would
-    take the keys)."""
+    take the keys), with the plugin's settings physcam (a dict) if given."""
     settings = os.path.join(path, ".config", "ParaView")
     os.makedirs(settings, exist_ok=True)
     with open(os.path.join(settings, "ParaView5.11.0.ini"), "w") as f:
         f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
+        if physcam:
+            f.write("[PhysCam]\n" + "".join("%s=%s\n" % kv for kv in physcam.items()))
     return path
 
 
@@ -141,6 +183,7 @@ def sphere_pixels(image, view):
 def focused_view(paraview):
     """The render view, laid out, drawn and with the keyboard focus (a click
     in it: ParaView's own click does not move the camera)."""
+    paraview.wait_for_scene()
     view = box(paraview.last("view", where=lambda l: box(l)[2] > 640))
     window = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "ParaView 5"],
                             check=True, timeout=60, capture_output=True, text=True).stdout.split()[0]
@@ -274,3 +317,86 @@ def test_the_toolbar_turns_it_off_and_the_settings_keep_it(folder):
         assert line == "started enabled 0 preset " + third, line
     finally:
         paraview.close()
+
+
+def test_client_server_the_view_flies_with_the_server_rendering(folder):
+    """With a pvserver rendering (the remote render threshold at 0: the
+    client's renderer holds no geometry), the keys still fly the view, and
+    the characteristic length is the data's, from its information."""
+    home = home_without_welcome(os.path.join(folder, "home"))
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        port = s.getsockname()[1]
+    # Its output to a file (a pipe nobody reads would fill and block it).
+    server_log = os.path.join(folder, "pvserver.log")
+    with open(server_log, "w") as log:
+        server = subprocess.Popen(["pvserver", "--server-port=%d" % port],
+                                  env=paraview_environment(home), stdout=log,
+                                  stderr=subprocess.STDOUT)
+    try:
+        deadline = time.monotonic() + 60.0
+        while "Accepting connection" not in open(server_log).read():
+            assert server.poll() is None and time.monotonic() < deadline, \
+                "pvserver did not start listening"
+            time.sleep(0.05)
+        scene = ("from paraview.simple import GetSettingsProxy\n"
+                 "GetSettingsProxy('RenderViewSettings').RemoteRenderThreshold = 0.0\n" + SCENE)
+        paraview = ParaView(folder, home, scene, ["--server-url=cs://localhost:%d" % port])
+        try:
+            paraview.wait_for("started enabled 1")
+            focused_view(paraview)
+            xdotool("keydown", "w")
+            start = fields(paraview.wait_for("moving"))
+            time.sleep(0.5)  # the input itself: the key held
+            xdotool("keyup", "w")
+            rest = fields(paraview.wait_for("rest", timeout=120.0))
+        finally:
+            paraview.close()
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            server.wait()
+    assert abs(start["length"][0] - 4.0 * math.sqrt(3.0)) < 0.01 * 4.0 * math.sqrt(3.0), start
+    assert rest["position"][2] < start["position"][2], (start, rest)
+
+
+def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
+    """A serial Magellan (a pseudo-terminal that answers as the device does),
+    set in ParaView's settings: found at start and shown in the toolbar,
+    pushed forward it flies the view forward; unplugged, the plugin says so;
+    plugged back, it is found again and drives again."""
+    link = os.path.join(folder, "magellan")
+    magellan = Magellan(link)
+    home = home_without_welcome(os.path.join(folder, "home"), {"SerialPort": link})
+    paraview = ParaView(folder, home)
+    try:
+        paraview.wait_for("started enabled 1")
+        assert paraview.wait_for("device").startswith("device Magellan"), paraview.seen
+        magellan.streaming.wait(timeout=30)
+        focused_view(paraview)
+        paraview.wait_for_quiet()
+        # Pushed forward (minus z on the device is forward for the camera).
+        paraview.skip()
+        magellan.push([0, 0, -300, 0, 0, 0], 0.5)
+        start = fields(paraview.wait_for("moving"))
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        assert rest["position"][2] < start["position"][2] - 0.01, (start, rest)
+        assert abs(rest["position"][0] - start["position"][0]) < 1e-6, (start, rest)
+        # Unplugged: said; plugged back: found again, and it drives again.
+        magellan.close()
+        paraview.wait_for("device unplugged")
+        magellan = Magellan(link)
+        assert paraview.wait_for("device").startswith("device Magellan"), paraview.seen
+        magellan.streaming.wait(timeout=30)
+        paraview.wait_for_quiet()
+        paraview.skip()
+        magellan.push([0, 0, -300, 0, 0, 0], 0.5)
+        again = fields(paraview.wait_for("moving"))
+        after = fields(paraview.wait_for("rest", timeout=120.0))
+        assert after["position"][2] < again["position"][2] - 0.01, (again, after)
+    finally:
+        paraview.close()
+        magellan.close()

@@ -6,6 +6,7 @@ import math
 import os
 import pty
 import queue
+import select
 import subprocess
 import threading
 import time
@@ -171,11 +172,17 @@ class Magellan:
         self.streaming = threading.Event()
         self.running = True
         self.lock = threading.Lock()
-        threading.Thread(target=self._serve, daemon=True).start()
+        self.server = threading.Thread(target=self._serve, daemon=True)
+        self.server.start()
 
     def _serve(self):
         heard = b""
         while self.running:
+            # With a timeout, so that close() can end this thread before it
+            # closes the master: a read blocked on it would keep it open, and
+            # the device would never see the line hang up.
+            if not select.select([self.master], [], [], 0.05)[0]:
+                continue
             try:
                 chunk = os.read(self.master, 256)
             except OSError:
@@ -202,7 +209,10 @@ class Magellan:
         self.send(magellan_motion([0] * 6))
 
     def close(self):
+        """Unplugged: the line hangs up (the device reads its end)."""
         self.running = False
+        if self.server is not threading.current_thread():
+            self.server.join(timeout=5)
         for fd in (self.master, self.slave):
             try:
                 os.close(fd)
