@@ -331,8 +331,13 @@ void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message
   }
   else if (event == vtkPhysicalCameraInputSource::InputEvent)
   {
-    // Touched while at rest: the motion starts, and samples it.
-    if (this->Enabled && !this->Moving)
+    // Touched while at rest: the motion starts, and samples it (an input
+    // that changed back to nothing moves nothing).
+    double axes[6];
+    this->Device->GetAxes(axes);
+    const bool touched = this->Device->GetButtons() != 0 ||
+      std::any_of(axes, axes + 6, [](double a) { return a != 0.0; });
+    if (this->Enabled && !this->Moving && touched)
     {
       this->startMoving();
     }

@@ -237,6 +237,8 @@ def test_a_held_key_flies_the_view_for_as_long_as_it_is_held(folder):
     try:
         paraview.wait_for("started enabled 1")
         view = focused_view(paraview)
+        paraview.wait_for_quiet()
+        paraview.skip()
         before = screenshot(os.path.join(folder, "before.png"))
         # Held 1.5 s: longer than X's auto-repeat delay (0.66 s), so that
         # repeats come; they are not presses or releases of their own.
@@ -345,6 +347,8 @@ def test_client_server_the_view_flies_with_the_server_rendering(folder):
         try:
             paraview.wait_for("started enabled 1")
             focused_view(paraview)
+            paraview.wait_for_quiet()
+            paraview.skip()
             xdotool("keydown", "w")
             start = fields(paraview.wait_for("moving"))
             time.sleep(0.5)  # the input itself: the key held
