@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QLabel>
+#include <QMainWindow>
 #include <QSignalBlocker>
 #include <QTimer>
 
@@ -46,6 +47,15 @@ pqPhysCamToolBar::~pqPhysCamToolBar() = default;
 
 void pqPhysCamToolBar::connectToNavigation()
 {
+  // A row of its own: at the end of a full row its controls would be folded
+  // away behind the row's extension button.
+  if (auto* window = qobject_cast<QMainWindow*>(this->parentWidget()))
+  {
+    if (window->toolBarArea(this) == Qt::TopToolBarArea)
+    {
+      window->insertToolBarBreak(this);
+    }
+  }
   pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance();
   if (!navigation)
   {
