@@ -32,7 +32,7 @@ set(physcam_interactor_sources
   PhysCamCollision.cxx vtkPhysCamImageField.cxx vtkPhysCamCollisionScene.cxx)
 
 set(physcam_interactor_private_headers
-  vtkPhysCamImageField.h vtkPhysCamCollisionScene.h PhysCamXKeyTimes.h)
+  vtkPhysCamImageField.h vtkPhysCamCollisionScene.h PhysCamXKeyTimes.h PhysCamSliders.h)
 
 # Determinism: no fused multiply-add contraction, so that every build of the
 # model computes the same bits for the same inputs. And the core's files call

@@ -3,6 +3,7 @@
 
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
+#include "PhysCamSliders.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -38,114 +39,15 @@ namespace
 {
 using Parameters = vtkPhysicalCameraParameters;
 
-// A valuator: a parameter, the same on three axes or per axis. The per-axis
-// ones are named as in the parameter table (their unit comes from there);
-// mass and the moments of inertia are read and set on their own.
-struct SliderSpec
-{
-  const char* Name;
-  const char* Parameter; ///< the table's name, or nullptr (mass, inertia)
-  bool ZeroMeansNone;    ///< the left end sets 0 ("none")
-  double (*Default)(Parameters*); ///< where the scale is centred when the value is 0
-  const char* OwnUnit = nullptr;  ///< mass and inertia
-};
-
-const SliderSpec Specs[] = {
-  { "mass", nullptr, false, [](Parameters*) { return 1.0; }, "kg" },
-  { "viscous friction", "ViscousFriction", false, [](Parameters* p) { return p->GetMass(); } },
-  { "threshold force", "ThresholdForce", true,
-    [](Parameters* p) { return 0.1 * p->GetMaximumForce(); } },
-  { "stiffness", "StaticStiffness", true, [](Parameters* p) { return 10.0 * p->GetMass(); } },
-  { "moment of inertia", nullptr, false, [](Parameters*) { return 1.0; }, "kg m2" },
-  { "rotational friction", "AngularViscousFriction", false,
-    [](Parameters* p) { return p->GetInertia()[0]; } },
-  { "threshold torque", "ThresholdTorque", true,
-    [](Parameters* p) { return 0.1 * p->GetMaximumTorque(); } },
-  { "rotational stiffness", "AngularStaticStiffness", true,
-    [](Parameters* p) { return 10.0 * p->GetInertia()[0]; } },
-};
-
-void GetValue(const SliderSpec& spec, Parameters* p, double v[3])
-{
-  if (spec.Parameter)
-  {
-    p->GetAxisParameter(spec.Parameter, v);
-  }
-  else if (spec.OwnUnit == std::string("kg"))
-  {
-    v[0] = v[1] = v[2] = p->GetMass();
-  }
-  else
-  {
-    p->GetInertia(v);
-  }
-}
-
-void SetValue(const SliderSpec& spec, Parameters* p, const double v[3])
-{
-  if (spec.Parameter)
-  {
-    p->SetAxisParameter(spec.Parameter, v);
-  }
-  else if (spec.OwnUnit == std::string("kg"))
-  {
-    p->SetMass(v[0]);
-  }
-  else
-  {
-    p->SetInertia(v);
-  }
-}
-
-const char* UnitOf(const SliderSpec& spec)
-{
-  if (!spec.Parameter)
-  {
-    return spec.OwnUnit;
-  }
-  for (int i = 0; i < Parameters::GetNumberOfAxisParameters(); ++i)
-  {
-    if (std::string(Parameters::GetAxisParameterName(i)) == spec.Parameter)
-    {
-      return Parameters::GetAxisParameterUnit(i);
-    }
-  }
-  return "";
-}
-constexpr int NumberOfSliders = sizeof(Specs) / sizeof(Specs[0]);
-constexpr double Decades = 4.0;     // the span of a slider
-constexpr double ZeroPosition = 0.02; // left of this: zero, where allowed
-
-double Largest(const double v[3])
-{
-  return std::max({ v[0], v[1], v[2] });
-}
-
-std::string FormatValue(double v)
-{
-  char text[64];
-  if (v == 0.0)
-  {
-    return "none";
-  }
-  if (v >= 1000.0 || v < 0.01)
-  {
-    std::snprintf(text, sizeof(text), "%.2g", v);
-  }
-  else
-  {
-    std::snprintf(text, sizeof(text), "%.3g", v);
-  }
-  return text;
-}
+using namespace physcam::sliders;
+constexpr int NumberOfSliders = Count;
 
 struct Slider
 {
-  const SliderSpec* Spec = nullptr;
+  const physcam::sliders::Spec* Spec = nullptr;
   vtkSmartPointer<vtkSliderWidget> Widget;
   vtkSmartPointer<vtkSliderRepresentation2D> Representation;
-  double Centre = 0.0; // log10 of the value in the middle
-  bool Centred = false;
+  physcam::sliders::Scale Scale;
   bool Dragging = false;
   double Shown = -1.0; // the value the title shows
 };
@@ -175,61 +77,16 @@ struct Hud::Internals
   std::chrono::steady_clock::time_point MessageTime;
   int Width = 800, Height = 600;
 
-  double PositionOf(Slider& s, double value)
-  {
-    if (value <= 0.0)
-    {
-      return 0.0;
-    }
-    const double logValue = std::log10(value);
-    if (!s.Centred || logValue < s.Centre - 0.5 * Decades || logValue > s.Centre + 0.5 * Decades)
-    {
-      s.Centre = logValue;
-      s.Centred = true;
-    }
-    return (logValue - s.Centre) / Decades + 0.5;
-  }
+  double PositionOf(Slider& s, double value) { return s.Scale.PositionOf(value); }
 
-  double ValueAt(Slider& s, double position)
-  {
-    if (s.Spec->ZeroMeansNone && position < ZeroPosition)
-    {
-      return 0.0;
-    }
-    return std::pow(10.0, s.Centre + (position - 0.5) * Decades);
-  }
-
-  void Centre(Slider& s)
-  {
-    double v[3];
-    GetValue(*s.Spec, this->Style->GetParameters(), v);
-    const double value = Largest(v);
-    if (value > 0.0)
-    {
-      s.Centre = std::log10(value);
-    }
-    else
-    {
-      s.Centre = std::log10(std::max(1e-9, s.Spec->Default(this->Style->GetParameters())));
-    }
-    s.Centred = true;
-  }
+  void Centre(Slider& s) { s.Scale.CentreOn(*s.Spec, this->Style->GetParameters()); }
 
   // A slider moved: all axes scaled together (their ratios kept), or all set
   // when they were all zero.
   void Apply(Slider& s)
   {
-    Parameters* parameters = this->Style->GetParameters();
-    const double target = this->ValueAt(s, s.Representation->GetValue());
-    double v[3];
-    GetValue(*s.Spec, parameters, v);
-    const double largest = Largest(v);
-    double next[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      next[i] = largest > 0.0 ? v[i] * (target / largest) : target;
-    }
-    SetValue(*s.Spec, parameters, next); // a refused value leaves the parameters as they were
+    physcam::sliders::Apply(
+      *s.Spec, s.Scale, this->Style->GetParameters(), s.Representation->GetValue());
     this->Title(s);
   }
 
@@ -240,8 +97,7 @@ struct Hud::Internals
     const double value = Largest(v);
     if (value != s.Shown)
     {
-      const std::string title = std::string(s.Spec->Name) + "  " + FormatValue(value) +
-        (value > 0.0 ? std::string(" ") + UnitOf(*s.Spec) : std::string());
+      const std::string title = physcam::sliders::Title(*s.Spec, this->Style->GetParameters());
       s.Representation->SetTitleText(title.c_str());
       s.Shown = value;
     }
