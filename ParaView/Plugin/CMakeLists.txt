@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The client's side: the physical camera in every render view (an auto-start
-# that follows the active view) and its toolbar.
+# that follows the active view), its toolbar and its panel.
 paraview_plugin_add_auto_start(
   CLASS_NAME pqPhysCamNavigation
   INTERFACES navigation_interfaces
@@ -9,17 +9,23 @@ paraview_plugin_add_toolbar(
   CLASS_NAME pqPhysCamToolBar
   INTERFACES toolbar_interfaces
   SOURCES toolbar_sources)
+paraview_plugin_add_dock_window(
+  CLASS_NAME pqPhysCamPanel
+  DOCK_AREA Right
+  INTERFACES panel_interfaces
+  SOURCES panel_sources)
 
 paraview_add_plugin(PhysCamParaView
   VERSION "${PROJECT_VERSION}"
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   SERVER_MANAGER_XML PhysCamFilters.xml
-  UI_INTERFACES ${navigation_interfaces} ${toolbar_interfaces}
+  UI_INTERFACES ${navigation_interfaces} ${toolbar_interfaces} ${panel_interfaces}
   SOURCES
     pqPhysCamNavigation.cxx pqPhysCamNavigation.h
     pqPhysCamToolBar.cxx pqPhysCamToolBar.h
-    ${navigation_sources} ${toolbar_sources}
+    pqPhysCamPanel.cxx pqPhysCamPanel.h
+    ${navigation_sources} ${toolbar_sources} ${panel_sources}
   MODULES PhysCamParaView::Interactor PhysCamParaView::Devices
   MODULE_FILES
     "${CMAKE_CURRENT_SOURCE_DIR}/../Interactor/vtk.module"

@@ -447,12 +447,23 @@ void pqPhysCamNavigation::onViewChanged(pqView* view)
       child->removeEventFilter(this);
     }
   }
+  if (this->View)
+  {
+    disconnect(this->View, nullptr, this, nullptr);
+  }
   this->View = qobject_cast<pqRenderView*>(view);
   this->Widget = this->View ? this->View->widget() : nullptr;
   if (!this->Widget)
   {
     return;
   }
+  // The length follows what the view shows: its data updated, a
+  // representation shown or hidden (then the preset's values scale with it,
+  // before the user moves a slider or the camera).
+  connect(this->View, &pqView::updateDataEvent, this, &pqPhysCamNavigation::fitToData);
+  connect(this->View, &pqView::representationVisibilityChanged, this,
+    [this](pqRepresentation*, bool) { this->fitToData(); });
+  this->fitToData();
   // The keys reach the widget, or the OpenGL window it embeds: both watched.
   this->Widget->installEventFilter(this);
 #if PARAVIEW_USING_QVTKOPENGLSTEREOWIDGET
@@ -561,6 +572,10 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
 
 void pqPhysCamNavigation::fitToData()
 {
+  if (!this->View)
+  {
+    return;
+  }
   // The bounds of what the view shows, from the data's information (the
   // client's renderer holds nothing when the server renders).
   double bounds[6];
@@ -592,12 +607,17 @@ void pqPhysCamNavigation::fitToData()
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   vtkPhysicalCameraParameters* parameters = this->Engine->GetParameters();
-  if (diagonal > 0.0 && std::isfinite(diagonal) && diagonal != parameters->GetCharacteristicLength())
+  // Only when the data changed: a parameter file loaded or a slider moved
+  // since then keeps its values.
+  if (diagonal > 0.0 && std::isfinite(diagonal) && diagonal != this->FittedDiagonal)
   {
+    this->FittedDiagonal = diagonal;
     parameters->SetCharacteristicLength(diagonal);
     // The preset's values scale with it.
     const QByteArray preset = this->Preset.toUtf8();
     parameters->ApplyPreset(preset.constData());
+    this->report(QString("length %1").arg(diagonal, 0, 'g', 17));
+    Q_EMIT this->parametersChanged();
   }
 }
 

@@ -89,6 +89,8 @@ Q_SIGNALS:
   void enabledChanged(bool on);
   void presetChanged(const QString& name);
   void movingChanged(bool moving);
+  /// The parameters were set anew (the data's length changed the preset's scale).
+  void parametersChanged();
   /// The device was found, unplugged, or said something (its name: "" when none).
   void deviceChanged(const QString& name, const QString& message);
 
@@ -97,6 +99,7 @@ protected:
 
 private Q_SLOTS:
   void onViewChanged(pqView* view);
+  void fitToData();
   void tick();
   void pollDevice();
 
@@ -106,7 +109,6 @@ private:
   void startMoving();
   void stopMoving();
   bool cameraMovedByOthers();
-  void fitToData();
   void openDevice();
   void onDeviceEvent(unsigned long event, const char* message);
 
@@ -128,6 +130,7 @@ private:
   QString DeviceMessage;
   bool DeviceAsked = false; ///< a serial port was set: its troubles are told
   QString ReportFile;
+  double FittedDiagonal = 0.0; ///< the data's diagonal the length was last set from
 };
 
 #endif

@@ -8,6 +8,7 @@ from screenshots; every wait is on such a line, with a deadline.
 Run by /usr/bin/python3 (pytest) with the library's physcam on the path, for
 the reference flights; ParaView itself is the GUI binary, with the plugin on
 PV_PLUGIN_PATH."""
+import json
 import math
 import os
 import socket
@@ -184,7 +185,8 @@ def focused_view(paraview):
     """The render view, laid out, drawn and with the keyboard focus (a click
     in it: ParaView's own click does not move the camera)."""
     paraview.wait_for_scene()
-    view = box(paraview.last("view", where=lambda l: box(l)[2] > 640))
+    # Laid out: not Qt's default size of a widget not yet shown (640 x 480).
+    view = box(paraview.last("view", where=lambda l: box(l)[2:] != [640, 480]))
     window = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "ParaView 5"],
                             check=True, timeout=60, capture_output=True, text=True).stdout.split()[0]
     xdotool("windowfocus", "--sync", window)
@@ -197,7 +199,7 @@ def focused_view(paraview):
     return view
 
 
-def reference_rest(start, length, preset, held):
+def reference_rest(start, length, preset, held, friction_factor=None):
     """Where the library's model comes to rest from the pose start after W
     (full push along -z of the camera) held for `held` seconds: the same
     model, parameters and steps as the plugin's."""
@@ -214,6 +216,14 @@ def reference_rest(start, length, preset, held):
     parameters = style.GetParameters()
     parameters.SetCharacteristicLength(length)
     assert parameters.ApplyPreset(preset)
+    if friction_factor is not None:
+        # As the panel's slider at its right end: two decades up, the axes'
+        # ratios kept (PhysCamSliders.h's Apply).
+        v = [0.0, 0.0, 0.0]
+        parameters.GetAxisParameter("ViscousFriction", v)
+        largest = max(v)
+        target = 10.0 ** (math.log10(largest) + (1.0 - 0.5) * 4.0)
+        parameters.SetAxisParameter("ViscousFriction", [x * (target / largest) for x in v])
     assert style.Advance(0.0)
     style.SetDeviceInput([0.0, 0.0, -1.0, 0.0, 0.0, 0.0])
     assert style.Advance(held)
@@ -301,7 +311,7 @@ def test_the_toolbar_turns_it_off_and_the_settings_keep_it(folder):
         # Nothing moved: the next line reported, after an "on" again, is that "on".
         xdotool("mousemove", str(enable[0] + enable[2] // 2), str(enable[1] + enable[3] // 2),
                 "click", "1")
-        line = paraview.wait_for("", where=lambda l: not l.startswith(("toolbar", "view")))
+        line = paraview.wait_for("", where=lambda l: not l.startswith(("toolbar", "view", "panel")))
         assert line == "enabled 1", paraview.seen
         # At rest the timer is stopped: ParaView's process is idle.
         assert cpu_share_over(paraview.process.pid, 2.0) < 0.05
@@ -404,3 +414,100 @@ def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
     finally:
         paraview.close()
         magellan.close()
+
+
+def places(line):
+    """The named boxes of a reported "panel ..." line."""
+    words = line.split()[1:]
+    return {words[i]: [int(v) for v in words[i + 1:i + 5]] for i in range(0, len(words), 5)}
+
+
+def centre(b):
+    return str(b[0] + b[2] // 2), str(b[1] + b[3] // 2)
+
+
+def through_file_dialog(paraview, button, title, path):
+    """A click on the panel's button (where it is now), then the path typed
+    into the file dialog it opens."""
+    xdotool("mousemove", *centre(places(paraview.last("panel"))[button]), "click", "1")
+    dialog = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", title],
+                            check=True, timeout=60, capture_output=True, text=True).stdout.split()[0]
+    xdotool("windowfocus", "--sync", dialog)
+    xdotool("type", "--delay", "10", path)
+    xdotool("key", "Return")
+
+
+def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
+    """The panel's slider of viscous friction moved to its right end (End):
+    two decades more friction, and W then goes as far as the library's model
+    with that friction goes. Saved through the file dialog, loaded back after
+    the slider went down again: the parameters are the saved ones; a file that
+    is no parameter file is refused, naming it, and changes nothing."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    saved, again, after_bad = (os.path.join(folder, n) for n in ("saved.json", "again.json", "after-bad.json"))
+    bad = os.path.join(folder, "not-parameters.json")
+    with open(bad, "w") as f:
+        f.write("{ this is not json")
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        paraview.wait_for_quiet()
+        panel = places(paraview.last("panel"))
+        # The handle is in the middle (the scale is centred on the value): a
+        # click there focuses the slider without moving it; End moves it to the right end.
+        paraview.skip()
+        xdotool("mousemove", *centre(panel["slider1"]), "click", "1")
+        xdotool("key", "End")
+        line = paraview.wait_for("slider 1 viscous friction")
+        # Back into the view, and W held 1 s.
+        xdotool("mousemove", *centre(view), "click", "1")
+        paraview.wait_for_quiet()
+        paraview.skip()
+        pressed = time.monotonic()
+        xdotool("keydown", "w")
+        start = fields(paraview.wait_for("moving"))
+        time.sleep(1.0)  # the input itself: the key held
+        xdotool("keyup", "w")
+        held = time.monotonic() - pressed
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        through_file_dialog(paraview, "save", "Save the physical camera", saved)
+        paraview.wait_for("saved " + saved)
+        # The slider down again (its scale centred on the new value once the
+        # camera stopped), then the saved file loaded, and saved again.
+        paraview.last("panel")
+        xdotool("mousemove", *centre(panel["slider1"]), "click", "1")
+        xdotool("key", "Home")
+        paraview.wait_for("slider 1 viscous friction")
+        through_file_dialog(paraview, "load", "Load the physical camera", saved)
+        paraview.wait_for("loaded " + saved)
+        through_file_dialog(paraview, "save", "Save the physical camera", again)
+        paraview.wait_for("saved " + again)
+        # Not a parameter file: refused, naming it; the parameters as they were.
+        through_file_dialog(paraview, "load", "Load the physical camera", bad)
+        refusal = paraview.wait_for("not loaded")
+        assert bad in refusal, refusal
+        through_file_dialog(paraview, "save", "Save the physical camera", after_bad)
+        paraview.wait_for("saved " + after_bad)
+    finally:
+        paraview.close()
+    # Two decades of friction: the slider's title says 100 times the preset's.
+    shown = float(line.split()[4])
+    with open(saved) as f:
+        document = json.load(f)
+    text = json.dumps(document)
+    assert "ViscousFriction" in text, text[:400]
+    # The flight: as the library's model with that friction, for the time held.
+    travelled = start["position"][2] - rest["position"][2]
+    near = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15), 100.0)
+    far = reference_rest(start, start["length"][0], start["preset"], held + 0.05, 100.0)
+    free = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15))
+    print("with the friction at %g: travelled %.4f within [%.4f, %.4f] (without: %.4f)"
+          % (shown, travelled, start["position"][2] - near[2], start["position"][2] - far[2],
+             start["position"][2] - free[2]))
+    assert start["position"][2] - near[2] <= travelled <= start["position"][2] - far[2]
+    assert travelled < 0.5 * (start["position"][2] - free[2])
+    # Loaded back: the same parameters as saved; the refused file changed nothing.
+    with open(again) as f:
+        assert json.load(f) == document
+    with open(after_bad) as f:
+        assert json.load(f) == document
