@@ -10,11 +10,18 @@
 #include <pqApplicationCore.h>
 #include <pqCoreUtilities.h>
 #include <pqDataRepresentation.h>
+#include <pqOutputPort.h>
+#include <pqPipelineSource.h>
 #include <pqQVTKWidgetBase.h>
 #include <pqRenderView.h>
 #include <pqSettings.h>
 #include <vtkCallbackCommand.h>
+#include <vtkAlgorithm.h>
 #include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkSMPropertyHelper.h>
+#include <vtkSMSessionProxyManager.h>
+#include <vtkSMSourceProxy.h>
 #include <vtkCommand.h>
 #include <vtkMath.h>
 #include <vtkObjectFactory.h>
@@ -362,6 +369,94 @@ void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message
     window->statusBar()->showMessage("PhysCam: " + text, 10000);
   }
   Q_EMIT this->deviceChanged(this->deviceName(), text);
+}
+
+namespace
+{
+// The data of a source's output port on the client: through a reduction to
+// process 0 and ParaView's client-server mover (as pvpython's Fetch), or the
+// pipeline's own output when the session is built in.
+vtkSmartPointer<vtkDataObject> Fetch(pqOutputPort* port)
+{
+  vtkSMSourceProxy* source = port->getSourceProxy();
+  vtkSMSessionProxyManager* proxies = source->GetSessionProxyManager();
+  vtkSmartPointer<vtkSMSourceProxy> reducer;
+  reducer.TakeReference(
+    vtkSMSourceProxy::SafeDownCast(proxies->NewProxy("filters", "ReductionFilter")));
+  vtkSmartPointer<vtkSMSourceProxy> mover;
+  mover.TakeReference(
+    vtkSMSourceProxy::SafeDownCast(proxies->NewProxy("filters", "ClientServerMoveData")));
+  if (!reducer || !mover)
+  {
+    return nullptr;
+  }
+  vtkSMPropertyHelper(reducer, "Input").Set(source, port->getPortNumber());
+  vtkSMPropertyHelper(reducer, "PassThrough").Set(0);
+  reducer->UpdateVTKObjects();
+  reducer->UpdatePipeline();
+  vtkPVDataInformation* info = reducer->GetDataInformation(0);
+  vtkSMPropertyHelper(mover, "Input").Set(reducer);
+  vtkSMPropertyHelper(mover, "OutputDataType").Set(info->GetDataSetType());
+  vtkSMPropertyHelper(mover, "WholeExtent").Set(info->GetExtent(), 6);
+  mover->UpdateVTKObjects();
+  mover->UpdatePipeline();
+  auto* algorithm = vtkAlgorithm::SafeDownCast(mover->GetClientSideObject());
+  vtkDataObject* data = algorithm ? algorithm->GetOutputDataObject(0) : nullptr;
+  if (!data)
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkDataObject> copy;
+  copy.TakeReference(data->NewInstance());
+  copy->DeepCopy(data);
+  return copy;
+}
+} // namespace
+
+bool pqPhysCamNavigation::setViscosityField(pqOutputPort* port, const QString& array)
+{
+  if (!port)
+  {
+    this->Engine->SetViscosityField(nullptr, nullptr);
+    this->FieldName.clear();
+    this->report("field none");
+    Q_EMIT this->fieldChanged(this->FieldName);
+    return true;
+  }
+  const QString name = port->getSource()->getSMName() + " " + array;
+  vtkSmartPointer<vtkDataObject> data = Fetch(port);
+  auto* image = vtkImageData::SafeDownCast(data);
+  // The model's refusal (its error) is the reason told.
+  QString why;
+  vtkNew<vtkCallbackCommand> catcher;
+  catcher->SetClientData(&why);
+  catcher->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* message)
+    {
+      *static_cast<QString*>(client) =
+        QString::fromUtf8(static_cast<const char*>(message)).trimmed();
+    });
+  const unsigned long tag = this->Engine->AddObserver(vtkCommand::ErrorEvent, catcher);
+  const QByteArray bytes = array.toUtf8();
+  const bool set = image && this->Engine->SetViscosityField(image, bytes.constData());
+  this->Engine->RemoveObserver(tag);
+  if (!set)
+  {
+    if (why.isEmpty())
+    {
+      why = image ? "refused" : "the data of " + name + " did not come to the client as an image";
+    }
+    this->report("field refused " + name + ": " + why);
+    if (auto* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
+    {
+      window->statusBar()->showMessage("PhysCam: the field " + name + " is refused: " + why, 10000);
+    }
+    return false;
+  }
+  this->FieldName = name;
+  this->report("field " + name);
+  Q_EMIT this->fieldChanged(this->FieldName);
+  return true;
 }
 
 void pqPhysCamNavigation::pollDevice()

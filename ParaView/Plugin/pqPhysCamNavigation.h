@@ -45,6 +45,7 @@
 
 #include <array>
 
+class pqOutputPort;
 class pqView;
 class pqRenderView;
 class vtkInteractorStylePhysicalCamera;
@@ -79,6 +80,16 @@ public:
   /// A line for PHYSCAM_PARAVIEW_REPORT's file (nothing without it).
   void report(const QString& line);
 
+  /**
+   * The viscosity field: the point array `array` of output port `port` of a
+   * pipeline source whose output there is a three-dimensional image (fetched
+   * from the server in client-server mode: process 0's piece). A null source:
+   * no field. False, with the model's reason reported, when it is refused.
+   */
+  bool setViscosityField(pqOutputPort* port, const QString& array);
+  /// "SOURCE ARRAY" of the viscosity field in use, or "".
+  QString viscosityField() const { return this->FieldName; }
+
 public Q_SLOTS:
   void setEnabled(bool on);
   /// One of vtkPhysicalCameraParameters' presets, by name.
@@ -91,6 +102,8 @@ Q_SIGNALS:
   void movingChanged(bool moving);
   /// The parameters were set anew (the data's length changed the preset's scale).
   void parametersChanged();
+  /// The viscosity field changed ("" when none).
+  void fieldChanged(const QString& name);
   /// The device was found, unplugged, or said something (its name: "" when none).
   void deviceChanged(const QString& name, const QString& message);
 
@@ -130,6 +143,7 @@ private:
   QString DeviceMessage;
   bool DeviceAsked = false; ///< a serial port was set: its troubles are told
   QString ReportFile;
+  QString FieldName;
   double FittedDiagonal = 0.0; ///< the data's diagonal the length was last set from
 };
 

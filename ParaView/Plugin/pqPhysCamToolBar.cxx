@@ -9,8 +9,21 @@
 #include <QEvent>
 #include <QLabel>
 #include <QMainWindow>
+#include <QMenu>
+#include <QToolButton>
+
+#include <pqApplicationCore.h>
+#include <pqOutputPort.h>
+#include <pqPipelineSource.h>
+#include <pqServerManagerModel.h>
+#include <vtkPVArrayInformation.h>
+#include <vtkPVDataInformation.h>
+#include <vtkPVDataSetAttributesInformation.h>
 #include <QSignalBlocker>
+#include <QPointer>
 #include <QTimer>
+
+#include <string>
 
 pqPhysCamToolBar::pqPhysCamToolBar(QWidget* parent)
   : QToolBar("Physical Camera", parent)
@@ -33,6 +46,16 @@ pqPhysCamToolBar::pqPhysCamToolBar(QWidget* parent)
   this->Brake->setObjectName("PhysCamBrake");
   this->Brake->setCheckable(true);
   this->Brake->setToolTip("Holds the camera still (as Space held in the view)");
+  this->Field = new QToolButton(this);
+  this->Field->setObjectName("PhysCamField");
+  this->Field->setText("no field");
+  this->Field->setToolTip("The viscosity field: a point array of a 3D image of the pipeline");
+  this->Field->setPopupMode(QToolButton::InstantPopup);
+  this->FieldMenu = new QMenu(this->Field);
+  this->FieldMenu->setObjectName("PhysCamFieldMenu");
+  this->Field->setMenu(this->FieldMenu);
+  connect(this->FieldMenu, &QMenu::aboutToShow, this, &pqPhysCamToolBar::fillFieldMenu);
+  this->addWidget(this->Field);
   this->Device = new QLabel("no device", this);
   this->Device->setObjectName("PhysCamDevice");
   this->Device->setToolTip("The 6-DOF device the physical camera reads (a SpaceMouse, "
@@ -69,7 +92,8 @@ void pqPhysCamToolBar::connectToNavigation()
     this->Presets->setCurrentText(navigation->preset());
   }
   for (QWidget* w : { this->widgetForAction(this->Enable), this->widgetForAction(this->Brake),
-         static_cast<QWidget*>(this->Presets), static_cast<QWidget*>(this) })
+         static_cast<QWidget*>(this->Presets), static_cast<QWidget*>(this->Field),
+         static_cast<QWidget*>(this) })
   {
     if (w)
     {
@@ -94,12 +118,69 @@ void pqPhysCamToolBar::connectToNavigation()
   };
   showDevice(navigation->deviceName(), navigation->deviceMessage());
   connect(navigation, &pqPhysCamNavigation::deviceChanged, this, showDevice);
+  connect(navigation, &pqPhysCamNavigation::fieldChanged, this,
+    [this](const QString& name) { this->Field->setText(name.isEmpty() ? "no field" : name); });
   connect(navigation, &pqPhysCamNavigation::presetChanged, this,
     [this](const QString& name)
     {
       const QSignalBlocker block(this->Presets);
       this->Presets->setCurrentText(name);
     });
+}
+
+void pqPhysCamToolBar::fillFieldMenu()
+{
+  // What the pipeline has now: every one-component point array of every
+  // output that is a three-dimensional image.
+  this->FieldMenu->clear();
+  pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance();
+  if (!navigation)
+  {
+    return;
+  }
+  QStringList names;
+  this->FieldMenu->addAction("no field", this, [navigation]() { navigation->setViscosityField(nullptr, QString()); });
+  names << "no field";
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  for (pqPipelineSource* source : model->findItems<pqPipelineSource*>())
+  {
+    for (pqOutputPort* port : source->getOutputPorts())
+    {
+      vtkPVDataInformation* info = port->getDataInformation();
+      if (!info || !info->GetDataClassName() ||
+        std::string(info->GetDataClassName()) != "vtkImageData")
+      {
+        continue;
+      }
+      const int* e = info->GetExtent();
+      if (!(e[1] > e[0] && e[3] > e[2] && e[5] > e[4]))
+      {
+        continue; // not three-dimensional
+      }
+      vtkPVDataSetAttributesInformation* arrays = info->GetPointDataInformation();
+      for (int a = 0; arrays && a < arrays->GetNumberOfArrays(); ++a)
+      {
+        vtkPVArrayInformation* array = arrays->GetArrayInformation(a);
+        if (!array || !array->GetName() || array->GetNumberOfComponents() != 1)
+        {
+          continue;
+        }
+        const QString arrayName = QString::fromUtf8(array->GetName());
+        const QString label = source->getSMName() + " " + arrayName;
+        QPointer<pqOutputPort> guarded(port);
+        this->FieldMenu->addAction(label, this,
+          [navigation, guarded, arrayName]()
+          {
+            if (guarded)
+            {
+              navigation->setViscosityField(guarded, arrayName);
+            }
+          });
+        names << label;
+      }
+    }
+  }
+  navigation->report("field menu " + names.join(" | "));
 }
 
 bool pqPhysCamToolBar::eventFilter(QObject* watched, QEvent* event)
@@ -130,5 +211,6 @@ void pqPhysCamToolBar::reportPlaces()
     return QString("%1 %2 %3 %4 %5").arg(name).arg(corner.x()).arg(corner.y()).arg(w->width()).arg(w->height());
   };
   navigation->report("toolbar " + place("enable", this->widgetForAction(this->Enable)) + " " +
-    place("presets", this->Presets) + " " + place("brake", this->widgetForAction(this->Brake)));
+    place("presets", this->Presets) + " " + place("brake", this->widgetForAction(this->Brake)) +
+    " " + place("field", this->Field));
 }

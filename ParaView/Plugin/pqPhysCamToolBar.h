@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * The physical camera's toolbar: on and off, the preset, the brake, and the
- * 6-DOF device's status (its name, or what went wrong with it). It
+ * The physical camera's toolbar: on and off, the preset, the brake, the
+ * viscosity field (a menu of the point arrays of the pipeline's 3D images),
+ * and the 6-DOF device's status (its name, or what went wrong with it). It
  * follows the navigation (pqPhysCamNavigation): a preset chosen by its key
  * shows here, and what is chosen here is kept in ParaView's settings.
  */
@@ -13,6 +14,8 @@
 class QAction;
 class QComboBox;
 class QLabel;
+class QMenu;
+class QToolButton;
 
 class pqPhysCamToolBar : public QToolBar
 {
@@ -33,6 +36,9 @@ private:
   QAction* Brake = nullptr;
   QComboBox* Presets = nullptr;
   QLabel* Device = nullptr;
+  QToolButton* Field = nullptr;
+  QMenu* FieldMenu = nullptr;
+  void fillFieldMenu();
 };
 
 #endif

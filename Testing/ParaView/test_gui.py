@@ -511,3 +511,59 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
         assert json.load(f) == document
     with open(after_bad) as f:
         assert json.load(f) == document
+
+
+def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
+    """The toolbar's field menu lists the point arrays of the pipeline's 3D
+    images: the wavelet's RTData (values 37 to 277 around the sphere) as the
+    viscosity field makes W go a fraction of the way; "no field" gives the
+    free flight back, as far as the library's model goes."""
+    scene = SCENE.replace('Show(sphere)\n', 'Show(sphere)\nfrom paraview.simple import Wavelet\n'
+                          'wavelet = Wavelet()\nwavelet.UpdatePipeline()\n')
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")), scene)
+
+    def fly(view, seconds):
+        xdotool("mousemove", *centre(view), "click", "1")
+        paraview.wait_for_quiet()
+        paraview.skip()
+        pressed = time.monotonic()
+        xdotool("keydown", "w")
+        start = fields(paraview.wait_for("moving"))
+        time.sleep(seconds)  # the input itself: the key held
+        xdotool("keyup", "w")
+        held = time.monotonic() - pressed
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        return start, start["position"][2] - rest["position"][2], held
+
+    def choose(entry):
+        field = places(paraview.last("toolbar", where=lambda l: " field " in l)
+                       .replace("toolbar ", "panel ", 1))["field"]
+        paraview.skip()
+        xdotool("mousemove", *centre(field), "click", "1")
+        entries = paraview.wait_for("field menu")[len("field menu "):].split(" | ")
+        assert entry in entries, entries
+        for _ in range(entries.index(entry) + 1):
+            xdotool("key", "Down")
+        xdotool("key", "Return")
+        return entries
+
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        paraview.wait_for_quiet()
+        entries = choose("Wavelet1 RTData")
+        paraview.wait_for("field Wavelet1 RTData")
+        _, slowed, _ = fly(view, 1.0)
+        choose("no field")
+        paraview.wait_for("field none")
+        start, free, held = fly(view, 1.0)
+    finally:
+        paraview.close()
+    # Only the 3D image's arrays: the sphere (a polygonal surface) has none there.
+    assert entries == ["no field", "Wavelet1 RTData"], entries
+    near = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15))
+    far = reference_rest(start, start["length"][0], start["preset"], held + 0.05)
+    print("W for 1 s: %.4f in the field, %.4f without it, within [%.4f, %.4f]"
+          % (slowed, free, start["position"][2] - near[2], start["position"][2] - far[2]))
+    assert start["position"][2] - near[2] <= free <= start["position"][2] - far[2]
+    assert 0.0 < slowed < 0.2 * free
