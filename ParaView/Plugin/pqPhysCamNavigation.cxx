@@ -30,8 +30,7 @@
 #include <vtkRenderer.h>
 #include <vtkSMRenderViewProxy.h>
 
-#include <QChildEvent>
-#include <QCoreApplication>
+#include <QApplication>
 #include <QFile>
 #include <QKeyEvent>
 #include <QMainWindow>
@@ -264,6 +263,7 @@ void pqPhysCamNavigation::startup()
   {
     this->setPreset("flying-vehicle");
   }
+  qApp->installEventFilter(this);
   connect(&pqActiveObjects::instance(), &pqActiveObjects::viewChanged, this,
     &pqPhysCamNavigation::onViewChanged);
   this->onViewChanged(pqActiveObjects::instance().activeView());
@@ -470,6 +470,7 @@ void pqPhysCamNavigation::pollDevice()
 
 void pqPhysCamNavigation::shutdown()
 {
+  qApp->removeEventFilter(this);
   this->DeviceTimer.stop();
   if (this->Device)
   {
@@ -533,14 +534,6 @@ void pqPhysCamNavigation::onViewChanged(pqView* view)
   if (this->Widget)
   {
     this->Widget->removeEventFilter(this);
-    if (QWindow* window = this->Widget->windowHandle())
-    {
-      window->removeEventFilter(this);
-    }
-    for (QObject* child : this->Widget->findChildren<QObject*>())
-    {
-      child->removeEventFilter(this);
-    }
   }
   if (this->View)
   {
@@ -559,21 +552,8 @@ void pqPhysCamNavigation::onViewChanged(pqView* view)
   connect(this->View, &pqView::representationVisibilityChanged, this,
     [this](pqRepresentation*, bool) { this->fitToData(); });
   this->fitToData();
-  // The keys reach the widget, or the OpenGL window it embeds: both watched.
+  // Its size and place, for the report (the keys: the application's filter).
   this->Widget->installEventFilter(this);
-#if PARAVIEW_USING_QVTKOPENGLSTEREOWIDGET
-  if (auto* stereo = qobject_cast<pqQVTKWidgetBase*>(this->Widget.data()))
-  {
-    if (QWindow* window = stereo->embeddedOpenGLWindow())
-    {
-      window->installEventFilter(this);
-    }
-  }
-#endif
-  for (QObject* child : this->Widget->findChildren<QObject*>())
-  {
-    child->installEventFilter(this);
-  }
   this->Engine->SetDefaultRenderer(this->View->getRenderViewProxy()->GetRenderer());
   this->reportView();
 }
@@ -591,17 +571,6 @@ void pqPhysCamNavigation::reportView()
 
 bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
 {
-  if (event->type() == QEvent::ChildAdded)
-  {
-    // The view's widget makes its parts late (the OpenGL widget that gets
-    // the keys may come after the view became active): watched as they come.
-    QObject* child = static_cast<QChildEvent*>(event)->child();
-    child->installEventFilter(this);
-    for (QObject* grandchild : child->findChildren<QObject*>())
-    {
-      grandchild->installEventFilter(this);
-    }
-  }
   if (watched == this->Widget && (event->type() == QEvent::Resize || event->type() == QEvent::Show))
   {
     QTimer::singleShot(0, this, [this]() { if (this->Widget) { this->reportView(); } });
@@ -609,6 +578,39 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
   if (!this->Enabled || !this->View ||
     (event->type() != QEvent::KeyPress && event->type() != QEvent::KeyRelease))
   {
+    return QObject::eventFilter(watched, event);
+  }
+  // The keys are watched for the whole application (this filter comes before
+  // those ParaView installs, which hold back input while the pipeline
+  // updates): the view's keys when they go to the view, and the release of a
+  // held key wherever it goes (the focus may have moved on meanwhile).
+  bool inView = false;
+  if (auto* widget = qobject_cast<QWidget*>(watched))
+  {
+    inView = this->Widget && (widget == this->Widget || this->Widget->isAncestorOf(widget));
+  }
+#if PARAVIEW_USING_QVTKOPENGLSTEREOWIDGET
+  if (auto* stereo = qobject_cast<pqQVTKWidgetBase*>(this->Widget.data()))
+  {
+    inView = inView || (watched == stereo->embeddedOpenGLWindow());
+  }
+#endif
+  if (!inView)
+  {
+    auto* key = static_cast<QKeyEvent*>(event);
+    if (event->type() == QEvent::KeyRelease && !key->isAutoRepeat())
+    {
+      const int binding = BindingOf(key->key());
+      if (binding >= 0 && this->Keys->IsHeld(binding))
+      {
+        this->Keys->Release(binding, this->Clock.nsecsElapsed() * 1e-9);
+      }
+      if (key->key() == Qt::Key_Space && this->BrakeHeld)
+      {
+        this->BrakeHeld = false;
+        this->Engine->SetBrake(this->BrakeButton);
+      }
+    }
     return QObject::eventFilter(watched, event);
   }
   auto* key = static_cast<QKeyEvent*>(event);
@@ -777,6 +779,7 @@ void pqPhysCamNavigation::tick()
     // ParaView moved the camera (reset camera, a link, an animation, undo):
     // the motion stops there, and goes on from there if a key is held.
     const bool held = this->Keys->AnyHeld();
+    this->report("camera moved by ParaView " + this->poseText());
     this->Engine->ResetState();
     this->Engine->Advance(0.0);
     this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
@@ -802,6 +805,7 @@ void pqPhysCamNavigation::tick()
   vtkRenderWindowInteractor* interactor = proxy->GetInteractor();
   interactor->InvokeEvent(vtkCommand::InteractionEvent);
   interactor->Render();
+
   double axes[6] = { 0, 0, 0, 0, 0, 0 };
   if (this->Device)
   {

@@ -7,7 +7,9 @@
  * the physical model, the way ParaView's own camera tools do. ParaView's
  * interactor style and the user's mouse bindings are left alone:
  *
- * - The keys come through an event filter on the view's widget: W/S, A/D, R/F
+ * - The keys come through an event filter (the application's, for the keys
+ *   that go to the view's widget, and for the release of a held key
+ *   wherever it goes): W/S, A/D, R/F
  *   push along the camera's axes, the arrows and Q/E turn, Shift pushes three
  *   times as hard, Space brakes while held, 1 ... 9 and 0 choose the presets.
  *   A held key's auto-repeat is not a new press (QKeyEvent::isAutoRepeat).

@@ -80,8 +80,9 @@ pqPhysCamPanel::pqPhysCamPanel(QWidget* parent)
   this->Message->setWordWrap(true);
   layout->addWidget(this->Message);
   layout->addStretch();
-  // As wide as the sliders need, not as a long message would make it.
-  body->setMaximumWidth(340);
+  // As wide as the sliders need, whatever the message says (a long one
+  // wraps): the controls stay where they are.
+  body->setFixedWidth(300);
   this->setWidget(body);
   connect(saveButton, &QPushButton::clicked, this,
     [this]()

@@ -181,7 +181,7 @@ def sphere_pixels(image, view):
     return sum(1 for v in crop.getdata() if v > 150)
 
 
-def focused_view(paraview):
+def focused_view(paraview, button="1"):
     """The render view, laid out, drawn and with the keyboard focus (a click
     in it: ParaView's own click does not move the camera)."""
     paraview.wait_for_scene()
@@ -195,7 +195,7 @@ def focused_view(paraview):
     while sphere_pixels(screenshot(), view) == 0:
         assert time.monotonic() < end, "the view never showed the sphere"
         time.sleep(0.2)
-    xdotool("mousemove", str(view[0] + view[2] // 2), str(view[1] + view[3] // 2), "click", "1")
+    xdotool("mousemove", str(view[0] + view[2] // 2), str(view[1] + view[3] // 2), "click", button)
     return view
 
 
@@ -426,15 +426,36 @@ def centre(b):
     return str(b[0] + b[2] // 2), str(b[1] + b[3] // 2)
 
 
-def through_file_dialog(paraview, button, title, path):
+def focused_window():
+    return subprocess.run(["xdotool", "getwindowfocus"], check=True, timeout=30,
+                          capture_output=True, text=True).stdout.strip()
+
+
+def through_file_dialog(paraview, button, path, told):
     """A click on the panel's button (where it is now), then the path typed
-    into the file dialog it opens."""
+    into the file dialog it opens, once the dialog has the keyboard focus (its
+    window, not ParaView's); the line the plugin then reports, which starts
+    with told."""
+    main = focused_window()
     xdotool("mousemove", *centre(places(paraview.last("panel"))[button]), "click", "1")
-    dialog = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", title],
-                            check=True, timeout=60, capture_output=True, text=True).stdout.split()[0]
-    xdotool("windowfocus", "--sync", dialog)
+    end = time.monotonic() + 60.0
+    while focused_window() == main:
+        assert time.monotonic() < end, "no file dialog took the focus"
+        time.sleep(0.05)
+    # Typed twice, the second time over all of the first: the first keys may
+    # come before the dialog's file name field takes them.
     xdotool("type", "--delay", "10", path)
-    xdotool("key", "Return")
+    xdotool("key", "ctrl+a")
+    xdotool("type", "--delay", "10", path)
+    # Return accepts; a completion list the field opened takes a Return for
+    # itself: Return again until the plugin tells the outcome.
+    for _ in range(4):
+        xdotool("key", "Return")
+        try:
+            return paraview.wait_for(told, timeout=5.0)
+        except AssertionError:
+            continue
+    raise AssertionError("the file dialog did not give '%s'" % told)
 
 
 def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
@@ -470,24 +491,19 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
         xdotool("keyup", "w")
         held = time.monotonic() - pressed
         rest = fields(paraview.wait_for("rest", timeout=120.0))
-        through_file_dialog(paraview, "save", "Save the physical camera", saved)
-        paraview.wait_for("saved " + saved)
+        through_file_dialog(paraview, "save", saved, "saved " + saved)
         # The slider down again (its scale centred on the new value once the
         # camera stopped), then the saved file loaded, and saved again.
         paraview.last("panel")
         xdotool("mousemove", *centre(panel["slider1"]), "click", "1")
         xdotool("key", "Home")
         paraview.wait_for("slider 1 viscous friction")
-        through_file_dialog(paraview, "load", "Load the physical camera", saved)
-        paraview.wait_for("loaded " + saved)
-        through_file_dialog(paraview, "save", "Save the physical camera", again)
-        paraview.wait_for("saved " + again)
+        through_file_dialog(paraview, "load", saved, "loaded " + saved)
+        through_file_dialog(paraview, "save", again, "saved " + again)
         # Not a parameter file: refused, naming it; the parameters as they were.
-        through_file_dialog(paraview, "load", "Load the physical camera", bad)
-        refusal = paraview.wait_for("not loaded")
+        refusal = through_file_dialog(paraview, "load", bad, "not loaded")
         assert bad in refusal, refusal
-        through_file_dialog(paraview, "save", "Save the physical camera", after_bad)
-        paraview.wait_for("saved " + after_bad)
+        through_file_dialog(paraview, "save", after_bad, "saved " + after_bad)
     finally:
         paraview.close()
     # Two decades of friction: the slider's title says 100 times the preset's.
@@ -567,3 +583,74 @@ def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
           % (slowed, free, start["position"][2] - near[2], start["position"][2] - far[2]))
     assert start["position"][2] - near[2] <= free <= start["position"][2] - far[2]
     assert 0.0 < slowed < 0.2 * free
+
+
+def test_paraview_turning_the_camera_during_a_flight_is_kept(folder):
+    """W held, and meanwhile ParaView's own mouse binding (left drag: rotate)
+    turns the camera: the plugin leaves the mouse to ParaView, sees the camera
+    moved, stops its motion there and goes on from there: after the drag, W
+    flies along the new view direction."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        # Focused with the middle button: a left click there just before the
+        # left drag would make its press a double click.
+        view = focused_view(paraview, button="2")
+        paraview.wait_for_quiet()
+        paraview.skip()
+        x, y = centre(view)
+        xdotool("mousemove", x, y)
+        xdotool("keydown", "w")
+        start = fields(paraview.wait_for("moving"))
+        xdotool("mousedown", "1")
+        for _ in range(12):
+            xdotool("mousemove_relative", "--", "8", "0")
+        xdotool("mouseup", "1")
+        paraview.wait_for("camera moved by ParaView")
+        time.sleep(1.0)  # the input itself: the key held on after the drag
+        xdotool("keyup", "w")
+        rest_line = paraview.wait_for("rest", timeout=120.0)
+    finally:
+        paraview.close()
+    # The last pose ParaView set before the rest, and the rest.
+    turns = [l for l in paraview.seen if l.startswith("camera moved by ParaView")]
+    last = fields(turns[-1])
+    rest = fields(rest_line)
+
+    def unit(v):
+        n = math.sqrt(sum(c * c for c in v))
+        return [c / n for c in v]
+
+    before = unit([f - p for f, p in zip(start["focal"], start["position"])])
+    after = unit([f - p for f, p in zip(rest["focal"], rest["position"])])
+    turned = math.degrees(math.acos(max(-1.0, min(1.0, sum(a * b for a, b in zip(before, after))))))
+    flown = unit([r - p for r, p in zip(rest["position"], last["position"])])
+    along = sum(a * b for a, b in zip(flown, after))
+    print("ParaView turned the view %.1f degrees; then W flew along it (cos %.5f)" % (turned, along))
+    assert turned > 5.0, (start, rest)
+    assert along > 0.999, (last, rest)
+
+
+def test_a_key_released_elsewhere_ends_its_push(folder):
+    """W held in the view, then the toolbar's field menu opened (it takes the
+    keyboard): the release of W goes to the menu, and still ends the push
+    (the camera comes to rest; had it been missed, W would push for ever)."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        paraview.wait_for_quiet()
+        field = places(paraview.last("toolbar", where=lambda l: " field " in l)
+                       .replace("toolbar ", "panel ", 1))["field"]
+        paraview.skip()
+        xdotool("mousemove", *centre(view))
+        xdotool("keydown", "w")
+        start = fields(paraview.wait_for("moving"))
+        xdotool("mousemove", *centre(field), "click", "1")
+        paraview.wait_for("field menu")
+        xdotool("keyup", "w")
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        xdotool("key", "Escape")
+    finally:
+        paraview.close()
+    assert rest["position"][2] < start["position"][2], (start, rest)
