@@ -561,12 +561,22 @@ void pqPhysCamNavigation::onViewChanged(pqView* view)
 void pqPhysCamNavigation::reportView()
 {
   // Where the view is on the screen (for scripts that click into it).
-  const QPoint corner = this->Widget->mapToGlobal(QPoint(0, 0));
-  this->report(QString("view %1 %2 %3 %4")
-                 .arg(corner.x())
-                 .arg(corner.y())
-                 .arg(this->Widget->width())
-                 .arg(this->Widget->height()));
+  this->report(placeOf("view", this->Widget));
+}
+
+QString pqPhysCamNavigation::placeOf(const QString& name, QWidget* widget)
+{
+  if (!widget || !widget->isVisible())
+  {
+    return name + " hidden";
+  }
+  const QPoint corner = widget->mapToGlobal(QPoint(0, 0));
+  return QString("%1 %2 %3 %4 %5")
+    .arg(name)
+    .arg(corner.x())
+    .arg(corner.y())
+    .arg(widget->width())
+    .arg(widget->height());
 }
 
 bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)

@@ -81,6 +81,8 @@ public:
   vtkInteractorStylePhysicalCamera* model() const;
   /// A line for PHYSCAM_PARAVIEW_REPORT's file (nothing without it).
   void report(const QString& line);
+  /// "NAME X Y WIDTH HEIGHT" of a widget on the screen ("NAME hidden"), for the report.
+  static QString placeOf(const QString& name, QWidget* widget);
 
   /**
    * The viscosity field: the point array `array` of output port `port` of a

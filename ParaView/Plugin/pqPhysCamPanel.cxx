@@ -166,15 +166,12 @@ void pqPhysCamPanel::reportPlaces()
   {
     return;
   }
-  const auto place = [](QWidget* w)
-  {
-    const QPoint corner = w->mapToGlobal(QPoint(0, 0));
-    return QString(" %1 %2 %3 %4").arg(corner.x()).arg(corner.y()).arg(w->width()).arg(w->height());
-  };
-  QString line = "panel save" + place(this->SaveButton) + " load" + place(this->LoadButton);
+  QString line = "panel " + pqPhysCamNavigation::placeOf("save", this->SaveButton) + " " +
+    pqPhysCamNavigation::placeOf("load", this->LoadButton);
   for (int k = 0; k < static_cast<int>(this->Rows.size()); ++k)
   {
-    line += QString(" slider%1").arg(k) + place(this->Rows[static_cast<size_t>(k)].Slider);
+    line += " " +
+      pqPhysCamNavigation::placeOf(QString("slider%1").arg(k), this->Rows[static_cast<size_t>(k)].Slider);
   }
   navigation->report(line);
 }
@@ -276,22 +273,15 @@ bool Quietly(vtkPhysicalCameraParameters* parameters, const Call& call)
 
 bool pqPhysCamPanel::save(const QString& fileName)
 {
-  vtkPhysicalCameraParameters* parameters = ParametersOf(pqPhysCamNavigation::instance());
-  if (!parameters)
-  {
-    return false;
-  }
-  const QByteArray bytes = fileName.toLocal8Bit();
-  if (!Quietly(parameters, [&]() { return parameters->Save(bytes.constData()); }))
-  {
-    this->tell("not saved: " + QString::fromUtf8(parameters->GetLastError()), true);
-    return false;
-  }
-  this->tell("saved " + fileName, false);
-  return true;
+  return this->useFile(true, fileName);
 }
 
 bool pqPhysCamPanel::load(const QString& fileName)
+{
+  return this->useFile(false, fileName);
+}
+
+bool pqPhysCamPanel::useFile(bool save, const QString& fileName)
 {
   vtkPhysicalCameraParameters* parameters = ParametersOf(pqPhysCamNavigation::instance());
   if (!parameters)
@@ -299,12 +289,18 @@ bool pqPhysCamPanel::load(const QString& fileName)
     return false;
   }
   const QByteArray bytes = fileName.toLocal8Bit();
-  if (!Quietly(parameters, [&]() { return parameters->Load(bytes.constData()); }))
+  if (!Quietly(parameters,
+        [&]() { return save ? parameters->Save(bytes.constData()) : parameters->Load(bytes.constData()); }))
   {
-    this->tell("not loaded: " + QString::fromUtf8(parameters->GetLastError()), true);
+    this->tell(QString(save ? "not saved: " : "not loaded: ") +
+        QString::fromUtf8(parameters->GetLastError()),
+      true);
     return false;
   }
-  this->showParameters();
-  this->tell("loaded " + fileName, false);
+  if (!save)
+  {
+    this->showParameters();
+  }
+  this->tell((save ? "saved " : "loaded ") + fileName, false);
   return true;
 }

@@ -43,6 +43,7 @@ private:
   void showRegimes();
   void moved(int k, int position);
   void tell(const QString& text, bool error);
+  bool useFile(bool save, const QString& fileName);
 
   struct Row
   {

@@ -201,15 +201,7 @@ void pqPhysCamToolBar::reportPlaces()
   {
     return;
   }
-  const auto place = [](const char* name, QWidget* w)
-  {
-    if (!w || !w->isVisible())
-    {
-      return QString("%1 hidden").arg(name);
-    }
-    const QPoint corner = w->mapToGlobal(QPoint(0, 0));
-    return QString("%1 %2 %3 %4 %5").arg(name).arg(corner.x()).arg(corner.y()).arg(w->width()).arg(w->height());
-  };
+  const auto place = &pqPhysCamNavigation::placeOf;
   navigation->report("toolbar " + place("enable", this->widgetForAction(this->Enable)) + " " +
     place("presets", this->Presets) + " " + place("brake", this->widgetForAction(this->Brake)) +
     " " + place("field", this->Field));

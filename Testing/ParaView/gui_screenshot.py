@@ -39,7 +39,7 @@ try:
                             check=True, capture_output=True, text=True).stdout.split()[0]
     xdotool("windowsize", "--sync", window, "1400", "900")
     # Laid out again: the view reports its new place.
-    paraview.wait_for("view", where=lambda line: int(line.split()[4]) > 600)
+    paraview.wait_for("view", where=lambda line: "hidden" not in line and int(line.split()[4]) > 600)
     focused_view(paraview)
     paraview.wait_for_quiet()
     paraview.skip()

@@ -186,7 +186,7 @@ def focused_view(paraview, button="1"):
     in it: ParaView's own click does not move the camera)."""
     paraview.wait_for_scene()
     # Laid out: not Qt's default size of a widget not yet shown (640 x 480).
-    view = box(paraview.last("view", where=lambda l: box(l)[2:] != [640, 480]))
+    view = box(paraview.last("view", where=lambda l: "hidden" not in l and box(l)[2:] != [640, 480]))
     window = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "ParaView 5"],
                             check=True, timeout=60, capture_output=True, text=True).stdout.split()[0]
     xdotool("windowfocus", "--sync", window)
@@ -197,6 +197,24 @@ def focused_view(paraview, button="1"):
         time.sleep(0.2)
     xdotool("mousemove", str(view[0] + view[2] // 2), str(view[1] + view[3] // 2), "click", button)
     return view
+
+
+def fly_forward(paraview, view, seconds, click="1"):
+    """W held for seconds in the view (clicked first, with button click, unless
+    None), from a camera at rest: the pose when the motion started, the pose
+    at its rest, and how long the key was held (between xdotool's calls)."""
+    if click:
+        xdotool("mousemove", *centre(view), "click", click)
+    paraview.wait_for_quiet()
+    paraview.skip()
+    pressed = time.monotonic()
+    xdotool("keydown", "w")
+    start = fields(paraview.wait_for("moving"))
+    time.sleep(seconds)  # the input itself: the key held
+    xdotool("keyup", "w")
+    held = time.monotonic() - pressed
+    rest = fields(paraview.wait_for("rest", timeout=120.0))
+    return start, rest, held
 
 
 def reference_rest(start, length, preset, held, friction_factor=None):
@@ -248,17 +266,10 @@ def test_a_held_key_flies_the_view_for_as_long_as_it_is_held(folder):
         paraview.wait_for("started enabled 1")
         view = focused_view(paraview)
         paraview.wait_for_quiet()
-        paraview.skip()
         before = screenshot(os.path.join(folder, "before.png"))
         # Held 1.5 s: longer than X's auto-repeat delay (0.66 s), so that
         # repeats come; they are not presses or releases of their own.
-        pressed = time.monotonic()
-        xdotool("keydown", "w")
-        start = fields(paraview.wait_for("moving"))
-        time.sleep(1.5)  # the input itself: the key held
-        xdotool("keyup", "w")
-        held = time.monotonic() - pressed
-        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        start, rest, held = fly_forward(paraview, view, 1.5, click=None)
         after = screenshot(os.path.join(folder, "after.png"))
     finally:
         paraview.close()
@@ -356,14 +367,8 @@ def test_client_server_the_view_flies_with_the_server_rendering(folder):
         paraview = ParaView(folder, home, scene, ["--server-url=cs://localhost:%d" % port])
         try:
             paraview.wait_for("started enabled 1")
-            focused_view(paraview)
-            paraview.wait_for_quiet()
-            paraview.skip()
-            xdotool("keydown", "w")
-            start = fields(paraview.wait_for("moving"))
-            time.sleep(0.5)  # the input itself: the key held
-            xdotool("keyup", "w")
-            rest = fields(paraview.wait_for("rest", timeout=120.0))
+            view = focused_view(paraview)
+            start, rest, _ = fly_forward(paraview, view, 0.5, click=None)
         finally:
             paraview.close()
     finally:
@@ -481,16 +486,7 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
         xdotool("key", "End")
         line = paraview.wait_for("slider 1 viscous friction")
         # Back into the view, and W held 1 s.
-        xdotool("mousemove", *centre(view), "click", "1")
-        paraview.wait_for_quiet()
-        paraview.skip()
-        pressed = time.monotonic()
-        xdotool("keydown", "w")
-        start = fields(paraview.wait_for("moving"))
-        time.sleep(1.0)  # the input itself: the key held
-        xdotool("keyup", "w")
-        held = time.monotonic() - pressed
-        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        start, rest, held = fly_forward(paraview, view, 1.0)
         through_file_dialog(paraview, "save", saved, "saved " + saved)
         # The slider down again (its scale centred on the new value once the
         # camera stopped), then the saved file loaded, and saved again.
@@ -539,16 +535,7 @@ def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
     paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")), scene)
 
     def fly(view, seconds):
-        xdotool("mousemove", *centre(view), "click", "1")
-        paraview.wait_for_quiet()
-        paraview.skip()
-        pressed = time.monotonic()
-        xdotool("keydown", "w")
-        start = fields(paraview.wait_for("moving"))
-        time.sleep(seconds)  # the input itself: the key held
-        xdotool("keyup", "w")
-        held = time.monotonic() - pressed
-        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        start, rest, held = fly_forward(paraview, view, seconds)
         return start, start["position"][2] - rest["position"][2], held
 
     def choose(entry):

@@ -262,15 +262,26 @@ TEST(VolumeField, IsoValueOnARotatedBall)
   }
 }
 
-// The same ball through an opacity function: opaque above density 0.
-TEST(VolumeField, OpacityFunctionOnARotatedBall)
+// Opaque (0.8) above density 1, clear below -1, a ramp between: half its
+// largest opacity, 0.4, at density 0.
+namespace
 {
-  Ball ball;
-  vtkNew<vtkPiecewiseFunction> opacity;
+vtkSmartPointer<vtkPiecewiseFunction> OpaqueAboveZero()
+{
+  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
   opacity->AddPoint(-100.0, 0.0);
   opacity->AddPoint(-1.0, 0.0);
   opacity->AddPoint(1.0, 0.8);
   opacity->AddPoint(100.0, 0.8);
+  return opacity;
+}
+} // namespace
+
+// The same ball through an opacity function: opaque above density 0.
+TEST(VolumeField, OpacityFunctionOnARotatedBall)
+{
+  Ball ball;
+  vtkSmartPointer<vtkPiecewiseFunction> opacity = OpaqueAboveZero();
   vtkNew<vtkVolumeProximityField> field;
   field->SetInputData(ball.Image);
   field->SetOpacityFunction(opacity);
@@ -289,11 +300,7 @@ TEST(VolumeField, OpacityFunctionOnARotatedBall)
 TEST(VolumeField, VisibleByDecidesWhateverTheOrder)
 {
   Ball ball;
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(-100.0, 0.0);
-  opacity->AddPoint(-1.0, 0.0);
-  opacity->AddPoint(1.0, 0.8);
-  opacity->AddPoint(100.0, 0.8);
+  vtkSmartPointer<vtkPiecewiseFunction> opacity = OpaqueAboveZero();
   for (bool isoLast : { false, true })
   {
     vtkNew<vtkVolumeProximityField> field;
