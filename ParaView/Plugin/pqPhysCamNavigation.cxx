@@ -205,6 +205,15 @@ int BindingOf(int key)
   }
 }
 
+// What a VTK error or warning says, without the file, line and object that
+// vtkErrorMacro puts before it ("ERROR: In F, line N\nCLASS (0x...): what").
+QString ErrorText(const char* message)
+{
+  QString text = QString::fromUtf8(message ? message : "").trimmed();
+  const int object = text.indexOf("): ");
+  return object >= 0 ? text.mid(object + 3).trimmed() : text;
+}
+
 // The camera's position, focal point and view up.
 std::array<double, 9> PoseOf(vtkCamera* camera)
 {
@@ -356,7 +365,7 @@ void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message
   }
   else
   {
-    text = message ? QString::fromUtf8(message).trimmed() : QString();
+    text = ErrorText(message);
   }
   if (text.isEmpty())
   {
@@ -433,8 +442,7 @@ bool pqPhysCamNavigation::setViscosityField(pqOutputPort* port, const QString& a
   catcher->SetCallback(
     [](vtkObject*, unsigned long, void* client, void* message)
     {
-      *static_cast<QString*>(client) =
-        QString::fromUtf8(static_cast<const char*>(message)).trimmed();
+      *static_cast<QString*>(client) = ErrorText(static_cast<const char*>(message));
     });
   const unsigned long tag = this->Engine->AddObserver(vtkCommand::ErrorEvent, catcher);
   const QByteArray bytes = array.toUtf8();

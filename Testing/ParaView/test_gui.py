@@ -528,10 +528,13 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
 def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
     """The toolbar's field menu lists the point arrays of the pipeline's 3D
     images: the wavelet's RTData (values 37 to 277 around the sphere) as the
-    viscosity field makes W go a fraction of the way; "no field" gives the
-    free flight back, as far as the library's model goes."""
-    scene = SCENE.replace('Show(sphere)\n', 'Show(sphere)\nfrom paraview.simple import Wavelet\n'
-                          'wavelet = Wavelet()\nwavelet.UpdatePipeline()\n')
+    viscosity field makes W go a fraction of the way; a field of negative
+    values is refused, saying why, and the one in use stays; "no field" gives
+    the free flight back, as far as the library's model goes."""
+    scene = SCENE.replace('Show(sphere)\n', 'Show(sphere)\nfrom paraview.simple import Calculator, Wavelet\n'
+                          'wavelet = Wavelet()\nwavelet.UpdatePipeline()\n'
+                          'negative = Calculator(Input=wavelet, Function="-RTData", ResultArrayName="Negative")\n'
+                          'negative.UpdatePipeline()\n')
     paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")), scene)
 
     def fly(view, seconds):
@@ -557,13 +560,21 @@ def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
         entries = choose("Wavelet1 RTData")
         paraview.wait_for("field Wavelet1 RTData")
         _, slowed, _ = fly(view, 1.0)
+        # A field the model refuses (negative viscosities): told, and the one
+        # in use stays.
+        choose("Calculator1 Negative")
+        refusal = paraview.wait_for("field refused Calculator1 Negative")
+        _, still, _ = fly(view, 1.0)
         choose("no field")
         paraview.wait_for("field none")
         start, free, held = fly(view, 1.0)
     finally:
         paraview.close()
-    # Only the 3D image's arrays: the sphere (a polygonal surface) has none there.
-    assert entries == ["no field", "Wavelet1 RTData"], entries
+    # Only the 3D images' arrays: the sphere (a polygonal surface) has none there.
+    assert sorted(entries) == sorted(["no field", "Wavelet1 RTData", "Calculator1 RTData",
+                                      "Calculator1 Negative"]), entries
+    assert "values must be finite and >= 0" in refusal and "the previous field is kept" in refusal, refusal
+    assert 0.0 < still < 0.2 * free, (still, free)
     near = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15))
     far = reference_rest(start, start["length"][0], start["preset"], held + 0.05)
     print("W for 1 s: %.4f in the field, %.4f without it, within [%.4f, %.4f]"
