@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqPhysCamNavigation.h"
 
+#include "PhysCamKeyTimeline.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraInputSource.h"
 #include "vtkPhysicalCameraParameters.h"
@@ -46,9 +47,11 @@
 
 /**
  * The keys as an input source of the model: each binding's presses and
- * releases on the navigation's clock, and for each fixed step the fraction
- * of it that the key was held (a key held for a third of a step pushes a
- * third as hard), the steps numbered from an epoch set when motion starts.
+ * releases on the navigation's clock, kept as the style keeps its own
+ * (physcam::KeyTimeline: a tap pushes for at least MinimumPress), and for
+ * each fixed step the fraction of it that the key was held (a key held for a
+ * third of a step pushes a third as hard), the steps numbered from an epoch
+ * set when motion starts.
  */
 class vtkPhysCamQtKeySource : public vtkPhysicalCameraInputSource
 {
@@ -57,70 +60,39 @@ public:
   vtkTypeMacro(vtkPhysCamQtKeySource, vtkPhysicalCameraInputSource);
 
   static constexpr int Bindings = 12;
+  static_assert(Bindings <= physcam::KeyTimeline::MaxKeys, "a timeline holds every binding");
 
   /// Step number step starts at time seconds on the clock.
   void SetEpoch(long long step, double seconds)
   {
     this->EpochStep = step;
     this->EpochTime = seconds;
-    // What ended before the epoch cannot count again.
-    for (auto& intervals : this->Held)
-    {
-      intervals.erase(std::remove_if(intervals.begin(), intervals.end(),
-                        [seconds](const Interval& i) { return i.End <= seconds; }),
-        intervals.end());
-    }
+    this->Sampled = seconds;
+    this->Keys.Forget(seconds); // what ended before cannot count again
   }
-  void Press(int binding, double seconds)
-  {
-    if (!this->IsHeld(binding))
-    {
-      this->Held[static_cast<size_t>(binding)].push_back({ seconds, Open });
-    }
-  }
-  void Release(int binding, double seconds)
-  {
-    if (this->IsHeld(binding))
-    {
-      this->Held[static_cast<size_t>(binding)].back().End = std::max(seconds,
-        this->Held[static_cast<size_t>(binding)].back().Begin);
-    }
-  }
+  void Press(int binding, double seconds) { this->Keys.Press(binding, seconds); }
+  void Release(int binding, double seconds) { this->Keys.Release(binding, seconds); }
   void ReleaseAll(double seconds)
   {
     for (int b = 0; b < Bindings; ++b)
     {
-      this->Release(b, seconds);
+      this->Keys.Release(b, seconds);
     }
   }
-  bool IsHeld(int binding) const
-  {
-    const auto& intervals = this->Held[static_cast<size_t>(binding)];
-    return !intervals.empty() && intervals.back().End == Open;
-  }
+  bool IsHeld(int binding) const { return this->Keys.IsHeld(binding); }
   bool AnyHeld() const
   {
     for (int b = 0; b < Bindings; ++b)
     {
-      if (this->IsHeld(b))
+      if (this->Keys.IsHeld(b))
       {
         return true;
       }
     }
     return false;
   }
-  /// Whether a press or its release is still to be stepped through.
-  bool AnyPending() const
-  {
-    for (const auto& intervals : this->Held)
-    {
-      if (!intervals.empty())
-      {
-        return true;
-      }
-    }
-    return false;
-  }
+  /// Whether a push (a held key, a tap's minimal push) is still to be stepped through.
+  bool AnyPending() const { return this->Keys.PushesAfter(this->Sampled); }
 
   void Sample(long long step, double stepLength, double axes[6], unsigned int& buttons) override
   {
@@ -129,18 +101,10 @@ public:
     const double t1 = t0 + stepLength;
     for (int b = 0; b < Bindings; ++b)
     {
-      double held = 0.0;
-      auto& intervals = this->Held[static_cast<size_t>(b)];
-      for (const Interval& i : intervals)
-      {
-        held += std::max(0.0, std::min(t1, i.End) - std::max(t0, i.Begin));
-      }
-      axes[Axis[b]] += Sign[b] * held / stepLength;
-      // Stepped through: forgotten.
-      intervals.erase(std::remove_if(intervals.begin(), intervals.end(),
-                        [t1](const Interval& i) { return i.End <= t1; }),
-        intervals.end());
+      axes[Axis[b]] += Sign[b] * this->Keys.HeldWithin(b, t0, t1) / stepLength;
     }
+    this->Sampled = t1;
+    this->Keys.Forget(t0); // stepped through
   }
 
   // The style's bindings: W/S along z, A/D along x, R/F along y, the arrows
@@ -153,15 +117,10 @@ protected:
   ~vtkPhysCamQtKeySource() override = default;
 
 private:
-  static constexpr double Open = 1e300;
-  struct Interval
-  {
-    double Begin;
-    double End;
-  };
-  std::array<std::vector<Interval>, Bindings> Held;
+  physcam::KeyTimeline Keys;
   long long EpochStep = 0;
   double EpochTime = 0.0;
+  double Sampled = 0.0; ///< the end of the last step sampled
 };
 vtkStandardNewMacro(vtkPhysCamQtKeySource);
 constexpr int vtkPhysCamQtKeySource::Axis[];
@@ -648,7 +607,7 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
       {
         if (!this->Moving)
         {
-          this->startMoving();
+          this->startMoving(now);
         }
         this->Keys->Press(binding, now);
       }
@@ -742,7 +701,7 @@ bool pqPhysCamNavigation::cameraMovedByOthers()
   return PoseOf(camera) != this->Written;
 }
 
-void pqPhysCamNavigation::startMoving()
+void pqPhysCamNavigation::startMoving(double since)
 {
   if (!this->View)
   {
@@ -753,7 +712,9 @@ void pqPhysCamNavigation::startMoving()
   // moved it since the last motion).
   this->Engine->ResetState();
   this->Engine->Advance(0.0);
-  const double now = this->Clock.nsecsElapsed() * 1e-9;
+  // The motion starts when its input came (a key's press: its whole push
+  // counts), and the first frame steps up to now.
+  const double now = since >= 0.0 ? since : this->Clock.nsecsElapsed() * 1e-9;
   this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
   this->LastTick = now;
   this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());

@@ -123,7 +123,8 @@ private Q_SLOTS:
 private:
   void reportView();
   QString poseText() const;
-  void startMoving();
+  /// From the camera's pose now, the steps counted from since (now when < 0).
+  void startMoving(double since = -1.0);
   void stopMoving();
   bool cameraMovedByOthers();
   void openDevice();

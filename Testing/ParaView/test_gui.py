@@ -298,6 +298,31 @@ def test_a_held_key_flies_the_view_for_as_long_as_it_is_held(folder):
         (sphere_pixels(before, view), sphere_pixels(after, view))
 
 
+def test_a_tap_gives_the_minimal_push(folder):
+    """A tap of W (xdotool's press and release, milliseconds apart) pushes
+    for the style's minimal push, 0.05 s from the press (KeyTimeline's
+    MinimumPress): as far as the library's model goes for a push of 0.05 s.
+    The motion's steps start at the press, so the whole push counts; it falls
+    across the steps a little differently from the reference's whole steps
+    (the same held time, at most a step's share moved between neighbours):
+    within 1%."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        focused_view(paraview)
+        paraview.wait_for_quiet()
+        paraview.skip()
+        xdotool("key", "--delay", "0", "w")
+        start = fields(paraview.wait_for("moving"))
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+    finally:
+        paraview.close()
+    travelled = start["position"][2] - rest["position"][2]
+    minimal = start["position"][2] - reference_rest(start, start["length"][0], start["preset"], 0.05)[2]
+    print("a tap: %.5f, the library's push of 0.05 s: %.5f" % (travelled, minimal))
+    assert abs(travelled - minimal) <= 0.01 * minimal, (travelled, minimal)
+
+
 def test_the_toolbar_turns_it_off_and_the_settings_keep_it(folder):
     home = home_without_welcome(os.path.join(folder, "home"))
     paraview = ParaView(folder, home)
