@@ -1026,6 +1026,25 @@ bool vtkInteractorStylePhysicalCamera::GetRotationStatic(int axis)
   return this->Impl->Model.IsRotationStatic(axis);
 }
 
+namespace
+{
+vtkWeakPointer<vtkInteractorStylePhysicalCamera>& ApplicationStyle()
+{
+  static vtkWeakPointer<vtkInteractorStylePhysicalCamera> style;
+  return style;
+}
+} // namespace
+
+vtkInteractorStylePhysicalCamera* vtkInteractorStylePhysicalCamera::GetApplicationStyle()
+{
+  return ApplicationStyle();
+}
+
+void vtkInteractorStylePhysicalCamera::SetApplicationStyle(vtkInteractorStylePhysicalCamera* style)
+{
+  ApplicationStyle() = style;
+}
+
 long long vtkInteractorStylePhysicalCamera::GetStepCount()
 {
   return this->Impl->Model.GetStepCount();

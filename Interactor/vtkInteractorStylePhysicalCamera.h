@@ -332,6 +332,17 @@ public:
    */
   long long GetStepCount();
 
+  ///@{
+  /**
+   * The application's own physical camera, for its scripts to find (the
+   * ParaView plugin sets the model that drives the render views here, so that
+   * its Python shell can script it): nullptr when none. Not owned: the
+   * application clears it before the style goes.
+   */
+  static vtkInteractorStylePhysicalCamera* GetApplicationStyle();
+  static void SetApplicationStyle(vtkInteractorStylePhysicalCamera* style);
+  ///@}
+
   /**
    * Focal distance D kept since the camera was attached.
    */

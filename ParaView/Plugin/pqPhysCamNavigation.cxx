@@ -224,6 +224,9 @@ bool pqPhysCamNavigation::isMoving() const
 void pqPhysCamNavigation::startup()
 {
   Instance = this;
+  // The model, for the Python shell (physcam_paraview's
+  // vtkInteractorStylePhysicalCamera.GetApplicationStyle()).
+  vtkInteractorStylePhysicalCamera::SetApplicationStyle(this->Engine);
   pqSettings* settings = pqApplicationCore::instance()->settings();
   this->Enabled = settings->value("PhysCam/Enabled", true).toBool();
   const QString preset = settings->value("PhysCam/Preset", "flying-vehicle").toString();
@@ -438,6 +441,10 @@ void pqPhysCamNavigation::pollDevice()
 void pqPhysCamNavigation::shutdown()
 {
   qApp->removeEventFilter(this);
+  if (vtkInteractorStylePhysicalCamera::GetApplicationStyle() == this->Engine)
+  {
+    vtkInteractorStylePhysicalCamera::SetApplicationStyle(nullptr);
+  }
   this->DeviceTimer.stop();
   if (this->Device)
   {
@@ -719,6 +726,8 @@ void pqPhysCamNavigation::startMoving(double since)
   this->LastTick = now;
   this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());
   this->Moving = true;
+  this->Frames = 0;
+  this->MotionStart = now;
   this->report("moving " + this->poseText());
   this->View->getRenderViewProxy()->GetInteractor()->InvokeEvent(vtkCommand::StartInteractionEvent);
   this->Timer.start();
@@ -739,8 +748,12 @@ void pqPhysCamNavigation::stopMoving()
     vtkRenderWindowInteractor* interactor = this->View->getRenderViewProxy()->GetInteractor();
     interactor->InvokeEvent(vtkCommand::EndInteractionEvent);
     this->View->render();
+    const double seconds = this->Clock.nsecsElapsed() * 1e-9 - this->MotionStart;
     this->report("rest " + this->poseText() +
-      QString(" steps %1").arg(this->Engine->GetStepCount()));
+      QString(" steps %1 frames %2 seconds %3")
+        .arg(this->Engine->GetStepCount())
+        .arg(this->Frames)
+        .arg(seconds, 0, 'f', 3));
   }
   Q_EMIT this->movingChanged(false);
 }
@@ -784,6 +797,7 @@ void pqPhysCamNavigation::tick()
   vtkRenderWindowInteractor* interactor = proxy->GetInteractor();
   interactor->InvokeEvent(vtkCommand::InteractionEvent);
   interactor->Render();
+  ++this->Frames;
 
   double axes[6] = { 0, 0, 0, 0, 0, 0 };
   if (this->Device)

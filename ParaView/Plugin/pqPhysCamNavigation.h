@@ -140,6 +140,8 @@ private:
   QTimer Timer;
   QElapsedTimer Clock;
   double LastTick = 0.0;
+  double MotionStart = 0.0; ///< when the motion began, on the clock
+  long long Frames = 0;     ///< frames drawn since
   std::array<double, 9> Written{}; ///< the pose the model wrote last
   vtkSmartPointer<vtkInteractorStylePhysicalCamera> Engine;
   vtkSmartPointer<vtkPhysCamQtKeySource> Keys;

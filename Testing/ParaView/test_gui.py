@@ -23,6 +23,8 @@ from xwindow import Magellan, cpu_share_over, xdotool  # noqa: E402
 
 PLUGIN_DIR = os.environ.get("PHYSCAM_PARAVIEW_PLUGIN_DIR", "")
 PARAVIEW_PYTHON = os.environ.get("PHYSCAM_PARAVIEW_PYTHON", "")
+# The plugin's Python package (physcam_paraview), for the GUI's Python.
+PLUGIN_PYTHON = os.environ.get("PHYSCAM_PARAVIEW_PLUGIN_PYTHON", "")
 
 # The scene, and a file that says it is there (the script runs in ParaView's
 # Python after the GUI and, in client-server mode, the connection are up).
@@ -39,8 +41,9 @@ with open(os.environ["PHYSCAM_SCENE_READY"], "w") as ready:
 """
 
 
-def paraview_environment(home, report=None):
-    env = dict(os.environ, HOME=home, PV_PLUGIN_PATH=PLUGIN_DIR, PYTHONPATH=PARAVIEW_PYTHON,
+def paraview_environment(home, report=None, python=None):
+    path = PARAVIEW_PYTHON + (":" + python if python else "")
+    env = dict(os.environ, HOME=home, PV_PLUGIN_PATH=PLUGIN_DIR, PYTHONPATH=path,
                XDG_RUNTIME_DIR=home)
     if report:
         env["PHYSCAM_PARAVIEW_REPORT"] = report
@@ -51,7 +54,7 @@ class ParaView:
     """ParaView's GUI with the plugin, on a home folder of its own (its
     settings), and the plugin's report read line by line."""
 
-    def __init__(self, folder, home, scene=SCENE, arguments=()):
+    def __init__(self, folder, home, scene=SCENE, arguments=(), python=None):
         self.report = os.path.join(folder, "report.txt")
         self.read = 0
         self.seen = []
@@ -61,7 +64,7 @@ class ParaView:
         self.ready = os.path.join(folder, "scene-ready")
         self.log = open(os.path.join(folder, "paraview.log"), "w")
         self.process = subprocess.Popen(["paraview", *arguments, "--script=" + script],
-                                        env=dict(paraview_environment(home, self.report),
+                                        env=dict(paraview_environment(home, self.report, python),
                                                  PHYSCAM_SCENE_READY=self.ready),
                                         stdout=self.log, stderr=subprocess.STDOUT)
 
@@ -349,8 +352,11 @@ def test_the_toolbar_turns_it_off_and_the_settings_keep_it(folder):
                 "click", "1")
         line = paraview.wait_for("", where=lambda l: not l.startswith(("toolbar", "view", "panel")))
         assert line == "enabled 1", paraview.seen
-        # At rest the timer is stopped: ParaView's process is idle.
-        assert cpu_share_over(paraview.process.pid, 2.0) < 0.05
+        # At rest the timer is stopped: ParaView's process is idle (the
+        # issue's figure: under 0.5% of a core).
+        idle = cpu_share_over(paraview.process.pid, 2.0)
+        print("ParaView at rest: %.2f%% of a core" % (100.0 * idle))
+        assert idle < 0.005, idle
         xdotool("mousemove", str(enable[0] + enable[2] // 2), str(enable[1] + enable[3] // 2),
                 "click", "1")
         paraview.wait_for("enabled 0")
@@ -394,6 +400,15 @@ def test_client_server_the_view_flies_with_the_server_rendering(folder):
             paraview.wait_for("started enabled 1")
             view = focused_view(paraview)
             start, rest, _ = fly_forward(paraview, view, 0.5, click=None)
+            words = paraview.seen[-1].split() if paraview.seen[-1].startswith("rest") else []
+            frames = int(words[words.index("frames") + 1])
+            seconds = float(words[words.index("seconds") + 1])
+            # At rest nothing is drawn: the server does nothing either.
+            server_idle = cpu_share_over(server.pid, 2.0)
+            print("client-server: %d frames in %.2f s of motion (%.1f a second); the server at "
+                  "rest: %.2f%% of a core" % (frames, seconds, frames / seconds, 100.0 * server_idle))
+            assert server_idle < 0.005, server_idle
+            assert frames > 0
         finally:
             paraview.close()
     finally:
@@ -677,3 +692,69 @@ def test_a_key_released_elsewhere_ends_its_push(folder):
     finally:
         paraview.close()
     assert rest["position"][2] < start["position"][2], (start, rest)
+
+
+def test_the_gui_python_scripts_the_plugins_model(folder):
+    """ParaView's Python in the GUI (the scene script runs in the Python
+    shell's interpreter) finds the plugin's model with
+    vtkInteractorStylePhysicalCamera.GetApplicationStyle() and scripts it:
+    a preset, a force, Advance, save. The view's camera flies as the
+    library's model does for the same inputs, bit for bit (the same model)."""
+    saved = os.path.join(folder, "scripted.json")
+    script = SCENE.replace('with open(os.environ["PHYSCAM_SCENE_READY"], "w") as ready:\n',
+                           SCRIPTED.format(saved=saved) +
+                           'with open(os.environ["PHYSCAM_SCENE_READY"], "w") as ready:\n'
+                           '    ready.write(scripted)\n', 1)
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")), script,
+                        python=PLUGIN_PYTHON)
+    try:
+        paraview.wait_for_scene()
+        with open(paraview.ready) as f:
+            result = f.read().split("ready")[0].split()
+    finally:
+        paraview.close()
+    assert result[0] == "scripted", result
+    start = [float.fromhex(v) for v in result[1:10]]
+    flown = [float.fromhex(v) for v in result[10:19]]
+    # The library's model from the same pose, preset, length and inputs.
+    from physcam import vtkInteractorStylePhysicalCamera
+    from vtkmodules.vtkRenderingCore import vtkRenderer
+    renderer = vtkRenderer()
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(*start[0:3])
+    camera.SetFocalPoint(*start[3:6])
+    camera.SetViewUp(*start[6:9])
+    style = vtkInteractorStylePhysicalCamera()
+    style.AutoCharacteristicLengthOff()
+    style.SetDefaultRenderer(renderer)
+    style.GetParameters().SetCharacteristicLength(float.fromhex(result[19]))
+    assert style.GetParameters().ApplyPreset("walk")
+    style.ResetState()
+    assert style.Advance(0.0)
+    style.SetDrivingForce(0.0, 0.0, -1.0)
+    assert style.Advance(1.5)
+    library = list(camera.GetPosition()) + list(camera.GetFocalPoint()) + list(camera.GetViewUp())
+    assert flown == library, (flown, library)
+    assert flown[2] < start[2], (start, flown)
+    with open(saved) as f:
+        assert json.load(f)["format"] == "physcam-parameters"
+
+
+# What the GUI's Python does with the plugin's model (inserted into SCENE).
+SCRIPTED = """
+from physcam_paraview import vtkInteractorStylePhysicalCamera
+style = vtkInteractorStylePhysicalCamera.GetApplicationStyle()
+camera = GetActiveViewOrCreate("RenderView").GetActiveCamera()
+pose = lambda: list(camera.GetPosition()) + list(camera.GetFocalPoint()) + list(camera.GetViewUp())
+start = pose()
+length = style.GetParameters().GetCharacteristicLength()
+style.GetParameters().ApplyPreset("walk")
+style.ResetState()
+style.Advance(0.0)
+style.SetDrivingForce(0.0, 0.0, -1.0)
+style.Advance(1.5)
+style.SetDrivingForce(0.0, 0.0, 0.0)
+Render()
+style.GetParameters().Save({saved!r})
+scripted = "scripted " + " ".join(v.hex() for v in start + pose()) + " " + length.hex() + " "
+"""
