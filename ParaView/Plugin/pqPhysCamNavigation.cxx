@@ -745,15 +745,24 @@ void pqPhysCamNavigation::stopMoving()
   this->Keys->ReleaseAll(this->Clock.nsecsElapsed() * 1e-9);
   if (this->View)
   {
-    vtkRenderWindowInteractor* interactor = this->View->getRenderViewProxy()->GetInteractor();
-    interactor->InvokeEvent(vtkCommand::EndInteractionEvent);
-    this->View->render();
     const double seconds = this->Clock.nsecsElapsed() * 1e-9 - this->MotionStart;
     this->report("rest " + this->poseText() +
       QString(" steps %1 frames %2 seconds %3")
         .arg(this->Engine->GetStepCount())
         .arg(this->Frames)
         .arg(seconds, 0, 'f', 3));
+    vtkRenderWindowInteractor* interactor = this->View->getRenderViewProxy()->GetInteractor();
+    // The full-quality frame of the pose at rest (ParaView draws it when the
+    // interaction ends): told when drawn.
+    disconnect(this->StillFrame);
+    this->StillFrame = connect(this->View, &pqView::endRender, this,
+      [this]()
+      {
+        disconnect(this->StillFrame);
+        this->report("still frame");
+      });
+    interactor->InvokeEvent(vtkCommand::EndInteractionEvent);
+    this->View->render();
   }
   Q_EMIT this->movingChanged(false);
 }

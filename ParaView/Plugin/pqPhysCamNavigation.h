@@ -147,6 +147,7 @@ private:
   vtkSmartPointer<vtkPhysCamQtKeySource> Keys;
   vtkSmartPointer<vtkSpaceballDevice> Device;
   QTimer DeviceTimer;
+  QMetaObject::Connection StillFrame; ///< the still render after a rest, once
   QString DeviceMessage;
   bool DeviceAsked = false; ///< a serial port was set: its troubles are told
   QString ReportFile;

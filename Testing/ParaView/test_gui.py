@@ -403,11 +403,15 @@ def test_client_server_the_view_flies_with_the_server_rendering(folder):
             words = paraview.seen[-1].split() if paraview.seen[-1].startswith("rest") else []
             frames = int(words[words.index("frames") + 1])
             seconds = float(words[words.index("seconds") + 1])
-            # At rest nothing is drawn: the server does nothing either.
-            server_idle = cpu_share_over(server.pid, 2.0)
+            # At rest, once the still frame of the pose is drawn, nothing is
+            # drawn: the server only answers ParaView's own polls (the memory
+            # shown in the status bar), a few milliseconds a second, where
+            # drawing 20 frames a second takes most of a core.
+            paraview.wait_for("still frame")
+            server_idle = cpu_share_over(server.pid, 4.0)
             print("client-server: %d frames in %.2f s of motion (%.1f a second); the server at "
                   "rest: %.2f%% of a core" % (frames, seconds, frames / seconds, 100.0 * server_idle))
-            assert server_idle < 0.005, server_idle
+            assert server_idle < 0.02, server_idle
             assert frames > 0
         finally:
             paraview.close()
