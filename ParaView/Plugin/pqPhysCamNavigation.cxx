@@ -311,10 +311,7 @@ void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message
   {
     // Touched while at rest: the motion starts, and samples it (an input
     // that changed back to nothing moves nothing).
-    double axes[6];
-    this->Device->GetAxes(axes);
-    const bool touched = this->Device->GetButtons() != 0 ||
-      std::any_of(axes, axes + 6, [](double a) { return a != 0.0; });
+    const bool touched = this->Device->GetButtons() != 0 || this->deviceDeflected();
     if (this->Enabled && !this->Moving && touched)
     {
       this->startMoving();
@@ -708,6 +705,27 @@ bool pqPhysCamNavigation::cameraMovedByOthers()
   return PoseOf(camera) != this->Written;
 }
 
+void pqPhysCamNavigation::restartFrom(double now)
+{
+  // From the pose the camera has now, at rest (ParaView or the user may have
+  // moved it), the model's steps counted from now.
+  this->Engine->ResetState();
+  this->Engine->Advance(0.0);
+  this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
+  this->LastTick = now;
+  this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());
+}
+
+bool pqPhysCamNavigation::deviceDeflected() const
+{
+  double axes[6] = { 0, 0, 0, 0, 0, 0 };
+  if (this->Device)
+  {
+    this->Device->GetAxes(axes);
+  }
+  return std::any_of(axes, axes + 6, [](double a) { return a != 0.0; });
+}
+
 void pqPhysCamNavigation::startMoving(double since)
 {
   if (!this->View)
@@ -715,16 +733,10 @@ void pqPhysCamNavigation::startMoving(double since)
     return;
   }
   this->fitToData();
-  // From the pose the camera has now, at rest (ParaView or the user may have
-  // moved it since the last motion).
-  this->Engine->ResetState();
-  this->Engine->Advance(0.0);
   // The motion starts when its input came (a key's press: its whole push
   // counts), and the first frame steps up to now.
   const double now = since >= 0.0 ? since : this->Clock.nsecsElapsed() * 1e-9;
-  this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
-  this->LastTick = now;
-  this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());
+  this->restartFrom(now);
   this->Moving = true;
   this->Frames = 0;
   this->MotionStart = now;
@@ -781,11 +793,7 @@ void pqPhysCamNavigation::tick()
     // the motion stops there, and goes on from there if a key is held.
     const bool held = this->Keys->AnyHeld();
     this->report("camera moved by ParaView " + this->poseText());
-    this->Engine->ResetState();
-    this->Engine->Advance(0.0);
-    this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
-    this->LastTick = now;
-    this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());
+    this->restartFrom(now);
     if (!held)
     {
       this->stopMoving();
@@ -808,13 +816,7 @@ void pqPhysCamNavigation::tick()
   interactor->Render();
   ++this->Frames;
 
-  double axes[6] = { 0, 0, 0, 0, 0, 0 };
-  if (this->Device)
-  {
-    this->Device->GetAxes(axes);
-  }
-  const bool deviceHeld = std::any_of(axes, axes + 6, [](double a) { return a != 0.0; });
-  if (!this->Keys->AnyHeld() && !this->Keys->AnyPending() && !deviceHeld &&
+  if (!this->Keys->AnyHeld() && !this->Keys->AnyPending() && !this->deviceDeflected() &&
     this->Engine->IsAtRest())
   {
     this->stopMoving();

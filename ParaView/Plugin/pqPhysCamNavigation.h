@@ -125,6 +125,9 @@ private:
   QString poseText() const;
   /// From the camera's pose now, the steps counted from since (now when < 0).
   void startMoving(double since = -1.0);
+  void restartFrom(double now);
+  /// Whether the device's axes are off zero now.
+  bool deviceDeflected() const;
   void stopMoving();
   bool cameraMovedByOthers();
   void openDevice();

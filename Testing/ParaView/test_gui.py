@@ -440,12 +440,16 @@ def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
         assert paraview.wait_for("device").startswith("device Magellan"), paraview.seen
         magellan.streaming.wait(timeout=30)
         focused_view(paraview)
-        paraview.wait_for_quiet()
-        # Pushed forward (minus z on the device is forward for the camera).
-        paraview.skip()
-        magellan.push([0, 0, -300, 0, 0, 0], 0.5)
-        start = fields(paraview.wait_for("moving"))
-        rest = fields(paraview.wait_for("rest", timeout=120.0))
+
+        def pushed_forward():
+            """The poses at the start and the rest of a push forward (minus z
+            on the device is forward for the camera), from a camera at rest."""
+            paraview.wait_for_quiet()
+            paraview.skip()
+            magellan.push([0, 0, -300, 0, 0, 0], 0.5)
+            return fields(paraview.wait_for("moving")), fields(paraview.wait_for("rest", timeout=120.0))
+
+        start, rest = pushed_forward()
         assert rest["position"][2] < start["position"][2] - 0.01, (start, rest)
         assert abs(rest["position"][0] - start["position"][0]) < 1e-6, (start, rest)
         # Unplugged: said; plugged back: found again, and it drives again.
@@ -454,11 +458,7 @@ def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
         magellan = Magellan(link)
         assert paraview.wait_for("device").startswith("device Magellan"), paraview.seen
         magellan.streaming.wait(timeout=30)
-        paraview.wait_for_quiet()
-        paraview.skip()
-        magellan.push([0, 0, -300, 0, 0, 0], 0.5)
-        again = fields(paraview.wait_for("moving"))
-        after = fields(paraview.wait_for("rest", timeout=120.0))
+        again, after = pushed_forward()
         assert after["position"][2] < again["position"][2] - 0.01, (again, after)
     finally:
         paraview.close()
