@@ -527,39 +527,6 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
     const auto& e = across[t];
     openTriangle[t] = e[0] < 0 || e[1] < 0 || e[2] < 0;
   }
-  // The pieces of the surface a walk can cross (triangles joined by edges):
-  // far from the surface only a piece other than a point's own can hold a
-  // nearer triangle that its walk did not reach.
-  std::vector<std::int32_t> piece(triangleCount, -1);
-  bool onePiece = true;
-  {
-    std::vector<std::int32_t> stack;
-    std::int32_t pieces = 0;
-    for (std::size_t t = 0; t < triangleCount; ++t)
-    {
-      if (piece[t] >= 0)
-      {
-        continue;
-      }
-      piece[t] = pieces;
-      stack.assign(1, static_cast<std::int32_t>(t));
-      while (!stack.empty())
-      {
-        const std::int32_t u = stack.back();
-        stack.pop_back();
-        for (std::int32_t v : across[static_cast<size_t>(u)])
-        {
-          if (v >= 0 && piece[static_cast<size_t>(v)] < 0)
-          {
-            piece[static_cast<size_t>(v)] = pieces;
-            stack.push_back(v);
-          }
-        }
-      }
-      ++pieces;
-    }
-    onePiece = pieces <= 1;
-  }
   // Pass 1: the seeds, exact near the surface. Each thread owns a slab of
   // z-planes and writes only there, so no two threads share a point and no
   // thread needs a copy of the grid: every thread walks all the triangles
@@ -901,13 +868,6 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         }
       }
     });
-  // The pieces again, in that order, in an array of their own (read for
-  // many neighbours at once, far from the surface).
-  std::vector<std::int32_t> pieceOf(triangleCount);
-  for (std::size_t t = 0; t < triangleCount; ++t)
-  {
-    pieceOf[t] = piece[static_cast<size_t>(order[t])];
-  }
   // From here on a triangle is named by its place in that order.
   for (std::int32_t& id : aroundList)
   {
@@ -1119,7 +1079,6 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         }
       }
     });
-  const double shell = 8.0 * halfDiagonal;
   // The neighbours whose triangles are candidates: the 26 around a point
   // first, then the 98 of the next shell (for open triangles, first round).
   std::int64_t steps[124];
@@ -1156,11 +1115,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   // changes after it, so the result does not depend on the threads.
   constexpr int MaxRounds = 32;
   const double gain = 1e-3 * halfDiagonal;
-  bool faceNeighbour[124];
-  for (int e = 0; e < 124; ++e)
-  {
-    faceNeighbour[e] = std::abs(offsets[e][0]) + std::abs(offsets[e][1]) + std::abs(offsets[e][2]) == 1;
-  }
+  const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
   struct Change
   {
     std::int64_t Point;
@@ -1221,19 +1176,16 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             continue;
           }
           // A triangle with an open edge (a soup, a border) is where the
-          // walk could not go on: its points ask all 26 neighbours, at any
-          // distance. On a closed surface the walk did the work, and the
-          // rounds only look near it, at the six face neighbours first.
-          const Compact& mine0 = compact[static_cast<size_t>(nearest[n])];
-          const bool open = mine0.Across[0] < 0 || mine0.Across[1] < 0 || mine0.Across[2] < 0;
-          // Beyond the shell, on a closed piece: only other pieces' triangles
-          // (none when the surface is one piece).
-          const bool far = !open && !(distance[n] < shell);
-          if (far && onePiece)
-          {
-            continue;
-          }
-          const std::int32_t ownPiece = pieceOf[static_cast<size_t>(nearest[n])];
+          // walk could not go on: its points ask all 26 neighbours (the first
+          // round the 98 beyond them too). On a closed surface the walk did
+          // the work, and the first round asks the six face neighbours: a
+          // point whose walk ended in a hollow of the surface that is not the
+          // nearest (far inside a folded surface, where many hollows are
+          // nearly as near) takes a neighbour's better one, and the later
+          // rounds carry it on. This holds at any distance and on one piece
+          // of surface as on many.
+          const Compact& own = compact[static_cast<size_t>(nearest[n])];
+          const bool open = own.Across[0] < 0 || own.Across[1] < 0 || own.Across[2] < 0;
           const std::int64_t index[3] = { n % nx, (n / nx) % ny,
             n / (static_cast<std::int64_t>(nx) * ny) };
           const Vec3 p = relativeAt(n);
@@ -1241,27 +1193,11 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           // same distance (a fan around the nearest vertex) look nearer.
           double best = -1.0;
           std::int32_t bestId = nearest[n];
-          const int neighbours = round == 0 && open ? 124 : 26;
-          for (int e = 0; e < neighbours; ++e)
+          const auto consider = [&](std::int32_t id)
           {
-            bool inside = true;
-            for (int a = 0; a < 3; ++a)
+            if (id < 0 || id == bestId)
             {
-              const std::int64_t u = index[a] + offsets[e][a];
-              inside = inside && u >= 0 && u < dims[a];
-            }
-            // The first round asks the six face neighbours; the later ones
-            // every neighbour that changed.
-            if (!inside ||
-              (round == 0 ? !(open || faceNeighbour[e]) : !changed[n + steps[e]]))
-            {
-              continue;
-            }
-            const std::int32_t id = nearest[n + steps[e]];
-            if (id < 0 || id == bestId ||
-              (far && pieceOf[static_cast<size_t>(id)] == ownPiece))
-            {
-              continue;
+              return;
             }
             if (best < 0.0)
             {
@@ -1275,6 +1211,39 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             {
               best = d;
               bestId = id;
+            }
+          };
+          if (round == 0 && !open)
+          {
+            if (index[0] > 0)
+              consider(nearest[n - 1]);
+            if (index[0] + 1 < nx)
+              consider(nearest[n + 1]);
+            if (index[1] > 0)
+              consider(nearest[n - nx]);
+            if (index[1] + 1 < ny)
+              consider(nearest[n + nx]);
+            if (index[2] > 0)
+              consider(nearest[n - plane]);
+            if (index[2] + 1 < nz)
+              consider(nearest[n + plane]);
+          }
+          else
+          {
+            const int neighbours = round == 0 ? 124 : 26;
+            for (int e = 0; e < neighbours; ++e)
+            {
+              bool inside = true;
+              for (int a = 0; a < 3; ++a)
+              {
+                const std::int64_t u = index[a] + offsets[e][a];
+                inside = inside && u >= 0 && u < dims[a];
+              }
+              // The later rounds ask every neighbour that changed.
+              if (inside && (round == 0 || changed[n + steps[e]]))
+              {
+                consider(nearest[n + steps[e]]);
+              }
             }
           }
           if (bestId != nearest[n])

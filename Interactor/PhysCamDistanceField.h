@@ -13,9 +13,11 @@
  *    the nearest seed's triangle.
  * 3. Every other point walks on the mesh from the better of its seed's
  *    triangle and the one its x-neighbour ended on, to nearer triangles across
- *    edges and around vertices, while one is nearer; where triangles have open
- *    edges (soups, borders), rounds take the triangles of the neighbouring
- *    points (Documentation/PHYSICS.md, "Distances to a mesh").
+ *    edges and around vertices, while one is nearer; then rounds take the
+ *    triangles of the neighbouring points where nearer (the six face
+ *    neighbours on a closed surface, 26 and more where triangles have open
+ *    edges: soups, borders) until nothing changes (Documentation/PHYSICS.md,
+ *    "Distances to a mesh").
  *
  * Error bound beyond the band: the result is the distance to a triangle of
  * the mesh, so never below the exact distance d(p). Let q be the surface
@@ -24,7 +26,8 @@
  * triangle is within r of c, so the result is at most d(p) + 2r; the walk
  * only lowers it. Measured against brute force (Testing/Core/TestCollision.cxx
  * on triangle soups, Testing/Walkthrough on the building) it is within 0.1 r,
- * and within 0.03 r on a sphere of 10⁶ triangles.
+ * within 0.03 r on a sphere of 10⁶ triangles; on bumpy closed surfaces a few
+ * points just beyond the band are up to 0.19 r above (Documentation/PHYSICS.md).
  *
  * Every pass runs on several threads (the seed pass on slabs of the grid,
  * so that no thread needs a copy of it); the seed pass reports progress and
