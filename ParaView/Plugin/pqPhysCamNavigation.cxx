@@ -2,6 +2,7 @@
 #include "pqPhysCamNavigation.h"
 
 #include "PhysCamKeyTimeline.h"
+#include "PhysCamMemory.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraInputSource.h"
 #include "vtkPhysicalCameraParameters.h"
@@ -42,7 +43,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <string>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 /**
@@ -392,6 +400,21 @@ bool pqPhysCamNavigation::setViscosityField(pqOutputPort* port, const QString& a
     return true;
   }
   const QString name = port->getSource()->getSMName() + " " + array;
+  // The image comes to the client whole, through the reduction and the mover
+  // (a copy each) and the copy kept here: refused before any of it when the
+  // client cannot hold three copies and the model's float field beside them.
+  vtkPVDataInformation* information = port->getDataInformation();
+  const std::uint64_t kib =
+    information ? static_cast<std::uint64_t>(std::max<vtkTypeInt64>(0, information->GetMemorySize())) : 0;
+  const std::uint64_t points =
+    information ? static_cast<std::uint64_t>(std::max<vtkIdType>(0, information->GetNumberOfPoints())) : 0;
+  const std::string tooLarge = physcam::CheckMemory(3 * 1024 * kib + 4 * points,
+    "the image of " + name.toStdString() + " (" + std::to_string(points) + " points)");
+  if (!tooLarge.empty())
+  {
+    this->refuseField(name, QString::fromStdString(tooLarge) + "; the previous field is kept");
+    return false;
+  }
   vtkSmartPointer<vtkDataObject> data = Fetch(port);
   auto* image = vtkImageData::SafeDownCast(data);
   // The model's refusal (its error) is the reason told.
@@ -413,17 +436,22 @@ bool pqPhysCamNavigation::setViscosityField(pqOutputPort* port, const QString& a
     {
       why = image ? "refused" : "the data of " + name + " did not come to the client as an image";
     }
-    this->report("field refused " + name + ": " + why);
-    if (auto* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
-    {
-      window->statusBar()->showMessage("PhysCam: the field " + name + " is refused: " + why, 10000);
-    }
+    this->refuseField(name, why);
     return false;
   }
   this->FieldName = name;
   this->report("field " + name);
   Q_EMIT this->fieldChanged(this->FieldName);
   return true;
+}
+
+void pqPhysCamNavigation::refuseField(const QString& name, const QString& why)
+{
+  this->report("field refused " + name + ": " + why);
+  if (auto* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
+  {
+    window->statusBar()->showMessage("PhysCam: the field " + name + " is refused: " + why, 10000);
+  }
 }
 
 void pqPhysCamNavigation::pollDevice()
@@ -855,9 +883,50 @@ void pqPhysCamNavigation::report(const QString& line)
   {
     return;
   }
-  QFile file(this->ReportFile);
-  if (file.open(QIODevice::Append | QIODevice::Text))
+  // Appended to a regular file only: opened without blocking (a FIFO that
+  // nobody reads would otherwise hang ParaView here), and refused once, with
+  // why, if it is anything else or cannot be written.
+  const QByteArray path = QFile::encodeName(this->ReportFile);
+  const int fd =
+    ::open(path.constData(), O_WRONLY | O_APPEND | O_CREAT | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0644);
+  std::string why;
+  struct stat status;
+  if (fd < 0)
   {
-    QTextStream(&file) << line << "\n";
+    why = std::strerror(errno);
+  }
+  else if (::fstat(fd, &status) != 0 || !S_ISREG(status.st_mode))
+  {
+    why = "it is not a regular file";
+  }
+  else
+  {
+    const QByteArray bytes = (line + "\n").toUtf8();
+    qint64 written = 0;
+    while (written < bytes.size())
+    {
+      const ssize_t n = ::write(fd, bytes.constData() + written, static_cast<size_t>(bytes.size() - written));
+      if (n < 0 && errno == EINTR)
+      {
+        continue;
+      }
+      if (n <= 0)
+      {
+        why = std::string("writing to it failed: ") + (n < 0 ? std::strerror(errno) : "nothing written");
+        break;
+      }
+      written += n;
+    }
+  }
+  if (fd >= 0)
+  {
+    ::close(fd);
+  }
+  if (!why.empty())
+  {
+    qWarning("PhysCam: the report file %s (PHYSCAM_PARAVIEW_REPORT) is refused: %s; nothing more "
+             "is reported",
+      path.constData(), why.c_str());
+    this->ReportFile.clear();
   }
 }

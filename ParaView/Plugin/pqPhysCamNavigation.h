@@ -122,6 +122,8 @@ private Q_SLOTS:
 
 private:
   void reportView();
+  /// A field not taken: reported and shown in the status bar, with why.
+  void refuseField(const QString& name, const QString& why);
   QString poseText() const;
   /// From the camera's pose now, the steps counted from since (now when < 0).
   void startMoving(double since = -1.0);

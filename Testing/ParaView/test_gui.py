@@ -12,6 +12,7 @@ import json
 import math
 import os
 import socket
+import stat
 import subprocess
 import sys
 import time
@@ -762,3 +763,32 @@ Render()
 style.GetParameters().Save({saved!r})
 scripted = "scripted " + " ".join(v.hex() for v in start + pose()) + " " + length.hex() + " "
 """
+
+
+def test_a_report_file_that_is_a_fifo_is_refused_without_a_hang(folder):
+    """PHYSCAM_PARAVIEW_REPORT naming a FIFO that nobody reads: the plugin
+    opens it without blocking, refuses it once with why (in ParaView's
+    messages), and ParaView goes on (its scene script runs and ends)."""
+    fifo = os.path.join(folder, "report.txt")
+    os.mkfifo(fifo)
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        assert paraview.report == fifo
+        paraview.wait_for_scene(timeout=60.0)
+        assert paraview.process.poll() is None
+        end = time.monotonic() + 30.0
+        while True:
+            with open(os.path.join(folder, "paraview.log")) as f:
+                log = f.read()
+            if "PHYSCAM_PARAVIEW_REPORT" in log or time.monotonic() > end:
+                break
+            time.sleep(0.05)
+    finally:
+        paraview.close()
+    refusals = [l for l in log.splitlines() if "PHYSCAM_PARAVIEW_REPORT" in l]
+    # Told once (then no more reports are tried), naming the file and why: no
+    # reader at the other end of the FIFO (ENXIO).
+    assert len(refusals) == 1, log
+    assert fifo in refusals[0] and "is refused" in refusals[0], refusals
+    assert "No such device or address" in refusals[0], refusals
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
