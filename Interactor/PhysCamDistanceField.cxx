@@ -12,8 +12,10 @@ namespace physcam
 {
 
 double PointTriangleDistance(
-  const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleFeature* feature)
+  const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleFeature* feature, Vec3* closest)
 {
+  Vec3 unusedPoint;
+  Vec3& x = closest ? *closest : unusedPoint;
   TriangleFeature unused;
   TriangleFeature& where = feature ? *feature : unused;
   // The closest point by Voronoi regions of the triangle (vertices, edges,
@@ -28,21 +30,32 @@ double PointTriangleDistance(
   const Vec3 normal = Cross(ab, ac);
   if (Dot(normal, normal) <= 1e-24 * Dot(ab, ab) * Dot(ac, ac))
   {
-    auto segment = [&p](const Vec3& s, const Vec3& e)
+    double best = std::numeric_limits<double>::infinity();
+    auto segment = [&p, &best, &x](const Vec3& s, const Vec3& e)
     {
       const Vec3 d = e - s;
       const double l2 = Dot(d, d);
       const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - s, d) / l2)) : 0.0;
-      return Norm(p - (s + t * d));
+      const Vec3 y = s + t * d;
+      const double distance = Norm(p - y);
+      if (distance < best)
+      {
+        best = distance;
+        x = y;
+      }
     };
     where = TriangleFeature::Degenerate;
-    return std::min(segment(a, b), std::min(segment(b, c), segment(a, c)));
+    segment(a, b);
+    segment(b, c);
+    segment(a, c);
+    return best;
   }
   const double d1 = Dot(ab, ap);
   const double d2 = Dot(ac, ap);
   if (d1 <= 0.0 && d2 <= 0.0)
   {
     where = TriangleFeature::VertexA;
+    x = a;
     return Norm(ap);
   }
   const Vec3 bp = p - b;
@@ -51,6 +64,7 @@ double PointTriangleDistance(
   if (d3 >= 0.0 && d4 <= d3)
   {
     where = TriangleFeature::VertexB;
+    x = b;
     return Norm(bp);
   }
   const double vc = d1 * d4 - d3 * d2;
@@ -59,6 +73,7 @@ double PointTriangleDistance(
     const double denominator = d1 - d3;
     const double v = denominator > 0.0 ? d1 / denominator : 0.0;
     where = TriangleFeature::EdgeAB;
+    x = a + v * ab;
     return Norm(ap - v * ab);
   }
   const Vec3 cp = p - c;
@@ -67,6 +82,7 @@ double PointTriangleDistance(
   if (d6 >= 0.0 && d5 <= d6)
   {
     where = TriangleFeature::VertexC;
+    x = c;
     return Norm(cp);
   }
   const double vb = d5 * d2 - d1 * d6;
@@ -75,6 +91,7 @@ double PointTriangleDistance(
     const double denominator = d2 - d6;
     const double w = denominator > 0.0 ? d2 / denominator : 0.0;
     where = TriangleFeature::EdgeCA;
+    x = a + w * ac;
     return Norm(ap - w * ac);
   }
   const double va = d3 * d6 - d5 * d4;
@@ -83,12 +100,14 @@ double PointTriangleDistance(
     const double denominator = (d4 - d3) + (d5 - d6);
     const double w = denominator > 0.0 ? (d4 - d3) / denominator : 0.0;
     where = TriangleFeature::EdgeBC;
+    x = b + w * (c - b);
     return Norm(bp - w * (c - b));
   }
   const double sum = va + vb + vc;
   const double v = vb / sum;
   const double w = vc / sum;
   where = TriangleFeature::Face;
+  x = a + v * ab + w * ac;
   return Norm(ap - v * ab - w * ac);
 }
 
@@ -737,7 +756,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   // corners relative to the grid's origin in float (the field is a float:
   // 6e-8 of the scene relative, far below what it stores beyond the band)
   // and the triangles across its edges.
-  struct alignas(64) Compact // 61 bytes: one cache line
+  struct alignas(64) Compact // 62 bytes: one cache line
   {
     float Corner[3][3];
     std::int32_t Across[3];
@@ -745,6 +764,10 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
     // Per edge: bit e when the triangle across it bends to the side its
     // normal points to, bit e + 3 when it bends to the other (neither: flat).
     std::uint8_t Bends;
+    // Bit 0 when every other corner of the triangles around its corners
+    // (small fans) is on or behind its plane (against its normal), bit 1
+    // when on or in front of it.
+    std::uint8_t Ring;
   };
   // In the order of their centroids along a Morton curve over the grid's
   // cells, so that triangles near in space are near in memory: the walks of
@@ -868,6 +891,54 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         }
       }
     });
+  // A vertex with more triangles around it than this (a sphere's pole) is
+  // walked around through the edges' neighbours only.
+  constexpr std::int64_t SmallFan = 16;
+  // Where the triangles around each triangle's corners lie against its
+  // plane (the walk's last look, below, skips them when they all lie behind
+  // it as seen from the point). Read before the fans are renamed: fans name
+  // triangles by their old number, rank gives their place.
+  Parallel(threads, static_cast<std::int64_t>(triangleCount),
+    [&](int, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t t = begin; t < end; ++t)
+      {
+        Compact& c = compact[static_cast<size_t>(t)];
+        const Vec3 a{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
+        const Vec3 b{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
+        const Vec3 e{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+        const Vec3 n = Cross(b - a, e - a);
+        bool behind = true;
+        bool front = true;
+        for (int corner = 0; corner < 3 && (behind || front); ++corner)
+        {
+          const std::int64_t v = c.Vertex[corner];
+          const std::int64_t first = around[static_cast<size_t>(v)];
+          const std::int64_t last = around[static_cast<size_t>(v) + 1];
+          if (last - first > SmallFan)
+          {
+            continue; // not looked at by the walk either
+          }
+          for (std::int64_t k = first; k < last; ++k)
+          {
+            const Compact& o2 = compact[static_cast<size_t>(rank[static_cast<size_t>(aroundList[static_cast<size_t>(k)])])];
+            for (int q = 0; q < 3; ++q)
+            {
+              if (o2.Vertex[q] == c.Vertex[0] || o2.Vertex[q] == c.Vertex[1] ||
+                o2.Vertex[q] == c.Vertex[2])
+              {
+                continue;
+              }
+              const Vec3 y{ o2.Corner[q][0], o2.Corner[q][1], o2.Corner[q][2] };
+              const double side = Dot(y - a, n);
+              behind = behind && side <= 0.0;
+              front = front && side >= 0.0;
+            }
+          }
+        }
+        c.Ring = static_cast<std::uint8_t>((behind ? 1u : 0u) | (front ? 2u : 0u));
+      }
+    });
   // From here on a triangle is named by its place in that order.
   for (std::int32_t& id : aroundList)
   {
@@ -907,7 +978,6 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
     const std::int64_t k = n / (static_cast<std::int64_t>(nx) * ny);
     return Vec3{ i * s.x, j * s.y, k * s.z };
   };
-  constexpr std::int64_t SmallFan = 16;
   constexpr int maxMoves = 256;
   constexpr int longWalk = 16;
   const auto walk = [&](const Vec3& p, std::int32_t id, double d, TriangleFeature feature,
@@ -1004,6 +1074,61 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         {
           consider(here.Across[vertex]);
           consider(here.Across[(vertex + 2) % 3]);
+        }
+      }
+      if (next == id || !(nextDistance < d))
+      {
+        // The rules above look across the edges and around the nearest
+        // vertex. Before the walk stops, the other triangles around the
+        // three corners (small fans) are looked at too: one of them can bend
+        // toward p where its neighbours across the edges bend away (a bumpy
+        // surface). Only one that reaches into the ball of radius d around p
+        // can be nearer: it has a corner beyond the plane through the nearest
+        // point x normal to p - x (the ball lies wholly beyond it), and its
+        // own plane passes nearer to p than d.
+        // On the face, with all of them behind the plane as seen from p,
+        // none can be nearer (the ball lies wholly in front).
+        Vec3 x;
+        const Vec3 a{ here.Corner[0][0], here.Corner[0][1], here.Corner[0][2] };
+        const Vec3 b{ here.Corner[1][0], here.Corner[1][1], here.Corner[1][2] };
+        const Vec3 e{ here.Corner[2][0], here.Corner[2][1], here.Corner[2][2] };
+        PointTriangleDistance(p, a, b, e, nullptr, &x);
+        const double side = Dot(p - a, Cross(b - a, e - a));
+        const bool hidden = feature == TriangleFeature::Face &&
+          ((side > 0.0 && (here.Ring & 1u)) || (side < 0.0 && (here.Ring & 2u)));
+        const Vec3 toward = p - x;
+        for (int corner = 0; corner < (hidden ? 0 : 3); ++corner)
+        {
+          const std::int64_t v = here.Vertex[corner];
+          const std::int64_t first = around[static_cast<size_t>(v)];
+          const std::int64_t last = around[static_cast<size_t>(v) + 1];
+          if (last - first > SmallFan)
+          {
+            continue;
+          }
+          for (std::int64_t k = first; k < last; ++k)
+          {
+            const std::int32_t t = aroundList[static_cast<size_t>(k)];
+            if (t == id)
+            {
+              continue;
+            }
+            const Compact& c = compact[static_cast<size_t>(t)];
+            const Vec3 y0{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
+            const Vec3 y1{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
+            const Vec3 y2{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+            if (!(Dot(y0 - x, toward) > 0.0 || Dot(y1 - x, toward) > 0.0 ||
+                  Dot(y2 - x, toward) > 0.0))
+            {
+              continue;
+            }
+            const Vec3 normal = Cross(y1 - y0, y2 - y0);
+            const double height = Dot(normal, p - y0);
+            if (height * height < d * d * Dot(normal, normal))
+            {
+              consider(t);
+            }
+          }
         }
       }
       if (next == id || !(nextDistance < d))
@@ -1116,6 +1241,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   constexpr int MaxRounds = 32;
   const double gain = 1e-3 * halfDiagonal;
   const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
+  const double nearWalk = 3.0 * halfDiagonal;
   struct Change
   {
     std::int64_t Point;
@@ -1203,7 +1329,37 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             {
               best = triangleDistance(p, bestId);
             }
-            const double d = triangleDistance(p, id);
+            TriangleFeature feature;
+            double d = featureDistance(p, id, feature);
+            // Near the surface (within NearWalk) a neighbour's triangle that
+            // is not nearer can still lie on the slope of a nearer hollow
+            // than the point's own (just beyond the band, where the seeds'
+            // triangles are on both sides of a fold): the point walks from
+            // it, unless it touches the point's own triangle (whose fans
+            // its walk has seen).
+            if (!(d < best - gain) && best < nearWalk)
+            {
+              const Compact& a = compact[static_cast<size_t>(bestId)];
+              const Compact& b = compact[static_cast<size_t>(id)];
+              bool touches = false;
+              for (int u = 0; u < 3; ++u)
+              {
+                for (int w = 0; w < 3; ++w)
+                {
+                  touches = touches || a.Vertex[u] == b.Vertex[w];
+                }
+              }
+              if (!touches)
+              {
+                double walked;
+                const std::int32_t to = walk(p, id, d, feature, walked);
+                if (walked < best - gain)
+                {
+                  id = to;
+                  d = walked;
+                }
+              }
+            }
             // Only a gain above Gain counts: on a fine mesh each neighbour's
             // triangle is a hair nearer, and following those hairs would
             // take a round per cell for nothing the field can show.
@@ -1248,6 +1404,11 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           }
           if (bestId != nearest[n])
           {
+            // A neighbour's triangle is where that neighbour's walk ended:
+            // this point walks on from it to its own nearest.
+            TriangleFeature feature;
+            const double from = featureDistance(p, bestId, feature);
+            bestId = walk(p, bestId, from, feature, best);
             mine.push_back({ n, bestId, static_cast<float>(best) });
           }
         }

@@ -13,8 +13,9 @@
  *    the nearest seed's triangle.
  * 3. Every other point walks on the mesh from the better of its seed's
  *    triangle and the one its x-neighbour ended on, to nearer triangles across
- *    edges and around vertices, while one is nearer; then rounds take the
- *    triangles of the neighbouring points where nearer (the six face
+ *    edges and around vertices, while one is nearer, and looks around its
+ *    triangle's corners before it stops; then rounds take the triangles of
+ *    the neighbouring points where nearer and walk on from them (the six face
  *    neighbours on a closed surface, 26 and more where triangles have open
  *    edges: soups, borders) until nothing changes (Documentation/PHYSICS.md,
  *    "Distances to a mesh").
@@ -26,8 +27,8 @@
  * triangle is within r of c, so the result is at most d(p) + 2r; the walk
  * only lowers it. Measured against brute force (Testing/Core/TestCollision.cxx
  * on triangle soups, Testing/Walkthrough on the building) it is within 0.1 r,
- * within 0.03 r on a sphere of 10⁶ triangles; on bumpy closed surfaces a few
- * points just beyond the band are up to 0.19 r above (Documentation/PHYSICS.md).
+ * within 0.03 r on a sphere of 10⁶ triangles, within 0.08 r on spheres with
+ * bumps (Documentation/PHYSICS.md).
  *
  * Every pass runs on several threads (the seed pass on slabs of the grid,
  * so that no thread needs a copy of it); the seed pass reports progress and
@@ -76,9 +77,10 @@ enum class TriangleFeature
 };
 
 /// Exact distance from p to the triangle (a, b, c), degenerate triangles
-/// included; feature, when given, tells where the nearest point lies.
+/// included; feature, when given, tells where the nearest point lies, and
+/// closest, when given, is that point.
 double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
-  TriangleFeature* feature = nullptr);
+  TriangleFeature* feature = nullptr, Vec3* closest = nullptr);
 
 /// "" when every triangle names points of the mesh, else the first that does not.
 std::string ValidateMesh(const TriangleMesh& mesh);

@@ -713,6 +713,78 @@ TEST(DistanceField, ExactInTheBandAndCloseBeyondOnTriangleSoups)
   }
 }
 
+// Closed surfaces folded around the grid's points: spheres with bumps (a
+// radius 1 + a·sin(fθ)·sin(fφ) + (a/2)·cos(3θ + 1)·sin(2φ + 0.5) over θ, φ,
+// as a mesh of rings). Seen from inside and just beyond the band, many
+// hollows of the surface are nearly as near as the nearest, so a walk on the
+// mesh can end in one that is not it: the field must still be within 0.1 r of
+// brute force there (before the walk's last look around its triangle's
+// corners and the rounds' walks from the neighbours' triangles, these were up
+// to 0.73 r off, on hundreds of points each).
+namespace
+{
+Soup BumpySphere(int rings, int points, double amplitude, int frequency)
+{
+  Soup soup;
+  TriangleMesh& m = soup.Mesh;
+  const double pi = 3.14159265358979323846;
+  m.Points.push_back({ 0.0, 0.0, 1.0 });
+  for (int i = 1; i < rings; ++i)
+  {
+    for (int j = 0; j < 2 * rings; ++j)
+    {
+      const double theta = pi * i / rings;
+      const double phi = pi * j / rings;
+      const double radius = 1.0 + amplitude * std::sin(frequency * theta) * std::sin(frequency * phi) +
+        0.5 * amplitude * std::cos(3.0 * theta + 1.0) * std::sin(2.0 * phi + 0.5);
+      m.Points.push_back({ radius * std::sin(theta) * std::cos(phi),
+        radius * std::sin(theta) * std::sin(phi), radius * std::cos(theta) });
+    }
+  }
+  m.Points.push_back({ 0.0, 0.0, -1.0 });
+  const auto at = [rings](int i, int j)
+  { return static_cast<std::int64_t>(1 + (i - 1) * 2 * rings + j % (2 * rings)); };
+  const std::int64_t south = static_cast<std::int64_t>(m.Points.size()) - 1;
+  for (int j = 0; j < 2 * rings; ++j)
+  {
+    m.Triangles.push_back({ 0, at(1, j), at(1, j + 1) });
+    m.Triangles.push_back({ south, at(rings - 1, j + 1), at(rings - 1, j) });
+  }
+  for (int i = 1; i + 1 < rings; ++i)
+  {
+    for (int j = 0; j < 2 * rings; ++j)
+    {
+      m.Triangles.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1) });
+      m.Triangles.push_back({ at(i, j), at(i + 1, j + 1), at(i, j + 1) });
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    soup.Box.Dimensions[a] = points;
+  }
+  soup.Box.Origin = { -1.5, -1.5, -1.5 };
+  const double spacing = 3.0 / (points - 1);
+  soup.Box.Spacing = { spacing, spacing, spacing };
+  return soup;
+}
+} // namespace
+
+TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
+{
+  // Rings, grid points along each axis, amplitude, frequency: 3 480 to
+  // 25 280 triangles, 32³ and 48³ (measured at worst 0.037, 0.022 and 0.009
+  // of r beyond the band).
+  const int cases[3][2] = { { 30, 48 }, { 60, 32 }, { 80, 32 } };
+  const double amplitude[3] = { 0.25, 0.3, 0.3 };
+  const int frequency[3] = { 4, 7, 9 };
+  for (int c = 0; c < 3; ++c)
+  {
+    const Soup soup = BumpySphere(cases[c][0], cases[c][1], amplitude[c], frequency[c]);
+    EXPECT_EQ(CheckClosed(soup.Mesh), "");
+    CheckAgainstBruteForceDistance(soup, 0.0, ("bumpy sphere " + std::to_string(c)).c_str());
+  }
+}
+
 // The signed distance of a closed box, 8 corners and 12 triangles turned
 // outward: inside, minus the distance to the nearest face; outside, the
 // distance to the box (exact everywhere on this grid: every point's nearest
