@@ -891,54 +891,6 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         }
       }
     });
-  // A vertex with more triangles around it than this (a sphere's pole) is
-  // walked around through the edges' neighbours only.
-  constexpr std::int64_t SmallFan = 16;
-  // Where the triangles around each triangle's corners lie against its
-  // plane (the walk's last look, below, skips them when they all lie behind
-  // it as seen from the point). Read before the fans are renamed: fans name
-  // triangles by their old number, rank gives their place.
-  Parallel(threads, static_cast<std::int64_t>(triangleCount),
-    [&](int, std::int64_t begin, std::int64_t end)
-    {
-      for (std::int64_t t = begin; t < end; ++t)
-      {
-        Compact& c = compact[static_cast<size_t>(t)];
-        const Vec3 a{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
-        const Vec3 b{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
-        const Vec3 e{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
-        const Vec3 n = Cross(b - a, e - a);
-        bool behind = true;
-        bool front = true;
-        for (int corner = 0; corner < 3 && (behind || front); ++corner)
-        {
-          const std::int64_t v = c.Vertex[corner];
-          const std::int64_t first = around[static_cast<size_t>(v)];
-          const std::int64_t last = around[static_cast<size_t>(v) + 1];
-          if (last - first > SmallFan)
-          {
-            continue; // not looked at by the walk either
-          }
-          for (std::int64_t k = first; k < last; ++k)
-          {
-            const Compact& o2 = compact[static_cast<size_t>(rank[static_cast<size_t>(aroundList[static_cast<size_t>(k)])])];
-            for (int q = 0; q < 3; ++q)
-            {
-              if (o2.Vertex[q] == c.Vertex[0] || o2.Vertex[q] == c.Vertex[1] ||
-                o2.Vertex[q] == c.Vertex[2])
-              {
-                continue;
-              }
-              const Vec3 y{ o2.Corner[q][0], o2.Corner[q][1], o2.Corner[q][2] };
-              const double side = Dot(y - a, n);
-              behind = behind && side <= 0.0;
-              front = front && side >= 0.0;
-            }
-          }
-        }
-        c.Ring = static_cast<std::uint8_t>((behind ? 1u : 0u) | (front ? 2u : 0u));
-      }
-    });
   // From here on a triangle is named by its place in that order.
   for (std::int32_t& id : aroundList)
   {
@@ -957,6 +909,62 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   }
   across.clear();
   across.shrink_to_fit();
+  // A vertex with more triangles around it than this (a sphere's pole) is
+  // walked around through the edges' neighbours only.
+  constexpr std::int64_t SmallFan = 16;
+  // Every triangle around the corners of c that have small fans (c itself
+  // among them, once per corner).
+  const auto aroundCorners = [&](const Compact& c, const auto& visit)
+  {
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      const std::int64_t v = c.Vertex[corner];
+      const std::int64_t first = around[static_cast<size_t>(v)];
+      const std::int64_t last = around[static_cast<size_t>(v) + 1];
+      if (last - first <= SmallFan)
+      {
+        for (std::int64_t k = first; k < last; ++k)
+        {
+          visit(aroundList[static_cast<size_t>(k)]);
+        }
+      }
+    }
+  };
+  // Where the triangles around each triangle's corners lie against its
+  // plane (the walk's last look, below, skips them when they all lie behind
+  // it as seen from the point).
+  Parallel(threads, static_cast<std::int64_t>(triangleCount),
+    [&](int, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t t = begin; t < end; ++t)
+      {
+        Compact& c = compact[static_cast<size_t>(t)];
+        const Vec3 a{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
+        const Vec3 b{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
+        const Vec3 e{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+        const Vec3 n = Cross(b - a, e - a);
+        bool behind = true;
+        bool front = true;
+        aroundCorners(c,
+          [&](std::int32_t other)
+          {
+            const Compact& o2 = compact[static_cast<size_t>(other)];
+            for (int q = 0; q < 3; ++q)
+            {
+              if (o2.Vertex[q] == c.Vertex[0] || o2.Vertex[q] == c.Vertex[1] ||
+                o2.Vertex[q] == c.Vertex[2])
+              {
+                continue;
+              }
+              const Vec3 y{ o2.Corner[q][0], o2.Corner[q][1], o2.Corner[q][2] };
+              const double side = Dot(y - a, n);
+              behind = behind && side <= 0.0;
+              front = front && side >= 0.0;
+            }
+          });
+        c.Ring = static_cast<std::uint8_t>((behind ? 1u : 0u) | (front ? 2u : 0u));
+      }
+    });
   // p relative to the grid's origin.
   const auto featureDistance = [&](const Vec3& p, std::int32_t id, TriangleFeature& feature)
   {
@@ -980,8 +988,10 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   };
   constexpr int maxMoves = 256;
   constexpr int longWalk = 16;
+  // From triangle id (at distance d, nearest on feature) to the triangle it
+  // returns, at distance out (nearest on *outFeature, when given).
   const auto walk = [&](const Vec3& p, std::int32_t id, double d, TriangleFeature feature,
-                      double& out)
+                      double& out, TriangleFeature* outFeature = nullptr)
   {
     std::int32_t from = -1; // the triangle the last move left: known to be farther
     for (int move = 0; move < maxMoves; ++move)
@@ -1097,38 +1107,31 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         const bool hidden = feature == TriangleFeature::Face &&
           ((side > 0.0 && (here.Ring & 1u)) || (side < 0.0 && (here.Ring & 2u)));
         const Vec3 toward = p - x;
-        for (int corner = 0; corner < (hidden ? 0 : 3); ++corner)
+        if (!hidden)
         {
-          const std::int64_t v = here.Vertex[corner];
-          const std::int64_t first = around[static_cast<size_t>(v)];
-          const std::int64_t last = around[static_cast<size_t>(v) + 1];
-          if (last - first > SmallFan)
-          {
-            continue;
-          }
-          for (std::int64_t k = first; k < last; ++k)
-          {
-            const std::int32_t t = aroundList[static_cast<size_t>(k)];
-            if (t == id)
+          aroundCorners(here,
+            [&](std::int32_t t)
             {
-              continue;
-            }
-            const Compact& c = compact[static_cast<size_t>(t)];
-            const Vec3 y0{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
-            const Vec3 y1{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
-            const Vec3 y2{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
-            if (!(Dot(y0 - x, toward) > 0.0 || Dot(y1 - x, toward) > 0.0 ||
-                  Dot(y2 - x, toward) > 0.0))
-            {
-              continue;
-            }
-            const Vec3 normal = Cross(y1 - y0, y2 - y0);
-            const double height = Dot(normal, p - y0);
-            if (height * height < d * d * Dot(normal, normal))
-            {
-              consider(t);
-            }
-          }
+              if (t == id)
+              {
+                return;
+              }
+              const Compact& c = compact[static_cast<size_t>(t)];
+              const Vec3 y0{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
+              const Vec3 y1{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
+              const Vec3 y2{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+              if (!(Dot(y0 - x, toward) > 0.0 || Dot(y1 - x, toward) > 0.0 ||
+                    Dot(y2 - x, toward) > 0.0))
+              {
+                return;
+              }
+              const Vec3 normal = Cross(y1 - y0, y2 - y0);
+              const double height = Dot(normal, p - y0);
+              if (height * height < d * d * Dot(normal, normal))
+              {
+                consider(t);
+              }
+            });
         }
       }
       if (next == id || !(nextDistance < d))
@@ -1150,6 +1153,10 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       }
     }
     out = d;
+    if (outFeature)
+    {
+      *outFeature = feature;
+    }
     return id;
   };
   const std::int64_t lines = count / nx;
@@ -1319,6 +1326,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           // same distance (a fan around the nearest vertex) look nearer.
           double best = -1.0;
           std::int32_t bestId = nearest[n];
+          TriangleFeature bestFeature = TriangleFeature::Face; // of a neighbour's triangle taken
           const auto consider = [&](std::int32_t id)
           {
             if (id < 0 || id == bestId)
@@ -1352,11 +1360,13 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
               if (!touches)
               {
                 double walked;
-                const std::int32_t to = walk(p, id, d, feature, walked);
+                TriangleFeature walkedFeature;
+                const std::int32_t to = walk(p, id, d, feature, walked, &walkedFeature);
                 if (walked < best - gain)
                 {
                   id = to;
                   d = walked;
+                  feature = walkedFeature;
                 }
               }
             }
@@ -1367,6 +1377,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             {
               best = d;
               bestId = id;
+              bestFeature = feature;
             }
           };
           if (round == 0 && !open)
@@ -1406,9 +1417,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           {
             // A neighbour's triangle is where that neighbour's walk ended:
             // this point walks on from it to its own nearest.
-            TriangleFeature feature;
-            const double from = featureDistance(p, bestId, feature);
-            bestId = walk(p, bestId, from, feature, best);
+            bestId = walk(p, bestId, best, bestFeature, best);
             mine.push_back({ n, bestId, static_cast<float>(best) });
           }
         }
