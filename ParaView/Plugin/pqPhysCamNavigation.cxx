@@ -35,6 +35,7 @@
 #include <QApplication>
 #include <QFile>
 #include <QKeyEvent>
+#include <QKeySequence>
 #include <QMainWindow>
 #include <QStatusBar>
 #include <QTextStream>
@@ -612,7 +613,9 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
       const int binding = BindingOf(key->key());
       if (binding >= 0 && this->Keys->IsHeld(binding))
       {
-        this->Keys->Release(binding, this->Clock.nsecsElapsed() * 1e-9);
+        const double now = this->Clock.nsecsElapsed() * 1e-9;
+        this->Keys->Release(binding, now);
+        this->reportKey(key->key(), false, now);
       }
       if (key->key() == Qt::Key_Space && this->BrakeHeld)
       {
@@ -647,6 +650,7 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
       {
         this->Keys->Release(binding, now);
       }
+      this->reportKey(key->key(), press, now);
     }
     return true;
   }
@@ -875,6 +879,16 @@ QString pqPhysCamNavigation::poseText() const
   return text + QString(" length %1 preset %2")
                   .arg(this->Engine->GetParameters()->GetCharacteristicLength(), 0, 'g', 17)
                   .arg(this->Preset);
+}
+
+void pqPhysCamNavigation::reportKey(int key, bool press, double t)
+{
+  // When the model took the key, on its clock (the motion's steps count from
+  // the press): what a script compares with the library's model for the same
+  // hold, whatever delays the key had on its way here.
+  this->report(QString("key %1 %2 %3")
+                 .arg(QKeySequence(key).toString(), press ? "press" : "release")
+                 .arg(t, 0, 'f', 6));
 }
 
 void pqPhysCamNavigation::report(const QString& line)

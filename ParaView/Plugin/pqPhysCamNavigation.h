@@ -122,6 +122,9 @@ private Q_SLOTS:
 
 private:
   void reportView();
+  /// "key W press T" (or release): a key's press or release as the model took
+  /// it, T on the model's clock (seconds).
+  void reportKey(int key, bool press, double t);
   /// A field not taken: reported and shown in the status bar, with why.
   void refuseField(const QString& name, const QString& why);
   QString poseText() const;

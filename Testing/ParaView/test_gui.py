@@ -206,19 +206,43 @@ def focused_view(paraview, button="1"):
 def fly_forward(paraview, view, seconds, click="1"):
     """W held for seconds in the view (clicked first, with button click, unless
     None), from a camera at rest: the pose when the motion started, the pose
-    at its rest, and how long the key was held (between xdotool's calls)."""
+    at its rest, and how long the model had the key held (the plugin's own
+    press and release times, on the clock its steps count on).
+
+    xdotool presses, sleeps and releases in one process, so the key is down
+    in X for at least `seconds` and at most that process's run, however slow
+    the machine is to start it. The plugin's hold lies there, give or take the
+    keys' way in: 0.1 s for the press (ParaView idle), 0.1 s for a release
+    queued behind a frame being drawn. A release taken at X's first
+    auto-repeat (0.66 s) would fall well short."""
     if click:
         xdotool("mousemove", *centre(view), "click", click)
     paraview.wait_for_quiet()
     paraview.skip()
-    pressed = time.monotonic()
-    xdotool("keydown", "w")
+    began = time.monotonic()
+    xdotool("keydown", "w", "sleep", "%.3f" % seconds, "keyup", "w")
+    run = time.monotonic() - began
     start = fields(paraview.wait_for("moving"))
-    time.sleep(seconds)  # the input itself: the key held
-    xdotool("keyup", "w")
-    held = time.monotonic() - pressed
+    pressed = float(paraview.wait_for("key W press").split()[3])
+    released = float(paraview.wait_for("key W release").split()[3])
+    held = released - pressed
+    print("W held %.3f s by the plugin's clock, %.3f s asked, xdotool ran %.3f s" % (held, seconds, run))
+    assert seconds - 0.1 <= held <= run + 0.1, (held, seconds, run)
     rest = fields(paraview.wait_for("rest", timeout=120.0))
     return start, rest, held
+
+
+def bracket(start, preset, held, friction_factor=None):
+    """Where the library's model comes to rest for the plugin's hold: its
+    steps (TimeStep, 1/240 s) take a key's share of each step, the
+    reference whole steps of full push, so the plugin's distance lies between
+    the reference's for one step less and one step more."""
+    from physcam import vtkPhysicalCameraParameters
+    step = vtkPhysicalCameraParameters().GetTimeStep()
+    length = start["length"][0]
+    near = reference_rest(start, length, preset, max(0.0, held - step), friction_factor)
+    far = reference_rest(start, length, preset, held + step, friction_factor)
+    return start["position"][2] - near[2], start["position"][2] - far[2]
 
 
 def reference_rest(start, length, preset, held, friction_factor=None):
@@ -287,16 +311,12 @@ def test_a_held_key_flies_the_view_for_as_long_as_it_is_held(folder):
     assert abs(moved[0]) < 1e-9 and abs(moved[1]) < 1e-9, moved
     assert moved[2] < 0.0, moved
     assert rest["up"] == start["up"], (start, rest)
-    # As far as the library's model goes for the time the key was held: the
-    # key's press and release reach the plugin within 0.1 s of xdotool's
-    # calls (which bracket them here), and the distance grows with the time
-    # held. A release at the first auto-repeat (0.66 s) would fall short.
-    near = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15))
-    far = reference_rest(start, start["length"][0], start["preset"], held + 0.05)
+    # As far as the library's model goes for the time the model had the key
+    # held (fly_forward checks that hold against X's), to a step.
+    low, high = bracket(start, start["preset"], held)
     travelled = -moved[2]
-    print("travelled %.4f within [%.4f, %.4f], held %.3f s" % (travelled, start["position"][2] - near[2], start["position"][2] - far[2], held))
-    assert start["position"][2] - near[2] <= travelled <= start["position"][2] - far[2], \
-        (travelled, start["position"][2] - near[2], start["position"][2] - far[2], held)
+    print("travelled %.4f within [%.4f, %.4f], held %.3f s" % (travelled, low, high, held))
+    assert low <= travelled <= high, (travelled, low, high, held)
     # The screenshots: nearer, the sphere covers more of the view.
     assert sphere_pixels(after, view) > 1.2 * sphere_pixels(before, view), \
         (sphere_pixels(before, view), sphere_pixels(after, view))
@@ -354,10 +374,17 @@ def test_the_toolbar_turns_it_off_and_the_settings_keep_it(folder):
         line = paraview.wait_for("", where=lambda l: not l.startswith(("toolbar", "view", "panel")))
         assert line == "enabled 1", paraview.seen
         # At rest the timer is stopped: ParaView's process is idle (the
-        # issue's figure: under 0.5% of a core).
-        idle = cpu_share_over(paraview.process.pid, 2.0)
-        print("ParaView at rest: %.2f%% of a core" % (100.0 * idle))
-        assert idle < 0.005, idle
+        # issue's figure: under 0.5% of a core). The redraws of the click
+        # itself may still be under way on a busy machine: of three
+        # consecutive windows of 2 s, one is idle (a running timer, 60 frames
+        # a second, would leave none idle).
+        shares = []
+        for _ in range(3):
+            shares.append(cpu_share_over(paraview.process.pid, 2.0))
+            if shares[-1] < 0.005:
+                break
+        print("ParaView at rest: %s%% of a core" % ", ".join("%.2f" % (100.0 * v) for v in shares))
+        assert min(shares) < 0.005, shares
         xdotool("mousemove", str(enable[0] + enable[2] // 2), str(enable[1] + enable[3] // 2),
                 "click", "1")
         paraview.wait_for("enabled 0")
@@ -555,14 +582,12 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
     assert "ViscousFriction" in text, text[:400]
     # The flight: as the library's model with that friction, for the time held.
     travelled = start["position"][2] - rest["position"][2]
-    near = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15), 100.0)
-    far = reference_rest(start, start["length"][0], start["preset"], held + 0.05, 100.0)
-    free = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15))
-    print("with the friction at %g: travelled %.4f within [%.4f, %.4f] (without: %.4f)"
-          % (shown, travelled, start["position"][2] - near[2], start["position"][2] - far[2],
-             start["position"][2] - free[2]))
-    assert start["position"][2] - near[2] <= travelled <= start["position"][2] - far[2]
-    assert travelled < 0.5 * (start["position"][2] - free[2])
+    low, high = bracket(start, start["preset"], held, 100.0)
+    free, _ = bracket(start, start["preset"], held)
+    print("with the friction at %g: travelled %.4f within [%.4f, %.4f] (without: %.4f), held %.3f s"
+          % (shown, travelled, low, high, free, held))
+    assert low <= travelled <= high, (travelled, low, high, held)
+    assert travelled < 0.5 * free
     # Loaded back: the same parameters as saved; the refused file changed nothing.
     with open(again) as f:
         assert json.load(f) == document
@@ -620,11 +645,10 @@ def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
                                       "Calculator1 Negative"]), entries
     assert "values must be finite and >= 0" in refusal and "the previous field is kept" in refusal, refusal
     assert 0.0 < still < 0.2 * free, (still, free)
-    near = reference_rest(start, start["length"][0], start["preset"], max(0.0, held - 0.15))
-    far = reference_rest(start, start["length"][0], start["preset"], held + 0.05)
-    print("W for 1 s: %.4f in the field, %.4f without it, within [%.4f, %.4f]"
-          % (slowed, free, start["position"][2] - near[2], start["position"][2] - far[2]))
-    assert start["position"][2] - near[2] <= free <= start["position"][2] - far[2]
+    low, high = bracket(start, start["preset"], held)
+    print("W for 1 s: %.4f in the field, %.4f without it, within [%.4f, %.4f], held %.3f s"
+          % (slowed, free, low, high, held))
+    assert low <= free <= high, (free, low, high, held)
     assert 0.0 < slowed < 0.2 * free
 
 
