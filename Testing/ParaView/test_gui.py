@@ -595,6 +595,21 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
         assert json.load(f) == document
 
 
+def choose_field(paraview, entry):
+    """The toolbar's field menu opened and entry chosen (by the keyboard, from
+    the menu's top): the menu's entries."""
+    field = places(paraview.last("toolbar", where=lambda l: " field " in l)
+                   .replace("toolbar ", "panel ", 1))["field"]
+    paraview.skip()
+    xdotool("mousemove", *centre(field), "click", "1")
+    entries = paraview.wait_for("field menu")[len("field menu "):].split(" | ")
+    assert entry in entries, entries
+    for _ in range(entries.index(entry) + 1):
+        xdotool("key", "Down")
+    xdotool("key", "Return")
+    return entries
+
+
 def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
     """The toolbar's field menu lists the point arrays of the pipeline's 3D
     images: the wavelet's RTData (values 37 to 277 around the sphere) as the
@@ -612,16 +627,7 @@ def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
         return start, start["position"][2] - rest["position"][2], held
 
     def choose(entry):
-        field = places(paraview.last("toolbar", where=lambda l: " field " in l)
-                       .replace("toolbar ", "panel ", 1))["field"]
-        paraview.skip()
-        xdotool("mousemove", *centre(field), "click", "1")
-        entries = paraview.wait_for("field menu")[len("field menu "):].split(" | ")
-        assert entry in entries, entries
-        for _ in range(entries.index(entry) + 1):
-            xdotool("key", "Down")
-        xdotool("key", "Return")
-        return entries
+        return choose_field(paraview, entry)
 
     try:
         paraview.wait_for("started enabled 1")
@@ -650,6 +656,60 @@ def test_the_field_menu_takes_a_pipeline_image_as_the_viscosity_field(folder):
           % (slowed, free, low, high, held))
     assert low <= free <= high, (free, low, high, held)
     assert 0.0 < slowed < 0.2 * free
+
+
+def mapped_bytes(pid):
+    """The address space the process maps now (VmSize), bytes."""
+    with open("/proc/%d/status" % pid) as f:
+        for line in f:
+            if line.startswith("VmSize:"):
+                return int(line.split()[1]) * 1024
+    raise AssertionError("no VmSize for process %d" % pid)
+
+
+def test_a_field_larger_than_the_client_can_hold_is_refused_and_the_one_in_use_stays(folder):
+    """The client's memory is ParaView's address-space limit (ulimit -v), set
+    on the running ParaView: 150 MiB beyond what it maps. A 256³ wavelet
+    (16.7 million points, 64 MiB of RTData) needs three copies of its image
+    and the model's float field, 256 MiB: refused before it is fetched,
+    naming its size and what is available, and the field in use (the small
+    wavelet's) stays: W still goes a fraction of the free flight. With the
+    limit lifted, the same image is taken."""
+    import resource
+    scene = SCENE.replace('Show(sphere)\n', 'Show(sphere)\nfrom paraview.simple import Wavelet\n'
+                          'small = Wavelet()\nsmall.UpdatePipeline()\n'
+                          'large = Wavelet(WholeExtent=[-128, 127, -128, 127, -128, 127])\n'
+                          'large.UpdatePipeline()\n')
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")), scene)
+    pid = paraview.process.pid
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        paraview.wait_for_quiet()
+        choose_field(paraview, "Wavelet1 RTData")
+        paraview.wait_for("field Wavelet1 RTData")
+        limit = mapped_bytes(pid) + 150 * 1024 * 1024
+        resource.prlimit(pid, resource.RLIMIT_AS, (limit, resource.RLIM_INFINITY))
+        try:
+            choose_field(paraview, "Wavelet2 RTData")
+            refusal = paraview.wait_for("field refused Wavelet2 RTData")
+        finally:
+            resource.prlimit(pid, resource.RLIMIT_AS, (resource.RLIM_INFINITY, resource.RLIM_INFINITY))
+        start, rest, held = fly_forward(paraview, view, 1.0)
+        choose_field(paraview, "Wavelet2 RTData")
+        taken = paraview.wait_for("field ", where=lambda l: "Wavelet2" in l)
+    finally:
+        paraview.close()
+    print(refusal)
+    assert "16777216 points" in refusal and "needs 256" in refusal and "available" in refusal, refusal
+    assert "the previous field is kept" in refusal, refusal
+    # The small wavelet's field still slows the flight (its values 37 to 277
+    # around the sphere's view: a fraction of the free flight).
+    travelled = start["position"][2] - rest["position"][2]
+    free, _ = bracket(start, start["preset"], held)
+    print("W for 1 s with the field kept: %.4f, free: %.4f" % (travelled, free))
+    assert 0.0 < travelled < 0.2 * free, (travelled, free)
+    assert taken == "field Wavelet2 RTData", taken
 
 
 def test_paraview_turning_the_camera_during_a_flight_is_kept(folder):
