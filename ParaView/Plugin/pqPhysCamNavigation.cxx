@@ -26,6 +26,7 @@
 #include <vtkSMSourceProxy.h>
 #include <vtkCommand.h>
 #include <vtkMath.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVDataInformation.h>
 #include <vtkRenderWindowInteractor.h>
@@ -36,7 +37,9 @@
 #include <QFile>
 #include <QKeyEvent>
 #include <QKeySequence>
+#include <QLocale>
 #include <QMainWindow>
+#include <QRect>
 #include <QStatusBar>
 #include <QTextStream>
 #include <QWidget>
@@ -251,6 +254,156 @@ void pqPhysCamNavigation::startup()
   this->openDevice();
 }
 
+namespace
+{
+// The ranges the device and the model take (vtkSpaceballDevice.h,
+// vtkInteractorStylePhysicalCamera.h).
+constexpr double DeadZoneRange[2] = { 0.0, 0.9 };
+constexpr double SensitivityRange[2] = { 0.0, 100.0 };
+constexpr double ExponentRange[2] = { 0.1, 10.0 };
+const char* const AxisNames[6] = { "X", "Y", "Z", "RX", "RY", "RZ" };
+
+double KeptNumber(const pqSettings* settings, const char* key, double fallback, const double range[2])
+{
+  bool ok = false;
+  const double v = settings->value(key, fallback).toDouble(&ok);
+  return ok && std::isfinite(v) && v >= range[0] && v <= range[1] ? v : fallback;
+}
+} // namespace
+
+pqPhysCamNavigation::DeviceSettings pqPhysCamNavigation::defaultDeviceSettings()
+{
+  vtkNew<vtkSpaceballDevice> device;
+  vtkNew<vtkInteractorStylePhysicalCamera> style;
+  DeviceSettings d;
+  d.DeadZone = device->GetDeadZone();
+  d.Sensitivity[0] = device->GetSensitivity(0);
+  d.Sensitivity[1] = device->GetSensitivity(3);
+  d.ResponseExponent = device->GetResponseExponent();
+  for (int a = 0; a < 6; ++a)
+  {
+    d.Inverted[a] = device->GetAxisInverted(a);
+  }
+  d.DominantAxis = device->GetDominantAxis();
+  d.ButtonAction[0] = style->GetButtonAction(0);
+  d.ButtonAction[1] = style->GetButtonAction(1);
+  return d;
+}
+
+pqPhysCamNavigation::DeviceSettings pqPhysCamNavigation::deviceSettings() const
+{
+  const DeviceSettings d = defaultDeviceSettings();
+  const pqSettings* settings = pqApplicationCore::instance()->settings();
+  DeviceSettings s;
+  s.DeadZone = KeptNumber(settings, "PhysCam/Device/DeadZone", d.DeadZone, DeadZoneRange);
+  s.Sensitivity[0] =
+    KeptNumber(settings, "PhysCam/Device/TranslationSensitivity", d.Sensitivity[0], SensitivityRange);
+  s.Sensitivity[1] =
+    KeptNumber(settings, "PhysCam/Device/RotationSensitivity", d.Sensitivity[1], SensitivityRange);
+  s.ResponseExponent =
+    KeptNumber(settings, "PhysCam/Device/ResponseExponent", d.ResponseExponent, ExponentRange);
+  for (int a = 0; a < 6; ++a)
+  {
+    const QString key = QString("PhysCam/Device/Invert%1").arg(AxisNames[a]);
+    s.Inverted[a] = settings->value(key, d.Inverted[a]).toBool();
+  }
+  s.DominantAxis = settings->value("PhysCam/Device/DominantAxis", d.DominantAxis).toBool();
+  for (int b = 0; b < 2; ++b)
+  {
+    bool ok = false;
+    const int action =
+      settings->value(QString("PhysCam/Device/Button%1").arg(b + 1), d.ButtonAction[b]).toInt(&ok);
+    s.ButtonAction[b] = ok && action >= vtkInteractorStylePhysicalCamera::ACTION_NONE &&
+        action <= vtkInteractorStylePhysicalCamera::ACTION_FIT_SCENE
+      ? action
+      : d.ButtonAction[b];
+  }
+  return s;
+}
+
+void pqPhysCamNavigation::setDeviceSettings(const DeviceSettings& s)
+{
+  pqSettings* settings = pqApplicationCore::instance()->settings();
+  const DeviceSettings d = defaultDeviceSettings();
+  const auto within = [](double v, const double range[2], double fallback)
+  { return std::isfinite(v) && v >= range[0] && v <= range[1] ? v : fallback; };
+  settings->setValue("PhysCam/Device/DeadZone", within(s.DeadZone, DeadZoneRange, d.DeadZone));
+  settings->setValue("PhysCam/Device/TranslationSensitivity",
+    within(s.Sensitivity[0], SensitivityRange, d.Sensitivity[0]));
+  settings->setValue("PhysCam/Device/RotationSensitivity",
+    within(s.Sensitivity[1], SensitivityRange, d.Sensitivity[1]));
+  settings->setValue("PhysCam/Device/ResponseExponent",
+    within(s.ResponseExponent, ExponentRange, d.ResponseExponent));
+  for (int a = 0; a < 6; ++a)
+  {
+    settings->setValue(QString("PhysCam/Device/Invert%1").arg(AxisNames[a]), s.Inverted[a]);
+  }
+  settings->setValue("PhysCam/Device/DominantAxis", s.DominantAxis);
+  for (int b = 0; b < 2; ++b)
+  {
+    settings->setValue(QString("PhysCam/Device/Button%1").arg(b + 1), s.ButtonAction[b]);
+  }
+  this->applyDeviceSettings();
+}
+
+void pqPhysCamNavigation::applyDeviceSettings()
+{
+  const DeviceSettings s = this->deviceSettings();
+  if (this->Device)
+  {
+    this->Device->SetDeadZone(s.DeadZone);
+    for (int a = 0; a < 6; ++a)
+    {
+      this->Device->SetSensitivity(a, s.Sensitivity[a < 3 ? 0 : 1]);
+      this->Device->SetAxisInverted(a, s.Inverted[a]);
+    }
+    this->Device->SetResponseExponent(s.ResponseExponent);
+    this->Device->SetDominantAxis(s.DominantAxis);
+  }
+  this->Engine->SetButtonAction(0, s.ButtonAction[0]);
+  this->Engine->SetButtonAction(1, s.ButtonAction[1]);
+  QString inverted;
+  for (int a = 0; a < 6; ++a)
+  {
+    inverted += QString(" %1").arg(s.Inverted[a] ? 1 : 0);
+  }
+  this->report(QString("settings device dead-zone %1 sensitivity %2 %3 response %4 inverted%5 "
+                       "dominant %6 buttons %7 %8")
+                 .arg(s.DeadZone, 0, 'g', QLocale::FloatingPointShortest)
+                 .arg(s.Sensitivity[0], 0, 'g', QLocale::FloatingPointShortest)
+                 .arg(s.Sensitivity[1], 0, 'g', QLocale::FloatingPointShortest)
+                 .arg(s.ResponseExponent, 0, 'g', QLocale::FloatingPointShortest)
+                 .arg(inverted)
+                 .arg(s.DominantAxis ? 1 : 0)
+                 .arg(s.ButtonAction[0])
+                 .arg(s.ButtonAction[1]));
+}
+
+QString pqPhysCamNavigation::serialPort() const
+{
+  return pqApplicationCore::instance()->settings()->value("PhysCam/SerialPort").toString();
+}
+
+void pqPhysCamNavigation::setSerialPort(const QString& port)
+{
+  if (port == this->serialPort() && this->Device)
+  {
+    return;
+  }
+  pqApplicationCore::instance()->settings()->setValue("PhysCam/SerialPort", port);
+  // The device in use let go (the camera coasts), then looked for anew.
+  if (this->Device)
+  {
+    this->Engine->RemoveInputSource(this->Device);
+    this->Device->RemoveAllObservers();
+    this->Device->Close();
+    this->Device = nullptr;
+  }
+  this->DeviceMessage.clear();
+  this->openDevice();
+  Q_EMIT this->deviceChanged(this->deviceName(), this->DeviceMessage);
+}
+
 QString pqPhysCamNavigation::deviceName() const
 {
   return this->Device && this->Device->IsConnected()
@@ -261,8 +414,8 @@ QString pqPhysCamNavigation::deviceName() const
 void pqPhysCamNavigation::openDevice()
 {
   this->Device = vtkSmartPointer<vtkSpaceballDevice>::New();
-  const QString port =
-    pqApplicationCore::instance()->settings()->value("PhysCam/SerialPort").toString();
+  this->applyDeviceSettings();
+  const QString port = this->serialPort();
   this->DeviceAsked = !port.isEmpty();
   if (this->DeviceAsked)
   {
@@ -299,7 +452,8 @@ void pqPhysCamNavigation::openDevice()
   {
     this->onDeviceEvent(vtkSpaceballDevice::DeviceMessageEvent, this->Device->GetLastError());
   }
-  connect(&this->DeviceTimer, &QTimer::timeout, this, &pqPhysCamNavigation::pollDevice);
+  connect(&this->DeviceTimer, &QTimer::timeout, this, &pqPhysCamNavigation::pollDevice,
+    Qt::UniqueConnection);
   this->DeviceTimer.start(found ? 50 : 1000);
 }
 
@@ -570,13 +724,28 @@ QString pqPhysCamNavigation::placeOf(const QString& name, QWidget* widget)
   {
     return name + " hidden";
   }
-  const QPoint corner = widget->mapToGlobal(QPoint(0, 0));
+  // The part of it that shows: clipped by its parents (a panel that
+  // scrolls shows only some of its controls).
+  QRect shown(widget->mapToGlobal(QPoint(0, 0)), widget->size());
+  for (QWidget* parent = widget->parentWidget(); parent && !shown.isEmpty();
+       parent = parent->parentWidget())
+  {
+    shown &= QRect(parent->mapToGlobal(QPoint(0, 0)), parent->size());
+    if (parent->isWindow())
+    {
+      break;
+    }
+  }
+  if (shown.isEmpty())
+  {
+    return name + " hidden";
+  }
   return QString("%1 %2 %3 %4 %5")
     .arg(name)
-    .arg(corner.x())
-    .arg(corner.y())
-    .arg(widget->width())
-    .arg(widget->height());
+    .arg(shown.x())
+    .arg(shown.y())
+    .arg(shown.width())
+    .arg(shown.height());
 }
 
 bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)

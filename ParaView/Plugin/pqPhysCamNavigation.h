@@ -29,7 +29,9 @@
  *   is another input source of the same model, found when plugged in and let
  *   go when unplugged (the camera coasts). While the camera moves it is read
  *   at every frame; at rest 20 times a second (once a second without one),
- *   and its first report starts the motion.
+ *   and its first report starts the motion. Its pipeline (dead zone,
+ *   sensitivity, response, inverted axes, dominant axis), its serial port and
+ *   its buttons' actions are set in the panel and kept in the settings.
  *
  * PHYSCAM_PARAVIEW_REPORT=FILE appends a line to FILE whenever the camera
  * comes to rest (and when the navigation starts), for scripts and tests.
@@ -94,6 +96,34 @@ public:
   /// "SOURCE ARRAY" of the viscosity field in use, or "".
   QString viscosityField() const { return this->FieldName; }
 
+  /**
+   * The 6-DOF device's input pipeline (vtkSpaceballDevice's) and what its
+   * first two buttons do (the model's button actions), as ParaView's
+   * settings keep them (PhysCam/Device/...). Sensitivity: translation, then
+   * rotation (each for its three axes). Inverted: x, y, z, rx, ry, rz.
+   */
+  struct DeviceSettings
+  {
+    double DeadZone = 0.0;
+    double Sensitivity[2] = { 1.0, 1.0 };
+    double ResponseExponent = 1.0;
+    bool Inverted[6] = { false, false, false, false, false, false };
+    bool DominantAxis = false;
+    int ButtonAction[2] = { 0, 0 };
+  };
+  /// What the device's and the model's defaults are.
+  static DeviceSettings defaultDeviceSettings();
+  /// The settings kept (a value missing, not a number or out of its range
+  /// reads as its default).
+  DeviceSettings deviceSettings() const;
+  /// Kept in the settings, applied to the device and the model at once,
+  /// reported ("settings device ...").
+  void setDeviceSettings(const DeviceSettings& settings);
+  /// The serial port of the device ("": the search, USB and Bluetooth, then spacenavd).
+  QString serialPort() const;
+  /// Kept in the settings; the device is let go and looked for again there.
+  void setSerialPort(const QString& port);
+
 public Q_SLOTS:
   void setEnabled(bool on);
   /// One of vtkPhysicalCameraParameters' presets, by name.
@@ -136,6 +166,9 @@ private:
   void stopMoving();
   bool cameraMovedByOthers();
   void openDevice();
+  /// The kept settings applied to the device (when there is one) and to the
+  /// model's buttons, and reported.
+  void applyDeviceSettings();
   void onDeviceEvent(unsigned long event, const char* message);
 
   bool Enabled = true;

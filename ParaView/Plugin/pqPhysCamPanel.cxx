@@ -9,14 +9,22 @@
 #include <vtkCommand.h>
 #include <vtkNew.h>
 
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QTabBar>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace
@@ -80,10 +88,96 @@ pqPhysCamPanel::pqPhysCamPanel(QWidget* parent)
   this->Message->setWordWrap(true);
   layout->addWidget(this->Message);
   layout->addStretch();
+  // The 6-DOF device: where it is, and its input pipeline, one setting a
+  // row (its name, then its control).
+  auto* device = new QWidget(this);
+  auto* form = new QGridLayout(device);
+  form->setColumnStretch(1, 1);
+  int line = 0;
+  const auto row = [&](const char* name, QWidget* control)
+  {
+    form->addWidget(new QLabel(name, device), line, 0);
+    form->addWidget(control, line++, 1);
+  };
+  this->Port = new QLineEdit(device);
+  this->Port->setPlaceholderText("search for one");
+  this->Port->setToolTip("The serial port of a Spaceball or Magellan (for example /dev/ttyUSB0); "
+                         "empty: the first USB or Bluetooth device, then spacenavd");
+  row("Serial port", this->Port);
+  const auto spin = [device](double low, double high, double step, int decimals, const char* tip)
+  {
+    auto* box = new QDoubleSpinBox(device);
+    box->setRange(low, high);
+    box->setSingleStep(step);
+    box->setDecimals(decimals);
+    box->setKeyboardTracking(false); // a typed value counts once entered
+    box->setToolTip(tip);
+    return box;
+  };
+  this->DeadZone =
+    spin(0.0, 0.9, 0.01, 3, "A deflection below this share of the full scale reads as none");
+  row("Dead zone", this->DeadZone);
+  this->Sensitivity[0] = spin(0.0, 100.0, 0.1, 2, "The sensitivity of the three translation axes");
+  row("Move", this->Sensitivity[0]);
+  this->Sensitivity[1] = spin(0.0, 100.0, 0.1, 2, "The sensitivity of the three rotation axes");
+  row("Turn", this->Sensitivity[1]);
+  this->Response = spin(0.1, 10.0, 0.1, 2, "1: linear; higher: finer near rest");
+  row("Response", this->Response);
+  const char* axes[6] = { "x", "y", "z", "rx", "ry", "rz" };
+  for (int half = 0; half < 2; ++half)
+  {
+    auto* boxes = new QHBoxLayout();
+    for (int a = 3 * half; a < 3 * half + 3; ++a)
+    {
+      this->Inverted[a] = new QCheckBox(axes[a], device);
+      boxes->addWidget(this->Inverted[a]);
+    }
+    boxes->addStretch();
+    if (half == 0)
+    {
+      form->addWidget(new QLabel("Invert", device), line, 0);
+    }
+    form->addLayout(boxes, line++, 1);
+  }
+  this->Dominant = new QCheckBox("Dominant axis only", device);
+  this->Dominant->setToolTip("Only the axis pushed the most moves the camera");
+  form->addWidget(this->Dominant, line++, 0, 1, 2);
+  const char* buttons[2] = { "Button 1", "Button 2" };
+  for (int b = 0; b < 2; ++b)
+  {
+    this->Buttons[b] = new QComboBox(device);
+    // What a button can do in a ParaView view (the model's actions that
+    // move the camera by themselves are ParaView's own buttons there).
+    this->Buttons[b]->addItem("nothing", vtkInteractorStylePhysicalCamera::ACTION_NONE);
+    this->Buttons[b]->addItem("brake", vtkInteractorStylePhysicalCamera::ACTION_BRAKE);
+    this->Buttons[b]->addItem("next preset", vtkInteractorStylePhysicalCamera::ACTION_NEXT_PRESET);
+    this->Buttons[b]->addItem("previous preset", vtkInteractorStylePhysicalCamera::ACTION_PREVIOUS_PRESET);
+    row(buttons[b], this->Buttons[b]);
+  }
+  form->setRowStretch(line, 1);
   // As wide as the sliders need, whatever the message says (a long one
   // wraps): the controls stay where they are.
   body->setFixedWidth(300);
-  this->setWidget(body);
+  device->setFixedWidth(300);
+  // Two pages: the camera's parameters, the device's settings. On a screen
+  // too short for a page, it scrolls.
+  this->Pages = new QTabWidget(this);
+  this->Pages->setObjectName("PhysCamPages");
+  for (QWidget* page : { body, device })
+  {
+    auto* scroll = new QScrollArea(this->Pages);
+    scroll->setWidget(page);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMinimumWidth(300 + scroll->verticalScrollBar()->sizeHint().width());
+    connect(scroll->verticalScrollBar(), &QScrollBar::valueChanged, this,
+      [this](int) { QTimer::singleShot(0, this, &pqPhysCamPanel::reportPlaces); });
+    this->Pages->addTab(scroll, page == body ? "Camera" : "Device");
+  }
+  connect(this->Pages, &QTabWidget::currentChanged, this,
+    [this](int) { QTimer::singleShot(0, this, &pqPhysCamPanel::reportPlaces); });
+  this->setWidget(this->Pages);
   connect(saveButton, &QPushButton::clicked, this,
     [this]()
     {
@@ -104,6 +198,29 @@ pqPhysCamPanel::pqPhysCamPanel(QWidget* parent)
         this->load(name);
       }
     });
+  connect(this->Port, &QLineEdit::editingFinished, this,
+    [this]()
+    {
+      if (pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance())
+      {
+        navigation->setSerialPort(this->Port->text().trimmed());
+      }
+    });
+  for (QDoubleSpinBox* box : { this->DeadZone, this->Response, this->Sensitivity[0], this->Sensitivity[1] })
+  {
+    connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+      [this](double) { this->deviceEdited(); });
+  }
+  for (QCheckBox* box : this->Inverted)
+  {
+    connect(box, &QCheckBox::toggled, this, [this](bool) { this->deviceEdited(); });
+  }
+  connect(this->Dominant, &QCheckBox::toggled, this, [this](bool) { this->deviceEdited(); });
+  for (QComboBox* box : this->Buttons)
+  {
+    connect(box, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+      [this](int) { this->deviceEdited(); });
+  }
   this->Refresh.setInterval(100);
   connect(&this->Refresh, &QTimer::timeout, this, &pqPhysCamPanel::showRegimes);
   QTimer::singleShot(0, this, &pqPhysCamPanel::connectToNavigation);
@@ -140,6 +257,7 @@ void pqPhysCamPanel::connectToNavigation()
     });
   this->showParameters();
   this->showRegimes();
+  this->showDeviceSettings();
   this->installEventFilter(this);
   for (const Row& row : this->Rows)
   {
@@ -172,6 +290,31 @@ void pqPhysCamPanel::reportPlaces()
   {
     line += " " +
       pqPhysCamNavigation::placeOf(QString("slider%1").arg(k), this->Rows[static_cast<size_t>(k)].Slider);
+  }
+  for (int t = 0; t < this->Pages->count(); ++t)
+  {
+    const QRect tab = this->Pages->tabBar()->tabRect(t);
+    const QPoint corner = this->Pages->tabBar()->mapToGlobal(tab.topLeft());
+    line += QString(" tab%1 %2 %3 %4 %5")
+              .arg(t)
+              .arg(corner.x())
+              .arg(corner.y())
+              .arg(tab.width())
+              .arg(tab.height());
+  }
+  line += " " + pqPhysCamNavigation::placeOf("port", this->Port) + " " +
+    pqPhysCamNavigation::placeOf("deadzone", this->DeadZone) + " " +
+    pqPhysCamNavigation::placeOf("response", this->Response) + " " +
+    pqPhysCamNavigation::placeOf("move", this->Sensitivity[0]) + " " +
+    pqPhysCamNavigation::placeOf("turn", this->Sensitivity[1]) + " " +
+    pqPhysCamNavigation::placeOf("dominant", this->Dominant);
+  for (int a = 0; a < 6; ++a)
+  {
+    line += " " + pqPhysCamNavigation::placeOf(QString("invert%1").arg(a), this->Inverted[a]);
+  }
+  for (int b = 0; b < 2; ++b)
+  {
+    line += " " + pqPhysCamNavigation::placeOf(QString("button%1").arg(b + 1), this->Buttons[b]);
   }
   navigation->report(line);
 }
@@ -216,6 +359,76 @@ void pqPhysCamPanel::moved(int k, int position)
   const std::string title = physcam::sliders::Title(spec, parameters);
   row.Title->setText(QString::fromStdString(title));
   navigation->report(QString("slider %1 %2").arg(k).arg(QString::fromStdString(title)));
+}
+
+void pqPhysCamPanel::showDeviceSettings()
+{
+  pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance();
+  if (!navigation)
+  {
+    return;
+  }
+  const pqPhysCamNavigation::DeviceSettings s = navigation->deviceSettings();
+  this->Showing = true;
+  {
+    const QSignalBlocker port(this->Port);
+    this->Port->setText(navigation->serialPort());
+  }
+  const auto show = [](QDoubleSpinBox* box, double v)
+  {
+    const QSignalBlocker block(box);
+    box->setValue(v);
+  };
+  show(this->DeadZone, s.DeadZone);
+  show(this->Response, s.ResponseExponent);
+  show(this->Sensitivity[0], s.Sensitivity[0]);
+  show(this->Sensitivity[1], s.Sensitivity[1]);
+  for (int a = 0; a < 6; ++a)
+  {
+    const QSignalBlocker block(this->Inverted[a]);
+    this->Inverted[a]->setChecked(s.Inverted[a]);
+  }
+  {
+    const QSignalBlocker block(this->Dominant);
+    this->Dominant->setChecked(s.DominantAxis);
+  }
+  for (int b = 0; b < 2; ++b)
+  {
+    const QSignalBlocker block(this->Buttons[b]);
+    int index = this->Buttons[b]->findData(s.ButtonAction[b]);
+    if (index < 0)
+    {
+      // An action the menu does not offer (set in the settings by hand): shown as it is.
+      this->Buttons[b]->addItem(QString("action %1").arg(s.ButtonAction[b]), s.ButtonAction[b]);
+      index = this->Buttons[b]->count() - 1;
+    }
+    this->Buttons[b]->setCurrentIndex(index);
+  }
+  this->Showing = false;
+}
+
+void pqPhysCamPanel::deviceEdited()
+{
+  pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance();
+  if (!navigation || this->Showing)
+  {
+    return;
+  }
+  pqPhysCamNavigation::DeviceSettings s;
+  s.DeadZone = this->DeadZone->value();
+  s.ResponseExponent = this->Response->value();
+  s.Sensitivity[0] = this->Sensitivity[0]->value();
+  s.Sensitivity[1] = this->Sensitivity[1]->value();
+  for (int a = 0; a < 6; ++a)
+  {
+    s.Inverted[a] = this->Inverted[a]->isChecked();
+  }
+  s.DominantAxis = this->Dominant->isChecked();
+  for (int b = 0; b < 2; ++b)
+  {
+    s.ButtonAction[b] = this->Buttons[b]->currentData().toInt();
+  }
+  navigation->setDeviceSettings(s);
 }
 
 void pqPhysCamPanel::showRegimes()

@@ -2,8 +2,11 @@
 /**
  * The physical camera's panel (a dock): the regime of each axis (static,
  * dynamic, locked) and the contact while the camera moves, the eight
- * sliders of its parameters (PhysCamSliders.h: the walkthrough's), and the
- * saving and loading of a parameter file. It works on the navigation's model
+ * sliders of its parameters (PhysCamSliders.h: the walkthrough's) and the
+ * saving and loading of a parameter file on its Camera page; the 6-DOF
+ * device's settings on its Device page
+ * (its serial port, dead zone, sensitivity, response, inverted axes,
+ * dominant axis and its buttons' actions, kept in ParaView's settings). It works on the navigation's model
  * (pqPhysCamNavigation).
  */
 #ifndef pqPhysCamPanel_h
@@ -16,8 +19,13 @@
 
 #include <vector>
 
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
 class QSlider;
+class QTabWidget;
 
 class pqPhysCamPanel : public QDockWidget
 {
@@ -44,6 +52,9 @@ private:
   void moved(int k, int position);
   void tell(const QString& text, bool error);
   bool useFile(bool save, const QString& fileName);
+  /// The device's controls from the kept settings, and back.
+  void showDeviceSettings();
+  void deviceEdited();
 
   struct Row
   {
@@ -57,6 +68,14 @@ private:
   QLabel* Message = nullptr;
   QWidget* SaveButton = nullptr;
   QWidget* LoadButton = nullptr;
+  QTabWidget* Pages = nullptr;
+  QLineEdit* Port = nullptr;
+  QDoubleSpinBox* DeadZone = nullptr;
+  QDoubleSpinBox* Sensitivity[2] = {};
+  QDoubleSpinBox* Response = nullptr;
+  QCheckBox* Inverted[6] = {};
+  QCheckBox* Dominant = nullptr;
+  QComboBox* Buttons[2] = {};
   QTimer Refresh;
   bool Showing = false;
 };

@@ -234,11 +234,15 @@ def fly_forward(paraview, view, seconds, click="1"):
 
 def bracket(start, preset, held, friction_factor=None):
     """Where the library's model comes to rest for the plugin's hold: its
-    steps (TimeStep, 1/240 s) take a key's share of each step, the
-    reference whole steps of full push, so the plugin's distance lies between
-    the reference's for one step less and one step more."""
+    steps (TimeStep, 1/240 s) take a key's share of the step the release
+    falls in, the reference's whole steps of full push. The same push, laid
+    out a little differently over the last step: when the hold is within a
+    hair of a whole number of steps, the reference's step more gives the
+    same push and can go a hair less far (1e-6 relative seen). So the
+    plugin's distance lies between the reference's for two steps less and
+    two steps more (a step's push is 0.3% of the distance here)."""
     from physcam import vtkPhysicalCameraParameters
-    step = vtkPhysicalCameraParameters().GetTimeStep()
+    step = 2.0 * vtkPhysicalCameraParameters().GetTimeStep()
     length = start["length"][0]
     near = reference_rest(start, length, preset, max(0.0, held - step), friction_factor)
     far = reference_rest(start, length, preset, held + step, friction_factor)
@@ -312,7 +316,7 @@ def test_a_held_key_flies_the_view_for_as_long_as_it_is_held(folder):
     assert moved[2] < 0.0, moved
     assert rest["up"] == start["up"], (start, rest)
     # As far as the library's model goes for the time the model had the key
-    # held (fly_forward checks that hold against X's), to a step.
+    # held (fly_forward checks that hold against X's), to two steps.
     low, high = bracket(start, start["preset"], held)
     travelled = -moved[2]
     print("travelled %.4f within [%.4f, %.4f], held %.3f s" % (travelled, low, high, held))
@@ -493,10 +497,89 @@ def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
         magellan.close()
 
 
+def test_the_device_settings_in_the_panel_shape_its_input_and_are_kept(folder):
+    """The panel's device settings on a serial Magellan. Kept values that are
+    no values (NaN, 1e9 beyond its range, a word) read as the device's
+    defaults. The z axis inverted with its check box: pushed forward, the
+    view flies backward. The move sensitivity typed as 0: a push forward with
+    a turn turns the view where it stands. The next ParaView starts with
+    those settings."""
+    from physcam import vtkSpaceballDevice
+    defaults = vtkSpaceballDevice()
+    link = os.path.join(folder, "magellan")
+    magellan = Magellan(link)
+    home = home_without_welcome(os.path.join(folder, "home"), {
+        "SerialPort": link, "Device\\DeadZone": "nan", "Device\\ResponseExponent": "1e9",
+        "Device\\Button1": "banana"})
+    paraview = ParaView(folder, home)
+    try:
+        paraview.wait_for("started enabled 1")
+        kept = paraview.wait_for("settings device").split()
+        assert float(kept[kept.index("dead-zone") + 1]) == defaults.GetDeadZone(), kept
+        assert float(kept[kept.index("response") + 1]) == defaults.GetResponseExponent(), kept
+        assert kept[kept.index("buttons") + 1] == "3", kept  # the brake, the model's default
+        assert paraview.wait_for("device").startswith("device Magellan"), paraview.seen
+        magellan.streaming.wait(timeout=30)
+        view = focused_view(paraview)
+        # The panel's Device page.
+        paraview.skip()
+        xdotool("mousemove", *centre(places(paraview.last("panel"))["tab1"]), "click", "1")
+        paraview.wait_for("panel", where=lambda l: "invert2 hidden" not in l)
+        panel = places(paraview.last("panel"))
+
+        def pushed(axes):
+            """The poses at the start and the rest of a push, from a camera at rest."""
+            xdotool("mousemove", *centre(view), "click", "1")
+            paraview.wait_for_quiet()
+            paraview.skip()
+            magellan.push(axes, 0.5)
+            return fields(paraview.wait_for("moving")), fields(paraview.wait_for("rest", timeout=120.0))
+
+        paraview.skip()
+        xdotool("mousemove", *centre(panel["invert2"]), "click", "1")
+        line = paraview.wait_for("settings device")
+        assert " inverted 0 0 1 0 0 0 " in line, line
+        start, rest = pushed([0, 0, -300, 0, 0, 0])
+        assert rest["position"][2] > start["position"][2] + 0.01, (start, rest)
+        paraview.skip()
+        xdotool("mousemove", *centre(panel["move"]), "click", "1")
+        xdotool("key", "ctrl+a")
+        xdotool("type", "0")
+        xdotool("key", "Return")
+        line = paraview.wait_for("settings device", where=lambda l: " sensitivity 0 " in l)
+        start, rest = pushed([0, 0, -300, 0, 300, 0])
+        assert rest["position"] == start["position"], (start, rest)
+        turned = max(abs(a - b) for a, b in zip(rest["focal"], start["focal"]))
+        assert turned > 1e-3, (start, rest)
+    finally:
+        paraview.close()
+        magellan.close()
+    # Kept: the next ParaView (a report of its own) starts with them.
+    magellan = Magellan(link)
+    later = os.path.join(folder, "later")
+    os.makedirs(later)
+    paraview = ParaView(later, home)
+    try:
+        again = paraview.wait_for("settings device")
+    finally:
+        paraview.close()
+        magellan.close()
+    assert " sensitivity 0 1 " in again and " inverted 0 0 1 0 0 0 " in again, again
+
+
 def places(line):
-    """The named boxes of a reported "panel ..." line."""
+    """The named boxes of a reported "panel ..." line (those that show: a
+    control on the page not shown, or scrolled away, is "NAME hidden")."""
     words = line.split()[1:]
-    return {words[i]: [int(v) for v in words[i + 1:i + 5]] for i in range(0, len(words), 5)}
+    boxes = {}
+    i = 0
+    while i < len(words):
+        if words[i + 1] == "hidden":
+            i += 2
+            continue
+        boxes[words[i]] = [int(v) for v in words[i + 1:i + 5]]
+        i += 5
+    return boxes
 
 
 def centre(b):
