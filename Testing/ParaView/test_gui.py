@@ -502,8 +502,9 @@ def test_the_device_settings_in_the_panel_shape_its_input_and_are_kept(folder):
     no values (NaN, 1e9 beyond its range, a word) read as the device's
     defaults. The z axis inverted with its check box: pushed forward, the
     view flies backward. The move sensitivity typed as 0: a push forward with
-    a turn turns the view where it stands. The next ParaView starts with
-    those settings."""
+    a turn turns the view where it stands. /dev/zero typed as the serial
+    port is refused, naming it; the Magellan's port typed back finds it
+    again. The next ParaView starts with those settings."""
     from physcam import vtkSpaceballDevice
     defaults = vtkSpaceballDevice()
     link = os.path.join(folder, "magellan")
@@ -551,6 +552,20 @@ def test_the_device_settings_in_the_panel_shape_its_input_and_are_kept(folder):
         assert rest["position"] == start["position"], (start, rest)
         turned = max(abs(a - b) for a, b in zip(rest["focal"], start["focal"]))
         assert turned > 1e-3, (start, rest)
+        # A port that is no serial line, typed in: refused, saying why and
+        # naming it; the Magellan's port typed back: found again.
+        for port, told in (("/dev/zero", "/dev/zero"), (link, "device Magellan")):
+            paraview.skip()
+            xdotool("mousemove", *centre(panel["port"]), "click", "1")
+            xdotool("key", "ctrl+a")
+            xdotool("type", "--delay", "10", port)
+            xdotool("key", "Return")
+            line = paraview.wait_for("", where=lambda l, told=told: told in l and not l.startswith("settings"))
+            print("serial port %s: %s" % (port, line))
+            if port == link:
+                assert line.startswith("device Magellan"), line
+            else:
+                assert "/dev/zero is not a serial port" in line, line
     finally:
         paraview.close()
         magellan.close()
