@@ -19,9 +19,20 @@ void DeviceReader::WakeMain(std::unique_lock<std::mutex>& guard)
 {
   if (this->WakeOnReport.exchange(false))
   {
-    this->Woken = true;
+    const std::function<void()> call = this->WakeCall;
+    if (!call)
+    {
+      this->Woken = true;
+    }
     guard.unlock();
-    this->Waker.Wake();
+    if (call)
+    {
+      call();
+    }
+    else
+    {
+      this->Waker.Wake();
+    }
     guard.lock();
   }
 }

@@ -6,7 +6,8 @@
  * it was, else by the automatic search), and hands the newest sample, the
  * connection changes and the messages over under Lock; it never calls VTK.
  * When the main thread polls slowly (the device at rest), the reader wakes
- * the window's event loop as soon as anything happens (XWaker). Plain C++.
+ * the window's event loop as soon as anything happens (XWaker), or calls the
+ * application's own wake (WakeCall). Plain C++.
  */
 #ifndef PhysCamDeviceReader_h
 #define PhysCamDeviceReader_h
@@ -65,6 +66,9 @@ struct DeviceReader
   XWaker Waker;
   std::atomic<bool> WakeOnReport{ false }; // set by the main thread when it polls slowly
   std::atomic<bool> Woken{ false };        // set by the reader when it woke the loop
+  // Or, for an application that polls the device itself, this is called
+  // instead (under Lock; vtkSpaceballDevice::WakeOnNextReport).
+  std::function<void()> WakeCall;
 
 
   /// A message for the main thread (under Lock).

@@ -387,6 +387,30 @@ bool vtkSpaceballDevice::StartRecording()
   return true;
 }
 
+bool vtkSpaceballDevice::WakeOnNextReport(std::function<void()> wake)
+{
+  Internals& impl = *this->Impl;
+  if (impl.Polling)
+  {
+    return false;
+  }
+  bool news = false;
+  {
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    // What the last Poll has not taken yet is news now; anything later wakes
+    // (the reader checks the flag under the same lock).
+    news = impl.Connections != impl.SeenConnections || impl.Losses != impl.SeenLosses ||
+      impl.Sequence != impl.SeenSequence || !impl.Messages.empty();
+    impl.WakeCall = wake;
+    impl.WakeOnReport = wake && !news;
+  }
+  if (wake && news)
+  {
+    wake();
+  }
+  return true;
+}
+
 void vtkSpaceballDevice::Close()
 {
   Internals& impl = *this->Impl;
@@ -404,6 +428,8 @@ void vtkSpaceballDevice::Close()
   }
   impl.Stopping = false;
   std::lock_guard<std::mutex> guard(impl.Lock);
+  impl.WakeCall = nullptr;
+  impl.WakeOnReport = false;
   impl.Device.reset();
   impl.Connected = false;
   impl.Raw = RawAxes{};
@@ -757,6 +783,11 @@ void vtkSpaceballDevice::StartPolling()
   }
   interactor->AddObserver(vtkCommand::TimerEvent, impl.PollObserver);
   impl.Polling = interactor;
+  {
+    // The interactor's loop is woken from here on, not the application's.
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    impl.WakeCall = nullptr;
+  }
   vtkRenderWindow* window = interactor->GetRenderWindow();
   std::string why;
   if (window &&

@@ -46,7 +46,8 @@
 #include "vtkPhysCamDevicesModule.h"     // For export macro
 #include "vtkPhysicalCameraInputSource.h"
 
-#include <memory> // For std::unique_ptr
+#include <functional> // For std::function
+#include <memory>     // For std::unique_ptr
 
 class vtkRenderWindowInteractor;
 
@@ -129,6 +130,21 @@ public:
    * InputEvent when the input changed since a style last sampled it.
    */
   void Poll();
+
+#ifndef __VTK_WRAP__
+  /**
+   * For an application that polls the device itself (no interactor set): wake
+   * is called once, from the reader thread, as soon as the device reports, is
+   * found or goes away (at once, from this call, if it did since the last
+   * Poll), so that the application can poll seldom at rest and still answer
+   * a touch at once. wake must only hand the news to the main thread (post
+   * an event there, which then calls Poll); it must not call the device.
+   * Called again after each Poll to be woken again; nullptr, Close or an
+   * interactor set cancels it. False (and nothing armed) while an
+   * interactor polls the device: it wakes its own event loop.
+   */
+  bool WakeOnNextReport(std::function<void()> wake);
+#endif
 
   /**
    * The input source: the newest sample at this step (a replayed session:

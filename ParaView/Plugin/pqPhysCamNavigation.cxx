@@ -454,7 +454,28 @@ void pqPhysCamNavigation::openDevice()
   }
   connect(&this->DeviceTimer, &QTimer::timeout, this, &pqPhysCamNavigation::pollDevice,
     Qt::UniqueConnection);
-  this->DeviceTimer.start(found ? 50 : 1000);
+  this->armDeviceWake();
+  this->DeviceTimer.start(this->restingPollInterval());
+}
+
+void pqPhysCamNavigation::armDeviceWake()
+{
+  // At rest the device's reader wakes the plugin as soon as the device
+  // reports, is found or goes away (a call posted to this thread, which then
+  // polls); while the camera moves, every frame polls.
+  if (!this->Device || this->Moving)
+  {
+    return;
+  }
+  this->DeviceWakes = this->Device->WakeOnNextReport(
+    [this]() { QMetaObject::invokeMethod(this, [this]() { this->pollDevice(); }, Qt::QueuedConnection); });
+}
+
+int pqPhysCamNavigation::restingPollInterval() const
+{
+  // Woken by the device: the timer only looks now and then. Otherwise a
+  // connected device is polled 20 times a second at rest.
+  return this->DeviceWakes || !this->Device || !this->Device->IsConnected() ? 1000 : 50;
 }
 
 void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message)
@@ -463,12 +484,12 @@ void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message
   if (event == vtkSpaceballDevice::DeviceConnectedEvent)
   {
     text = "device " + QString::fromUtf8(this->Device->GetDeviceName());
-    this->DeviceTimer.setInterval(50);
+    this->DeviceTimer.setInterval(this->restingPollInterval());
   }
   else if (event == vtkSpaceballDevice::DeviceDisconnectedEvent)
   {
     text = "device unplugged; the camera coasts";
-    this->DeviceTimer.setInterval(1000);
+    this->DeviceTimer.setInterval(this->restingPollInterval());
   }
   else if (event == vtkPhysicalCameraInputSource::InputEvent)
   {
@@ -615,6 +636,7 @@ void pqPhysCamNavigation::pollDevice()
   if (this->Device && !this->Moving)
   {
     this->Device->Poll();
+    this->armDeviceWake(); // unless the poll started a motion
   }
 }
 
@@ -629,7 +651,7 @@ void pqPhysCamNavigation::shutdown()
   if (this->Device)
   {
     this->Engine->RemoveInputSource(this->Device);
-    this->Device->Close();
+    this->Device->Close(); // its reader stopped: no wake comes after this
   }
   this->stopMoving();
   this->onViewChanged(nullptr);
@@ -977,6 +999,7 @@ void pqPhysCamNavigation::stopMoving()
     interactor->InvokeEvent(vtkCommand::EndInteractionEvent);
     this->View->render();
   }
+  this->armDeviceWake(); // at rest: the device's next report wakes the plugin
   Q_EMIT this->movingChanged(false);
 }
 

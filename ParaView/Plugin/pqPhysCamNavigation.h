@@ -28,8 +28,9 @@
  *   spacenavd, or the serial port in ParaView's settings, PhysCam/SerialPort)
  *   is another input source of the same model, found when plugged in and let
  *   go when unplugged (the camera coasts). While the camera moves it is read
- *   at every frame; at rest 20 times a second (once a second without one),
- *   and its first report starts the motion. Its pipeline (dead zone,
+ *   at every frame; at rest its reader wakes the plugin as soon as it
+ *   reports (vtkSpaceballDevice::WakeOnNextReport; a timer looks once a
+ *   second besides), and its first report starts the motion. Its pipeline (dead zone,
  *   sensitivity, response, inverted axes, dominant axis), its serial port and
  *   its buttons' actions are set in the panel and kept in the settings.
  *
@@ -169,6 +170,10 @@ private:
   /// The kept settings applied to the device (when there is one) and to the
   /// model's buttons, and reported.
   void applyDeviceSettings();
+  /// At rest: the device's reader wakes the plugin at its next report.
+  void armDeviceWake();
+  /// The device timer's interval at rest, ms.
+  int restingPollInterval() const;
   void onDeviceEvent(unsigned long event, const char* message);
 
   bool Enabled = true;
@@ -191,6 +196,7 @@ private:
   QMetaObject::Connection StillFrame; ///< the still render after a rest, once
   QString DeviceMessage;
   bool DeviceAsked = false; ///< a serial port was set: its troubles are told
+  bool DeviceWakes = false; ///< the device's reader wakes the plugin at rest
   QString ReportFile;
   QString FieldName;
   double FittedDiagonal = 0.0; ///< the data's diagonal the length was last set from

@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <cstring>
 #include <deque>
 #include <fstream>
@@ -89,6 +90,7 @@ public:
   std::vector<HidDeviceInfo> Enumerate() override
   {
     std::lock_guard<std::mutex> guard(this->Lock);
+    ++this->Enumerations;
     std::vector<HidDeviceInfo> list;
     list.push_back({ "/dev/hidraw0", 0x256f, 0xc650, "CadMouse", 1, 2, 0 });
     list.push_back({ "/dev/hidraw1", 0x046d, 0xc31c, "Keyboard", 1, 6, 0 });
@@ -158,6 +160,7 @@ public:
   bool Present = true;
   bool Deny = false;
   int Opens = 0;
+  int Enumerations = 0;
   std::string OpenedPath;
   std::vector<std::uint8_t> Written;
   std::deque<std::vector<std::uint8_t>> Reports;
@@ -213,6 +216,88 @@ TEST(HidBackend, FindsTheSixDofDeviceReadsAndSurvivesUnplug)
     std::chrono::duration<double>(std::chrono::steady_clock::now() - replugged).count(), 1.0);
   EXPECT_TRUE(device->IsConnected());
   device->Close();
+}
+
+TEST(HidBackend, WakeOnNextReportCallsBackOnceFromTheReader)
+{
+  // An application that polls the device itself (no interactor) asks to be
+  // woken: the reader calls back once, from its own thread, when the next
+  // report comes; at once, from the call itself, when news is already
+  // waiting; never after nullptr or Close.
+  auto hid = std::make_shared<FakeHid>();
+  vtkNew<vtkSpaceballDevice> device;
+  device->SetHidApi(hid);
+  device->SetUseSpacenavd(false);
+  EventCounter events(device);
+  ASSERT_TRUE(device->Open());
+  ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { return events.Connected == 1; }));
+  device->Poll();
+  std::mutex lock;
+  std::condition_variable told;
+  int calls = 0;
+  std::thread::id caller;
+  const auto wake = [&]()
+  {
+    std::lock_guard<std::mutex> guard(lock);
+    ++calls;
+    caller = std::this_thread::get_id();
+    told.notify_all();
+  };
+  const auto callsAfter = [&](double seconds, int atLeast)
+  {
+    std::unique_lock<std::mutex> guard(lock);
+    told.wait_for(guard, std::chrono::duration<double>(seconds), [&]() { return calls >= atLeast; });
+    return calls;
+  };
+  ASSERT_TRUE(device->WakeOnNextReport(wake));
+  EXPECT_EQ(callsAfter(0.0, 1), 0) << "nothing new: no call yet";
+  hid->Queue(EncodeHidTranslation({ 0, -350, 0, 0, 0, 0 }));
+  ASSERT_EQ(callsAfter(2.0, 1), 1) << "the report woke the application, without a Poll";
+  EXPECT_NE(caller, std::this_thread::get_id()) << "from the reader thread";
+  // Once: a second report before the next arming calls nothing.
+  hid->Queue(EncodeHidTranslation({ 0, 0, 0, 0, 0, 0 }));
+  double axes[6];
+  ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { device->GetAxes(axes); return axes[2] == 0.0; }));
+  EXPECT_EQ(callsAfter(0.0, 2), 1);
+  // Armed, then cancelled: a report calls nothing.
+  ASSERT_TRUE(device->WakeOnNextReport(wake));
+  ASSERT_TRUE(device->WakeOnNextReport(nullptr));
+  hid->Queue(EncodeHidTranslation({ 0, -350, 0, 0, 0, 0 }));
+  ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { device->GetAxes(axes); return axes[2] < -0.99; }));
+  EXPECT_EQ(callsAfter(0.0, 2), 1) << "cancelled with nullptr";
+  // News waiting when it is armed: called at once, from the call itself.
+  // The reader counts the loss of the device before it looks for it again,
+  // so once it has looked, the loss waits for the next Poll.
+  int looked = 0;
+  {
+    std::lock_guard<std::mutex> guard(hid->Lock);
+    looked = hid->Enumerations;
+  }
+  hid->Queue({}); // unplugged
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  for (bool tried = false; !tried;)
+  {
+    {
+      std::lock_guard<std::mutex> guard(hid->Lock);
+      tried = hid->Enumerations > looked;
+    }
+    ASSERT_LT(std::chrono::steady_clock::now(), end) << "the reader never looked for it again";
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(device->WakeOnNextReport(wake));
+  {
+    std::lock_guard<std::mutex> guard(lock);
+    EXPECT_EQ(calls, 2) << "the loss not yet polled is news: called at once";
+    EXPECT_EQ(caller, std::this_thread::get_id()) << "from the call, on this thread";
+  }
+  // Closed: armed again, then closed; nothing calls after.
+  hid->Replug();
+  ASSERT_TRUE(WaitUntil(device, 2.0, [&]() { return events.Connected == 2; }));
+  device->Poll();
+  ASSERT_TRUE(device->WakeOnNextReport(wake));
+  device->Close();
+  hid->Queue(EncodeHidTranslation({ 0, -350, 0, 0, 0, 0 }));
+  EXPECT_EQ(callsAfter(0.3, 3), 2) << "after Close: never";
 }
 
 TEST(HidBackend, StaleDeviceReturnsToZero)

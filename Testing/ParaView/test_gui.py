@@ -461,7 +461,8 @@ def test_client_server_the_view_flies_with_the_server_rendering(folder):
 def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
     """A serial Magellan (a pseudo-terminal that answers as the device does),
     set in ParaView's settings: found at start and shown in the toolbar,
-    pushed forward it flies the view forward; unplugged, the plugin says so;
+    pushed forward it flies the view forward, and a touch of 0.1 s at rest is
+    taken at once; unplugged, the plugin says so;
     plugged back, it is found again and drives again."""
     link = os.path.join(folder, "magellan")
     magellan = Magellan(link)
@@ -484,6 +485,20 @@ def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
         start, rest = pushed_forward()
         assert rest["position"][2] < start["position"][2] - 0.01, (start, rest)
         assert abs(rest["position"][0] - start["position"][0]) < 1e-6, (start, rest)
+        # A touch of 0.1 s at rest: the plugin's timer looks only once a
+        # second then, and the device's reader wakes the plugin at its first
+        # report, so the touch is taken at once (its "moving" well within the
+        # timer's second) and moves the view.
+        paraview.wait_for_quiet()
+        paraview.skip()
+        touched = time.monotonic()
+        magellan.push([0, 0, -300, 0, 0, 0], 0.1)
+        touch = fields(paraview.wait_for("moving"))
+        taken = time.monotonic() - touched
+        after_touch = fields(paraview.wait_for("rest", timeout=120.0))
+        print("a touch of 0.1 s taken after %.3f s (the report read every 0.05 s)" % taken)
+        assert taken < 0.5, taken
+        assert after_touch["position"][2] < touch["position"][2], (touch, after_touch)
         # Unplugged: said; plugged back: found again, and it drives again.
         magellan.close()
         paraview.wait_for("device unplugged")
