@@ -165,14 +165,20 @@ public:
   std::vector<std::uint8_t> Written;
   std::deque<std::vector<std::uint8_t>> Reports;
 };
+
+// The device finds only what the fake hidapi shows (no spacenavd).
+void OnlyOn(vtkSpaceballDevice* device, const std::shared_ptr<FakeHid>& hid)
+{
+  device->SetHidApi(hid);
+  device->SetUseSpacenavd(false);
+}
 } // namespace
 
 TEST(HidBackend, FindsTheSixDofDeviceReadsAndSurvivesUnplug)
 {
   auto hid = std::make_shared<FakeHid>();
   vtkNew<vtkSpaceballDevice> device;
-  device->SetHidApi(hid);
-  device->SetUseSpacenavd(false);
+  OnlyOn(device, hid);
   EventCounter events(device);
   ASSERT_TRUE(device->Open());
   EXPECT_STREQ(device->GetDeviceName(), "SpaceNavigator");
@@ -226,8 +232,7 @@ TEST(HidBackend, WakeOnNextReportCallsBackOnceFromTheReader)
   // waiting; never after nullptr or Close.
   auto hid = std::make_shared<FakeHid>();
   vtkNew<vtkSpaceballDevice> device;
-  device->SetHidApi(hid);
-  device->SetUseSpacenavd(false);
+  OnlyOn(device, hid);
   EventCounter events(device);
   ASSERT_TRUE(device->Open());
   ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { return events.Connected == 1; }));
@@ -304,8 +309,7 @@ TEST(HidBackend, StaleDeviceReturnsToZero)
 {
   auto hid = std::make_shared<FakeHid>();
   vtkNew<vtkSpaceballDevice> device;
-  device->SetHidApi(hid);
-  device->SetUseSpacenavd(false);
+  OnlyOn(device, hid);
   device->SetStaleTimeout(0.1);
   ASSERT_TRUE(device->Open());
   hid->Queue(EncodeHidCombined({ 350, 0, 0, 0, 0, 0 }));
@@ -330,8 +334,7 @@ TEST(HidBackend, PermissionProblemNamesTheNodeAndTheFix)
   auto hid = std::make_shared<FakeHid>();
   hid->Deny = true;
   vtkNew<vtkSpaceballDevice> device;
-  device->SetHidApi(hid);
-  device->SetUseSpacenavd(false);
+  OnlyOn(device, hid);
   device->SetAutoConnect(false);
   vtkNew<vtkCallbackCommand> quiet; // the warning is expected
   device->AddObserver(vtkCommand::WarningEvent, quiet);
@@ -551,8 +554,7 @@ TEST(HidBackend, FloodKeepsTheNewestSample)
 {
   auto hid = std::make_shared<FakeHid>();
   vtkNew<vtkSpaceballDevice> device;
-  device->SetHidApi(hid);
-  device->SetUseSpacenavd(false);
+  OnlyOn(device, hid);
   vtkNew<vtkCallbackCommand> quiet;
   device->AddObserver(vtkCommand::WarningEvent, quiet);
   ASSERT_TRUE(device->Open());
