@@ -34,3 +34,6 @@ paraview_add_plugin(PhysCamParaView
 # The navigation drives the model of the plugin's own module, and ParaView's
 # Qt classes (pqComponents comes with the UI interfaces).
 target_link_libraries(PhysCamParaView PRIVATE PhysCamParaView::Interactor PhysCamParaView::Devices)
+# The input pipeline's ranges (PhysCamInputPipeline.h) for the panel's device settings.
+target_include_directories(PhysCamParaView PRIVATE
+  $<TARGET_PROPERTY:PhysCamDeviceProtocols,INTERFACE_INCLUDE_DIRECTORIES>)

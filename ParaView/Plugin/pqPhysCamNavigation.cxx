@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqPhysCamNavigation.h"
 
+#include "PhysCamInputPipeline.h"
 #include "PhysCamKeyTimeline.h"
 #include "PhysCamMemory.h"
 #include "vtkInteractorStylePhysicalCamera.h"
@@ -256,18 +257,25 @@ void pqPhysCamNavigation::startup()
 
 namespace
 {
-// The ranges the device and the model take (vtkSpaceballDevice.h,
-// vtkInteractorStylePhysicalCamera.h).
-constexpr double DeadZoneRange[2] = { 0.0, 0.9 };
-constexpr double SensitivityRange[2] = { 0.0, 100.0 };
-constexpr double ExponentRange[2] = { 0.1, 10.0 };
+// The ranges the device takes (the pipeline's, PhysCamInputPipeline.h).
+using Pipeline = physcam::devices::PipelineSettings;
+constexpr double DeadZoneRange[2] = { 0.0, Pipeline::MaxDeadZone };
+constexpr double SensitivityRange[2] = { 0.0, Pipeline::MaxSensitivity };
+constexpr double ExponentRange[2] = { Pipeline::MinExponent, Pipeline::MaxExponent };
 const char* const AxisNames[6] = { "X", "Y", "Z", "RX", "RY", "RZ" };
 
-double KeptNumber(const pqSettings* settings, const char* key, double fallback, const double range[2])
+/// v when it is a number within range, else fallback.
+double Within(double v, const double range[2], double fallback)
+{
+  return std::isfinite(v) && v >= range[0] && v <= range[1] ? v : fallback;
+}
+
+double KeptNumber(
+  const pqSettings* settings, const char* key, double fallback, const double range[2])
 {
   bool ok = false;
   const double v = settings->value(key, fallback).toDouble(&ok);
-  return ok && std::isfinite(v) && v >= range[0] && v <= range[1] ? v : fallback;
+  return ok ? Within(v, range, fallback) : fallback;
 }
 } // namespace
 
@@ -296,8 +304,8 @@ pqPhysCamNavigation::DeviceSettings pqPhysCamNavigation::deviceSettings() const
   const pqSettings* settings = pqApplicationCore::instance()->settings();
   DeviceSettings s;
   s.DeadZone = KeptNumber(settings, "PhysCam/Device/DeadZone", d.DeadZone, DeadZoneRange);
-  s.Sensitivity[0] =
-    KeptNumber(settings, "PhysCam/Device/TranslationSensitivity", d.Sensitivity[0], SensitivityRange);
+  s.Sensitivity[0] = KeptNumber(
+    settings, "PhysCam/Device/TranslationSensitivity", d.Sensitivity[0], SensitivityRange);
   s.Sensitivity[1] =
     KeptNumber(settings, "PhysCam/Device/RotationSensitivity", d.Sensitivity[1], SensitivityRange);
   s.ResponseExponent =
@@ -325,15 +333,13 @@ void pqPhysCamNavigation::setDeviceSettings(const DeviceSettings& s)
 {
   pqSettings* settings = pqApplicationCore::instance()->settings();
   const DeviceSettings d = defaultDeviceSettings();
-  const auto within = [](double v, const double range[2], double fallback)
-  { return std::isfinite(v) && v >= range[0] && v <= range[1] ? v : fallback; };
-  settings->setValue("PhysCam/Device/DeadZone", within(s.DeadZone, DeadZoneRange, d.DeadZone));
+  settings->setValue("PhysCam/Device/DeadZone", Within(s.DeadZone, DeadZoneRange, d.DeadZone));
   settings->setValue("PhysCam/Device/TranslationSensitivity",
-    within(s.Sensitivity[0], SensitivityRange, d.Sensitivity[0]));
+    Within(s.Sensitivity[0], SensitivityRange, d.Sensitivity[0]));
   settings->setValue("PhysCam/Device/RotationSensitivity",
-    within(s.Sensitivity[1], SensitivityRange, d.Sensitivity[1]));
+    Within(s.Sensitivity[1], SensitivityRange, d.Sensitivity[1]));
   settings->setValue("PhysCam/Device/ResponseExponent",
-    within(s.ResponseExponent, ExponentRange, d.ResponseExponent));
+    Within(s.ResponseExponent, ExponentRange, d.ResponseExponent));
   for (int a = 0; a < 6; ++a)
   {
     settings->setValue(QString("PhysCam/Device/Invert%1").arg(AxisNames[a]), s.Inverted[a]);
@@ -468,7 +474,8 @@ void pqPhysCamNavigation::armDeviceWake()
     return;
   }
   this->DeviceWakes = this->Device->WakeOnNextReport(
-    [this]() { QMetaObject::invokeMethod(this, [this]() { this->pollDevice(); }, Qt::QueuedConnection); });
+    [this]()
+    { QMetaObject::invokeMethod(this, [this]() { this->pollDevice(); }, Qt::QueuedConnection); });
 }
 
 int pqPhysCamNavigation::restingPollInterval() const

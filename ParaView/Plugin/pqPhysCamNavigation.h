@@ -101,7 +101,9 @@ public:
    * The 6-DOF device's input pipeline (vtkSpaceballDevice's) and what its
    * first two buttons do (the model's button actions), as ParaView's
    * settings keep them (PhysCam/Device/...). Sensitivity: translation, then
-   * rotation (each for its three axes). Inverted: x, y, z, rx, ry, rz.
+   * rotation (each for its three axes). Inverted: x, y, z, rx, ry, rz. A
+   * DeviceSettings as constructed holds placeholders: defaultDeviceSettings()
+   * has the device's and the model's own defaults.
    */
   struct DeviceSettings
   {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqPhysCamPanel.h"
 
+#include "PhysCamInputPipeline.h"
 #include "pqPhysCamNavigation.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
@@ -30,6 +31,8 @@
 namespace
 {
 constexpr int Steps = 1000; // a slider's positions
+// The device's ranges: the input pipeline's.
+using Pipeline = physcam::devices::PipelineSettings;
 
 vtkPhysicalCameraParameters* ParametersOf(pqPhysCamNavigation* navigation)
 {
@@ -115,13 +118,17 @@ pqPhysCamPanel::pqPhysCamPanel(QWidget* parent)
     return box;
   };
   this->DeadZone =
-    spin(0.0, 0.9, 0.01, 3, "A deflection below this share of the full scale reads as none");
+    spin(0.0, Pipeline::MaxDeadZone, 0.01, 3,
+      "A deflection below this share of the full scale reads as none");
   row("Dead zone", this->DeadZone);
-  this->Sensitivity[0] = spin(0.0, 100.0, 0.1, 2, "The sensitivity of the three translation axes");
+  this->Sensitivity[0] =
+    spin(0.0, Pipeline::MaxSensitivity, 0.1, 2, "The sensitivity of the three translation axes");
   row("Move", this->Sensitivity[0]);
-  this->Sensitivity[1] = spin(0.0, 100.0, 0.1, 2, "The sensitivity of the three rotation axes");
+  this->Sensitivity[1] =
+    spin(0.0, Pipeline::MaxSensitivity, 0.1, 2, "The sensitivity of the three rotation axes");
   row("Turn", this->Sensitivity[1]);
-  this->Response = spin(0.1, 10.0, 0.1, 2, "1: linear; higher: finer near rest");
+  this->Response = spin(
+    Pipeline::MinExponent, Pipeline::MaxExponent, 0.1, 2, "1: linear, higher: finer near rest");
   row("Response", this->Response);
   const char* axes[6] = { "x", "y", "z", "rx", "ry", "rz" };
   for (int half = 0; half < 2; ++half)
@@ -151,7 +158,8 @@ pqPhysCamPanel::pqPhysCamPanel(QWidget* parent)
     this->Buttons[b]->addItem("nothing", vtkInteractorStylePhysicalCamera::ACTION_NONE);
     this->Buttons[b]->addItem("brake", vtkInteractorStylePhysicalCamera::ACTION_BRAKE);
     this->Buttons[b]->addItem("next preset", vtkInteractorStylePhysicalCamera::ACTION_NEXT_PRESET);
-    this->Buttons[b]->addItem("previous preset", vtkInteractorStylePhysicalCamera::ACTION_PREVIOUS_PRESET);
+    this->Buttons[b]->addItem(
+      "previous preset", vtkInteractorStylePhysicalCamera::ACTION_PREVIOUS_PRESET);
     row(buttons[b], this->Buttons[b]);
   }
   form->setRowStretch(line, 1);
@@ -206,7 +214,8 @@ pqPhysCamPanel::pqPhysCamPanel(QWidget* parent)
         navigation->setSerialPort(this->Port->text().trimmed());
       }
     });
-  for (QDoubleSpinBox* box : { this->DeadZone, this->Response, this->Sensitivity[0], this->Sensitivity[1] })
+  for (QDoubleSpinBox* box :
+    { this->DeadZone, this->Response, this->Sensitivity[0], this->Sensitivity[1] })
   {
     connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
       [this](double) { this->deviceEdited(); });

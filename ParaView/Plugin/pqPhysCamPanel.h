@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * The physical camera's panel (a dock): the regime of each axis (static,
- * dynamic, locked) and the contact while the camera moves, the eight
- * sliders of its parameters (PhysCamSliders.h: the walkthrough's) and the
- * saving and loading of a parameter file on its Camera page; the 6-DOF
- * device's settings on its Device page
- * (its serial port, dead zone, sensitivity, response, inverted axes,
- * dominant axis and its buttons' actions, kept in ParaView's settings). It works on the navigation's model
- * (pqPhysCamNavigation).
+ * The physical camera's panel (a dock), on two pages. Camera: the regime of
+ * each axis (static, dynamic, locked) and the contact while the camera
+ * moves, the eight sliders of its parameters (PhysCamSliders.h: the
+ * walkthrough's), and the saving and loading of a parameter file. Device:
+ * the 6-DOF device's serial port, dead zone, sensitivity, response, inverted
+ * axes, dominant axis and its buttons' actions, kept in ParaView's settings.
+ * It works on the navigation's model (pqPhysCamNavigation).
  */
 #ifndef pqPhysCamPanel_h
 #define pqPhysCamPanel_h

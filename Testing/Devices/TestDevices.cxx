@@ -251,7 +251,8 @@ TEST(HidBackend, WakeOnNextReportCallsBackOnceFromTheReader)
   const auto callsAfter = [&](double seconds, int atLeast)
   {
     std::unique_lock<std::mutex> guard(lock);
-    told.wait_for(guard, std::chrono::duration<double>(seconds), [&]() { return calls >= atLeast; });
+    told.wait_for(
+      guard, std::chrono::duration<double>(seconds), [&]() { return calls >= atLeast; });
     return calls;
   };
   ASSERT_TRUE(device->WakeOnNextReport(wake));

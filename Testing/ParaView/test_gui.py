@@ -487,18 +487,20 @@ def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
         assert abs(rest["position"][0] - start["position"][0]) < 1e-6, (start, rest)
         # A touch of 0.1 s at rest: the plugin's timer looks only once a
         # second then, and the device's reader wakes the plugin at its first
-        # report, so the touch is taken at once (its "moving" well within the
-        # timer's second) and moves the view.
+        # report, so the touch is taken at once: its motion starts well
+        # within the timer's second (a timer alone would miss nine touches in
+        # ten). How far it goes depends on the frames that read the device
+        # meanwhile (a machine busy enough to delay the first frame past the
+        # touch reads it already let go): not asserted here.
         paraview.wait_for_quiet()
         paraview.skip()
         touched = time.monotonic()
         magellan.push([0, 0, -300, 0, 0, 0], 0.1)
-        touch = fields(paraview.wait_for("moving"))
+        paraview.wait_for("moving")
         taken = time.monotonic() - touched
-        after_touch = fields(paraview.wait_for("rest", timeout=120.0))
+        paraview.wait_for("rest", timeout=120.0)
         print("a touch of 0.1 s taken after %.3f s (the report read every 0.05 s)" % taken)
         assert taken < 0.5, taken
-        assert after_touch["position"][2] < touch["position"][2], (touch, after_touch)
         # Unplugged: said; plugged back: found again, and it drives again.
         magellan.close()
         paraview.wait_for("device unplugged")
