@@ -768,6 +768,12 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
     // (small fans) is on or behind its plane (against its normal), bit 1
     // when on or in front of it.
     std::uint8_t Ring;
+
+    Vec3 At(int k) const { return { Corner[k][0], Corner[k][1], Corner[k][2] }; }
+    bool HasVertex(std::int32_t v) const
+    {
+      return Vertex[0] == v || Vertex[1] == v || Vertex[2] == v;
+    }
   };
   // In the order of their centroids along a Morton curve over the grid's
   // cells, so that triangles near in space are near in memory: the walks of
@@ -864,9 +870,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       {
         Compact& c = compact[static_cast<size_t>(t)];
         c.Bends = 0;
-        const Vec3 a{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
-        const Vec3 b{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
-        const Vec3 e{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+        const Vec3 a = c.At(0), b = c.At(1), e = c.At(2);
         const Vec3 n = Cross(b - a, e - a);
         for (int edge = 0; edge < 3; ++edge)
         {
@@ -882,8 +886,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           {
             if (o2.Vertex[v] != u && o2.Vertex[v] != w)
             {
-              const Vec3 x{ o2.Corner[v][0], o2.Corner[v][1], o2.Corner[v][2] };
-              const double side = Dot(x - a, n);
+              const double side = Dot(o2.At(v) - a, n);
               c.Bends |= side > 0.0 ? (1u << edge) : (side < 0.0 ? (8u << edge) : 0u);
               break;
             }
@@ -939,9 +942,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       for (std::int64_t t = begin; t < end; ++t)
       {
         Compact& c = compact[static_cast<size_t>(t)];
-        const Vec3 a{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
-        const Vec3 b{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
-        const Vec3 e{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+        const Vec3 a = c.At(0), b = c.At(1), e = c.At(2);
         const Vec3 n = Cross(b - a, e - a);
         bool behind = true;
         bool front = true;
@@ -951,13 +952,11 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             const Compact& o2 = compact[static_cast<size_t>(other)];
             for (int q = 0; q < 3; ++q)
             {
-              if (o2.Vertex[q] == c.Vertex[0] || o2.Vertex[q] == c.Vertex[1] ||
-                o2.Vertex[q] == c.Vertex[2])
+              if (c.HasVertex(o2.Vertex[q]))
               {
                 continue;
               }
-              const Vec3 y{ o2.Corner[q][0], o2.Corner[q][1], o2.Corner[q][2] };
-              const double side = Dot(y - a, n);
+              const double side = Dot(o2.At(q) - a, n);
               behind = behind && side <= 0.0;
               front = front && side >= 0.0;
             }
@@ -969,9 +968,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   const auto featureDistance = [&](const Vec3& p, std::int32_t id, TriangleFeature& feature)
   {
     const Compact& c = compact[static_cast<size_t>(id)];
-    const Vec3 a{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
-    const Vec3 b{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
-    const Vec3 e{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+    const Vec3 a = c.At(0), b = c.At(1), e = c.At(2);
     return PointTriangleDistance(p, a, b, e, &feature);
   };
   const auto triangleDistance = [&](const Vec3& p, std::int32_t id)
@@ -1015,6 +1012,10 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         }
       };
       const Compact& here = compact[static_cast<size_t>(id)];
+      // Its corners, and the side of its plane p is on (> 0: the side its
+      // normal points to), for the face's rule and the last look below.
+      const Vec3 a = here.At(0), b = here.At(1), e = here.At(2);
+      const double side = Dot(p - a, Cross(b - a, e - a));
       int vertex = -1;
       switch (feature)
       {
@@ -1044,10 +1045,6 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           // that bends away from p lies wholly beyond that plane, so it is
           // farther; only one that bends toward p (the surface curving
           // around p, as inside a sphere) can be nearer.
-          const Vec3 a{ here.Corner[0][0], here.Corner[0][1], here.Corner[0][2] };
-          const Vec3 b{ here.Corner[1][0], here.Corner[1][1], here.Corner[1][2] };
-          const Vec3 e{ here.Corner[2][0], here.Corner[2][1], here.Corner[2][2] };
-          const double side = Dot(p - a, Cross(b - a, e - a));
           const unsigned toward = side > 0.0 ? 1u : 8u;
           for (int edge = 0; edge < 3; ++edge)
           {
@@ -1099,11 +1096,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         // On the face, with all of them behind the plane as seen from p,
         // none can be nearer (the ball lies wholly in front).
         Vec3 x;
-        const Vec3 a{ here.Corner[0][0], here.Corner[0][1], here.Corner[0][2] };
-        const Vec3 b{ here.Corner[1][0], here.Corner[1][1], here.Corner[1][2] };
-        const Vec3 e{ here.Corner[2][0], here.Corner[2][1], here.Corner[2][2] };
         PointTriangleDistance(p, a, b, e, nullptr, &x);
-        const double side = Dot(p - a, Cross(b - a, e - a));
         const bool hidden = feature == TriangleFeature::Face &&
           ((side > 0.0 && (here.Ring & 1u)) || (side < 0.0 && (here.Ring & 2u)));
         const Vec3 toward = p - x;
@@ -1117,9 +1110,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
                 return;
               }
               const Compact& c = compact[static_cast<size_t>(t)];
-              const Vec3 y0{ c.Corner[0][0], c.Corner[0][1], c.Corner[0][2] };
-              const Vec3 y1{ c.Corner[1][0], c.Corner[1][1], c.Corner[1][2] };
-              const Vec3 y2{ c.Corner[2][0], c.Corner[2][1], c.Corner[2][2] };
+              const Vec3 y0 = c.At(0), y1 = c.At(1), y2 = c.At(2);
               if (!(Dot(y0 - x, toward) > 0.0 || Dot(y1 - x, toward) > 0.0 ||
                     Dot(y2 - x, toward) > 0.0))
               {
@@ -1349,14 +1340,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             {
               const Compact& a = compact[static_cast<size_t>(bestId)];
               const Compact& b = compact[static_cast<size_t>(id)];
-              bool touches = false;
-              for (int u = 0; u < 3; ++u)
-              {
-                for (int w = 0; w < 3; ++w)
-                {
-                  touches = touches || a.Vertex[u] == b.Vertex[w];
-                }
-              }
+              const bool touches =
+                a.HasVertex(b.Vertex[0]) || a.HasVertex(b.Vertex[1]) || a.HasVertex(b.Vertex[2]);
               if (!touches)
               {
                 double walked;
