@@ -66,6 +66,12 @@ struct vtkSpaceballDevice::Internals : public DeviceReader
   std::uint64_t SeenConnections = 0;
   std::uint64_t SeenLosses = 0;
   std::uint64_t SeenSequence = 0;
+  /// Found, lost or moved since the last Poll (on the main thread, under Lock).
+  bool HasNews() const
+  {
+    return this->Connections != this->SeenConnections || this->Losses != this->SeenLosses ||
+      this->Sequence != this->SeenSequence;
+  }
   Clock::time_point SeenTime;
   double Axes[6] = { 0, 0, 0, 0, 0, 0 };
   std::uint32_t Buttons = 0;
@@ -399,8 +405,7 @@ bool vtkSpaceballDevice::WakeOnNextReport(std::function<void()> wake)
     std::lock_guard<std::mutex> guard(impl.Lock);
     // What the last Poll has not taken yet is news now; anything later wakes
     // (the reader checks the flag under the same lock).
-    news = impl.Connections != impl.SeenConnections || impl.Losses != impl.SeenLosses ||
-      impl.Sequence != impl.SeenSequence || !impl.Messages.empty();
+    news = impl.HasNews() || !impl.Messages.empty();
     impl.WakeCall = wake;
     impl.WakeOnReport = wake && !news;
   }
@@ -835,8 +840,7 @@ int vtkSpaceballDevice::CurrentPollInterval()
   {
     std::lock_guard<std::mutex> guard(impl.Lock);
     connected = impl.Connected;
-    news = impl.Connections != impl.SeenConnections || impl.Losses != impl.SeenLosses ||
-      impl.Sequence != impl.SeenSequence;
+    news = impl.HasNews();
   }
   if (news)
   {

@@ -257,12 +257,29 @@ void pqPhysCamNavigation::startup()
 
 namespace
 {
+// At rest the device's reader wakes the navigation; its timer looks besides, this often.
+constexpr int RestingPollMs = 1000;
+
 // The ranges the device takes (the pipeline's, PhysCamInputPipeline.h).
 using Pipeline = physcam::devices::PipelineSettings;
 constexpr double DeadZoneRange[2] = { 0.0, Pipeline::MaxDeadZone };
 constexpr double SensitivityRange[2] = { 0.0, Pipeline::MaxSensitivity };
 constexpr double ExponentRange[2] = { Pipeline::MinExponent, Pipeline::MaxExponent };
-const char* const AxisNames[6] = { "X", "Y", "Z", "RX", "RY", "RZ" };
+// Where ParaView's settings keep them.
+const char* const DeadZoneKey = "PhysCam/Device/DeadZone";
+const char* const SensitivityKeys[2] = { "PhysCam/Device/TranslationSensitivity",
+  "PhysCam/Device/RotationSensitivity" };
+const char* const ExponentKey = "PhysCam/Device/ResponseExponent";
+const char* const DominantKey = "PhysCam/Device/DominantAxis";
+QString InvertKey(int axis)
+{
+  const char* const names[6] = { "X", "Y", "Z", "RX", "RY", "RZ" };
+  return QString("PhysCam/Device/Invert%1").arg(names[axis]);
+}
+QString ButtonKey(int button)
+{
+  return QString("PhysCam/Device/Button%1").arg(button + 1);
+}
 
 /// v when it is a number within range, else fallback.
 double Within(double v, const double range[2], double fallback)
@@ -281,21 +298,26 @@ double KeptNumber(
 
 pqPhysCamNavigation::DeviceSettings pqPhysCamNavigation::defaultDeviceSettings()
 {
-  vtkNew<vtkSpaceballDevice> device;
-  vtkNew<vtkInteractorStylePhysicalCamera> style;
-  DeviceSettings d;
-  d.DeadZone = device->GetDeadZone();
-  d.Sensitivity[0] = device->GetSensitivity(0);
-  d.Sensitivity[1] = device->GetSensitivity(3);
-  d.ResponseExponent = device->GetResponseExponent();
-  for (int a = 0; a < 6; ++a)
+  // Asked once: a device and a model as they come.
+  static const DeviceSettings defaults = []()
   {
-    d.Inverted[a] = device->GetAxisInverted(a);
-  }
-  d.DominantAxis = device->GetDominantAxis();
-  d.ButtonAction[0] = style->GetButtonAction(0);
-  d.ButtonAction[1] = style->GetButtonAction(1);
-  return d;
+    vtkNew<vtkSpaceballDevice> device;
+    vtkNew<vtkInteractorStylePhysicalCamera> style;
+    DeviceSettings d;
+    d.DeadZone = device->GetDeadZone();
+    d.Sensitivity[0] = device->GetSensitivity(0);
+    d.Sensitivity[1] = device->GetSensitivity(3);
+    d.ResponseExponent = device->GetResponseExponent();
+    for (int a = 0; a < 6; ++a)
+    {
+      d.Inverted[a] = device->GetAxisInverted(a);
+    }
+    d.DominantAxis = device->GetDominantAxis();
+    d.ButtonAction[0] = style->GetButtonAction(0);
+    d.ButtonAction[1] = style->GetButtonAction(1);
+    return d;
+  }();
+  return defaults;
 }
 
 pqPhysCamNavigation::DeviceSettings pqPhysCamNavigation::deviceSettings() const
@@ -303,24 +325,21 @@ pqPhysCamNavigation::DeviceSettings pqPhysCamNavigation::deviceSettings() const
   const DeviceSettings d = defaultDeviceSettings();
   const pqSettings* settings = pqApplicationCore::instance()->settings();
   DeviceSettings s;
-  s.DeadZone = KeptNumber(settings, "PhysCam/Device/DeadZone", d.DeadZone, DeadZoneRange);
-  s.Sensitivity[0] = KeptNumber(
-    settings, "PhysCam/Device/TranslationSensitivity", d.Sensitivity[0], SensitivityRange);
-  s.Sensitivity[1] =
-    KeptNumber(settings, "PhysCam/Device/RotationSensitivity", d.Sensitivity[1], SensitivityRange);
-  s.ResponseExponent =
-    KeptNumber(settings, "PhysCam/Device/ResponseExponent", d.ResponseExponent, ExponentRange);
+  s.DeadZone = KeptNumber(settings, DeadZoneKey, d.DeadZone, DeadZoneRange);
+  for (int k = 0; k < 2; ++k)
+  {
+    s.Sensitivity[k] = KeptNumber(settings, SensitivityKeys[k], d.Sensitivity[k], SensitivityRange);
+  }
+  s.ResponseExponent = KeptNumber(settings, ExponentKey, d.ResponseExponent, ExponentRange);
   for (int a = 0; a < 6; ++a)
   {
-    const QString key = QString("PhysCam/Device/Invert%1").arg(AxisNames[a]);
-    s.Inverted[a] = settings->value(key, d.Inverted[a]).toBool();
+    s.Inverted[a] = settings->value(InvertKey(a), d.Inverted[a]).toBool();
   }
-  s.DominantAxis = settings->value("PhysCam/Device/DominantAxis", d.DominantAxis).toBool();
+  s.DominantAxis = settings->value(DominantKey, d.DominantAxis).toBool();
   for (int b = 0; b < 2; ++b)
   {
     bool ok = false;
-    const int action =
-      settings->value(QString("PhysCam/Device/Button%1").arg(b + 1), d.ButtonAction[b]).toInt(&ok);
+    const int action = settings->value(ButtonKey(b), d.ButtonAction[b]).toInt(&ok);
     s.ButtonAction[b] = ok && action >= vtkInteractorStylePhysicalCamera::ACTION_NONE &&
         action <= vtkInteractorStylePhysicalCamera::ACTION_FIT_SCENE
       ? action
@@ -333,21 +352,21 @@ void pqPhysCamNavigation::setDeviceSettings(const DeviceSettings& s)
 {
   pqSettings* settings = pqApplicationCore::instance()->settings();
   const DeviceSettings d = defaultDeviceSettings();
-  settings->setValue("PhysCam/Device/DeadZone", Within(s.DeadZone, DeadZoneRange, d.DeadZone));
-  settings->setValue("PhysCam/Device/TranslationSensitivity",
-    Within(s.Sensitivity[0], SensitivityRange, d.Sensitivity[0]));
-  settings->setValue("PhysCam/Device/RotationSensitivity",
-    Within(s.Sensitivity[1], SensitivityRange, d.Sensitivity[1]));
-  settings->setValue("PhysCam/Device/ResponseExponent",
-    Within(s.ResponseExponent, ExponentRange, d.ResponseExponent));
+  settings->setValue(DeadZoneKey, Within(s.DeadZone, DeadZoneRange, d.DeadZone));
+  for (int k = 0; k < 2; ++k)
+  {
+    settings->setValue(
+      SensitivityKeys[k], Within(s.Sensitivity[k], SensitivityRange, d.Sensitivity[k]));
+  }
+  settings->setValue(ExponentKey, Within(s.ResponseExponent, ExponentRange, d.ResponseExponent));
   for (int a = 0; a < 6; ++a)
   {
-    settings->setValue(QString("PhysCam/Device/Invert%1").arg(AxisNames[a]), s.Inverted[a]);
+    settings->setValue(InvertKey(a), s.Inverted[a]);
   }
-  settings->setValue("PhysCam/Device/DominantAxis", s.DominantAxis);
+  settings->setValue(DominantKey, s.DominantAxis);
   for (int b = 0; b < 2; ++b)
   {
-    settings->setValue(QString("PhysCam/Device/Button%1").arg(b + 1), s.ButtonAction[b]);
+    settings->setValue(ButtonKey(b), s.ButtonAction[b]);
   }
   this->applyDeviceSettings();
 }
@@ -461,7 +480,7 @@ void pqPhysCamNavigation::openDevice()
   connect(&this->DeviceTimer, &QTimer::timeout, this, &pqPhysCamNavigation::pollDevice,
     Qt::UniqueConnection);
   this->armDeviceWake();
-  this->DeviceTimer.start(this->restingPollInterval());
+  this->DeviceTimer.start(RestingPollMs);
 }
 
 void pqPhysCamNavigation::armDeviceWake()
@@ -473,16 +492,11 @@ void pqPhysCamNavigation::armDeviceWake()
   {
     return;
   }
-  this->DeviceWakes = this->Device->WakeOnNextReport(
+  // (The model has no interactor here, so the device has none: it always
+  // takes the wake.)
+  this->Device->WakeOnNextReport(
     [this]()
     { QMetaObject::invokeMethod(this, [this]() { this->pollDevice(); }, Qt::QueuedConnection); });
-}
-
-int pqPhysCamNavigation::restingPollInterval() const
-{
-  // Woken by the device: the timer only looks now and then. Otherwise a
-  // connected device is polled 20 times a second at rest.
-  return this->DeviceWakes || !this->Device || !this->Device->IsConnected() ? 1000 : 50;
 }
 
 void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message)
@@ -491,12 +505,10 @@ void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message
   if (event == vtkSpaceballDevice::DeviceConnectedEvent)
   {
     text = "device " + QString::fromUtf8(this->Device->GetDeviceName());
-    this->DeviceTimer.setInterval(this->restingPollInterval());
   }
   else if (event == vtkSpaceballDevice::DeviceDisconnectedEvent)
   {
     text = "device unplugged; the camera coasts";
-    this->DeviceTimer.setInterval(this->restingPollInterval());
   }
   else if (event == vtkPhysicalCameraInputSource::InputEvent)
   {
@@ -765,6 +777,11 @@ QString pqPhysCamNavigation::placeOf(const QString& name, QWidget* widget)
       break;
     }
   }
+  return placeOfBox(name, shown);
+}
+
+QString pqPhysCamNavigation::placeOfBox(const QString& name, const QRect& shown)
+{
   if (shown.isEmpty())
   {
     return name + " hidden";

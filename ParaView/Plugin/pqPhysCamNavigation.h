@@ -50,6 +50,7 @@
 
 #include <array>
 
+class QRect;
 class pqOutputPort;
 class pqView;
 class pqRenderView;
@@ -86,6 +87,8 @@ public:
   void report(const QString& line);
   /// "NAME X Y WIDTH HEIGHT" of a widget on the screen ("NAME hidden"), for the report.
   static QString placeOf(const QString& name, QWidget* widget);
+  /// The same for a box on the screen ("NAME hidden" when empty).
+  static QString placeOfBox(const QString& name, const QRect& box);
 
   /**
    * The viscosity field: the point array `array` of output port `port` of a
@@ -174,8 +177,6 @@ private:
   void applyDeviceSettings();
   /// At rest: the device's reader wakes the plugin at its next report.
   void armDeviceWake();
-  /// The device timer's interval at rest, ms.
-  int restingPollInterval() const;
   void onDeviceEvent(unsigned long event, const char* message);
 
   bool Enabled = true;
@@ -198,7 +199,6 @@ private:
   QMetaObject::Connection StillFrame; ///< the still render after a rest, once
   QString DeviceMessage;
   bool DeviceAsked = false; ///< a serial port was set: its troubles are told
-  bool DeviceWakes = false; ///< the device's reader wakes the plugin at rest
   QString ReportFile;
   QString FieldName;
   double FittedDiagonal = 0.0; ///< the data's diagonal the length was last set from

@@ -303,13 +303,9 @@ void pqPhysCamPanel::reportPlaces()
   for (int t = 0; t < this->Pages->count(); ++t)
   {
     const QRect tab = this->Pages->tabBar()->tabRect(t);
-    const QPoint corner = this->Pages->tabBar()->mapToGlobal(tab.topLeft());
-    line += QString(" tab%1 %2 %3 %4 %5")
-              .arg(t)
-              .arg(corner.x())
-              .arg(corner.y())
-              .arg(tab.width())
-              .arg(tab.height());
+    line += " " +
+      pqPhysCamNavigation::placeOfBox(QString("tab%1").arg(t),
+        QRect(this->Pages->tabBar()->mapToGlobal(tab.topLeft()), tab.size()));
   }
   line += " " + pqPhysCamNavigation::placeOf("port", this->Port) + " " +
     pqPhysCamNavigation::placeOf("deadzone", this->DeadZone) + " " +
@@ -378,32 +374,20 @@ void pqPhysCamPanel::showDeviceSettings()
     return;
   }
   const pqPhysCamNavigation::DeviceSettings s = navigation->deviceSettings();
+  // Shown, not edited: deviceEdited ignores the controls' signals meanwhile.
   this->Showing = true;
-  {
-    const QSignalBlocker port(this->Port);
-    this->Port->setText(navigation->serialPort());
-  }
-  const auto show = [](QDoubleSpinBox* box, double v)
-  {
-    const QSignalBlocker block(box);
-    box->setValue(v);
-  };
-  show(this->DeadZone, s.DeadZone);
-  show(this->Response, s.ResponseExponent);
-  show(this->Sensitivity[0], s.Sensitivity[0]);
-  show(this->Sensitivity[1], s.Sensitivity[1]);
+  this->Port->setText(navigation->serialPort());
+  this->DeadZone->setValue(s.DeadZone);
+  this->Response->setValue(s.ResponseExponent);
+  this->Sensitivity[0]->setValue(s.Sensitivity[0]);
+  this->Sensitivity[1]->setValue(s.Sensitivity[1]);
   for (int a = 0; a < 6; ++a)
   {
-    const QSignalBlocker block(this->Inverted[a]);
     this->Inverted[a]->setChecked(s.Inverted[a]);
   }
-  {
-    const QSignalBlocker block(this->Dominant);
-    this->Dominant->setChecked(s.DominantAxis);
-  }
+  this->Dominant->setChecked(s.DominantAxis);
   for (int b = 0; b < 2; ++b)
   {
-    const QSignalBlocker block(this->Buttons[b]);
     int index = this->Buttons[b]->findData(s.ButtonAction[b]);
     if (index < 0)
     {

@@ -560,10 +560,7 @@ def test_the_device_settings_in_the_panel_shape_its_input_and_are_kept(folder):
         start, rest = pushed([0, 0, -300, 0, 0, 0])
         assert rest["position"][2] > start["position"][2] + 0.01, (start, rest)
         paraview.skip()
-        xdotool("mousemove", *centre(panel["move"]), "click", "1")
-        xdotool("key", "ctrl+a")
-        xdotool("type", "0")
-        xdotool("key", "Return")
+        type_into(panel["move"], "0")
         line = paraview.wait_for("settings device", where=lambda l: " sensitivity 0 " in l)
         start, rest = pushed([0, 0, -300, 0, 300, 0])
         assert rest["position"] == start["position"], (start, rest)
@@ -573,10 +570,7 @@ def test_the_device_settings_in_the_panel_shape_its_input_and_are_kept(folder):
         # naming it; the Magellan's port typed back: found again.
         for port, told in (("/dev/zero", "/dev/zero"), (link, "device Magellan")):
             paraview.skip()
-            xdotool("mousemove", *centre(panel["port"]), "click", "1")
-            xdotool("key", "ctrl+a")
-            xdotool("type", "--delay", "10", port)
-            xdotool("key", "Return")
+            type_into(panel["port"], port)
             line = paraview.wait_for("", where=lambda l, told=told: told in l and not l.startswith("settings"))
             print("serial port %s: %s" % (port, line))
             if port == link:
@@ -597,6 +591,14 @@ def test_the_device_settings_in_the_panel_shape_its_input_and_are_kept(folder):
         paraview.close()
         magellan.close()
     assert " sensitivity 0 1 " in again and " inverted 0 0 1 0 0 0 " in again, again
+
+
+def type_into(box, text):
+    """A click into the field at box, all of its text replaced by text, and Return."""
+    xdotool("mousemove", *centre(box), "click", "1")
+    xdotool("key", "ctrl+a")
+    xdotool("type", "--delay", "10", text)
+    xdotool("key", "Return")
 
 
 def places(line):
