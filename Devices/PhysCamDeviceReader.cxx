@@ -15,6 +15,19 @@ void DeviceReader::Push(const std::string& message)
   }
 }
 
+void DeviceReader::Keep()
+{
+  Report r;
+  r.Time = this->RawTime;
+  r.Raw = this->Raw;
+  r.Buttons = this->RawButtons;
+  this->History.push_back(r);
+  while (this->History.size() > MaxHistory)
+  {
+    this->History.pop_front();
+  }
+}
+
 void DeviceReader::WakeMain(std::unique_lock<std::mutex>& guard)
 {
   if (this->WakeOnReport.exchange(false))
@@ -86,6 +99,7 @@ void DeviceReader::Run(std::function<std::unique_ptr<Backend>(std::string&)> sea
         this->Raw = RawAxes{};
         this->RawTime = Clock::now();
         ++this->Sequence;
+        this->Keep();
         this->WakeMain(guard);
       }
       else
@@ -111,13 +125,16 @@ void DeviceReader::Run(std::function<std::unique_ptr<Backend>(std::string&)> sea
         }
         this->RawTime = Clock::now();
         ++this->Sequence;
+        this->Keep();
         break;
       case Reading::Result::Gone:
         this->Connected = false;
         ++this->Losses;
         this->Raw = RawAxes{};
         this->RawButtons = 0;
+        this->RawTime = Clock::now();
         ++this->Sequence;
+        this->Keep();
         this->Push(r.Message.empty() ? this->Name + " was disconnected" : r.Message);
         break;
       case Reading::Result::Skipped:

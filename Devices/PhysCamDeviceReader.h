@@ -42,6 +42,18 @@ struct DeviceReader
   static constexpr int RetryMs = 300;
   /// Messages kept for the main thread at most (a flooding device does not grow the queue).
   static constexpr std::size_t MaxMessages = 32;
+  /// Reports kept with their times at most: 8 s at a HID device's 500 reports a second,
+  /// more than the longest catch-up of a style after a slow frame (5 s).
+  static constexpr std::size_t MaxHistory = 4096;
+
+  /// A report as read, with the time it was read (a loss or a new connection is a report of
+  /// zero axes and no buttons).
+  struct Report
+  {
+    Clock::time_point Time;
+    RawAxes Raw{};
+    std::uint32_t Buttons = 0;
+  };
 
   // Shared by the reader thread and the main thread, under Lock.
   std::mutex Lock;
@@ -59,6 +71,9 @@ struct DeviceReader
   std::uint32_t RawButtons = 0;
   Clock::time_point RawTime;
   std::uint64_t Sequence = 0;
+  // The reports in the order they were read, oldest first (the main thread
+  // drops those a step no longer needs; at most MaxHistory).
+  std::deque<Report> History;
   std::deque<std::string> Messages;
   std::thread Reader;
 
@@ -73,6 +88,9 @@ struct DeviceReader
 
   /// A message for the main thread (under Lock).
   void Push(const std::string& message);
+
+  /// Raw, RawButtons and RawTime as they are now, kept in History (under Lock).
+  void Keep();
 
   /// The reader has news for a main thread that polls slowly: wakes its
   /// event loop (without the lock: the main thread may poll meanwhile).

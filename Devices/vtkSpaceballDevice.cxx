@@ -24,6 +24,7 @@
 #include <deque>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <sys/stat.h>
@@ -45,6 +46,11 @@ using Clock = std::chrono::steady_clock;
 // or lost. Where it cannot (no X), a device at rest is polled every 50 ms.
 constexpr int IdlePollIntervalMs = 1000;
 constexpr int RestingPollIntervalMs = 50;
+
+double SteadySeconds(Clock::time_point t)
+{
+  return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
 } // namespace
 
 // The state the reader thread shares with the main thread lives in
@@ -73,6 +79,7 @@ struct vtkSpaceballDevice::Internals : public DeviceReader
       this->Sequence != this->SeenSequence;
   }
   Clock::time_point SeenTime;
+  Clock::time_point SampledAt; // the time of the last step sampled on the reports' clock
   double Axes[6] = { 0, 0, 0, 0, 0, 0 };
   std::uint32_t Buttons = 0;
   // The sample a style last took (Record), and whether the device's now differs.
@@ -361,6 +368,7 @@ bool vtkSpaceballDevice::OpenDevice()
       device->ConfigurePipeline(impl.DevicePipeline);
       impl.RawTime = Clock::now();
       ++impl.Sequence;
+      impl.Keep();
     }
     impl.Device = std::move(device);
   }
@@ -439,6 +447,7 @@ void vtkSpaceballDevice::Close()
   impl.Connected = false;
   impl.Raw = RawAxes{};
   impl.RawButtons = 0;
+  impl.History.clear();
   impl.Replaying = false;
   impl.Session.clear();
   if (impl.Record.is_open())
@@ -624,7 +633,29 @@ void vtkSpaceballDevice::Poll()
   // A session being replayed keeps it stepping (a style at rest samples nothing).
   if (this->GetNumberOfSamplers() > 0 && (this->IsActive() || (news && !impl.Replaying)))
   {
-    this->InvokeEvent(InputEvent, nullptr);
+    // With the time of the first change no step has had yet: a style at
+    // rest starts its clock there, however late the event loop got to this
+    // poll. (Not at a report that repeats what the last step had: a device
+    // that reports its rest would set the clock back over the whole rest.)
+    double since = std::numeric_limits<double>::quiet_NaN();
+    if (!impl.Replaying)
+    {
+      std::lock_guard<std::mutex> guard(impl.Lock);
+      DeviceReader::Report before; // zero when no step has had a report
+      for (const DeviceReader::Report& r : impl.History)
+      {
+        if (r.Time <= impl.SampledAt)
+        {
+          before = r;
+        }
+        else if (r.Raw != before.Raw || r.Buttons != before.Buttons)
+        {
+          since = SteadySeconds(r.Time);
+          break;
+        }
+      }
+    }
+    this->InvokeEvent(InputEvent, std::isfinite(since) ? &since : nullptr);
   }
 }
 
@@ -702,38 +733,52 @@ void vtkSpaceballDevice::Sample(
   }
   else
   {
-    // Live: take the newest sample if one arrived since (cheap: a lock and a compare).
-    bool changed = false;
-    RawAxes raw{};
-    PipelineSettings devicePipeline;
-    bool connected;
-    {
-      std::lock_guard<std::mutex> guard(impl.Lock);
-      connected = impl.Connected;
-      if (impl.Sequence != impl.SeenSequence)
-      {
-        impl.SeenSequence = impl.Sequence;
-        changed = true;
-        raw = impl.Raw;
-        devicePipeline = impl.DevicePipeline;
-      }
-    }
-    if (changed)
-    {
-      if (connected)
-      {
-        const Axes a = impl.Processed(raw, devicePipeline);
-        std::copy(a.begin(), a.end(), impl.Axes);
-      }
-      else
-      {
-        std::fill(impl.Axes, impl.Axes + 6, 0.0);
-      }
-    }
+    // Live: the report in effect at the step's time; a step that comes
+    // without one (scripted steps) is taken now.
+    const double t = this->GetStepTime();
+    this->SampleReportAt(std::isfinite(t) ? t : SteadySeconds(Clock::now()));
   }
   this->Record(step, stepLength);
   std::copy(impl.Axes, impl.Axes + 6, axes);
   buttons = impl.Buttons;
+}
+
+void vtkSpaceballDevice::SampleReportAt(double steadySeconds)
+{
+  // The report in effect at that time: the newest read at or before it (the
+  // older ones are no longer needed: steps come in order).
+  Internals& impl = *this->Impl;
+  const Clock::time_point at(std::chrono::duration_cast<Clock::duration>(
+    std::chrono::duration<double>(steadySeconds)));
+  impl.SampledAt = std::max(impl.SampledAt, at);
+  bool known = false;
+  DeviceReader::Report report;
+  PipelineSettings devicePipeline;
+  {
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    while (impl.History.size() > 1 && impl.History[1].Time <= at)
+    {
+      impl.History.pop_front();
+    }
+    if (!impl.History.empty() && impl.History.front().Time <= at)
+    {
+      report = impl.History.front();
+      known = true;
+    }
+    devicePipeline = impl.DevicePipeline;
+  }
+  // No report yet at that time, or none for StaleTimeout before it (a
+  // device that stopped reporting): zero, as Poll has it. (A loss is a
+  // report of zero axes.)
+  const bool stale = known &&
+    std::chrono::duration<double>(at - report.Time).count() > this->StaleTimeout;
+  if (!known || stale)
+  {
+    std::fill(impl.Axes, impl.Axes + 6, 0.0);
+    return;
+  }
+  const Axes a = impl.Processed(report.Raw, devicePipeline);
+  std::copy(a.begin(), a.end(), impl.Axes);
 }
 
 bool vtkSpaceballDevice::IsActive()

@@ -231,6 +231,8 @@ private:
   bool OpenDevice();
   bool StartRecording();
   void Record(long long step, double stepLength);
+  // Axes: the live device's input at that time on the steady clock.
+  void SampleReportAt(double steadySeconds);
   bool SetPipeline(const char* setter, const physcam::devices::PipelineSettings& settings);
   void ApplyButtons(unsigned int buttons);
   void StartPolling();

@@ -236,6 +236,35 @@ bool TakeButton(void* display, bool press, unsigned int button, double& steadySe
   return w && TakeStamp(*w, press ? ButtonPress : ButtonRelease, button, steadySeconds);
 }
 
+namespace
+{
+// Xlib calls this for each queued event: it notes input and takes none.
+Bool NoteInput(Display*, XEvent* event, XPointer found)
+{
+  if (event->type >= FirstType && event->type <= LastType)
+  {
+    *reinterpret_cast<bool*>(found) = true;
+  }
+  return False;
+}
+} // namespace
+
+bool InputWaiting(void* display)
+{
+  Display* dpy = static_cast<Display*>(display);
+  if (!dpy)
+  {
+    return false;
+  }
+  // XCheckIfEvent reads what has arrived without blocking and offers every
+  // queued event to the predicate; as the predicate takes none, the queue
+  // stays as it was.
+  bool found = false;
+  XEvent unused;
+  XCheckIfEvent(dpy, &unused, NoteInput, reinterpret_cast<XPointer>(&found));
+  return found;
+}
+
 #else
 
 bool Watch(void*)
@@ -254,6 +283,11 @@ bool TakeButton(void*, bool, unsigned int, double&)
 }
 
 bool TakeMotion(void*, double&)
+{
+  return false;
+}
+
+bool InputWaiting(void*)
 {
   return false;
 }

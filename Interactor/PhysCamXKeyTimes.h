@@ -46,6 +46,14 @@ bool TakeButton(void* display, bool press, unsigned int button, double& steadySe
 /// The same for the pointer's motion (the oldest motion event not taken yet).
 bool TakeMotion(void* display, double& steadySeconds);
 
+/**
+ * Whether a key, button or motion event of display waits in Xlib's queue,
+ * read from the server but not handled yet (it came while a frame rendered).
+ * Reads what the connection has already received first, without waiting for
+ * more. False without X or for a null display.
+ */
+bool InputWaiting(void* display);
+
 } // namespace xkeys
 } // namespace physcam
 

@@ -51,6 +51,8 @@ double SteadyNow()
 // and after a stall (a debugger, a modal dialog) the camera continues
 // instead of leaping.
 constexpr double MaxTickSeconds = 5.0;
+// The motion timer waits at most this long for queued input to be handled.
+constexpr double MaxInputWaitSeconds = 1.0;
 // The deflections of a drag kept at most (motion faster than the steps).
 constexpr std::size_t MaxDragSamples = 256;
 // The wheel gives a push of full deflection for this long.
@@ -226,6 +228,8 @@ struct vtkInteractorStylePhysicalCamera::Internals
   // Ticking, and no step taken on the clock yet: its start may still move
   // back to an earlier event (the camera was at rest until then).
   bool ClockFresh = false;
+  // Since when the motion timer has waited for queued input (NaN: not waiting).
+  double InputWaitSince = std::numeric_limits<double>::quiet_NaN();
   bool Shift = false;
   bool BrakeKey = false;
   bool BrakeOn = false;
@@ -303,8 +307,16 @@ vtkInteractorStylePhysicalCamera::vtkInteractorStylePhysicalCamera()
   // A source's input changed while the camera may be at rest: step again.
   this->Impl->SourceObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->Impl->SourceObserver->SetClientData(this);
-  this->Impl->SourceObserver->SetCallback([](vtkObject*, unsigned long, void* clientData, void*)
-    { static_cast<vtkInteractorStylePhysicalCamera*>(clientData)->StartTicking(); });
+  this->Impl->SourceObserver->SetCallback(
+    [](vtkObject*, unsigned long, void* clientData, void* callData)
+    {
+      auto* self = static_cast<vtkInteractorStylePhysicalCamera*>(clientData);
+      self->StartTicking();
+      if (callData)
+      {
+        self->StartClockAt(*static_cast<double*>(callData));
+      }
+    });
   this->Impl->KeyObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->Impl->KeyObserver->SetClientData(this);
   this->Impl->KeyObserver->SetCallback(
@@ -826,7 +838,7 @@ bool vtkInteractorStylePhysicalCamera::Advance(double seconds)
     // The wheel: forward along the camera's -z, backward along +z.
     in.KeyInput[2] += (in.Keys.HeldWithin(WheelBackwardKey, t0, t0 + h) -
                         in.Keys.HeldWithin(WheelForwardKey, t0, t0 + h)) / h;
-    this->SampleSources(step, h);
+    this->SampleSources(step, h, t0);
     this->ApplyInputs();
     // Contact as the last step left it.
     const bool contact = in.Model.GetInContact();
@@ -879,12 +891,24 @@ bool vtkInteractorStylePhysicalCamera::ButtonServerTime(
 
 double vtkInteractorStylePhysicalCamera::InputTime(bool stamped, double steady, bool press)
 {
+  if (stamped && press)
+  {
+    this->StartClockAt(steady);
+  }
+  return stamped ? this->StyleTimeOf(steady) : this->EventTime();
+}
+
+void vtkInteractorStylePhysicalCamera::StartClockAt(double steady)
+{
+  // Only before the clock's first step: the camera was at rest until then,
+  // so nothing else moves. (From a start further back than a catch-up, the
+  // first step takes the catch-up and the rest of the wait is dropped after
+  // it; the inputs already handled keep their times.)
   Internals& impl = *this->Impl;
-  if (stamped && press && impl.Ticking && impl.ClockFresh && steady < impl.RealBase)
+  if (impl.Ticking && impl.ClockFresh && std::isfinite(steady) && steady < impl.RealBase)
   {
     impl.RealBase = steady;
   }
-  return stamped ? this->StyleTimeOf(steady) : this->EventTime();
 }
 
 double vtkInteractorStylePhysicalCamera::StyleTimeOf(double steady)
@@ -1109,12 +1133,13 @@ void vtkInteractorStylePhysicalCamera::StartTicking()
   this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
 }
 
-bool vtkInteractorStylePhysicalCamera::ArmTimer()
+bool vtkInteractorStylePhysicalCamera::ArmTimer(int milliseconds)
 {
   // A one-shot timer, armed again at every tick while anything moves: motion
   // ends by not arming it, never by destroying a timer from inside a timer
   // event (VTK 9.1's X11 interactor iterates its timers while it fires them).
-  const int id = this->Interactor->CreateOneShotTimer(this->TickInterval);
+  const int id =
+    this->Interactor->CreateOneShotTimer(milliseconds > 0 ? milliseconds : this->TickInterval);
   if (id == 0)
   {
     vtkErrorMacro(<< "the interactor could not create the motion timer");
@@ -1152,9 +1177,38 @@ void vtkInteractorStylePhysicalCamera::OnMotionTimer()
   {
     return;
   }
+  // Input first. Keys and buttons that came while a frame rendered wait in
+  // X's queue, and the interactor hands them out one at a time with a look
+  // at its timers after each (VTK 9.1 does). A step taken between them would
+  // run on what is known so far: past a release whose autorepeat press is
+  // still queued (the key counted up for a frame), or over a stall with a
+  // hold whose release is still queued (the key counted down for seconds).
+  // So the step waits until the queue holds no input, for at most
+  // MaxInputWaitSeconds: an application that never empties the queue still
+  // moves.
+  const double now = SteadyNow();
+  if (physcam::xkeys::InputWaiting(this->XDisplay()))
+  {
+    if (!std::isfinite(impl.InputWaitSince))
+    {
+      impl.InputWaitSince = now;
+    }
+    if (now - impl.InputWaitSince < MaxInputWaitSeconds)
+    {
+      if (!this->ArmTimer(1))
+      {
+        this->StopTicking();
+      }
+      return;
+    }
+  }
+  else
+  {
+    impl.InputWaitSince = std::numeric_limits<double>::quiet_NaN();
+  }
   // Up to now less the autorepeat gap: a release younger than that may yet
   // be taken back by a press of the same key queued behind it.
-  const double target = physcam::KeyTimeline::SettledUntil(impl.StyleTimeAt(SteadyNow()));
+  const double target = physcam::KeyTimeline::SettledUntil(impl.StyleTimeAt(now));
   double elapsed = std::max(0.0, target - impl.StyleTime);
   if (elapsed > MaxTickSeconds)
   {
@@ -1573,16 +1627,21 @@ vtkPhysicalCameraInputSource* vtkInteractorStylePhysicalCamera::GetInputSource(i
                                                                 : nullptr;
 }
 
-void vtkInteractorStylePhysicalCamera::SampleSources(long long step, double stepLength)
+void vtkInteractorStylePhysicalCamera::SampleSources(
+  long long step, double stepLength, double stepStart)
 {
   Internals& impl = *this->Impl;
   std::fill(impl.SourceInput, impl.SourceInput + 6, 0.0);
+  // The step's start on the steady clock, when the style steps real time.
+  const double stepTime = impl.Ticking ? impl.RealBase + (stepStart - impl.RealBaseTime)
+                                       : std::numeric_limits<double>::quiet_NaN();
   // By index: a button action may add or remove sources.
   for (std::size_t n = 0; n < impl.Sources.size(); ++n)
   {
     double axes[6] = { 0, 0, 0, 0, 0, 0 };
     unsigned int buttons = 0;
     vtkSmartPointer<vtkPhysicalCameraInputSource> source = impl.Sources[n].Object;
+    source->SetStepTime(stepTime);
     source->Sample(step, stepLength, axes, buttons);
     for (int i = 0; i < 6; ++i)
     {

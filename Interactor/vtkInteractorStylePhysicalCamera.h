@@ -409,11 +409,15 @@ private:
   void EndDrag(int kind, unsigned int button);
   double StyleTimeOf(double steady);
   void* XDisplay();
-  bool ArmTimer();
+  bool ArmTimer(int milliseconds = 0); // 0: the tick interval
+  // A clock started by an input: it starts at the input's own time (the
+  // steady clock's), if that is earlier.
+  void StartClockAt(double steady);
   void StopTicking();
   void AddMouseInput(double input[6]);
   void ObserveKeys();
-  void SampleSources(long long step, double stepLength);
+  // stepStart: the step's start on the style's clock.
+  void SampleSources(long long step, double stepLength, double stepStart);
   void ApplyButtonAction(int action, bool pressed);
   void HandleKeyEvent(unsigned long event);
   static bool IsOwnKey(const char* keysym);

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysicalCameraInputSource.h"
 
-vtkPhysicalCameraInputSource::vtkPhysicalCameraInputSource() = default;
+#include <limits>
+
+vtkPhysicalCameraInputSource::vtkPhysicalCameraInputSource()
+  : StepTime(std::numeric_limits<double>::quiet_NaN())
+{
+}
 
 vtkPhysicalCameraInputSource::~vtkPhysicalCameraInputSource() = default;
 
@@ -16,6 +21,16 @@ bool vtkPhysicalCameraInputSource::GetEmitsTDxEvents()
 }
 
 void vtkPhysicalCameraInputSource::SetInteractor(vtkRenderWindowInteractor*) {}
+
+double vtkPhysicalCameraInputSource::GetStepTime()
+{
+  return this->StepTime;
+}
+
+void vtkPhysicalCameraInputSource::SetStepTime(double steadySeconds)
+{
+  this->StepTime = steadySeconds;
+}
 
 int vtkPhysicalCameraInputSource::GetNumberOfSamplers()
 {
@@ -39,5 +54,6 @@ void vtkPhysicalCameraInputSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Samplers: " << this->Samplers << "\n";
+  os << indent << "StepTime: " << this->StepTime << "\n";
   os << indent << "EmitsTDxEvents: " << (this->GetEmitsTDxEvents() ? "on" : "off") << "\n";
 }

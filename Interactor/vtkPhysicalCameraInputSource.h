@@ -15,7 +15,11 @@
  *
  * A source whose input changes while the camera is at rest (nothing steps
  * then) invokes InputEvent: the style observes it on its sources and starts
- * stepping, and the next step samples the new input.
+ * stepping, and the next step samples the new input. Its call data may be a
+ * double*, the time on the steady clock (as GetStepTime) at which the input
+ * changed: a style at rest then starts its clock at that time, so that the
+ * change counts from when it happened, not from when the event loop got to
+ * it (nullptr: now).
  */
 #ifndef vtkPhysicalCameraInputSource_h
 #define vtkPhysicalCameraInputSource_h
@@ -46,6 +50,21 @@ public:
    * same values, so that a recorded input replays bit for bit.
    */
   virtual void Sample(long long step, double stepLength, double axes[6], unsigned int& buttons) = 0;
+
+  ///@{
+  /**
+   * When the step being sampled begins, in seconds on the steady clock
+   * (std::chrono::steady_clock, the clock of the X key times), while the
+   * style steps in real time; NaN when it steps time it is given (Advance
+   * called by the application). The style sets it just before each Sample.
+   * Steps are taken late, all at once after a slow frame: a live source
+   * gives each the input it had at the step's own time (a device keeps its
+   * recent reports with the time each was read), so that a push counts for
+   * as long as it lasted at any frame rate.
+   */
+  double GetStepTime();
+  void SetStepTime(double steadySeconds);
+  ///@}
 
   /**
    * Whether the source will give input at a later step without a new event
@@ -89,6 +108,7 @@ private:
   void operator=(const vtkPhysicalCameraInputSource&) = delete;
 
   int Samplers = 0;
+  double StepTime;
 };
 
 #endif

@@ -23,6 +23,7 @@
 #include <cstring>
 #include <deque>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <sys/stat.h>
@@ -328,6 +329,78 @@ TEST(HidBackend, StaleDeviceReturnsToZero)
       device->GetAxes(axes);
       return axes[0] == 0.0;
     }));
+}
+
+double SteadyNow()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+// Steps are taken late, all at once after a slow frame: each gets the report
+// in effect at its own time (the newest read at or before it), not the
+// newest of all. A report comes with the time it was read, which is between
+// its queueing here and the poll that saw it. No report for StaleTimeout
+// before a step is zero, as the poll has it; a step before the connection
+// (no report yet) is zero.
+TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
+{
+  auto hid = std::make_shared<FakeHid>();
+  vtkNew<vtkSpaceballDevice> device;
+  OnlyOn(device, hid);
+  device->SetStaleTimeout(0.2);
+  const double beforeOpen = SteadyNow();
+  ASSERT_TRUE(device->Open());
+  device->AddSampler(); // as a style does: the device then tells its news
+  double since = std::numeric_limits<double>::quiet_NaN();
+  vtkNew<vtkCallbackCommand> news;
+  news->SetClientData(&since);
+  news->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+    {
+      if (call)
+      {
+        *static_cast<double*>(client) = *static_cast<double*>(call);
+      }
+    });
+  device->AddObserver(vtkPhysicalCameraInputSource::InputEvent, news);
+  double axes[6];
+  auto sampleAt = [&](double t)
+  {
+    unsigned int buttons = 0;
+    device->SetStepTime(t);
+    device->Sample(0, 1.0 / 240.0, axes, buttons);
+    return axes[0];
+  };
+
+  const double queuedA = SteadyNow();
+  hid->Queue(EncodeHidCombined({ 350, 0, 0, 0, 0, 0 }));
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] > 0.99;
+    }));
+  const double afterA = SteadyNow();
+  // The news came with the report's own time.
+  EXPECT_GE(since, queuedA);
+  EXPECT_LE(since, afterA);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  hid->Queue(EncodeHidCombined({ -175, 0, 0, 0, 0, 0 }));
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] < -0.1;
+    }));
+  const double afterB = SteadyNow();
+
+  EXPECT_EQ(sampleAt(beforeOpen), 0.0) << "before the device was found: no report yet";
+  EXPECT_GT(sampleAt(afterA), 0.99) << "the step at afterA: A, though B is the newest";
+  EXPECT_LT(sampleAt(afterB), -0.1) << "at afterB: B";
+  EXPECT_EQ(sampleAt(afterB + 0.3), 0.0) << "0.3 s after B without a report: stale";
+  EXPECT_LT(sampleAt(std::numeric_limits<double>::quiet_NaN()), -0.1)
+    << "time not given (scripted steps): the newest";
+  device->Close();
 }
 
 TEST(HidBackend, PermissionProblemNamesTheNodeAndTheFix)

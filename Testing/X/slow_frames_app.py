@@ -4,11 +4,22 @@ in software; the machines here render the shipped volume at 24-40 fps, so
 the test makes the slowness itself). It prints its pose when the window
 opens and each time the camera comes to rest, and closes on Escape.
 
-    /usr/bin/python3 slow_frames_app.py DELAY
+    /usr/bin/python3 slow_frames_app.py DELAY [STALL] [--serial PORT]
+
+With STALL, the application stalls for STALL seconds just after the window
+opens (it prints "stalling" first: input given then waits in X's queue), and
+its observer of the start of motion works for 20 ms (as an application that
+switches to a lighter rendering when motion starts), so that the interactor
+looks at its timers while queued input is still being handed out.
+
+With --serial, a Spaceball or Magellan on PORT drives the camera too (the
+application prints "device: NAME" when it is found).
 """
 import sys
 import time
 
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_INT
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkRenderingCore import (
@@ -22,7 +33,7 @@ import vtkmodules.vtkInteractionStyle  # noqa: F401
 import vtkmodules.vtkRenderingFreeType  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
-from physcam import vtkInteractorStylePhysicalCamera
+from physcam import vtkInteractorStylePhysicalCamera, vtkSpaceballDevice
 
 
 def say(what, camera):
@@ -32,7 +43,14 @@ def say(what, camera):
 
 
 def main():
-    delay = float(sys.argv[1])
+    args = sys.argv[1:]
+    port = None
+    if "--serial" in args:
+        at = args.index("--serial")
+        port = args[at + 1]
+        del args[at:at + 2]
+    delay = float(args[0])
+    stall = float(args[1]) if len(args) > 1 else 0.0
     renderer = vtkRenderer()
     sphere = vtkSphereSource()
     sphere.SetThetaResolution(48)
@@ -53,6 +71,14 @@ def main():
     style.SetDefaultRenderer(renderer)
     style.GetParameters().ApplyPreset("velocity")
     interactor.SetInteractorStyle(style)
+    device = None
+    if port:
+        device = vtkSpaceballDevice()
+        device.SetSerialPort(port)
+        device.AddObserver(vtkSpaceballDevice.DeviceConnectedEvent,
+                           lambda caller, event: print("slow-frames: device: %s"
+                                                       % caller.GetDeviceName(), flush=True))
+        style.AddInputSource(device)
     frames = []
 
     def slow(caller, event):
@@ -63,8 +89,22 @@ def main():
     style.AddObserver(vtkCommand.EndInteractionEvent,
                       lambda caller, event: say("at rest", renderer.GetActiveCamera()))
     interactor.Initialize()
+    if device and not device.Open():
+        print("slow-frames: the device did not open: %s" % device.GetLastMessage(), flush=True)
     window.Render()
     say("window open", renderer.GetActiveCamera())
+    if stall > 0.0:
+        style.AddObserver(vtkCommand.StartInteractionEvent,
+                          lambda caller, event: time.sleep(0.02))
+
+        @calldata_type(VTK_INT)
+        def stalled(caller, event, timer_id):
+            if timer_id == stall_timer:
+                print("slow-frames: stalling", flush=True)
+                time.sleep(stall)
+
+        interactor.AddObserver(vtkCommand.TimerEvent, stalled)
+        stall_timer = interactor.CreateOneShotTimer(100)
     interactor.Start()
     gaps = [b - a for a, b in zip(frames, frames[1:]) if b - a < 2.0]
     print("slow-frames: closed, %d frames, %.1f fps while moving"

@@ -26,7 +26,7 @@ from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindowInteractor
 from physcam import vtkInteractorStylePhysicalCamera, vtkPhysicalCameraParameters
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from xwindow import WALKTHROUGH, Program, turned, xdotool  # noqa: E402
+from xwindow import WALKTHROUGH, Magellan, Program, turned, xdotool  # noqa: E402
 
 def model_tap(parameters_file, start):
     """Where the library's style puts a camera in pose start after a tap of W,
@@ -99,13 +99,16 @@ def test_a_held_key_pushes_for_as_long_as_it_is_held(folder):
 SLOW_FRAMES_APP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "slow_frames_app.py")
 
 
-def turn_in_slow_frames(folder, delay, act):
+def turn_in_slow_frames(folder, delay, act, stall=0.0):
     """The angle (degrees) that act(window) turns the slow-frames application
-    whose frames take delay seconds, and its frame rate while moving."""
-    program = Program(folder, command=[sys.executable, SLOW_FRAMES_APP, str(delay)],
-                      name="slow-frames")
+    whose frames take delay seconds, and its frame rate while moving. With
+    stall, act begins while the application stalls that long."""
+    command = [sys.executable, SLOW_FRAMES_APP, str(delay)] + ([str(stall)] if stall else [])
+    program = Program(folder, command=command, name="slow-frames")
     try:
         start = program.open_window("PhysCam slow frames")
+        if stall:
+            program.wait_for("stalling")
         act(program.window)
         end = program.wait_for_rest_away_from(start, timeout=90.0)
         closed = program.escape("closed")
@@ -187,3 +190,57 @@ def test_a_hold_turns_the_same_on_the_volume(folder):
     print("2 s of Left: %.2f degrees in the light scene, %.2f on the volume (%s)"
           % (light, volume, closed.split("(")[-1].split(")")[0]))
     assert volume == pytest.approx(light, rel=0.05), (light, volume)
+
+
+# Input first: a hold given while the application stalls for 7 s waits in X's
+# queue, press, autorepeat and release, and the interactor hands the events
+# out one at a time with a look at its timers after each. A step taken
+# between them would run the whole stall on the press alone (the release
+# still queued) and turn the camera for 5 s (the longest catch-up) instead of
+# 2 s: some 290 degrees, which the angle between the view directions (at most
+# 180) shows as about 70. A step between an autorepeat release and its press
+# would count the key up until the next frame. The step waits for the queue
+# to be handled, and the hold turns as in the light scene, within the same 5%.
+def test_a_hold_given_during_a_stall_turns_as_in_the_light_scene(folder):
+    light, _ = turn_in_slow_frames(folder, 0.0, hold_left)
+    stalled, _ = turn_in_slow_frames(folder, 0.0, hold_left, stall=7.0)
+    print("2 s of Left: %.2f degrees in the light scene, %.2f given during a 7 s stall"
+          % (light, stalled))
+    assert stalled == pytest.approx(light, rel=0.05), (light, stalled)
+
+
+def turn_by_the_device(folder, delay):
+    """The angle (degrees) a 1 s twist of a serial Magellan (about its
+    vertical axis) turns the slow-frames application whose frames take delay
+    seconds, and its frame rate while moving."""
+    link = os.path.join(folder, "magellan")
+    magellan = Magellan(link)
+    command = [sys.executable, SLOW_FRAMES_APP, str(delay), "--serial", link]
+    program = Program(folder, command=command, name="slow-frames")
+    try:
+        start = program.open_window("PhysCam slow frames")
+        program.wait_for("device: Magellan")
+        magellan.push([0, 0, 0, 0, 300, 0], 1.0)
+        end = program.wait_for_rest_away_from(start, timeout=90.0)
+        closed = program.escape("closed")
+    finally:
+        program.close()
+        magellan.close()
+    return turned(start, end), float(closed.split(",")[-1].split()[0])
+
+
+# A device's push counts for as long as it lasted at any frame rate, as a
+# key's does: its reports keep the times they were read at, and each step,
+# taken late after a slow frame, gets the report of its own time. Sampled as
+# the frames come instead (each late step given the newest report), the twist
+# counts from the wrong times, up to a frame (0.3 s of its 1 s) a side: here
+# 77 degrees against 45. Within 5%: the twist's own length, timed by this
+# test's player, varies by a report (16 ms) or two.
+def test_a_device_push_turns_the_same_at_a_slow_frame_rate(folder):
+    light, light_fps = turn_by_the_device(folder, 0.0)
+    slow, slow_fps = turn_by_the_device(folder, 0.3)
+    print("a 1 s twist: %.2f degrees at %.0f fps, %.2f degrees at %.1f fps"
+          % (light, light_fps, slow, slow_fps))
+    assert slow_fps < 5.0, "the slow run was not slow"
+    assert light > 10.0
+    assert slow == pytest.approx(light, rel=0.05), (light, slow)
