@@ -228,6 +228,9 @@ struct vtkInteractorStylePhysicalCamera::Internals
   // Ticking, and no step taken on the clock yet: its start may still move
   // back to an earlier event (the camera was at rest until then).
   bool ClockFresh = false;
+  // The application's real-time origin (SetRealTimeOrigin): NaN for none.
+  long long OriginStep = 0;
+  double OriginSeconds = std::numeric_limits<double>::quiet_NaN();
   // Since when the motion timer has waited for queued input (NaN: not waiting).
   double InputWaitSince = std::numeric_limits<double>::quiet_NaN();
   bool Shift = false;
@@ -1627,14 +1630,34 @@ vtkPhysicalCameraInputSource* vtkInteractorStylePhysicalCamera::GetInputSource(i
                                                                 : nullptr;
 }
 
+void vtkInteractorStylePhysicalCamera::SetRealTimeOrigin(long long step, double steadySeconds)
+{
+  if (std::isinf(steadySeconds))
+  {
+    vtkErrorMacro(<< "SetRealTimeOrigin: refused, " << steadySeconds
+                  << " is not a time on the steady clock; the origin is kept");
+    return;
+  }
+  this->Impl->OriginStep = step;
+  this->Impl->OriginSeconds = steadySeconds;
+}
+
 void vtkInteractorStylePhysicalCamera::SampleSources(
   long long step, double stepLength, double stepStart)
 {
   Internals& impl = *this->Impl;
   std::fill(impl.SourceInput, impl.SourceInput + 6, 0.0);
-  // The step's start on the steady clock, when the style steps real time.
-  const double stepTime = impl.Ticking ? impl.RealBase + (stepStart - impl.RealBaseTime)
-                                       : std::numeric_limits<double>::quiet_NaN();
+  // The step's start on the steady clock, when the style steps real time
+  // (its own clock, or the application's origin).
+  double stepTime = std::numeric_limits<double>::quiet_NaN();
+  if (impl.Ticking)
+  {
+    stepTime = impl.RealBase + (stepStart - impl.RealBaseTime);
+  }
+  else if (std::isfinite(impl.OriginSeconds))
+  {
+    stepTime = impl.OriginSeconds + static_cast<double>(step - impl.OriginStep) * stepLength;
+  }
   // By index: a button action may add or remove sources.
   for (std::size_t n = 0; n < impl.Sources.size(); ++n)
   {

@@ -332,6 +332,21 @@ public:
    */
   long long GetStepCount();
 
+  /**
+   * For an application that steps the style itself with Advance on a
+   * real-time timer of its own (the ParaView plugin does; with an
+   * interactor the style keeps its own clock): step number step (as
+   * GetStepCount counts) begins at steadySeconds on the steady clock
+   * (std::chrono::steady_clock, seconds since its epoch), and each later one
+   * a time step after it. The style then gives its input sources each
+   * step's own time (vtkPhysicalCameraInputSource::GetStepTime), so that a
+   * device's push counts for as long as it lasted however late the steps
+   * are taken. NaN (the default) gives them none. A value that is not a
+   * number of seconds on that clock is the application's mistake: refused
+   * when infinite.
+   */
+  void SetRealTimeOrigin(long long step, double steadySeconds);
+
   ///@{
   /**
    * The application's own physical camera, for its scripts to find (the

@@ -48,9 +48,11 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include <fcntl.h>
@@ -143,6 +145,17 @@ namespace
 {
 pqPhysCamNavigation* Instance = nullptr;
 
+// Seconds on the steady clock (the device's reports' clock).
+double SteadySeconds()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+// A touch that woke the plugin counts from its own time if that is at most
+// this long ago (the model's longest catch-up); an older one, from now.
+constexpr double MaxWakeLagSeconds = 5.0;
+
 // The binding of a Qt key, in the order of vtkPhysCamQtKeySource's, or -1.
 int BindingOf(int key)
 {
@@ -208,6 +221,7 @@ pqPhysCamNavigation::pqPhysCamNavigation(QObject* parent)
   this->Timer.setInterval(16);
   connect(&this->Timer, &QTimer::timeout, this, &pqPhysCamNavigation::tick);
   this->Clock.start();
+  this->SteadyAtClockStart = SteadySeconds() - this->clockNow();
   this->ReportFile = QString::fromLocal8Bit(qgetenv("PHYSCAM_PARAVIEW_REPORT"));
 }
 
@@ -454,8 +468,17 @@ void pqPhysCamNavigation::openDevice()
   observer->SetCallback(
     [](vtkObject*, unsigned long event, void* client, void* data)
     {
-      static_cast<pqPhysCamNavigation*>(client)->onDeviceEvent(
-        event, static_cast<const char*>(data));
+      auto* self = static_cast<pqPhysCamNavigation*>(client);
+      if (event == vtkPhysicalCameraInputSource::InputEvent)
+      {
+        // Its call data: when the input changed, on the steady clock.
+        self->onDeviceInput(data ? *static_cast<const double*>(data)
+                                 : std::numeric_limits<double>::quiet_NaN());
+      }
+      else
+      {
+        self->onDeviceEvent(event, static_cast<const char*>(data));
+      }
     });
   for (unsigned long event : { static_cast<unsigned long>(vtkSpaceballDevice::DeviceConnectedEvent),
          static_cast<unsigned long>(vtkSpaceballDevice::DeviceDisconnectedEvent),
@@ -499,6 +522,20 @@ void pqPhysCamNavigation::armDeviceWake()
     { QMetaObject::invokeMethod(this, [this]() { this->pollDevice(); }, Qt::QueuedConnection); });
 }
 
+void pqPhysCamNavigation::onDeviceInput(double steadySeconds)
+{
+  // Touched while at rest: the motion starts at the touch's own time (the
+  // device's report, however late this poll came), and samples it (an input
+  // that changed back to nothing moves nothing).
+  const bool touched = this->Device->GetButtons() != 0 || this->deviceDeflected();
+  if (this->Enabled && !this->Moving && touched)
+  {
+    const double now = this->clockNow();
+    const double at = steadySeconds - this->SteadyAtClockStart;
+    this->startMoving(std::isfinite(at) && at <= now && at >= now - MaxWakeLagSeconds ? at : -1.0);
+  }
+}
+
 void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message)
 {
   QString text;
@@ -509,17 +546,6 @@ void pqPhysCamNavigation::onDeviceEvent(unsigned long event, const char* message
   else if (event == vtkSpaceballDevice::DeviceDisconnectedEvent)
   {
     text = "device unplugged; the camera coasts";
-  }
-  else if (event == vtkPhysicalCameraInputSource::InputEvent)
-  {
-    // Touched while at rest: the motion starts, and samples it (an input
-    // that changed back to nothing moves nothing).
-    const bool touched = this->Device->GetButtons() != 0 || this->deviceDeflected();
-    if (this->Enabled && !this->Moving && touched)
-    {
-      this->startMoving();
-    }
-    return;
   }
   else if (event == vtkCommand::WarningEvent && !this->DeviceAsked)
   {
@@ -959,6 +985,8 @@ void pqPhysCamNavigation::restartFrom(double now)
   this->Engine->ResetState();
   this->Engine->Advance(0.0);
   this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
+  // The device's reports by their own times, on the same clock.
+  this->Engine->SetRealTimeOrigin(this->Engine->GetStepCount(), this->SteadyAtClockStart + now);
   this->LastTick = now;
   this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());
 }

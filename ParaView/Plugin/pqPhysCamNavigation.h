@@ -178,6 +178,8 @@ private:
   /// At rest: the device's reader wakes the plugin at its next report.
   void armDeviceWake();
   void onDeviceEvent(unsigned long event, const char* message);
+  void onDeviceInput(double steadySeconds);
+  double clockNow() const { return this->Clock.nsecsElapsed() * 1e-9; }
 
   bool Enabled = true;
   bool Moving = false;
@@ -188,6 +190,7 @@ private:
   QPointer<QWidget> Widget;
   QTimer Timer;
   QElapsedTimer Clock;
+  double SteadyAtClockStart = 0.0; ///< the steady clock's time (s) when Clock started
   double LastTick = 0.0;
   double MotionStart = 0.0; ///< when the motion began, on the clock
   long long Frames = 0;     ///< frames drawn since

@@ -618,6 +618,66 @@ public:
 vtkStandardNewMacro(TestSource);
 } // namespace
 
+namespace
+{
+// Keeps the time the style gave each step it sampled.
+class TimedSource : public vtkPhysicalCameraInputSource
+{
+public:
+  static TimedSource* New();
+  vtkTypeMacro(TimedSource, vtkPhysicalCameraInputSource);
+  void Sample(long long step, double, double axes[6], unsigned int& buttons) override
+  {
+    this->Steps.push_back(step);
+    this->Times.push_back(this->GetStepTime());
+    std::fill(axes, axes + 6, 0.0);
+    buttons = 0;
+  }
+  std::vector<long long> Steps;
+  std::vector<double> Times;
+};
+vtkStandardNewMacro(TimedSource);
+} // namespace
+
+// An application that steps the style on its own real-time timer gives it
+// the steady clock's time of one step: every step sampled after it gets its
+// own time, a time step apart (the origin's step begins at the origin). Without
+// an origin, and after NaN, no time (scripted steps); an infinite origin is
+// refused and the one set stays.
+TEST(Style, AnApplicationsRealTimeOriginTimesEachStep)
+{
+  Scene s;
+  ASSERT_TRUE(s.Style->Advance(0.0));
+  vtkNew<TimedSource> source;
+  s.Style->AddInputSource(source);
+  const double h = s.Style->GetParameters()->GetTimeStep();
+  ASSERT_TRUE(s.Style->Advance(3 * h));
+  ASSERT_EQ(source->Times.size(), 3u);
+  for (double t : source->Times)
+  {
+    EXPECT_TRUE(std::isnan(t)) << "no origin: no time";
+  }
+  const long long origin = s.Style->GetStepCount();
+  s.Style->SetRealTimeOrigin(origin, 1000.0);
+  {
+    ErrorCapture errors(s.Style);
+    s.Style->SetRealTimeOrigin(origin, std::numeric_limits<double>::infinity());
+    EXPECT_EQ(errors.Count(), 1u);
+    EXPECT_TRUE(errors.LastContains({ "SetRealTimeOrigin: refused", "inf" })) << errors.Last();
+  }
+  ASSERT_TRUE(s.Style->Advance(10 * h));
+  ASSERT_EQ(source->Times.size(), 13u);
+  for (std::size_t i = 3; i < 13; ++i)
+  {
+    EXPECT_EQ(source->Steps[i], origin + static_cast<long long>(i - 3));
+    // Step origin + n begins n time steps after the origin.
+    EXPECT_NEAR(source->Times[i], 1000.0 + static_cast<double>(i - 3) * h, 1e-9);
+  }
+  s.Style->SetRealTimeOrigin(0, std::numeric_limits<double>::quiet_NaN());
+  ASSERT_TRUE(s.Style->Advance(h));
+  EXPECT_TRUE(std::isnan(source->Times.back())) << "cleared";
+}
+
 class HostileSource : public vtkPhysicalCameraInputSource
 {
 public:
