@@ -81,7 +81,8 @@ struct vtkSpaceballDevice::Internals : public DeviceReader
   Clock::time_point SeenTime;
   Clock::time_point SampledAt; // the time of the last step sampled on the reports' clock
   double Axes[6] = { 0, 0, 0, 0, 0, 0 };
-  std::uint32_t Buttons = 0;
+  std::uint32_t Buttons = 0; // as the last poll saw them (its events, GetButtons)
+  std::uint32_t SampledButtons = 0; // as the last step took them
   // The sample a style last took (Record), and whether the device's now differs.
   double Applied[6] = { 0, 0, 0, 0, 0, 0 };
   std::uint32_t AppliedButtons = 0;
@@ -459,6 +460,7 @@ void vtkSpaceballDevice::Close()
     a = 0.0;
   }
   impl.Buttons = 0;
+  impl.SampledButtons = 0;
   impl.WasConnected = false;
   impl.SeenConnections = impl.Connections;
   impl.SeenLosses = impl.Losses;
@@ -690,19 +692,21 @@ void vtkSpaceballDevice::ApplyButtons(unsigned int buttons)
 void vtkSpaceballDevice::Record(long long step, double stepLength)
 {
   Internals& impl = *this->Impl;
-  if (!impl.ChangedSinceSampled())
+  // Only a sample that differs from the last one taken.
+  if (impl.AppliedOnce && impl.AppliedButtons == impl.SampledButtons &&
+    std::equal(impl.Axes, impl.Axes + 6, impl.Applied))
   {
     return;
   }
   impl.AppliedOnce = true;
   std::copy(impl.Axes, impl.Axes + 6, impl.Applied);
-  impl.AppliedButtons = impl.Buttons;
+  impl.AppliedButtons = impl.SampledButtons;
   if (impl.Record.is_open())
   {
     SessionSample s;
     s.Time = step * stepLength;
     std::copy(impl.Axes, impl.Axes + 6, s.Values.begin());
-    s.Buttons = impl.Buttons;
+    s.Buttons = impl.SampledButtons;
     impl.Record << FormatSessionSample(s);
     impl.Record.flush();
   }
@@ -730,6 +734,7 @@ void vtkSpaceballDevice::Sample(
     {
       this->ApplyButtons(replayed);
     }
+    impl.SampledButtons = impl.Buttons;
   }
   else
   {
@@ -740,7 +745,7 @@ void vtkSpaceballDevice::Sample(
   }
   this->Record(step, stepLength);
   std::copy(impl.Axes, impl.Axes + 6, axes);
-  buttons = impl.Buttons;
+  buttons = impl.SampledButtons;
 }
 
 void vtkSpaceballDevice::SampleReportAt(double steadySeconds)
@@ -772,6 +777,9 @@ void vtkSpaceballDevice::SampleReportAt(double steadySeconds)
   // report of zero axes.)
   const bool stale = known &&
     std::chrono::duration<double>(at - report.Time).count() > this->StaleTimeout;
+  // The buttons as the report has them: a device reports them when they
+  // change, so a button held without reports stays held.
+  impl.SampledButtons = known ? report.Buttons : 0u;
   if (!known || stale)
   {
     std::fill(impl.Axes, impl.Axes + 6, 0.0);

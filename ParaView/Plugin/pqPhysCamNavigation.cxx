@@ -152,6 +152,13 @@ double SteadySeconds()
     .count();
 }
 
+// Whether a button action sets the camera by itself (ParaView's reset here).
+bool ResetsTheCamera(int action)
+{
+  return action == vtkInteractorStylePhysicalCamera::ACTION_RESET_VIEW ||
+    action == vtkInteractorStylePhysicalCamera::ACTION_FIT_SCENE;
+}
+
 // A touch that woke the plugin counts from its own time if that is at most
 // this long ago (the model's longest catch-up); an older one, from now.
 constexpr double MaxWakeLagSeconds = 5.0;
@@ -399,8 +406,15 @@ void pqPhysCamNavigation::applyDeviceSettings()
     this->Device->SetResponseExponent(s.ResponseExponent);
     this->Device->SetDominantAxis(s.DominantAxis);
   }
-  this->Engine->SetButtonAction(0, s.ButtonAction[0]);
-  this->Engine->SetButtonAction(1, s.ButtonAction[1]);
+  // The actions that set the camera by themselves are ParaView's own reset
+  // of the camera here (the plugin's model knows the client's renderer
+  // only, which is empty when the server renders): the plugin takes them.
+  for (int b = 0; b < 2; ++b)
+  {
+    this->ButtonResets[b] = ResetsTheCamera(s.ButtonAction[b]);
+    this->Engine->SetButtonAction(
+      b, this->ButtonResets[b] ? vtkInteractorStylePhysicalCamera::ACTION_NONE : s.ButtonAction[b]);
+  }
   QString inverted;
   for (int a = 0; a < 6; ++a)
   {
@@ -681,7 +695,27 @@ void pqPhysCamNavigation::pollDevice()
   if (this->Device && !this->Moving)
   {
     this->Device->Poll();
+    this->takeDeviceButtons();
     this->armDeviceWake(); // unless the poll started a motion
+  }
+}
+
+void pqPhysCamNavigation::takeDeviceButtons()
+{
+  // A press of a button set to reset the camera: ParaView's own reset (to
+  // the data's bounds, on the server's data too). The next frame sees the
+  // camera moved by ParaView and goes on from there.
+  const unsigned int buttons = this->Device ? this->Device->GetButtons() : 0u;
+  const unsigned int pressed = buttons & ~this->DeviceButtons;
+  this->DeviceButtons = buttons;
+  for (int b = 0; b < 2; ++b)
+  {
+    if ((pressed & (1u << b)) && this->ButtonResets[b] && this->Enabled && this->View)
+    {
+      this->report(QString("device button %1 resets the camera").arg(b + 1));
+      this->View->resetCamera();
+      this->View->render();
+    }
   }
 }
 
@@ -1082,7 +1116,12 @@ void pqPhysCamNavigation::tick()
   this->LastTick = now;
   if (this->Device)
   {
-    this->Device->Poll(); // its newest sample, for the steps to come
+    this->Device->Poll(); // its reports, for the steps to come
+    this->takeDeviceButtons();
+    if (this->cameraMovedByOthers())
+    {
+      return; // a button reset it: the next frame goes on from there
+    }
   }
   this->Engine->Advance(elapsed);
   vtkSMRenderViewProxy* proxy = this->View->getRenderViewProxy();

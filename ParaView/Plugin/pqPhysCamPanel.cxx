@@ -153,13 +153,14 @@ pqPhysCamPanel::pqPhysCamPanel(QWidget* parent)
   for (int b = 0; b < 2; ++b)
   {
     this->Buttons[b] = new QComboBox(device);
-    // What a button can do in a ParaView view (the model's actions that
-    // move the camera by themselves are ParaView's own buttons there).
+    // What a button can do in a ParaView view (fitting the scene is
+    // ParaView's own Reset Camera there).
     this->Buttons[b]->addItem("nothing", vtkInteractorStylePhysicalCamera::ACTION_NONE);
     this->Buttons[b]->addItem("brake", vtkInteractorStylePhysicalCamera::ACTION_BRAKE);
     this->Buttons[b]->addItem("next preset", vtkInteractorStylePhysicalCamera::ACTION_NEXT_PRESET);
     this->Buttons[b]->addItem(
       "previous preset", vtkInteractorStylePhysicalCamera::ACTION_PREVIOUS_PRESET);
+    this->Buttons[b]->addItem("reset camera", vtkInteractorStylePhysicalCamera::ACTION_FIT_SCENE);
     row(buttons[b], this->Buttons[b]);
   }
   form->setRowStretch(line, 1);

@@ -400,6 +400,44 @@ TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
   EXPECT_EQ(sampleAt(afterB + 0.3), 0.0) << "0.3 s after B without a report: stale";
   EXPECT_LT(sampleAt(std::numeric_limits<double>::quiet_NaN()), -0.1)
     << "time not given (scripted steps): the newest";
+
+  // A button pressed and let go between two polls: the poll sees it up, and
+  // the steps of its time see it down.
+  unsigned int buttons = 0;
+  auto allRead = [&]()
+  {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (std::chrono::steady_clock::now() < end)
+    {
+      {
+        std::lock_guard<std::mutex> guard(hid->Lock);
+        if (hid->Reports.empty())
+        {
+          break;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  };
+  const double queuedPress = SteadyNow();
+  hid->Queue(EncodeHidButtons(1, 2));
+  allRead(); // no poll meanwhile
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const double held = SteadyNow(); // well after the press was read, before the release
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  hid->Queue(EncodeHidButtons(0, 2));
+  allRead();
+  device->Poll();
+  EXPECT_EQ(device->GetButtons(), 0u) << "the poll: let go";
+  device->SetStepTime(queuedPress - 0.001);
+  device->Sample(1, 1.0 / 240.0, axes, buttons);
+  EXPECT_EQ(buttons, 0u) << "before the press";
+  device->SetStepTime(held);
+  device->Sample(2, 1.0 / 240.0, axes, buttons);
+  EXPECT_EQ(buttons, 1u) << "the step while it was held";
+  device->SetStepTime(SteadyNow());
+  device->Sample(3, 1.0 / 240.0, axes, buttons);
+  EXPECT_EQ(buttons, 0u) << "after it was let go";
   device->Close();
 }
 

@@ -875,6 +875,48 @@ def test_paraview_turning_the_camera_during_a_flight_is_kept(folder):
     assert along > 0.999, (last, rest)
 
 
+def test_a_device_button_set_to_reset_the_camera_is_paraviews_reset_during_a_flight(folder):
+    """Button 1 of a serial Magellan set (in the kept settings) to reset the
+    camera, pressed while W flies the view: the plugin resets the camera as
+    ParaView's Reset Camera does (to the data's bounds, along the view's
+    direction: W flew along it, so back to the pose the flight started from),
+    sees the camera moved by ParaView, and goes on from there while W is
+    held."""
+    link = os.path.join(folder, "magellan")
+    magellan = Magellan(link)
+    fit = 5  # vtkInteractorStylePhysicalCamera::ACTION_FIT_SCENE
+    home = home_without_welcome(os.path.join(folder, "home"),
+                                {"SerialPort": link, "Device\\Button1": fit})
+    paraview = ParaView(folder, home)
+    try:
+        paraview.wait_for("started enabled 1")
+        assert "buttons %d" % fit in paraview.wait_for("settings device"), paraview.seen
+        assert paraview.wait_for("device").startswith("device Magellan"), paraview.seen
+        magellan.streaming.wait(timeout=30)
+        focused_view(paraview)
+        paraview.wait_for_quiet()
+        paraview.skip()
+        xdotool("keydown", "w")
+        start = fields(paraview.wait_for("moving"))
+        time.sleep(0.5)  # the input itself: flying forward before the button
+        magellan.press(1, 0.2)  # a press as a hand gives it
+        paraview.wait_for("device button 1 resets the camera")
+        reset = fields(paraview.wait_for("camera moved by ParaView"))
+        time.sleep(0.5)  # W held on after the reset
+        xdotool("keyup", "w")
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+    finally:
+        paraview.close()
+        magellan.close()
+    scale = math.dist(start["position"], start["focal"])
+    print("reset at %r (the flight began at %r); at rest %r"
+          % (reset["position"], start["position"], rest["position"]))
+    for key in ("position", "focal"):
+        assert math.dist(reset[key], start[key]) < 1e-6 * scale, (key, start, reset)
+    # Then W flew on from the reset pose, forward (minus z here).
+    assert rest["position"][2] < reset["position"][2] - 0.01, (reset, rest)
+
+
 def test_a_key_released_elsewhere_ends_its_push(folder):
     """W held in the view, then the toolbar's field menu opened (it takes the
     keyboard): the release of W goes to the menu, and still ends the push

@@ -156,6 +156,11 @@ def magellan_motion(axes):
     return out + "\r"
 
 
+def magellan_buttons(buttons):
+    """A Magellan button packet: 'k', the buttons held (bit 0: button 1), three nibbles."""
+    return "k" + "".join(NIBBLES[(buttons >> s) & 0xF] for s in (0, 4, 8)) + "\r"
+
+
 class Magellan:
     """A serial Magellan on a pseudo-terminal, at a stable path (a symbolic
     link to the slave side): it answers the version request and, once the
@@ -207,6 +212,12 @@ class Magellan:
             self.send(magellan_motion(axes))
             time.sleep(0.016)  # the device's report rate
         self.send(magellan_motion([0] * 6))
+
+    def press(self, buttons, seconds):
+        """The buttons (bit 0: button 1) held for seconds, then let go."""
+        self.send(magellan_buttons(buttons))
+        time.sleep(seconds)
+        self.send(magellan_buttons(0))
 
     def close(self):
         """Unplugged: the line hangs up (the device reads its end)."""
