@@ -47,6 +47,9 @@ using Clock = std::chrono::steady_clock;
 constexpr int IdlePollIntervalMs = 1000;
 constexpr int RestingPollIntervalMs = 50;
 
+// The steady clock counts nanoseconds in 64 bits: times within 30 years.
+constexpr double MaxSteadySeconds = 1e9;
+
 double SteadySeconds(Clock::time_point t)
 {
   return std::chrono::duration<double>(t.time_since_epoch()).count();
@@ -740,8 +743,10 @@ void vtkSpaceballDevice::Sample(
   {
     // Live: the report in effect at the step's time; a step that comes
     // without one (scripted steps) is taken now.
+    // (A time beyond the clock's reach, set by hand, is taken as now too.)
     const double t = this->GetStepTime();
-    this->SampleReportAt(std::isfinite(t) ? t : SteadySeconds(Clock::now()));
+    const bool timed = std::isfinite(t) && std::fabs(t) < MaxSteadySeconds;
+    this->SampleReportAt(timed ? t : SteadySeconds(Clock::now()));
   }
   this->Record(step, stepLength);
   std::copy(impl.Axes, impl.Axes + 6, axes);

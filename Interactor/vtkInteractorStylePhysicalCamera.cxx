@@ -1678,7 +1678,9 @@ void vtkInteractorStylePhysicalCamera::SampleSources(
       const unsigned int bit = 1u << k;
       if ((before & bit) != (buttons & bit))
       {
-        this->ApplyButtonAction(impl.ButtonActions[k], (buttons & bit) != 0);
+        int change[2] = { k, (buttons & bit) != 0 ? 1 : 0 };
+        this->InvokeEvent(SourceButtonEvent, change);
+        this->ApplyButtonAction(impl.ButtonActions[k], change[1] != 0);
       }
     }
     if (n >= impl.Sources.size() || impl.Sources[n].Object != source)

@@ -283,7 +283,15 @@ public:
    */
   enum
   {
-    ContactEvent = vtkCommand::UserEvent + 5171
+    ContactEvent = vtkCommand::UserEvent + 5171,
+    /**
+     * Invoked when a button of an input source goes down or up, at the step
+     * of its own time, before the button's action; the call data is an
+     * int[2]: the button (0-31) and 1 for pressed, 0 for released. For an
+     * application's own button actions: the camera is the model's until the
+     * Advance returns, so set it after that.
+     */
+    SourceButtonEvent
   };
 
   ///@{

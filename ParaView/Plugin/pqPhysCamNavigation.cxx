@@ -224,6 +224,21 @@ pqPhysCamNavigation::pqPhysCamNavigation(QObject* parent)
   this->Engine->AutoCharacteristicLengthOff();
   this->Keys = vtkSmartPointer<vtkPhysCamQtKeySource>::New();
   this->Engine->AddInputSource(this->Keys);
+  // A source's button set to reset the camera: ParaView's reset, after the
+  // Advance whose step took the press (the model writes the camera until then).
+  vtkNew<vtkCallbackCommand> buttons;
+  buttons->SetClientData(this);
+  buttons->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* data)
+    {
+      auto* self = static_cast<pqPhysCamNavigation*>(client);
+      const int* change = static_cast<const int*>(data);
+      if (change && change[1] && change[0] >= 0 && change[0] < 2 && self->ButtonResets[change[0]])
+      {
+        self->ResetAsked = change[0] + 1;
+      }
+    });
+  this->Engine->AddObserver(vtkInteractorStylePhysicalCamera::SourceButtonEvent, buttons);
   this->Timer.setTimerType(Qt::PreciseTimer);
   this->Timer.setInterval(16);
   connect(&this->Timer, &QTimer::timeout, this, &pqPhysCamNavigation::tick);
@@ -695,27 +710,26 @@ void pqPhysCamNavigation::pollDevice()
   if (this->Device && !this->Moving)
   {
     this->Device->Poll();
-    this->takeDeviceButtons();
     this->armDeviceWake(); // unless the poll started a motion
   }
 }
 
-void pqPhysCamNavigation::takeDeviceButtons()
+void pqPhysCamNavigation::resetCameraIfAsked()
 {
-  // A press of a button set to reset the camera: ParaView's own reset (to
-  // the data's bounds, on the server's data too). The next frame sees the
-  // camera moved by ParaView and goes on from there.
-  const unsigned int buttons = this->Device ? this->Device->GetButtons() : 0u;
-  const unsigned int pressed = buttons & ~this->DeviceButtons;
-  this->DeviceButtons = buttons;
-  for (int b = 0; b < 2; ++b)
+  // A press of a button set to reset the camera, taken by a step of the
+  // last Advance: ParaView's own reset (to the data's bounds, on the
+  // server's data too). The next frame sees the camera moved by ParaView and
+  // goes on from there.
+  if (!this->ResetAsked)
   {
-    if ((pressed & (1u << b)) && this->ButtonResets[b] && this->Enabled && this->View)
-    {
-      this->report(QString("device button %1 resets the camera").arg(b + 1));
-      this->View->resetCamera();
-      this->View->render();
-    }
+    return;
+  }
+  this->report(QString("device button %1 resets the camera").arg(this->ResetAsked));
+  this->ResetAsked = 0;
+  if (this->Enabled && this->View)
+  {
+    this->View->resetCamera();
+    this->View->render();
   }
 }
 
@@ -1117,11 +1131,6 @@ void pqPhysCamNavigation::tick()
   if (this->Device)
   {
     this->Device->Poll(); // its reports, for the steps to come
-    this->takeDeviceButtons();
-    if (this->cameraMovedByOthers())
-    {
-      return; // a button reset it: the next frame goes on from there
-    }
   }
   this->Engine->Advance(elapsed);
   vtkSMRenderViewProxy* proxy = this->View->getRenderViewProxy();
@@ -1130,6 +1139,7 @@ void pqPhysCamNavigation::tick()
   interactor->InvokeEvent(vtkCommand::InteractionEvent);
   interactor->Render();
   ++this->Frames;
+  this->resetCameraIfAsked();
 
   if (!this->Keys->AnyHeld() && !this->Keys->AnyPending() && !this->deviceDeflected() &&
     this->Engine->IsAtRest())

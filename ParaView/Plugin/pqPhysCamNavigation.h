@@ -179,7 +179,7 @@ private:
   void armDeviceWake();
   void onDeviceEvent(unsigned long event, const char* message);
   void onDeviceInput(double steadySeconds);
-  void takeDeviceButtons();
+  void resetCameraIfAsked();
   double clockNow() const { return this->Clock.nsecsElapsed() * 1e-9; }
 
   bool Enabled = true;
@@ -191,7 +191,7 @@ private:
   QPointer<QWidget> Widget;
   QTimer Timer;
   bool ButtonResets[2] = { false, false }; ///< device buttons that reset the camera
-  unsigned int DeviceButtons = 0;           ///< the device's buttons at the last poll
+  int ResetAsked = 0; ///< the button (from 1) whose press asks for ParaView's reset, or 0
   QElapsedTimer Clock;
   double SteadyAtClockStart = 0.0; ///< the steady clock's time (s) when Clock started
   double LastTick = 0.0;

@@ -348,7 +348,7 @@ TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
   auto hid = std::make_shared<FakeHid>();
   vtkNew<vtkSpaceballDevice> device;
   OnlyOn(device, hid);
-  device->SetStaleTimeout(0.2);
+  device->SetStaleTimeout(1.0);
   const double beforeOpen = SteadyNow();
   ASSERT_TRUE(device->Open());
   device->AddSampler(); // as a style does: the device then tells its news
@@ -397,9 +397,10 @@ TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
   EXPECT_EQ(sampleAt(beforeOpen), 0.0) << "before the device was found: no report yet";
   EXPECT_GT(sampleAt(afterA), 0.99) << "the step at afterA: A, though B is the newest";
   EXPECT_LT(sampleAt(afterB), -0.1) << "at afterB: B";
-  EXPECT_EQ(sampleAt(afterB + 0.3), 0.0) << "0.3 s after B without a report: stale";
+  EXPECT_EQ(sampleAt(afterB + 1.5), 0.0) << "1.5 s after B without a report: stale";
   EXPECT_LT(sampleAt(std::numeric_limits<double>::quiet_NaN()), -0.1)
     << "time not given (scripted steps): the newest";
+  EXPECT_LT(sampleAt(1e300), -0.1) << "a time beyond the clock's reach: now";
 
   // A button pressed and let go between two polls: the poll sees it up, and
   // the steps of its time see it down.

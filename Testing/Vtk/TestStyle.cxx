@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -722,8 +723,29 @@ TEST(Style, InputSourcesAreSampledBeforeEachStep)
   braking->BrakeFrom = 48;
   b.Style->AddInputSource(braking);
   EXPECT_EQ(b.Style->GetButtonAction(0), vtkInteractorStylePhysicalCamera::ACTION_BRAKE);
+  // The application hears the press, at the step that takes it.
+  struct Heard
+  {
+    vtkInteractorStylePhysicalCamera* Style;
+    std::vector<std::array<long long, 3>> Changes; // button, pressed, step
+  } heard{ b.Style, {} };
+  vtkNew<vtkCallbackCommand> listener;
+  listener->SetClientData(&heard);
+  listener->SetCallback([](vtkObject*, unsigned long, void* client, void* data)
+    {
+      auto* h = static_cast<Heard*>(client);
+      const int* change = static_cast<const int*>(data);
+      h->Changes.push_back({ change[0], change[1], h->Style->GetStepCount() });
+    });
+  b.Style->AddObserver(vtkInteractorStylePhysicalCamera::SourceButtonEvent, listener);
+  const long long firstStep = b.Style->GetStepCount();
   ASSERT_TRUE(b.Style->Advance(3.0));
   EXPECT_TRUE(b.Style->GetBrake()) << "held through the source's button";
+  ASSERT_EQ(heard.Changes.size(), 1u) << "pressed once, never let go";
+  EXPECT_EQ(heard.Changes[0][0], 0) << "button 0";
+  EXPECT_EQ(heard.Changes[0][1], 1) << "pressed";
+  // Heard before the step that takes it (the source's 49th sample) is counted.
+  EXPECT_EQ(heard.Changes[0][2], firstStep + 48);
   b.Camera()->GetPosition(x);
   // Pushed for T = 0.2 s from rest (m dv/dt = F - k v, tau = m/k): it travels
   // (F/k)(T - tau(1 - e^{-T/tau})) meanwhile and reaches v = (F/k)(1 - e^{-T/tau});
