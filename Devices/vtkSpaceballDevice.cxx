@@ -82,7 +82,7 @@ struct vtkSpaceballDevice::Internals : public DeviceReader
       this->Sequence != this->SeenSequence;
   }
   Clock::time_point SeenTime;
-  Clock::time_point SampledAt; // the time of the last step sampled on the reports' clock
+  Clock::time_point SampledAt; // the time of the last step sampled, on the reports' clock
   double Axes[6] = { 0, 0, 0, 0, 0, 0 };
   std::uint32_t Buttons = 0; // as the last poll saw them (its events, GetButtons)
   std::uint32_t SampledButtons = 0; // as the last step took them
@@ -633,33 +633,40 @@ void vtkSpaceballDevice::Poll()
       interactor->InvokeEvent(vtkCommand::TDxMotionEvent, &motion);
     }
   }
-  // A style that samples this device may be at rest: news makes it step again.
-  const bool news = impl.ChangedSinceSampled();
-  // A session being replayed keeps it stepping (a style at rest samples nothing).
-  if (this->GetNumberOfSamplers() > 0 && (this->IsActive() || (news && !impl.Replaying)))
+  if (this->GetNumberOfSamplers() == 0)
   {
-    // With the time of the first change no step has had yet: a style at
-    // rest starts its clock there, however late the event loop got to this
-    // poll. (Not at a report that repeats what the last step had: a device
-    // that reports its rest would set the clock back over the whole rest.)
-    double since = std::numeric_limits<double>::quiet_NaN();
-    if (!impl.Replaying)
+    return;
+  }
+  // A style that samples this device may be at rest: news makes it step
+  // again. News is what the last step had not: the device's state now, or a
+  // change since that is over already (a button pressed and let go between
+  // two polls), which the steps of its time still take. It comes with the
+  // time of the first change: a style at rest starts its clock there,
+  // however late the event loop got to this poll. (Not at a report that
+  // repeats what the last step had: a device that reports its rest would
+  // set the clock back over the whole rest.)
+  double since = std::numeric_limits<double>::quiet_NaN();
+  if (!impl.Replaying)
+  {
+    std::lock_guard<std::mutex> guard(impl.Lock);
+    DeviceReader::Report before; // zero when no step has had a report
+    for (const DeviceReader::Report& r : impl.History)
     {
-      std::lock_guard<std::mutex> guard(impl.Lock);
-      DeviceReader::Report before; // zero when no step has had a report
-      for (const DeviceReader::Report& r : impl.History)
+      if (r.Time <= impl.SampledAt)
       {
-        if (r.Time <= impl.SampledAt)
-        {
-          before = r;
-        }
-        else if (r.Raw != before.Raw || r.Buttons != before.Buttons)
-        {
-          since = SteadySeconds(r.Time);
-          break;
-        }
+        before = r;
+      }
+      else if (r.Raw != before.Raw || r.Buttons != before.Buttons)
+      {
+        since = SteadySeconds(r.Time);
+        break;
       }
     }
+  }
+  const bool news = !impl.Replaying && (impl.ChangedSinceSampled() || std::isfinite(since));
+  // A session being replayed keeps it stepping (a style at rest samples nothing).
+  if (this->IsActive() || news)
+  {
     this->InvokeEvent(InputEvent, std::isfinite(since) ? &since : nullptr);
   }
 }
@@ -760,7 +767,7 @@ void vtkSpaceballDevice::SampleReportAt(double steadySeconds)
   Internals& impl = *this->Impl;
   const Clock::time_point at(std::chrono::duration_cast<Clock::duration>(
     std::chrono::duration<double>(steadySeconds)));
-  impl.SampledAt = std::max(impl.SampledAt, at);
+  impl.SampledAt = at;
   bool known = false;
   DeviceReader::Report report;
   PipelineSettings devicePipeline;

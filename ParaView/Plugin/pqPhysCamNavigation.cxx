@@ -555,8 +555,10 @@ void pqPhysCamNavigation::onDeviceInput(double steadySeconds)
 {
   // Touched while at rest: the motion starts at the touch's own time (the
   // device's report, however late this poll came), and samples it (an input
-  // that changed back to nothing moves nothing).
-  const bool touched = this->Device->GetButtons() != 0 || this->deviceDeflected();
+  // that changed back to nothing moves nothing; a button pressed and let go
+  // since the last step still counts at its time).
+  const bool touched =
+    this->Device->GetButtons() != 0 || this->deviceDeflected() || std::isfinite(steadySeconds);
   if (this->Enabled && !this->Moving && touched)
   {
     const double now = this->clockNow();

@@ -439,6 +439,21 @@ TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
   device->SetStepTime(SteadyNow());
   device->Sample(3, 1.0 / 240.0, axes, buttons);
   EXPECT_EQ(buttons, 0u) << "after it was let go";
+
+  // Such a press after the last step is news for a style at rest, with its
+  // time, although the poll sees the device as the step had it.
+  since = std::numeric_limits<double>::quiet_NaN();
+  device->Poll();
+  EXPECT_TRUE(std::isnan(since)) << "nothing new since the last step";
+  const double queuedTap = SteadyNow();
+  hid->Queue(EncodeHidButtons(2, 2));
+  hid->Queue(EncodeHidButtons(0, 2));
+  allRead();
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  device->Poll();
+  EXPECT_EQ(device->GetButtons(), 0u);
+  EXPECT_GE(since, queuedTap) << "the tap is news, from its press";
+  EXPECT_LE(since, SteadyNow());
   device->Close();
 }
 

@@ -881,7 +881,7 @@ def test_a_device_button_set_to_reset_the_camera_is_paraviews_reset_during_a_fli
     ParaView's Reset Camera does (to the data's bounds, along the view's
     direction: W flew along it, so back to the pose the flight started from),
     sees the camera moved by ParaView, and goes on from there while W is
-    held."""
+    held. At rest, a tap too quick for any poll resets it too."""
     link = os.path.join(folder, "magellan")
     magellan = Magellan(link)
     fit = 5  # vtkInteractorStylePhysicalCamera::ACTION_FIT_SCENE
@@ -905,14 +905,22 @@ def test_a_device_button_set_to_reset_the_camera_is_paraviews_reset_during_a_fli
         time.sleep(0.5)  # W held on after the reset
         xdotool("keyup", "w")
         rest = fields(paraview.wait_for("rest", timeout=120.0))
+        # At rest, a tap of the button so quick that no poll sees it down
+        # (press and release in one write): the steps of its time take it.
+        paraview.wait_for_quiet()
+        paraview.skip()
+        magellan.press(1, 0.0)
+        paraview.wait_for("device button 1 resets the camera")
+        tapped = fields(paraview.wait_for("rest", timeout=120.0))
     finally:
         paraview.close()
         magellan.close()
     scale = math.dist(start["position"], start["focal"])
-    print("reset at %r (the flight began at %r); at rest %r"
-          % (reset["position"], start["position"], rest["position"]))
+    print("reset at %r (the flight began at %r); at rest %r; a tap at rest: %r"
+          % (reset["position"], start["position"], rest["position"], tapped["position"]))
     for key in ("position", "focal"):
         assert math.dist(reset[key], start[key]) < 1e-6 * scale, (key, start, reset)
+        assert math.dist(tapped[key], start[key]) < 1e-6 * scale, (key, start, tapped)
     # Then W flew on from the reset pose, forward (minus z here).
     assert rest["position"][2] < reset["position"][2] - 0.01, (reset, rest)
 
