@@ -17,6 +17,8 @@ void DeviceReader::Push(const std::string& message)
 
 void DeviceReader::Keep()
 {
+  this->RawTime = Clock::now();
+  ++this->Sequence;
   Report r;
   r.Time = this->RawTime;
   r.Raw = this->Raw;
@@ -97,8 +99,6 @@ void DeviceReader::Run(std::function<std::unique_ptr<Backend>(std::string&)> sea
         this->DevicePipeline = PipelineSettings();
         this->Device->ConfigurePipeline(this->DevicePipeline);
         this->Raw = RawAxes{};
-        this->RawTime = Clock::now();
-        ++this->Sequence;
         this->Keep();
         this->WakeMain(guard);
       }
@@ -123,8 +123,6 @@ void DeviceReader::Run(std::function<std::unique_ptr<Backend>(std::string&)> sea
         {
           this->RawButtons = r.Buttons;
         }
-        this->RawTime = Clock::now();
-        ++this->Sequence;
         this->Keep();
         break;
       case Reading::Result::Gone:
@@ -132,8 +130,6 @@ void DeviceReader::Run(std::function<std::unique_ptr<Backend>(std::string&)> sea
         ++this->Losses;
         this->Raw = RawAxes{};
         this->RawButtons = 0;
-        this->RawTime = Clock::now();
-        ++this->Sequence;
         this->Keep();
         this->Push(r.Message.empty() ? this->Name + " was disconnected" : r.Message);
         break;

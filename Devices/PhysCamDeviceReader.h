@@ -89,7 +89,8 @@ struct DeviceReader
   /// A message for the main thread (under Lock).
   void Push(const std::string& message);
 
-  /// Raw, RawButtons and RawTime as they are now, kept in History (under Lock).
+  /// Raw and RawButtons as they are now are a new report: read now (RawTime), counted
+  /// (Sequence) and kept in History (under Lock).
   void Keep();
 
   /// The reader has news for a main thread that polls slowly: wakes its

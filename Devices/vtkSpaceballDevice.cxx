@@ -370,8 +370,6 @@ bool vtkSpaceballDevice::OpenDevice()
       impl.Name = device->DeviceName();
       impl.DevicePipeline = PipelineSettings();
       device->ConfigurePipeline(impl.DevicePipeline);
-      impl.RawTime = Clock::now();
-      ++impl.Sequence;
       impl.Keep();
     }
     impl.Device = std::move(device);

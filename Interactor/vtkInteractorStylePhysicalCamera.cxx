@@ -225,6 +225,7 @@ struct vtkInteractorStylePhysicalCamera::Internals
   double RealBase = 0.0;
   double RealBaseTime = 0.0;
   double StyleTimeAt(double steady) const { return this->RealBaseTime + (steady - this->RealBase); }
+  double SteadyTimeAt(double style) const { return this->RealBase + (style - this->RealBaseTime); }
   // Ticking, and no step taken on the clock yet: its start may still move
   // back to an earlier event (the camera was at rest until then).
   bool ClockFresh = false;
@@ -1652,7 +1653,7 @@ void vtkInteractorStylePhysicalCamera::SampleSources(
   double stepTime = std::numeric_limits<double>::quiet_NaN();
   if (impl.Ticking)
   {
-    stepTime = impl.RealBase + (stepStart - impl.RealBaseTime);
+    stepTime = impl.SteadyTimeAt(stepStart);
   }
   else if (std::isfinite(impl.OriginSeconds))
   {

@@ -766,7 +766,7 @@ void pqPhysCamNavigation::setEnabled(bool on)
   if (!on)
   {
     this->stopMoving();
-    this->Keys->ReleaseAll(this->Clock.nsecsElapsed() * 1e-9);
+    this->Keys->ReleaseAll(this->clockNow());
     this->Engine->SetBrake(false);
     this->BrakeHeld = false;
   }
@@ -904,7 +904,7 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
       const int binding = BindingOf(key->key());
       if (binding >= 0 && this->Keys->IsHeld(binding))
       {
-        const double now = this->Clock.nsecsElapsed() * 1e-9;
+        const double now = this->clockNow();
         this->Keys->Release(binding, now);
         this->reportKey(key->key(), false, now);
       }
@@ -918,7 +918,7 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
   }
   auto* key = static_cast<QKeyEvent*>(event);
   const bool press = event->type() == QEvent::KeyPress;
-  const double now = this->Clock.nsecsElapsed() * 1e-9;
+  const double now = this->clockNow();
   const int binding = BindingOf(key->key());
   if (key->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier))
   {
@@ -1060,7 +1060,7 @@ void pqPhysCamNavigation::startMoving(double since)
   this->fitToData();
   // The motion starts when its input came (a key's press: its whole push
   // counts), and the first frame steps up to now.
-  const double now = since >= 0.0 ? since : this->Clock.nsecsElapsed() * 1e-9;
+  const double now = since >= 0.0 ? since : this->clockNow();
   this->restartFrom(now);
   this->Moving = true;
   this->Frames = 0;
@@ -1079,10 +1079,10 @@ void pqPhysCamNavigation::stopMoving()
   }
   this->Moving = false;
   this->Timer.stop();
-  this->Keys->ReleaseAll(this->Clock.nsecsElapsed() * 1e-9);
+  this->Keys->ReleaseAll(this->clockNow());
   if (this->View)
   {
-    const double seconds = this->Clock.nsecsElapsed() * 1e-9 - this->MotionStart;
+    const double seconds = this->clockNow() - this->MotionStart;
     this->report("rest " + this->poseText() +
       QString(" steps %1 frames %2 seconds %3")
         .arg(this->Engine->GetStepCount())
@@ -1112,7 +1112,7 @@ void pqPhysCamNavigation::tick()
     this->stopMoving();
     return;
   }
-  const double now = this->Clock.nsecsElapsed() * 1e-9;
+  const double now = this->clockNow();
   if (this->cameraMovedByOthers())
   {
     // ParaView moved the camera (reset camera, a link, an animation, undo):
