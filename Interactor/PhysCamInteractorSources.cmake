@@ -23,7 +23,8 @@ set(physcam_interactor_core_headers
   PhysCamParameters.h
   PhysCamParameterFile.h
   PhysCamParameterTable.h
-  PhysCamPresets.h)
+  PhysCamPresets.h
+  PhysCamServerClock.h)
 
 set(physcam_interactor_sources
   PhysCamModel.cxx PhysCamParameters.cxx PhysCamParameterFile.cxx PhysCamPresets.cxx

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamXKeyTimes.h"
+#include "PhysCamServerClock.h"
 
 #ifdef PHYSCAM_HAVE_X11
 // The standard headers first: Xlibint.h defines min and max as macros.
@@ -43,10 +44,7 @@ struct Watched
   WireToEvent Previous[5] = { nullptr, nullptr, nullptr, nullptr, nullptr };
   std::deque<Stamp> Stamps;
   std::deque<Stamp> Motions; // apart: a stream of motion never pushes out a key
-  double Offset = std::numeric_limits<double>::infinity(); // steady - server, s
-  bool HaveServerBase = false;
-  Time LastServer = 0;
-  double Unwrapped = 0.0; // server time in s, unwrapped
+  ServerClock Clock;         // the server's stamps on the steady clock
 };
 
 // Xlib's hooks carry no user data: the watched displays are found by pointer.
@@ -162,29 +160,8 @@ bool TakeStamp(Watched& watched, int type, unsigned int code, double& steadySeco
   {
     if (it->Type == type && it->Code == code)
     {
-      // Server time in seconds, unwrapped across the 32-bit millisecond wrap.
-      if (!w->HaveServerBase)
-      {
-        w->Unwrapped = it->ServerTime / 1000.0;
-        w->HaveServerBase = true;
-      }
-      else
-      {
-        const std::int64_t step =
-          static_cast<std::int32_t>(static_cast<std::uint32_t>(it->ServerTime - w->LastServer));
-        w->Unwrapped += step / 1000.0;
-      }
-      w->LastServer = it->ServerTime;
-      // The offset. Xorg, Xvfb and Xwayland stamp events with the system's
-      // monotonic clock in milliseconds, the steady clock's own: a stamp
-      // within the last minute before it was read means one clock (offset
-      // 0, so that even a first event read late keeps its time). Otherwise
-      // (a remote server) the smallest (read - stamp) seen: an upper bound
-      // that events read at once make tight.
-      const double now = SteadyNow();
-      const double lag = std::min(it->Read, now) - w->Unwrapped;
-      w->Offset = lag >= 0.0 && lag < 60.0 ? 0.0 : std::min(w->Offset, lag);
-      steadySeconds = std::min(now, w->Unwrapped + w->Offset);
+      steadySeconds =
+        w->Clock.ToSteady(static_cast<std::uint32_t>(it->ServerTime), it->Read, SteadyNow());
       stamps.erase(it);
       return true;
     }

@@ -12,6 +12,7 @@ add_executable(PhysCamCoreTests
   Core/TestSoak.cxx
   Core/TestBadInput.cxx
   Core/TestKeyTimeline.cxx
+  Core/TestServerClock.cxx
   Core/TestParameterFile.cxx
   Core/TestCollision.cxx)
 target_link_libraries(PhysCamCoreTests PRIVATE PhysCam::Interactor GTest::gtest_main)
@@ -440,6 +441,19 @@ if (PHYSCAM_WRAP_PYTHON)
       "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_keys.py")
   set_tests_properties(x.window.keys PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
+  # The X server's key state that the ParaView plugin asks (plain C++ over
+  # xcb), with keys held through xdotool on an X server of its own.
+  find_package(X11)
+  if (TARGET X11::xcb)
+    add_executable(PhysCamXKeyStateTests X/TestXKeyState.cxx
+      "${PROJECT_SOURCE_DIR}/ParaView/Plugin/PhysCamXKeyState.cxx")
+    target_include_directories(PhysCamXKeyStateTests PRIVATE "${PROJECT_SOURCE_DIR}/ParaView/Plugin")
+    target_compile_definitions(PhysCamXKeyStateTests PRIVATE PHYSCAM_HAVE_XCB)
+    target_link_libraries(PhysCamXKeyStateTests PRIVATE X11::xcb GTest::gtest_main)
+    add_test(NAME x.keystate
+      COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:PhysCamXKeyStateTests>)
+    set_tests_properties(x.keystate PROPERTIES TIMEOUT 120)
+  endif ()
   # Every key, the mouse, coasting, the walkthrough's own keys, the presets,
   # and the CPU at rest with and without a device; and vedo.
   add_test(NAME x.window.use

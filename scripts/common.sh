@@ -17,7 +17,7 @@ PHYSCAM_PACKAGES=(
   libgtest-dev libbenchmark-dev
   libhidapi-dev libusb-1.0-0-dev libspnav-dev
   clang libclang-rt-14-dev
-  libx11-dev xvfb xauth libgl1-mesa-dri xdotool
+  libx11-dev libxcb1-dev xvfb xauth libgl1-mesa-dri xdotool
   python3-vedo mricron-data
 )
 

@@ -25,6 +25,7 @@ paraview_add_plugin(PhysCamParaView
     pqPhysCamNavigation.cxx pqPhysCamNavigation.h
     pqPhysCamToolBar.cxx pqPhysCamToolBar.h
     pqPhysCamPanel.cxx pqPhysCamPanel.h
+    PhysCamXKeyState.cxx PhysCamXKeyState.h
     ${navigation_sources} ${toolbar_sources} ${panel_sources}
   MODULES PhysCamParaView::Interactor PhysCamParaView::Devices
   MODULE_FILES
@@ -37,3 +38,10 @@ target_link_libraries(PhysCamParaView PRIVATE PhysCamParaView::Interactor PhysCa
 # The input pipeline's ranges (PhysCamInputPipeline.h) for the panel's device settings.
 target_include_directories(PhysCamParaView PRIVATE
   $<TARGET_PROPERTY:PhysCamDeviceProtocols,INTERFACE_INCLUDE_DIRECTORIES>)
+# X's key state, asked on a connection of the plugin's own (PhysCamXKeyState.h):
+# how a release Qt calls real is told from X's autorepeat.
+find_package(X11)
+if (TARGET X11::xcb)
+  target_link_libraries(PhysCamParaView PRIVATE X11::xcb)
+  target_compile_definitions(PhysCamParaView PRIVATE PHYSCAM_HAVE_XCB)
+endif ()

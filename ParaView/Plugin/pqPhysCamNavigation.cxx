@@ -4,6 +4,8 @@
 #include "PhysCamInputPipeline.h"
 #include "PhysCamKeyTimeline.h"
 #include "PhysCamMemory.h"
+#include "PhysCamServerClock.h"
+#include "PhysCamXKeyState.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraInputSource.h"
 #include "vtkPhysicalCameraParameters.h"
@@ -36,6 +38,7 @@
 
 #include <QApplication>
 #include <QFile>
+#include <QGuiApplication>
 #include <QKeyEvent>
 #include <QKeySequence>
 #include <QLocale>
@@ -74,7 +77,7 @@ public:
   static vtkPhysCamQtKeySource* New();
   vtkTypeMacro(vtkPhysCamQtKeySource, vtkPhysicalCameraInputSource);
 
-  static constexpr int Bindings = 12;
+  static constexpr int Bindings = pqPhysCamNavigation::Bindings;
   static_assert(Bindings <= physcam::KeyTimeline::MaxKeys, "a timeline holds every binding");
 
   /// Step number step starts at time seconds on the clock.
@@ -85,8 +88,20 @@ public:
     this->Sampled = seconds;
     this->Keys.Forget(seconds); // what ended before cannot count again
   }
-  void Press(int binding, double seconds) { this->Keys.Press(binding, seconds); }
-  void Release(int binding, double seconds) { this->Keys.Release(binding, seconds); }
+  /// A press or release at seconds, no earlier than the steps already taken
+  /// (they cannot take it any more): the time it counts from, returned.
+  double Press(int binding, double seconds)
+  {
+    seconds = std::max(seconds, this->Sampled);
+    this->Keys.Press(binding, seconds);
+    return seconds;
+  }
+  double Release(int binding, double seconds)
+  {
+    seconds = std::max(seconds, this->Sampled);
+    this->Keys.Release(binding, seconds);
+    return seconds;
+  }
   void ReleaseAll(double seconds)
   {
     for (int b = 0; b < Bindings; ++b)
@@ -766,6 +781,7 @@ void pqPhysCamNavigation::setEnabled(bool on)
   if (!on)
   {
     this->stopMoving();
+    this->dropHeldBackReleases();
     this->Keys->ReleaseAll(this->clockNow());
     this->Engine->SetBrake(false);
     this->BrakeHeld = false;
@@ -896,17 +912,26 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
     inView = inView || (watched == stereo->embeddedOpenGLWindow());
   }
 #endif
+  auto* key = static_cast<QKeyEvent*>(event);
+  const bool press = event->type() == QEvent::KeyPress;
+  const int binding = BindingOf(key->key());
+  // A repeat Qt recognised is neither a press nor a release; a press after a
+  // held-back release is looked at (it may be the repeat Qt missed).
+  const bool repeat =
+    key->isAutoRepeat() && !(press && binding >= 0 && this->HeldBack[binding].Active);
   if (!inView)
   {
-    auto* key = static_cast<QKeyEvent*>(event);
-    if (event->type() == QEvent::KeyRelease && !key->isAutoRepeat())
+    // A held key's release, or the press that may take a held-back release
+    // back (the focus moved on while the key was held).
+    if (press && !repeat && binding >= 0 && this->HeldBack[binding].Active)
     {
-      const int binding = BindingOf(key->key());
+      this->bindingKey(binding, key->key(), key->nativeScanCode(), true, this->keyTime(key));
+    }
+    if (!press && !repeat)
+    {
       if (binding >= 0 && this->Keys->IsHeld(binding))
       {
-        const double now = this->clockNow();
-        this->Keys->Release(binding, now);
-        this->reportKey(key->key(), false, now);
+        this->bindingKey(binding, key->key(), key->nativeScanCode(), false, this->keyTime(key));
       }
       if (key->key() == Qt::Key_Space && this->BrakeHeld)
       {
@@ -916,32 +941,15 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
     }
     return QObject::eventFilter(watched, event);
   }
-  auto* key = static_cast<QKeyEvent*>(event);
-  const bool press = event->type() == QEvent::KeyPress;
-  const double now = this->clockNow();
-  const int binding = BindingOf(key->key());
   if (key->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier))
   {
     return QObject::eventFilter(watched, event); // the application's shortcuts
   }
   if (binding >= 0)
   {
-    // A held key's repeats are neither presses nor releases.
-    if (!key->isAutoRepeat())
+    if (!repeat)
     {
-      if (press)
-      {
-        if (!this->Moving)
-        {
-          this->startMoving(now);
-        }
-        this->Keys->Press(binding, now);
-      }
-      else
-      {
-        this->Keys->Release(binding, now);
-      }
-      this->reportKey(key->key(), press, now);
+      this->bindingKey(binding, key->key(), key->nativeScanCode(), press, this->keyTime(key));
     }
     return true;
   }
@@ -969,6 +977,136 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
     return true;
   }
   return QObject::eventFilter(watched, event);
+}
+
+double pqPhysCamNavigation::keyTime(const QKeyEvent* key)
+{
+  const double now = this->clockNow();
+  if (key->timestamp() == 0)
+  {
+    return now; // made by a program, not stamped
+  }
+  const double steadyNow = this->SteadyAtClockStart + now;
+  const double steady =
+    this->KeyStamps.ToSteady(static_cast<std::uint32_t>(key->timestamp()), steadyNow, steadyNow);
+  return std::min(now, steady - this->SteadyAtClockStart);
+}
+
+void pqPhysCamNavigation::bindingKey(int binding, int qtKey, unsigned int keycode, bool press, double t)
+{
+  HeldBackRelease& back = this->HeldBack[binding];
+  if (press)
+  {
+    if (back.Active)
+    {
+      // After a release held back: the repeat's press (its stamp, within
+      // the timeline's autorepeat gap) takes the release back; a later one
+      // is a new press after a real release.
+      const double at = this->Keys->Press(binding, t);
+      this->XKeys.Forget(back.Ticket);
+      const bool repeated = at - back.Time <= physcam::KeyTimeline::AutorepeatGap;
+      if (!repeated)
+      {
+        this->reportKey(back.QtKey, false, back.Time);
+        this->reportKey(qtKey, true, at);
+      }
+      back = HeldBackRelease();
+      return;
+    }
+    if (this->Keys->IsHeld(binding))
+    {
+      return; // held already
+    }
+    if (!this->Moving)
+    {
+      this->startMoving(t); // from the press: its whole push counts
+    }
+    this->reportKey(qtKey, true, this->Keys->Press(binding, t));
+    return;
+  }
+  if (!this->Keys->IsHeld(binding))
+  {
+    return;
+  }
+  const double at = this->Keys->Release(binding, t);
+  // On X the release may be a repeat's that Qt took for real: held back
+  // until the server tells (its answer comes within a round trip).
+  if (!this->XKeysTried && QGuiApplication::platformName() == QLatin1String("xcb"))
+  {
+    this->XKeysTried = true;
+    std::string why;
+    if (!this->XKeys.Open(nullptr, why))
+    {
+      this->report(QString("key releases taken as Qt tells them: %1").arg(QString::fromStdString(why)));
+    }
+  }
+  const unsigned int ticket = this->XKeys.IsOpen() ? this->XKeys.Ask() : 0;
+  if (ticket == 0 || !this->Moving)
+  {
+    this->reportKey(qtKey, false, at);
+    return;
+  }
+  back.Active = true;
+  back.QtKey = qtKey;
+  back.Keycode = keycode;
+  back.Time = at;
+  back.Arrived = this->clockNow();
+  back.Ticket = ticket;
+  back.Down = false;
+}
+
+double pqPhysCamNavigation::settleReleases(double now)
+{
+  double until = now;
+  for (HeldBackRelease& back : this->HeldBack)
+  {
+    if (!back.Active)
+    {
+      continue;
+    }
+    bool real = now - back.Arrived >= MaxReleaseWait; // no word, or no press, in time
+    if (!back.Down && !real)
+    {
+      switch (this->XKeys.Poll(back.Ticket, back.Keycode))
+      {
+        case physcam::XKeyState::Down:
+          back.Down = true; // a press is on its way
+          break;
+        case physcam::XKeyState::Waiting:
+          break;
+        default:
+          real = true; // up, or no answer will come
+      }
+    }
+    if (real)
+    {
+      this->XKeys.Forget(back.Ticket);
+      this->reportKey(back.QtKey, false, back.Time);
+      back = HeldBackRelease();
+      continue;
+    }
+    until = std::min(until, back.Time);
+  }
+  return until;
+}
+
+void pqPhysCamNavigation::dropHeldBackReleases()
+{
+  for (HeldBackRelease& back : this->HeldBack)
+  {
+    if (back.Active)
+    {
+      this->XKeys.Forget(back.Ticket);
+      this->reportKey(back.QtKey, false, back.Time);
+      back = HeldBackRelease();
+    }
+  }
+}
+
+bool pqPhysCamNavigation::anyHeldBack() const
+{
+  return std::any_of(std::begin(this->HeldBack), std::end(this->HeldBack),
+    [](const HeldBackRelease& back) { return back.Active; });
 }
 
 void pqPhysCamNavigation::fitToData()
@@ -1079,6 +1217,7 @@ void pqPhysCamNavigation::stopMoving()
   }
   this->Moving = false;
   this->Timer.stop();
+  this->dropHeldBackReleases();
   this->Keys->ReleaseAll(this->clockNow());
   if (this->View)
   {
@@ -1117,7 +1256,7 @@ void pqPhysCamNavigation::tick()
   {
     // ParaView moved the camera (reset camera, a link, an animation, undo):
     // the motion stops there, and goes on from there if a key is held.
-    const bool held = this->Keys->AnyHeld();
+    const bool held = this->Keys->AnyHeld() || this->anyHeldBack();
     this->report("camera moved by ParaView " + this->poseText());
     this->restartFrom(now);
     if (!held)
@@ -1127,9 +1266,11 @@ void pqPhysCamNavigation::tick()
     return;
   }
   // The whole time since the last frame (the model steps it in fixed steps
-  // and keeps the remainder), at most the model's longest call.
-  const double elapsed = std::min(now - this->LastTick, 3600.0);
-  this->LastTick = now;
+  // and keeps the remainder), at most the model's longest call; no further
+  // than a release that may yet be taken back.
+  const double until = this->settleReleases(now);
+  const double elapsed = std::min(std::max(0.0, until - this->LastTick), 3600.0);
+  this->LastTick = std::max(this->LastTick, until);
   if (this->Device)
   {
     this->Device->Poll(); // its reports, for the steps to come
@@ -1143,7 +1284,8 @@ void pqPhysCamNavigation::tick()
   ++this->Frames;
   this->resetCameraIfAsked();
 
-  if (!this->Keys->AnyHeld() && !this->Keys->AnyPending() && !this->deviceDeflected() &&
+  if (!this->Keys->AnyHeld() && !this->anyHeldBack() && !this->Keys->AnyPending() &&
+    !this->deviceDeflected() &&
     this->Engine->IsAtRest())
   {
     this->stopMoving();

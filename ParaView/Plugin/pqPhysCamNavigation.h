@@ -12,10 +12,15 @@
  *   wherever it goes): W/S, A/D, R/F
  *   push along the camera's axes, the arrows and Q/E turn, Shift pushes three
  *   times as hard, Space brakes while held, 1 ... 9 and 0 choose the presets.
- *   A held key's auto-repeat is not a new press (QKeyEvent::isAutoRepeat).
  *   They reach the model as an input source (vtkPhysicalCameraInputSource),
- *   each press and release at the time it came, so a push lasts as long as
- *   the key was held, whatever the frame times.
+ *   each press and release at the time the window system stamped it
+ *   (QKeyEvent::timestamp), so a push lasts as long as the key was held,
+ *   whatever the frame times and however late an event was handled.
+ *   A held key's auto-repeat is not a new press: Qt marks most repeats
+ *   (QKeyEvent::isAutoRepeat); on X, a release Qt calls real is held back
+ *   until the X server says the key is up or a press with its stamp takes it
+ *   back (physcam::XKeyState), and the model steps no further than that
+ *   release meanwhile.
  * - A timer steps the model while something moves, and only then.
  * - Every frame goes through the view's interactor (its interaction events,
  *   then a render), so ParaView's level of detail and remote rendering apply.
@@ -48,8 +53,13 @@
 
 #include <vtkSmartPointer.h>
 
-#include <array>
+#include "PhysCamServerClock.h"
+#include "PhysCamXKeyState.h"
 
+#include <array>
+#include <memory>
+
+class QKeyEvent;
 class QRect;
 class pqOutputPort;
 class pqView;
@@ -63,6 +73,8 @@ class pqPhysCamNavigation : public QObject
   Q_OBJECT
 
 public:
+  /// The keys bound to the camera's axes (W/S, A/D, R/F, the arrows, Q/E).
+  static constexpr int Bindings = 12;
   pqPhysCamNavigation(QObject* parent = nullptr);
   ~pqPhysCamNavigation() override;
 
@@ -181,6 +193,35 @@ private:
   void onDeviceInput(double steadySeconds);
   void resetCameraIfAsked();
   double clockNow() const { return this->Clock.nsecsElapsed() * 1e-9; }
+  /// The time of key on the clock: its window system stamp, or now without one.
+  double keyTime(const QKeyEvent* key);
+  /// A press or release of binding (Qt key qtKey, X keycode keycode) at t.
+  void bindingKey(int binding, int qtKey, unsigned int keycode, bool press, double t);
+  /// The held-back releases the server has answered for, or that waited
+  /// MaxReleaseWait: taken as real. Returns the time the model may step to.
+  double settleReleases(double now);
+  /// Every held-back release taken as real now (the motion stops).
+  void dropHeldBackReleases();
+  bool anyHeldBack() const;
+
+  /// A release Qt calls real that may be X's autorepeat (see XKeyState).
+  struct HeldBackRelease
+  {
+    bool Active = false;
+    int QtKey = 0;
+    unsigned int Keycode = 0;
+    double Time = 0.0;    ///< the release, on the clock (where the steps wait)
+    double Arrived = 0.0; ///< when it came
+    unsigned int Ticket = 0;
+    bool Down = false; ///< the server had the key down: a press is on its way
+  };
+  /// s: a held-back release with no answer, or no press after the server's
+  /// "down", is taken as real after this long.
+  static constexpr double MaxReleaseWait = 0.5;
+  HeldBackRelease HeldBack[Bindings];
+  physcam::XKeyState XKeys;
+  bool XKeysTried = false;
+  physcam::ServerClock KeyStamps;
 
   bool Enabled = true;
   bool Moving = false;

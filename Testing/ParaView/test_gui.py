@@ -20,7 +20,7 @@ import time
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "X"))
-from xwindow import Magellan, cpu_share_over, xdotool  # noqa: E402
+from xwindow import Magellan, busy_cores, cpu_share_over, key_repeat, xdotool  # noqa: E402
 
 PLUGIN_DIR = os.environ.get("PHYSCAM_PARAVIEW_PLUGIN_DIR", "")
 PARAVIEW_PYTHON = os.environ.get("PHYSCAM_PARAVIEW_PYTHON", "")
@@ -324,6 +324,32 @@ def test_a_held_key_flies_the_view_for_as_long_as_it_is_held(folder):
     # The screenshots: nearer, the sphere covers more of the view.
     assert sphere_pixels(after, view) > 1.2 * sphere_pixels(before, view), \
         (sphere_pixels(before, view), sphere_pixels(after, view))
+
+
+def test_a_key_held_through_fast_repeats_is_one_press_and_one_release(folder):
+    """X repeats a held key as a release and a press with one time stamp;
+    Qt calls such a release a repeat only when it finds the press right
+    behind it in its queue, which on a busy machine it may not have read yet.
+    Here X repeats every 4 ms from 40 ms on (some 360 pairs in a hold of
+    1.5 s) while two busy loops load the machine: the plugin still takes one
+    press and one release, as far apart as X's own, and the flight goes as
+    far as the library's model goes for that hold."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        paraview.wait_for_quiet()
+        with key_repeat(40, 4), busy_cores(2):
+            start, rest, held = fly_forward(paraview, view, 1.5, click=None)
+        keys = [l for l in paraview.seen if l.startswith("key W")]
+    finally:
+        paraview.close()
+    print("\n".join(keys))
+    assert [k.split()[2] for k in keys] == ["press", "release"], keys
+    low, high = bracket(start, start["preset"], held)
+    travelled = start["position"][2] - rest["position"][2]
+    print("travelled %.4f within [%.4f, %.4f], held %.3f s" % (travelled, low, high, held))
+    assert low <= travelled <= high, (travelled, low, high, held)
 
 
 def test_a_tap_gives_the_minimal_push(folder):

@@ -1,13 +1,18 @@
 """What the real-X tests share: the program in its window, read line by line;
-poses; xdotool; the program's CPU time; and a serial Magellan played
-through a pseudo-terminal, for a device the program really reads.
+poses; xdotool; X's key repeat; the program's CPU time; and a serial
+Magellan played through a pseudo-terminal, for a device the program really
+reads.
 """
+import contextlib
+import ctypes
+import ctypes.util
 import math
 import os
 import pty
 import queue
 import select
 import subprocess
+import sys
 import threading
 import time
 import tty
@@ -95,6 +100,54 @@ def pose(line):
 
 def xdotool(*args):
     subprocess.run(["xdotool", *args], check=True, timeout=30)
+
+
+@contextlib.contextmanager
+def key_repeat(delay_ms, interval_ms):
+    """X's key repeat (XKB's: the first repeat delay_ms after the press, then
+    one every interval_ms) for the with block, and back as it was after it."""
+    x11 = ctypes.CDLL(ctypes.util.find_library("X11") or "libX11.so.6")
+    x11.XOpenDisplay.restype = ctypes.c_void_p
+    x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    x11.XSync.argtypes = [ctypes.c_void_p, ctypes.c_int]
+    uint_p = ctypes.POINTER(ctypes.c_uint)
+    x11.XkbGetAutoRepeatRate.argtypes = [ctypes.c_void_p, ctypes.c_uint, uint_p, uint_p]
+    x11.XkbSetAutoRepeatRate.argtypes = [ctypes.c_void_p, ctypes.c_uint, ctypes.c_uint, ctypes.c_uint]
+    core_keyboard = 0x100  # XkbUseCoreKbd
+    display = x11.XOpenDisplay(None)
+    assert display, "cannot open the X display %r" % os.environ.get("DISPLAY")
+
+    def rate():
+        delay, interval = ctypes.c_uint(), ctypes.c_uint()
+        assert x11.XkbGetAutoRepeatRate(display, core_keyboard, ctypes.byref(delay),
+                                        ctypes.byref(interval)), "the X server has no XKB"
+        return delay.value, interval.value
+
+    try:
+        before = rate()
+        assert x11.XkbSetAutoRepeatRate(display, core_keyboard, delay_ms, interval_ms)
+        x11.XSync(display, 0)
+        assert rate() == (delay_ms, interval_ms), (rate(), delay_ms, interval_ms)
+        yield before
+    finally:
+        try:
+            x11.XkbSetAutoRepeatRate(display, core_keyboard, *before)
+            x11.XSync(display, 0)
+        finally:
+            x11.XCloseDisplay(display)
+
+
+@contextlib.contextmanager
+def busy_cores(count):
+    """count processes that keep a core busy each, for the with block."""
+    loops = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(count)]
+    try:
+        yield
+    finally:
+        for loop in loops:
+            loop.kill()
+            loop.wait()
 
 
 def window_of_program(name="PhysCam walkthrough"):
