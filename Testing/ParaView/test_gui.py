@@ -951,6 +951,142 @@ def test_a_device_button_set_to_reset_the_camera_is_paraviews_reset_during_a_fli
     assert rest["position"][2] < reset["position"][2] - 0.01, (reset, rest)
 
 
+def test_paraviews_camera_undo_takes_the_flight_back_and_the_next_flies_from_there(folder):
+    """A flight of the plugin is one interaction on ParaView's camera undo
+    stack (the plugin starts and ends it on the view's interactor): Edit >
+    Camera Undo (Ctrl+B, a key the plugin leaves to ParaView) takes the view
+    back to where the flight began, the sphere as small as before, and the
+    next push flies from there."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        paraview.wait_for_quiet()
+        before = sphere_pixels(screenshot(), view)
+        start, rest, _ = fly_forward(paraview, view, 0.5, click=None)
+        paraview.wait_for("still frame")
+        flown = sphere_pixels(screenshot(), view)
+        xdotool("key", "ctrl+b")
+        # Undone: polled on the screen (ParaView tells nothing), with a deadline.
+        end = time.monotonic() + 30.0
+        while True:
+            undone = sphere_pixels(screenshot(), view)
+            if abs(undone - before) <= 0.02 * before:
+                break
+            assert time.monotonic() < end, (before, flown, undone)
+            time.sleep(0.2)
+        paraview.skip()
+        xdotool("key", "--delay", "0", "w")
+        again = fields(paraview.wait_for("moving"))
+        after = fields(paraview.wait_for("rest", timeout=120.0))
+    finally:
+        paraview.close()
+    scale = math.dist(start["position"], start["focal"])
+    print("sphere pixels %d before, %d flown, %d undone; the flight went from z %.4f to %.4f, "
+          "the next began at %.4f" % (before, flown, undone, start["position"][2],
+                                      rest["position"][2], again["position"][2]))
+    # Flown about 1.1 of the 13.4 units to the sphere's centre: its area on
+    # the screen grows as the square of the distance's ratio, about 1.18.
+    assert flown > 1.1 * before, (before, flown)
+    assert rest["position"][2] < start["position"][2] - 0.1, (start, rest)
+    for key in ("position", "focal", "up"):
+        assert math.dist(again[key], start[key]) < 1e-6 * scale, (key, start, again)
+    assert after["position"][2] < again["position"][2], (again, after)
+
+
+# Two render views side by side, the sphere in both, their cameras linked
+# (ParaView's camera link), the first one active.
+LINKED_SCENE = """
+import os
+from paraview.simple import (AddCameraLink, AssignViewToLayout, CreateView, GetActiveViewOrCreate,
+                             GetLayout, ResetCamera, Render, SetActiveView, Show, Sphere)
+sphere = Sphere(Radius=2.0, ThetaResolution=32, PhiResolution=32)
+first = GetActiveViewOrCreate("RenderView")
+Show(sphere, first)
+layout = GetLayout(first)
+layout.SplitHorizontal(0, 0.5)
+second = CreateView("RenderView")
+AssignViewToLayout(view=second, layout=layout, hint=2)
+Show(sphere, second)
+AddCameraLink(first, second, "flight")
+SetActiveView(first)
+ResetCamera(first)
+Render(first)
+Render(second)
+with open(os.environ["PHYSCAM_SCENE_READY"], "w") as ready:
+    ready.write("ready")
+"""
+
+
+def test_a_camera_link_carries_the_flight_and_its_other_view_moves_the_flight(folder):
+    """Two views with linked cameras. W flies the first: the link carries
+    the flight to the second (the same sphere, as large in both). Then W held
+    again, and the mouse wheel over the second view (not clicked: the first
+    keeps the keys) zooms it: the link moves the first view's camera, the
+    plugin sees ParaView move it and flies on from there, so the zoom is
+    kept: the flight and the zoom together go further than the hold alone
+    could, and the two views still show the same."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")), scene=LINKED_SCENE)
+    try:
+        paraview.wait_for("started enabled 1")
+        paraview.wait_for_scene()
+        # The first view laid out beside the second (narrower than half the
+        # screen), polled with a deadline; the second is as wide, to its right
+        # beyond the splitter (a margin for it on either side).
+        end = time.monotonic() + 60.0
+        while box(paraview.last("view", where=lambda l: "hidden" not in l))[2] >= 640:
+            assert time.monotonic() < end, "the views were never split:\n" + "\n".join(paraview.lines())
+            time.sleep(0.1)
+        view = focused_view(paraview)
+        # Roughly where the second view is (to the right, beyond the splitter):
+        # its own place is read at the end, when a click makes it active.
+        guess = [view[0] + view[2] + 12, view[1], view[2] - 24, view[3]]
+        paraview.wait_for_quiet()
+        shots = {"before": screenshot()}
+        start, rest, held = fly_forward(paraview, view, 1.0, click=None)
+        paraview.wait_for("still frame")
+        shots["flown"] = screenshot()
+        # Again, with the wheel over the second view meanwhile.
+        paraview.wait_for_quiet()
+        paraview.skip()
+        xdotool("mousemove", *centre(view))
+        xdotool("keydown", "w")
+        again = fields(paraview.wait_for("moving"))
+        xdotool("mousemove", *centre(guess))
+        xdotool("click", "--repeat", "2", "--delay", "60", "4")
+        moved = fields(paraview.wait_for("camera moved by ParaView"))
+        time.sleep(0.5)  # W held on after the zoom
+        xdotool("keyup", "w")
+        zoomed = fields(paraview.wait_for("rest", timeout=120.0))
+        paraview.wait_for("still frame")
+        shots["zoomed"] = screenshot()
+        # The second view's place: a middle click (ParaView pans on a drag
+        # only) makes it the active view, which the plugin reports.
+        paraview.skip()
+        xdotool("click", "2")
+        second = box(paraview.wait_for("view", where=lambda l: "hidden" not in l and box(l)[0] > view[0]))
+    finally:
+        paraview.close()
+    assert second[2:] == view[2:], (view, second)
+    pixels = {k: [sphere_pixels(image, v) for v in (view, second)] for k, image in shots.items()}
+    print("sphere pixels (first view, second view): %r" % pixels)
+    before, flown, both = pixels["before"], pixels["flown"], pixels["zoomed"]
+    # Flown about 2.2 of the 25.3 units to the sphere's centre (the views are
+    # narrow, the reset camera far): its area grows about 1.2-fold.
+    assert flown[0] > 1.1 * before[0], (before, flown)
+    assert abs(flown[1] - flown[0]) <= 0.01 * flown[0], flown
+    low, high = bracket(start, start["preset"], held)
+    assert low <= start["position"][2] - rest["position"][2] <= high, (start, rest, low, high)
+    # The second flight: W held about as long, plus the zoom (the wheel
+    # dollies toward the focal point, here along minus z as W flies).
+    travelled = again["position"][2] - zoomed["position"][2]
+    print("the link moved the first view to z %.4f; with the zoom the flight went %.4f "
+          "(a hold of %.3f s alone: at most %.4f)" % (moved["position"][2], travelled, held, high))
+    assert moved["position"][2] < again["position"][2], (again, moved)
+    assert travelled > 1.5 * high, (travelled, high)
+    assert abs(both[1] - both[0]) <= 0.01 * both[0], both
+
+
 def test_a_key_released_elsewhere_ends_its_push(folder):
     """W held in the view, then the toolbar's field menu opened (it takes the
     keyboard): the release of W goes to the menu, and still ends the push
