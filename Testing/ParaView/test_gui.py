@@ -540,6 +540,72 @@ def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
         magellan.close()
 
 
+def slow_scene(delay):
+    """The sphere's scene, with every frame of the view taking delay seconds
+    more (an observer of its renderer sleeps: a view as slow as a large
+    volume in software)."""
+    return SCENE.replace("Render()\n", """Render()
+import time
+if %r > 0:
+    GetActiveViewOrCreate("RenderView").GetRenderer().AddObserver(
+        "EndEvent", lambda caller, event: time.sleep(%r))
+""" % (delay, delay), 1)
+
+
+def twist_in_paraview(folder, delay):
+    """The angle (degrees) a 1 s twist of a serial Magellan about its
+    vertical axis turns the view whose frames take delay seconds more, and
+    the frames a second while it moved."""
+    os.makedirs(folder, exist_ok=True)
+    link = os.path.join(folder, "magellan")
+    magellan = Magellan(link)
+    home = home_without_welcome(os.path.join(folder, "home"), {"SerialPort": link})
+    paraview = ParaView(folder, home, scene=slow_scene(delay))
+    try:
+        paraview.wait_for("started enabled 1")
+        assert paraview.wait_for("device").startswith("device Magellan"), paraview.seen
+        magellan.streaming.wait(timeout=30)
+        focused_view(paraview)
+        paraview.wait_for_quiet()
+        paraview.skip()
+        magellan.push([0, 0, 0, 0, 300, 0], 1.0)
+        start = fields(paraview.wait_for("moving"))
+        rest_line = paraview.wait_for("rest", timeout=120.0)
+    finally:
+        paraview.close()
+        magellan.close()
+    rest = fields(rest_line)
+    words = rest_line.split()
+    frames = int(words[words.index("frames") + 1])
+    seconds = float(words[words.index("seconds") + 1])
+
+    def unit(v):
+        n = math.sqrt(sum(c * c for c in v))
+        return [c / n for c in v]
+
+    before = unit([f - p for f, p in zip(start["focal"], start["position"])])
+    after = unit([f - p for f, p in zip(rest["focal"], rest["position"])])
+    cos = max(-1.0, min(1.0, sum(a * b for a, b in zip(before, after))))
+    return math.degrees(math.acos(cos)), frames / seconds
+
+
+def test_a_device_twist_turns_the_view_the_same_at_a_slow_frame_rate(folder):
+    """The device's reports keep the times they came at, and each step of the
+    model, taken late after a slow frame, gets the report of its own time:
+    a 1 s twist turns the view as far at ParaView's own frame rate as when
+    every frame takes 0.3 s more (3 frames a second). Within 5%, as for the
+    library's window: the twist's own length, timed by the test's player,
+    varies by a report (16 ms) or two."""
+    light, light_fps = twist_in_paraview(os.path.join(folder, "light"), 0.0)
+    slow, slow_fps = twist_in_paraview(os.path.join(folder, "slow"), 0.3)
+    print("a 1 s twist: %.2f degrees at %.0f frames a second, %.2f degrees at %.1f"
+          % (light, light_fps, slow, slow_fps))
+    assert slow_fps < 5.0, "the slow run was not slow"
+    assert light_fps > 2.0 * slow_fps, (light_fps, slow_fps)
+    assert light > 10.0, light
+    assert slow == pytest.approx(light, rel=0.05), (light, slow)
+
+
 def test_the_device_settings_in_the_panel_shape_its_input_and_are_kept(folder):
     """The panel's device settings on a serial Magellan. Kept values that are
     no values (NaN, 1e9 beyond its range, a word) read as the device's
