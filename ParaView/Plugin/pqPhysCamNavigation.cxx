@@ -419,7 +419,29 @@ void pqPhysCamNavigation::setDeviceSettings(const DeviceSettings& s)
   {
     settings->setValue(ButtonKey(b), s.ButtonAction[b]);
   }
+  this->keepSettings();
   this->applyDeviceSettings();
+}
+
+void pqPhysCamNavigation::keepSettings()
+{
+  // Written now, not when Qt gets round to it: a ParaView that is killed or
+  // crashes right after a choice still keeps it.
+  pqSettings* settings = pqApplicationCore::instance()->settings();
+  settings->sync();
+  if (settings->status() == QSettings::NoError || this->SettingsRefused)
+  {
+    return;
+  }
+  this->SettingsRefused = true; // told once
+  const QString text = QString("the settings cannot be written to %1 (%2): the choices last only this session")
+                         .arg(settings->fileName(),
+                           settings->status() == QSettings::AccessError ? "not writable" : "not a settings file");
+  this->report(text);
+  if (auto* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
+  {
+    window->statusBar()->showMessage("PhysCam: " + text, 10000);
+  }
 }
 
 void pqPhysCamNavigation::applyDeviceSettings()
@@ -474,6 +496,7 @@ void pqPhysCamNavigation::setSerialPort(const QString& port)
     return;
   }
   pqApplicationCore::instance()->settings()->setValue("PhysCam/SerialPort", port);
+  this->keepSettings();
   // The device in use let go (the camera coasts), then looked for anew.
   if (this->Device)
   {
@@ -787,6 +810,7 @@ void pqPhysCamNavigation::setEnabled(bool on)
     this->BrakeHeld = false;
   }
   pqApplicationCore::instance()->settings()->setValue("PhysCam/Enabled", on);
+  this->keepSettings();
   this->report(QString("enabled %1").arg(on));
   Q_EMIT this->enabledChanged(on);
 }
@@ -801,6 +825,7 @@ bool pqPhysCamNavigation::setPreset(const QString& name)
   const bool changed = name != this->Preset;
   this->Preset = name;
   pqApplicationCore::instance()->settings()->setValue("PhysCam/Preset", name);
+  this->keepSettings();
   if (changed)
   {
     this->report(QString("preset %1").arg(name));

@@ -192,6 +192,9 @@ private:
   void onDeviceEvent(unsigned long event, const char* message);
   void onDeviceInput(double steadySeconds);
   void resetCameraIfAsked();
+  /// The settings written to their file now; told once if they cannot be.
+  void keepSettings();
+  bool SettingsRefused = false;
   double clockNow() const { return this->Clock.nsecsElapsed() * 1e-9; }
   /// The time of key on the clock: its window system stamp, or now without one.
   double keyTime(const QKeyEvent* key);

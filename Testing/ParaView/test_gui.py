@@ -741,7 +741,9 @@ def through_file_dialog(paraview, button, path, told):
             return paraview.wait_for(told, timeout=5.0)
         except AssertionError:
             continue
-    raise AssertionError("the file dialog did not give '%s'" % told)
+    raise AssertionError("the file dialog did not give '%s' (the focus on %s); the plugin said:\n%s"
+                         % (told, "the dialog still" if focused_window() != main else "ParaView",
+                            "\n".join(paraview.seen[-12:])))
 
 
 def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
@@ -1242,6 +1244,32 @@ Render()
 style.GetParameters().Save({saved!r})
 scripted = "scripted " + " ".join(v.hex() for v in start + pose()) + " " + length.hex() + " "
 """
+
+
+def test_settings_that_cannot_be_written_are_told_once_and_the_users_file_is_kept(folder):
+    """ParaView's settings folder taken by a file of the user's (so no
+    settings file can be written there): the plugin, which writes each choice
+    at once (the preset chosen at start among them), says once that the
+    settings cannot be written and that the choices last only this session;
+    it starts and runs its scene, and the user's file is untouched."""
+    home = os.path.join(folder, "home")
+    os.makedirs(os.path.join(home, ".config"))
+    users = os.path.join(home, ".config", "ParaView")
+    with open(users, "w") as f:
+        f.write("the user's own file\n")
+    paraview = ParaView(folder, home)
+    try:
+        told = paraview.wait_for("the settings cannot be written")
+        paraview.wait_for("started enabled 1")
+        paraview.wait_for_scene()
+    finally:
+        paraview.close()
+    refusals = [l for l in paraview.lines() if l.startswith("the settings cannot be written")]
+    print(told)
+    assert len(refusals) == 1, refusals
+    assert "ParaView5.11.0.ini (not writable)" in told and "only this session" in told, told
+    with open(users) as f:
+        assert f.read() == "the user's own file\n"
 
 
 def test_a_report_file_that_is_a_fifo_is_refused_without_a_hang(folder):
