@@ -166,8 +166,12 @@ if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
     COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
       "${Python3_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
       "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_gui.py")
+  # hidapi's calls played for a SpaceNavigator on a socket of the test's,
+  # loaded before the real library into the GUI of one test.
+  add_library(PhysCamFakeHidapi SHARED Devices/FakeHidapi.c)
+  set_target_properties(PhysCamFakeHidapi PROPERTIES C_VISIBILITY_PRESET default)
   set_tests_properties(paraview.gui PROPERTIES TIMEOUT 600 ENVIRONMENT
-    "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_PARAVIEW_PLUGIN_DIR=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView;PHYSCAM_PARAVIEW_PYTHON=${paraview_python};PHYSCAM_PARAVIEW_PLUGIN_PYTHON=${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages")
+    "PHYSCAM_FAKE_HIDAPI=$<TARGET_FILE:PhysCamFakeHidapi>;PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_PARAVIEW_PLUGIN_DIR=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView;PHYSCAM_PARAVIEW_PYTHON=${paraview_python};PHYSCAM_PARAVIEW_PLUGIN_PYTHON=${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages")
   # The installed plugin alone: ParaView's modules on the path, not the build's.
   set_tests_properties(paraview.pvpython.installed PROPERTIES FIXTURES_REQUIRED paraview.installed
     ENVIRONMENT "PYTHONPATH=${paraview_python};PHYSCAM_PARAVIEW_PREFIX=${paraview_install}")

@@ -20,7 +20,8 @@ import time
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "X"))
-from xwindow import Magellan, busy_cores, cpu_share_over, key_repeat, xdotool  # noqa: E402
+from xwindow import (Magellan, SpaceNavigator, Spacenavd, busy_cores, cpu_share_over,  # noqa: E402
+                     key_repeat, xdotool)
 
 PLUGIN_DIR = os.environ.get("PHYSCAM_PARAVIEW_PLUGIN_DIR", "")
 PARAVIEW_PYTHON = os.environ.get("PHYSCAM_PARAVIEW_PYTHON", "")
@@ -55,7 +56,7 @@ class ParaView:
     """ParaView's GUI with the plugin, on a home folder of its own (its
     settings), and the plugin's report read line by line."""
 
-    def __init__(self, folder, home, scene=SCENE, arguments=(), python=None):
+    def __init__(self, folder, home, scene=SCENE, arguments=(), python=None, environment=None):
         self.report = os.path.join(folder, "report.txt")
         self.read = 0
         self.seen = []
@@ -66,7 +67,7 @@ class ParaView:
         self.log = open(os.path.join(folder, "paraview.log"), "w")
         self.process = subprocess.Popen(["paraview", *arguments, "--script=" + script],
                                         env=dict(paraview_environment(home, self.report, python),
-                                                 PHYSCAM_SCENE_READY=self.ready),
+                                                 PHYSCAM_SCENE_READY=self.ready, **(environment or {})),
                                         stdout=self.log, stderr=subprocess.STDOUT)
 
     def wait_for_scene(self, timeout=120.0):
@@ -604,6 +605,98 @@ def test_a_device_twist_turns_the_view_the_same_at_a_slow_frame_rate(folder):
     assert light_fps > 2.0 * slow_fps, (light_fps, slow_fps)
     assert light > 10.0, light
     assert slow == pytest.approx(light, rel=0.05), (light, slow)
+
+
+def test_spacenavd_flies_the_view_and_is_found_again_when_it_comes_back(folder):
+    """spacenavd (its socket, at the path given in SPNAV_SOCKET, played by the
+    test as the daemon plays it) with no serial port set: the plugin finds it
+    at start and shows it; a push forward flies the view forward; the daemon
+    stopped, the plugin says the connection was lost; the daemon back, it is
+    found again and drives again."""
+    path = os.path.join(folder, "spnav.sock")
+    daemon = Spacenavd(path)
+    home = home_without_welcome(os.path.join(folder, "home"))
+    paraview = ParaView(folder, home, environment={"SPNAV_SOCKET": path})
+    try:
+        paraview.wait_for("started enabled 1")
+        assert paraview.wait_for("device").startswith("device spacenavd"), paraview.seen
+        assert daemon.connected.wait(timeout=30)
+        focused_view(paraview)
+
+        def pushed_forward():
+            paraview.wait_for_quiet()
+            paraview.skip()
+            daemon.push([0, 0, 300, 0, 0, 0], 0.5)
+            return fields(paraview.wait_for("moving")), fields(paraview.wait_for("rest", timeout=120.0))
+
+        start, rest = pushed_forward()
+        print("spacenavd pushed forward: z %.4f to %.4f" % (start["position"][2], rest["position"][2]))
+        assert rest["position"][2] < start["position"][2] - 0.01, (start, rest)
+        assert abs(rest["position"][0] - start["position"][0]) < 1e-6, (start, rest)
+        assert abs(rest["position"][1] - start["position"][1]) < 1e-6, (start, rest)
+        daemon.close()
+        lost = paraview.wait_for("device", where=lambda l: "lost" in l or "unplugged" in l)
+        daemon = Spacenavd(path)
+        assert paraview.wait_for("device").startswith("device spacenavd"), paraview.seen
+        assert daemon.connected.wait(timeout=30)
+        again, after = pushed_forward()
+        assert after["position"][2] < again["position"][2] - 0.01, (again, after)
+    finally:
+        paraview.close()
+        daemon.close()
+    print("when the daemon stopped: " + lost)
+
+
+@pytest.mark.skipif(not os.environ.get("PHYSCAM_FAKE_HIDAPI"), reason="the played hidapi is not built")
+def test_a_usb_spacenavigator_through_hidapi_flies_the_view_and_is_found_again_when_plugged_back(folder):
+    """A USB SpaceNavigator, reached through the plugin's own hidapi calls
+    (only the kernel's side played: FakeHidapi.c, loaded before hidapi):
+    found at start and shown, pushed away from the user it flies the view
+    forward, a twist about its vertical axis turns the view; unplugged, the
+    plugin says so and the camera coasts; plugged back, it is found again
+    and drives again."""
+    path = os.path.join(folder, "spacenavigator.sock")
+    device = SpaceNavigator(path)
+    home = home_without_welcome(os.path.join(folder, "home"))
+    played = {"LD_PRELOAD": os.environ["PHYSCAM_FAKE_HIDAPI"], "PHYSCAM_FAKE_HID_SOCKET": path}
+    paraview = ParaView(folder, home, environment=played)
+    try:
+        paraview.wait_for("started enabled 1")
+        assert paraview.wait_for("device").startswith("device SpaceNavigator"), paraview.seen
+        assert device.opened.wait(timeout=30)
+        focused_view(paraview)
+
+        def pushed(translation, rotation):
+            paraview.wait_for_quiet()
+            paraview.skip()
+            device.push(translation, rotation, 0.5)
+            return fields(paraview.wait_for("moving")), fields(paraview.wait_for("rest", timeout=120.0))
+
+        # Away from the user (minus y in the HID frame) is forward.
+        start, rest = pushed([0, -300, 0], [0, 0, 0])
+        print("the SpaceNavigator pushed forward: z %.4f to %.4f" % (start["position"][2], rest["position"][2]))
+        assert rest["position"][2] < start["position"][2] - 0.01, (start, rest)
+        assert abs(rest["position"][0] - start["position"][0]) < 1e-6, (start, rest)
+        # Twisted about its vertical axis (z in the HID frame, pressed down):
+        # the view direction turns about the view's up, which stays.
+        start, rest = pushed([0, 0, 0], [0, 0, 300])
+        before = [f - p for f, p in zip(start["focal"], start["position"])]
+        after = [f - p for f, p in zip(rest["focal"], rest["position"])]
+        cos = sum(a * b for a, b in zip(before, after)) / math.hypot(*before) / math.hypot(*after)
+        turned = math.degrees(math.acos(max(-1.0, min(1.0, cos))))
+        print("twisted: the view turned %.2f degrees" % turned)
+        assert turned > 5.0, (start, rest)
+        assert math.dist(rest["up"], start["up"]) < 1e-6, (start, rest)
+        device.close()
+        assert "unplugged" in paraview.wait_for("device", where=lambda l: "unplugged" in l or "lost" in l)
+        device = SpaceNavigator(path)
+        assert paraview.wait_for("device").startswith("device SpaceNavigator"), paraview.seen
+        assert device.opened.wait(timeout=30)
+        again, after = pushed([0, -300, 0], [0, 0, 0])
+        assert after["position"][2] < again["position"][2] - 0.01, (again, after)
+    finally:
+        paraview.close()
+        device.close()
 
 
 def test_the_device_settings_in_the_panel_shape_its_input_and_are_kept(folder):
