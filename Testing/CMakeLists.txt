@@ -162,16 +162,22 @@ if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
   endforeach ()
   # The GUI with real X input (xdotool): keys, toolbar, settings; on an X
   # server of its own, so that no other test's window takes the focus.
-  add_test(NAME paraview.gui
-    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
-      "${Python3_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
-      "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_gui.py")
   # hidapi's calls played for a SpaceNavigator on a socket of the test's,
   # loaded before the real library into the GUI of one test.
   add_library(PhysCamFakeHidapi SHARED Devices/FakeHidapi.c)
   set_target_properties(PhysCamFakeHidapi PROPERTIES C_VISIBILITY_PRESET default)
-  set_tests_properties(paraview.gui PROPERTIES TIMEOUT 600 ENVIRONMENT
-    "PHYSCAM_FAKE_HIDAPI=$<TARGET_FILE:PhysCamFakeHidapi>;PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_PARAVIEW_PLUGIN_DIR=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView;PHYSCAM_PARAVIEW_PYTHON=${paraview_python};PHYSCAM_PARAVIEW_PLUGIN_PYTHON=${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages")
+  # The keys, the toolbar, the panel, the fields, ParaView moving the camera
+  # (paraview.gui), and the devices (paraview.gui.devices): two runs, each on
+  # an X server of its own.
+  foreach (part IN ITEMS gui gui_devices)
+    string(REPLACE "_" "." name "paraview.${part}")
+    add_test(NAME ${name}
+      COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+        "${Python3_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
+        "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_${part}.py")
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
+      "PHYSCAM_FAKE_HIDAPI=$<TARGET_FILE:PhysCamFakeHidapi>;PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_PARAVIEW_PLUGIN_DIR=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView;PHYSCAM_PARAVIEW_PYTHON=${paraview_python};PHYSCAM_PARAVIEW_PLUGIN_PYTHON=${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages")
+  endforeach ()
   # The installed plugin alone: ParaView's modules on the path, not the build's.
   set_tests_properties(paraview.pvpython.installed PROPERTIES FIXTURES_REQUIRED paraview.installed
     ENVIRONMENT "PYTHONPATH=${paraview_python};PHYSCAM_PARAVIEW_PREFIX=${paraview_install}")
