@@ -40,7 +40,10 @@
  *   its buttons' actions are set in the panel and kept in the settings.
  *
  * PHYSCAM_PARAVIEW_REPORT=FILE appends a line to FILE whenever the camera
- * comes to rest (and when the navigation starts), for scripts and tests.
+ * starts to move and comes to rest, at each key press and release the model
+ * takes, when the navigation starts, and where the view, the plugin's
+ * controls and ParaView's own Play and Reset Camera buttons are: for
+ * scripts and tests.
  */
 #ifndef pqPhysCamNavigation_h
 #define pqPhysCamNavigation_h

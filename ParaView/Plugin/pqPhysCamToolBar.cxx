@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
+#include <QStringList>
 #include <QToolButton>
 
 #include <pqApplicationCore.h>
@@ -205,4 +206,25 @@ void pqPhysCamToolBar::reportPlaces()
   navigation->report("toolbar " + place("enable", this->widgetForAction(this->Enable)) + " " +
     place("presets", this->Presets) + " " + place("brake", this->widgetForAction(this->Brake)) +
     " " + place("field", this->Field));
+  // And ParaView's own controls that move the camera (a script that plays an
+  // animation or resets the camera clicks them): the buttons of its actions,
+  // by their names, in whichever of its toolbars holds them.
+  QWidget* window = this->window();
+  QStringList controls;
+  for (const char* name : { "actionVCRPlay", "actionResetCamera" })
+  {
+    QWidget* button = nullptr;
+    for (QAction* action : window->findChildren<QAction*>(QLatin1String(name)))
+    {
+      for (QToolBar* bar : window->findChildren<QToolBar*>())
+      {
+        if (!button && bar->isVisible() && bar->widgetForAction(action))
+        {
+          button = bar->widgetForAction(action);
+        }
+      }
+    }
+    controls << place(name, button);
+  }
+  navigation->report("paraview controls " + controls.join(" "));
 }

@@ -907,6 +907,67 @@ def test_a_camera_link_carries_the_flight_and_its_other_view_moves_the_flight(fo
     assert abs(both[1] - both[0]) <= 0.01 * both[0], both
 
 
+# The sphere, and a camera animation of 40 frames that turns the view a
+# quarter round the sphere (from the reset camera on +z to the same distance
+# on +x, looking at the centre), ready to be played.
+ANIMATED_SCENE = SCENE.replace("Render()\n", """Render()
+from paraview.simple import CameraKeyFrame, GetAnimationScene, GetCameraTrack
+view = GetActiveViewOrCreate("RenderView")
+distance = view.CameraPosition[2]
+track = GetCameraTrack(view=view)
+track.Mode = "Interpolate Camera"
+first = CameraKeyFrame(KeyTime=0.0, Position=list(view.CameraPosition),
+                       FocalPoint=[0.0, 0.0, 0.0], ViewUp=[0.0, 1.0, 0.0])
+last = CameraKeyFrame(KeyTime=1.0, Position=[distance, 0.0, 0.0],
+                      FocalPoint=[0.0, 0.0, 0.0], ViewUp=[0.0, 1.0, 0.0])
+track.KeyFrames = [first, last]
+scene = GetAnimationScene()
+scene.PlayMode = "Sequence"
+scene.NumberOfFrames = 40
+""", 1)
+
+
+def test_an_animation_that_moves_the_camera_during_a_flight_is_followed(folder):
+    """W held, and meanwhile ParaView's Play (a click on its button; the
+    keys stay in the view) plays a camera animation that turns the view a
+    quarter round the sphere: the plugin sees ParaView move the camera at its
+    frames, lets it, and once the animation is over, W flies on along the
+    animation's last view direction (+x to the centre: minus x)."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")), scene=ANIMATED_SCENE)
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        play = places(paraview.last("paraview controls", where=lambda l: "actionVCRPlay hidden" not in l)
+                      .replace("paraview controls ", "panel ", 1))["actionVCRPlay"]
+        paraview.wait_for_quiet()
+        paraview.skip()
+        xdotool("mousemove", *centre(view))
+        xdotool("keydown", "w")
+        start = fields(paraview.wait_for("moving"))
+        xdotool("mousemove", *centre(play), "click", "1")
+        distance = start["position"][2]
+        end = [distance, 0.0, 0.0]
+        # Played out: the animation's last frame seen by the plugin (ParaView
+        # moving the camera there), with a deadline; then W held on.
+        paraview.wait_for("camera moved by ParaView", timeout=120.0,
+                          where=lambda l: math.dist(fields(l)["position"], end) < 1e-6 * distance)
+        time.sleep(1.0)  # the input itself: W held on after the animation
+        xdotool("keyup", "w")
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+    finally:
+        paraview.close()
+    moves = [fields(l) for l in paraview.seen if l.startswith("camera moved by ParaView")]
+    last = moves[-1]
+    print("ParaView moved the camera %d times; its last pose %r; at rest %r"
+          % (len(moves), last["position"], rest["position"]))
+    assert len(moves) >= 3, moves
+    # The animation's end: on +x at the reset camera's distance, to 1e-6.
+    assert math.dist(last["position"], [distance, 0.0, 0.0]) < 1e-6 * distance, last
+    # Then W flew along minus x from there: forward, and nowhere else.
+    assert rest["position"][0] < last["position"][0] - 0.01, (last, rest)
+    assert abs(rest["position"][1]) < 1e-6 * distance and abs(rest["position"][2]) < 1e-6 * distance, rest
+
+
 def test_a_key_released_elsewhere_ends_its_push(folder):
     """W held in the view, then the toolbar's field menu opened (it takes the
     keyboard): the release of W goes to the menu, and still ends the push
