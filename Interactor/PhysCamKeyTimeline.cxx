@@ -139,6 +139,41 @@ void KeyTimeline::Forget(double t)
   }
 }
 
+double KeyTimeline::Skipped(double t, double from, double length)
+{
+  if (!(t > from))
+  {
+    return t; // before the span (or -infinity, NaN: as they are)
+  }
+  return t < from + length ? from : t - length;
+}
+
+void KeyTimeline::Drop(double from, double length)
+{
+  if (!std::isfinite(from) || !std::isfinite(length) || !(length > 0.0))
+  {
+    return;
+  }
+  const double to = from + length;
+  for (std::vector<Interval>& k : this->Keys)
+  {
+    std::vector<Interval> kept;
+    kept.reserve(k.size());
+    for (const Interval& i : k)
+    {
+      if (i.Start >= from && std::isfinite(i.Released) && i.Released < to)
+      {
+        continue; // pressed and released within the span
+      }
+      Interval moved;
+      moved.Start = Skipped(i.Start, from, length);
+      moved.Released = std::isfinite(i.Released) ? Skipped(i.Released, from, length) : i.Released;
+      kept.push_back(moved);
+    }
+    k.swap(kept);
+  }
+}
+
 void KeyTimeline::Clear()
 {
   for (std::vector<Interval>& k : this->Keys)

@@ -60,6 +60,18 @@ public:
 
   /// Drops the intervals that ended before t.
   void Forget(double t);
+  /**
+   * Takes the span [from, from + length) out of the timeline, as a clock
+   * that skips it (a stall beyond the longest catch-up): what happened
+   * before from stays, what happened after the span comes length earlier,
+   * and a time within the span becomes from. An interval wholly within it
+   * is dropped (a tap then gives no push); one that began before it and
+   * ended within it ends at from. Non-finite or non-positive spans change
+   * nothing.
+   */
+  void Drop(double from, double length);
+  /// A time t on the clock that skips [from, from + length) (as Drop maps it).
+  static double Skipped(double t, double from, double length);
   void Clear();
 
 private:

@@ -928,6 +928,25 @@ double vtkInteractorStylePhysicalCamera::StyleTimeOf(double steady)
   return std::min(handled, impl.StyleTimeAt(steady));
 }
 
+void vtkInteractorStylePhysicalCamera::SkipClock(double from, double length)
+{
+  // The clock skips [from, from + length): the steady clock's instants from
+  // then on are length earlier on the style's, and what the keys, the wheel
+  // and a drag did within the span is dropped as the sources' reports of it
+  // are (the steps after it take the reports of the instants they map to).
+  Internals& impl = *this->Impl;
+  impl.RealBaseTime -= length;
+  impl.Keys.Drop(from, length);
+  const auto skip = [from, length](double t)
+  { return physcam::KeyTimeline::Skipped(t, from, length); };
+  impl.DragStart = skip(impl.DragStart);
+  impl.DragEnd = skip(impl.DragEnd);
+  for (auto& sample : impl.DragSamples)
+  {
+    sample.Time = skip(sample.Time);
+  }
+}
+
 double vtkInteractorStylePhysicalCamera::EventTime()
 {
   // Ticking in real time: the steady clock mapped to the style's; otherwise
@@ -1214,14 +1233,18 @@ void vtkInteractorStylePhysicalCamera::OnMotionTimer()
   // be taken back by a press of the same key queued behind it.
   const double target = physcam::KeyTimeline::SettledUntil(impl.StyleTimeAt(now));
   double elapsed = std::max(0.0, target - impl.StyleTime);
-  if (elapsed > MaxTickSeconds)
-  {
-    // A stall: the time beyond the catch-up is dropped from the clock.
-    impl.RealBaseTime -= elapsed - MaxTickSeconds;
-    elapsed = MaxTickSeconds;
-  }
+  // A stall: the steps catch up its first MaxTickSeconds, with the input of
+  // those seconds (the keys', the mouse's and the sources', each at its own
+  // time), and the rest of it is then dropped from the clock, its input with it.
+  const double skipped = elapsed > MaxTickSeconds ? elapsed - MaxTickSeconds : 0.0;
+  elapsed -= skipped;
   impl.ClockFresh = false;
-  if (!this->Advance(elapsed))
+  const bool advanced = this->Advance(elapsed);
+  if (skipped > 0.0)
+  {
+    this->SkipClock(impl.StyleTime, skipped);
+  }
+  if (!advanced)
   {
     this->StopTicking();
     return;

@@ -431,6 +431,8 @@ private:
   void BeginDrag(int kind, unsigned int button);
   void EndDrag(int kind, unsigned int button);
   double StyleTimeOf(double steady);
+  /// The style's clock skips [from, from + length) (a stall beyond the longest catch-up).
+  void SkipClock(double from, double length);
   void* XDisplay();
   bool ArmTimer(int milliseconds = 0); // 0: the tick interval
   // A clock started by an input: it starts at the input's own time (the

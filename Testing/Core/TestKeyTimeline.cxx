@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 using physcam::KeyTimeline;
 
@@ -132,4 +133,51 @@ TEST(KeyTimeline, PulsesQueueUpWithinTheirBound)
   k.Pulse(-1, 7.0, 0.2, 1.0);
   k.Pulse(physcam::KeyTimeline::MaxKeys, 7.0, 0.2, 1.0);
   EXPECT_EQ(k.HeldWithin(3, 0.0, 10.0), before);
+}
+
+// A clock that skips a span (a stall beyond the longest catch-up): what
+// happened before stays, what came after keeps its spacing, length earlier,
+// and what happened wholly within the span is gone.
+TEST(KeyTimeline, ASkippedSpanIsTakenOutOfTheTimeline)
+{
+  KeyTimeline keys;
+  keys.Press(0, 1.0); // held across the span [5, 8): 1 .. 10 becomes 1 .. 7
+  keys.Release(0, 10.0);
+  keys.Press(1, 6.0); // wholly within it: dropped, no minimal push either
+  keys.Release(1, 6.5);
+  keys.Press(2, 4.0); // released within it: ends where it begins
+  keys.Release(2, 7.0);
+  keys.Press(3, 7.5); // pressed within it, held on: from its start
+  keys.Press(4, 9.0); // after it: 1 s after the span, as before
+  keys.Release(4, 9.5);
+  keys.Drop(5.0, 3.0);
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(0, 0.0, 100.0), 6.0);
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(1, 0.0, 100.0), 0.0);
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(2, 0.0, 100.0), 1.0);
+  EXPECT_TRUE(keys.IsHeld(3));
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(3, 0.0, 6.0), 1.0);
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(4, 0.0, 6.0), 0.0);
+  EXPECT_DOUBLE_EQ(keys.HeldWithin(4, 6.0, 6.5), 0.5);
+  // The times a clock that skipped it gives.
+  EXPECT_EQ(KeyTimeline::Skipped(4.0, 5.0, 3.0), 4.0);
+  EXPECT_EQ(KeyTimeline::Skipped(6.0, 5.0, 3.0), 5.0);
+  EXPECT_EQ(KeyTimeline::Skipped(9.0, 5.0, 3.0), 6.0);
+  EXPECT_EQ(KeyTimeline::Skipped(std::numeric_limits<double>::infinity(), 5.0, 3.0),
+    std::numeric_limits<double>::infinity());
+}
+
+// Spans that are none change nothing: NaN, infinite, zero or negative.
+TEST(KeyTimeline, ASkippedSpanThatIsNoneChangesNothing)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const auto& span : { std::pair<double, double>{ nan, 1.0 }, { 1.0, nan }, { 1.0, inf },
+         { inf, 1.0 }, { 1.0, 0.0 }, { 1.0, -2.0 } })
+  {
+    KeyTimeline keys;
+    keys.Press(0, 1.0);
+    keys.Release(0, 3.0);
+    keys.Drop(span.first, span.second);
+    EXPECT_DOUBLE_EQ(keys.HeldWithin(0, 0.0, 10.0), 2.0) << span.first << " " << span.second;
+  }
 }

@@ -209,17 +209,21 @@ def test_a_hold_given_during_a_stall_turns_as_in_the_light_scene(folder):
     assert stalled == pytest.approx(light, rel=0.05), (light, stalled)
 
 
-def turn_by_the_device(folder, delay):
+def turn_by_the_device(folder, delay, stall=0.0):
     """The angle (degrees) a 1 s twist of a serial Magellan (about its
     vertical axis) turns the slow-frames application whose frames take delay
-    seconds, and its frame rate while moving."""
+    seconds, and its frame rate while moving. With stall, the twist begins
+    while the application stalls that long."""
     link = os.path.join(folder, "magellan")
     magellan = Magellan(link)
-    command = [sys.executable, SLOW_FRAMES_APP, str(delay), "--serial", link]
+    command = [sys.executable, SLOW_FRAMES_APP, str(delay)] + ([str(stall)] if stall else []) + \
+        ["--serial", link]
     program = Program(folder, command=command, name="slow-frames")
     try:
         start = program.open_window("PhysCam slow frames")
         program.wait_for("device: Magellan")
+        if stall:
+            program.wait_for("stalling")
         magellan.push([0, 0, 0, 0, 300, 0], 1.0)
         end = program.wait_for_rest_away_from(start, timeout=90.0)
         closed = program.escape("closed")
@@ -227,6 +231,19 @@ def turn_by_the_device(folder, delay):
         program.close()
         magellan.close()
     return turned(start, end), float(closed.split(",")[-1].split()[0])
+
+
+# A stall longer than the longest catch-up (5 s): the steps after it cover its
+# first 5 s, and the rest of it is dropped from the clock. A twist given at
+# its start counts, as a key's hold does: the device's reports of those
+# first 5 s are the steps' (had the steps taken the stall's last 5 s, this
+# twist, over before them, would not turn the camera at all).
+def test_a_device_twist_given_during_a_stall_turns_as_in_the_light_scene(folder):
+    light, _ = turn_by_the_device(folder, 0.0)
+    stalled, _ = turn_by_the_device(folder, 0.0, stall=7.0)
+    print("a 1 s twist: %.2f degrees in the light scene, %.2f given during a 7 s stall"
+          % (light, stalled))
+    assert stalled == pytest.approx(light, rel=0.05), (light, stalled)
 
 
 # A device's push counts for as long as it lasted at any frame rate, as a
