@@ -27,7 +27,7 @@ endif ()
 # examples and the tests render. All are asked for here, once: VTK's imported
 # targets are created by the first find_package(VTK).
 set(physcam_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMath RenderingCore jsoncpp
-  FiltersCore FiltersGeometry FiltersSources InteractionStyle RenderingOpenGL2 RenderingFreeType
+  FiltersCore FiltersGeometry FiltersSources ParallelCore InteractionStyle RenderingOpenGL2 RenderingFreeType
   IOImage IOGeometry IOLegacy IOPLY IOXML
   # The walkthrough: importers, volumes, widgets and charts.
   IOImport RenderingVolume RenderingVolumeOpenGL2 InteractionWidgets RenderingAnnotation

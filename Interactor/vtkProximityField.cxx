@@ -20,6 +20,9 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -399,12 +402,77 @@ int vtkProximityField::ComputeField(
   physcam::TriangleMesh mesh;
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkSmartPointer<vtkRenderer> renderer = this->Renderer.GetPointer();
+  // A parallel run (a pvserver on several processes): each process holds a
+  // piece of the input, and the field of a piece alone would be wrong. Every
+  // process gathers all the pieces' surfaces, and each computes the field of
+  // the whole surface (on the grid of the whole scene's bounds).
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool parallel = input && controller && controller->GetNumberOfProcesses() > 1;
+  double gatheredBounds[6];
+  vtkMath::UninitializeBounds(gatheredBounds);
   if (input)
   {
     std::string bad = CheckConnectivity(input);
-    if (bad.empty())
+    vtkSmartPointer<vtkPolyData> surface = bad.empty() ? SurfaceOf(input) : nullptr;
+    if (parallel)
     {
-      bad = AppendSurface(SurfaceOf(input), nullptr, mesh);
+      // Collectives first, on every process whatever its piece: a process
+      // that left early would leave the others waiting.
+      const int refusedHere = bad.empty() ? 0 : 1;
+      int refusedAnywhere = 0;
+      controller->AllReduce(&refusedHere, &refusedAnywhere, 1, vtkCommunicator::MAX_OP);
+      double mine[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+        VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+      if (input->GetNumberOfPoints() > 0)
+      {
+        input->GetBounds(mine);
+      }
+      double low[3] = { mine[0], mine[2], mine[4] };
+      double high[3] = { mine[1], mine[3], mine[5] };
+      double lowest[3], highest[3];
+      controller->AllReduce(low, lowest, 3, vtkCommunicator::MIN_OP);
+      controller->AllReduce(high, highest, 3, vtkCommunicator::MAX_OP);
+      vtkNew<vtkPolyData> piece;
+      if (surface && refusedAnywhere == 0)
+      {
+        piece->ShallowCopy(surface);
+      }
+      std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+      if (!controller->AllGather(piece, pieces))
+      {
+        vtkErrorMacro(<< "the input's pieces could not be gathered from the "
+                      << controller->GetNumberOfProcesses() << " processes");
+        return 0;
+      }
+      if (refusedAnywhere)
+      {
+        vtkErrorMacro(<< "the input is refused: "
+                      << (bad.empty() ? std::string("the piece of another process is refused") : bad));
+        return 0;
+      }
+      vtkNew<vtkAppendPolyData> whole;
+      for (const auto& p : pieces)
+      {
+        vtkPolyData* data = vtkPolyData::SafeDownCast(p);
+        if (data && data->GetNumberOfPoints() > 0)
+        {
+          whole->AddInputData(data);
+        }
+      }
+      if (whole->GetNumberOfInputConnections(0) > 0)
+      {
+        whole->Update();
+        surface = whole->GetOutput();
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        gatheredBounds[2 * i] = lowest[i];
+        gatheredBounds[2 * i + 1] = highest[i];
+      }
+    }
+    if (bad.empty() && surface)
+    {
+      bad = AppendSurface(surface, nullptr, mesh);
     }
     if (!bad.empty())
     {
@@ -464,10 +532,22 @@ int vtkProximityField::ComputeField(
   double spacing[3];
   double diagonal = 0.0;
   double bounds[6];
-  if (!this->SceneBounds(input, bounds))
+  if (!this->SceneBounds(input, bounds) && !parallel)
   {
     vtkErrorMacro(<< "the scene has no surface (empty bounds)");
     return 0;
+  }
+  const double* m = this->ModelBounds;
+  const bool modelBoundsSet = !(m[0] > m[1]) && !(m[2] > m[3]) && !(m[4] > m[5]);
+  if (parallel && !modelBoundsSet)
+  {
+    // The whole scene's bounds, over every process's piece.
+    if (!vtkMath::AreBoundsInitialized(gatheredBounds))
+    {
+      vtkErrorMacro(<< "the scene has no surface (empty bounds)");
+      return 0;
+    }
+    std::copy(gatheredBounds, gatheredBounds + 6, bounds);
   }
   const std::string refused = this->ComputeGrid(bounds, extent, origin, spacing, diagonal);
   if (!refused.empty())

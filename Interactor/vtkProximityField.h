@@ -25,7 +25,10 @@
  * to a triangle of the scene, never below the exact one and in practice
  * within a few hundredths of a half diagonal above it: see
  * PhysCamDistanceField.h. It runs on all
- * cores, reports progress and honours AbortExecute. Input whose cells name
+ * cores, reports progress and honours AbortExecute. In a parallel run (the
+ * global vtkMultiProcessController has several processes, as a pvserver
+ * under MPI), each process's piece of the input is gathered by all, and each
+ * computes the field of the whole surface on the whole scene's grid. Input whose cells name
  * points it does not have, and grids beyond the machine's memory, are
  * refused with an error that says which.
  */

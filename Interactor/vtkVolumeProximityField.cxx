@@ -8,6 +8,7 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFlyingEdges3D.h"
+#include "vtkMultiProcessController.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
@@ -140,6 +141,17 @@ int vtkVolumeProximityField::ComputeField(
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  // A parallel run splits the volume into pieces, one a process: the
+  // boundary of a piece is not the volume's, and its field would be wrong.
+  // Refused, on every process alike.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    vtkErrorMacro(<< "the volume's field is computed on one process, and this run has "
+                  << controller->GetNumberOfProcesses()
+                  << " (each with a piece of the volume): run pvserver on one process for it");
+    return 0;
+  }
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro(<< "no volume: the input is empty");

@@ -29,8 +29,10 @@
  * are not kept by it). Refused with an error that names what is wrong: no
  * input or no scalars, scalars of several components, NaN or infinite
  * values, a two-dimensional image, an iso-value outside the data's range, a
- * transfer function under which nothing (or everything) is visible. It
- * reports progress and honours AbortExecute.
+ * transfer function under which nothing (or everything) is visible, and a
+ * parallel run of several processes (each would hold a piece of the volume,
+ * whose boundary is not the volume's). It reports progress and honours
+ * AbortExecute.
  */
 #ifndef vtkVolumeProximityField_h
 #define vtkVolumeProximityField_h

@@ -74,9 +74,10 @@ physcam_with_display() {
 # package needs. Its python3-paraview conflicts with python3-vtk9 (installing
 # it removes libvtk9-dev): it is never installed, only unpacked into the
 # build tree, and seen through an overlay prefix (scripts/paraview_prefix.py).
-# Qt's xmlpatterns makes the documentation of the plugin's filters.
+# Qt's xmlpatterns makes the documentation of the plugin's filters; Open MPI's
+# mpiexec runs the test's pvserver on two processes.
 PHYSCAM_PARAVIEW_PACKAGES=(
-  paraview paraview-dev
+  paraview paraview-dev openmpi-bin
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev libqt5x11extras5-dev
   qtxmlpatterns5-dev-tools
   python3-pil

@@ -1,7 +1,8 @@
 """pvpython with the PhysCamParaView plugin (run by pvpython, not pytest): the
 "Physical Camera Field" filter on a sphere, in the built-in session and on a
 pvserver (the plugin loaded on both sides, the field computed where the data
-is, only the image fetched to the client). The sphere of radius 0.5 is cut
+is, only the image fetched to the client), also on a pvserver of two MPI
+processes, each with a piece of the sphere. The sphere of radius 0.5 is cut
 into 64 steps of longitude (2π/64) and 63 of latitude (π/63); each facet lies
 inside the sphere, by at most r·(1 - cos ρ) with ρ its angular circumradius,
 at most half the diagonal of a step, ½·sqrt((2π/64)² + (π/63)²): 7.58e-4.
@@ -148,4 +149,47 @@ try:
 finally:
     server.terminate()
     server.wait(timeout=30)
-print("PhysCamParaView's field: built in and on a pvserver")
+
+
+# A pvserver on two processes (MPI): the sphere is made in two pieces, one a
+# process, and the field of a piece alone would be wrong (0.07 off within the
+# band, measured); every process gathers the pieces' surfaces and the field is
+# the whole sphere's, within the same sag as above. A volume's field, whose
+# pieces' boundaries are not the volume's, is refused there, naming why.
+def mpi_pvserver(port):
+    # Open MPI's own variables of this process (pvpython may have started MPI
+    # as a singleton) would confuse the new job.
+    clean = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
+    return subprocess.Popen(["mpiexec", "--allow-run-as-root", "--oversubscribe", "-np", "2",
+                             "pvserver", "--server-port=%d" % port],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=clean)
+
+
+with socket.socket() as s:
+    s.bind(("localhost", 0))
+    port = s.getsockname()[1]
+server = mpi_pvserver(port)
+try:
+    deadline = time.monotonic() + 60.0
+    for line in server.stdout:
+        if "Accepting connection" in line:
+            break
+        if time.monotonic() > deadline:
+            raise AssertionError("the MPI pvserver did not start listening")
+    Connect("localhost", port)
+    assert servermanager.ActiveConnection.GetNumberOfDataPartitions() == 2
+    LoadPlugin(PLUGIN, remote=True, ns=globals())
+    LoadPlugin(PLUGIN, remote=False, ns=globals())
+    image, _ = field_of_a_sphere((32, 32, 32))
+    print("on a pvserver of 2 processes: worst %.2e within the band" % check(image, (32, 32, 32)))
+    split = globals()["PhysicalCameraVolumeField"](Input=Wavelet(), IsoValue=150.0)
+    split.UpdatePipeline()
+    assert split.GetDataInformation().GetNumberOfPoints() == 0, "refused: the volume is split"
+    Disconnect()
+finally:
+    server.terminate()
+    server.wait(timeout=30)
+# The refusal's words come from the server's processes (their output, read to its end).
+said = server.stdout.read()
+assert "computed on one process, and this run has 2" in said, said[-2000:]
+print("PhysCamParaView's field: built in, on a pvserver, and on a pvserver of 2 processes")
