@@ -113,6 +113,18 @@ outside = globals()["PhysicalCameraVolumeField"](Input=wavelet, IsoValue=1e6)
 outside.UpdatePipeline()
 assert outside.GetDataInformation().GetNumberOfPoints() == 0, "refused: nothing is visible"
 
+def listening(server, what):
+    """Until the server says it listens (its "Accepting connection(s)" line),
+    with a deadline; an end of its output before that is a server that died."""
+    deadline = time.monotonic() + 60.0
+    for line in server.stdout:
+        if "Accepting connection" in line:
+            return
+        if time.monotonic() > deadline:
+            break
+    raise AssertionError("%s did not start listening" % what)
+
+
 # Client-server: a pvserver on a free port, the plugin on both sides.
 with socket.socket() as s:
     s.bind(("localhost", 0))
@@ -120,13 +132,7 @@ with socket.socket() as s:
 server = subprocess.Popen(["pvserver", "--server-port=%d" % port],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 try:
-    # Its "Accepting connection(s)" line says it listens.
-    deadline = time.monotonic() + 60.0
-    for line in server.stdout:
-        if "Accepting connection" in line:
-            break
-        if time.monotonic() > deadline:
-            raise AssertionError("pvserver did not start listening")
+    listening(server, "pvserver")
     Disconnect()
     Connect("localhost", port)
     LoadPlugin(PLUGIN, remote=True, ns=globals())
@@ -170,12 +176,7 @@ with socket.socket() as s:
     port = s.getsockname()[1]
 server = mpi_pvserver(port)
 try:
-    deadline = time.monotonic() + 60.0
-    for line in server.stdout:
-        if "Accepting connection" in line:
-            break
-        if time.monotonic() > deadline:
-            raise AssertionError("the MPI pvserver did not start listening")
+    listening(server, "the MPI pvserver")
     Connect("localhost", port)
     assert servermanager.ActiveConnection.GetNumberOfDataPartitions() == 2
     LoadPlugin(PLUGIN, remote=True, ns=globals())
