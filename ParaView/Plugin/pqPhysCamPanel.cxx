@@ -461,6 +461,9 @@ void pqPhysCamPanel::tell(const QString& text, bool error)
   {
     navigation->report(text);
   }
+  // A longer message may move the controls below it: where they are once
+  // laid out again (a script's next click goes there).
+  QTimer::singleShot(0, this, &pqPhysCamPanel::reportPlaces);
 }
 
 namespace

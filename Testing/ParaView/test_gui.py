@@ -524,12 +524,21 @@ def through_file_dialog(paraview, button, path, told):
     into the file dialog it opens, once the dialog has the keyboard focus (its
     window, not ParaView's); the line the plugin then reports, which starts
     with told."""
-    main = focused_window()
+    # The dialog of this click, found by its title (the one before it may
+    # still be closing, and without a window manager the focus does not go
+    # back to ParaView's window in between), and the keyboard's: polled with
+    # a deadline.
+    title = "%s the physical camera's parameters" % ("Save" if button == "save" else "Load")
     xdotool("mousemove", *centre(places(paraview.last("panel"))[button]), "click", "1")
     end = time.monotonic() + 60.0
-    while focused_window() == main:
-        assert time.monotonic() < end, "no file dialog took the focus"
+    while True:
+        found = subprocess.run(["xdotool", "search", "--onlyvisible", "--name", title],
+                               timeout=30, capture_output=True, text=True).stdout.split()
+        if found and focused_window() in found:
+            break
+        assert time.monotonic() < end, "no dialog '%s' took the focus (%s has it)" % (title, focused_window())
         time.sleep(0.05)
+    dialog = focused_window()
     # Typed twice, the second time over all of the first: the first keys may
     # come before the dialog's file name field takes them.
     xdotool("type", "--delay", "10", path)
@@ -540,11 +549,15 @@ def through_file_dialog(paraview, button, path, told):
     for _ in range(4):
         xdotool("key", "Return")
         try:
-            return paraview.wait_for(told, timeout=5.0)
+            outcome = paraview.wait_for(told, timeout=5.0)
         except AssertionError:
             continue
+        # The panel's places once its message is laid out (the plugin tells
+        # them after every message): the next click goes where they are now.
+        paraview.wait_for("panel")
+        return outcome
     raise AssertionError("the file dialog did not give '%s' (the focus on %s); the plugin said:\n%s"
-                         % (told, "the dialog still" if focused_window() != main else "ParaView",
+                         % (told, "the dialog still" if focused_window() == dialog else "another window",
                             "\n".join(paraview.seen[-12:])))
 
 
