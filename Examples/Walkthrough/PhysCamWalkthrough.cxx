@@ -837,12 +837,6 @@ int RunInteractive(App& app)
         static_cast<vtkRenderWindowInteractor*>(caller)->TerminateApp();
       }
     });
-  if (app.Opt.QuitAfter > 0.0)
-  {
-    interactor->AddObserver(vtkCommand::TimerEvent, quit);
-    app.QuitTimer = interactor->CreateOneShotTimer(
-      static_cast<unsigned long>(std::lround(1000.0 * app.Opt.QuitAfter)));
-  }
   // What the window does, on standard output for scripts and tests: the pose
   // when it opens and each time the camera comes to rest, in full precision.
   vtkNew<vtkCallbackCommand> rest;
@@ -853,8 +847,15 @@ int RunInteractive(App& app)
   app.Window->Render();
   PrintPose("window open", app.Renderer->GetActiveCamera());
   // The window's time counts from here: loading the scene (and making its
-  // collision field) is not part of it.
+  // collision field) and the first frame are not part of it, and --quit-after
+  // counts from here too (its timer armed now, not before the first frame).
   app.Started = std::chrono::steady_clock::now();
+  if (app.Opt.QuitAfter > 0.0)
+  {
+    interactor->AddObserver(vtkCommand::TimerEvent, quit);
+    app.QuitTimer = interactor->CreateOneShotTimer(
+      static_cast<unsigned long>(std::lround(1000.0 * app.Opt.QuitAfter)));
+  }
   interactor->Start();
   if (!app.Opt.Screenshot.empty() && !wt::WriteWindowImage(app.Window, app.Opt.Screenshot))
   {
