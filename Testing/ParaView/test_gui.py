@@ -22,8 +22,7 @@ import time
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "X"))
-from xwindow import (Magellan, SpaceNavigator, Spacenavd, busy_cores, cpu_share_over,  # noqa: E402,F401
-                     key_repeat, xdotool)
+from xwindow import busy_cores, cpu_share_over, key_repeat, xdotool  # noqa: E402
 
 PLUGIN_DIR = os.environ.get("PHYSCAM_PARAVIEW_PLUGIN_DIR", "")
 PARAVIEW_PYTHON = os.environ.get("PHYSCAM_PARAVIEW_PYTHON", "")
@@ -235,6 +234,14 @@ def fly_forward(paraview, view, seconds, click="1"):
     return start, rest, held
 
 
+def tap_w(paraview):
+    """A tap of W (xdotool's press and release, milliseconds apart) from a
+    camera at rest: the poses when the motion started and at its rest."""
+    paraview.skip()
+    xdotool("key", "--delay", "0", "w")
+    return fields(paraview.wait_for("moving")), fields(paraview.wait_for("rest", timeout=120.0))
+
+
 def bracket(start, preset, held, friction_factor=None):
     """Where the library's model comes to rest for the plugin's hold: its
     steps (TimeStep, 1/240 s) take a key's share of the step the release
@@ -368,10 +375,7 @@ def test_a_tap_gives_the_minimal_push(folder):
         paraview.wait_for("started enabled 1")
         focused_view(paraview)
         paraview.wait_for_quiet()
-        paraview.skip()
-        xdotool("key", "--delay", "0", "w")
-        start = fields(paraview.wait_for("moving"))
-        rest = fields(paraview.wait_for("rest", timeout=120.0))
+        start, rest = tap_w(paraview)
     finally:
         paraview.close()
     travelled = start["position"][2] - rest["position"][2]
@@ -808,10 +812,7 @@ def test_paraviews_camera_undo_takes_the_flight_back_and_the_next_flies_from_the
                 break
             assert time.monotonic() < end, (before, flown, undone)
             time.sleep(0.2)
-        paraview.skip()
-        xdotool("key", "--delay", "0", "w")
-        again = fields(paraview.wait_for("moving"))
-        after = fields(paraview.wait_for("rest", timeout=120.0))
+        again, after = tap_w(paraview)
     finally:
         paraview.close()
     scale = math.dist(start["position"], start["focal"])

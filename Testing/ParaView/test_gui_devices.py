@@ -11,9 +11,10 @@ import time
 
 import pytest
 
-from test_gui import (SCENE, Magellan, ParaView, SpaceNavigator, Spacenavd, box,  # noqa: F401
-                      centre, fields, focused_view, folder, home_without_welcome, places,
-                      type_into, xdotool)
+# test_gui puts the real-X helpers (Testing/X) on the path.
+from test_gui import (SCENE, ParaView, box, centre, fields, focused_view, folder,  # noqa: F401
+                      home_without_welcome, places, type_into)
+from xwindow import Magellan, SpaceNavigator, Spacenavd, xdotool  # noqa: E402
 
 
 def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
@@ -194,7 +195,7 @@ def test_a_usb_spacenavigator_through_hidapi_flies_the_view_and_is_found_again_w
     try:
         paraview.wait_for("started enabled 1")
         assert paraview.wait_for("device").startswith("device SpaceNavigator"), paraview.seen
-        assert device.opened.wait(timeout=30)
+        assert device.connected.wait(timeout=30)
         focused_view(paraview)
 
         def pushed(translation, rotation):
@@ -222,7 +223,7 @@ def test_a_usb_spacenavigator_through_hidapi_flies_the_view_and_is_found_again_w
         assert "unplugged" in paraview.wait_for("device", where=lambda l: "unplugged" in l or "lost" in l)
         device = SpaceNavigator(path)
         assert paraview.wait_for("device").startswith("device SpaceNavigator"), paraview.seen
-        assert device.opened.wait(timeout=30)
+        assert device.connected.wait(timeout=30)
         again, after = pushed([0, -300, 0], [0, 0, 0])
         assert after["position"][2] < again["position"][2] - 0.01, (again, after)
     finally:

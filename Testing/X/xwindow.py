@@ -289,19 +289,17 @@ class Magellan:
             os.unlink(self.link)
 
 
-class Spacenavd:
-    """spacenavd's socket (libspnav's, at the path a program is given in
-    SPNAV_SOCKET), answering as the daemon's first protocol does: it takes
-    whatever the client sends (libspnav asks for a newer protocol, hears
-    nothing, and sends a sensitivity), and sends each event as eight 32-bit
-    integers: the type (0 motion, 1 press, 2 release), then the six axes and
-    the period for a motion, or the button for a press or a release."""
+class PlayedSocket:
+    """A device's end of a Unix socket that a program connects to (a daemon's,
+    or hidapi's as FakeHidapi.c plays it): listening at path, one client at
+    a time (a new one replaces the last), what the client writes read and
+    dropped, connected set while one is connected."""
 
-    def __init__(self, path):
+    def __init__(self, path, kind):
         self.path = path
         if os.path.lexists(path):
             os.unlink(path)
-        self.listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        self.listener = socket.socket(socket.AF_UNIX, kind)
         self.listener.bind(path)
         self.listener.listen(4)
         self.connected = threading.Event()
@@ -335,10 +333,43 @@ class Spacenavd:
                 except OSError:
                     pass
 
-    def send(self, *values):
+    def send_bytes(self, data):
+        """One message to the client, if one is connected (a gone one is ignored)."""
         with self.lock:
             if self.client:
-                self.client.sendall(struct.pack("=8i", *(list(values) + [0] * (8 - len(values)))))
+                try:
+                    self.client.sendall(data)
+                except OSError:
+                    pass
+
+    def close(self):
+        """Gone: the socket removed (nothing lists or reaches it any more),
+        then the connection closed."""
+        self.running = False
+        if self.server is not threading.current_thread():
+            self.server.join(timeout=5)
+        if os.path.lexists(self.path):
+            os.unlink(self.path)
+        with self.lock:
+            if self.client:
+                self.client.close()
+                self.client = None
+        self.listener.close()
+
+
+class Spacenavd(PlayedSocket):
+    """spacenavd's socket (libspnav's, at the path a program is given in
+    SPNAV_SOCKET), answering as the daemon's first protocol does: it takes
+    whatever the client sends (libspnav asks for a newer protocol, hears
+    nothing, and sends a sensitivity), and sends each event as eight 32-bit
+    integers: the type (0 motion, 1 press, 2 release), then the six axes and
+    the period for a motion, or the button for a press or a release."""
+
+    def __init__(self, path):
+        super().__init__(path, socket.SOCK_STREAM)
+
+    def send(self, *values):
+        self.send_bytes(struct.pack("=8i", *(list(values) + [0] * (8 - len(values)))))
 
     def push(self, axes, seconds):
         """Deflected as axes (about ±500 full scale) for seconds, an event every 16 ms, then let go."""
@@ -348,19 +379,6 @@ class Spacenavd:
             time.sleep(0.016)
         self.send(0, 0, 0, 0, 0, 0, 0, 16)
 
-    def close(self):
-        """The daemon gone: its connection and its socket closed."""
-        self.running = False
-        if self.server is not threading.current_thread():
-            self.server.join(timeout=5)
-        with self.lock:
-            if self.client:
-                self.client.close()
-                self.client = None
-        self.listener.close()
-        if os.path.lexists(self.path):
-            os.unlink(self.path)
-
 
 def hid_axes(report, values):
     """A SpaceNavigator's motion report: its id (1 translation, 2 rotation),
@@ -368,78 +386,23 @@ def hid_axes(report, values):
     return struct.pack("<Bhhh", report, *[max(-512, min(512, int(v))) for v in values])
 
 
-class SpaceNavigator:
+class SpaceNavigator(PlayedSocket):
     """A USB SpaceNavigator (046d:c626) as a program's hidapi sees it through
     FakeHidapi.c: listed while this socket is there (SOCK_SEQPACKET, at the
     path the program is given in PHYSCAM_FAKE_HID_SOCKET), each message one
-    report. Unplugged: the socket removed and the connection closed."""
+    report; the reports the program writes (the LED) are dropped. Unplugged
+    (close): the socket removed and the connection closed."""
 
     def __init__(self, path):
-        self.path = path
-        if os.path.lexists(path):
-            os.unlink(path)
-        self.listener = socket.socket(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-        self.listener.bind(path)
-        self.listener.listen(4)
-        self.opened = threading.Event()
-        self.client = None
-        self.running = True
-        self.lock = threading.Lock()
-        self.server = threading.Thread(target=self._serve, daemon=True)
-        self.server.start()
-
-    def _serve(self):
-        while self.running:
-            readable = [self.listener] + ([self.client] if self.client else [])
-            try:
-                ready = select.select(readable, [], [], 0.05)[0]
-            except (OSError, ValueError):
-                return
-            if self.listener in ready:
-                client, _ = self.listener.accept()
-                with self.lock:
-                    if self.client:
-                        self.client.close()
-                    self.client = client
-                self.opened.set()
-            if self.client and self.client in ready:
-                try:
-                    if not self.client.recv(64):  # written reports (the LED): dropped
-                        with self.lock:
-                            self.client.close()
-                            self.client = None
-                        self.opened.clear()
-                except OSError:
-                    pass
-
-    def send(self, report):
-        with self.lock:
-            if self.client:
-                try:
-                    self.client.send(report)
-                except OSError:
-                    pass
+        super().__init__(path, socket.SOCK_SEQPACKET)
 
     def push(self, translation, rotation, seconds):
         """Deflected (HID counts, about ±350 full scale; +y toward the user,
         +z pressed down) for seconds, reports every 8 ms, then let go."""
         end = time.monotonic() + seconds
         while time.monotonic() < end:
-            self.send(hid_axes(1, translation))
-            self.send(hid_axes(2, rotation))
+            self.send_bytes(hid_axes(1, translation))
+            self.send_bytes(hid_axes(2, rotation))
             time.sleep(0.008)
-        self.send(hid_axes(1, [0, 0, 0]))
-        self.send(hid_axes(2, [0, 0, 0]))
-
-    def close(self):
-        """Unplugged."""
-        self.running = False
-        if self.server is not threading.current_thread():
-            self.server.join(timeout=5)
-        if os.path.lexists(self.path):
-            os.unlink(self.path)
-        with self.lock:
-            if self.client:
-                self.client.close()
-                self.client = None
-        self.listener.close()
+        self.send_bytes(hid_axes(1, [0, 0, 0]))
+        self.send_bytes(hid_axes(2, [0, 0, 0]))
