@@ -1377,7 +1377,11 @@ void pqPhysCamNavigation::report(const QString& line)
   }
   else
   {
-    const QByteArray bytes = (line + "\n").toUtf8();
+    // One report line for one call: a line break inside it would read as
+    // lines of their own.
+    QString one = line;
+    one.replace(QLatin1Char('\n'), QLatin1Char(' ')).replace(QLatin1Char('\r'), QLatin1Char(' '));
+    const QByteArray bytes = (one + "\n").toUtf8();
     qint64 written = 0;
     while (written < bytes.size())
     {

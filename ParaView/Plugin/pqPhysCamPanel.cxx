@@ -9,8 +9,10 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkNew.h>
+#include <algorithm>
 
 #include <QCheckBox>
+#include <QSizePolicy>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -87,8 +89,17 @@ pqPhysCamPanel::pqPhysCamPanel(QWidget* parent)
   files->addWidget(loadButton);
   files->addStretch();
   layout->addLayout(files);
+  // The last message, in a place of its own height: a longer one never moves
+  // the controls around it (it is shortened in its middle to fit, and whole
+  // in its tooltip), nor widens the panel.
   this->Message = new QLabel(body);
+  this->Message->setObjectName("PhysCamMessage");
   this->Message->setWordWrap(true);
+  this->Message->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  this->Message->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  this->Message->setFixedHeight(MessageLines * this->Message->fontMetrics().lineSpacing() +
+    2 * this->Message->margin() + 2);
+  this->Message->installEventFilter(this);
   layout->addWidget(this->Message);
   layout->addStretch();
   // The 6-DOF device: where it is, and its input pipeline, one setting a
@@ -278,6 +289,14 @@ void pqPhysCamPanel::connectToNavigation()
 
 bool pqPhysCamPanel::eventFilter(QObject* watched, QEvent* event)
 {
+  if (watched == this->Message)
+  {
+    if (event->type() == QEvent::Resize)
+    {
+      this->fitMessage();
+    }
+    return QDockWidget::eventFilter(watched, event);
+  }
   if (event->type() == QEvent::Move || event->type() == QEvent::Resize ||
     event->type() == QEvent::Show)
   {
@@ -455,15 +474,26 @@ void pqPhysCamPanel::showRegimes()
 
 void pqPhysCamPanel::tell(const QString& text, bool error)
 {
+  // One line: a reason of several lines (a parameter file's refusal) is read
+  // as one sentence, in the panel and in the report.
+  this->MessageText = text.simplified();
   this->Message->setStyleSheet(error ? "color: #d62828;" : "");
-  this->Message->setText(text);
+  this->Message->setToolTip(this->MessageText);
+  this->fitMessage();
   if (pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance())
   {
-    navigation->report(text);
+    navigation->report(this->MessageText);
   }
-  // A longer message may move the controls below it: where they are once
-  // laid out again (a script's next click goes there).
   QTimer::singleShot(0, this, &pqPhysCamPanel::reportPlaces);
+}
+
+void pqPhysCamPanel::fitMessage()
+{
+  // Wrapped at words, the lines hold a little less than the label's width
+  // each: one line is kept in hand.
+  const int width = std::max(1, this->Message->contentsRect().width());
+  this->Message->setText(this->Message->fontMetrics().elidedText(
+    this->MessageText, Qt::ElideMiddle, width * (MessageLines - 1)));
 }
 
 namespace

@@ -50,6 +50,8 @@ private:
   void showRegimes();
   void moved(int k, int position);
   void tell(const QString& text, bool error);
+  /// The message shortened to the lines of its place.
+  void fitMessage();
   bool useFile(bool save, const QString& fileName);
   /// The device's controls from the kept settings, and back.
   void showDeviceSettings();
@@ -65,6 +67,8 @@ private:
   QLabel* Regimes[6] = {};
   QLabel* Contact = nullptr;
   QLabel* Message = nullptr;
+  QString MessageText;
+  static constexpr int MessageLines = 4;
   QWidget* SaveButton = nullptr;
   QWidget* LoadButton = nullptr;
   QTabWidget* Pages = nullptr;

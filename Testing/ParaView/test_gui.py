@@ -581,6 +581,7 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
         view = focused_view(paraview)
         paraview.wait_for_quiet()
         panel = places(paraview.last("panel"))
+        settled = len(paraview.lines())
         # The handle is in the middle (the scale is centred on the value): a
         # click there focuses the slider without moving it; End moves it to the right end.
         paraview.skip()
@@ -602,8 +603,18 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
         refusal = through_file_dialog(paraview, "load", bad, "not loaded")
         assert bad in refusal, refusal
         through_file_dialog(paraview, "save", after_bad, "saved " + after_bad)
+        reported = paraview.lines()
     finally:
         paraview.close()
+    # The messages (a refusal is longer than a path) never moved the controls:
+    # every place told after the first is the first, and each message is one
+    # report line (the refusal's reason, of several lines, read as one).
+    controls = ["save", "load"] + ["slider%d" % k for k in range(len([n for n in panel if n.startswith("slider")]))]
+    told = [places(l) for l in reported[settled:] if l.startswith("panel ")]
+    moved = [(n, p[n], panel[n]) for p in told for n in controls if n in p and p[n] != panel[n]]
+    assert not moved, moved
+    refused = [l for l in reported if l.startswith("not loaded")]
+    assert len(refused) == 1 and "is not valid JSON" in refused[0] and "Line 1, Column 3" in refused[0], refused
     # Two decades of friction: the slider's title says 100 times the preset's.
     shown = float(line.split()[4])
     with open(saved) as f:
