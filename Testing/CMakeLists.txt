@@ -175,7 +175,7 @@ if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
       COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
         "${Python3_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
         "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_${part}.py")
-    set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900 ENVIRONMENT
       "PHYSCAM_FAKE_HIDAPI=$<TARGET_FILE:PhysCamFakeHidapi>;PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_PARAVIEW_PLUGIN_DIR=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView;PHYSCAM_PARAVIEW_PYTHON=${paraview_python};PHYSCAM_PARAVIEW_PLUGIN_PYTHON=${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages")
   endforeach ()
   # The installed plugin alone: ParaView's modules on the path, not the build's.

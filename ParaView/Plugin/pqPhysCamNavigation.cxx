@@ -84,29 +84,58 @@ public:
   void SetEpoch(long long step, double seconds)
   {
     this->EpochStep = step;
-    this->EpochTime = seconds;
-    this->Sampled = seconds;
-    this->Keys.Forget(seconds); // what ended before cannot count again
+    this->EpochTime = this->OnSteps(seconds);
+    this->Sampled = this->EpochTime;
+    this->Keys.Forget(this->EpochTime); // what ended before cannot count again
   }
+  /**
+   * The steps skip the clock's span [from, from + length) (a stall beyond
+   * the longest catch-up), as the library's style skips it: the keys are
+   * kept on a clock without the span (KeyTimeline::Drop), so that a key held
+   * through it pushes on after it, a press or release within it counts from
+   * its start, and a tap wholly within it gives no push.
+   */
+  void Skip(double from, double length)
+  {
+    if (!(length > 0.0))
+    {
+      return;
+    }
+    const double at = this->OnSteps(from);
+    this->Keys.Drop(at, length);
+    this->SkipFrom = from;
+    this->SkipEnd = from + length;
+    this->SkippedBefore = this->Skipped;
+    this->Skipped += length;
+  }
+  /// When step starts, on the steps' clock.
+  double StepTime(long long step, double stepLength) const
+  {
+    return this->EpochTime + static_cast<double>(step - this->EpochStep) * stepLength;
+  }
+  /// The clock's time that the steps' time t is (after the last skip).
+  double OnClock(double t) const { return t + this->Skipped; }
   /// A press or release at seconds, no earlier than the steps already taken
-  /// (they cannot take it any more): the time it counts from, returned.
+  /// (they cannot take it any more): the time on the clock it counts from,
+  /// returned.
   double Press(int binding, double seconds)
   {
-    seconds = std::max(seconds, this->Sampled);
-    this->Keys.Press(binding, seconds);
-    return seconds;
+    const double t = std::max(this->OnSteps(seconds), this->Sampled);
+    this->Keys.Press(binding, t);
+    return this->OnClock(t);
   }
   double Release(int binding, double seconds)
   {
-    seconds = std::max(seconds, this->Sampled);
-    this->Keys.Release(binding, seconds);
-    return seconds;
+    const double t = std::max(this->OnSteps(seconds), this->Sampled);
+    this->Keys.Release(binding, t);
+    return this->OnClock(t);
   }
   void ReleaseAll(double seconds)
   {
+    const double t = std::max(this->OnSteps(seconds), this->Sampled);
     for (int b = 0; b < Bindings; ++b)
     {
-      this->Keys.Release(b, seconds);
+      this->Keys.Release(b, t);
     }
   }
   bool IsHeld(int binding) const { return this->Keys.IsHeld(binding); }
@@ -147,10 +176,25 @@ protected:
   ~vtkPhysCamQtKeySource() override = default;
 
 private:
+  /// The clock's time seconds on the steps' clock, which skips the spans
+  /// skipped: a time within the last span is its start.
+  double OnSteps(double seconds) const
+  {
+    if (seconds >= this->SkipEnd)
+    {
+      return seconds - this->Skipped;
+    }
+    return std::min(seconds, this->SkipFrom) - this->SkippedBefore;
+  }
+
   physcam::KeyTimeline Keys;
   long long EpochStep = 0;
-  double EpochTime = 0.0;
-  double Sampled = 0.0; ///< the end of the last step sampled
+  double EpochTime = 0.0;  ///< on the steps' clock
+  double Sampled = 0.0;    ///< the end of the last step sampled, on the steps' clock
+  double Skipped = 0.0;    ///< all the spans skipped, seconds
+  double SkippedBefore = 0.0; ///< those before the last one
+  double SkipFrom = -std::numeric_limits<double>::infinity(); ///< the last span, on the clock
+  double SkipEnd = -std::numeric_limits<double>::infinity();
 };
 vtkStandardNewMacro(vtkPhysCamQtKeySource);
 constexpr int vtkPhysCamQtKeySource::Axis[];
@@ -174,9 +218,12 @@ bool ResetsTheCamera(int action)
     action == vtkInteractorStylePhysicalCamera::ACTION_FIT_SCENE;
 }
 
+// The longest stall the steps catch up (the library's style's, 5 s); what
+// is beyond it is skipped.
+constexpr double MaxCatchUpSeconds = 5.0;
 // A touch that woke the plugin counts from its own time if that is at most
 // this long ago (the model's longest catch-up); an older one, from now.
-constexpr double MaxWakeLagSeconds = 5.0;
+constexpr double MaxWakeLagSeconds = MaxCatchUpSeconds;
 
 // The binding of a Qt key, in the order of vtkPhysCamQtKeySource's, or -1.
 int BindingOf(int key)
@@ -911,11 +958,49 @@ QString pqPhysCamNavigation::placeOfBox(const QString& name, const QRect& shown)
     .arg(shown.height());
 }
 
+bool pqPhysCamNavigation::inView(QObject* watched) const
+{
+  bool inside = false;
+  if (auto* widget = qobject_cast<QWidget*>(watched))
+  {
+    inside = this->Widget && (widget == this->Widget || this->Widget->isAncestorOf(widget));
+  }
+#if PARAVIEW_USING_QVTKOPENGLSTEREOWIDGET
+  if (auto* stereo = qobject_cast<pqQVTKWidgetBase*>(this->Widget.data()))
+  {
+    inside = inside || (watched == stereo->embeddedOpenGLWindow());
+  }
+#endif
+  return inside;
+}
+
+bool pqPhysCamNavigation::claimsShortcut(QObject* watched, const QKeyEvent* key) const
+{
+  // The keys the view takes for itself below: the bindings, the brake and
+  // the presets' digits, unmodified, in the view.
+  if ((key->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier)) ||
+    !this->inView(watched))
+  {
+    return false;
+  }
+  const int k = key->key();
+  return BindingOf(k) >= 0 || k == Qt::Key_Space || (k >= Qt::Key_0 && k <= Qt::Key_9);
+}
+
 bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
 {
   if (watched == this->Widget && (event->type() == QEvent::Resize || event->type() == QEvent::Show))
   {
     QTimer::singleShot(0, this, [this]() { if (this->Widget) { this->reportView(); } });
+  }
+  if (this->Enabled && this->View && event->type() == QEvent::ShortcutOverride &&
+    this->claimsShortcut(watched, static_cast<QKeyEvent*>(event)))
+  {
+    // ParaView's view frame binds S, D, F, G and B to its selection modes:
+    // without this, Qt would give S, D and F to those shortcuts and never
+    // to the view as keys. Accepted here, the key comes as a key press.
+    event->accept();
+    return true;
   }
   if (!this->Enabled || !this->View ||
     (event->type() != QEvent::KeyPress && event->type() != QEvent::KeyRelease))
@@ -926,17 +1011,7 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
   // those ParaView installs, which hold back input while the pipeline
   // updates): the view's keys when they go to the view, and the release of a
   // held key wherever it goes (the focus may have moved on meanwhile).
-  bool inView = false;
-  if (auto* widget = qobject_cast<QWidget*>(watched))
-  {
-    inView = this->Widget && (widget == this->Widget || this->Widget->isAncestorOf(widget));
-  }
-#if PARAVIEW_USING_QVTKOPENGLSTEREOWIDGET
-  if (auto* stereo = qobject_cast<pqQVTKWidgetBase*>(this->Widget.data()))
-  {
-    inView = inView || (watched == stereo->embeddedOpenGLWindow());
-  }
-#endif
+  const bool inView = this->inView(watched);
   auto* key = static_cast<QKeyEvent*>(event);
   const bool press = event->type() == QEvent::KeyPress;
   const int binding = BindingOf(key->key());
@@ -1291,16 +1366,34 @@ void pqPhysCamNavigation::tick()
     return;
   }
   // The whole time since the last frame (the model steps it in fixed steps
-  // and keeps the remainder), at most the model's longest call; no further
-  // than a release that may yet be taken back.
+  // and keeps the remainder), no further than a release that may yet be
+  // taken back. A stall, as the library's style takes one: the steps catch
+  // up its first MaxCatchUpSeconds with the input of those seconds (the
+  // keys' and the device's, each at its own time), and the rest of it is
+  // dropped from the steps' clock, its input with it.
   const double until = this->settleReleases(now);
-  const double elapsed = std::min(std::max(0.0, until - this->LastTick), 3600.0);
+  double elapsed = std::max(0.0, until - this->LastTick);
+  const double skipped = elapsed > MaxCatchUpSeconds ? elapsed - MaxCatchUpSeconds : 0.0;
+  elapsed -= skipped;
   this->LastTick = std::max(this->LastTick, until);
   if (this->Device)
   {
     this->Device->Poll(); // its reports, for the steps to come
   }
   this->Engine->Advance(elapsed);
+  if (skipped > 0.0)
+  {
+    this->Keys->Skip(until - skipped, skipped);
+    // The device's reports: the next step at its time after the span.
+    const long long next = this->Engine->GetStepCount();
+    this->Engine->SetRealTimeOrigin(next,
+      this->SteadyAtClockStart +
+        this->Keys->OnClock(this->Keys->StepTime(next, this->Engine->GetParameters()->GetTimeStep())));
+    this->report(QString("stall %1 s: its first %2 s stepped, %3 s skipped")
+                   .arg(elapsed + skipped, 0, 'f', 3)
+                   .arg(MaxCatchUpSeconds, 0, 'f', 3)
+                   .arg(skipped, 0, 'f', 3));
+  }
   vtkSMRenderViewProxy* proxy = this->View->getRenderViewProxy();
   this->Written = PoseOf(proxy->GetActiveCamera());
   vtkRenderWindowInteractor* interactor = proxy->GetInteractor();

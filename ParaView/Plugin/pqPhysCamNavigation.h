@@ -172,6 +172,10 @@ private Q_SLOTS:
   void pollDevice();
 
 private:
+  /// Whether watched is the view or inside it.
+  bool inView(QObject* watched) const;
+  /// Whether the view takes key for itself, before the application's shortcuts.
+  bool claimsShortcut(QObject* watched, const QKeyEvent* key) const;
   void reportView();
   /// "key W press T" (or release): a key's press or release as the model took
   /// it, T on the model's clock (seconds).

@@ -362,6 +362,83 @@ def test_a_key_held_through_fast_repeats_is_one_press_and_one_release(folder):
     assert low <= travelled <= high, (travelled, low, high, held)
 
 
+def test_the_keys_paraview_binds_to_its_selection_modes_fly_the_view(folder):
+    """ParaView's view frame binds S, D and F (with G and B) to its selection
+    modes; in the view they are the plugin's keys: back, right and down.
+    In the velocity preset (key 1, every axis free: flying-vehicle locks the
+    sideways ones), each held 0.3 s moves the camera along its own axis only
+    (ParaView's reset camera looks down -z with +y up: back is +z, right +x,
+    down -y)."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    moves = {}
+    try:
+        paraview.wait_for("started enabled 1")
+        focused_view(paraview)
+        paraview.wait_for_quiet()
+        xdotool("key", "1")
+        paraview.wait_for("preset velocity")
+        for key, axis, sign in (("s", 2, 1.0), ("d", 0, 1.0), ("f", 1, -1.0)):
+            paraview.wait_for_quiet()
+            paraview.skip()
+            xdotool("keydown", key, "sleep", "0.3", "keyup", key)
+            start = fields(paraview.wait_for("moving"))
+            paraview.wait_for("key %s press" % key.upper())
+            rest = fields(paraview.wait_for("rest", timeout=120.0))
+            moves[key] = ([b - a for a, b in zip(start["position"], rest["position"])], axis, sign)
+    finally:
+        paraview.close()
+    for key, (moved, axis, sign) in moves.items():
+        print("%s moved the camera by %s" % (key.upper(), moved))
+        assert sign * moved[axis] > 0.1, (key, moved)
+        assert all(abs(moved[a]) < 1e-9 for a in range(3) if a != axis), (key, moved)
+
+
+def test_a_stall_beyond_five_seconds_steps_its_first_five_and_skips_the_rest(folder):
+    """ParaView stopped for 7 s (SIGSTOP: its event loop does not run, as in
+    a long filter or a server that does not answer) while S is held: the
+    steps catch up the stall's first 5 s, as the library's style does, and
+    the rest of it is skipped, what the keys did in it with it. S pushes
+    back, away from the sphere: nothing is in the way. The flight goes as
+    far as the library's model goes for the hold less what was skipped (the
+    model is the same along +z as along -z), and short of the whole hold."""
+    import signal
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        focused_view(paraview)
+        paraview.wait_for_quiet()
+        paraview.skip()
+        xdotool("keydown", "s")
+        try:
+            start = fields(paraview.wait_for("moving"))
+            pressed = float(paraview.wait_for("key S press").split()[3])
+            paraview.process.send_signal(signal.SIGSTOP)
+            try:
+                time.sleep(7.0)  # the stall itself: ParaView does not run
+            finally:
+                paraview.process.send_signal(signal.SIGCONT)
+            stall = paraview.wait_for("stall").split()
+        finally:
+            xdotool("keyup", "s")
+        released = float(paraview.wait_for("key S release").split()[3])
+        rest = fields(paraview.wait_for("rest", timeout=120.0))
+    finally:
+        paraview.close()
+    # "stall T s: its first 5.000 s stepped, K s skipped"
+    whole, stepped, skipped = float(stall[1]), float(stall[5]), float(stall[8])
+    print("stall %.3f s, %.3f s stepped, %.3f s skipped; S held %.3f s" % (whole, stepped, skipped, released - pressed))
+    assert stepped == 5.0 and 6.5 < whole < 20.0, stall
+    assert abs(whole - stepped - skipped) < 2e-3, stall
+    held = released - pressed - skipped
+    low, high = bracket(start, start["preset"], held)
+    travelled = rest["position"][2] - start["position"][2]
+    print("travelled %.4f within [%.4f, %.4f] for %.3f s of hold stepped" % (travelled, low, high, held))
+    assert low <= travelled <= high, (travelled, low, high, held)
+    # Had the whole stall been stepped, the flight would be that much longer.
+    whole_low, _ = bracket(start, start["preset"], released - pressed)
+    assert travelled < whole_low, (travelled, whole_low)
+
+
 def test_a_tap_gives_the_minimal_push(folder):
     """A tap of W (xdotool's press and release, milliseconds apart) pushes
     for the style's minimal push, 0.05 s from the press (KeyTimeline's
