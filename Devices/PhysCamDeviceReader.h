@@ -102,6 +102,25 @@ struct DeviceReader
   void Run(std::function<std::unique_ptr<Backend>(std::string&)> search);
 };
 
+/**
+ * A time of the reports' clock in seconds (as the styles' steps carry it),
+ * and back to the clock's nearest instant. Rounded, not truncated: a
+ * report's instant that went to seconds and back, also through an
+ * application's own clock offset (t - offset + offset), is that instant
+ * again, where truncation put it a nanosecond before it about one time in
+ * ten, and a step at the report's time then missed the report (a button's
+ * tap at rest: its press and release read at once).
+ */
+inline double ClockSeconds(DeviceReader::Clock::time_point t)
+{
+  return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
+inline DeviceReader::Clock::time_point ClockInstant(double seconds)
+{
+  return DeviceReader::Clock::time_point(
+    std::chrono::round<DeviceReader::Clock::duration>(std::chrono::duration<double>(seconds)));
+}
+
 } // namespace devices
 } // namespace physcam
 

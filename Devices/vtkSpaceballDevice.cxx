@@ -52,7 +52,7 @@ constexpr double MaxSteadySeconds = 1e9;
 
 double SteadySeconds(Clock::time_point t)
 {
-  return std::chrono::duration<double>(t.time_since_epoch()).count();
+  return physcam::devices::ClockSeconds(t);
 }
 } // namespace
 
@@ -751,26 +751,41 @@ void vtkSpaceballDevice::Sample(
     // (A time beyond the clock's reach, set by hand, is taken as now too.)
     const double t = this->GetStepTime();
     const bool timed = std::isfinite(t) && std::fabs(t) < MaxSteadySeconds;
-    this->SampleReportAt(timed ? t : SteadySeconds(Clock::now()));
+    this->SampleReportAt(timed ? t : SteadySeconds(Clock::now()), stepLength);
   }
   this->Record(step, stepLength);
   std::copy(impl.Axes, impl.Axes + 6, axes);
   buttons = impl.SampledButtons;
 }
 
-void vtkSpaceballDevice::SampleReportAt(double steadySeconds)
+void vtkSpaceballDevice::SampleReportAt(double steadySeconds, double stepLength)
 {
   // The report in effect at that time: the newest read at or before it (the
   // older ones are no longer needed: steps come in order).
   Internals& impl = *this->Impl;
-  const Clock::time_point at(std::chrono::duration_cast<Clock::duration>(
-    std::chrono::duration<double>(steadySeconds)));
+  const Clock::time_point at = physcam::devices::ClockInstant(steadySeconds);
+  // The reports since the last step (at most one step back): their buttons
+  // count at this step even when they did not last until it. A button's tap
+  // quicker than a step (its press and release read at once) presses for a
+  // step, also when this step's time, through seconds in double and an
+  // application's clock offset, came back a hair before the press.
+  const Clock::time_point since = std::max(impl.SampledAt,
+    at - std::chrono::duration_cast<Clock::duration>(
+           std::chrono::duration<double>(std::min(std::max(stepLength, 0.0), 1.0))));
   impl.SampledAt = at;
   bool known = false;
   DeviceReader::Report report;
   PipelineSettings devicePipeline;
+  unsigned int between = 0;
   {
     std::lock_guard<std::mutex> guard(impl.Lock);
+    for (const DeviceReader::Report& r : impl.History)
+    {
+      if (r.Time > since && r.Time <= at)
+      {
+        between |= r.Buttons;
+      }
+    }
     while (impl.History.size() > 1 && impl.History[1].Time <= at)
     {
       impl.History.pop_front();
@@ -789,7 +804,7 @@ void vtkSpaceballDevice::SampleReportAt(double steadySeconds)
     std::chrono::duration<double>(at - report.Time).count() > this->StaleTimeout;
   // The buttons as the report has them: a device reports them when they
   // change, so a button held without reports stays held.
-  impl.SampledButtons = known ? report.Buttons : 0u;
+  impl.SampledButtons = known ? (report.Buttons | between) : 0u;
   if (!known || stale)
   {
     std::fill(impl.Axes, impl.Axes + 6, 0.0);

@@ -232,7 +232,7 @@ private:
   bool StartRecording();
   void Record(long long step, double stepLength);
   // Axes: the live device's input at that time on the steady clock.
-  void SampleReportAt(double steadySeconds);
+  void SampleReportAt(double steadySeconds, double stepLength);
   bool SetPipeline(const char* setter, const physcam::devices::PipelineSettings& settings);
   void ApplyButtons(unsigned int buttons);
   void StartPolling();

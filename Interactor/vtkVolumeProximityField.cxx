@@ -5,7 +5,9 @@
 #include "PhysCamDistanceField.h"
 #include "PhysCamParameters.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkMultiProcessController.h"
@@ -22,6 +24,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -141,87 +144,131 @@ int vtkVolumeProximityField::ComputeField(
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  // A parallel run splits the volume into pieces, one a process: the
-  // boundary of a piece is not the volume's, and its field would be wrong.
-  // Refused, on every process alike.
+  // A parallel run (a pvserver on several MPI processes) gives each process
+  // a piece of the volume: pieces of the grid that share their boundary
+  // planes, so that every cell is in one piece. Each process checks its
+  // piece, and all refuse when one does (a collective left by one process
+  // would leave the others waiting); the data's range, the largest opacity
+  // and where something is visible are the whole volume's; each piece's
+  // share of the boundary is gathered by every process, which computes its
+  // own piece's field to the whole boundary.
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  if (controller && controller->GetNumberOfProcesses() > 1)
+  const bool parallel = controller && controller->GetNumberOfProcesses() > 1;
+  const auto anywhere = [&](bool here, int operation)
   {
-    vtkErrorMacro(<< "the volume's field is computed on one process, and this run has "
-                  << controller->GetNumberOfProcesses()
-                  << " (each with a piece of the volume): run pvserver on one process for it");
-    return 0;
-  }
-  if (!input || input->GetNumberOfPoints() == 0)
+    if (!parallel)
+    {
+      return here;
+    }
+    const int mine = here ? 1 : 0;
+    int all = mine;
+    controller->AllReduce(&mine, &all, 1, operation);
+    return all != 0;
+  };
+  const auto reduce = [&](double value, int operation)
   {
-    vtkErrorMacro(<< "no volume: the input is empty");
-    return 0;
-  }
-  if (!this->GetUseIsoValue() && !this->OpacityFunction)
+    double all = value;
+    if (parallel)
+    {
+      controller->AllReduce(&value, &all, 1, operation);
+    }
+    return all;
+  };
+  int piece[6] = { 0, -1, 0, -1, 0, -1 };
+  int whole[6] = { 0, -1, 0, -1, 0, -1 };
+  if (input)
   {
-    vtkErrorMacro(<< "VisibleBy is the opacity function, but no opacity function is set "
-                     "(SetOpacityFunction)");
-    return 0;
+    input->GetExtent(piece);
+    std::copy(piece, piece + 6, whole);
+    vtkInformation* in = inputVector[0]->GetInformationObject(0);
+    if (in && in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    }
   }
   int dims[3];
-  input->GetDimensions(dims);
-  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  int wholeDims[3];
+  for (int a = 0; a < 3; ++a)
   {
-    vtkErrorMacro(<< "the image is " << dims[0] << " x " << dims[1] << " x " << dims[2]
-                  << " points: a volume field needs a three-dimensional image (at least 2 "
-                     "points on each axis)");
-    return 0;
+    dims[a] = std::max(0, piece[2 * a + 1] - piece[2 * a] + 1);
+    wholeDims[a] = std::max(0, whole[2 * a + 1] - whole[2 * a] + 1);
   }
-  vtkDataArray* scalars = input->GetPointData()->GetScalars();
-  if (!scalars)
+  const vtkIdType count = input ? input->GetNumberOfPoints() : 0;
+  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+
+  // What is wrong with this process's piece, "" when nothing.
+  std::string bad;
+  if (!input || static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] == 0)
   {
-    vtkErrorMacro(<< "the volume has no scalars (no active point scalars)");
-    return 0;
+    bad = "no volume: the input is empty";
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  else if (!this->GetUseIsoValue() && !this->OpacityFunction)
   {
-    vtkErrorMacro(<< "the volume's scalars '" << (scalars->GetName() ? scalars->GetName() : "")
-                  << "' have " << scalars->GetNumberOfComponents()
-                  << " components; a volume field needs one");
-    return 0;
+    bad = "VisibleBy is the opacity function, but no opacity function is set "
+          "(SetOpacityFunction)";
   }
-  // A rotation keeps distances; anything else would not.
-  const double* m = input->GetDirectionMatrix()->GetData();
-  for (int i = 0; i < 3; ++i)
+  else if (wholeDims[0] < 2 || wholeDims[1] < 2 || wholeDims[2] < 2)
   {
-    for (int j = 0; j < 3; ++j)
+    bad = "the image is " + std::to_string(wholeDims[0]) + " x " + std::to_string(wholeDims[1]) +
+      " x " + std::to_string(wholeDims[2]) +
+      " points: a volume field needs a three-dimensional image (at least 2 points on each axis)";
+  }
+  else if (count > 0 && !scalars)
+  {
+    bad = "the volume has no scalars (no active point scalars)";
+  }
+  else if (count > 0 && scalars->GetNumberOfComponents() != 1)
+  {
+    bad = std::string("the volume's scalars '") + (scalars->GetName() ? scalars->GetName() : "") +
+      "' have " + std::to_string(scalars->GetNumberOfComponents()) +
+      " components; a volume field needs one";
+  }
+  else
+  {
+    // A rotation keeps distances; anything else would not.
+    const double* m = input->GetDirectionMatrix()->GetData();
+    for (int i = 0; i < 3 && bad.empty(); ++i)
     {
-      double dot = 0.0;
-      for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3 && bad.empty(); ++j)
       {
-        dot += m[3 * k + i] * m[3 * k + j];
-      }
-      if (!(std::fabs(dot - (i == j ? 1.0 : 0.0)) <= 1e-6))
-      {
-        vtkErrorMacro(<< "the volume's direction matrix is not a rotation (its columns are not "
-                         "orthonormal), so it does not keep distances");
-        return 0;
+        double dot = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          dot += m[3 * k + i] * m[3 * k + j];
+        }
+        if (!(std::fabs(dot - (i == j ? 1.0 : 0.0)) <= 1e-6))
+        {
+          bad = "the volume's direction matrix is not a rotation (its columns are not "
+                "orthonormal), so it does not keep distances";
+        }
       }
     }
   }
-  const vtkIdType count = input->GetNumberOfPoints();
   double low = std::numeric_limits<double>::infinity();
   double high = -std::numeric_limits<double>::infinity();
-  for (vtkIdType n = 0; n < count; ++n)
+  for (vtkIdType n = 0; bad.empty() && n < count; ++n)
   {
     const double v = scalars->GetComponent(n, 0);
     if (!std::isfinite(v))
     {
-      const vtkIdType i = n % dims[0];
-      const vtkIdType j = (n / dims[0]) % dims[1];
-      const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]);
-      vtkErrorMacro(<< "the volume's value at point (" << i << ", " << j << ", " << k << ") is "
-                    << v << ": values must be finite");
-      return 0;
+      // Named by its index in the whole volume.
+      const vtkIdType i = n % dims[0] + piece[0];
+      const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
+      const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
+      bad = "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
+        std::to_string(k) + ") is " + physcam::FormatExact(v) + ": values must be finite";
     }
     low = std::min(low, v);
     high = std::max(high, v);
   }
+  if (anywhere(!bad.empty(), vtkCommunicator::MAX_OP))
+  {
+    vtkErrorMacro(<< (bad.empty() ? std::string("the piece of the volume on another process is refused")
+                                  : bad));
+    return 0;
+  }
+  low = reduce(low, vtkCommunicator::MIN_OP);
+  high = reduce(high, vtkCommunicator::MAX_OP);
   const std::string range =
     "[" + physcam::FormatExact(low) + ", " + physcam::FormatExact(high) + "]";
 
@@ -253,6 +300,7 @@ int vtkVolumeProximityField::ComputeField(
       opacity[static_cast<size_t>(n)] = std::isfinite(o) ? o : 0.0;
       largest = std::max(largest, opacity[static_cast<size_t>(n)]);
     }
+    largest = reduce(largest, vtkCommunicator::MAX_OP);
     if (!(largest > 0.0))
     {
       vtkErrorMacro(<< "the opacity function is transparent over the data's range " << range
@@ -268,6 +316,8 @@ int vtkVolumeProximityField::ComputeField(
       any = any || l >= 0.0;
       all = all && l >= 0.0;
     }
+    any = anywhere(any, vtkCommunicator::MAX_OP);
+    all = !anywhere(!all, vtkCommunicator::MAX_OP);
     if (!any || all)
     {
       vtkErrorMacro(<< "with the opacity threshold " << physcam::FormatExact(threshold)
@@ -279,51 +329,96 @@ int vtkVolumeProximityField::ComputeField(
   this->UpdateProgress(0.05);
 
   // The boundary: the level's zero iso-surface, in the frame of the grid's
-  // index axes scaled by the spacing (the first point at 0). A border of
-  // "not visible" around the image closes it where the visible reaches the
-  // image's faces: each border point takes minus the level of the image's
-  // point next to it, so that the closing surface passes half a spacing out,
-  // where that point's voxel ends. Every point of it is then within half a
-  // cell diagonal of a point of the image, as inside, and has a seed within
-  // the band.
-  double spacing[3];
+  // index axes scaled by the spacing (the whole volume's first point at 0).
+  // A border of "not visible" around the volume closes it where the visible
+  // reaches the volume's faces: each border point takes minus the level of
+  // the point next to it, so that the closing surface passes half a spacing
+  // out, where that point's voxel ends. Every point of it is then within half
+  // a cell diagonal of a point of the image, as inside, and has a seed within
+  // the band. A piece's side inside the volume gets no border: the next piece
+  // holds the cells beyond it.
+  double spacing[3] = { 1.0, 1.0, 1.0 };
   input->GetSpacing(spacing);
-  vtkNew<vtkImageData> padded;
-  padded->SetDimensions(dims[0] + 2, dims[1] + 2, dims[2] + 2);
-  padded->SetSpacing(spacing);
-  padded->SetOrigin(-spacing[0], -spacing[1], -spacing[2]);
-  vtkNew<vtkFloatArray> levels;
-  levels->SetName("level");
-  levels->SetNumberOfValues(padded->GetNumberOfPoints());
-  vtkIdType to = 0;
-  for (int k = -1; k <= dims[2]; ++k)
+  int before[3], after[3];
+  double corner[3]; // the piece's first point in that frame
+  for (int a = 0; a < 3; ++a)
   {
-    const int kk = std::min(std::max(k, 0), dims[2] - 1);
-    for (int j = -1; j <= dims[1]; ++j)
+    before[a] = piece[2 * a] == whole[2 * a] ? 1 : 0;
+    after[a] = piece[2 * a + 1] == whole[2 * a + 1] ? 1 : 0;
+    corner[a] = (piece[2 * a] - whole[2 * a]) * spacing[a];
+  }
+  vtkNew<vtkPolyData> share;
+  if (count > 0 && dims[0] >= 2 && dims[1] >= 2 && dims[2] >= 2)
+  {
+    vtkNew<vtkImageData> padded;
+    padded->SetDimensions(
+      dims[0] + before[0] + after[0], dims[1] + before[1] + after[1], dims[2] + before[2] + after[2]);
+    padded->SetSpacing(spacing);
+    padded->SetOrigin(corner[0] - before[0] * spacing[0], corner[1] - before[1] * spacing[1],
+      corner[2] - before[2] * spacing[2]);
+    vtkNew<vtkFloatArray> levels;
+    levels->SetName("level");
+    levels->SetNumberOfValues(padded->GetNumberOfPoints());
+    vtkIdType to = 0;
+    for (int k = -before[2]; k < dims[2] + after[2]; ++k)
     {
-      const int jj = std::min(std::max(j, 0), dims[1] - 1);
-      for (int i = -1; i <= dims[0]; ++i, ++to)
+      const int kk = std::min(std::max(k, 0), dims[2] - 1);
+      for (int j = -before[1]; j < dims[1] + after[1]; ++j)
       {
-        const int ii = std::min(std::max(i, 0), dims[0] - 1);
-        const vtkIdType from = ii + static_cast<vtkIdType>(dims[0]) * (jj + static_cast<vtkIdType>(dims[1]) * kk);
-        // A level exactly 0 is visible: nudged up, so that the surface
-        // passes beside the point rather than through it, on its outer side.
-        float l = level[static_cast<size_t>(from)];
-        l = l == 0.0f ? std::numeric_limits<float>::min() : l;
-        const bool border = i != ii || j != jj || k != kk;
-        levels->SetValue(to, border ? -std::fabs(l) : l);
+        const int jj = std::min(std::max(j, 0), dims[1] - 1);
+        for (int i = -before[0]; i < dims[0] + after[0]; ++i, ++to)
+        {
+          const int ii = std::min(std::max(i, 0), dims[0] - 1);
+          const vtkIdType from =
+            ii + static_cast<vtkIdType>(dims[0]) * (jj + static_cast<vtkIdType>(dims[1]) * kk);
+          // A level exactly 0 is visible: nudged up, so that the surface
+          // passes beside the point rather than through it, on its outer side.
+          float l = level[static_cast<size_t>(from)];
+          l = l == 0.0f ? std::numeric_limits<float>::min() : l;
+          const bool border = i != ii || j != jj || k != kk;
+          levels->SetValue(to, border ? -std::fabs(l) : l);
+        }
       }
     }
+    padded->GetPointData()->SetScalars(levels);
+    vtkNew<vtkFlyingEdges3D> contour;
+    contour->SetInputData(padded);
+    contour->SetValue(0, 0.0);
+    contour->ComputeNormalsOff();
+    contour->ComputeGradientsOff();
+    contour->ComputeScalarsOff();
+    contour->Update();
+    share->ShallowCopy(contour->GetOutput());
   }
-  padded->GetPointData()->SetScalars(levels);
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(padded);
-  contour->SetValue(0, 0.0);
-  contour->ComputeNormalsOff();
-  contour->ComputeGradientsOff();
-  contour->ComputeScalarsOff();
-  contour->Update();
-  vtkPolyData* surface = contour->GetOutput();
+  vtkSmartPointer<vtkPolyData> surface = share.GetPointer();
+  if (parallel)
+  {
+    std::vector<vtkSmartPointer<vtkDataObject>> shares;
+    const bool gathered = controller->AllGather(share, shares);
+    if (!anywhere(!gathered, vtkCommunicator::MAX_OP) && gathered)
+    {
+      vtkNew<vtkAppendPolyData> append;
+      for (const auto& s : shares)
+      {
+        vtkPolyData* data = vtkPolyData::SafeDownCast(s);
+        if (data && data->GetNumberOfPoints() > 0)
+        {
+          append->AddInputData(data);
+        }
+      }
+      if (append->GetNumberOfInputConnections(0) > 0)
+      {
+        append->Update();
+        surface = append->GetOutput();
+      }
+    }
+    else
+    {
+      vtkErrorMacro(<< "the volume's boundary could not be gathered from the "
+                    << controller->GetNumberOfProcesses() << " processes");
+      return 0;
+    }
+  }
   physcam::TriangleMesh mesh;
   mesh.Points.reserve(static_cast<size_t>(surface->GetNumberOfPoints()));
   for (vtkIdType n = 0; n < surface->GetNumberOfPoints(); ++n)
@@ -349,13 +444,37 @@ int vtkVolumeProximityField::ComputeField(
   }
   this->UpdateProgress(0.2);
 
-  // The distance on the image's own grid (in the same frame), then its sign
+  // The default falloff: 5% of the diagonal of the whole volume's bounds (the
+  // last collective: every process is here).
+  double bounds[6] = { std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
+  if (count > 0)
+  {
+    input->GetBounds(bounds);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] = reduce(bounds[2 * a], vtkCommunicator::MIN_OP);
+    bounds[2 * a + 1] = reduce(bounds[2 * a + 1], vtkCommunicator::MAX_OP);
+  }
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+
+  // The distance on the piece's own grid (in the same frame), then its sign
   // from the level: negative where visible.
+  output->CopyStructure(input);
+  if (count == 0)
+  {
+    this->UpdateProgress(1.0);
+    return 1; // an empty piece: nothing of the field is here
+  }
   physcam::Grid grid;
   for (int i = 0; i < 3; ++i)
   {
     grid.Dimensions[i] = dims[i];
     grid.Spacing[i] = spacing[i];
+    grid.Origin[i] = corner[i];
   }
   std::vector<float> distance;
   physcam::DistanceFieldOptions options;
@@ -369,9 +488,9 @@ int vtkVolumeProximityField::ComputeField(
     options);
   if (!done)
   {
+    output->Initialize();
     return 1; // aborted: an empty output
   }
-  output->CopyStructure(input);
   // Negative where visible.
   for (vtkIdType n = 0; n < count; ++n)
   {
@@ -380,10 +499,6 @@ int vtkVolumeProximityField::ComputeField(
       distance[static_cast<size_t>(n)] = -distance[static_cast<size_t>(n)];
     }
   }
-  double bounds[6];
-  input->GetBounds(bounds);
-  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
   physcam::AddProximityArrays(output, distance,
     this->ArrayName && *this->ArrayName ? this->ArrayName : "Viscosity", this->TransferFunction,

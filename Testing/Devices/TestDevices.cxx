@@ -5,6 +5,7 @@
 // pseudo-terminals (handshake, data, buttons, the device going away and
 // coming back); a recorded session replayed to the same trajectory.
 #include "PhysCamDeviceBackend.h"
+#include "PhysCamDeviceReader.h"
 #include "SerialEmulator.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
@@ -16,9 +17,12 @@
 #include "vtkNew.h"
 #include "vtkRenderer.h"
 
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
@@ -454,7 +458,44 @@ TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
   EXPECT_EQ(device->GetButtons(), 0u);
   EXPECT_GE(since, queuedTap) << "the tap is news, from its press";
   EXPECT_LE(since, SteadyNow());
+  // A style at rest then starts its steps at that time, through the
+  // application's own clock (ParaView's plugin: since - offset, then back
+  // + offset), which can give back a hair less than since, before the
+  // press: here the double just below it. The tap, quicker than a step,
+  // presses for exactly one of the two first steps (before, when the first
+  // came back before the press, neither saw it: the second took the release
+  // in effect).
+  const double first = std::nextafter(since, -std::numeric_limits<double>::infinity());
+  ASSERT_LT(first, since);
+  unsigned int second = 0;
+  device->SetStepTime(first);
+  device->Sample(4, 1.0 / 240.0, axes, buttons);
+  device->SetStepTime(first + 1.0 / 240.0);
+  device->Sample(5, 1.0 / 240.0, axes, second);
+  EXPECT_TRUE((buttons == 2u) != (second == 2u)) << buttons << " then " << second;
+  EXPECT_EQ(buttons | second, 2u);
   device->Close();
+}
+
+// Seconds on the reports' clock and back (ClockSeconds, ClockInstant): the
+// same instant, also through an application's clock offset, for times of
+// up to 11 days of uptime and offsets of up to a day. Truncating instead
+// of rounding gave an instant a nanosecond early for about one in ten.
+TEST(HidBackend, ClockSecondsGiveTheReportsInstantBack)
+{
+  std::mt19937_64 random(7);
+  std::uniform_int_distribution<std::int64_t> uptime(1, 1000000000000000LL); // ns
+  std::uniform_real_distribution<double> offsets(-86400.0, 86400.0);
+  int wrong = 0;
+  for (int n = 0; n < 200000; ++n)
+  {
+    const physcam::devices::DeviceReader::Clock::time_point t{ std::chrono::nanoseconds(uptime(random)) };
+    const double seconds = physcam::devices::ClockSeconds(t);
+    const double offset = offsets(random);
+    wrong += physcam::devices::ClockInstant(seconds) != t ? 1 : 0;
+    wrong += physcam::devices::ClockInstant(offset + (seconds - offset)) != t ? 1 : 0;
+  }
+  EXPECT_EQ(wrong, 0);
 }
 
 TEST(HidBackend, PermissionProblemNamesTheNodeAndTheFix)

@@ -160,8 +160,8 @@ finally:
 # A pvserver on two processes (MPI): the sphere is made in two pieces, one a
 # process, and the field of a piece alone would be wrong (0.07 off within the
 # band, measured); every process gathers the pieces' surfaces and the field is
-# the whole sphere's, within the same sag as above. A volume's field, whose
-# pieces' boundaries are not the volume's, is refused there, naming why.
+# the whole sphere's, within the same sag as above. A volume's field: each
+# process gathers every piece's share of the boundary.
 def mpi_pvserver(port):
     # Open MPI's own variables of this process (pvpython may have started MPI
     # as a singleton) would confuse the new job.
@@ -183,14 +183,64 @@ try:
     LoadPlugin(PLUGIN, remote=False, ns=globals())
     image, _ = field_of_a_sphere((32, 32, 32))
     print("on a pvserver of 2 processes: worst %.2e within the band" % check(image, (32, 32, 32)))
+    # The wavelet in two pieces (their shared plane in both): each process's
+    # share of the boundary is gathered by both, and the field, fetched
+    # whole, is the library's within the band, to float rounding.
     split = globals()["PhysicalCameraVolumeField"](Input=Wavelet(), IsoValue=150.0)
     split.UpdatePipeline()
-    assert split.GetDataInformation().GetNumberOfPoints() == 0, "refused: the volume is split"
+    # Not refused: the two pieces of 21 x 21 x 11 points, their shared plane in both.
+    assert split.GetDataInformation().GetNumberOfPoints() == 2 * 21 * 21 * 11, \
+        split.GetDataInformation().GetNumberOfPoints()
+    # Each process's piece, fetched from it, its points by their index in the
+    # whole 21³ image (the wavelet's extent is [-10, 10] on each axis).
+    values = {}
+    extents = []
+    for rank in range(2):
+        part = servermanager.Fetch(split, rank)
+        extent = part.GetExtent()
+        extents.append(extent)
+        distance = part.GetPointData().GetArray("Distance")
+        n = 0
+        for k in range(extent[4], extent[5] + 1):
+            for j in range(extent[2], extent[3] + 1):
+                for i in range(extent[0], extent[1] + 1):
+                    values[(i + 10) + 21 * ((j + 10) + 21 * (k + 10))] = distance.GetValue(n)
+                    n += 1
+    assert len(values) == 21 ** 3 and extents[0] != extents[1], extents
+
+    class Whole:
+        def GetValue(self, n):
+            return values[n]
+
+    # The same boundary, computed by each piece in the whole image's frame:
+    # FlyingEdges stores its points in float, and a piece sums a point's
+    # coordinates from its own first point, so a coordinate (below 32 here)
+    # can round to the next float, 2^-19 away: a point moves by at most
+    # sqrt(3)·2^-19 = 3.3e-6, and so does a distance to the boundary.
+    print("volume field on 2 processes (pieces %s): %d points within the band, the library's"
+          % (extents, compare_with_library(Whole(), 3.5e-6)))
+    # A refusal on every process alike, whichever piece is wrong: the iso-value
+    # is checked against the whole volume's range.
+    outside = globals()["PhysicalCameraVolumeField"](Input=Wavelet(), IsoValue=1e6)
+    outside.UpdatePipeline()
+    assert outside.GetDataInformation().GetNumberOfPoints() == 0, "refused: nothing is visible"
+    # A value that is not finite in one piece only (1e300 times the value,
+    # stored in float, where z < 0: the lower piece): that process names the
+    # point, the other says another's piece is refused, and neither is left
+    # waiting in a collective.
+    from paraview.simple import Calculator
+    halved = Calculator(Input=Wavelet(), Function="RTData * (coordsZ < 0 ? 1e300 : 1)",
+                        ResultArrayName="Halved", ResultArrayType="Float")
+    infinite = globals()["PhysicalCameraVolumeField"](Input=halved, IsoValue=150.0)
+    infinite.UpdatePipeline()
+    assert infinite.GetDataInformation().GetNumberOfPoints() == 0, "refused: one piece is not finite"
     Disconnect()
 finally:
     server.terminate()
     server.wait(timeout=30)
 # The refusal's words come from the server's processes (their output, read to its end).
 said = server.stdout.read()
-assert "computed on one process, and this run has 2" in said, said[-2000:]
+assert said.count("IsoValue = 1000000 is outside the data's range") == 2, said[-2000:]
+assert said.count(": values must be finite") == 1, said[-2000:]
+assert said.count("the piece of the volume on another process is refused") == 1, said[-2000:]
 print("PhysCamParaView's field: built in, on a pvserver, and on a pvserver of 2 processes")
