@@ -180,8 +180,10 @@ int vtkVolumeProximityField::ComputeField(
   {
     input->GetExtent(piece);
     std::copy(piece, piece + 6, whole);
+    // On one process the image given is the volume, closed at its own faces
+    // (also a part of a larger image that a pipeline asked for).
     vtkInformation* in = inputVector[0]->GetInformationObject(0);
-    if (in && in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    if (parallel && in && in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
     {
       in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
     }
