@@ -5,14 +5,13 @@ into them with W held, the PhysCam toolbar showing the preset and the device.
   xvfb-run -a -s "-screen 0 1400x900x24" /usr/bin/python3 Testing/ParaView/gui_screenshot.py OUT.png
 """
 import os
-import subprocess
 import sys
 import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from test_gui import ParaView, focused_view, home_without_welcome, screenshot  # noqa: E402
-from xwindow import xdotool  # noqa: E402
+from xwindow import find_window, xdotool  # noqa: E402
 
 SCENE = """
 import os
@@ -35,8 +34,7 @@ folder = tempfile.mkdtemp()
 paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")), SCENE)
 try:
     paraview.wait_for("started enabled 1")
-    window = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "ParaView 5"],
-                            check=True, capture_output=True, text=True).stdout.split()[0]
+    window = find_window("ParaView 5", visible=True)
     xdotool("windowsize", "--sync", window, "1400", "900")
     # Laid out again: the view reports its new place.
     paraview.wait_for("view", where=lambda line: "hidden" not in line and int(line.split()[4]) > 600)

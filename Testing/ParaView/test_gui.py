@@ -22,7 +22,7 @@ import time
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "X"))
-from xwindow import busy_cores, cpu_share_over, key_repeat, xdotool  # noqa: E402
+from xwindow import busy_cores, cpu_share_over, find_window, key_repeat, xdotool  # noqa: E402
 
 PLUGIN_DIR = os.environ.get("PHYSCAM_PARAVIEW_PLUGIN_DIR", "")
 PARAVIEW_PYTHON = os.environ.get("PHYSCAM_PARAVIEW_PYTHON", "")
@@ -193,8 +193,7 @@ def focused_view(paraview, button="1"):
     paraview.wait_for_scene()
     # Laid out: not Qt's default size of a widget not yet shown (640 x 480).
     view = box(paraview.last("view", where=lambda l: "hidden" not in l and box(l)[2:] != [640, 480]))
-    window = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "ParaView 5"],
-                            check=True, timeout=60, capture_output=True, text=True).stdout.split()[0]
+    window = find_window("ParaView 5", visible=True)
     xdotool("windowfocus", "--sync", window)
     # Drawn: the sphere's pixels are there (polled, with a deadline).
     end = time.monotonic() + 60.0

@@ -153,12 +153,25 @@ def busy_cores(count):
             loop.wait()
 
 
+def find_window(name, visible=False, timeout=60.0):
+    """The first window whose name matches name, polled with a deadline. A
+    search fails (X's BadWindow) when a window it lists goes away before it
+    asks for its name, as a program's transient windows do while it starts:
+    that search is made again."""
+    end = time.monotonic() + timeout
+    while True:
+        found = subprocess.run(["xdotool", "search"] + (["--onlyvisible"] if visible else []) +
+                               ["--name", name], timeout=30, capture_output=True, text=True)
+        if found.returncode == 0 and found.stdout.split():
+            return found.stdout.split()[0]
+        assert time.monotonic() < end, "no window named '%s' within %.0f s: %s" % (name, timeout, found.stderr)
+        time.sleep(0.1)
+
+
 def window_of_program(name="PhysCam walkthrough"):
     """The program's window, focused: the pointer inside it (VTK takes the
     keyboard focus on entering) and the keyboard focus given."""
-    found = subprocess.run(["xdotool", "search", "--sync", "--name", name],
-                           check=True, timeout=60, capture_output=True, text=True)
-    window = found.stdout.split()[0]
+    window = find_window(name)
     xdotool("mousemove", "--window", window, "240", "150")
     xdotool("windowfocus", "--sync", window)
     return window
