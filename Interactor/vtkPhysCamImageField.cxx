@@ -1,13 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysCamImageField.h"
 
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
@@ -18,6 +26,119 @@
 
 namespace physcam
 {
+
+std::string CheckCells(vtkCellArray* cells, vtkIdType points, const char* kind)
+{
+  if (!cells || cells->GetNumberOfConnectivityIds() == 0)
+  {
+    return "";
+  }
+  double range[2];
+  cells->GetConnectivityArray()->GetRange(range, 0);
+  if (range[0] >= 0.0 && range[1] < static_cast<double>(points))
+  {
+    return "";
+  }
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= points)
+      {
+        return std::string(kind) + " " + std::to_string(it->GetCurrentCellId()) +
+          " names point " + std::to_string(ids[k]) + ", but the data set has " +
+          std::to_string(points) + " points";
+      }
+    }
+  }
+  return "";
+}
+
+std::string AppendSurface(vtkPolyData* surface, vtkMatrix4x4* matrix, TriangleMesh& mesh)
+{
+  const std::int64_t base = static_cast<std::int64_t>(mesh.Points.size());
+  vtkPoints* points = surface->GetPoints();
+  if (!points)
+  {
+    return "";
+  }
+  const vtkIdType n = points->GetNumberOfPoints();
+  std::string bad = CheckCells(surface->GetPolys(), n, "polygon");
+  if (bad.empty())
+  {
+    bad = CheckCells(surface->GetStrips(), n, "triangle strip");
+  }
+  if (!bad.empty())
+  {
+    return bad;
+  }
+  // A polygon fanned from its first point, a strip split along its length.
+  const auto append = [&](vtkCellArray* cells, bool strip)
+  {
+    auto cell = vtk::TakeSmartPointer(cells->NewIterator());
+    for (cell->GoToFirstCell(); !cell->IsDoneWithTraversal(); cell->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      cell->GetCurrentCell(size, ids);
+      for (vtkIdType k = 0; k + 2 < size; ++k)
+      {
+        mesh.Triangles.push_back({ base + ids[strip ? k : 0], base + ids[k + 1], base + ids[k + 2] });
+      }
+    }
+  };
+  append(surface->GetPolys(), false);
+  append(surface->GetStrips(), true);
+  mesh.Points.reserve(mesh.Points.size() + static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[4] = { 0, 0, 0, 1 };
+    points->GetPoint(i, p);
+    if (matrix)
+    {
+      matrix->MultiplyPoint(p, p);
+      p[0] /= p[3];
+      p[1] /= p[3];
+      p[2] /= p[3];
+    }
+    mesh.Points.push_back({ p[0], p[1], p[2] });
+  }
+  return "";
+}
+
+bool GatherSurfaces(
+  vtkMultiProcessController* controller, vtkPolyData* piece, vtkSmartPointer<vtkPolyData>& whole)
+{
+  whole = vtkSmartPointer<vtkPolyData>::New();
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  const int failedHere = controller->AllGather(piece, pieces) ? 0 : 1;
+  // Agreed, so that no process goes on to a collective the others left.
+  int failedAnywhere = failedHere;
+  controller->AllReduce(&failedHere, &failedAnywhere, 1, vtkCommunicator::MAX_OP);
+  if (failedAnywhere != 0)
+  {
+    return false;
+  }
+  vtkNew<vtkAppendPolyData> append;
+  for (const auto& p : pieces)
+  {
+    vtkPolyData* data = vtkPolyData::SafeDownCast(p);
+    if (data && data->GetNumberOfPoints() > 0)
+    {
+      append->AddInputData(data);
+    }
+  }
+  if (append->GetNumberOfInputConnections(0) > 0)
+  {
+    append->Update();
+    whole = append->GetOutput();
+  }
+  return true;
+}
 
 vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName)
 {

@@ -1,19 +1,29 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * Private to PhysCam::Interactor: a vtkImageData point-data array seen as a
- * physcam::ScalarField, read in place (no copy, no pipeline update).
+ * physcam::ScalarField, read in place (no copy, no pipeline update), and what
+ * the proximity fields share: the arrays they add, a surface's triangles for
+ * the distance field, and the gathering of a surface's pieces over processes.
  */
 #ifndef vtkPhysCamImageField_h
 #define vtkPhysCamImageField_h
 
+#include "PhysCamDistanceField.h"
 #include "PhysCamField.h"
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <string>
 #include <vector>
 
+class vtkCellArray;
 class vtkDataArray;
 class vtkImageData;
+class vtkMatrix4x4;
+class vtkMultiProcessController;
 class vtkPiecewiseFunction;
+class vtkPolyData;
 
 namespace physcam
 {
@@ -40,6 +50,26 @@ vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
  */
 void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
   vtkPiecewiseFunction* transferFunction, double nearValue, double falloff);
+
+/// The first cell of cells (named kind) that names a point outside [0, points),
+/// "" when none does.
+std::string CheckCells(vtkCellArray* cells, vtkIdType points, const char* kind);
+
+/**
+ * Appends the triangles of surface to mesh (polygons fanned, strips split),
+ * its points through matrix (null: as they are). Returns "" or the first cell
+ * that names a point the surface does not have (nothing is appended then).
+ */
+std::string AppendSurface(vtkPolyData* surface, vtkMatrix4x4* matrix, TriangleMesh& mesh);
+
+/**
+ * A collective of controller's processes: every process gives its piece of a
+ * surface and gets in whole all the pieces that have points, appended (an
+ * empty surface when none has). False, on every process, when the pieces
+ * could not be gathered on one of them.
+ */
+bool GatherSurfaces(
+  vtkMultiProcessController* controller, vtkPolyData* piece, vtkSmartPointer<vtkPolyData>& whole);
 
 /**
  * What a field read from an image depends on, to notice a change behind its

@@ -8,7 +8,6 @@
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkImageData.h"
@@ -20,11 +19,9 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkAppendPolyData.h"
 #include "vtkCommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -42,82 +39,6 @@ vtkCxxSetObjectMacro(vtkProximityField, TransferFunction, vtkPiecewiseFunction);
 
 namespace
 {
-// Appends the triangles of a surface (polygons fanned, strips split), its
-// points through matrix (null: as they are). Returns "" or the first cell that
-// names a point the surface does not have (nothing is appended then).
-std::string AppendSurface(vtkPolyData* surface, vtkMatrix4x4* matrix, physcam::TriangleMesh& mesh)
-{
-  const std::int64_t base = static_cast<std::int64_t>(mesh.Points.size());
-  const std::size_t firstTriangle = mesh.Triangles.size();
-  vtkPoints* points = surface->GetPoints();
-  if (!points)
-  {
-    return "";
-  }
-  const vtkIdType n = points->GetNumberOfPoints();
-  auto check = [n](vtkIdType cell, vtkIdType size, const vtkIdType* ids, const char* kind)
-  {
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= n)
-      {
-        return std::string(kind) + " " + std::to_string(cell) + " names point " +
-          std::to_string(ids[k]) + ", but the surface has " + std::to_string(n) + " points";
-      }
-    }
-    return std::string();
-  };
-  auto polys = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polys->GetCurrentCell(size, ids);
-    const std::string bad = check(polys->GetCurrentCellId(), size, ids, "polygon");
-    if (!bad.empty())
-    {
-      mesh.Triangles.resize(firstTriangle);
-      return bad;
-    }
-    for (vtkIdType k = 1; k + 1 < size; ++k)
-    {
-      mesh.Triangles.push_back({ base + ids[0], base + ids[k], base + ids[k + 1] });
-    }
-  }
-  auto strips = vtk::TakeSmartPointer(surface->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    strips->GetCurrentCell(size, ids);
-    const std::string bad = check(strips->GetCurrentCellId(), size, ids, "triangle strip");
-    if (!bad.empty())
-    {
-      mesh.Triangles.resize(firstTriangle);
-      return bad;
-    }
-    for (vtkIdType k = 0; k + 2 < size; ++k)
-    {
-      mesh.Triangles.push_back({ base + ids[k], base + ids[k + 1], base + ids[k + 2] });
-    }
-  }
-  mesh.Points.reserve(mesh.Points.size() + static_cast<size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[4] = { 0, 0, 0, 1 };
-    points->GetPoint(i, p);
-    if (matrix)
-    {
-      matrix->MultiplyPoint(p, p);
-      p[0] /= p[3];
-      p[1] /= p[3];
-      p[2] /= p[3];
-    }
-    mesh.Points.push_back({ p[0], p[1], p[2] });
-  }
-  return "";
-}
-
 vtkSmartPointer<vtkPolyData> SurfaceOf(vtkDataSet* data)
 {
   if (auto* poly = vtkPolyData::SafeDownCast(data))
@@ -192,37 +113,6 @@ std::string FormatNumber(double v)
   return text;
 }
 
-// The first cell of cells (named kind) that names a point outside [0, points).
-std::string CheckCells(vtkCellArray* cells, vtkIdType points, const char* kind)
-{
-  if (!cells || cells->GetNumberOfConnectivityIds() == 0)
-  {
-    return "";
-  }
-  double range[2];
-  cells->GetConnectivityArray()->GetRange(range, 0);
-  if (range[0] >= 0.0 && range[1] < static_cast<double>(points))
-  {
-    return "";
-  }
-  auto it = vtk::TakeSmartPointer(cells->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    it->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= points)
-      {
-        return std::string(kind) + " " + std::to_string(it->GetCurrentCellId()) +
-          " names point " + std::to_string(ids[k]) + ", but the data set has " +
-          std::to_string(points) + " points";
-      }
-    }
-  }
-  return "";
-}
 } // namespace
 
 std::string vtkProximityField::CheckConnectivity(vtkDataSet* data)
@@ -234,24 +124,24 @@ std::string vtkProximityField::CheckConnectivity(vtkDataSet* data)
   const vtkIdType points = data->GetNumberOfPoints();
   if (auto* poly = vtkPolyData::SafeDownCast(data))
   {
-    std::string bad = CheckCells(poly->GetVerts(), points, "vertex cell");
+    std::string bad = physcam::CheckCells(poly->GetVerts(), points, "vertex cell");
     if (bad.empty())
     {
-      bad = CheckCells(poly->GetLines(), points, "line");
+      bad = physcam::CheckCells(poly->GetLines(), points, "line");
     }
     if (bad.empty())
     {
-      bad = CheckCells(poly->GetPolys(), points, "polygon");
+      bad = physcam::CheckCells(poly->GetPolys(), points, "polygon");
     }
     if (bad.empty())
     {
-      bad = CheckCells(poly->GetStrips(), points, "triangle strip");
+      bad = physcam::CheckCells(poly->GetStrips(), points, "triangle strip");
     }
     return bad;
   }
   if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
   {
-    return CheckCells(grid->GetCells(), points, "cell");
+    return physcam::CheckCells(grid->GetCells(), points, "cell");
   }
   return ""; // structured data sets name their points implicitly
 }
@@ -437,8 +327,8 @@ int vtkProximityField::ComputeField(
       {
         piece->ShallowCopy(surface);
       }
-      std::vector<vtkSmartPointer<vtkDataObject>> pieces;
-      if (!controller->AllGather(piece, pieces))
+      vtkSmartPointer<vtkPolyData> whole;
+      if (!physcam::GatherSurfaces(controller, piece, whole))
       {
         vtkErrorMacro(<< "the input's pieces could not be gathered from the "
                       << controller->GetNumberOfProcesses() << " processes");
@@ -450,20 +340,7 @@ int vtkProximityField::ComputeField(
                       << (bad.empty() ? std::string("the piece of another process is refused") : bad));
         return 0;
       }
-      vtkNew<vtkAppendPolyData> whole;
-      for (const auto& p : pieces)
-      {
-        vtkPolyData* data = vtkPolyData::SafeDownCast(p);
-        if (data && data->GetNumberOfPoints() > 0)
-        {
-          whole->AddInputData(data);
-        }
-      }
-      if (whole->GetNumberOfInputConnections(0) > 0)
-      {
-        whole->Update();
-        surface = whole->GetOutput();
-      }
+      surface = whole;
       for (int i = 0; i < 3; ++i)
       {
         gatheredBounds[2 * i] = lowest[i];
@@ -472,7 +349,7 @@ int vtkProximityField::ComputeField(
     }
     if (bad.empty() && surface)
     {
-      bad = AppendSurface(surface, nullptr, mesh);
+      bad = physcam::AppendSurface(surface, nullptr, mesh);
     }
     if (!bad.empty())
     {
@@ -505,7 +382,7 @@ int vtkProximityField::ComputeField(
         actor->GetMatrix(matrix);
         if (bad.empty())
         {
-          bad = AppendSurface(SurfaceOf(data), matrix, mesh);
+          bad = physcam::AppendSurface(SurfaceOf(data), matrix, mesh);
         }
         if (!bad.empty())
         {

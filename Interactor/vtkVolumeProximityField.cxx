@@ -5,14 +5,11 @@
 #include "PhysCamDistanceField.h"
 #include "PhysCamParameters.h"
 
-#include "vtkAppendPolyData.h"
-#include "vtkCellArray.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkMultiProcessController.h"
 #include "vtkFloatArray.h"
-#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -393,50 +390,18 @@ int vtkVolumeProximityField::ComputeField(
     share->ShallowCopy(contour->GetOutput());
   }
   vtkSmartPointer<vtkPolyData> surface = share.GetPointer();
-  if (parallel)
+  if (parallel && !physcam::GatherSurfaces(controller, share, surface))
   {
-    std::vector<vtkSmartPointer<vtkDataObject>> shares;
-    const bool gathered = controller->AllGather(share, shares);
-    if (!anywhere(!gathered, vtkCommunicator::MAX_OP) && gathered)
-    {
-      vtkNew<vtkAppendPolyData> append;
-      for (const auto& s : shares)
-      {
-        vtkPolyData* data = vtkPolyData::SafeDownCast(s);
-        if (data && data->GetNumberOfPoints() > 0)
-        {
-          append->AddInputData(data);
-        }
-      }
-      if (append->GetNumberOfInputConnections(0) > 0)
-      {
-        append->Update();
-        surface = append->GetOutput();
-      }
-    }
-    else
-    {
-      vtkErrorMacro(<< "the volume's boundary could not be gathered from the "
-                    << controller->GetNumberOfProcesses() << " processes");
-      return 0;
-    }
+    vtkErrorMacro(<< "the volume's boundary could not be gathered from the "
+                  << controller->GetNumberOfProcesses() << " processes");
+    return 0;
   }
   physcam::TriangleMesh mesh;
-  mesh.Points.reserve(static_cast<size_t>(surface->GetNumberOfPoints()));
-  for (vtkIdType n = 0; n < surface->GetNumberOfPoints(); ++n)
+  const std::string unreadable = physcam::AppendSurface(surface, nullptr, mesh);
+  if (!unreadable.empty())
   {
-    double p[3];
-    surface->GetPoint(n, p);
-    mesh.Points.push_back({ p[0], p[1], p[2] });
-  }
-  vtkNew<vtkIdList> ids;
-  vtkCellArray* polys = surface->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(ids);)
-  {
-    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
-    {
-      mesh.Triangles.push_back({ ids->GetId(0), ids->GetId(k), ids->GetId(k + 1) });
-    }
+    vtkErrorMacro(<< "the volume's boundary is unreadable: " << unreadable);
+    return 0;
   }
   this->NumberOfTriangles = static_cast<vtkIdType>(mesh.Triangles.size());
   if (mesh.Triangles.empty())
