@@ -103,10 +103,9 @@ public:
     }
     const double at = this->OnSteps(from);
     this->Keys.Drop(at, length);
+    this->SkippedBefore = this->Skipped();
     this->SkipFrom = from;
-    this->SkipEnd = from + length;
-    this->SkippedBefore = this->Skipped;
-    this->Skipped += length;
+    this->SkipLength = length;
   }
   /// When step starts, on the steps' clock.
   double StepTime(long long step, double stepLength) const
@@ -114,7 +113,7 @@ public:
     return this->EpochTime + static_cast<double>(step - this->EpochStep) * stepLength;
   }
   /// The clock's time that the steps' time t is (after the last skip).
-  double OnClock(double t) const { return t + this->Skipped; }
+  double OnClock(double t) const { return t + this->Skipped(); }
   /// A press or release at seconds, no earlier than the steps already taken
   /// (they cannot take it any more): the time on the clock it counts from,
   /// returned.
@@ -180,9 +179,9 @@ private:
   /// skipped: a time within the last span is its start.
   double OnSteps(double seconds) const
   {
-    if (seconds >= this->SkipEnd)
+    if (seconds >= this->SkipFrom + this->SkipLength)
     {
-      return seconds - this->Skipped;
+      return seconds - this->Skipped();
     }
     return std::min(seconds, this->SkipFrom) - this->SkippedBefore;
   }
@@ -191,10 +190,11 @@ private:
   long long EpochStep = 0;
   double EpochTime = 0.0;  ///< on the steps' clock
   double Sampled = 0.0;    ///< the end of the last step sampled, on the steps' clock
-  double Skipped = 0.0;    ///< all the spans skipped, seconds
-  double SkippedBefore = 0.0; ///< those before the last one
-  double SkipFrom = -std::numeric_limits<double>::infinity(); ///< the last span, on the clock
-  double SkipEnd = -std::numeric_limits<double>::infinity();
+  /// All the spans skipped, seconds.
+  double Skipped() const { return this->SkippedBefore + this->SkipLength; }
+  double SkippedBefore = 0.0; ///< the spans skipped before the last one, seconds
+  double SkipFrom = -std::numeric_limits<double>::infinity(); ///< the last span's start, on the clock
+  double SkipLength = 0.0;    ///< and its length
 };
 vtkStandardNewMacro(vtkPhysCamQtKeySource);
 constexpr int vtkPhysCamQtKeySource::Axis[];

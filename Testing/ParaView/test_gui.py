@@ -685,8 +685,10 @@ def test_the_panel_sets_the_parameters_and_saves_and_loads_them(folder):
     # The messages (a refusal is longer than a path) never moved the controls:
     # every place told after the first is the first, and each message is one
     # report line (the refusal's reason, of several lines, read as one).
-    controls = ["save", "load"] + ["slider%d" % k for k in range(len([n for n in panel if n.startswith("slider")]))]
+    controls = [n for n in panel if n in ("save", "load") or n.startswith("slider")]
+    assert {"save", "load", "slider1"} <= set(controls), panel
     told = [places(l) for l in reported[settled:] if l.startswith("panel ")]
+    assert told, "no place was told after the first"
     moved = [(n, p[n], panel[n]) for p in told for n in controls if n in p and p[n] != panel[n]]
     assert not moved, moved
     refused = [l for l in reported if l.startswith("not loaded")]
