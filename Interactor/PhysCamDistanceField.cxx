@@ -1150,12 +1150,30 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
     }
     return id;
   };
+  // The x lines in the order of tiles of TileZ z-planes: all the lines of
+  // a tile at one y, then at the next y. The points of neighbouring lines
+  // in z walk to the same triangles, and the tile's lines read them while
+  // they are still in the cache (plane after plane, a plane's triangles were
+  // gone before the next plane came to them: on a sphere of 10⁶ triangles at
+  // 128³ the walks and the first round took 1.3 times as long). The order
+  // changes no result: a walk starts from its own line's points only, and a
+  // round reads the last one's features.
+  constexpr std::int64_t TileZ = 8;
   const std::int64_t lines = count / nx;
+  const auto tiledLine = [&](std::int64_t order)
+  {
+    const std::int64_t tile = order / (ny * TileZ);
+    const std::int64_t first = tile * TileZ;
+    const std::int64_t planes = std::min<std::int64_t>(TileZ, nz - first);
+    const std::int64_t within = order - tile * ny * TileZ;
+    return within / planes + static_cast<std::int64_t>(ny) * (first + within % planes);
+  };
   Parallel(threads, lines,
     [&](int, std::int64_t begin, std::int64_t end)
     {
-      for (std::int64_t line = begin; line < end; ++line)
+      for (std::int64_t order = begin; order < end; ++order)
       {
+        const std::int64_t line = tiledLine(order);
         std::int32_t previous = -1;
         const std::int64_t lineEnd = (line + 1) * nx;
         for (std::int64_t n = line * nx; n < lineEnd; ++n)
@@ -1294,7 +1312,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         std::vector<Change>& mine = found[static_cast<size_t>(t)];
         for (std::int64_t w = begin; w < end; ++w)
         {
-          const std::int64_t n = round == 0 ? w : active[static_cast<size_t>(w)];
+          const std::int64_t n =
+            round == 0 ? tiledLine(w / nx) * nx + w % nx : active[static_cast<size_t>(w)];
           if (seeded[n] || nearest[n] < 0)
           {
             continue;
