@@ -785,6 +785,66 @@ TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
   }
 }
 
+// The field does not depend on the number of threads: each pass splits its
+// work between them (the seeds by slabs of z-planes, the walks and rounds by
+// runs of x lines in tiles of z-planes), but every point's result depends on
+// its own work alone (the seeds in the order of the triangles, a walk from
+// its own line's points, a round on the last round's features). A bumpy
+// sphere (folds, walks and rounds), signed and not, and a soup (open
+// triangles), on 1 to 5 threads and on grids whose planes do not fill the last
+// tile: the same floats to the bit.
+TEST(DistanceField, TheSameFieldOnAnyNumberOfThreads)
+{
+  Soup bumpy = BumpySphere(30, 27, 0.25, 4);
+  bumpy.Box.Dimensions[2] = 21; // 2 tiles of 8 planes and a last one of 5
+  Soup soup;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int t = 0; t < 40; ++t)
+  {
+    const Vec3 centre{ 0.7 * unit(random), 0.7 * unit(random), 0.7 * unit(random) };
+    for (int v = 0; v < 3; ++v)
+    {
+      soup.Mesh.Points.push_back(centre + 0.3 * Vec3{ unit(random), unit(random), unit(random) });
+    }
+    soup.Mesh.Triangles.push_back({ 3 * t, 3 * t + 1, 3 * t + 2 });
+  }
+  soup.Box.Dimensions[0] = 23;
+  soup.Box.Dimensions[1] = 19;
+  soup.Box.Dimensions[2] = 11;
+  soup.Box.Origin = { -1.2, -1.1, -1.3 };
+  soup.Box.Spacing = { 0.11, 0.125, 0.24 };
+  struct Case
+  {
+    const Soup* Of;
+    bool Signed;
+    const char* What;
+  };
+  const Case cases[] = { { &bumpy, false, "bumpy sphere" }, { &bumpy, true, "bumpy sphere, signed" },
+    { &soup, false, "soup" } };
+  for (const Case& c : cases)
+  {
+    std::vector<float> one;
+    DistanceFieldOptions options;
+    options.Signed = c.Signed;
+    options.Threads = 1;
+    ASSERT_TRUE(ComputeDistanceField(c.Of->Mesh, c.Of->Box, one, nullptr, options)) << c.What;
+    for (int threads = 2; threads <= 5; ++threads)
+    {
+      std::vector<float> more;
+      options.Threads = threads;
+      ASSERT_TRUE(ComputeDistanceField(c.Of->Mesh, c.Of->Box, more, nullptr, options)) << c.What;
+      ASSERT_EQ(more.size(), one.size()) << c.What;
+      std::size_t differ = 0;
+      for (std::size_t n = 0; n < one.size(); ++n)
+      {
+        differ += std::memcmp(&one[n], &more[n], sizeof(float)) != 0 ? 1 : 0;
+      }
+      EXPECT_EQ(differ, 0u) << c.What << " on " << threads << " threads";
+    }
+  }
+}
+
 // The signed distance of a closed box, 8 corners and 12 triangles turned
 // outward: inside, minus the distance to the nearest face; outside, the
 // distance to the box (exact everywhere on this grid: every point's nearest
