@@ -31,9 +31,11 @@
  * bumps (Documentation/PHYSICS.md).
  *
  * Every pass runs on several threads (the seed pass on slabs of the grid,
- * so that no thread needs a copy of it); the seed pass reports progress and
- * can be aborted. The result does not depend on the number of threads
- * beyond ties between triangles at the same distance.
+ * so that no thread needs a copy of it; the walks and the rounds on runs of x
+ * lines taken in tiles of 8 z-planes, so that neighbouring lines, which walk
+ * to the same triangles, read them from the cache); the seed pass reports
+ * progress and can be aborted. The result does not depend on the number of
+ * threads (Testing/Core/TestCollision.cxx, TheSameFieldOnAnyNumberOfThreads).
  */
 #ifndef PhysCamDistanceField_h
 #define PhysCamDistanceField_h
