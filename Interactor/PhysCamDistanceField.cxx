@@ -1154,8 +1154,9 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   // a tile at one y, then at the next y. The points of neighbouring lines
   // in z walk to the same triangles, and the tile's lines read them while
   // they are still in the cache (plane after plane, a plane's triangles were
-  // gone before the next plane came to them: on a sphere of 10⁶ triangles at
-  // 128³ the walks and the first round took 1.3 times as long). The order
+  // gone before the next plane came to them: the field of a sphere of 10⁶
+  // triangles at 128³ took 1.46 times as long, medians of 6 runs side by
+  // side). The order
   // changes no result: a walk starts from its own line's points only, and a
   // round reads the last one's features.
   constexpr std::int64_t TileZ = 8;
