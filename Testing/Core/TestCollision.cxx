@@ -639,6 +639,23 @@ struct Soup
   Grid Box;
 };
 
+// Appends count triangles of three random corners each, within size of a
+// random centre in [-0.7, 0.7]³ (none shares a corner: a soup of open edges).
+void AddRandomTriangles(TriangleMesh& mesh, int count, double size, std::mt19937& random)
+{
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int t = 0; t < count; ++t)
+  {
+    const Vec3 centre{ 0.7 * unit(random), 0.7 * unit(random), 0.7 * unit(random) };
+    const std::int64_t b = static_cast<std::int64_t>(mesh.Points.size());
+    for (int v = 0; v < 3; ++v)
+    {
+      mesh.Points.push_back(centre + size * Vec3{ unit(random), unit(random), unit(random) });
+    }
+    mesh.Triangles.push_back({ b, b + 1, b + 2 });
+  }
+}
+
 
 void CheckAgainstBruteForceDistance(const Soup& soup, double band, const char* what)
 {
@@ -685,23 +702,11 @@ void CheckAgainstBruteForceDistance(const Soup& soup, double band, const char* w
 TEST(DistanceField, ExactInTheBandAndCloseBeyondOnTriangleSoups)
 {
   std::mt19937 random(5);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int trial = 0; trial < 12; ++trial)
   {
     Soup soup;
-    const int triangles = 1 + trial * 4;
-    for (int t = 0; t < triangles; ++t)
-    {
-      const Vec3 centre{ 0.7 * unit(random), 0.7 * unit(random), 0.7 * unit(random) };
-      const double size = trial % 3 == 0 ? 1.0 : 0.2; // large and small ones
-      for (int v = 0; v < 3; ++v)
-      {
-        soup.Mesh.Points.push_back(
-          centre + size * Vec3{ unit(random), unit(random), unit(random) });
-      }
-      const std::int64_t b = 3 * t;
-      soup.Mesh.Triangles.push_back({ b, b + 1, b + 2 });
-    }
+    // Large and small ones.
+    AddRandomTriangles(soup.Mesh, 1 + trial * 4, trial % 3 == 0 ? 1.0 : 0.2, random);
     soup.Box.Dimensions[0] = 21 + trial % 3;
     soup.Box.Dimensions[1] = 19;
     soup.Box.Dimensions[2] = 23;
@@ -799,16 +804,7 @@ TEST(DistanceField, TheSameFieldOnAnyNumberOfThreads)
   bumpy.Box.Dimensions[2] = 21; // 2 tiles of 8 planes and a last one of 5
   Soup soup;
   std::mt19937 random(11);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (int t = 0; t < 40; ++t)
-  {
-    const Vec3 centre{ 0.7 * unit(random), 0.7 * unit(random), 0.7 * unit(random) };
-    for (int v = 0; v < 3; ++v)
-    {
-      soup.Mesh.Points.push_back(centre + 0.3 * Vec3{ unit(random), unit(random), unit(random) });
-    }
-    soup.Mesh.Triangles.push_back({ 3 * t, 3 * t + 1, 3 * t + 2 });
-  }
+  AddRandomTriangles(soup.Mesh, 40, 0.3, random);
   soup.Box.Dimensions[0] = 23;
   soup.Box.Dimensions[1] = 19;
   soup.Box.Dimensions[2] = 11;
