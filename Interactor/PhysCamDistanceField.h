@@ -12,7 +12,8 @@
  *    parabolas, one axis at a time, with the grid's spacing), carrying along
  *    the nearest seed's triangle.
  * 3. Every other point walks on the mesh from the better of its seed's
- *    triangle and the one its x-neighbour ended on, to nearer triangles across
+ *    triangle and the one its x-neighbour ended on (within a segment of 32
+ *    points along x), to nearer triangles across
  *    edges and around vertices, while one is nearer, and looks around its
  *    triangle's corners before it stops; then rounds take the triangles of
  *    the neighbouring points where nearer and walk on from them (the six face
@@ -31,9 +32,10 @@
  * bumps (Documentation/PHYSICS.md).
  *
  * Every pass runs on several threads (the seed pass on slabs of the grid,
- * so that no thread needs a copy of it; the walks and the rounds on runs of x
- * lines taken in tiles of 8 z-planes, so that neighbouring lines, which walk
- * to the same triangles, read them from the cache); the seed pass reports
+ * so that no thread needs a copy of it; the walks and the rounds on runs of
+ * blocks, segments of 32 points along x in tiles of 8 z-planes, so that
+ * neighbouring points, which walk to the same triangles, read them from the
+ * cache); the seed pass reports
  * progress and can be aborted. The result does not depend on the number of
  * threads (Testing/Core/TestCollision.cxx, TheSameFieldOnAnyNumberOfThreads).
  */

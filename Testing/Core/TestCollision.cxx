@@ -792,20 +792,22 @@ TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
 
 // The field does not depend on the number of threads: each pass splits its
 // work between them (the seeds by slabs of z-planes, the walks and rounds by
-// runs of x lines in tiles of z-planes), but every point's result depends on
-// its own work alone (the seeds in the order of the triangles, a walk from
-// its own line's points, a round on the last round's features). A bumpy
-// sphere (folds, walks and rounds), signed and not, and a soup (open
-// triangles), on 1 to 5 threads and on grids whose planes do not fill the last
-// tile: the same floats to the bit.
+// runs of blocks: segments of 32 points along x in tiles of 8 z-planes), but
+// every point's result depends on its own work alone (the seeds in the order
+// of the triangles, a walk from its own segment's points, a round on the last
+// round's features). A bumpy sphere (folds, walks and rounds), signed and
+// not, and a soup (open triangles), on 1 to 5 threads and on grids whose
+// planes do not fill the last tile and whose lines do not fill the last
+// segment: the same floats to the bit.
 TEST(DistanceField, TheSameFieldOnAnyNumberOfThreads)
 {
   Soup bumpy = BumpySphere(30, 27, 0.25, 4);
+  bumpy.Box.Dimensions[0] = 45; // a segment of 32 points and one of 13
   bumpy.Box.Dimensions[2] = 21; // 2 tiles of 8 planes and a last one of 5
   Soup soup;
   std::mt19937 random(11);
   AddRandomTriangles(soup.Mesh, 40, 0.3, random);
-  soup.Box.Dimensions[0] = 23;
+  soup.Box.Dimensions[0] = 40; // a segment of 32 points and one of 8
   soup.Box.Dimensions[1] = 19;
   soup.Box.Dimensions[2] = 11;
   soup.Box.Origin = { -1.2, -1.1, -1.3 };
