@@ -1316,6 +1316,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   const double gain = 1e-3 * halfDiagonal;
   const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
   const double nearWalk = 3.0 * halfDiagonal;
+  const double nearFolds = 12.0 * halfDiagonal;
   struct Change
   {
     std::int64_t Point;
@@ -1401,7 +1402,17 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           // nearest (far inside a folded surface, where many hollows are
           // nearly as near) takes a neighbour's better one, and the later
           // rounds carry it on. This holds at any distance and on one piece
-          // of surface as on many.
+          // of surface as on many. Within nearFolds (12 r) of a folded
+          // surface the hollow that is nearest can be narrower than a cell
+          // there (the tip of a fold seen from inside it), so that none of
+          // the face neighbours lies in its reach: the first round also
+          // compares the triangles of the 20 other neighbours. With the face
+          // neighbours alone, on the Colin27 head's boundary at a quarter of
+          // its range (1.9 M triangles), 80 of the points within 6 voxels of
+          // it were 0.10 to 0.45 r off (3 within 8 voxels are 0.12 to 0.16 r
+          // off now), and on a sphere with 15 bumps a turn 5 points were up
+          // to 0.41 r off (Testing/Core/TestCollision.cxx,
+          // CloseBeyondTheBandOnFoldedClosedSurfaces).
           const Compact& own = compact[static_cast<size_t>(nearest[n])];
           const bool open = own.Across[0] < 0 || own.Across[1] < 0 || own.Across[2] < 0;
           const std::int64_t index[3] = { n % nx, (n / nx) % ny,
@@ -1413,7 +1424,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           double best2 = -1.0; // its square, as computed
           std::int32_t bestId = nearest[n];
           TriangleFeature bestFeature = TriangleFeature::Face; // of a neighbour's triangle taken
-          const auto consider = [&](std::int32_t id)
+          // mayWalk: whether a triangle that is not nearer is walked from.
+          const auto consider = [&](std::int32_t id, bool mayWalk)
           {
             if (id < 0 || id == bestId)
             {
@@ -1434,7 +1446,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             // triangles are on both sides of a fold): the point walks from
             // it, unless it touches the point's own triangle (whose fans
             // its walk has seen).
-            if (!(d < best - gain) && best < nearWalk)
+            if (mayWalk && !(d < best - gain) && best < nearWalk)
             {
               const Compact& a = compact[static_cast<size_t>(bestId)];
               const Compact& b = compact[static_cast<size_t>(id)];
@@ -1469,17 +1481,35 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           if (round == 0 && !open)
           {
             if (index[0] > 0)
-              consider(nearest[n - 1]);
+              consider(nearest[n - 1], true);
             if (index[0] + 1 < nx)
-              consider(nearest[n + 1]);
+              consider(nearest[n + 1], true);
             if (index[1] > 0)
-              consider(nearest[n - nx]);
+              consider(nearest[n - nx], true);
             if (index[1] + 1 < ny)
-              consider(nearest[n + nx]);
+              consider(nearest[n + nx], true);
             if (index[2] > 0)
-              consider(nearest[n - plane]);
+              consider(nearest[n - plane], true);
             if (index[2] + 1 < nz)
-              consider(nearest[n + plane]);
+              consider(nearest[n + plane], true);
+            if ((best >= 0.0 ? best : distance[n]) < nearFolds)
+            {
+              for (int e = 0; e < 26; ++e)
+              {
+                const int steps1 =
+                  std::abs(offsets[e][0]) + std::abs(offsets[e][1]) + std::abs(offsets[e][2]);
+                bool inside = steps1 > 1; // the face neighbours were asked
+                for (int a = 0; a < 3; ++a)
+                {
+                  const std::int64_t u = index[a] + offsets[e][a];
+                  inside = inside && u >= 0 && u < dims[a];
+                }
+                if (inside)
+                {
+                  consider(nearest[n + steps[e]], false);
+                }
+              }
+            }
           }
           else
           {
@@ -1495,7 +1525,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
               // The later rounds ask every neighbour that changed.
               if (inside && (round == 0 || changed[n + steps[e]]))
               {
-                consider(nearest[n + steps[e]]);
+                consider(nearest[n + steps[e]], true);
               }
             }
           }

@@ -13,13 +13,13 @@
  *    the nearest seed's triangle.
  * 3. Every other point walks on the mesh from the better of its seed's
  *    triangle and the one its x-neighbour ended on (within a segment of 32
- *    points along x), to nearer triangles across
- *    edges and around vertices, while one is nearer, and looks around its
- *    triangle's corners before it stops; then rounds take the triangles of
- *    the neighbouring points where nearer and walk on from them (the six face
- *    neighbours on a closed surface, 26 and more where triangles have open
- *    edges: soups, borders) until nothing changes (Documentation/PHYSICS.md,
- *    "Distances to a mesh").
+ *    points along x), to nearer triangles across edges and around vertices,
+ *    while one is nearer, and looks around its triangle's corners before it
+ *    stops; then rounds take the triangles of the neighbouring points where
+ *    nearer and walk on from them (on a closed surface the six face
+ *    neighbours, and within 12 r all 26; 26 and more where triangles have
+ *    open edges: soups, borders) until nothing changes
+ *    (Documentation/PHYSICS.md, "Distances to a mesh").
  *
  * Error bound beyond the band: the result is the distance to a triangle of
  * the mesh, so never below the exact distance d(p). Let q be the surface
@@ -27,9 +27,10 @@
  * seed). The transform's seed c has |p - c| <= |p - c*| <= d(p) + r, and c's
  * triangle is within r of c, so the result is at most d(p) + 2r; the walk
  * only lowers it. Measured against brute force (Testing/Core/TestCollision.cxx
- * on triangle soups, Testing/Walkthrough on the building) it is within 0.1 r,
- * within 0.03 r on a sphere of 10⁶ triangles, within 0.08 r on spheres with
- * bumps (Documentation/PHYSICS.md).
+ * on triangle soups and spheres with bumps, Testing/Walkthrough on the
+ * building) it is within 0.1 r, within 0.03 r on a sphere of 10⁶ triangles;
+ * on the folded boundary of a brain (Colin27), a few points in a million are
+ * up to 0.16 r off (Documentation/PHYSICS.md).
  *
  * Every pass runs on several threads (the seed pass on slabs of the grid,
  * so that no thread needs a copy of it; the walks and the rounds on runs of

@@ -666,6 +666,7 @@ void CheckAgainstBruteForceDistance(const Soup& soup, double band, const char* w
   ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, field, nullptr, options));
   const Grid& g = soup.Box;
   const double r = 0.5 * Norm(g.Spacing);
+  const BruteForceNearBound exactDistance(soup.Mesh);
   double worst = 0.0;
   std::int64_t n = 0;
   std::int64_t inBand = 0;
@@ -676,8 +677,8 @@ void CheckAgainstBruteForceDistance(const Soup& soup, double band, const char* w
       for (int i = 0; i < g.Dimensions[0]; ++i, ++n)
       {
         const Vec3 p = g.Origin + Vec3{ g.Spacing.x * i, g.Spacing.y * j, g.Spacing.z * k };
-        const double exact = BruteForceDistance(soup.Mesh, p);
         const double got = field[static_cast<size_t>(n)];
+        const double exact = exactDistance.Distance(p, got);
         if (exact <= std::max(band, r))
         {
           ++inBand;
@@ -777,12 +778,16 @@ Soup BumpySphere(int rings, int points, double amplitude, int frequency)
 TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
 {
   // Rings, grid points along each axis, amplitude, frequency: 3 480 to
-  // 25 280 triangles, 32³ and 48³ (measured at worst 0.037, 0.022 and 0.009
-  // of r beyond the band).
-  const int cases[3][2] = { { 30, 48 }, { 60, 32 }, { 80, 32 } };
-  const double amplitude[3] = { 0.25, 0.3, 0.3 };
-  const int frequency[3] = { 4, 7, 9 };
-  for (int c = 0; c < 3; ++c)
+  // 57 120 triangles, 32³ to 48³. Measured at worst 0.019, 0.004, 0.0009,
+  // 0.0015, 0.007 and 0.057 of r beyond the band. The last three have folds
+  // whose nearest hollow, seen from inside, is narrower than a cell: with
+  // the first round asking the face neighbours alone they were 0.107, 0.105
+  // and 0.41 r off.
+  const int cases[6][2] = { { 30, 48 }, { 60, 32 }, { 80, 32 }, { 100, 40 }, { 100, 48 },
+    { 120, 40 } };
+  const double amplitude[6] = { 0.25, 0.3, 0.3, 0.3, 0.2, 0.35 };
+  const int frequency[6] = { 4, 7, 9, 12, 11, 15 };
+  for (int c = 0; c < 6; ++c)
   {
     const Soup soup = BumpySphere(cases[c][0], cases[c][1], amplitude[c], frequency[c]);
     EXPECT_EQ(CheckClosed(soup.Mesh), "");
