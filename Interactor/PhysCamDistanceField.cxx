@@ -1307,12 +1307,18 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       }
     }
   }
-  // Rounds until nothing changes, at most MaxRounds. The first visits every
-  // point beyond the band with its neighbours' triangles; each later one
-  // only the neighbours of the points that changed, with those points'
-  // triangles. Every round reads the last round's features and writes its
-  // changes after it, so the result does not depend on the threads.
-  constexpr int MaxRounds = 32;
+  // Rounds until nothing changes. The first visits every point beyond the
+  // band with its neighbours' triangles; each later one only the neighbours
+  // of the points that changed, with those points' triangles. Every round
+  // reads the last round's features and writes its changes after it, so the
+  // result does not depend on the threads. A change lowers a distance by
+  // more than gain, so the rounds end; a better triangle moves one cell a
+  // round, so they are bounded by the grid's span in cells (beyond which
+  // nothing is left to carry). Far from the folded boundary of the Colin27
+  // head, better triangles travel 37 rounds; a bound of 32 rounds left points
+  // at the grid's edge 0.11 to 0.15 r off.
+  const int maxRounds = static_cast<int>(std::min<std::int64_t>(
+    std::numeric_limits<int>::max(), static_cast<std::int64_t>(nx) + ny + nz));
   const double gain = 1e-3 * halfDiagonal;
   const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
   const double nearWalk = 3.0 * halfDiagonal;
@@ -1327,7 +1333,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   std::vector<std::int64_t> active;
   std::vector<std::int64_t> changedList;
   std::vector<std::int32_t> stamp;
-  for (int round = 0; round < MaxRounds; ++round)
+  for (int round = 0; round < maxRounds; ++round)
   {
     if (round > 0)
     {

@@ -3,12 +3,16 @@
 // volume, from its iso-value or its opacity function, on an analytic sphere
 // in an image with spacing, origin and a rotated direction matrix; the
 // viscosity from it; what it refuses.
+#include "BruteForceDistance.h"
 #include "ErrorCapture.h"
+#include "PhysCamDistanceField.h"
 #include "PhysCamModel.h"
 #include "vtkPhysCamImageField.h"
 #include "vtkVolumeProximityField.h"
 
+#include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -16,6 +20,7 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
@@ -653,4 +658,81 @@ TEST(VolumeField, TheImagesFacesCloseWhatIsVisibleHalfAVoxelOut)
   }
   EXPECT_LT(worst, 1e-5) << "worst " << worst;
   EXPECT_GT(flat, 4000);
+}
+
+// Far from the folded boundary of the Colin27 head (ch2.nii.gz at a quarter of
+// its range, 1.9 M triangles, on the grid of its voxels), a better triangle
+// reaches a point only after tens of rounds: a point whose walk ended on a
+// bump of the scalp that is not the nearest takes its neighbour's better one,
+// which that neighbour took in the round before. On the grid's face x = 180,
+// at 37 to 64 voxels from the head, these are the last to be reached (37
+// rounds); when the rounds stopped at 32, 22 of the 126 points checked here
+// (y 12 to 25, z 144 to 152) were 0.11 to 0.14 r off, r the half voxel
+// diagonal. They must be within 0.1 r of brute force, as everywhere beyond
+// the band.
+TEST(VolumeField, TheRoundsCarryBetterTrianglesAcrossColin27)
+{
+  vtkNew<vtkNIFTIImageReader> reader;
+  ASSERT_TRUE(reader->CanReadFile(PHYSCAM_COLIN27))
+    << PHYSCAM_COLIN27 << " is not there: install Debian's mricron-data";
+  reader->SetFileName(PHYSCAM_COLIN27);
+  reader->Update();
+  vtkNew<vtkImageData> image;
+  image->ShallowCopy(reader->GetOutput());
+  image->SetOrigin(0.0, 0.0, 0.0);
+  image->SetSpacing(1.0, 1.0, 1.0);
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, range[0] + 0.25 * (range[1] - range[0]));
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkPolyData* surface = contour->GetOutput();
+  physcam::TriangleMesh mesh;
+  for (vtkIdType n = 0; n < surface->GetNumberOfPoints(); ++n)
+  {
+    double x[3];
+    surface->GetPoint(n, x);
+    mesh.Points.push_back({ x[0], x[1], x[2] });
+  }
+  vtkCellArray* polys = surface->GetPolys();
+  vtkNew<vtkIdList> cell;
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, cell);
+    ASSERT_EQ(cell->GetNumberOfIds(), 3);
+    mesh.Triangles.push_back({ cell->GetId(0), cell->GetId(1), cell->GetId(2) });
+  }
+  EXPECT_GT(mesh.Triangles.size(), 1800000u); // the boundary measured: 1.9 M
+  physcam::Grid grid;
+  image->GetDimensions(grid.Dimensions);
+  ASSERT_EQ(grid.Dimensions[0], 181);
+  std::vector<float> field;
+  physcam::DistanceFieldOptions options;
+  options.Threads = 2;
+  ASSERT_TRUE(physcam::ComputeDistanceField(mesh, grid, field, nullptr, options));
+  const double r = 0.5 * std::sqrt(3.0);
+  const BruteForceNearBound exactDistance(mesh);
+  double worst = -1.0;
+  for (int k = 144; k <= 152; ++k)
+  {
+    for (int j = 12; j <= 25; ++j)
+    {
+      const std::size_t n =
+        180 + 181 * (static_cast<std::size_t>(j) + 217 * static_cast<std::size_t>(k));
+      const double exact = exactDistance.Distance(
+        { 180.0, static_cast<double>(j), static_cast<double>(k) }, field[n]);
+      ASSERT_GT(exact, 30.0) << "the face is far from the head";
+      // Beyond the band never below the exact distance (up to the float of
+      // the corners relative to the grid's origin: 2⁻²⁴ of 300 voxels), and
+      // within 0.1 r above it.
+      ASSERT_GE(field[n], exact - 3e-5) << "j " << j << " k " << k;
+      worst = std::max(worst, field[n] - exact);
+    }
+  }
+  EXPECT_LE(worst, 0.1 * r);
+  std::cout << "worst " << worst / r << " r" << std::endl;
 }
