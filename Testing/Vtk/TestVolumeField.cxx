@@ -460,6 +460,22 @@ TEST(VolumeField, ATorusHoldsTheBodyInItsTube)
     { TorusRadius, 0.0, 0.0 }, 1.5);
 }
 
+namespace
+{
+// The Colin27 T1 image (ch2.nii.gz), read; null when it is not there.
+vtkSmartPointer<vtkNIFTIImageReader> ReadColin27()
+{
+  vtkNew<vtkNIFTIImageReader> reader;
+  if (!reader->CanReadFile(PHYSCAM_COLIN27))
+  {
+    return nullptr;
+  }
+  reader->SetFileName(PHYSCAM_COLIN27);
+  reader->Update();
+  return reader.Get();
+}
+} // namespace
+
 // Inside the left lateral ventricle of the Colin27 T1 image (ch2.nii.gz, 1 mm
 // voxels, placed by its sform at (-90, -125, -71) mm). The ventricle is dark
 // (cerebrospinal fluid, about 30) inside white matter (about 90): below the
@@ -479,11 +495,8 @@ TEST(VolumeField, ATorusHoldsTheBodyInItsTube)
 // leave the region below the iso-value at all, let alone by r.
 TEST(VolumeField, TheBodyStaysInAVentricleOfColin27)
 {
-  vtkNew<vtkNIFTIImageReader> reader;
-  ASSERT_TRUE(reader->CanReadFile(PHYSCAM_COLIN27))
-    << PHYSCAM_COLIN27 << " is not there: install Debian's mricron-data";
-  reader->SetFileName(PHYSCAM_COLIN27);
-  reader->Update();
+  const vtkSmartPointer<vtkNIFTIImageReader> reader = ReadColin27();
+  ASSERT_NE(reader, nullptr) << PHYSCAM_COLIN27 << " is not there: install Debian's mricron-data";
   vtkNew<vtkImageData> image;
   image->ShallowCopy(reader->GetOutput());
   ASSERT_NE(reader->GetSFormMatrix(), nullptr);
@@ -672,11 +685,8 @@ TEST(VolumeField, TheImagesFacesCloseWhatIsVisibleHalfAVoxelOut)
 // the band.
 TEST(VolumeField, TheRoundsCarryBetterTrianglesAcrossColin27)
 {
-  vtkNew<vtkNIFTIImageReader> reader;
-  ASSERT_TRUE(reader->CanReadFile(PHYSCAM_COLIN27))
-    << PHYSCAM_COLIN27 << " is not there: install Debian's mricron-data";
-  reader->SetFileName(PHYSCAM_COLIN27);
-  reader->Update();
+  const vtkSmartPointer<vtkNIFTIImageReader> reader = ReadColin27();
+  ASSERT_NE(reader, nullptr) << PHYSCAM_COLIN27 << " is not there: install Debian's mricron-data";
   vtkNew<vtkImageData> image;
   image->ShallowCopy(reader->GetOutput());
   image->SetOrigin(0.0, 0.0, 0.0);
