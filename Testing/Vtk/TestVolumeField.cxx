@@ -10,7 +10,6 @@
 #include "vtkPhysCamImageField.h"
 #include "vtkVolumeProximityField.h"
 
-#include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
@@ -20,7 +19,6 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
@@ -700,22 +698,8 @@ TEST(VolumeField, TheRoundsCarryBetterTrianglesAcrossColin27)
   contour->ComputeGradientsOff();
   contour->ComputeScalarsOff();
   contour->Update();
-  vtkPolyData* surface = contour->GetOutput();
   physcam::TriangleMesh mesh;
-  for (vtkIdType n = 0; n < surface->GetNumberOfPoints(); ++n)
-  {
-    double x[3];
-    surface->GetPoint(n, x);
-    mesh.Points.push_back({ x[0], x[1], x[2] });
-  }
-  vtkCellArray* polys = surface->GetPolys();
-  vtkNew<vtkIdList> cell;
-  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
-  {
-    polys->GetCellAtId(c, cell);
-    ASSERT_EQ(cell->GetNumberOfIds(), 3);
-    mesh.Triangles.push_back({ cell->GetId(0), cell->GetId(1), cell->GetId(2) });
-  }
+  ASSERT_EQ(physcam::AppendSurface(contour->GetOutput(), nullptr, mesh), "");
   EXPECT_GT(mesh.Triangles.size(), 1800000u); // the boundary measured: 1.9 M
   physcam::Grid grid;
   image->GetDimensions(grid.Dimensions);
