@@ -1307,6 +1307,19 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       }
     }
   }
+  // Whether neighbour e of the point at index lies in the grid.
+  const auto neighbourInside = [&](const std::int64_t index[3], int e)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::int64_t u = index[a] + offsets[e][a];
+      if (u < 0 || u >= dims[a])
+      {
+        return false;
+      }
+    }
+    return true;
+  };
   // Rounds until nothing changes. The first visits every point beyond the
   // band with its neighbours' triangles; each later one only the neighbours
   // of the points that changed, with those points' triangles. Every round
@@ -1353,14 +1366,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           c / (static_cast<std::int64_t>(nx) * ny) };
         for (int e = 0; e < 26; ++e)
         {
-          bool inside = true;
-          for (int a = 0; a < 3; ++a)
-          {
-            const std::int64_t u = index[a] + offsets[e][a];
-            inside = inside && u >= 0 && u < dims[a];
-          }
           const std::int64_t n = c + steps[e];
-          if (inside && !seeded[n] && stamp[n] != round)
+          if (neighbourInside(index, e) && !seeded[n] && stamp[n] != round)
           {
             stamp[n] = round;
             active.push_back(n);
@@ -1504,13 +1511,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
               {
                 const int steps1 =
                   std::abs(offsets[e][0]) + std::abs(offsets[e][1]) + std::abs(offsets[e][2]);
-                bool inside = steps1 > 1; // the face neighbours were asked
-                for (int a = 0; a < 3; ++a)
-                {
-                  const std::int64_t u = index[a] + offsets[e][a];
-                  inside = inside && u >= 0 && u < dims[a];
-                }
-                if (inside)
+                // The face neighbours were asked.
+                if (steps1 > 1 && neighbourInside(index, e))
                 {
                   consider(nearest[n + steps[e]], false);
                 }
@@ -1522,14 +1524,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             const int neighbours = round == 0 ? 124 : 26;
             for (int e = 0; e < neighbours; ++e)
             {
-              bool inside = true;
-              for (int a = 0; a < 3; ++a)
-              {
-                const std::int64_t u = index[a] + offsets[e][a];
-                inside = inside && u >= 0 && u < dims[a];
-              }
               // The later rounds ask every neighbour that changed.
-              if (inside && (round == 0 || changed[n + steps[e]]))
+              if (neighbourInside(index, e) && (round == 0 || changed[n + steps[e]]))
               {
                 consider(nearest[n + steps[e]], true);
               }
