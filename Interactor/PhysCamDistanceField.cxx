@@ -1025,10 +1025,18 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   constexpr int longWalk = 16;
   // From triangle id (at squared distance d2, nearest on feature) to the
   // triangle it returns, at squared distance out2 (nearest on *outFeature,
-  // when given).
+  // when given). *looked, when given, tells whether the walk stopped after
+  // its last look (below) over the fans of all three corners, none of them
+  // large: then no triangle that shares a corner with the one returned is
+  // nearer.
   const auto walk = [&](const Vec3& p, std::int32_t id, double d2, TriangleFeature feature,
-                      double& out2, TriangleFeature* outFeature = nullptr)
+                      double& out2, TriangleFeature* outFeature = nullptr,
+                      bool* looked = nullptr)
   {
+    if (looked)
+    {
+      *looked = false;
+    }
     std::int32_t from = -1; // the triangle the last move left: known to be farther
     for (int move = 0; move < maxMoves; ++move)
     {
@@ -1149,6 +1157,18 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         const bool hidden = feature == TriangleFeature::Face &&
           ((side > 0.0 && (here.Ring & 1u)) || (side < 0.0 && (here.Ring & 2u)));
         const Vec3 toward = p - x;
+        if (looked)
+        {
+          *looked = true;
+          for (int corner = 0; corner < 3; ++corner)
+          {
+            const std::int64_t v = here.Vertex[corner];
+            if (around[static_cast<size_t>(v) + 1] - around[static_cast<size_t>(v)] > SmallFan)
+            {
+              *looked = false;
+            }
+          }
+        }
         if (!hidden)
         {
           aroundCorners(here,
@@ -1177,6 +1197,10 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       if (next == id || !(nextDistance2 < d2))
       {
         break;
+      }
+      if (looked)
+      {
+        *looked = false; // a nearer one was found: the walk goes on
       }
       const double before2 = d2;
       from = id;
@@ -1225,6 +1249,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
     x0 = within / (ny * planes) * SegmentX;
     return rest / planes + static_cast<std::int64_t>(ny) * (first + rest % planes);
   };
+  // Whether each point's walk ended with its last look (walk's *looked).
+  std::vector<std::uint8_t> lookedAround(static_cast<size_t>(count), 0);
   Parallel(threads, segments,
     [&](int, std::int64_t begin, std::int64_t end)
     {
@@ -1271,7 +1297,9 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
               }
             }
           }
-          id = walk(p, id, d2, feature, d2);
+          bool looked = false;
+          id = walk(p, id, d2, feature, d2, nullptr, &looked);
+          lookedAround[static_cast<size_t>(n)] = looked ? 1 : 0;
           nearest[n] = id;
           distance[n] = static_cast<float>(std::sqrt(d2));
           previous = id;
@@ -1437,12 +1465,54 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
           double best2 = -1.0; // its square, as computed
           std::int32_t bestId = nearest[n];
           TriangleFeature bestFeature = TriangleFeature::Face; // of a neighbour's triangle taken
+          // The first round's candidates are mostly the same few triangles,
+          // and on a coarse mesh most of them share a corner with the point's
+          // own. Two kinds are passed over without measuring them, which
+          // changes nothing, since neither can be taken nor walked from:
+          // - one already asked about, when it may not be walked from: if it
+          //   was not taken then, it is at least the best then less gain,
+          //   and the best has only come lower since;
+          // - one that shares a corner with the point's own triangle, when
+          //   the point's walk ended with its last look (lookedAround): it
+          //   is not nearer than the own triangle, so not nearer than the
+          //   best; and while the own triangle is the best it may not be
+          //   walked from either (it touches the best, below).
+          // Measured on the Colin27 head (below) with one thread, this takes
+          // 42 % of the first round's distances away.
+          const bool ownLooked = lookedAround[static_cast<size_t>(n)] != 0;
+          std::int32_t asked[26];
+          int askedCount = 0;
           // mayWalk: whether a triangle that is not nearer is walked from.
           const auto consider = [&](std::int32_t id, bool mayWalk)
           {
             if (id < 0 || id == bestId)
             {
               return;
+            }
+            if (round == 0)
+            {
+              bool again = false;
+              for (int k = 0; k < askedCount; ++k)
+              {
+                again = again || asked[k] == id;
+              }
+              if (again && !mayWalk)
+              {
+                return;
+              }
+              if (!again && askedCount < 26)
+              {
+                asked[askedCount++] = id;
+              }
+              if (ownLooked && (!mayWalk || bestId == nearest[n]))
+              {
+                const Compact& other = compact[static_cast<size_t>(id)];
+                if (own.HasVertex(other.Vertex[0]) || own.HasVertex(other.Vertex[1]) ||
+                  own.HasVertex(other.Vertex[2]))
+                {
+                  return;
+                }
+              }
             }
             if (best < 0.0)
             {
