@@ -58,11 +58,11 @@ row("one model step of the walker sliding along a wall (body, legs, contact)",
 for n in ("128", "512"):
     row("one sample and gradient of a %s³ field" % n, "FieldSampleWithGradient/" + n,
         "FieldSample/" + n, "the sample alone")
-for w in ("3", "20"):
+for w in ("1", "3", "20"):
     name = "OpenVdbMeshToLevelSet/%s/real_time" % w
     if name in mean:
         row("128³ proximity field, 10⁶ triangles, the whole grid", "ProximityField128/1000000/real_time",
-            name, "OpenVDB's mesh-to-level-set, a band of %s voxels," % w)
+            name, "OpenVDB's mesh-to-level-set, a band of %s voxel%s," % (w, "" if w == "1" else "s"))
 row("decode a HID report and run the pipeline", "HidReportAndPipeline")
 row("decode a Spaceball packet and run the pipeline", "SpaceballPacketAndPipeline")
 row("decode a Magellan packet and run the pipeline", "MagellanPacketAndPipeline")
