@@ -199,6 +199,10 @@ struct vtkInteractorStylePhysicalCamera::Internals
   // last wrote it: a newer time means the application moved it.
   vtkWeakPointer<vtkCamera> Camera;
   vtkMTimeType CameraWritten = 0;
+  // The camera last refused as degenerate, as it was then: it is reported
+  // once, not on every tick until the application mends it.
+  vtkWeakPointer<vtkCamera> RefusedCamera;
+  vtkMTimeType RefusedTime = 0;
   double FocalDistance = 1.0;
   bool HasHome = false;
   double HomePosition[3] = { 0, 0, 0 };
@@ -569,11 +573,17 @@ bool vtkInteractorStylePhysicalCamera::SyncCamera(vtkRenderer* renderer)
   physcam::Quat orientation;
   if (!ReadCameraPose(camera, position, orientation))
   {
-    vtkErrorMacro(<< "the active camera has a degenerate pose (a coordinate that is not "
-                     "finite, the focal point on the position, or a view up that is zero or "
-                     "along the view direction); the camera is not driven");
+    if (camera != impl.RefusedCamera || camera->GetMTime() != impl.RefusedTime)
+    {
+      impl.RefusedCamera = camera;
+      impl.RefusedTime = camera->GetMTime();
+      vtkErrorMacro(<< "the active camera has a degenerate pose (a coordinate that is not "
+                       "finite, the focal point on the position, or a view up that is zero or "
+                       "along the view direction); the camera is not driven");
+    }
     return false;
   }
+  impl.RefusedCamera = nullptr;
   const bool first = !impl.HasHome;
   impl.Camera = camera;
   impl.FocalDistance = camera->GetDistance();

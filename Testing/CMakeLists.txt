@@ -400,6 +400,42 @@ physcam_expect_failure(obj-bad-index "bad-index.obj' is refused: polygon 0 names
 physcam_expect_failure(obj-with-materials-bad-index
   "bad-index-with-materials.obj' is refused: polygon 0 names point 8, but the data set has 3 points"
   "${bad}/bad-index-with-materials.obj")
+# Scenes the camera cannot fly at their own scale: every point at one place,
+# wider than the camera's lengths (1e15), or so far from the origin for their
+# size that positions there are coarser than a millionth of the scene (a
+# triangle 1.41 across at z = 1e20, in doubles: positions 16 384 apart).
+file(WRITE "${bad}/one-place.obj" "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n")
+file(WRITE "${bad}/astronomical.obj" "v 0 0 0\nv 1e16 0 0\nv 0 1e16 0\nf 1 2 3\n")
+function (physcam_write_double_triangles file points connectivity offsets)
+  list(LENGTH offsets polys)
+  string(REGEX MATCHALL "[^ ]+" coordinates "${points}")
+  list(LENGTH coordinates count)
+  math(EXPR count "${count} / 3")
+  file(WRITE "${file}" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\">\n"
+    "<PolyData><Piece NumberOfPoints=\"${count}\" NumberOfPolys=\"${polys}\">\n"
+    "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">${points}</DataArray></Points>\n"
+    "<Polys><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">${connectivity}</DataArray>"
+    "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">${offsets}</DataArray></Polys>\n"
+    "</Piece></PolyData></VTKFile>\n")
+endfunction ()
+physcam_write_double_triangles("${bad}/far-out.vtp" "0 0 1e20 1 0 1e20 0 1 1e20" "0 1 2" "3")
+physcam_expect_failure(scene-at-one-place "one-place.obj' has no extent: all its points are at one place"
+  "${bad}/one-place.obj")
+physcam_expect_failure(scene-too-large
+  "astronomical.obj' is 1.41e\\+16 units across, beyond the 1e15 units that the camera's lengths reach"
+  "${bad}/astronomical.obj")
+physcam_expect_failure(scene-far-out
+  "far-out.vtp' lies 1e\\+20 units from the origin and is 1.41 across: there positions are 1.64e\\+04 units apart"
+  "${bad}/far-out.vtp")
+# A square 2.83e6 across at z = 1e16 (positions 2 apart there, finer than a
+# millionth of it): framed from a distance of its own size, the camera flies.
+# A step of 1 from the centre, as the framing once took, is lost there: the
+# pose was degenerate and the camera stayed where it was framed (x = 1e6).
+physcam_write_double_triangles("${bad}/far-from-the-origin.vtp"
+  "0 0 1e16 2e6 0 1e16 0 2e6 1e16 2e6 2e6 1e16" "0 1 2 1 3 2" "3 6")
+physcam_walkthrough_run(far-from-the-origin 21
+  "21 frames of 20.0 s .*camera at 3[0-9][0-9][0-9][0-9][0-9][0-9]\\.[0-9][0-9] 3[0-9][0-9][0-9][0-9][0-9][0-9]\\.[0-9][0-9] 1000000000[0-9]+\\.[0-9][0-9]"
+  --size 160x100 --frame-rate 1 --coast 0 "${bad}/far-from-the-origin.vtp")
 foreach (name fifo-file device-file fifo-session device-session fifo-parameters device-parameters
     fifo-camera-path device-camera-path fifo-field device-field)
   set_tests_properties(example.walkthrough.refuses.${name} PROPERTIES TIMEOUT 30)

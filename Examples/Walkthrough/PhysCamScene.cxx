@@ -4,6 +4,7 @@
 #include "PhysCamErrorText.h"
 #include "PhysCamFiles.h"
 #include "PhysCamMemory.h"
+#include "PhysCamParameterFile.h"
 #include "PhysCamProgress.h"
 
 #include "vtk3DSImporter.h"
@@ -48,7 +49,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
@@ -168,24 +171,69 @@ void MakeTransferFunctions(vtkDataArray* scalars, vtkColorTransferFunction* colo
 // Looks at the middle of the bounds from the front (from +y, anterior in
 // NIfTI's RAS frame, for volumes with z up; from +z for the rest), far
 // enough to see all of it.
-void FrameCamera(vtkRenderer* renderer, const double bounds[6], bool zUp)
+// Frames the scene within bounds (zUp: a volume, seen from +y with z up;
+// otherwise from +z with y up). Returns what keeps the camera from flying
+// through it, or nothing:
+// - no extent (every point at one place);
+// - a size beyond the camera's lengths (the characteristic length that
+//   scales every preset, the body, the legs: up to 1e15 units);
+// - a place so far from the origin for its size that a double no longer
+//   resolves a millionth of the scene there. The camera's smallest moves
+//   (a step of 1/120 s as it coasts to rest) are of that order, and smaller
+//   ones are lost in the sum: a scene 1 700 units across at 1e17 (positions
+//   16 units apart) left the camera where it was at 300 units/s.
+// A length for a message: three significant digits.
+std::string FormatLength(double v)
 {
-  vtkCamera* camera = renderer->GetActiveCamera();
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", v);
+  return text;
+}
+
+std::string FrameCamera(vtkRenderer* renderer, const double bounds[6], bool zUp)
+{
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  if (!(diagonal > 0.0))
+  {
+    return "has no extent: all its points are at one place";
+  }
+  if (!physcam::ValidCharacteristicLength(diagonal))
+  {
+    return "is " + FormatLength(diagonal) +
+      " units across, beyond the 1e15 units that the camera's lengths reach: scale it down "
+      "(for example from metres into kilometres)";
+  }
   const double c[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
     0.5 * (bounds[4] + bounds[5]) };
+  const double far = std::max({ std::abs(bounds[0]), std::abs(bounds[1]), std::abs(bounds[2]),
+    std::abs(bounds[3]), std::abs(bounds[4]), std::abs(bounds[5]) });
+  const double resolution = std::nextafter(far, std::numeric_limits<double>::infinity()) - far;
+  if (!(resolution <= 1e-6 * diagonal))
+  {
+    return "lies " + FormatLength(far) + " units from the origin and is " +
+      FormatLength(diagonal) + " across: there positions are " + FormatLength(resolution) +
+      " units apart, too coarse for the camera's smallest moves (a millionth of the scene); "
+      "move it nearer the origin";
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(c);
+  // Set back by the scene's size, which the coordinates resolve (a step of 1
+  // would be lost on a coordinate beyond 2^53).
   if (zUp)
   {
-    camera->SetPosition(c[0], c[1] + 1.0, c[2]);
+    camera->SetPosition(c[0], c[1] + diagonal, c[2]);
     camera->SetViewUp(0.0, 0.0, 1.0);
   }
   else
   {
-    camera->SetPosition(c[0], c[1], c[2] + 1.0);
+    camera->SetPosition(c[0], c[1], c[2] + diagonal);
     camera->SetViewUp(0.0, 1.0, 0.0);
   }
   camera->SetViewAngle(30.0);
   renderer->ResetCamera(bounds);
+  return "";
 }
 
 std::string LoadVolume(const std::string& file, const std::string& name, vtkRenderer* renderer,
@@ -296,7 +344,12 @@ std::string LoadVolume(const std::string& file, const std::string& name, vtkRend
   renderer->AddVolume(volume);
   double bounds[6];
   volume->GetBounds(bounds);
-  FrameCamera(renderer, bounds, true);
+  const std::string framed = FrameCamera(renderer, bounds, true);
+  if (!framed.empty())
+  {
+    renderer->RemoveVolume(volume);
+    return "'" + file + "' " + framed;
+  }
   scene.Kind = Scene::VOLUME;
   scene.WorldUp[0] = 0.0;
   scene.WorldUp[1] = 0.0;
@@ -435,7 +488,24 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
       }
     }
   }
+  std::string refusal;
   if (after == before || cells == 0 || !broken.empty())
+  {
+    refusal = broken.empty()
+      ? "'" + file + "' holds no geometry (unreadable or empty)" + errors.Reason()
+      : "'" + file + "' is refused: " + broken;
+  }
+  else
+  {
+    double bounds[6];
+    renderer->ComputeVisiblePropBounds(bounds);
+    const std::string framed = FrameCamera(renderer, bounds, false);
+    if (!framed.empty())
+    {
+      refusal = "'" + file + "' " + framed;
+    }
+  }
+  if (!refusal.empty())
   {
     // Take back what it added, so that nothing half-read stays.
     std::vector<vtkActor*> added;
@@ -452,13 +522,8 @@ std::string LoadImported(const std::string& file, const std::string& name, vtkRe
     {
       renderer->RemoveActor(actor);
     }
-    return broken.empty()
-      ? "'" + file + "' holds no geometry (unreadable or empty)" + errors.Reason()
-      : "'" + file + "' is refused: " + broken;
+    return refusal;
   }
-  double bounds[6];
-  renderer->ComputeVisiblePropBounds(bounds);
-  FrameCamera(renderer, bounds, false);
   scene.Kind = Scene::IMPORTED;
   scene.Description = "scene of " + std::to_string(after - before) + " parts, " +
     std::to_string(cells) + " cells";
@@ -623,7 +688,12 @@ std::string LoadFile(
   actor->GetProperty()->SetAmbient(0.25);
   actor->GetProperty()->SetSpecular(0.2);
   renderer->AddActor(actor);
-  FrameCamera(renderer, geometry->GetBounds(), false);
+  const std::string framed = FrameCamera(renderer, geometry->GetBounds(), false);
+  if (!framed.empty())
+  {
+    renderer->RemoveActor(actor);
+    return "'" + file + "' " + framed;
+  }
   scene.Kind = Scene::SURFACE;
   scene.Description = "surface of " + std::to_string(geometry->GetNumberOfCells()) + " cells";
   return "";

@@ -448,6 +448,42 @@ TEST(StyleBadInput, DegenerateCameraFramesAreRefused)
   }
 }
 
+// A camera that stays degenerate is reported once, not on every tick (an
+// application at 60 Hz would log 60 errors a second); a new degenerate pose
+// that the application sets is reported again, and a mended one is driven.
+TEST(StyleBadInput, ADegenerateCameraIsReportedOncePerPose)
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(1.0, 1.0, 1.0);
+  camera->SetFocalPoint(1.0, 1.0, 1.0);
+  vtkNew<vtkInteractorStylePhysicalCamera> style;
+  style->SetDefaultRenderer(renderer);
+  ErrorCapture errors(style);
+  style->SetDrivingForce(0.0, 0.0, -1.0);
+  for (int tick = 0; tick < 10; ++tick)
+  {
+    EXPECT_FALSE(style->Advance(0.1));
+  }
+  EXPECT_EQ(errors.Count(), 1u);
+  EXPECT_TRUE(errors.LastContains({ "degenerate pose" })) << errors.Last();
+  camera->SetPosition(2.0, 2.0, 2.0);
+  camera->SetFocalPoint(2.0, 2.0, 2.0);
+  EXPECT_FALSE(style->Advance(0.1));
+  EXPECT_FALSE(style->Advance(0.1));
+  EXPECT_EQ(errors.Count(), 2u);
+  camera->SetFocalPoint(2.0, 2.0, 1.0);
+  EXPECT_TRUE(style->Advance(0.1));
+  double position[3];
+  camera->GetPosition(position);
+  EXPECT_LT(position[2], 2.0) << "driven forward, along -z";
+  EXPECT_EQ(errors.Count(), 2u);
+  // Degenerate again after it was driven: reported again.
+  camera->SetFocalPoint(camera->GetPosition());
+  EXPECT_FALSE(style->Advance(0.1));
+  EXPECT_EQ(errors.Count(), 3u);
+}
+
 // Forces beyond the bound are refused by the style; the largest ones and
 // their sums with the keys stay bounded, and the camera finite.
 TEST(StyleBadInput, OverflowingForcesAreRefusedOrBounded)
