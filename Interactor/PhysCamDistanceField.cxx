@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <thread>
 
@@ -143,6 +144,17 @@ std::string ValidateMesh(const TriangleMesh& mesh)
       {
         return "triangle " + std::to_string(n) + " names point " + std::to_string(id) +
           ", but the mesh has " + std::to_string(points) + " points";
+      }
+      // A corner that is not finite (a NaN read from a file) makes every
+      // distance to its triangle NaN, which no comparison takes: the field
+      // would say that nothing is near, where the triangle is.
+      const Vec3& p = mesh.Points[static_cast<size_t>(id)];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      {
+        char place[96];
+        std::snprintf(place, sizeof(place), "%g %g %g", p.x, p.y, p.z);
+        return "triangle " + std::to_string(n) + " has a corner, point " + std::to_string(id) +
+          ", at " + place + ", which is not a finite place";
       }
     }
   }

@@ -87,7 +87,8 @@ enum class TriangleFeature
 double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
   TriangleFeature* feature = nullptr, Vec3* closest = nullptr);
 
-/// "" when every triangle names points of the mesh, else the first that does not.
+/// "" when every triangle names points of the mesh, at finite places; else
+/// the first triangle that does not.
 std::string ValidateMesh(const TriangleMesh& mesh);
 
 /// The memory ComputeDistanceField needs for grid, bytes (its result included).

@@ -98,7 +98,9 @@ std::string AppendSurface(vtkPolyData* surface, vtkMatrix4x4* matrix, TriangleMe
   {
     double p[4] = { 0, 0, 0, 1 };
     points->GetPoint(i, p);
-    if (matrix)
+    // A point that is not finite stays as the data has it: refused if a
+    // triangle uses it (ValidateMesh), it is named as the user wrote it.
+    if (matrix && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
     {
       matrix->MultiplyPoint(p, p);
       p[0] /= p[3];

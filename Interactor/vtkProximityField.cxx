@@ -404,6 +404,14 @@ int vtkProximityField::ComputeField(
     vtkErrorMacro(<< "the scene has no surface (no polygons or triangle strips)");
     return 0;
   }
+  // VTK's bounds pass over a point at NaN, so the grid's check does not see
+  // it; the triangles' corners are checked here.
+  const std::string invalid = physcam::ValidateMesh(mesh);
+  if (!invalid.empty())
+  {
+    vtkErrorMacro(<< "the scene is refused: " << invalid);
+    return 0;
+  }
   int extent[6];
   double origin[3];
   double spacing[3];

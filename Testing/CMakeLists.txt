@@ -427,6 +427,14 @@ physcam_expect_failure(scene-too-large
 physcam_expect_failure(scene-far-out
   "far-out.vtp' lies 1e\\+20 units from the origin and is 1.41 across: there positions are 1.64e\\+04 units apart"
   "${bad}/far-out.vtp")
+# A corner at NaN (VTK's bounds pass over it): the scene's field is refused,
+# naming it, and so the run.
+file(WRITE "${bad}/nan-corner.stl" "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+  "vertex nan 0 0\nvertex 0 1 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\n"
+  "vertex 0 0 0\nvertex 0 1 0\nvertex 1 1 0\nendloop\nendfacet\nendsolid s\n")
+physcam_expect_failure(scene-with-a-nan-corner
+  "no viscosity field could be made from the surfaces \\(the scene is refused: triangle 0 has a corner, point 1, at nan 0 0, which is not a finite place\\)"
+  "${bad}/nan-corner.stl")
 # A square 2.83e6 across at z = 1e16 (positions 2 apart there, finer than a
 # millionth of it): framed from a distance of its own size, the camera flies.
 # A step of 1 from the centre, as the framing once took, is lost there: the

@@ -599,4 +599,23 @@ TEST(DistanceField, OneTriangleSliversAndBadIds)
   EXPECT_NE(ValidateMesh(bad).find("names point -1"), std::string::npos);
   EXPECT_FALSE(ComputeDistanceField(bad, grid, field));
   EXPECT_TRUE(field.empty());
+
+  // A corner at NaN or infinity: every distance to its triangle would be NaN,
+  // which no comparison takes, and the field would say nothing is near.
+  for (double wrong : { std::nan(""), std::numeric_limits<double>::infinity() })
+  {
+    TriangleMesh corner = one;
+    corner.Points.push_back({ 0.5, wrong, 0.5 });
+    corner.Triangles.push_back({ 0, 1, 3 });
+    EXPECT_NE(ValidateMesh(corner).find("triangle 1 has a corner, point 3, at 0.5 "),
+      std::string::npos)
+      << ValidateMesh(corner);
+    EXPECT_NE(ValidateMesh(corner).find("not a finite place"), std::string::npos);
+    EXPECT_FALSE(ComputeDistanceField(corner, grid, field));
+    EXPECT_TRUE(field.empty());
+  }
+  // A point that no triangle uses may be anything.
+  TriangleMesh unused = one;
+  unused.Points.push_back({ std::nan(""), 0.0, 0.0 });
+  EXPECT_EQ(ValidateMesh(unused), "");
 }

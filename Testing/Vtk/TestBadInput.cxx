@@ -134,6 +134,50 @@ TEST(ProximityFieldBadInput, CellsNamingMissingPointsAreRefused)
   EXPECT_EQ(vtkProximityField::CheckConnectivity(OneTriangle()), "");
 }
 
+// A corner at NaN: VTK's bounds pass over it, so the grid is made; the
+// triangle's distances would all be NaN and the field would say that nothing
+// is near. Refused, naming the corner; from an input and from a renderer's
+// actor alike. A NaN point that no triangle uses is not in the way.
+TEST(ProximityFieldBadInput, CornersThatAreNotFiniteAreRefused)
+{
+  auto mesh = OneTriangle();
+  mesh->GetPoints()->SetPoint(1, std::nan(""), 0.0, 0.0);
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  EXPECT_TRUE(std::isfinite(bounds[0]) && std::isfinite(bounds[1])) << "VTK skips the NaN";
+  vtkNew<vtkProximityField> field;
+  field->SetInputData(mesh);
+  ErrorCapture errors(field);
+  field->Update();
+  EXPECT_TRUE(errors.LastContains({ "refused", "triangle 0 has a corner, point 1, at nan 0 0",
+    "not a finite place" }))
+    << errors.Last();
+  EXPECT_EQ(field->GetOutput()->GetPointData()->GetScalars(), nullptr);
+
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  vtkNew<vtkProximityField> fromScene;
+  fromScene->SetRenderer(renderer);
+  ErrorCapture sceneErrors(fromScene);
+  fromScene->Update();
+  EXPECT_TRUE(sceneErrors.LastContains({ "point 1, at nan 0 0", "not a finite place" }))
+    << sceneErrors.Last();
+
+  auto unused = OneTriangle();
+  unused->GetPoints()->InsertNextPoint(std::nan(""), 0.0, 0.0);
+  vtkNew<vtkProximityField> fine;
+  fine->SetInputData(unused);
+  fine->SetDimensions(9, 9, 9);
+  ErrorCapture fineErrors(fine);
+  fine->Update();
+  EXPECT_EQ(fineErrors.Count(), 0u) << fineErrors.Last();
+  EXPECT_NE(fine->GetOutput()->GetPointData()->GetArray("Distance"), nullptr);
+}
+
 // The renderer is held weakly: deleted, it is no scene, and no dangling use.
 TEST(ProximityFieldBadInput, DeletedRendererIsNoScene)
 {
