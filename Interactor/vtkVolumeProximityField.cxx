@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <new>
 #include <stdexcept>
@@ -242,6 +243,22 @@ int vtkVolumeProximityField::ComputeField(
         }
       }
     }
+    // The distances are floats (normal from 1.2e-38 to 3.4e38): a thousandth
+    // of a voxel and the volume's diagonal (up to 2^31 voxels along an axis)
+    // must fit. A voxel of 1e-300 gave a field of zeros, one of 1e300 none,
+    // and a negative or zero size a field of +-3.4e38 or a flattened one.
+    const double* given = input->GetSpacing();
+    for (int a = 0; a < 3 && bad.empty(); ++a)
+    {
+      if (!(given[a] >= 1e-30 && given[a] <= 1e25))
+      {
+        char sizes[96];
+        std::snprintf(sizes, sizeof(sizes), "(%.6g, %.6g, %.6g)", given[0], given[1], given[2]);
+        bad = std::string("the volume's spacing is ") + sizes +
+          ": each voxel's size must be from 1e-30 to 1e25 (the field's distances are floats)" +
+          (given[a] < 0.0 ? "; a direction matrix, not a negative spacing, turns an axis" : "");
+      }
+    }
   }
   double low = std::numeric_limits<double>::infinity();
   double high = -std::numeric_limits<double>::infinity();
@@ -271,8 +288,16 @@ int vtkVolumeProximityField::ComputeField(
   const std::string range =
     "[" + physcam::FormatExact(low) + ", " + physcam::FormatExact(high) + "]";
 
-  // The level whose zero set is the boundary: >= 0 where visible.
+  // The level whose zero set is the boundary: >= 0 where visible. It is a
+  // float, of the data's values less the iso-value (or the opacities less
+  // the threshold), each scaled by one power of two, 2^-e, with 2^e the
+  // largest of their magnitudes: exact, and the boundary is where it was
+  // (a crossing's place is a ratio of two levels), but values of 1e-310 are
+  // no longer lost in the float (their levels were all 0, and everything
+  // visible) nor values of 1e300 made infinite.
   std::vector<float> level(static_cast<size_t>(count));
+  const auto scaled = [](double value, double less, int e)
+  { return static_cast<float>(std::ldexp(value, -e) - std::ldexp(less, -e)); };
   if (this->GetUseIsoValue())
   {
     if (!(this->IsoValue > low && this->IsoValue <= high))
@@ -283,10 +308,10 @@ int vtkVolumeProximityField::ComputeField(
                     << " would be visible, and there is no boundary");
       return 0;
     }
+    const int e = std::ilogb(std::max({ std::fabs(low), std::fabs(high), std::fabs(this->IsoValue) }));
     for (vtkIdType n = 0; n < count; ++n)
     {
-      level[static_cast<size_t>(n)] =
-        static_cast<float>(scalars->GetComponent(n, 0) - this->IsoValue);
+      level[static_cast<size_t>(n)] = scaled(scalars->GetComponent(n, 0), this->IsoValue, e);
     }
   }
   else
@@ -307,11 +332,12 @@ int vtkVolumeProximityField::ComputeField(
       return 0;
     }
     const double threshold = this->OpacityThreshold > 0.0 ? this->OpacityThreshold : 0.5 * largest;
+    const int e = std::ilogb(std::max(largest, threshold));
     bool any = false, all = true;
     for (vtkIdType n = 0; n < count; ++n)
     {
       const double l = opacity[static_cast<size_t>(n)] - threshold;
-      level[static_cast<size_t>(n)] = static_cast<float>(l);
+      level[static_cast<size_t>(n)] = scaled(opacity[static_cast<size_t>(n)], threshold, e);
       any = any || l >= 0.0;
       all = all && l >= 0.0;
     }

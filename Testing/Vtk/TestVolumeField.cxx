@@ -395,6 +395,23 @@ TEST(VolumeField, Refusals)
         image->SetDirectionMatrix(shear);
       },
       { "not a rotation" } },
+    // The distances are floats: voxels of 1e-300 gave a field of zeros, of
+    // 1e300 an empty one without a word, a negative or zero size +-3.4e38.
+    { "negative spacing",
+      [](vtkImageData* image, vtkVolumeProximityField*) { image->SetSpacing(-0.9, 1.1, 1.3); },
+      { "spacing is (-0.9", "from 1e-30 to 1e25", "not a negative spacing" } },
+    { "zero spacing",
+      [](vtkImageData* image, vtkVolumeProximityField*) { image->SetSpacing(0.9, 0.0, 1.3); },
+      { "spacing is (0.9", "from 1e-30 to 1e25" } },
+    { "tiny spacing",
+      [](vtkImageData* image, vtkVolumeProximityField*) { image->SetSpacing(1e-300, 1e-300, 1e-300); },
+      { "spacing is (1e-300", "floats" } },
+    { "huge spacing",
+      [](vtkImageData* image, vtkVolumeProximityField*) { image->SetSpacing(0.9, 1.1, 1e300); },
+      { "spacing is (0.9", "floats" } },
+    { "nan spacing",
+      [](vtkImageData* image, vtkVolumeProximityField*) { image->SetSpacing(0.9, std::nan(""), 1.3); },
+      { "spacing is (0.9, nan", "from 1e-30" } },
   };
   for (const Case& c : cases)
   {
@@ -410,6 +427,32 @@ TEST(VolumeField, Refusals)
     {
       EXPECT_NE(errors.Last().find(word), std::string::npos) << c.Name << ": " << errors.Last();
     }
+  }
+}
+
+// The same ball with its values scaled by 1e-315 (doubles below the
+// smallest normal one, whose differences to the iso-value a float flushes
+// to 0: every level was 0, and everything visible) and by 1e300 (beyond the
+// largest float: levels of infinity). The level is scaled back by a power of
+// two, exactly, so the boundary and the field are those of the ball.
+TEST(VolumeField, ValuesBeyondFloatsKeepTheirBoundary)
+{
+  for (double factor : { 1e-315, 1e300 })
+  {
+    Ball ball;
+    vtkDataArray* values = ball.Image->GetPointData()->GetScalars();
+    for (vtkIdType n = 0; n < values->GetNumberOfTuples(); ++n)
+    {
+      values->SetTuple1(n, factor * values->GetTuple1(n));
+    }
+    vtkNew<vtkVolumeProximityField> field;
+    field->SetInputData(ball.Image);
+    field->SetIsoValue(0.0);
+    ErrorCapture errors(field);
+    field->Update();
+    ASSERT_EQ(errors.Count(), 0u) << factor << ": " << errors.Last();
+    SCOPED_TRACE(factor);
+    CheckBall(ball, field->GetOutput());
   }
 }
 
