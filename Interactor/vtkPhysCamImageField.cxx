@@ -58,6 +58,18 @@ std::string CheckCells(vtkCellArray* cells, vtkIdType points, const char* kind)
   return "";
 }
 
+std::string FirstNaNSetting(std::initializer_list<std::pair<const char*, double>> settings)
+{
+  for (const auto& setting : settings)
+  {
+    if (std::isnan(setting.second))
+    {
+      return std::string(setting.first) + " is nan";
+    }
+  }
+  return "";
+}
+
 std::string AppendSurface(vtkPolyData* surface, vtkMatrix4x4* matrix, TriangleMesh& mesh)
 {
   const std::int64_t base = static_cast<std::int64_t>(mesh.Points.size());

@@ -14,7 +14,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkCellArray;
@@ -50,6 +52,10 @@ vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
  */
 void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
   vtkPiecewiseFunction* transferFunction, double nearValue, double falloff);
+
+/// The first of a filter's settings (name, value) that is NaN, as "Name is
+/// nan", or "" when none is. VTK's clamping setters pass a NaN through.
+std::string FirstNaNSetting(std::initializer_list<std::pair<const char*, double>> settings);
 
 /// The first cell of cells (named kind) that names a point outside [0, points),
 /// "" when none does.

@@ -287,6 +287,16 @@ int vtkProximityField::ComputeField(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outInfo);
   const char* name = this->ArrayName && *this->ArrayName ? this->ArrayName : "Viscosity";
+  // The same on every process of a parallel run: refused on all, before any
+  // collective.
+  const std::string nan = physcam::FirstNaNSetting({ { "VoxelSize", this->VoxelSize },
+    { "Padding", this->Padding }, { "NearValue", this->NearValue },
+    { "FalloffDistance", this->FalloffDistance }, { "ExactBand", this->ExactBand } });
+  if (!nan.empty())
+  {
+    vtkErrorMacro(<< "refused: " << nan << "; every setting must be a number");
+    return 0;
+  }
 
   // The scene's triangles.
   physcam::TriangleMesh mesh;

@@ -198,9 +198,17 @@ int vtkVolumeProximityField::ComputeField(
 
   // What is wrong with this process's piece, "" when nothing.
   std::string bad;
+  const std::string nan = physcam::FirstNaNSetting({ { "NearValue", this->NearValue },
+    { "FalloffDistance", this->FalloffDistance }, { "ExactBand", this->ExactBand },
+    { "OpacityThreshold", this->OpacityThreshold },
+    { "IsoValue", this->GetUseIsoValue() ? this->IsoValue : 0.0 } });
   if (!input || static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] == 0)
   {
     bad = "no volume: the input is empty";
+  }
+  else if (!nan.empty())
+  {
+    bad = "refused: " + nan + "; every setting must be a number";
   }
   else if (!this->GetUseIsoValue() && !this->OpacityFunction)
   {

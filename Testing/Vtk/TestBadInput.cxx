@@ -34,6 +34,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -41,6 +42,8 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -176,6 +179,33 @@ TEST(ProximityFieldBadInput, CornersThatAreNotFiniteAreRefused)
   fine->Update();
   EXPECT_EQ(fineErrors.Count(), 0u) << fineErrors.Last();
   EXPECT_NE(fine->GetOutput()->GetPointData()->GetArray("Distance"), nullptr);
+}
+
+// A NaN passes VTK's clamping setters: each setting that is NaN is refused
+// by name (each gave a field, without a word).
+TEST(ProximityFieldBadInput, SettingsThatAreNaNAreRefusedByName)
+{
+  const double nan = std::nan("");
+  const std::vector<std::pair<const char*, std::function<void(vtkProximityField*)>>> settings = {
+    { "VoxelSize", [nan](vtkProximityField* f) { f->SetVoxelSize(nan); } },
+    { "Padding", [nan](vtkProximityField* f) { f->SetPadding(nan); } },
+    { "NearValue", [nan](vtkProximityField* f) { f->SetNearValue(nan); } },
+    { "FalloffDistance", [nan](vtkProximityField* f) { f->SetFalloffDistance(nan); } },
+    { "ExactBand", [nan](vtkProximityField* f) { f->SetExactBand(nan); } },
+  };
+  for (const auto& setting : settings)
+  {
+    vtkNew<vtkProximityField> field;
+    field->SetInputData(OneTriangle());
+    field->SetDimensions(9, 9, 9);
+    setting.second(field);
+    ErrorCapture errors(field);
+    field->Update();
+    const std::string named = std::string(setting.first) + " is nan";
+    EXPECT_TRUE(errors.LastContains({ "refused", named.c_str(), "every setting must be a number" }))
+      << setting.first << ": " << errors.Last();
+    EXPECT_EQ(field->GetOutput()->GetPointData()->GetArray("Distance"), nullptr) << setting.first;
+  }
 }
 
 // The renderer is held weakly: deleted, it is no scene, and no dangling use.

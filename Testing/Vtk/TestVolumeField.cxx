@@ -337,6 +337,25 @@ TEST(VolumeField, VisibleByDecidesWhateverTheOrder)
   CheckBall(ball, field->GetOutput());
 }
 
+// A NaN iso-value is refused only while it decides what is visible: with
+// the opacity function set after it, the field is computed.
+TEST(VolumeField, ANaNIsoValueThatDoesNotDecideIsNoRefusal)
+{
+  Ball ball;
+  vtkNew<vtkVolumeProximityField> field;
+  field->SetInputData(ball.Image);
+  field->SetIsoValue(std::nan(""));
+  vtkNew<vtkPiecewiseFunction> ramp;
+  ramp->AddPoint(-1.0, 0.0);
+  ramp->AddPoint(1.0, 1.0);
+  field->SetOpacityFunction(ramp);
+  ASSERT_FALSE(field->GetUseIsoValue());
+  ErrorCapture errors(field);
+  field->Update();
+  EXPECT_EQ(errors.Count(), 0u) << errors.Last();
+  EXPECT_NE(field->GetOutput()->GetPointData()->GetArray("Distance"), nullptr);
+}
+
 // Refused, each with what is wrong, and no crash.
 TEST(VolumeField, Refusals)
 {
@@ -412,6 +431,29 @@ TEST(VolumeField, Refusals)
     { "nan spacing",
       [](vtkImageData* image, vtkVolumeProximityField*) { image->SetSpacing(0.9, std::nan(""), 1.3); },
       { "spacing is (0.9, nan", "from 1e-30" } },
+    // VTK's clamping setters pass a NaN through; the iso-value's range check
+    // said "everything would be visible".
+    { "nan iso-value",
+      [](vtkImageData*, vtkVolumeProximityField* f) { f->SetIsoValue(std::nan("")); },
+      { "IsoValue is nan", "must be a number" } },
+    { "nan falloff",
+      [](vtkImageData*, vtkVolumeProximityField* f) { f->SetFalloffDistance(std::nan("")); },
+      { "FalloffDistance is nan" } },
+    { "nan near value",
+      [](vtkImageData*, vtkVolumeProximityField* f) { f->SetNearValue(std::nan("")); },
+      { "NearValue is nan" } },
+    { "nan band",
+      [](vtkImageData*, vtkVolumeProximityField* f) { f->SetExactBand(std::nan("")); },
+      { "ExactBand is nan" } },
+    { "nan opacity threshold",
+      [](vtkImageData*, vtkVolumeProximityField* f) {
+        vtkNew<vtkPiecewiseFunction> opaque;
+        opaque->AddPoint(-100.0, 1.0);
+        opaque->AddPoint(100.0, 1.0);
+        f->SetOpacityFunction(opaque);
+        f->SetOpacityThreshold(std::nan(""));
+      },
+      { "OpacityThreshold is nan" } },
   };
   for (const Case& c : cases)
   {
