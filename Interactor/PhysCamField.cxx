@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace physcam
@@ -93,10 +94,18 @@ std::string ScalarField::Validate()
     {
       return std::string("the field has no points along ") + axes[i] + " (an empty extent)";
     }
-    if (!std::isfinite(this->Spacing[i]) || !(this->Spacing[i] > 0.0))
+    // From 1e-30 to 1e30 scene units: a finer grid's world-to-index entries
+    // (up to 1/spacing) overflow on the way to the grid from where a camera
+    // may be, or are infinite (a spacing of 5e-308 gave NaN samples, and the
+    // camera stopped without a word).
+    if (!(this->Spacing[i] >= MinimumSpacing && this->Spacing[i] <= MaximumSpacing))
     {
-      return std::string("the field's spacing along ") + axes[i] + " is " +
-        std::to_string(this->Spacing[i]) + ", not a positive number";
+      char given[32];
+      std::snprintf(given, sizeof(given), "%.6g", this->Spacing[i]);
+      return std::string("the field's spacing along ") + axes[i] + " is " + given +
+        (std::isfinite(this->Spacing[i]) && this->Spacing[i] > 0.0
+            ? ": a cell's size must be from 1e-30 to 1e30 scene units"
+            : ", not a positive number");
     }
     if (!std::isfinite(this->Origin[i]))
     {
@@ -125,7 +134,8 @@ std::string ScalarField::Validate()
     Vec3 e;
     e[j] = 1.0;
     Vec3 column;
-    if (!Solve3(indexToWorld, e, column))
+    if (!Solve3(indexToWorld, e, column) ||
+      !(std::isfinite(column[0]) && std::isfinite(column[1]) && std::isfinite(column[2])))
     {
       return "the field's direction matrix is singular";
     }
@@ -199,9 +209,21 @@ std::string ScalarField::Validate()
 bool ScalarField::Locate(
   const Vec3& position, std::int64_t base[3], double t[3], bool inside[3]) const
 {
-  const Vec3 u = this->WorldToIndex * (position - this->Origin);
+  const Vec3 offset = position - this->Origin;
+  Vec3 u = this->WorldToIndex * offset;
   for (int i = 0; i < 3; ++i)
   {
+    if (std::isnan(u[i]))
+    {
+      // Terms of opposite signs overflowed (a position some 1e278 from a
+      // rotated grid of the finest spacing), or the position is NaN: the
+      // same row scaled by 2^-960, exactly, tells the side; a NaN goes to 0.
+      const double side = std::ldexp(this->WorldToIndex.m[i][0], -960) * offset.x +
+        std::ldexp(this->WorldToIndex.m[i][1], -960) * offset.y +
+        std::ldexp(this->WorldToIndex.m[i][2], -960) * offset.z;
+      u[i] = side > 0.0 ? std::numeric_limits<double>::infinity()
+                        : -std::numeric_limits<double>::infinity();
+    }
     const int n = this->Dimensions[i];
     // Inside within 1e-9 of a cell: a point on the border, mapped to index
     // space and back, is still on it.

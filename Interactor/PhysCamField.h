@@ -44,9 +44,15 @@ struct ScalarField
     UInt64
   };
 
+  /// The range of a cell's size, in scene units, that Validate accepts: a
+  /// finer grid's world-to-index transform overflows between the grid and
+  /// where a camera may be; a coarser one's far corner can (2^31 points).
+  static constexpr double MinimumSpacing = 1e-30;
+  static constexpr double MaximumSpacing = 1e30;
+
   int Dimensions[3] = { 0, 0, 0 }; ///< points along the grid's i, j, k axes
   Vec3 Origin;                     ///< world position of point (0, 0, 0)
-  Vec3 Spacing{ 1.0, 1.0, 1.0 };   ///< distance between points, > 0 on every axis
+  Vec3 Spacing{ 1.0, 1.0, 1.0 };   ///< distance between points, [MinimumSpacing, MaximumSpacing]
   /// Index axes in world (columns), as vtkImageData's direction matrix:
   /// world = Origin + Direction·(Spacing ⊙ index).
   Mat3 Direction = Mat3::Diagonal({ 1.0, 1.0, 1.0 });

@@ -121,7 +121,24 @@ TEST(ModelValidation, RefusesBadFields)
   field.SetValues(std::vector<double>(8, 1.0));
   field.Spacing = { 1.0, 0.0, 1.0 };
   EXPECT_NE(m.SetViscosityField(&field).find("spacing along j"), std::string::npos);
+  // Beyond 1e-30 to 1e30 scene units (a spacing of 5e-308 was taken, and a
+  // rotated grid's samples were NaN), and a direction matrix whose inverse
+  // overflows.
+  for (double spacing : { 5e-308, 1e-31, 1e31, 1e300, std::numeric_limits<double>::denorm_min() })
+  {
+    field.Spacing = { 1.0, 1.0, spacing };
+    const std::string message = m.SetViscosityField(&field);
+    EXPECT_NE(message.find("spacing along k is "), std::string::npos) << message;
+    EXPECT_NE(message.find("from 1e-30 to 1e30 scene units"), std::string::npos) << message;
+  }
+  field.Spacing = { 1.0, 1.0, 1e-30 };
+  EXPECT_EQ(m.SetViscosityField(&field), "");
+  field.Spacing = { 1e30, 1.0, 1.0 };
+  EXPECT_EQ(m.SetViscosityField(&field), "");
+  ASSERT_EQ(m.SetViscosityField(&good), "");
   field.Spacing = { 1.0, 1.0, 1.0 };
+  field.Direction.m[2][2] = 1e-310;
+  EXPECT_NE(m.SetViscosityField(&field).find("singular"), std::string::npos);
   field.Direction.m[2][2] = 0.0;
   EXPECT_NE(m.SetViscosityField(&field).find("singular"), std::string::npos);
   field.Direction.m[2][2] = 1.0;
@@ -173,6 +190,38 @@ TEST(Field, OutsidePolicies)
   EXPECT_DOUBLE_EQ(f.Sample({ 7.0, 0.0, 0.0 }), 1.5);
   EXPECT_DOUBLE_EQ(f.Sample({ 0.5, 0.0, 0.0 }), 4.0);
   EXPECT_DOUBLE_EQ(f.Sample({ 0.5, 0.1, 0.0 }), 1.5); // off the flat j axis
+}
+
+// A rotated grid of the finest spacing, sampled from 1e290 away: the
+// world-to-index terms overflow with opposite signs (inf - inf), and the
+// sample was NaN. It is the border's value on the side the position is.
+TEST(Field, FarFromAFineRotatedGridIsItsBorder)
+{
+  ScalarField f;
+  f.Dimensions[0] = f.Dimensions[1] = f.Dimensions[2] = 5;
+  f.Spacing = { 1e-30, 1e-30, 1e-30 };
+  const double c = std::sqrt(0.5);
+  f.Direction = Mat3::FromColumns({ c, c, 0 }, { -c, c, 0 }, { 0, 0, 1 });
+  std::vector<double> values(125);
+  for (int n = 0; n < 125; ++n)
+  {
+    values[static_cast<size_t>(n)] = 3.0 + n;
+  }
+  f.SetValues(values);
+  ASSERT_EQ(f.Validate(), "");
+  // i along (c, c), j along (-c, c): (1e290, 2e290) is far along +i and +j,
+  // (2e290, 1e290) along +i and -j.
+  EXPECT_EQ(f.Sample({ 1e290, 2e290, 0.0 }), 3.0 + 4 + 5 * 4);
+  EXPECT_EQ(f.Sample({ 2e290, 1e290, 0.0 }), 3.0 + 4);
+  EXPECT_EQ(f.Sample({ -2e290, -1e290, 0.0 }), 3.0 + 5 * 4);
+  Vec3 g;
+  EXPECT_EQ(f.SampleWithGradient({ 1e290, 2e290, 0.0 }, g), 3.0 + 4 + 5 * 4);
+  EXPECT_EQ(g.x, 0.0);
+  EXPECT_EQ(g.y, 0.0);
+  f.Outside = ScalarField::OutsidePolicy::Default;
+  f.OutsideValue = 1.5;
+  ASSERT_EQ(f.Validate(), "");
+  EXPECT_EQ(f.Sample({ 1e290, 2e290, 0.0 }), 1.5);
 }
 
 // Any numeric type, read in place with a stride; a rotated grid (direction matrix).
