@@ -623,12 +623,33 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
       float* out = distance.data();
       std::vector<Piece> pieces;
       std::int64_t done = 0;
+      // The points the triangles' boxes held since the last look at abort
+      // and progress: a look every 4096 triangles, or sooner when the boxes
+      // are large (an ExactBand of the grid's size puts the whole slab in
+      // every box, and 4096 triangles were seconds without a look).
+      double work = 0.0;
+      const double slabDepth = static_cast<double>(zEnd - zBegin);
       for (const auto& binner : bins)
       {
         for (std::int64_t n : binner[static_cast<size_t>(t)])
         {
-        if ((++done & 4095) == 0)
+        const auto& tri = mesh.Triangles[static_cast<size_t>(n)];
+        const double band = openTriangle[static_cast<size_t>(n)] ? openBand : r;
+        const Vec3& ta = mesh.Points[static_cast<size_t>(tri[0])];
+        const Vec3& tb = mesh.Points[static_cast<size_t>(tri[1])];
+        const Vec3& tc = mesh.Points[static_cast<size_t>(tri[2])];
+        if (band > halfDiagonal + smallPiece)
         {
+          const double spanX = std::max(ta.x, std::max(tb.x, tc.x)) - std::min(ta.x, std::min(tb.x, tc.x));
+          const double spanY = std::max(ta.y, std::max(tb.y, tc.y)) - std::min(ta.y, std::min(tb.y, tc.y));
+          const double spanZ = std::max(ta.z, std::max(tb.z, tc.z)) - std::min(ta.z, std::min(tb.z, tc.z));
+          work += std::min<double>(nx, (spanX + 2.0 * band) / s.x + 1.0) *
+            std::min<double>(ny, (spanY + 2.0 * band) / s.y + 1.0) *
+            std::min(slabDepth, (spanZ + 2.0 * band) / s.z + 1.0);
+        }
+        if ((++done & 4095) == 0 || work >= 1048576.0)
+        {
+          work = 0.0;
           if (aborted.load(std::memory_order_relaxed))
           {
             return;
@@ -639,17 +660,12 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             return;
           }
         }
-        const auto& tri = mesh.Triangles[static_cast<size_t>(n)];
-        const double band = openTriangle[static_cast<size_t>(n)] ? openBand : r;
         // A triangle whose box holds far more grid points than lie within r
         // of it (a sliver across the grid's axes, a large slanted face) is
         // cut by longest-edge bisection: the union of the pieces is the
         // triangle, so the distance to it is the smallest over the pieces,
         // and the pieces' boxes hold only points near them. Without this, the
         // box of each of 10⁶ long slivers held a plane of the grid (minutes).
-        const Vec3& ta = mesh.Points[static_cast<size_t>(tri[0])];
-        const Vec3& tb = mesh.Points[static_cast<size_t>(tri[1])];
-        const Vec3& tc = mesh.Points[static_cast<size_t>(tri[2])];
         if (std::max(Dot(tb - ta, tb - ta), std::max(Dot(tc - tb, tc - tb), Dot(ta - tc, ta - tc))) <=
           smallPiece2)
         {

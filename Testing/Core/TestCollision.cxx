@@ -795,6 +795,59 @@ TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
   }
 }
 
+// An ExactBand wider than the grid puts every grid point in every
+// triangle's box: a bumpy sphere of 3 480 triangles on 32³ is 3 480 boxes of
+// 32 768 points, 1.1e8 distances. The seeding looks at abort and progress
+// whenever its boxes have held 2^20 points since the last look (and every
+// 4 096 triangles), so it reports at least 3 480 · 32 768 / (2^20 + 32 768)
+// = 105 times, and an abort asked at the first report is taken within one
+// more look: before 2 · 32 triangles are seeded. With a look every 4 096
+// triangles only, none came before all were seeded.
+TEST(DistanceField, AWideBandStillHearsAbortAndReportsProgress)
+{
+  const Soup soup = BumpySphere(30, 32, 0.25, 4);
+  ASSERT_EQ(soup.Mesh.Triangles.size(), 3480u);
+  DistanceFieldOptions options;
+  options.Threads = 1;
+  options.ExactBand = 1e300;
+  std::vector<float> field;
+  std::vector<double> seeding;
+  ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, field,
+    [&seeding](double fraction)
+    {
+      if (fraction < 0.8)
+      {
+        seeding.push_back(fraction);
+      }
+      return true;
+    },
+    options));
+  EXPECT_GE(seeding.size(), 105u);
+  // The whole grid is in the band: every point exact (checked on a sample).
+  const BruteForceNearBound exact(soup.Mesh);
+  const Grid& g = soup.Box;
+  for (int n = 0; n < 32 * 32 * 32; n += 97)
+  {
+    const int i = n % 32, j = (n / 32) % 32, k = n / 1024;
+    const Vec3 p = g.Origin + Vec3{ g.Spacing.x * i, g.Spacing.y * j, g.Spacing.z * k };
+    ASSERT_NEAR(field[static_cast<size_t>(n)], exact.Distance(p, field[static_cast<size_t>(n)]),
+      1e-7 * std::max(1.0, static_cast<double>(field[static_cast<size_t>(n)])))
+      << "point " << n;
+  }
+
+  // Aborted at the first report: the seeding stops at the next look.
+  int reports = 0;
+  EXPECT_FALSE(ComputeDistanceField(soup.Mesh, soup.Box, field,
+    [&reports](double fraction)
+    {
+      ++reports;
+      EXPECT_LT(fraction, 2.0 * 0.8 * 64 / 3480) << "seeded too far before the abort was heard";
+      return false;
+    },
+    options));
+  EXPECT_EQ(reports, 1);
+}
+
 // The field does not depend on the number of threads: each pass splits its
 // work between them (the seeds by slabs of z-planes, the walks and rounds by
 // runs of blocks: segments of 32 points along x in tiles of 8 z-planes), but
