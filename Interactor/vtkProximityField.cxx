@@ -190,6 +190,15 @@ std::string vtkProximityField::ComputeGrid(
     extent[2 * i + 1] = static_cast<int>(n) - 1;
     origin[i] = lo;
     spacing[i] = this->VoxelSize > 0.0 ? this->VoxelSize : length / (n - 1);
+    // The distances are floats, and a camera takes a field whose cells are
+    // from 1e-30 to 1e30: a VoxelSize of 1e40 gave a grid of two points a
+    // side, all but one of whose distances were the largest float.
+    if (!(spacing[i] >= 1e-30 && spacing[i] <= 1e25))
+    {
+      return std::string("a cell of ") + FormatNumber(spacing[i]) + " along " + "xyz"[i] +
+        (this->VoxelSize > 0.0 ? " (the VoxelSize)" : " (the scene's size over the Dimensions)") +
+        ": a cell's size must be from 1e-30 to 1e25 (the field's distances are floats)";
+    }
   }
   physcam::Grid grid;
   for (int i = 0; i < 3; ++i)

@@ -261,6 +261,47 @@ TEST(ProximityFieldBadInput, GridsBeyondTheMachineAreRefusedWithTheirSize)
   }
 }
 
+// A cell beyond what the float distances and a camera's field take: a
+// VoxelSize of 1e40 (it gave a grid of 2 points a side, all distances but one the
+// largest float) and a scene 1e-40 across at 64 points a side.
+TEST(ProximityFieldBadInput, CellsBeyondFloatsAreRefusedWithTheirSize)
+{
+  vtkNew<vtkProximityField> coarse;
+  coarse->SetInputData(OneTriangle());
+  coarse->SetVoxelSize(1e40);
+  ErrorCapture coarseErrors(coarse);
+  coarse->Update();
+  EXPECT_TRUE(coarseErrors.LastContains({ "a cell of 1e+40 along x (the VoxelSize)",
+    "from 1e-30 to 1e25" }))
+    << coarseErrors.Last();
+  EXPECT_EQ(coarse->GetOutput()->GetPointData()->GetArray("Distance"), nullptr);
+
+  auto tiny = OneTriangle();
+  for (vtkIdType p = 0; p < 3; ++p)
+  {
+    double x[3];
+    tiny->GetPoints()->GetPoint(p, x);
+    tiny->GetPoints()->SetPoint(p, 1e-40 * x[0], 1e-40 * x[1], 1e-40 * x[2]);
+  }
+  vtkNew<vtkProximityField> fine;
+  fine->SetInputData(tiny);
+  fine->SetDimensions(64, 64, 64);
+  ErrorCapture fineErrors(fine);
+  fine->Update();
+  EXPECT_TRUE(fineErrors.LastContains({ "along x (the scene's size over the Dimensions)",
+    "from 1e-30 to 1e25" }))
+    << fineErrors.Last();
+
+  // At the edges: a VoxelSize of 1e25 is a field.
+  vtkNew<vtkProximityField> edge;
+  edge->SetInputData(OneTriangle());
+  edge->SetVoxelSize(1e25);
+  ErrorCapture edgeErrors(edge);
+  edge->Update();
+  EXPECT_EQ(edgeErrors.Count(), 0u) << edgeErrors.Last();
+  EXPECT_NE(edge->GetOutput()->GetPointData()->GetArray("Distance"), nullptr);
+}
+
 // SetVoxelSize through a pipeline: the first Update gives the grid it asks
 // for (the input's bounds are known only once the input has run).
 TEST(ProximityFieldBadInput, VoxelSizeHoldsOnTheFirstUpdate)
