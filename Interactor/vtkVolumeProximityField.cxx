@@ -3,6 +3,7 @@
 #include "vtkPhysCamImageField.h"
 
 #include "PhysCamDistanceField.h"
+#include "PhysCamMemory.h"
 #include "PhysCamParameters.h"
 
 #include "vtkCommunicator.h"
@@ -25,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <new>
@@ -266,6 +268,25 @@ int vtkVolumeProximityField::ComputeField(
           ": each voxel's size must be from 1e-30 to 1e25 (the field's distances are floats)" +
           (given[a] < 0.0 ? "; a direction matrix, not a negative spacing, turns an axis" : "");
       }
+    }
+    if (bad.empty())
+    {
+      // What the field of this piece holds at once, a point at a time: the
+      // distance field's work, the level and its bordered copy (two floats),
+      // the opacities (a double) when they decide, and the output's two
+      // float arrays. Refused before any of it is taken, with its size: an
+      // allocation the machine cannot back may not fail, but end the
+      // process.
+      physcam::Grid pieceGrid;
+      for (int a = 0; a < 3; ++a)
+      {
+        pieceGrid.Dimensions[a] = dims[a];
+      }
+      const std::uint64_t points = static_cast<std::uint64_t>(count);
+      bad = physcam::CheckMemory(physcam::DistanceFieldBytes(pieceGrid) +
+          (8 + (this->GetUseIsoValue() ? 0 : 8) + 8) * points,
+        "the field of a volume of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+          " x " + std::to_string(dims[2]) + " points");
     }
   }
   double low = std::numeric_limits<double>::infinity();

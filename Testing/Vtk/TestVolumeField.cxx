@@ -25,12 +25,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -335,6 +341,63 @@ TEST(VolumeField, VisibleByDecidesWhateverTheOrder)
   EXPECT_TRUE(field->GetUseIsoValue());
   field->Update();
   CheckBall(ball, field->GetOutput());
+}
+
+// A volume whose field the process cannot hold (here an address space of
+// 64 MiB beyond what it maps, for a 128³ volume whose field needs 44 bytes a
+// point by its iso-value, 88 MiB): refused before anything is taken, with the size and what
+// is available, as the proximity field refuses its grid. It was a bad_alloc
+// somewhere inside ("out of memory"), and where memory is overcommitted an
+// allocation that cannot be backed ends the process instead.
+TEST(VolumeField, AVolumeBeyondTheMemoryIsRefusedWithItsSize)
+{
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer's shadow memory does not fit under an address-space limit";
+#endif
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(128, 128, 128);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* values = static_cast<float*>(image->GetScalarPointer());
+  for (vtkIdType n = 0; n < image->GetNumberOfPoints(); ++n)
+  {
+    double x[3];
+    image->GetPoint(n, x);
+    values[n] = static_cast<float>(
+      40.0 - std::sqrt((x[0] - 64) * (x[0] - 64) + (x[1] - 64) * (x[1] - 64) + (x[2] - 64) * (x[2] - 64)));
+  }
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    std::uint64_t mapped = 0;
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+    {
+      if (line.compare(0, 7, "VmSize:") == 0)
+      {
+        mapped = std::stoull(line.substr(7)) * 1024;
+      }
+    }
+    rlimit limit{ static_cast<rlim_t>(mapped + (64u << 20)), RLIM_INFINITY };
+    setrlimit(RLIMIT_AS, &limit);
+    vtkNew<vtkVolumeProximityField> field;
+    field->SetInputData(image);
+    field->SetIsoValue(0.0);
+    ErrorCapture errors(field);
+    field->Update();
+    const bool told = errors.LastContains({ "the field of a volume of 128 x 128 x 128 points needs 88 MiB",
+      "available" });
+    if (!told)
+    {
+      std::cerr << errors.Last() << "\n";
+    }
+    _exit(told && !field->GetOutput()->GetPointData()->GetArray("Distance") ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "not refused with the volume's size (its message is above)";
 }
 
 // A NaN iso-value is refused only while it decides what is visible: with
