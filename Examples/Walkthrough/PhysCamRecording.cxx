@@ -294,6 +294,9 @@ bool WriteWindowImage(vtkRenderWindow* window, const std::string& path)
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
+  // The frame just rendered is read as it is: rendered again, it cost a
+  // second render a frame (seconds for a volume under a software OpenGL).
+  grab->ShouldRerenderOff();
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(path.c_str());
   writer->SetInputConnection(grab->GetOutputPort());
