@@ -11,6 +11,32 @@
 namespace physcam
 {
 
+std::uint64_t MappedAddressSpaceBytes()
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.compare(0, 7, "VmSize:") == 0)
+    {
+      // "VmSize:   123456 kB"
+      const std::string kib = line.substr(7);
+      const std::size_t digit = kib.find_first_of("0123456789");
+      if (digit == std::string::npos)
+      {
+        return 0;
+      }
+      std::uint64_t value = 0;
+      for (std::size_t i = digit; i < kib.size() && kib[i] >= '0' && kib[i] <= '9'; ++i)
+      {
+        value = value * 10 + static_cast<std::uint64_t>(kib[i] - '0');
+      }
+      return value * 1024;
+    }
+  }
+  return 0;
+}
+
 std::uint64_t AvailableMemoryBytes()
 {
   std::uint64_t available = std::numeric_limits<std::uint64_t>::max();
@@ -39,16 +65,7 @@ std::uint64_t AvailableMemoryBytes()
   if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
   {
     // What the process already maps counts against the limit.
-    std::uint64_t mapped = 0;
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line))
-    {
-      if (line.compare(0, 7, "VmSize:") == 0)
-      {
-        mapped = std::stoull(line.substr(7)) * 1024;
-      }
-    }
+    const std::uint64_t mapped = MappedAddressSpaceBytes();
     const std::uint64_t cap = static_cast<std::uint64_t>(limit.rlim_cur);
     available = std::min(available, cap > mapped ? cap - mapped : 0);
   }

@@ -18,6 +18,9 @@ namespace physcam
 /// more than the address-space limit (ulimit -v) leaves.
 std::uint64_t AvailableMemoryBytes();
 
+/// Bytes of address space this process maps now (its VmSize), 0 when unknown.
+std::uint64_t MappedAddressSpaceBytes();
+
 /// "" when bytes fit in AvailableMemoryBytes(); else "<what> needs N GiB, more than the M GiB
 /// this machine has available".
 std::string CheckMemory(std::uint64_t bytes, const std::string& what);

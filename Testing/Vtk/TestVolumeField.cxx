@@ -6,6 +6,7 @@
 #include "BruteForceDistance.h"
 #include "ErrorCapture.h"
 #include "PhysCamDistanceField.h"
+#include "PhysCamMemory.h"
 #include "PhysCamModel.h"
 #include "vtkPhysCamImageField.h"
 #include "vtkVolumeProximityField.h"
@@ -26,7 +27,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -369,16 +369,7 @@ TEST(VolumeField, AVolumeBeyondTheMemoryIsRefusedWithItsSize)
   ASSERT_GE(child, 0);
   if (child == 0)
   {
-    std::uint64_t mapped = 0;
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line))
-    {
-      if (line.compare(0, 7, "VmSize:") == 0)
-      {
-        mapped = std::stoull(line.substr(7)) * 1024;
-      }
-    }
+    const std::uint64_t mapped = physcam::MappedAddressSpaceBytes();
     rlimit limit{ static_cast<rlim_t>(mapped + (64u << 20)), RLIM_INFINITY };
     setrlimit(RLIMIT_AS, &limit);
     vtkNew<vtkVolumeProximityField> field;
