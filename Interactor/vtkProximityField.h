@@ -29,7 +29,9 @@
  * global vtkMultiProcessController has several processes, as a pvserver
  * under MPI), each process's piece of the input is gathered by all, and each
  * computes the field of the whole surface on the whole scene's grid. Input whose cells name
- * points it does not have, and grids beyond the machine's memory, are
+ * points it does not have, a triangle with a corner that is not finite, a
+ * setting that is NaN, a grid whose cells are not from 1e-30 to 1e25 scene
+ * units (the distances are floats) and grids beyond the machine's memory are
  * refused with an error that says which.
  */
 #ifndef vtkProximityField_h
@@ -69,7 +71,7 @@ public:
   /**
    * Grid points along x, y, z, each in [2, 2048]. Default 64 x 64 x 64. A grid
    * that needs more memory than the machine has available is refused with
-   * its size in the error (2048³ needs 192 GiB).
+   * its size in the error (2048³ needs 288 GiB).
    */
   vtkSetVector3Macro(Dimensions, int);
   vtkGetVector3Macro(Dimensions, int);
@@ -78,7 +80,8 @@ public:
   ///@{
   /**
    * Distance between grid points, scene units; > 0 overrides Dimensions (a
-   * size that gives more than 2048 points along an axis is refused). Default 0.
+   * size that gives more than 2048 points along an axis, or that is not from
+   * 1e-30 to 1e25, is refused). Default 0.
    */
   vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(VoxelSize, double);

@@ -28,11 +28,14 @@
  * (a rotation; a direction that is not orthonormal is refused, as distances
  * are not kept by it). Refused with an error that names what is wrong: no
  * input or no scalars, scalars of several components, NaN or infinite
- * values, a two-dimensional image, an iso-value outside the data's range, a
- * transfer function under which nothing (or everything) is visible, and a
- * parallel run of several processes (each would hold a piece of the volume,
- * whose boundary is not the volume's). It reports progress and honours
- * AbortExecute.
+ * values, a two-dimensional image, a voxel size that is not from 1e-30 to
+ * 1e25 (the distances are floats), an iso-value outside the data's range, a
+ * transfer function under which nothing (or everything) is visible, a
+ * setting that is NaN, and a field that needs more memory than is available
+ * (with its size). In a parallel run (a pvserver under MPI) each process
+ * computes the field of its own piece, to the boundary gathered from every
+ * piece, and a refusal on one process is a refusal on all. It reports
+ * progress and honours AbortExecute.
  */
 #ifndef vtkVolumeProximityField_h
 #define vtkVolumeProximityField_h
