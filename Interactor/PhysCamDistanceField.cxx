@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <thread>
 
@@ -329,6 +330,13 @@ inline void SeedTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Grid
   }
 }
 
+// work(t, begin, end) for the shares t of [0, count), on up to threads
+// threads. A share whose thread cannot be started (no thread or no stack
+// left to the process: std::system_error) runs on the calling thread after
+// its own: the shares are independent, so the result is the same. Every
+// started thread is joined before anything is thrown, and the first
+// exception of a share is thrown then: a joinable thread destroyed, or an
+// exception leaving a thread, would end the program.
 template <typename Work>
 void Parallel(int threads, std::int64_t count, const Work& work)
 {
@@ -337,18 +345,56 @@ void Parallel(int threads, std::int64_t count, const Work& work)
     work(0, 0, count);
     return;
   }
-  std::vector<std::thread> pool;
+  constexpr int MaxThreads = 64;
+  threads = std::min(threads, MaxThreads);
+  std::exception_ptr failed[MaxThreads];
+  bool started[MaxThreads] = {};
   const std::int64_t chunk = (count + threads - 1) / threads;
-  for (int t = 1; t < threads; ++t)
+  const auto share = [&work, &failed, count, chunk](int t)
   {
     const std::int64_t begin = std::min(count, t * chunk);
     const std::int64_t end = std::min(count, begin + chunk);
-    pool.emplace_back([&work, t, begin, end]() { work(t, begin, end); });
+    try
+    {
+      work(t, begin, end);
+    }
+    catch (...)
+    {
+      failed[t] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  try
+  {
+    pool.reserve(static_cast<std::size_t>(threads));
+    for (int t = 1; t < threads; ++t)
+    {
+      pool.emplace_back(share, t);
+      started[t] = true;
+    }
   }
-  work(0, 0, std::min(count, chunk));
+  catch (const std::exception&)
+  {
+    // Fewer threads than asked: the rest of the shares run here.
+  }
+  share(0);
+  for (int t = 1; t < threads; ++t)
+  {
+    if (!started[t])
+    {
+      share(t);
+    }
+  }
   for (std::thread& th : pool)
   {
     th.join();
+  }
+  for (int t = 0; t < threads; ++t)
+  {
+    if (failed[t])
+    {
+      std::rethrow_exception(failed[t]);
+    }
   }
 }
 } // namespace

@@ -5,6 +5,7 @@
 #include "PhysCamCollision.h"
 #include "BruteForceDistance.h"
 #include "PhysCamDistanceField.h"
+#include "PhysCamMemory.h"
 #include "PhysCamModel.h"
 
 #include <gtest/gtest.h>
@@ -13,8 +14,16 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <cstdlib>
 #include <random>
+#include <stdexcept>
+#include <system_error>
+#include <thread>
 #include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace physcam;
 
@@ -899,6 +908,88 @@ TEST(DistanceField, TheSameFieldOnAnyNumberOfThreads)
       EXPECT_EQ(differ, 0u) << c.What << " on " << threads << " threads";
     }
   }
+}
+
+// A process that cannot start a thread (its address space limited to 4 MiB
+// beyond what it maps, less than a thread's 8 MiB stack): the field asked of
+// 4 threads is computed on the calling one, the same to the bit as on one
+// thread. std::system_error left ComputeDistanceField; had a first thread
+// started and a second not, the joinable thread's destruction would have
+// ended the program. It runs in a fresh process of this program (a forked
+// one could reuse the thread stacks that glibc keeps from earlier tests).
+TEST(DistanceField, NoThreadLeftIsTheSameFieldOnOne)
+{
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer's shadow memory does not fit under an address-space limit";
+#endif
+  const Soup bumpy = BumpySphere(30, 24, 0.25, 4);
+  if (std::getenv("PHYSCAM_NO_THREAD_CHILD"))
+  {
+    DistanceFieldOptions options;
+    options.Threads = 1;
+    std::vector<float> one;
+    std::vector<float> four;
+    four.reserve(24 * 24 * 24);
+    if (!ComputeDistanceField(bumpy.Mesh, bumpy.Box, one, nullptr, options))
+    {
+      _exit(5);
+    }
+    rlimit limit{ static_cast<rlim_t>(MappedAddressSpaceBytes() + (4u << 20)), RLIM_INFINITY };
+    setrlimit(RLIMIT_AS, &limit);
+    try
+    {
+      std::thread probe([] {});
+      probe.join();
+      _exit(3); // the limit left room for a thread: nothing is tried
+    }
+    catch (const std::system_error&)
+    {
+    }
+    int code = 0;
+    try
+    {
+      options.Threads = 4;
+      code = !ComputeDistanceField(bumpy.Mesh, bumpy.Box, four, nullptr, options) ? 4
+        : four.size() != one.size() ||
+          std::memcmp(four.data(), one.data(), one.size() * sizeof(float)) != 0
+        ? 1
+        : 0;
+    }
+    catch (const std::exception&)
+    {
+      code = 2;
+    }
+    _exit(code);
+  }
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    setenv("PHYSCAM_NO_THREAD_CHILD", "1", 1);
+    execl("/proc/self/exe", "PhysCamCoreTests",
+      "--gtest_filter=DistanceField.NoThreadLeftIsTheSameFieldOnOne", static_cast<char*>(nullptr));
+    _exit(6);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: another field, 2: an exception left the call, 3: a "
+                                       "thread could start, 4: refused, 5-6: no child run";
+}
+
+// A progress callback that throws, while other threads seed their slabs: the
+// exception comes back to the caller once they are joined (it left thread 0
+// with the others joinable, and that ended the program).
+TEST(DistanceField, AProgressThatThrowsComesBackToTheCaller)
+{
+  const Soup bumpy = BumpySphere(30, 32, 0.25, 4);
+  DistanceFieldOptions options;
+  options.Threads = 2;
+  options.ExactBand = 1e300; // reports in the seeding, while both threads work
+  std::vector<float> field;
+  EXPECT_THROW(ComputeDistanceField(bumpy.Mesh, bumpy.Box, field,
+                 [](double) -> bool { throw std::runtime_error("the caller's own error"); }, options),
+    std::runtime_error);
 }
 
 // The signed distance of a closed box, 8 corners and 12 triangles turned
