@@ -54,6 +54,70 @@ void DeviceReader::WakeMain(std::unique_lock<std::mutex>& guard)
 
 void DeviceReader::Run(std::function<std::unique_ptr<Backend>(std::string&)> search)
 {
+  // An exception of a backend, of the search or of an allocation would leave
+  // the thread and end the program: it is said, the device is dropped and
+  // looked for again, as one that went away.
+  for (;;)
+  {
+    std::string what;
+    try
+    {
+      this->ReadUntilStopped(search);
+      return;
+    }
+    catch (const std::exception& e)
+    {
+      what = e.what();
+    }
+    catch (...)
+    {
+      what = "an error that is not a std::exception";
+    }
+    try
+    {
+      std::unique_lock<std::mutex> guard(this->Lock);
+      std::unique_ptr<Backend> dropped = std::move(this->Device);
+      const bool wasConnected = this->Connected;
+      this->Connected = false;
+      if (wasConnected)
+      {
+        ++this->Losses;
+        this->Raw = RawAxes{};
+        this->RawButtons = 0;
+        this->Keep();
+      }
+      this->Push("the device's reader failed (" + what + "); looking for the device again");
+      this->WakeMain(guard);
+      if (!guard.owns_lock())
+      {
+        guard.lock();
+      }
+      if (!this->Running || this->Stopping)
+      {
+        guard.unlock();
+        if (dropped)
+        {
+          dropped->Close();
+        }
+        return;
+      }
+      this->Wake.wait_for(guard, std::chrono::milliseconds(RetryMs));
+      guard.unlock();
+      if (dropped)
+      {
+        dropped->Close();
+      }
+    }
+    catch (...)
+    {
+      return; // not even that could be done: the reader stops, the program goes on
+    }
+  }
+}
+
+void DeviceReader::ReadUntilStopped(
+  const std::function<std::unique_ptr<Backend>(std::string&)>& search)
+{
   std::unique_lock<std::mutex> guard(this->Lock);
   Clock::time_point lastSkipMessage;
   while (this->Running && !this->Stopping)

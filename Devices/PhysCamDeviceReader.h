@@ -98,8 +98,13 @@ struct DeviceReader
   void WakeMain(std::unique_lock<std::mutex>& guard);
 
   /// The thread's body: reads, reconnects (search finds a device, or says
-  /// why not), until Running is false or Stopping is set.
+  /// why not), until Running is false or Stopping is set. An exception of the
+  /// backend or the search is a message, and the device is dropped and looked
+  /// for again RetryMs later, as one that went away; none leaves the thread.
   void Run(std::function<std::unique_ptr<Backend>(std::string&)> search);
+
+  /// Run's loop, which may throw.
+  void ReadUntilStopped(const std::function<std::unique_ptr<Backend>(std::string&)>& search);
 };
 
 /**

@@ -28,8 +28,10 @@
 #include <deque>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <sys/stat.h>
 #include <thread>
 #include <unistd.h>
@@ -309,6 +311,94 @@ TEST(HidBackend, WakeOnNextReportCallsBackOnceFromTheReader)
   device->Close();
   hid->Queue(EncodeHidTranslation({ 0, -350, 0, 0, 0, 0 }));
   EXPECT_EQ(callsAfter(0.3, 3), 2) << "after Close: never";
+}
+
+// A backend that reads one report and then throws (as an allocation or a
+// dependency may), and the device found after it. The exception left the
+// reader's thread, which ended the program; it is now a message, and the
+// device is looked for again as one that went away.
+namespace
+{
+class ThrowingBackend : public Backend
+{
+public:
+  explicit ThrowingBackend(bool throws)
+    : Throws(throws)
+  {
+  }
+  const char* Kind() const override { return "hid"; }
+  std::string Open() override
+  {
+    this->Opened = true;
+    return "";
+  }
+  void Close() override { this->Opened = false; }
+  bool IsOpen() const override { return this->Opened; }
+  Reading Read(int timeoutMs) override
+  {
+    if (this->Throws && this->Reads++ > 0)
+    {
+      throw std::runtime_error("a report the backend could not take");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::min(timeoutMs, 5)));
+    Reading r;
+    r.State = Reading::Result::Data;
+    r.HasAxes = true;
+    r.Axes = { 10, 0, 0, 0, 0, 0 };
+    return r;
+  }
+  std::string DeviceName() const override { return this->Throws ? "thrower" : "steady"; }
+  void ConfigurePipeline(PipelineSettings&) const override {}
+
+private:
+  bool Throws;
+  bool Opened = false;
+  int Reads = 0;
+};
+} // namespace
+
+TEST(DeviceReader, AnExceptionOfTheBackendIsSaidAndTheDeviceLookedForAgain)
+{
+  DeviceReader reader;
+  int searches = 0;
+  reader.Running = true;
+  std::thread thread([&reader, &searches]
+    {
+      reader.Run([&searches](std::string&) -> std::unique_ptr<Backend>
+        {
+          auto device = std::make_unique<ThrowingBackend>(searches++ == 0);
+          device->Open();
+          return device;
+        });
+    });
+  // Until the second device reads (a deadline of 10 s: the retry is 0.3 s).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  bool again = false;
+  std::deque<std::string> messages;
+  while (!again && std::chrono::steady_clock::now() < deadline)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::lock_guard<std::mutex> lock(reader.Lock);
+    again = reader.Connections >= 2 && reader.Name == "steady" && reader.Raw[0] == 10;
+    messages = reader.Messages;
+  }
+  {
+    std::lock_guard<std::mutex> lock(reader.Lock);
+    reader.Running = false;
+    reader.Stopping = true;
+  }
+  reader.Wake.notify_all();
+  thread.join();
+  EXPECT_TRUE(again) << "the device was not found again after the exception";
+  bool said = false;
+  for (const std::string& m : messages)
+  {
+    said = said ||
+      m == "the device's reader failed (a report the backend could not take); looking for the "
+           "device again";
+  }
+  EXPECT_TRUE(said) << (messages.empty() ? std::string("no message") : messages.back());
+  EXPECT_EQ(reader.Losses, 1u);
 }
 
 TEST(HidBackend, StaleDeviceReturnsToZero)
