@@ -348,7 +348,6 @@ void Parallel(int threads, std::int64_t count, const Work& work)
   constexpr int MaxThreads = 64;
   threads = std::min(threads, MaxThreads);
   std::exception_ptr failed[MaxThreads];
-  bool started[MaxThreads] = {};
   const std::int64_t chunk = (count + threads - 1) / threads;
   const auto share = [&work, &failed, count, chunk](int t)
   {
@@ -363,6 +362,8 @@ void Parallel(int threads, std::int64_t count, const Work& work)
       failed[t] = std::current_exception();
     }
   };
+  // Shares 1 to pool.size() get a thread each, in order, until one cannot
+  // be started; the rest run here.
   std::vector<std::thread> pool;
   try
   {
@@ -370,20 +371,15 @@ void Parallel(int threads, std::int64_t count, const Work& work)
     for (int t = 1; t < threads; ++t)
     {
       pool.emplace_back(share, t);
-      started[t] = true;
     }
   }
   catch (const std::exception&)
   {
-    // Fewer threads than asked: the rest of the shares run here.
   }
   share(0);
-  for (int t = 1; t < threads; ++t)
+  for (int t = static_cast<int>(pool.size()) + 1; t < threads; ++t)
   {
-    if (!started[t])
-    {
-      share(t);
-    }
+    share(t);
   }
   for (std::thread& th : pool)
   {
