@@ -58,6 +58,11 @@ std::string CheckCells(vtkCellArray* cells, vtkIdType points, const char* kind)
   return "";
 }
 
+bool IsFloatDistanceCell(double size)
+{
+  return size >= ScalarField::MinimumSpacing && size <= 1e25;
+}
+
 std::string FirstNaNSetting(std::initializer_list<std::pair<const char*, double>> settings)
 {
   for (const auto& setting : settings)

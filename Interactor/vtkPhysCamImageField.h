@@ -53,6 +53,12 @@ vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
 void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
   vtkPiecewiseFunction* transferFunction, double nearValue, double falloff);
 
+/// Whether a cell of size scene units suits a distance field stored in
+/// floats: from the finest a camera's field takes (ScalarField's
+/// MinimumSpacing, 1e-30) to 1e25, so that the distances across a grid of up
+/// to 2^31 points a side stay below the largest float (3.4e38).
+bool IsFloatDistanceCell(double size);
+
 /// The first of a filter's settings (name, value) that is NaN, as "Name is
 /// nan", or "" when none is. VTK's clamping setters pass a NaN through.
 std::string FirstNaNSetting(std::initializer_list<std::pair<const char*, double>> settings);

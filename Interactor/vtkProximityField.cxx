@@ -193,7 +193,7 @@ std::string vtkProximityField::ComputeGrid(
     // The distances are floats, and a camera takes a field whose cells are
     // from 1e-30 to 1e30: a VoxelSize of 1e40 gave a grid of two points a
     // side, all but one of whose distances were the largest float.
-    if (!(spacing[i] >= 1e-30 && spacing[i] <= 1e25))
+    if (!physcam::IsFloatDistanceCell(spacing[i]))
     {
       return std::string("a cell of ") + FormatNumber(spacing[i]) + " along " + "xyz"[i] +
         (this->VoxelSize > 0.0 ? " (the VoxelSize)" : " (the scene's size over the Dimensions)") +

@@ -260,7 +260,7 @@ int vtkVolumeProximityField::ComputeField(
     const double* given = input->GetSpacing();
     for (int a = 0; a < 3 && bad.empty(); ++a)
     {
-      if (!(given[a] >= 1e-30 && given[a] <= 1e25))
+      if (!physcam::IsFloatDistanceCell(given[a]))
       {
         char sizes[96];
         std::snprintf(sizes, sizeof(sizes), "(%.6g, %.6g, %.6g)", given[0], given[1], given[2]);
