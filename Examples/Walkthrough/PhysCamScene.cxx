@@ -168,20 +168,6 @@ void MakeTransferFunctions(vtkDataArray* scalars, vtkColorTransferFunction* colo
   color->AddRGBPoint(h, 1.0, 1.0, 1.0);
 }
 
-// Looks at the middle of the bounds from the front (from +y, anterior in
-// NIfTI's RAS frame, for volumes with z up; from +z for the rest), far
-// enough to see all of it.
-// Frames the scene within bounds (zUp: a volume, seen from +y with z up;
-// otherwise from +z with y up). Returns what keeps the camera from flying
-// through it, or nothing:
-// - no extent (every point at one place);
-// - a size beyond the camera's lengths (the characteristic length that
-//   scales every preset, the body, the legs: up to 1e15 units);
-// - a place so far from the origin for its size that a double no longer
-//   resolves a millionth of the scene there. The camera's smallest moves
-//   (a step of 1/120 s as it coasts to rest) are of that order, and smaller
-//   ones are lost in the sum: a scene 1 700 units across at 1e17 (positions
-//   16 units apart) left the camera where it was at 300 units/s.
 // A length for a message: three significant digits.
 std::string FormatLength(double v)
 {
@@ -190,6 +176,18 @@ std::string FormatLength(double v)
   return text;
 }
 
+// Looks at the middle of the bounds from the front (from +y, anterior in
+// NIfTI's RAS frame, for volumes with z up; from +z with y up for the rest),
+// far enough to see all of it. Returns what keeps the camera from flying
+// through the scene, or "":
+// - no extent (every point at one place);
+// - a size beyond the camera's lengths (the characteristic length that
+//   scales every preset, the body, the legs: up to 1e15 units);
+// - a place so far from the origin for its size that a double no longer
+//   resolves a millionth of the scene there. The camera's smallest moves
+//   (a step of 1/120 s as it coasts to rest) are of that order, and smaller
+//   ones are lost in the sum: a scene 1 700 units across at 1e17 (positions
+//   16 units apart) left the camera where it was at 300 units/s.
 std::string FrameCamera(vtkRenderer* renderer, const double bounds[6], bool zUp)
 {
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
