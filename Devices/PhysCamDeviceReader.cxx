@@ -75,38 +75,31 @@ void DeviceReader::Run(std::function<std::unique_ptr<Backend>(std::string&)> sea
     }
     try
     {
+      std::unique_ptr<Backend> dropped;
+      {
+        std::unique_lock<std::mutex> guard(this->Lock);
+        dropped = std::move(this->Device);
+        if (this->Connected)
+        {
+          this->Connected = false;
+          ++this->Losses;
+          this->Raw = RawAxes{};
+          this->RawButtons = 0;
+          this->Keep();
+        }
+        this->Push("the device's reader failed (" + what + "); looking for the device again");
+        this->WakeMain(guard); // may leave the lock released
+      }
+      if (dropped)
+      {
+        dropped->Close(); // without the lock, so that the main thread's polls do not wait on it
+      }
       std::unique_lock<std::mutex> guard(this->Lock);
-      std::unique_ptr<Backend> dropped = std::move(this->Device);
-      const bool wasConnected = this->Connected;
-      this->Connected = false;
-      if (wasConnected)
-      {
-        ++this->Losses;
-        this->Raw = RawAxes{};
-        this->RawButtons = 0;
-        this->Keep();
-      }
-      this->Push("the device's reader failed (" + what + "); looking for the device again");
-      this->WakeMain(guard);
-      if (!guard.owns_lock())
-      {
-        guard.lock();
-      }
       if (!this->Running || this->Stopping)
       {
-        guard.unlock();
-        if (dropped)
-        {
-          dropped->Close();
-        }
         return;
       }
       this->Wake.wait_for(guard, std::chrono::milliseconds(RetryMs));
-      guard.unlock();
-      if (dropped)
-      {
-        dropped->Close();
-      }
     }
     catch (...)
     {
