@@ -40,6 +40,16 @@
 
 namespace
 {
+// An opacity function of one value over the ball's values (transparent at
+// 0, opaque at 1).
+vtkSmartPointer<vtkPiecewiseFunction> ConstantOpacity(double opacity)
+{
+  auto function = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  function->AddPoint(-100.0, opacity);
+  function->AddPoint(100.0, opacity);
+  return function;
+}
+
 // A ball of radius R about c: the values R - |x - c| (>= 0 inside, as a
 // density that is visible above 0), on 41 x 37 x 45 points with spacing
 // (0.9, 1.1, 1.3), an origin away from 0 and the index axes rotated 30°
@@ -334,10 +344,7 @@ TEST(VolumeField, VisibleByDecidesWhateverTheOrder)
   field->SetInputData(ball.Image);
   field->SetVisibleBy(vtkVolumeProximityField::VISIBLE_BY_ISO_VALUE);
   field->SetIsoValue(0.0);
-  vtkNew<vtkPiecewiseFunction> clear;
-  clear->AddPoint(-100.0, 0.0);
-  clear->AddPoint(100.0, 0.0);
-  field->SetOpacityFunction(clear); // transparent: refused if it decided
+  field->SetOpacityFunction(ConstantOpacity(0.0)); // transparent: refused if it decided
   EXPECT_TRUE(field->GetUseIsoValue());
   field->Update();
   CheckBall(ball, field->GetOutput());
@@ -439,12 +446,7 @@ TEST(VolumeField, Refusals)
       [](vtkImageData*, vtkVolumeProximityField* f) { f->SetIsoValue(-1e6); },
       { "IsoValue = -1000000", "everything" } },
     { "transparent",
-      [](vtkImageData*, vtkVolumeProximityField* f) {
-        vtkNew<vtkPiecewiseFunction> clear;
-        clear->AddPoint(-100.0, 0.0);
-        clear->AddPoint(100.0, 0.0);
-        f->SetOpacityFunction(clear);
-      },
+      [](vtkImageData*, vtkVolumeProximityField* f) { f->SetOpacityFunction(ConstantOpacity(0.0)); },
       { "transparent", "nothing is visible" } },
     { "opacity decides, but none",
       [](vtkImageData*, vtkVolumeProximityField* f) {
@@ -501,10 +503,7 @@ TEST(VolumeField, Refusals)
       { "ExactBand is nan" } },
     { "nan opacity threshold",
       [](vtkImageData*, vtkVolumeProximityField* f) {
-        vtkNew<vtkPiecewiseFunction> opaque;
-        opaque->AddPoint(-100.0, 1.0);
-        opaque->AddPoint(100.0, 1.0);
-        f->SetOpacityFunction(opaque);
+        f->SetOpacityFunction(ConstantOpacity(1.0));
         f->SetOpacityThreshold(std::nan(""));
       },
       { "OpacityThreshold is nan" } },
