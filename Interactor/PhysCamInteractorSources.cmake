@@ -3,6 +3,7 @@
 # VTK (Interactor/CMakeLists.txt) and against ParaView's (ParaView/Interactor).
 set(physcam_interactor_classes
   vtkInteractorStylePhysicalCamera
+  vtkPhysicalCameraController
   vtkPhysicalCameraInputSource
   vtkPhysicalCameraParameters
   vtkProximityField
@@ -15,6 +16,7 @@ set(physcam_interactor_core_headers
   PhysCamDistanceField.h
   PhysCamField.h
   PhysCamFiles.h
+  PhysCamKeyBindings.h
   PhysCamKeyTimeline.h
   PhysCamMemory.h
   PhysCamMath.h
@@ -24,16 +26,20 @@ set(physcam_interactor_core_headers
   PhysCamParameterFile.h
   PhysCamParameterTable.h
   PhysCamPresets.h
-  PhysCamServerClock.h)
+  PhysCamServerClock.h
+  PhysCamTargets.h)
 
 set(physcam_interactor_sources
   PhysCamModel.cxx PhysCamParameters.cxx PhysCamParameterFile.cxx PhysCamPresets.cxx
   PhysCamAxisStep.cxx PhysCamRotation.cxx PhysCamField.cxx PhysCamFiles.cxx
   PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx
-  PhysCamCollision.cxx vtkPhysCamImageField.cxx vtkPhysCamCollisionScene.cxx)
+  PhysCamCollision.cxx PhysCamKeyBindings.cxx PhysCamTargets.cxx
+  vtkPhysCamImageField.cxx vtkPhysCamCollisionScene.cxx
+  vtkPhysicalCameraControllerTargets.cxx vtkPhysicalCameraControllerSources.cxx)
 
 set(physcam_interactor_private_headers
-  vtkPhysCamImageField.h vtkPhysCamCollisionScene.h PhysCamXKeyTimes.h PhysCamSliders.h)
+  vtkPhysCamImageField.h vtkPhysCamCollisionScene.h PhysCamXKeyTimes.h PhysCamSliders.h
+  vtkPhysicalCameraControllerInternals.h)
 
 # Determinism: no fused multiply-add contraction, so that every build of the
 # model computes the same bits for the same inputs. And the core's files call

@@ -3,6 +3,15 @@
  * @class   vtkInteractorStylePhysicalCamera
  * @brief   a physically-based camera: a rigid body driven by forces and torques
  *
+ * The window's face of vtkPhysicalCameraController. The controller holds the
+ * motion (the parameters and the body, the inputs, the clock and the target
+ * it writes: the camera, a light, a prop, or an orbit about a pivot); the
+ * style turns the interactor's key, mouse, wheel, 3Dconnexion and timer
+ * events into the controller's inputs, each at the time the X server
+ * stamped it, and renders. GetController() returns the controller; every
+ * other public method here is the controller's, kept on the style for the
+ * applications that call it.
+ *
  * The active camera of the style's renderer (the default renderer when set,
  * else the poked one) becomes a rigid body with mass, inertia, viscous and
  * static friction, a damped mount spring and locks (see
@@ -12,19 +21,23 @@
  * step, so the camera's motion is the same at any frame rate.
  *
  * Real time: while anything moves or pushes, a repeating timer runs; each tick
- * consumes the real elapsed time in whole steps (at most 0.25 s a tick, so a
+ * consumes the real elapsed time in whole steps (at most 5 s a tick, so a
  * stalled application does not leap) and renders. While moving, the render
  * window asks for the interactor's desired update rate (StartInteractionEvent,
  * InteractionEvent per tick, EndInteractionEvent at rest, when the still rate
- * comes back and a full-quality frame is rendered).
+ * comes back and a full-quality frame is rendered). An interactor that makes
+ * no timers (an off-screen plotter's) is no error: its host calls Advance.
  *
- * Keys (held keys push, released keys let go):
+ * Keys (held keys push, released keys let go), the one table of
+ * PhysCamKeyBindings.h:
  * - W / S: forward / backward;  A / D: left / right;  R / F: up / down
  * - Left / Right arrows: yaw;  Up / Down arrows: pitch;  Q / E: roll
  * - Shift (held): three times the push
  * - Space (held): brake (viscous friction times the brake multiplier)
  * - 1 ... 9, 0: presets velocity, acceleration, position, walk,
  *   flying-vehicle, tripod, dolly, rail, explore, inspect
+ * - T: the next target of the controller's cycle (the camera, the lights
+ *   and props added to it, the orbit)
  * - H or F1: help overlay;  Home: back to the view at attach time, at rest
  * - Escape: exit the interactor's event loop
  * Mouse: left drag turns (yaw and pitch, in proportion to the drag from the
@@ -38,7 +51,8 @@
  *
  * The default 3Dconnexion handler of vtkInteractorStyle is replaced: 3Dconnexion
  * motion events become driving forces and torques of this style, so nothing
- * moves the camera twice.
+ * moves the camera twice; and while the controller samples a device that
+ * also reports itself as such events, the events are ignored.
  */
 #ifndef vtkInteractorStylePhysicalCamera_h
 #define vtkInteractorStylePhysicalCamera_h
@@ -51,6 +65,7 @@
 #include <memory>     // For std::unique_ptr
 
 class vtkImageData;
+class vtkPhysicalCameraController;
 class vtkPhysicalCameraInputSource;
 class vtkPhysicalCameraParameters;
 class vtkTDxMotionEventInfo;
@@ -61,6 +76,12 @@ public:
   static vtkInteractorStylePhysicalCamera* New();
   vtkTypeMacro(vtkInteractorStylePhysicalCamera, vtkInteractorStyle);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The controller the style drives: the motion apart from the window. Never
+   * null. A host may drive it directly as well (its targets, its cycle).
+   */
+  vtkPhysicalCameraController* GetController();
 
   /**
    * The live parameters: changes apply at the next step. Never null.
@@ -171,7 +192,8 @@ public:
     ACTION_PREVIOUS_PRESET, ///< the previous one, on press
     ACTION_BRAKE,           ///< the brake, while held
     ACTION_RESET_VIEW,      ///< back to the first view, on press
-    ACTION_FIT_SCENE        ///< the whole scene in view, on press
+    ACTION_FIT_SCENE,       ///< the whole scene in view, on press
+    ACTION_NEXT_TARGET      ///< the controller's next target (the T key), on press
   };
 
   ///@{
@@ -407,43 +429,22 @@ private:
   void operator=(const vtkInteractorStylePhysicalCamera&) = delete;
 
   void OnMotionTimer();
+  // The renderer the style drives (the default, the poked or the first one),
+  // handed to the controller with the style's settings; the controller's.
   vtkRenderer* ResolveRenderer();
-  bool SyncCamera(vtkRenderer* renderer);
-  void WriteCamera(vtkRenderer* renderer);
-  void ApplyParameters();
-  void ApplyInputs();
-  // Brings the collision field up to date (a changed image, changed actors) for the model.
-  void ApplyCollision(vtkRenderer* renderer);
-  bool HasInput();
-  void StartTicking();
-  // The style's time of an input event now (see Internals::StyleTime); the
-  // steady-clock time at which the X server saw a key event, when it is known;
-  // that time on the style's clock.
-  double EventTime();
-  bool KeyServerTime(bool press, const char* keysym, double& steady);
-  bool ButtonServerTime(bool press, unsigned int button, double& steady);
-  // The style's time of an input event: its X time when stamped, else now. A
-  // press handled before the clock's first step moves the clock's start back
-  // to it (the camera was at rest until then).
-  double InputTime(bool stamped, double steady, bool press);
-  // Mouse drags: kind (1 turn, 2 push, 3 pan) from a press of X button
-  // button, until its release.
+  // The steady-clock time at which the X server saw a key or button event,
+  // or NaN when it is not known.
+  double KeyServerTime(bool press, const char* keysym);
+  double ButtonServerTime(bool press, unsigned int button);
+  // Mouse drags: kind (the controller's DRAG_ values) from a press of X
+  // button button, until its release.
   void BeginDrag(int kind, unsigned int button);
   void EndDrag(int kind, unsigned int button);
-  double StyleTimeOf(double steady);
-  /// The style's clock skips [from, from + length) (a stall beyond the longest catch-up).
-  void SkipClock(double from, double length);
   void* XDisplay();
   bool ArmTimer(int milliseconds = 0); // 0: the tick interval
-  // A clock started by an input: it starts at the input's own time (the
-  // steady clock's), if that is earlier.
-  void StartClockAt(double steady);
+  void StartTicking();
   void StopTicking();
-  void AddMouseInput(double input[6]);
   void ObserveKeys();
-  // stepStart: the step's start on the style's clock.
-  void SampleSources(long long step, double stepLength, double stepStart);
-  void ApplyButtonAction(int action, bool pressed);
   void HandleKeyEvent(unsigned long event);
   static bool IsOwnKey(const char* keysym);
 
