@@ -16,7 +16,7 @@ namespace physcam
 const std::vector<std::string>& PresetNames()
 {
   static const std::vector<std::string> names = { "velocity", "acceleration", "position", "walk",
-    "flying-vehicle", "tripod", "dolly", "rail", "explore", "inspect" };
+    "flying-vehicle", "tripod", "dolly", "rail", "explore", "inspect", "orbit" };
   return names;
 }
 
@@ -183,6 +183,15 @@ bool MakePreset(const std::string& name, double L, Preset& out)
     // threshold so that one axis moves at a time and a spring that pops back.
     SetVelocityControl(p, 0.2, 0.02, 0.05, 0.2, 0.05, 0.5, L);
     SetStaticFriction(p, 0.15, 0.01, 0.002, 0.01, L);
+  }
+  else if (name == "orbit")
+  {
+    // The scene in hand (the controller's orbit target): a turntable that
+    // turns at 1.2 rad/s at full input and stops within a fifth of a second
+    // (tau = 0.15 s), with pan and dolly at a quarter of the scene per second;
+    // the horizon kept, no body (the scene turns, nothing collides).
+    SetVelocityControl(p, 1.0, 0.15, 0.25, 1.0, 0.15, 1.2, L);
+    p.Model.KeepHorizon = true;
   }
   else
   {

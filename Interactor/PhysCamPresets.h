@@ -26,7 +26,7 @@ struct Preset
   double MaxTorque = 1.0; ///< N·m
 };
 
-/// The preset names, in the order of the number keys 1, 2, ..., 9, 0.
+/// The preset names: the first ten in the order of the number keys 1, 2, ..., 9, 0, then orbit.
 const std::vector<std::string>& PresetNames();
 
 /**

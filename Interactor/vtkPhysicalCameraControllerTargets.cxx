@@ -367,23 +367,23 @@ void Internals::WriteTargets(vtkRenderer* renderer, const physcam::Pose& before,
     this->Camera->SetPosition(x.x, x.y, x.z);
     this->Camera->SetFocalPoint(x.x + d * forward.x, x.y + d * forward.y, x.z + d * forward.z);
     this->Camera->SetViewUp(up.x, up.y, up.z);
-    if (clipping)
-    {
-      renderer->ResetCameraClippingRange();
-    }
-    this->CameraWritten = this->Camera->GetMTime();
   }
+  bool carriedMoved = false;
   for (auto& carried : this->Bodies)
   {
     if (carried->Object && carried->Moved)
     {
       WriteCarried(*carried);
+      carriedMoved = true;
     }
   }
-  if (this->Active >= 0 && clipping)
+  // The clipping range after every move (a prop carried out of the range
+  // stays in view); the camera's pose is the model's all the same.
+  if (clipping && (this->Active < 0 || cameraMoved || carriedMoved))
   {
-    renderer->ResetCameraClippingRange(); // a prop carried out of the range stays in view
+    renderer->ResetCameraClippingRange();
   }
+  this->CameraWritten = this->Camera->GetMTime();
 }
 
 //------------------------------------------------------------------------------

@@ -13,7 +13,7 @@
  *
  * Presets give the metaphors of the physical camera paper by name
  * (ApplyPreset("walk")): velocity, acceleration, position, walk,
- * flying-vehicle, tripod, dolly, rail, explore, inspect. Their lengths, speeds
+ * flying-vehicle, tripod, dolly, rail, explore, inspect, orbit. Their lengths, speeds
  * and forces scale with the characteristic length of the scene; explicit
  * setters take absolute values. Two presets can be blended, positive
  * quantities in log space.
@@ -313,12 +313,13 @@ public:
   /**
    * Applies a preset by name at the current characteristic length: one of
    * velocity, acceleration, position, walk, flying-vehicle, tripod, dolly,
-   * rail, explore, inspect. Keeps world up and the time step. Returns false
+   * rail, explore, inspect, orbit. Keeps world up and the time step. Returns false
    * with an error for an unknown name (nothing changes).
    */
   bool ApplyPreset(const char* name);
 
-  /// Number of presets, and the name of preset i (the order of the number keys 1..9, 0).
+  /// Number of presets, and the name of preset i (the first ten in the order of the number
+  /// keys 1..9, 0; the eleventh, orbit, for the controller's orbit target).
   ///@{
   /**
    * The ten per-axis parameters by name ("ViscousFriction", as their setters

@@ -46,10 +46,11 @@ add_executable(PhysCamVtkTests
   Vtk/TestFields.cxx
   Vtk/TestBadInput.cxx
   Vtk/TestBody.cxx
+  Vtk/TestController.cxx
   Vtk/TestVolumeField.cxx)
 target_link_libraries(PhysCamVtkTests PRIVATE
   PhysCam::Interactor VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore VTK::CommonDataModel
-  VTK::IOImage GTest::gtest_main)
+  VTK::IOImage VTK::RenderingUI GTest::gtest_main)
 # The Colin27 T1 image (ch2.nii.gz), from Debian's mricron-data, which the
 # test command installs: the MRI the volume checks fly in.
 set(PHYSCAM_COLIN27 "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH

@@ -6,6 +6,16 @@
     device = vtkSpaceballDevice()
     style.AddInputSource(device)
     device.Open()
+
+Without a window (a notebook, a server, an off-screen plotter), the
+controller moves the camera, a light, a prop or an orbit about a pivot:
+
+    from physcam import vtkPhysicalCameraController
+    controller = vtkPhysicalCameraController()
+    controller.SetDefaultRenderer(renderer)
+    controller.SetTargetToLight(light)
+    controller.SetDrivingForce(0.0, 0.0, -1.0)
+    controller.Advance(1.0 / 60.0)
 """
 # The VTK modules the wrapped classes derive from and return.
 import vtkmodules.vtkCommonCore  # noqa: F401
@@ -15,6 +25,7 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 
 from .vtkPhysCamInteractor import (  # noqa: F401
     vtkInteractorStylePhysicalCamera,
+    vtkPhysicalCameraController,
     vtkPhysicalCameraParameters,
     vtkProximityField,
     vtkVolumeProximityField,
@@ -24,6 +35,7 @@ from .vtkPhysCamDevices import vtkSpaceballDevice  # noqa: F401
 
 __all__ = [
     "vtkInteractorStylePhysicalCamera",
+    "vtkPhysicalCameraController",
     "vtkPhysicalCameraParameters",
     "vtkProximityField",
     "vtkSpaceballDevice",

@@ -278,7 +278,7 @@ TEST(Field, DrivesMassAndThresholds)
 //------------------------------------------------------------------------------
 TEST(Presets, EveryPresetIsValidAndScalesWithTheScene)
 {
-  ASSERT_EQ(PresetNames().size(), 10u);
+  ASSERT_EQ(PresetNames().size(), 11u);
   for (const std::string& name : PresetNames())
   {
     Preset small;
@@ -307,6 +307,25 @@ TEST(Presets, EveryPresetIsValidAndScalesWithTheScene)
   EXPECT_FALSE(MakePreset("warp", 1.0, p));
   EXPECT_FALSE(MakePreset("walk", 0.0, p));
   EXPECT_FALSE(MakePreset("walk", NaN, p));
+}
+
+// The orbit preset is a turntable for the scene in hand: full input turns at
+// MaxTorque / c = 1.2 rad/s and pans at MaxForce / k = L/4 per second at
+// their terminal speeds, with time constants I/c = m/k = 0.15 s; the horizon
+// is kept and there is no body (the scene turns; nothing collides).
+TEST(Presets, OrbitIsATurntable)
+{
+  Preset p;
+  ASSERT_TRUE(MakePreset("orbit", 20.0, p));
+  EXPECT_NEAR(p.MaxTorque / p.Model.AngularViscousFriction.y, 1.2, 1e-12);
+  EXPECT_NEAR(p.MaxForce / p.Model.ViscousFriction.x, 0.25 * 20.0, 1e-12);
+  EXPECT_NEAR(p.Model.Inertia.m[1][1] / p.Model.AngularViscousFriction.y, 0.15, 1e-12);
+  EXPECT_NEAR(p.Model.Mass / p.Model.ViscousFriction.z, 0.15, 1e-12);
+  EXPECT_TRUE(p.Model.KeepHorizon);
+  EXPECT_FALSE(p.Model.KeepHeight);
+  EXPECT_EQ(p.Model.CollisionRadius, 0.0);
+  EXPECT_EQ(p.Model.Gravity, 0.0);
+  EXPECT_EQ(ValidateParameters(p.Model), "");
 }
 
 // The metaphors do what their names say.

@@ -64,6 +64,7 @@ def viscous_distance(force, mass, friction, t):
 def test_package_exports_the_classes():
     assert set(physcam.__all__) == {
         "vtkInteractorStylePhysicalCamera",
+        "vtkPhysicalCameraController",
         "vtkPhysicalCameraParameters",
         "vtkProximityField",
         "vtkSpaceballDevice",
@@ -89,6 +90,62 @@ def test_advance_drives_the_camera():
     assert not style.GetTranslationStatic(2)
     style.ResetState()
     assert style.GetKineticEnergy() == 0.0
+
+
+def test_the_controller_carries_a_light_a_prop_and_orbits_without_a_window():
+    """A host with no interactor (a notebook, a server) drives the controller itself."""
+    from vtkmodules.vtkRenderingCore import vtkLight
+
+    renderer, style = make_scene()
+    controller = physcam.vtkPhysicalCameraController()
+    controller.SetDefaultRenderer(renderer)
+    errors = Errors(controller)
+    camera = renderer.GetActiveCamera()
+    assert controller.Advance(0.0)
+    eye = camera.GetPosition()
+
+    # A light carried forward: the camera looks down -z, so W's push goes to -z.
+    light = vtkLight()
+    light.SetPositional(True)
+    light.SetPosition(0.0, 3.0, 10.0)
+    light.SetFocalPoint(0.0, 0.0, 0.0)
+    renderer.AddLight(light)
+    assert controller.SetTargetToLight(light)
+    assert controller.GetTargetName() == "light"
+    controller.SetDrivingForce(0.0, 0.0, -4.0)
+    assert controller.Advance(1.0)
+    assert light.GetPosition()[2] == pytest.approx(10.0 - viscous_distance(4.0, 1.0, 8.0, 1.0), abs=1e-10)
+    assert light.GetFocalPoint()[2] == pytest.approx(-viscous_distance(4.0, 1.0, 8.0, 1.0), abs=1e-10)
+    assert camera.GetPosition() == eye
+
+    # A prop turned about its centre by a yaw torque: its centre stays.
+    actor = renderer.GetActors().GetLastActor()
+    centre = actor.GetCenter()
+    controller.SetDrivingForce(0.0, 0.0, 0.0)
+    assert controller.SetTargetToProp(actor)
+    controller.SetDrivingTorque(0.0, 1.0, 0.0)
+    assert controller.Advance(0.5)
+    assert actor.GetOrientation()[1] == pytest.approx(math.degrees(viscous_distance(1.0, 1.0, 8.0, 0.5)), abs=1e-8)
+    assert actor.GetCenter() == pytest.approx(centre, abs=1e-9)
+
+    # The orbit about a pivot keeps its distance from the eye.
+    controller.SetDrivingTorque(0.0, 0.0, 0.0)
+    assert controller.SetOrbitPivot(1.0, 0.0, 0.0)
+    controller.SetTargetToOrbit()
+    controller.SetDrivingTorque(0.5, 0.5, 0.0)
+    assert controller.Advance(1.0)
+    eye = camera.GetPosition()
+    assert math.dist(eye, (1.0, 0.0, 0.0)) == pytest.approx(math.dist((0.0, 0.0, 20.0), (1.0, 0.0, 0.0)), rel=1e-9)
+
+    # Refusals raise an error event and keep the target.
+    assert not controller.SetOrbitPivot(float("nan"), 0.0, 0.0)
+    assert "SetOrbitPivot" in errors.last
+    headlight = vtkLight()
+    headlight.SetLightTypeToHeadlight()
+    assert not controller.SetTargetToLight(headlight)
+    assert "headlight" in errors.last
+    assert controller.GetTarget() == physcam.vtkPhysicalCameraController.TARGET_ORBIT
+    assert style.GetController().IsA("vtkPhysicalCameraController")
 
 
 def test_schedules_give_the_same_camera_bit_for_bit():

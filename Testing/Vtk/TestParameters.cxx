@@ -197,8 +197,8 @@ TEST(Parameters, PresetsByNameScaleWithTheScene)
   vtkNew<vtkPhysicalCameraParameters> p;
   ErrorCapture errors(p);
   const char* names[] = { "acceleration", "velocity", "position", "walk", "flying-vehicle",
-    "tripod", "dolly", "rail", "explore", "inspect" };
-  ASSERT_EQ(vtkPhysicalCameraParameters::GetNumberOfPresets(), 10);
+    "tripod", "dolly", "rail", "explore", "inspect", "orbit" };
+  ASSERT_EQ(vtkPhysicalCameraParameters::GetNumberOfPresets(), 11);
   p->SetWorldUp(0.0, 0.0, 1.0);
   p->SetTimeStep(0.002);
   for (const char* name : names)
@@ -223,7 +223,8 @@ TEST(Parameters, PresetsByNameScaleWithTheScene)
   EXPECT_NEAR(p->GetMaximumForce(), 50.0 * force, 1e-12 * force);
   EXPECT_EQ(p->GetMass(), 3.0);
   EXPECT_EQ(p->GetPresetName(3), std::string("walk"));
-  EXPECT_EQ(p->GetPresetName(10), nullptr);
+  EXPECT_EQ(p->GetPresetName(10), std::string("orbit"));
+  EXPECT_EQ(p->GetPresetName(11), nullptr);
   EXPECT_EQ(errors.Count(), 0u) << errors.Last();
 }
 
