@@ -23,11 +23,32 @@ void DeviceReader::Keep()
   r.Time = this->RawTime;
   r.Raw = this->Raw;
   r.Buttons = this->RawButtons;
+  r.Processed = this->Process(this->Raw);
+  this->RawProcessed = r.Processed;
   this->History.push_back(r);
   while (this->History.size() > MaxHistory)
   {
     this->History.pop_front();
   }
+}
+
+Axes DeviceReader::Process(const RawAxes& raw) const
+{
+  PipelineSettings s = this->UserPipeline;
+  s.Frame = this->DevicePipeline.Frame;
+  s.TranslationFullScale = this->DevicePipeline.TranslationFullScale;
+  s.RotationFullScale = this->DevicePipeline.RotationFullScale;
+  return physcam::devices::Process(raw, s);
+}
+
+void DeviceReader::SetUserPipeline(const PipelineSettings& settings)
+{
+  this->UserPipeline = settings;
+  for (Report& r : this->History)
+  {
+    r.Processed = this->Process(r.Raw);
+  }
+  this->RawProcessed = this->Process(this->Raw);
 }
 
 void DeviceReader::WakeMain(std::unique_lock<std::mutex>& guard)

@@ -53,6 +53,7 @@ struct DeviceReader
     Clock::time_point Time;
     RawAxes Raw{};
     std::uint32_t Buttons = 0;
+    Axes Processed{}; ///< Raw through the input pipeline, once, when it was kept
   };
 
   // Shared by the reader thread and the main thread, under Lock.
@@ -67,7 +68,12 @@ struct DeviceReader
   std::uint64_t Losses = 0;      // a poll sees both even between two of its calls
   std::string Name;
   PipelineSettings DevicePipeline;
+  // The user's settings of the input pipeline (dead zones, sensitivity,
+  // response, inversion, dominant axis), set by the main thread; the frame
+  // and full scales come from DevicePipeline, the device's.
+  PipelineSettings UserPipeline;
   RawAxes Raw{};
+  Axes RawProcessed{}; // Raw through the pipeline, as Keep processed it
   std::uint32_t RawButtons = 0;
   Clock::time_point RawTime;
   std::uint64_t Sequence = 0;
@@ -90,8 +96,16 @@ struct DeviceReader
   void Push(const std::string& message);
 
   /// Raw and RawButtons as they are now are a new report: read now (RawTime), counted
-  /// (Sequence) and kept in History (under Lock).
+  /// (Sequence), processed by the pipeline (once: the steps and the polls
+  /// read what it gave) and kept in History (under Lock).
   void Keep();
+
+  /// raw through the pipeline: the user's settings with the device's frame and scales (under Lock).
+  Axes Process(const RawAxes& raw) const;
+
+  /// New user settings of the pipeline (under Lock): every report kept is
+  /// processed again, so that the steps still to come take them.
+  void SetUserPipeline(const PipelineSettings& settings);
 
   /// The reader has news for a main thread that polls slowly: wakes its
   /// event loop (without the lock: the main thread may poll meanwhile).

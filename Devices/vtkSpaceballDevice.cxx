@@ -111,14 +111,11 @@ struct vtkSpaceballDevice::Internals : public DeviceReader
   std::vector<SessionSample> Session;
   size_t Cursor = 0;
 
-  // The pipeline with the user's settings and the device's frame and scales.
-  physcam::devices::Axes Processed(const RawAxes& raw, const PipelineSettings& device) const
+  // The user's pipeline changed: the reader's copy too, and what it processed.
+  void PipelineChanged()
   {
-    PipelineSettings s = this->Pipeline;
-    s.Frame = device.Frame;
-    s.TranslationFullScale = device.TranslationFullScale;
-    s.RotationFullScale = device.RotationFullScale;
-    return Process(raw, s);
+    std::lock_guard<std::mutex> guard(this->Lock);
+    this->SetUserPipeline(this->Pipeline);
   }
 };
 
@@ -365,6 +362,7 @@ bool vtkSpaceballDevice::OpenDevice()
     impl.Chosen = explicitChoice;
     impl.Connected = device != nullptr;
     impl.Connections += impl.Connected ? 1 : 0;
+    impl.SetUserPipeline(impl.Pipeline);
     if (device)
     {
       impl.Name = device->DeviceName();
@@ -526,11 +524,10 @@ void vtkSpaceballDevice::Poll()
   std::uint64_t connections = 0;
   std::uint64_t losses = 0;
   bool changed = false;
-  RawAxes raw{};
+  Axes processed{};
   std::uint32_t buttons = 0;
   Clock::time_point rawTime;
   std::deque<std::string> messages;
-  PipelineSettings devicePipeline;
   {
     std::lock_guard<std::mutex> guard(impl.Lock);
     connected = impl.Connected;
@@ -541,10 +538,9 @@ void vtkSpaceballDevice::Poll()
       impl.SeenSequence = impl.Sequence;
       changed = true;
     }
-    raw = impl.Raw;
+    processed = impl.RawProcessed;
     buttons = impl.RawButtons;
     rawTime = impl.RawTime;
-    devicePipeline = impl.DevicePipeline;
     messages.swap(impl.Messages);
   }
   if (changed)
@@ -606,7 +602,7 @@ void vtkSpaceballDevice::Poll()
       std::chrono::duration<double>(Clock::now() - rawTime).count() > this->StaleTimeout;
     if (changed || stale)
     {
-      const Axes a = stale ? Axes{} : impl.Processed(raw, devicePipeline);
+      const Axes a = stale ? Axes{} : processed;
       std::copy(a.begin(), a.end(), impl.Axes);
     }
     this->ApplyButtons(buttons);
@@ -775,7 +771,6 @@ void vtkSpaceballDevice::SampleReportAt(double steadySeconds, double stepLength)
   impl.SampledAt = at;
   bool known = false;
   DeviceReader::Report report;
-  PipelineSettings devicePipeline;
   unsigned int between = 0;
   {
     std::lock_guard<std::mutex> guard(impl.Lock);
@@ -795,7 +790,6 @@ void vtkSpaceballDevice::SampleReportAt(double steadySeconds, double stepLength)
       report = impl.History.front();
       known = true;
     }
-    devicePipeline = impl.DevicePipeline;
   }
   // No report yet at that time, or none for StaleTimeout before it (a
   // device that stopped reporting): zero, as Poll has it. (A loss is a
@@ -810,8 +804,7 @@ void vtkSpaceballDevice::SampleReportAt(double steadySeconds, double stepLength)
     std::fill(impl.Axes, impl.Axes + 6, 0.0);
     return;
   }
-  const Axes a = impl.Processed(report.Raw, devicePipeline);
-  std::copy(a.begin(), a.end(), impl.Axes);
+  std::copy(report.Processed.begin(), report.Processed.end(), impl.Axes);
 }
 
 bool vtkSpaceballDevice::IsActive()
@@ -977,6 +970,7 @@ bool vtkSpaceballDevice::SetPipeline(const char* setter, const PipelineSettings&
     return false;
   }
   this->Impl->Pipeline = settings;
+  this->Impl->PipelineChanged();
   this->Modified();
   return true;
 }
@@ -1030,6 +1024,7 @@ void vtkSpaceballDevice::SetAxisInverted(int axis, bool inverted)
     return;
   }
   this->Impl->Pipeline.Inverted[axis] = inverted;
+  this->Impl->PipelineChanged();
   this->Modified();
 }
 
@@ -1041,6 +1036,7 @@ bool vtkSpaceballDevice::GetAxisInverted(int axis)
 void vtkSpaceballDevice::SetDominantAxis(bool on)
 {
   this->Impl->Pipeline.Dominant = on;
+  this->Impl->PipelineChanged();
   this->Modified();
 }
 

@@ -567,6 +567,46 @@ TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
   device->Close();
 }
 
+// A report goes through the input pipeline once, when the reader keeps it;
+// the steps read what it gave. A setting changed afterwards reaches the
+// steps still to come: the reports kept are processed again with it.
+TEST(HidBackend, APipelineChangeReachesTheReportsKept)
+{
+  auto hid = std::make_shared<FakeHid>();
+  vtkNew<vtkSpaceballDevice> device;
+  OnlyOn(device, hid);
+  device->SetStaleTimeout(5.0);
+  ASSERT_TRUE(device->Open());
+  double axes[6];
+  hid->Queue(EncodeHidCombined({ 200, 0, 0, 0, 0, 0 }));
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] > 0.1;
+    }));
+  const double read = SteadyNow();
+  auto sampleAt = [&](double t)
+  {
+    unsigned int buttons = 0;
+    device->SetStepTime(t);
+    device->Sample(0, 1.0 / 240.0, axes, buttons);
+    return axes[0];
+  };
+  const double before = sampleAt(read);
+  ASSERT_GT(before, 0.1);
+  device->SetAxisInverted(0, true);
+  EXPECT_EQ(sampleAt(read), -before) << "the kept report, inverted";
+  device->SetAxisInverted(0, false);
+  device->SetSensitivity(0, 0.5);
+  const double halved = sampleAt(read);
+  EXPECT_GT(halved, 0.0);
+  EXPECT_LT(halved, before) << "a lower sensitivity, on the same report";
+  device->SetDeadZone(0.9); // the largest: 200 of 350 counts is within it
+  EXPECT_EQ(sampleAt(read), 0.0) << "inside the new dead zone";
+  device->Close();
+}
+
 // Seconds on the reports' clock and back (ClockSeconds, ClockInstant): the
 // same instant, also through an application's clock offset, for times of
 // up to 11 days of uptime and offsets of up to a day. Truncating instead
