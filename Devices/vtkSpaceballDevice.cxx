@@ -609,8 +609,11 @@ void vtkSpaceballDevice::Poll()
   }
 
   // Other styles and observers: VTK's 3Dconnexion event, in device units
-  // (full deflection 350), the rotation as an angle about a unit axis.
-  if (vtkRenderWindowInteractor* interactor = this->GetInteractor())
+  // (full deflection 350), the rotation as an angle about a unit axis. Only
+  // for applications that do not sample the device: a controller that does
+  // takes its input at its steps, once.
+  vtkRenderWindowInteractor* interactor = this->GetInteractor();
+  if (interactor && this->GetNumberOfSamplers() == 0)
   {
     const double* a = impl.Axes;
     const double angle = std::sqrt(a[3] * a[3] + a[4] * a[4] + a[5] * a[5]);
@@ -674,7 +677,9 @@ void vtkSpaceballDevice::ApplyButtons(unsigned int buttons)
   {
     return;
   }
-  vtkRenderWindowInteractor* interactor = this->GetInteractor();
+  // As 3Dconnexion button events, for the applications that do not sample the device.
+  vtkRenderWindowInteractor* interactor =
+    this->GetNumberOfSamplers() == 0 ? this->GetInteractor() : nullptr;
   for (int k = 0; k < 32; ++k)
   {
     const std::uint32_t bit = 1u << k;

@@ -6,10 +6,11 @@
  * Finds and reads the user's 6-DOF device. It is an input source of the
  * physical camera (style->AddInputSource(device): the style samples it
  * before each fixed step, and maps its buttons to the style's button
- * actions), and it reports itself as VTK's 3Dconnexion events
- * (TDxMotionEvent, TDxButtonPressEvent, TDxButtonReleaseEvent with
- * vtkTDxMotionEventInfo) on its interactor, for other styles and observers.
- * It knows no style.
+ * actions). While nothing samples it, it reports itself as VTK's
+ * 3Dconnexion events (TDxMotionEvent, TDxButtonPressEvent,
+ * TDxButtonReleaseEvent with vtkTDxMotionEventInfo) on its interactor, for
+ * other styles and observers; a controller that samples it takes its input
+ * at its steps, once, and no such event is sent. It knows no style.
  *
  * Backends: USB and Bluetooth HID through hidapi (its hidraw backend unless
  * built with libusb), serial Spaceball 2003/3003/4000FLX and Magellan through

@@ -15,6 +15,7 @@
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
+#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 
 #include <random>
@@ -604,6 +605,46 @@ TEST(HidBackend, APipelineChangeReachesTheReportsKept)
   EXPECT_LT(halved, before) << "a lower sensitivity, on the same report";
   device->SetDeadZone(0.9); // the largest: 200 of 350 counts is within it
   EXPECT_EQ(sampleAt(read), 0.0) << "inside the new dead zone";
+  device->Close();
+}
+
+// 3Dconnexion events go only to applications that do not sample the device:
+// a controller that samples it takes each report once, at its steps.
+TEST(HidBackend, TDxEventsOnlyWhileNothingSamplesTheDevice)
+{
+  auto hid = std::make_shared<FakeHid>();
+  vtkNew<vtkSpaceballDevice> device;
+  OnlyOn(device, hid);
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  int counts[2] = { 0, 0 }; // motion events, button presses
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(counts);
+  counter->SetCallback([](vtkObject*, unsigned long event, void* client, void*)
+    { ++static_cast<int*>(client)[event == vtkCommand::TDxMotionEvent ? 0 : 1]; });
+  interactor->AddObserver(vtkCommand::TDxMotionEvent, counter);
+  interactor->AddObserver(vtkCommand::TDxButtonPressEvent, counter);
+  device->SetInteractor(interactor);
+  ASSERT_TRUE(device->Open());
+  double axes[6];
+  hid->Queue(EncodeHidCombined({ 300, 0, 0, 0, 0, 0 }));
+  hid->Queue(EncodeHidButtons(1, 2));
+  ASSERT_TRUE(WaitUntil(device, 1.0, [&]() { return counts[0] > 0 && counts[1] > 0; }))
+    << "nothing samples it: its events go to the interactor";
+  device->AddSampler(); // a controller samples it from now on
+  counts[0] = counts[1] = 0;
+  hid->Queue(EncodeHidCombined({ -300, 0, 0, 0, 0, 0 }));
+  hid->Queue(EncodeHidButtons(0, 2));
+  hid->Queue(EncodeHidButtons(2, 2));
+  ASSERT_TRUE(WaitUntil(device, 1.0,
+    [&]()
+    {
+      device->GetAxes(axes);
+      return axes[0] < -0.5 && device->GetButtons() == 2u;
+    }));
+  EXPECT_EQ(counts[0], 0) << "no motion event while sampled";
+  EXPECT_EQ(counts[1], 0) << "no button event while sampled";
+  device->RemoveSampler();
+  device->SetInteractor(nullptr);
   device->Close();
 }
 
