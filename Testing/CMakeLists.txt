@@ -228,15 +228,20 @@ function (physcam_walkthrough_image run frame baseline)
 endfunction ()
 
 # The building tour at a small size: its end is the same on every run (the
-# fixed step), back at the foot of the stairs; frames of the corridor (the
-# body against its wall), the atrium, the stairs and the mezzanine.
-physcam_walkthrough_run(tour 151
-  "151 frames of 75.0 s .*camera at 9.52 1.70 -7.10"
+# fixed step), a few steps west of the foot of the stairs, facing the
+# sculpture; frames of the corridor (the body against its wall), the
+# atrium, the stairs and the mezzanine, the flashlight carried and the
+# sculpture turned (the camera still: the frames of the targets are the
+# only ones that differ).
+physcam_walkthrough_run(tour 191
+  "target flashlight.*target sculpture.*target orbit.*target camera.*191 frames of 95.0 s .*camera at 8.11 1.70 -7.05"
   --size 480x300 --frame-rate 2)
 physcam_walkthrough_image(tour frame-0009.png walkthrough-corridor)
 physcam_walkthrough_image(tour frame-0033.png walkthrough-atrium)
 physcam_walkthrough_image(tour frame-0088.png walkthrough-stairs)
 physcam_walkthrough_image(tour frame-0106.png walkthrough-mezzanine)
+physcam_walkthrough_image(tour frame-0171.png walkthrough-flashlight)
+physcam_walkthrough_image(tour frame-0181.png walkthrough-sculpture)
 physcam_walkthrough_image(tour speed-plot.png walkthrough-speed-plot)
 # The HUD with the sliders, a few seconds in.
 physcam_walkthrough_run(hud 7 "7 frames of 6.0 s"
@@ -273,7 +278,7 @@ physcam_walkthrough_run(colin27-ventricle 35
   LOG_MATCHES ",1,-1.0000$" --size 160x100 --frame-rate 2 --inside -5,4,18 --iso 45
   --replay "${sessions}/colin27-ventricle.txt" "${PHYSCAM_COLIN27}")
 # A camera path played back through vtkCameraInterpolator.
-physcam_walkthrough_run(play-path 151 "151 frames of the camera path .68 keyframes, 75.0 s"
+physcam_walkthrough_run(play-path 191 "191 frames of the camera path .83 keyframes, 95.0 s"
   --size 320x200 --frame-rate 2 --play-path "${out}/tour/camera-path.txt")
 set_tests_properties(example.walkthrough.play-path PROPERTIES FIXTURES_REQUIRED walkthrough.tour)
 set_property(TEST example.walkthrough.play-path APPEND PROPERTY ENVIRONMENT PHYSCAM_FRAMES_ONLY=1)
@@ -308,8 +313,8 @@ set_tests_properties(example.walkthrough.window-play-path PROPERTIES
 add_test(NAME example.walkthrough.main-job
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY "PHYSCAM_WALKTHROUGH=${walk}"
     "${CMAKE_COMMAND}" "-DCOMMAND=${PROJECT_SOURCE_DIR}/scripts/walkthrough;--no-build;--no-video;--output;${out}/main-job"
-    "-DDIR=${out}/main-job" -DFRAMES=752 "-DEXPECT=no display.*752 frames of 75.1 s"
-    "-DEXPECT_PROGRESS=physcam-walkthrough: rendering frame [0-9]+ of 752"
+    "-DDIR=${out}/main-job" -DFRAMES=952 "-DEXPECT=no display.*952 frames of 95.1 s"
+    "-DEXPECT_PROGRESS=physcam-walkthrough: rendering frame [0-9]+ of 952"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckWalkthroughOutput.cmake")
 set_tests_properties(example.walkthrough.main-job PROPERTIES TIMEOUT 900)
 
@@ -529,7 +534,7 @@ if (PHYSCAM_WRAP_PYTHON)
       --headless "${out}/python" --frame-rate 2 --size 480x300 --sliders)
   set_tests_properties(example.python.walkthrough PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
-    PASS_REGULAR_EXPRESSION "151 frames in .*camera at 9.52 1.70 -7.10")
+    PASS_REGULAR_EXPRESSION "191 frames in .*camera at 8.11 1.70 -7.05")
 endif ()
 
 # libFuzzer (Debian's clang): the kept corpus replayed, and a short fuzzing

@@ -8,7 +8,8 @@ add_library(PhysCamWalkthroughKit STATIC
   PhysCamHud.cxx
   PhysCamProgress.cxx
   PhysCamRecording.cxx
-  PhysCamScene.cxx)
+  PhysCamScene.cxx
+  PhysCamTargetCycle.cxx)
 target_include_directories(PhysCamWalkthroughKit PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(PhysCamWalkthroughKit PRIVATE
   "PHYSCAM_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")

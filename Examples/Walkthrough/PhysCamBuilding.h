@@ -36,6 +36,10 @@ constexpr double BuildingCharacteristicLength = 25.0;
 /// The building, as described above.
 vtkSmartPointer<vtkPolyData> MakeBuilding();
 
+/// The box that holds the atrium's sculpture (its pedestal and its sphere)
+/// and nothing else of the building: xmin, xmax, ymin, ymax, zmin, zmax (m).
+constexpr double SculptureBox[6] = { 4.9, 6.1, -0.01, 2.1, -11.7, -10.3 };
+
 /// Where a visitor stands on entering: eye height 1.7 m inside the front door,
 /// looking down the corridor.
 void BuildingEntrance(double position[3], double focalPoint[3], double viewUp[3]);

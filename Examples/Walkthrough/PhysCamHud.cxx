@@ -61,6 +61,8 @@ struct Hud::Internals
   vtkNew<vtkTextActor> RegimeLabel;
   vtkSmartPointer<vtkTextActor> Tags[6];
   vtkNew<vtkTextActor> ContactTag; // red while the body touches a surface
+  vtkNew<vtkTextActor> TargetTag;  // what the controller moves, when not the camera
+  std::string TargetName;
   // Contacts begun since the HUD last drew: a touch shorter than a frame is shown too.
   bool ContactSinceUpdate = false;
   vtkNew<vtkCallbackCommand> ContactObserver;
@@ -114,6 +116,7 @@ struct Hud::Internals
       this->Tags[a]->SetPosition(84 + 34 * a, h - 54);
     }
     this->ContactTag->SetPosition(84 + 34 * 6 + 24, h - 54);
+    this->TargetTag->SetPosition(10, h - 102);
     this->Keys->SetPosition(10, 150);
     for (int k = 0; k < static_cast<int>(this->Sliders.size()); ++k)
     {
@@ -180,7 +183,8 @@ void Hud::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
   impl.Keys->SetInput("Walkthrough\n"
                       "V  sliders on/off     P  save parameters     O  load them\n"
                       "C  record the camera path / stop and export it\n"
-                      "Device buttons: 1 brake, 2 next preset");
+                      "T  next target: camera, flashlight, sculpture, orbit\n"
+                      "Device buttons: 1 brake, 2 next preset, 3 next target");
   impl.Keys->SetVisibility(false);
   const char* names[6] = { "x", "y", "z", "rx", "ry", "rz" };
   for (int a = 0; a < 6; ++a)
@@ -200,11 +204,30 @@ void Hud::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
   impl.ContactTag->SetInput("contact");
   impl.ContactTag->SetVisibility(false);
   renderer->AddViewProp(impl.ContactTag);
+  styleText(impl.TargetTag, 15, 0.1, 0.08, 0.0);
+  impl.TargetTag->GetTextProperty()->SetShadow(0);
+  impl.TargetTag->GetTextProperty()->SetBackgroundColor(0.98, 0.8, 0.25);
+  impl.TargetTag->GetTextProperty()->SetBackgroundOpacity(0.9);
+  impl.TargetTag->SetVisibility(false);
+  renderer->AddViewProp(impl.TargetTag);
   renderer->AddViewProp(impl.Status);
   renderer->AddViewProp(impl.Message);
   renderer->AddViewProp(impl.RegimeLabel);
   renderer->AddViewProp(impl.Keys);
   impl.LayOut();
+}
+
+void Hud::SetTargetName(const std::string& name)
+{
+  Internals& impl = *this->Impl;
+  impl.TargetName = name;
+  impl.TargetTag->SetInput(name.empty() ? "" : ("moving: " + name).c_str());
+  impl.TargetTag->SetVisibility(!name.empty());
+}
+
+std::string Hud::GetTargetText() const
+{
+  return this->Impl->TargetName.empty() ? "" : "moving: " + this->Impl->TargetName;
 }
 
 void Hud::CreateSliders(vtkRenderWindowInteractor* interactor)

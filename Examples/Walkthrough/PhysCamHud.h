@@ -54,6 +54,11 @@ public:
   void SetLengthUnit(const std::string& unit);
   /// What was loaded, shown in the status line.
   void SetSceneDescription(const std::string& description);
+  /// What the controller moves when it is not the camera ("flashlight",
+  /// "sculpture", "orbit"), shown as a tag beside the regimes; "" hides it.
+  void SetTargetName(const std::string& name);
+  /// The target's tag as shown ("" while the camera is the target).
+  std::string GetTargetText() const;
 
   /// Reads the style and brings text, tags and sliders up to date.
   void Update();

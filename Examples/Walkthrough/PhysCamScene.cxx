@@ -13,7 +13,9 @@
 #include "vtkActorCollection.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkIdList.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -546,6 +548,51 @@ const char* ReadableFormats()
          ".vti .nii .nii.gz .mha .mhd";
 }
 
+namespace
+{
+// The cells of in that lie wholly within box (xmin, xmax, ymin, ymax, zmin,
+// zmax) into inside, the others into outside, in their order, with their
+// cell data; both share in's points and point data.
+void SplitCells(vtkPolyData* in, const double box[6], vtkSmartPointer<vtkPolyData>& outside,
+  vtkSmartPointer<vtkPolyData>& inside)
+{
+  vtkSmartPointer<vtkPolyData> parts[2];
+  vtkNew<vtkCellArray> polys[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    parts[k] = vtkSmartPointer<vtkPolyData>::New();
+    parts[k]->SetPoints(in->GetPoints());
+    parts[k]->GetPointData()->ShallowCopy(in->GetPointData());
+    parts[k]->GetCellData()->CopyAllocate(in->GetCellData(), in->GetNumberOfCells());
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < in->GetNumberOfCells(); ++c)
+  {
+    in->GetCellPoints(c, ids);
+    bool within = ids->GetNumberOfIds() > 0;
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds() && within; ++i)
+    {
+      double x[3];
+      in->GetPoint(ids->GetId(i), x);
+      for (int a = 0; a < 3; ++a)
+      {
+        within = within && x[a] >= box[2 * a] && x[a] <= box[2 * a + 1];
+      }
+    }
+    const int k = within ? 1 : 0;
+    const vtkIdType added = polys[k]->InsertNextCell(ids);
+    parts[k]->GetCellData()->CopyData(in->GetCellData(), c, added);
+  }
+  for (int k = 0; k < 2; ++k)
+  {
+    parts[k]->SetPolys(polys[k]);
+    parts[k]->GetCellData()->Squeeze();
+  }
+  outside = parts[0];
+  inside = parts[1];
+}
+} // namespace
+
 std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, Scene& scene)
 {
   const std::string surface = dataFolder + "/building.vtp";
@@ -571,17 +618,29 @@ std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, S
     return "the viscosity field '" + field + "' cannot be read" + errors.Reason() +
       "; physcam-make-data remakes it";
   }
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(building);
-  mapper->SetScalarModeToUseCellData();
-  mapper->SetColorModeToDirectScalars();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  // Enough ambient light that walls seen edge-on under the headlight keep
-  // their colour.
-  actor->GetProperty()->SetAmbient(0.4);
-  actor->GetProperty()->SetDiffuse(0.7);
-  renderer->AddActor(actor);
+  // The sculpture is an actor of its own (a prop the camera's controller can
+  // carry); the rest of the building another. Both are drawn as the one
+  // building was: the same cells, colours and lighting.
+  vtkSmartPointer<vtkPolyData> parts[2];
+  SplitCells(building, SculptureBox, parts[0], parts[1]);
+  for (vtkPolyData* part : { parts[0].Get(), parts[1].Get() })
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(part);
+    mapper->SetScalarModeToUseCellData();
+    mapper->SetColorModeToDirectScalars();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    // Enough ambient light that walls seen edge-on under the headlight keep
+    // their colour.
+    actor->GetProperty()->SetAmbient(0.4);
+    actor->GetProperty()->SetDiffuse(0.7);
+    renderer->AddActor(actor);
+    if (part == parts[1])
+    {
+      scene.Sculpture = actor;
+    }
+  }
   vtkCamera* camera = renderer->GetActiveCamera();
   double position[3], focal[3], up[3];
   BuildingEntrance(position, focal, up);

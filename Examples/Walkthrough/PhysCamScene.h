@@ -16,6 +16,7 @@
 
 #include <string>
 
+class vtkActor;
 class vtkImageData;
 class vtkPolyData;
 class vtkRenderWindow;
@@ -54,6 +55,10 @@ struct Scene
   /// building's, with its "Distance" array), or null: then a surface or an
   /// imported scene collides with its own actors.
   vtkSmartPointer<vtkImageData> Collision;
+  /// The building's sculpture in the atrium (its pedestal and its golden
+  /// sphere), an actor of its own that the controller can carry; null for
+  /// other scenes.
+  vtkSmartPointer<vtkActor> Sculpture;
   /// The volume and its image, for volumes.
   vtkSmartPointer<vtkVolume> Volume;
   vtkSmartPointer<vtkImageData> Image;

@@ -32,6 +32,7 @@
 #include "PhysCamProgress.h"
 #include "PhysCamRecording.h"
 #include "PhysCamScene.h"
+#include "PhysCamTargetCycle.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
 #include "vtkProximityField.h"
@@ -622,6 +623,7 @@ struct App
   vtkNew<vtkInteractorStylePhysicalCamera> Style;
   vtkNew<vtkSpaceballDevice> Device;
   wt::Hud Hud;
+  wt::TargetCycle Targets;
   wt::FlightRecorder Path;
   bool RecordingPath = false;
   double PathStart = 0.0;
@@ -1265,6 +1267,24 @@ int main(int argc, char* argv[])
     app.Hud.SetSceneDescription(app.Scene.Description);
     app.Hud.SetLengthUnit(app.Scene.LengthUnit);
   }
+  // What the controller moves besides the camera: T and the device's third
+  // button walk the cycle. Told on standard output; in the window, on the
+  // status line too (headless frames show only the HUD's tag: a message
+  // lasts a while of real time).
+  app.Targets.Attach(app.Renderer, app.Style, app.Scene.Kind != wt::Scene::VOLUME,
+    app.Scene.Sculpture, o.NoHud ? nullptr : &app.Hud,
+    [&app, interactive](const std::string& message)
+    {
+      if (interactive)
+      {
+        app.Tell(message);
+      }
+      else
+      {
+        std::printf("physcam-walkthrough: %s\n", message.c_str());
+        std::fflush(stdout);
+      }
+    });
   vtkNew<vtkCallbackCommand> beforeRender;
   beforeRender->SetClientData(&app);
   beforeRender->SetCallback(

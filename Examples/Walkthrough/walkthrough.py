@@ -9,7 +9,9 @@ What physcam-walkthrough does for the building, in Python with the physcam
 package: the building and its viscosity field from Data/, the walk preset,
 a 6-DOF device when one is found, the status line with the regime of each
 axis, sliders for the main parameters, P / O to save / load the parameters,
-and off screen a recorded session replayed into PNG frames. Run it with
+T and the device's third button to move a flashlight, the atrium's sculpture
+or the scene about the point under the pointer instead of the camera, and
+off screen a recorded session replayed into PNG frames. Run it with
 Debian's /usr/bin/python3 (python3-vtk9) and the physcam package on
 PYTHONPATH (build/lib/python3.11/site-packages, or the installed one).
 """
@@ -18,12 +20,15 @@ import math
 import os
 import sys
 
-from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonCore import vtkCommand, vtkIdList
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader
 from vtkmodules.vtkInteractionWidgets import vtkSliderRepresentation2D, vtkSliderWidget
 from vtkmodules.vtkRenderingCore import (
     vtkActor,
+    vtkCellPicker,
+    vtkLight,
     vtkPolyDataMapper,
     vtkRenderWindow,
     vtkRenderWindowInteractor,
@@ -35,7 +40,12 @@ import vtkmodules.vtkInteractionStyle  # noqa: F401  (default interactor styles)
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the render window)
 
-from physcam import vtkInteractorStylePhysicalCamera, vtkProximityField, vtkSpaceballDevice
+from physcam import (
+    vtkInteractorStylePhysicalCamera,
+    vtkPhysicalCameraController,
+    vtkProximityField,
+    vtkSpaceballDevice,
+)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA_CANDIDATES = [
@@ -67,21 +77,54 @@ def find_data():
     sys.exit("walkthrough.py: the built-in building is not found; set PHYSCAM_DATA_DIR to the Data folder")
 
 
+# The box that holds the atrium's sculpture and nothing else of the building
+# (PhysCamBuilding.h's SculptureBox): xmin, xmax, ymin, ymax, zmin, zmax.
+SCULPTURE_BOX = (4.9, 6.1, -0.01, 2.1, -11.7, -10.3)
+
+
+def split_cells(building, box):
+    """The cells wholly within box, and the others, in their order, sharing the points."""
+    parts = []
+    for _ in range(2):
+        part = vtkPolyData()
+        part.SetPoints(building.GetPoints())
+        part.GetPointData().ShallowCopy(building.GetPointData())
+        part.GetCellData().CopyAllocate(building.GetCellData(), building.GetNumberOfCells())
+        parts.append((part, vtkCellArray()))
+    ids = vtkIdList()
+    for c in range(building.GetNumberOfCells()):
+        building.GetCellPoints(c, ids)
+        points = [building.GetPoint(ids.GetId(i)) for i in range(ids.GetNumberOfIds())]
+        within = bool(points) and all(
+            box[2 * a] <= x[a] <= box[2 * a + 1] for x in points for a in range(3))
+        part, polys = parts[1 if within else 0]
+        added = polys.InsertNextCell(ids)
+        part.GetCellData().CopyData(building.GetCellData(), c, added)
+    for part, polys in parts:
+        part.SetPolys(polys)
+        part.GetCellData().Squeeze()
+    return parts[0][0], parts[1][0]
+
+
 def load_building(data, renderer):
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(os.path.join(data, "building.vtp"))
     reader.Update()
     if reader.GetOutput().GetNumberOfCells() == 0:
         sys.exit("walkthrough.py: cannot read %s" % reader.GetFileName())
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(reader.GetOutputPort())
-    mapper.SetScalarModeToUseCellData()
-    mapper.SetColorModeToDirectScalars()
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetAmbient(0.4)
-    actor.GetProperty().SetDiffuse(0.7)
-    renderer.AddActor(actor)
+    # The sculpture is an actor of its own, which the controller can carry.
+    actors = []
+    for part in split_cells(reader.GetOutput(), SCULPTURE_BOX):
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputData(part)
+        mapper.SetScalarModeToUseCellData()
+        mapper.SetColorModeToDirectScalars()
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetAmbient(0.4)
+        actor.GetProperty().SetDiffuse(0.7)
+        renderer.AddActor(actor)
+        actors.append(actor)
     field = vtkXMLImageDataReader()
     field.SetFileName(os.path.join(data, "building-viscosity.vti"))
     field.Update()
@@ -99,7 +142,78 @@ def load_building(data, renderer):
     collision.SetVoxelSize(0.1)
     collision.SetExactBand(0.5)
     collision.Update()
-    return field.GetOutput(), collision.GetOutput()
+    return field.GetOutput(), collision.GetOutput(), actors[1]
+
+
+class Targets:
+    """What the controller moves besides the camera, in the order T and the
+    device's third button walk them: a flashlight (off until it is first
+    taken, then in the hand, lighting ahead), the sculpture, the orbit about
+    the point under the pointer (the centre of the view without one)."""
+
+    def __init__(self, renderer, style, sculpture, tell):
+        self.renderer = renderer
+        self.style = style
+        self.tell = tell
+        self.name = "camera"
+        self.flashlight = vtkLight()
+        self.flashlight.SetLightTypeToSceneLight()
+        self.flashlight.SetPositional(True)
+        self.flashlight.SetConeAngle(16.0)
+        self.flashlight.SetExponent(10.0)
+        self.flashlight.SetColor(1.0, 0.9, 0.7)
+        self.flashlight.SetIntensity(1.0)
+        self.flashlight.SwitchOff()
+        self.taken = False
+        renderer.AddLight(self.flashlight)
+        controller = style.GetController()
+        controller.AddTargetToCycle(self.flashlight)
+        controller.AddTargetToCycle(sculpture)
+        style.SetButtonAction(2, vtkInteractorStylePhysicalCamera.ACTION_NEXT_TARGET)
+        controller.AddObserver(vtkPhysicalCameraController.TargetChangedEvent, self.changed)
+
+    def changed(self, controller, event):
+        target = controller.GetTarget()
+        if target == vtkPhysicalCameraController.TARGET_LIGHT:
+            self.take_flashlight()
+            self.name = "flashlight"
+        elif target == vtkPhysicalCameraController.TARGET_PROP:
+            self.name = "sculpture"
+        elif target == vtkPhysicalCameraController.TARGET_ORBIT:
+            self.pivot_under_cursor(controller)
+            self.name = "orbit"
+        else:
+            self.name = "camera"
+        self.tell("target " + self.name)
+
+    def take_flashlight(self):
+        if self.taken:
+            return
+        # In the hand, 30 cm right of and 35 cm below the eye, lighting 5 m ahead.
+        self.taken = True
+        camera = self.renderer.GetActiveCamera()
+        eye, focal, up = camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()
+        forward = [f - e for f, e in zip(focal, eye)]
+        norm = math.sqrt(sum(x * x for x in forward))
+        forward = [x / norm for x in forward]
+        right = [forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
+                 forward[0] * up[1] - forward[1] * up[0]]
+        length = self.style.GetParameters().GetCharacteristicLength()
+        self.flashlight.SetPosition(
+            [e + 0.012 * length * r - 0.014 * length * u for e, r, u in zip(eye, right, up)])
+        self.flashlight.SetFocalPoint([e + 0.2 * length * f for e, f in zip(eye, forward)])
+        self.flashlight.SwitchOn()
+
+    def pivot_under_cursor(self, controller):
+        width, height = self.renderer.GetRenderWindow().GetSize()
+        x, y = width // 2, height // 2
+        interactor = self.style.GetInteractor()
+        if interactor is not None and interactor.GetInitialized():
+            x, y = interactor.GetEventPosition()
+        picker = vtkCellPicker()
+        picker.SetTolerance(0.0005)
+        if not (picker.Pick(x, y, 0.0, self.renderer) and controller.SetOrbitPivot(*picker.GetPickPosition())):
+            controller.ClearOrbitPivot()
 
 
 class Hud:
@@ -114,6 +228,7 @@ class Hud:
         self.status.GetTextProperty().SetShadow(1)
         renderer.AddViewProp(self.status)
         self.sliders = []
+        self.targets = None  # the Targets, to name what moves
 
     def place(self, height):
         self.status.SetPosition(10, height - 30)
@@ -138,6 +253,8 @@ class Hud:
             p.GetMetaphorName(), speed, turn, self.style.GetViscosityFieldValue(), tags)
         if self.frame_rate > 0:
             text += "   %.0f fps" % self.frame_rate
+        if self.targets is not None and self.targets.name != "camera":
+            text = "moving: %s   %s" % (self.targets.name, text)
         self.status.SetInput(text)
         for slider in self.sliders:
             slider.follow()
@@ -251,7 +368,7 @@ def main():
     data = find_data()
     renderer = vtkRenderer()
     renderer.SetBackground(0.56, 0.66, 0.8)
-    field, collision = load_building(data, renderer)
+    field, collision, sculpture = load_building(data, renderer)
     window = vtkRenderWindow()
     window.SetSize(width, height)
     window.SetWindowName("PhysCam walkthrough (Python)")
@@ -272,10 +389,12 @@ def main():
     if not style.SetViscosityField(field, "Viscosity"):
         sys.exit("walkthrough.py: the viscosity field was refused")
 
+    targets = Targets(renderer, style, sculpture, lambda message: print("walkthrough.py: " + message))
     device = vtkSpaceballDevice()
     interactor = vtkRenderWindowInteractor()
     interactor.SetRenderWindow(window)
     hud = Hud(renderer, style, args.frame_rate if args.headless else 0.0)
+    hud.targets = targets
     hud.place(height)
 
     if args.headless:
