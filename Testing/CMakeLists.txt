@@ -522,6 +522,12 @@ if (PHYSCAM_WRAP_PYTHON)
       "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_use.py")
   set_tests_properties(x.window.use PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
+  add_test(NAME x.window.targets
+    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+      "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_targets.py")
+  set_tests_properties(x.window.targets PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
   add_test(NAME x.vedo
     COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
       "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider

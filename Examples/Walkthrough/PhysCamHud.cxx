@@ -182,7 +182,7 @@ void Hud::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
   impl.Keys->GetTextProperty()->SetBackgroundOpacity(0.6);
   impl.Keys->SetInput("Walkthrough\n"
                       "V  sliders on/off     P  save parameters     O  load them\n"
-                      "C  record the camera path / stop and export it\n"
+                      "C  record the camera path / stop and export it     Print  screenshot\n"
                       "T  next target: camera, flashlight, sculpture, orbit\n"
                       "Device buttons: 1 brake, 2 next preset, 3 next target");
   impl.Keys->SetVisibility(false);

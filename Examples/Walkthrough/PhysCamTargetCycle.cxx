@@ -17,6 +17,8 @@
 #include "vtkRenderer.h"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace physcam
 {
@@ -63,6 +65,7 @@ void TargetCycle::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera
   }
   if (sculpture)
   {
+    this->Sculpture = sculpture;
     controller->AddTargetToCycle(sculpture);
   }
   style->SetButtonAction(TargetButton, vtkInteractorStylePhysicalCamera::ACTION_NEXT_TARGET);
@@ -76,6 +79,22 @@ void TargetCycle::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera
 void TargetCycle::OnTargetChanged()
 {
   vtkPhysicalCameraController* controller = this->Style->GetController();
+  vtkPhysicalCameraParameters* parameters = this->Style->GetParameters();
+  const bool orbit = controller->GetTarget() == vtkPhysicalCameraController::TARGET_ORBIT;
+  if (orbit && !this->BeforeOrbit)
+  {
+    this->BeforeOrbit = vtkSmartPointer<vtkPhysicalCameraParameters>::New();
+    this->BeforeOrbit->DeepCopy(parameters);
+    parameters->ApplyPreset("orbit");
+  }
+  else if (!orbit && this->BeforeOrbit)
+  {
+    if (std::string(parameters->GetMetaphorName()) == "orbit")
+    {
+      parameters->DeepCopy(this->BeforeOrbit);
+    }
+    this->BeforeOrbit = nullptr;
+  }
   switch (controller->GetTarget())
   {
     case vtkPhysicalCameraController::TARGET_LIGHT:
@@ -99,8 +118,54 @@ void TargetCycle::OnTargetChanged()
   }
   if (this->Tell)
   {
-    this->Tell("target " + this->Name);
+    const std::string where = this->Name == "orbit" ? " (" + this->Describe() + ")" : "";
+    this->Tell("target " + this->Name + where);
   }
+}
+
+std::string TargetCycle::Describe() const
+{
+  char text[512];
+  const auto three = [&text](const char* what, const char* name, const double* a,
+                       const char* name2, const double* b)
+  {
+    if (b)
+    {
+      std::snprintf(text, sizeof(text), "%s: %s %.17g %.17g %.17g %s %.17g %.17g %.17g", what,
+        name, a[0], a[1], a[2], name2, b[0], b[1], b[2]);
+    }
+    else
+    {
+      std::snprintf(text, sizeof(text), "%s: %s %.17g %.17g %.17g", what, name, a[0], a[1], a[2]);
+    }
+    return std::string(text);
+  };
+  if (this->Name == "flashlight")
+  {
+    return three("flashlight", "position", this->Flashlight->GetPosition(), "focal",
+      this->Flashlight->GetFocalPoint());
+  }
+  if (this->Name == "sculpture" && this->Sculpture)
+  {
+    return three("sculpture", "position", this->Sculpture->GetPosition(), "orientation",
+      this->Sculpture->GetOrientation());
+  }
+  if (this->Name == "orbit")
+  {
+    // The pivot, and the camera it is seen from.
+    double pivot[3], p[3], f[3], u[3];
+    this->Style->GetController()->GetOrbitPivot(pivot);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->GetPosition(p);
+    camera->GetFocalPoint(f);
+    camera->GetViewUp(u);
+    std::snprintf(text, sizeof(text),
+      "orbit: pivot %.17g %.17g %.17g position %.17g %.17g %.17g focal %.17g %.17g %.17g up "
+      "%.17g %.17g %.17g",
+      pivot[0], pivot[1], pivot[2], p[0], p[1], p[2], f[0], f[1], f[2], u[0], u[1], u[2]);
+    return text;
+  }
+  return "";
 }
 
 void TargetCycle::TakeFlashlight()

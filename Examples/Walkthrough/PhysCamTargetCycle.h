@@ -12,7 +12,10 @@
  *   sphere, moved and turned about its centre.
  * - The orbit: about the point of the scene under the mouse pointer (the
  *   centre of the view without one, or when nothing is there: the focal
- *   point). Torques turn the scene about it.
+ *   point), with the orbit preset (a turntable without a body: the walk's
+ *   legs and walls would fight the orbit); the parameters it replaced come
+ *   back when the orbit is left, unless a preset was chosen meanwhile.
+ *   Torques turn the scene about the pivot.
  *
  * The HUD names the target; each switch is told on standard output
  * ("physcam-walkthrough: target flashlight"), for scripts and tests.
@@ -22,6 +25,7 @@
 
 #include "vtkCallbackCommand.h" // For vtkSmartPointer<vtkCallbackCommand>
 #include "vtkLight.h"           // For vtkSmartPointer<vtkLight>
+#include "vtkPhysicalCameraParameters.h" // For vtkSmartPointer<vtkPhysicalCameraParameters>
 #include "vtkSmartPointer.h"
 
 #include <functional>
@@ -56,6 +60,12 @@ public:
 
   /// "camera", "flashlight", "sculpture" or "orbit".
   const std::string& GetTargetName() const { return this->Name; }
+  /**
+   * Where the target is, in full precision, for the program's output at
+   * rest: "flashlight: position x y z focal x y z", "sculpture: position x y
+   * z orientation x y z", "orbit: pivot x y z"; "" for the camera.
+   */
+  std::string Describe() const;
   vtkLight* GetFlashlight() const { return this->Flashlight; }
 
 private:
@@ -68,6 +78,9 @@ private:
   Hud* Display = nullptr;
   std::function<void(const std::string&)> Tell;
   vtkSmartPointer<vtkLight> Flashlight;
+  vtkProp3D* Sculpture = nullptr;
+  // The parameters the orbit preset replaced, while orbiting.
+  vtkSmartPointer<vtkPhysicalCameraParameters> BeforeOrbit;
   bool FlashlightTaken = false;
   vtkSmartPointer<vtkCallbackCommand> Observer;
   std::string Name = "camera";

@@ -671,11 +671,34 @@ struct App
     {
       this->TogglePathRecording();
     }
+    else if (key == "Print")
+    {
+      this->Tell(this->WriteScreenshot());
+    }
     else
     {
       return;
     }
     this->Window->Render();
+  }
+
+  // The Print key: the window as it is now into physcam-screenshot-NNN.png
+  // in the working folder, the first name that is free (never over a file).
+  std::string WriteScreenshot()
+  {
+    for (int n = 1; n <= 999; ++n)
+    {
+      char name[64];
+      std::snprintf(name, sizeof(name), "physcam-screenshot-%03d.png", n);
+      struct stat info;
+      if (lstat(name, &info) == 0)
+      {
+        continue;
+      }
+      return wt::WriteWindowImage(this->Window, name) ? std::string("screenshot ") + name
+                                                       : std::string("cannot write ") + name;
+    }
+    return "no screenshot: physcam-screenshot-001.png to -999.png are all taken";
   }
 
   void TogglePathRecording()
@@ -843,8 +866,18 @@ int RunInteractive(App& app)
   // when it opens and each time the camera comes to rest, in full precision.
   vtkNew<vtkCallbackCommand> rest;
   rest->SetClientData(&app);
-  rest->SetCallback([](vtkObject*, unsigned long, void* client, void*)
-    { PrintPose("at rest", static_cast<App*>(client)->Renderer->GetActiveCamera()); });
+  rest->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void*)
+    {
+      auto* a = static_cast<App*>(client);
+      PrintPose("at rest", a->Renderer->GetActiveCamera());
+      const std::string target = a->Targets.Describe();
+      if (!target.empty())
+      {
+        std::printf("physcam-walkthrough: %s\n", target.c_str());
+        std::fflush(stdout);
+      }
+    });
   app.Style->AddObserver(vtkCommand::EndInteractionEvent, rest);
   app.Window->Render();
   PrintPose("window open", app.Renderer->GetActiveCamera());

@@ -43,6 +43,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the render window)
 from physcam import (
     vtkInteractorStylePhysicalCamera,
     vtkPhysicalCameraController,
+    vtkPhysicalCameraParameters,
     vtkProximityField,
     vtkSpaceballDevice,
 )
@@ -149,7 +150,8 @@ class Targets:
     """What the controller moves besides the camera, in the order T and the
     device's third button walk them: a flashlight (off until it is first
     taken, then in the hand, lighting ahead), the sculpture, the orbit about
-    the point under the pointer (the centre of the view without one)."""
+    the point under the pointer (the centre of the view without one), with
+    the orbit preset while it lasts (the walk's body would fight it)."""
 
     def __init__(self, renderer, style, sculpture, tell):
         self.renderer = renderer
@@ -165,6 +167,7 @@ class Targets:
         self.flashlight.SetIntensity(1.0)
         self.flashlight.SwitchOff()
         self.taken = False
+        self.before_orbit = None
         renderer.AddLight(self.flashlight)
         controller = style.GetController()
         controller.AddTargetToCycle(self.flashlight)
@@ -174,6 +177,16 @@ class Targets:
 
     def changed(self, controller, event):
         target = controller.GetTarget()
+        parameters = self.style.GetParameters()
+        orbit = target == vtkPhysicalCameraController.TARGET_ORBIT
+        if orbit and self.before_orbit is None:
+            self.before_orbit = vtkPhysicalCameraParameters()
+            self.before_orbit.DeepCopy(parameters)
+            parameters.ApplyPreset("orbit")
+        elif not orbit and self.before_orbit is not None:
+            if parameters.GetMetaphorName() == "orbit":
+                parameters.DeepCopy(self.before_orbit)
+            self.before_orbit = None
         if target == vtkPhysicalCameraController.TARGET_LIGHT:
             self.take_flashlight()
             self.name = "flashlight"
