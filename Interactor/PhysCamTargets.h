@@ -77,6 +77,17 @@ struct PropPose
   Vec3 Position;
   Mat3 Rotation;
 };
+/**
+ * A prop's rotation from its Orientation (x, y, z in degrees) as vtkProp3D
+ * composes it: RotateY(y), then RotateX(x), then RotateZ(z), that is
+ * R = Rz(z) Rx(x) Ry(y); and the angles back from R. With cx = cos x >= 0:
+ * R(2,1) = sin x, R(0,1) = -sin z cos x, R(1,1) = cos z cos x,
+ * R(2,0) = -cos x sin y, R(2,2) = cos x cos y; at cos x = 0 (x = ±90°) only
+ * y ± z is defined, and z is taken as 0.
+ */
+Mat3 PropRotation(const double degrees[3]);
+void PropAngles(const Mat3& rotation, double degrees[3]);
+
 PropPose CarryProp(const Vec3& position0, const Mat3& rotation0, const Vec3& origin,
   const Vec3& centre0, const Quat& turn, const Vec3& centre);
 } // namespace physcam

@@ -135,6 +135,7 @@ struct vtkPhysicalCameraController::Internals
     physcam::Vec3 Position0;  // a prop: its Position, Origin and rotation, then
     physcam::Vec3 Origin;
     physcam::Mat3 Rotation0;
+    double Bounds0[6] = { 1, -1, 1, -1, 1, -1 }; // a prop's world bounds then (none: xmin > xmax)
   };
   static constexpr std::size_t MaxCarried = 64;
   std::vector<std::unique_ptr<Carried>> Bodies;

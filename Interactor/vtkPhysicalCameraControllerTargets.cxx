@@ -8,13 +8,11 @@
 #include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
-#include "vtkMatrix4x4.h"
-#include "vtkNew.h"
 #include "vtkProp3D.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderer.h"
-#include "vtkTransform.h"
 
+#include <algorithm>
 #include <cmath>
 
 using physcam::Quat;
@@ -60,44 +58,6 @@ bool ReadCameraPose(vtkCamera* camera, Vec3& position, Quat& orientation)
 Vec3 ToVec3(const double v[3])
 {
   return { v[0], v[1], v[2] };
-}
-
-// A prop's rotation as vtkProp3D composes it from its Orientation (degrees):
-// RotateY, then RotateX, then RotateZ.
-physcam::Mat3 PropRotation(vtkProp3D* prop)
-{
-  double angles[3];
-  prop->GetOrientation(angles);
-  vtkNew<vtkTransform> transform;
-  transform->PostMultiply();
-  transform->RotateY(angles[1]);
-  transform->RotateX(angles[0]);
-  transform->RotateZ(angles[2]);
-  physcam::Mat3 r;
-  vtkMatrix4x4* m = transform->GetMatrix();
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      r.m[i][j] = m->GetElement(i, j);
-    }
-  }
-  return r;
-}
-
-void SetPropRotation(vtkProp3D* prop, const physcam::Mat3& r)
-{
-  vtkNew<vtkMatrix4x4> m;
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      m->SetElement(i, j, r.m[i][j]);
-    }
-  }
-  double angles[3];
-  vtkTransform::GetOrientation(angles, m);
-  prop->SetOrientation(angles);
 }
 
 // The time of an object's own changes (its setters), without what it
@@ -187,9 +147,10 @@ void ReadCarried(Internals::Carried& c, const Quat& view)
     auto* prop = static_cast<vtkProp3D*>(c.Object.GetPointer());
     c.Position0 = ToVec3(prop->GetPosition());
     c.Origin = ToVec3(prop->GetOrigin());
-    c.Rotation0 = PropRotation(prop);
+    c.Rotation0 = physcam::PropRotation(prop->GetOrientation());
     double bounds[6];
     prop->GetBounds(bounds);
+    std::copy(bounds, bounds + 6, c.Bounds0);
     // A prop with nothing to bound (no data yet) turns about its origin.
     c.Centre0 = vtkMath::AreBoundsInitialized(bounds)
       ? Vec3{ 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
@@ -325,6 +286,36 @@ void Internals::FinishStep()
 
 namespace
 {
+// Whether a carried prop, where its handle has it now, reaches out of the
+// camera's clipping range: the corners of its bounds when it was read,
+// carried as it is (a box round its box), against the range's depths along
+// the view. The renderer's own reset recomputes every prop's bounds (the
+// most of a step's time), so it is asked for only then.
+bool LeavesClippingRange(const Internals::Carried& c, vtkCamera* camera)
+{
+  if (!vtkMath::AreBoundsInitialized(c.Bounds0))
+  {
+    return false; // nothing to draw
+  }
+  const Quat turn = physcam::HandleTurn(c.Handle0, c.Model.GetOrientation());
+  const Vec3& centre = c.Model.GetPosition();
+  const Vec3 eye = ToVec3(camera->GetPosition());
+  const Vec3 forward = physcam::Normalized(ToVec3(camera->GetDirectionOfProjection()));
+  double range[2];
+  camera->GetClippingRange(range);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const Vec3 p{ c.Bounds0[corner & 1], c.Bounds0[2 + ((corner >> 1) & 1)],
+      c.Bounds0[4 + ((corner >> 2) & 1)] };
+    const double depth = physcam::Dot(centre + physcam::Rotate(turn, p - c.Centre0) - eye, forward);
+    if (depth < range[0] || depth > range[1])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 void WriteCarried(Internals::Carried& c)
 {
   const Quat turn = physcam::HandleTurn(c.Handle0, c.Model.GetOrientation());
@@ -341,7 +332,9 @@ void WriteCarried(Internals::Carried& c)
     auto* prop = static_cast<vtkProp3D*>(c.Object.GetPointer());
     const physcam::PropPose pose =
       physcam::CarryProp(c.Position0, c.Rotation0, c.Origin, c.Centre0, turn, x);
-    SetPropRotation(prop, pose.Rotation);
+    double angles[3];
+    physcam::PropAngles(pose.Rotation, angles);
+    prop->SetOrientation(angles);
     prop->SetPosition(pose.Position.x, pose.Position.y, pose.Position.z);
   }
   c.Written = OwnTime(c.Object);
@@ -368,18 +361,19 @@ void Internals::WriteTargets(vtkRenderer* renderer, const physcam::Pose& before,
     this->Camera->SetFocalPoint(x.x + d * forward.x, x.y + d * forward.y, x.z + d * forward.z);
     this->Camera->SetViewUp(up.x, up.y, up.z);
   }
-  bool carriedMoved = false;
+  // The clipping range after every move of the camera, and when a prop
+  // carried before a still camera reaches out of it (a light has nothing to
+  // draw); the camera's pose is the model's all the same.
+  bool outOfRange = false;
   for (auto& carried : this->Bodies)
   {
     if (carried->Object && carried->Moved)
     {
       WriteCarried(*carried);
-      carriedMoved = true;
+      outOfRange = outOfRange || (!carried->IsLight && LeavesClippingRange(*carried, this->Camera));
     }
   }
-  // The clipping range after every move (a prop carried out of the range
-  // stays in view); the camera's pose is the model's all the same.
-  if (clipping && (this->Active < 0 || cameraMoved || carriedMoved))
+  if (clipping && (this->Active < 0 || cameraMoved || outOfRange))
   {
     renderer->ResetCameraClippingRange();
   }

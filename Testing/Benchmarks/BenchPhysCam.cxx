@@ -1,15 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The cost of one step of the model, of one style tick without the render, and
-// of vtkInteractorStyleFlight's timer tick without the render, in one run.
+// The cost of one step of the model, of one controller step for each target
+// (the camera, a light, a prop, the orbit), of one style tick without the
+// render, and of vtkInteractorStyleFlight's timer tick without the render,
+// in one run.
 //
 //   PhysCamBenchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "PhysCamCorridorScene.h"
 #include "PhysCamModel.h"
 #include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraController.h"
 #include "vtkPhysicalCameraParameters.h"
 
 #include "vtkCamera.h"
 #include "vtkInteractorStyleFlight.h"
+#include "vtkLight.h"
+#include "vtkActor.h"
+#include "vtkCubeSource.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -118,15 +125,23 @@ void ModelStepAgainstAWall(benchmark::State& state)
 }
 BENCHMARK(ModelStepAgainstAWall)->Arg(0)->Arg(1)->ArgName("body");
 
-// The corridor scene in a renderer whose window is never rendered.
+// The corridor scene and a box 4 m down it (the object in hand of the
+// controller's prop target) in a renderer whose window is never rendered.
 struct View
 {
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderWindowInteractor> Interactor;
+  vtkNew<vtkActor> Box;
   View()
   {
     this->Renderer->AddActor(physcam::MakeCorridorActor());
+    vtkNew<vtkCubeSource> box;
+    box->SetCenter(0.0, 1.2, -4.0);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(box->GetOutputPort());
+    this->Box->SetMapper(mapper);
+    this->Renderer->AddActor(this->Box);
     this->Window->AddRenderer(this->Renderer);
     this->Interactor->SetRenderWindow(this->Window);
     this->Interactor->EnableRenderOff();
@@ -156,6 +171,54 @@ void PhysicalStyleTick(benchmark::State& state)
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(PhysicalStyleTick);
+
+// One step of the controller at 240 Hz for each target: the input, the
+// step, the target written (the camera with its clipping range; a light's
+// position and focal point; a prop's position and orientation; the orbit's
+// eye about its pivot). Arg: the controller's TARGET_ value.
+void ControllerStep(benchmark::State& state)
+{
+  View view;
+  vtkNew<vtkPhysicalCameraController> controller;
+  controller->SetDefaultRenderer(view.Renderer);
+  controller->GetParameters()->ApplyPreset("walk");
+  controller->Advance(0.0);
+  vtkNew<vtkLight> light;
+  light->SetPositional(true);
+  light->SetPosition(0.5, 2.0, -2.0);
+  light->SetFocalPoint(0.0, 0.0, -6.0);
+  view.Renderer->AddLight(light);
+  vtkActor* prop = view.Box;
+  switch (state.range(0))
+  {
+    case vtkPhysicalCameraController::TARGET_LIGHT:
+      controller->SetTargetToLight(light);
+      break;
+    case vtkPhysicalCameraController::TARGET_PROP:
+      controller->SetTargetToProp(prop);
+      break;
+    case vtkPhysicalCameraController::TARGET_ORBIT:
+      controller->SetOrbitPivot(0.0, 1.0, -6.0);
+      controller->SetTargetToOrbit();
+      break;
+    default:
+      break;
+  }
+  controller->SetDrivingForce(0.0, 0.0, -0.01);
+  controller->SetDrivingTorque(0.0, 0.05, 0.0);
+  const double h = controller->GetParameters()->GetTimeStep();
+  for (auto _ : state)
+  {
+    controller->Advance(h);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(ControllerStep)
+  ->Arg(vtkPhysicalCameraController::TARGET_CAMERA)
+  ->Arg(vtkPhysicalCameraController::TARGET_LIGHT)
+  ->Arg(vtkPhysicalCameraController::TARGET_PROP)
+  ->Arg(vtkPhysicalCameraController::TARGET_ORBIT)
+  ->ArgName("target");
 
 // vtkInteractorStyleFlight's timer tick while flying forward: steering, the
 // motion, the camera finished (clipping range, view up); the render is off.

@@ -5,6 +5,7 @@
 // targets refuse.
 #include "ErrorCapture.h"
 #include "PhysCamBoxScene.h"
+#include "PhysCamTargets.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraController.h"
 #include "vtkPhysicalCameraParameters.h"
@@ -22,6 +23,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTransform.h"
 
 #include <gtest/gtest.h>
 
@@ -29,6 +31,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <random>
 
 namespace
 {
@@ -174,6 +177,44 @@ V3 Turn(const V3& v, const V3& axis, double angle)
 } // namespace
 
 //------------------------------------------------------------------------------
+// A prop's rotation from its Orientation is VTK's own composition (RotateY,
+// RotateX, RotateZ), and the angles taken back from a rotation give a prop
+// that VTK turns by that rotation, also at x = ±90° where only y ± z is
+// defined.
+TEST(Controller, PropAnglesAreVtksComposition)
+{
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> angle(-180.0, 180.0);
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    double degrees[3] = { angle(random) / 2.0, angle(random), angle(random) };
+    if (trial % 50 == 0)
+    {
+      degrees[0] = trial % 100 == 0 ? 90.0 : -90.0; // the gimbal's poles
+    }
+    vtkNew<vtkTransform> vtk;
+    vtk->PostMultiply();
+    vtk->RotateY(degrees[1]);
+    vtk->RotateX(degrees[0]);
+    vtk->RotateZ(degrees[2]);
+    const physcam::Mat3 r = physcam::PropRotation(degrees);
+    double back[3];
+    physcam::PropAngles(r, back);
+    vtkNew<vtkActor> prop;
+    prop->SetOrientation(back);
+    vtkMatrix4x4* m = prop->GetMatrix();
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        ASSERT_NEAR(r.m[i][j], vtk->GetMatrix()->GetElement(i, j), 1e-14) << trial;
+        ASSERT_NEAR(m->GetElement(i, j), r.m[i][j], 1e-12) << trial;
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 // One motion, every target: a force held for T seconds moves each target by
 // the analytic distance along each of the view's axes.
 TEST(Controller, AForceMovesEveryTargetByTheAnalyticDistanceInTheViewsFrame)
@@ -306,6 +347,38 @@ TEST(Controller, ATorqueTurnsAPropAboutItsCentreByTheAnalyticAngle)
   EXPECT_GT(angle, 0.05); // it turned visibly
   EXPECT_TRUE(CameraPose(s.Camera()) == cameraBefore);
   EXPECT_EQ(errors.Count(), 0u) << errors.Last();
+}
+
+// A prop carried before a still camera beyond its clipping range gets the
+// range it needs: the renderer's reset is asked for then, and only then (a
+// step within the range leaves the range as it was).
+TEST(Controller, APropCarriedOutOfTheClippingRangeStaysInIt)
+{
+  ControllerScene s;
+  ASSERT_TRUE(s.Controller->Advance(0.0));
+  double range[2];
+  s.Camera()->GetClippingRange(range);
+  ASSERT_TRUE(s.Controller->SetTargetToProp(s.Actor));
+  s.Controller->SetDrivingForce(0.0, 0.0, -0.01); // a creep, well within the range
+  ASSERT_TRUE(s.Controller->Advance(0.1));
+  double still[2];
+  s.Camera()->GetClippingRange(still);
+  EXPECT_EQ(still[0], range[0]);
+  EXPECT_EQ(still[1], range[1]);
+  s.Controller->SetDrivingForce(0.0, 0.0, -400.0); // far away, down the view
+  ASSERT_TRUE(s.Controller->Advance(2.0));
+  const Frame view = EyeFrame(s.Camera());
+  double bounds[6];
+  s.Actor->GetBounds(bounds);
+  s.Camera()->GetClippingRange(range);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const V3 p{ bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)], bounds[4 + ((corner >> 2) & 1)] };
+    const double depth = -Dot(Sub(p, Get(s.Camera()->GetPosition())), view.Back);
+    EXPECT_GE(depth, range[0] - 1e-9) << corner;
+    EXPECT_LE(depth, range[1] + 1e-9) << corner;
+  }
+  EXPECT_GT(range[1], still[1] + 50.0) << "the range grew with the prop";
 }
 
 // An assembly is carried whole: its parts keep their places in it.
