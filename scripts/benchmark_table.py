@@ -45,6 +45,9 @@ row("one model step, walk (keep-horizon, keep-height, static friction)", "ModelS
 row("one model step, inspect (static springs)", "ModelStep/inspect_static_springs")
 row("one model step, asymmetric inertia (gyroscopic solve)", "ModelStep/explore_asymmetric_inertia")
 row("a style tick without the render", "PhysicalStyleTick", "FlightStyleTick", "`vtkInteractorStyleFlight` tick")
+for target, label in (("1", "carrying a light"), ("2", "carrying a prop"), ("3", "orbiting a pivot")):
+    row("a controller step, %s" % label, "ControllerStep/target:" + target,
+        "ControllerStep/target:0", "the camera's step")
 for n in ("128", "512"):
     row("one sample of a %s³ field" % n, "FieldSample/" + n, "ProbeFilterOnePoint/" + n, "one-point `vtkProbeFilter`")
 for n, label in (("10000", "10⁴"), ("100000", "10⁵"), ("1000000", "10⁶")):
