@@ -184,6 +184,15 @@ vtkPhysicalCameraController* vtkInteractorStylePhysicalCamera::GetController()
   return this->Impl->Controller;
 }
 
+void vtkInteractorStylePhysicalCamera::SetDefaultRenderer(vtkRenderer* renderer)
+{
+  this->Superclass::SetDefaultRenderer(renderer);
+  if (renderer)
+  {
+    this->Impl->Controller->SetDefaultRenderer(renderer);
+  }
+}
+
 //------------------------------------------------------------------------------
 vtkPhysicalCameraParameters* vtkInteractorStylePhysicalCamera::GetParameters()
 {

@@ -65,6 +65,7 @@
 #include <memory>     // For std::unique_ptr
 
 class vtkImageData;
+class vtkRenderer;
 class vtkPhysicalCameraController;
 class vtkPhysicalCameraInputSource;
 class vtkPhysicalCameraParameters;
@@ -82,6 +83,12 @@ public:
    * null. A host may drive it directly as well (its targets, its cycle).
    */
   vtkPhysicalCameraController* GetController();
+
+  /**
+   * The renderer whose camera is driven, handed to the controller at once
+   * (vtkInteractorObserver's, otherwise).
+   */
+  void SetDefaultRenderer(vtkRenderer* renderer) override;
 
   /**
    * The live parameters: changes apply at the next step. Never null.

@@ -50,5 +50,10 @@ vtk_module_wrap_python(
 file(WRITE "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/__init__.py"
   "\"\"\"PhysCam built against ParaView's VTK, for pvpython.\"\"\"\n"
   "from physcam_paraview.vtkPhysCamInteractor import *  # noqa: F401,F403\n")
+# The targets of ParaView's own objects (a light, a representation, the
+# center of rotation), for pvpython and the Python shell.
+configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Python/targets.py"
+  "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/targets.py" COPYONLY)
 install(FILES "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/__init__.py"
+  "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/targets.py"
   DESTINATION "${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview")

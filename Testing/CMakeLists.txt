@@ -154,7 +154,7 @@ if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
     FIXTURES_REQUIRED paraview.clean FIXTURES_SETUP paraview.installed)
   # ParaView's own Python modules first: /usr's are Debian's VTK 9.1.
   set(paraview_python "${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages")
-  foreach (test IN ITEMS flight field installed)
+  foreach (test IN ITEMS flight field installed targets)
     add_test(NAME paraview.pvpython.${test}
       COMMAND "${PHYSCAM_PARAVIEW_DIR}/prefix/bin/pvpython"
         "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_${test}.py")

@@ -26,6 +26,7 @@ paraview_add_plugin(PhysCamParaView
     pqPhysCamToolBar.cxx pqPhysCamToolBar.h
     pqPhysCamPanel.cxx pqPhysCamPanel.h
     PhysCamXKeyState.cxx PhysCamXKeyState.h
+    PhysCamProxyTargets.cxx PhysCamProxyTargets.h
     ${navigation_sources} ${toolbar_sources} ${panel_sources}
   MODULES PhysCamParaView::Interactor PhysCamParaView::Devices
   MODULE_FILES

@@ -159,16 +159,12 @@ public:
     const double t1 = t0 + stepLength;
     for (int b = 0; b < Bindings; ++b)
     {
-      axes[Axis[b]] += Sign[b] * this->Keys.HeldWithin(b, t0, t1) / stepLength;
+      axes[physcam::KeyBindings[b].Axis] +=
+        physcam::KeyBindings[b].Sign * this->Keys.HeldWithin(b, t0, t1) / stepLength;
     }
     this->Sampled = t1;
     this->Keys.Forget(t0); // stepped through
   }
-
-  // The style's bindings: W/S along z, A/D along x, R/F along y, the arrows
-  // about x and y, Q/E about z.
-  static constexpr int Axis[Bindings] = { 2, 2, 0, 0, 1, 1, 3, 3, 4, 4, 5, 5 };
-  static constexpr double Sign[Bindings] = { -1, +1, -1, +1, +1, -1, +1, -1, +1, -1, +1, -1 };
 
 protected:
   vtkPhysCamQtKeySource() = default;
@@ -197,8 +193,6 @@ private:
   double SkipLength = 0.0;    ///< and its length
 };
 vtkStandardNewMacro(vtkPhysCamQtKeySource);
-constexpr int vtkPhysCamQtKeySource::Axis[];
-constexpr double vtkPhysCamQtKeySource::Sign[];
 
 namespace
 {
@@ -225,38 +219,45 @@ constexpr double MaxCatchUpSeconds = 5.0;
 // this long ago (the model's longest catch-up); an older one, from now.
 constexpr double MaxWakeLagSeconds = MaxCatchUpSeconds;
 
-// The binding of a Qt key, in the order of vtkPhysCamQtKeySource's, or -1.
-int BindingOf(int key)
+// A Qt key as the library's key table names keys (X keysyms): "w", "Up", ...
+std::string KeyName(int key)
 {
   switch (key)
   {
-    case Qt::Key_W:
-      return 0;
-    case Qt::Key_S:
-      return 1;
-    case Qt::Key_A:
-      return 2;
-    case Qt::Key_D:
-      return 3;
-    case Qt::Key_R:
-      return 4;
-    case Qt::Key_F:
-      return 5;
     case Qt::Key_Up:
-      return 6;
+      return "Up";
     case Qt::Key_Down:
-      return 7;
+      return "Down";
     case Qt::Key_Left:
-      return 8;
+      return "Left";
     case Qt::Key_Right:
-      return 9;
-    case Qt::Key_Q:
-      return 10;
-    case Qt::Key_E:
-      return 11;
+      return "Right";
+    case Qt::Key_Space:
+      return "space";
     default:
-      return -1;
+      break;
   }
+  if (key >= Qt::Key_A && key <= Qt::Key_Z)
+  {
+    return std::string(1, static_cast<char>('a' + (key - Qt::Key_A)));
+  }
+  if (key >= Qt::Key_0 && key <= Qt::Key_9)
+  {
+    return std::string(1, static_cast<char>('0' + (key - Qt::Key_0)));
+  }
+  return "";
+}
+
+// The binding of a Qt key in the library's one table (PhysCamKeyBindings.h), or -1.
+int BindingOf(int key)
+{
+  return physcam::BindingOf(KeyName(key));
+}
+
+// Whether a Qt key is the library's command key.
+bool IsCommand(int key, physcam::KeyCommand command)
+{
+  return physcam::CommandOf(KeyName(key)) == command;
 }
 
 // What a VTK error or warning says, without the file, line and object that
@@ -881,6 +882,61 @@ bool pqPhysCamNavigation::setPreset(const QString& name)
   return true;
 }
 
+QStringList pqPhysCamNavigation::targetNames()
+{
+  return { "camera", "light", "representation", "orbit" };
+}
+
+bool pqPhysCamNavigation::setTarget(const QString& name)
+{
+  std::string why;
+  if (!this->View && name != "camera")
+  {
+    why = "no render view";
+  }
+  else if (name == "camera")
+  {
+    why = this->Targets.SetTargetToCamera();
+  }
+  else if (name == "light")
+  {
+    why = this->Targets.SetTargetToLight();
+  }
+  else if (name == "orbit")
+  {
+    why = this->Targets.SetTargetToOrbit();
+  }
+  else if (name == "representation")
+  {
+    pqPipelineSource* source = pqActiveObjects::instance().activeSource();
+    auto* representation =
+      source ? qobject_cast<pqDataRepresentation*>(source->getRepresentation(this->View)) : nullptr;
+    double bounds[6] = { 1, -1, 1, -1, 1, -1 };
+    if (representation && representation->getInputDataInformation())
+    {
+      representation->getInputDataInformation()->GetBounds(bounds);
+    }
+    why = this->Targets.SetTargetToRepresentation(
+      representation ? representation->getProxy() : nullptr, bounds);
+  }
+  else
+  {
+    why = "unknown target '" + name.toStdString() + "' (camera, light, representation, orbit)";
+  }
+  if (!why.empty())
+  {
+    const QString text = "target " + name + " refused: " + QString::fromStdString(why);
+    this->report(text);
+    if (auto* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
+    {
+      window->statusBar()->showMessage("PhysCam: " + text, 10000);
+    }
+  }
+  this->report(QString::fromStdString(this->Targets.Describe()));
+  Q_EMIT this->targetChanged(this->target());
+  return why.empty();
+}
+
 void pqPhysCamNavigation::setBrake(bool on)
 {
   this->BrakeButton = on;
@@ -914,6 +970,8 @@ void pqPhysCamNavigation::onViewChanged(pqView* view)
   // Its size and place, for the report (the keys: the application's filter).
   this->Widget->installEventFilter(this);
   this->Engine->SetDefaultRenderer(this->View->getRenderViewProxy()->GetRenderer());
+  this->Targets.SetView(this->Engine->GetController(),
+    this->View->getRenderViewProxy()->GetRenderer(), this->View->getRenderViewProxy());
   this->reportView();
 }
 
@@ -984,7 +1042,8 @@ bool pqPhysCamNavigation::claimsShortcut(QObject* watched, const QKeyEvent* key)
     return false;
   }
   const int k = key->key();
-  return BindingOf(k) >= 0 || k == Qt::Key_Space || (k >= Qt::Key_0 && k <= Qt::Key_9);
+  return BindingOf(k) >= 0 || IsCommand(k, physcam::KeyCommand::Brake) ||
+    IsCommand(k, physcam::KeyCommand::Preset) || IsCommand(k, physcam::KeyCommand::Target);
 }
 
 bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
@@ -1033,7 +1092,7 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
       {
         this->bindingKey(binding, key->key(), key->nativeScanCode(), false, this->keyTime(key));
       }
-      if (key->key() == Qt::Key_Space && this->BrakeHeld)
+      if (IsCommand(key->key(), physcam::KeyCommand::Brake) && this->BrakeHeld)
       {
         this->BrakeHeld = false;
         this->Engine->SetBrake(this->BrakeButton);
@@ -1053,7 +1112,7 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
     }
     return true;
   }
-  if (key->key() == Qt::Key_Space)
+  if (IsCommand(key->key(), physcam::KeyCommand::Brake))
   {
     if (!key->isAutoRepeat())
     {
@@ -1062,10 +1121,27 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
     }
     return true;
   }
-  if (press && key->key() >= Qt::Key_0 && key->key() <= Qt::Key_9 && !key->isAutoRepeat())
+  if (IsCommand(key->key(), physcam::KeyCommand::Target))
+  {
+    if (press && !key->isAutoRepeat())
+    {
+      // The next target that can be had, in the order of targetNames().
+      const QStringList names = targetNames();
+      const int at = names.indexOf(this->target());
+      for (int k = 1; k <= names.size(); ++k)
+      {
+        if (this->setTarget(names[(at + k) % names.size()]))
+        {
+          break;
+        }
+      }
+    }
+    return true;
+  }
+  if (press && IsCommand(key->key(), physcam::KeyCommand::Preset) && !key->isAutoRepeat())
   {
     // 1 ... 9, then 0: the presets in their order.
-    const int index = key->key() == Qt::Key_0 ? 9 : key->key() - Qt::Key_1;
+    const int index = physcam::PresetOfKey(KeyName(key->key()));
     if (index < vtkPhysicalCameraParameters::GetNumberOfPresets())
     {
       this->setPreset(vtkPhysicalCameraParameters::GetPresetName(index));
@@ -1323,10 +1399,11 @@ void pqPhysCamNavigation::stopMoving()
   {
     const double seconds = this->clockNow() - this->MotionStart;
     this->report("rest " + this->poseText() +
-      QString(" steps %1 frames %2 seconds %3")
+      QString(" steps %1 frames %2 seconds %3 ")
         .arg(this->Engine->GetStepCount())
         .arg(this->Frames)
-        .arg(seconds, 0, 'f', 3));
+        .arg(seconds, 0, 'f', 3) +
+      QString::fromStdString(this->Targets.Describe()));
     vtkRenderWindowInteractor* interactor = this->View->getRenderViewProxy()->GetInteractor();
     // The full-quality frame of the pose at rest (ParaView draws it when the
     // interaction ends): told when drawn.
@@ -1394,6 +1471,7 @@ void pqPhysCamNavigation::tick()
                    .arg(MaxCatchUpSeconds, 0, 'f', 3)
                    .arg(skipped, 0, 'f', 3));
   }
+  this->Targets.Write(); // a light's or a representation's proxy takes the pose carried
   vtkSMRenderViewProxy* proxy = this->View->getRenderViewProxy();
   this->Written = PoseOf(proxy->GetActiveCamera());
   vtkRenderWindowInteractor* interactor = proxy->GetInteractor();

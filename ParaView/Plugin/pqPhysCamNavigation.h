@@ -52,10 +52,13 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 
 #include <vtkSmartPointer.h>
 
+#include "PhysCamKeyBindings.h"
+#include "PhysCamProxyTargets.h"
 #include "PhysCamServerClock.h"
 #include "PhysCamXKeyState.h"
 
@@ -76,8 +79,9 @@ class pqPhysCamNavigation : public QObject
   Q_OBJECT
 
 public:
-  /// The keys bound to the camera's axes (W/S, A/D, R/F, the arrows, Q/E).
-  static constexpr int Bindings = 12;
+  /// The keys bound to the camera's axes (W/S, A/D, R/F, the arrows, Q/E):
+  /// the one table of the library (PhysCamKeyBindings.h).
+  static constexpr int Bindings = physcam::NumberOfKeyBindings;
   pqPhysCamNavigation(QObject* parent = nullptr);
   ~pqPhysCamNavigation() override;
 
@@ -145,8 +149,19 @@ public:
   /// Kept in the settings; the device is let go and looked for again there.
   void setSerialPort(const QString& port);
 
+  /// What the physical camera moves: "camera", "light" (the view's first
+  /// Light Inspector light in scene coordinates), "representation" (the
+  /// active source's in the view: its Position and Orientation) or "orbit"
+  /// (about the view's center of rotation); see PhysCamProxyTargets.h.
+  QString target() const { return QString::fromUtf8(this->Targets.GetTargetName()); }
+  /// The targets in the order the T key walks them.
+  static QStringList targetNames();
+
 public Q_SLOTS:
   void setEnabled(bool on);
+  /// False, with why in the status bar and the report, when it is refused
+  /// (the camera is the target then).
+  bool setTarget(const QString& name);
   /// One of vtkPhysicalCameraParameters' presets, by name.
   bool setPreset(const QString& name);
   void setBrake(bool on);
@@ -154,6 +169,7 @@ public Q_SLOTS:
 Q_SIGNALS:
   void enabledChanged(bool on);
   void presetChanged(const QString& name);
+  void targetChanged(const QString& name);
   void movingChanged(bool moving);
   /// The parameters were set anew (the data's length changed the preset's scale).
   void parametersChanged();
@@ -250,6 +266,7 @@ private:
   long long Frames = 0;     ///< frames drawn since
   std::array<double, 9> Written{}; ///< the pose the model wrote last
   vtkSmartPointer<vtkInteractorStylePhysicalCamera> Engine;
+  PhysCamProxyTargets Targets;
   vtkSmartPointer<vtkPhysCamQtKeySource> Keys;
   vtkSmartPointer<vtkSpaceballDevice> Device;
   QTimer DeviceTimer;

@@ -43,6 +43,14 @@ pqPhysCamToolBar::pqPhysCamToolBar(QWidget* parent)
     this->Presets->addItem(vtkPhysicalCameraParameters::GetPresetName(i));
   }
   this->addWidget(this->Presets);
+  this->Targets = new QComboBox(this);
+  this->Targets->setObjectName("PhysCamTarget");
+  this->Targets->setToolTip("What the physical camera moves (the key T walks them): the camera, "
+                            "the view's first Light Inspector light in scene coordinates, the "
+                            "active source's representation, or the view about its center of "
+                            "rotation");
+  this->Targets->addItems(pqPhysCamNavigation::targetNames());
+  this->addWidget(this->Targets);
   this->Brake = this->addAction("Brake");
   this->Brake->setObjectName("PhysCamBrake");
   this->Brake->setCheckable(true);
@@ -93,7 +101,8 @@ void pqPhysCamToolBar::connectToNavigation()
     this->Presets->setCurrentText(navigation->preset());
   }
   for (QWidget* w : { this->widgetForAction(this->Enable), this->widgetForAction(this->Brake),
-         static_cast<QWidget*>(this->Presets), static_cast<QWidget*>(this->Field),
+         static_cast<QWidget*>(this->Presets), static_cast<QWidget*>(this->Targets),
+         static_cast<QWidget*>(this->Field),
          static_cast<QWidget*>(this) })
   {
     if (w)
@@ -106,6 +115,15 @@ void pqPhysCamToolBar::connectToNavigation()
   connect(this->Brake, &QAction::toggled, navigation, &pqPhysCamNavigation::setBrake);
   connect(this->Presets, &QComboBox::currentTextChanged, navigation,
     [navigation](const QString& name) { navigation->setPreset(name); });
+  // A target refused is told by the navigation, which is back on the camera.
+  connect(this->Targets, &QComboBox::currentTextChanged, navigation,
+    [navigation](const QString& name) { navigation->setTarget(name); });
+  connect(navigation, &pqPhysCamNavigation::targetChanged, this,
+    [this](const QString& name)
+    {
+      const QSignalBlocker block(this->Targets);
+      this->Targets->setCurrentText(name);
+    });
   connect(navigation, &pqPhysCamNavigation::enabledChanged, this,
     [this](bool on)
     {
@@ -204,8 +222,8 @@ void pqPhysCamToolBar::reportPlaces()
   }
   const auto place = &pqPhysCamNavigation::placeOf;
   navigation->report("toolbar " + place("enable", this->widgetForAction(this->Enable)) + " " +
-    place("presets", this->Presets) + " " + place("brake", this->widgetForAction(this->Brake)) +
-    " " + place("field", this->Field));
+    place("presets", this->Presets) + " " + place("target", this->Targets) + " " +
+    place("brake", this->widgetForAction(this->Brake)) + " " + place("field", this->Field));
   // And ParaView's own controls that move the camera (a script that plays an
   // animation or resets the camera clicks them): the buttons of its actions,
   // by their names, in whichever of its toolbars holds them.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * The physical camera's toolbar: on and off, the preset, the brake, the
+ * The physical camera's toolbar: on and off, the preset, the target (the
+ * camera, a light of the view, the active source's representation, an orbit
+ * about the view's center of rotation), the brake, the
  * viscosity field (a menu of the point arrays of the pipeline's 3D images),
  * and the 6-DOF device's status (its name, or what went wrong with it). It
  * follows the navigation (pqPhysCamNavigation): a preset chosen by its key
@@ -35,6 +37,7 @@ private:
   QAction* Enable = nullptr;
   QAction* Brake = nullptr;
   QComboBox* Presets = nullptr;
+  QComboBox* Targets = nullptr;
   QLabel* Device = nullptr;
   QToolButton* Field = nullptr;
   QMenu* FieldMenu = nullptr;

@@ -460,6 +460,60 @@ def test_a_tap_gives_the_minimal_push(folder):
     assert abs(travelled - minimal) <= 0.01 * minimal, (travelled, minimal)
 
 
+def numbers_after(line, *words_before):
+    """The three numbers after the words words_before of a reported line."""
+    words = line.split()
+    for i in range(len(words) - len(words_before)):
+        if tuple(words[i:i + len(words_before)]) == words_before:
+            at = i + len(words_before)
+            return [float(v) for v in words[at:at + 3]]
+    raise AssertionError("no %r in %r" % (" ".join(words_before), line))
+
+
+def test_the_target_key_walks_what_moves(folder):
+    """T walks the targets (camera, light, representation, orbit): with no
+    Light Inspector light the light is refused with why, and the next one is
+    taken; W carries the active source's representation (its Position moves
+    along the view, the camera stays where it was), and the orbit about the
+    view's center of rotation turns the camera round it at its distance."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        focused_view(paraview)
+        paraview.wait_for_quiet()
+        paraview.skip()
+        xdotool("key", "t")
+        refused = paraview.wait_for("target light refused")
+        assert "Light Inspector" in refused, refused
+        carried = paraview.wait_for("target representation")
+        before = numbers_after(carried, "carried", "at")
+        start, rest = tap_w(paraview)
+        rest_line = paraview.last("rest")
+        after = numbers_after(rest_line, "carried", "at")
+        assert rest["position"] == start["position"], "the camera stays"
+        forward = [f - p for f, p in zip(start["focal"], start["position"])]
+        step = [a - b for a, b in zip(after, before)]
+        length = math.sqrt(sum(v * v for v in step))
+        along = sum(a * b for a, b in zip(step, forward)) / math.sqrt(sum(v * v for v in forward))
+        print("the representation carried %.4g along the view (of %.4g)" % (along, length))
+        assert length > 0.0 and along > 0.999 * length, (step, forward)
+        paraview.skip()
+        xdotool("key", "t")
+        pivot = numbers_after(paraview.wait_for("target orbit"), "orbit", "about")
+        distance = math.dist(start["position"], pivot)
+        paraview.skip()
+        xdotool("key", "--delay", "300", "Left")
+        paraview.wait_for("moving")
+        orbited = fields(paraview.wait_for("rest", timeout=120.0))
+        print("orbited from %s to %s about %s" % (start["position"], orbited["position"], pivot))
+        assert math.dist(orbited["position"], start["position"]) > 1e-3 * distance
+        assert abs(math.dist(orbited["position"], pivot) - distance) < 1e-9 * distance
+        xdotool("key", "t")
+        paraview.wait_for("target camera")
+    finally:
+        paraview.close()
+
+
 def test_the_toolbar_turns_it_off_and_the_settings_keep_it(folder):
     home = home_without_welcome(os.path.join(folder, "home"))
     paraview = ParaView(folder, home)
