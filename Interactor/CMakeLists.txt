@@ -5,6 +5,11 @@ vtk_module_add_module(PhysCam::Interactor
   PRIVATE_HEADERS ${physcam_interactor_private_headers}
   NOWRAP_HEADERS ${physcam_interactor_core_headers})
 vtk_module_include(PhysCam::Interactor INTERFACE "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+# The layers' folders, for the module's own files and for the build tree's users.
+foreach (folder IN LISTS physcam_interactor_folders)
+  vtk_module_include(PhysCam::Interactor PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${folder}>")
+endforeach ()
 vtk_module_compile_options(PhysCam::Interactor PRIVATE ${physcam_interactor_compile_options})
 
 # The X server's times of key events (PhysCamXKeyTimes.h), where VTK renders

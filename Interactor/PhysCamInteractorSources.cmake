@@ -1,45 +1,56 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The files of the Interactor module, once: for its build against Debian's
 # VTK (Interactor/CMakeLists.txt) and against ParaView's (ParaView/Interactor).
-set(physcam_interactor_classes
-  vtkInteractorStylePhysicalCamera
-  vtkPhysicalCameraController
-  vtkPhysicalCameraInputSource
-  vtkPhysicalCameraParameters
-  vtkProximityField
-  vtkVolumeProximityField)
+# Three folders, one for each layer:
+#   Core/   the physics core: plain C++ with no VTK include (the model, its
+#           parameters and presets, the keys on the clock, the targets, the
+#           contact, safe files);
+#   Fields/ the distance and parameter fields: the plain distance transform
+#           and the VTK filters over it;
+#   Vtk/    the VTK classes, thin adapters over the core: the controller, the
+#           window's style, the parameters, the input sources.
+set(physcam_interactor_folders Core Fields Vtk)
 
-# The physics core: plain C++ with no VTK include, installed for C++ users
-# who want the model alone, and not wrapped.
+set(physcam_interactor_classes
+  Vtk/vtkInteractorStylePhysicalCamera
+  Vtk/vtkPhysicalCameraController
+  Vtk/vtkPhysicalCameraInputSource
+  Vtk/vtkPhysicalCameraParameters
+  Fields/vtkProximityField
+  Fields/vtkVolumeProximityField)
+
+# The physics core (and the fields' plain transform): no VTK include,
+# installed for C++ users who want the model alone, and not wrapped.
 set(physcam_interactor_core_headers
-  PhysCamCollision.h
-  PhysCamDistanceField.h
-  PhysCamField.h
-  PhysCamFiles.h
-  PhysCamKeyBindings.h
-  PhysCamKeyTimeline.h
-  PhysCamMemory.h
-  PhysCamMath.h
-  PhysCamModel.h
-  PhysCamAxisStep.h
-  PhysCamParameters.h
-  PhysCamParameterFile.h
-  PhysCamParameterTable.h
-  PhysCamPresets.h
-  PhysCamServerClock.h
-  PhysCamTargets.h)
+  Core/PhysCamCollision.h
+  Fields/PhysCamDistanceField.h
+  Core/PhysCamField.h
+  Core/PhysCamFiles.h
+  Core/PhysCamKeyBindings.h
+  Core/PhysCamKeyTimeline.h
+  Core/PhysCamMemory.h
+  Core/PhysCamMath.h
+  Core/PhysCamModel.h
+  Core/PhysCamAxisStep.h
+  Core/PhysCamParameters.h
+  Core/PhysCamParameterFile.h
+  Core/PhysCamParameterTable.h
+  Core/PhysCamPresets.h
+  Core/PhysCamServerClock.h
+  Core/PhysCamTargets.h)
 
 set(physcam_interactor_sources
-  PhysCamModel.cxx PhysCamParameters.cxx PhysCamParameterFile.cxx PhysCamPresets.cxx
-  PhysCamAxisStep.cxx PhysCamRotation.cxx PhysCamField.cxx PhysCamFiles.cxx
-  PhysCamKeyTimeline.cxx PhysCamXKeyTimes.cxx PhysCamMemory.cxx PhysCamDistanceField.cxx
-  PhysCamCollision.cxx PhysCamKeyBindings.cxx PhysCamTargets.cxx
-  vtkPhysCamImageField.cxx vtkPhysCamCollisionScene.cxx
-  vtkPhysicalCameraControllerTargets.cxx vtkPhysicalCameraControllerSources.cxx)
+  Core/PhysCamModel.cxx Core/PhysCamParameters.cxx Core/PhysCamParameterFile.cxx
+  Core/PhysCamPresets.cxx Core/PhysCamAxisStep.cxx Core/PhysCamRotation.cxx Core/PhysCamField.cxx
+  Core/PhysCamFiles.cxx Core/PhysCamKeyTimeline.cxx Core/PhysCamMemory.cxx Core/PhysCamCollision.cxx
+  Core/PhysCamKeyBindings.cxx Core/PhysCamTargets.cxx
+  Fields/PhysCamDistanceField.cxx Fields/vtkPhysCamImageField.cxx
+  Vtk/PhysCamXKeyTimes.cxx Vtk/vtkPhysCamCollisionScene.cxx
+  Vtk/vtkPhysicalCameraControllerTargets.cxx Vtk/vtkPhysicalCameraControllerSources.cxx)
 
 set(physcam_interactor_private_headers
-  vtkPhysCamImageField.h vtkPhysCamCollisionScene.h PhysCamXKeyTimes.h PhysCamSliders.h
-  vtkPhysicalCameraControllerInternals.h)
+  Fields/vtkPhysCamImageField.h Vtk/vtkPhysCamCollisionScene.h Vtk/PhysCamXKeyTimes.h
+  Vtk/PhysCamSliders.h Vtk/vtkPhysicalCameraControllerInternals.h)
 
 # Determinism: no fused multiply-add contraction, so that every build of the
 # model computes the same bits for the same inputs. And the core's files call

@@ -101,7 +101,7 @@ if (PHYSCAM_BUILD_BENCHMARKS)
     Benchmarks/BenchPhysCam.cxx Benchmarks/BenchFields.cxx Benchmarks/BenchDevices.cxx)
   # The fields benchmark samples through the module's private image adapter.
   target_include_directories(PhysCamBenchmarks PRIVATE
-    "${PROJECT_SOURCE_DIR}/Interactor")
+    "${PROJECT_SOURCE_DIR}/Interactor/Fields")
   target_link_libraries(PhysCamBenchmarks PRIVATE
     PhysCam::Interactor VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle
     VTK::RenderingCore VTK::CommonDataModel PhysCamDeviceProtocols benchmark::benchmark)

@@ -16,5 +16,7 @@ endforeach ()
 vtk_module_add_module(PhysCamParaView::Interactor
   SOURCES ${sources}
   HEADERS ${headers})
-vtk_module_include(PhysCamParaView::Interactor PUBLIC "$<BUILD_INTERFACE:${source}>")
+foreach (folder IN LISTS physcam_interactor_folders)
+  vtk_module_include(PhysCamParaView::Interactor PUBLIC "$<BUILD_INTERFACE:${source}/${folder}>")
+endforeach ()
 vtk_module_compile_options(PhysCamParaView::Interactor PRIVATE ${physcam_interactor_compile_options})
