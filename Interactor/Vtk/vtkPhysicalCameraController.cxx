@@ -194,6 +194,7 @@ bool vtkPhysicalCameraController::AdvanceRealTimeTo(double now)
   // with it.
   const double skipped = elapsed > MaxCatchUpSeconds ? elapsed - MaxCatchUpSeconds : 0.0;
   elapsed -= skipped;
+  impl.LastSkipped = skipped;
   impl.ClockFresh = false;
   const bool advanced = this->Advance(elapsed);
   if (skipped > 0.0)
@@ -345,31 +346,51 @@ const char* vtkPhysicalCameraController::GetHelpText()
   return physcam::HelpText();
 }
 
-void vtkPhysicalCameraController::PressKey(int binding, bool shift, double steadySeconds)
+double vtkPhysicalCameraController::PressKey(int binding, bool shift, double steadySeconds)
 {
   if (binding < 0 || binding >= physcam::NumberOfKeyBindings)
   {
     vtkErrorMacro(<< "PressKey: refused, binding " << binding << " (bindings 0-"
                   << physcam::NumberOfKeyBindings - 1 << ")");
-    return;
+    return std::numeric_limits<double>::quiet_NaN();
   }
   Internals& impl = *this->Impl;
   // The clock first, so that the press is stamped on the running clock.
   this->InvokeEvent(InputChangedEvent, nullptr);
   impl.KeyShifted[binding] = shift;
-  impl.Keys.Press(binding, impl.InputTime(steadySeconds, true));
+  const double t = impl.InputTime(steadySeconds, true);
+  impl.Keys.Press(binding, t);
+  return t;
 }
 
-void vtkPhysicalCameraController::ReleaseKey(int binding, double steadySeconds)
+double vtkPhysicalCameraController::ReleaseKey(int binding, double steadySeconds)
 {
   if (binding < 0 || binding >= physcam::NumberOfKeyBindings)
   {
     vtkErrorMacro(<< "ReleaseKey: refused, binding " << binding << " (bindings 0-"
                   << physcam::NumberOfKeyBindings - 1 << ")");
-    return;
+    return std::numeric_limits<double>::quiet_NaN();
   }
   Internals& impl = *this->Impl;
-  impl.Keys.Release(binding, impl.InputTime(steadySeconds, false));
+  const double t = impl.InputTime(steadySeconds, false);
+  impl.Keys.Release(binding, t);
+  return t;
+}
+
+bool vtkPhysicalCameraController::GetKeyHeld(int binding)
+{
+  return binding >= 0 && binding < physcam::NumberOfKeyBindings && this->Impl->Keys.IsHeld(binding);
+}
+
+double vtkPhysicalCameraController::GetSteadyTimeOf(double controllerSeconds)
+{
+  const Internals& impl = *this->Impl;
+  return impl.Ticking ? impl.SteadyTimeAt(controllerSeconds) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double vtkPhysicalCameraController::GetLastSkippedSeconds()
+{
+  return this->Impl->LastSkipped;
 }
 
 void vtkPhysicalCameraController::SetShift(bool on)

@@ -129,6 +129,15 @@ public:
   static double GetSteadyTime();
 
   /**
+   * A time of the controller's clock on the steady clock, while the clock
+   * runs in real time (NaN otherwise). After a stall's skip, an instant keeps
+   * its own steady time: the skipped span is not on the controller's clock.
+   */
+  double GetSteadyTimeOf(double controllerSeconds);
+  /// The span the last AdvanceRealTime skipped (a stall beyond 5 s), s; 0 when none.
+  double GetLastSkippedSeconds();
+
+  /**
    * Before the clock's first step: a press at steadySeconds (earlier than the
    * clock's start) moves the start back to it, since the camera was at rest
    * until then. Afterwards it does nothing.
@@ -173,12 +182,17 @@ public:
    * Q/E), each press and release at steadySeconds on the steady clock (NaN:
    * now). A press with shift pushes three times as hard. A tap counts (it
    * pushes for at least 50 ms) and a hold is timed by its events, not by the
-   * frames. FindKeyBinding gives a keysym's binding, or -1.
+   * frames. FindKeyBinding gives a keysym's binding, or -1. PressKey and
+   * ReleaseKey return the time on the controller's clock that the event
+   * counts from (GetSteadyTimeOf gives it on the steady clock), or NaN when
+   * refused.
    */
   static int GetNumberOfKeyBindings();
   static int FindKeyBinding(const char* keysym);
-  void PressKey(int binding, bool shift, double steadySeconds);
-  void ReleaseKey(int binding, double steadySeconds);
+  double PressKey(int binding, bool shift, double steadySeconds);
+  double ReleaseKey(int binding, double steadySeconds);
+  /// Whether a binding's key is held (a release autorepeat may yet take back counts as held).
+  bool GetKeyHeld(int binding);
   /// Shift held now (every held key pushes three times as hard while it is).
   void SetShift(bool on);
   /// The space key's brake (held).

@@ -81,6 +81,7 @@ struct vtkPhysicalCameraController::Internals
   double StyleTimeAt(double steady) const { return this->RealBaseTime + (steady - this->RealBase); }
   double SteadyTimeAt(double style) const { return this->RealBase + (style - this->RealBaseTime); }
   bool Ticking = false;
+  double LastSkipped = 0.0; // the span the last real-time advance skipped
   // In real time, and no step taken on the clock yet: its start may still
   // move back to an earlier event (the camera was at rest until then).
   bool ClockFresh = false;

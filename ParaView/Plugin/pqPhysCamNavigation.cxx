@@ -3,6 +3,7 @@
 
 #include "PhysCamInputPipeline.h"
 #include "PhysCamKeyTimeline.h"
+#include "vtkPhysicalCameraController.h"
 #include "PhysCamMemory.h"
 #include "PhysCamServerClock.h"
 #include "PhysCamXKeyState.h"
@@ -63,136 +64,6 @@
 #include <unistd.h>
 #include <vector>
 
-/**
- * The keys as an input source of the model: each binding's presses and
- * releases on the navigation's clock, kept as the style keeps its own
- * (physcam::KeyTimeline: a tap pushes for at least MinimumPress), and for
- * each fixed step the fraction of it that the key was held (a key held for a
- * third of a step pushes a third as hard), the steps numbered from an epoch
- * set when motion starts.
- */
-class vtkPhysCamQtKeySource : public vtkPhysicalCameraInputSource
-{
-public:
-  static vtkPhysCamQtKeySource* New();
-  vtkTypeMacro(vtkPhysCamQtKeySource, vtkPhysicalCameraInputSource);
-
-  static constexpr int Bindings = pqPhysCamNavigation::Bindings;
-  static_assert(Bindings <= physcam::KeyTimeline::MaxKeys, "a timeline holds every binding");
-
-  /// Step number step starts at time seconds on the clock.
-  void SetEpoch(long long step, double seconds)
-  {
-    this->EpochStep = step;
-    this->EpochTime = this->OnSteps(seconds);
-    this->Sampled = this->EpochTime;
-    this->Keys.Forget(this->EpochTime); // what ended before cannot count again
-  }
-  /**
-   * The steps skip the clock's span [from, from + length) (a stall beyond
-   * the longest catch-up), as the library's style skips it: the keys are
-   * kept on a clock without the span (KeyTimeline::Drop), so that a key held
-   * through it pushes on after it, a press or release within it counts from
-   * its start, and a tap wholly within it gives no push.
-   */
-  void Skip(double from, double length)
-  {
-    if (!(length > 0.0))
-    {
-      return;
-    }
-    const double at = this->OnSteps(from);
-    this->Keys.Drop(at, length);
-    this->SkippedBefore = this->Skipped();
-    this->SkipFrom = from;
-    this->SkipLength = length;
-  }
-  /// When step starts, on the steps' clock.
-  double StepTime(long long step, double stepLength) const
-  {
-    return this->EpochTime + static_cast<double>(step - this->EpochStep) * stepLength;
-  }
-  /// The clock's time that the steps' time t is (after the last skip).
-  double OnClock(double t) const { return t + this->Skipped(); }
-  /// A press or release at seconds, no earlier than the steps already taken
-  /// (they cannot take it any more): the time on the clock it counts from,
-  /// returned.
-  double Press(int binding, double seconds)
-  {
-    const double t = std::max(this->OnSteps(seconds), this->Sampled);
-    this->Keys.Press(binding, t);
-    return this->OnClock(t);
-  }
-  double Release(int binding, double seconds)
-  {
-    const double t = std::max(this->OnSteps(seconds), this->Sampled);
-    this->Keys.Release(binding, t);
-    return this->OnClock(t);
-  }
-  void ReleaseAll(double seconds)
-  {
-    const double t = std::max(this->OnSteps(seconds), this->Sampled);
-    for (int b = 0; b < Bindings; ++b)
-    {
-      this->Keys.Release(b, t);
-    }
-  }
-  bool IsHeld(int binding) const { return this->Keys.IsHeld(binding); }
-  bool AnyHeld() const
-  {
-    for (int b = 0; b < Bindings; ++b)
-    {
-      if (this->Keys.IsHeld(b))
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-  /// Whether a push (a held key, a tap's minimal push) is still to be stepped through.
-  bool AnyPending() const { return this->Keys.PushesAfter(this->Sampled); }
-
-  void Sample(long long step, double stepLength, double axes[6], unsigned int& buttons) override
-  {
-    buttons = 0;
-    const double t0 = this->EpochTime + static_cast<double>(step - this->EpochStep) * stepLength;
-    const double t1 = t0 + stepLength;
-    for (int b = 0; b < Bindings; ++b)
-    {
-      axes[physcam::KeyBindings[b].Axis] +=
-        physcam::KeyBindings[b].Sign * this->Keys.HeldWithin(b, t0, t1) / stepLength;
-    }
-    this->Sampled = t1;
-    this->Keys.Forget(t0); // stepped through
-  }
-
-protected:
-  vtkPhysCamQtKeySource() = default;
-  ~vtkPhysCamQtKeySource() override = default;
-
-private:
-  /// The clock's time seconds on the steps' clock, which skips the spans
-  /// skipped: a time within the last span is its start.
-  double OnSteps(double seconds) const
-  {
-    if (seconds >= this->SkipFrom + this->SkipLength)
-    {
-      return seconds - this->Skipped();
-    }
-    return std::min(seconds, this->SkipFrom) - this->SkippedBefore;
-  }
-
-  physcam::KeyTimeline Keys;
-  long long EpochStep = 0;
-  double EpochTime = 0.0;  ///< on the steps' clock
-  double Sampled = 0.0;    ///< the end of the last step sampled, on the steps' clock
-  /// All the spans skipped, seconds.
-  double Skipped() const { return this->SkippedBefore + this->SkipLength; }
-  double SkippedBefore = 0.0; ///< the spans skipped before the last one, seconds
-  double SkipFrom = -std::numeric_limits<double>::infinity(); ///< the last span's start, on the clock
-  double SkipLength = 0.0;    ///< and its length
-};
-vtkStandardNewMacro(vtkPhysCamQtKeySource);
 
 namespace
 {
@@ -285,8 +156,6 @@ pqPhysCamNavigation::pqPhysCamNavigation(QObject* parent)
 {
   this->Engine = vtkSmartPointer<vtkInteractorStylePhysicalCamera>::New();
   this->Engine->AutoCharacteristicLengthOff();
-  this->Keys = vtkSmartPointer<vtkPhysCamQtKeySource>::New();
-  this->Engine->AddInputSource(this->Keys);
   // A source's button set to reset the camera: ParaView's reset, after the
   // Advance whose step took the press (the model writes the camera until then).
   vtkNew<vtkCallbackCommand> buttons;
@@ -853,7 +722,7 @@ void pqPhysCamNavigation::setEnabled(bool on)
   {
     this->stopMoving();
     this->dropHeldBackReleases();
-    this->Keys->ReleaseAll(this->clockNow());
+    this->Engine->GetController()->ReleaseAllKeys();
     this->Engine->SetBrake(false);
     this->BrakeHeld = false;
   }
@@ -1074,6 +943,10 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
   auto* key = static_cast<QKeyEvent*>(event);
   const bool press = event->type() == QEvent::KeyPress;
   const int binding = BindingOf(key->key());
+  // Shift pushes three times as hard while it is held, and a key pressed
+  // with it keeps that push (as the library's style has it).
+  this->ShiftHeld = (key->modifiers() & Qt::ShiftModifier) != 0;
+  this->Engine->GetController()->SetShift(this->ShiftHeld);
   // A repeat Qt recognised is neither a press nor a release; a press after a
   // held-back release is looked at (it may be the repeat Qt missed).
   const bool repeat =
@@ -1088,7 +961,7 @@ bool pqPhysCamNavigation::eventFilter(QObject* watched, QEvent* event)
     }
     if (!press && !repeat)
     {
-      if (binding >= 0 && this->Keys->IsHeld(binding))
+      if (binding >= 0 && this->Engine->GetController()->GetKeyHeld(binding))
       {
         this->bindingKey(binding, key->key(), key->nativeScanCode(), false, this->keyTime(key));
       }
@@ -1178,7 +1051,7 @@ void pqPhysCamNavigation::bindingKey(int binding, int qtKey, unsigned int keycod
       // After a release held back: the repeat's press (its stamp, within
       // the timeline's autorepeat gap) takes the release back; a later one
       // is a new press after a real release.
-      const double at = this->Keys->Press(binding, t);
+      const double at = this->modelKey(binding, true, t);
       this->XKeys.Forget(back.Ticket);
       const bool repeated = at - back.Time <= physcam::KeyTimeline::AutorepeatGap;
       if (!repeated)
@@ -1189,7 +1062,7 @@ void pqPhysCamNavigation::bindingKey(int binding, int qtKey, unsigned int keycod
       back = HeldBackRelease();
       return;
     }
-    if (this->Keys->IsHeld(binding))
+    if (this->Engine->GetController()->GetKeyHeld(binding))
     {
       return; // held already
     }
@@ -1197,14 +1070,14 @@ void pqPhysCamNavigation::bindingKey(int binding, int qtKey, unsigned int keycod
     {
       this->startMoving(t); // from the press: its whole push counts
     }
-    this->reportKey(qtKey, true, this->Keys->Press(binding, t));
+    this->reportKey(qtKey, true, this->modelKey(binding, true, t));
     return;
   }
-  if (!this->Keys->IsHeld(binding))
+  if (!this->Engine->GetController()->GetKeyHeld(binding))
   {
     return;
   }
-  const double at = this->Keys->Release(binding, t);
+  const double at = this->modelKey(binding, false, t);
   // On X the release may be a repeat's that Qt took for real: held back
   // until the server tells (its answer comes within a round trip).
   if (!this->XKeysTried && QGuiApplication::platformName() == QLatin1String("xcb"))
@@ -1345,14 +1218,39 @@ bool pqPhysCamNavigation::cameraMovedByOthers()
 void pqPhysCamNavigation::restartFrom(double now)
 {
   // From the pose the camera has now, at rest (ParaView or the user may have
-  // moved it), the model's steps counted from now.
+  // moved it), the controller's clock started at now (its steps give the
+  // keys and the device's reports by their own times on the steady clock).
   this->Engine->ResetState();
   this->Engine->Advance(0.0);
-  this->Keys->SetEpoch(this->Engine->GetStepCount(), now);
-  // The device's reports by their own times, on the same clock.
-  this->Engine->SetRealTimeOrigin(this->Engine->GetStepCount(), this->SteadyAtClockStart + now);
-  this->LastTick = now;
+  vtkPhysicalCameraController* controller = this->Engine->GetController();
+  controller->StopRealTime();
+  controller->StartRealTime();
+  controller->StartClockAt(this->SteadyAtClockStart + now);
   this->Written = PoseOf(this->View->getRenderViewProxy()->GetActiveCamera());
+}
+
+double pqPhysCamNavigation::modelKey(int binding, bool press, double t)
+{
+  // The controller's timed keys (the library's one key table), stamped on
+  // the steady clock; the time it counts from, back on the navigation's clock.
+  vtkPhysicalCameraController* controller = this->Engine->GetController();
+  const double steady = this->SteadyAtClockStart + t;
+  const double at =
+    press ? controller->PressKey(binding, this->ShiftHeld, steady) : controller->ReleaseKey(binding, steady);
+  const double counted = controller->GetSteadyTimeOf(at);
+  return std::isfinite(counted) ? counted - this->SteadyAtClockStart : t;
+}
+
+bool pqPhysCamNavigation::anyKeyHeld() const
+{
+  for (int b = 0; b < Bindings; ++b)
+  {
+    if (this->Engine->GetController()->GetKeyHeld(b))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool pqPhysCamNavigation::deviceDeflected() const
@@ -1394,7 +1292,8 @@ void pqPhysCamNavigation::stopMoving()
   this->Moving = false;
   this->Timer.stop();
   this->dropHeldBackReleases();
-  this->Keys->ReleaseAll(this->clockNow());
+  this->Engine->GetController()->ReleaseAllKeys();
+  this->Engine->GetController()->StopRealTime();
   if (this->View)
   {
     const double seconds = this->clockNow() - this->MotionStart;
@@ -1433,7 +1332,7 @@ void pqPhysCamNavigation::tick()
   {
     // ParaView moved the camera (reset camera, a link, an animation, undo):
     // the motion stops there, and goes on from there if a key is held.
-    const bool held = this->Keys->AnyHeld() || this->anyHeldBack();
+    const bool held = this->anyKeyHeld() || this->anyHeldBack();
     this->report("camera moved by ParaView " + this->poseText());
     this->restartFrom(now);
     if (!held)
@@ -1442,32 +1341,27 @@ void pqPhysCamNavigation::tick()
     }
     return;
   }
-  // The whole time since the last frame (the model steps it in fixed steps
-  // and keeps the remainder), no further than a release that may yet be
-  // taken back. A stall, as the library's style takes one: the steps catch
-  // up its first MaxCatchUpSeconds with the input of those seconds (the
-  // keys' and the device's, each at its own time), and the rest of it is
-  // dropped from the steps' clock, its input with it.
+  // The time up to now (the controller steps it in fixed steps and keeps
+  // the remainder), no further than a release that may yet be taken back.
+  // A stall, as the library's style takes one: the steps catch up its first
+  // 5 s with the input of those seconds (the keys' and the device's, each at
+  // its own time), and the rest of it is dropped from the controller's
+  // clock, its input with it.
   const double until = this->settleReleases(now);
-  double elapsed = std::max(0.0, until - this->LastTick);
-  const double skipped = elapsed > MaxCatchUpSeconds ? elapsed - MaxCatchUpSeconds : 0.0;
-  elapsed -= skipped;
-  this->LastTick = std::max(this->LastTick, until);
   if (this->Device)
   {
     this->Device->Poll(); // its reports, for the steps to come
   }
-  this->Engine->Advance(elapsed);
+  vtkPhysicalCameraController* controller = this->Engine->GetController();
+  // (The controller stops short of a release the autorepeat gap takes back:
+  // given until beyond it, it steps to until.)
+  controller->AdvanceRealTimeTo(
+    this->SteadyAtClockStart + until + physcam::KeyTimeline::AutorepeatGap);
+  const double skipped = controller->GetLastSkippedSeconds();
   if (skipped > 0.0)
   {
-    this->Keys->Skip(until - skipped, skipped);
-    // The device's reports: the next step at its time after the span.
-    const long long next = this->Engine->GetStepCount();
-    this->Engine->SetRealTimeOrigin(next,
-      this->SteadyAtClockStart +
-        this->Keys->OnClock(this->Keys->StepTime(next, this->Engine->GetParameters()->GetTimeStep())));
     this->report(QString("stall %1 s: its first %2 s stepped, %3 s skipped")
-                   .arg(elapsed + skipped, 0, 'f', 3)
+                   .arg(MaxCatchUpSeconds + skipped, 0, 'f', 3)
                    .arg(MaxCatchUpSeconds, 0, 'f', 3)
                    .arg(skipped, 0, 'f', 3));
   }
@@ -1480,9 +1374,9 @@ void pqPhysCamNavigation::tick()
   ++this->Frames;
   this->resetCameraIfAsked();
 
-  if (!this->Keys->AnyHeld() && !this->anyHeldBack() && !this->Keys->AnyPending() &&
-    !this->deviceDeflected() &&
-    this->Engine->IsAtRest())
+  // At rest: no key held or pushing still (the controller's input), no
+  // release held back, the device not deflected, every body still.
+  if (!this->anyHeldBack() && !this->deviceDeflected() && this->Engine->IsAtRest())
   {
     this->stopMoving();
   }

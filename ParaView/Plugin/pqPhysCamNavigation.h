@@ -12,8 +12,9 @@
  *   wherever it goes): W/S, A/D, R/F
  *   push along the camera's axes, the arrows and Q/E turn, Shift pushes three
  *   times as hard, Space brakes while held, 1 ... 9 and 0 choose the presets.
- *   They reach the model as an input source (vtkPhysicalCameraInputSource),
- *   each press and release at the time the window system stamped it
+ *   They reach the controller's timed keys (vtkPhysicalCameraController::
+ *   PressKey, the library's one key table; T walks the targets), each press
+ *   and release at the time the window system stamped it
  *   (QKeyEvent::timestamp), so a push lasts as long as the key was held,
  *   whatever the frame times and however late an event was handled.
  *   A held key's auto-repeat is not a new press: Qt marks most repeats
@@ -21,7 +22,8 @@
  *   until the X server says the key is up or a press with its stamp takes it
  *   back (physcam::XKeyState), and the model steps no further than that
  *   release meanwhile.
- * - A timer steps the model while something moves, and only then.
+ * - A timer steps the controller's clock (AdvanceRealTimeTo: its catch-up
+ *   and its skip of a stall) while something moves, and only then.
  * - Every frame goes through the view's interactor (its interaction events,
  *   then a render), so ParaView's level of detail and remote rendering apply.
  * - The characteristic length comes from the bounds of the data shown in the
@@ -71,7 +73,6 @@ class pqOutputPort;
 class pqView;
 class pqRenderView;
 class vtkInteractorStylePhysicalCamera;
-class vtkPhysCamQtKeySource;
 class vtkSpaceballDevice;
 
 class pqPhysCamNavigation : public QObject
@@ -223,6 +224,10 @@ private:
   double keyTime(const QKeyEvent* key);
   /// A press or release of binding (Qt key qtKey, X keycode keycode) at t.
   void bindingKey(int binding, int qtKey, unsigned int keycode, bool press, double t);
+  /// The press or release taken by the controller's timed keys; the time it
+  /// counts from, on the navigation's clock.
+  double modelKey(int binding, bool press, double t);
+  bool anyKeyHeld() const;
   /// The held-back releases the server has answered for, or that waited
   /// MaxReleaseWait: taken as real. Returns the time the model may step to.
   double settleReleases(double now);
@@ -252,6 +257,7 @@ private:
   bool Enabled = true;
   bool Moving = false;
   bool BrakeHeld = false;
+  bool ShiftHeld = false; ///< as the last key event had it
   bool BrakeButton = false;
   QString Preset;
   QPointer<pqRenderView> View;
@@ -261,13 +267,11 @@ private:
   int ResetAsked = 0; ///< the button (from 1) whose press asks for ParaView's reset, or 0
   QElapsedTimer Clock;
   double SteadyAtClockStart = 0.0; ///< the steady clock's time (s) when Clock started
-  double LastTick = 0.0;
   double MotionStart = 0.0; ///< when the motion began, on the clock
   long long Frames = 0;     ///< frames drawn since
   std::array<double, 9> Written{}; ///< the pose the model wrote last
   vtkSmartPointer<vtkInteractorStylePhysicalCamera> Engine;
   PhysCamProxyTargets Targets;
-  vtkSmartPointer<vtkPhysCamQtKeySource> Keys;
   vtkSmartPointer<vtkSpaceballDevice> Device;
   QTimer DeviceTimer;
   QMetaObject::Connection StillFrame; ///< the still render after a rest, once
