@@ -495,12 +495,16 @@ if (PHYSCAM_WRAP_PYTHON)
   # Real X input (xdotool) into the real window, outcomes read from what the
   # program prints; on an X server of its own, so that no other test's window
   # takes the keyboard focus meanwhile.
-  add_test(NAME x.window.keys
-    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
-      "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-      "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_keys.py")
-  set_tests_properties(x.window.keys PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
+  # physcam_x_window_test(part timeout): X/test_window_<part>.py as x.window.<part>.
+  function (physcam_x_window_test part timeout)
+    add_test(NAME x.window.${part}
+      COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+        "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+        "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_${part}.py")
+    set_tests_properties(x.window.${part} PROPERTIES TIMEOUT ${timeout}
+      ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
+  endfunction ()
+  physcam_x_window_test(keys 300)
   # The X server's key state that the ParaView plugin asks (plain C++ over
   # xcb), with keys held through xdotool on an X server of its own.
   find_package(X11)
@@ -516,18 +520,9 @@ if (PHYSCAM_WRAP_PYTHON)
   endif ()
   # Every key, the mouse, coasting, the walkthrough's own keys, the presets,
   # and the CPU at rest with and without a device; and vedo.
-  add_test(NAME x.window.use
-    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
-      "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-      "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_use.py")
-  set_tests_properties(x.window.use PROPERTIES TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
-  add_test(NAME x.window.targets
-    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
-      "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-      "${CMAKE_CURRENT_SOURCE_DIR}/X/test_window_targets.py")
-  set_tests_properties(x.window.targets PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
+  physcam_x_window_test(use 600)
+  # The targets: T walks them, W carries the flashlight, the orbit keeps its pivot.
+  physcam_x_window_test(targets 300)
   add_test(NAME x.vedo
     COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
       "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider

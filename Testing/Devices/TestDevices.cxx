@@ -438,6 +438,15 @@ double SteadyNow()
 // its queueing here and the poll that saw it. No report for StaleTimeout
 // before a step is zero, as the poll has it; a step before the connection
 // (no report yet) is zero.
+// The x axis a step at steady time t takes from the device (its axes into axes).
+double SampleXAt(vtkSpaceballDevice* device, double t, double axes[6])
+{
+  unsigned int buttons = 0;
+  device->SetStepTime(t);
+  device->Sample(0, 1.0 / 240.0, axes, buttons);
+  return axes[0];
+}
+
 TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
 {
   auto hid = std::make_shared<FakeHid>();
@@ -459,13 +468,7 @@ TEST(HidBackend, EachStepGetsTheReportOfItsOwnTime)
     });
   device->AddObserver(vtkPhysicalCameraInputSource::InputEvent, news);
   double axes[6];
-  auto sampleAt = [&](double t)
-  {
-    unsigned int buttons = 0;
-    device->SetStepTime(t);
-    device->Sample(0, 1.0 / 240.0, axes, buttons);
-    return axes[0];
-  };
+  auto sampleAt = [&](double t) { return SampleXAt(device, t, axes); };
 
   const double queuedA = SteadyNow();
   hid->Queue(EncodeHidCombined({ 350, 0, 0, 0, 0, 0 }));
@@ -587,13 +590,7 @@ TEST(HidBackend, APipelineChangeReachesTheReportsKept)
       return axes[0] > 0.1;
     }));
   const double read = SteadyNow();
-  auto sampleAt = [&](double t)
-  {
-    unsigned int buttons = 0;
-    device->SetStepTime(t);
-    device->Sample(0, 1.0 / 240.0, axes, buttons);
-    return axes[0];
-  };
+  auto sampleAt = [&](double t) { return SampleXAt(device, t, axes); };
   const double before = sampleAt(read);
   ASSERT_GT(before, 0.1);
   device->SetAxisInverted(0, true);

@@ -20,6 +20,8 @@ from paraview.simple import (Connect, Disconnect, GetOpacityTransferFunction, Lo
                              Wavelet)
 
 PLUGIN = os.environ["PHYSCAM_PARAVIEW_PLUGIN"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pvservers import listening  # noqa: E402
 
 
 def check(image, dimensions):
@@ -112,18 +114,6 @@ assert no_function.GetDataInformation().GetNumberOfPoints() == 0, "refused: no o
 outside = globals()["PhysicalCameraVolumeField"](Input=wavelet, IsoValue=1e6)
 outside.UpdatePipeline()
 assert outside.GetDataInformation().GetNumberOfPoints() == 0, "refused: nothing is visible"
-
-def listening(server, what):
-    """Until the server says it listens (its "Accepting connection(s)" line),
-    with a deadline; an end of its output before that is a server that died."""
-    deadline = time.monotonic() + 60.0
-    for line in server.stdout:
-        if "Accepting connection" in line:
-            return
-        if time.monotonic() > deadline:
-            break
-    raise AssertionError("%s did not start listening" % what)
-
 
 # Client-server: a pvserver on a free port, the plugin on both sides.
 with socket.socket() as s:

@@ -11,16 +11,15 @@ velocity preset has m = 1 kg and k = 8 N s/m, I = 1 kg m^2 and 8 N m s/rad
 for rotation, and no static friction."""
 import math
 import os
-import socket
-import subprocess
 import sys
-import time
 
 from paraview import servermanager
 from paraview.simple import (AddLight, Cone, Connect, Disconnect, GetActiveView, GetDisplayProperties,
                              LoadPlugin, Render, Show)
 
 PLUGIN = os.environ["PHYSCAM_PARAVIEW_PLUGIN"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pvservers import pvserver  # noqa: E402
 LoadPlugin(PLUGIN, remote=False, ns=globals())
 from physcam_paraview.targets import ProxyTargets  # noqa: E402
 
@@ -121,31 +120,11 @@ def fly_targets(where):
 fly_targets("built-in")
 
 
-def listening(server, what):
-    """Until the server says it listens, with a deadline."""
-    deadline = time.monotonic() + 60.0
-    for line in server.stdout:
-        if "Accepting connection" in line:
-            return
-        if time.monotonic() > deadline:
-            break
-    raise AssertionError("%s did not start listening" % what)
-
-
-with socket.socket() as s:
-    s.bind(("localhost", 0))
-    port = s.getsockname()[1]
-server = subprocess.Popen(["pvserver", "--server-port=%d" % port],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-try:
-    listening(server, "pvserver")
+with pvserver() as port:
     Disconnect()
     Connect("localhost", port)
     LoadPlugin(PLUGIN, remote=True, ns=globals())
     assert servermanager.ActiveConnection.IsRemote()
     fly_targets("pvserver")
     Disconnect()
-finally:
-    server.terminate()
-    server.wait(timeout=30)
 print("PhysCamParaView targets: a light, a representation and the orbit, built-in and on pvserver")

@@ -11,11 +11,10 @@ import os
 import sys
 import time
 
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkRenderingCore import vtkCamera
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from xwindow import Program, direction, dot, pose, turned, xdotool  # noqa: E402
+from xwindow import Program, direction, dot, png_rows, pose, turned, xdotool  # noqa: E402
 
 WIDTH, HEIGHT = 480, 300
 
@@ -30,18 +29,6 @@ def numbers_after(line, word, count=3):
     words = line.split()
     at = words.index(word)
     return [float(w.strip("()")) for w in words[at + 1:at + 1 + count]]
-
-
-def image(png):
-    reader = vtkPNGReader()
-    reader.SetFileName(png)
-    reader.Update()
-    out = reader.GetOutput()
-    width, height, _ = out.GetDimensions()
-    scalars = out.GetPointData().GetScalars()
-    # Rows from the top, as the screen has them.
-    return [[scalars.GetTuple(((height - 1 - y) * width) + x)[:3] for x in range(width)]
-            for y in range(height)]
 
 
 def lit(shot, dark, top=110):
@@ -59,7 +46,7 @@ def screenshot(program, folder):
     """The Print key: the window now, as the program wrote it."""
     xdotool("key", "Print")
     line = program.wait_for("screenshot")
-    return image(os.path.join(folder, line.split()[-1]))
+    return png_rows(os.path.join(folder, line.split()[-1]))
 
 
 # T takes the flashlight; W carries it towards the corridor's wall it lights
@@ -130,9 +117,11 @@ def test_the_orbit_keeps_the_picked_point_on_screen(folder):
             xdotool("key", "t")
             program.wait_for("target " + target)
         xdotool("key", "t")
-        line = program.wait_for("target orbit")
-        pivot = numbers_after(line, "pivot")
-        start = pose(line.rstrip(")"))  # the camera the pivot was picked from
+        pivot = numbers_after(program.wait_for("target orbit"), "pivot")
+        # The camera at rest about it (the walk's legs may still have been
+        # settling the eye when the orbit was taken: a translation, which an
+        # orbit carries as the camera would): the start of a pure turn.
+        start = pose(program.wait_for("orbit:"))
         picked = project(start, pivot)
         print("the pivot %s at %.2f %.2f on the screen" % (pivot, picked[0], picked[1]))
         assert math.dist(picked, (300.0, 170.0)) < 1.5, picked

@@ -17,14 +17,13 @@ import time
 
 import pytest
 
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from physcam import vtkPhysicalCameraParameters
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from xwindow import (  # noqa: E402
-    Magellan, Program, cpu_share_over, direction, dot, turned, xdotool)
+    Magellan, Program, cpu_share_over, direction, dot, png_rows, turned, xdotool)
 
 
 def walkthrough(folder, *args):
@@ -229,20 +228,8 @@ def red(pixel):
 
 def pixels(png, x0, y0, x1, y1, keep):
     """Pixels of a box (x right, y down from the top) for which keep(rgb) holds."""
-    reader = vtkPNGReader()
-    reader.SetFileName(png)
-    reader.Update()
-    image = reader.GetOutput()
-    height = image.GetDimensions()[1]
-    scalars = image.GetPointData().GetScalars()
-    width = image.GetDimensions()[0]
-    count = 0
-    for y in range(y0, y1):
-        row = (height - 1 - y) * width  # VTK's rows go up from the bottom
-        for x in range(x0, x1):
-            if keep(scalars.GetTuple(row + x)):
-                count += 1
-    return count
+    rows = png_rows(png)
+    return sum(1 for y in range(y0, y1) for x in range(x0, x1) if keep(rows[y][x]))
 
 
 # H hides and shows the help overlay: told on standard output and seen in

@@ -93,6 +93,20 @@ class Program:
         self.process.wait(timeout=30)
 
 
+def png_rows(path):
+    """The RGB pixels of a PNG, row by row from the top (as the screen has them)."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    width, height, _ = image.GetDimensions()
+    scalars = image.GetPointData().GetScalars()
+    # VTK's rows go up from the bottom.
+    return [[scalars.GetTuple((height - 1 - y) * width + x)[:3] for x in range(width)]
+            for y in range(height)]
+
+
 def pose(line):
     """(position, focal point, view up) of a pose line."""
     words = line.split()
