@@ -1102,65 +1102,12 @@ int RunHeadless(App& app, const std::string& dataFolder)
     keys, video.c_str());
   return 0;
 }
-} // namespace
-
-int main(int argc, char* argv[])
+// The camera: the scene's length, the preset, a parameter file, the body and
+// its collision, the viscosity field. Returns -1 to go on, else the exit code.
+int SetUpCamera(App& app)
 {
-  App app;
   Options& o = app.Opt;
-  const int parsed = ParseOptions(argc, argv, o);
-  if (parsed >= 0)
-  {
-    return parsed;
-  }
-  const char* display = std::getenv("DISPLAY");
-  const bool interactive = !o.Headless && display && *display;
-  if (!display || !*display)
-  {
-    // VTK renders through X here, also off screen.
-    return Fail("rendering needs an X display, also off screen; without a screen run it under "
-                "a virtual one: xvfb-run -a physcam-walkthrough ... (scripts/walkthrough does)");
-  }
-
-  const std::string dataFolder = wt::FindDataFolder(argv[0]);
-  app.Renderer->SetBackground(0.56, 0.66, 0.8);
-  app.Renderer->SetBackground2(0.2, 0.26, 0.4);
-  app.Renderer->GradientBackgroundOn();
-  app.Window->SetSize(o.Width, o.Height);
-  app.Window->SetWindowName("PhysCam walkthrough");
-  app.Window->SetMultiSamples(0);
-  app.Window->AddRenderer(app.Renderer);
-  if (!interactive)
-  {
-    app.Window->SetOffScreenRendering(1);
-  }
-
-  // The scene.
   std::string error;
-  if (o.File.empty())
-  {
-    if (dataFolder.empty())
-    {
-      return Fail("the built-in building is not found: set PHYSCAM_DATA_DIR to the Data folder "
-                  "(physcam-make-data remakes it)");
-    }
-    error = wt::LoadBuilding(dataFolder, app.Renderer, app.Scene);
-  }
-  else
-  {
-    error = wt::LoadFile(o.File, app.Renderer, app.Window, app.Scene);
-  }
-  if (!error.empty())
-  {
-    return Fail(error);
-  }
-  if (app.Scene.Kind != wt::Scene::VOLUME)
-  {
-    vtkNew<vtkLightKit> lights;
-    lights->SetKeyLightIntensity(0.9);
-    lights->AddLightsToRenderer(app.Renderer);
-  }
-  // The camera.
   app.Style->SetDefaultRenderer(app.Renderer);
   vtkPhysicalCameraParameters* parameters = app.Style->GetParameters();
   if (app.Scene.CharacteristicLength > 0.0)
@@ -1223,76 +1170,88 @@ int main(int argc, char* argv[])
   {
     return Fail("the volume's collision field was refused");
   }
-  if (o.HasInside)
-  {
-    // There, looking the same way, with a body (explore's size when the
-    // preset has none) that the scene's walls hold.
-    if (o.NoCollision || !(app.Scene.Collision || app.Style->GetCollideWithScene()))
-    {
-      return Fail("--inside needs the scene's walls: a volume's field or a surface's collision");
-    }
-    // How far the walls are there: a start inside what is visible (or on
-    // its surface) has no cavity to stay in.
-    const auto measure = [&](double v)
-    {
-      char text[64];
-      std::snprintf(text, sizeof(text), "%.3g%s%s", v, app.Scene.LengthUnit.empty() ? "" : " ",
-        app.Scene.LengthUnit.c_str());
-      return std::string(text);
-    };
-    char insideText[96];
-    std::snprintf(insideText, sizeof(insideText), "%g,%g,%g", o.Inside[0], o.Inside[1], o.Inside[2]);
-    double clearance = std::numeric_limits<double>::infinity();
-    if (app.Scene.Collision)
-    {
-      vtkNew<vtkPoints> at;
-      at->InsertNextPoint(o.Inside);
-      vtkNew<vtkPolyData> probe;
-      probe->SetPoints(at);
-      vtkNew<vtkProbeFilter> sample;
-      sample->SetInputData(probe);
-      sample->SetSourceData(app.Scene.Collision);
-      sample->Update();
-      vtkDataArray* d = sample->GetOutput()->GetPointData()->GetArray("Distance");
-      vtkDataArray* valid = sample->GetOutput()->GetPointData()->GetArray(sample->GetValidPointMaskArrayName());
-      if (!d || !valid || valid->GetTuple1(0) == 0.0)
-      {
-        return Fail(std::string("--inside ") + insideText + " is outside the volume");
-      }
-      clearance = d->GetTuple1(0);
-      if (!(clearance > 0.0))
-      {
-        return Fail(std::string("--inside ") + insideText + " is in what the volume shows (" + measure(-clearance) +
-          " deep), not in a cavity: choose a point where the values are below the iso-value");
-      }
-    }
-    // A body that fits where it starts: the preset's (explore's size when it
-    // has none), at most half the distance to the walls there.
-    double radius = parameters->GetCollisionRadius();
-    if (!(radius > 0.0))
-    {
-      radius = 0.01 * parameters->GetCharacteristicLength();
-    }
-    if (radius > 0.5 * clearance)
-    {
-      radius = 0.5 * clearance;
-      std::printf("physcam-walkthrough: a body of radius %s, to fit where it starts (%s from the "
-                  "walls)\n",
-        measure(radius).c_str(), measure(clearance).c_str());
-    }
-    parameters->SetCollisionRadius(radius);
-    vtkCamera* camera = app.Renderer->GetActiveCamera();
-    double position[3], focal[3];
-    camera->GetPosition(position);
-    camera->GetFocalPoint(focal);
-    camera->SetPosition(o.Inside);
-    camera->SetFocalPoint(o.Inside[0] + focal[0] - position[0],
-      o.Inside[1] + focal[1] - position[1], o.Inside[2] + focal[2] - position[2]);
-    app.Renderer->ResetCameraClippingRange();
-    app.Style->Advance(0.0);
-  }
+  return -1;
+}
 
-  // What is shown over the scene.
+// --inside: the camera placed there, looking the same way, with a body that
+// fits where it starts. Returns -1 to go on, else the exit code.
+int StartInside(App& app)
+{
+  Options& o = app.Opt;
+  vtkPhysicalCameraParameters* parameters = app.Style->GetParameters();
+  // There, looking the same way, with a body (explore's size when the
+  // preset has none) that the scene's walls hold.
+  if (o.NoCollision || !(app.Scene.Collision || app.Style->GetCollideWithScene()))
+  {
+    return Fail("--inside needs the scene's walls: a volume's field or a surface's collision");
+  }
+  // How far the walls are there: a start inside what is visible (or on
+  // its surface) has no cavity to stay in.
+  const auto measure = [&](double v)
+  {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%.3g%s%s", v, app.Scene.LengthUnit.empty() ? "" : " ",
+      app.Scene.LengthUnit.c_str());
+    return std::string(text);
+  };
+  char insideText[96];
+  std::snprintf(insideText, sizeof(insideText), "%g,%g,%g", o.Inside[0], o.Inside[1], o.Inside[2]);
+  double clearance = std::numeric_limits<double>::infinity();
+  if (app.Scene.Collision)
+  {
+    vtkNew<vtkPoints> at;
+    at->InsertNextPoint(o.Inside);
+    vtkNew<vtkPolyData> probe;
+    probe->SetPoints(at);
+    vtkNew<vtkProbeFilter> sample;
+    sample->SetInputData(probe);
+    sample->SetSourceData(app.Scene.Collision);
+    sample->Update();
+    vtkDataArray* d = sample->GetOutput()->GetPointData()->GetArray("Distance");
+    vtkDataArray* valid = sample->GetOutput()->GetPointData()->GetArray(sample->GetValidPointMaskArrayName());
+    if (!d || !valid || valid->GetTuple1(0) == 0.0)
+    {
+      return Fail(std::string("--inside ") + insideText + " is outside the volume");
+    }
+    clearance = d->GetTuple1(0);
+    if (!(clearance > 0.0))
+    {
+      return Fail(std::string("--inside ") + insideText + " is in what the volume shows (" + measure(-clearance) +
+        " deep), not in a cavity: choose a point where the values are below the iso-value");
+    }
+  }
+  // A body that fits where it starts: the preset's (explore's size when it
+  // has none), at most half the distance to the walls there.
+  double radius = parameters->GetCollisionRadius();
+  if (!(radius > 0.0))
+  {
+    radius = 0.01 * parameters->GetCharacteristicLength();
+  }
+  if (radius > 0.5 * clearance)
+  {
+    radius = 0.5 * clearance;
+    std::printf("physcam-walkthrough: a body of radius %s, to fit where it starts (%s from the "
+                "walls)\n",
+      measure(radius).c_str(), measure(clearance).c_str());
+  }
+  parameters->SetCollisionRadius(radius);
+  vtkCamera* camera = app.Renderer->GetActiveCamera();
+  double position[3], focal[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  camera->SetPosition(o.Inside);
+  camera->SetFocalPoint(o.Inside[0] + focal[0] - position[0],
+    o.Inside[1] + focal[1] - position[1], o.Inside[2] + focal[2] - position[2]);
+  app.Renderer->ResetCameraClippingRange();
+  app.Style->Advance(0.0);
+  return -1;
+}
+
+// What is shown over the scene: the HUD, the targets' cycle and, in the
+// window, the HUD brought up to date before each render.
+void SetUpOverlays(App& app, bool interactive)
+{
+  Options& o = app.Opt;
   if (!o.NoHud)
   {
     app.Hud.Attach(app.Renderer, app.Style);
@@ -1326,6 +1285,81 @@ int main(int argc, char* argv[])
   {
     app.Renderer->AddObserver(vtkCommand::StartEvent, beforeRender);
   }
+
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  App app;
+  Options& o = app.Opt;
+  const int parsed = ParseOptions(argc, argv, o);
+  if (parsed >= 0)
+  {
+    return parsed;
+  }
+  const char* display = std::getenv("DISPLAY");
+  const bool interactive = !o.Headless && display && *display;
+  if (!display || !*display)
+  {
+    // VTK renders through X here, also off screen.
+    return Fail("rendering needs an X display, also off screen; without a screen run it under "
+                "a virtual one: xvfb-run -a physcam-walkthrough ... (scripts/walkthrough does)");
+  }
+
+  const std::string dataFolder = wt::FindDataFolder(argv[0]);
+  app.Renderer->SetBackground(0.56, 0.66, 0.8);
+  app.Renderer->SetBackground2(0.2, 0.26, 0.4);
+  app.Renderer->GradientBackgroundOn();
+  app.Window->SetSize(o.Width, o.Height);
+  app.Window->SetWindowName("PhysCam walkthrough");
+  app.Window->SetMultiSamples(0);
+  app.Window->AddRenderer(app.Renderer);
+  if (!interactive)
+  {
+    app.Window->SetOffScreenRendering(1);
+  }
+
+  // The scene.
+  std::string error;
+  if (o.File.empty())
+  {
+    if (dataFolder.empty())
+    {
+      return Fail("the built-in building is not found: set PHYSCAM_DATA_DIR to the Data folder "
+                  "(physcam-make-data remakes it)");
+    }
+    error = wt::LoadBuilding(dataFolder, app.Renderer, app.Scene);
+  }
+  else
+  {
+    error = wt::LoadFile(o.File, app.Renderer, app.Window, app.Scene);
+  }
+  if (!error.empty())
+  {
+    return Fail(error);
+  }
+  if (app.Scene.Kind != wt::Scene::VOLUME)
+  {
+    vtkNew<vtkLightKit> lights;
+    lights->SetKeyLightIntensity(0.9);
+    lights->AddLightsToRenderer(app.Renderer);
+  }
+  const int configured = SetUpCamera(app);
+  if (configured >= 0)
+  {
+    return configured;
+  }
+  if (o.HasInside)
+  {
+    const int placed = StartInside(app);
+    if (placed >= 0)
+    {
+      return placed;
+    }
+  }
+  SetUpOverlays(app, interactive);
 
   if (!o.PlayPath.empty())
   {
