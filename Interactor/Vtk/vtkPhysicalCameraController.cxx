@@ -360,7 +360,8 @@ double vtkPhysicalCameraController::PressKey(int binding, bool shift, double ste
   impl.KeyShifted[binding] = shift;
   const double t = impl.InputTime(steadySeconds, true);
   impl.Keys.Press(binding, t);
-  return t;
+  // It takes effect from the next step on: the steps taken already had it up.
+  return std::max(t, impl.StepStart);
 }
 
 double vtkPhysicalCameraController::ReleaseKey(int binding, double steadySeconds)
@@ -374,7 +375,8 @@ double vtkPhysicalCameraController::ReleaseKey(int binding, double steadySeconds
   Internals& impl = *this->Impl;
   const double t = impl.InputTime(steadySeconds, false);
   impl.Keys.Release(binding, t);
-  return t;
+  // The steps taken already had the key down: it is up from the next one.
+  return std::max(t, impl.StepStart);
 }
 
 bool vtkPhysicalCameraController::GetKeyHeld(int binding)

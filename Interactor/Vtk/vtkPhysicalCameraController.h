@@ -184,8 +184,9 @@ public:
    * pushes for at least 50 ms) and a hold is timed by its events, not by the
    * frames. FindKeyBinding gives a keysym's binding, or -1. PressKey and
    * ReleaseKey return the time on the controller's clock that the event
-   * counts from (GetSteadyTimeOf gives it on the steady clock), or NaN when
-   * refused.
+   * takes effect from: its own, or the end of the steps already taken when
+   * they had passed it (GetSteadyTimeOf gives it on the steady clock); NaN
+   * when refused.
    */
   static int GetNumberOfKeyBindings();
   static int FindKeyBinding(const char* keysym);
