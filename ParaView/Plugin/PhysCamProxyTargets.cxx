@@ -4,6 +4,7 @@
 #include "vtkPhysicalCameraController.h"
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkCubeSource.h>
@@ -16,12 +17,63 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
 #include <functional>
 
 namespace
 {
 // The Light Inspector's Coords (vtkLight's light types).
 constexpr int SceneCoordinates = 3;
+
+// The camera's eye frame in world: right, up, back (toward the viewer).
+struct EyeFrame
+{
+  double Right[3], Up[3], Back[3];
+  explicit EyeFrame(vtkCamera* camera)
+  {
+    double d[3];
+    camera->GetDirectionOfProjection(d);
+    camera->GetViewUp(this->Up);
+    this->Right[0] = d[1] * this->Up[2] - d[2] * this->Up[1];
+    this->Right[1] = d[2] * this->Up[0] - d[0] * this->Up[2];
+    this->Right[2] = d[0] * this->Up[1] - d[1] * this->Up[0];
+    const double n = std::sqrt(this->Right[0] * this->Right[0] + this->Right[1] * this->Right[1] +
+      this->Right[2] * this->Right[2]);
+    for (int i = 0; i < 3; ++i)
+    {
+      this->Right[i] /= n;
+      this->Back[i] = -d[i];
+    }
+    // The up across the view, as the controller takes it.
+    this->Up[0] = this->Back[1] * this->Right[2] - this->Back[2] * this->Right[1];
+    this->Up[1] = this->Back[2] * this->Right[0] - this->Back[0] * this->Right[2];
+    this->Up[2] = this->Back[0] * this->Right[1] - this->Back[1] * this->Right[0];
+  }
+};
+
+// vtkLight::SetDirectionAngle's direction (the light kit's): elevation and
+// azimuth (degrees) about the camera, (cos e sin a, sin e, cos e cos a) along
+// right, up and back, in world; and back.
+void DirectionOf(const EyeFrame& f, double elevation, double azimuth, double d[3])
+{
+  const double r = 3.14159265358979323846 / 180.0;
+  const double c[3] = { std::cos(elevation * r) * std::sin(azimuth * r), std::sin(elevation * r),
+    std::cos(elevation * r) * std::cos(azimuth * r) };
+  for (int i = 0; i < 3; ++i)
+  {
+    d[i] = c[0] * f.Right[i] + c[1] * f.Up[i] + c[2] * f.Back[i];
+  }
+}
+
+void AnglesOf(const EyeFrame& f, const double d[3], double& elevation, double& azimuth)
+{
+  const double x = d[0] * f.Right[0] + d[1] * f.Right[1] + d[2] * f.Right[2];
+  const double y = d[0] * f.Up[0] + d[1] * f.Up[1] + d[2] * f.Up[2];
+  const double z = d[0] * f.Back[0] + d[1] * f.Back[1] + d[2] * f.Back[2];
+  const double r = 180.0 / 3.14159265358979323846;
+  elevation = std::atan2(y, std::sqrt(x * x + z * z)) * r;
+  azimuth = std::atan2(x, z) * r;
+}
 
 // What the controller said when it refused, without where VTK said it.
 std::string Refusal(vtkPhysicalCameraController* controller, const std::function<bool()>& attempt)
@@ -79,6 +131,7 @@ void PhysCamProxyTargets::LetGo()
   this->Prop = nullptr;
   this->Light = nullptr;
   this->Proxy = nullptr;
+  this->KeyLight = false;
 }
 
 std::string PhysCamProxyTargets::SetTargetToCamera()
@@ -93,7 +146,7 @@ std::string PhysCamProxyTargets::SetTargetToCamera()
 
 std::string PhysCamProxyTargets::SetTargetToLight()
 {
-  if (!this->Controller || !this->View)
+  if (!this->Controller || !this->View || !this->Renderer)
   {
     return "no render view";
   }
@@ -110,22 +163,45 @@ std::string PhysCamProxyTargets::SetTargetToLight()
     }
     cameraLights = cameraLights || light;
   }
-  if (!chosen)
+  if (chosen)
   {
-    this->SetTargetToCamera();
-    return cameraLights ? "the view's lights are in camera coordinates: they move with the camera "
-                          "(set a light's Coords to Scene in the Light Inspector to carry it)"
-                        : "the view has no light to carry: add one in the Light Inspector "
-                          "(the light kit's lights move with the camera)";
+    double position[3], focal[3];
+    vtkSMPropertyHelper(chosen, "LightPosition").Get(position, 3);
+    vtkSMPropertyHelper(chosen, "FocalPoint").Get(focal, 3);
+    return this->CarryLight(
+      chosen, position, focal, vtkSMPropertyHelper(chosen, "Positional").GetAsInt() != 0, false);
   }
+  if (vtkSMPropertyHelper(this->View, "UseLight", true).GetAsInt() != 0)
+  {
+    // The light kit's key light: a stand-in one unit from the focal point
+    // along the key light's direction, whose turn is its new direction.
+    const EyeFrame frame(this->Renderer->GetActiveCamera());
+    double d[3], focal[3], position[3];
+    DirectionOf(frame, vtkSMPropertyHelper(this->View, "KeyLightElevation").GetAsDouble(),
+      vtkSMPropertyHelper(this->View, "KeyLightAzimuth").GetAsDouble(), d);
+    this->Renderer->GetActiveCamera()->GetFocalPoint(focal);
+    for (int i = 0; i < 3; ++i)
+    {
+      position[i] = focal[i] + d[i];
+    }
+    return this->CarryLight(this->View, position, focal, false, true);
+  }
+  this->SetTargetToCamera();
+  return cameraLights ? "the view's lights are in camera coordinates: they move with the camera "
+                        "(set a light's Coords to Scene in the Light Inspector to carry it), and "
+                        "its light kit is off"
+                      : "the view has no light to carry: its light kit is off and the Light "
+                        "Inspector has none";
+}
+
+std::string PhysCamProxyTargets::CarryLight(vtkSMProxy* proxy, const double position[3],
+  const double focal[3], bool positional, bool keyLight)
+{
   vtkNew<vtkLight> light;
   light->SetLightTypeToSceneLight();
-  light->SetPositional(vtkSMPropertyHelper(chosen, "Positional").GetAsInt() != 0);
-  double position[3], focal[3];
-  vtkSMPropertyHelper(chosen, "LightPosition").Get(position, 3);
-  vtkSMPropertyHelper(chosen, "FocalPoint").Get(focal, 3);
-  light->SetPosition(position);
-  light->SetFocalPoint(focal);
+  light->SetPositional(positional);
+  light->SetPosition(position[0], position[1], position[2]);
+  light->SetFocalPoint(focal[0], focal[1], focal[2]);
   vtkPhysicalCameraController* controller = this->Controller;
   const std::string why =
     Refusal(controller, [controller, &light]() { return controller->SetTargetToLight(light); });
@@ -136,9 +212,18 @@ std::string PhysCamProxyTargets::SetTargetToLight()
   }
   this->LetGo();
   this->Light = light;
-  this->Proxy = chosen;
-  std::copy(position, position + 3, this->Written);
-  std::copy(focal, focal + 3, this->Written + 3);
+  this->Proxy = proxy;
+  this->KeyLight = keyLight;
+  if (keyLight)
+  {
+    this->Written[0] = vtkSMPropertyHelper(proxy, "KeyLightElevation").GetAsDouble();
+    this->Written[1] = vtkSMPropertyHelper(proxy, "KeyLightAzimuth").GetAsDouble();
+  }
+  else
+  {
+    std::copy(position, position + 3, this->Written);
+    std::copy(focal, focal + 3, this->Written + 3);
+  }
   return "";
 }
 
@@ -240,6 +325,28 @@ bool PhysCamProxyTargets::Write()
     return false;
   }
   double now[6];
+  if (this->KeyLight)
+  {
+    // Its direction about the camera (the stand-in's translation shows nothing).
+    double p[3], f[3], d[3];
+    this->Light->GetPosition(p);
+    this->Light->GetFocalPoint(f);
+    for (int i = 0; i < 3; ++i)
+    {
+      d[i] = p[i] - f[i];
+    }
+    AnglesOf(EyeFrame(this->Renderer->GetActiveCamera()), d, now[0], now[1]);
+    if (now[0] == this->Written[0] && now[1] == this->Written[1])
+    {
+      return false;
+    }
+    this->Written[0] = now[0];
+    this->Written[1] = now[1];
+    vtkSMPropertyHelper(this->Proxy, "KeyLightElevation").Set(now[0]);
+    vtkSMPropertyHelper(this->Proxy, "KeyLightAzimuth").Set(now[1]);
+    this->Proxy->UpdateVTKObjects();
+    return true;
+  }
   const char* names[2] = { "LightPosition", "FocalPoint" };
   if (this->Light)
   {
@@ -268,6 +375,12 @@ std::string PhysCamProxyTargets::Describe() const
 {
   char text[320];
   const double* w = this->Written;
+  if (this->KeyLight)
+  {
+    std::snprintf(text, sizeof(text),
+      "target light (the light kit's key light) turned to elevation %.17g azimuth %.17g", w[0], w[1]);
+    return text;
+  }
   if (this->Light || this->Prop)
   {
     std::snprintf(text, sizeof(text), "target %s carried at %.17g %.17g %.17g %s %.17g %.17g %.17g",

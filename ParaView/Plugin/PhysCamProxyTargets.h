@@ -4,7 +4,10 @@
  * plugin's toolbar (physcam_paraview.targets does the same for pvpython):
  *
  * - a light of the Light Inspector in scene coordinates (the view's
- *   AdditionalLights): its LightPosition and FocalPoint;
+ *   AdditionalLights): its LightPosition and FocalPoint; without one, the
+ *   light kit's key light (the view's UseLight on): its direction, as
+ *   KeyLightElevation and KeyLightAzimuth about the camera (a direction
+ *   only: torques turn it, forces do nothing it shows);
  * - a representation: its Position and Orientation, turned about the centre
  *   of its data's bounds (Origin and Scale stay);
  * - an orbit about the view's CenterOfRotation.
@@ -12,9 +15,9 @@
  * The controller carries a stand-in on the client (a vtkLight; an actor of
  * the data's bounding box, not shown, in the client's renderer), whose pose
  * is written to the proxy's properties after every Advance (Write), so that
- * it works wherever the proxy's objects are: on a pvserver too. The light
- * kit's lights and the lights in camera coordinates move with the camera:
- * they are refused, with why.
+ * it works wherever the proxy's objects are: on a pvserver too. Lights of
+ * the Light Inspector in camera coordinates move with the camera: they are
+ * refused, with why, when the light kit is off too.
  */
 #ifndef PhysCamProxyTargets_h
 #define PhysCamProxyTargets_h
@@ -46,6 +49,12 @@ public:
   std::string SetTargetToRepresentation(vtkSMProxy* representation, const double dataBounds[6]);
   std::string SetTargetToOrbit();
 
+private:
+  std::string CarryLight(vtkSMProxy* proxy, const double position[3], const double focal[3],
+    bool positional, bool keyLight);
+
+public:
+
   /// "camera", "light", "representation" or "orbit".
   const char* GetTargetName() const;
 
@@ -69,6 +78,7 @@ private:
   vtkSmartPointer<vtkSMProxy> Proxy;
   vtkSmartPointer<vtkLight> Light;
   vtkSmartPointer<vtkActor> Prop;
+  bool KeyLight = false; ///< the light kit's key light, by its direction
   double Written[6] = { 0, 0, 0, 0, 0, 0 };
 };
 

@@ -151,7 +151,8 @@ public:
   void setSerialPort(const QString& port);
 
   /// What the physical camera moves: "camera", "light" (the view's first
-  /// Light Inspector light in scene coordinates), "representation" (the
+  /// Light Inspector light in scene coordinates, else the light kit's key
+  /// light by its direction), "representation" (the
   /// active source's in the view: its Position and Orientation) or "orbit"
   /// (about the view's center of rotation); see PhysCamProxyTargets.h.
   QString target() const { return QString::fromUtf8(this->Targets.GetTargetName()); }

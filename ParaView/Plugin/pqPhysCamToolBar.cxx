@@ -46,9 +46,9 @@ pqPhysCamToolBar::pqPhysCamToolBar(QWidget* parent)
   this->Targets = new QComboBox(this);
   this->Targets->setObjectName("PhysCamTarget");
   this->Targets->setToolTip("What the physical camera moves (the key T walks them): the camera, "
-                            "the view's first Light Inspector light in scene coordinates, the "
-                            "active source's representation, or the view about its center of "
-                            "rotation");
+                            "the view's first Light Inspector light in scene coordinates (or the "
+                            "light kit's key light), the active source's representation, or the "
+                            "view about its center of rotation");
   this->Targets->addItems(pqPhysCamNavigation::targetNames());
   this->addWidget(this->Targets);
   this->Brake = this->addAction("Brake");

@@ -472,10 +472,12 @@ def numbers_after(line, *words_before):
 
 def test_the_target_key_walks_what_moves(folder):
     """T walks the targets (camera, light, representation, orbit): with no
-    Light Inspector light the light is refused with why, and the next one is
-    taken; W carries the active source's representation (its Position moves
-    along the view, the camera stays where it was), and the orbit about the
-    view's center of rotation turns the camera round it at its distance."""
+    Light Inspector light the light is the light kit's key light, which a yaw
+    turns (its azimuth about the camera grows, its elevation stays, the
+    camera stays); W carries the active source's representation (its
+    Position moves along the view, the camera stays where it was), and the
+    orbit about the view's center of rotation turns the camera round it at
+    its distance."""
     paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
     try:
         paraview.wait_for("started enabled 1")
@@ -483,14 +485,26 @@ def test_the_target_key_walks_what_moves(folder):
         paraview.wait_for_quiet()
         paraview.skip()
         xdotool("key", "t")
-        refused = paraview.wait_for("target light refused")
-        assert "Light Inspector" in refused, refused
+        key = paraview.wait_for("target light (the light kit's key light)")
+        elevation, azimuth = (float(v) for v in key.split()[-3::2])
+        paraview.skip()
+        xdotool("key", "--delay", "300", "Left")
+        paraview.wait_for("moving")
+        turned_line = paraview.wait_for("rest", timeout=120.0)
+        turned = fields(turned_line)
+        now_elevation, now_azimuth = (float(v) for v in turned_line.split()[-3::2])
+        print("the key light turned from azimuth %.4f to %.4f (elevation %.6f, %.6f)"
+              % (azimuth, now_azimuth, elevation, now_elevation))
+        assert now_azimuth > azimuth + 1.0, (azimuth, now_azimuth)
+        assert abs(now_elevation - elevation) < 1e-9, (elevation, now_elevation)
+        paraview.skip()
+        xdotool("key", "t")
         carried = paraview.wait_for("target representation")
         before = numbers_after(carried, "carried", "at")
         start, rest = tap_w(paraview)
         rest_line = paraview.last("rest")
         after = numbers_after(rest_line, "carried", "at")
-        assert rest["position"] == start["position"], "the camera stays"
+        assert rest["position"] == start["position"] == turned["position"], "the camera stays"
         forward = [f - p for f, p in zip(start["focal"], start["position"])]
         step = [a - b for a, b in zip(after, before)]
         length = math.sqrt(sum(v * v for v in step))

@@ -1,8 +1,9 @@
 """pvpython with the PhysCamParaView plugin (run by pvpython, not pytest): the
 controller's targets among ParaView's own objects (physcam_paraview.targets),
 in the built-in session and on a pvserver. A light of the Light Inspector is
-carried by a force, a representation pushed and turned by a torque, the view
-orbits its center of rotation; the values are read back from the proxies (a
+carried by a force, the light kit's key light turned by a torque, a
+representation pushed and turned by a torque, the view orbits its center of
+rotation; the values are read back from the proxies (a
 light's PositionInfo, from the server's light itself), and they are the
 analytic ones of PHYSICS.md: from rest under a constant force F with mass m
 and viscous friction k the distance after t is (F/k)(t - tau (1 - e^(-t/tau)))
@@ -69,6 +70,22 @@ def fly_targets(where):
         light.GetPropertyValue("PositionInfo")
     assert camera.GetPosition() == eye, "the camera stays"
 
+    # The light kit's key light: a yaw torque of 1 N m for 0.5 s, then its
+    # coast, turns its direction about the view's up by the analytic angle:
+    # its azimuth about the camera grows by it, its elevation stays.
+    elevation, azimuth = view.KeyLightElevation, view.KeyLightAzimuth
+    targets.set_target_to_key_light()
+    controller.SetDrivingTorque(0.0, 1.0, 0.0)
+    assert targets.advance(0.5)
+    controller.SetDrivingTorque(0.0, 0.0, 0.0)
+    assert targets.advance(3.0)
+    Render()
+    w = 1.0 / 8.0 * (1.0 - math.exp(-0.5 * 8.0))
+    yaw = math.degrees(viscous(1.0, 0.5) + w * (1.0 / 8.0) * (1.0 - math.exp(-3.0 * 8.0)))
+    assert abs(view.KeyLightAzimuth - (azimuth + yaw)) < 1e-6, (view.KeyLightAzimuth, azimuth, yaw)
+    assert abs(view.KeyLightElevation - elevation) < 1e-9, view.KeyLightElevation
+    assert camera.GetPosition() == eye, "the camera stays"
+
     # The cone's representation: a torque of 1 N m about the view's up for
     # 0.5 s turns it about its data's centre; then a push right moves it.
     representation = GetDisplayProperties(cone, view=view)
@@ -113,8 +130,9 @@ def fly_targets(where):
             print("refused:", refused)
         else:
             raise AssertionError("accepted")
-    print("%s: light at %s, the cone turned %.6f degrees and moved to %s, the view orbited"
-          % (where, light.GetPropertyValue("PositionInfo"), turned, list(representation.Position)))
+    print("%s: light at %s, the key light at azimuth %.6f, the cone turned %.6f degrees and moved to %s, "
+          "the view orbited" % (where, light.GetPropertyValue("PositionInfo"), view.KeyLightAzimuth, turned,
+                               list(representation.Position)))
 
 
 fly_targets("built-in")
