@@ -201,15 +201,14 @@ vtkPhysicalCameraParameters* vtkInteractorStylePhysicalCamera::GetParameters()
 
 void vtkInteractorStylePhysicalCamera::SetParameters(vtkPhysicalCameraParameters* parameters)
 {
-  if (!parameters)
-  {
-    vtkErrorMacro(<< "SetParameters: refused, the parameter object is null");
-    return;
-  }
+  // The controller refuses a null object (its error is the style's).
   if (parameters != this->GetParameters())
   {
     this->Impl->Controller->SetParameters(parameters);
-    this->Modified();
+    if (this->GetParameters() == parameters)
+    {
+      this->Modified();
+    }
   }
 }
 
@@ -917,14 +916,11 @@ vtkPhysicalCameraInputSource* vtkInteractorStylePhysicalCamera::GetInputSource(i
 
 void vtkInteractorStylePhysicalCamera::SetButtonAction(int button, int action)
 {
-  if (button < 0 || button > 31 || action < ACTION_NONE || action > ACTION_NEXT_TARGET)
+  // The controller checks the button and the action (its error is the style's).
+  if (this->Impl->Controller->SetButtonAction(button, action))
   {
-    vtkErrorMacro(<< "SetButtonAction: refused, button " << button << " action " << action
-                  << " (buttons 0-31, actions " << ACTION_NONE << "-" << ACTION_NEXT_TARGET << ")");
-    return;
+    this->Modified();
   }
-  this->Impl->Controller->SetButtonAction(button, action);
-  this->Modified();
 }
 
 int vtkInteractorStylePhysicalCamera::GetButtonAction(int button)

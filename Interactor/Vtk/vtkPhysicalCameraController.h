@@ -281,7 +281,8 @@ public:
   };
   ///@{
   /// The action of button (0-31). Defaults: 0 brakes, 1 the next preset.
-  void SetButtonAction(int button, int action);
+  /// A button or action out of range is refused with an error (false).
+  bool SetButtonAction(int button, int action);
   int GetButtonAction(int button);
   ///@}
 

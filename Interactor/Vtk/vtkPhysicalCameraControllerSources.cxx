@@ -195,16 +195,17 @@ void Internals::ApplyButtonAction(vtkPhysicalCameraController* self, int action,
   }
 }
 
-void vtkPhysicalCameraController::SetButtonAction(int button, int action)
+bool vtkPhysicalCameraController::SetButtonAction(int button, int action)
 {
   if (button < 0 || button > 31 || action < ACTION_NONE || action > ACTION_NEXT_TARGET)
   {
     vtkErrorMacro(<< "SetButtonAction: refused, button " << button << " action " << action
                   << " (buttons 0-31, actions " << ACTION_NONE << "-" << ACTION_NEXT_TARGET << ")");
-    return;
+    return false;
   }
   this->Impl->ButtonActions[button] = action;
   this->Modified();
+  return true;
 }
 
 int vtkPhysicalCameraController::GetButtonAction(int button)
