@@ -160,10 +160,14 @@ void vtkPhysicalCameraController::StartClockAt(double steady)
   // so nothing else moves. (From a start further back than a catch-up, the
   // first step takes the catch-up and the rest of the wait is dropped after
   // it; the inputs already handled keep their times.)
-  Internals& impl = *this->Impl;
-  if (impl.Ticking && impl.ClockFresh && std::isfinite(steady) && steady < impl.RealBase)
+  this->Impl->StartClockAt(steady);
+}
+
+void Internals::StartClockAt(double steady)
+{
+  if (this->Ticking && this->ClockFresh && std::isfinite(steady) && steady < this->RealBase)
   {
-    impl.RealBase = steady;
+    this->RealBase = steady;
   }
 }
 
@@ -238,13 +242,12 @@ double Internals::InputTime(double steady, bool press)
   // On the controller's clock, never after the event was handled (a release
   // handled after a slow frame keeps its own, earlier time). A press stamped
   // before the clock's first step moves the clock's start back to it.
-  const bool stamped = std::isfinite(steady);
-  if (stamped && press && this->Ticking && this->ClockFresh && steady < this->RealBase)
+  if (press)
   {
-    this->RealBase = steady;
+    this->StartClockAt(steady);
   }
   const double handled = this->EventTime();
-  if (!stamped || !this->Ticking)
+  if (!std::isfinite(steady) || !this->Ticking)
   {
     return handled;
   }

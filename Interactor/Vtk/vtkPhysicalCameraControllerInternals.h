@@ -151,6 +151,7 @@ struct vtkPhysicalCameraController::Internals
 
   // The clock and the inputs (vtkPhysicalCameraController.cxx).
   double EventTime() const;
+  void StartClockAt(double steady); // vtkPhysicalCameraController::StartClockAt
   double InputTime(double steady, bool press);
   void SkipClock(double from, double length);
   void TimedInputForStep(double t0, double h);
