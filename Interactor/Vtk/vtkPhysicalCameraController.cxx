@@ -80,6 +80,11 @@ vtkPhysicalCameraController::~vtkPhysicalCameraController()
   this->Impl->Sources.clear();
 }
 
+double vtkPhysicalCameraController::GetMaximumCatchUpSeconds()
+{
+  return MaxCatchUpSeconds;
+}
+
 double vtkPhysicalCameraController::GetSteadyTime()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())

@@ -127,6 +127,8 @@ public:
 
   /// Now on the steady clock (std::chrono::steady_clock), seconds since its epoch.
   static double GetSteadyTime();
+  /// The longest stall AdvanceRealTime catches up, s (5): the rest of it is skipped.
+  static double GetMaximumCatchUpSeconds();
 
   /**
    * A time of the controller's clock on the steady clock, while the clock

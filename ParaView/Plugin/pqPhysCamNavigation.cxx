@@ -52,7 +52,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -69,13 +68,6 @@ namespace
 {
 pqPhysCamNavigation* Instance = nullptr;
 
-// Seconds on the steady clock (the device's reports' clock).
-double SteadySeconds()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
-}
-
 // Whether a button action sets the camera by itself (ParaView's reset here).
 bool ResetsTheCamera(int action)
 {
@@ -83,12 +75,12 @@ bool ResetsTheCamera(int action)
     action == vtkInteractorStylePhysicalCamera::ACTION_FIT_SCENE;
 }
 
-// The longest stall the steps catch up (the library's style's, 5 s); what
-// is beyond it is skipped.
-constexpr double MaxCatchUpSeconds = 5.0;
 // A touch that woke the plugin counts from its own time if that is at most
-// this long ago (the model's longest catch-up); an older one, from now.
-constexpr double MaxWakeLagSeconds = MaxCatchUpSeconds;
+// as long ago as the controller's longest catch-up; an older one, from now.
+double MaxWakeLagSeconds()
+{
+  return vtkPhysicalCameraController::GetMaximumCatchUpSeconds();
+}
 
 // A Qt key as the library's key table names keys (X keysyms): "w", "Up", ...
 std::string KeyName(int key)
@@ -175,7 +167,7 @@ pqPhysCamNavigation::pqPhysCamNavigation(QObject* parent)
   this->Timer.setInterval(16);
   connect(&this->Timer, &QTimer::timeout, this, &pqPhysCamNavigation::tick);
   this->Clock.start();
-  this->SteadyAtClockStart = SteadySeconds() - this->clockNow();
+  this->SteadyAtClockStart = vtkPhysicalCameraController::GetSteadyTime() - this->clockNow();
   this->ReportFile = QString::fromLocal8Bit(qgetenv("PHYSCAM_PARAVIEW_REPORT"));
 }
 
@@ -518,7 +510,7 @@ void pqPhysCamNavigation::onDeviceInput(double steadySeconds)
   {
     const double now = this->clockNow();
     const double at = steadySeconds - this->SteadyAtClockStart;
-    this->startMoving(std::isfinite(at) && at <= now && at >= now - MaxWakeLagSeconds ? at : -1.0);
+    this->startMoving(std::isfinite(at) && at <= now && at >= now - MaxWakeLagSeconds() ? at : -1.0);
   }
 }
 
@@ -1360,9 +1352,10 @@ void pqPhysCamNavigation::tick()
   const double skipped = controller->GetLastSkippedSeconds();
   if (skipped > 0.0)
   {
+    const double stepped = vtkPhysicalCameraController::GetMaximumCatchUpSeconds();
     this->report(QString("stall %1 s: its first %2 s stepped, %3 s skipped")
-                   .arg(MaxCatchUpSeconds + skipped, 0, 'f', 3)
-                   .arg(MaxCatchUpSeconds, 0, 'f', 3)
+                   .arg(stepped + skipped, 0, 'f', 3)
+                   .arg(stepped, 0, 'f', 3)
                    .arg(skipped, 0, 'f', 3));
   }
   this->Targets.Write(); // a light's or a representation's proxy takes the pose carried
