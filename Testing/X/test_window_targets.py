@@ -55,6 +55,11 @@ def screenshot(program, folder):
 # light comes nearer. The screenshots are of one run, so the view without
 # the light is the same view.
 def test_w_carries_the_flashlight_and_its_light_moves(folder):
+    # The user's own files, and a link, where Print writes: never written over.
+    users = os.path.join(folder, "physcam-screenshot-001.png")
+    with open(users, "w") as f:
+        f.write("the user's")
+    os.symlink(os.path.join(folder, "elsewhere.png"), os.path.join(folder, "physcam-screenshot-002.png"))
     program = Program(folder)
     try:
         start = program.open_window()
@@ -63,6 +68,7 @@ def test_w_carries_the_flashlight_and_its_light_moves(folder):
         hold("Left", 1.9)  # about 80 degrees: the corridor's west wall, a metre or two away
         facing = program.wait_for_rest_away_from(start)
         dark = screenshot(program, folder)
+        assert program.seen[-1].endswith("physcam-screenshot-003.png"), program.seen[-1]
         xdotool("key", "t")
         program.wait_for("target flashlight")
         lamp = numbers_after(program.wait_for("flashlight:"), "position")
@@ -74,6 +80,9 @@ def test_w_carries_the_flashlight_and_its_light_moves(folder):
         program.escape()
     finally:
         program.close()
+    with open(users) as f:
+        assert f.read() == "the user's"
+    assert not os.path.exists(os.path.join(folder, "elsewhere.png")), "nothing through the link"
     # W pushes the light along the view, the camera stays (its legs settle
     # the eye by nanometres at the first steps; the push went to the light).
     d, _, _ = direction(facing)
