@@ -44,12 +44,14 @@ set(physcam_interactor_sources
   Core/PhysCamPresets.cxx Core/PhysCamAxisStep.cxx Core/PhysCamRotation.cxx Core/PhysCamField.cxx
   Core/PhysCamFiles.cxx Core/PhysCamKeyTimeline.cxx Core/PhysCamMemory.cxx Core/PhysCamCollision.cxx
   Core/PhysCamKeyBindings.cxx Core/PhysCamTargets.cxx
-  Fields/PhysCamDistanceField.cxx Fields/vtkPhysCamImageField.cxx
+  Fields/PhysCamDistanceField.cxx Fields/PhysCamTriangleTree.cxx Fields/PhysCamFarField.cxx
+  Fields/vtkPhysCamImageField.cxx
   Vtk/PhysCamXKeyTimes.cxx Vtk/vtkPhysCamCollisionScene.cxx
   Vtk/vtkPhysicalCameraControllerTargets.cxx Vtk/vtkPhysicalCameraControllerSources.cxx)
 
 set(physcam_interactor_private_headers
-  Fields/vtkPhysCamImageField.h Vtk/vtkPhysCamCollisionScene.h Vtk/PhysCamXKeyTimes.h
+  Fields/PhysCamFarField.h Fields/PhysCamParallel.h Fields/PhysCamTriangleDistance.h
+  Fields/PhysCamTriangleTree.h Fields/vtkPhysCamImageField.h Vtk/vtkPhysCamCollisionScene.h Vtk/PhysCamXKeyTimes.h
   Vtk/PhysCamSliders.h Vtk/vtkPhysicalCameraControllerInternals.h)
 
 # Determinism: no fused multiply-add contraction, so that every build of the

@@ -1,44 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * Distance from the points of a regular grid to the nearest surface of a
- * triangle mesh. Plain C++ (no VTK), in three passes:
+ * triangle mesh. Plain C++ (no VTK), in two tiers and named passes:
  *
- * 1. Seeds: for every triangle, the exact point-triangle distance of each grid
- *    point within the band b of it (b at least r, the half diagonal of a grid
- *    cell), and which triangle is nearest. Every point within b of the
- *    surface is a seed and keeps its exact distance.
- * 2. The feature transform: the exact Euclidean distance transform to the
- *    seed points (Felzenszwalb and Huttenlocher's lower envelope of
- *    parabolas, one axis at a time, with the grid's spacing), carrying along
- *    the nearest seed's triangle.
- * 3. Every other point walks on the mesh from the better of its seed's
- *    triangle and the one its x-neighbour ended on (within a segment of 32
- *    points along x), to nearer triangles across edges and around vertices,
- *    while one is nearer, and looks around its triangle's corners before it
- *    stops; then rounds take the triangles of the neighbouring points where
- *    nearer and walk on from them (on a closed surface the six face
- *    neighbours, and within 12 r all 26; 26 and more where triangles have
- *    open edges: soups, borders) until nothing changes
- *    (Documentation/PHYSICS.md, "Distances to a mesh").
+ * - The exact band: every grid point within the band b of the surface gets
+ *   its exact distance (to float precision) and the triangle it is nearest
+ *   to. b is ExactBand, and at least 3 cells (3 times the largest spacing).
+ *   The passes: the triangles in a tree of boxes (PhysCamTriangleTree.h);
+ *   the blocks of 4³ points that a triangle's box grown by b reaches
+ *   (MarkBandBlocks, large triangles cut first); and in those blocks, the
+ *   exact nearest triangle of each point from the tree (ExactBand).
+ * - Beyond the band, the far tier: the distance to the triangle of the band
+ *   point nearest to the point, found by one separable feature transform
+ *   seeded by the band (PhysCamFarField.h), linear in the grid's points.
  *
- * Error bound beyond the band: the result is the distance to a triangle of
- * the mesh, so never below the exact distance d(p). Let q be the surface
- * point nearest to p and c* the grid point nearest to q (|c* - q| <= r, a
- * seed). The transform's seed c has |p - c| <= |p - c*| <= d(p) + r, and c's
- * triangle is within r of c, so the result is at most d(p) + 2r; the walk
- * only lowers it. Measured against brute force (Testing/Core/TestCollision.cxx
- * on triangle soups and spheres with bumps, Testing/Walkthrough on the
- * building) it is within 0.1 r, within 0.03 r on a sphere of 10⁶ triangles;
- * on the folded boundary of a brain (Colin27), a few points in a million are
- * up to 0.16 r off (Documentation/PHYSICS.md).
+ * The far tier's promise, for a point p at exact distance d(p) > b whose
+ * nearest surface point lies within the grid: the value is never below d(p)
+ * (it is the distance to a triangle of the mesh), and above it by less than
+ * r, the half diagonal of a cell, on every surface of the tests (smooth and
+ * folded closed surfaces, soups, the building, Colin27); the bound that holds
+ * for any surface is 2r. Signed, its sign is the nearest band point's, which
+ * is exact: a band of more than 2r puts the nearest band point on p's side.
+ * Derivations and the measured figures: Documentation/PHYSICS.md, "Distances
+ * to a mesh".
  *
- * Every pass runs on several threads (the seed pass on slabs of the grid,
- * so that no thread needs a copy of it; the walks and the rounds on runs of
- * blocks, segments of 32 points along x in tiles of 8 z-planes, so that
- * neighbouring points, which walk to the same triangles, read them from the
- * cache); the seed pass reports
- * progress and can be aborted. The result does not depend on the number of
- * threads (Testing/Core/TestCollision.cxx, TheSameFieldOnAnyNumberOfThreads).
+ * Every pass runs on several threads; the band reports progress and can be
+ * aborted. The result does not depend on the number of threads
+ * (Testing/Core/TestCollision.cxx, TheSameFieldOnAnyNumberOfThreads).
  */
 #ifndef PhysCamDistanceField_h
 #define PhysCamDistanceField_h
@@ -91,8 +79,14 @@ double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const 
 /// the first triangle that does not.
 std::string ValidateMesh(const TriangleMesh& mesh);
 
-/// The memory ComputeDistanceField needs for grid, bytes (its result included).
-std::uint64_t DistanceFieldBytes(const Grid& grid);
+/// The memory ComputeDistanceField needs for grid and a mesh of triangles
+/// triangles, bytes (its result included).
+std::uint64_t DistanceFieldBytes(const Grid& grid, std::uint64_t triangles = 0);
+
+/// The width of the exact band ComputeDistanceField keeps on grid when
+/// exactBand is asked: exactBand, and at least 3 cells (3 times the largest
+/// spacing).
+double DistanceFieldBand(const Grid& grid, double exactBand);
 
 /**
  * Fills distance (x fastest) with the distance of every grid point to the
@@ -109,7 +103,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
 struct DistanceFieldOptions
 {
   /// Scene units: every point within this distance of the surface gets its
-  /// exact distance (at least half a cell diagonal, whatever is asked).
+  /// exact distance (at least 3 cells, whatever is asked: DistanceFieldBand).
   double ExactBand = 0.0;
   /// threads <= 0: as many as the hardware has.
   int Threads = 0;

@@ -6,6 +6,8 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -314,8 +316,12 @@ bool ImageFieldRecord::Changed(vtkImageData* image, const char* arrayName) const
 }
 
 void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
-  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff)
+  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand)
 {
+  vtkNew<vtkDoubleArray> band;
+  band->SetName("ExactBand");
+  band->InsertNextValue(exactBand);
+  output->GetFieldData()->AddArray(band);
   vtkNew<vtkFloatArray> distances;
   distances->SetName("Distance");
   distances->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
@@ -338,6 +344,15 @@ void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance
   }
   output->GetPointData()->AddArray(distances);
   output->GetPointData()->SetScalars(values);
+}
+
+double ProximityExactBand(vtkImageData* field)
+{
+  vtkFieldData* data = field ? field->GetFieldData() : nullptr;
+  vtkDataArray* band = data ? data->GetArray("ExactBand") : nullptr;
+  return band && band->GetNumberOfTuples() == 1 && band->GetNumberOfComponents() == 1
+    ? band->GetTuple1(0)
+    : std::numeric_limits<double>::quiet_NaN();
 }
 
 } // namespace physcam

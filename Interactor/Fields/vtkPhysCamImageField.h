@@ -48,10 +48,16 @@ vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
  * the value array name, the active scalars: transferFunction(d) when given,
  * else 1 + (nearValue - 1)·exp(-d / falloff), with d the distance outside
  * and 0 inside (inside counts as on the surface); NaN gives 1, and values are
- * held within [0, the largest float].
+ * held within [0, the largest float]. The field data's "ExactBand" (one
+ * double) is exactBand: within it of the surface the distance is exact
+ * (PhysCamDistanceField.h), which a collision field needs for the body's
+ * radius plus two cell diagonals (vtkPhysicalCameraController::SetCollisionField).
  */
 void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
-  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff);
+  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand);
+
+/// The "ExactBand" of a field that AddProximityArrays made, or NaN.
+double ProximityExactBand(vtkImageData* field);
 
 /// Whether a cell of size scene units suits a distance field stored in
 /// floats: from the finest a camera's field takes (ScalarField's

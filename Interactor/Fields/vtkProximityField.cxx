@@ -503,8 +503,8 @@ int vtkProximityField::ComputeField(
   output->SetOrigin(origin);
   output->SetSpacing(spacing);
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
-  physcam::AddProximityArrays(
-    output, distance, name, this->TransferFunction, this->NearValue, falloff);
+  physcam::AddProximityArrays(output, distance, name, this->TransferFunction, this->NearValue,
+    falloff, physcam::DistanceFieldBand(grid, this->ExactBand));
   this->UpdateProgress(1.0);
   return 1;
 }

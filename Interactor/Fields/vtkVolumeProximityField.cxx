@@ -466,25 +466,17 @@ int vtkVolumeProximityField::ComputeField(
   }
   this->UpdateProgress(0.2);
 
-  // The default falloff: 5% of the diagonal of the whole volume's bounds (the
-  // last collective: every process is here).
-  double bounds[6] = { std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
-  if (count > 0)
-  {
-    input->GetBounds(bounds);
-  }
+  // The default falloff: 5% of the diagonal of the whole volume. It comes from the grid's own size (its whole extent
+  // times its spacing), not from its box in the world: a turned volume's
+  // viscosity is then the turned viscosity.
+  double diagonal2 = 0.0;
   for (int a = 0; a < 3; ++a)
   {
-    bounds[2 * a] = reduce(bounds[2 * a], vtkCommunicator::MIN_OP);
-    bounds[2 * a + 1] = reduce(bounds[2 * a + 1], vtkCommunicator::MAX_OP);
+    const double side = std::max(0, wholeDims[a] - 1) * spacing[a];
+    diagonal2 += side * side;
   }
-  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const double diagonal = std::sqrt(diagonal2);
 
-  // The distance on the piece's own grid (in the same frame), then its sign
-  // from the level: negative where visible.
   output->CopyStructure(input);
   if (count == 0)
   {
@@ -524,7 +516,7 @@ int vtkVolumeProximityField::ComputeField(
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
   physcam::AddProximityArrays(output, distance,
     this->ArrayName && *this->ArrayName ? this->ArrayName : "Viscosity", this->TransferFunction,
-    this->NearValue, falloff);
+    this->NearValue, falloff, physcam::DistanceFieldBand(grid, this->ExactBand));
   this->UpdateProgress(1.0);
   return 1;
 }

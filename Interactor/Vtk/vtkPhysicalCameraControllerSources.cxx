@@ -5,6 +5,8 @@
 
 #include "vtkPhysicalCameraInputSource.h"
 #include "vtkPhysicalCameraParameters.h"
+#include "vtkImageData.h"
+#include "vtkPhysCamImageField.h"
 
 #include <algorithm>
 #include <cmath>
@@ -222,6 +224,28 @@ bool vtkPhysicalCameraController::SetCollisionField(vtkImageData* image, const c
   {
     vtkErrorMacro(<< "SetCollisionField: refused, " << error << "; the previous field is kept");
     return false;
+  }
+  // A field of vtkProximityField or vtkVolumeProximityField is exact only
+  // within its band: the body's contact reads the field out to its radius,
+  // and a step of the surface beyond.
+  const double band = physcam::ProximityExactBand(image);
+  if (image && std::isfinite(band))
+  {
+    double spacing[3];
+    image->GetSpacing(spacing);
+    const double diagonal =
+      std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
+    const double radius = this->Impl->Parameters ? this->Impl->Parameters->GetCollisionRadius()
+                                                 : this->Impl->Model.GetParameters().CollisionRadius;
+    const double needed = radius + 2.0 * diagonal;
+    if (band < needed)
+    {
+      vtkWarningMacro(<< "SetCollisionField: the field's exact band, " << band
+                      << ", is narrower than the body's radius plus two cell diagonals, " << needed
+                      << ": beyond the band its distances are only within half a cell diagonal; "
+                         "compute the field with SetExactBand("
+                      << needed << ") or more");
+    }
   }
   this->Modified();
   return true;

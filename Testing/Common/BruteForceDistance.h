@@ -79,7 +79,7 @@ public:
     }
   }
 
-  double Distance(const physcam::Vec3& p, double bound) const
+  double Distance(const physcam::Vec3& p, double bound, physcam::Vec3* closest = nullptr) const
   {
     // A margin above the float the field is stored in (relative 6e-8) and
     // the few 1e-7 of the scene it may be below the distance by (a scene of
@@ -100,16 +100,38 @@ public:
       }
       for (std::size_t t : b.Triangles)
       {
-        const auto& tri = this->Mesh.Triangles[t];
-        best = std::min(best,
-          physcam::PointTriangleDistance(
-            p, this->Mesh.Points[tri[0]], this->Mesh.Points[tri[1]], this->Mesh.Points[tri[2]]));
+        Consider(p, t, best, closest);
       }
     }
-    return best <= reach ? best : BruteForceDistance(this->Mesh, p);
+    if (best <= reach)
+    {
+      return best;
+    }
+    best = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < this->Mesh.Triangles.size(); ++t)
+    {
+      Consider(p, t, best, closest);
+    }
+    return best;
   }
 
 private:
+  void Consider(const physcam::Vec3& p, std::size_t t, double& best, physcam::Vec3* closest) const
+  {
+    const auto& tri = this->Mesh.Triangles[t];
+    physcam::Vec3 x;
+    const double d = physcam::PointTriangleDistance(p, this->Mesh.Points[tri[0]],
+      this->Mesh.Points[tri[1]], this->Mesh.Points[tri[2]], nullptr, &x);
+    if (d < best)
+    {
+      best = d;
+      if (closest)
+      {
+        *closest = x;
+      }
+    }
+  }
+
   struct Bucket
   {
     std::vector<std::size_t> Triangles;

@@ -639,7 +639,7 @@ TEST(Collision, BadInputIsRefused)
 // point's distance to every triangle. Within the exact band the field is the
 // exact distance, up to the float it is stored in (relative 2⁻²⁴ = 6e-8);
 // beyond it, never below the exact distance (it is the distance to a real
-// triangle) and within 0.1 of the half cell diagonal r above it.
+// triangle) and less than the half cell diagonal r above it.
 namespace
 {
 struct Soup
@@ -666,19 +666,31 @@ void AddRandomTriangles(TriangleMesh& mesh, int count, double size, std::mt19937
 }
 
 
-void CheckAgainstBruteForceDistance(const Soup& soup, double band, const char* what)
+// The two tiers' promise (PhysCamDistanceField.h): within the band (asked,
+// and at least 3 cells) the exact distance to float precision; beyond it,
+// never below the exact distance and less than r (the half cell diagonal)
+// above it, for every point whose nearest surface point lies within the
+// grid's box. Returns the worst error beyond the band, in r.
+double CheckAgainstBruteForceDistance(const Soup& soup, double asked, const char* what)
 {
   std::vector<float> field;
   DistanceFieldOptions options;
-  options.ExactBand = band;
+  options.ExactBand = asked;
   options.Threads = 2;
-  ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, field, nullptr, options));
+  EXPECT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, field, nullptr, options)) << what;
   const Grid& g = soup.Box;
   const double r = 0.5 * Norm(g.Spacing);
+  const double band = DistanceFieldBand(g, asked);
+  EXPECT_GE(band, 3.0 * std::max(g.Spacing.x, std::max(g.Spacing.y, g.Spacing.z))) << what;
+  EXPECT_GE(band, asked) << what;
+  const Vec3 last = g.Origin +
+    Vec3{ g.Spacing.x * (g.Dimensions[0] - 1), g.Spacing.y * (g.Dimensions[1] - 1),
+      g.Spacing.z * (g.Dimensions[2] - 1) };
   const BruteForceNearBound exactDistance(soup.Mesh);
   double worst = 0.0;
   std::int64_t n = 0;
   std::int64_t inBand = 0;
+  std::int64_t beyond = 0;
   for (int k = 0; k < g.Dimensions[2]; ++k)
   {
     for (int j = 0; j < g.Dimensions[1]; ++j)
@@ -687,31 +699,48 @@ void CheckAgainstBruteForceDistance(const Soup& soup, double band, const char* w
       {
         const Vec3 p = g.Origin + Vec3{ g.Spacing.x * i, g.Spacing.y * j, g.Spacing.z * k };
         const double got = field[static_cast<size_t>(n)];
-        const double exact = exactDistance.Distance(p, got);
-        if (exact <= std::max(band, r))
+        Vec3 foot;
+        const double exact = exactDistance.Distance(p, got, &foot);
+        if (exact <= band)
         {
           ++inBand;
-          ASSERT_NEAR(got, exact, 1e-7 * std::max(1.0, exact)) << what << " point " << n;
+          if (std::fabs(got - exact) > 1e-7 * std::max(1.0, exact))
+          {
+            ADD_FAILURE() << what << " point " << n << ": " << got << " in the band, exact " << exact;
+            return worst;
+          }
+          continue;
         }
-        else
+        // Beyond the band: a distance to a triangle of the mesh, never below.
+        if (got < exact - 1e-7 * std::max(1.0, exact))
         {
-          // Beyond the band the triangles are read as floats relative to the
-          // grid's origin: each corner moves by at most sqrt(3)·2⁻²⁴·E (E
-          // the grid's extent, 2.7 here), and so does the distance: 3e-7.
-          ASSERT_GE(got, exact - 3e-7 - 1e-7 * exact) << what << " point " << n;
-          worst = std::max(worst, got - exact);
+          ADD_FAILURE() << what << " point " << n << ": " << got << " below the exact " << exact;
+          return worst;
+        }
+        bool footInside = true;
+        for (int a = 0; a < 3; ++a)
+        {
+          footInside = footInside && foot[a] >= g.Origin[a] && foot[a] <= last[a];
+        }
+        if (footInside)
+        {
+          ++beyond;
+          worst = std::max(worst, (got - exact) / r);
         }
       }
     }
   }
-  EXPECT_LE(worst, 0.1 * r) << what;
+  EXPECT_LT(worst, 1.0) << what << ": beyond the band, up to " << worst << " r above the exact";
   EXPECT_GT(inBand, 0) << what;
+  EXPECT_GT(beyond, 0) << what;
+  return worst;
 }
 } // namespace
 
 TEST(DistanceField, ExactInTheBandAndCloseBeyondOnTriangleSoups)
 {
   std::mt19937 random(5);
+  double worst = 0.0;
   for (int trial = 0; trial < 12; ++trial)
   {
     Soup soup;
@@ -722,10 +751,16 @@ TEST(DistanceField, ExactInTheBandAndCloseBeyondOnTriangleSoups)
     soup.Box.Dimensions[2] = 23;
     soup.Box.Origin = { -1.2, -1.1, -1.3 };
     soup.Box.Spacing = { 0.12, 0.125, 0.115 };
-    // The band of a body of radius 0.25 plus a cell.
-    CheckAgainstBruteForceDistance(soup, 0.25 + 0.125, ("soup " + std::to_string(trial)).c_str());
-    CheckAgainstBruteForceDistance(soup, 0.0, ("soup (no band) " + std::to_string(trial)).c_str());
+    // The default band (3 cells) and the band of a body of radius 0.25
+    // plus two cell diagonals.
+    worst = std::max(worst,
+      CheckAgainstBruteForceDistance(soup, 0.0, ("soup " + std::to_string(trial)).c_str()));
+    worst = std::max(worst,
+      CheckAgainstBruteForceDistance(
+        soup, 0.25 + 2.0 * Norm(soup.Box.Spacing), ("soup (body's band) " + std::to_string(trial)).c_str()));
   }
+  // Measured: 0.42 r at worst.
+  RecordProperty("worst_beyond_band_in_r", std::to_string(worst));
 }
 
 // Closed surfaces folded around the grid's points: spheres with bumps (a
@@ -787,31 +822,30 @@ Soup BumpySphere(int rings, int points, double amplitude, int frequency)
 TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
 {
   // Rings, grid points along each axis, amplitude, frequency: 3 480 to
-  // 57 120 triangles, 32³ to 48³. Measured at worst 0.019, 0.004, 0.0009,
-  // 0.0015, 0.007 and 0.057 of r beyond the band. The last three have folds
-  // whose nearest hollow, seen from inside, is narrower than a cell: with
-  // the first round asking the face neighbours alone they were 0.107, 0.105
-  // and 0.41 r off.
+  // 57 120 triangles, 32³ to 48³. The last three have folds whose nearest
+  // hollow, seen from inside, is narrower than a cell. With the nearest band
+  // point's triangle alone, the far tier was up to 0.91 r off on them; with
+  // the face neighbours' too, up to 0.40 r.
   const int cases[6][2] = { { 30, 48 }, { 60, 32 }, { 80, 32 }, { 100, 40 }, { 100, 48 },
     { 120, 40 } };
   const double amplitude[6] = { 0.25, 0.3, 0.3, 0.3, 0.2, 0.35 };
   const int frequency[6] = { 4, 7, 9, 12, 11, 15 };
+  double worst = 0.0;
   for (int c = 0; c < 6; ++c)
   {
     const Soup soup = BumpySphere(cases[c][0], cases[c][1], amplitude[c], frequency[c]);
     EXPECT_EQ(CheckClosed(soup.Mesh), "");
-    CheckAgainstBruteForceDistance(soup, 0.0, ("bumpy sphere " + std::to_string(c)).c_str());
+    worst = std::max(
+      worst, CheckAgainstBruteForceDistance(soup, 0.0, ("bumpy sphere " + std::to_string(c)).c_str()));
   }
+  RecordProperty("worst_beyond_band_in_r", std::to_string(worst));
 }
 
-// An ExactBand wider than the grid puts every grid point in every
-// triangle's box: a bumpy sphere of 3 480 triangles on 32³ is 3 480 boxes of
-// 32 768 points, 1.1e8 distances. The seeding looks at abort and progress
-// whenever its boxes have held 2^20 points since the last look (and every
-// 4 096 triangles), so it reports at least 3 480 · 32 768 / (2^20 + 32 768)
-// = 105 times, and an abort asked at the first report is taken within one
-// more look: before 2 · 32 triangles are seeded. With a look every 4 096
-// triangles only, none came before all were seeded.
+// An ExactBand wider than the grid puts every grid point in the band: each
+// asks the tree for its nearest triangle. The band looks at abort and
+// progress every 64 rows of the grid (32 × 32 rows here, on one thread: 16
+// looks), and an abort asked at its first look is taken there: nothing
+// reports after it.
 TEST(DistanceField, AWideBandStillHearsAbortAndReportsProgress)
 {
   const Soup soup = BumpySphere(30, 32, 0.25, 4);
@@ -820,18 +854,21 @@ TEST(DistanceField, AWideBandStillHearsAbortAndReportsProgress)
   options.Threads = 1;
   options.ExactBand = 1e300;
   std::vector<float> field;
-  std::vector<double> seeding;
+  std::vector<double> reported;
   ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, field,
-    [&seeding](double fraction)
+    [&reported](double fraction)
     {
-      if (fraction < 0.8)
-      {
-        seeding.push_back(fraction);
-      }
+      reported.push_back(fraction);
       return true;
     },
     options));
-  EXPECT_GE(seeding.size(), 105u);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_GE(reported.front(), 0.0);
+  EXPECT_EQ(reported.back(), 1.0);
+  const auto inTheBand = std::count_if(
+    reported.begin(), reported.end(), [](double f) { return f > 0.05 && f < 0.8; });
+  EXPECT_GE(inTheBand, 15);
   // The whole grid is in the band: every point exact (checked on a sample).
   const BruteForceNearBound exact(soup.Mesh);
   const Grid& g = soup.Box;
@@ -844,28 +881,39 @@ TEST(DistanceField, AWideBandStillHearsAbortAndReportsProgress)
       << "point " << n;
   }
 
-  // Aborted at the first report: the seeding stops at the next look.
-  int reports = 0;
+  // Aborted at the band's first look: nothing reports after it.
+  int after = 0;
+  bool asked = false;
+  double at = 0.0;
   EXPECT_FALSE(ComputeDistanceField(soup.Mesh, soup.Box, field,
-    [&reports](double fraction)
+    [&](double fraction)
     {
-      ++reports;
-      EXPECT_LT(fraction, 2.0 * 0.8 * 64 / 3480) << "seeded too far before the abort was heard";
-      return false;
+      if (asked)
+      {
+        ++after;
+        return false;
+      }
+      if (fraction > 0.05)
+      {
+        asked = true;
+        at = fraction;
+        return false;
+      }
+      return true;
     },
     options));
-  EXPECT_EQ(reports, 1);
+  EXPECT_TRUE(asked);
+  EXPECT_EQ(after, 0);
+  EXPECT_LT(at, 0.05 + 0.75 * 2.0 / 16.0) << "the band went on too far before its first look";
 }
 
 // The field does not depend on the number of threads: each pass splits its
-// work between them (the seeds by slabs of z-planes, the walks and rounds by
-// runs of blocks: segments of 32 points along x in tiles of 8 z-planes), but
-// every point's result depends on its own work alone (the seeds in the order
-// of the triangles, a walk from its own segment's points, a round on the last
-// round's features). A bumpy sphere (folds, walks and rounds), signed and
-// not, and a soup (open triangles), on 1 to 5 threads and on grids whose
-// planes do not fill the last tile and whose lines do not fill the last
-// segment: the same floats to the bit.
+// work between them (the blocks by triangles, the band by rows, the far
+// tier by planes and columns), but every point's result depends on its own
+// work alone (its row's search, its own lines' envelopes). A bumpy sphere
+// (folds), signed and not, and a soup (open triangles), on 1 to 5 threads
+// and on grids whose sizes are not multiples of the band's blocks: the same
+// floats to the bit.
 TEST(DistanceField, TheSameFieldOnAnyNumberOfThreads)
 {
   Soup bumpy = BumpySphere(30, 27, 0.25, 4);

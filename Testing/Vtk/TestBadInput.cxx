@@ -245,9 +245,10 @@ TEST(ProximityFieldBadInput, GridsBeyondTheMachineAreRefusedWithTheirSize)
   const auto start = std::chrono::steady_clock::now();
   field->Update();
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
-  // 2048³ = 2³³ points of 36 bytes (DistanceFieldBytes' 28 and the output's
-  // two float arrays): 2³³ · 36 B = 288 GiB.
-  EXPECT_TRUE(errors.LastContains({ "2048 x 2048 x 2048 points needs 288 GiB", "available" }))
+  // 2048³ = 2³³ points of 24 bytes (DistanceFieldBytes' distance, nearest
+  // triangle and 64-bit nearest seed, and the output's two float arrays):
+  // 2³³ · 24 B = 192 GiB.
+  EXPECT_TRUE(errors.LastContains({ "2048 x 2048 x 2048 points needs 192 GiB", "available" }))
     << errors.Last();
   for (double voxel : { 1e-300, 1e-9, std::numeric_limits<double>::denorm_min() })
   {

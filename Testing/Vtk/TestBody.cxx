@@ -5,6 +5,7 @@
 #include "ErrorCapture.h"
 #include "PhysCamBoxScene.h"
 #include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysicalCameraController.h"
 #include "vtkPhysicalCameraParameters.h"
 #include "vtkProximityField.h"
 
@@ -16,6 +17,7 @@
 #include "vtkPlaneSource.h"
 #include "vtkSphereSource.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -26,6 +28,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -102,6 +105,49 @@ TEST(Body, StopsAtTheActorsOfTheScene)
 // A field given by the application: vtkProximityField's Distance array of the
 // same box. Refused images (a 2D image, no such array, two components) name
 // what is wrong and keep the field there was.
+// A collision field is exact only within its band: SetCollisionField warns
+// when the band is narrower than the body's radius plus two cell diagonals
+// (and takes the field all the same), and says nothing of a band that holds.
+TEST(Body, ACollisionFieldNarrowerThanTheBodyIsToldOf)
+{
+  ContactScene s;
+  s.Style->GetParameters()->SetCollisionRadius(0.5);
+  vtkNew<vtkCubeSource> box;
+  const auto fieldWithBand = [&box](double band)
+  {
+    auto field = vtkSmartPointer<vtkProximityField>::New();
+    field->SetInputConnection(box->GetOutputPort());
+    field->SetVoxelSize(0.25);
+    field->SetExactBand(band);
+    field->Update();
+    return field;
+  };
+  std::vector<std::string> warnings;
+  vtkNew<vtkCallbackCommand> told;
+  told->SetClientData(&warnings);
+  told->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* call)
+    { static_cast<std::vector<std::string>*>(client)->emplace_back(static_cast<const char*>(call)); });
+  s.Style->GetController()->AddObserver(vtkCommand::WarningEvent, told);
+  // The default band, 3 cells (0.75), is below 0.5 + 2 · 0.433 = 1.366.
+  const auto narrow = fieldWithBand(0.0);
+  EXPECT_TRUE(s.Style->SetCollisionField(narrow->GetOutput(), "Distance"));
+  EXPECT_EQ(s.Style->GetCollisionField(), narrow->GetOutput());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("exact band, 0.75,"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("SetExactBand(1.366"), std::string::npos) << warnings[0];
+  // A band of the radius and two diagonals: nothing to say.
+  const auto wide = fieldWithBand(0.5 + 2.0 * std::sqrt(3.0) * 0.25);
+  EXPECT_TRUE(s.Style->SetCollisionField(wide->GetOutput(), "Distance"));
+  EXPECT_EQ(warnings.size(), 1u);
+  // A field of the user's own (no band recorded): nothing to say either.
+  vtkNew<vtkImageData> own;
+  own->DeepCopy(wide->GetOutput());
+  own->GetFieldData()->Initialize();
+  EXPECT_TRUE(s.Style->SetCollisionField(own, "Distance"));
+  EXPECT_EQ(warnings.size(), 1u);
+}
+
 TEST(Body, AGivenFieldAndWhatIsRefused)
 {
   ContactScene s;

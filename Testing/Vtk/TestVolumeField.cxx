@@ -96,23 +96,44 @@ struct Ball
 // along the cells' edges: where the surface crosses an edge, the linear
 // interpolation of R - |x - c| is off by at most (edge length)²/(8·R), the
 // chord's sag: 1.3²/96 = 0.018, and the facets between the crossings sag by
-// as much again. So the distance is within 0.04 of the exact one, below 0.1
-// of the smallest spacing (0.09), everywhere: sub-voxel.
+// as much again. So within the exact band (3 cells, 3.9 here) the distance
+// is within 0.04 of the exact one, below 0.1 of the smallest spacing (0.09):
+// sub-voxel. Beyond it the far tier adds less than r, the half cell diagonal
+// (0.96), and never takes away: |d| is at least the facets' distance there.
 void CheckBall(const Ball& ball, vtkImageData* out)
 {
   vtkDataArray* d = out->GetPointData()->GetArray("Distance");
   ASSERT_NE(d, nullptr);
+  double spacing[3];
+  out->GetSpacing(spacing);
+  const double band = 3.0 * std::max(spacing[0], std::max(spacing[1], spacing[2]));
+  const double r = 0.5 * std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
   double worst = 0.0;
+  double worstBeyond = 0.0;
   int inside = 0;
+  int beyond = 0;
   for (vtkIdType n = 0; n < out->GetNumberOfPoints(); ++n)
   {
     double x[3];
     out->GetPoint(n, x);
     const double exact = ball.DistanceToCentre(x) - ball.Radius;
-    worst = std::max(worst, std::fabs(d->GetTuple1(n) - exact));
-    inside += d->GetTuple1(n) < 0.0 ? 1 : 0;
+    const double got = d->GetTuple1(n);
+    if (std::fabs(exact) < band - 0.04)
+    {
+      worst = std::max(worst, std::fabs(got - exact));
+    }
+    else if (std::fabs(exact) > band + 0.04)
+    {
+      ++beyond;
+      EXPECT_GT(got * exact, 0.0) << "the sign beyond the band, point " << n;
+      worstBeyond = std::max(worstBeyond, std::fabs(got) - std::fabs(exact));
+      EXPECT_GT(std::fabs(got), std::fabs(exact) - 0.04) << "point " << n;
+    }
+    inside += got < 0.0 ? 1 : 0;
   }
   EXPECT_LT(worst, 0.09) << "worst " << worst;
+  EXPECT_LT(worstBeyond, r + 0.04) << "worst beyond the band " << worstBeyond;
+  EXPECT_GT(beyond, 1000);
   EXPECT_GT(inside, 1000);
 }
 
@@ -281,6 +302,49 @@ TEST(VolumeField, IsoValueOnARotatedBall)
   }
 }
 
+// The default falloff (5% of the volume's diagonal) comes from the grid's
+// own size: the ball's image turned by its direction matrix and not turned
+// gives the same viscosity at the same index, though their boxes in the world
+// differ (the turned one's is wider).
+TEST(VolumeField, ATurnedVolumeHasTheTurnedViscosity)
+{
+  Ball turned;
+  vtkNew<vtkImageData> straight;
+  straight->DeepCopy(turned.Image);
+  const double identity[9] = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
+  straight->SetDirectionMatrix(identity);
+  double turnedBounds[6];
+  double straightBounds[6];
+  turned.Image->GetBounds(turnedBounds);
+  straight->GetBounds(straightBounds);
+  ASSERT_GT(turnedBounds[1] - turnedBounds[0], straightBounds[1] - straightBounds[0] + 1.0);
+  vtkNew<vtkVolumeProximityField> a;
+  a->SetInputData(turned.Image);
+  a->SetIsoValue(0.0);
+  a->Update();
+  vtkNew<vtkVolumeProximityField> b;
+  b->SetInputData(straight);
+  b->SetIsoValue(0.0);
+  b->Update();
+  vtkDataArray* va = a->GetOutput()->GetPointData()->GetArray("Viscosity");
+  vtkDataArray* vb = b->GetOutput()->GetPointData()->GetArray("Viscosity");
+  vtkDataArray* da = a->GetOutput()->GetPointData()->GetArray("Distance");
+  vtkDataArray* db = b->GetOutput()->GetPointData()->GetArray("Distance");
+  ASSERT_TRUE(va && vb && da && db);
+  double worst = 0.0;
+  int differs = 0;
+  for (vtkIdType n = 0; n < va->GetNumberOfTuples(); ++n)
+  {
+    // The same data in its own frame: the same distances, so the same
+    // viscosities where the falloff is the same.
+    ASSERT_EQ(da->GetTuple1(n), db->GetTuple1(n)) << "point " << n;
+    worst = std::max(worst, std::fabs(va->GetTuple1(n) - vb->GetTuple1(n)));
+    differs += va->GetTuple1(n) != 1.0 ? 1 : 0;
+  }
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_GT(differs, 1000);
+}
+
 // Opaque (0.8) above density 1, clear below -1, a ramp between: half its
 // largest opacity, 0.4, at density 0.
 namespace
@@ -351,8 +415,8 @@ TEST(VolumeField, VisibleByDecidesWhateverTheOrder)
 }
 
 // A volume whose field the process cannot hold (here an address space of
-// 64 MiB beyond what it maps, for a 128³ volume whose field needs 44 bytes a
-// point by its iso-value, 88 MiB): refused before anything is taken, with the size and what
+// 32 MiB beyond what it maps, for a 128³ volume whose field needs 28 bytes a
+// point by its iso-value, 56 MiB): refused before anything is taken, with the size and what
 // is available, as the proximity field refuses its grid. It was a bad_alloc
 // somewhere inside ("out of memory"), and where memory is overcommitted an
 // allocation that cannot be backed ends the process instead.
@@ -377,14 +441,14 @@ TEST(VolumeField, AVolumeBeyondTheMemoryIsRefusedWithItsSize)
   if (child == 0)
   {
     const std::uint64_t mapped = physcam::MappedAddressSpaceBytes();
-    rlimit limit{ static_cast<rlim_t>(mapped + (64u << 20)), RLIM_INFINITY };
+    rlimit limit{ static_cast<rlim_t>(mapped + (32u << 20)), RLIM_INFINITY };
     setrlimit(RLIMIT_AS, &limit);
     vtkNew<vtkVolumeProximityField> field;
     field->SetInputData(image);
     field->SetIsoValue(0.0);
     ErrorCapture errors(field);
     field->Update();
-    const bool told = errors.LastContains({ "the field of a volume of 128 x 128 x 128 points needs 88 MiB",
+    const bool told = errors.LastContains({ "the field of a volume of 128 x 128 x 128 points needs 56 MiB",
       "available" });
     if (!told)
     {
@@ -810,16 +874,12 @@ TEST(VolumeField, TheImagesFacesCloseWhatIsVisibleHalfAVoxelOut)
 }
 
 // Far from the folded boundary of the Colin27 head (ch2.nii.gz at a quarter of
-// its range, 1.9 M triangles, on the grid of its voxels), a better triangle
-// reaches a point only after tens of rounds: a point whose walk ended on a
-// bump of the scalp that is not the nearest takes its neighbour's better one,
-// which that neighbour took in the round before. On the grid's face x = 180,
-// at 37 to 64 voxels from the head, these are the last to be reached (37
-// rounds); when the rounds stopped at 32, 22 of the 126 points checked here
-// (y 12 to 25, z 144 to 152) were 0.11 to 0.14 r off, r the half voxel
-// diagonal. They must be within 0.1 r of brute force, as everywhere beyond
-// the band.
-TEST(VolumeField, TheRoundsCarryBetterTrianglesAcrossColin27)
+// its range, 1.9 M triangles, on the grid of its voxels): on the grid's face
+// x = 180, 37 to 64 voxels from the head, where a walk over the mesh once
+// needed 37 rounds to reach the nearest triangle, the far tier's value (the
+// nearest band point's triangle, or a face neighbour's) is never below brute
+// force and within 0.1 r above it (r the half voxel diagonal).
+TEST(VolumeField, FarFromColin27TheFarTierIsCloseToBruteForce)
 {
   const vtkSmartPointer<vtkNIFTIImageReader> reader = ReadColin27();
   ASSERT_NE(reader, nullptr) << PHYSCAM_COLIN27 << " is not there: install Debian's mricron-data";

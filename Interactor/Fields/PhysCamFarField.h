@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The far tier of the distance fields (private to Interactor/Fields): every
+// point beyond the exact band gets the distance to the triangle of the band
+// point nearest to it, found by one feature transform seeded by the band.
+//
+// The transform is separable (Felzenszwalb and Huttenlocher's lower envelope
+// of parabolas, one axis at a time, with the grid's spacing) and keeps, for
+// each point, only its nearest seed: the squared distances of each pass are
+// computed from the seeds' places, so it needs one index a point. x and y
+// run in each z-plane, z along the columns (neighbouring columns share their
+// cache lines); the planes and the columns are shared over the threads, and
+// the result does not depend on how many.
+// Documentation/PHYSICS.md, "Distances to a mesh", gives the bound it keeps.
+#ifndef PhysCamFarField_h
+#define PhysCamFarField_h
+
+#include "PhysCamDistanceField.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace physcam
+{
+namespace fields
+{
+class TriangleTree;
+
+/// For every point of grid, the grid index (x fastest) of the nearest point
+/// whose nearest[] is at least 0 (the seeds), or None when there is none.
+/// keepGoing is asked between the passes (from the calling thread): false
+/// stops the transform, which returns false.
+template <typename Index>
+bool NearestSeeds(const Grid& grid, const std::int32_t* nearest, std::vector<Index>& feature,
+  int threads, const std::function<bool(double)>& keepGoing);
+
+template <typename Index>
+constexpr Index None = ~Index{ 0 };
+
+/// The far tier: every point whose nearest[] is below 0 gets, in distance,
+/// the distance to the triangle nearest[s] of its nearest seed s, with the
+/// sign of s's distance when signed (a seed at distance 0: the sign
+/// sideOf(p, triangle) gives). Points with no seed keep +infinity.
+/// progress(fraction) as in ComputeDistanceField, from the calling thread.
+bool FarTier(const TriangleTree& tree, const Grid& grid, std::vector<float>& distance,
+  const std::vector<std::int32_t>& nearest, bool signedDistance,
+  const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
+  const std::function<bool(double)>& progress);
+
+/// The bytes FarTier needs beyond distance and nearest, for grid.
+std::uint64_t FarTierBytes(const Grid& grid);
+
+} // namespace fields
+} // namespace physcam
+
+#endif

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The exact distance from a point to a triangle, inline for the passes that
+// ask it millions of times (private to Interactor/Fields).
+#ifndef PhysCamTriangleDistance_h
+#define PhysCamTriangleDistance_h
+
+#include "PhysCamDistanceField.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace physcam
+{
+namespace fields
+{
+// Whether the triangle with edges ab and ac from its first corner is
+// degenerate: two corners in one place, or all three on a line.
+inline bool IsDegenerate(const Vec3& ab, const Vec3& ac)
+{
+  const Vec3 normal = Cross(ab, ac);
+  return Dot(normal, normal) <= 1e-24 * Dot(ab, ab) * Dot(ac, ac);
+}
+
+// The squared distance from p to the triangle (a, b, c), which is not
+// degenerate, its nearest feature in where and its nearest point in x.
+// The closest point by Voronoi regions of the triangle (vertices, edges,
+// face), in barycentric terms: with ab = b - a, ac = c - a, ap = p - a,
+// d1 = ab·ap, d2 = ac·ap, ...; each region's test is a sign of these dots.
+#if defined(__GNUC__)
+#define PHYSCAM_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define PHYSCAM_ALWAYS_INLINE inline
+#endif
+PHYSCAM_ALWAYS_INLINE double ProperTriangleDistance2(
+  const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleFeature& where, Vec3& x)
+{
+  const Vec3 ab = b - a;
+  const Vec3 ac = c - a;
+  const Vec3 ap = p - a;
+  const double d1 = Dot(ab, ap);
+  const double d2 = Dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    where = TriangleFeature::VertexA;
+    x = a;
+    return Dot(ap, ap);
+  }
+  const Vec3 bp = p - b;
+  const double d3 = Dot(ab, bp);
+  const double d4 = Dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    where = TriangleFeature::VertexB;
+    x = b;
+    return Dot(bp, bp);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    const double denominator = d1 - d3;
+    const double v = denominator > 0.0 ? d1 / denominator : 0.0;
+    where = TriangleFeature::EdgeAB;
+    x = a + v * ab;
+    const Vec3 e = ap - v * ab;
+    return Dot(e, e);
+  }
+  const Vec3 cp = p - c;
+  const double d5 = Dot(ab, cp);
+  const double d6 = Dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    where = TriangleFeature::VertexC;
+    x = c;
+    return Dot(cp, cp);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    const double denominator = d2 - d6;
+    const double w = denominator > 0.0 ? d2 / denominator : 0.0;
+    where = TriangleFeature::EdgeCA;
+    x = a + w * ac;
+    const Vec3 e = ap - w * ac;
+    return Dot(e, e);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    const double denominator = (d4 - d3) + (d5 - d6);
+    const double w = denominator > 0.0 ? (d4 - d3) / denominator : 0.0;
+    where = TriangleFeature::EdgeBC;
+    x = b + w * (c - b);
+    const Vec3 e = bp - w * (c - b);
+    return Dot(e, e);
+  }
+  const double sum = va + vb + vc;
+  const double v = vb / sum;
+  const double w = vc / sum;
+  where = TriangleFeature::Face;
+  x = a + v * ab + w * ac;
+  const Vec3 e = ap - v * ab - w * ac;
+  return Dot(e, e);
+}
+
+/// The squared distance from p to a triangle that may be degenerate (then
+/// the union of its edges).
+PHYSCAM_ALWAYS_INLINE double TriangleDistance2(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+  bool degenerate, TriangleFeature& where, Vec3& x)
+{
+  if (!degenerate)
+  {
+    return ProperTriangleDistance2(p, a, b, c, where, x);
+  }
+  double best = std::numeric_limits<double>::infinity();
+  const auto segment = [&p, &best, &x](const Vec3& s, const Vec3& e)
+  {
+    const Vec3 d = e - s;
+    const double l2 = Dot(d, d);
+    const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - s, d) / l2)) : 0.0;
+    const Vec3 y = s + t * d;
+    const Vec3 py = p - y;
+    const double distance2 = Dot(py, py);
+    if (distance2 < best)
+    {
+      best = distance2;
+      x = y;
+    }
+  };
+  where = TriangleFeature::Degenerate;
+  segment(a, b);
+  segment(b, c);
+  segment(a, c);
+  return best;
+}
+} // namespace fields
+} // namespace physcam
+
+#endif

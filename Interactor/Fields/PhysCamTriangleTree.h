@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The triangles of a mesh in a tree of boxes, for the exact distance from a
+// point to the nearest of them (private to Interactor/Fields).
+//
+// The triangles are put in the order of their centroids along a Morton
+// curve (a radix sort of the curve's 48-bit keys), and the tree is built over
+// that order: each node splits its run where the keys' highest differing bit
+// changes (the middle of the run when all keys are alike), down to leaves of
+// at most LeafSize triangles. The boxes are floats rounded outward, so that
+// a box is never nearer to a point than the triangles in it: the search
+// skips a box only when nothing in it can be nearer, and the nearest it finds
+// is the exact nearest (the triangles themselves are read in double).
+#ifndef PhysCamTriangleTree_h
+#define PhysCamTriangleTree_h
+
+#include "PhysCamDistanceField.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace physcam
+{
+namespace fields
+{
+
+class TriangleTree
+{
+public:
+  static constexpr int LeafSize = 2;
+
+  /// Over every triangle of mesh (ValidateMesh holds); threads for the keys.
+  TriangleTree(const TriangleMesh& mesh, int threads);
+
+  /// The triangle nearest to p among those nearer than sqrt(bound2), and its
+  /// squared distance in bound2 (unchanged, and -1 returned, when none is).
+  /// Of triangles at the same distance, the first found.
+  std::int32_t Nearest(const Vec3& p, double& bound2) const;
+
+  /// The squared distance from p to triangle t.
+  double Distance2(const Vec3& p, std::int32_t t) const;
+
+  /// The bytes the tree holds.
+  std::uint64_t Bytes() const;
+
+  /// The bytes a tree over triangles triangles holds.
+  static std::uint64_t BytesFor(std::uint64_t triangles);
+
+private:
+  struct Node // 32 bytes: two to a cache line
+  {
+    float Low[3];
+    float High[3];
+    std::int32_t Index; // an inner node: its second child (the first is next); a leaf: its first slot
+    std::int32_t Count; // a leaf: its triangles (0: an inner node)
+  };
+  struct Slot
+  {
+    Vec3 A, B, C;
+    std::int32_t Id;
+    bool Degenerate;
+  };
+
+  std::int32_t Build(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& keys,
+    int depth);
+  double BoxDistance2(const Node& node, const Vec3& p) const;
+
+  std::vector<Node> Nodes;
+  std::vector<Slot> Slots;      // the triangles in the curve's order
+  std::vector<std::int32_t> SlotOf; // triangle id -> its slot
+};
+
+} // namespace fields
+} // namespace physcam
+
+#endif
