@@ -14,6 +14,8 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <chrono>
+#include <cstdlib>
 #include <thread>
 
 namespace physcam
@@ -481,18 +483,23 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   {
     return [&progress, from, to](double f) { return !progress || progress(from + (to - from) * f); };
   };
+  auto t0 = std::chrono::steady_clock::now();
+  auto lap = [&t0](const char* what) { if (std::getenv("PHYSCAM_TIMES")) { auto t = std::chrono::steady_clock::now(); std::fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(t - t0).count()); t0 = t; } };
   const TriangleTree tree(mesh, threads);
+  lap("tree");
   std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
   {
     const int blocks[3] = { (nx + Block - 1) / Block, (ny + Block - 1) / Block,
       (nz + Block - 1) / Block };
     const auto marked = MarkBandBlocks(mesh, grid, band, blocks, threads);
+    lap("blocks");
     if (!share(0.0, 0.05)(1.0) ||
       !ExactBand(tree, grid, band, marked, blocks, threads, share(0.05, 0.8), distance, nearest))
     {
       return false;
     }
   }
+  lap("band");
   std::unique_ptr<Sides> sides;
   if (options.Signed)
   {
@@ -519,6 +526,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         }
       });
   }
+  lap("sign");
+  struct L { decltype(lap)& l; ~L() { l("far"); } } far{ lap };
   return fields::FarTier(tree, grid, distance, nearest, options.Signed,
     [&sides](const Vec3& p, std::int32_t t) { return sides ? sides->Of(p, t) : 1.0; }, threads,
     share(0.8, 1.0));

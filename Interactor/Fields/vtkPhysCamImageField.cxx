@@ -19,6 +19,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticCleanPolyData.h"
 #include "vtkType.h"
 
 #include <algorithm>
@@ -156,7 +157,28 @@ bool GatherSurfaces(
   if (append->GetNumberOfInputConnections(0) > 0)
   {
     append->Update();
-    whole = append->GetOutput();
+    // The pieces repeat the points of their seams, and a piece may have
+    // rounded a seam point to the next float (it sums its coordinates from
+    // its own first point): points within a few floats of one another are
+    // one point, so that the gathered surface is the surface, closed across
+    // its seams. Nothing else changes: no triangle is dropped or made a line.
+    vtkPolyData* appended = append->GetOutput();
+    double bounds[6];
+    appended->GetBounds(bounds);
+    double largest = 0.0;
+    for (double b : bounds)
+    {
+      largest = std::max(largest, std::fabs(b));
+    }
+    vtkNew<vtkStaticCleanPolyData> merge;
+    merge->SetInputData(appended);
+    merge->ToleranceIsAbsoluteOn();
+    merge->SetAbsoluteTolerance(8.0 * std::numeric_limits<float>::epsilon() * largest);
+    merge->ConvertLinesToPointsOff();
+    merge->ConvertPolysToLinesOff();
+    merge->ConvertStripsToPolysOff();
+    merge->Update();
+    whole = merge->GetOutput();
   }
   return true;
 }

@@ -272,18 +272,18 @@ int vtkVolumeProximityField::ComputeField(
     if (bad.empty())
     {
       // What the field of this piece holds at once, a point at a time: the
-      // distance field's work, the level and its bordered copy (two floats),
-      // the opacities (a double) when they decide, and the output's two
-      // float arrays. Refused before any of it is taken, with its size: an
-      // allocation the machine cannot back may not fail, but end the
-      // process.
-      physcam::Grid pieceGrid;
+      // distance field's work (over the whole volume: see below), the level
+      // and its bordered copy (two floats), the opacities (a double) when
+      // they decide, and the output's two float arrays. Refused before any
+      // of it is taken, with its size: an allocation the machine cannot back
+      // may not fail, but end the process.
+      physcam::Grid wholeGrid;
       for (int a = 0; a < 3; ++a)
       {
-        pieceGrid.Dimensions[a] = dims[a];
+        wholeGrid.Dimensions[a] = wholeDims[a];
       }
       const std::uint64_t points = static_cast<std::uint64_t>(count);
-      bad = physcam::CheckMemory(physcam::DistanceFieldBytes(pieceGrid) +
+      bad = physcam::CheckMemory(physcam::DistanceFieldBytes(wholeGrid) +
           (8 + (this->GetUseIsoValue() ? 0 : 8) + 8) * points,
         "the field of a volume of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
           " x " + std::to_string(dims[2]) + " points");
@@ -483,12 +483,16 @@ int vtkVolumeProximityField::ComputeField(
     this->UpdateProgress(1.0);
     return 1; // an empty piece: nothing of the field is here
   }
+  // The distances over the whole volume's grid, in its frame (its first
+  // point at 0), to the whole boundary, of which this piece keeps its own
+  // points: the far tier's nearest band point may lie in another piece, and
+  // a piece's field is then the whole field's, to the point.
   physcam::Grid grid;
   for (int i = 0; i < 3; ++i)
   {
-    grid.Dimensions[i] = dims[i];
+    grid.Dimensions[i] = wholeDims[i];
     grid.Spacing[i] = spacing[i];
-    grid.Origin[i] = corner[i];
+    grid.Origin[i] = 0.0;
   }
   std::vector<float> distance;
   physcam::DistanceFieldOptions options;
@@ -504,6 +508,25 @@ int vtkVolumeProximityField::ComputeField(
   {
     output->Initialize();
     return 1; // aborted: an empty output
+  }
+  if (dims[0] != wholeDims[0] || dims[1] != wholeDims[1] || dims[2] != wholeDims[2])
+  {
+    std::vector<float> mine(static_cast<size_t>(count));
+    vtkIdType to = 0;
+    for (int k = 0; k < dims[2]; ++k)
+    {
+      for (int j = 0; j < dims[1]; ++j)
+      {
+        const std::size_t from = static_cast<std::size_t>(piece[0] - whole[0]) +
+          static_cast<std::size_t>(wholeDims[0]) *
+            (static_cast<std::size_t>(j + piece[2] - whole[2]) +
+              static_cast<std::size_t>(wholeDims[1]) * static_cast<std::size_t>(k + piece[4] - whole[4]));
+        std::copy(distance.begin() + static_cast<std::ptrdiff_t>(from),
+          distance.begin() + static_cast<std::ptrdiff_t>(from) + dims[0], mine.begin() + to);
+        to += dims[0];
+      }
+    }
+    distance.swap(mine);
   }
   // Negative where visible.
   for (vtkIdType n = 0; n < count; ++n)

@@ -33,9 +33,10 @@
  * transfer function under which nothing (or everything) is visible, a
  * setting that is NaN, and a field that needs more memory than is available
  * (with its size). In a parallel run (a pvserver under MPI) each process
- * computes the field of its own piece, to the boundary gathered from every
- * piece, and a refusal on one process is a refusal on all. It reports
- * progress and honours AbortExecute.
+ * contours its own piece, gathers the boundary from every piece (its seams
+ * merged) and keeps its piece of the whole volume's distances, which are
+ * then the built-in field's at every point; a refusal on one process is a
+ * refusal on all. It reports progress and honours AbortExecute.
  */
 #ifndef vtkVolumeProximityField_h
 #define vtkVolumeProximityField_h

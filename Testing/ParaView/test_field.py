@@ -59,10 +59,22 @@ def field_of_a_sphere(dimensions):
 LoadPlugin(PLUGIN, remote=False, ns=globals())
 image, _ = field_of_a_sphere((32, 32, 32))
 print("built-in: worst %.2e within the band" % check(image, (32, 32, 32)))
+built_in = image.GetPointData().GetArray("Distance")
+built_in = [built_in.GetValue(n) for n in range(built_in.GetNumberOfTuples())]
+
+
+def same_as_built_in(image, tolerance):
+    """The worst difference from the built-in field over every point."""
+    distance = image.GetPointData().GetArray("Distance")
+    assert distance.GetNumberOfTuples() == len(built_in), distance.GetNumberOfTuples()
+    worst = max(abs(distance.GetValue(n) - built_in[n]) for n in range(len(built_in)))
+    assert worst <= tolerance, worst
+    return worst
 
 # A volume's own field: the wavelet's 21³ image at the iso-value 150, the same
-# within the exact band as the library's (the same boundary, the same exact
-# distances: to float rounding), and refusals with the library's errors.
+# at every point as the library's (the same boundary, the same exact distances
+# in the band and the same far tier beyond: to float rounding), and refusals
+# with the library's errors.
 wavelet = Wavelet()
 volume = globals()["PhysicalCameraVolumeField"](Input=wavelet, IsoValue=150.0)
 volume.UpdatePipeline()
@@ -80,11 +92,11 @@ def compare_with_library(distance, tolerance):
             assert abs(distance.GetValue(int(n)) - float.fromhex(value)) <= tolerance, \
                 (n, distance.GetValue(int(n)), value)
             compared += 1
-    assert compared > 100, compared
+    assert compared == 21 ** 3, compared
     return compared
 
 
-print("volume field: %d points within the band, the library's" % compare_with_library(mine, 1e-6))
+print("volume field: %d points, the library's" % compare_with_library(mine, 1e-6))
 
 
 def opacity_field(source, **properties):
@@ -106,7 +118,7 @@ def opacity_field(source, **properties):
 # An iso-value set beside the function (1e6: nothing would be visible, and refused) does not
 # decide: VisibleBy does, in whatever order ParaView pushes the properties.
 by_opacity = opacity_field(wavelet, IsoValue=1e6)
-print("volume field from the opacity function: %d points within the band, the library's"
+print("volume field from the opacity function: %d points, the library's"
       % compare_with_library(servermanager.Fetch(by_opacity).GetPointData().GetArray("Distance"), 1e-5))
 no_function = globals()["PhysicalCameraVolumeField"](Input=wavelet, VisibleBy="Opacity function")
 no_function.UpdatePipeline()
@@ -131,7 +143,7 @@ try:
     print("on the server: worst %.2e within the band" % check(image, (32, 32, 32)))
     # The opacity function goes to the server with the filter that uses it.
     remote = opacity_field(Wavelet())
-    print("on the server, from the opacity function: %d points within the band, the library's"
+    print("on the server, from the opacity function: %d points, the library's"
           % compare_with_library(servermanager.Fetch(remote).GetPointData().GetArray("Distance"), 1e-5))
     # The largest field this test computes there: 256³ points (64 MiB a float array).
     sphere = Sphere(Radius=0.5, ThetaResolution=64, PhiResolution=64)
@@ -173,9 +185,13 @@ try:
     LoadPlugin(PLUGIN, remote=False, ns=globals())
     image, _ = field_of_a_sphere((32, 32, 32))
     print("on a pvserver of 2 processes: worst %.2e within the band" % check(image, (32, 32, 32)))
+    # The pieces' surfaces gathered, their seam merged: the field is the
+    # built-in one at every point, inside the sphere too.
+    print("on a pvserver of 2 processes: %.2e from the built-in field at worst, over every point"
+          % same_as_built_in(image, 1e-6))
     # The wavelet in two pieces (their shared plane in both): each process's
-    # share of the boundary is gathered by both, and the field, fetched
-    # whole, is the library's within the band, to float rounding.
+    # share of the boundary is gathered by both, its seam merged, and the
+    # field, fetched whole, is the library's at every point, to float rounding.
     split = globals()["PhysicalCameraVolumeField"](Input=Wavelet(), IsoValue=150.0)
     split.UpdatePipeline()
     # Not refused: the two pieces of 21 x 21 x 11 points, their shared plane in both.
@@ -207,7 +223,7 @@ try:
     # coordinates from its own first point, so a coordinate (below 32 here)
     # can round to the next float, 2^-19 away: a point moves by at most
     # sqrt(3)·2^-19 = 3.3e-6, and so does a distance to the boundary.
-    print("volume field on 2 processes (pieces %s): %d points within the band, the library's"
+    print("volume field on 2 processes (pieces %s): %d points, the library's"
           % (extents, compare_with_library(Whole(), 3.5e-6)))
     # A refusal on every process alike, whichever piece is wrong: the iso-value
     # is checked against the whole volume's range.

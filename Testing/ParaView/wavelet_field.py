@@ -1,7 +1,7 @@
 """The library's vtkVolumeProximityField (Debian's VTK 9.1, /usr/bin/python3) on
 the wavelet source's default 21³ image at the iso-value 150: the Distance of
-every point within half a cell diagonal of the boundary (where it is exact),
-as "index hexadecimal-float" lines, for the plugin's test to compare with."""
+every point (exact within the band, the far tier beyond), as "index
+hexadecimal-float" lines, for the plugin's test to compare with."""
 from physcam import vtkVolumeProximityField
 from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
 
@@ -11,8 +11,5 @@ field.SetInputConnection(source.GetOutputPort())
 field.SetIsoValue(150.0)
 field.Update()
 distance = field.GetOutput().GetPointData().GetArray("Distance")
-band = 0.5 * 3 ** 0.5
 for n in range(distance.GetNumberOfTuples()):
-    d = distance.GetValue(n)
-    if abs(d) < band:
-        print(n, float(d).hex())
+    print(n, float(distance.GetValue(n)).hex())
