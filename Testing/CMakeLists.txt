@@ -270,7 +270,7 @@ physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.
 # (half the 3.53 mm to the walls there) slides along its walls, in contact
 # and not, 45 mm back to where it narrows (the same end on every run). Each
 # log has a line in contact (contact 1, no floor: -1).
-physcam_walkthrough_run(colin27-head 27 "27 frames of 13.0 s .*camera at 2.10 82.94 28.46"
+physcam_walkthrough_run(colin27-head 27 "27 frames of 13.0 s .*camera at 2.10 82.85 28.53"
   LOG_MATCHES ",1,-1.0000$" --size 160x100 --frame-rate 2 --preset explore
   --replay "${sessions}/colin27-head.txt" "${PHYSCAM_COLIN27}")
 physcam_walkthrough_run(colin27-ventricle 35

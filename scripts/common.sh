@@ -104,3 +104,8 @@ physcam_paraview_build() {
     -DParaView_DIR="$PHYSCAM_PARAVIEW/prefix/lib/x86_64-linux-gnu/cmake/paraview-5.11"
   cmake --build "$PHYSCAM_PARAVIEW/build" --parallel 2
 }
+
+# Where the build puts the physcam Python package (for PYTHONPATH).
+physcam_python_path() {
+  /usr/bin/python3 -c "import sys; print('$PHYSCAM_BUILD/lib/python%d.%d/site-packages' % sys.version_info[:2])"
+}

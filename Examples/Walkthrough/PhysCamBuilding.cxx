@@ -442,7 +442,9 @@ vtkSmartPointer<vtkImageData> MakeBuildingCollision(vtkPolyData* building)
   field->SetModelBounds(-HalfWidth - 1.0, HalfWidth + 1.0, -0.5, Roof + 0.5, -Depth - 1.0, 4.0);
   field->SetPadding(0.0);
   field->SetVoxelSize(0.1);
-  field->SetExactBand(0.5);
+  // Exact where the walker's body (0.25 m) reads it: its radius and two cell
+  // diagonals (vtkPhysicalCameraController::SetCollisionField).
+  field->SetExactBand(0.6);
   field->Update();
   return field->GetOutput();
 }

@@ -477,6 +477,18 @@ std::string SetUpField(
       volumeField->SetOpacityFunction(scene.Volume->GetProperty()->GetScalarOpacity());
     }
     volumeField->SetNearValue(6.0);
+    // Its Distance is the body's collision field: exact out to the body's
+    // radius and two cell diagonals (the radius the body will have at most:
+    // the preset's, or explore's size; SetUpCamera may only make it smaller).
+    double radius = style->GetParameters()->GetCollisionRadius();
+    if (!(radius > 0.0))
+    {
+      radius = 0.01 * style->GetParameters()->GetCharacteristicLength();
+    }
+    double spacing[3];
+    scene.Image->GetSpacing(spacing);
+    volumeField->SetExactBand(
+      radius + 2.0 * std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]));
     ErrorText volumeError;
     volumeError.Watch(volumeField, true);
     // The pipeline's own "returned failure" after the filter's error says

@@ -135,13 +135,14 @@ def load_building(data, renderer):
     camera.SetViewUp(0.0, 1.0, 0.0)
     camera.SetViewAngle(65.0)
     # The body's walls and floors: the distance to the building every 0.1 m
-    # over the building and the street before its door, exact within 0.5 m.
+    # over the building and the street before its door, exact within 0.6 m
+    # (the walker's body, 0.25 m, and two cell diagonals).
     collision = vtkProximityField()
     collision.SetInputConnection(reader.GetOutputPort())
     collision.SetModelBounds(-11.0, 11.0, -0.5, 6.5, -21.0, 4.0)
     collision.SetPadding(0.0)
     collision.SetVoxelSize(0.1)
-    collision.SetExactBand(0.5)
+    collision.SetExactBand(0.6)
     collision.Update()
     return field.GetOutput(), collision.GetOutput(), actors[1]
 

@@ -14,8 +14,6 @@
 #include <exception>
 #include <limits>
 #include <memory>
-#include <chrono>
-#include <cstdlib>
 #include <thread>
 
 namespace physcam
@@ -276,16 +274,36 @@ private:
 // is cut by longest-edge bisection first (the union of the pieces is the
 // triangle), so that a large slanted face marks the blocks near it, not its
 // whole box; pieces that do not come within the band of the grid are dropped
-// (a face far larger than the grid is cut only where it crosses it).
-std::vector<std::atomic<std::uint8_t>> MarkBandBlocks(
+// (a face far larger than the grid is cut only where it crosses it). A bit
+// a block.
+class Blocks
+{
+public:
+  explicit Blocks(std::int64_t count)
+    : Words(static_cast<size_t>((count + 63) / 64))
+  {
+    for (auto& w : Words)
+    {
+      w.store(0, std::memory_order_relaxed);
+    }
+  }
+  void Mark(std::int64_t b)
+  {
+    Words[static_cast<size_t>(b >> 6)].fetch_or(std::uint64_t{ 1 } << (b & 63), std::memory_order_relaxed);
+  }
+  bool Marked(std::int64_t b) const
+  {
+    return (Words[static_cast<size_t>(b >> 6)].load(std::memory_order_relaxed) >> (b & 63)) & 1;
+  }
+
+private:
+  std::vector<std::atomic<std::uint64_t>> Words;
+};
+
+Blocks MarkBandBlocks(
   const TriangleMesh& mesh, const Grid& grid, double band, const int blocks[3], int threads)
 {
-  std::vector<std::atomic<std::uint8_t>> marked(
-    static_cast<size_t>(blocks[0]) * blocks[1] * blocks[2]);
-  for (auto& m : marked)
-  {
-    m.store(0, std::memory_order_relaxed);
-  }
+  Blocks marked(static_cast<std::int64_t>(blocks[0]) * blocks[1] * blocks[2]);
   const Vec3& o = grid.Origin;
   const Vec3& s = grid.Spacing;
   const double blockSize = Block * std::min(s.x, std::min(s.y, s.z));
@@ -351,7 +369,7 @@ std::vector<std::atomic<std::uint8_t>> MarkBandBlocks(
               const std::int64_t row = (static_cast<std::int64_t>(k) * blocks[1] + j) * blocks[0];
               for (int i = lo[0]; i <= hi[0]; ++i)
               {
-                marked[static_cast<size_t>(row + i)].store(1, std::memory_order_relaxed);
+                marked.Mark(row + i);
               }
             }
           }
@@ -368,9 +386,8 @@ std::vector<std::atomic<std::uint8_t>> MarkBandBlocks(
 // triangle its predecessor in the tile found, which bounds its search from
 // the start, and neighbouring points read the same part of the tree.
 bool ExactBand(const TriangleTree& tree, const Grid& grid, double band,
-  const std::vector<std::atomic<std::uint8_t>>& marked, const int blocks[3], int threads,
-  const std::function<bool(double)>& progress, std::vector<float>& distance,
-  std::vector<std::int32_t>& nearest)
+  const Blocks& marked, const int blocks[3], int threads,
+  const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
 {
   constexpr int Tile = 2 * Block;
   const int* dims = grid.Dimensions;
@@ -407,7 +424,7 @@ bool ExactBand(const TriangleTree& tree, const Grid& grid, double band,
               const std::int64_t blockRow = ((k / Block) * blocks[1] + j / Block) * blocks[0];
               for (int i = i0; i < std::min(dims[0], i0 + Tile); ++i)
               {
-                if (!marked[static_cast<size_t>(blockRow + i / Block)].load(std::memory_order_relaxed))
+                if (!marked.Marked(blockRow + i / Block))
                 {
                   continue;
                 }
@@ -425,12 +442,11 @@ bool ExactBand(const TriangleTree& tree, const Grid& grid, double band,
                     found = previous;
                   }
                 }
-                const std::int32_t nearer = tree.Nearest(p, best2);
-                found = nearer >= 0 ? nearer : found;
+                found = tree.Nearest(p, best2, found);
                 previous = found >= 0 ? found : previous;
                 if (found >= 0)
                 {
-                  distance[static_cast<size_t>(n)] = static_cast<float>(std::sqrt(best2));
+                  distance[n] = static_cast<float>(std::sqrt(best2));
                   nearest[static_cast<size_t>(n)] = found;
                 }
               }
@@ -461,19 +477,42 @@ double DistanceFieldBand(const Grid& grid, double exactBand)
 bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
   const std::function<bool(double)>& progress, const DistanceFieldOptions& options)
 {
-  const int nx = grid.Dimensions[0];
-  const int ny = grid.Dimensions[1];
-  const int nz = grid.Dimensions[2];
-  const std::int64_t count = static_cast<std::int64_t>(nx) * ny * nz;
+  const std::int64_t count =
+    static_cast<std::int64_t>(grid.Dimensions[0]) * grid.Dimensions[1] * grid.Dimensions[2];
   distance.assign(static_cast<size_t>(std::max<std::int64_t>(count, 0)), Infinity);
   if (count <= 0)
   {
     return true;
   }
-  if (!ValidateMesh(mesh).empty() ||
-    mesh.Triangles.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  if (!ComputeDistanceField(mesh, grid, distance.data(), progress, options))
   {
-    distance.clear();
+    if (!ValidateMesh(mesh).empty() ||
+      mesh.Triangles.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
+      mesh.Points.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    {
+      distance.clear(); // refused: no field at all
+    }
+    return false;
+  }
+  return true;
+}
+
+bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* distance,
+  const std::function<bool(double)>& progress, const DistanceFieldOptions& options)
+{
+  const int nx = grid.Dimensions[0];
+  const int ny = grid.Dimensions[1];
+  const int nz = grid.Dimensions[2];
+  const std::int64_t count = static_cast<std::int64_t>(nx) * ny * nz;
+  if (count <= 0)
+  {
+    return true;
+  }
+  std::fill(distance, distance + count, Infinity);
+  if (!ValidateMesh(mesh).empty() ||
+    mesh.Triangles.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
+    mesh.Points.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  {
     return false; // never read beyond the points
   }
   const int threads = fields::PassThreads(options.Threads);
@@ -483,23 +522,18 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
   {
     return [&progress, from, to](double f) { return !progress || progress(from + (to - from) * f); };
   };
-  auto t0 = std::chrono::steady_clock::now();
-  auto lap = [&t0](const char* what) { if (std::getenv("PHYSCAM_TIMES")) { auto t = std::chrono::steady_clock::now(); std::fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(t - t0).count()); t0 = t; } };
   const TriangleTree tree(mesh, threads);
-  lap("tree");
   std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
   {
     const int blocks[3] = { (nx + Block - 1) / Block, (ny + Block - 1) / Block,
       (nz + Block - 1) / Block };
     const auto marked = MarkBandBlocks(mesh, grid, band, blocks, threads);
-    lap("blocks");
     if (!share(0.0, 0.05)(1.0) ||
       !ExactBand(tree, grid, band, marked, blocks, threads, share(0.05, 0.8), distance, nearest))
     {
       return false;
     }
   }
-  lap("band");
   std::unique_ptr<Sides> sides;
   if (options.Signed)
   {
@@ -510,7 +544,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
         for (std::int64_t n = begin; n < end; ++n)
         {
           const std::int32_t t = nearest[static_cast<size_t>(n)];
-          if (t < 0 || !(distance[static_cast<size_t>(n)] > 0.0f))
+          if (t < 0 || !(distance[n] > 0.0f))
           {
             continue;
           }
@@ -521,13 +555,11 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vecto
             grid.Origin.z + k * grid.Spacing.z };
           if (sides->Of(p, t) < 0.0)
           {
-            distance[static_cast<size_t>(n)] = -distance[static_cast<size_t>(n)];
+            distance[n] = -distance[n];
           }
         }
       });
   }
-  lap("sign");
-  struct L { decltype(lap)& l; ~L() { l("far"); } } far{ lap };
   return fields::FarTier(tree, grid, distance, nearest, options.Signed,
     [&sides](const Vec3& p, std::int32_t t) { return sides ? sides->Of(p, t) : 1.0; }, threads,
     share(0.8, 1.0));

@@ -126,6 +126,12 @@ TriangleMesh MergeCoincidentPoints(const TriangleMesh& mesh);
 bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
   const std::function<bool(double)>& progress, const DistanceFieldOptions& options);
 
+/// As above, into the caller's memory: distance holds a float for every
+/// point of grid (x fastest), and is filled whatever the outcome (+infinity
+/// where nothing was computed).
+bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* distance,
+  const std::function<bool(double)>& progress, const DistanceFieldOptions& options);
+
 } // namespace physcam
 
 #endif

@@ -67,46 +67,79 @@ void LowerEnvelope(const double* f, int n, double s, int* v, double* z, int* low
   }
 }
 
+// Where the transform keeps each point's nearest seed. In place: a grid of
+// fewer than 2³¹ - 2 points keeps it in the nearest triangles' own array
+// (a seed, nearest >= 0, keeps its triangle and is its own nearest seed;
+// another point holds -2 - its seed's index, or -1 when it has none), so that
+// the far tier needs no memory beyond them. Separate: a larger grid's
+// indices are 64-bit, in an array of their own.
+struct InPlace
+{
+  using Index = std::uint32_t;
+  std::int32_t* Nearest;
+  Index Get(std::int64_t n) const
+  {
+    const std::int32_t v = Nearest[n];
+    return v >= 0 ? static_cast<Index>(n) : (v == -1 ? None<Index> : static_cast<Index>(-2 - v));
+  }
+  void Set(std::int64_t n, Index seed) const
+  {
+    if (Nearest[n] < 0)
+    {
+      Nearest[n] = seed == None<Index> ? -1 : -2 - static_cast<std::int32_t>(seed);
+    }
+  }
+  bool IsSeed(std::int64_t n) const { return Nearest[n] >= 0; }
+  std::int32_t Triangle(Index seed) const { return Nearest[seed]; }
+};
+
+struct Separate
+{
+  using Index = std::uint64_t;
+  const std::int32_t* Nearest;
+  Index* Feature;
+  Index Get(std::int64_t n) const { return Feature[n]; }
+  void Set(std::int64_t n, Index seed) const { Feature[n] = seed; }
+  bool IsSeed(std::int64_t n) const { return Nearest[n] >= 0; }
+  std::int32_t Triangle(Index seed) const { return Nearest[seed]; }
+};
+
 // The nearest seed along each x-line of plane k: the last one before and the
 // first one after, the nearer (the one before on a tie).
-template <typename Index>
-void RowPass(const Grid& grid, const std::int32_t* nearest, Index* feature, std::int64_t k)
+template <typename Features>
+void RowPass(const Grid& grid, const Features& features, std::int64_t k, std::vector<std::int64_t>& before)
 {
   const int nx = grid.Dimensions[0];
   const int ny = grid.Dimensions[1];
+  using Index = typename Features::Index;
   for (int j = 0; j < ny; ++j)
   {
     const std::int64_t row = (k * ny + j) * nx;
-    const std::int32_t* seeds = nearest + row;
-    Index* out = feature + row;
-    std::int64_t before = -1;
+    std::int64_t last = -1;
     for (int i = 0; i < nx; ++i)
     {
-      if (seeds[i] >= 0)
-      {
-        before = i;
-      }
-      out[i] = before < 0 ? None<Index> : static_cast<Index>(row + before);
+      last = features.IsSeed(row + i) ? i : last;
+      before[static_cast<size_t>(i)] = last;
     }
     std::int64_t after = -1;
     for (int i = nx - 1; i >= 0; --i)
     {
-      if (seeds[i] >= 0)
+      after = features.IsSeed(row + i) ? i : after;
+      const std::int64_t b = before[static_cast<size_t>(i)];
+      std::int64_t nearest = b;
+      if (after >= 0 && (b < 0 || after - i < i - b))
       {
-        after = i;
+        nearest = after;
       }
-      if (after >= 0 && (out[i] == None<Index> || after - i < i - (static_cast<std::int64_t>(out[i]) - row)))
-      {
-        out[i] = static_cast<Index>(row + after);
-      }
+      features.Set(row + i, nearest < 0 ? None<Index> : static_cast<Index>(row + nearest));
     }
   }
 }
 
-// One axis of the transform over a tile of lines: the lines start at
-// first[t] and step by stride, n points spaced by s; offAxis(t, feature)
-// is the squared distance of a line's point to a seed's place on the axes
-// done so far. Each point then takes the feature of its lowest parabola.
+// One axis of the transform over one line: it starts at first and steps by
+// stride, n points spaced by s; offAxis(q, seed) is the squared distance of
+// the line's point q to the seed's place on the axes done so far. Each point
+// then takes the seed of its lowest parabola.
 struct Scratch
 {
   std::vector<double> F;
@@ -122,13 +155,14 @@ struct Scratch
   }
 };
 
-template <typename Index, typename OffAxis>
-void LinePass(Index* feature, std::int64_t first, std::int64_t stride, int n, double s,
-  std::vector<Index>& line, Scratch& scratch, const OffAxis& offAxis)
+template <typename Features, typename OffAxis>
+void LinePass(const Features& features, std::int64_t first, std::int64_t stride, int n, double s,
+  std::vector<typename Features::Index>& line, Scratch& scratch, const OffAxis& offAxis)
 {
+  using Index = typename Features::Index;
   for (int q = 0; q < n; ++q)
   {
-    const Index f = feature[first + q * stride];
+    const Index f = features.Get(first + q * stride);
     line[static_cast<size_t>(q)] = f;
     scratch.F[static_cast<size_t>(q)] = f == None<Index> ? Unbounded : offAxis(q, f);
   }
@@ -136,20 +170,20 @@ void LinePass(Index* feature, std::int64_t first, std::int64_t stride, int n, do
   for (int p = 0; p < n; ++p)
   {
     const int q = scratch.Lowest[static_cast<size_t>(p)];
-    feature[first + p * stride] = q < 0 ? None<Index> : line[static_cast<size_t>(q)];
+    features.Set(first + p * stride, q < 0 ? None<Index> : line[static_cast<size_t>(q)]);
   }
 }
-} // namespace
 
-template <typename Index>
-bool NearestSeeds(const Grid& grid, const std::int32_t* nearest, std::vector<Index>& feature,
-  int threads, const std::function<bool(double)>& keepGoing)
+// For every point of grid, its nearest seed.
+template <typename Features>
+bool NearestSeeds(const Grid& grid, const Features& features, int threads,
+  const std::function<bool(double)>& keepGoing)
 {
+  using Index = typename Features::Index;
   const int nx = grid.Dimensions[0];
   const int ny = grid.Dimensions[1];
   const int nz = grid.Dimensions[2];
   const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
-  feature.resize(static_cast<size_t>(plane * nz));
   const Vec3& s = grid.Spacing;
   // x, then y, in each plane.
   Parallel(threads, nz,
@@ -157,13 +191,14 @@ bool NearestSeeds(const Grid& grid, const std::int32_t* nearest, std::vector<Ind
     {
       Scratch scratch(ny);
       std::vector<Index> line(static_cast<size_t>(ny));
+      std::vector<std::int64_t> before(static_cast<size_t>(nx));
       for (std::int64_t k = begin; k < end; ++k)
       {
-        RowPass(grid, nearest, feature.data(), k);
+        RowPass(grid, features, k, before);
         for (int i = 0; i < nx; ++i)
         {
           const std::int64_t start = k * plane + i;
-          LinePass(feature.data(), start, nx, ny, s.y, line, scratch,
+          LinePass(features, start, nx, ny, s.y, line, scratch,
             [&](int q, Index f)
             {
               const double dx =
@@ -188,7 +223,7 @@ bool NearestSeeds(const Grid& grid, const std::int32_t* nearest, std::vector<Ind
       {
         const std::int64_t j = static_cast<std::int64_t>((column + 0.5) * inverseNx);
         const std::int64_t i = column - j * nx;
-        LinePass(feature.data(), column, plane, nz, s.z, line, scratch,
+        LinePass(features, column, plane, nz, s.z, line, scratch,
           [&](int q, Index f)
           {
             const std::int64_t local = static_cast<std::int64_t>(f) - q * plane;
@@ -202,21 +237,16 @@ bool NearestSeeds(const Grid& grid, const std::int32_t* nearest, std::vector<Ind
   return true;
 }
 
-template bool NearestSeeds<std::uint32_t>(const Grid&, const std::int32_t*,
-  std::vector<std::uint32_t>&, int, const std::function<bool(double)>&);
-template bool NearestSeeds<std::uint64_t>(const Grid&, const std::int32_t*,
-  std::vector<std::uint64_t>&, int, const std::function<bool(double)>&);
-
-namespace
-{
-template <typename Index>
-bool FarTierWith(const TriangleTree& tree, const Grid& grid, std::vector<float>& distance,
-  const std::vector<std::int32_t>& nearest, bool signedDistance,
-  const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
+template <typename Features>
+bool FarTierWith(const TriangleTree& tree, const Grid& grid, float* distance, const Features& features,
+  bool signedDistance, const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
   const std::function<bool(double)>& progress)
 {
-  std::vector<Index> feature;
-  if (!NearestSeeds(grid, nearest.data(), feature, threads,
+  using Index = typename Features::Index;
+  // The points whose nearest is below 0 are the far tier's: marked before
+  // the transform writes their seeds there (a point is a seed or not, as
+  // its distance says: finite in the band, infinite beyond).
+  if (!NearestSeeds(grid, features, threads,
         [&progress](double f) { return !progress || progress(0.3 * f); }))
   {
     return false;
@@ -227,43 +257,43 @@ bool FarTierWith(const TriangleTree& tree, const Grid& grid, std::vector<float>&
   }
   const int nx = grid.Dimensions[0];
   const int ny = grid.Dimensions[1];
-  const std::int64_t count = static_cast<std::int64_t>(distance.size());
-  Parallel(threads, grid.Dimensions[2],
+  const int nz = grid.Dimensions[2];
+  const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
+  Parallel(threads, nz,
     [&](int, std::int64_t begin, std::int64_t end)
     {
-      for (std::int64_t n = begin * nx * ny; n < end * nx * ny && n < count; ++n)
+      for (std::int64_t n = begin * plane; n < end * plane; ++n)
       {
-        const Index seed = feature[static_cast<size_t>(n)];
-        if (nearest[static_cast<size_t>(n)] >= 0 || seed == None<Index>)
+        const Index seed = features.Get(n);
+        if (seed == None<Index> || static_cast<std::int64_t>(seed) == n)
         {
-          continue;
+          continue; // no seed, or a seed itself: in the band
         }
         const std::int64_t i = n % nx;
         const std::int64_t j = (n / nx) % ny;
-        const std::int64_t k = n / (static_cast<std::int64_t>(nx) * ny);
+        const std::int64_t k = n / plane;
         const Vec3 p{ grid.Origin.x + i * grid.Spacing.x, grid.Origin.y + j * grid.Spacing.y,
           grid.Origin.z + k * grid.Spacing.z };
         // The triangle of the nearest seed, or of a face neighbour's nearest
         // seed when that one is nearer: the band's points sample its outer
         // surface only at the grid's points, so the nearest of them can be
         // the seed of a triangle a little farther than the nearest.
-        std::int32_t triangle = nearest[static_cast<size_t>(seed)];
+        std::int32_t triangle = features.Triangle(seed);
         double best2 = tree.Distance2(p, triangle);
-        const std::int64_t step[6] = { -1, 1, -nx, nx, -nx * ny, nx * ny };
-        const bool inside[6] = { i > 0, i + 1 < nx, j > 0, j + 1 < ny, k > 0,
-          k + 1 < grid.Dimensions[2] };
+        const std::int64_t step[6] = { -1, 1, -nx, nx, -plane, plane };
+        const bool inside[6] = { i > 0, i + 1 < nx, j > 0, j + 1 < ny, k > 0, k + 1 < nz };
         for (int e = 0; e < 6; ++e)
         {
           if (!inside[e])
           {
             continue;
           }
-          const Index other = feature[static_cast<size_t>(n + step[e])];
+          const Index other = features.Get(n + step[e]);
           if (other == None<Index> || other == seed)
           {
             continue;
           }
-          const std::int32_t t = nearest[static_cast<size_t>(other)];
+          const std::int32_t t = features.Triangle(other);
           if (t == triangle)
           {
             continue;
@@ -278,31 +308,32 @@ bool FarTierWith(const TriangleTree& tree, const Grid& grid, std::vector<float>&
         float value = static_cast<float>(std::sqrt(best2));
         if (signedDistance)
         {
-          const float from = distance[static_cast<size_t>(seed)];
+          const float from = distance[seed];
           if (from < 0.0f || (from == 0.0f && sideOf(p, triangle) < 0.0))
           {
             value = -value;
           }
         }
-        distance[static_cast<size_t>(n)] = value;
+        distance[n] = value;
       }
     });
   return !progress || progress(1.0);
 }
 } // namespace
 
-bool FarTier(const TriangleTree& tree, const Grid& grid, std::vector<float>& distance,
-  const std::vector<std::int32_t>& nearest, bool signedDistance,
+bool FarTier(const TriangleTree& tree, const Grid& grid, float* distance,
+  std::vector<std::int32_t>& nearest, bool signedDistance,
   const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
   const std::function<bool(double)>& progress)
 {
-  if (distance.size() < std::numeric_limits<std::uint32_t>::max())
+  if (nearest.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 2))
   {
-    return FarTierWith<std::uint32_t>(
-      tree, grid, distance, nearest, signedDistance, sideOf, threads, progress);
+    return FarTierWith(tree, grid, distance, InPlace{ nearest.data() }, signedDistance, sideOf,
+      threads, progress);
   }
-  return FarTierWith<std::uint64_t>(
-    tree, grid, distance, nearest, signedDistance, sideOf, threads, progress);
+  std::vector<std::uint64_t> feature(nearest.size());
+  return FarTierWith(tree, grid, distance, Separate{ nearest.data(), feature.data() },
+    signedDistance, sideOf, threads, progress);
 }
 
 std::uint64_t FarTierBytes(const Grid& grid)
@@ -312,7 +343,8 @@ std::uint64_t FarTierBytes(const Grid& grid)
   {
     points *= static_cast<std::uint64_t>(std::max(d, 0));
   }
-  return points * (points < std::numeric_limits<std::uint32_t>::max() ? 4 : 8);
+  return points < static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max() - 2) ? 0
+                                                                                           : 8 * points;
 }
 
 } // namespace fields

@@ -6,7 +6,8 @@
 // The transform is separable (Felzenszwalb and Huttenlocher's lower envelope
 // of parabolas, one axis at a time, with the grid's spacing) and keeps, for
 // each point, only its nearest seed: the squared distances of each pass are
-// computed from the seeds' places, so it needs one index a point. x and y
+// computed from the seeds' places, so it needs one index a point, which it
+// keeps in the band's own array of nearest triangles. x and y
 // run in each z-plane, z along the columns (neighbouring columns share their
 // cache lines); the planes and the columns are shared over the threads, and
 // the result does not depend on how many.
@@ -26,24 +27,19 @@ namespace fields
 {
 class TriangleTree;
 
-/// For every point of grid, the grid index (x fastest) of the nearest point
-/// whose nearest[] is at least 0 (the seeds), or None when there is none.
-/// keepGoing is asked between the passes (from the calling thread): false
-/// stops the transform, which returns false.
-template <typename Index>
-bool NearestSeeds(const Grid& grid, const std::int32_t* nearest, std::vector<Index>& feature,
-  int threads, const std::function<bool(double)>& keepGoing);
-
 template <typename Index>
 constexpr Index None = ~Index{ 0 };
 
-/// The far tier: every point whose nearest[] is below 0 gets, in distance,
-/// the distance to the triangle nearest[s] of its nearest seed s, with the
-/// sign of s's distance when signed (a seed at distance 0: the sign
-/// sideOf(p, triangle) gives). Points with no seed keep +infinity.
+/// The far tier: every point whose nearest[] is below 0 gets, in distance
+/// (x fastest), the distance to the triangle nearest[s] of its nearest seed
+/// s (the points whose nearest[] is at least 0: the band), or of a face
+/// neighbour's nearest seed when that is nearer, with the sign of s's
+/// distance when signed (a seed at distance 0: the sign sideOf(p, triangle)
+/// gives). Points with no seed keep +infinity. nearest is the transform's
+/// own memory: on return it no longer names the band's triangles.
 /// progress(fraction) as in ComputeDistanceField, from the calling thread.
-bool FarTier(const TriangleTree& tree, const Grid& grid, std::vector<float>& distance,
-  const std::vector<std::int32_t>& nearest, bool signedDistance,
+bool FarTier(const TriangleTree& tree, const Grid& grid, float* distance,
+  std::vector<std::int32_t>& nearest, bool signedDistance,
   const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
   const std::function<bool(double)>& progress);
 

@@ -69,6 +69,7 @@ float Up(double v)
 } // namespace
 
 TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
+  : Points(mesh.Points)
 {
   const std::size_t n = mesh.Triangles.size();
   Vec3 low{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
@@ -113,11 +114,14 @@ TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
   {
     const auto& tri = mesh.Triangles[static_cast<size_t>(ids[s])];
     Slot& slot = Slots[s];
-    slot.A = mesh.Points[static_cast<size_t>(tri[0])];
-    slot.B = mesh.Points[static_cast<size_t>(tri[1])];
-    slot.C = mesh.Points[static_cast<size_t>(tri[2])];
-    slot.Id = ids[s];
-    slot.Degenerate = IsDegenerate(slot.B - slot.A, slot.C - slot.A);
+    for (int v = 0; v < 3; ++v)
+    {
+      slot.Corner[v] = static_cast<std::int32_t>(tri[v]);
+    }
+    const Vec3& a = mesh.Points[static_cast<size_t>(tri[0])];
+    const bool degenerate =
+      IsDegenerate(mesh.Points[static_cast<size_t>(tri[1])] - a, mesh.Points[static_cast<size_t>(tri[2])] - a);
+    slot.Tag = static_cast<std::uint32_t>(ids[s]) | (degenerate ? 0x80000000u : 0u);
     SlotOf[static_cast<size_t>(ids[s])] = static_cast<std::int32_t>(s);
   }
   Nodes.reserve(n > 0 ? 2 * ((n + LeafSize - 1) / LeafSize) : 1);
@@ -143,10 +147,14 @@ std::int32_t TriangleTree::Build(
     for (std::int64_t s = begin; s < end; ++s)
     {
       const Slot& slot = Slots[static_cast<size_t>(s)];
-      for (int a = 0; a < 3; ++a)
+      for (int v = 0; v < 3; ++v)
       {
-        low[a] = std::min(low[a], std::min(slot.A[a], std::min(slot.B[a], slot.C[a])));
-        high[a] = std::max(high[a], std::max(slot.A[a], std::max(slot.B[a], slot.C[a])));
+        const Vec3& corner = Points[static_cast<size_t>(slot.Corner[v])];
+        for (int a = 0; a < 3; ++a)
+        {
+          low[a] = std::min(low[a], corner[a]);
+          high[a] = std::max(high[a], corner[a]);
+        }
       }
     }
     for (int a = 0; a < 3; ++a)
@@ -217,17 +225,23 @@ double TriangleTree::BoxDistance2(const Node& node, const Vec3& p) const
 
 double TriangleTree::Distance2(const Vec3& p, std::int32_t t) const
 {
-  const Slot& slot = Slots[static_cast<size_t>(SlotOf[static_cast<size_t>(t)])];
-  TriangleFeature where;
-  Vec3 x;
-  return TriangleDistance2(p, slot.A, slot.B, slot.C, slot.Degenerate, where, x);
+  return SlotDistance2(p, Slots[static_cast<size_t>(SlotOf[static_cast<size_t>(t)])]);
 }
 
-std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2) const
+double TriangleTree::SlotDistance2(const Vec3& p, const Slot& slot) const
 {
-  if (Nodes.empty() || !(BoxDistance2(Nodes[0], p) < bound2))
+  TriangleFeature where;
+  Vec3 x;
+  return TriangleDistance2(p, Points[static_cast<size_t>(slot.Corner[0])],
+    Points[static_cast<size_t>(slot.Corner[1])], Points[static_cast<size_t>(slot.Corner[2])],
+    (slot.Tag & 0x80000000u) != 0, where, x);
+}
+
+std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2, std::int32_t hint) const
+{
+  if (Nodes.empty() || !(BoxDistance2(Nodes[0], p) <= bound2))
   {
-    return -1;
+    return hint;
   }
   // Depth-first, the nearer child first; a node waits with its box's
   // distance and is skipped when the best found since is nearer.
@@ -235,9 +249,7 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2) const
   std::array<std::pair<std::int32_t, double>, Depth> stack;
   int top = 0;
   std::int32_t node = 0;
-  std::int32_t found = -1;
-  TriangleFeature where;
-  Vec3 x;
+  std::int32_t found = hint;
   for (;;)
   {
     const Node& n = Nodes[static_cast<size_t>(node)];
@@ -246,11 +258,14 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2) const
       for (std::int32_t s = n.Index; s < n.Index + n.Count; ++s)
       {
         const Slot& slot = Slots[static_cast<size_t>(s)];
-        const double d2 = TriangleDistance2(p, slot.A, slot.B, slot.C, slot.Degenerate, where, x);
-        if (d2 < bound2)
+        const double d2 = SlotDistance2(p, slot);
+        const std::int32_t id = static_cast<std::int32_t>(slot.Tag & 0x7fffffffu);
+        // Of triangles at the same distance, the lowest: the answer does not
+        // depend on the tree's shape.
+        if (d2 < bound2 || (d2 == bound2 && found >= 0 && id < found))
         {
           bound2 = d2;
-          found = slot.Id;
+          found = id;
         }
       }
     }
@@ -265,9 +280,9 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2) const
         std::swap(near, far);
         std::swap(dNear, dFar);
       }
-      if (dNear < bound2)
+      if (dNear <= bound2)
       {
-        if (dFar < bound2 && top < Depth)
+        if (dFar <= bound2 && top < Depth)
         {
           stack[static_cast<size_t>(top++)] = { far, dFar };
         }
@@ -279,7 +294,7 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2) const
     while (top > 0)
     {
       const auto waiting = stack[static_cast<size_t>(--top)];
-      if (waiting.second < bound2)
+      if (waiting.second <= bound2)
       {
         node = waiting.first;
         break;

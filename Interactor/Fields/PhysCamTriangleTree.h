@@ -9,7 +9,9 @@
 // at most LeafSize triangles. The boxes are floats rounded outward, so that
 // a box is never nearer to a point than the triangles in it: the search
 // skips a box only when nothing in it can be nearer, and the nearest it finds
-// is the exact nearest (the triangles themselves are read in double).
+// is the exact nearest (the triangles themselves are read in double, from
+// the mesh's own points: the tree holds 16 bytes a triangle and a node of 32
+// bytes for every two leaves).
 #ifndef PhysCamTriangleTree_h
 #define PhysCamTriangleTree_h
 
@@ -26,15 +28,19 @@ namespace fields
 class TriangleTree
 {
 public:
-  static constexpr int LeafSize = 2;
+  static constexpr int LeafSize = 4;
 
-  /// Over every triangle of mesh (ValidateMesh holds); threads for the keys.
+  /// Over every triangle of mesh (ValidateMesh holds, and the mesh has
+  /// fewer than 2³¹ points), which the tree reads while it lives; threads
+  /// for the keys.
   TriangleTree(const TriangleMesh& mesh, int threads);
 
   /// The triangle nearest to p among those nearer than sqrt(bound2), and its
-  /// squared distance in bound2 (unchanged, and -1 returned, when none is).
-  /// Of triangles at the same distance, the first found.
-  std::int32_t Nearest(const Vec3& p, double& bound2) const;
+  /// squared distance in bound2 (unchanged, and hint returned, when none is).
+  /// Of triangles at the same distance, the lowest (below hint, the one
+  /// already at bound2, when given): the answer does not depend on the
+  /// tree's shape.
+  std::int32_t Nearest(const Vec3& p, double& bound2, std::int32_t hint = -1) const;
 
   /// The squared distance from p to triangle t.
   double Distance2(const Vec3& p, std::int32_t t) const;
@@ -53,17 +59,19 @@ private:
     std::int32_t Index; // an inner node: its second child (the first is next); a leaf: its first slot
     std::int32_t Count; // a leaf: its triangles (0: an inner node)
   };
-  struct Slot
+  struct Slot // 16 bytes: the corners are read from the mesh's points
   {
-    Vec3 A, B, C;
-    std::int32_t Id;
-    bool Degenerate;
+    std::int32_t Corner[3];
+    std::uint32_t Tag; // the triangle's id, and bit 31 when it is degenerate
   };
 
   std::int32_t Build(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& keys,
     int depth);
   double BoxDistance2(const Node& node, const Vec3& p) const;
 
+  double SlotDistance2(const Vec3& p, const Slot& slot) const;
+
+  const std::vector<Vec3>& Points;
   std::vector<Node> Nodes;
   std::vector<Slot> Slots;      // the triangles in the curve's order
   std::vector<std::int32_t> SlotOf; // triangle id -> its slot

@@ -337,32 +337,41 @@ bool ImageFieldRecord::Changed(vtkImageData* image, const char* arrayName) const
     a->GetVoidPointer(0) != this->Pointer || a->GetNumberOfTuples() != this->Tuples;
 }
 
-void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
+void AddProximityArrays(vtkImageData* output, std::vector<float>&& distance, const char* name,
+  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand)
+{
+  vtkNew<vtkFloatArray> distances;
+  distances->SetName("Distance");
+  distances->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
+  std::copy(distance.begin(), distance.end(), distances->GetPointer(0));
+  std::vector<float>().swap(distance);
+  AddProximityArrays(output, distances, name, transferFunction, nearValue, falloff, exactBand);
+}
+
+void AddProximityArrays(vtkImageData* output, vtkFloatArray* distances, const char* name,
   vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand)
 {
   vtkNew<vtkDoubleArray> band;
   band->SetName("ExactBand");
   band->InsertNextValue(exactBand);
   output->GetFieldData()->AddArray(band);
-  vtkNew<vtkFloatArray> distances;
-  distances->SetName("Distance");
-  distances->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
+  const vtkIdType count = distances->GetNumberOfValues();
   vtkNew<vtkFloatArray> values;
   values->SetName(name);
-  values->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
+  values->SetNumberOfValues(count);
+  float* d = distances->GetPointer(0);
+  float* v = values->GetPointer(0);
   // Values are floats: a transfer function's value beyond float range is
-  // held at the largest float, never written as infinity.
+  // held at the largest float, never written as infinity; so is a distance.
   const double largest = std::numeric_limits<float>::max();
-  for (std::size_t n = 0; n < distance.size(); ++n)
+  for (vtkIdType n = 0; n < count; ++n)
   {
-    const double d = distance[n];
-    distances->SetValue(
-      static_cast<vtkIdType>(n), static_cast<float>(std::max(-largest, std::min(d, largest))));
-    const double outside = std::max(d, 0.0);
-    const double v = transferFunction ? transferFunction->GetValue(outside)
-                                      : 1.0 + (nearValue - 1.0) * std::exp(-outside / falloff);
-    values->SetValue(static_cast<vtkIdType>(n),
-      static_cast<float>(std::isnan(v) ? 1.0 : std::max(0.0, std::min(v, largest))));
+    const double distance = d[n];
+    d[n] = static_cast<float>(std::max(-largest, std::min(distance, largest)));
+    const double outside = std::max(distance, 0.0);
+    const double value = transferFunction ? transferFunction->GetValue(outside)
+                                          : 1.0 + (nearValue - 1.0) * std::exp(-outside / falloff);
+    v[n] = static_cast<float>(std::isnan(value) ? 1.0 : std::max(0.0, std::min(value, largest)));
   }
   output->GetPointData()->AddArray(distances);
   output->GetPointData()->SetScalars(values);

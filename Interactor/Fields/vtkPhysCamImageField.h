@@ -21,6 +21,7 @@
 
 class vtkCellArray;
 class vtkDataArray;
+class vtkFloatArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkMultiProcessController;
@@ -52,8 +53,14 @@ vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
  * double) is exactBand: within it of the surface the distance is exact
  * (PhysCamDistanceField.h), which a collision field needs for the body's
  * radius plus two cell diagonals (vtkPhysicalCameraController::SetCollisionField).
+ * distance is let go when the arrays hold it.
  */
-void AddProximityArrays(vtkImageData* output, const std::vector<float>& distance, const char* name,
+void AddProximityArrays(vtkImageData* output, std::vector<float>&& distance, const char* name,
+  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand);
+
+/// The same, with the distances already in a "Distance" array of the output's
+/// points (held within the float range here).
+void AddProximityArrays(vtkImageData* output, vtkFloatArray* distances, const char* name,
   vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand);
 
 /// The "ExactBand" of a field that AddProximityArrays made, or NaN.

@@ -33,6 +33,7 @@
 #include <cstdio>
 #include <new>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkProximityField);
 vtkCxxSetObjectMacro(vtkProximityField, TransferFunction, vtkPiecewiseFunction);
@@ -503,7 +504,7 @@ int vtkProximityField::ComputeField(
   output->SetOrigin(origin);
   output->SetSpacing(spacing);
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
-  physcam::AddProximityArrays(output, distance, name, this->TransferFunction, this->NearValue,
+  physcam::AddProximityArrays(output, std::move(distance), name, this->TransferFunction, this->NearValue,
     falloff, physcam::DistanceFieldBand(grid, this->ExactBand));
   this->UpdateProgress(1.0);
   return 1;

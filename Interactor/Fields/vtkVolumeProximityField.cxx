@@ -32,6 +32,7 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkVolumeProximityField);
@@ -271,12 +272,13 @@ int vtkVolumeProximityField::ComputeField(
     }
     if (bad.empty())
     {
-      // What the field of this piece holds at once, a point at a time: the
-      // distance field's work (over the whole volume: see below), the level
-      // and its bordered copy (two floats), the opacities (a double) when
-      // they decide, and the output's two float arrays. Refused before any
-      // of it is taken, with its size: an allocation the machine cannot back
-      // may not fail, but end the process.
+      // What the field of this piece holds, a point at a time: the distance
+      // field's work over the whole volume (see below; its distances are the
+      // output's "Distance" when the piece is the whole, else a copy), the
+      // level and its bordered copy (two floats), the opacities (a double)
+      // when they decide, and the output's value array (and its "Distance"
+      // for a piece). Refused before any of it is taken, with its size: an
+      // allocation the machine cannot back may not fail, but end the process.
       physcam::Grid wholeGrid;
       for (int a = 0; a < 3; ++a)
       {
@@ -284,7 +286,9 @@ int vtkVolumeProximityField::ComputeField(
       }
       const std::uint64_t points = static_cast<std::uint64_t>(count);
       bad = physcam::CheckMemory(physcam::DistanceFieldBytes(wholeGrid) +
-          (8 + (this->GetUseIsoValue() ? 0 : 8) + 8) * points,
+          (8 + (this->GetUseIsoValue() ? 0 : 8) +
+            (count == static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] ? 4 : 8)) *
+            points,
         "the field of a volume of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
           " x " + std::to_string(dims[2]) + " points");
     }
@@ -401,6 +405,14 @@ int vtkVolumeProximityField::ComputeField(
     after[a] = piece[2 * a + 1] == whole[2 * a + 1] ? 1 : 0;
     corner[a] = (piece[2 * a] - whole[2 * a]) * spacing[a];
   }
+  // What is visible, a bit a point, for the sign at the end: the level's
+  // floats are let go once the bordered copy has them, before the contour
+  // and the distances take their memory.
+  std::vector<bool> visible(static_cast<size_t>(count));
+  for (vtkIdType n = 0; n < count; ++n)
+  {
+    visible[static_cast<size_t>(n)] = level[static_cast<size_t>(n)] >= 0.0f;
+  }
   vtkNew<vtkPolyData> share;
   if (count > 0 && dims[0] >= 2 && dims[1] >= 2 && dims[2] >= 2)
   {
@@ -435,6 +447,7 @@ int vtkVolumeProximityField::ComputeField(
       }
     }
     padded->GetPointData()->SetScalars(levels);
+    std::vector<float>().swap(level);
     vtkNew<vtkFlyingEdges3D> contour;
     contour->SetInputData(padded);
     contour->SetValue(0, 0.0);
@@ -444,6 +457,7 @@ int vtkVolumeProximityField::ComputeField(
     contour->Update();
     share->ShallowCopy(contour->GetOutput());
   }
+  std::vector<float>().swap(level);
   vtkSmartPointer<vtkPolyData> surface = share.GetPointer();
   if (parallel && !physcam::GatherSurfaces(controller, share, surface))
   {
@@ -458,6 +472,9 @@ int vtkVolumeProximityField::ComputeField(
     vtkErrorMacro(<< "the volume's boundary is unreadable: " << unreadable);
     return 0;
   }
+  // The mesh has the surface's places: the polygons go.
+  surface = nullptr;
+  share->Initialize();
   this->NumberOfTriangles = static_cast<vtkIdType>(mesh.Triangles.size());
   if (mesh.Triangles.empty())
   {
@@ -466,9 +483,10 @@ int vtkVolumeProximityField::ComputeField(
   }
   this->UpdateProgress(0.2);
 
-  // The default falloff: 5% of the diagonal of the whole volume. It comes from the grid's own size (its whole extent
-  // times its spacing), not from its box in the world: a turned volume's
-  // viscosity is then the turned viscosity.
+  // The default falloff: 5% of the diagonal of the whole volume. It comes
+  // from the grid's own size (its whole extent times its spacing), not from
+  // its box in the world: a turned volume's viscosity is then the turned
+  // viscosity.
   double diagonal2 = 0.0;
   for (int a = 0; a < 3; ++a)
   {
@@ -494,24 +512,36 @@ int vtkVolumeProximityField::ComputeField(
     grid.Spacing[i] = spacing[i];
     grid.Origin[i] = 0.0;
   }
-  std::vector<float> distance;
+  // Straight into the output's "Distance" when the piece is the whole: the
+  // field then holds no copy of it.
+  const bool all = dims[0] == wholeDims[0] && dims[1] == wholeDims[1] && dims[2] == wholeDims[2];
+  vtkNew<vtkFloatArray> distances;
+  distances->SetName("Distance");
+  distances->SetNumberOfValues(count);
+  std::vector<float> wholeDistance;
+  if (!all)
+  {
+    wholeDistance.resize(static_cast<size_t>(wholeDims[0]) * wholeDims[1] * wholeDims[2]);
+  }
+  float* computed = all ? distances->GetPointer(0) : wholeDistance.data();
   physcam::DistanceFieldOptions options;
   options.ExactBand = this->ExactBand;
-  const bool done = physcam::ComputeDistanceField(mesh, grid, distance,
+  const bool done = physcam::ComputeDistanceField(mesh, grid, computed,
     [this](double fraction)
     {
       this->UpdateProgress(0.2 + 0.75 * fraction);
       return !this->GetAbortExecute();
     },
     options);
+  mesh = physcam::TriangleMesh();
   if (!done)
   {
     output->Initialize();
     return 1; // aborted: an empty output
   }
-  if (dims[0] != wholeDims[0] || dims[1] != wholeDims[1] || dims[2] != wholeDims[2])
+  float* distance = distances->GetPointer(0);
+  if (!all)
   {
-    std::vector<float> mine(static_cast<size_t>(count));
     vtkIdType to = 0;
     for (int k = 0; k < dims[2]; ++k)
     {
@@ -521,23 +551,22 @@ int vtkVolumeProximityField::ComputeField(
           static_cast<std::size_t>(wholeDims[0]) *
             (static_cast<std::size_t>(j + piece[2] - whole[2]) +
               static_cast<std::size_t>(wholeDims[1]) * static_cast<std::size_t>(k + piece[4] - whole[4]));
-        std::copy(distance.begin() + static_cast<std::ptrdiff_t>(from),
-          distance.begin() + static_cast<std::ptrdiff_t>(from) + dims[0], mine.begin() + to);
+        std::copy(computed + from, computed + from + dims[0], distance + to);
         to += dims[0];
       }
     }
-    distance.swap(mine);
+    std::vector<float>().swap(wholeDistance);
   }
   // Negative where visible.
   for (vtkIdType n = 0; n < count; ++n)
   {
-    if (level[static_cast<size_t>(n)] >= 0.0f)
+    if (visible[static_cast<size_t>(n)])
     {
-      distance[static_cast<size_t>(n)] = -distance[static_cast<size_t>(n)];
+      distance[n] = -distance[n];
     }
   }
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
-  physcam::AddProximityArrays(output, distance,
+  physcam::AddProximityArrays(output, distances,
     this->ArrayName && *this->ArrayName ? this->ArrayName : "Viscosity", this->TransferFunction,
     this->NearValue, falloff, physcam::DistanceFieldBand(grid, this->ExactBand));
   this->UpdateProgress(1.0);

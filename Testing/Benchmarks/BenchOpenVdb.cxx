@@ -82,5 +82,5 @@ void OpenVdbMeshToLevelSet(benchmark::State& state)
   state.counters["triangles"] = static_cast<double>(triangles.size());
   state.counters["voxel"] = voxel;
 }
-BENCHMARK(OpenVdbMeshToLevelSet)->Arg(1)->Arg(3)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(OpenVdbMeshToLevelSet)->Arg(1)->Arg(3)->Arg(20)->Arg(57)->Unit(benchmark::kMillisecond)->UseRealTime();
 } // namespace

@@ -1,62 +1,36 @@
-"""vtkVolumeProximityField beside the tool a scientist would use instead, in
+"""vtkVolumeProximityField beside the tools a scientist would use instead, in
 one run: SciPy's Euclidean distance transform of the thresholded mask
 (scipy.ndimage.distance_transform_edt, signed from the mask and its
-complement, with the image's spacing). SciPy's distances are to voxel
-centres of the mask: whole-voxel steps, where vtkVolumeProximityField's is to
-the iso-surface interpolated within the cells.
+complement, with the image's spacing) and the `edt` package's (edt.edt, the
+same two transforms). Both are to voxel centres of the mask: whole-voxel
+steps, where vtkVolumeProximityField's distance is to the iso-surface
+interpolated within the cells.
 
-  /usr/bin/python3 Testing/Benchmarks/bench_volume_field.py [ch2.nii.gz] [--synthetic N]
+Each tool runs `runs` times, each time in a process of its own, which reports
+its time and its peak resident memory (the input volume included, made the
+same way for every tool); the median and the minimum of the times and the
+largest peak are written as JSON (--json FILE), and a line a tool to stdout.
+A tool that cannot run (not installed, refused) gets the reason instead.
+
+  python Testing/Benchmarks/bench_volume_field.py [--json FILE] [--runs N]
+      [--synthetic N] [ch2.nii.gz ...]
 """
-import math
+import json
+import multiprocessing
+import resource
+import statistics
 import sys
 import time
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy, numpy_to_vtk
-from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import vtkNIFTIImageReader
-
-from physcam import vtkVolumeProximityField
-
-
-def best_of(runs, function):
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
-
-
-def compare(name, image, iso, runs):
-    dims = image.GetDimensions()
-    spacing = image.GetSpacing()
-    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(dims[::-1])
-    field = vtkVolumeProximityField()
-    field.SetInputData(image)
-    field.SetIsoValue(iso)
-    ours = best_of(runs, lambda: (field.Modified(), field.Update()))
-    line = "%-24s %4d x %4d x %4d  vtkVolumeProximityField %7.2f s" % (name, *dims, ours)
-    try:
-        from scipy import ndimage
-        mask = values >= iso
-        sampling = spacing[::-1]
-
-        def scipy_signed():
-            outside = ndimage.distance_transform_edt(~mask, sampling=sampling)
-            inside = ndimage.distance_transform_edt(mask, sampling=sampling)
-            return outside - inside
-
-        theirs = best_of(runs, scipy_signed)
-        line += "   SciPy EDT (signed) %7.2f s   ratio %.2fx" % (theirs, theirs / ours)
-    except ImportError:
-        line += "   (SciPy not installed: apt install python3-scipy)"
-    print(line)
 
 
 def synthetic(n):
     # A sphere of radius n/3 with a smaller sphere hollowed out of it, values
-    # that fall linearly through the iso-value 0 at their surfaces.
+    # that fall linearly through the iso-value 0 at their surfaces (the same
+    # volume as BenchItk.cxx's HollowSphere).
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonDataModel import vtkImageData
     image = vtkImageData()
     image.SetDimensions(n, n, n)
     image.SetSpacing(1.0, 1.0, 1.0)
@@ -64,27 +38,137 @@ def synthetic(n):
     z, y, xx = np.meshgrid(x, x, x, indexing="ij")
     r = np.sqrt(xx * xx + y * y + z * z)
     values = np.minimum(n / 3.0 - r, r - n / 6.0).astype(np.float32)
+    del z, y, xx, r
     image.GetPointData().SetScalars(numpy_to_vtk(values.ravel(), deep=True))
-    return image
+    return image, 0.0
+
+
+def nifti(path):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkNIFTIImageReader
+    reader = vtkNIFTIImageReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    values = vtk_to_numpy(image.GetPointData().GetScalars())
+    # The head's boundary: a quarter of the data's range above its least.
+    return image, float(values.min() + 0.25 * (values.max() - values.min()))
+
+
+def volume(name):
+    if name.startswith("synthetic:"):
+        return synthetic(int(name.split(":")[1]))
+    return nifti(name)
+
+
+def mask_of(image, iso):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    dims = image.GetDimensions()
+    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(dims[::-1])
+    return values >= iso, image.GetSpacing()[::-1]
+
+
+def physcam(image, iso):
+    from physcam import vtkVolumeProximityField
+    field = vtkVolumeProximityField()
+    field.SetInputData(image)
+    field.SetIsoValue(iso)
+    start = time.perf_counter()
+    field.Update()
+    seconds = time.perf_counter() - start
+    if field.GetOutput().GetPointData().GetArray("Distance") is None:
+        raise RuntimeError("vtkVolumeProximityField gave no field")
+    return seconds
+
+
+def scipy_edt(image, iso):
+    from scipy import ndimage
+    mask, sampling = mask_of(image, iso)
+    start = time.perf_counter()
+    outside = ndimage.distance_transform_edt(~mask, sampling=sampling)
+    inside = ndimage.distance_transform_edt(mask, sampling=sampling)
+    signed = outside - inside
+    seconds = time.perf_counter() - start
+    del signed
+    return seconds
+
+
+def edt_package(image, iso):
+    import edt
+    mask, sampling = mask_of(image, iso)
+    start = time.perf_counter()
+    outside = edt.edt(~mask, anisotropy=sampling, parallel=2)
+    inside = edt.edt(mask, anisotropy=sampling, parallel=2)
+    signed = outside - inside
+    seconds = time.perf_counter() - start
+    del signed
+    return seconds
+
+
+TOOLS = {"vtkVolumeProximityField": physcam, "SciPy EDT (signed)": scipy_edt,
+         "edt (signed)": edt_package}
+
+
+def child(tool, name, queue):
+    try:
+        image, iso = volume(name)
+        seconds = TOOLS[tool](image, iso)
+        points = image.GetNumberOfPoints()
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+        queue.put({"seconds": seconds, "peak_bytes": peak, "points": points})
+    except Exception as e:  # reported as the row's reason
+        queue.put({"error": "%s: %s" % (type(e).__name__, e)})
+
+
+def measure(tool, name, runs):
+    times = []
+    peak = 0
+    points = 0
+    for _ in range(runs):
+        queue = multiprocessing.Queue()
+        process = multiprocessing.Process(target=child, args=(tool, name, queue))
+        process.start()
+        process.join()
+        result = queue.get() if not queue.empty() else {
+            "error": "the process ended with %s (out of memory?)" % process.exitcode}
+        if "error" in result:
+            return {"error": result["error"]}
+        times.append(result["seconds"])
+        peak = max(peak, result["peak_bytes"])
+        points = result["points"]
+    return {"median": statistics.median(times), "min": min(times), "runs": runs,
+            "peak_bytes": peak, "points": points}
 
 
 def main():
     args = sys.argv[1:]
+    out = None
     runs = 3
-    if "--synthetic" in args:
-        at = args.index("--synthetic")
-        n = int(args[at + 1])
-        del args[at:at + 2]
-        compare("synthetic %d^3" % n, synthetic(n), 0.0, 1 if n > 256 else runs)
-    for path in args:
-        reader = vtkNIFTIImageReader()
-        reader.SetFileName(path)
-        reader.Update()
-        image = reader.GetOutput()
-        values = vtk_to_numpy(image.GetPointData().GetScalars())
-        # The head's boundary: the middle of the data's range above the background.
-        iso = float(values.min() + 0.25 * (values.max() - values.min()))
-        compare(path.split("/")[-1], image, iso, runs)
+    names = []
+    while args:
+        a = args.pop(0)
+        if a == "--json":
+            out = args.pop(0)
+        elif a == "--runs":
+            runs = int(args.pop(0))
+        elif a == "--synthetic":
+            names.append("synthetic:%d" % int(args.pop(0)))
+        else:
+            names.append(a)
+    results = {}
+    for name in names:
+        results[name] = {}
+        for tool in TOOLS:
+            r = measure(tool, name, runs)
+            results[name][tool] = r
+            if "error" in r:
+                print("%-24s %-26s not measured: %s" % (name.split("/")[-1], tool, r["error"]))
+            else:
+                print("%-24s %-26s median %7.2f s  min %7.2f s  peak %5.1f bytes a point" % (
+                    name.split("/")[-1], tool, r["median"], r["min"], r["peak_bytes"] / r["points"]))
+    if out:
+        with open(out, "w") as f:
+            json.dump(results, f, indent=1)
 
 
 if __name__ == "__main__":

@@ -415,8 +415,8 @@ TEST(VolumeField, VisibleByDecidesWhateverTheOrder)
 }
 
 // A volume whose field the process cannot hold (here an address space of
-// 32 MiB beyond what it maps, for a 128³ volume whose field needs 28 bytes a
-// point by its iso-value, 56 MiB): refused before anything is taken, with the size and what
+// 32 MiB beyond what it maps, for a 128³ volume whose field needs 20 bytes a
+// point by its iso-value, 40 MiB): refused before anything is taken, with the size and what
 // is available, as the proximity field refuses its grid. It was a bad_alloc
 // somewhere inside ("out of memory"), and where memory is overcommitted an
 // allocation that cannot be backed ends the process instead.
@@ -448,7 +448,7 @@ TEST(VolumeField, AVolumeBeyondTheMemoryIsRefusedWithItsSize)
     field->SetIsoValue(0.0);
     ErrorCapture errors(field);
     field->Update();
-    const bool told = errors.LastContains({ "the field of a volume of 128 x 128 x 128 points needs 56 MiB",
+    const bool told = errors.LastContains({ "the field of a volume of 128 x 128 x 128 points needs 40 MiB",
       "available" });
     if (!told)
     {
