@@ -20,7 +20,6 @@ namespace physcam
 {
 
 using fields::IsDegenerate;
-using fields::ProperTriangleDistance2;
 
 double PointTriangleDistance(
   const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleFeature* feature, Vec3* closest)
@@ -31,29 +30,7 @@ double PointTriangleDistance(
   TriangleFeature& where = feature ? *feature : unused;
   // A degenerate triangle is the union of its edges: the region tests of
   // ProperTriangleDistance2 assume a proper triangle and would misplace p.
-  if (IsDegenerate(b - a, c - a))
-  {
-    double best = std::numeric_limits<double>::infinity();
-    auto segment = [&p, &best, &x](const Vec3& s, const Vec3& e)
-    {
-      const Vec3 d = e - s;
-      const double l2 = Dot(d, d);
-      const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - s, d) / l2)) : 0.0;
-      const Vec3 y = s + t * d;
-      const double distance = Norm(p - y);
-      if (distance < best)
-      {
-        best = distance;
-        x = y;
-      }
-    };
-    where = TriangleFeature::Degenerate;
-    segment(a, b);
-    segment(b, c);
-    segment(a, c);
-    return best;
-  }
-  return std::sqrt(ProperTriangleDistance2(p, a, b, c, where, x));
+  return std::sqrt(fields::TriangleDistance2(p, a, b, c, IsDegenerate(b - a, c - a), where, x));
 }
 
 std::string ValidateMesh(const TriangleMesh& mesh)

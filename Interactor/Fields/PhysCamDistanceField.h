@@ -7,7 +7,7 @@
  *   its exact distance (to float precision) and the triangle it is nearest
  *   to. b is ExactBand, and at least 3 cells (3 times the largest spacing).
  *   The passes: the triangles in a tree of boxes (PhysCamTriangleTree.h);
- *   the blocks of 4³ points that a triangle's box grown by b reaches
+ *   the blocks of 2³ points that a triangle's box grown by b reaches
  *   (MarkBandBlocks, large triangles cut first); and in those blocks, the
  *   exact nearest triangle of each point from the tree (ExactBand).
  * - Beyond the band, the far tier: the distance to the triangle of the band
@@ -19,8 +19,10 @@
  * (it is the distance to a triangle of the mesh), and above it by less than
  * r, the half diagonal of a cell, on every surface of the tests (smooth and
  * folded closed surfaces, soups, the building, Colin27); the bound that holds
- * for any surface is 2r. Signed, its sign is the nearest band point's, which
- * is exact: a band of more than 2r puts the nearest band point on p's side.
+ * for any surface is 2r. Of triangles at one distance the lowest is taken,
+ * so the field depends on neither the threads nor the tree's shape. Signed,
+ * its sign is the nearest band point's, which is exact: a band of more than
+ * 2r puts the nearest band point on p's side.
  * Derivations and the measured figures: Documentation/PHYSICS.md, "Distances
  * to a mesh".
  *

@@ -21,10 +21,11 @@
  * "Viscosity" by default, the active scalars) and the distance ("Distance").
  *
  * The distance is exact (to float precision) within ExactBand of the
- * surfaces (at least half a grid-cell diagonal), and beyond it the distance
- * to a triangle of the scene, never below the exact one and in practice
- * within a few hundredths of a half diagonal above it: see
- * PhysCamDistanceField.h. It runs on all
+ * surfaces (at least 3 cells), and beyond it the distance to a triangle of
+ * the scene, never below the exact one and less than a half cell diagonal
+ * above it on every surface tested: see PhysCamDistanceField.h. The field
+ * data's "ExactBand" records the band (a collision field needs the body's
+ * radius and two cell diagonals: SetCollisionField warns when it is less). It runs on all
  * cores, reports progress and honours AbortExecute. In a parallel run (the
  * global vtkMultiProcessController has several processes, as a pvserver
  * under MPI), each process's piece of the input is gathered by all, and each
@@ -143,9 +144,10 @@ public:
   ///@{
   /**
    * The band, in scene units, within which every grid point gets the exact
-   * distance to the nearest triangle (to float precision). At least half a
-   * grid-cell diagonal is always exact, whatever is asked (0, the default).
-   * A collision field for a body of radius r wants r plus a cell.
+   * distance to the nearest triangle (to float precision). At least 3 cells
+   * (3 times the largest spacing) are always exact, whatever is asked (0, the
+   * default). A collision field for a body of radius r wants r plus two cell
+   * diagonals.
    */
   vtkSetClampMacro(ExactBand, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ExactBand, double);

@@ -31,6 +31,7 @@
 #include <limits>
 #include <new>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -140,71 +141,68 @@ int vtkVolumeProximityField::RequestData(
   return 0;
 }
 
-int vtkVolumeProximityField::ComputeField(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+// The passes of ComputeField, each a function of its own: the refusals, the
+// level, the boundary, the distances; the values are AddProximityArrays'.
+struct vtkVolumeProximityFieldPasses
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  // A parallel run (a pvserver on several MPI processes) gives each process
-  // a piece of the volume: pieces of the grid that share their boundary
-  // planes, so that every cell is in one piece. Each process checks its
-  // piece, and all refuse when one does (a collective left by one process
-  // would leave the others waiting); the data's range, the largest opacity
-  // and where something is visible are the whole volume's; each piece's
-  // share of the boundary is gathered by every process, which computes its
-  // own piece's field to the whole boundary.
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool parallel = controller && controller->GetNumberOfProcesses() > 1;
-  const auto anywhere = [&](bool here, int operation)
+  // One ComputeField's piece of the volume, the whole volume, the processes.
+  struct Run
   {
-    if (!parallel)
-    {
-      return here;
-    }
-    const int mine = here ? 1 : 0;
-    int all = mine;
-    controller->AllReduce(&mine, &all, 1, operation);
-    return all != 0;
-  };
-  const auto reduce = [&](double value, int operation)
-  {
-    double all = value;
-    if (parallel)
-    {
-      controller->AllReduce(&value, &all, 1, operation);
-    }
-    return all;
-  };
-  int piece[6] = { 0, -1, 0, -1, 0, -1 };
-  int whole[6] = { 0, -1, 0, -1, 0, -1 };
-  if (input)
-  {
-    input->GetExtent(piece);
-    std::copy(piece, piece + 6, whole);
-    // On one process the image given is the volume, closed at its own faces
-    // (also a part of a larger image that a pipeline asked for).
-    vtkInformation* in = inputVector[0]->GetInformationObject(0);
-    if (parallel && in && in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    }
-  }
-  int dims[3];
-  int wholeDims[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    dims[a] = std::max(0, piece[2 * a + 1] - piece[2 * a] + 1);
-    wholeDims[a] = std::max(0, whole[2 * a + 1] - whole[2 * a] + 1);
-  }
-  const vtkIdType count = input ? input->GetNumberOfPoints() : 0;
-  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+    vtkImageData* Input = nullptr;
+    vtkMultiProcessController* Controller = nullptr;
+    bool Parallel = false;
+    int Piece[6] = { 0, -1, 0, -1, 0, -1 };
+    int Whole[6] = { 0, -1, 0, -1, 0, -1 };
+    int Dims[3] = { 0, 0, 0 };
+    int WholeDims[3] = { 0, 0, 0 };
+    vtkIdType Count = 0;
+    vtkDataArray* Scalars = nullptr;
+    double Spacing[3] = { 1.0, 1.0, 1.0 };
 
+    // Whether here is true on any process (MAX_OP) and the value reduced
+    // over them: collectives, which every process reaches in the same order.
+    bool Anywhere(bool here, int operation) const
+    {
+      if (!this->Parallel)
+      {
+        return here;
+      }
+      const int mine = here ? 1 : 0;
+      int all = mine;
+      this->Controller->AllReduce(&mine, &all, 1, operation);
+      return all != 0;
+    }
+    double Reduce(double value, int operation) const
+    {
+      double all = value;
+      if (this->Parallel)
+      {
+        this->Controller->AllReduce(&value, &all, 1, operation);
+      }
+      return all;
+    }
+  };
+
+  // What is wrong with this process's piece, "" when nothing; the range of
+  // its values in low and high.
+  static std::string Refusal(vtkVolumeProximityField& f, const Run& run, double& low, double& high)
+  {
+  vtkImageData* input = run.Input;
+  const int* piece = run.Piece;
+  const int* whole = run.Whole;
+  const int* dims = run.Dims;
+  const int* wholeDims = run.WholeDims;
+  const vtkIdType count = run.Count;
+  vtkDataArray* scalars = run.Scalars;
+  const double* spacing = run.Spacing;
+  (void)input, (void)piece, (void)whole, (void)dims, (void)wholeDims, (void)count, (void)scalars,
+    (void)spacing;
   // What is wrong with this process's piece, "" when nothing.
   std::string bad;
-  const std::string nan = physcam::FirstNaNSetting({ { "NearValue", this->NearValue },
-    { "FalloffDistance", this->FalloffDistance }, { "ExactBand", this->ExactBand },
-    { "OpacityThreshold", this->OpacityThreshold },
-    { "IsoValue", this->GetUseIsoValue() ? this->IsoValue : 0.0 } });
+  const std::string nan = physcam::FirstNaNSetting({ { "NearValue", f.NearValue },
+    { "FalloffDistance", f.FalloffDistance }, { "ExactBand", f.ExactBand },
+    { "OpacityThreshold", f.OpacityThreshold },
+    { "IsoValue", f.GetUseIsoValue() ? f.IsoValue : 0.0 } });
   if (!input || static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] == 0)
   {
     bad = "no volume: the input is empty";
@@ -213,7 +211,7 @@ int vtkVolumeProximityField::ComputeField(
   {
     bad = "refused: " + nan + "; every setting must be a number";
   }
-  else if (!this->GetUseIsoValue() && !this->OpacityFunction)
+  else if (!f.GetUseIsoValue() && !f.OpacityFunction)
   {
     bad = "VisibleBy is the opacity function, but no opacity function is set "
           "(SetOpacityFunction)";
@@ -286,15 +284,15 @@ int vtkVolumeProximityField::ComputeField(
       }
       const std::uint64_t points = static_cast<std::uint64_t>(count);
       bad = physcam::CheckMemory(physcam::DistanceFieldBytes(wholeGrid) +
-          (8 + (this->GetUseIsoValue() ? 0 : 8) +
+          (8 + (f.GetUseIsoValue() ? 0 : 8) +
             (count == static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] ? 4 : 8)) *
             points,
         "the field of a volume of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
           " x " + std::to_string(dims[2]) + " points");
     }
   }
-  double low = std::numeric_limits<double>::infinity();
-  double high = -std::numeric_limits<double>::infinity();
+  low = std::numeric_limits<double>::infinity();
+  high = -std::numeric_limits<double>::infinity();
   for (vtkIdType n = 0; bad.empty() && n < count; ++n)
   {
     const double v = scalars->GetComponent(n, 0);
@@ -310,17 +308,26 @@ int vtkVolumeProximityField::ComputeField(
     low = std::min(low, v);
     high = std::max(high, v);
   }
-  if (anywhere(!bad.empty(), vtkCommunicator::MAX_OP))
-  {
-    vtkErrorMacro(<< (bad.empty() ? std::string("the piece of the volume on another process is refused")
-                                  : bad));
-    return 0;
+    return bad;
   }
-  low = reduce(low, vtkCommunicator::MIN_OP);
-  high = reduce(high, vtkCommunicator::MAX_OP);
+
+  // The level (see below), or what refuses the volume (the same on every
+  // process: its tests are on the whole volume's reductions).
+  static std::string Levels(
+    vtkVolumeProximityField& f, const Run& run, double low, double high, std::vector<float>& level)
+  {
+  vtkImageData* input = run.Input;
+  const int* piece = run.Piece;
+  const int* whole = run.Whole;
+  const int* dims = run.Dims;
+  const int* wholeDims = run.WholeDims;
+  const vtkIdType count = run.Count;
+  vtkDataArray* scalars = run.Scalars;
+  const double* spacing = run.Spacing;
+  (void)input, (void)piece, (void)whole, (void)dims, (void)wholeDims, (void)count, (void)scalars,
+    (void)spacing;
   const std::string range =
     "[" + physcam::FormatExact(low) + ", " + physcam::FormatExact(high) + "]";
-
   // The level whose zero set is the boundary: >= 0 where visible. It is a
   // float, of the data's values less the iso-value (or the opacities less
   // the threshold), each scaled by one power of two, 2^-e, with 2^e the
@@ -328,23 +335,24 @@ int vtkVolumeProximityField::ComputeField(
   // (a crossing's place is a ratio of two levels), but values of 1e-310 are
   // no longer lost in the float (their levels were all 0, and everything
   // visible) nor values of 1e300 made infinite.
-  std::vector<float> level(static_cast<size_t>(count));
+  level.assign(static_cast<size_t>(count), 0.0f);
   const auto scaled = [](double value, double less, int e)
   { return static_cast<float>(std::ldexp(value, -e) - std::ldexp(less, -e)); };
-  if (this->GetUseIsoValue())
+  if (f.GetUseIsoValue())
   {
-    if (!(this->IsoValue > low && this->IsoValue <= high))
+    if (!(f.IsoValue > low && f.IsoValue <= high))
     {
-      vtkErrorMacro(<< "IsoValue = " << physcam::FormatExact(this->IsoValue)
+      std::ostringstream message;
+      message << "IsoValue = " << physcam::FormatExact(f.IsoValue)
                     << " is outside the data's range " << range << ": "
-                    << (this->IsoValue > high ? "nothing" : "everything")
-                    << " would be visible, and there is no boundary");
-      return 0;
+                    << (f.IsoValue > high ? "nothing" : "everything")
+                    << " would be visible, and there is no boundary";
+      return message.str();
     }
-    const int e = std::ilogb(std::max({ std::fabs(low), std::fabs(high), std::fabs(this->IsoValue) }));
+    const int e = std::ilogb(std::max({ std::fabs(low), std::fabs(high), std::fabs(f.IsoValue) }));
     for (vtkIdType n = 0; n < count; ++n)
     {
-      level[static_cast<size_t>(n)] = scaled(scalars->GetComponent(n, 0), this->IsoValue, e);
+      level[static_cast<size_t>(n)] = scaled(scalars->GetComponent(n, 0), f.IsoValue, e);
     }
   }
   else
@@ -353,18 +361,19 @@ int vtkVolumeProximityField::ComputeField(
     std::vector<double> opacity(static_cast<size_t>(count));
     for (vtkIdType n = 0; n < count; ++n)
     {
-      const double o = this->OpacityFunction->GetValue(scalars->GetComponent(n, 0));
+      const double o = f.OpacityFunction->GetValue(scalars->GetComponent(n, 0));
       opacity[static_cast<size_t>(n)] = std::isfinite(o) ? o : 0.0;
       largest = std::max(largest, opacity[static_cast<size_t>(n)]);
     }
-    largest = reduce(largest, vtkCommunicator::MAX_OP);
+    largest = run.Reduce(largest, vtkCommunicator::MAX_OP);
     if (!(largest > 0.0))
     {
-      vtkErrorMacro(<< "the opacity function is transparent over the data's range " << range
-                    << ": nothing is visible");
-      return 0;
+      std::ostringstream message;
+      message << "the opacity function is transparent over the data's range " << range
+                    << ": nothing is visible";
+      return message.str();
     }
-    const double threshold = this->OpacityThreshold > 0.0 ? this->OpacityThreshold : 0.5 * largest;
+    const double threshold = f.OpacityThreshold > 0.0 ? f.OpacityThreshold : 0.5 * largest;
     const int e = std::ilogb(std::max(largest, threshold));
     bool any = false, all = true;
     for (vtkIdType n = 0; n < count; ++n)
@@ -374,18 +383,35 @@ int vtkVolumeProximityField::ComputeField(
       any = any || l >= 0.0;
       all = all && l >= 0.0;
     }
-    any = anywhere(any, vtkCommunicator::MAX_OP);
-    all = !anywhere(!all, vtkCommunicator::MAX_OP);
+    any = run.Anywhere(any, vtkCommunicator::MAX_OP);
+    all = !run.Anywhere(!all, vtkCommunicator::MAX_OP);
     if (!any || all)
     {
-      vtkErrorMacro(<< "with the opacity threshold " << physcam::FormatExact(threshold)
+      std::ostringstream message;
+      message << "with the opacity threshold " << physcam::FormatExact(threshold)
                     << (any ? " everything" : " nothing") << " is visible over the data's range "
-                    << range << ", so there is no boundary");
-      return 0;
+                    << range << ", so there is no boundary";
+      return message.str();
     }
   }
-  this->UpdateProgress(0.05);
+    return "";
+  }
 
+  // The boundary (see below) in mesh, and what is visible in visible (a bit
+  // a point; the level's floats are let go), or why there is none.
+  static std::string Boundary(const Run& run, std::vector<float>& level, std::vector<bool>& visible,
+    physcam::TriangleMesh& mesh)
+  {
+  vtkImageData* input = run.Input;
+  const int* piece = run.Piece;
+  const int* whole = run.Whole;
+  const int* dims = run.Dims;
+  const int* wholeDims = run.WholeDims;
+  const vtkIdType count = run.Count;
+  vtkDataArray* scalars = run.Scalars;
+  const double* spacing = run.Spacing;
+  (void)input, (void)piece, (void)whole, (void)dims, (void)wholeDims, (void)count, (void)scalars,
+    (void)spacing;
   // The boundary: the level's zero iso-surface, in the frame of the grid's
   // index axes scaled by the spacing (the whole volume's first point at 0).
   // A border of "not visible" around the volume closes it where the visible
@@ -395,8 +421,6 @@ int vtkVolumeProximityField::ComputeField(
   // a cell diagonal of a point of the image, as inside, and has a seed within
   // the band. A piece's side inside the volume gets no border: the next piece
   // holds the cells beyond it.
-  double spacing[3] = { 1.0, 1.0, 1.0 };
-  input->GetSpacing(spacing);
   int before[3], after[3];
   double corner[3]; // the piece's first point in that frame
   for (int a = 0; a < 3; ++a)
@@ -408,7 +432,7 @@ int vtkVolumeProximityField::ComputeField(
   // What is visible, a bit a point, for the sign at the end: the level's
   // floats are let go once the bordered copy has them, before the contour
   // and the distances take their memory.
-  std::vector<bool> visible(static_cast<size_t>(count));
+  visible.assign(static_cast<size_t>(count), false);
   for (vtkIdType n = 0; n < count; ++n)
   {
     visible[static_cast<size_t>(n)] = level[static_cast<size_t>(n)] >= 0.0f;
@@ -459,48 +483,41 @@ int vtkVolumeProximityField::ComputeField(
   }
   std::vector<float>().swap(level);
   vtkSmartPointer<vtkPolyData> surface = share.GetPointer();
-  if (parallel && !physcam::GatherSurfaces(controller, share, surface))
+  if (run.Parallel && !physcam::GatherSurfaces(run.Controller, share, surface))
   {
-    vtkErrorMacro(<< "the volume's boundary could not be gathered from the "
-                  << controller->GetNumberOfProcesses() << " processes");
-    return 0;
+    std::ostringstream message;
+    message << "the volume's boundary could not be gathered from the "
+                  << run.Controller->GetNumberOfProcesses() << " processes";
+    return message.str();
   }
-  physcam::TriangleMesh mesh;
   const std::string unreadable = physcam::AppendSurface(surface, nullptr, mesh);
   if (!unreadable.empty())
   {
-    vtkErrorMacro(<< "the volume's boundary is unreadable: " << unreadable);
-    return 0;
+    std::ostringstream message;
+    message << "the volume's boundary is unreadable: " << unreadable;
+    return message.str();
   }
   // The mesh has the surface's places: the polygons go.
   surface = nullptr;
   share->Initialize();
-  this->NumberOfTriangles = static_cast<vtkIdType>(mesh.Triangles.size());
-  if (mesh.Triangles.empty())
-  {
-    vtkErrorMacro(<< "the volume has no boundary between visible and not at its points");
-    return 0;
+    return "";
   }
-  this->UpdateProgress(0.2);
 
-  // The default falloff: 5% of the diagonal of the whole volume. It comes
-  // from the grid's own size (its whole extent times its spacing), not from
-  // its box in the world: a turned volume's viscosity is then the turned
-  // viscosity.
-  double diagonal2 = 0.0;
-  for (int a = 0; a < 3; ++a)
+  // The signed distances of this piece's points in distances, or false when
+  // aborted.
+  static bool Distances(vtkVolumeProximityField& f, const Run& run, physcam::TriangleMesh& mesh,
+    const std::vector<bool>& visible, vtkFloatArray* distances)
   {
-    const double side = std::max(0, wholeDims[a] - 1) * spacing[a];
-    diagonal2 += side * side;
-  }
-  const double diagonal = std::sqrt(diagonal2);
-
-  output->CopyStructure(input);
-  if (count == 0)
-  {
-    this->UpdateProgress(1.0);
-    return 1; // an empty piece: nothing of the field is here
-  }
+  vtkImageData* input = run.Input;
+  const int* piece = run.Piece;
+  const int* whole = run.Whole;
+  const int* dims = run.Dims;
+  const int* wholeDims = run.WholeDims;
+  const vtkIdType count = run.Count;
+  vtkDataArray* scalars = run.Scalars;
+  const double* spacing = run.Spacing;
+  (void)input, (void)piece, (void)whole, (void)dims, (void)wholeDims, (void)count, (void)scalars,
+    (void)spacing;
   // The distances over the whole volume's grid, in its frame (its first
   // point at 0), to the whole boundary, of which this piece keeps its own
   // points: the far tier's nearest band point may lie in another piece, and
@@ -515,7 +532,6 @@ int vtkVolumeProximityField::ComputeField(
   // Straight into the output's "Distance" when the piece is the whole: the
   // field then holds no copy of it.
   const bool all = dims[0] == wholeDims[0] && dims[1] == wholeDims[1] && dims[2] == wholeDims[2];
-  vtkNew<vtkFloatArray> distances;
   distances->SetName("Distance");
   distances->SetNumberOfValues(count);
   std::vector<float> wholeDistance;
@@ -525,19 +541,18 @@ int vtkVolumeProximityField::ComputeField(
   }
   float* computed = all ? distances->GetPointer(0) : wholeDistance.data();
   physcam::DistanceFieldOptions options;
-  options.ExactBand = this->ExactBand;
+  options.ExactBand = f.ExactBand;
   const bool done = physcam::ComputeDistanceField(mesh, grid, computed,
-    [this](double fraction)
+    [&f](double fraction)
     {
-      this->UpdateProgress(0.2 + 0.75 * fraction);
-      return !this->GetAbortExecute();
+      f.UpdateProgress(0.2 + 0.75 * fraction);
+      return !f.GetAbortExecute();
     },
     options);
   mesh = physcam::TriangleMesh();
   if (!done)
   {
-    output->Initialize();
-    return 1; // aborted: an empty output
+    return false; // aborted
   }
   float* distance = distances->GetPointer(0);
   if (!all)
@@ -564,6 +579,113 @@ int vtkVolumeProximityField::ComputeField(
     {
       distance[n] = -distance[n];
     }
+  }
+    return true;
+  }
+};
+
+int vtkVolumeProximityField::ComputeField(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using Passes = vtkVolumeProximityFieldPasses;
+  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  // A parallel run (a pvserver on several MPI processes) gives each process
+  // a piece of the volume: pieces of the grid that share their boundary
+  // planes, so that every cell is in one piece. Each process checks its
+  // piece, and all refuse when one does (a collective left by one process
+  // would leave the others waiting); the data's range, the largest opacity
+  // and where something is visible are the whole volume's; each piece's
+  // share of the boundary is gathered by every process, which computes its
+  // own piece's field to the whole boundary.
+  Passes::Run run;
+  run.Controller = vtkMultiProcessController::GetGlobalController();
+  run.Parallel = run.Controller && run.Controller->GetNumberOfProcesses() > 1;
+  run.Input = input;
+  if (input)
+  {
+    input->GetExtent(run.Piece);
+    std::copy(run.Piece, run.Piece + 6, run.Whole);
+    // On one process the image given is the volume, closed at its own faces
+    // (also a part of a larger image that a pipeline asked for).
+    vtkInformation* in = inputVector[0]->GetInformationObject(0);
+    if (run.Parallel && in && in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), run.Whole);
+    }
+    input->GetSpacing(run.Spacing);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    run.Dims[a] = std::max(0, run.Piece[2 * a + 1] - run.Piece[2 * a] + 1);
+    run.WholeDims[a] = std::max(0, run.Whole[2 * a + 1] - run.Whole[2 * a] + 1);
+  }
+  run.Count = input ? input->GetNumberOfPoints() : 0;
+  run.Scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+
+  double low = 0.0;
+  double high = 0.0;
+  const std::string bad = Passes::Refusal(*this, run, low, high);
+  if (run.Anywhere(!bad.empty(), vtkCommunicator::MAX_OP))
+  {
+    vtkErrorMacro(<< (bad.empty() ? std::string("the piece of the volume on another process is refused")
+                                  : bad));
+    return 0;
+  }
+  low = run.Reduce(low, vtkCommunicator::MIN_OP);
+  high = run.Reduce(high, vtkCommunicator::MAX_OP);
+  std::vector<float> level;
+  std::string refused = Passes::Levels(*this, run, low, high, level);
+  if (!refused.empty())
+  {
+    vtkErrorMacro(<< refused);
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+  std::vector<bool> visible;
+  physcam::TriangleMesh mesh;
+  refused = Passes::Boundary(run, level, visible, mesh);
+  if (!refused.empty())
+  {
+    vtkErrorMacro(<< refused);
+    return 0;
+  }
+  this->NumberOfTriangles = static_cast<vtkIdType>(mesh.Triangles.size());
+  if (mesh.Triangles.empty())
+  {
+    vtkErrorMacro(<< "the volume has no boundary between visible and not at its points");
+    return 0;
+  }
+  this->UpdateProgress(0.2);
+
+  // The default falloff: 5% of the diagonal of the whole volume. It comes
+  // from the grid's own size (its whole extent times its spacing), not from
+  // its box in the world: a turned volume's viscosity is then the turned
+  // viscosity.
+  double diagonal2 = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double side = std::max(0, run.WholeDims[a] - 1) * run.Spacing[a];
+    diagonal2 += side * side;
+  }
+  const double diagonal = std::sqrt(diagonal2);
+
+  output->CopyStructure(input);
+  if (run.Count == 0)
+  {
+    this->UpdateProgress(1.0);
+    return 1; // an empty piece: nothing of the field is here
+  }
+  vtkNew<vtkFloatArray> distances;
+  if (!Passes::Distances(*this, run, mesh, visible, distances))
+  {
+    output->Initialize();
+    return 1; // aborted: an empty output
+  }
+  physcam::Grid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Spacing[a] = run.Spacing[a];
   }
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
   physcam::AddProximityArrays(output, distances,

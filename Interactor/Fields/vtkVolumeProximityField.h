@@ -15,7 +15,7 @@
  *   is sub-voxel; it is closed at the image's border, where the outside is
  *   not visible.
  * - "Distance": the exact distance to that surface within ExactBand (at least
- *   half a cell diagonal) and beyond it as vtkProximityField computes it
+ *   3 cells) and beyond it as vtkProximityField computes it
  *   (PhysCamDistanceField.h); negative inside what is visible. It is a
  *   collision field for the camera with a body
  *   (vtkInteractorStylePhysicalCamera::SetCollisionField).
@@ -96,9 +96,11 @@ public:
   /**
    * As vtkProximityField: the value on the surface and inside (default 10),
    * the distance over which it falls by e outside (0: 5% of the volume's
-   * diagonal), or a vtkPiecewiseFunction of the distance instead; the value
-   * array's name; the exact band (scene units; at least half a cell
-   * diagonal).
+   * own diagonal, its extent times its spacing, so that a volume turned by
+   * its direction matrix has the turned viscosity), or a vtkPiecewiseFunction
+   * of the distance instead; the value array's name; the exact band (scene
+   * units; at least 3 cells; a collision field for a body of radius r wants
+   * r plus two cell diagonals).
    */
   vtkSetClampMacro(NearValue, double, 0.0, VTK_FLOAT_MAX);
   vtkGetMacro(NearValue, double);
@@ -126,6 +128,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  friend struct vtkVolumeProximityFieldPasses;
   vtkVolumeProximityField(const vtkVolumeProximityField&) = delete;
   void operator=(const vtkVolumeProximityField&) = delete;
   int ComputeField(vtkInformation*, vtkInformationVector**, vtkInformationVector*);

@@ -28,18 +28,23 @@ import numpy as np
 def synthetic(n):
     # A sphere of radius n/3 with a smaller sphere hollowed out of it, values
     # that fall linearly through the iso-value 0 at their surfaces (the same
-    # volume as BenchItk.cxx's HollowSphere).
-    from vtkmodules.util.numpy_support import numpy_to_vtk
+    # volume as BenchItk.cxx's HollowSphere), written a plane at a time into
+    # the image's own array: the volume holds 4 bytes a point, as there.
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkFloatArray
     from vtkmodules.vtkCommonDataModel import vtkImageData
     image = vtkImageData()
     image.SetDimensions(n, n, n)
     image.SetSpacing(1.0, 1.0, 1.0)
-    x = np.arange(n, dtype=np.float32) - (n - 1) / 2.0
-    z, y, xx = np.meshgrid(x, x, x, indexing="ij")
-    r = np.sqrt(xx * xx + y * y + z * z)
-    values = np.minimum(n / 3.0 - r, r - n / 6.0).astype(np.float32)
-    del z, y, xx, r
-    image.GetPointData().SetScalars(numpy_to_vtk(values.ravel(), deep=True))
+    array = vtkFloatArray()
+    array.SetNumberOfValues(n * n * n)
+    values = vtk_to_numpy(array).reshape(n, n, n)
+    x = np.arange(n, dtype=np.float64) - (n - 1) / 2.0
+    y2 = (x * x)[:, None] + (x * x)[None, :]
+    for k in range(n):
+        r = np.sqrt(y2 + x[k] * x[k])
+        values[k] = np.minimum(n / 3.0 - r, r - n / 6.0)
+    image.GetPointData().SetScalars(array)
     return image, 0.0
 
 
