@@ -757,11 +757,12 @@ TEST(CameraPath, APathThatNeverMovedIsWritten)
 
 //------------------------------------------------------------------------------
 // The building's collision field against brute force (every triangle, for
-// 4 000 of its points chosen at random): within its exact band (0.5 m) the
-// distance is exact to float precision; beyond it, never below the exact one
-// and within 0.1 of the half cell diagonal r above it (PhysCamDistanceField.h:
-// the walk and the rounds find each point's nearest triangle). The field's
-// trilinear samples then hold the body at its radius from the walls.
+// 4 000 of its points chosen at random): within its exact band (0.6 m: the
+// walker's radius and two cell diagonals) the distance is exact to float
+// precision; beyond it, never below the exact one and, on this scene of
+// planes, within 0.1 of the half cell diagonal r above it (the far tier's
+// promise is r: PhysCamDistanceField.h). The field's trilinear samples then
+// hold the body at its radius from the walls.
 TEST(Building, CollisionFieldAgainstBruteForce)
 {
   vtkNew<vtkXMLPolyDataReader> reader;
@@ -803,7 +804,7 @@ TEST(Building, CollisionFieldAgainstBruteForce)
     field->GetPoint(id, x);
     const double exact = BruteForceDistance(mesh, { x[0], x[1], x[2] });
     const double got = distance->GetTuple1(id);
-    if (exact <= 0.5)
+    if (exact <= 0.6)
     {
       ++inBand;
       ASSERT_NEAR(got, exact, 1e-6) << "at " << x[0] << " " << x[1] << " " << x[2];
