@@ -158,6 +158,22 @@ struct vtkVolumeProximityFieldPasses
     vtkIdType Count = 0;
     vtkDataArray* Scalars = nullptr;
     double Spacing[3] = { 1.0, 1.0, 1.0 };
+    // The level's rule (Levels sets it): the scalar, or its opacity, less
+    // Less, both scaled by 2^-E.
+    vtkPiecewiseFunction* Opacity = nullptr;
+    double Less = 0.0;
+    int E = 0;
+
+    float LevelAt(vtkIdType n) const
+    {
+      double value = this->Scalars->GetComponent(n, 0);
+      if (this->Opacity)
+      {
+        const double o = this->Opacity->GetValue(value);
+        value = std::isfinite(o) ? o : 0.0;
+      }
+      return static_cast<float>(std::ldexp(value, -this->E) - std::ldexp(this->Less, -this->E));
+    }
 
     // Whether here is true on any process (MAX_OP) and the value reduced
     // over them: collectives, which every process reaches in the same order.
@@ -314,7 +330,7 @@ struct vtkVolumeProximityFieldPasses
   // The level (see below), or what refuses the volume (the same on every
   // process: its tests are on the whole volume's reductions).
   static std::string Levels(
-    vtkVolumeProximityField& f, const Run& run, double low, double high, std::vector<float>& level)
+    vtkVolumeProximityField& f, Run& run, double low, double high, std::vector<float>& level)
   {
   vtkImageData* input = run.Input;
   const int* piece = run.Piece;
@@ -350,6 +366,9 @@ struct vtkVolumeProximityFieldPasses
       return message.str();
     }
     const int e = std::ilogb(std::max({ std::fabs(low), std::fabs(high), std::fabs(f.IsoValue) }));
+    run.Opacity = nullptr;
+    run.Less = f.IsoValue;
+    run.E = e;
     for (vtkIdType n = 0; n < count; ++n)
     {
       level[static_cast<size_t>(n)] = scaled(scalars->GetComponent(n, 0), f.IsoValue, e);
@@ -375,6 +394,9 @@ struct vtkVolumeProximityFieldPasses
     }
     const double threshold = f.OpacityThreshold > 0.0 ? f.OpacityThreshold : 0.5 * largest;
     const int e = std::ilogb(std::max(largest, threshold));
+    run.Opacity = f.OpacityFunction;
+    run.Less = threshold;
+    run.E = e;
     bool any = false, all = true;
     for (vtkIdType n = 0; n < count; ++n)
     {
@@ -397,10 +419,9 @@ struct vtkVolumeProximityFieldPasses
     return "";
   }
 
-  // The boundary (see below) in mesh, and what is visible in visible (a bit
-  // a point; the level's floats are let go), or why there is none.
-  static std::string Boundary(const Run& run, std::vector<float>& level, std::vector<bool>& visible,
-    physcam::TriangleMesh& mesh)
+  // The boundary (see below) in mesh (the level's floats are let go once
+  // the contour has them), or why there is none.
+  static std::string Boundary(const Run& run, std::vector<float>& level, physcam::TriangleMesh& mesh)
   {
   vtkImageData* input = run.Input;
   const int* piece = run.Piece;
@@ -428,14 +449,6 @@ struct vtkVolumeProximityFieldPasses
     before[a] = piece[2 * a] == whole[2 * a] ? 1 : 0;
     after[a] = piece[2 * a + 1] == whole[2 * a + 1] ? 1 : 0;
     corner[a] = (piece[2 * a] - whole[2 * a]) * spacing[a];
-  }
-  // What is visible, a bit a point, for the sign at the end: the level's
-  // floats are let go once the bordered copy has them, before the contour
-  // and the distances take their memory.
-  visible.assign(static_cast<size_t>(count), false);
-  for (vtkIdType n = 0; n < count; ++n)
-  {
-    visible[static_cast<size_t>(n)] = level[static_cast<size_t>(n)] >= 0.0f;
   }
   vtkNew<vtkPolyData> share;
   if (count > 0 && dims[0] >= 2 && dims[1] >= 2 && dims[2] >= 2)
@@ -506,7 +519,7 @@ struct vtkVolumeProximityFieldPasses
   // The signed distances of this piece's points in distances, or false when
   // aborted.
   static bool Distances(vtkVolumeProximityField& f, const Run& run, physcam::TriangleMesh& mesh,
-    const std::vector<bool>& visible, vtkFloatArray* distances)
+    vtkFloatArray* distances)
   {
   vtkImageData* input = run.Input;
   const int* piece = run.Piece;
@@ -572,10 +585,11 @@ struct vtkVolumeProximityFieldPasses
     }
     std::vector<float>().swap(wholeDistance);
   }
-  // Negative where visible.
+  // Negative where visible: the level again, from the data (no copy of it
+  // is kept while the distances are computed).
   for (vtkIdType n = 0; n < count; ++n)
   {
-    if (visible[static_cast<size_t>(n)])
+    if (run.LevelAt(n) >= 0.0f)
     {
       distance[n] = -distance[n];
     }
@@ -642,9 +656,8 @@ int vtkVolumeProximityField::ComputeField(
     return 0;
   }
   this->UpdateProgress(0.05);
-  std::vector<bool> visible;
   physcam::TriangleMesh mesh;
-  refused = Passes::Boundary(run, level, visible, mesh);
+  refused = Passes::Boundary(run, level, mesh);
   if (!refused.empty())
   {
     vtkErrorMacro(<< refused);
@@ -677,7 +690,7 @@ int vtkVolumeProximityField::ComputeField(
     return 1; // an empty piece: nothing of the field is here
   }
   vtkNew<vtkFloatArray> distances;
-  if (!Passes::Distances(*this, run, mesh, visible, distances))
+  if (!Passes::Distances(*this, run, mesh, distances))
   {
     output->Initialize();
     return 1; // aborted: an empty output
