@@ -143,7 +143,7 @@ row("decode a Magellan packet and run the pipeline", "MagellanPacketAndPipeline"
 # The volume tools of Python, side by side in one run of their own.
 volume_rows = []
 for volume, tools in volumes.items():
-    ours = tools.get("vtkVolumeProximityField", {})
+    ours = tools.get("vtkVolumeProximityField", tools.get("vtkProximityField", {}))
     for tool, r in tools.items():
         label = "%s: %s" % (volume.split("/")[-1], tool)
         if "error" in r:
@@ -151,13 +151,13 @@ for volume, tools in volumes.items():
             continue
         s = (r["median"] * 1e9, r["min"] * 1e9)
         peak = "%.1f" % (r["peak_bytes"] / max(1, r["points"]))
-        if tool == "vtkVolumeProximityField" or "median" not in ours:
+        if tool in ("vtkVolumeProximityField", "vtkProximityField") or "median" not in ours:
             volume_rows.append("| %s | %s | %s | |" % (label, both(s), peak))
         else:
             volume_rows.append("| %s | %s | %s | %s× |" % (label, both(s), peak,
                                                           ratio(ours["median"] * 1e9, s[0])))
 for tool, reason in why.items():
-    if tool in ("edt", "SciPy"):
+    if tool in ("edt", "SciPy", "fcpw", "Open3D", "libigl"):
         volume_rows.append("| %s | not measured: %s | | |" % (tool, reason))
 
 memory_rows = []
@@ -180,11 +180,11 @@ print("| benchmark | PhysCam | anchor | ratio of the medians (anchor / PhysCam) 
 print("|---|---|---|---|")
 print("\n".join(rows))
 if volume_rows:
-    print("\n## Volume fields beside the Python tools\n")
-    print("`Testing/Benchmarks/bench_volume_field.py`, each run in a process of its own: the time, "
-          "and the peak resident memory in bytes a grid point (the input volume and the "
-          "interpreter included).\n")
-    print("| volume: tool | time | peak bytes a point | ratio of the medians (tool / PhysCam) |")
+    print("\n## The fields beside the Python tools\n")
+    print("`Testing/Benchmarks/bench_volume_field.py` and `bench_mesh_field.py`, each run in a "
+          "process of its own: the time, and the peak resident memory in bytes a grid point (the "
+          "input and the interpreter included).\n")
+    print("| field: tool | time | peak bytes a point | ratio of the medians (tool / PhysCam) |")
     print("|---|---|---|---|")
     print("\n".join(volume_rows))
 if memory_rows:
