@@ -8,14 +8,13 @@
 
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
-#include "vtkFlyingEdges3D.h"
-#include "vtkMultiProcessController.h"
 #include "vtkFloatArray.h"
+#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -23,6 +22,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,8 +30,8 @@
 #include <cstdio>
 #include <limits>
 #include <new>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -203,127 +203,124 @@ struct vtkVolumeProximityFieldPasses
   // its values in low and high.
   static std::string Refusal(vtkVolumeProximityField& f, const Run& run, double& low, double& high)
   {
-  vtkImageData* input = run.Input;
-  const int* piece = run.Piece;
-  const int* whole = run.Whole;
-  const int* dims = run.Dims;
-  const int* wholeDims = run.WholeDims;
-  const vtkIdType count = run.Count;
-  vtkDataArray* scalars = run.Scalars;
-  const double* spacing = run.Spacing;
-  (void)input, (void)piece, (void)whole, (void)dims, (void)wholeDims, (void)count, (void)scalars,
-    (void)spacing;
-  // What is wrong with this process's piece, "" when nothing.
-  std::string bad;
-  const std::string nan = physcam::FirstNaNSetting({ { "NearValue", f.NearValue },
-    { "FalloffDistance", f.FalloffDistance }, { "ExactBand", f.ExactBand },
-    { "OpacityThreshold", f.OpacityThreshold },
-    { "IsoValue", f.GetUseIsoValue() ? f.IsoValue : 0.0 } });
-  if (!input || static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] == 0)
-  {
-    bad = "no volume: the input is empty";
-  }
-  else if (!nan.empty())
-  {
-    bad = "refused: " + nan + "; every setting must be a number";
-  }
-  else if (!f.GetUseIsoValue() && !f.OpacityFunction)
-  {
-    bad = "VisibleBy is the opacity function, but no opacity function is set "
-          "(SetOpacityFunction)";
-  }
-  else if (wholeDims[0] < 2 || wholeDims[1] < 2 || wholeDims[2] < 2)
-  {
-    bad = "the image is " + std::to_string(wholeDims[0]) + " x " + std::to_string(wholeDims[1]) +
-      " x " + std::to_string(wholeDims[2]) +
-      " points: a volume field needs a three-dimensional image (at least 2 points on each axis)";
-  }
-  else if (count > 0 && !scalars)
-  {
-    bad = "the volume has no scalars (no active point scalars)";
-  }
-  else if (count > 0 && scalars->GetNumberOfComponents() != 1)
-  {
-    bad = std::string("the volume's scalars '") + (scalars->GetName() ? scalars->GetName() : "") +
-      "' have " + std::to_string(scalars->GetNumberOfComponents()) +
-      " components; a volume field needs one";
-  }
-  else
-  {
-    // A rotation keeps distances; anything else would not.
-    const double* m = input->GetDirectionMatrix()->GetData();
-    for (int i = 0; i < 3 && bad.empty(); ++i)
+    vtkImageData* input = run.Input;
+    const int* piece = run.Piece;
+    const int* dims = run.Dims;
+    const int* wholeDims = run.WholeDims;
+    const vtkIdType count = run.Count;
+    vtkDataArray* scalars = run.Scalars;
+    // What is wrong with this process's piece, "" when nothing.
+    std::string bad;
+    const std::string nan = physcam::FirstNaNSetting(
+      { { "NearValue", f.NearValue }, { "FalloffDistance", f.FalloffDistance },
+        { "ExactBand", f.ExactBand }, { "OpacityThreshold", f.OpacityThreshold },
+        { "IsoValue", f.GetUseIsoValue() ? f.IsoValue : 0.0 } });
+    if (!input || static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] == 0)
     {
-      for (int j = 0; j < 3 && bad.empty(); ++j)
+      bad = "no volume: the input is empty";
+    }
+    else if (!nan.empty())
+    {
+      bad = "refused: " + nan + "; every setting must be a number";
+    }
+    else if (!f.GetUseIsoValue() && !f.OpacityFunction)
+    {
+      bad = "VisibleBy is the opacity function, but no opacity function is set "
+            "(SetOpacityFunction)";
+    }
+    else if (wholeDims[0] < 2 || wholeDims[1] < 2 || wholeDims[2] < 2)
+    {
+      bad = "the image is " + std::to_string(wholeDims[0]) + " x " + std::to_string(wholeDims[1]) +
+        " x " + std::to_string(wholeDims[2]) +
+        " points: a volume field needs a three-dimensional image (at least 2 points on each axis)";
+    }
+    else if (count > 0 && !scalars)
+    {
+      bad = "the volume has no scalars (no active point scalars)";
+    }
+    else if (count > 0 && scalars->GetNumberOfComponents() != 1)
+    {
+      bad = std::string("the volume's scalars '") + (scalars->GetName() ? scalars->GetName() : "") +
+        "' have " + std::to_string(scalars->GetNumberOfComponents()) +
+        " components; a volume field needs one";
+    }
+    else
+    {
+      // A rotation keeps distances; anything else would not.
+      const double* m = input->GetDirectionMatrix()->GetData();
+      for (int i = 0; i < 3 && bad.empty(); ++i)
       {
-        double dot = 0.0;
-        for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3 && bad.empty(); ++j)
         {
-          dot += m[3 * k + i] * m[3 * k + j];
-        }
-        if (!(std::fabs(dot - (i == j ? 1.0 : 0.0)) <= 1e-6))
-        {
-          bad = "the volume's direction matrix is not a rotation (its columns are not "
-                "orthonormal), so it does not keep distances";
+          double dot = 0.0;
+          for (int k = 0; k < 3; ++k)
+          {
+            dot += m[3 * k + i] * m[3 * k + j];
+          }
+          if (!(std::fabs(dot - (i == j ? 1.0 : 0.0)) <= 1e-6))
+          {
+            bad = "the volume's direction matrix is not a rotation (its columns are not "
+                  "orthonormal), so it does not keep distances";
+          }
         }
       }
-    }
-    // The distances are floats (normal from 1.2e-38 to 3.4e38): a thousandth
-    // of a voxel and the volume's diagonal (up to 2^31 voxels along an axis)
-    // must fit. A voxel of 1e-300 gave a field of zeros, one of 1e300 none,
-    // and a negative or zero size a field of +-3.4e38 or a flattened one.
-    const double* given = input->GetSpacing();
-    for (int a = 0; a < 3 && bad.empty(); ++a)
-    {
-      if (!physcam::IsFloatDistanceCell(given[a]))
+      // The distances are floats (normal from 1.2e-38 to 3.4e38): a thousandth
+      // of a voxel and the volume's diagonal (up to 2^31 voxels along an axis)
+      // must fit. A voxel of 1e-300 gave a field of zeros, one of 1e300 none,
+      // and a negative or zero size a field of +-3.4e38 or a flattened one.
+      const double* given = input->GetSpacing();
+      for (int a = 0; a < 3 && bad.empty(); ++a)
       {
-        char sizes[96];
-        std::snprintf(sizes, sizeof(sizes), "(%.6g, %.6g, %.6g)", given[0], given[1], given[2]);
-        bad = std::string("the volume's spacing is ") + sizes +
-          ": each voxel's size must be from 1e-30 to 1e25 (the field's distances are floats)" +
-          (given[a] < 0.0 ? "; a direction matrix, not a negative spacing, turns an axis" : "");
+        if (!physcam::IsFloatDistanceCell(given[a]))
+        {
+          char sizes[96];
+          std::snprintf(sizes, sizeof(sizes), "(%.6g, %.6g, %.6g)", given[0], given[1], given[2]);
+          bad = std::string("the volume's spacing is ") + sizes +
+            ": each voxel's size must be from 1e-30 to 1e25 (the field's distances are floats)" +
+            (given[a] < 0.0 ? "; a direction matrix, not a negative spacing, turns an axis" : "");
+        }
+      }
+      if (bad.empty())
+      {
+        // What the field of this piece holds, a point at a time: the distance
+        // field's work over the whole volume (see below; its distances are the
+        // output's "Distance" when the piece is the whole, else a copy), the
+        // level and its bordered copy (two floats), the opacities (a double)
+        // when they decide, and the output's value array (and its "Distance"
+        // for a piece). Refused before any of it is taken, with its size: an
+        // allocation the machine cannot back may not fail, but end the process.
+        physcam::Grid wholeGrid;
+        for (int a = 0; a < 3; ++a)
+        {
+          wholeGrid.Dimensions[a] = wholeDims[a];
+        }
+        const std::uint64_t points = static_cast<std::uint64_t>(count);
+        bad = physcam::CheckMemory(physcam::DistanceFieldBytes(wholeGrid) +
+            (8 + (f.GetUseIsoValue() ? 0 : 8) +
+              (count == static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] ? 4
+                                                                                           : 8)) *
+              points,
+          "the field of a volume of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+            " x " + std::to_string(dims[2]) + " points");
       }
     }
-    if (bad.empty())
+    low = std::numeric_limits<double>::infinity();
+    high = -std::numeric_limits<double>::infinity();
+    for (vtkIdType n = 0; bad.empty() && n < count; ++n)
     {
-      // What the field of this piece holds, a point at a time: the distance
-      // field's work over the whole volume (see below; its distances are the
-      // output's "Distance" when the piece is the whole, else a copy), the
-      // level and its bordered copy (two floats), the opacities (a double)
-      // when they decide, and the output's value array (and its "Distance"
-      // for a piece). Refused before any of it is taken, with its size: an
-      // allocation the machine cannot back may not fail, but end the process.
-      physcam::Grid wholeGrid;
-      for (int a = 0; a < 3; ++a)
+      const double v = scalars->GetComponent(n, 0);
+      if (!std::isfinite(v))
       {
-        wholeGrid.Dimensions[a] = wholeDims[a];
+        // Named by its index in the whole volume.
+        const vtkIdType i = n % dims[0] + piece[0];
+        const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
+        const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
+        bad = "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) +
+          ", " + std::to_string(k) + ") is " + physcam::FormatExact(v) + ": values must be finite";
       }
-      const std::uint64_t points = static_cast<std::uint64_t>(count);
-      bad = physcam::CheckMemory(physcam::DistanceFieldBytes(wholeGrid) +
-          (8 + (f.GetUseIsoValue() ? 0 : 8) +
-            (count == static_cast<vtkIdType>(wholeDims[0]) * wholeDims[1] * wholeDims[2] ? 4 : 8)) *
-            points,
-        "the field of a volume of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
-          " x " + std::to_string(dims[2]) + " points");
+      low = std::min(low, v);
+      high = std::max(high, v);
     }
-  }
-  low = std::numeric_limits<double>::infinity();
-  high = -std::numeric_limits<double>::infinity();
-  for (vtkIdType n = 0; bad.empty() && n < count; ++n)
-  {
-    const double v = scalars->GetComponent(n, 0);
-    if (!std::isfinite(v))
-    {
-      // Named by its index in the whole volume.
-      const vtkIdType i = n % dims[0] + piece[0];
-      const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
-      const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
-      bad = "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-        std::to_string(k) + ") is " + physcam::FormatExact(v) + ": values must be finite";
-    }
-    low = std::min(low, v);
-    high = std::max(high, v);
-  }
     return bad;
   }
 
@@ -332,187 +329,176 @@ struct vtkVolumeProximityFieldPasses
   static std::string Levels(
     vtkVolumeProximityField& f, Run& run, double low, double high, std::vector<float>& level)
   {
-  vtkImageData* input = run.Input;
-  const int* piece = run.Piece;
-  const int* whole = run.Whole;
-  const int* dims = run.Dims;
-  const int* wholeDims = run.WholeDims;
-  const vtkIdType count = run.Count;
-  vtkDataArray* scalars = run.Scalars;
-  const double* spacing = run.Spacing;
-  (void)input, (void)piece, (void)whole, (void)dims, (void)wholeDims, (void)count, (void)scalars,
-    (void)spacing;
-  const std::string range =
-    "[" + physcam::FormatExact(low) + ", " + physcam::FormatExact(high) + "]";
-  // The level whose zero set is the boundary: >= 0 where visible. It is a
-  // float, of the data's values less the iso-value (or the opacities less
-  // the threshold), each scaled by one power of two, 2^-e, with 2^e the
-  // largest of their magnitudes: exact, and the boundary is where it was
-  // (a crossing's place is a ratio of two levels), but values of 1e-310 are
-  // no longer lost in the float (their levels were all 0, and everything
-  // visible) nor values of 1e300 made infinite.
-  level.assign(static_cast<size_t>(count), 0.0f);
-  const auto scaled = [](double value, double less, int e)
-  { return static_cast<float>(std::ldexp(value, -e) - std::ldexp(less, -e)); };
-  if (f.GetUseIsoValue())
-  {
-    if (!(f.IsoValue > low && f.IsoValue <= high))
+    const vtkIdType count = run.Count;
+    vtkDataArray* scalars = run.Scalars;
+    const std::string range =
+      "[" + physcam::FormatExact(low) + ", " + physcam::FormatExact(high) + "]";
+    // The level whose zero set is the boundary: >= 0 where visible. It is a
+    // float, of the data's values less the iso-value (or the opacities less
+    // the threshold), each scaled by one power of two, 2^-e, with 2^e the
+    // largest of their magnitudes: exact, and the boundary is where it was
+    // (a crossing's place is a ratio of two levels), but values of 1e-310 are
+    // no longer lost in the float (their levels were all 0, and everything
+    // visible) nor values of 1e300 made infinite.
+    level.assign(static_cast<size_t>(count), 0.0f);
+    const auto scaled = [](double value, double less, int e)
+    { return static_cast<float>(std::ldexp(value, -e) - std::ldexp(less, -e)); };
+    if (f.GetUseIsoValue())
     {
-      std::ostringstream message;
-      message << "IsoValue = " << physcam::FormatExact(f.IsoValue)
-                    << " is outside the data's range " << range << ": "
-                    << (f.IsoValue > high ? "nothing" : "everything")
-                    << " would be visible, and there is no boundary";
-      return message.str();
+      if (!(f.IsoValue > low && f.IsoValue <= high))
+      {
+        std::ostringstream message;
+        message << "IsoValue = " << physcam::FormatExact(f.IsoValue)
+                << " is outside the data's range " << range << ": "
+                << (f.IsoValue > high ? "nothing" : "everything")
+                << " would be visible, and there is no boundary";
+        return message.str();
+      }
+      const int e =
+        std::ilogb(std::max({ std::fabs(low), std::fabs(high), std::fabs(f.IsoValue) }));
+      run.Opacity = nullptr;
+      run.Less = f.IsoValue;
+      run.E = e;
+      for (vtkIdType n = 0; n < count; ++n)
+      {
+        level[static_cast<size_t>(n)] = scaled(scalars->GetComponent(n, 0), f.IsoValue, e);
+      }
     }
-    const int e = std::ilogb(std::max({ std::fabs(low), std::fabs(high), std::fabs(f.IsoValue) }));
-    run.Opacity = nullptr;
-    run.Less = f.IsoValue;
-    run.E = e;
-    for (vtkIdType n = 0; n < count; ++n)
+    else
     {
-      level[static_cast<size_t>(n)] = scaled(scalars->GetComponent(n, 0), f.IsoValue, e);
+      double largest = 0.0;
+      std::vector<double> opacity(static_cast<size_t>(count));
+      for (vtkIdType n = 0; n < count; ++n)
+      {
+        const double o = f.OpacityFunction->GetValue(scalars->GetComponent(n, 0));
+        opacity[static_cast<size_t>(n)] = std::isfinite(o) ? o : 0.0;
+        largest = std::max(largest, opacity[static_cast<size_t>(n)]);
+      }
+      largest = run.Reduce(largest, vtkCommunicator::MAX_OP);
+      if (!(largest > 0.0))
+      {
+        std::ostringstream message;
+        message << "the opacity function is transparent over the data's range " << range
+                << ": nothing is visible";
+        return message.str();
+      }
+      const double threshold = f.OpacityThreshold > 0.0 ? f.OpacityThreshold : 0.5 * largest;
+      const int e = std::ilogb(std::max(largest, threshold));
+      run.Opacity = f.OpacityFunction;
+      run.Less = threshold;
+      run.E = e;
+      bool any = false, all = true;
+      for (vtkIdType n = 0; n < count; ++n)
+      {
+        const double l = opacity[static_cast<size_t>(n)] - threshold;
+        level[static_cast<size_t>(n)] = scaled(opacity[static_cast<size_t>(n)], threshold, e);
+        any = any || l >= 0.0;
+        all = all && l >= 0.0;
+      }
+      any = run.Anywhere(any, vtkCommunicator::MAX_OP);
+      all = !run.Anywhere(!all, vtkCommunicator::MAX_OP);
+      if (!any || all)
+      {
+        std::ostringstream message;
+        message << "with the opacity threshold " << physcam::FormatExact(threshold)
+                << (any ? " everything" : " nothing") << " is visible over the data's range "
+                << range << ", so there is no boundary";
+        return message.str();
+      }
     }
-  }
-  else
-  {
-    double largest = 0.0;
-    std::vector<double> opacity(static_cast<size_t>(count));
-    for (vtkIdType n = 0; n < count; ++n)
-    {
-      const double o = f.OpacityFunction->GetValue(scalars->GetComponent(n, 0));
-      opacity[static_cast<size_t>(n)] = std::isfinite(o) ? o : 0.0;
-      largest = std::max(largest, opacity[static_cast<size_t>(n)]);
-    }
-    largest = run.Reduce(largest, vtkCommunicator::MAX_OP);
-    if (!(largest > 0.0))
-    {
-      std::ostringstream message;
-      message << "the opacity function is transparent over the data's range " << range
-                    << ": nothing is visible";
-      return message.str();
-    }
-    const double threshold = f.OpacityThreshold > 0.0 ? f.OpacityThreshold : 0.5 * largest;
-    const int e = std::ilogb(std::max(largest, threshold));
-    run.Opacity = f.OpacityFunction;
-    run.Less = threshold;
-    run.E = e;
-    bool any = false, all = true;
-    for (vtkIdType n = 0; n < count; ++n)
-    {
-      const double l = opacity[static_cast<size_t>(n)] - threshold;
-      level[static_cast<size_t>(n)] = scaled(opacity[static_cast<size_t>(n)], threshold, e);
-      any = any || l >= 0.0;
-      all = all && l >= 0.0;
-    }
-    any = run.Anywhere(any, vtkCommunicator::MAX_OP);
-    all = !run.Anywhere(!all, vtkCommunicator::MAX_OP);
-    if (!any || all)
-    {
-      std::ostringstream message;
-      message << "with the opacity threshold " << physcam::FormatExact(threshold)
-                    << (any ? " everything" : " nothing") << " is visible over the data's range "
-                    << range << ", so there is no boundary";
-      return message.str();
-    }
-  }
     return "";
   }
 
   // The boundary (see below) in mesh (the level's floats are let go once
   // the contour has them), or why there is none.
-  static std::string Boundary(const Run& run, std::vector<float>& level, physcam::TriangleMesh& mesh)
+  static std::string Boundary(
+    const Run& run, std::vector<float>& level, physcam::TriangleMesh& mesh)
   {
-  vtkImageData* input = run.Input;
-  const int* piece = run.Piece;
-  const int* whole = run.Whole;
-  const int* dims = run.Dims;
-  const int* wholeDims = run.WholeDims;
-  const vtkIdType count = run.Count;
-  vtkDataArray* scalars = run.Scalars;
-  const double* spacing = run.Spacing;
-  (void)input, (void)piece, (void)whole, (void)dims, (void)wholeDims, (void)count, (void)scalars,
-    (void)spacing;
-  // The boundary: the level's zero iso-surface, in the frame of the grid's
-  // index axes scaled by the spacing (the whole volume's first point at 0).
-  // A border of "not visible" around the volume closes it where the visible
-  // reaches the volume's faces: each border point takes minus the level of
-  // the point next to it, so that the closing surface passes half a spacing
-  // out, where that point's voxel ends. Every point of it is then within half
-  // a cell diagonal of a point of the image, as inside, and has a seed within
-  // the band. A piece's side inside the volume gets no border: the next piece
-  // holds the cells beyond it.
-  int before[3], after[3];
-  double corner[3]; // the piece's first point in that frame
-  for (int a = 0; a < 3; ++a)
-  {
-    before[a] = piece[2 * a] == whole[2 * a] ? 1 : 0;
-    after[a] = piece[2 * a + 1] == whole[2 * a + 1] ? 1 : 0;
-    corner[a] = (piece[2 * a] - whole[2 * a]) * spacing[a];
-  }
-  vtkNew<vtkPolyData> share;
-  if (count > 0 && dims[0] >= 2 && dims[1] >= 2 && dims[2] >= 2)
-  {
-    vtkNew<vtkImageData> padded;
-    padded->SetDimensions(
-      dims[0] + before[0] + after[0], dims[1] + before[1] + after[1], dims[2] + before[2] + after[2]);
-    padded->SetSpacing(spacing);
-    padded->SetOrigin(corner[0] - before[0] * spacing[0], corner[1] - before[1] * spacing[1],
-      corner[2] - before[2] * spacing[2]);
-    vtkNew<vtkFloatArray> levels;
-    levels->SetName("level");
-    levels->SetNumberOfValues(padded->GetNumberOfPoints());
-    vtkIdType to = 0;
-    for (int k = -before[2]; k < dims[2] + after[2]; ++k)
+    const int* piece = run.Piece;
+    const int* whole = run.Whole;
+    const int* dims = run.Dims;
+    const vtkIdType count = run.Count;
+    const double* spacing = run.Spacing;
+    // The boundary: the level's zero iso-surface, in the frame of the grid's
+    // index axes scaled by the spacing (the whole volume's first point at 0).
+    // A border of "not visible" around the volume closes it where the visible
+    // reaches the volume's faces: each border point takes minus the level of
+    // the point next to it, so that the closing surface passes half a spacing
+    // out, where that point's voxel ends. Every point of it is then within half
+    // a cell diagonal of a point of the image, as inside, and has a seed within
+    // the band. A piece's side inside the volume gets no border: the next piece
+    // holds the cells beyond it.
+    int before[3], after[3];
+    double corner[3]; // the piece's first point in that frame
+    for (int a = 0; a < 3; ++a)
     {
-      const int kk = std::min(std::max(k, 0), dims[2] - 1);
-      for (int j = -before[1]; j < dims[1] + after[1]; ++j)
+      before[a] = piece[2 * a] == whole[2 * a] ? 1 : 0;
+      after[a] = piece[2 * a + 1] == whole[2 * a + 1] ? 1 : 0;
+      corner[a] = (piece[2 * a] - whole[2 * a]) * spacing[a];
+    }
+    vtkNew<vtkPolyData> share;
+    if (count > 0 && dims[0] >= 2 && dims[1] >= 2 && dims[2] >= 2)
+    {
+      vtkNew<vtkImageData> padded;
+      padded->SetDimensions(dims[0] + before[0] + after[0], dims[1] + before[1] + after[1],
+        dims[2] + before[2] + after[2]);
+      padded->SetSpacing(spacing);
+      padded->SetOrigin(corner[0] - before[0] * spacing[0], corner[1] - before[1] * spacing[1],
+        corner[2] - before[2] * spacing[2]);
+      vtkNew<vtkFloatArray> levels;
+      levels->SetName("level");
+      levels->SetNumberOfValues(padded->GetNumberOfPoints());
+      vtkIdType to = 0;
+      for (int k = -before[2]; k < dims[2] + after[2]; ++k)
       {
-        const int jj = std::min(std::max(j, 0), dims[1] - 1);
-        for (int i = -before[0]; i < dims[0] + after[0]; ++i, ++to)
+        const int kk = std::min(std::max(k, 0), dims[2] - 1);
+        for (int j = -before[1]; j < dims[1] + after[1]; ++j)
         {
-          const int ii = std::min(std::max(i, 0), dims[0] - 1);
-          const vtkIdType from =
-            ii + static_cast<vtkIdType>(dims[0]) * (jj + static_cast<vtkIdType>(dims[1]) * kk);
-          // A level exactly 0 is visible: nudged up, so that the surface
-          // passes beside the point rather than through it, on its outer side.
-          float l = level[static_cast<size_t>(from)];
-          l = l == 0.0f ? std::numeric_limits<float>::min() : l;
-          const bool border = i != ii || j != jj || k != kk;
-          levels->SetValue(to, border ? -std::fabs(l) : l);
+          const int jj = std::min(std::max(j, 0), dims[1] - 1);
+          for (int i = -before[0]; i < dims[0] + after[0]; ++i, ++to)
+          {
+            const int ii = std::min(std::max(i, 0), dims[0] - 1);
+            const vtkIdType from =
+              ii + static_cast<vtkIdType>(dims[0]) * (jj + static_cast<vtkIdType>(dims[1]) * kk);
+            // A level exactly 0 is visible: nudged up, so that the surface
+            // passes beside the point rather than through it, on its outer side.
+            float l = level[static_cast<size_t>(from)];
+            l = l == 0.0f ? std::numeric_limits<float>::min() : l;
+            const bool border = i != ii || j != jj || k != kk;
+            levels->SetValue(to, border ? -std::fabs(l) : l);
+          }
         }
       }
+      padded->GetPointData()->SetScalars(levels);
+      std::vector<float>().swap(level);
+      vtkNew<vtkFlyingEdges3D> contour;
+      contour->SetInputData(padded);
+      contour->SetValue(0, 0.0);
+      contour->ComputeNormalsOff();
+      contour->ComputeGradientsOff();
+      contour->ComputeScalarsOff();
+      contour->Update();
+      share->ShallowCopy(contour->GetOutput());
     }
-    padded->GetPointData()->SetScalars(levels);
     std::vector<float>().swap(level);
-    vtkNew<vtkFlyingEdges3D> contour;
-    contour->SetInputData(padded);
-    contour->SetValue(0, 0.0);
-    contour->ComputeNormalsOff();
-    contour->ComputeGradientsOff();
-    contour->ComputeScalarsOff();
-    contour->Update();
-    share->ShallowCopy(contour->GetOutput());
-  }
-  std::vector<float>().swap(level);
-  vtkSmartPointer<vtkPolyData> surface = share.GetPointer();
-  if (run.Parallel && !physcam::GatherSurfaces(run.Controller, share, surface))
-  {
-    std::ostringstream message;
-    message << "the volume's boundary could not be gathered from the "
-                  << run.Controller->GetNumberOfProcesses() << " processes";
-    return message.str();
-  }
-  const std::string unreadable = physcam::AppendSurface(surface, nullptr, mesh);
-  if (!unreadable.empty())
-  {
-    std::ostringstream message;
-    message << "the volume's boundary is unreadable: " << unreadable;
-    return message.str();
-  }
-  // The mesh has the surface's places: the polygons go.
-  surface = nullptr;
-  share->Initialize();
+    vtkSmartPointer<vtkPolyData> surface = share.GetPointer();
+    if (run.Parallel && !physcam::GatherSurfaces(run.Controller, share, surface))
+    {
+      std::ostringstream message;
+      message << "the volume's boundary could not be gathered from the "
+              << run.Controller->GetNumberOfProcesses() << " processes";
+      return message.str();
+    }
+    const std::string unreadable = physcam::AppendSurface(surface, nullptr, mesh);
+    if (!unreadable.empty())
+    {
+      std::ostringstream message;
+      message << "the volume's boundary is unreadable: " << unreadable;
+      return message.str();
+    }
+    // The mesh has the surface's places: the polygons go.
+    surface = nullptr;
+    share->Initialize();
     return "";
   }
 
@@ -521,79 +507,77 @@ struct vtkVolumeProximityFieldPasses
   static bool Distances(vtkVolumeProximityField& f, const Run& run, physcam::TriangleMesh& mesh,
     vtkFloatArray* distances)
   {
-  vtkImageData* input = run.Input;
-  const int* piece = run.Piece;
-  const int* whole = run.Whole;
-  const int* dims = run.Dims;
-  const int* wholeDims = run.WholeDims;
-  const vtkIdType count = run.Count;
-  vtkDataArray* scalars = run.Scalars;
-  const double* spacing = run.Spacing;
-  (void)input, (void)piece, (void)whole, (void)dims, (void)wholeDims, (void)count, (void)scalars,
-    (void)spacing;
-  // The distances over the whole volume's grid, in its frame (its first
-  // point at 0), to the whole boundary, of which this piece keeps its own
-  // points: the far tier's nearest band point may lie in another piece, and
-  // a piece's field is then the whole field's, to the point.
-  physcam::Grid grid;
-  for (int i = 0; i < 3; ++i)
-  {
-    grid.Dimensions[i] = wholeDims[i];
-    grid.Spacing[i] = spacing[i];
-    grid.Origin[i] = 0.0;
-  }
-  // Straight into the output's "Distance" when the piece is the whole: the
-  // field then holds no copy of it.
-  const bool all = dims[0] == wholeDims[0] && dims[1] == wholeDims[1] && dims[2] == wholeDims[2];
-  distances->SetName("Distance");
-  distances->SetNumberOfValues(count);
-  std::vector<float> wholeDistance;
-  if (!all)
-  {
-    wholeDistance.resize(static_cast<size_t>(wholeDims[0]) * wholeDims[1] * wholeDims[2]);
-  }
-  float* computed = all ? distances->GetPointer(0) : wholeDistance.data();
-  physcam::DistanceFieldOptions options;
-  options.ExactBand = f.ExactBand;
-  const bool done = physcam::ComputeDistanceField(mesh, grid, computed,
-    [&f](double fraction)
+    const int* piece = run.Piece;
+    const int* whole = run.Whole;
+    const int* dims = run.Dims;
+    const int* wholeDims = run.WholeDims;
+    const vtkIdType count = run.Count;
+    const double* spacing = run.Spacing;
+    // The distances over the whole volume's grid, in its frame (its first
+    // point at 0), to the whole boundary, of which this piece keeps its own
+    // points: the far tier's nearest band point may lie in another piece, and
+    // a piece's field is then the whole field's, to the point.
+    physcam::Grid grid;
+    for (int i = 0; i < 3; ++i)
     {
-      f.UpdateProgress(0.2 + 0.75 * fraction);
-      return !f.GetAbortExecute();
-    },
-    options);
-  mesh = physcam::TriangleMesh();
-  if (!done)
-  {
-    return false; // aborted
-  }
-  float* distance = distances->GetPointer(0);
-  if (!all)
-  {
-    vtkIdType to = 0;
-    for (int k = 0; k < dims[2]; ++k)
+      grid.Dimensions[i] = wholeDims[i];
+      grid.Spacing[i] = spacing[i];
+      grid.Origin[i] = 0.0;
+    }
+    // Straight into the output's "Distance" when the piece is the whole: the
+    // field then holds no copy of it.
+    const bool all = dims[0] == wholeDims[0] && dims[1] == wholeDims[1] && dims[2] == wholeDims[2];
+    distances->SetName("Distance");
+    distances->SetNumberOfValues(count);
+    std::vector<float> wholeDistance;
+    if (!all)
     {
-      for (int j = 0; j < dims[1]; ++j)
+      wholeDistance.resize(static_cast<size_t>(wholeDims[0]) * wholeDims[1] * wholeDims[2]);
+    }
+    float* computed = all ? distances->GetPointer(0) : wholeDistance.data();
+    physcam::DistanceFieldOptions options;
+    options.ExactBand = f.ExactBand;
+    const bool done = physcam::ComputeDistanceField(
+      mesh, grid, computed,
+      [&f](double fraction)
       {
-        const std::size_t from = static_cast<std::size_t>(piece[0] - whole[0]) +
-          static_cast<std::size_t>(wholeDims[0]) *
-            (static_cast<std::size_t>(j + piece[2] - whole[2]) +
-              static_cast<std::size_t>(wholeDims[1]) * static_cast<std::size_t>(k + piece[4] - whole[4]));
-        std::copy(computed + from, computed + from + dims[0], distance + to);
-        to += dims[0];
+        f.UpdateProgress(0.2 + 0.75 * fraction);
+        return !f.GetAbortExecute();
+      },
+      options);
+    mesh = physcam::TriangleMesh();
+    if (!done)
+    {
+      return false; // aborted
+    }
+    float* distance = distances->GetPointer(0);
+    if (!all)
+    {
+      vtkIdType to = 0;
+      for (int k = 0; k < dims[2]; ++k)
+      {
+        for (int j = 0; j < dims[1]; ++j)
+        {
+          const std::size_t from = static_cast<std::size_t>(piece[0] - whole[0]) +
+            static_cast<std::size_t>(wholeDims[0]) *
+              (static_cast<std::size_t>(j + piece[2] - whole[2]) +
+                static_cast<std::size_t>(wholeDims[1]) *
+                  static_cast<std::size_t>(k + piece[4] - whole[4]));
+          std::copy(computed + from, computed + from + dims[0], distance + to);
+          to += dims[0];
+        }
+      }
+      std::vector<float>().swap(wholeDistance);
+    }
+    // Negative where visible: the level again, from the data (no copy of it
+    // is kept while the distances are computed).
+    for (vtkIdType n = 0; n < count; ++n)
+    {
+      if (run.LevelAt(n) >= 0.0f)
+      {
+        distance[n] = -distance[n];
       }
     }
-    std::vector<float>().swap(wholeDistance);
-  }
-  // Negative where visible: the level again, from the data (no copy of it
-  // is kept while the distances are computed).
-  for (vtkIdType n = 0; n < count; ++n)
-  {
-    if (run.LevelAt(n) >= 0.0f)
-    {
-      distance[n] = -distance[n];
-    }
-  }
     return true;
   }
 };
@@ -642,8 +626,9 @@ int vtkVolumeProximityField::ComputeField(
   const std::string bad = Passes::Refusal(*this, run, low, high);
   if (run.Anywhere(!bad.empty(), vtkCommunicator::MAX_OP))
   {
-    vtkErrorMacro(<< (bad.empty() ? std::string("the piece of the volume on another process is refused")
-                                  : bad));
+    vtkErrorMacro(<< (bad.empty()
+                      ? std::string("the piece of the volume on another process is refused")
+                      : bad));
     return 0;
   }
   low = run.Reduce(low, vtkCommunicator::MIN_OP);
