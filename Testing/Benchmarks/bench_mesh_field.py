@@ -6,22 +6,21 @@ vtkProximityField's (its output's points). vtkProximityField is exact within
 its band of 3 cells and within a half cell diagonal beyond it; the others are
 exact everywhere.
 
-Each tool runs in a process of its own; the times (the query, not the
-building of the mesh) and the peak resident memory are written as JSON in the
-format of bench_volume_field.py (--json FILE). A tool that cannot run gets
+Each tool runs in a process of its own (bench_volume_field.measure); the
+times (the query, not the building of the mesh) and the peak resident memory
+are written as JSON in the format of bench_volume_field.py (--json FILE). A tool that cannot run gets
 the reason instead.
 
   python Testing/Benchmarks/bench_mesh_field.py [--json FILE] [--runs N] [--triangles N]
 """
 import json
 import math
-import multiprocessing
-import resource
-import statistics
 import sys
 import time
 
 import numpy as np
+
+from bench_volume_field import measure
 
 
 def sphere(triangles):
@@ -103,35 +102,10 @@ TOOLS = {"vtkProximityField": physcam, "fcpw": fcpw_tool, "Open3D RaycastingScen
          "libigl point_mesh_squared_distance": libigl}
 
 
-def child(tool, triangles, queue):
-    try:
-        mesh, points, cells = sphere(triangles)
-        queries = grid_of(mesh)
-        seconds = TOOLS[tool](mesh, points, cells, queries)
-        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-        queue.put({"seconds": seconds, "peak_bytes": peak, "points": len(queries)})
-    except Exception as e:  # reported as the row's reason
-        queue.put({"error": "%s: %s" % (type(e).__name__, e)})
-
-
-def measure(tool, triangles, runs):
-    times = []
-    peak = 0
-    points = 0
-    for _ in range(runs):
-        queue = multiprocessing.Queue()
-        process = multiprocessing.Process(target=child, args=(tool, triangles, queue))
-        process.start()
-        process.join()
-        result = queue.get() if not queue.empty() else {
-            "error": "the process ended with %s (out of memory?)" % process.exitcode}
-        if "error" in result:
-            return {"error": result["error"]}
-        times.append(result["seconds"])
-        peak = max(peak, result["peak_bytes"])
-        points = result["points"]
-    return {"median": statistics.median(times), "min": min(times), "runs": runs,
-            "peak_bytes": peak, "points": points}
+def mesh_job(tool, triangles):
+    mesh, points, cells = sphere(triangles)
+    queries = grid_of(mesh)
+    return TOOLS[tool](mesh, points, cells, queries), len(queries)
 
 
 def main():
@@ -150,7 +124,7 @@ def main():
     name = "the 10⁶-triangle sphere, 128³ (the others exact everywhere)"
     results = {name: {}}
     for tool in TOOLS:
-        r = measure(tool, triangles, runs)
+        r = measure(lambda: mesh_job(tool, triangles), runs)
         results[name][tool] = r
         if "error" in r:
             print("%-36s not measured: %s" % (tool, r["error"]))

@@ -114,24 +114,25 @@ TOOLS = {"vtkVolumeProximityField": physcam, "SciPy EDT (signed)": scipy_edt,
          "edt (signed)": edt_package}
 
 
-def child(tool, name, queue):
+def child(work, queue):
     try:
-        image, iso = volume(name)
-        seconds = TOOLS[tool](image, iso)
-        points = image.GetNumberOfPoints()
+        seconds, points = work()
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
         queue.put({"seconds": seconds, "peak_bytes": peak, "points": points})
     except Exception as e:  # reported as the row's reason
         queue.put({"error": "%s: %s" % (type(e).__name__, e)})
 
 
-def measure(tool, name, runs):
+def measure(work, runs):
+    """work() -> (seconds, grid points), run `runs` times, each in a process
+    of its own (forked: work needs no pickling): the median and the minimum
+    of the times and the largest peak, or {"error": why}."""
     times = []
     peak = 0
     points = 0
     for _ in range(runs):
         queue = multiprocessing.Queue()
-        process = multiprocessing.Process(target=child, args=(tool, name, queue))
+        process = multiprocessing.Process(target=child, args=(work, queue))
         process.start()
         process.join()
         result = queue.get() if not queue.empty() else {
@@ -143,6 +144,11 @@ def measure(tool, name, runs):
         points = result["points"]
     return {"median": statistics.median(times), "min": min(times), "runs": runs,
             "peak_bytes": peak, "points": points}
+
+
+def volume_job(tool, name):
+    image, iso = volume(name)
+    return TOOLS[tool](image, iso), image.GetNumberOfPoints()
 
 
 def main():
@@ -164,7 +170,7 @@ def main():
     for name in names:
         results[name] = {}
         for tool in TOOLS:
-            r = measure(tool, name, runs)
+            r = measure(lambda: volume_job(tool, name), runs)
             results[name][tool] = r
             if "error" in r:
                 print("%-24s %-26s not measured: %s" % (name.split("/")[-1], tool, r["error"]))
