@@ -405,8 +405,7 @@ bool ExactBand(const TriangleTree& tree, const Grid& grid, double band,
                 {
                   continue;
                 }
-                const Vec3 p{ grid.Origin.x + i * grid.Spacing.x, grid.Origin.y + j * grid.Spacing.y,
-                  grid.Origin.z + k * grid.Spacing.z };
+                const Vec3 p = grid.Point(i, j, k);
                 double best2 = band2;
                 std::int32_t found = -1;
                 const std::int64_t n = (static_cast<std::int64_t>(k) * dims[1] + j) * dims[0] + i;
@@ -525,12 +524,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
           {
             continue;
           }
-          const std::int64_t i = n % nx;
-          const std::int64_t j = (n / nx) % ny;
-          const std::int64_t k = n / (static_cast<std::int64_t>(nx) * ny);
-          const Vec3 p{ grid.Origin.x + i * grid.Spacing.x, grid.Origin.y + j * grid.Spacing.y,
-            grid.Origin.z + k * grid.Spacing.z };
-          if (sides->Of(p, t) < 0.0)
+          if (sides->Of(grid.Point(n), t) < 0.0)
           {
             distance[n] = -distance[n];
           }

@@ -50,6 +50,19 @@ struct Grid
   int Dimensions[3] = { 0, 0, 0 };
   Vec3 Origin;
   Vec3 Spacing{ 1.0, 1.0, 1.0 };
+
+  /// Point (i, j, k).
+  Vec3 Point(std::int64_t i, std::int64_t j, std::int64_t k) const
+  {
+    return { Origin.x + i * Spacing.x, Origin.y + j * Spacing.y, Origin.z + k * Spacing.z };
+  }
+  /// Point n, x fastest.
+  Vec3 Point(std::int64_t n) const
+  {
+    const std::int64_t nx = Dimensions[0];
+    const std::int64_t plane = nx * Dimensions[1];
+    return Point(n % nx, (n / nx) % Dimensions[1], n / plane);
+  }
 };
 
 struct TriangleMesh

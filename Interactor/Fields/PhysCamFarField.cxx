@@ -272,8 +272,7 @@ bool FarTierWith(const TriangleTree& tree, const Grid& grid, float* distance, co
         const std::int64_t i = n % nx;
         const std::int64_t j = (n / nx) % ny;
         const std::int64_t k = n / plane;
-        const Vec3 p{ grid.Origin.x + i * grid.Spacing.x, grid.Origin.y + j * grid.Spacing.y,
-          grid.Origin.z + k * grid.Spacing.z };
+        const Vec3 p = grid.Point(i, j, k);
         // The triangle of the nearest seed, or of a face neighbour's nearest
         // seed when that one is nearer: the band's points sample its outer
         // surface only at the grid's points, so the nearest of them can be
