@@ -61,17 +61,16 @@ std::string ValidateMesh(const TriangleMesh& mesh)
   return "";
 }
 
-std::uint64_t DistanceFieldBytes(const Grid& grid, std::uint64_t triangles)
+std::uint64_t DistanceFieldBytes(const Grid& grid)
 {
   // The distances and the nearest triangles (a float and a 32-bit id a
-  // point), the far tier's nearest seeds, the band's blocks, the tree.
+  // point), the far tier's nearest seeds, the band's blocks.
   std::uint64_t points = 1;
   for (int d : grid.Dimensions)
   {
     points *= static_cast<std::uint64_t>(std::max(d, 0));
   }
-  return 8 * points + fields::FarTierBytes(grid) + points / 64 + 64 +
-    fields::TriangleTree::BytesFor(triangles);
+  return 8 * points + fields::FarTierBytes(grid) + points / 64 + 64;
 }
 
 namespace

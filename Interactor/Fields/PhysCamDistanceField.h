@@ -94,9 +94,9 @@ double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const 
 /// the first triangle that does not.
 std::string ValidateMesh(const TriangleMesh& mesh);
 
-/// The memory ComputeDistanceField needs for grid and a mesh of triangles
-/// triangles, bytes (its result included).
-std::uint64_t DistanceFieldBytes(const Grid& grid, std::uint64_t triangles = 0);
+/// The memory ComputeDistanceField needs for grid, bytes (its result
+/// included; the mesh's tree adds about 40 bytes a triangle beside it).
+std::uint64_t DistanceFieldBytes(const Grid& grid);
 
 /// The width of the exact band ComputeDistanceField keeps on grid when
 /// exactBand is asked: exactBand, and at least 3 cells (3 times the largest

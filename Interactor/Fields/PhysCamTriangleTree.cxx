@@ -307,18 +307,5 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2, std::int32_t h
   }
 }
 
-std::uint64_t TriangleTree::Bytes() const
-{
-  return Nodes.capacity() * sizeof(Node) + Slots.capacity() * sizeof(Slot) +
-    SlotOf.capacity() * sizeof(std::int32_t);
-}
-
-std::uint64_t TriangleTree::BytesFor(std::uint64_t triangles)
-{
-  // Two nodes a leaf, a slot and an index a triangle, and the build's keys.
-  return 2 * ((triangles + LeafSize - 1) / LeafSize) * sizeof(Node) +
-    triangles * (sizeof(Slot) + sizeof(std::int32_t) + 2 * sizeof(std::uint64_t) + 8);
-}
-
 } // namespace fields
 } // namespace physcam

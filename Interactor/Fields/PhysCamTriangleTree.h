@@ -45,12 +45,6 @@ public:
   /// The squared distance from p to triangle t.
   double Distance2(const Vec3& p, std::int32_t t) const;
 
-  /// The bytes the tree holds.
-  std::uint64_t Bytes() const;
-
-  /// The bytes a tree over triangles triangles holds.
-  static std::uint64_t BytesFor(std::uint64_t triangles);
-
 private:
   struct Node // 32 bytes: two to a cache line
   {
