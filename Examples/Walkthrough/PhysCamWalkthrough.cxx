@@ -376,6 +376,14 @@ bool HasSurfaces(vtkRenderer* renderer)
   return false;
 }
 
+// The body's radius before it is fitted where it starts (StartInside): the
+// preset's, or explore's size, a hundredth of the scene, when it has none.
+double PresetBodyRadius(vtkPhysicalCameraParameters* parameters)
+{
+  const double radius = parameters->GetCollisionRadius();
+  return radius > 0.0 ? radius : 0.01 * parameters->GetCharacteristicLength();
+}
+
 // The viscosity field asked for: the building's, a file, a proximity field
 // of a surface, or none.
 std::string SetUpField(
@@ -479,16 +487,11 @@ std::string SetUpField(
     volumeField->SetNearValue(6.0);
     // Its Distance is the body's collision field: exact out to the body's
     // radius and two cell diagonals (the radius the body will have at most:
-    // the preset's, or explore's size; SetUpCamera may only make it smaller).
-    double radius = style->GetParameters()->GetCollisionRadius();
-    if (!(radius > 0.0))
-    {
-      radius = 0.01 * style->GetParameters()->GetCharacteristicLength();
-    }
+    // StartInside may only make it smaller).
     double spacing[3];
     scene.Image->GetSpacing(spacing);
-    volumeField->SetExactBand(
-      radius + 2.0 * std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]));
+    volumeField->SetExactBand(PresetBodyRadius(style->GetParameters()) +
+      2.0 * std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]));
     ErrorText volumeError;
     volumeError.Watch(volumeField, true);
     // The pipeline's own "returned failure" after the filter's error says
@@ -1232,13 +1235,9 @@ int StartInside(App& app)
         " deep), not in a cavity: choose a point where the values are below the iso-value");
     }
   }
-  // A body that fits where it starts: the preset's (explore's size when it
-  // has none), at most half the distance to the walls there.
-  double radius = parameters->GetCollisionRadius();
-  if (!(radius > 0.0))
-  {
-    radius = 0.01 * parameters->GetCharacteristicLength();
-  }
+  // A body that fits where it starts: the preset's, at most half the
+  // distance to the walls there.
+  double radius = PresetBodyRadius(parameters);
   if (radius > 0.5 * clearance)
   {
     radius = 0.5 * clearance;

@@ -11,10 +11,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <limits>
 #include <memory>
-#include <thread>
 
 namespace physcam
 {
