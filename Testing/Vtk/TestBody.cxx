@@ -146,6 +146,26 @@ TEST(Body, ACollisionFieldNarrowerThanTheBodyIsToldOf)
   own->GetFieldData()->Initialize();
   EXPECT_TRUE(s.Style->SetCollisionField(own, "Distance"));
   EXPECT_EQ(warnings.size(), 1u);
+  // A user's "ExactBand" that is no band (NaN, infinite, three of them, a
+  // denormal): taken, and only the band below the body is told of.
+  const double bands[4][3] = { { std::nan(""), 0.0, 0.0 }, { HUGE_VAL, 0.0, 0.0 },
+    { 9.0, 9.0, 9.0 }, { 4.9e-324, 0.0, 0.0 } };
+  const int tuples[4] = { 1, 1, 3, 1 };
+  for (int c = 0; c < 4; ++c)
+  {
+    vtkNew<vtkImageData> hostile;
+    hostile->DeepCopy(wide->GetOutput());
+    vtkNew<vtkDoubleArray> band;
+    band->SetName("ExactBand");
+    for (int t = 0; t < tuples[c]; ++t)
+    {
+      band->InsertNextValue(bands[c][t]);
+    }
+    hostile->GetFieldData()->Initialize();
+    hostile->GetFieldData()->AddArray(band);
+    EXPECT_TRUE(s.Style->SetCollisionField(hostile, "Distance")) << "case " << c;
+    EXPECT_EQ(warnings.size(), c < 3 ? 1u : 2u) << "case " << c;
+  }
 }
 
 TEST(Body, AGivenFieldAndWhatIsRefused)
