@@ -4,11 +4,13 @@
 # Three folders, one for each layer:
 #   Core/   the physics core: plain C++ with no VTK include (the model, its
 #           parameters and presets, the keys on the clock, the targets, the
-#           contact, safe files);
+#           contact, camera paths, safe files);
 #   Fields/ the distance and parameter fields: the plain distance transform
 #           and the VTK filters over it;
 #   Vtk/    the VTK classes, thin adapters over the core: the controller, the
-#           window's style, the parameters, the input sources.
+#           window's style, the parameters, the input sources, the camera
+#           path, and what a volume shows from inside (its walls, the slices
+#           that follow the camera).
 set(physcam_interactor_folders Core Fields Vtk)
 
 set(physcam_interactor_classes
@@ -16,12 +18,17 @@ set(physcam_interactor_classes
   Vtk/vtkPhysicalCameraController
   Vtk/vtkPhysicalCameraInputSource
   Vtk/vtkPhysicalCameraParameters
+  Vtk/vtkPhysCamCameraPath
+  Vtk/vtkPhysCamEndoscopicView
+  Vtk/vtkPhysCamSliceViews
+  Fields/vtkPhysCamBoundarySurface
   Fields/vtkProximityField
   Fields/vtkVolumeProximityField)
 
 # The physics core (and the fields' plain transform): no VTK include,
 # installed for C++ users who want the model alone, and not wrapped.
 set(physcam_interactor_core_headers
+  Core/PhysCamCameraPath.h
   Core/PhysCamCollision.h
   Fields/PhysCamDistanceField.h
   Core/PhysCamField.h
@@ -44,7 +51,7 @@ set(physcam_interactor_sources
   Core/PhysCamModel.cxx Core/PhysCamParameters.cxx Core/PhysCamParameterFile.cxx
   Core/PhysCamPresets.cxx Core/PhysCamAxisStep.cxx Core/PhysCamRotation.cxx Core/PhysCamField.cxx
   Core/PhysCamFiles.cxx Core/PhysCamKeyTimeline.cxx Core/PhysCamMemory.cxx Core/PhysCamCollision.cxx
-  Core/PhysCamKeyBindings.cxx Core/PhysCamTargets.cxx Core/PhysCamSchedule.cxx
+  Core/PhysCamKeyBindings.cxx Core/PhysCamTargets.cxx Core/PhysCamSchedule.cxx Core/PhysCamCameraPath.cxx
   Fields/PhysCamDistanceField.cxx Fields/PhysCamTriangleTree.cxx Fields/PhysCamFarField.cxx
   Fields/vtkPhysCamImageField.cxx
   Vtk/PhysCamXKeyTimes.cxx Vtk/vtkPhysCamCollisionScene.cxx

@@ -50,10 +50,12 @@ add_executable(PhysCamVtkTests
   Vtk/TestBadInput.cxx
   Vtk/TestBody.cxx
   Vtk/TestController.cxx
-  Vtk/TestVolumeField.cxx)
+  Vtk/TestVolumeField.cxx
+  Vtk/TestCameraPath.cxx
+  Vtk/TestBoundarySurface.cxx)
 target_link_libraries(PhysCamVtkTests PRIVATE
   PhysCam::Interactor VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore VTK::CommonDataModel
-  VTK::IOImage VTK::RenderingUI GTest::gtest_main)
+  VTK::IOImage VTK::IOXML VTK::FiltersCore VTK::RenderingUI GTest::gtest_main)
 # The Colin27 T1 image (ch2.nii.gz), from Debian's mricron-data, which the
 # test command installs: the MRI the volume checks fly in.
 set(PHYSCAM_COLIN27 "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH

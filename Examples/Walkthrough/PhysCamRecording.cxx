@@ -56,32 +56,9 @@ double Norm(const double v[3])
   return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
 
-// Angle in degrees between two directions.
-double AngleBetween(const double a[3], const double b[3])
-{
-  const double na = Norm(a), nb = Norm(b);
-  if (na <= 0.0 || nb <= 0.0)
-  {
-    return 0.0;
-  }
-  double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (na * nb);
-  c = std::max(-1.0, std::min(1.0, c));
-  return std::acos(c) * 180.0 / M_PI;
-}
-
 void Direction(const CameraPose& p, double d[3])
 {
-  for (int i = 0; i < 3; ++i)
-  {
-    d[i] = p.FocalPoint[i] - p.Position[i];
-  }
-}
-
-bool AllFinite(const CameraPose& p)
-{
-  double values[11] = { p.Time, p.Position[0], p.Position[1], p.Position[2], p.FocalPoint[0],
-    p.FocalPoint[1], p.FocalPoint[2], p.ViewUp[0], p.ViewUp[1], p.ViewUp[2], p.ViewAngle };
-  return std::all_of(values, values + 11, [](double v) { return std::isfinite(v); });
+  ViewDirection(p, d);
 }
 } // namespace
 
@@ -469,72 +446,11 @@ std::string ReadKeyframes(const std::string& path, vtkCameraInterpolator* interp
   {
     return unreadable;
   }
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line) || line != "physcam-camera-path 1")
-  {
-    return "'" + path + "' line 1: not a camera path (it must start with \"physcam-camera-path 1\")";
-  }
   std::vector<CameraPose> poses;
-  int number = 1;
-  while (std::getline(in, line))
+  const std::string bad = ParseCameraPathText(text, path, poses);
+  if (!bad.empty())
   {
-    ++number;
-    if (line.empty() || line[0] == '#')
-    {
-      continue;
-    }
-    std::istringstream fields(line);
-    CameraPose p;
-    double* values[11] = { &p.Time, &p.Position[0], &p.Position[1], &p.Position[2],
-      &p.FocalPoint[0], &p.FocalPoint[1], &p.FocalPoint[2], &p.ViewUp[0], &p.ViewUp[1],
-      &p.ViewUp[2], &p.ViewAngle };
-    for (double* v : values)
-    {
-      std::string word;
-      char* end = nullptr;
-      if (!(fields >> word) || (*v = std::strtod(word.c_str(), &end), *end != '\0'))
-      {
-        return "'" + path + "' line " + std::to_string(number) +
-          ": a keyframe is 11 numbers (time, position, focal point, view up, view angle)";
-      }
-    }
-    std::string extra;
-    if (fields >> extra)
-    {
-      return "'" + path + "' line " + std::to_string(number) + ": more than 11 numbers";
-    }
-    if (!AllFinite(p))
-    {
-      return "'" + path + "' line " + std::to_string(number) + ": a value is not a finite number";
-    }
-    double d[3];
-    Direction(p, d);
-    if (Norm(d) <= 0.0 || Norm(p.ViewUp) <= 0.0 || AngleBetween(d, p.ViewUp) < 1e-3 ||
-      AngleBetween(d, p.ViewUp) > 180.0 - 1e-3)
-    {
-      return "'" + path + "' line " + std::to_string(number) +
-        ": the focal point must differ from the position and the view up from the view direction";
-    }
-    if (std::fabs(p.Time) > MaxCameraPathSeconds)
-    {
-      return "'" + path + "' line " + std::to_string(number) + ": the time is beyond " +
-        std::to_string(static_cast<long long>(MaxCameraPathSeconds)) + " s";
-    }
-    if (p.ViewAngle <= 0.0 || p.ViewAngle >= 180.0)
-    {
-      return "'" + path + "' line " + std::to_string(number) +
-        ": the view angle must be within (0, 180) degrees";
-    }
-    if (!poses.empty() && p.Time <= poses.back().Time)
-    {
-      return "'" + path + "' line " + std::to_string(number) + ": times must increase";
-    }
-    poses.push_back(p);
-  }
-  if (poses.empty())
-  {
-    return "'" + path + "' has no keyframes";
+    return bad;
   }
   interpolator->Initialize();
   interpolator->SetInterpolationTypeToSpline();

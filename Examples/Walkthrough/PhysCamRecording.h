@@ -17,6 +17,8 @@
 #ifndef PhysCamRecording_h
 #define PhysCamRecording_h
 
+#include "PhysCamCameraPath.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,14 +33,7 @@ namespace physcam
 namespace walkthrough
 {
 
-struct CameraPose
-{
-  double Time = 0.0;
-  double Position[3] = { 0, 0, 0 };
-  double FocalPoint[3] = { 0, 0, -1 };
-  double ViewUp[3] = { 0, 1, 0 };
-  double ViewAngle = 30.0;
-};
+using CameraPose = physcam::CameraPose;
 
 struct FlightSample
 {
@@ -100,9 +95,9 @@ private:
 std::vector<std::size_t> ChooseKeyframes(
   const std::vector<CameraPose>& poses, double positionTolerance, double angleTolerance);
 
-/// The largest keyframe file read, bytes, and the latest time in it, s.
+/// The largest keyframe file read, bytes (its latest time:
+/// physcam::MaxCameraPathSeconds).
 constexpr std::uint64_t MaxCameraPathBytes = 64u << 20;
-constexpr double MaxCameraPathSeconds = 1e6;
 
 /**
  * Reads a keyframe file into interpolator (cleared first) and, when given,

@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkPhysCamBoundarySurface: the walls that the endoscopic view shows, made
+// from a volume field's Distance, against the analytic boundary of a sphere
+// and a torus, in a turned image; closed at the image's faces; what it
+// refuses.
+#include "ErrorCapture.h"
+#include "vtkPhysCamBoundarySurface.h"
+#include "vtkPhysCamEndoscopicView.h"
+#include "vtkVolumeProximityField.h"
+
+#include "vtkActor.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFeatureEdges.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace
+{
+// An image whose scalars are f(world point), on dims points of spacing h,
+// its index axes turned by angle about z.
+vtkSmartPointer<vtkImageData> Sampled(const int dims[3], double h, double angle,
+  const std::function<double(const double*)>& f)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(-0.5 * (dims[0] - 1) * h, -0.5 * (dims[1] - 1) * h, -0.5 * (dims[2] - 1) * h);
+  const double d[9] = { std::cos(angle), -std::sin(angle), 0.0, std::sin(angle), std::cos(angle),
+    0.0, 0.0, 0.0, 1.0 };
+  image->SetDirectionMatrix(d);
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("scalars");
+  values->SetNumberOfValues(image->GetNumberOfPoints());
+  for (vtkIdType n = 0; n < image->GetNumberOfPoints(); ++n)
+  {
+    double x[3];
+    image->GetPoint(n, x); // in world: the direction applied
+    values->SetValue(n, f(x));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+// The volume's field (visible at or above iso 0), then its walls.
+vtkSmartPointer<vtkPolyData> Walls(vtkImageData* image)
+{
+  vtkNew<vtkVolumeProximityField> field;
+  field->SetInputData(image);
+  field->SetIsoValue(0.0);
+  field->Update();
+  vtkNew<vtkPhysCamBoundarySurface> walls;
+  walls->SetInputConnection(field->GetOutputPort());
+  walls->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(walls->GetOutput());
+  return out;
+}
+
+// The largest distance of a point of surface from the analytic boundary
+// (level(x) = 0 there; the level grows into the walls, where it is the
+// visible values), and whether every normal points where the level falls:
+// into the free space. Points on the image's closing faces (beyond
+// its last points, in its turned frame: the outside counts as free there)
+// are counted in closing, not checked.
+void Against(vtkPolyData* surface, vtkImageData* image,
+  const std::function<double(const double*)>& distance, double& worst, bool& outward,
+  int& closing)
+{
+  worst = 0.0;
+  outward = true;
+  closing = 0;
+  vtkDataArray* normals = surface->GetPointData()->GetNormals();
+  ASSERT_NE(normals, nullptr);
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double x[3], n[3], index[3];
+    surface->GetPoint(i, x);
+    image->TransformPhysicalPointToContinuousIndex(x, index);
+    int dims[3];
+    image->GetDimensions(dims);
+    if (index[0] > dims[0] - 1 + 1e-6 || index[1] > dims[1] - 1 + 1e-6 ||
+      index[2] > dims[2] - 1 + 1e-6 || index[0] < -1e-6 || index[1] < -1e-6 || index[2] < -1e-6)
+    {
+      ++closing;
+      continue;
+    }
+    normals->GetTuple(i, n);
+    worst = std::max(worst, std::fabs(distance(x)));
+    const double e = 1e-3;
+    const double ahead[3] = { x[0] + e * n[0], x[1] + e * n[1], x[2] + e * n[2] };
+    outward = outward && distance(ahead) < distance(x);
+  }
+}
+} // namespace
+
+// The sphere's cavity: visible (the walls) where |x| >= R = 9, on a grid of
+// h = 1, turned 25°. The level is |x| - R, whose zero set the field's
+// boundary interpolates linearly along each cell edge: its points are off
+// by at most the chord's sag, h²/(8R) = 0.014, and its facets by as much
+// again. The field's Distance is exact to that boundary near it; the walls
+// interpolate the Distance linearly along the edges once more: a signed
+// distance to a sphere, |x| - R, is off by the same sag again. So every point
+// is within 3 · 0.014 = 0.042 of the sphere: within 0.1 voxel.
+TEST(BoundarySurface, TheWallsOfASphericalCavityLieWithinATenthOfAVoxelOfTheSphere)
+{
+  const int dims[3] = { 25, 25, 25 };
+  const auto sphere = [](const double* x)
+  { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - 9.0; };
+  vtkSmartPointer<vtkImageData> image = Sampled(dims, 1.0, 25.0 * M_PI / 180.0, sphere);
+  vtkSmartPointer<vtkPolyData> walls = Walls(image);
+  ASSERT_GT(walls->GetNumberOfCells(), 1000);
+  double worst = 0.0;
+  bool outward = false;
+  int closing = 0;
+  Against(walls, image, sphere, worst, outward, closing);
+  EXPECT_LT(worst, 0.1);
+  EXPECT_GT(closing, 0) << "the walls reach the image's faces, where they close";
+  EXPECT_TRUE(outward) << "the normals point into the cavity, toward a camera inside it";
+}
+
+// The torus's cavity, R = 8, r = 3.5 (the walls where its tube's distance is
+// at least r), h = 0.8, turned 40°: the tube's curvature 1/r is the larger,
+// so the sag is h²/(8r) = 0.023 each time, 0.069 in all, under 0.08 (a tenth
+// of the voxel).
+TEST(BoundarySurface, TheWallsOfATorusCavityLieWithinATenthOfAVoxelOfTheTorus)
+{
+  const int dims[3] = { 36, 36, 16 };
+  const auto torus = [](const double* x)
+  {
+    const double ring = std::sqrt(x[0] * x[0] + x[1] * x[1]) - 8.0;
+    return std::sqrt(ring * ring + x[2] * x[2]) - 3.5;
+  };
+  vtkSmartPointer<vtkImageData> image = Sampled(dims, 0.8, 40.0 * M_PI / 180.0, torus);
+  vtkSmartPointer<vtkPolyData> walls = Walls(image);
+  ASSERT_GT(walls->GetNumberOfCells(), 1000);
+  double worst = 0.0;
+  bool outward = false;
+  int closing = 0;
+  Against(walls, image, torus, worst, outward, closing);
+  EXPECT_LT(worst, 0.08);
+  EXPECT_TRUE(outward);
+}
+
+// A cavity cut by the image's faces (a ball of radius 9 in an image of
+// half-width 6): the walls close half a cell beyond the last points, so the
+// surface has no open edge.
+TEST(BoundarySurface, ACavityThatReachesTheImagesFacesIsClosed)
+{
+  const int dims[3] = { 13, 13, 13 };
+  const auto sphere = [](const double* x)
+  { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - 9.0; };
+  vtkSmartPointer<vtkPolyData> walls = Walls(Sampled(dims, 1.0, 0.0, sphere));
+  vtkNew<vtkFeatureEdges> open;
+  open->SetInputData(walls);
+  open->BoundaryEdgesOn();
+  open->FeatureEdgesOff();
+  open->NonManifoldEdgesOff();
+  open->ManifoldEdgesOff();
+  open->Update();
+  EXPECT_GT(walls->GetNumberOfCells(), 100);
+  EXPECT_EQ(open->GetOutput()->GetNumberOfCells(), 0);
+  double bounds[6];
+  walls->GetBounds(bounds);
+  // At most half a cell beyond the last point, where a visible border
+  // point's voxel ends (closer when the sphere's walls are nearer than that).
+  EXPECT_LE(bounds[1], 6.5 + 1e-5);
+  EXPECT_GT(bounds[1], 6.0);
+}
+
+TEST(BoundarySurface, AFlatImageOrOneWithoutADistanceIsRefusedByName)
+{
+  vtkNew<vtkPhysCamBoundarySurface> walls;
+  ErrorCapture errors(walls);
+  ErrorCapture pipeline(walls->GetExecutive());
+  const int flat[3] = { 10, 10, 1 };
+  vtkSmartPointer<vtkImageData> image =
+    Sampled(flat, 1.0, 0.0, [](const double* x) { return x[0]; });
+  image->GetPointData()->GetScalars()->SetName("Distance");
+  walls->SetInputData(image);
+  walls->Update();
+  EXPECT_TRUE(errors.LastContains({ "10 x 10 x 1", "needs a volume" }));
+  const int one[3] = { 1, 1, 1 };
+  walls->SetInputData(Sampled(one, 1.0, 0.0, [](const double*) { return 1.0; }));
+  walls->Update();
+  EXPECT_TRUE(errors.LastContains({ "1 x 1 x 1" }));
+  const int cube[3] = { 4, 4, 4 };
+  walls->SetInputData(Sampled(cube, 1.0, 0.0, [](const double* x) { return x[0]; }));
+  walls->Update();
+  EXPECT_TRUE(errors.LastContains({ "no one-component point array \"Distance\"" }));
+  EXPECT_EQ(walls->GetOutput()->GetNumberOfPoints(), 0);
+
+  // The endoscopic view says the same and shows nothing.
+  vtkNew<vtkPhysCamEndoscopicView> view;
+  ErrorCapture viewErrors(view);
+  image->GetPointData()->GetScalars()->SetName("Distance");
+  EXPECT_FALSE(view->SetField(image));
+  EXPECT_NE(std::string(view->GetLastError()).find("10 x 10 x 1"), std::string::npos);
+  view->SetMode(vtkPhysCamEndoscopicView::SURFACE);
+  EXPECT_FALSE(view->GetActor()->GetVisibility());
+  EXPECT_FALSE(view->SetField(nullptr));
+  EXPECT_NE(std::string(view->GetLastError()).find("no field"), std::string::npos);
+}
