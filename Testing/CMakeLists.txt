@@ -67,7 +67,7 @@ gtest_discover_tests(PhysCamVtkTests TEST_PREFIX "vtk." DISCOVERY_TIMEOUT 60)
 
 # Image regression tests and the real-time path: they need an X display
 # (xvfb-run -a); the README's test command provides one.
-add_executable(PhysCamImageTests Vtk/TestStyleImages.cxx)
+add_executable(PhysCamImageTests Vtk/TestStyleImages.cxx Vtk/TestViewImages.cxx)
 target_include_directories(PhysCamImageTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Devices")
 target_link_libraries(PhysCamImageTests PRIVATE
   PhysCam::Interactor PhysCam::Devices PhysCamDeviceProtocols util VTK::FiltersSources VTK::FiltersCore VTK::RenderingOpenGL2

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysCamBoundarySurface.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkIdList.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -139,7 +141,8 @@ int vtkPhysCamBoundarySurface::RequestData(
   this->UpdateProgress(0.9);
 
   // Into the world: origin + direction * (point - origin). The contour's
-  // normals are minus the gradient, into the walls: turned to the free space.
+  // normals (and its triangles' fronts) face the walls: turned to the free
+  // space.
   double origin[3];
   input->GetOrigin(origin);
   const double* direction = input->GetDirectionMatrix()->GetData();
@@ -175,7 +178,23 @@ int vtkPhysCamBoundarySurface::RequestData(
   }
   output->Initialize();
   output->SetPoints(points);
-  output->SetPolys(surface->GetPolys());
+  // The triangles turned with their normals, so that the side facing the
+  // free space is their front (a renderer lighting both sides lights the
+  // back with the normal reversed).
+  vtkNew<vtkCellArray> triangles;
+  vtkCellArray* polys = surface->GetPolys();
+  triangles->AllocateExact(polys->GetNumberOfCells(), polys->GetNumberOfConnectivityIds());
+  vtkNew<vtkIdList> corners;
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, corners);
+    triangles->InsertNextCell(corners->GetNumberOfIds());
+    for (vtkIdType k = corners->GetNumberOfIds() - 1; k >= 0; --k)
+    {
+      triangles->InsertCellPoint(corners->GetId(k));
+    }
+  }
+  output->SetPolys(triangles);
   output->GetPointData()->SetNormals(normals);
   this->UpdateProgress(1.0);
   return 1;

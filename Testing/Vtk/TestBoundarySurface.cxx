@@ -12,6 +12,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFeatureEdges.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -125,6 +126,27 @@ TEST(BoundarySurface, TheWallsOfASphericalCavityLieWithinATenthOfAVoxelOfTheSphe
   EXPECT_LT(worst, 0.1);
   EXPECT_GT(closing, 0) << "the walls reach the image's faces, where they close";
   EXPECT_TRUE(outward) << "the normals point into the cavity, toward a camera inside it";
+  // And each triangle's front (its corners' order) faces the way its
+  // normals do: a renderer that lights both sides lights the back with the
+  // normal reversed, so a wall seen from its back is dark.
+  vtkDataArray* normals = walls->GetPointData()->GetNormals();
+  vtkNew<vtkIdList> corners;
+  int against = 0;
+  for (vtkIdType c = 0; c < walls->GetNumberOfCells(); ++c)
+  {
+    walls->GetCellPoints(c, corners);
+    double a[3], b[3], d[3], n[3];
+    walls->GetPoint(corners->GetId(0), a);
+    walls->GetPoint(corners->GetId(1), b);
+    walls->GetPoint(corners->GetId(2), d);
+    normals->GetTuple(corners->GetId(0), n);
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+    const double front[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    against += front[0] * n[0] + front[1] * n[1] + front[2] * n[2] < 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(against, 0);
 }
 
 // The torus's cavity, R = 8, r = 3.5 (the walls where its tube's distance is
