@@ -52,8 +52,12 @@ file(WRITE "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_p
   "from physcam_paraview.vtkPhysCamInteractor import *  # noqa: F401,F403\n")
 # The targets of ParaView's own objects (a light, a representation, the
 # center of rotation), for pvpython and the Python shell.
-configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Python/targets.py"
-  "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/targets.py" COPYONLY)
+# And a flight as a camera track of ParaView's animation.
+foreach (script IN ITEMS targets animation)
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py"
+    "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/${script}.py" COPYONLY)
+endforeach ()
 install(FILES "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/__init__.py"
   "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/targets.py"
+  "${CMAKE_BINARY_DIR}/${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview/animation.py"
   DESTINATION "${PHYSCAM_PARAVIEW_PYTHON_DESTINATION}/physcam_paraview")

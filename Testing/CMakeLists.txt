@@ -159,13 +159,17 @@ if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
     FIXTURES_REQUIRED paraview.clean FIXTURES_SETUP paraview.installed)
   # ParaView's own Python modules first: /usr's are Debian's VTK 9.1.
   set(paraview_python "${PHYSCAM_PARAVIEW_DIR}/python3-paraview/usr/lib/python3/dist-packages")
-  foreach (test IN ITEMS flight field installed targets)
+  foreach (test IN ITEMS flight field installed targets animation)
     add_test(NAME paraview.pvpython.${test}
       COMMAND "${PHYSCAM_PARAVIEW_DIR}/prefix/bin/pvpython"
         "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_${test}.py")
     set_tests_properties(paraview.pvpython.${test} PROPERTIES TIMEOUT 300 ENVIRONMENT
       "PYTHONPATH=${paraview_python}:${PHYSCAM_PARAVIEW_DIR}/build/lib/python3/dist-packages;PHYSCAM_PARAVIEW_PLUGIN=${PHYSCAM_PARAVIEW_DIR}/build/lib/paraview-5.11/plugins/PhysCamParaView/PhysCamParaView.so;PHYSCAM_LIBRARY_PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
   endforeach ()
+  # The animation's track also from the walkthrough's tour's camera-path.vtp.
+  set_property(TEST paraview.pvpython.animation APPEND PROPERTY ENVIRONMENT
+    "PHYSCAM_WALKTHROUGH_PATH=${CMAKE_CURRENT_BINARY_DIR}/walkthrough/tour/camera-path.vtp")
+  set_tests_properties(paraview.pvpython.animation PROPERTIES FIXTURES_REQUIRED walkthrough.tour)
   # The GUI with real X input (xdotool): keys, toolbar, settings; on an X
   # server of its own, so that no other test's window takes the focus.
   # hidapi's calls played for a SpaceNavigator on a socket of the test's,

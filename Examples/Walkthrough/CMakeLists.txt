@@ -9,7 +9,8 @@ add_library(PhysCamWalkthroughKit STATIC
   PhysCamProgress.cxx
   PhysCamRecording.cxx
   PhysCamScene.cxx
-  PhysCamTargetCycle.cxx)
+  PhysCamTargetCycle.cxx
+  PhysCamVolumeViews.cxx)
 target_include_directories(PhysCamWalkthroughKit PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(PhysCamWalkthroughKit PRIVATE
   "PHYSCAM_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")

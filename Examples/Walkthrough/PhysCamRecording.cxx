@@ -4,10 +4,12 @@
 #include "PhysCamFiles.h"
 
 #include "vtkInteractorStylePhysicalCamera.h"
+#include "vtkPhysCamCameraPath.h"
 #include "vtkPhysicalCameraParameters.h"
 
 #include "vtkAxis.h"
 #include "vtkBrush.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCameraInterpolator.h"
 #include "vtkCellArray.h"
@@ -393,45 +395,14 @@ std::string FlightRecorder::WritePolyline(const std::string& path) const
   {
     return "no camera path was recorded";
   }
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkDoubleArray> time, direction;
-  time->SetName("Time");
-  direction->SetName("ViewDirection");
-  direction->SetNumberOfComponents(3);
-  vtkNew<vtkCellArray> line;
-  line->InsertNextCell(static_cast<vtkIdType>(this->Path.size()));
-  for (std::size_t i = 0; i < this->Path.size(); ++i)
+  // Through the camera path's own file: positions, times, view directions,
+  // focal points, view ups and angles, which ParaView's camera track reads.
+  vtkNew<vtkPhysCamCameraPath> poses;
+  vtkNew<vtkCallbackCommand> quiet;
+  poses->AddObserver(vtkCommand::ErrorEvent, quiet);
+  if (!poses->SetPoses(this->Path) || !poses->WriteFile(path.c_str()))
   {
-    const CameraPose& p = this->Path[i];
-    points->InsertNextPoint(p.Position);
-    time->InsertNextValue(p.Time);
-    double d[3];
-    Direction(p, d);
-    const double n = Norm(d);
-    direction->InsertNextTuple3(d[0] / n, d[1] / n, d[2] / n);
-    line->InsertCellPoint(static_cast<vtkIdType>(i));
-  }
-  vtkNew<vtkPolyData> polyline;
-  polyline->SetPoints(points);
-  // A line needs two points: a path of one pose (recorded without a frame
-  // in between) is a vertex.
-  if (this->Path.size() > 1)
-  {
-    polyline->SetLines(line);
-  }
-  else
-  {
-    polyline->SetVerts(line);
-  }
-  polyline->GetPointData()->AddArray(time);
-  polyline->GetPointData()->AddArray(direction);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(polyline);
-  writer->SetFileName(path.c_str());
-  writer->SetDataModeToAscii();
-  if (writer->Write() != 1)
-  {
-    return "cannot write '" + path + "'";
+    return "cannot write '" + path + "': " + poses->GetLastError();
   }
   return "";
 }

@@ -33,6 +33,7 @@
 #include "PhysCamRecording.h"
 #include "PhysCamScene.h"
 #include "PhysCamTargetCycle.h"
+#include "PhysCamVolumeViews.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraController.h"
 #include "vtkPhysicalCameraParameters.h"
@@ -99,6 +100,8 @@ struct Options
   std::string Screenshot;
   std::string ButtonValuator; // NAME:DOWN:UP, the device's buttons counted from 1
   std::string WheelValuator;
+  std::string View; // a volume's: surface, volume, both ("": by --inside)
+  bool NoSlices = false;
   double QuitAfter = 0.0;
   double DeadZone = -1.0;                 // -1: the device's default
   double Sensitivity[2] = { -1.0, -1.0 }; // translation, rotation
@@ -143,6 +146,9 @@ const char* const UsageText =
   "                       the volume's walls (inside a cavity, it stays in it)\n"
   "  --no-collision       the camera's body passes through the scene (it\n"
   "                       collides with it in walk, flying-vehicle, explore)\n"
+  "  --view MODE          a volume's view: surface (its walls lit from the eye),\n"
+  "                       volume or both (surface with --inside, else volume)\n"
+  "  --no-slices          no slices of the volume beside the view\n"
   "  --sliders            show the sliders in headless frames too\n"
   "  --no-hud             frames without the status line and regimes\n"
   "  --no-video           no walkthrough.mp4 even when ffmpeg is there\n"
@@ -239,7 +245,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
     if (flag("--headless", o.Headless, true) || flag("--no-field", o.NoField, true) ||
       flag("--no-collision", o.NoCollision, true) || flag("--sliders", o.Sliders, true) ||
       flag("--no-hud", o.NoHud, true) || flag("--no-video", o.Video, false) ||
-      flag("--dominant-axis", o.DominantAxis, true))
+      flag("--dominant-axis", o.DominantAxis, true) || flag("--no-slices", o.NoSlices, true))
     {
       continue;
     }
@@ -258,7 +264,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       { "--serial", &o.Serial }, { "--replay", &o.Replay }, { "--field", &o.Field },
       { "--field-array", &o.FieldArray }, { "--play-path", &o.PlayPath },
       { "--screenshot", &o.Screenshot }, { "--button-valuator", &o.ButtonValuator },
-      { "--wheel-valuator", &o.WheelValuator } };
+      { "--wheel-valuator", &o.WheelValuator }, { "--view", &o.View } };
     bool taken = false;
     for (const Text& t : texts)
     {
@@ -648,6 +654,7 @@ struct App
   wt::Hud Hud;
   wt::TargetCycle Targets;
   wt::FlightRecorder Path;
+  wt::VolumeViews Views;
   bool RecordingPath = false;
   double PathStart = 0.0;
   FrameClock Clock;
@@ -705,6 +712,16 @@ struct App
     else if (key == "c" || key == "C")
     {
       this->TogglePathRecording();
+    }
+    else if ((key == "i" || key == "I") && this->Views.Attached())
+    {
+      this->Tell(this->Views.NextMode());
+    }
+    else if ((key == "l" || key == "L") && this->Views.Attached())
+    {
+      this->Tell(this->Views.ToggleSlices());
+      const int* size = this->Window->GetSize();
+      this->Hud.Resize(this->Views.Resize(size[0], size[1]), size[1]);
     }
     else if (key == "Print")
     {
@@ -856,6 +873,27 @@ void AddDevicePages(App& app)
   app.Hud.SetChangedCallback([self](const std::string& title) { self->Tell(title); });
 }
 
+// A left click on a slice: the camera set there (or refused, said), and the
+// click kept from the style.
+struct ClickOnSlices : vtkCommand
+{
+  static ClickOnSlices* New() { return new ClickOnSlices; }
+  App* Application = nullptr;
+  void Execute(vtkObject* caller, unsigned long, void*) override
+  {
+    auto* interactor = static_cast<vtkRenderWindowInteractor*>(caller);
+    const int* at = interactor->GetEventPosition();
+    const std::string said = this->Application->Views.Click(at[0], at[1]);
+    if (!said.empty())
+    {
+      this->Application->Tell(said);
+      PrintPose("clicked", this->Application->Renderer->GetActiveCamera());
+      this->AbortFlagOn();
+      this->Application->Window->Render();
+    }
+  }
+};
+
 int RunInteractive(App& app)
 {
   vtkNew<vtkRenderWindowInteractor> interactor;
@@ -882,9 +920,14 @@ int RunInteractive(App& app)
     {
       auto* a = static_cast<App*>(client);
       const int* size = a->Window->GetSize();
-      a->Hud.Resize(size[0], size[1]);
+      a->Hud.Resize(a->Views.Resize(size[0], size[1]), size[1]);
     });
   app.Window->AddObserver(vtkCommand::WindowResizeEvent, resize);
+  // A click on a slice sets the camera there: before the style, which then
+  // does not turn on it.
+  vtkNew<ClickOnSlices> click;
+  click->Application = &app;
+  interactor->AddObserver(vtkCommand::LeftButtonPressEvent, click, 1.0);
 
   // A 6-DOF device: the one asked for, or the first found (quietly: most
   // machines have none), now or when plugged in.
@@ -1437,7 +1480,7 @@ void SetUpOverlays(App& app, bool interactive)
   if (!o.NoHud)
   {
     app.Hud.Attach(app.Renderer, app.Style);
-    app.Hud.Resize(o.Width, o.Height);
+    app.Hud.Resize(app.Views.Resize(o.Width, o.Height), o.Height);
     app.Hud.SetSceneDescription(app.Scene.Description);
     app.Hud.SetLengthUnit(app.Scene.LengthUnit);
   }
@@ -1539,6 +1582,19 @@ int main(int argc, char* argv[])
     {
       return placed;
     }
+  }
+  const std::string refused = app.Views.Attach(app.Scene, app.Renderer, app.Window, app.Style,
+    o.View, !o.NoSlices, o.HasInside,
+    [](void* client, const std::string& message)
+    {
+      (void)client;
+      std::printf("physcam-walkthrough: %s\n", message.c_str());
+      std::fflush(stdout);
+    },
+    nullptr);
+  if (!refused.empty())
+  {
+    return Usage(refused);
   }
   SetUpOverlays(app, interactive);
   // After the target cycle took its button: a valuator's buttons are theirs.

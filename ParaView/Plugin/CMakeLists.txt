@@ -27,6 +27,7 @@ paraview_add_plugin(PhysCamParaView
     pqPhysCamPanel.cxx pqPhysCamPanel.h
     PhysCamXKeyState.cxx PhysCamXKeyState.h
     PhysCamProxyTargets.cxx PhysCamProxyTargets.h
+    PhysCamCameraTrack.cxx PhysCamCameraTrack.h
     ${navigation_sources} ${toolbar_sources} ${panel_sources}
   MODULES PhysCamParaView::Interactor PhysCamParaView::Devices
   MODULE_FILES

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqPhysCamNavigation.h"
 
+#include "PhysCamCameraTrack.h"
+
 #include "PhysCamInputPipeline.h"
 #include "PhysCamKeyTimeline.h"
 #include "PhysCamMemory.h"
@@ -1490,6 +1492,15 @@ void pqPhysCamNavigation::tick()
   interactor->InvokeEvent(vtkCommand::InteractionEvent);
   interactor->Render();
   ++this->Frames;
+  if (this->Recording)
+  {
+    const double t = now - this->RecordingStart;
+    const vtkIdType n = this->Recorded->GetNumberOfPoses();
+    if (n == 0 || t > this->Recorded->GetTime(n - 1))
+    {
+      this->Recorded->Record(t, proxy->GetActiveCamera());
+    }
+  }
   this->resetCameraIfAsked();
 
   // At rest: no key held or pushing still (the controller's input), no
@@ -1497,6 +1508,83 @@ void pqPhysCamNavigation::tick()
   if (!this->anyHeldBack() && !this->deviceDeflected() && this->Engine->IsAtRest())
   {
     this->stopMoving();
+  }
+}
+
+void pqPhysCamNavigation::tell(const QString& text, bool error)
+{
+  this->report(text);
+  if (auto* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
+  {
+    window->statusBar()->showMessage("PhysCam: " + text, error ? 20000 : 10000);
+  }
+}
+
+void pqPhysCamNavigation::setRecording(bool on)
+{
+  if (on == this->Recording)
+  {
+    return;
+  }
+  if (on)
+  {
+    if (!this->View)
+    {
+      this->tell("no flight recorded: there is no render view", true);
+      Q_EMIT this->recordingChanged(false);
+      return;
+    }
+    this->Recorded->Initialize();
+    this->Recording = true;
+    this->RecordingStart = this->clockNow();
+    this->Recorded->Record(0.0, this->View->getRenderViewProxy()->GetActiveCamera());
+    this->report("recording the flight");
+    Q_EMIT this->recordingChanged(true);
+    return;
+  }
+  this->Recording = false;
+  Q_EMIT this->recordingChanged(false);
+  int keyframes = 0;
+  const vtkIdType poses = this->Recorded->GetNumberOfPoses();
+  const std::string refused = this->View
+    ? physcam::MakeCameraTrack(this->View->getProxy(), this->Recorded, keyframes)
+    : std::string("there is no render view");
+  if (!refused.empty())
+  {
+    this->tell(QString("no camera track: %1").arg(refused.c_str()), true);
+    return;
+  }
+  this->tell(QString("camera track: %1 keyframes of the %2 poses flown over %3 s, in the "
+                     "Animation View")
+               .arg(keyframes)
+               .arg(poses)
+               .arg(this->Recorded->GetDuration(), 0, 'f', 2),
+    false);
+  // The first and last keyframes as ParaView holds them, and the poses
+  // flown then: for the report's readers to compare.
+  for (int k : { 0, keyframes - 1 })
+  {
+    double t = 0.0, pose[9];
+    if (physcam::CameraTrackKeyframe(this->View->getProxy(), k, t, pose))
+    {
+      const vtkIdType i = this->Recorded->GetThinnedIndex(
+        vtkPhysCamCameraPath::GetMaximumNumberOfTrackKeyframes(), k);
+      double flown[9];
+      this->Recorded->GetPosition(i, flown);
+      this->Recorded->GetFocalPoint(i, flown + 3);
+      this->Recorded->GetViewUp(i, flown + 6);
+      QString line = QString("track keyframe %1 time %2 flown %3").arg(k).arg(t, 0, 'g', 17)
+        .arg(this->Recorded->GetTime(i), 0, 'g', 17);
+      for (int which = 0; which < 2; ++which)
+      {
+        line += which == 0 ? " key" : " pose";
+        for (int c = 0; c < 9; ++c)
+        {
+          line += QString(" %1").arg((which == 0 ? pose : flown)[c], 0, 'g', 17);
+        }
+      }
+      this->report(line);
+    }
   }
 }
 

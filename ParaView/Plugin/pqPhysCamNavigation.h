@@ -62,6 +62,7 @@
 #include "PhysCamKeyBindings.h"
 #include "PhysCamProxyTargets.h"
 #include "PhysCamServerClock.h"
+#include "vtkPhysCamCameraPath.h"
 #include "PhysCamXKeyState.h"
 
 #include <array>
@@ -180,8 +181,17 @@ public Q_SLOTS:
   /// One of vtkPhysicalCameraParameters' presets, by name.
   bool setPreset(const QString& name);
   void setBrake(bool on);
+  /**
+   * Recording a flight: on, the view's camera pose after each step, at the
+   * flight's own times from 0; off, the recording becomes the view's camera
+   * track in ParaView's Animation View (PhysCamCameraTrack.h), said in the
+   * status bar and the report.
+   */
+  void setRecording(bool on);
 
 Q_SIGNALS:
+  /// A recording started or stopped (the toolbar's button follows it).
+  void recordingChanged(bool on);
   void enabledChanged(bool on);
   void presetChanged(const QString& name);
   void targetChanged(const QString& name);
@@ -212,6 +222,8 @@ private:
   /// Whether the view takes key for itself, before the application's shortcuts.
   bool claimsShortcut(QObject* watched, const QKeyEvent* key) const;
   void reportView();
+  /// text in the report and the status bar.
+  void tell(const QString& text, bool error);
   /// "key W press T" (or release): a key's press or release as the model took
   /// it, T on the model's clock (seconds).
   void reportKey(int key, bool press, double t);
@@ -279,6 +291,9 @@ private:
   bool BrakeButton = false;
   QString Preset;
   QPointer<pqRenderView> View;
+  vtkNew<vtkPhysCamCameraPath> Recorded; ///< the flight being recorded
+  bool Recording = false;
+  double RecordingStart = 0.0; ///< clockNow() when the recording began
   QPointer<QWidget> Widget;
   QTimer Timer;
   bool ButtonResets[2] = { false, false }; ///< device buttons that reset the camera

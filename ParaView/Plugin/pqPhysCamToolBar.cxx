@@ -55,6 +55,12 @@ pqPhysCamToolBar::pqPhysCamToolBar(QWidget* parent)
   this->Brake->setObjectName("PhysCamBrake");
   this->Brake->setCheckable(true);
   this->Brake->setToolTip("Holds the camera still (as Space held in the view)");
+  this->Record = this->addAction("Record");
+  this->Record->setObjectName("PhysCamRecord");
+  this->Record->setCheckable(true);
+  this->Record->setToolTip("Records the flight; pressed again, the flight becomes the view's "
+                           "camera track in the Animation View (keyframes at the flight's own "
+                           "times, to play, edit and save with Save Animation)");
   this->Field = new QToolButton(this);
   this->Field->setObjectName("PhysCamField");
   this->Field->setText("no field");
@@ -101,6 +107,7 @@ void pqPhysCamToolBar::connectToNavigation()
     this->Presets->setCurrentText(navigation->preset());
   }
   for (QWidget* w : { this->widgetForAction(this->Enable), this->widgetForAction(this->Brake),
+         this->widgetForAction(this->Record),
          static_cast<QWidget*>(this->Presets), static_cast<QWidget*>(this->Targets),
          static_cast<QWidget*>(this->Field),
          static_cast<QWidget*>(this) })
@@ -113,6 +120,13 @@ void pqPhysCamToolBar::connectToNavigation()
   this->reportPlaces();
   connect(this->Enable, &QAction::toggled, navigation, &pqPhysCamNavigation::setEnabled);
   connect(this->Brake, &QAction::toggled, navigation, &pqPhysCamNavigation::setBrake);
+  connect(this->Record, &QAction::toggled, navigation, &pqPhysCamNavigation::setRecording);
+  connect(navigation, &pqPhysCamNavigation::recordingChanged, this,
+    [this](bool on)
+    {
+      const QSignalBlocker blocked(this->Record);
+      this->Record->setChecked(on);
+    });
   connect(this->Presets, &QComboBox::currentTextChanged, navigation,
     [navigation](const QString& name) { navigation->setPreset(name); });
   // A target refused is told by the navigation, which is back on the camera.
@@ -223,13 +237,15 @@ void pqPhysCamToolBar::reportPlaces()
   const auto place = &pqPhysCamNavigation::placeOf;
   navigation->report("toolbar " + place("enable", this->widgetForAction(this->Enable)) + " " +
     place("presets", this->Presets) + " " + place("target", this->Targets) + " " +
-    place("brake", this->widgetForAction(this->Brake)) + " " + place("field", this->Field));
+    place("brake", this->widgetForAction(this->Brake)) + " " + place("field", this->Field) + " " +
+    place("record", this->widgetForAction(this->Record)));
   // And ParaView's own controls that move the camera (a script that plays an
   // animation or resets the camera clicks them): the buttons of its actions,
   // by their names, in whichever of its toolbars holds them.
   QWidget* window = this->window();
   QStringList controls;
-  for (const char* name : { "actionVCRPlay", "actionResetCamera" })
+  for (const char* name : { "actionVCRPlay", "actionResetCamera", "actionVCRLastFrame",
+         "actionVCRFirstFrame" })
   {
     QWidget* button = nullptr;
     for (QAction* action : window->findChildren<QAction*>(QLatin1String(name)))

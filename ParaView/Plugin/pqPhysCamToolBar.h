@@ -36,6 +36,7 @@ private:
 
   QAction* Enable = nullptr;
   QAction* Brake = nullptr;
+  QAction* Record = nullptr;
   QComboBox* Presets = nullptr;
   QComboBox* Targets = nullptr;
   QLabel* Device = nullptr;

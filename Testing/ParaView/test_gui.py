@@ -1343,3 +1343,53 @@ def test_parameters_bound_to_a_state_file_are_restored_when_it_is_loaded(folder)
         assert binding in line and "kept the parameters" in line, line
     finally:
         paraview.close()
+
+
+def test_a_flight_recorded_from_the_toolbar_is_a_camera_track_that_plays_back(folder):
+    """The toolbar's Record, W held for a second in the view, Record again:
+    the flight is the view's camera track in the Animation View. Its first
+    and last keyframes, read back from ParaView's proxies, are the poses
+    flown at those times (to 1e-9 relative: a normalized key time times the
+    scene's span rounds, the values are copied). ParaView's "First Frame"
+    button then plays the track from its start: ParaView puts the view back
+    on the first pose flown, where the next motion starts (W pressed again:
+    the plugin's "moving" is the pose a motion starts from)."""
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        view = focused_view(paraview)
+        bar = places(paraview.last("toolbar enable", where=lambda l: "record hidden" not in l))
+        controls = places(paraview.last("paraview controls",
+                                        where=lambda l: "actionVCRFirstFrame hidden" not in l)
+                          .replace("paraview controls ", "panel ", 1))
+        paraview.wait_for_quiet()
+        xdotool("mousemove", *centre(bar["record"]), "click", "1")
+        paraview.wait_for("recording the flight")
+        fly_forward(paraview, view, 1.0)
+        xdotool("mousemove", *centre(bar["record"]), "click", "1")
+        told = paraview.wait_for("camera track")
+        first = paraview.wait_for("track keyframe 0 ").split()
+        last = paraview.wait_for("track keyframe ").split()
+        xdotool("mousemove", *centre(controls["actionVCRFirstFrame"]), "click", "1")
+        xdotool("mousemove", *centre(view), "click", "1")
+        paraview.skip()
+        xdotool("keydown", "w", "sleep", "0.3", "keyup", "w")
+        played = fields(paraview.wait_for("moving", timeout=60.0))
+    finally:
+        paraview.close()
+    print(told)
+    count = int(told.split()[2])
+    assert count >= 10, told  # a second of steps at the view's frame rate
+    for line in (first, last):
+        # track keyframe K time T flown T' key 9 values pose 9 values
+        time_key, time_flown = float(line[4]), float(line[6])
+        key = [float(v) for v in line[8:17]]
+        pose = [float(v) for v in line[18:27]]
+        assert abs(time_key - time_flown) <= 1e-9 * max(1.0, abs(time_flown)), line
+        scale = max(abs(v) for v in pose)
+        assert all(abs(a - b) <= 1e-9 * scale for a, b in zip(key, pose)), (key, pose)
+    assert int(last[2]) == count - 1
+    end = [float(v) for v in first[18:27]]
+    flown = played["position"] + played["focal"] + played["up"]
+    scale = max(abs(v) for v in end)
+    assert all(abs(a - b) <= 1e-9 * scale for a, b in zip(flown, end)), (flown, end)
