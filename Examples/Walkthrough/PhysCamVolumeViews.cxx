@@ -197,6 +197,34 @@ std::string VolumeViews::Click(int x, int y)
   return std::string("camera set to ") + where + " (" + name + " slice)";
 }
 
+std::string VolumeViews::DescribeSlices()
+{
+  if (!this->HasSlices || !this->Slices->GetVisibility())
+  {
+    return "";
+  }
+  this->Slices->Update();
+  std::string text = "slices";
+  const int* size = this->Window->GetSize();
+  for (int s = 0; s < 3; ++s)
+  {
+    vtkRenderer* renderer = this->Slices->GetRenderer(s);
+    double marker[3];
+    this->Slices->GetMarker(s)->GetPoint(0, marker);
+    renderer->SetWorldPoint(marker[0], marker[1], marker[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* at = renderer->GetDisplayPoint();
+    const double* v = renderer->GetViewport();
+    const double scale =
+      (v[3] - v[1]) * size[1] / (2.0 * renderer->GetActiveCamera()->GetParallelScale());
+    char part[128];
+    std::snprintf(part, sizeof(part), " %s %.1f %.1f %.6g", vtkPhysCamSliceViews::GetSliceName(s),
+      at[0], size[1] - 1 - at[1], scale);
+    text += part;
+  }
+  return text;
+}
+
 int VolumeViews::Resize(int width, int height)
 {
   (void)height;

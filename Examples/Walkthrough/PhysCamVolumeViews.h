@@ -52,6 +52,13 @@ public:
   std::string ToggleSlices();
   /// A click at display (x, y): "" when it is on no slice, else what it did.
   std::string Click(int x, int y);
+  /**
+   * Where each slice shows the camera, for scripts that click on them:
+   * "slices axial X Y S coronal X Y S sagittal X Y S", X and Y the marker's
+   * pixel from the window's top left, S the slice's pixels per unit of
+   * length; "" when no slices are shown.
+   */
+  std::string DescribeSlices();
   /// The window's size changed: the 3D view's and the HUD's widths follow.
   /// Returns the HUD's width.
   int Resize(int width, int height);

@@ -1021,6 +1021,12 @@ int RunInteractive(App& app)
   app.Style->AddObserver(vtkCommand::EndInteractionEvent, rest);
   app.Window->Render();
   PrintPose("window open", app.Renderer->GetActiveCamera());
+  const std::string slices = app.Views.DescribeSlices();
+  if (!slices.empty())
+  {
+    std::printf("physcam-walkthrough: %s\n", slices.c_str());
+    std::fflush(stdout);
+  }
   // The window's time counts from here: loading the scene (and making its
   // collision field) and the first frame are not part of it, and --quit-after
   // counts from here too (its timer armed now, not before the first frame).

@@ -23,7 +23,7 @@ from physcam import vtkPhysicalCameraParameters
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from xwindow import (  # noqa: E402
-    Magellan, Program, cpu_share_over, direction, dot, png_rows, turned, xdotool)
+    Magellan, Program, cpu_share_over, direction, dot, png_rows, pose, turned, xdotool)
 
 
 def walkthrough(folder, *args):
@@ -710,3 +710,57 @@ def test_the_body_stays_in_a_volumes_cavity(folder):
     assert moved(start, end) > 2.0, "the pushes moved the camera"
     assert value < 30.0, "the eye is still in the dark cavity"
     assert tag > 20
+
+
+def test_the_volumes_views_switch_and_a_click_on_a_slice_moves_the_camera(folder):
+    """Inside the phantom's cavity (22,1,1: free up to x = 31, the wall's
+    values 50 from x = 36 on, along +x in the axial plane): I walks the view
+    surface -> volume -> both -> surface, each said, and the 3D view's pixels
+    change with it (the walls lit from the eye, then the volume's
+    rendering); on the axial slice (+x to the right, +y up, at the reported
+    pixels per millimetre) a click 14 mm to the right of the camera's
+    marker, in the wall, is refused, and one 4 mm to the right, in the
+    cavity, sets the camera there, to within a pixel's millimetres; L hides
+    the slices and shows them again."""
+    volume = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data",
+                          "phantom.vti")
+    program = Program(folder, command=[
+        os.environ["PHYSCAM_WALKTHROUGH"], "--size", "960x600", "--quit-after", "120",
+        "--inside", "22,1,1", "--iso", "30", volume])
+    try:
+        start = program.open_window(timeout=120.0)
+        words = program.wait_for("slices").split()
+        axial = [float(v) for v in words[words.index("axial") + 1:words.index("axial") + 4]]
+        x, y, scale = axial
+        assert scale > 0.8, axial  # about a pixel a millimetre at 960 x 600
+        window = program.window
+        shots = []
+        for said in ("view: volume", "view: both", "view: surface"):
+            xdotool("mousemove", "--window", window, "300", "300")
+            xdotool("key", "Print")
+            shots.append(program.wait_for("screenshot").split()[-1])
+            xdotool("key", "i")
+            program.wait_for(said)
+        # The view's centre in the surface view and in the volume view.
+        rows = [png_rows(os.path.join(folder, shot)) for shot in shots[:2]]
+        centre = [sum(sum(p) for row in r[250:350] for p in row[286:386]) / (100 * 100 * 3) for r in rows]
+        print("the 3D view's centre: surface %.1f, volume %.1f" % tuple(centre))
+        assert abs(centre[0] - centre[1]) > 5.0, centre
+        # In the wall: refused, the camera where it was.
+        xdotool("mousemove", "--window", window, str(round(x + 14 * scale)), str(round(y)), "click", "1")
+        program.wait_for("the camera stays")
+        # In the cavity: the camera there.
+        xdotool("mousemove", "--window", window, str(round(x + 4 * scale)), str(round(y)), "click", "1")
+        program.wait_for("camera set to")
+        clicked = pose(program.wait_for("clicked"))
+        print("clicked: the camera at %s" % clicked[0])
+        assert abs(clicked[0][0] - 26.0) <= 1.5 / scale, clicked
+        assert abs(clicked[0][1] - 1.0) <= 1.5 / scale, clicked
+        assert clicked[1][0] - clicked[0][0] == pytest.approx(start[1][0] - start[0][0]), "looking the same way"
+        xdotool("key", "l")
+        program.wait_for("slices hidden")
+        xdotool("key", "l")
+        program.wait_for("slices shown")
+        program.escape()
+    finally:
+        program.close()
