@@ -45,6 +45,7 @@
 
 #include <QApplication>
 #include <QFile>
+#include <QFileInfo>
 #include <QGuiApplication>
 #include <QKeyEvent>
 #include <QKeySequence>
@@ -1496,7 +1497,13 @@ void pqPhysCamNavigation::tick()
   {
     const double t = now - this->RecordingStart;
     const vtkIdType n = this->Recorded->GetNumberOfPoses();
-    if (n == 0 || t > this->Recorded->GetTime(n - 1))
+    if (n >= vtkPhysCamCameraPath::GetMaximumNumberOfPoses())
+    {
+      // Full (hours of flight): the track is made of what was recorded.
+      this->tell("the recording holds its most poses: it stops here", false);
+      this->setRecording(false);
+    }
+    else if (n == 0 || t > this->Recorded->GetTime(n - 1))
     {
       this->Recorded->Record(t, proxy->GetActiveCamera());
     }
@@ -1544,37 +1551,58 @@ void pqPhysCamNavigation::setRecording(bool on)
   }
   this->Recording = false;
   Q_EMIT this->recordingChanged(false);
+  this->trackFrom(this->Recorded, "the flight");
+}
+
+bool pqPhysCamNavigation::loadCameraPath(const QString& fileName)
+{
+  vtkNew<vtkPhysCamCameraPath> path;
+  vtkNew<vtkCallbackCommand> quiet; // the refusal is told below
+  path->AddObserver(vtkCommand::ErrorEvent, quiet);
+  if (!path->ReadFile(fileName.toStdString().c_str()))
+  {
+    this->tell(QString("no camera track: %1").arg(path->GetLastError()), true);
+    return false;
+  }
+  return this->trackFrom(path, QFileInfo(fileName).fileName());
+}
+
+bool pqPhysCamNavigation::trackFrom(vtkPhysCamCameraPath* path, const QString& what)
+{
   int keyframes = 0;
-  const vtkIdType poses = this->Recorded->GetNumberOfPoses();
+  const vtkIdType poses = path->GetNumberOfPoses();
   const std::string refused = this->View
-    ? physcam::MakeCameraTrack(this->View->getProxy(), this->Recorded, keyframes)
+    ? physcam::MakeCameraTrack(this->View->getProxy(), path, keyframes)
     : std::string("there is no render view");
   if (!refused.empty())
   {
     this->tell(QString("no camera track: %1").arg(refused.c_str()), true);
-    return;
+    return false;
   }
-  this->tell(QString("camera track: %1 keyframes of the %2 poses flown over %3 s, in the "
+  this->tell(QString("camera track: %1 keyframes of the %2 poses of %3 over %4 s, in the "
                      "Animation View")
                .arg(keyframes)
                .arg(poses)
-               .arg(this->Recorded->GetDuration(), 0, 'f', 2),
+               .arg(what)
+               .arg(path->GetDuration(), 0, 'f', 2),
     false);
   // The first and last keyframes as ParaView holds them, and the poses
-  // flown then: for the report's readers to compare.
+  // they came from: for the report's readers to compare.
   for (int k : { 0, keyframes - 1 })
   {
     double t = 0.0, pose[9];
     if (physcam::CameraTrackKeyframe(this->View->getProxy(), k, t, pose))
     {
-      const vtkIdType i = this->Recorded->GetThinnedIndex(
-        vtkPhysCamCameraPath::GetMaximumNumberOfTrackKeyframes(), k);
+      const vtkIdType i =
+        path->GetThinnedIndex(vtkPhysCamCameraPath::GetMaximumNumberOfTrackKeyframes(), k);
       double flown[9];
-      this->Recorded->GetPosition(i, flown);
-      this->Recorded->GetFocalPoint(i, flown + 3);
-      this->Recorded->GetViewUp(i, flown + 6);
-      QString line = QString("track keyframe %1 time %2 flown %3").arg(k).arg(t, 0, 'g', 17)
-        .arg(this->Recorded->GetTime(i), 0, 'g', 17);
+      path->GetPosition(i, flown);
+      path->GetFocalPoint(i, flown + 3);
+      path->GetViewUp(i, flown + 6);
+      QString line = QString("track keyframe %1 time %2 flown %3")
+                       .arg(k)
+                       .arg(t, 0, 'g', 17)
+                       .arg(path->GetTime(i), 0, 'g', 17);
       for (int which = 0; which < 2; ++which)
       {
         line += which == 0 ? " key" : " pose";
@@ -1586,6 +1614,7 @@ void pqPhysCamNavigation::setRecording(bool on)
       this->report(line);
     }
   }
+  return true;
 }
 
 QString pqPhysCamNavigation::poseText() const

@@ -188,6 +188,12 @@ public Q_SLOTS:
    * status bar and the report.
    */
   void setRecording(bool on);
+  /**
+   * A camera path file (the walkthrough's camera-path.vtp or .txt) as the
+   * view's camera track; refused by name (a pose not finite, times out of
+   * order, not a path), the track then as it was. False when refused.
+   */
+  bool loadCameraPath(const QString& fileName);
 
 Q_SIGNALS:
   /// A recording started or stopped (the toolbar's button follows it).
@@ -224,6 +230,9 @@ private:
   void reportView();
   /// text in the report and the status bar.
   void tell(const QString& text, bool error);
+  /// path as the view's camera track, told (what made it: "the flight",
+  /// a file's name). False when refused.
+  bool trackFrom(vtkPhysCamCameraPath* path, const QString& what);
   /// "key W press T" (or release): a key's press or release as the model took
   /// it, T on the model's clock (seconds).
   void reportKey(int key, bool press, double t);

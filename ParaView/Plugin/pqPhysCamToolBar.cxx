@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QEvent>
+#include <QFileDialog>
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
@@ -61,6 +62,10 @@ pqPhysCamToolBar::pqPhysCamToolBar(QWidget* parent)
   this->Record->setToolTip("Records the flight; pressed again, the flight becomes the view's "
                            "camera track in the Animation View (keyframes at the flight's own "
                            "times, to play, edit and save with Save Animation)");
+  this->LoadPath = this->addAction("Load Path");
+  this->LoadPath->setObjectName("PhysCamLoadPath");
+  this->LoadPath->setToolTip("A camera path (the walkthrough's camera-path.vtp or .txt) as the "
+                             "view's camera track in the Animation View");
   this->Field = new QToolButton(this);
   this->Field->setObjectName("PhysCamField");
   this->Field->setText("no field");
@@ -107,7 +112,7 @@ void pqPhysCamToolBar::connectToNavigation()
     this->Presets->setCurrentText(navigation->preset());
   }
   for (QWidget* w : { this->widgetForAction(this->Enable), this->widgetForAction(this->Brake),
-         this->widgetForAction(this->Record),
+         this->widgetForAction(this->Record), this->widgetForAction(this->LoadPath),
          static_cast<QWidget*>(this->Presets), static_cast<QWidget*>(this->Targets),
          static_cast<QWidget*>(this->Field),
          static_cast<QWidget*>(this) })
@@ -121,6 +126,17 @@ void pqPhysCamToolBar::connectToNavigation()
   connect(this->Enable, &QAction::toggled, navigation, &pqPhysCamNavigation::setEnabled);
   connect(this->Brake, &QAction::toggled, navigation, &pqPhysCamNavigation::setBrake);
   connect(this->Record, &QAction::toggled, navigation, &pqPhysCamNavigation::setRecording);
+  connect(this->LoadPath, &QAction::triggered, navigation,
+    [this, navigation]()
+    {
+      const QString name = QFileDialog::getOpenFileName(this,
+        "Load a camera path into the Animation View", QString(),
+        "Camera paths (*.vtp *.txt);;All files (*)");
+      if (!name.isEmpty())
+      {
+        navigation->loadCameraPath(name);
+      }
+    });
   connect(navigation, &pqPhysCamNavigation::recordingChanged, this,
     [this](bool on)
     {
@@ -238,7 +254,8 @@ void pqPhysCamToolBar::reportPlaces()
   navigation->report("toolbar " + place("enable", this->widgetForAction(this->Enable)) + " " +
     place("presets", this->Presets) + " " + place("target", this->Targets) + " " +
     place("brake", this->widgetForAction(this->Brake)) + " " + place("field", this->Field) + " " +
-    place("record", this->widgetForAction(this->Record)));
+    place("record", this->widgetForAction(this->Record)) + " " +
+    place("loadpath", this->widgetForAction(this->LoadPath)));
   // And ParaView's own controls that move the camera (a script that plays an
   // animation or resets the camera clicks them): the buttons of its actions,
   // by their names, in whichever of its toolbars holds them.

@@ -37,6 +37,7 @@ private:
   QAction* Enable = nullptr;
   QAction* Brake = nullptr;
   QAction* Record = nullptr;
+  QAction* LoadPath = nullptr;
   QComboBox* Presets = nullptr;
   QComboBox* Targets = nullptr;
   QLabel* Device = nullptr;

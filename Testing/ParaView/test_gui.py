@@ -670,17 +670,17 @@ def focused_window():
                           capture_output=True, text=True).stdout.strip()
 
 
-def through_file_dialog(paraview, button, path, told):
-    """A click on the panel's button (where it is now), then the path typed
-    into the file dialog it opens, once the dialog has the keyboard focus (its
-    window, not ParaView's); the line the plugin then reports, which starts
-    with told."""
+def through_file_dialog(paraview, button, path, told, title=None, place=None, after="panel"):
+    """A click on the panel's button (where it is now; or at place), then the
+    path typed into the file dialog it opens (of that title), once the dialog
+    has the keyboard focus (its window, not ParaView's); the line the plugin
+    then reports, which starts with told."""
     # The dialog of this click, found by its title (the one before it may
     # still be closing, and without a window manager the focus does not go
     # back to ParaView's window in between), and the keyboard's: polled with
     # a deadline.
-    title = "%s the physical camera's parameters" % ("Save" if button == "save" else "Load")
-    xdotool("mousemove", *centre(places(paraview.last("panel"))[button]), "click", "1")
+    title = title or "%s the physical camera's parameters" % ("Save" if button == "save" else "Load")
+    xdotool("mousemove", *centre(place or places(paraview.last("panel"))[button]), "click", "1")
     end = time.monotonic() + 60.0
     while True:
         found = subprocess.run(["xdotool", "search", "--onlyvisible", "--name", title],
@@ -705,7 +705,8 @@ def through_file_dialog(paraview, button, path, told):
             continue
         # The panel's places once its message is laid out (the plugin tells
         # them after every message): the next click goes where they are now.
-        paraview.wait_for("panel")
+        if after:
+            paraview.wait_for(after)
         return outcome
     raise AssertionError("the file dialog did not give '%s' (the focus on %s); the plugin said:\n%s"
                          % (told, "the dialog still" if focused_window() == dialog else "another window",
@@ -1393,3 +1394,43 @@ def test_a_flight_recorded_from_the_toolbar_is_a_camera_track_that_plays_back(fo
     flown = played["position"] + played["focal"] + played["up"]
     scale = max(abs(v) for v in end)
     assert all(abs(a - b) <= 1e-9 * scale for a, b in zip(flown, end)), (flown, end)
+
+
+def test_a_camera_path_file_loaded_from_the_toolbar_is_the_views_camera_track(folder):
+    """The toolbar's Load Path, through its file dialog: a path file with a
+    NaN pose is refused by name (its line), and a good one, written by the
+    library, becomes the view's camera track, its first and last keyframes
+    the file's poses at their times."""
+    from physcam import vtkPhysCamCameraPath
+    good = os.path.join(folder, "flown.vtp")
+    path = vtkPhysCamCameraPath()
+    for n in range(40):
+        assert path.AddPose(0.25 * n, [0.1 * n, 0.0, 12.0 - 0.2 * n], [0.1 * n, 0.0, 0.0],
+                            [0.0, 1.0, 0.0], 30.0)
+    assert path.WriteFile(good)
+    bad = os.path.join(folder, "bad.txt")
+    with open(bad, "w") as f:
+        f.write("physcam-camera-path 1\n0 0 0 9 0 0 0 0 1 0 30\n1 0 nan 9 0 0 0 0 1 0 30\n")
+    paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
+    try:
+        paraview.wait_for("started enabled 1")
+        focused_view(paraview)
+        bar = places(paraview.last("toolbar enable", where=lambda l: "loadpath hidden" not in l))
+        title = "Load a camera path into the Animation View"
+        refused = through_file_dialog(paraview, "loadpath", bad, "no camera track", title=title,
+                                      place=bar["loadpath"], after=None)
+        told = through_file_dialog(paraview, "loadpath", good, "camera track", title=title,
+                                   place=bar["loadpath"], after=None)
+        first = paraview.wait_for("track keyframe 0 ").split()
+        last = paraview.wait_for("track keyframe ").split()
+    finally:
+        paraview.close()
+    print(refused)
+    print(told)
+    assert "bad.txt' line 3: a value is not a finite number" in refused, refused
+    assert told.startswith("camera track: 40 keyframes of the 40 poses of flown.vtp over 9.75 s"), told
+    for line, i in ((first, 0), (last, 39)):
+        assert float(line[4]) == pytest.approx(0.25 * i, rel=1e-12, abs=1e-12), line
+        key = [float(v) for v in line[8:17]]
+        assert key == pytest.approx([0.1 * i, 0.0, 12.0 - 0.2 * i, 0.1 * i, 0.0, 0.0, 0.0, 1.0, 0.0],
+                                    rel=1e-12, abs=1e-12), line
