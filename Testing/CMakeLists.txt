@@ -134,6 +134,12 @@ if (PHYSCAM_BUILD_BENCHMARKS)
     target_compile_definitions(PhysCamBenchmarks PRIVATE PHYSCAM_COLIN27="${PHYSCAM_COLIN27}")
     message(STATUS "Benchmarks: ITK found, its signed Maurer distance map is benchmarked")
   endif ()
+  # A frame of each view inside Colin27's ventricle (needs an X display).
+  add_executable(PhysCamRenderBenchmarks Benchmarks/BenchViews.cxx)
+  target_link_libraries(PhysCamRenderBenchmarks PRIVATE PhysCamWalkthroughKit benchmark::benchmark)
+  target_compile_definitions(PhysCamRenderBenchmarks PRIVATE PHYSCAM_COLIN27="${PHYSCAM_COLIN27}")
+  vtk_module_autoinit(TARGETS PhysCamRenderBenchmarks
+    MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingFreeType)
   # A smoke run of the quick ones, so that the suite notices a broken
   # benchmark; no timing is judged.
   add_test(NAME bench.smoke

@@ -136,6 +136,13 @@ for which, label in (("0", "Colin27 (181 × 217 × 181), signed"), ("512", "512�
     row("%s: `vtkVolumeProximityField`" % label, "VolumeField/%s/iterations:1/real_time" % which,
         "ItkSignedMaurer/%s/iterations:1/real_time" % which, "ITK's signed Maurer distance map",
         tool="ITK")
+volume_frame = "VentricleFrame/mode:1/slices:0/iterations:24/real_time"
+for name, label in (("mode:0/slices:0", "the walls, lit from the eye (the endoscopic view)"),
+                    ("mode:0/slices:1", "the walls, and the three slices beside them"),
+                    ("mode:2/slices:0", "the walls in the volume rendering (both)")):
+    row("a frame inside Colin27's ventricle at 960 × 600: %s" % label,
+        "VentricleFrame/%s/iterations:24/real_time" % name, volume_frame,
+        "its volume rendering", tool="rendering")
 row("decode a HID report and run the pipeline", "HidReportAndPipeline")
 row("decode a Spaceball packet and run the pipeline", "SpaceballPacketAndPipeline")
 row("decode a Magellan packet and run the pipeline", "MagellanPacketAndPipeline")

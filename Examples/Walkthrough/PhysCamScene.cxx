@@ -785,5 +785,25 @@ std::string FindDataFolder(const char* argv0)
   return "";
 }
 
+void ShowValuesAbove(Scene& scene, double iso)
+{
+  if (!scene.Volume || !scene.Image || !scene.Image->GetPointData()->GetScalars())
+  {
+    return;
+  }
+  // Opaque from a ramp over 8% of the data's range above iso: a sharper one
+  // shows the ray caster's steps as rings, seen from a voxel or two away
+  // inside a cavity.
+  double range[2];
+  scene.Image->GetPointData()->GetScalars()->GetRange(range, 0);
+  const double ramp = 0.08 * (range[1] - range[0]);
+  vtkPiecewiseFunction* opacity = scene.Volume->GetProperty()->GetScalarOpacity();
+  opacity->RemoveAllPoints();
+  opacity->AddPoint(std::min(range[0], iso), 0.0);
+  opacity->AddPoint(iso, 0.0);
+  opacity->AddPoint(iso + ramp, 0.9);
+  opacity->AddPoint(std::max(range[1], iso + ramp), 0.9);
+}
+
 } // namespace walkthrough
 } // namespace physcam

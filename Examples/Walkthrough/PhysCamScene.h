@@ -80,6 +80,12 @@ std::string LoadBuilding(const std::string& dataFolder, vtkRenderer* renderer, S
 std::string LoadFile(
   const std::string& file, vtkRenderer* renderer, vtkRenderWindow* window, Scene& scene);
 
+/**
+ * A volume scene shows what its field's walls are (--iso): the scalars at or
+ * above iso, opaque from a little above it, the rest transparent.
+ */
+void ShowValuesAbove(Scene& scene, double iso);
+
 /// The lower-case extensions LoadFile reads, for messages.
 const char* ReadableFormats();
 

@@ -89,22 +89,25 @@ std::string VolumeViews::Attach(const Scene& scene, vtkRenderer* renderer,
   }
   this->Endoscopy->SetMode(chosen);
   this->FitToBody();
-  if (slices)
+  // The slices are made for every volume, shown when asked (L shows and
+  // hides them).
+  this->HasSlices = this->Slices->SetImage(scene.Image);
+  if (!this->HasSlices)
   {
-    this->HasSlices = this->Slices->SetImage(scene.Image);
-    if (!this->HasSlices)
+    if (slices)
     {
       tell(client, this->Slices->GetLastError());
     }
-    else
+  }
+  else
+  {
+    if (scene.Collision)
     {
-      if (scene.Collision)
-      {
-        this->Slices->SetField(scene.Collision);
-      }
-      this->Slices->SetRenderWindow(window);
-      this->Slices->SetCamera(renderer->GetActiveCamera());
+      this->Slices->SetField(scene.Collision);
     }
+    this->Slices->SetRenderWindow(window);
+    this->Slices->SetCamera(renderer->GetActiveCamera());
+    this->Slices->SetVisibility(slices);
   }
   this->Layout();
   return "";

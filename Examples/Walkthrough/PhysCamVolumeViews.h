@@ -35,8 +35,8 @@ public:
   /**
    * For a volume scene: the endoscopic view in renderer (mode: "surface",
    * "volume", "both", or "" for the default: the surface when the camera
-   * starts inside, else the volume) and the slices beside it (unless
-   * slices is false). Returns "" or a refused mode; what cannot be shown
+   * starts inside, else the volume) and the slices beside it (when slices;
+   * else L shows them). Returns "" or a refused mode; what cannot be shown
    * (no field: no surface; a flat image: no slices) is told through tell.
    */
   std::string Attach(const Scene& scene, vtkRenderer* renderer, vtkRenderWindow* window,

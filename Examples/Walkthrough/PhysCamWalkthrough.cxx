@@ -101,7 +101,7 @@ struct Options
   std::string ButtonValuator; // NAME:DOWN:UP, the device's buttons counted from 1
   std::string WheelValuator;
   std::string View; // a volume's: surface, volume, both ("": by --inside)
-  bool NoSlices = false;
+  int Slices = -1; // the volume's slices: 1 shown, 0 not, -1 with --inside
   double QuitAfter = 0.0;
   double DeadZone = -1.0;                 // -1: the device's default
   double Sensitivity[2] = { -1.0, -1.0 }; // translation, rotation
@@ -148,7 +148,8 @@ const char* const UsageText =
   "                       collides with it in walk, flying-vehicle, explore)\n"
   "  --view MODE          a volume's view: surface (its walls lit from the eye),\n"
   "                       volume or both (surface with --inside, else volume)\n"
-  "  --no-slices          no slices of the volume beside the view\n"
+  "  --slices, --no-slices  a volume's three slices beside the view, or not\n"
+  "                       (shown with --inside)\n"
   "  --sliders            show the sliders in headless frames too\n"
   "  --no-hud             frames without the status line and regimes\n"
   "  --no-video           no walkthrough.mp4 even when ffmpeg is there\n"
@@ -245,8 +246,13 @@ int ParseOptions(int argc, char* argv[], Options& o)
     if (flag("--headless", o.Headless, true) || flag("--no-field", o.NoField, true) ||
       flag("--no-collision", o.NoCollision, true) || flag("--sliders", o.Sliders, true) ||
       flag("--no-hud", o.NoHud, true) || flag("--no-video", o.Video, false) ||
-      flag("--dominant-axis", o.DominantAxis, true) || flag("--no-slices", o.NoSlices, true))
+      flag("--dominant-axis", o.DominantAxis, true))
     {
+      continue;
+    }
+    if (a == "--slices" || a == "--no-slices")
+    {
+      o.Slices = a == "--slices" ? 1 : 0;
       continue;
     }
     if (a == "--help" || a == "-h")
@@ -478,20 +484,7 @@ std::string SetUpField(const Options& o, wt::Scene& scene, vtkRenderer* renderer
     if (o.HasIso)
     {
       volumeField->SetIsoValue(o.Iso);
-      // What is shown is what the field's walls are: the scalars at or
-      // above the iso-value, opaque from a little above it (a ramp over 8%
-      // of the data's range: a sharper one shows the ray caster's steps as
-      // rings, seen from a voxel or two away inside a cavity), the rest
-      // transparent.
-      double range[2];
-      scene.Image->GetPointData()->GetScalars()->GetRange(range, 0);
-      const double ramp = 0.08 * (range[1] - range[0]);
-      vtkPiecewiseFunction* opacity = scene.Volume->GetProperty()->GetScalarOpacity();
-      opacity->RemoveAllPoints();
-      opacity->AddPoint(std::min(range[0], o.Iso), 0.0);
-      opacity->AddPoint(o.Iso, 0.0);
-      opacity->AddPoint(o.Iso + ramp, 0.9);
-      opacity->AddPoint(std::max(range[1], o.Iso + ramp), 0.9);
+      wt::ShowValuesAbove(scene, o.Iso);
     }
     else
     {
@@ -1590,7 +1583,7 @@ int main(int argc, char* argv[])
     }
   }
   const std::string refused = app.Views.Attach(app.Scene, app.Renderer, app.Window, app.Style,
-    o.View, !o.NoSlices, o.HasInside,
+    o.View, o.Slices < 0 ? o.HasInside : o.Slices == 1, o.HasInside,
     [](void* client, const std::string& message)
     {
       (void)client;

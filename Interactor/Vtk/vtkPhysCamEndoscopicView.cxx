@@ -39,6 +39,8 @@ struct vtkPhysCamEndoscopicView::Internals
   int Mode = VOLUME;
   double NearDistance = 0.0;
   double LightReach = 1.0;
+  double LensAngle = 90.0;
+  double OwnAngle = 0.0; // the camera's view angle before the lens (0: not in use)
   bool HasSurface = false;
   std::string LastError;
 };
@@ -250,6 +252,23 @@ double vtkPhysCamEndoscopicView::GetLightReach() const
   return this->Impl->LightReach;
 }
 
+void vtkPhysCamEndoscopicView::SetLensAngle(double degrees)
+{
+  if (!(std::isfinite(degrees) && degrees >= 0.0 && degrees < 180.0))
+  {
+    vtkErrorMacro(<< "SetLensAngle: refused, " << degrees << " is not a view angle (0 to 180 degrees)");
+    return;
+  }
+  this->Impl->LensAngle = degrees;
+  this->Show();
+  this->Modified();
+}
+
+double vtkPhysCamEndoscopicView::GetLensAngle() const
+{
+  return this->Impl->LensAngle;
+}
+
 const char* vtkPhysCamEndoscopicView::GetLastError() const
 {
   return this->Impl->LastError.c_str();
@@ -268,6 +287,20 @@ void vtkPhysCamEndoscopicView::Show()
   if (!impl.Renderer)
   {
     return;
+  }
+  vtkCamera* camera = impl.Renderer->GetActiveCamera();
+  if (impl.OwnAngle > 0.0 && (!surface || !(impl.LensAngle > 0.0)))
+  {
+    camera->SetViewAngle(impl.OwnAngle); // the camera's own angle again
+    impl.OwnAngle = 0.0;
+  }
+  if (surface && impl.LensAngle > 0.0)
+  {
+    if (!(impl.OwnAngle > 0.0))
+    {
+      impl.OwnAngle = camera->GetViewAngle();
+    }
+    camera->SetViewAngle(impl.LensAngle);
   }
   if (surface && impl.Dimmed.empty())
   {
@@ -316,6 +349,7 @@ void vtkPhysCamEndoscopicView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mode: " << GetModeName(impl.Mode) << "\n";
   os << indent << "NearDistance: " << impl.NearDistance << "\n";
   os << indent << "LightReach: " << impl.LightReach << "\n";
+  os << indent << "LensAngle: " << impl.LensAngle << "\n";
   os << indent << "Surface: " << impl.Surface->GetNumberOfCells() << " triangles\n";
   os << indent << "LastError: " << impl.LastError << "\n";
 }

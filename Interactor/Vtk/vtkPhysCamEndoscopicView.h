@@ -15,6 +15,11 @@
  *   render (the application's or the style's clipping range otherwise), so
  *   that a wall as near as the body lets it come stays in view.
  *
+ * - an endoscope's wide lens: while the walls are shown the camera's view
+ *   angle is LensAngle (90 degrees), and it is given back when they are not:
+ *   a body that keeps a wall a few millimetres away sees the wall, the way
+ *   along it and a turn, where a 30 degree view sees a patch of wall.
+ *
  * The mode shows the surface, the volume (SetVolume: the volume rendering it
  * stands beside) or both; the renderer's other lights are switched off
  * while the surface is shown and back on when it is not. SetField builds the
@@ -87,6 +92,13 @@ public:
   /// The distance at which the headlight has half its intensity (> 0).
   void SetLightReach(double distance);
   double GetLightReach() const;
+  ///@}
+
+  ///@{
+  /// The view angle while the walls are shown, degrees in (0, 180); 0: the
+  /// camera's own. 90 by default.
+  void SetLensAngle(double degrees);
+  double GetLensAngle() const;
   ///@}
 
   const char* GetLastError() const;

@@ -66,6 +66,10 @@ def test_package_exports_the_classes():
         "vtkInteractorStylePhysicalCamera",
         "vtkPhysicalCameraController",
         "vtkPhysicalCameraParameters",
+        "vtkPhysCamBoundarySurface",
+        "vtkPhysCamCameraPath",
+        "vtkPhysCamEndoscopicView",
+        "vtkPhysCamSliceViews",
         "vtkProximityField",
         "vtkSpaceballDevice",
         "vtkVolumeProximityField",
@@ -524,3 +528,69 @@ def test_volume_field_from_python():
     field.SetIsoValue(100.0)
     field.Update()
     assert "outside the data's range" in errors.last
+
+
+def test_a_flight_recorded_as_a_camera_path_is_written_read_and_played_back(tmp_path):
+    """From Python: a flight's poses recorded after each Advance, written as
+    the walkthrough's camera-path.vtp and read back bit for bit, played back
+    at a pose's own time; a NaN pose refused by name."""
+    from physcam import vtkPhysCamCameraPath
+    renderer, style = make_scene()
+    camera = renderer.GetActiveCamera()
+    path = vtkPhysCamCameraPath()
+    style.SetDrivingForce(0.0, 0.0, -1.0)
+    for n in range(20):
+        assert style.Advance(0.05)
+        assert path.Record(0.05 * (n + 1), camera), path.GetLastError()
+    name = str(tmp_path / "camera-path.vtp")
+    assert path.WriteFile(name), path.GetLastError()
+    read = vtkPhysCamCameraPath()
+    assert read.ReadFile(name), read.GetLastError()
+    assert read.GetNumberOfPoses() == 20
+    for i in range(20):
+        a, b = [0.0] * 3, [0.0] * 3
+        path.GetPosition(i, a)
+        read.GetPosition(i, b)
+        assert a == b and path.GetTime(i) == read.GetTime(i)
+    from vtkmodules.vtkRenderingCore import vtkCamera
+    other = vtkCamera()
+    assert read.Interpolate(read.GetTime(7), other)
+    expected = [0.0] * 3
+    read.GetPosition(7, expected)
+    assert list(other.GetPosition()) == expected
+    assert not path.AddPose(2.0, [float("nan"), 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0], 30.0)
+    assert "pose 21" in path.GetLastError() and "not a finite number" in path.GetLastError()
+
+
+def test_the_walls_of_a_volumes_cavity_from_python():
+    """From Python: a spherical cavity's field, its walls as a surface within
+    a tenth of a voxel of the sphere (radius 6, h = 1: the sag h^2/(8R) is
+    0.02, three times over 0.06), and the endoscopic view's modes."""
+    import math
+    from physcam import vtkPhysCamBoundarySurface, vtkPhysCamEndoscopicView, vtkVolumeProximityField
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    image = vtkImageData()
+    image.SetDimensions(17, 17, 17)
+    image.SetOrigin(-8.0, -8.0, -8.0)
+    values = vtkDoubleArray()
+    values.SetName("density")
+    for n in range(image.GetNumberOfPoints()):
+        values.InsertNextValue(math.dist(image.GetPoint(n), (0.0, 0.0, 0.0)) - 6.0)
+    image.GetPointData().SetScalars(values)
+    field = vtkVolumeProximityField()
+    field.SetInputData(image)
+    field.SetIsoValue(0.0)
+    walls = vtkPhysCamBoundarySurface()
+    walls.SetInputConnection(field.GetOutputPort())
+    walls.Update()
+    surface = walls.GetOutput()
+    inner = [surface.GetPoint(i) for i in range(surface.GetNumberOfPoints())
+             if math.dist(surface.GetPoint(i), (0.0, 0.0, 0.0)) < 7.5]
+    assert len(inner) > 200
+    assert max(abs(math.dist(p, (0.0, 0.0, 0.0)) - 6.0) for p in inner) < 0.1
+    view = vtkPhysCamEndoscopicView()
+    assert view.SetField(field.GetOutput())
+    assert vtkPhysCamEndoscopicView.GetModeFromName("both") == vtkPhysCamEndoscopicView.BOTH
+    view.SetMode(vtkPhysCamEndoscopicView.SURFACE)
+    assert view.GetActor().GetVisibility()

@@ -189,6 +189,7 @@ TEST(EndoscopicView, FromInsideACavityTheCentreShowsTheLitWall)
   renderer->ResetCameraClippingRange();
 
   view->SetMode(vtkPhysCamEndoscopicView::SURFACE);
+  EXPECT_EQ(camera->GetViewAngle(), 90.0) << "the endoscope's lens";
   window->Render();
   double range[2];
   camera->GetClippingRange(range);
@@ -199,6 +200,7 @@ TEST(EndoscopicView, FromInsideACavityTheCentreShowsTheLitWall)
   EXPECT_LT(deviation, 20.0) << "a smooth wall";
 
   view->SetMode(vtkPhysCamEndoscopicView::VOLUME);
+  EXPECT_EQ(camera->GetViewAngle(), 60.0) << "the camera's own angle, given back";
   window->Render();
   double background = 0.0;
   Statistics(Pixels(window), 320, 160, 120, 20, background, deviation);

@@ -682,7 +682,9 @@ def test_the_body_stays_in_a_volumes_cavity(folder):
     volume = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data",
                           "phantom.vti")
     shot = os.path.join(folder, "inside.png")
-    program = walkthrough(folder, "--inside", "22,1,1", "--iso", "30", "--screenshot", shot, volume)
+    # Without the slices: the HUD's contact tag is looked at, at 480 x 300.
+    program = walkthrough(folder, "--inside", "22,1,1", "--iso", "30", "--no-slices",
+                          "--screenshot", shot, volume)
     try:
         start = program.open_window(timeout=120.0)
         assert start[0] == [22.0, 1.0, 1.0], start
