@@ -59,9 +59,9 @@ double DistanceAt(vtkImageData* field, const double world[3])
 }
 } // namespace
 
-std::string VolumeViews::Attach(const Scene& scene, vtkRenderer* renderer,
-  vtkRenderWindow* window, vtkInteractorStylePhysicalCamera* style, const std::string& mode,
-  bool slices, bool inside, void (*tell)(void*, const std::string&), void* client)
+std::string VolumeViews::Attach(const Scene& scene, vtkRenderer* renderer, vtkRenderWindow* window,
+  vtkInteractorStylePhysicalCamera* style, const std::string& mode, bool slices, bool inside,
+  void (*tell)(void*, const std::string&), void* client)
 {
   int chosen = mode.empty()
     ? (inside ? vtkPhysCamEndoscopicView::SURFACE : vtkPhysCamEndoscopicView::VOLUME)
@@ -83,7 +83,8 @@ std::string VolumeViews::Attach(const Scene& scene, vtkRenderer* renderer,
   this->HasSurface = scene.Collision && this->Endoscopy->SetField(scene.Collision);
   if (!this->HasSurface)
   {
-    tell(client, std::string("no endoscopic view: ") +
+    tell(client,
+      std::string("no endoscopic view: ") +
         (scene.Collision ? this->Endoscopy->GetLastError() : "the volume has no field"));
     chosen = vtkPhysCamEndoscopicView::VOLUME;
   }

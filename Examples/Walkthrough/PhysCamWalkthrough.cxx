@@ -887,44 +887,12 @@ struct ClickOnSlices : vtkCommand
   }
 };
 
-int RunInteractive(App& app)
+// A 6-DOF device: the one asked for, or the first found (quietly: most
+// machines have none), now or when plugged in; the user's pipeline settings
+// and its messages on the status line. Returns -1 to go on, else the exit code.
+int OpenDevice(App& app)
 {
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(app.Window);
-  interactor->SetInteractorStyle(app.Style);
-  interactor->SetDesiredUpdateRate(25.0); // volumes lower their sampling to keep this
-  interactor->SetStillUpdateRate(0.5);
-  app.Style->SetHelpVisible(true);
-  app.Windowed = true;
-  if (!app.Opt.NoHud)
-  {
-    AddDevicePages(app);
-    app.Hud.CreateSliders(interactor); // shown: V hides them
-  }
-  vtkNew<vtkCallbackCommand> keys;
-  keys->SetClientData(&app);
-  keys->SetCallback([](vtkObject* caller, unsigned long, void* client, void*)
-    { static_cast<App*>(client)->OnKey(static_cast<vtkRenderWindowInteractor*>(caller)); });
-  interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
-  vtkNew<vtkCallbackCommand> resize;
-  resize->SetClientData(&app);
-  resize->SetCallback(
-    [](vtkObject*, unsigned long, void* client, void*)
-    {
-      auto* a = static_cast<App*>(client);
-      const int* size = a->Window->GetSize();
-      a->Hud.Resize(a->Views.Resize(size[0], size[1]), size[1]);
-    });
-  app.Window->AddObserver(vtkCommand::WindowResizeEvent, resize);
-  // A click on a slice sets the camera there: before the style, which then
-  // does not turn on it.
-  vtkNew<ClickOnSlices> click;
-  click->Application = &app;
-  interactor->AddObserver(vtkCommand::LeftButtonPressEvent, click, 1.0);
-
-  // A 6-DOF device: the one asked for, or the first found (quietly: most
-  // machines have none), now or when plugged in.
-  vtkNew<vtkCallbackCommand> quiet;
+  vtkNew<vtkCallbackCommand> quiet; // the device holds it
   const bool asked = !app.Opt.Replay.empty() || !app.Opt.Serial.empty();
   if (!app.Opt.Replay.empty())
   {
@@ -977,6 +945,49 @@ int RunInteractive(App& app)
     });
   app.Device->AddObserver(vtkSpaceballDevice::DeviceConnectedEvent, deviceMessage);
   app.Device->AddObserver(vtkSpaceballDevice::DeviceDisconnectedEvent, deviceMessage);
+  return -1;
+}
+
+int RunInteractive(App& app)
+{
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(app.Window);
+  interactor->SetInteractorStyle(app.Style);
+  interactor->SetDesiredUpdateRate(25.0); // volumes lower their sampling to keep this
+  interactor->SetStillUpdateRate(0.5);
+  app.Style->SetHelpVisible(true);
+  app.Windowed = true;
+  if (!app.Opt.NoHud)
+  {
+    AddDevicePages(app);
+    app.Hud.CreateSliders(interactor); // shown: V hides them
+  }
+  vtkNew<vtkCallbackCommand> keys;
+  keys->SetClientData(&app);
+  keys->SetCallback([](vtkObject* caller, unsigned long, void* client, void*)
+    { static_cast<App*>(client)->OnKey(static_cast<vtkRenderWindowInteractor*>(caller)); });
+  interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
+  vtkNew<vtkCallbackCommand> resize;
+  resize->SetClientData(&app);
+  resize->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void*)
+    {
+      auto* a = static_cast<App*>(client);
+      const int* size = a->Window->GetSize();
+      a->Hud.Resize(a->Views.Resize(size[0], size[1]), size[1]);
+    });
+  app.Window->AddObserver(vtkCommand::WindowResizeEvent, resize);
+  // A click on a slice sets the camera there: before the style, which then
+  // does not turn on it.
+  vtkNew<ClickOnSlices> click;
+  click->Application = &app;
+  interactor->AddObserver(vtkCommand::LeftButtonPressEvent, click, 1.0);
+
+  const int opened = OpenDevice(app);
+  if (opened >= 0)
+  {
+    return opened;
+  }
   app.Style->AddInputSource(app.Device); // the style hands it its interactor
   interactor->Initialize();
   if (app.Device->IsConnected())

@@ -29,7 +29,8 @@ std::string ParseLines(
   std::string line;
   if (!std::getline(in, line) || line != "physcam-camera-path 1")
   {
-    return "'" + name + "' line 1: not a camera path (it must start with \"physcam-camera-path 1\")";
+    return "'" + name +
+      "' line 1: not a camera path (it must start with \"physcam-camera-path 1\")";
   }
   int number = 1;
   while (std::getline(in, line))
@@ -106,9 +107,8 @@ double AngleBetween(const double a[3], const double b[3])
 
 std::string CheckCameraPose(const CameraPose& p)
 {
-  const double values[11] = { p.Time, p.Position[0], p.Position[1], p.Position[2],
-    p.FocalPoint[0], p.FocalPoint[1], p.FocalPoint[2], p.ViewUp[0], p.ViewUp[1], p.ViewUp[2],
-    p.ViewAngle };
+  const double values[11] = { p.Time, p.Position[0], p.Position[1], p.Position[2], p.FocalPoint[0],
+    p.FocalPoint[1], p.FocalPoint[2], p.ViewUp[0], p.ViewUp[1], p.ViewUp[2], p.ViewAngle };
   if (!std::all_of(values, values + 11, [](double v) { return std::isfinite(v); }))
   {
     return "a value is not a finite number";
@@ -178,9 +178,9 @@ std::string FormatCameraPathText(const std::vector<CameraPose>& poses)
   for (const CameraPose& p : poses)
   {
     std::snprintf(line, sizeof(line),
-      "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", p.Time,
-      p.Position[0], p.Position[1], p.Position[2], p.FocalPoint[0], p.FocalPoint[1],
-      p.FocalPoint[2], p.ViewUp[0], p.ViewUp[1], p.ViewUp[2], p.ViewAngle);
+      "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", p.Time, p.Position[0],
+      p.Position[1], p.Position[2], p.FocalPoint[0], p.FocalPoint[1], p.FocalPoint[2], p.ViewUp[0],
+      p.ViewUp[1], p.ViewUp[2], p.ViewAngle);
     text += line;
   }
   return text;

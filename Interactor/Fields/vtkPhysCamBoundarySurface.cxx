@@ -3,9 +3,9 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkIdList.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -78,10 +78,10 @@ vtkSmartPointer<vtkImageData> Bordered(
       for (int i = -1; i <= dims[0]; ++i, ++to)
       {
         const bool border = i < 0 || j < 0 || k < 0 || i >= dims[0] || j >= dims[1] || k >= dims[2];
-        *to = border ? outside
-                     : static_cast<float>(distance->GetComponent(
-                         i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k),
-                         0));
+        *to = border
+          ? outside
+          : static_cast<float>(distance->GetComponent(
+              i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k), 0));
       }
     }
   }
@@ -126,7 +126,8 @@ int vtkPhysCamBoundarySurface::RequestData(
   input->GetSpacing(spacing);
   // Beyond the image, free: half a cell out of the last points, where the
   // walls of a visible border point close.
-  const double cell = std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
+  const double cell =
+    std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) });
   vtkSmartPointer<vtkImageData> padded =
     Bordered(input, distance, dims, static_cast<float>(this->Value + 0.5 * cell));
   this->UpdateProgress(0.2);

@@ -148,8 +148,8 @@ bool vtkPhysCamCameraPath::AddPose(double time, const double position[3],
   }
   if (poses.size() >= physcam::MaxCameraPathPoses)
   {
-    return this->Refuse(name + "the path holds its most poses, " +
-      std::to_string(physcam::MaxCameraPathPoses));
+    return this->Refuse(
+      name + "the path holds its most poses, " + std::to_string(physcam::MaxCameraPathPoses));
   }
   this->Impl->Poses.push_back(pose);
   this->Impl->SplineCurrent = false;
@@ -164,8 +164,8 @@ bool vtkPhysCamCameraPath::Record(double time, vtkCamera* camera)
   {
     return this->Refuse("Record: refused, no camera");
   }
-  return this->AddPose(time, camera->GetPosition(), camera->GetFocalPoint(),
-    camera->GetViewUp(), camera->GetViewAngle());
+  return this->AddPose(time, camera->GetPosition(), camera->GetFocalPoint(), camera->GetViewUp(),
+    camera->GetViewAngle());
 }
 
 vtkIdType vtkPhysCamCameraPath::GetNumberOfPoses() const
@@ -178,15 +178,15 @@ namespace
 const physcam::CameraPose* PoseAt(const std::vector<physcam::CameraPose>& poses, vtkIdType i)
 {
   return i >= 0 && static_cast<std::size_t>(i) < poses.size() ? &poses[static_cast<std::size_t>(i)]
-                                                               : nullptr;
+                                                              : nullptr;
 }
 } // namespace
 
 #define PHYSCAM_POSE_OR(i, fallback)                                                               \
-  const physcam::CameraPose* pose = PoseAt(this->Impl->Poses, i);                                 \
+  const physcam::CameraPose* pose = PoseAt(this->Impl->Poses, i);                                  \
   if (!pose)                                                                                       \
   {                                                                                                \
-    this->Refuse("pose " + std::to_string(i) + " is not one of the path's " +                     \
+    this->Refuse("pose " + std::to_string(i) + " is not one of the path's " +                      \
       std::to_string(this->Impl->Poses.size()));                                                   \
     fallback;                                                                                      \
   }
@@ -199,19 +199,19 @@ double vtkPhysCamCameraPath::GetTime(vtkIdType i)
 
 void vtkPhysCamCameraPath::GetPosition(vtkIdType i, double position[3])
 {
-  PHYSCAM_POSE_OR(i, std::fill(position, position + 3, 0.0); return)
+  PHYSCAM_POSE_OR(i, std::fill(position, position + 3, 0.0); return )
   std::copy(pose->Position, pose->Position + 3, position);
 }
 
 void vtkPhysCamCameraPath::GetFocalPoint(vtkIdType i, double focalPoint[3])
 {
-  PHYSCAM_POSE_OR(i, std::fill(focalPoint, focalPoint + 3, 0.0); return)
+  PHYSCAM_POSE_OR(i, std::fill(focalPoint, focalPoint + 3, 0.0); return )
   std::copy(pose->FocalPoint, pose->FocalPoint + 3, focalPoint);
 }
 
 void vtkPhysCamCameraPath::GetViewUp(vtkIdType i, double viewUp[3])
 {
-  PHYSCAM_POSE_OR(i, std::fill(viewUp, viewUp + 3, 0.0); return)
+  PHYSCAM_POSE_OR(i, std::fill(viewUp, viewUp + 3, 0.0); return )
   std::copy(pose->ViewUp, pose->ViewUp + 3, viewUp);
 }
 
@@ -322,8 +322,8 @@ vtkIdType vtkPhysCamCameraPath::Thin(vtkIdType maximum)
 
 vtkIdType vtkPhysCamCameraPath::GetNumberOfThinnedPoses(vtkIdType maximum) const
 {
-  return static_cast<vtkIdType>(physcam::ThinCameraPath(this->Impl->Poses.size(),
-    static_cast<std::size_t>(std::max<vtkIdType>(maximum, 2)))
+  return static_cast<vtkIdType>(physcam::ThinCameraPath(
+    this->Impl->Poses.size(), static_cast<std::size_t>(std::max<vtkIdType>(maximum, 2)))
                                   .size());
 }
 
@@ -426,7 +426,8 @@ bool vtkPhysCamCameraPath::ReadFile(const char* fileName)
 bool vtkPhysCamCameraPath::ReadPolyline(const std::string& name)
 {
   std::uint64_t size = 0;
-  std::string bad = physcam::files::CheckRegularFile(name, MaxPathFileBytes, "a camera path", &size);
+  std::string bad =
+    physcam::files::CheckRegularFile(name, MaxPathFileBytes, "a camera path", &size);
   if (!bad.empty())
   {
     return this->Refuse(bad);

@@ -256,7 +256,8 @@ void vtkPhysCamEndoscopicView::SetLensAngle(double degrees)
 {
   if (!(std::isfinite(degrees) && degrees >= 0.0 && degrees < 180.0))
   {
-    vtkErrorMacro(<< "SetLensAngle: refused, " << degrees << " is not a view angle (0 to 180 degrees)");
+    vtkErrorMacro(<< "SetLensAngle: refused, " << degrees
+                  << " is not a view angle (0 to 180 degrees)");
     return;
   }
   this->Impl->LensAngle = degrees;

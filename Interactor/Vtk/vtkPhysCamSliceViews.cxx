@@ -39,8 +39,8 @@ constexpr vtkIdType MaxPathPoints = 100000;
 
 // The world's view of each slice: its direction of projection and view up
 // (axial from above, coronal from behind, sagittal from +x).
-constexpr double SliceView[3][2][3] = { { { 0, 0, -1 }, { 0, 1, 0 } },
-  { { 0, 1, 0 }, { 0, 0, 1 } }, { { -1, 0, 0 }, { 0, 0, 1 } } };
+constexpr double SliceView[3][2][3] = { { { 0, 0, -1 }, { 0, 1, 0 } }, { { 0, 1, 0 }, { 0, 0, 1 } },
+  { { -1, 0, 0 }, { 0, 0, 1 } } };
 
 struct Slice
 {
@@ -56,7 +56,7 @@ struct Slice
   int Up = 1;                   // its axis up on the screen
   double Toward = 1.0;          // the side of the plane the slice's camera is on
   double UpSign = 1.0;
-  int Index = -1;               // the voxel plane shown
+  int Index = -1; // the voxel plane shown
 };
 } // namespace
 
@@ -81,7 +81,10 @@ struct vtkPhysCamSliceViews::Internals
   std::string LastError;
 
   bool HasImage() const { return this->Frame != nullptr; }
-  double Voxel() const { return std::min({ this->Spacing[0], this->Spacing[1], this->Spacing[2] }); }
+  double Voxel() const
+  {
+    return std::min({ this->Spacing[0], this->Spacing[1], this->Spacing[2] });
+  }
   double Plane(const Slice& s) const
   {
     return this->Origin[s.Axis] + s.Index * this->Spacing[s.Axis];
@@ -256,8 +259,9 @@ bool vtkPhysCamSliceViews::SetField(vtkImageData* field, const char* arrayName)
   {
     impl.LastError = !impl.HasImage()
       ? "no outline: the slices have no image"
-      : (!distance ? std::string("no outline: the field has no one-component array \"") + name + "\""
-                   : "no outline: the field's grid is not the image's");
+      : (!distance
+            ? std::string("no outline: the field has no one-component array \"") + name + "\""
+            : "no outline: the field's grid is not the image's");
     vtkErrorMacro(<< impl.LastError);
     return false;
   }
@@ -407,8 +411,8 @@ void vtkPhysCamSliceViews::FrameSliceCamera(int i)
     extent[c] = (impl.Dims[c] - 1) * impl.Spacing[c];
     center[c] = impl.Origin[c] + 0.5 * extent[c];
   }
-  const double diagonal = std::sqrt(extent[0] * extent[0] + extent[1] * extent[1] +
-    extent[2] * extent[2]) + impl.Voxel();
+  const double diagonal =
+    std::sqrt(extent[0] * extent[0] + extent[1] * extent[1] + extent[2] * extent[2]) + impl.Voxel();
   vtkCamera* camera = s.Renderer->GetActiveCamera();
   double position[3] = { center[0], center[1], center[2] };
   position[s.Axis] += s.Toward * 2.0 * diagonal;
@@ -438,8 +442,8 @@ void vtkPhysCamSliceViews::MoveSlice(int i, const double frame[3])
   Slice& s = impl.Slices[i];
   const int a = s.Axis;
   const double at = std::round((frame[a] - impl.Origin[a]) / impl.Spacing[a]);
-  const int index =
-    static_cast<int>(std::max(0.0, std::min<double>(impl.Dims[a] - 1, std::isfinite(at) ? at : 0.0)));
+  const int index = static_cast<int>(
+    std::max(0.0, std::min<double>(impl.Dims[a] - 1, std::isfinite(at) ? at : 0.0)));
   // The marks just over the slice, toward its camera.
   const double lift = s.Toward * 0.01 * impl.Spacing[a];
   s.Flatten->Identity();

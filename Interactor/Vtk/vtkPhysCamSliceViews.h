@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhysCamSliceViews
- * @brief   three slices of a volume that follow a camera: where it is, where it looks, where it went
+ * @brief   three slices of a volume that follow a camera: where it is, where it looks, where it
+ * went
  *
  * Beside the 3D view, three orthogonal slices of a volume (axial, coronal,
  * sagittal), each in a renderer of its own, stacked in a column of the

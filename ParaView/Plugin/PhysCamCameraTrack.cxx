@@ -3,12 +3,12 @@
 
 #include "vtkPhysCamCameraPath.h"
 
-#include <vtkSMPropertyHelper.h>
+#include <vtkNew.h>
 #include <vtkSMParaViewPipelineController.h>
+#include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
 #include <vtkSMSession.h>
 #include <vtkSMSessionProxyManager.h>
-#include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
@@ -104,7 +104,8 @@ std::string MakeCameraTrack(vtkSMProxy* view, vtkPhysCamCameraPath* path, int& k
   vtkSMPropertyHelper(scene, "StartTime").Set(start);
   vtkSMPropertyHelper(scene, "EndTime").Set(end);
   vtkSMPropertyHelper(scene, "NumberOfFrames")
-    .Set(std::max(2, static_cast<int>(std::lround((end - start) * CameraTrackFramesPerSecond)) + 1));
+    .Set(
+      std::max(2, static_cast<int>(std::lround((end - start) * CameraTrackFramesPerSecond)) + 1));
   scene->UpdateVTKObjects();
   keyframes = static_cast<int>(kept);
   return "";

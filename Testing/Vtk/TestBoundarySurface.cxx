@@ -28,8 +28,8 @@ namespace
 {
 // An image whose scalars are f(world point), on dims points of spacing h,
 // its index axes turned by angle about z.
-vtkSmartPointer<vtkImageData> Sampled(const int dims[3], double h, double angle,
-  const std::function<double(const double*)>& f)
+vtkSmartPointer<vtkImageData> Sampled(
+  const int dims[3], double h, double angle, const std::function<double(const double*)>& f)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(dims);
@@ -66,40 +66,74 @@ vtkSmartPointer<vtkPolyData> Walls(vtkImageData* image)
   return out;
 }
 
-// The largest distance of a point of surface from the analytic boundary
-// (level(x) = 0 there; the level grows into the walls, where it is the
-// visible values), and whether every normal points where the level falls:
-// into the free space. Points on the image's closing faces (beyond
-// its last points, in its turned frame: the outside counts as free there)
-// are counted in closing, not checked.
-void Against(vtkPolyData* surface, vtkImageData* image,
-  const std::function<double(const double*)>& distance, double& worst, bool& outward,
-  int& closing)
+// How the walls of image's field fit the analytic boundary (level(x) = 0
+// there; the level grows into the walls, where it is the visible values):
+// the largest distance of a point from it, whether every normal points where
+// the level falls (into the free space), how many triangles face the other
+// way (their corners' order against their normals: a renderer that lights
+// both sides lights a back with the normal reversed, so a wall seen from its
+// back is dark). Points on the image's closing faces (beyond its last points,
+// in its turned frame: the outside counts as free there) are counted in
+// Closing, not checked.
+struct Fit
 {
-  worst = 0.0;
-  outward = true;
-  closing = 0;
+  vtkIdType Triangles = 0;
+  double Worst = 0.0;
+  bool Outward = true;
+  int Closing = 0;
+  int Backwards = 0;
+};
+
+Fit Against(vtkImageData* image, const std::function<double(const double*)>& level)
+{
+  Fit fit;
+  vtkSmartPointer<vtkPolyData> surface = Walls(image);
+  fit.Triangles = surface->GetNumberOfCells();
   vtkDataArray* normals = surface->GetPointData()->GetNormals();
-  ASSERT_NE(normals, nullptr);
+  if (!normals)
+  {
+    fit.Outward = false;
+    return fit;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
   for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
   {
     double x[3], n[3], index[3];
     surface->GetPoint(i, x);
     image->TransformPhysicalPointToContinuousIndex(x, index);
-    int dims[3];
-    image->GetDimensions(dims);
-    if (index[0] > dims[0] - 1 + 1e-6 || index[1] > dims[1] - 1 + 1e-6 ||
-      index[2] > dims[2] - 1 + 1e-6 || index[0] < -1e-6 || index[1] < -1e-6 || index[2] < -1e-6)
+    bool beyond = false;
+    for (int a = 0; a < 3; ++a)
     {
-      ++closing;
+      beyond = beyond || index[a] > dims[a] - 1 + 1e-6 || index[a] < -1e-6;
+    }
+    if (beyond)
+    {
+      ++fit.Closing;
       continue;
     }
     normals->GetTuple(i, n);
-    worst = std::max(worst, std::fabs(distance(x)));
+    fit.Worst = std::max(fit.Worst, std::fabs(level(x)));
     const double e = 1e-3;
     const double ahead[3] = { x[0] + e * n[0], x[1] + e * n[1], x[2] + e * n[2] };
-    outward = outward && distance(ahead) < distance(x);
+    fit.Outward = fit.Outward && level(ahead) < level(x);
   }
+  vtkNew<vtkIdList> corners;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, corners);
+    double a[3], b[3], d[3], n[3];
+    surface->GetPoint(corners->GetId(0), a);
+    surface->GetPoint(corners->GetId(1), b);
+    surface->GetPoint(corners->GetId(2), d);
+    normals->GetTuple(corners->GetId(0), n);
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+    const double front[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    fit.Backwards += front[0] * n[0] + front[1] * n[1] + front[2] * n[2] < 0.0 ? 1 : 0;
+  }
+  return fit;
 }
 } // namespace
 
@@ -116,37 +150,12 @@ TEST(BoundarySurface, TheWallsOfASphericalCavityLieWithinATenthOfAVoxelOfTheSphe
   const int dims[3] = { 25, 25, 25 };
   const auto sphere = [](const double* x)
   { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - 9.0; };
-  vtkSmartPointer<vtkImageData> image = Sampled(dims, 1.0, 25.0 * M_PI / 180.0, sphere);
-  vtkSmartPointer<vtkPolyData> walls = Walls(image);
-  ASSERT_GT(walls->GetNumberOfCells(), 1000);
-  double worst = 0.0;
-  bool outward = false;
-  int closing = 0;
-  Against(walls, image, sphere, worst, outward, closing);
-  EXPECT_LT(worst, 0.1);
-  EXPECT_GT(closing, 0) << "the walls reach the image's faces, where they close";
-  EXPECT_TRUE(outward) << "the normals point into the cavity, toward a camera inside it";
-  // And each triangle's front (its corners' order) faces the way its
-  // normals do: a renderer that lights both sides lights the back with the
-  // normal reversed, so a wall seen from its back is dark.
-  vtkDataArray* normals = walls->GetPointData()->GetNormals();
-  vtkNew<vtkIdList> corners;
-  int against = 0;
-  for (vtkIdType c = 0; c < walls->GetNumberOfCells(); ++c)
-  {
-    walls->GetCellPoints(c, corners);
-    double a[3], b[3], d[3], n[3];
-    walls->GetPoint(corners->GetId(0), a);
-    walls->GetPoint(corners->GetId(1), b);
-    walls->GetPoint(corners->GetId(2), d);
-    normals->GetTuple(corners->GetId(0), n);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double v[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
-    const double front[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
-    against += front[0] * n[0] + front[1] * n[1] + front[2] * n[2] < 0.0 ? 1 : 0;
-  }
-  EXPECT_EQ(against, 0);
+  const Fit fit = Against(Sampled(dims, 1.0, 25.0 * M_PI / 180.0, sphere), sphere);
+  EXPECT_GT(fit.Triangles, 1000);
+  EXPECT_LT(fit.Worst, 0.1);
+  EXPECT_GT(fit.Closing, 0) << "the walls reach the image's faces, where they close";
+  EXPECT_TRUE(fit.Outward) << "the normals point into the cavity, toward a camera inside it";
+  EXPECT_EQ(fit.Backwards, 0);
 }
 
 // The torus's cavity, R = 8, r = 3.5 (the walls where its tube's distance is
@@ -161,15 +170,11 @@ TEST(BoundarySurface, TheWallsOfATorusCavityLieWithinATenthOfAVoxelOfTheTorus)
     const double ring = std::sqrt(x[0] * x[0] + x[1] * x[1]) - 8.0;
     return std::sqrt(ring * ring + x[2] * x[2]) - 3.5;
   };
-  vtkSmartPointer<vtkImageData> image = Sampled(dims, 0.8, 40.0 * M_PI / 180.0, torus);
-  vtkSmartPointer<vtkPolyData> walls = Walls(image);
-  ASSERT_GT(walls->GetNumberOfCells(), 1000);
-  double worst = 0.0;
-  bool outward = false;
-  int closing = 0;
-  Against(walls, image, torus, worst, outward, closing);
-  EXPECT_LT(worst, 0.08);
-  EXPECT_TRUE(outward);
+  const Fit fit = Against(Sampled(dims, 0.8, 40.0 * M_PI / 180.0, torus), torus);
+  EXPECT_GT(fit.Triangles, 1000);
+  EXPECT_LT(fit.Worst, 0.08);
+  EXPECT_TRUE(fit.Outward);
+  EXPECT_EQ(fit.Backwards, 0);
 }
 
 // A cavity cut by the image's faces (a ball of radius 9 in an image of

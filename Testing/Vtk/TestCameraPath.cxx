@@ -188,7 +188,8 @@ TEST(CameraPath, FilesWithNanPosesOrTimesOutOfOrderAreRefusedByName)
   // Times 0, 2, 1.
   WritePolyline(Temporary("order.vtp"), { 0.0, 2.0, 1.0 }, { 0, 0, 0, 1, 0, 0, 2, 0, 0 });
   EXPECT_FALSE(path->ReadFile(Temporary("order.vtp").c_str()));
-  EXPECT_TRUE(errors.LastContains({ "order.vtp", "pose 3", "times must increase", "pose 2 is at 2 s" }));
+  EXPECT_TRUE(
+    errors.LastContains({ "order.vtp", "pose 3", "times must increase", "pose 2 is at 2 s" }));
   // The same in the text file.
   WriteText(Temporary("order.txt"),
     "physcam-camera-path 1\n0 0 0 0 0 0 -1 0 1 0 30\n2 0 0 1 0 0 -1 0 1 0 30\n"

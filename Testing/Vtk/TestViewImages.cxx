@@ -36,8 +36,8 @@ vtkSmartPointer<vtkImageData> Cavity(
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(dims);
   image->SetSpacing(h);
-  image->SetOrigin(-0.5 * (dims[0] - 1) * h[0], -0.5 * (dims[1] - 1) * h[1],
-    -0.5 * (dims[2] - 1) * h[2]);
+  image->SetOrigin(
+    -0.5 * (dims[0] - 1) * h[0], -0.5 * (dims[1] - 1) * h[1], -0.5 * (dims[2] - 1) * h[2]);
   const double d[9] = { std::cos(angle), -std::sin(angle), 0.0, std::sin(angle), std::cos(angle),
     0.0, 0.0, 0.0, 1.0 };
   image->SetDirectionMatrix(d);
@@ -50,7 +50,8 @@ vtkSmartPointer<vtkImageData> Cavity(
     image->GetPoint(n, x);
     values->SetValue(n,
       std::sqrt((x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
-        (x[2] - c[2]) * (x[2] - c[2])) - radius);
+        (x[2] - c[2]) * (x[2] - c[2])) -
+        radius);
   }
   image->GetPointData()->SetScalars(values);
   return image;
@@ -81,8 +82,8 @@ vtkSmartPointer<vtkUnsignedCharArray> Pixels(vtkRenderWindow* window)
 }
 
 // Mean and standard deviation of the grey of a square of side 2·half about (x, y).
-void Statistics(vtkUnsignedCharArray* pixels, int width, int x, int y, int half, double& mean,
-  double& deviation)
+void Statistics(
+  vtkUnsignedCharArray* pixels, int width, int x, int y, int half, double& mean, double& deviation)
 {
   double sum = 0.0, sum2 = 0.0;
   int n = 0;

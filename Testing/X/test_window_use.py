@@ -706,7 +706,9 @@ def test_the_body_stays_in_a_volumes_cavity(folder):
     sample.SetSourceData(reader.GetOutput())
     sample.Update()
     value = sample.GetOutput().GetPointData().GetScalars().GetTuple1(0)
-    tag = pixels(shot, 285 // 2, 34 // 2, 340 // 2, 56 // 2, red)
+    # The contact tag's box: the HUD draws it at fixed pixels, whatever the
+    # window's size (x 285 to 340, y 34 to 56 from the top).
+    tag = pixels(shot, 285, 34, 340, 56, red)
     print("rested at %s, moved %.2f, the phantom's value there %.1f; red pixels in the "
           "contact tag %d" % (end[0], moved(start, end), value, tag))
     assert moved(start, end) > 2.0, "the pushes moved the camera"
