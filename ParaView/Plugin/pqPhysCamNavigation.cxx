@@ -916,6 +916,12 @@ void pqPhysCamNavigation::setBrake(bool on)
 void pqPhysCamNavigation::onViewChanged(pqView* view)
 {
   this->stopMoving();
+  if (this->Recording && view != this->View)
+  {
+    // A flight is the view's: the recording ends there, as the track of the
+    // view it was flown in.
+    this->setRecording(false);
+  }
   if (this->Widget)
   {
     this->Widget->removeEventFilter(this);
