@@ -248,6 +248,7 @@ void Hud::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
                       "Page Down / Page Up  the next / previous page of sliders\n"
                       "C  record the camera path / stop and export it     Print  screenshot\n"
                       "T  next target: camera, flashlight, sculpture, orbit\n"
+                      "I  a volume's view: walls, volume, both     L  its slices (a click: there)\n"
                       "Device buttons: 1 brake, 2 next preset, 3 next target");
   impl.Keys->SetVisibility(false);
   const char* names[6] = { "x", "y", "z", "rx", "ry", "rz" };

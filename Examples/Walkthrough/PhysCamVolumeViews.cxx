@@ -197,7 +197,8 @@ std::string VolumeViews::Click(int x, int y)
   camera->SetFocalPoint(world[0] + focal[0] - position[0], world[1] + focal[1] - position[1],
     world[2] + focal[2] - position[2]);
   this->Renderer->ResetCameraClippingRange();
-  this->Style->Advance(0.0); // the model takes the new pose, at rest
+  this->Style->ResetState(); // there at rest: the model takes the new pose
+  this->Style->Advance(0.0);
   return std::string("camera set to ") + where + " (" + name + " slice)";
 }
 
