@@ -245,10 +245,9 @@ void Hud::Attach(vtkRenderer* renderer, vtkInteractorStylePhysicalCamera* style)
   impl.Keys->SetInput("Walkthrough\n"
                       "V  sliders on/off     P  save parameters     O  load them\n"
                       "B  bind the parameters to the file opened (restored when it is)\n"
-                      "Page Down / Page Up  the next / previous page of sliders\n"
+                      "Page Down / Page Up  sliders' pages     I / L  a volume's view / slices\n"
                       "C  record the camera path / stop and export it     Print  screenshot\n"
                       "T  next target: camera, flashlight, sculpture, orbit\n"
-                      "I  a volume's view: walls, volume, both     L  its slices (a click: there)\n"
                       "Device buttons: 1 brake, 2 next preset, 3 next target");
   impl.Keys->SetVisibility(false);
   const char* names[6] = { "x", "y", "z", "rx", "ry", "rz" };
