@@ -43,9 +43,11 @@ vtkSMProxy* TrackOf(vtkSMProxy* scene, vtkSMProxy* view)
 }
 } // namespace
 
-std::string MakeCameraTrack(vtkSMProxy* view, vtkPhysCamCameraPath* path, int& keyframes)
+std::string MakeCameraTrack(
+  vtkSMProxy* view, vtkPhysCamCameraPath* path, int& keyframes, int& frames)
 {
   keyframes = 0;
+  frames = 0;
   const vtkIdType count = path ? path->GetNumberOfPoses() : 0;
   if (count < 2)
   {
@@ -76,8 +78,8 @@ std::string MakeCameraTrack(vtkSMProxy* view, vtkPhysCamCameraPath* path, int& k
   const vtkIdType kept = path->GetNumberOfThinnedPoses(maximum);
   const double start = path->GetTime(0);
   const double end = path->GetTime(count - 1);
-  vtkSMPropertyHelper frames(track, "KeyFrames");
-  frames.RemoveAllValues();
+  vtkSMPropertyHelper keys(track, "KeyFrames");
+  keys.RemoveAllValues();
   for (vtkIdType k = 0; k < kept; ++k)
   {
     const vtkIdType i = path->GetThinnedIndex(maximum, k);
@@ -93,7 +95,7 @@ std::string MakeCameraTrack(vtkSMProxy* view, vtkPhysCamCameraPath* path, int& k
     vtkSMPropertyHelper(key, "ViewUp").Set(up, 3);
     vtkSMPropertyHelper(key, "ViewAngle").Set(path->GetViewAngle(i));
     key->UpdateVTKObjects();
-    frames.Add(key);
+    keys.Add(key);
   }
   vtkSMPropertyHelper(track, "Mode").Set(0);          // Interpolate Camera
   vtkSMPropertyHelper(track, "Interpolation").Set(1); // Spline
@@ -103,9 +105,9 @@ std::string MakeCameraTrack(vtkSMProxy* view, vtkPhysCamCameraPath* path, int& k
   vtkSMPropertyHelper(scene, "LockEndTime").Set(1);
   vtkSMPropertyHelper(scene, "StartTime").Set(start);
   vtkSMPropertyHelper(scene, "EndTime").Set(end);
-  vtkSMPropertyHelper(scene, "NumberOfFrames")
-    .Set(
-      std::max(2, static_cast<int>(std::lround((end - start) * CameraTrackFramesPerSecond)) + 1));
+  frames =
+    std::max(2, static_cast<int>(std::lround((end - start) * CameraTrackFramesPerSecond)) + 1);
+  vtkSMPropertyHelper(scene, "NumberOfFrames").Set(frames);
   scene->UpdateVTKObjects();
   keyframes = static_cast<int>(kept);
   return "";
@@ -119,12 +121,12 @@ bool CameraTrackKeyframe(vtkSMProxy* view, int k, double& time, double pose[9])
   {
     return false;
   }
-  vtkSMPropertyHelper frames(track, "KeyFrames");
-  if (k < 0 || static_cast<unsigned int>(k) >= frames.GetNumberOfElements())
+  vtkSMPropertyHelper keys(track, "KeyFrames");
+  if (k < 0 || static_cast<unsigned int>(k) >= keys.GetNumberOfElements())
   {
     return false;
   }
-  vtkSMProxy* key = frames.GetAsProxy(static_cast<unsigned int>(k));
+  vtkSMProxy* key = keys.GetAsProxy(static_cast<unsigned int>(k));
   const double start = vtkSMPropertyHelper(scene, "StartTime").GetAsDouble();
   const double end = vtkSMPropertyHelper(scene, "EndTime").GetAsDouble();
   time = start + vtkSMPropertyHelper(key, "KeyTime").GetAsDouble() * (end - start);

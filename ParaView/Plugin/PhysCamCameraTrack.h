@@ -27,10 +27,12 @@ constexpr int CameraTrackFramesPerSecond = 30;
 
 /**
  * The camera track of view made from path. Returns "" and keyframes gets
- * their number, or what is wrong (a path of fewer than two poses, no
- * animation scene); then the track is as it was.
+ * their number, frames the scene's (what Save Animation writes), or what is
+ * wrong (a path of fewer than two poses, no animation scene); then the track
+ * is as it was.
  */
-std::string MakeCameraTrack(vtkSMProxy* view, vtkPhysCamCameraPath* path, int& keyframes);
+std::string MakeCameraTrack(
+  vtkSMProxy* view, vtkPhysCamCameraPath* path, int& keyframes, int& frames);
 
 /// Keyframe k of view's camera track, read back from ParaView's proxies:
 /// its time in the scene's time, position, focal point, view up. False when

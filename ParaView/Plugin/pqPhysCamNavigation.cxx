@@ -1576,9 +1576,10 @@ bool pqPhysCamNavigation::loadCameraPath(const QString& fileName)
 bool pqPhysCamNavigation::trackFrom(vtkPhysCamCameraPath* path, const QString& what)
 {
   int keyframes = 0;
+  int frames = 0;
   const vtkIdType poses = path->GetNumberOfPoses();
   const std::string refused = this->View
-    ? physcam::MakeCameraTrack(this->View->getProxy(), path, keyframes)
+    ? physcam::MakeCameraTrack(this->View->getProxy(), path, keyframes, frames)
     : std::string("there is no render view");
   if (!refused.empty())
   {
@@ -1586,11 +1587,13 @@ bool pqPhysCamNavigation::trackFrom(vtkPhysCamCameraPath* path, const QString& w
     return false;
   }
   this->tell(QString("camera track: %1 keyframes of the %2 poses of %3 over %4 s, in the "
-                     "Animation View")
+                     "Animation View (%5 frames at %6 a second)")
                .arg(keyframes)
                .arg(poses)
                .arg(what)
-               .arg(path->GetDuration(), 0, 'f', 2),
+               .arg(path->GetDuration(), 0, 'f', 2)
+               .arg(frames)
+               .arg(physcam::CameraTrackFramesPerSecond),
     false);
   // The first and last keyframes as ParaView holds them, and the poses
   // they came from: for the report's readers to compare.

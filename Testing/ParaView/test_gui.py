@@ -1346,6 +1346,18 @@ def test_parameters_bound_to_a_state_file_are_restored_when_it_is_loaded(folder)
         paraview.close()
 
 
+def dialog_with_focus(title, timeout=60.0):
+    """Until a window of this title is shown and has the keyboard focus (polled, with a deadline)."""
+    end = time.monotonic() + timeout
+    while True:
+        found = subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "^%s$" % title],
+                               timeout=30, capture_output=True, text=True).stdout.split()
+        if found and focused_window() in found:
+            return found
+        assert time.monotonic() < end, "no window '%s' took the focus" % title
+        time.sleep(0.05)
+
+
 def test_a_flight_recorded_from_the_toolbar_is_a_camera_track_that_plays_back(folder):
     """The toolbar's Record, W held for a second in the view, Record again:
     the flight is the view's camera track in the Animation View. Its first
@@ -1354,7 +1366,10 @@ def test_a_flight_recorded_from_the_toolbar_is_a_camera_track_that_plays_back(fo
     scene's span rounds, the values are copied). ParaView's "First Frame"
     button then plays the track from its start: ParaView puts the view back
     on the first pose flown, where the next motion starts (W pressed again:
-    the plugin's "moving" is the pose a motion starts from)."""
+    the plugin's "moving" is the pose a motion starts from). ParaView's own
+    File > Save Animation (its file dialog, then its options' OK) writes the
+    track's frames: as many as the plugin said the scene has, 30 a second of
+    the flight, the first and the last different (the camera moved)."""
     paraview = ParaView(folder, home_without_welcome(os.path.join(folder, "home")))
     try:
         paraview.wait_for("started enabled 1")
@@ -1376,8 +1391,29 @@ def test_a_flight_recorded_from_the_toolbar_is_a_camera_track_that_plays_back(fo
         paraview.skip()
         xdotool("keydown", "w", "sleep", "0.3", "keyup", "w")
         played = fields(paraview.wait_for("moving", timeout=60.0))
+        paraview.wait_for_quiet()
+        # Save Animation, from ParaView's File menu (Alt+F, then its mnemonic A).
+        movie = os.path.join(folder, "movie.png")
+        xdotool("key", "alt+f")
+        xdotool("key", "a")
+        dialog_with_focus("Save Animation")
+        xdotool("type", "--delay", "10", movie)
+        xdotool("key", "Return")
+        dialog_with_focus("Save Animation Options")
+        xdotool("key", "Return")
+        frames = int(told.split("(")[1].split()[0])
+        end = time.monotonic() + 180.0
+        while len([f for f in os.listdir(folder) if f.startswith("movie.")]) < frames:
+            assert time.monotonic() < end, "Save Animation wrote %d of %d frames" % (
+                len([f for f in os.listdir(folder) if f.startswith("movie.")]), frames)
+            time.sleep(0.2)
+        written = sorted(f for f in os.listdir(folder) if f.startswith("movie."))
     finally:
         paraview.close()
+    print("Save Animation: %d frames, %s ... %s" % (len(written), written[0], written[-1]))
+    assert len(written) == frames, (len(written), frames)
+    with open(os.path.join(folder, written[0]), "rb") as a, open(os.path.join(folder, written[-1]), "rb") as b:
+        assert a.read() != b.read(), "the frames show the flight"
     print(told)
     count = int(told.split()[2])
     assert count >= 10, told  # a second of steps at the view's frame rate
