@@ -353,8 +353,10 @@ void Hud::CreateSliders(vtkRenderWindowInteractor* interactor)
     vtkSliderRepresentation2D* r = s.Representation;
     r->SetMinimumValue(0.0);
     r->SetMaximumValue(1.0);
-    r->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
-    r->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    // In the HUD's renderer's viewport, as the panel behind them: beside the
+    // slices of a volume they stay in the 3D view.
+    r->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedViewport();
+    r->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedViewport();
     r->SetShowSliderLabel(false);
     r->SetSliderLength(0.025);
     r->SetSliderWidth(0.03);

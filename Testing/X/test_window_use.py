@@ -724,7 +724,8 @@ def test_the_volumes_views_switch_and_a_click_on_a_slice_moves_the_camera(folder
     rendering); on the axial slice (+x to the right, +y up, at the reported
     pixels per millimetre) a click 14 mm to the right of the camera's
     marker, in the wall, is refused, and one 4 mm to the right, in the
-    cavity, sets the camera there, to within a pixel's millimetres; L hides
+    cavity, sets the camera there, to within a pixel's millimetres; the
+    sliders are in the 3D view beside the slices, and take a click; L hides
     the slices and shows them again."""
     volume = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data",
                           "phantom.vti")
@@ -761,6 +762,15 @@ def test_the_volumes_views_switch_and_a_click_on_a_slice_moves_the_camera(folder
         assert abs(clicked[0][0] - 26.0) <= 1.5 / scale, clicked
         assert abs(clicked[0][1] - 1.0) <= 1.5 / scale, clicked
         assert clicked[1][0] - clicked[0][0] == pytest.approx(start[1][0] - start[0][0]), "looking the same way"
+        # The sliders stay in the 3D view beside the slices (its 70% of the
+        # window): the device panel's switch of tz, at its left end there
+        # (0.765 of the view's width), turns that axis off.
+        for _ in range(6):
+            xdotool("key", "Next")
+        program.wait_for("sliders 7 of 8: the device's axes on and off")
+        xdotool("mousemove", "--window", window, str(int(0.765 * 0.7 * 960)),
+                str(int((1.0 - (0.86 - 0.1 * 2)) * 600)), "click", "1")
+        program.wait_for("tz  off")
         xdotool("key", "l")
         program.wait_for("slices hidden")
         xdotool("key", "l")
