@@ -59,7 +59,7 @@ set(physcam_interactor_sources
 
 set(physcam_interactor_private_headers
   Fields/PhysCamFarField.h Fields/PhysCamParallel.h Fields/PhysCamTriangleDistance.h
-  Fields/PhysCamTriangleTree.h Fields/vtkPhysCamImageField.h Vtk/vtkPhysCamCollisionScene.h Vtk/PhysCamXKeyTimes.h
+  Fields/PhysCamTriangleTree.h Fields/vtkPhysCamImageField.h Vtk/vtkPhysCamCollisionScene.h Vtk/PhysCamXKeyTimes.h Vtk/PhysCamErrorText.h
   Vtk/PhysCamSliders.h Vtk/vtkPhysicalCameraControllerInternals.h)
 
 # Determinism: no fused multiply-add contraction, so that every build of the

@@ -57,11 +57,6 @@ double Norm(const double v[3])
 {
   return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
-
-void Direction(const CameraPose& p, double d[3])
-{
-  ViewDirection(p, d);
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -132,7 +127,7 @@ std::string FlightRecorder::WriteLog(const std::string& path) const
     const FlightSample& s = this->Log[i];
     const CameraPose& p = this->Path[i];
     double d[3];
-    Direction(p, d);
+    ViewDirection(p, d);
     const double n = Norm(d) > 0.0 ? Norm(d) : 1.0;
     std::snprintf(line, sizeof(line),
       "%.4f,%.6g,%.6g,%d,%d,%d,%d,%.6g,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.4f\n", s.Time,
@@ -327,8 +322,8 @@ std::vector<std::size_t> ChooseKeyframes(
           d += (at.Position[c] - poses[i].Position[c]) * (at.Position[c] - poses[i].Position[c]);
         }
         double da[3], db[3];
-        Direction(at, da);
-        Direction(poses[i], db);
+        ViewDirection(at, da);
+        ViewDirection(poses[i], db);
         const double error = std::max({ std::sqrt(d) / positionTolerance,
           AngleBetween(da, db) / angleTolerance,
           AngleBetween(at.ViewUp, poses[i].ViewUp) / angleTolerance });

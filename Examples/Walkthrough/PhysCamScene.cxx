@@ -34,8 +34,10 @@
 #include "vtkPLYReader.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkProbeFilter.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -803,6 +805,22 @@ void ShowValuesAbove(Scene& scene, double iso)
   opacity->AddPoint(iso, 0.0);
   opacity->AddPoint(iso + ramp, 0.9);
   opacity->AddPoint(std::max(range[1], iso + ramp), 0.9);
+}
+
+double DistanceAt(vtkImageData* field, const double point[3])
+{
+  vtkNew<vtkPoints> at;
+  at->InsertNextPoint(point);
+  vtkNew<vtkPolyData> probe;
+  probe->SetPoints(at);
+  vtkNew<vtkProbeFilter> sample;
+  sample->SetInputData(probe);
+  sample->SetSourceData(field);
+  sample->Update();
+  vtkDataArray* d = sample->GetOutput()->GetPointData()->GetArray("Distance");
+  vtkDataArray* valid =
+    sample->GetOutput()->GetPointData()->GetArray(sample->GetValidPointMaskArrayName());
+  return d && valid && valid->GetTuple1(0) != 0.0 ? d->GetTuple1(0) : std::nan("");
 }
 
 } // namespace walkthrough

@@ -86,6 +86,10 @@ std::string LoadFile(
  */
 void ShowValuesAbove(Scene& scene, double iso);
 
+/// A scene's field's "Distance" at point (the walls' signed distance), or
+/// NaN outside the field.
+double DistanceAt(vtkImageData* field, const double point[3]);
+
 /// The lower-case extensions LoadFile reads, for messages.
 const char* ReadableFormats();
 

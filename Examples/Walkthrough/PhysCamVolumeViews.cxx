@@ -4,14 +4,10 @@
 #include "PhysCamScene.h"
 
 #include "vtkCamera.h"
-#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInteractorStylePhysicalCamera.h"
 #include "vtkPhysicalCameraParameters.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkProbeFilter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
@@ -41,22 +37,6 @@ std::string Describe(int mode)
   }
 }
 
-// The field's Distance at world, or NaN outside the field.
-double DistanceAt(vtkImageData* field, const double world[3])
-{
-  vtkNew<vtkPoints> at;
-  at->InsertNextPoint(world);
-  vtkNew<vtkPolyData> probe;
-  probe->SetPoints(at);
-  vtkNew<vtkProbeFilter> sample;
-  sample->SetInputData(probe);
-  sample->SetSourceData(field);
-  sample->Update();
-  vtkDataArray* d = sample->GetOutput()->GetPointData()->GetArray("Distance");
-  vtkDataArray* valid =
-    sample->GetOutput()->GetPointData()->GetArray(sample->GetValidPointMaskArrayName());
-  return d && valid && valid->GetTuple1(0) != 0.0 ? d->GetTuple1(0) : std::nan("");
-}
 } // namespace
 
 std::string VolumeViews::Attach(const Scene& scene, vtkRenderer* renderer, vtkRenderWindow* window,

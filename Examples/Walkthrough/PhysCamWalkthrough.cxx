@@ -54,9 +54,7 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkProbeFilter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -83,7 +81,7 @@ extern char** environ;
 namespace
 {
 namespace wt = physcam::walkthrough;
-using wt::ErrorText;
+using physcam::ErrorText;
 
 struct Options
 {
@@ -1436,22 +1434,11 @@ int StartInside(App& app)
   double clearance = std::numeric_limits<double>::infinity();
   if (app.Scene.Collision)
   {
-    vtkNew<vtkPoints> at;
-    at->InsertNextPoint(o.Inside);
-    vtkNew<vtkPolyData> probe;
-    probe->SetPoints(at);
-    vtkNew<vtkProbeFilter> sample;
-    sample->SetInputData(probe);
-    sample->SetSourceData(app.Scene.Collision);
-    sample->Update();
-    vtkDataArray* d = sample->GetOutput()->GetPointData()->GetArray("Distance");
-    vtkDataArray* valid =
-      sample->GetOutput()->GetPointData()->GetArray(sample->GetValidPointMaskArrayName());
-    if (!d || !valid || valid->GetTuple1(0) == 0.0)
+    clearance = wt::DistanceAt(app.Scene.Collision, o.Inside);
+    if (std::isnan(clearance))
     {
       return Fail(std::string("--inside ") + insideText + " is outside the volume");
     }
-    clearance = d->GetTuple1(0);
     if (!(clearance > 0.0))
     {
       return Fail(std::string("--inside ") + insideText + " is in what the volume shows (" +

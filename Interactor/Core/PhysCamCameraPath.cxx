@@ -186,27 +186,37 @@ std::string FormatCameraPathText(const std::vector<CameraPose>& poses)
   return text;
 }
 
-std::vector<std::size_t> ThinCameraPath(std::size_t count, std::size_t maximum)
+namespace
+{
+// The stride between the poses kept: 1 when all are, else the smallest k for
+// which the first, every k-th and the last, ceil((count - 1) / k) + 1 poses,
+// are at most maximum.
+std::size_t Stride(std::size_t count, std::size_t& maximum)
 {
   maximum = std::max<std::size_t>(maximum, 2);
-  std::vector<std::size_t> kept;
-  if (count <= maximum)
+  return count <= maximum ? 1 : (count - 1 + maximum - 2) / (maximum - 1);
+}
+} // namespace
+
+std::size_t ThinnedCount(std::size_t count, std::size_t maximum)
+{
+  const std::size_t stride = Stride(count, maximum);
+  return count <= maximum ? count : (count - 1 + stride - 1) / stride + 1;
+}
+
+std::size_t ThinnedIndex(std::size_t count, std::size_t maximum, std::size_t k)
+{
+  const std::size_t stride = Stride(count, maximum);
+  return k + 1 == ThinnedCount(count, maximum) ? count - 1 : k * stride;
+}
+
+std::vector<std::size_t> ThinCameraPath(std::size_t count, std::size_t maximum)
+{
+  std::vector<std::size_t> kept(ThinnedCount(count, maximum));
+  for (std::size_t k = 0; k < kept.size(); ++k)
   {
-    kept.resize(count);
-    for (std::size_t i = 0; i < count; ++i)
-    {
-      kept[i] = i;
-    }
-    return kept;
+    kept[k] = ThinnedIndex(count, maximum, k);
   }
-  // The first, then every stride-th, then the last: ceil((count - 1) /
-  // stride) + 1 keyframes, at most maximum for the smallest such stride.
-  const std::size_t stride = (count - 1 + maximum - 2) / (maximum - 1);
-  for (std::size_t i = 0; i < count - 1; i += stride)
-  {
-    kept.push_back(i);
-  }
-  kept.push_back(count - 1);
   return kept;
 }
 

@@ -59,6 +59,10 @@ std::string CheckCameraPath(const std::vector<CameraPose>& poses);
  * time; the spline between them passes near the poses left out.
  */
 std::vector<std::size_t> ThinCameraPath(std::size_t count, std::size_t maximum);
+/// How many poses ThinCameraPath keeps, and the index of the k-th of them
+/// (k below that count), without making the list.
+std::size_t ThinnedCount(std::size_t count, std::size_t maximum);
+std::size_t ThinnedIndex(std::size_t count, std::size_t maximum, std::size_t k);
 
 /**
  * The poses of a keyframe file's text, the walkthrough's format:

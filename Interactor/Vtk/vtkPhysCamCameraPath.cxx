@@ -2,9 +2,9 @@
 #include "vtkPhysCamCameraPath.h"
 
 #include "PhysCamCameraPath.h"
+#include "PhysCamErrorText.h"
 #include "PhysCamFiles.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCameraInterpolator.h"
 #include "vtkCellArray.h"
@@ -35,43 +35,6 @@ bool EndsWith(const std::string& text, const std::string& end)
     std::equal(end.rbegin(), end.rend(), text.rbegin(),
       [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
 }
-
-// The errors a VTK reader or writer reports, kept instead of printed.
-struct Heard
-{
-  std::string Text;
-  vtkNew<vtkCallbackCommand> Command;
-  Heard()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void* data)
-      {
-        auto* self = static_cast<Heard*>(client);
-        if (self->Text.empty() && data)
-        {
-          self->Text = static_cast<const char*>(data);
-          // VTK's messages end with a newline and often start with where in
-          // VTK they come from: the last line is what went wrong.
-          while (!self->Text.empty() && (self->Text.back() == '\n' || self->Text.back() == ' '))
-          {
-            self->Text.pop_back();
-          }
-          const std::size_t line = self->Text.rfind('\n');
-          if (line != std::string::npos)
-          {
-            self->Text = self->Text.substr(line + 1);
-          }
-        }
-      });
-  }
-  void Watch(vtkObject* object)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    object->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-  std::string Reason() const { return this->Text.empty() ? "" : " (" + this->Text + ")"; }
-};
 
 // The world's +z made square to direction d (+y when d is within 10 degrees
 // of +z): a view up for a pose that has none.
@@ -322,17 +285,16 @@ vtkIdType vtkPhysCamCameraPath::Thin(vtkIdType maximum)
 
 vtkIdType vtkPhysCamCameraPath::GetNumberOfThinnedPoses(vtkIdType maximum) const
 {
-  return static_cast<vtkIdType>(physcam::ThinCameraPath(
-    this->Impl->Poses.size(), static_cast<std::size_t>(std::max<vtkIdType>(maximum, 2)))
-                                  .size());
+  return static_cast<vtkIdType>(physcam::ThinnedCount(
+    this->Impl->Poses.size(), static_cast<std::size_t>(std::max<vtkIdType>(maximum, 2))));
 }
 
 vtkIdType vtkPhysCamCameraPath::GetThinnedIndex(vtkIdType maximum, vtkIdType k) const
 {
-  const std::vector<std::size_t> kept = physcam::ThinCameraPath(
-    this->Impl->Poses.size(), static_cast<std::size_t>(std::max<vtkIdType>(maximum, 2)));
-  return k >= 0 && static_cast<std::size_t>(k) < kept.size()
-    ? static_cast<vtkIdType>(kept[static_cast<std::size_t>(k)])
+  const std::size_t count = this->Impl->Poses.size();
+  const std::size_t most = static_cast<std::size_t>(std::max<vtkIdType>(maximum, 2));
+  return k >= 0 && static_cast<std::size_t>(k) < physcam::ThinnedCount(count, most)
+    ? static_cast<vtkIdType>(physcam::ThinnedIndex(count, most, static_cast<std::size_t>(k)))
     : -1;
 }
 
@@ -433,8 +395,8 @@ bool vtkPhysCamCameraPath::ReadPolyline(const std::string& name)
     return this->Refuse(bad);
   }
   vtkNew<vtkXMLPolyDataReader> reader;
-  Heard heard;
-  heard.Watch(reader);
+  physcam::ErrorText heard;
+  heard.Watch(reader, true);
   reader->SetFileName(name.c_str());
   reader->Update();
   vtkPolyData* data = reader->GetOutput();
@@ -531,8 +493,8 @@ bool vtkPhysCamCameraPath::WriteFile(const char* fileName)
     vtkNew<vtkPolyData> polyline;
     this->GetPolyData(polyline);
     vtkNew<vtkXMLPolyDataWriter> writer;
-    Heard heard;
-    heard.Watch(writer);
+    physcam::ErrorText heard;
+    heard.Watch(writer, true);
     writer->SetInputData(polyline);
     writer->SetDataModeToBinary();
     writer->WriteToOutputStringOn();

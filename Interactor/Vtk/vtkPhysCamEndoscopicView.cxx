@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysCamEndoscopicView.h"
 
+#include "PhysCamErrorText.h"
+
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -127,28 +129,13 @@ bool vtkPhysCamEndoscopicView::SetField(vtkImageData* field, const char* arrayNa
   else
   {
     vtkNew<vtkPhysCamBoundarySurface> walls;
-    vtkNew<vtkCallbackCommand> heard;
-    heard->SetClientData(&impl.LastError);
-    heard->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void* data)
-      {
-        auto* text = static_cast<std::string*>(client);
-        if (text->empty() && data)
-        {
-          *text = static_cast<const char*>(data);
-          while (!text->empty() && (text->back() == '\n' || text->back() == ' '))
-          {
-            text->pop_back();
-          }
-          const std::size_t line = text->rfind('\n');
-          *text = line == std::string::npos ? *text : text->substr(line + 1);
-        }
-      });
-    walls->AddObserver(vtkCommand::ErrorEvent, heard);
-    walls->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, heard);
+    physcam::ErrorText heard;
+    heard.Watch(walls);
+    heard.Watch(walls->GetExecutive());
     walls->SetInputData(field);
     walls->SetArrayName(arrayName ? arrayName : "Distance");
     walls->Update();
+    impl.LastError = heard.Get();
     if (impl.LastError.empty() && walls->GetOutput()->GetNumberOfCells() == 0)
     {
       impl.LastError = "the field has no walls: its distance is nowhere zero";

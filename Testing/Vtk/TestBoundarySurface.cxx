@@ -4,12 +4,11 @@
 // and a torus, in a turned image; closed at the image's faces; what it
 // refuses.
 #include "ErrorCapture.h"
+#include "PhysCamSampledImage.h"
 #include "vtkPhysCamBoundarySurface.h"
 #include "vtkPhysCamEndoscopicView.h"
-#include "vtkVolumeProximityField.h"
 
 #include "vtkActor.h"
-#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFeatureEdges.h"
 #include "vtkIdList.h"
@@ -31,35 +30,15 @@ namespace
 vtkSmartPointer<vtkImageData> Sampled(
   const int dims[3], double h, double angle, const std::function<double(const double*)>& f)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims);
-  image->SetSpacing(h, h, h);
-  image->SetOrigin(-0.5 * (dims[0] - 1) * h, -0.5 * (dims[1] - 1) * h, -0.5 * (dims[2] - 1) * h);
-  const double d[9] = { std::cos(angle), -std::sin(angle), 0.0, std::sin(angle), std::cos(angle),
-    0.0, 0.0, 0.0, 1.0 };
-  image->SetDirectionMatrix(d);
-  vtkNew<vtkDoubleArray> values;
-  values->SetName("scalars");
-  values->SetNumberOfValues(image->GetNumberOfPoints());
-  for (vtkIdType n = 0; n < image->GetNumberOfPoints(); ++n)
-  {
-    double x[3];
-    image->GetPoint(n, x); // in world: the direction applied
-    values->SetValue(n, f(x));
-  }
-  image->GetPointData()->SetScalars(values);
-  return image;
+  const double spacing[3] = { h, h, h };
+  return physcam::testing::SampledImage(dims, spacing, angle, f);
 }
 
 // The volume's field (visible at or above iso 0), then its walls.
 vtkSmartPointer<vtkPolyData> Walls(vtkImageData* image)
 {
-  vtkNew<vtkVolumeProximityField> field;
-  field->SetInputData(image);
-  field->SetIsoValue(0.0);
-  field->Update();
   vtkNew<vtkPhysCamBoundarySurface> walls;
-  walls->SetInputConnection(field->GetOutputPort());
+  walls->SetInputData(physcam::testing::VolumeFieldOf(image));
   walls->Update();
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(walls->GetOutput());

@@ -4,13 +4,12 @@
 // the camera (the marker where the camera is, the planes through it, a
 // click mapped back to the world, a flat image refused).
 #include "ErrorCapture.h"
+#include "PhysCamSampledImage.h"
 #include "vtkPhysCamEndoscopicView.h"
 #include "vtkPhysCamSliceViews.h"
-#include "vtkVolumeProximityField.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
@@ -33,39 +32,13 @@ namespace
 vtkSmartPointer<vtkImageData> Cavity(
   const int dims[3], const double h[3], double angle, double radius, const double c[3])
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims);
-  image->SetSpacing(h);
-  image->SetOrigin(
-    -0.5 * (dims[0] - 1) * h[0], -0.5 * (dims[1] - 1) * h[1], -0.5 * (dims[2] - 1) * h[2]);
-  const double d[9] = { std::cos(angle), -std::sin(angle), 0.0, std::sin(angle), std::cos(angle),
-    0.0, 0.0, 0.0, 1.0 };
-  image->SetDirectionMatrix(d);
-  vtkNew<vtkDoubleArray> values;
-  values->SetName("density");
-  values->SetNumberOfValues(image->GetNumberOfPoints());
-  for (vtkIdType n = 0; n < image->GetNumberOfPoints(); ++n)
-  {
-    double x[3];
-    image->GetPoint(n, x);
-    values->SetValue(n,
-      std::sqrt((x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
-        (x[2] - c[2]) * (x[2] - c[2])) -
-        radius);
-  }
-  image->GetPointData()->SetScalars(values);
-  return image;
-}
-
-vtkSmartPointer<vtkImageData> FieldOf(vtkImageData* image)
-{
-  vtkNew<vtkVolumeProximityField> field;
-  field->SetInputData(image);
-  field->SetIsoValue(0.0);
-  field->Update();
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->ShallowCopy(field->GetOutput());
-  return out;
+  return physcam::testing::SampledImage(dims, h, angle,
+    [radius, c](const double* x)
+    {
+      return std::sqrt((x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
+               (x[2] - c[2]) * (x[2] - c[2])) -
+        radius;
+    });
 }
 
 // The window's pixels, RGB, row 0 at the bottom.
@@ -170,7 +143,8 @@ TEST(EndoscopicView, FromInsideACavityTheCentreShowsTheLitWall)
   const int dims[3] = { 25, 25, 25 };
   const double h[3] = { 1.0, 1.0, 1.0 };
   const double c[3] = { 0.0, 0.0, 0.0 };
-  vtkSmartPointer<vtkImageData> field = FieldOf(Cavity(dims, h, 0.0, 9.0, c));
+  vtkSmartPointer<vtkImageData> field =
+    physcam::testing::VolumeFieldOf(Cavity(dims, h, 0.0, 9.0, c));
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.0, 0.0, 0.0);
   vtkNew<vtkRenderWindow> window;
@@ -226,7 +200,7 @@ struct SliceScene
     const double h[3] = { 1.0, 1.2, 0.8 };
     const double c[3] = { 2.0, -3.0, 1.0 };
     this->Image = Cavity(dims, h, angle, 9.0, c);
-    this->Field = FieldOf(this->Image);
+    this->Field = physcam::testing::VolumeFieldOf(this->Image);
     this->Window->SetOffScreenRendering(1);
     this->Window->SetSize(this->Size[0], this->Size[1]);
     this->Renderer->SetViewport(0.0, 0.0, 0.7, 1.0);

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * Keeps the first error (or warning) message that watched VTK objects report,
- * without VTK's file-and-line prefix, instead of letting them print it: the
- * walkthrough says what went wrong in one line of its own.
+ * without VTK's file-and-line prefix, instead of letting them print it: a
+ * class that runs a VTK reader or filter (a camera path's file, a field's
+ * walls) and the walkthrough say what went wrong in one line of their own.
  */
 #ifndef PhysCamErrorText_h
 #define PhysCamErrorText_h
@@ -15,8 +16,6 @@
 #include <string>
 
 namespace physcam
-{
-namespace walkthrough
 {
 
 class ErrorText
@@ -64,7 +63,6 @@ private:
   std::string Text;
 };
 
-} // namespace walkthrough
 } // namespace physcam
 
 #endif
