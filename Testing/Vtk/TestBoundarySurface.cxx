@@ -7,8 +7,10 @@
 #include "PhysCamSampledImage.h"
 #include "vtkPhysCamBoundarySurface.h"
 #include "vtkPhysCamEndoscopicView.h"
+#include "vtkPhysCamSliceViews.h"
 
 #include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkExecutive.h"
 #include "vtkFeatureEdges.h"
 #include "vtkIdList.h"
@@ -16,12 +18,14 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace
 {
@@ -214,4 +218,59 @@ TEST(BoundarySurface, AFlatImageOrOneWithoutADistanceIsRefusedByName)
   EXPECT_FALSE(view->GetActor()->GetVisibility());
   EXPECT_FALSE(view->SetField(nullptr));
   EXPECT_NE(std::string(view->GetLastError()).find("no field"), std::string::npos);
+}
+
+// The views' settings refuse what is no distance, angle or part of the
+// window (NaN, infinity, 1e308 where it overflows, a denormal where it is no
+// size), keeping what they had; a camera at NaN moves no slice.
+TEST(BoundarySurface, TheViewsRefuseSettingsThatAreNotOnesAndKeepTheirs)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  vtkNew<vtkPhysCamEndoscopicView> view;
+  ErrorCapture errors(view);
+  view->SetLightReach(12.0);
+  for (double bad : { nan, inf, -1.0, 0.0 })
+  {
+    view->SetLightReach(bad);
+    EXPECT_TRUE(errors.LastContains({ "SetLightReach: refused" }));
+  }
+  EXPECT_EQ(view->GetLightReach(), 12.0);
+  view->SetLensAngle(70.0);
+  for (double bad : { nan, 180.0, 1e308, -5.0 })
+  {
+    view->SetLensAngle(bad);
+    EXPECT_TRUE(errors.LastContains({ "SetLensAngle: refused" }));
+  }
+  EXPECT_EQ(view->GetLensAngle(), 70.0);
+  // A near distance that is none leaves the near plane as it is.
+  view->SetNearDistance(nan);
+  EXPECT_EQ(view->GetNearDistance(), 0.0);
+  view->SetNearDistance(std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(view->GetNearDistance(), std::numeric_limits<double>::denorm_min());
+  view->SetMode(99);
+  EXPECT_EQ(view->GetMode(), vtkPhysCamEndoscopicView::BOTH);
+  EXPECT_EQ(vtkPhysCamEndoscopicView::GetModeFromName("sideways"), -1);
+  EXPECT_EQ(vtkPhysCamEndoscopicView::GetModeFromName(nullptr), -1);
+
+  vtkNew<vtkPhysCamSliceViews> slices;
+  ErrorCapture sliceErrors(slices);
+  const int dims[3] = { 9, 9, 9 };
+  ASSERT_TRUE(slices->SetImage(Sampled(dims, 1.0, 0.0, [](const double* x) { return x[0]; })));
+  slices->SetViewport(nan, 0.0, 1.0, 1.0);
+  EXPECT_TRUE(sliceErrors.LastContains({ "SetViewport: refused" }));
+  slices->SetViewport(0.5, 0.0, 0.5, 1.0);
+  EXPECT_TRUE(sliceErrors.LastContains({ "SetViewport: refused" }));
+  EXPECT_DOUBLE_EQ(slices->GetRenderer(0)->GetViewport()[0], 0.7); // the default kept
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(nan, 0.0, 0.0);
+  slices->SetCamera(camera);
+  slices->Update();
+  double origin[3], normal[3];
+  EXPECT_FALSE(slices->GetSlicePlane(0, origin, normal)) << "no slice moved to a NaN camera";
+  EXPECT_EQ(slices->GetNumberOfPathPoints(), 0);
+  camera->SetPosition(1e308, 0.0, 0.0);
+  slices->Update();
+  ASSERT_TRUE(slices->GetSlicePlane(2, origin, normal));
+  EXPECT_EQ(origin[0], 4.0) << "far off the image: its last plane";
 }
