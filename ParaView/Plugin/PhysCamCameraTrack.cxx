@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace physcam
 {
@@ -24,6 +25,20 @@ vtkSMProxy* SceneOf(vtkSMProxy* view)
 {
   vtkNew<vtkSMParaViewPipelineController> controller;
   return view ? controller->GetAnimationScene(view->GetSession()) : nullptr;
+}
+
+// The scene's end for a flight from start to end in frames frames: end, or
+// the next double above it where ParaView's sequence player, which stops at
+// a frame later than the scene's end and puts frame k at start + ((end -
+// start) * k) / (frames - 1), would round the last frame past it and drop it
+// from a saved movie.
+double SceneEnd(double start, double end, int frames)
+{
+  while (start + ((end - start) * (frames - 1)) / (frames - 1) > end)
+  {
+    end = std::nextafter(end, std::numeric_limits<double>::infinity());
+  }
+  return end;
 }
 
 // View's camera track in scene, or null.
@@ -77,7 +92,10 @@ std::string MakeCameraTrack(
   const vtkIdType maximum = vtkPhysCamCameraPath::GetMaximumNumberOfTrackKeyframes();
   const vtkIdType kept = path->GetNumberOfThinnedPoses(maximum);
   const double start = path->GetTime(0);
-  const double end = path->GetTime(count - 1);
+  const int sceneFrames = std::max(2,
+    static_cast<int>(std::lround((path->GetTime(count - 1) - start) * CameraTrackFramesPerSecond)) +
+      1);
+  const double end = SceneEnd(start, path->GetTime(count - 1), sceneFrames);
   vtkSMPropertyHelper keys(track, "KeyFrames");
   keys.RemoveAllValues();
   for (vtkIdType k = 0; k < kept; ++k)
@@ -105,8 +123,7 @@ std::string MakeCameraTrack(
   vtkSMPropertyHelper(scene, "LockEndTime").Set(1);
   vtkSMPropertyHelper(scene, "StartTime").Set(start);
   vtkSMPropertyHelper(scene, "EndTime").Set(end);
-  frames =
-    std::max(2, static_cast<int>(std::lround((end - start) * CameraTrackFramesPerSecond)) + 1);
+  frames = sceneFrames;
   vtkSMPropertyHelper(scene, "NumberOfFrames").Set(frames);
   scene->UpdateVTKObjects();
   keyframes = static_cast<int>(kept);

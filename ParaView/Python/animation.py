@@ -25,6 +25,8 @@ whose poses are not finite or whose times do not increase is refused by
 vtkPhysCamCameraPath when it is read or recorded (ValueError, naming the
 pose).
 """
+import math
+
 from paraview import simple
 from physcam_paraview.vtkPhysCamInteractor import vtkPhysCamCameraPath
 
@@ -56,6 +58,16 @@ class FlightRecorder:
             raise ValueError(self.path.GetLastError())
 
 
+def _scene_end(start, end, frames):
+    """end, or the next double above it where ParaView's sequence player
+    (frame k at start + ((end - start) * k) / (frames - 1), stopping at a
+    frame later than the end) would round the last frame past it and drop it
+    from a saved movie."""
+    while start + ((end - start) * (frames - 1)) / (frames - 1) > end:
+        end = math.nextafter(end, math.inf)
+    return end
+
+
 def _pose(path, i):
     p, f, u = [0.0] * 3, [0.0] * 3, [0.0] * 3
     path.GetPosition(i, p)
@@ -79,7 +91,9 @@ def camera_track(path, view=None, maximum=MAXIMUM_KEYFRAMES, frames_per_second=F
     view = view or simple.GetActiveView()
     if view is None:
         raise ValueError("no view for the camera track")
-    start, end = path.GetTime(0), path.GetTime(count - 1)
+    start = path.GetTime(0)
+    frames = max(2, int(round((path.GetTime(count - 1) - start) * frames_per_second)) + 1)
+    end = _scene_end(start, path.GetTime(count - 1), frames)
     keyframes = []
     for k in range(path.GetNumberOfThinnedPoses(maximum)):
         i = path.GetThinnedIndex(maximum, k)
@@ -101,7 +115,7 @@ def camera_track(path, view=None, maximum=MAXIMUM_KEYFRAMES, frames_per_second=F
     scene.LockEndTime = 1
     scene.StartTime = start
     scene.EndTime = end
-    scene.NumberOfFrames = max(2, int(round((end - start) * frames_per_second)) + 1)
+    scene.NumberOfFrames = frames
     return track
 
 

@@ -95,7 +95,12 @@ frames = os.path.join(folder, "flight.png")
 SaveAnimation(frames, view, ImageResolution=[240, 180], FrameRate=30, FrameWindow=[0, 9])
 written = sorted(f for f in os.listdir(folder) if f.startswith("flight") and f.endswith(".png"))
 assert len(written) == 10, written
-sizes = {os.path.getsize(os.path.join(folder, f)) for f in written}
+# And the whole track: every frame of the scene, the last one too (ParaView's
+# player would drop it were the scene's end one rounding short of it).
+whole = os.path.join(folder, "whole.png")
+SaveAnimation(whole, view, ImageResolution=[120, 90], FrameRate=30)
+saved = [f for f in os.listdir(folder) if f.startswith("whole") and f.endswith(".png")]
+assert len(saved) == scene.NumberOfFrames, (len(saved), scene.NumberOfFrames)
 with open(os.path.join(folder, written[0]), "rb") as a, open(os.path.join(folder, written[-1]), "rb") as b:
     assert a.read() != b.read(), "the frames show the flight"
 
