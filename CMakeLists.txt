@@ -94,6 +94,24 @@ if (PHYSCAM_WRAP_PYTHON)
   install(FILES Interactor/Python/__init__.py
     DESTINATION "${PHYSCAM_PYTHON_DESTINATION}/physcam")
   set(PHYSCAM_BUILD_PYTHONPATH "${CMAKE_BINARY_DIR}/${PHYSCAM_PYTHON_DESTINATION}")
+  # physcam.web, the view in a browser (Web/): pure Python over the package,
+  # with its page's script and style. Its data-folder note says where the
+  # built-in building is, in the build tree and once installed.
+  file(GLOB_RECURSE physcam_web_files RELATIVE "${PROJECT_SOURCE_DIR}/Web/Python/physcam/web"
+    CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Web/Python/physcam/web/*.py"
+    "${PROJECT_SOURCE_DIR}/Web/Python/physcam/web/assets/*")
+  foreach (f IN LISTS physcam_web_files)
+    configure_file("Web/Python/physcam/web/${f}"
+      "${CMAKE_BINARY_DIR}/${PHYSCAM_PYTHON_DESTINATION}/physcam/web/${f}" COPYONLY)
+    get_filename_component(folder "${f}" DIRECTORY)
+    install(FILES "Web/Python/physcam/web/${f}"
+      DESTINATION "${PHYSCAM_PYTHON_DESTINATION}/physcam/web/${folder}")
+  endforeach ()
+  file(WRITE "${CMAKE_BINARY_DIR}/${PHYSCAM_PYTHON_DESTINATION}/physcam/web/data-folder"
+    "${PROJECT_SOURCE_DIR}/Data\n")
+  file(WRITE "${CMAKE_BINARY_DIR}/physcam-web-data-folder" "${CMAKE_INSTALL_FULL_DATADIR}/physcam/Data\n")
+  install(FILES "${CMAKE_BINARY_DIR}/physcam-web-data-folder"
+    DESTINATION "${PHYSCAM_PYTHON_DESTINATION}/physcam/web" RENAME data-folder)
 endif ()
 
 # find_package(PhysCam) for applications.

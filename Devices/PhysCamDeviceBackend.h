@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct Reading
   bool HasButtons = false;
   std::uint32_t Buttons = 0;
   std::string Message;
+  /// When the report was made, on the steady clock, when the backend knows
+  /// it (a report handed over with its time); NaN: when it was read.
+  double Time = std::numeric_limits<double>::quiet_NaN();
 };
 
 class Backend
@@ -109,6 +113,10 @@ public:
   /// hid_write: the byte count, -1 on error.
   virtual int Write(void* handle, const std::uint8_t* data, std::size_t size) = 0;
   virtual void Close(void* handle) = 0;
+  /// When the report that ReadTimeout gave last was made, on the steady
+  /// clock, for a seam that knows it (reports handed over with their times,
+  /// PhysCamPushedHid.h); NaN (the default): when it was read.
+  virtual double LastReportTime() { return std::numeric_limits<double>::quiet_NaN(); }
 };
 std::unique_ptr<HidApi> MakeHidApi();
 /// The hidapi backend the library was built with ("hidraw" or "libusb").

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamDeviceReader.h"
 
+#include <cmath>
+
 namespace physcam
 {
 namespace devices
@@ -15,9 +17,9 @@ void DeviceReader::Push(const std::string& message)
   }
 }
 
-void DeviceReader::Keep()
+void DeviceReader::Keep(double steadySeconds)
 {
-  this->RawTime = Clock::now();
+  this->RawTime = std::isfinite(steadySeconds) ? ClockInstant(steadySeconds) : Clock::now();
   ++this->Sequence;
   Report r;
   r.Time = this->RawTime;
@@ -227,7 +229,7 @@ void DeviceReader::ReadUntilStopped(
         {
           this->RawButtons = r.Buttons;
         }
-        this->Keep();
+        this->Keep(r.Time);
         break;
       case Reading::Result::Gone:
         this->Connected = false;

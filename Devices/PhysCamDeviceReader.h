@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -98,10 +99,12 @@ struct DeviceReader
   /// A message for the main thread (under Lock).
   void Push(const std::string& message);
 
-  /// Raw and RawButtons as they are now are a new report: read now (RawTime), counted
-  /// (Sequence), processed by the pipeline (once: the steps and the polls
-  /// read what it gave) and kept in History (under Lock).
-  void Keep();
+  /// Raw and RawButtons as they are now are a new report: made at
+  /// steadySeconds (a report handed over with its time) or read now (NaN),
+  /// its time in RawTime, counted (Sequence), processed by the pipeline
+  /// (once: the steps and the polls read what it gave) and kept in History
+  /// (under Lock).
+  void Keep(double steadySeconds = std::numeric_limits<double>::quiet_NaN());
 
   /// The device is open: its name, identity and pipeline (frame, full
   /// scales, its model's counts per unit) are taken (under Lock).

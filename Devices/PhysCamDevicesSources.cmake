@@ -5,9 +5,10 @@
 set(physcam_devices_classes vtkSpaceballDevice)
 set(physcam_devices_sources
   PhysCamDeviceReader.cxx PhysCamHidBackend.cxx PhysCamSerialBackend.cxx PhysCamSpnavBackend.cxx
-  PhysCamXWake.cxx PhysCamProfileFiles.cxx vtkSpaceballDeviceProfiles.cxx)
+  PhysCamXWake.cxx PhysCamProfileFiles.cxx PhysCamPushedHid.cxx vtkSpaceballDeviceProfiles.cxx
+  vtkSpaceballDeviceHidReports.cxx)
 set(physcam_devices_private_headers PhysCamDeviceBackend.h PhysCamDeviceReader.h PhysCamXWake.h
-  PhysCamProfileFiles.h vtkSpaceballDeviceInternals.h)
+  PhysCamProfileFiles.h PhysCamPushedHid.h vtkSpaceballDeviceInternals.h)
 
 # physcam_devices_link(MODULE SOURCE_DIR): hidapi (Debian ships no CMake
 # config: pkg-config), the hidraw backend by default so that spacenavd keeps

@@ -195,6 +195,7 @@ public:
     {
       return r;
     }
+    r.Time = this->Api->LastReportTime();
     switch (this->Decoder.Decode(buffer, static_cast<std::size_t>(n)))
     {
       case HidReport::Translation:

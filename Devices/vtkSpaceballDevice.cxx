@@ -427,6 +427,7 @@ const char* vtkSpaceballDevice::GetDeviceName()
   {                                                                                                \
     this->Impl->SerialPort.clear();                                                                \
     this->Impl->HidPath.clear();                                                                   \
+    this->Impl->DropPushedHid();                                                                   \
     this->Impl->ReplayFile.clear();                                                                \
     this->Impl->Member = path ? path : "";                                                         \
     this->Modified();                                                                              \

@@ -112,6 +112,34 @@ public:
 
   ///@{
   /**
+   * A HID device that the application reads itself and hands over: a 3D
+   * mouse that a web page opened with WebHID (physcam.web), its raw input
+   * reports sent to the server. OpenHidReports opens it (closing what was
+   * open) as the HID backend's device, with its vendor and product ids and
+   * its name; its reports then go through the same decoder, reader thread,
+   * input pipeline and profile as a device on the desktop's USB.
+   *
+   * PushHidReport hands one input report over: the report id (0 for a
+   * device that does not number its reports), its data as hexadecimal
+   * (WebHID's DataView, without the id; at most 63 bytes) and the time it
+   * was made on the steady clock (the browser's event time mapped to it;
+   * NaN: now). It returns once the reader has taken it, so that a step
+   * after it samples it, and gives the time it takes effect from: its own,
+   * or later when the steps already sampled passed it or an earlier report
+   * was later (reports count in order). Refused (NaN, with an error that
+   * names what was wrong): a bad id or hex text, a time that is not finite,
+   * no such device open. UnplugHidReports is the device going away (the
+   * page closed it or left): the axes go to zero and
+   * DeviceDisconnectedEvent follows, as for an unplugged USB device.
+   * SetSerialPort, SetHidPath or SetReplayFile choose another device again.
+   */
+  bool OpenHidReports(int vendorId, int productId, const char* productName);
+  double PushHidReport(int reportId, const char* hexData, double steadySeconds);
+  void UnplugHidReports();
+  ///@}
+
+  ///@{
+  /**
    * Record the session to this file while open (null: no recording).
    */
   void SetRecordFile(const char* path);
@@ -312,6 +340,7 @@ private:
 
   bool OpenDevice();
   bool StartRecording();
+  double HandOverHidReport(int reportId, const char* hexData, double steadySeconds);
   void Record(long long step, double stepLength);
   // Axes: the live device's input at that time on the steady clock.
   void SampleReportAt(double steadySeconds, double stepLength);

@@ -12,6 +12,7 @@
 #include "PhysCamDeviceBackend.h"
 #include "PhysCamDeviceProfile.h"
 #include "PhysCamDeviceReader.h"
+#include "PhysCamPushedHid.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkRenderWindowInteractor.h"
@@ -36,6 +37,17 @@ struct vtkSpaceballDevice::Internals : public physcam::devices::DeviceReader
   std::string ReplayFile;
   std::string RecordFile;
   std::shared_ptr<physcam::devices::HidApi> Hid;
+  // The device whose reports the application hands over (OpenHidReports),
+  // while it is the chosen one (Hid is then it).
+  std::shared_ptr<physcam::devices::PushedHid> Pushed;
+  void DropPushedHid()
+  {
+    if (this->Pushed && this->Hid == this->Pushed)
+    {
+      this->Hid.reset();
+    }
+    this->Pushed.reset();
+  }
 
   // The pipeline, set on the main thread; the frame and scales come from the
   // backend when it opens.

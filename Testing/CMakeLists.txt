@@ -39,6 +39,13 @@ add_dependencies(PhysCamDeviceTests physcam-devices)
 gtest_discover_tests(PhysCamDeviceTests TEST_PREFIX "devices." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120)
 
+# HID reports replayed through the HID backend from hidapi's seam, each with
+# its time: the desktop's side of the web view's WebHID check.
+add_executable(physcam-hid-replay Devices/HidReplay.cxx)
+target_include_directories(physcam-hid-replay PRIVATE "${PROJECT_SOURCE_DIR}/Devices")
+target_link_libraries(physcam-hid-replay PRIVATE
+  PhysCam::Devices PhysCam::Interactor PhysCamDeviceProtocols VTK::RenderingCore)
+
 # The VTK adapters, without a window.
 set(PHYSCAM_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${PHYSCAM_TEST_OUTPUT_DIR}")

@@ -1,0 +1,327 @@
+"""The web view in Debian's headless Chromium, driven by playwright: keys,
+a 3D mouse through WebHID, a gamepad, the mouse, the wheel and touch, rest,
+two pages, bad input, a page that leaves mid-hold, a port in use.
+
+Each expectation is derived in its comment. The server is the real
+``python3 -m physcam.web`` on a sphere (``--no-field``: no viscosity field,
+no collision, the velocity preset), tracing every input it applied and the
+camera after each advance of its clock.
+"""
+import math
+import os
+import socket
+import struct
+import subprocess
+import time
+
+import pytest
+from playwright.sync_api import sync_playwright
+
+import webpage
+from webpage import FAKE_HID, Server, launch, open_page, stats, wait_at_rest, wait_until
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+HID_REPLAY = os.environ.get("PHYSCAM_HID_REPLAY", "")
+
+
+@pytest.fixture(scope="module")
+def room(tmp_path_factory):
+    return webpage.write_room(str(tmp_path_factory.mktemp("scene") / "sphere.vtp"))
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with sync_playwright() as p:
+        b = launch(p)
+        yield b
+        b.close()
+
+
+@pytest.fixture
+def server(room, tmp_path):
+    s = Server([room, "--no-field"], folder=str(tmp_path))
+    yield s
+    s.stop()
+
+
+def position(page):
+    return stats(page)["position"]
+
+
+def distance(a, b):
+    return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
+
+
+# ---------------------------------------------------------------------------
+def test_hold_w_matches_desktop_and_tap_moves(server, browser):
+    page = open_page(browser, server.url)
+    start = position(page)
+    page.focus("#physcam-view")
+    page.keyboard.down("w")
+    time.sleep(1.0)
+    page.keyboard.up("w")
+    wait_at_rest(page)
+    entries = server.entries()
+    keys = [e for e in entries if e["op"] == "key"]
+    # One press and one release of W (binding 0), no autorepeat in between:
+    # the page sends a hold as its two events.
+    assert [(k["press"], k["binding"]) for k in keys] == [(True, 0), (False, 0)], keys
+    # The hold lasts as long as the page's events say: playwright's down and
+    # up 1 s apart (a sleep of 1.0 s plus the two calls' own time, under
+    # 0.1 s on this machine), whatever the messages' latency did.
+    held = keys[1]["t"] - keys[0]["t"]
+    assert 1.0 <= held < 1.1, held
+    # W pushes forward: the camera's z decreased (it looks down -z).
+    end = position(page)
+    assert end[2] < start[2] - 0.1, (start, end)
+    # The desktop style's controller given the same timed key events and
+    # the same clock calls reaches the same camera at every one of the
+    # server's advances: within 1e-9 (the issue's bound; the same
+    # arithmetic in the same order gives bit-identical values).
+    replayed = webpage.replay_on_desktop(entries)
+    assert len(replayed) > 10
+    for steps, host_steps, mine, theirs in replayed:
+        assert steps == host_steps
+        assert max(abs(a - b) for a, b in zip(mine, theirs)) <= 1e-9, (steps, mine, theirs)
+    # A tap (down and up at once) pushes for at least 50 ms: the camera moves.
+    before = position(page)
+    page.keyboard.press("w")
+    wait_at_rest(page)
+    after = position(page)
+    assert distance(before, after) > 1e-3, (before, after)
+
+
+# ---------------------------------------------------------------------------
+def spacemouse_reports():
+    """A recorded push: 1.2 s of a SpaceNavigator's reports every 8 ms, a
+    forward push rising to half its travel with a slow twist, then rest.
+    Report 1 is translation, 2 rotation (x, y, z as int16, little-endian)."""
+    reports = []
+    for i in range(150):
+        push = int(-175 * min(1.0, i / 60.0)) if i < 140 else 0
+        twist = int(40 * math.sin(i / 30.0)) if i < 140 else 0
+        reports.append([1, struct.pack("<hhh", 0, push, 0).hex()])
+        reports.append([2, struct.pack("<hhh", 0, 0, twist).hex()])
+    return reports
+
+
+@pytest.mark.skipif(not HID_REPLAY, reason="PHYSCAM_HID_REPLAY names the desktop's replay")
+def test_webhid_trajectory_is_the_desktops(server, browser, tmp_path):
+    page = open_page(browser, server.url, init_script=FAKE_HID)
+    start = position(page)
+    page.click("#physcam-hid-button")
+    wait_until("the page's 3D mouse open", lambda: "SpaceNavigator" in page.inner_text("#physcam-device"))
+    reports = spacemouse_reports()
+    fired = page.evaluate("(r) => window.physcamFire(r, 4)", reports)
+    assert fired == len(reports)
+    wait_at_rest(page)
+    entries = server.entries()
+    kept = [e for e in entries if e["op"] == "hid"]
+    # Every report reached the device, in order, each at a time no earlier
+    # than the one before (reports count in order).
+    assert len(kept) == len(reports), (len(kept), len(reports))
+    assert [(e["id"], e["hex"]) for e in kept] == [tuple(r) for r in reports]
+    assert all(b["t"] >= a["t"] for a, b in zip(kept, kept[1:]))
+    # The push moved the camera forward.
+    end = position(page)
+    assert end[2] < start[2] - 0.05, (start, end)
+    # The same reports, at the same times, through the HID backend from
+    # hidapi's seam, the device's reader thread and its input pipeline on
+    # the desktop, with the same clock calls: the same step counts and the
+    # same camera after every advance, bit for bit.
+    lines = webpage.hid_replay_lines(entries)
+    script = tmp_path / "hid-replay.txt"
+    script.write_text("\n".join(lines) + "\n")
+    done = subprocess.run([HID_REPLAY, str(script)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr + done.stdout
+    advances = sum(1 for e in entries if e["op"] == "advance")
+    assert done.stdout.strip() == "same %d advances" % advances
+
+
+# ---------------------------------------------------------------------------
+FAKE_PAD = r"""
+window.physcamPad = { axes: [0, 0, 0, 0], buttons: [], timestamp: 0, connected: true };
+window.physcamGamepads = () => [window.physcamPad];
+"""
+
+
+def test_gamepad_pushes_as_the_keys(server, browser):
+    page = open_page(browser, server.url, init_script=FAKE_PAD)
+    start = position(page)
+    # The left stick pushed up (axis 1 at -1) is W: forward, -z.
+    page.evaluate("window.physcamPad.axes = [0, -1, 0, 0]; window.physcamPad.timestamp = performance.now()")
+    wait_until("the camera moving", lambda: distance(position(page), start) > 0.05)
+    page.evaluate("window.physcamPad.axes = [0, 0, 0, 0]")
+    wait_at_rest(page)
+    end = position(page)
+    assert end[2] < start[2] - 0.05 and abs(end[0] - start[0]) < 1e-6, (start, end)
+
+
+# ---------------------------------------------------------------------------
+def test_mouse_wheel_touch_and_resize(server, browser):
+    page = open_page(browser, server.url, has_touch=True)
+    s0 = stats(page)
+    # A left drag to the right turns the view to the right (yaw): the focal
+    # point moves along +x relative to the eye.
+    page.mouse.move(480, 300)
+    page.mouse.down()
+    page.mouse.move(640, 300, steps=5)
+    time.sleep(0.4)
+    page.mouse.up()
+    s1 = wait_at_rest(page)
+    look0 = [f - p for f, p in zip(s0["focal_point"], s0["position"])]
+    look1 = [f - p for f, p in zip(s1["focal_point"], s1["position"])]
+    assert look1[0] > look0[0] + 0.05, (look0, look1)
+    # The wheel forward is a short push forward: the eye moves along the view.
+    page.mouse.wheel(0, -100)
+    s2 = wait_at_rest(page)
+    assert distance(s2["position"], s1["position"]) > 1e-3
+    # One finger dragged across the view turns it, as the left button does.
+    cdp = page.context.new_cdp_session(page)
+    cdp.send("Input.dispatchTouchEvent", {"type": "touchStart", "touchPoints": [{"x": 480, "y": 300}]})
+    for x in range(480, 300, -20):
+        cdp.send("Input.dispatchTouchEvent", {"type": "touchMove", "touchPoints": [{"x": x, "y": 300}]})
+        time.sleep(0.03)
+    time.sleep(0.3)
+    cdp.send("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})
+    s3 = wait_at_rest(page)
+    look3 = [f - p for f, p in zip(s3["focal_point"], s3["position"])]
+    assert look3[0] < look1[0] - 0.05, (look1, look3)
+    # A smaller page: the server renders at the page's size, and sends a frame.
+    frames = page.evaluate("window.physcamPage.frames")
+    page.set_viewport_size({"width": 640, "height": 400})
+    wait_until("a frame at the new size", lambda: page.evaluate("window.physcamPage.frames") > frames)
+    assert page.evaluate("[document.getElementById('physcam-image').naturalWidth, "
+                         "document.getElementById('physcam-image').naturalHeight]") == [640, 400]
+
+
+# ---------------------------------------------------------------------------
+def test_at_rest_nothing_is_sent_and_the_server_idles(server, browser):
+    page = open_page(browser, server.url)
+    page.focus("#physcam-view")
+    page.keyboard.press("w")
+    wait_at_rest(page)
+    time.sleep(0.5)  # the last frame's message
+    frames = page.evaluate("window.physcamPage.frames")
+    sent = stats(page)["frames"]
+    cpu = server.cpu_seconds()
+    time.sleep(10.0)
+    used = server.cpu_seconds() - cpu
+    # No frame over 10 s at rest, in the page and from the server; and the
+    # server's CPU below 2 % of those 10 s (0.2 s; its one asyncio loop
+    # has no timer at rest).
+    assert page.evaluate("window.physcamPage.frames") == frames
+    assert stats(page)["frames"] == sent
+    assert used < 0.2, used
+
+
+# ---------------------------------------------------------------------------
+def test_two_pages_share_one_view(server, browser):
+    a = open_page(browser, server.url)
+    b = open_page(browser, server.url)
+    assert stats(a)["pages"] == 2
+    frames_b = b.evaluate("window.physcamPage.frames")
+    start = position(a)
+    a.focus("#physcam-view")
+    a.keyboard.press("w")
+    wait_at_rest(a)
+    # Page b sees the camera that page a moved: its frames went on too.
+    assert b.evaluate("window.physcamPage.frames") > frames_b
+    assert distance(position(b), start) > 1e-3
+    # Page b holds D while it goes away: the hold ends with it, and the
+    # camera comes to rest (a held key would push it for ever).
+    b.focus("#physcam-view")
+    b.keyboard.down("d")
+    wait_until("the camera moving", lambda: stats(a)["moving"])
+    time.sleep(0.3)
+    b.context.close()
+    wait_at_rest(a, timeout=30)
+    releases = [e for e in server.entries() if e["op"] == "key" and not e["press"] and e["binding"] == 3]
+    assert releases, "D was never let go"
+    assert stats(a)["pages"] == 1
+
+
+# ---------------------------------------------------------------------------
+def test_a_page_that_leaves_mid_hold_lets_go(server, browser):
+    page = open_page(browser, server.url)
+    watcher = open_page(browser, server.url)
+    page.focus("#physcam-view")
+    page.keyboard.down("w")
+    wait_until("the camera moving", lambda: stats(watcher)["moving"])
+    page.context.close()  # the socket closes with the hold on
+    wait_at_rest(watcher, timeout=30)
+    keys = [e for e in server.entries() if e["op"] == "key"]
+    assert keys[-1]["press"] is False and keys[-1]["binding"] == 0
+
+
+# ---------------------------------------------------------------------------
+BAD_MESSAGES = [
+    ("'not a list'", "not one list of events"),
+    ("[[]]", "not a list that starts with its kind"),
+    ("[['teleport', 1, 2, 3]]", "the event's kind"),
+    ("[['key', 'down', 'KeyW', false, NaN]]", "not a finite number"),
+    ("[['key', 'down', 'KeyW', 'yes', 1]]", "the key's shift"),
+    ("[['key', 'down', 'x'.repeat(5000), false, 1]]", "more than 32"),
+    ("[['pad', [NaN, 0, 0, 0, 0, 0], 1]]", "not a finite number"),
+    ("[['pad', [1e308, 0, 0, 0, 0, 0], 1]]", "outside"),
+    ("[['pad', [0, 0], 1]]", "not a list of 6 numbers"),
+    ("[['pointer', 'down', 0, Infinity, 0.5, 960, 600, 1]]", "not a finite number"),
+    ("[['resize', 1e9, 10]]", "outside"),
+    ("[['hid', 1, 'zz', 1]]", "not hexadecimal"),
+    ("[['hid', 1, '00'.repeat(200), 1]]", "more than 126"),
+    ("[['hid', 1, '000000000000', 1]]", "whose 3D mouse is not open"),
+    ("[['hid-open', 70000, 1, 'x']]", "outside"),
+    ("[['target', '/etc/passwd']]", "is not one of"),
+    ("[['file', '/etc/passwd']]", "the event's kind"),
+]
+
+
+def test_bad_input_is_refused_and_the_camera_unharmed(server, browser):
+    page = open_page(browser, server.url)
+    start = stats(page)
+    for message, said in BAD_MESSAGES:
+        page.evaluate("window.trame.trigger('physcam_input', [%s])" % message)
+        text = wait_until("the refusal of %s" % message,
+                          lambda: (lambda t: t if said in t else None)(page.inner_text("#physcam-message")),
+                          timeout=10)
+        assert text.startswith("refused:"), text
+        assert stats(page)["position"] == start["position"], message
+    # Too many events in one message: the first 256 are read, the rest refused.
+    page.evaluate("window.trame.trigger('physcam_input', [Array(300).fill(['frame'])])")
+    wait_until("the long message refused", lambda: "more than 256" in page.inner_text("#physcam-message"))
+    # A flood of 10^5 events within a second: 400 messages of 250 wheel
+    # clicks each. The rate limit (2000 a second, bursts of 4000) takes at
+    # most 4000 + 2000 x (the flood's duration) and drops the rest, said;
+    # the clicks taken push the camera for at most 1 s (clicks add up to
+    # 1 s at most), so it comes to rest, finite, and the server still answers.
+    page.evaluate("""() => { const batch = Array(250).fill(['wheel', 1, performance.now()]);
+        for (let i = 0; i < 400; ++i) window.trame.trigger('physcam_input', [batch]); }""")
+    after = wait_at_rest(page, timeout=120)
+    assert after["dropped"] > 50000, after
+    assert all(math.isfinite(v) for v in after["position"] + after["focal_point"] + after["view_up"])
+    wait_until("the drop said", lambda: "events dropped" in page.inner_text("#physcam-message"))
+    assert server.process.poll() is None
+
+
+# ---------------------------------------------------------------------------
+def test_port_in_use_and_another_address(room, tmp_path):
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen(1)
+        port = s.getsockname()[1]
+        done = subprocess.run([webpage.SERVER_PYTHON, "-m", "physcam.web", room, "--port", str(port)],
+                              capture_output=True, text=True, timeout=120)
+        assert done.returncode == 2
+        assert "port %d on 127.0.0.1 is in use" % port in done.stderr, done.stderr
+        # Another address than this machine's own is said, with what it
+        # exposes (and this one's port is busy too: it goes no further).
+        done = subprocess.run([webpage.SERVER_PYTHON, "-m", "physcam.web", room, "--host", "0.0.0.0",
+                               "--port", str(port)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2
+    assert "anyone who reaches 0.0.0.0:%d can see the scene and drive the camera" % port in done.stderr, done.stderr
+    # A file that is not a scene: refused with what was wrong, exit 2.
+    bad = tmp_path / "empty.vtp"
+    bad.write_text("")
+    done = subprocess.run([webpage.SERVER_PYTHON, "-m", "physcam.web", str(bad), "--port", str(webpage.free_port())],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and "is an empty file" in done.stderr, done.stderr
