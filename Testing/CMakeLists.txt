@@ -527,6 +527,29 @@ if (PHYSCAM_WRAP_PYTHON)
       ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH};PHYSCAM_WALKTHROUGH=$<TARGET_FILE:physcam-walkthrough>")
   endfunction ()
   physcam_x_window_test(keys 300)
+  # The web view (physcam.web) in Debian's headless Chromium through
+  # playwright, its server under an X server of its own; the example
+  # notebook in a real kernel; and what the page may send, without a
+  # browser. The venv with trame, playwright and the kernel is the test
+  # command's (PHYSCAM_WEB_PYTHON).
+  set(PHYSCAM_WEB_PYTHON "" CACHE FILEPATH "the Python of the venv with trame and playwright")
+  if (PHYSCAM_WEB_PYTHON)
+    set(physcam_web_env
+      "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
+      "PHYSCAM_WEB_PYTHON=${PHYSCAM_WEB_PYTHON}"
+      "PHYSCAM_HID_REPLAY=$<TARGET_FILE:physcam-hid-replay>")
+    foreach (part page notebook messages)
+      set(file web)
+      if (NOT part STREQUAL "page")
+        set(file ${part})
+      endif ()
+      add_test(NAME web.${part}
+        COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+          "${PHYSCAM_WEB_PYTHON}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/Web/test_${file}.py")
+      set_tests_properties(web.${part} PROPERTIES TIMEOUT 600 ENVIRONMENT "${physcam_web_env}")
+    endforeach ()
+  endif ()
   # The X server's key state that the ParaView plugin asks (plain C++ over
   # xcb), with keys held through xdotool on an X server of its own.
   find_package(X11)

@@ -105,6 +105,37 @@ physcam_paraview_build() {
   cmake --build "$PHYSCAM_PARAVIEW/build" --parallel 2
 }
 
+# physcam.web (Web/): trame and what it serves with, from PyPI into a venv
+# over Debian's /usr/bin/python3 (so that python3-vtk9 stays importable), at
+# the versions it was checked with; for the tests also playwright, the
+# notebook's kernel and runner, and Debian's Chromium (playwright cannot
+# download its own browser here: the tests launch /usr/bin/chromium).
+PHYSCAM_WEB_VENV=$PHYSCAM_BUILD/web-venv
+PHYSCAM_WEB_PIP=(trame==4.0.0 trame-client==4.1.5 trame-server==4.2.0 wslink==2.7.0)
+PHYSCAM_WEB_TEST_PIP=(playwright==1.66.1 nbclient==0.11.0 nbformat==5.11.1 ipykernel==7.4.0)
+
+# physcam_web_venv [test]: the venv with what the web view needs (and its tests).
+physcam_web_venv() {
+  local wanted=("${PHYSCAM_WEB_PIP[@]}") imports="trame wslink"
+  physcam_install_missing python3-venv
+  if [ "${1:-}" = "test" ]; then
+    physcam_install_missing chromium
+    wanted+=("${PHYSCAM_WEB_TEST_PIP[@]}")
+    imports="$imports playwright nbclient nbformat ipykernel"
+  fi
+  if [ ! -x "$PHYSCAM_WEB_VENV/bin/python" ]; then
+    /usr/bin/python3 -m venv --system-site-packages "$PHYSCAM_WEB_VENV"
+  fi
+  local m missing=0
+  for m in $imports; do
+    "$PHYSCAM_WEB_VENV/bin/python" -c "import $m" 2> /dev/null || missing=1
+  done
+  if ((missing)); then
+    echo "physcam: installing ${wanted[*]} into $PHYSCAM_WEB_VENV"
+    "$PHYSCAM_WEB_VENV/bin/pip" install -q --disable-pip-version-check "${wanted[@]}"
+  fi
+}
+
 # Where the build puts the physcam Python package (for PYTHONPATH).
 physcam_python_path() {
   /usr/bin/python3 -c "import sys; print('$PHYSCAM_BUILD/lib/python%d.%d/site-packages' % sys.version_info[:2])"

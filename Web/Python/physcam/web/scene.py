@@ -61,6 +61,7 @@ class Scene:
         self.targets = []  # (name, light or prop) besides the camera, in the order T walks them
         self.flashlight = None
         self.preset = "velocity"
+        self.characteristic_length = 0.0  # the scene's own size, m (0: from its bounds)
 
 
 def find_data_folder():
@@ -145,6 +146,9 @@ def load_building(renderer, field=True):
         raise SceneError("cannot read %s" % reader.GetFileName())
     scene = Scene("building", "the built-in building")
     scene.preset = "walk"
+    # The presets fit the building's own size (PhysCamBuilding.h's
+    # BuildingCharacteristicLength: walking at 1.5 m/s).
+    scene.characteristic_length = 25.0
     rest, sculpture = split_cells(reader.GetOutput(), SCULPTURE_BOX)
     _surface_actor(renderer, rest, cell_colours=True)
     sculpture_actor = _surface_actor(renderer, sculpture, cell_colours=True)

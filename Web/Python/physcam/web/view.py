@@ -258,6 +258,9 @@ class PhysicalCameraView:
         with self.state:
             self.state.physcam_targets = [n for n, _ in self.targets]
         parameters = self.controller.GetParameters()
+        if scene.characteristic_length > 0.0:
+            self.controller.SetAutoCharacteristicLength(False)
+            parameters.SetCharacteristicLength(scene.characteristic_length)
         parameters.ApplyPreset(scene.preset)
         if scene.viscosity is not None:
             if self.controller.SetViscosityField(scene.viscosity, "Viscosity") and scene.inside_volume:
