@@ -27,7 +27,7 @@ gtest_discover_tests(PhysCamDeviceProtocolTests TEST_PREFIX "devices." DISCOVERY
 
 # vtkSpaceballDevice and its backends: a hidapi seam, devices on
 # pseudo-terminals, record and replay.
-add_executable(PhysCamDeviceTests Devices/TestDevices.cxx)
+add_executable(PhysCamDeviceTests Devices/TestDevices.cxx Devices/TestHidReports.cxx)
 target_include_directories(PhysCamDeviceTests PRIVATE "${PROJECT_SOURCE_DIR}/Devices")
 target_link_libraries(PhysCamDeviceTests PRIVATE
   PhysCam::Devices PhysCam::Interactor PhysCamDeviceProtocols VTK::RenderingCore util
