@@ -14,7 +14,9 @@
  *
  * Backends: USB and Bluetooth HID through hidapi (its hidraw backend unless
  * built with libusb), serial Spaceball 2003/3003/4000FLX and Magellan through
- * termios, spacenavd through libspnav, and the replay of a recorded session.
+ * termios, spacenavd through libspnav, the replay of a recorded session, and
+ * a HID device whose raw reports the application hands over (a web page's
+ * WebHID 3D mouse: OpenHidReports), decoded by the same HID backend.
  * Open() with nothing set searches, in this order: the first 6-DOF HID device
  * (known models and multi-axis controllers, not the blacklisted mice and
  * keyboards), then spacenavd. SetSerialPort, SetHidPath or SetReplayFile

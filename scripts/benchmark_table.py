@@ -5,8 +5,10 @@ JSON (Testing/Benchmarks/bench_volume_field.py) and the peak memory's JSON
 minimum of its repetitions, PhysCam's beside its anchor's, and the ratio of
 the medians; a row that could not be measured says why.
 
-  benchmark_table.py BENCHMARKS.json VOLUMES.json MEMORY.json WHY.txt
-(WHY.txt: lines "what: why" for the tools the script could not install)
+  benchmark_table.py BENCHMARKS.json VOLUMES.json MEMORY.json WHY.txt [WEB.json]
+  benchmark_table.py --web-section WEB.json     (that section alone)
+(WHY.txt: lines "what: why" for the tools the script could not install;
+WEB.json: Testing/Benchmarks/bench_web.py's)
 """
 import json
 import platform
@@ -22,7 +24,39 @@ def load(path):
         return {}
 
 
+def web_section(web):
+    """The web view's section: key to frame and bytes a frame, binary beside base64."""
+    results = web.get("web", {})
+    lines = ["## The web view\n",
+             "`Testing/Benchmarks/bench_web.py`: the built-in building at %dx%d in Debian's headless "
+             "Chromium, the two servers at once and the presses alternating between them. Key to "
+             "frame: from the keydown's time in the page to the load of the first frame after it. "
+             "Bytes: what the page's websocket received while the camera moved, over the frames "
+             "shown.\n" % tuple(web.get("size", (960, 600))),
+             "| frames | presses | key to frame, median | 95th percentile | bytes a frame |",
+             "|---|---|---|---|---|"]
+    names = {"binary": "binary messages (physcam.web)", "base64": "base64 in the state (the prototype's path)"}
+    for mode in ("binary", "base64"):
+        r = results.get(mode)
+        if r is None:
+            lines.append("| %s | not measured: %s | | | |" % (names[mode], web.get("error", "no result")))
+        else:
+            lines.append("| %s | %d | %.1f ms | %.1f ms | %.0f |" % (
+                names[mode], r["presses"], r["median_ms"], r["p95_ms"], r["bytes_per_frame"]))
+    b, a = results.get("binary"), results.get("base64")
+    if a and b:
+        lines.append("\nRatios (base64 / binary): key to frame %.2f (median), %.2f (95th percentile); "
+                     "bytes a frame %.2f." % (a["median_ms"] / b["median_ms"], a["p95_ms"] / b["p95_ms"],
+                                             a["bytes_per_frame"] / b["bytes_per_frame"]))
+    return "\n".join(lines)
+
+
+if len(sys.argv) > 2 and sys.argv[1] == "--web-section":
+    print(web_section(load(sys.argv[2])))
+    sys.exit(0)
+
 data = load(sys.argv[1])
+web = load(sys.argv[5]) if len(sys.argv) > 5 else {}
 volumes = load(sys.argv[2]) if len(sys.argv) > 2 else {}
 memory = load(sys.argv[3]) if len(sys.argv) > 3 else {}
 why = {}
@@ -202,3 +236,5 @@ if memory_rows:
     print("| benchmark | peak bytes a point |")
     print("|---|---|")
     print("\n".join(memory_rows))
+if web:
+    print("\n" + web_section(web))

@@ -20,8 +20,7 @@ import math
 import os
 import sys
 
-from vtkmodules.vtkCommonCore import vtkCommand, vtkIdList
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader
 from vtkmodules.vtkInteractionWidgets import vtkSliderRepresentation2D, vtkSliderWidget
@@ -40,6 +39,7 @@ import vtkmodules.vtkInteractionStyle  # noqa: F401  (default interactor styles)
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the render window)
 
+from physcam.web.scene import SCULPTURE_BOX, split_cells  # the building's sculpture, as the web view has it
 from physcam import (
     vtkInteractorStylePhysicalCamera,
     vtkPhysicalCameraController,
@@ -76,35 +76,6 @@ def find_data():
         if folder and os.path.isfile(os.path.join(folder, "building.vtp")):
             return os.path.abspath(folder)
     sys.exit("walkthrough.py: the built-in building is not found; set PHYSCAM_DATA_DIR to the Data folder")
-
-
-# The box that holds the atrium's sculpture and nothing else of the building
-# (PhysCamBuilding.h's SculptureBox): xmin, xmax, ymin, ymax, zmin, zmax.
-SCULPTURE_BOX = (4.9, 6.1, -0.01, 2.1, -11.7, -10.3)
-
-
-def split_cells(building, box):
-    """The cells wholly within box, and the others, in their order, sharing the points."""
-    parts = []
-    for _ in range(2):
-        part = vtkPolyData()
-        part.SetPoints(building.GetPoints())
-        part.GetPointData().ShallowCopy(building.GetPointData())
-        part.GetCellData().CopyAllocate(building.GetCellData(), building.GetNumberOfCells())
-        parts.append((part, vtkCellArray()))
-    ids = vtkIdList()
-    for c in range(building.GetNumberOfCells()):
-        building.GetCellPoints(c, ids)
-        points = [building.GetPoint(ids.GetId(i)) for i in range(ids.GetNumberOfIds())]
-        within = bool(points) and all(
-            box[2 * a] <= x[a] <= box[2 * a + 1] for x in points for a in range(3))
-        part, polys = parts[1 if within else 0]
-        added = polys.InsertNextCell(ids)
-        part.GetCellData().CopyData(building.GetCellData(), c, added)
-    for part, polys in parts:
-        part.SetPolys(polys)
-        part.GetCellData().Squeeze()
-    return parts[0][0], parts[1][0]
 
 
 def load_building(data, renderer):

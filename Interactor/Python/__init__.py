@@ -34,6 +34,9 @@ the camera; a flight kept as a camera path:
     path = vtkPhysCamCameraPath()
     path.Record(t, renderer.GetActiveCamera())    # after each step
     path.WriteFile("camera-path.vtp")
+
+In a browser or a notebook, through trame (a venv with trame):
+physcam.web.PhysicalCameraView, and the app ``python3 -m physcam.web``.
 """
 # The VTK modules the wrapped classes derive from and return.
 import vtkmodules.vtkCommonCore  # noqa: F401

@@ -50,6 +50,7 @@ class Server:
 
     def __init__(self, args=(), folder=None, size="960x600", trace=True):
         self.folder = folder or tempfile.mkdtemp(prefix="physcam-web-")
+        os.makedirs(self.folder, exist_ok=True)
         self.port = free_port()
         self.trace = os.path.join(self.folder, "trace.jsonl") if trace else None
         self.log = open(os.path.join(self.folder, "server.log"), "w+")

@@ -38,6 +38,9 @@ from .messages import MAX_EVENTS_PER_MESSAGE, RateLimit, Refused, check_event, l
 ASSETS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "assets")
 FRAME_TOPIC = "physcam.frame"
 TICK_SECONDS = 1.0 / 60.0
+# The first tick after input: once the 4 ms in which a release may still be
+# taken back have passed and a step has seen it, so that its frame comes at once.
+INPUT_TICK_SECONDS = 0.006
 HUD_SECONDS = 0.1  # the page's status line at most this often while moving
 MAX_PAGES = 8  # pages beyond these are told so and ignored
 MAX_PIXELS = 4096 * 2160
@@ -141,6 +144,7 @@ class PhysicalCameraView:
         self.grab = vtkWindowToImageFilter()
         self.grab.SetInput(self.window)
         self.grab.ReadFrontBufferOff()
+        self.grab.ShouldRerenderOff()  # the frame was just rendered: read it, do not render it again
         self.jpeg = vtkJPEGWriter()
         self.jpeg.SetInputConnection(self.grab.GetOutputPort())
         self.jpeg.WriteToMemoryOn()
@@ -310,7 +314,7 @@ class PhysicalCameraView:
         if page.rate.dropped:
             self._refuse(page, "%d events dropped: the page sent more than %d a second"
                          % (page.rate.dropped, int(page.rate.rate)), quiet=True)
-        self._arm(0.0)
+        self._arm(INPUT_TICK_SECONDS)
 
     def _apply(self, page, event, read):
         kind = event[0]
