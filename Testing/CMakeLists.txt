@@ -537,7 +537,8 @@ if (PHYSCAM_WRAP_PYTHON)
     set(physcam_web_env
       "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}"
       "PHYSCAM_WEB_PYTHON=${PHYSCAM_WEB_PYTHON}"
-      "PHYSCAM_HID_REPLAY=$<TARGET_FILE:physcam-hid-replay>")
+      "PHYSCAM_HID_REPLAY=$<TARGET_FILE:physcam-hid-replay>"
+      "PHYSCAM_BUILD_DIR=${CMAKE_BINARY_DIR}")
     foreach (part page notebook messages)
       set(file web)
       if (NOT part STREQUAL "page")

@@ -242,6 +242,32 @@ def test_two_pages_share_one_view(server, browser):
 
 
 # ---------------------------------------------------------------------------
+def test_a_slow_page_gets_fewer_frames_and_holds_back_no_other(server, browser):
+    slow = open_page(browser, server.url)
+    quick = open_page(browser, server.url)
+    # The slow page shows its frames but says so to no one: the server sends
+    # it at most 2 frames beyond the last it said it showed (none since
+    # here), while the quick page gets every new frame of the flight.
+    slow.evaluate("window.physcamHoldShown = true")
+    slow_frames = slow.evaluate("window.physcamPage.frames")
+    quick_frames = quick.evaluate("window.physcamPage.frames")
+    quick.focus("#physcam-view")
+    quick.keyboard.down("a")
+    time.sleep(1.0)
+    quick.keyboard.up("a")
+    wait_at_rest(quick)
+    time.sleep(0.5)
+    got_slow = slow.evaluate("window.physcamPage.frames") - slow_frames
+    got_quick = quick.evaluate("window.physcamPage.frames") - quick_frames
+    assert got_slow <= 2, got_slow
+    assert got_quick >= 20, got_quick  # a second and more of flight at up to 60 frames a second
+    # Once it says it showed them, it gets the newest frame: the camera at rest.
+    slow.evaluate("window.physcamHoldShown = false; window.physcamShown()")
+    wait_until("the newest frame on the slow page", lambda: slow.evaluate("window.physcamPage.lastStep")
+               == stats(quick)["steps"])
+
+
+# ---------------------------------------------------------------------------
 def test_a_page_that_leaves_mid_hold_lets_go(server, browser):
     page = open_page(browser, server.url)
     watcher = open_page(browser, server.url)
@@ -325,3 +351,54 @@ def test_port_in_use_and_another_address(room, tmp_path):
     done = subprocess.run([webpage.SERVER_PYTHON, "-m", "physcam.web", str(bad), "--port", str(webpage.free_port())],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 2 and "is an empty file" in done.stderr, done.stderr
+    # A trace that is a FIFO would block the server: refused, naming it.
+    fifo = tmp_path / "trace.fifo"
+    os.mkfifo(fifo)
+    done = subprocess.run([webpage.SERVER_PYTHON, "-m", "physcam.web", room, "--trace", str(fifo),
+                           "--port", str(webpage.free_port())], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and "is not a regular file" in done.stderr, done.stderr
+    done = subprocess.run([webpage.SERVER_PYTHON, "-m", "physcam.web", room, "--preset", "teleport",
+                           "--port", str(webpage.free_port())], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and "'teleport' is not one of velocity" in done.stderr, done.stderr
+
+
+# ---------------------------------------------------------------------------
+def test_the_walkthrough_command_serves_a_volume(browser, tmp_path):
+    """scripts/walkthrough --web PORT FILE, as a user runs it (the build there
+    already: --no-build), on the phantom volume: the page shows it, W flies
+    into it, the status line gives the metaphor and the regimes."""
+    port = webpage.free_port()
+    root = os.path.join(HERE, "..", "..")
+    env = dict(os.environ, HOME=str(tmp_path))
+    if os.environ.get("PHYSCAM_BUILD_DIR"):
+        env["PHYSCAM_BUILD_DIR"] = os.environ["PHYSCAM_BUILD_DIR"]
+    log = open(tmp_path / "walkthrough.log", "w+")
+    process = subprocess.Popen([os.path.join(root, "scripts", "walkthrough"), "--no-build", "--web", str(port),
+                                os.path.join(root, "Data", "phantom.vti")], stdout=log, stderr=subprocess.STDOUT,
+                               env=env, start_new_session=True)
+    try:
+        url = "http://127.0.0.1:%d/" % port
+
+        def answers():
+            try:
+                webpage.urllib.request.urlopen(url, timeout=2).close()
+                return True
+            except OSError:
+                assert process.poll() is None, open(log.name).read()
+                return False
+        wait_until("the walkthrough's page", answers, timeout=180, every=0.3)
+        page = open_page(browser, url)
+        assert "velocity" in page.inner_text("#physcam-status")
+        start = position(page)
+        page.focus("#physcam-view")
+        page.keyboard.down("w")
+        time.sleep(0.5)
+        page.keyboard.up("w")
+        end = wait_at_rest(page)["position"]
+        assert distance(start, end) > 1.0, (start, end)
+        assert "regimes" in page.inner_text("#physcam-status")
+        page.context.close()
+    finally:
+        os.killpg(process.pid, 2)
+        process.wait(timeout=20)
+        log.close()

@@ -30,6 +30,7 @@ def parse(argv):
                         help="the address to listen on (default 127.0.0.1: this machine only)")
     parser.add_argument("--size", default="960x600", help="the view's size before the page gives its own")
     parser.add_argument("--no-field", action="store_true", help="no viscosity or collision field")
+    parser.add_argument("--preset", help="the metaphor to start with (default: walk in the building, else velocity)")
     parser.add_argument("--frames", choices=("binary", "base64"), default="binary",
                         help="how frames travel: binary messages (default) or base64 in the state")
     parser.add_argument("--quality", type=int, default=80, help="the frames' JPEG quality (10-100)")
@@ -46,6 +47,12 @@ def parse(argv):
         parser.error("--size %s is outside 16x16 to 4096x4096" % args.size)
     if not 10 <= args.quality <= 100:
         parser.error("--quality %d is outside 10-100" % args.quality)
+    if args.preset is not None:
+        from physcam import vtkPhysicalCameraParameters
+        names = [vtkPhysicalCameraParameters.GetPresetName(k)
+                 for k in range(vtkPhysicalCameraParameters.GetNumberOfPresets())]
+        if args.preset not in names:
+            parser.error("--preset %r is not one of %s" % (args.preset, ", ".join(names)))
     args.size = (width, height)
     return args
 
@@ -79,6 +86,8 @@ def build(args, tell=print):
     view = PhysicalCameraView(server, size=args.size, frames=args.frames, quality=args.quality,
                               trace=args.trace, tell=tell)
     scene = load_scene(view.renderer, args.file, field=not args.no_field)
+    if args.preset:
+        scene.preset = args.preset
     view.use_scene(scene)
     server.state.trame__title = "PhysCam: %s" % scene.name
     with DivLayout(server, style="position: fixed; inset: 0; margin: 0;") as layout:
@@ -107,7 +116,7 @@ def main(argv=None):
 
     try:
         server, view, scene = build(args)
-    except SceneError as e:
+    except (SceneError, ValueError) as e:
         print("physcam web: %s" % e, file=sys.stderr)
         return 2
     print("physcam web: %s at http://%s:%d/ (Ctrl-C stops)" % (scene.name, args.host, args.port), flush=True)

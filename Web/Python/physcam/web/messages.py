@@ -6,7 +6,8 @@ values, or raises ``Refused`` with a message that names what was wrong: an
 unknown kind, a field of the wrong type, a number that is not finite or out
 of its range, a string or a list beyond its bound. ``RateLimit`` bounds how
 many events a page may send a second; what is beyond it is dropped and said
-(releases and the ends of drags are never dropped: they only let go).
+(releases, the ends of drags and a frame's "shown" are never dropped: they
+only let go).
 """
 import math
 import time
@@ -29,8 +30,9 @@ MAX_STAMP_MS = 1e12  # 30 years of a page's clock
 #   ["blur", stamp]          (the page lost the focus: every key let go)
 #   ["target", name]         (the page's target selector)
 #   ["frame"]                (the page is ready for frames: send the current one)
+#   ["shown", n]             (the page showed frame n: it has room for another)
 KINDS = ("key", "pointer", "wheel", "resize", "hid-open", "hid", "hid-close", "pad", "blur", "target",
-         "frame")
+         "frame", "shown")
 
 
 class Refused(ValueError):
@@ -118,6 +120,9 @@ def check_event(event):
     if kind == "blur":
         _arity(event, 2)
         return (kind, _stamp(event[1]))
+    if kind == "shown":
+        _arity(event, 2)
+        return (kind, _number(event[1], "the frame's number", 0, 2 ** 53, integer=True))
     # "target"
     _arity(event, 2)
     return (kind, _string(event[1], "the target"))
@@ -127,7 +132,7 @@ def lets_go(event):
     """Whether a checked event only ends something (never dropped by the rate limit)."""
     kind = event[0]
     return ((kind == "key" and event[1] == "up") or (kind == "pointer" and event[1] == "up")
-            or kind in ("blur", "hid-close"))
+            or kind in ("blur", "hid-close", "shown"))
 
 
 class RateLimit:

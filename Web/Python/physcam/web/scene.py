@@ -62,6 +62,7 @@ class Scene:
         self.flashlight = None
         self.preset = "velocity"
         self.characteristic_length = 0.0  # the scene's own size, m (0: from its bounds)
+        self.length_unit = "units"  # the data's own length unit, as far as it is known
 
 
 def find_data_folder():
@@ -149,6 +150,7 @@ def load_building(renderer, field=True):
     # The presets fit the building's own size (PhysCamBuilding.h's
     # BuildingCharacteristicLength: walking at 1.5 m/s).
     scene.characteristic_length = 25.0
+    scene.length_unit = "m"
     rest, sculpture = split_cells(reader.GetOutput(), SCULPTURE_BOX)
     _surface_actor(renderer, rest, cell_colours=True)
     sculpture_actor = _surface_actor(renderer, sculpture, cell_colours=True)

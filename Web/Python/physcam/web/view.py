@@ -43,6 +43,11 @@ TICK_SECONDS = 1.0 / 60.0
 INPUT_TICK_SECONDS = 0.006
 HUD_SECONDS = 0.1  # the page's status line at most this often while moving
 MAX_PAGES = 8  # pages beyond these are told so and ignored
+# A page gets a new frame while fewer than this many it was sent are not
+# shown yet (it says "shown" at each): a slow page or network gets fewer
+# frames, the newest, instead of a queue that grows; the other pages are not
+# held back.
+MAX_FRAMES_IN_FLIGHT = 2
 MAX_PIXELS = 4096 * 2160
 # Mouse drags as the window's style has them: full deflection at a quarter
 # of the smaller side of the view, a dead zone of 2% around the press point.
@@ -75,6 +80,24 @@ def dead_zone(v, zone):
     return max(-1.0, min(1.0, (v - math.copysign(zone, v)) / (1.0 - zone)))
 
 
+def open_trace(path):
+    """The trace file, new or replaced; refused (ValueError, naming it) when it
+    is not a regular file (a FIFO would block, a device would take anything)."""
+    import stat
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        mode = None
+    except OSError as e:
+        raise ValueError("the trace file '%s' cannot be used: %s" % (path, e.strerror)) from None
+    if mode is not None and not stat.S_ISREG(mode):
+        raise ValueError("the trace file '%s' is not a regular file (a folder, a FIFO or a device)" % path)
+    try:
+        return open(path, "w")
+    except OSError as e:
+        raise ValueError("the trace file '%s' cannot be written: %s" % (path, e.strerror)) from None
+
+
 class Page:
     """What one connected page holds."""
 
@@ -92,6 +115,9 @@ class Page:
         self.refused = 0
         self.last_refusal = ""
         self.ignored = False  # one page too many
+        self.unshown = []  # the numbers of the frames sent to it, not shown yet
+        self.stale = True  # it has not been sent the newest frame
+        self.frames = 0  # frames sent to it
 
 
 class PhysicalCameraView:
@@ -134,6 +160,7 @@ class PhysicalCameraView:
         self.timer = None
         self.dirty = True  # the image may have changed: render at the next tick
         self.last_frame = None
+        self.last_message = None  # the newest frame's message
         self.frames_sent = 0
         self.bytes_sent = 0
         self.hud_at = -math.inf
@@ -149,12 +176,13 @@ class PhysicalCameraView:
         self.jpeg.SetInputConnection(self.grab.GetOutputPort())
         self.jpeg.WriteToMemoryOn()
         self.jpeg.SetQuality(quality)
-        self.trace = open(trace, "w") if trace else None
+        self.trace = open_trace(trace) if trace else None
         self.trace_started = False
         self.state.update({
             "physcam_status": "", "physcam_message": "", "physcam_device": "",
             "physcam_target": "camera", "physcam_targets": [n for n, _ in self.targets],
-            "physcam_help": vtkPhysicalCameraController.GetHelpText(),
+            # The window's keys but Escape: a page does not end the server.
+            "physcam_help": vtkPhysicalCameraController.GetHelpText().replace("     Esc  quit", ""),
             "physcam_image": "", "physcam_pages": 0,
         })
         server.controller.trigger("physcam_input")(self.input)
@@ -216,8 +244,7 @@ class PhysicalCameraView:
         self.pages[client] = page
         with self.state:
             self.state.physcam_pages = len(self.pages)
-        self.last_frame = None  # the new page gets the current frame
-        self.dirty = True
+        self.dirty = self.dirty or self.last_message is None  # the new page gets the current frame
         self._arm(0.0)
 
     def _closed(self, client):
@@ -343,8 +370,12 @@ class PhysicalCameraView:
         elif kind == "target":
             self._choose_target(event[1])
         elif kind == "frame":
-            self.last_frame = None
-            self.dirty = True
+            page.stale = True
+            page.unshown = []
+            self.dirty = self.dirty or self.last_message is None
+        elif kind == "shown":
+            page.unshown = [n for n in page.unshown if n > event[1]]
+            self._deliver()
 
     def _start_clock(self):
         if not self.controller.GetRealTime():
@@ -608,6 +639,7 @@ class PhysicalCameraView:
             self._record_advance(now)
         if self.dirty and self.pages:
             self._send_frame()
+        self._deliver()
         # At rest only once a step has seen the input: a source's report
         # that came since the last step counts from the next one.
         at_rest = controller.IsAtRest() and (stepped or not moving)
@@ -633,6 +665,7 @@ class PhysicalCameraView:
     # ------------------------------------------------------------------
     # Frames.
     def _send_frame(self):
+        """Renders; a new image becomes the newest frame, for every page."""
         self.dirty = False
         self.window.Render()
         self.grab.Modified()
@@ -648,12 +681,26 @@ class PhysicalCameraView:
             with self.state:
                 self.state.physcam_image = "data:image/jpeg;base64," + base64.b64encode(image).decode("ascii")
             self.bytes_sent += len(self.state.physcam_image)
-        else:
-            self.server.protocol.publish(FRAME_TOPIC, {
-                "n": self.frames_sent, "width": width, "height": height, "step": self.controller.GetStepCount(),
-                "image": image})
-            self.bytes_sent += len(image)
+            return
+        self.last_message = {"n": self.frames_sent, "width": width, "height": height,
+                             "step": self.controller.GetStepCount(), "image": image}
+        for page in self.pages.values():
+            page.stale = True
 
+    def _deliver(self):
+        """The newest frame to each page that lacks it and has room for it."""
+        message = self.last_message
+        if message is None or self.frames == "base64":
+            return
+        for page in self.pages.values():
+            if not page.stale or len(page.unshown) >= MAX_FRAMES_IN_FLIGHT:
+                continue  # up to date, or it gets the newest once it has shown one
+            page.stale = False
+            page.unshown.append(message["n"])
+            page.frames += 1
+            self.server.protocol.publish(FRAME_TOPIC, message,
+                                         client_id=None if page.client == "page" else page.client)
+            self.bytes_sent += len(message["image"])
     def stats(self):
         """The trigger "physcam_stats": what the server sent and where the camera is (tests, benchmarks)."""
         camera = self.renderer.GetActiveCamera()
@@ -661,6 +708,7 @@ class PhysicalCameraView:
                 "moving": self.controller.GetRealTime(), "position": list(camera.GetPosition()),
                 "focal_point": list(camera.GetFocalPoint()), "view_up": list(camera.GetViewUp()),
                 "pages": len(self.pages), "target": self.state.physcam_target,
+                "sent": {str(p.client): p.frames for p in self.pages.values()},
                 "refused": sum(p.refused for p in self.pages.values()),
                 "dropped": sum(p.rate.dropped for p in self.pages.values())}
 
@@ -678,8 +726,9 @@ class PhysicalCameraView:
 
         tags = "".join(regime(controller.GetTranslationStatic(a), p.IsTranslationConstrained(a)) for a in range(3))
         tags += " " + "".join(regime(controller.GetRotationStatic(a), p.IsRotationConstrained(a)) for a in range(3))
-        return "%s   %.2f m/s   %.0f deg/s   viscosity x%.2f   regimes %s" % (
-            p.GetMetaphorName(), math.sqrt(sum(x * x for x in v)),
+        unit = self.scene.length_unit if self.scene else "units"
+        return "%s   %.2f %s/s   %.0f deg/s   viscosity x%.2f   regimes %s" % (
+            p.GetMetaphorName(), math.sqrt(sum(x * x for x in v)), unit,
             math.degrees(math.sqrt(sum(x * x for x in w))), controller.GetViscosityFieldValue(), tags)
 
     def _update_hud(self, force=False):
@@ -694,8 +743,17 @@ class PhysicalCameraView:
     # The trace.
     def _record(self, entry):
         if self.trace:
-            self.trace.write(json.dumps(entry) + "\n")
-            self.trace.flush()
+            try:
+                self.trace.write(json.dumps(entry) + "\n")
+                self.trace.flush()
+            except (OSError, ValueError) as e:
+                # A full disk, a file gone: the trace stops, said; the camera goes on.
+                self.tell("physcam web: the trace %s stops: %s" % (self.trace.name, e))
+                try:
+                    self.trace.close()
+                except OSError:
+                    pass
+                self.trace = None
 
     def _begin_trace(self):
         if not self.trace or self.trace_started:

@@ -91,6 +91,7 @@
     const url = URL.createObjectURL(blob);
     page.bytes += bytes.byteLength || bytes.length || 0;
     page.pendingStep = message.step;
+    page.pendingFrame = message.n;
     image.src = url;
     if (lastUrl) {
       URL.revokeObjectURL(lastUrl);
@@ -342,7 +343,13 @@
       if (page.pendingStep !== undefined) {
         page.lastStep = page.pendingStep;
       }
+      // Room for the next frame (the server sends a page at most two ahead).
+      // Tests hold it back with window.physcamHoldShown.
+      if (page.pendingFrame !== undefined && !window.physcamHoldShown) {
+        send(["shown", page.pendingFrame]);
+      }
     });
+    window.physcamShown = () => send(["shown", page.pendingFrame || 0]);
     view.addEventListener("pointerdown", onPointerDown);
     view.addEventListener("pointermove", onPointerMove);
     view.addEventListener("pointerup", onPointerUp);
