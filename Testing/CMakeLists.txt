@@ -42,7 +42,8 @@ gtest_discover_tests(PhysCamDeviceTests TEST_PREFIX "devices." DISCOVERY_TIMEOUT
 # HID reports replayed through the HID backend from hidapi's seam, each with
 # its time: the desktop's side of the web view's WebHID check.
 add_executable(physcam-hid-replay Devices/HidReplay.cxx)
-target_include_directories(physcam-hid-replay PRIVATE "${PROJECT_SOURCE_DIR}/Devices")
+target_include_directories(physcam-hid-replay PRIVATE "${PROJECT_SOURCE_DIR}/Devices"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 target_link_libraries(physcam-hid-replay PRIVATE
   PhysCam::Devices PhysCam::Interactor PhysCamDeviceProtocols VTK::RenderingCore)
 

@@ -39,12 +39,12 @@ import vtkmodules.vtkInteractionStyle  # noqa: F401  (default interactor styles)
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the render window)
 
-from physcam.web.scene import SCULPTURE_BOX, split_cells  # the building's sculpture, as the web view has it
+# The building's sculpture and walls, as the web view has them.
+from physcam.web.scene import SCULPTURE_BOX, building_collision, split_cells
 from physcam import (
     vtkInteractorStylePhysicalCamera,
     vtkPhysicalCameraController,
     vtkPhysicalCameraParameters,
-    vtkProximityField,
     vtkSpaceballDevice,
 )
 
@@ -105,17 +105,8 @@ def load_building(data, renderer):
     camera.SetFocalPoint(0.0, 1.7, -5.8)
     camera.SetViewUp(0.0, 1.0, 0.0)
     camera.SetViewAngle(65.0)
-    # The body's walls and floors: the distance to the building every 0.1 m
-    # over the building and the street before its door, exact within 0.6 m
-    # (the walker's body, 0.25 m, and two cell diagonals).
-    collision = vtkProximityField()
-    collision.SetInputConnection(reader.GetOutputPort())
-    collision.SetModelBounds(-11.0, 11.0, -0.5, 6.5, -21.0, 4.0)
-    collision.SetPadding(0.0)
-    collision.SetVoxelSize(0.1)
-    collision.SetExactBand(0.6)
-    collision.Update()
-    return field.GetOutput(), collision.GetOutput(), actors[1]
+    # The body's walls and floors, as the web view has them.
+    return field.GetOutput(), building_collision(reader.GetOutputPort()), actors[1]
 
 
 class Targets:

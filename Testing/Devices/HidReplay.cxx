@@ -18,6 +18,7 @@
 // advance its step count and camera are compared with the host's, bit for
 // bit. Prints "same N advances" and exits 0, or names the first difference.
 #include "PhysCamDeviceBackend.h"
+#include "RecordedHid.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPhysicalCameraController.h"
@@ -40,60 +41,6 @@
 
 namespace
 {
-using physcam::devices::HidApi;
-using physcam::devices::HidDeviceInfo;
-
-// hidapi's seam: one device whose reads give the recorded reports, each with its time.
-class RecordedHid : public HidApi
-{
-public:
-  HidDeviceInfo Info;
-  std::vector<HidDeviceInfo> Enumerate() override { return { this->Info }; }
-  void* OpenPath(const std::string&, std::string&) override { return this; }
-  int ReadTimeout(void*, std::uint8_t* buffer, std::size_t size, int ms) override
-  {
-    std::unique_lock<std::mutex> guard(this->Lock);
-    this->Done = this->Read; // the reader came back: done with the last one
-    this->Changed.notify_all();
-    this->Changed.wait_for(guard, std::chrono::milliseconds(ms), [this]() { return !this->Queue.empty(); });
-    if (this->Queue.empty())
-    {
-      return 0;
-    }
-    const std::pair<std::vector<std::uint8_t>, double> r = this->Queue.front();
-    this->Queue.pop_front();
-    ++this->Read;
-    this->Time = r.second;
-    const std::size_t n = std::min(size, r.first.size());
-    std::memcpy(buffer, r.first.data(), n);
-    return static_cast<int>(n);
-  }
-  int Write(void*, const std::uint8_t*, std::size_t size) override { return static_cast<int>(size); }
-  void Close(void*) override {}
-  double LastReportTime() override
-  {
-    std::lock_guard<std::mutex> guard(this->Lock);
-    return this->Time;
-  }
-  // Queues a report and waits until the reader is done with it.
-  bool Play(const std::vector<std::uint8_t>& bytes, double time)
-  {
-    std::unique_lock<std::mutex> guard(this->Lock);
-    this->Queue.emplace_back(bytes, time);
-    const std::uint64_t wanted = this->Read + this->Queue.size();
-    this->Changed.notify_all();
-    return this->Changed.wait_for(
-      guard, std::chrono::seconds(5), [&]() { return this->Done >= wanted; });
-  }
-
-private:
-  std::mutex Lock;
-  std::condition_variable Changed;
-  std::deque<std::pair<std::vector<std::uint8_t>, double>> Queue;
-  std::uint64_t Read = 0;
-  std::uint64_t Done = 0;
-  double Time = 0.0;
-};
 
 std::vector<std::uint8_t> Bytes(int id, const std::string& hex)
 {
@@ -130,9 +77,6 @@ int main(int argc, char* argv[])
     return 2;
   }
   auto hid = std::make_shared<RecordedHid>();
-  hid->Info.Path = "/dev/hidraw-recorded";
-  hid->Info.UsagePage = 1;
-  hid->Info.Usage = 8;
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkPhysicalCameraController> controller;
   controller->SetAutoCharacteristicLength(false);

@@ -3,6 +3,7 @@
 // WebHID 3D mouse): vtkSpaceballDevice::OpenHidReports and PushHidReport.
 #include "ErrorCapture.h"
 #include "PhysCamDeviceBackend.h"
+#include "RecordedHid.h"
 #include "PhysCamDeviceProtocols.h"
 #include "vtkCamera.h"
 #include "vtkCallbackCommand.h"
@@ -29,8 +30,6 @@ namespace
 using physcam::devices::EncodeHidButtons;
 using physcam::devices::EncodeHidRotation;
 using physcam::devices::EncodeHidTranslation;
-using physcam::devices::HidApi;
-using physcam::devices::HidDeviceInfo;
 
 std::string Hex(const std::vector<std::uint8_t>& bytes, std::size_t from)
 {
@@ -43,63 +42,6 @@ std::string Hex(const std::vector<std::uint8_t>& bytes, std::size_t from)
   }
   return out;
 }
-
-// hidapi's seam on the desktop's side: each read gives the next recorded
-// report with the time it was made; Play waits until the reader is done with it.
-class RecordedHid : public HidApi
-{
-public:
-  std::vector<HidDeviceInfo> Enumerate() override
-  {
-    return { { "/dev/hidraw5", 0x046d, 0xc626, "SpaceNavigator", 1, 8, 0, "" } };
-  }
-  void* OpenPath(const std::string&, std::string&) override { return this; }
-  int ReadTimeout(void*, std::uint8_t* buffer, std::size_t size, int ms) override
-  {
-    std::unique_lock<std::mutex> guard(this->Lock);
-    this->Done = this->Read;
-    this->Changed.notify_all();
-    this->Changed.wait_for(
-      guard, std::chrono::milliseconds(ms), [this]() { return !this->Queue.empty(); });
-    if (this->Queue.empty())
-    {
-      return 0;
-    }
-    const auto r = this->Queue.front();
-    this->Queue.pop_front();
-    ++this->Read;
-    this->Time = r.second;
-    std::memcpy(buffer, r.first.data(), std::min(size, r.first.size()));
-    return static_cast<int>(std::min(size, r.first.size()));
-  }
-  int Write(void*, const std::uint8_t*, std::size_t size) override
-  {
-    return static_cast<int>(size);
-  }
-  void Close(void*) override {}
-  double LastReportTime() override
-  {
-    std::lock_guard<std::mutex> guard(this->Lock);
-    return this->Time;
-  }
-  bool Play(const std::vector<std::uint8_t>& bytes, double time)
-  {
-    std::unique_lock<std::mutex> guard(this->Lock);
-    this->Queue.emplace_back(bytes, time);
-    const std::uint64_t wanted = this->Read + this->Queue.size();
-    this->Changed.notify_all();
-    return this->Changed.wait_for(
-      guard, std::chrono::seconds(5), [&]() { return this->Done >= wanted; });
-  }
-
-private:
-  std::mutex Lock;
-  std::condition_variable Changed;
-  std::deque<std::pair<std::vector<std::uint8_t>, double>> Queue;
-  std::uint64_t Read = 0;
-  std::uint64_t Done = 0;
-  double Time = 0.0;
-};
 
 // A controller moving a camera from the same pose, sampling device.
 struct Flight

@@ -138,6 +138,21 @@ def _surface_actor(renderer, data, colour=(0.85, 0.82, 0.75), cell_colours=False
     return actor
 
 
+def building_collision(port):
+    """The body's walls and floors in the building (the output port of its
+    reader): the distance to it every 0.1 m over the building and the street
+    before its door, exact within 0.6 m (the walker's body, 0.25 m, and two
+    cell diagonals)."""
+    collision = vtkProximityField()
+    collision.SetInputConnection(port)
+    collision.SetModelBounds(-11.0, 11.0, -0.5, 6.5, -21.0, 4.0)
+    collision.SetPadding(0.0)
+    collision.SetVoxelSize(0.1)
+    collision.SetExactBand(0.6)
+    collision.Update()
+    return collision.GetOutput()
+
+
 def load_building(renderer, field=True):
     data = find_data_folder()
     reader = vtkXMLPolyDataReader()
@@ -166,17 +181,7 @@ def load_building(renderer, field=True):
         viscosity.SetFileName(os.path.join(data, "building-viscosity.vti"))
         viscosity.Update()
         scene.viscosity = viscosity.GetOutput()
-        # The body's walls and floors: the distance to the building every
-        # 0.1 m, exact within 0.6 m (the walker's body, 0.25 m, and two cell
-        # diagonals).
-        collision = vtkProximityField()
-        collision.SetInputConnection(reader.GetOutputPort())
-        collision.SetModelBounds(-11.0, 11.0, -0.5, 6.5, -21.0, 4.0)
-        collision.SetPadding(0.0)
-        collision.SetVoxelSize(0.1)
-        collision.SetExactBand(0.6)
-        collision.Update()
-        scene.collision = collision.GetOutput()
+        scene.collision = building_collision(reader.GetOutputPort())
     return scene
 
 
