@@ -196,6 +196,30 @@ def test_mouse_wheel_touch_and_resize(server, browser):
 
 
 # ---------------------------------------------------------------------------
+def test_the_target_selector_and_t_move_another_target(server, browser):
+    page = open_page(browser, server.url)
+    # The sphere's targets: the camera, the flashlight, the orbit.
+    options = page.eval_on_selector_all("#physcam-target option", "(o) => o.map((x) => x.value)")
+    assert options == ["camera", "flashlight", "orbit"], options
+    start = position(page)
+    page.select_option("#physcam-target", "flashlight")
+    wait_until("the flashlight chosen", lambda: stats(page)["target"] == "flashlight")
+    assert page.eval_on_selector("#physcam-target", "(s) => s.value") == "flashlight"
+    # W now pushes the flashlight: the camera stays where it was.
+    page.focus("#physcam-view")
+    page.keyboard.press("w")
+    wait_at_rest(page)
+    assert position(page) == start
+    assert "moving" in page.inner_text(".physcam-controls")
+    # T: the next of the cycle, the orbit, shown in the selector.
+    page.keyboard.press("t")
+    wait_until("the orbit chosen", lambda: stats(page)["target"] == "orbit")
+    wait_until("the selector showing it", lambda: page.eval_on_selector("#physcam-target", "(s) => s.value") == "orbit")
+    page.select_option("#physcam-target", "camera")
+    wait_until("the camera chosen", lambda: stats(page)["target"] == "camera")
+
+
+# ---------------------------------------------------------------------------
 def test_at_rest_nothing_is_sent_and_the_server_idles(server, browser):
     page = open_page(browser, server.url)
     page.focus("#physcam-view")
