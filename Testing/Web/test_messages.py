@@ -16,6 +16,7 @@ def test_good_events_come_back_as_plain_values():
     assert check_event(["hid", 1, "00ff10", 4]) == ("hid", 1, "00ff10", 4.0)
     assert check_event(["pad", [0, 0.5, -1, 0, 0, 1], 1]) == ("pad", (0.0, 0.5, -1.0, 0.0, 0.0, 1.0), 1.0)
     assert check_event(["frame"]) == ("frame",)
+    assert check_event(["clock", 1234.5]) == ("clock", 1234.5)
 
 
 @pytest.mark.parametrize("event, said", [

@@ -57,20 +57,31 @@ def test_hold_w_matches_desktop_and_tap_moves(server, browser):
     page = open_page(browser, server.url)
     start = position(page)
     page.focus("#physcam-view")
+    t0 = time.monotonic()
     page.keyboard.down("w")
+    t1 = time.monotonic()
     time.sleep(1.0)
+    t2 = time.monotonic()
     page.keyboard.up("w")
+    t3 = time.monotonic()
     wait_at_rest(page)
     entries = server.entries()
     keys = [e for e in entries if e["op"] == "key"]
     # One press and one release of W (binding 0), no autorepeat in between:
     # the page sends a hold as its two events.
     assert [(k["press"], k["binding"]) for k in keys] == [(True, 0), (False, 0)], keys
-    # The hold lasts as long as the page's events say: playwright's down and
-    # up 1 s apart (a sleep of 1.0 s plus the two calls' own time, under
-    # 0.1 s on this machine), whatever the messages' latency did.
+    # The page stamped the hold between the calls that made it: from the end
+    # of down to the start of up at least, from the start of down to the end
+    # of up at most (1 ms for the two clocks' resolution).
+    page_hold = (keys[1]["stamp"] - keys[0]["stamp"]) / 1000.0
+    assert t2 - t1 - 1e-3 <= page_hold <= t3 - t0 + 1e-3, (page_hold, t1 - t0, t2 - t1, t3 - t2)
+    # The server holds the key as long as the page's stamps say, whatever
+    # the messages' latency did: its mapping adds one offset to both, which
+    # only ever shrinks (a quicker message), so never longer; the pings at
+    # connect make it tight before the key, so it does not shrink by more
+    # than a millisecond between the press and the release.
     held = keys[1]["t"] - keys[0]["t"]
-    assert 1.0 <= held < 1.1, held
+    assert page_hold - 1e-3 <= held <= page_hold + 1e-9, (held, page_hold)
     # W pushes forward: the camera's z decreased (it looks down -z).
     end = position(page)
     assert end[2] < start[2] - 0.1, (start, end)
@@ -187,12 +198,15 @@ def test_mouse_wheel_touch_and_resize(server, browser):
     s3 = wait_at_rest(page)
     look3 = [f - p for f, p in zip(s3["focal_point"], s3["position"])]
     assert look3[0] < look1[0] - 0.05, (look1, look3)
-    # A smaller page: the server renders at the page's size, and sends a frame.
-    frames = page.evaluate("window.physcamPage.frames")
+    # A smaller page: the server renders at the page's size, and sends a
+    # frame of that size (frames of the flight may come before it).
     page.set_viewport_size({"width": 640, "height": 400})
-    wait_until("a frame at the new size", lambda: page.evaluate("window.physcamPage.frames") > frames)
-    assert page.evaluate("[document.getElementById('physcam-image').naturalWidth, "
-                         "document.getElementById('physcam-image').naturalHeight]") == [640, 400]
+    size = "[document.getElementById('physcam-image').naturalWidth, " \
+        "document.getElementById('physcam-image').naturalHeight]"
+    wait_until("a frame at the new size", lambda: page.evaluate(size) == [640, 400])
+    # and at rest nothing more: the size stays.
+    time.sleep(0.5)
+    assert page.evaluate(size) == [640, 400]
 
 
 # ---------------------------------------------------------------------------
@@ -275,6 +289,7 @@ def test_a_slow_page_gets_fewer_frames_and_holds_back_no_other(server, browser):
     slow.evaluate("window.physcamHoldShown = true")
     slow_frames = slow.evaluate("window.physcamPage.frames")
     quick_frames = quick.evaluate("window.physcamPage.frames")
+    made_before = stats(quick)["frames"]
     quick.focus("#physcam-view")
     quick.keyboard.down("a")
     time.sleep(1.0)
@@ -283,8 +298,15 @@ def test_a_slow_page_gets_fewer_frames_and_holds_back_no_other(server, browser):
     time.sleep(0.5)
     got_slow = slow.evaluate("window.physcamPage.frames") - slow_frames
     got_quick = quick.evaluate("window.physcamPage.frames") - quick_frames
-    assert got_slow <= 2, got_slow
-    assert got_quick >= 20, got_quick  # a second and more of flight at up to 60 frames a second
+    made = stats(quick)["frames"] - made_before
+    # The flight made new frames (a second of it, at 6 a second even on a
+    # machine loaded to a crawl: the sphere renders in milliseconds); the
+    # slow page got at most 2 of them, the quick one, showing each and
+    # asking for the next, at least half of them (it too may skip while two
+    # of its own are on the way).
+    assert made >= 6, made
+    assert got_slow <= 2, (got_slow, made)
+    assert got_quick >= made / 2, (got_quick, made)
     # Once it says it showed them, it gets the newest frame: the camera at rest.
     slow.evaluate("window.physcamHoldShown = false; window.physcamShown()")
     wait_until("the newest frame on the slow page", lambda: slow.evaluate("window.physcamPage.lastStep")

@@ -31,8 +31,9 @@ MAX_STAMP_MS = 1e12  # 30 years of a page's clock
 #   ["target", name]         (the page's target selector)
 #   ["frame"]                (the page is ready for frames: send the current one)
 #   ["shown", n]             (the page showed frame n: it has room for another)
+#   ["clock", stamp]         (the page's time now: its clock's offset, before any input)
 KINDS = ("key", "pointer", "wheel", "resize", "hid-open", "hid", "hid-close", "pad", "blur", "target",
-         "frame", "shown")
+         "frame", "shown", "clock")
 
 
 class Refused(ValueError):
@@ -117,7 +118,7 @@ def check_event(event):
         if not isinstance(axes, (list, tuple)) or len(axes) != 6:
             raise Refused("the gamepad's axes are not a list of 6 numbers")
         return (kind, tuple(_number(a, "a gamepad axis", -1.0, 1.0) for a in axes), _stamp(event[2]))
-    if kind == "blur":
+    if kind in ("blur", "clock"):
         _arity(event, 2)
         return (kind, _stamp(event[1]))
     if kind == "shown":

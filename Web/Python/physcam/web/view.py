@@ -178,6 +178,7 @@ class PhysicalCameraView:
         self.jpeg.SetQuality(quality)
         self.trace = open_trace(trace) if trace else None
         self.trace_started = False
+        self.stamp = None  # the page's time of the key being applied, for the trace
         self.state.update({
             "physcam_status": "", "physcam_message": "", "physcam_device": "",
             "physcam_target": "camera", "physcam_targets": [n for n, _ in self.targets],
@@ -346,6 +347,7 @@ class PhysicalCameraView:
     def _apply(self, page, event, read):
         kind = event[0]
         if kind == "key":
+            self.stamp = event[4]
             self._key(page, event[1] == "down", event[2], event[3], page.clock.to_steady(event[4], read))
         elif kind == "pointer":
             self._pointer(page, event, page.clock.to_steady(event[7], read))
@@ -373,6 +375,8 @@ class PhysicalCameraView:
             page.stale = True
             page.unshown = []
             self.dirty = self.dirty or self.last_message is None
+        elif kind == "clock":
+            page.clock.to_steady(event[1], read)
         elif kind == "shown":
             page.unshown = [n for n in page.unshown if n > event[1]]
             self._deliver()
@@ -399,7 +403,7 @@ class PhysicalCameraView:
                     self._start_clock()
                     effective = controller.PressKey(binding, shift, t)
                     self._record({"op": "key", "press": True, "binding": binding, "shift": shift, "t": t,
-                                  "effective": effective})
+                                  "effective": effective, "stamp": self.stamp})
             elif not down and page.client in holders:
                 self._release(page, binding, t)
             return
@@ -426,7 +430,8 @@ class PhysicalCameraView:
         page.keys.discard(binding)
         if not holders:
             effective = self.controller.ReleaseKey(binding, t)
-            self._record({"op": "key", "press": False, "binding": binding, "t": t, "effective": effective})
+            self._record({"op": "key", "press": False, "binding": binding, "t": t, "effective": effective,
+                          "stamp": self.stamp})
 
     def _pointer(self, page, event, t):
         _, action, button, x, y, width, height, _ = event
@@ -510,6 +515,7 @@ class PhysicalCameraView:
 
     def _let_go(self, page, t, keep_devices=False):
         """Everything page holds is let go at t: its keys, its drag; and its devices unless kept."""
+        self.stamp = None
         for binding in sorted(page.keys):
             self._release(page, binding, t)
         self._end_drag(page, t)

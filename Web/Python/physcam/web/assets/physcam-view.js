@@ -113,6 +113,11 @@
     // The view's size, and the frame as it is now.
     sendSize();
     send(["frame"]);
+    // The page's clock, a few times: the quickest of these messages makes
+    // the server's mapping of its times tight before the first key.
+    for (let i = 0; i < 5; ++i) {
+      setTimeout(() => send(["clock", performance.now()]), 50 * i);
+    }
   }
 
   // --- The view's element ---------------------------------------------------
