@@ -18,7 +18,7 @@ import pytest
 from playwright.sync_api import sync_playwright
 
 import webpage
-from webpage import FAKE_HID, Server, launch, open_page, stats, wait_at_rest, wait_until
+from webpage import FAKE_HID, Server, launch, open_page, stats, wait_at_rest, wait_moved_and_at_rest, wait_until
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 HID_REPLAY = os.environ.get("PHYSCAM_HID_REPLAY", "")
@@ -96,8 +96,9 @@ def test_hold_w_matches_desktop_and_tap_moves(server, browser):
         assert max(abs(a - b) for a, b in zip(mine, theirs)) <= 1e-9, (steps, mine, theirs)
     # A tap (down and up at once) pushes for at least 50 ms: the camera moves.
     before = position(page)
+    steps = stats(page)["steps"]
     page.keyboard.press("w")
-    wait_at_rest(page)
+    wait_moved_and_at_rest(page, steps)
     after = position(page)
     assert distance(before, after) > 1e-3, (before, after)
 
@@ -185,7 +186,7 @@ def test_mouse_wheel_touch_and_resize(server, browser):
     assert look1[0] > look0[0] + 0.05, (look0, look1)
     # The wheel forward is a short push forward: the eye moves along the view.
     page.mouse.wheel(0, -100)
-    s2 = wait_at_rest(page)
+    s2 = wait_moved_and_at_rest(page, s1["steps"])
     assert distance(s2["position"], s1["position"]) > 1e-3
     # One finger dragged across the view turns it, as the left button does.
     cdp = page.context.new_cdp_session(page)
@@ -221,8 +222,9 @@ def test_the_target_selector_and_t_move_another_target(server, browser):
     assert page.eval_on_selector("#physcam-target", "(s) => s.value") == "flashlight"
     # W now pushes the flashlight: the camera stays where it was.
     page.focus("#physcam-view")
+    steps = stats(page)["steps"]
     page.keyboard.press("w")
-    wait_at_rest(page)
+    wait_moved_and_at_rest(page, steps)
     assert position(page) == start
     assert "moving" in page.inner_text(".physcam-controls")
     # T: the next of the cycle, the orbit, shown in the selector.
@@ -237,8 +239,9 @@ def test_the_target_selector_and_t_move_another_target(server, browser):
 def test_at_rest_nothing_is_sent_and_the_server_idles(server, browser):
     page = open_page(browser, server.url)
     page.focus("#physcam-view")
+    steps = stats(page)["steps"]
     page.keyboard.press("w")
-    wait_at_rest(page)
+    wait_moved_and_at_rest(page, steps)
     time.sleep(0.5)  # the last frame's message
     frames = page.evaluate("window.physcamPage.frames")
     sent = stats(page)["frames"]
@@ -261,8 +264,9 @@ def test_two_pages_share_one_view(server, browser):
     frames_b = b.evaluate("window.physcamPage.frames")
     start = position(a)
     a.focus("#physcam-view")
+    steps = stats(a)["steps"]
     a.keyboard.press("w")
-    wait_at_rest(a)
+    wait_moved_and_at_rest(a, steps)
     # Page b sees the camera that page a moved: its frames went on too.
     assert b.evaluate("window.physcamPage.frames") > frames_b
     assert distance(position(b), start) > 1e-3

@@ -129,6 +129,13 @@ def wait_until(what, condition, timeout=30.0, every=0.05):
         time.sleep(every)
 
 
+def wait_moved_and_at_rest(page, steps_before, timeout=60.0):
+    """Waits until the server has stepped past steps_before (the input took
+    effect) and then until the camera is at rest again."""
+    wait_until("the input taking effect", lambda: stats(page)["steps"] > steps_before, timeout)
+    return wait_at_rest(page, timeout)
+
+
 def wait_at_rest(page, timeout=60.0):
     return wait_until("the camera at rest", lambda: (lambda s: s if not s["moving"] else None)(stats(page)),
                       timeout)

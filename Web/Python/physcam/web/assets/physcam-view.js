@@ -34,7 +34,6 @@
 
   let queue = [];
   let pendingMove = null;
-  let flushing = false;
   let view = null;
   let image = null;
   let lastUrl = null;
@@ -43,31 +42,25 @@
     return window.trame && window.trame.trigger ? window.trame : null;
   }
 
+  // What is queued goes at once, in order on the one socket (a page not
+  // connected yet keeps it until it is).
   function flush() {
     const t = trame();
-    if (!t || flushing) {
+    if (!t) {
+      setTimeout(flush, 100);
       return;
     }
     if (pendingMove) {
       queue.push(pendingMove);
       pendingMove = null;
     }
-    if (!queue.length) {
-      return;
-    }
-    const batch = queue.splice(0, MAX_BATCH);
-    page.sent += batch.length;
-    flushing = true;
-    t.trigger("physcam_input", [batch])
-      .catch((e) => {
+    while (queue.length) {
+      const batch = queue.splice(0, MAX_BATCH);
+      page.sent += batch.length;
+      t.trigger("physcam_input", [batch]).catch((e) => {
         page.error = String(e && e.message ? e.message : e);
-      })
-      .finally(() => {
-        flushing = false;
-        if (queue.length || pendingMove) {
-          flush();
-        }
       });
+    }
   }
 
   function send(event) {
