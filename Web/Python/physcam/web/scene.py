@@ -13,7 +13,6 @@ import os
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonColor import vtkNamedColors  # noqa: F401  (colour names)
 from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
@@ -31,8 +30,6 @@ from vtkmodules.vtkRenderingCore import (
     vtkVolumeProperty,
 )
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401  (the volume mapper)
-from vtkmodules.vtkRenderingVolume import vtkFixedPointVolumeRayCastMapper  # noqa: F401
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkSmartVolumeMapper
 
 from physcam import vtkProximityField, vtkVolumeProximityField
