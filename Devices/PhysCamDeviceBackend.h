@@ -143,6 +143,10 @@ std::unique_ptr<Backend> MakeSerialBackend(const std::string& port, SerialProtoc
 std::unique_ptr<Backend> MakeSpnavBackend();
 bool HaveSpnav();
 
+/// text made printable and bounded, as a message and a profile keep it:
+/// at most limit characters, those outside printable ASCII as '?'.
+std::string PrintableAscii(const std::string& text, std::size_t limit);
+
 /// What access a device node has, for messages: "" when it can be read and
 /// written (or does not exist), else the reason and the fix.
 std::string AccessProblem(const std::string& node, const std::string& fix);

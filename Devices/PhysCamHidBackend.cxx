@@ -236,11 +236,7 @@ public:
     DeviceIdentity id;
     id.VendorId = this->Info.VendorId;
     id.ProductId = this->Info.ProductId;
-    // Printable and bounded, as a profile keeps it.
-    for (char c : this->Info.Serial.substr(0, 128))
-    {
-      id.Serial += c >= 0x20 && c < 0x7f ? c : '?';
-    }
+    id.Serial = PrintableAscii(this->Info.Serial, 128);
     id.Model = this->Name;
     return id;
   }
@@ -301,6 +297,16 @@ std::vector<HidDeviceInfo> SixDofDevices(const std::vector<HidDeviceInfo>& all)
 std::unique_ptr<Backend> MakeHidBackend(std::shared_ptr<HidApi> api, const std::string& path)
 {
   return std::unique_ptr<Backend>(new HidBackend(std::move(api), path));
+}
+
+std::string PrintableAscii(const std::string& text, std::size_t limit)
+{
+  std::string out;
+  for (char c : text.substr(0, limit))
+  {
+    out += c >= 0x20 && c < 0x7f ? c : '?';
+  }
+  return out;
 }
 
 std::string AccessProblem(const std::string& node, const std::string& fix)

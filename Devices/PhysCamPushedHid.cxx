@@ -23,11 +23,7 @@ PushedHid::PushedHid(std::uint16_t vendorId, std::uint16_t productId, const std:
   this->Info.Path = path;
   this->Info.VendorId = vendorId;
   this->Info.ProductId = productId;
-  // Printable and bounded, as a message and a profile keep it.
-  for (char c : product.substr(0, 128))
-  {
-    this->Info.Product += c >= 0x20 && c < 0x7f ? c : '?';
-  }
+  this->Info.Product = PrintableAscii(product, 128);
   this->Info.UsagePage = 0x01;
   this->Info.Usage = 0x08;
   this->Info.Interface = 0;
@@ -73,12 +69,6 @@ void PushedHid::Unplug()
   this->Plugged = false;
   this->Queue.clear();
   this->Changed.notify_all();
-}
-
-bool PushedHid::IsPlugged()
-{
-  std::lock_guard<std::mutex> guard(this->Lock);
-  return this->Plugged;
 }
 
 std::vector<HidDeviceInfo> PushedHid::Enumerate()

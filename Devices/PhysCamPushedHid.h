@@ -58,7 +58,6 @@ public:
 
   /// The device is unplugged (the page lost it): the reader's next read fails, as hidraw's does.
   void Unplug();
-  bool IsPlugged();
 
   // HidApi.
   std::vector<HidDeviceInfo> Enumerate() override;

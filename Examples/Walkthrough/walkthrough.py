@@ -27,7 +27,6 @@ from vtkmodules.vtkInteractionWidgets import vtkSliderRepresentation2D, vtkSlide
 from vtkmodules.vtkRenderingCore import (
     vtkActor,
     vtkCellPicker,
-    vtkLight,
     vtkPolyDataMapper,
     vtkRenderWindow,
     vtkRenderWindowInteractor,
@@ -40,11 +39,11 @@ import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the render window)
 
 # The building's sculpture and walls, as the web view has them.
-from physcam.web.scene import SCULPTURE_BOX, building_collision, split_cells
+from physcam.web.scene import (SCULPTURE_BOX, OrbitPreset, building_collision, make_flashlight,
+                               place_flashlight, regime_tags, split_cells)
 from physcam import (
     vtkInteractorStylePhysicalCamera,
     vtkPhysicalCameraController,
-    vtkPhysicalCameraParameters,
     vtkSpaceballDevice,
 )
 
@@ -121,17 +120,9 @@ class Targets:
         self.style = style
         self.tell = tell
         self.name = "camera"
-        self.flashlight = vtkLight()
-        self.flashlight.SetLightTypeToSceneLight()
-        self.flashlight.SetPositional(True)
-        self.flashlight.SetConeAngle(16.0)
-        self.flashlight.SetExponent(10.0)
-        self.flashlight.SetColor(1.0, 0.9, 0.7)
-        self.flashlight.SetIntensity(1.0)
-        self.flashlight.SwitchOff()
+        self.flashlight = make_flashlight(renderer)
         self.taken = False
-        self.before_orbit = None
-        renderer.AddLight(self.flashlight)
+        self.orbit_preset = OrbitPreset()
         controller = style.GetController()
         controller.AddTargetToCycle(self.flashlight)
         controller.AddTargetToCycle(sculpture)
@@ -140,16 +131,7 @@ class Targets:
 
     def changed(self, controller, event):
         target = controller.GetTarget()
-        parameters = self.style.GetParameters()
-        orbit = target == vtkPhysicalCameraController.TARGET_ORBIT
-        if orbit and self.before_orbit is None:
-            self.before_orbit = vtkPhysicalCameraParameters()
-            self.before_orbit.DeepCopy(parameters)
-            parameters.ApplyPreset("orbit")
-        elif not orbit and self.before_orbit is not None:
-            if parameters.GetMetaphorName() == "orbit":
-                parameters.DeepCopy(self.before_orbit)
-            self.before_orbit = None
+        self.orbit_preset.follow(self.style.GetParameters(), target == vtkPhysicalCameraController.TARGET_ORBIT)
         if target == vtkPhysicalCameraController.TARGET_LIGHT:
             self.take_flashlight()
             self.name = "flashlight"
@@ -167,18 +149,8 @@ class Targets:
             return
         # In the hand, 30 cm right of and 35 cm below the eye, lighting 5 m ahead.
         self.taken = True
-        camera = self.renderer.GetActiveCamera()
-        eye, focal, up = camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()
-        forward = [f - e for f, e in zip(focal, eye)]
-        norm = math.sqrt(sum(x * x for x in forward))
-        forward = [x / norm for x in forward]
-        right = [forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
-                 forward[0] * up[1] - forward[1] * up[0]]
-        length = self.style.GetParameters().GetCharacteristicLength()
-        self.flashlight.SetPosition(
-            [e + 0.012 * length * r - 0.014 * length * u for e, r, u in zip(eye, right, up)])
-        self.flashlight.SetFocalPoint([e + 0.2 * length * f for e, f in zip(eye, forward)])
-        self.flashlight.SwitchOn()
+        place_flashlight(self.flashlight, self.renderer.GetActiveCamera(),
+                         self.style.GetParameters().GetCharacteristicLength())
 
     def pivot_under_cursor(self, controller):
         width, height = self.renderer.GetRenderWindow().GetSize()
@@ -217,14 +189,7 @@ class Hud:
         self.style.GetAngularVelocity(w)
         speed = math.sqrt(sum(x * x for x in v))
         turn = math.degrees(math.sqrt(sum(x * x for x in w)))
-
-        def regime(static, locked):
-            return "-" if locked else ("S" if static else "D")
-
-        tags = "".join(
-            regime(self.style.GetTranslationStatic(a), p.IsTranslationConstrained(a)) for a in range(3))
-        tags += " " + "".join(
-            regime(self.style.GetRotationStatic(a), p.IsRotationConstrained(a)) for a in range(3))
+        tags = regime_tags(self.style.GetController())
         text = "%s   %.2f m/s   %.0f deg/s   viscosity x%.2f   regimes %s" % (
             p.GetMetaphorName(), speed, turn, self.style.GetViscosityFieldValue(), tags)
         if self.frame_rate > 0:

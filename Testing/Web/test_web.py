@@ -333,6 +333,7 @@ def test_a_page_that_leaves_mid_hold_lets_go(server, browser):
 # ---------------------------------------------------------------------------
 BAD_MESSAGES = [
     ("'not a list'", "not one list of events"),
+    ("[['frame']], 'and more'", "not one list of events"),
     ("[[]]", "not a list that starts with its kind"),
     ("[['teleport', 1, 2, 3]]", "the event's kind"),
     ("[['key', 'down', 'KeyW', false, NaN]]", "not a finite number"),
@@ -362,6 +363,10 @@ def test_bad_input_is_refused_and_the_camera_unharmed(server, browser):
                           timeout=10)
         assert text.startswith("refused:"), text
         assert stats(page)["position"] == start["position"], message
+    # Named arguments besides the batch: refused too.
+    page.evaluate("window.trame.trigger('physcam_input', [[['frame']]], {path: '/etc/passwd'})")
+    wait_until("named arguments refused", lambda: page.inner_text("#physcam-message")
+               == "refused: a message of the page is not one list of events" and stats(page)["refused"] >= 2)
     # Too many events in one message: the first 256 are read, the rest refused.
     page.evaluate("window.trame.trigger('physcam_input', [Array(300).fill(['frame'])])")
     wait_until("the long message refused", lambda: "more than 256" in page.inner_text("#physcam-message"))

@@ -76,8 +76,6 @@ def build(args, tell=print):
     """The server, its view and its page for args; raises SceneError for a file that cannot be shown."""
     from trame.app import get_server
     from trame.ui.html import DivLayout
-    from trame.widgets import html
-
     from .scene import load_scene
     from .view import PhysicalCameraView
 
@@ -90,11 +88,8 @@ def build(args, tell=print):
         scene.preset = args.preset
     view.use_scene(scene)
     server.state.trame__title = "PhysCam: %s" % scene.name
-    with DivLayout(server, style="position: fixed; inset: 0; margin: 0;") as layout:
-        layout.root.style = "position: fixed; inset: 0;"
+    with DivLayout(server, style="position: fixed; inset: 0;"):
         view.ui()
-        html.Div("PhysCam: %s. Click the view, then W/S A/D R/F, the arrows, Q/E; H for help." % scene.name,
-                 classes="physcam-title", style="display: none")
     return server, view, scene
 
 

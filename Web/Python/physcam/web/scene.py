@@ -9,6 +9,7 @@ volumes (.vti .nii .nii.gz .mha .mhd). A file that cannot be read raises
 ``SceneError`` with what was wrong. Only the server names files: the page
 never does.
 """
+import math
 import os
 
 import numpy as np
@@ -32,7 +33,7 @@ from vtkmodules.vtkRenderingCore import (
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkSmartVolumeMapper
 
-from physcam import vtkProximityField, vtkVolumeProximityField
+from physcam import vtkPhysicalCameraParameters, vtkProximityField, vtkVolumeProximityField
 
 # The box that holds the atrium's sculpture and nothing else of the building
 # (PhysCamBuilding.h's SculptureBox): xmin, xmax, ymin, ymax, zmin, zmax.
@@ -116,6 +117,54 @@ def make_flashlight(renderer):
     light.SwitchOff()
     renderer.AddLight(light)
     return light
+
+
+def place_flashlight(light, camera, length):
+    """The flashlight taken in hand: right of and below the eye (1.2 and 1.4 %
+    of the scene's length: 30 cm and 35 cm in the building), lighting 20 % of
+    it ahead, and switched on."""
+    eye, focal, up = camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()
+    forward = [f - e for f, e in zip(focal, eye)]
+    norm = math.sqrt(sum(x * x for x in forward)) or 1.0
+    forward = [x / norm for x in forward]
+    right = [forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
+             forward[0] * up[1] - forward[1] * up[0]]
+    light.SetPosition([e + 0.012 * length * r - 0.014 * length * u for e, r, u in zip(eye, right, up)])
+    light.SetFocalPoint([e + 0.2 * length * f for e, f in zip(eye, forward)])
+    light.SwitchOn()
+
+
+class OrbitPreset:
+    """The orbit preset while the orbit is the target (a walker's body would
+    fight it), and the parameters as they were when it is let go, unless the
+    user chose another metaphor meanwhile."""
+
+    def __init__(self):
+        self.before = None
+
+    def follow(self, parameters, orbiting):
+        """Applies or undoes the preset for a target change; True when the orbit just began."""
+        if orbiting and self.before is None:
+            self.before = vtkPhysicalCameraParameters()
+            self.before.DeepCopy(parameters)
+            parameters.ApplyPreset("orbit")
+            return True
+        if not orbiting and self.before is not None:
+            if parameters.GetMetaphorName() == "orbit":
+                parameters.DeepCopy(self.before)
+            self.before = None
+        return False
+
+
+def regime_tags(controller):
+    """Each axis's regime, translations then rotations: S static, D dynamic, - locked ("SSD SSS")."""
+    p = controller.GetParameters()
+
+    def regime(static, locked):
+        return "-" if locked else ("S" if static else "D")
+
+    return ("".join(regime(controller.GetTranslationStatic(a), p.IsTranslationConstrained(a)) for a in range(3))
+            + " " + "".join(regime(controller.GetRotationStatic(a), p.IsRotationConstrained(a)) for a in range(3)))
 
 
 def _surface_actor(renderer, data, colour=(0.85, 0.82, 0.75), cell_colours=False):

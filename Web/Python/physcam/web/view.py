@@ -34,6 +34,7 @@ from physcam import vtkPhysicalCameraController, vtkPhysicalCameraParameters, vt
 
 from .clock import PageClock
 from .messages import MAX_EVENTS_PER_MESSAGE, RateLimit, Refused, check_event, lets_go
+from .scene import OrbitPreset, place_flashlight, regime_tags
 
 ASSETS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "assets")
 FRAME_TOPIC = "physcam.frame"
@@ -114,6 +115,7 @@ class Page:
         self.pending_hid = None  # the newest report beyond the rate
         self.refused = 0
         self.last_refusal = ""
+        self.dropped_said = 0  # the dropped events the page was told of
         self.ignored = False  # one page too many
         self.unshown = []  # the numbers of the frames sent to it, not shown yet
         self.stale = True  # it has not been sent the newest frame
@@ -164,7 +166,7 @@ class PhysicalCameraView:
         self.frames_sent = 0
         self.bytes_sent = 0
         self.hud_at = -math.inf
-        self.before_orbit = None
+        self.orbit_preset = OrbitPreset()
         self.flashlight_taken = False
         self.targets = [("camera", None), ("orbit", None)]
         self.controller.AddObserver(vtkPhysicalCameraController.TargetChangedEvent, self._target_changed)
@@ -309,13 +311,13 @@ class PhysicalCameraView:
 
     # ------------------------------------------------------------------
     # Input.
-    def input(self, batch=None, *extra):
+    def input(self, batch=None, *extra, **named):
         """The trigger "physcam_input": a batch of the page's events."""
         page = self._client()
         if page.ignored:
             self._refuse(page, "%d pages already share this view; this one only watches" % MAX_PAGES)
             return
-        if extra or not isinstance(batch, list):
+        if extra or named or not isinstance(batch, list):
             self._refuse(page, "a message of the page is not one list of events")
             return
         if len(batch) > MAX_EVENTS_PER_MESSAGE:
@@ -339,7 +341,8 @@ class PhysicalCameraView:
                 self._apply(page, event, read)
             except Refused as e:
                 self._refuse(page, str(e))
-        if page.rate.dropped:
+        if page.rate.dropped > page.dropped_said:
+            page.dropped_said = page.rate.dropped
             self._refuse(page, "%d events dropped: the page sent more than %d a second"
                          % (page.rate.dropped, int(page.rate.rate)), quiet=True)
         self._arm(INPUT_TICK_SECONDS)
@@ -560,48 +563,22 @@ class PhysicalCameraView:
 
     def _target_changed(self, controller, event):
         target = controller.GetTarget()
-        parameters = controller.GetParameters()
-        orbit = target == vtkPhysicalCameraController.TARGET_ORBIT
-        if orbit and self.before_orbit is None:
-            self.before_orbit = vtkPhysicalCameraParameters()
-            self.before_orbit.DeepCopy(parameters)
-            parameters.ApplyPreset("orbit")
+        if self.orbit_preset.follow(controller.GetParameters(), target == vtkPhysicalCameraController.TARGET_ORBIT):
             self._pivot_at_centre()
-        elif not orbit and self.before_orbit is not None:
-            if parameters.GetMetaphorName() == "orbit":
-                parameters.DeepCopy(self.before_orbit)
-            self.before_orbit = None
-        name = "camera"
-        if target == vtkPhysicalCameraController.TARGET_ORBIT:
-            name = "orbit"
-        elif target in (vtkPhysicalCameraController.TARGET_LIGHT, vtkPhysicalCameraController.TARGET_PROP):
-            for n, obj in self.targets:
-                if obj is not None and (obj.IsA("vtkLight") == (target == vtkPhysicalCameraController.TARGET_LIGHT)):
-                    name = n
-                    break
-            if name == "flashlight":
-                self._take_flashlight()
+        held = {vtkPhysicalCameraController.TARGET_LIGHT: controller.GetTargetLight(),
+                vtkPhysicalCameraController.TARGET_PROP: controller.GetTargetProp()}.get(target)
+        name = "orbit" if target == vtkPhysicalCameraController.TARGET_ORBIT else "camera"
+        for n, obj in self.targets:
+            if held is not None and obj is held:
+                name = n
+        light = self.scene.flashlight if self.scene else None
+        if name == "flashlight" and light is not None and not self.flashlight_taken:
+            self.flashlight_taken = True
+            place_flashlight(light, self.renderer.GetActiveCamera(),
+                             controller.GetParameters().GetCharacteristicLength())
         with self.state:
             self.state.physcam_target = name
         self.dirty = True
-
-    def _take_flashlight(self):
-        light = self.scene.flashlight if self.scene else None
-        if light is None or self.flashlight_taken:
-            return
-        # In the hand, right of and below the eye, lighting ahead.
-        self.flashlight_taken = True
-        camera = self.renderer.GetActiveCamera()
-        eye, focal, up = camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()
-        forward = [f - e for f, e in zip(focal, eye)]
-        norm = math.sqrt(sum(x * x for x in forward)) or 1.0
-        forward = [x / norm for x in forward]
-        right = [forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
-                 forward[0] * up[1] - forward[1] * up[0]]
-        length = self.controller.GetParameters().GetCharacteristicLength()
-        light.SetPosition([e + 0.012 * length * r - 0.014 * length * u for e, r, u in zip(eye, right, up)])
-        light.SetFocalPoint([e + 0.2 * length * f for e, f in zip(eye, forward)])
-        light.SwitchOn()
 
     def _pivot_at_centre(self):
         width, height = self.window.GetSize()
@@ -707,7 +684,7 @@ class PhysicalCameraView:
             self.server.protocol.publish(FRAME_TOPIC, message,
                                          client_id=None if page.client == "page" else page.client)
             self.bytes_sent += len(message["image"])
-    def stats(self):
+    def stats(self, *_, **__):
         """The trigger "physcam_stats": what the server sent and where the camera is (tests, benchmarks)."""
         camera = self.renderer.GetActiveCamera()
         return {"frames": self.frames_sent, "bytes": self.bytes_sent, "steps": self.controller.GetStepCount(),
@@ -726,16 +703,10 @@ class PhysicalCameraView:
         v, w = [0.0] * 3, [0.0] * 3
         controller.GetLinearVelocity(v)
         controller.GetAngularVelocity(w)
-
-        def regime(static, locked):
-            return "-" if locked else ("S" if static else "D")
-
-        tags = "".join(regime(controller.GetTranslationStatic(a), p.IsTranslationConstrained(a)) for a in range(3))
-        tags += " " + "".join(regime(controller.GetRotationStatic(a), p.IsRotationConstrained(a)) for a in range(3))
         unit = self.scene.length_unit if self.scene else "units"
         return "%s   %.2f %s/s   %.0f deg/s   viscosity x%.2f   regimes %s" % (
             p.GetMetaphorName(), math.sqrt(sum(x * x for x in v)), unit,
-            math.degrees(math.sqrt(sum(x * x for x in w))), controller.GetViscosityFieldValue(), tags)
+            math.degrees(math.sqrt(sum(x * x for x in w))), controller.GetViscosityFieldValue(), regime_tags(controller))
 
     def _update_hud(self, force=False):
         now = self.controller.GetSteadyTime()
