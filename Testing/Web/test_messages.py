@@ -17,6 +17,8 @@ def test_good_events_come_back_as_plain_values():
     assert check_event(["pad", [0, 0.5, -1, 0, 0, 1], 1]) == ("pad", (0.0, 0.5, -1.0, 0.0, 0.0, 1.0), 1.0)
     assert check_event(["frame"]) == ("frame",)
     assert check_event(["clock", 1234.5]) == ("clock", 1234.5)
+    # A denormal axis is a number like any other (the dead zone makes it 0).
+    assert check_event(["pad", [5e-324, 0, 0, 0, 0, 0], 1])[1][0] == 5e-324
 
 
 @pytest.mark.parametrize("event, said", [

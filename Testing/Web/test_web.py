@@ -406,6 +406,13 @@ def test_port_in_use_and_another_address(room, tmp_path):
     done = subprocess.run([webpage.SERVER_PYTHON, "-m", "physcam.web", str(bad), "--port", str(webpage.free_port())],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 2 and "is an empty file" in done.stderr, done.stderr
+    # A scene that is a FIFO or /dev/zero would block or read for ever: refused before any read.
+    scene_fifo = tmp_path / "scene.vtp"
+    os.mkfifo(scene_fifo)
+    for path in (str(scene_fifo), "/dev/zero"):
+        done = subprocess.run([webpage.SERVER_PYTHON, "-m", "physcam.web", path, "--port", str(webpage.free_port())],
+                              capture_output=True, text=True, timeout=120)
+        assert done.returncode == 2 and "is not a regular file" in done.stderr, (path, done.stderr)
     # A trace that is a FIFO would block the server: refused, naming it.
     fifo = tmp_path / "trace.fifo"
     os.mkfifo(fifo)
