@@ -186,7 +186,8 @@ if (PHYSCAM_PARAVIEW_DIR AND PHYSCAM_WRAP_PYTHON)
   set_tests_properties(paraview.pvpython.animation PROPERTIES FIXTURES_REQUIRED walkthrough.tour)
   # The GUI with real X input (xdotool): keys, toolbar, settings; on an X
   # server of its own, so that no other test's window takes the focus.
-  # hidapi's calls played for a SpaceNavigator on a socket of the test's,
+  # hidapi's calls for a USB device that a test plays on both sides (its
+  # descriptors as sysfs has them, its reports both ways on a socket),
   # loaded before the real library into the GUI of one test.
   add_library(PhysCamFakeHidapi SHARED Devices/FakeHidapi.c)
   set_target_properties(PhysCamFakeHidapi PROPERTIES C_VISIBILITY_PRESET default)

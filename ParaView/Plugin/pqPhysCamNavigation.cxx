@@ -531,6 +531,27 @@ QString pqPhysCamNavigation::deviceName() const
     : QString();
 }
 
+QString pqPhysCamNavigation::deviceIdentity() const
+{
+  QString text = this->deviceName();
+  if (text.isEmpty())
+  {
+    return text;
+  }
+  const int vendor = this->Device->GetVendorId();
+  const int product = this->Device->GetProductId();
+  if (vendor > 0 || product > 0)
+  {
+    text += QString(", %1:%2").arg(vendor, 4, 16, QChar('0')).arg(product, 4, 16, QChar('0'));
+  }
+  const QString serial = QString::fromUtf8(this->Device->GetSerialNumber());
+  if (!serial.isEmpty())
+  {
+    text += ", serial " + serial;
+  }
+  return text;
+}
+
 void pqPhysCamNavigation::openDevice()
 {
   this->Device = vtkSmartPointer<vtkSpaceballDevice>::New();

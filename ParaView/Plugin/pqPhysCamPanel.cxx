@@ -15,6 +15,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFontMetrics>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -26,6 +27,7 @@
 #include <QSignalBlocker>
 #include <QSizePolicy>
 #include <QSlider>
+#include <QStringList>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -193,6 +195,14 @@ QWidget* pqPhysCamPanel::makeDevicePage()
     form->addWidget(new QLabel(name, device), line, 0);
     form->addWidget(control, line++, 1);
   };
+  // The device connected, as it says of itself (its model, ids and serial
+  // number), on one line: a long one is shortened, whole in its tooltip.
+  this->DeviceShown = new QLabel(NoDeviceText, device);
+  this->DeviceShown->setObjectName("PhysCamDeviceShown");
+  this->DeviceShown->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  this->DeviceShown->setFixedHeight(3 * this->DeviceShown->fontMetrics().lineSpacing() + 2);
+  this->DeviceShown->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  row("Device", this->DeviceShown);
   this->Port = new QLineEdit(device);
   this->Port->setPlaceholderText("search for one");
   this->Port->setToolTip("The serial port of a Spaceball or Magellan (for example /dev/ttyUSB0); "
@@ -360,9 +370,12 @@ void pqPhysCamPanel::connectToNavigation()
         this->showParameters(); // the length (new data) may have scaled them
       }
     });
+  connect(navigation, &pqPhysCamNavigation::deviceChanged, this,
+    [this](const QString&, const QString&) { this->showDevice(); });
   this->showParameters();
   this->showRegimes();
   this->showDeviceSettings();
+  this->showDevice();
   this->installEventFilter(this);
   for (const Row& row : this->Rows)
   {
@@ -413,6 +426,7 @@ void pqPhysCamPanel::reportPlaces()
         QRect(this->Pages->tabBar()->mapToGlobal(tab.topLeft()), tab.size()));
   }
   line += " " + pqPhysCamNavigation::placeOf("bind", this->BindButton);
+  line += " " + pqPhysCamNavigation::placeOf("deviceshown", this->DeviceShown);
   line += " " + pqPhysCamNavigation::placeOf("port", this->Port) + " " +
     pqPhysCamNavigation::placeOf("deadzone", this->DeadZone) + " " +
     pqPhysCamNavigation::placeOf("response", this->Response) + " " +
@@ -432,6 +446,30 @@ void pqPhysCamPanel::reportPlaces()
     line += " " + pqPhysCamNavigation::placeOf(QString("button%1").arg(b + 1), this->Buttons[b]);
   }
   navigation->report(line);
+}
+
+void pqPhysCamPanel::showDevice()
+{
+  pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance();
+  const QString identity = navigation ? navigation->deviceIdentity() : QString();
+  const QString text = identity.isEmpty() ? QString(NoDeviceText) : identity;
+  this->DeviceShown->setToolTip(text);
+  // A line each: the model, its ids, its serial number; each shortened in
+  // its middle if it does not fit.
+  const int width = std::max(this->DeviceShown->width(), 160);
+  const QFontMetrics metrics = this->DeviceShown->fontMetrics();
+  QStringList lines;
+  for (const QString& part : text.split(", "))
+  {
+    lines << metrics.elidedText(part, Qt::ElideMiddle, width);
+  }
+  const QString shown = lines.join('\n');
+  this->DeviceShown->setText(shown);
+  if (navigation && text != this->DeviceReported)
+  {
+    this->DeviceReported = text;
+    navigation->report("tab device " + text); // what the page shows, for scripts
+  }
 }
 
 void pqPhysCamPanel::showParameters()

@@ -50,6 +50,7 @@ private:
   /// preset or a file).
   void showParameters();
   void showRegimes();
+  void showDevice(); ///< the device connected, on the Device page
   void moved(int k, int position);
   void tell(const QString& text, bool error);
   /// The message shortened to the lines of its place.
@@ -74,11 +75,14 @@ private:
   QLabel* Contact = nullptr;
   QLabel* Message = nullptr;
   QString MessageText;
+  QString DeviceReported; ///< the device's text last reported
+  static constexpr const char* NoDeviceText = "none connected";
   static constexpr int MessageLines = 4;
   QWidget* SaveButton = nullptr;
   QWidget* LoadButton = nullptr;
   QWidget* BindButton = nullptr;
   QTabWidget* Pages = nullptr;
+  QLabel* DeviceShown = nullptr; ///< the device connected, as it says of itself
   QLineEdit* Port = nullptr;
   QDoubleSpinBox* DeadZone = nullptr;
   QDoubleSpinBox* Sensitivity[2] = {};

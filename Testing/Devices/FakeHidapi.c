@@ -1,21 +1,29 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * hidapi's calls that the device reader makes, for a SpaceNavigator played by
- * a test on a socket: loaded before the real library (LD_PRELOAD) into a
- * program that reads devices through hidapi (ParaView with the plugin), so
- * that the program's own hidapi code runs, and only the kernel's side is
- * played. The socket's path is in PHYSCAM_FAKE_HID_SOCKET (a SOCK_SEQPACKET
- * socket: each message is one report, report id first, as hidapi reads it).
+ * hidapi's calls that the device reader makes, for a USB device played by a
+ * test: loaded before the real library (LD_PRELOAD) into a program that reads
+ * devices through hidapi (ParaView with the plugin), so that the program's
+ * own hidapi code runs against a device that the test plays on both sides:
  *
- * - hid_enumerate lists the device while the socket is there (the test
- *   removes it to unplug the device), nothing else;
- * - hid_open_path connects to it; hid_read_timeout waits for a report at
- *   most the time given, and fails once the test has closed its side;
- * - hid_write takes the reports written (the LED) and drops them.
+ * - what the kernel knows of the device, from its descriptors: the test
+ *   writes it beside the socket as the hidraw node's sysfs has it, a uevent
+ *   file (PATH.uevent: HID_ID=BUS:VENDOR:PRODUCT, HID_NAME, HID_UNIQ, the
+ *   serial number) and the report descriptor (PATH.descriptor, binary), from
+ *   which the usage page and usage of its first collection are read as
+ *   hidapi reads them;
+ * - the reports both ways: the socket's path is in PHYSCAM_FAKE_HID_SOCKET
+ *   (SOCK_SEQPACKET, one message a report, report id first, as hidapi reads
+ *   and writes them); what the program writes (the LED) reaches the test.
+ *
+ * hid_enumerate lists the device while the socket and its uevent are there
+ * (the test removes the socket to unplug it); hid_open_path connects;
+ * hid_read_timeout waits for a report at most the time given, and fails once
+ * the test has closed its side.
  */
 #include <hidapi/hidapi.h>
 
 #include <errno.h>
+#include <stdio.h>
 #include <poll.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,31 +51,127 @@ int HID_API_EXPORT hid_init(void)
   return 0;
 }
 
+/* A file beside the socket (PATH + suffix), read whole, at most size - 1 bytes
+ * (a text is ended by a zero): the count read, or -1. */
+static long ReadBeside(const char* socketPath, const char* suffix, char* data, size_t size)
+{
+  char name[sizeof(((struct sockaddr_un*)0)->sun_path) + 32];
+  if (snprintf(name, sizeof name, "%s%s", socketPath, suffix) >= (int)sizeof name)
+  {
+    return -1;
+  }
+  FILE* file = fopen(name, "rb");
+  if (!file)
+  {
+    return -1;
+  }
+  size_t got = fread(data, 1, size - 1, file);
+  fclose(file);
+  data[got] = 0;
+  return (long)got;
+}
+
+/* The value of KEY= in a uevent text, copied into value (at most size - 1). */
+static int UeventValue(const char* text, const char* key, char* value, size_t size)
+{
+  size_t length = strlen(key);
+  for (const char* line = text; line && *line; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL)
+  {
+    if (strncmp(line, key, length) == 0 && line[length] == '=')
+    {
+      const char* from = line + length + 1;
+      size_t n = strcspn(from, "\n");
+      if (n >= size)
+      {
+        n = size - 1;
+      }
+      memcpy(value, from, n);
+      value[n] = 0;
+      return 1;
+    }
+  }
+  return 0;
+}
+
+/* The usage page and usage of a report descriptor's first collection: the
+ * last Usage Page (05, or 06 with two bytes) and Usage (09, or 0A) items
+ * before the first Collection (A1), the short items walked by their sizes. */
+static void FirstCollectionUsage(const unsigned char* d, long length, unsigned short* page, unsigned short* usage)
+{
+  for (long i = 0; i < length;)
+  {
+    unsigned char item = d[i];
+    long size = (item & 3) == 3 ? 4 : (item & 3);
+    if (i + 1 + size > length)
+    {
+      return;
+    }
+    unsigned value = size == 0 ? 0 : size == 1 ? d[i + 1] : (unsigned)(d[i + 1] | d[i + 2] << 8);
+    if ((item & 0xfc) == 0x04)
+    {
+      *page = (unsigned short)value;
+    }
+    else if ((item & 0xfc) == 0x08)
+    {
+      *usage = (unsigned short)value;
+    }
+    else if ((item & 0xfc) == 0xa0)
+    {
+      return;
+    }
+    i += 1 + size;
+  }
+}
+
+static wchar_t* Widen(const char* text)
+{
+  size_t n = strlen(text);
+  wchar_t* wide = calloc(n + 1, sizeof *wide);
+  for (size_t i = 0; wide && i < n; ++i)
+  {
+    wide[i] = (unsigned char)text[i];
+  }
+  return wide;
+}
+
 struct hid_device_info HID_API_EXPORT* hid_enumerate(unsigned short vendor_id, unsigned short product_id)
 {
   const char* socketPath = SocketPath();
   struct stat status;
+  char uevent[4096], id[64], name[256], serial[128];
+  unsigned char descriptor[4096];
+  unsigned bus = 0, vendor = 0, product = 0;
   if (!socketPath || stat(socketPath, &status) != 0 || !S_ISSOCK(status.st_mode) ||
-    (vendor_id && vendor_id != 0x046d) || (product_id && product_id != 0xc626))
+    ReadBeside(socketPath, ".uevent", uevent, sizeof uevent) < 0 ||
+    !UeventValue(uevent, "HID_ID", id, sizeof id) || sscanf(id, "%x:%x:%x", &bus, &vendor, &product) != 3 ||
+    vendor > 0xffff || product > 0xffff || (vendor_id && vendor_id != vendor) ||
+    (product_id && product_id != product))
   {
     return NULL;
   }
+  if (!UeventValue(uevent, "HID_NAME", name, sizeof name))
+  {
+    name[0] = 0;
+  }
+  if (!UeventValue(uevent, "HID_UNIQ", serial, sizeof serial))
+  {
+    serial[0] = 0;
+  }
+  long length = ReadBeside(socketPath, ".descriptor", (char*)descriptor, sizeof descriptor);
   struct hid_device_info* info = calloc(1, sizeof *info);
-  size_t length = sizeof Prefix + strlen(socketPath);
-  info->path = malloc(length);
-  if (!info->path)
+  size_t pathLength = sizeof Prefix + strlen(socketPath);
+  if (!info || !(info->path = malloc(pathLength)))
   {
     free(info);
     return NULL;
   }
   strcpy(info->path, Prefix);
   strcat(info->path, socketPath);
-  info->vendor_id = 0x046d;
-  info->product_id = 0xc626;
-  info->product_string = wcsdup(L"SpaceNavigator");
-  info->manufacturer_string = wcsdup(L"3Dconnexion");
-  info->usage_page = 1;
-  info->usage = 8;
+  info->vendor_id = (unsigned short)vendor;
+  info->product_id = (unsigned short)product;
+  info->product_string = Widen(name);
+  info->serial_number = Widen(serial);
+  FirstCollectionUsage(descriptor, length, &info->usage_page, &info->usage);
   info->interface_number = 0;
   return info;
 }
@@ -146,8 +250,12 @@ int HID_API_EXPORT hid_read(hid_device* dev, unsigned char* data, size_t length)
 
 int HID_API_EXPORT hid_write(hid_device* dev, const unsigned char* data, size_t length)
 {
-  (void)data;
-  return dev ? (int)length : -1;
+  if (!dev || length == 0)
+  {
+    return -1;
+  }
+  ssize_t sent = send(dev->fd, data, length, MSG_NOSIGNAL);
+  return sent == (ssize_t)length ? (int)sent : -1;
 }
 
 void HID_API_EXPORT hid_close(hid_device* dev)

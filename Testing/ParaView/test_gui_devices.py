@@ -1,6 +1,6 @@
 """The ParaView plugin's devices in the GUI under Xvfb: a serial Magellan on
-a pseudo-terminal, spacenavd on a socket, a USB SpaceNavigator through the
-plugin's own hidapi (its kernel side played), each found, driving the view,
+a pseudo-terminal, spacenavd on a socket, USB devices through the plugin's
+own hidapi (both of their sides played), each found, driving the view,
 unplugged and found again; the device page of the panel; a button that resets
 the camera; a twist at a slow frame rate. The same ParaView, report and
 helpers as test_gui.py (real X input from xdotool, outcomes from the report
@@ -13,8 +13,8 @@ import pytest
 
 # test_gui puts the real-X helpers (Testing/X) on the path.
 from test_gui import (SCENE, ParaView, box, centre, fields, focused_view, folder,  # noqa: F401
-                      home_without_welcome, places, type_into)
-from xwindow import Magellan, SpaceNavigator, Spacenavd, xdotool  # noqa: E402
+                      home_without_welcome, places, screenshot, type_into)
+from xwindow import Magellan, SpaceMouseWireless, SpaceNavigator, Spacenavd, xdotool  # noqa: E402
 
 
 def test_a_device_flies_the_view_and_is_found_again_when_plugged_back(folder):
@@ -179,16 +179,38 @@ def test_spacenavd_flies_the_view_and_is_found_again_when_it_comes_back(folder):
     print("when the daemon stopped: " + lost)
 
 
+def device_page_shows(paraview, text, timeout=60.0):
+    """Waits until the Device page's device line reads text (what the page
+    shows, as the plugin reports it), and returns it."""
+    end = time.monotonic() + timeout
+    while True:
+        shown = [l for l in paraview.lines() if l.startswith("tab device ")]
+        if shown and shown[-1] == "tab device " + text:
+            return shown[-1]
+        assert time.monotonic() < end, "the Device page shows %r, not %r" % (
+            shown[-1] if shown else None, text)
+        time.sleep(0.05)
+
+
+def device_line_pixels(paraview):
+    """The Device page's device line as it is on the screen (grey levels)."""
+    box = places(paraview.last("panel", where=lambda l: "deviceshown hidden" not in l))["deviceshown"]
+    return list(screenshot().crop((box[0], box[1], box[0] + box[2], box[1] + box[3])).convert("L").getdata())
+
+
 @pytest.mark.skipif(not os.environ.get("PHYSCAM_FAKE_HIDAPI"), reason="the played hidapi is not built")
-def test_a_usb_spacenavigator_through_hidapi_flies_the_view_and_is_found_again_when_plugged_back(folder):
-    """A USB SpaceNavigator, reached through the plugin's own hidapi calls
-    (only the kernel's side played: FakeHidapi.c, loaded before hidapi):
-    found at start and shown, pushed away from the user it flies the view
-    forward, a twist about its vertical axis turns the view; unplugged, the
-    plugin says so and the camera coasts; plugged back, it is found again
-    and drives again."""
-    path = os.path.join(folder, "spacenavigator.sock")
-    device = SpaceNavigator(path)
+def test_a_usb_device_through_hidapi_is_the_one_the_device_page_shows_and_is_found_again_when_plugged_back(folder):
+    """A USB device reached through the plugin's own hidapi calls, both of
+    its sides played (FakeHidapi.c, loaded before hidapi: what the kernel
+    reads of its descriptors, and its reports both ways). A SpaceNavigator
+    with a serial number of the test's: the Device page shows that model, its
+    ids and that serial number; the plugin turns its LED on; pushed away from
+    the user it flies the view forward, twisted it turns the view. Unplugged:
+    said, the page shows none. Another device plugged in its place, a
+    SpaceMouse Wireless with combined reports and a serial number of its own:
+    the page shows it, and it flies the view."""
+    path = os.path.join(folder, "usb-device.sock")
+    device = SpaceNavigator(path, serial="SN-PLAYED-4711")
     home = home_without_welcome(os.path.join(folder, "home"))
     played = {"LD_PRELOAD": os.environ["PHYSCAM_FAKE_HIDAPI"], "PHYSCAM_FAKE_HID_SOCKET": path}
     paraview = ParaView(folder, home, environment=played)
@@ -196,22 +218,32 @@ def test_a_usb_spacenavigator_through_hidapi_flies_the_view_and_is_found_again_w
         paraview.wait_for("started enabled 1")
         assert paraview.wait_for("device").startswith("device SpaceNavigator"), paraview.seen
         assert device.connected.wait(timeout=30)
-        focused_view(paraview)
+        device_page_shows(paraview, "SpaceNavigator, 046d:c626, serial SN-PLAYED-4711")
+        # The host's side: the plugin wrote the LED's report (id 4, on).
+        assert device.wait_written(b"\x04\x01"), device.written
+        view = focused_view(paraview)
+        # The Device page, on the screen: its device line has text.
+        paraview.skip()
+        xdotool("mousemove", *centre(places(paraview.last("panel"))["tab1"]), "click", "1")
+        paraview.wait_for("panel", where=lambda l: "deviceshown hidden" not in l)
+        navigator_pixels = device_line_pixels(paraview)
+        assert min(navigator_pixels) < max(navigator_pixels) - 60, "the device line is blank"
 
-        def pushed(translation, rotation):
+        def pushed(played, translation, rotation):
+            xdotool("mousemove", *centre(view), "click", "1")
             paraview.wait_for_quiet()
             paraview.skip()
-            device.push(translation, rotation, 0.5)
+            played.push(translation, rotation, 0.5)
             return fields(paraview.wait_for("moving")), fields(paraview.wait_for("rest", timeout=120.0))
 
         # Away from the user (minus y in the HID frame) is forward.
-        start, rest = pushed([0, -300, 0], [0, 0, 0])
+        start, rest = pushed(device, [0, -300, 0], [0, 0, 0])
         print("the SpaceNavigator pushed forward: z %.4f to %.4f" % (start["position"][2], rest["position"][2]))
         assert rest["position"][2] < start["position"][2] - 0.01, (start, rest)
         assert abs(rest["position"][0] - start["position"][0]) < 1e-6, (start, rest)
         # Twisted about its vertical axis (z in the HID frame, pressed down):
         # the view direction turns about the view's up, which stays.
-        start, rest = pushed([0, 0, 0], [0, 0, 300])
+        start, rest = pushed(device, [0, 0, 0], [0, 0, 300])
         before = [f - p for f, p in zip(start["focal"], start["position"])]
         after = [f - p for f, p in zip(rest["focal"], rest["position"])]
         cos = sum(a * b for a, b in zip(before, after)) / math.hypot(*before) / math.hypot(*after)
@@ -221,10 +253,19 @@ def test_a_usb_spacenavigator_through_hidapi_flies_the_view_and_is_found_again_w
         assert math.dist(rest["up"], start["up"]) < 1e-6, (start, rest)
         device.close()
         assert "unplugged" in paraview.wait_for("device", where=lambda l: "unplugged" in l or "lost" in l)
-        device = SpaceNavigator(path)
-        assert paraview.wait_for("device").startswith("device SpaceNavigator"), paraview.seen
+        device_page_shows(paraview, "none connected")
+        # Another device in its place: the page shows what it says of itself.
+        device = SpaceMouseWireless(path, serial="SMW-PLAYED-0815")
+        assert paraview.wait_for("device").startswith("device SpaceMouse Wireless"), paraview.seen
         assert device.connected.wait(timeout=30)
-        again, after = pushed([0, -300, 0], [0, 0, 0])
+        device_page_shows(paraview, "SpaceMouse Wireless (cable), 256f:c62e, serial SMW-PLAYED-0815")
+        assert device.wait_written(b"\x04\x01"), device.written
+        end = time.monotonic() + 30.0
+        while device_line_pixels(paraview) == navigator_pixels:
+            assert time.monotonic() < end, "the Device page still draws the SpaceNavigator"
+            time.sleep(0.05)
+        again, after = pushed(device, [0, -300, 0], [0, 0, 0])
+        print("the SpaceMouse Wireless pushed forward: z %.4f to %.4f" % (again["position"][2], after["position"][2]))
         assert after["position"][2] < again["position"][2] - 0.01, (again, after)
     finally:
         paraview.close()

@@ -320,7 +320,8 @@ class PlayedSocket:
     """A device's end of a Unix socket that a program connects to (a daemon's,
     or hidapi's as FakeHidapi.c plays it): listening at path, one client at
     a time (a new one replaces the last), what the client writes read and
-    dropped, connected set while one is connected."""
+    handed to received (which drops it), connected set while one is
+    connected."""
 
     def __init__(self, path, kind):
         self.path = path
@@ -352,13 +353,19 @@ class PlayedSocket:
                 self.connected.set()
             if self.client and self.client in ready:
                 try:
-                    if not self.client.recv(256):
+                    data = self.client.recv(256)
+                    if not data:
                         with self.lock:
                             self.client.close()
                             self.client = None
                         self.connected.clear()
+                    else:
+                        self.received(data)
                 except OSError:
                     pass
+
+    def received(self, data):
+        """What the client wrote: dropped, unless a device keeps it."""
 
     def send_bytes(self, data):
         """One message to the client, if one is connected (a gone one is ignored)."""
@@ -413,15 +420,62 @@ def hid_axes(report, values):
     return struct.pack("<Bhhh", report, *[max(-512, min(512, int(v))) for v in values])
 
 
-class SpaceNavigator(PlayedSocket):
-    """A USB SpaceNavigator (046d:c626) as a program's hidapi sees it through
-    FakeHidapi.c: listed while this socket is there (SOCK_SEQPACKET, at the
-    path the program is given in PHYSCAM_FAKE_HID_SOCKET), each message one
-    report; the reports the program writes (the LED) are dropped. Unplugged
-    (close): the socket removed and the connection closed."""
+# The report descriptor of a 3Dconnexion device's first collection, as far as
+# the kernel and hidapi read it: Usage Page (Generic Desktop), Usage
+# (Multi-axis Controller), Collection (Application). A CadMouse's says Mouse
+# (usage 2) there.
+MULTI_AXIS_DESCRIPTOR = bytes([0x05, 0x01, 0x09, 0x08, 0xA1, 0x01])
 
-    def __init__(self, path):
+
+class PlayedHidDevice(PlayedSocket):
+    """A USB HID device as a program's hidapi sees it through FakeHidapi.c,
+    both of its sides played: what the kernel knows of it from its
+    descriptors (written beside the socket as its hidraw node's sysfs has
+    them: PATH.uevent with its bus, vendor and product ids, name and serial
+    number, and PATH.descriptor), and its reports both ways on the socket
+    (SOCK_SEQPACKET, at the path the program is given in
+    PHYSCAM_FAKE_HID_SOCKET, one message a report). The reports the program
+    writes are kept in written. Listed while the socket is there; unplugged
+    (close): the socket removed, the connection closed, then its sysfs
+    files."""
+
+    def __init__(self, path, vendor, product, name, serial, descriptor=MULTI_AXIS_DESCRIPTOR):
+        for suffix, data in ((".uevent", ("HID_ID=0003:%08X:%08X\nHID_NAME=%s\nHID_UNIQ=%s\n"
+                                            % (vendor, product, name, serial)).encode()),
+                             (".descriptor", descriptor)):
+            with open(path + suffix, "wb") as f:
+                f.write(data)
+        self.written = []
+        self.written_lock = threading.Lock()
         super().__init__(path, socket.SOCK_SEQPACKET)
+
+    def received(self, data):
+        with self.written_lock:
+            self.written.append(bytes(data))
+
+    def wait_written(self, report, timeout=30.0):
+        """Waits until the program has written report (bytes); True if it has."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            with self.written_lock:
+                if bytes(report) in self.written:
+                    return True
+            time.sleep(0.02)
+        return False
+
+    def close(self):
+        super().close()
+        for suffix in (".uevent", ".descriptor"):
+            if os.path.lexists(self.path + suffix):
+                os.unlink(self.path + suffix)
+
+
+class SpaceNavigator(PlayedHidDevice):
+    """A USB SpaceNavigator (046d:c626): split reports, the translation (id 1)
+    and the rotation (id 2) each three little-endian 16-bit axes."""
+
+    def __init__(self, path, serial="SN-PLAYED-0001"):
+        super().__init__(path, 0x046D, 0xC626, "3Dconnexion SpaceNavigator", serial)
 
     def push(self, translation, rotation, seconds):
         """Deflected (HID counts, about ±350 full scale; +y toward the user,
@@ -433,3 +487,22 @@ class SpaceNavigator(PlayedSocket):
             time.sleep(0.008)
         self.send_bytes(hid_axes(1, [0, 0, 0]))
         self.send_bytes(hid_axes(2, [0, 0, 0]))
+
+
+class SpaceMouseWireless(PlayedHidDevice):
+    """A SpaceMouse Wireless on its cable (256f:c62e): combined reports, id 1
+    and the six axes (x y z rx ry rz) as little-endian 16-bit counts, one
+    about every 16 ms."""
+
+    def __init__(self, path, serial="SMW-PLAYED-0002"):
+        super().__init__(path, 0x256F, 0xC62E, "3Dconnexion SpaceMouse Wireless", serial)
+
+    def push(self, translation, rotation, seconds):
+        """Deflected as SpaceNavigator.push is, for seconds, then let go."""
+        def report(values):
+            return struct.pack("<B6h", 1, *[max(-512, min(512, int(v))) for v in values])
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.send_bytes(report(list(translation) + list(rotation)))
+            time.sleep(0.016)
+        self.send_bytes(report([0] * 6))
