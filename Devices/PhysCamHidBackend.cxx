@@ -130,8 +130,8 @@ public:
     void* handle = this->Api->OpenPath(chosen.Path, error);
     if (!handle)
     {
-      const std::string fix = "install the udev rule (Devices/udev/69-physcam.rules, see the "
-                              "README) and plug the device in again";
+      const std::string fix = "install the udev rule (Devices/udev/69-physcam.rules, see "
+                              "Documentation/DEVICES.md) and plug the device in again";
       const std::string problem = AccessProblem(chosen.Path, fix);
       std::string message = "cannot open " + chosen.Path +
         (chosen.Product.empty() ? "" : " (" + chosen.Product + ")") + ": ";

@@ -94,6 +94,12 @@ if (PHYSCAM_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/Python")
   set_tests_properties(python.physcam PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
+  # The documentation: the front page, every link and citation, the figures
+  # the pages quote against the code's.
+  add_test(NAME docs.pages
+    COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/Docs")
+  set_tests_properties(docs.pages PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PHYSCAM_BUILD_PYTHONPATH}")
 endif ()
 
 # An application built against the installed tree, and Python from the prefix.

@@ -3,8 +3,8 @@
  * Protocols of 6-DOF devices, as plain C++ (no VTK, no I/O): the table of
  * known USB devices, the decoders of their HID reports and of the serial
  * Spaceball and Magellan streams, and encoders for tests and device
- * emulators. The facts are those of DEVICES.md; nothing here was copied from
- * another driver.
+ * emulators. The facts are those of Documentation/DEVICES.md; nothing here
+ * was copied from another driver.
  *
  * Raw axes are device counts in the device's own frame, ordered
  * x, y, z, rx, ry, rz; the input pipeline (PhysCamInputPipeline.h) maps them
@@ -26,7 +26,7 @@ namespace devices
 
 using RawAxes = std::array<int, 6>;
 
-/// The frames the devices report in (DEVICES.md, "Mapping to the camera's frame").
+/// The frames the devices report in (Documentation/DEVICES.md, "The devices' frames").
 enum class DeviceFrame
 {
   Hid,       ///< +x right, +y toward the user, +z pressed down

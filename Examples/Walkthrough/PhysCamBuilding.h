@@ -11,7 +11,7 @@
  * chairs, shelves, a meeting table, sofas, plants, ceiling lights. One
  * vtkPolyData with RGB cell colours ("Colors") and normals.
  *
- * physcam-make-data writes these into Data/ (see the README); the walkthrough
+ * physcam-make-data writes these into Data/ (Documentation/WALKTHROUGH.md, "The built-in data"); the walkthrough
  * reads them from there.
  */
 #ifndef PhysCamBuilding_h

@@ -55,17 +55,20 @@ struct ParameterLimits
 
 /**
  * Every parameter of the model. Per-axis quantities are indexed by body axis
- * (x, y, z). Units are SI with the scene unit as the metre.
+ * (x, y, z). Units are SI with the scene unit as the metre. The comments give
+ * the paper's symbols (k_vd, k_vs, k_ss); Documentation/PHYSICS.md writes
+ * them c_i, d_i, k_i, and its table "Symbols: the code's names and the
+ * paper's" maps them all.
  */
 struct ModelParameters
 {
   double Mass = 1.0;                                ///< m, kg
   Mat3 Inertia = Mat3::Diagonal({ 1.0, 1.0, 1.0 }); ///< I, body frame, SPD, kg·m²
-  Vec3 ViscousFriction;                             ///< k_vd, N·s/m (dynamic regime)
+  Vec3 ViscousFriction;                             ///< k_vd (c_i in PHYSICS.md), N·s/m (dynamic regime)
   Vec3 ThresholdForce;                              ///< F_s, N: static only while |F_d| < F_s
   Vec3 ThresholdVelocity;                           ///< v_s, m/s: enters static below it
-  Vec3 StaticDamping;                               ///< k_vs, N·s/m: damper of the mount spring
-  Vec3 StaticStiffness;                             ///< k_ss, N/m: the mount spring (0: rigid)
+  Vec3 StaticDamping;                               ///< k_vs (d_i), N·s/m: damper of the mount spring
+  Vec3 StaticStiffness;                             ///< k_ss (k_i), N/m: the mount spring (0: rigid)
   Vec3 AngularViscousFriction;                      ///< k_vd_rot, N·m·s/rad
   Vec3 ThresholdTorque;                             ///< T_s, N·m
   Vec3 ThresholdAngularVelocity;                    ///< w_s, rad/s

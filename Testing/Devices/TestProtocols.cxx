@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The decoders against every test vector of DEVICES.md, round trips through
+// The decoders against every test vector of Documentation/DEVICES.md, round trips through
 // the encoders, refused input, the device table, the pipeline stages and the
 // session file.
 #include "PhysCamDeviceProfile.h"

@@ -1,4 +1,4 @@
-"""The README's screenshot of the plugin in ParaView's GUI (run under Xvfb with
+"""Documentation/PARAVIEW.md's screenshot of the plugin in ParaView's GUI (run under Xvfb with
 the same environment as test_gui.py): the wavelet's contours, the view flown
 into them with W held, the PhysCam toolbar showing the preset and the device.
 

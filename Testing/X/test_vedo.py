@@ -1,5 +1,5 @@
 """vedo flown with the physical camera, with real X input: vedo's own key
-bindings off (as the README advises), and on, where the style takes its own
+bindings off (as Documentation/USING.md advises), and on, where the style takes its own
 keys first (w does not turn the mesh to wireframe, space and F1 do not
 quit, a does not replace the style) and vedo keeps the others.
 """
