@@ -3,8 +3,8 @@
  * Small fixed-size vector, quaternion and matrix types for the physics core.
  *
  * Plain C++ with no VTK include, so that the model is tested and benchmarked
- * without a window. Everything is inline: a step of the model must stay well
- * below 100 ns.
+ * without a window. Everything is inline, so that a step of the model stays a
+ * matter of nanoseconds (its figures: BENCHMARKS.md).
  */
 #ifndef PhysCamMath_h
 #define PhysCamMath_h
