@@ -463,7 +463,7 @@ int List()
       continue;
     }
     const std::string problem = AccessProblem(d.Path,
-      "install Devices/udev/69-physcam.rules (see Documentation/DEVICES.md, "Permissions") and plug the device in again");
+      "install Devices/udev/69-physcam.rules (see Documentation/DEVICES.md, \"Permissions\") and plug the device in again");
     std::printf("  %s  %04x:%04x  %-36s %s%s\n", d.Path.c_str(), d.VendorId, d.ProductId,
       known ? known->Model : d.Product.c_str(),
       IsBlacklisted(d.VendorId, d.ProductId) ? "not a 6-DOF device"

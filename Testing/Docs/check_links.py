@@ -21,8 +21,9 @@ CODE_SUFFIXES = (".h", ".cxx", ".c", ".py", ".js", ".cmake", ".txt", ".sh", ".ip
 LINK = re.compile(r"!?\[(?:[^\]\\]|\\.)*\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)")
 FENCE = re.compile(r"^\s*(```|~~~)")
 # A citation: a page's name (Documentation/X.md, or an upper-case X.md), and
-# maybe a section after it in quotes: Documentation/PHYSICS.md, "The body".
-CITATION = re.compile(r"\b((?:Documentation/)?([A-Z][A-Z_]+)\.md)\b(,\s*\"([^\"]{1,120})\")?")
+# maybe a section after it in quotes: Documentation/PHYSICS.md, "The body"
+# (the quotes escaped too, inside a C string).
+CITATION = re.compile(r"\b((?:Documentation/)?([A-Z][A-Z_]+)\.md)\b(,\s*\\?\"([^\"\\]{1,120})\\?\")?")
 COMMENT_LEADER = re.compile(r"\s*\n\s*(?:\*|//|#|--)?\s*")
 
 
