@@ -290,7 +290,7 @@ physcam_walkthrough_image(volume frame-0012.png walkthrough-volume)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt" "physcam-session 1\n"
   "0 0 0 -1 0 0 0 0\n4 0 0 0 0 1 0 0\n6 0 0 -1 0 0 0 0\n10 1 0 0 0 0 0 0\n"
   "13 0 0.8 -0.5 0 0 0 0\n16 0 0 0 0 0 0 0\n")
-physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.16 7.46"
+physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.17 7.44"
   --size 160x100 --frame-rate 4 --replay "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt"
   --inside 22,1,1 --iso 30 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 # The recorded sessions in the Colin27 head (ch2.nii.gz, from mricron-data),
@@ -304,7 +304,7 @@ physcam_walkthrough_run(colin27-head 27 "27 frames of 13.0 s .*camera at 2.10 82
   LOG_MATCHES ",1,-1.0000$" --size 160x100 --frame-rate 2 --preset explore
   --replay "${sessions}/colin27-head.txt" "${PHYSCAM_COLIN27}")
 physcam_walkthrough_run(colin27-ventricle 35
-  "a body of radius 1.76 mm.*35 frames of 17.0 s .*camera at -22.00 -40.66 22.89"
+  "a body of radius 1.76 mm.*35 frames of 17.0 s .*camera at -22.00 -40.65 22.90"
   LOG_MATCHES ",1,-1.0000$" --size 160x100 --frame-rate 2 --inside -5,4,18 --iso 45
   --replay "${sessions}/colin27-ventricle.txt" "${PHYSCAM_COLIN27}")
 # A camera path played back through vtkCameraInterpolator.

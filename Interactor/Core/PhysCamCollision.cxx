@@ -424,6 +424,58 @@ Vec3 Tangential(const Vec3& w, const Vec3* normals, int count)
 }
 } // namespace
 
+namespace
+{
+// The contacts of one step: the surfaces met (at most three normals), and
+// what each does to the velocity and to the rest of the move.
+struct Contacts
+{
+  Vec3 Normals[3];
+  int Count = 0;
+
+  // A contact with the surface of normal n: false when it is a fourth
+  // surface, a corner that holds the body (the rest and the velocity go).
+  bool Meet(const Vec3& n, double mu, Vec3& velocity, Vec3& rest)
+  {
+    bool known = false;
+    for (int i = 0; i < this->Count; ++i)
+    {
+      if (Dot(this->Normals[i], n) > 1.0 - 1e-9)
+      {
+        // The same surface again: its normal goes last, the one projected first.
+        std::swap(this->Normals[i], this->Normals[this->Count - 1]);
+        known = true;
+        break;
+      }
+    }
+    if (!known)
+    {
+      if (this->Count == 3)
+      {
+        rest = {};
+        velocity = {};
+        return false;
+      }
+      this->Normals[this->Count++] = n;
+    }
+    // The velocity: its normal part into the surface goes; the tangential part
+    // loses at most mu times the normal speed removed (and never reverses).
+    const double vn = Dot(velocity, n);
+    const Vec3 tangential = Tangential(velocity, this->Normals, this->Count);
+    double keep = 1.0;
+    if (vn < 0.0 && mu > 0.0)
+    {
+      const double vt = Norm(tangential);
+      keep = vt > 0.0 ? std::max(0.0, 1.0 - mu * (-vn) / vt) : 0.0;
+    }
+    velocity = keep * tangential;
+    // The rest of the move slides the same way.
+    rest = keep * Tangential(rest, this->Normals, this->Count);
+    return true;
+  }
+};
+} // namespace
+
 BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const Vec3& eye,
   const Vec3& displacement, const Vec3& velocity)
 {
@@ -432,40 +484,89 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
   const double r = body.Radius;
   const double margin = 1e-9 * r;
   Vec3 p = eye;
+  const int count = std::min<int>(static_cast<int>(body.Offsets.size()), MaxBodySpheres);
 
-  // Undo the rounding of earlier contacts: the sphere deepest inside its
-  // radius, by no more than 1e-6 r, back onto it.
+  // Each sphere's distance and gradient at the start. The sphere deepest
+  // inside its radius, by no more than 1e-6 r, goes back onto it first: this
+  // undoes the rounding of earlier contacts.
+  double values[MaxBodySpheres];
+  Vec3 gradients[MaxBodySpheres];
   {
     double worst = 0.0;
     Vec3 normal;
-    for (const Vec3& o : body.Offsets)
+    for (int i = 0; i < count; ++i)
     {
-      Vec3 g;
-      const double d = field.SampleWithGradient(p + o, g) - r;
-      if (d < worst && d > -1e-6 * r && Norm(g) > 0.0)
+      values[i] = field.SampleWithGradient(p + body.Offsets[i], gradients[i]);
+      const double d = values[i] - r;
+      if (d < worst && d > -1e-6 * r && Norm(gradients[i]) > 0.0)
       {
         worst = d;
-        normal = Normalized(g);
+        normal = Normalized(gradients[i]);
       }
     }
     if (worst < 0.0)
     {
       p = p + (-worst) * normal;
+      for (int i = 0; i < count; ++i)
+      {
+        values[i] = field.Sample(p + body.Offsets[i]);
+      }
     }
   }
 
   // The thresholds: a sphere that starts inside its radius may not go deeper.
   double thresholds[MaxBodySpheres];
-  const int count = std::min<int>(static_cast<int>(body.Offsets.size()), MaxBodySpheres);
   for (int i = 0; i < count; ++i)
   {
-    thresholds[i] = std::min(r, field.Sample(p + body.Offsets[i])) - margin;
+    thresholds[i] = std::min(r, values[i]) - margin;
   }
 
   Vec3 rest = displacement;
-  Vec3 normals[3];
-  int normalCount = 0;
-  for (int contact = 0; contact < 4 && Dot(rest, rest) > 0.0; ++contact)
+  Contacts contacts;
+  int contact = 0;
+  // A body resting on a surface and pushed into it (a slide along a wall, at
+  // every step of it): the sphere that the move brings first to its
+  // threshold, to first order (its gap over its speed into the surface, from
+  // the gradients at the start), gets there within 1e-6 r of the move. Then
+  // the contact is taken as a cast would take it, without casting every
+  // sphere to find it: the body moves that part of the move, up to the
+  // threshold, and the rest slides. Over so short a move the field departs
+  // from its first order by far less than a cast's tolerance, so no sphere
+  // comes below its threshold (each one's first-order gap stays >= 0).
+  {
+    double first = std::numeric_limits<double>::infinity();
+    int which = -1;
+    for (int i = 0; i < count; ++i)
+    {
+      const double gap = values[i] - thresholds[i];
+      const double into = -Dot(rest, gradients[i]);
+      if (into > 0.0 && gap < first * into)
+      {
+        first = gap / into;
+        which = i;
+      }
+    }
+    if (which >= 0 && first * Norm(rest) <= 1e-6 * r)
+    {
+      // As a cast stops: short of the threshold by its tolerance, so that a
+      // sphere as far from the surface as this one is not left below its
+      // own threshold by the rounding of the move.
+      const double tolerance = 1e-12 * std::max(std::fabs(thresholds[which]), 1e-300);
+      const double into = -Dot(rest, gradients[which]);
+      first = std::max(0.0, (values[which] - thresholds[which] - tolerance) / into);
+      p = p + first * rest;
+      rest = (1.0 - first) * rest;
+      const Vec3 n = Normalized(gradients[which]);
+      out.Hit = true;
+      out.Normal = n;
+      thresholds[which] =
+        std::min(thresholds[which], field.Sample(p + body.Offsets[which]) - margin);
+      ++contact;
+      contacts.Meet(n, mu, out.Velocity, rest);
+    }
+  }
+
+  for (; contact < 4 && Dot(rest, rest) > 0.0; ++contact)
   {
     // Each sphere is cast first only as far as the first contact found so
     // far: a later sphere can only take its place by meeting a surface
@@ -502,48 +603,10 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
     // follows its value there (a margin lower), so that sliding along the
     // surface is not stopped by the rounding of the contact itself.
     thresholds[which] = std::min(thresholds[which], field.Sample(p + body.Offsets[which]) - margin);
-    bool known = false;
-    for (int i = 0; i < normalCount; ++i)
+    if (!contacts.Meet(n, mu, out.Velocity, rest))
     {
-      known = known || Dot(normals[i], n) > 1.0 - 1e-9;
+      break;
     }
-    if (!known)
-    {
-      if (normalCount == 3)
-      {
-        // A fourth surface in one step: a corner that holds the body.
-        rest = {};
-        out.Velocity = {};
-        break;
-      }
-      normals[normalCount++] = n;
-    }
-    else
-    {
-      // The same surface again: its normal goes last, the one projected first.
-      for (int i = 0; i < normalCount; ++i)
-      {
-        if (Dot(normals[i], n) > 1.0 - 1e-9)
-        {
-          std::swap(normals[i], normals[normalCount - 1]);
-          break;
-        }
-      }
-    }
-
-    // The velocity: its normal part into the surface goes; the tangential part
-    // loses at most mu times the normal speed removed (and never reverses).
-    const double vn = Dot(out.Velocity, n);
-    const Vec3 tangential = Tangential(out.Velocity, normals, normalCount);
-    double keep = 1.0;
-    if (vn < 0.0 && mu > 0.0)
-    {
-      const double vt = Norm(tangential);
-      keep = vt > 0.0 ? std::max(0.0, 1.0 - mu * (-vn) / vt) : 0.0;
-    }
-    out.Velocity = keep * tangential;
-    // The rest of the move slides the same way.
-    rest = keep * Tangential(rest, normals, normalCount);
   }
   out.Displacement = p - eye;
   out.Clearance = BodyClearance(field, body, p);

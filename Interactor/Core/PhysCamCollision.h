@@ -84,7 +84,11 @@ struct BodyMove
  *   contact in one step, or against a fourth surface, the rest is dropped
  *   (and against a fourth surface, the velocity too).
  * A sphere less than 1e-6 r inside its radius at the start is first put back
- * on it along n (this only undoes the rounding of earlier contacts).
+ * on it along n (this only undoes the rounding of earlier contacts). A body
+ * resting on a surface and pushed into it meets it without a cast when, to
+ * first order, its first sphere reaches its threshold within 1e-6 r of the
+ * move: where a cast would stop (Documentation/PHYSICS.md, "Contact: walls,
+ * floors and stairs").
  */
 BodyMove MoveBody(const ScalarField& field, const Body& body, double wallFriction,
   const Vec3& eye, const Vec3& displacement, const Vec3& velocity);

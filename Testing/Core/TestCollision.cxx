@@ -228,6 +228,80 @@ TEST(Collision, FortyFiveDegreesSlidesAtVCos45)
 }
 
 //------------------------------------------------------------------------------
+// A body resting on a wall and pushed into it: the contact is taken without
+// casting every sphere (PhysCamCollision.h), where a cast takes it. The wall
+// is tilted, x·cos 30° + y·sin 30° >= 2 (its normal n off the grid's axes),
+// and the field its exact distance, which trilinear sampling keeps exactly,
+// so a cast stops at the threshold t = r - 1e-9 r, short of it by its
+// tolerance 1e-12 t, after the fraction f = (distance - t - 1e-12 t) / -(d·n)
+// of the move d. A capsule of radius r
+// stands against it (every sphere at r: a vertical wall) and is moved by d
+// with velocity v, both partly into the wall. With Coulomb friction μ it ends
+// at f·d + (1 - f)·k·d_t, with velocity k·v_t (w_t = w - (w·n)·n, k = max(0,
+// 1 - μ·|v·n| / |v_t|)), to rounding; and one sphere set 2e-6 r back from the
+// wall, where the step's casts find the contact, ends where that formula
+// says for its own f (to the cast's tolerance), with the same velocity.
+TEST(Collision, ARestingContactIsTakenWhereACastTakesIt)
+{
+  const double c = std::cos(M_PI / 6.0);
+  const double sn = std::sin(M_PI / 6.0);
+  const Vec3 n{ -c, -sn, 0.0 }; // the field's gradient: out of the wall
+  const int dims[3] = { 61, 61, 41 };
+  const ScalarField wall = MakeField(dims, { -2.0, -2.0, -2.0 }, 0.1,
+    [&](const Vec3& p) { return std::max(0.0, 2.0 - (c * p.x + sn * p.y)); });
+  const double r = 0.25;
+  const double threshold = r - 1e-9 * r;
+  Body capsule;
+  capsule.Radius = r;
+  capsule.Offsets = CapsuleOffsets(r, 1.7, 0.35, { 0.0, 0.0, 1.0 });
+  ASSERT_GT(capsule.Offsets.size(), 5u);
+  Body ball;
+  ball.Radius = r;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const double mu = 0.3 * (trial % 3);
+    const Vec3 along{ -sn, c, 0.0 };
+    const Vec3 eye = (2.0 - r) * Vec3{ c, sn, 0.0 } + 0.5 * unit(random) * along + Vec3{ 0.0, 0.0, 1.0 };
+    Vec3 d{ unit(random), unit(random), 0.2 * unit(random) };
+    Vec3 v{ unit(random), unit(random), 0.2 * unit(random) };
+    d = Dot(d, n) > 0.0 ? d - 2.0 * Dot(d, n) * n : d; // into the wall
+    v = Dot(v, n) > 0.0 ? v - 2.0 * Dot(v, n) * n : v;
+    d = 0.01 * d;
+    if (-Dot(d, n) < 1e-4 * Norm(d))
+    {
+      continue; // grazing: a cast would not meet the wall within the move
+    }
+    const Vec3 vt = v - Dot(v, n) * n;
+    const double k = Norm(vt) > 0.0 ? std::max(0.0, 1.0 - mu * std::fabs(Dot(v, n)) / Norm(vt)) : 0.0;
+    const auto ends = [&](const Vec3& from)
+    {
+      const double f = (wall.Sample(from) - threshold - 1e-12 * threshold) / -Dot(d, n);
+      return from + f * d + (1.0 - f) * k * (d - Dot(d, n) * n);
+    };
+    const BodyMove resting = MoveBody(wall, capsule, mu, eye, d, v);
+    ASSERT_TRUE(resting.Hit) << trial;
+    EXPECT_LT(Norm(resting.Normal - n), 1e-12) << trial;
+    EXPECT_LT(Norm(resting.Velocity - k * vt), 1e-12 * Norm(v)) << trial;
+    EXPECT_LT(Norm(eye + resting.Displacement - ends(eye)), 1e-12) << trial;
+    EXPECT_GE(resting.Clearance, -1e-6 * r) << trial;
+    const Vec3 back = eye + 2e-6 * r * n;
+    const BodyMove cast = MoveBody(wall, ball, mu, back, d, v);
+    ASSERT_TRUE(cast.Hit) << trial;
+    EXPECT_LT(Norm(cast.Velocity - k * vt), 1e-12 * Norm(v)) << trial;
+    // The cast's root is within its tolerance of the threshold in value, so
+    // within 1e-12 t / -(d·n) of f: the end within that much of d's length.
+    EXPECT_LT(Norm(back + cast.Displacement - ends(back)),
+      2e-12 * threshold * Norm(d) / -Dot(d, n) + 1e-14)
+      << trial;
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);
+}
+
+//------------------------------------------------------------------------------
 // Thin walls. The wall is one grid plane, i = 20 (x = 0): its points have
 // distance 0 and the field grows by the spacing per point on either side. A
 // sphere centre that crossed x = 0 would have passed through the sampled
