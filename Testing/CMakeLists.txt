@@ -290,7 +290,7 @@ physcam_walkthrough_image(volume frame-0012.png walkthrough-volume)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt" "physcam-session 1\n"
   "0 0 0 -1 0 0 0 0\n4 0 0 0 0 1 0 0\n6 0 0 -1 0 0 0 0\n10 1 0 0 0 0 0 0\n"
   "13 0 0.8 -0.5 0 0 0 0\n16 0 0 0 0 0 0 0\n")
-physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.17 7.44"
+physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.16 7.46"
   --size 160x100 --frame-rate 4 --replay "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt"
   --inside 22,1,1 --iso 30 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 # The recorded sessions in the Colin27 head (ch2.nii.gz, from mricron-data),

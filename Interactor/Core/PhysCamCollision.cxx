@@ -580,7 +580,20 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
       {
         continue;
       }
-      const double s = FreeFraction(field, start, rest, thresholds[i]);
+      double s = FreeFraction(field, start, rest, thresholds[i]);
+      if (s == 0.0)
+      {
+        // A sphere that the move so far brought onto its surface with
+        // another (a capsule flat against a wall): on its threshold to the
+        // rounding of that move, it goes on from where it is, as the sphere
+        // that touched does, and stops only where it would go deeper.
+        const double here = field.Sample(start);
+        if (std::fabs(here - thresholds[i]) <= margin)
+        {
+          thresholds[i] = std::min(thresholds[i], here - margin);
+          s = FreeFraction(field, start, rest, thresholds[i]);
+        }
+      }
       if (s < best)
       {
         best = s;

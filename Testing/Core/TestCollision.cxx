@@ -238,9 +238,10 @@ TEST(Collision, FortyFiveDegreesSlidesAtVCos45)
 // stands against it (every sphere at r: a vertical wall) and is moved by d
 // with velocity v, both partly into the wall. With Coulomb friction μ it ends
 // at f·d + (1 - f)·k·d_t, with velocity k·v_t (w_t = w - (w·n)·n, k = max(0,
-// 1 - μ·|v·n| / |v_t|)), to rounding; and one sphere set 2e-6 r back from the
-// wall, where the step's casts find the contact, ends where that formula
-// says for its own f (to the cast's tolerance), with the same velocity.
+// 1 - μ·|v·n| / |v_t|)), to rounding; and one sphere or the capsule set
+// 2e-6 r back from the wall, where the step's casts find the contact, end
+// where that formula says for their own f (to the cast's tolerance), with
+// the same velocity.
 TEST(Collision, ARestingContactIsTakenWhereACastTakesIt)
 {
   const double c = std::cos(M_PI / 6.0);
@@ -287,15 +288,20 @@ TEST(Collision, ARestingContactIsTakenWhereACastTakesIt)
     EXPECT_LT(Norm(resting.Velocity - k * vt), 1e-12 * Norm(v)) << trial;
     EXPECT_LT(Norm(eye + resting.Displacement - ends(eye)), 1e-12) << trial;
     EXPECT_GE(resting.Clearance, -1e-6 * r) << trial;
+    // Set back, one sphere and the capsule (its other spheres reach the
+    // wall with the one that touched and slide on with it). The cast's root
+    // is within its tolerance of the threshold in value, so within
+    // 1e-12 t / -(d·n) of f: the end within that much of d's length.
     const Vec3 back = eye + 2e-6 * r * n;
-    const BodyMove cast = MoveBody(wall, ball, mu, back, d, v);
-    ASSERT_TRUE(cast.Hit) << trial;
-    EXPECT_LT(Norm(cast.Velocity - k * vt), 1e-12 * Norm(v)) << trial;
-    // The cast's root is within its tolerance of the threshold in value, so
-    // within 1e-12 t / -(d·n) of f: the end within that much of d's length.
-    EXPECT_LT(Norm(back + cast.Displacement - ends(back)),
-      2e-12 * threshold * Norm(d) / -Dot(d, n) + 1e-14)
-      << trial;
+    for (const Body* b : { &ball, &capsule })
+    {
+      const BodyMove cast = MoveBody(wall, *b, mu, back, d, v);
+      ASSERT_TRUE(cast.Hit) << trial;
+      EXPECT_LT(Norm(cast.Velocity - k * vt), 1e-12 * Norm(v)) << trial;
+      EXPECT_LT(Norm(back + cast.Displacement - ends(back)),
+        2e-12 * threshold * Norm(d) / -Dot(d, n) + 1e-14)
+        << trial << " spheres " << b->Offsets.size();
+    }
     ++checked;
   }
   EXPECT_GT(checked, 150);
