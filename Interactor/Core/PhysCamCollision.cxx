@@ -422,10 +422,7 @@ Vec3 Tangential(const Vec3& w, const Vec3* normals, int count)
   }
   return r;
 }
-} // namespace
 
-namespace
-{
 // The contacts of one step: the surfaces met (at most three normals), and
 // what each does to the velocity and to the rest of the move.
 struct Contacts
@@ -474,6 +471,40 @@ struct Contacts
     return true;
   }
 };
+// The sphere of a body at rest on a surface that the move brings first to its
+// threshold, to first order (its gap over its speed into the surface, from
+// the gradients at the start), when it gets there within 1e-6 r of the move;
+// -1 otherwise. fraction: the part of the move to that contact, short of the
+// threshold by a cast's tolerance, as a cast stops, so that a sphere as far
+// from the surface is not left below its own threshold by the rounding of
+// the move. Over so short a move the field departs from its first order by
+// far less than that tolerance, so no sphere comes below its threshold: each
+// one's first-order gap stays >= 0, the fraction being the smallest.
+int RestingContact(const double* values, const double* thresholds, const Vec3* gradients,
+  int count, const Vec3& move, double r, double& fraction)
+{
+  double first = std::numeric_limits<double>::infinity();
+  double firstInto = 0.0;
+  int which = -1;
+  for (int i = 0; i < count; ++i)
+  {
+    const double gap = values[i] - thresholds[i];
+    const double into = -Dot(move, gradients[i]);
+    if (into > 0.0 && gap < first * into)
+    {
+      first = gap / into;
+      firstInto = into;
+      which = i;
+    }
+  }
+  if (which < 0 || !(first * Norm(move) <= 1e-6 * r))
+  {
+    return -1;
+  }
+  const double tolerance = 1e-12 * std::max(std::fabs(thresholds[which]), 1e-300);
+  fraction = std::max(0.0, (values[which] - thresholds[which] - tolerance) / firstInto);
+  return which;
+}
 } // namespace
 
 BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const Vec3& eye,
@@ -524,45 +555,31 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
   Vec3 rest = displacement;
   Contacts contacts;
   int contact = 0;
-  // A body resting on a surface and pushed into it (a slide along a wall, at
-  // every step of it): the sphere that the move brings first to its
-  // threshold, to first order (its gap over its speed into the surface, from
-  // the gradients at the start), gets there within 1e-6 r of the move. Then
-  // the contact is taken as a cast would take it, without casting every
-  // sphere to find it: the body moves that part of the move, up to the
-  // threshold, and the rest slides. Over so short a move the field departs
-  // from its first order by far less than a cast's tolerance, so no sphere
-  // comes below its threshold (each one's first-order gap stays >= 0).
+  // The sphere that touched, at p, with the surface's normal n: it goes on
+  // from where it stopped, its threshold following its value there (a
+  // margin lower), so that sliding along the surface is not stopped by the
+  // rounding of the contact itself; the contact turns the velocity and the
+  // rest of the move (false: a corner that holds the body).
+  const auto touched = [&](int which, const Vec3& n)
   {
-    double first = std::numeric_limits<double>::infinity();
-    int which = -1;
-    for (int i = 0; i < count; ++i)
+    out.Hit = true;
+    out.Normal = n;
+    thresholds[which] = std::min(thresholds[which], field.Sample(p + body.Offsets[which]) - margin);
+    return contacts.Meet(n, mu, out.Velocity, rest);
+  };
+  // A body resting on a surface and pushed into it (a slide along a wall, at
+  // every step of it) meets it at once: without casting every sphere to find
+  // that, the body moves the fraction of the move that RestingContact finds,
+  // and the rest slides.
+  {
+    double fraction = 0.0;
+    const int which = RestingContact(values, thresholds, gradients, count, rest, r, fraction);
+    if (which >= 0)
     {
-      const double gap = values[i] - thresholds[i];
-      const double into = -Dot(rest, gradients[i]);
-      if (into > 0.0 && gap < first * into)
-      {
-        first = gap / into;
-        which = i;
-      }
-    }
-    if (which >= 0 && first * Norm(rest) <= 1e-6 * r)
-    {
-      // As a cast stops: short of the threshold by its tolerance, so that a
-      // sphere as far from the surface as this one is not left below its
-      // own threshold by the rounding of the move.
-      const double tolerance = 1e-12 * std::max(std::fabs(thresholds[which]), 1e-300);
-      const double into = -Dot(rest, gradients[which]);
-      first = std::max(0.0, (values[which] - thresholds[which] - tolerance) / into);
-      p = p + first * rest;
-      rest = (1.0 - first) * rest;
-      const Vec3 n = Normalized(gradients[which]);
-      out.Hit = true;
-      out.Normal = n;
-      thresholds[which] =
-        std::min(thresholds[which], field.Sample(p + body.Offsets[which]) - margin);
+      p = p + fraction * rest;
+      rest = (1.0 - fraction) * rest;
       ++contact;
-      contacts.Meet(n, mu, out.Velocity, rest);
+      touched(which, Normalized(gradients[which]));
     }
   }
 
@@ -606,17 +623,11 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
       rest = {};
       break;
     }
-    out.Hit = true;
     Vec3 g;
     field.SampleWithGradient(p + body.Offsets[which], g);
     const Vec3 n = Norm(g) > 0.0 ? Normalized(g) : -Normalized(rest);
-    out.Normal = n;
     rest = (1.0 - best) * rest;
-    // The sphere that touched goes on from where it stopped: its threshold
-    // follows its value there (a margin lower), so that sliding along the
-    // surface is not stopped by the rounding of the contact itself.
-    thresholds[which] = std::min(thresholds[which], field.Sample(p + body.Offsets[which]) - margin);
-    if (!contacts.Meet(n, mu, out.Velocity, rest))
+    if (!touched(which, n))
     {
       break;
     }
