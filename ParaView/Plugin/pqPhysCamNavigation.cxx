@@ -531,25 +531,26 @@ QString pqPhysCamNavigation::deviceName() const
     : QString();
 }
 
-QString pqPhysCamNavigation::deviceIdentity() const
+QStringList pqPhysCamNavigation::deviceIdentity() const
 {
-  QString text = this->deviceName();
-  if (text.isEmpty())
+  const QString name = this->deviceName();
+  if (name.isEmpty())
   {
-    return text;
+    return {};
   }
+  QStringList parts{ name };
   const int vendor = this->Device->GetVendorId();
   const int product = this->Device->GetProductId();
   if (vendor > 0 || product > 0)
   {
-    text += QString(", %1:%2").arg(vendor, 4, 16, QChar('0')).arg(product, 4, 16, QChar('0'));
+    parts << QString("%1:%2").arg(vendor, 4, 16, QChar('0')).arg(product, 4, 16, QChar('0'));
   }
   const QString serial = QString::fromUtf8(this->Device->GetSerialNumber());
   if (!serial.isEmpty())
   {
-    text += ", serial " + serial;
+    parts << "serial " + serial;
   }
-  return text;
+  return parts;
 }
 
 void pqPhysCamNavigation::openDevice()

@@ -103,8 +103,9 @@ public:
   QString deviceName() const;
   /// What the device says of itself, as the Device page shows it: its model,
   /// a USB or Bluetooth device's vendor:product ids and its serial number
-  /// ("SpaceNavigator, 046d:c626, serial A1"); "" when none is connected.
-  QString deviceIdentity() const;
+  /// ("SpaceNavigator", "046d:c626", "serial A1"), those it has; none when
+  /// none is connected.
+  QStringList deviceIdentity() const;
   QString deviceMessage() const { return this->DeviceMessage; }
   /// The model (its parameters, its state), for the panels.
   vtkInteractorStylePhysicalCamera* model() const;

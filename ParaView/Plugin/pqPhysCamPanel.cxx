@@ -195,8 +195,8 @@ QWidget* pqPhysCamPanel::makeDevicePage()
     form->addWidget(new QLabel(name, device), line, 0);
     form->addWidget(control, line++, 1);
   };
-  // The device connected, as it says of itself (its model, ids and serial
-  // number), on one line: a long one is shortened, whole in its tooltip.
+  // The device connected, as it says of itself: its model, ids and serial
+  // number, a line each (a long one shortened, whole in its tooltip).
   this->DeviceShown = new QLabel(NoDeviceText, device);
   this->DeviceShown->setObjectName("PhysCamDeviceShown");
   this->DeviceShown->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
@@ -451,20 +451,23 @@ void pqPhysCamPanel::reportPlaces()
 void pqPhysCamPanel::showDevice()
 {
   pqPhysCamNavigation* navigation = pqPhysCamNavigation::instance();
-  const QString identity = navigation ? navigation->deviceIdentity() : QString();
-  const QString text = identity.isEmpty() ? QString(NoDeviceText) : identity;
+  QStringList parts = navigation ? navigation->deviceIdentity() : QStringList();
+  if (parts.isEmpty())
+  {
+    parts << NoDeviceText;
+  }
+  const QString text = parts.join(", ");
   this->DeviceShown->setToolTip(text);
   // A line each: the model, its ids, its serial number; each shortened in
   // its middle if it does not fit.
   const int width = std::max(this->DeviceShown->width(), 160);
   const QFontMetrics metrics = this->DeviceShown->fontMetrics();
   QStringList lines;
-  for (const QString& part : text.split(", "))
+  for (const QString& part : parts)
   {
     lines << metrics.elidedText(part, Qt::ElideMiddle, width);
   }
-  const QString shown = lines.join('\n');
-  this->DeviceShown->setText(shown);
+  this->DeviceShown->setText(lines.join('\n'));
   if (navigation && text != this->DeviceReported)
   {
     this->DeviceReported = text;
