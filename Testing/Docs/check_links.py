@@ -35,9 +35,7 @@ def slug(heading):
     kept = []
     for ch in text:
         category = unicodedata.category(ch)
-        if ch in " -_" or category[0] in "LN":
-            kept.append(ch)
-        elif category == "Mn":
+        if ch in " -_" or category[0] in "LN" or category == "Mn":
             kept.append(ch)
     return "".join(kept).replace(" ", "-")
 
@@ -147,9 +145,8 @@ def code_files(root):
             for name in names:
                 if name.endswith(CODE_SUFFIXES) and name != "check_links.py" and not name.startswith("test_docs"):
                     yield os.path.join(base, name)
-    for name in ("CMakeLists.txt",):
-        if os.path.isfile(os.path.join(root, name)):
-            yield os.path.join(root, name)
+    if os.path.isfile(os.path.join(root, "CMakeLists.txt")):
+        yield os.path.join(root, "CMakeLists.txt")
 
 
 def all_pages(root):

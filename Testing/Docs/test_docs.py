@@ -80,7 +80,8 @@ def tree(tmp_path):
 
 
 def test_the_copy_passes_and_a_broken_link_fails_naming_it(tree):
-    assert run_check(str(tree)).returncode == 0, run_check(str(tree)).stdout
+    result = run_check(str(tree))
+    assert result.returncode == 0, result.stdout
     readme = (tree / "README.md").read_text()
     (tree / "README.md").write_text(readme.replace("(Documentation/TUNING.md)", "(Documentation/TUNNING.md)", 1))
     result = run_check(str(tree))
@@ -108,7 +109,8 @@ def test_a_citation_of_a_page_or_a_section_that_is_not_there_fails(tree):
     source.parent.mkdir(parents=True)
     source.write_text('// The body (Documentation/PHYSICS.md, "The body").\n'
                       '/* Its step (Documentation/PHYSICS.md, "Time\n * stepping"). */\n')
-    assert run_check(str(tree)).returncode == 0, run_check(str(tree)).stdout
+    result = run_check(str(tree))
+    assert result.returncode == 0, result.stdout
     source.write_text('// The devices (Documentation/DEVICE.md).\n'
                       '// A section (Documentation/PHYSICS.md, "The bodies").\n')
     result = run_check(str(tree))

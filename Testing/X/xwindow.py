@@ -415,9 +415,10 @@ class Spacenavd(PlayedSocket):
 
 
 def hid_axes(report, values):
-    """A SpaceNavigator's motion report: its id (1 translation, 2 rotation),
-    then three little-endian 16-bit axes."""
-    return struct.pack("<Bhhh", report, *[max(-512, min(512, int(v))) for v in values])
+    """A HID motion report: its id, then the axes as little-endian 16-bit
+    counts, clamped to ±512 (a SpaceNavigator's id 1 translation or id 2
+    rotation, three each; a combined report's id 1, all six)."""
+    return struct.pack("<B%dh" % len(values), report, *[max(-512, min(512, int(v))) for v in values])
 
 
 # The report descriptor of a 3Dconnexion device's first collection, as far as
@@ -499,10 +500,8 @@ class SpaceMouseWireless(PlayedHidDevice):
 
     def push(self, translation, rotation, seconds):
         """Deflected as SpaceNavigator.push is, for seconds, then let go."""
-        def report(values):
-            return struct.pack("<B6h", 1, *[max(-512, min(512, int(v))) for v in values])
         end = time.monotonic() + seconds
         while time.monotonic() < end:
-            self.send_bytes(report(list(translation) + list(rotation)))
+            self.send_bytes(hid_axes(1, list(translation) + list(rotation)))
             time.sleep(0.016)
-        self.send_bytes(report([0] * 6))
+        self.send_bytes(hid_axes(1, [0] * 6))
