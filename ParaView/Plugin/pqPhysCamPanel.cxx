@@ -199,6 +199,7 @@ QWidget* pqPhysCamPanel::makeDevicePage()
   // number, a line each (a long one shortened, whole in its tooltip).
   this->DeviceShown = new QLabel(NoDeviceText, device);
   this->DeviceShown->setObjectName("PhysCamDeviceShown");
+  this->DeviceShown->setTextFormat(Qt::PlainText); // a device's name is never markup
   this->DeviceShown->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   this->DeviceShown->setFixedHeight(3 * this->DeviceShown->fontMetrics().lineSpacing() + 2);
   this->DeviceShown->setTextInteractionFlags(Qt::TextSelectableByMouse);

@@ -143,8 +143,11 @@ def code_files(root):
         for base, dirs, names in os.walk(os.path.join(root, folder)):
             dirs[:] = [d for d in dirs if d not in ("__pycache__", "corpus", "Baselines", "Screenshots")]
             for name in names:
-                if name.endswith(CODE_SUFFIXES) and name != "check_links.py" and not name.startswith("test_docs"):
-                    yield os.path.join(base, name)
+                path = os.path.join(base, name)
+                # Regular files only: a FIFO or a device in the tree is not read.
+                if (name.endswith(CODE_SUFFIXES) and name != "check_links.py"
+                        and not name.startswith("test_docs") and os.path.isfile(path)):
+                    yield path
     if os.path.isfile(os.path.join(root, "CMakeLists.txt")):
         yield os.path.join(root, "CMakeLists.txt")
 
@@ -153,7 +156,8 @@ def all_pages(root):
     pages = [p for p in PAGES if os.path.isfile(os.path.join(root, p))]
     folder = os.path.join(root, "Documentation")
     if os.path.isdir(folder):
-        pages += sorted(os.path.join("Documentation", n) for n in os.listdir(folder) if n.endswith(".md"))
+        pages += sorted(os.path.join("Documentation", n) for n in os.listdir(folder)
+                        if n.endswith(".md") and os.path.isfile(os.path.join(folder, n)))
     return pages
 
 
@@ -175,7 +179,7 @@ def main(argv):
     pages = argv[2:] or None
     missing = [p for p in pages or [] if not os.path.isfile(os.path.join(root, p))]
     if missing:
-        print("no such page: " + ", ".join(missing), file=sys.stderr)
+        print("no such page (a regular file): " + ", ".join(missing), file=sys.stderr)
         return 2
     problems = check(root, pages)
     for page, line, target, why in problems:

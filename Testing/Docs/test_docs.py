@@ -124,6 +124,19 @@ def test_a_tree_that_is_not_there_is_refused():
     assert result.returncode == 2 and "ROOT" in result.stderr
 
 
+def test_a_fifo_in_the_tree_is_not_read(tree):
+    """A FIFO named like a page, and one named like a source, are passed over
+    (opened, either would wait for a writer forever); a FIFO asked for as a
+    page is refused."""
+    os.mkfifo(tree / "Documentation" / "PIPE.md")
+    (tree / "Interactor").mkdir()
+    os.mkfifo(tree / "Interactor" / "Pipe.h")
+    result = run_check(str(tree))
+    assert result.returncode == 0, result.stdout + result.stderr
+    result = run_check(str(tree), "Documentation/PIPE.md")
+    assert result.returncode == 2 and "Documentation/PIPE.md" in result.stderr, result.stderr
+
+
 def test_the_anchors_are_githubs():
     assert check_links.slug("Symbols: the code's names and the paper's") == "symbols-the-codes-names-and-the-papers"
     assert check_links.slug("One axis, exactly (`PhysCamAxisStep.h`)") == "one-axis-exactly-physcamaxissteph"

@@ -210,7 +210,8 @@ def test_a_usb_device_through_hidapi_is_the_one_the_device_page_shows_and_is_fou
     SpaceMouse Wireless with combined reports and a serial number of its own:
     the page shows it, and it flies the view."""
     path = os.path.join(folder, "usb-device.sock")
-    device = SpaceNavigator(path, serial="SN-PLAYED-4711")
+    # A serial number with markup in it: the page shows it as text.
+    device = SpaceNavigator(path, serial="SN-<b>4711</b>")
     home = home_without_welcome(os.path.join(folder, "home"))
     played = {"LD_PRELOAD": os.environ["PHYSCAM_FAKE_HIDAPI"], "PHYSCAM_FAKE_HID_SOCKET": path}
     paraview = ParaView(folder, home, environment=played)
@@ -218,7 +219,7 @@ def test_a_usb_device_through_hidapi_is_the_one_the_device_page_shows_and_is_fou
         paraview.wait_for("started enabled 1")
         assert paraview.wait_for("device").startswith("device SpaceNavigator"), paraview.seen
         assert device.connected.wait(timeout=30)
-        device_page_shows(paraview, "SpaceNavigator, 046d:c626, serial SN-PLAYED-4711")
+        device_page_shows(paraview, "SpaceNavigator, 046d:c626, serial SN-<b>4711</b>")
         # The host's side: the plugin wrote the LED's report (id 4, on).
         assert device.wait_written(b"\x04\x01"), device.written
         view = focused_view(paraview)
