@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace physcam
@@ -220,6 +221,90 @@ double NextFace(double u0, double du, double s, int n)
   }
   return t > s ? t : std::numeric_limits<double>::infinity();
 }
+
+// The exact walk of a move along one index axis a, the other two coordinates
+// constant and inside the grid (a foot dropped to the floor, a slide along a
+// wall of the grid's axes): in each cell the trilinear form is then linear
+// along the move, between its bilinear values on the cell's two faces, so a
+// piece is free when its end is, and its crossing is that line's. The answer
+// from s on, or -1 with s where the move leaves the grid along a (the walk
+// of every piece goes on from there).
+double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, double tolerance,
+  double threshold, double& s)
+{
+  std::int64_t base[3];
+  double t[3] = { 0.0, 0.0, 0.0 };
+  for (int b = 0; b < 3; ++b)
+  {
+    const int n = f.Dimensions[b];
+    if (n < 2)
+    {
+      return -1.0;
+    }
+    if (b != a)
+    {
+      if (!(u0[b] >= 0.0 && u0[b] <= n - 1))
+      {
+        return -1.0;
+      }
+      base[b] = std::min<std::int64_t>(static_cast<std::int64_t>(u0[b]), n - 2);
+      t[b] = u0[b] - static_cast<double>(base[b]);
+    }
+  }
+  const int n = f.Dimensions[a];
+  const double u = u0[a] + s * du[a];
+  if (!(u >= 0.0 && u <= n - 1))
+  {
+    return -1.0;
+  }
+  const bool up = du[a] > 0.0;
+  std::int64_t k = up ? static_cast<std::int64_t>(std::floor(u))
+                      : static_cast<std::int64_t>(std::ceil(u)) - 1;
+  k = std::min<std::int64_t>(std::max<std::int64_t>(k, 0), n - 2);
+  // The corners of a cell whose index along a is 0 (the lower face) or 1.
+  const int bit = 1 << a;
+  const int b1 = 1 << (a == 0 ? 1 : 0);
+  const int c1 = 1 << (a == 2 ? 1 : 2);
+  const double tb = t[a == 0 ? 1 : 0];
+  const double tc = t[a == 2 ? 1 : 2];
+  const auto face = [&](const double v[8], int side)
+  {
+    const double low = v[side] + tb * (v[side + b1] - v[side]);
+    const double high = v[side + c1] + tb * (v[side + b1 + c1] - v[side + c1]);
+    return low + tc * (high - low);
+  };
+  for (; k >= 0 && k <= n - 2; k += up ? 1 : -1)
+  {
+    const double knot = static_cast<double>(up ? k + 1 : k);
+    const double end = std::min(1.0, (knot - u0[a]) / du[a]);
+    const double length = end - s;
+    if (length > 0.0)
+    {
+      base[a] = k;
+      double v[8];
+      f.CornerValues(base, v);
+      const double lower = face(v, 0);
+      const double upper = face(v, bit);
+      const double tau = std::min(1.0, std::max(0.0, u0[a] + s * du[a] - static_cast<double>(k)));
+      const Cubic g = Linear(lower + tau * (upper - lower) - threshold, du[a] * (upper - lower));
+      if (!(g(0.0) >= 0.0))
+      {
+        return s;
+      }
+      if (g(length) < 0.0)
+      {
+        const double hit = FirstCrossing(g, length, tolerance);
+        return hit >= 0.0 ? std::min(1.0, s + hit) : s;
+      }
+      s = end;
+      if (s >= 1.0)
+      {
+        return 1.0;
+      }
+    }
+  }
+  return -1.0;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -270,13 +355,34 @@ double FreeFraction(
   {
     return 0.0;
   }
+  // The exact walk goes on from the last safe advance; along one index axis
+  // inside the grid it takes the cells' lines.
+  double s = advanced;
+  {
+    int moving = -1;
+    int axes = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (du[a] != 0.0)
+      {
+        moving = a;
+        ++axes;
+      }
+    }
+    if (axes == 1)
+    {
+      const double along = AlongAnAxis(f, u0, du, moving, tolerance, threshold, s);
+      if (along >= 0.0)
+      {
+        return along;
+      }
+    }
+  }
   // A segment crosses at most n - 1 faces along each axis inside the grid;
   // outside it the clamped coordinate is constant. The bound only guards
   // against rounding.
   const long long maxPieces =
     static_cast<long long>(f.Dimensions[0]) + f.Dimensions[1] + f.Dimensions[2] + 16;
-  // The exact walk goes on from the last safe advance.
-  double s = advanced;
   for (long long piece = 0; piece < maxPieces && s < 1.0; ++piece)
   {
     double next = 1.0;
@@ -633,7 +739,7 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
     }
   }
   out.Displacement = p - eye;
-  out.Clearance = BodyClearance(field, body, p);
+  out.End = p;
   return out;
 }
 

@@ -67,7 +67,9 @@ struct BodyMove
   Vec3 Velocity;     ///< the velocity after the contacts
   bool Hit = false;  ///< a surface stopped or turned the move
   Vec3 Normal;       ///< the last surface's normal (the field's gradient), when Hit
-  double Clearance = 0.0; ///< min over the spheres of distance - radius, at the end
+  /// Where the eye ended, as the spheres were placed (eye + Displacement to
+  /// rounding): BodyClearance there is the body's clearance after the move.
+  Vec3 End;
 };
 
 /**

@@ -49,6 +49,7 @@ std::string Model::SetParameters(const ModelParameters& p)
   this->InertiaIsIsotropic =
     this->InertiaIsDiagonal && I.m[0][0] == I.m[1][1] && I.m[1][1] == I.m[2][2];
   this->InertiaInverse = InverseByColumns(I);
+  this->GetClearance(); // of the body that made the last step
   this->BodyShape.Radius = this->Params.CollisionRadius;
   this->BodyShape.Offsets = this->Params.Gravity > 0.0
     ? CapsuleOffsets(this->Params.CollisionRadius, this->Params.EyeHeight, this->Params.StepHeight,
@@ -82,8 +83,19 @@ void Model::SetValidatedCollisionField(std::shared_ptr<const ScalarField> field)
   this->FloorMeasured = false;
   this->InContact = false;
   this->Clearance = std::numeric_limits<double>::infinity();
+  this->ClearanceKnown = true;
   this->OnFloor = false;
   this->FloorDistance = std::numeric_limits<double>::infinity();
+}
+
+double Model::GetClearance() const
+{
+  if (!this->ClearanceKnown)
+  {
+    this->Clearance = BodyClearance(*this->Collision, this->BodyShape, this->ClearanceAt);
+    this->ClearanceKnown = true;
+  }
+  return this->Clearance;
 }
 
 bool Model::IsSettling() const
@@ -531,8 +543,12 @@ void Model::StepTranslation()
   }
   this->Position = this->Position + move.Displacement;
   this->Velocity = move.Velocity;
-  this->Clearance = move.Clearance;
-  this->InContact = move.Hit || move.Clearance <= 1e-6 * p.CollisionRadius;
+  // A move that met a surface is in contact: its clearance waits until it is
+  // asked for (GetClearance), which saves sampling every sphere again at every
+  // step of a slide.
+  this->ClearanceAt = move.End;
+  this->ClearanceKnown = false;
+  this->InContact = move.Hit || this->GetClearance() <= 1e-6 * p.CollisionRadius;
   if (this->InContact)
   {
     this->ContactNormal = move.Normal;

@@ -165,7 +165,7 @@ public:
   const Vec3& GetContactNormal() const { return this->ContactNormal; }
   /// The body's clearance at the last step: min over its spheres of distance - r
   /// (+inf without a body).
-  double GetClearance() const { return this->Clearance; }
+  double GetClearance() const;
   /// Under gravity: whether the legs stood on a floor at the last step, and the
   /// eye's height above that floor (+inf when none is within reach).
   bool GetOnFloor() const { return this->OnFloor; }
@@ -336,7 +336,11 @@ private:
   Body BodyShape;
   bool InContact = false;
   Vec3 ContactNormal;
-  double Clearance = std::numeric_limits<double>::infinity();
+  // The clearance, computed when first asked for after a step (from the
+  // place the body's move ended at).
+  mutable double Clearance = std::numeric_limits<double>::infinity();
+  mutable bool ClearanceKnown = true;
+  Vec3 ClearanceAt;
   bool OnFloor = false;
   double FloorDistance = std::numeric_limits<double>::infinity();
   bool FloorMeasured = false; // FloorDistance and OnFloor hold for the position

@@ -287,7 +287,8 @@ TEST(Collision, ARestingContactIsTakenWhereACastTakesIt)
     EXPECT_LT(Norm(resting.Normal - n), 1e-12) << trial;
     EXPECT_LT(Norm(resting.Velocity - k * vt), 1e-12 * Norm(v)) << trial;
     EXPECT_LT(Norm(eye + resting.Displacement - ends(eye)), 1e-12) << trial;
-    EXPECT_GE(resting.Clearance, -1e-6 * r) << trial;
+    EXPECT_GE(BodyClearance(wall, capsule, resting.End), -1e-6 * r) << trial;
+    EXPECT_LT(Norm(resting.End - (eye + resting.Displacement)), 1e-15) << trial;
     // Set back, one sphere and the capsule (its other spheres reach the
     // wall with the one that touched and slide on with it). The cast's root
     // is within its tolerance of the threshold in value, so within
@@ -340,6 +341,113 @@ TEST(Collision, ThinWallsAreNeverTunnelled)
       }
     }
   }
+}
+
+//------------------------------------------------------------------------------
+// A move along one of the grid's axes (a foot dropped to the floor, a slide
+// along a wall of the grid's axes) is walked by the cells' lines: along such
+// a move the trilinear form is linear in each cell. Against random fields of
+// random values, from starts inside the grid, on its cell faces and beyond
+// its border, with moves along each axis both ways, out of the grid and back
+// in, and thresholds at random and on a start's own value (less the margin a
+// body keeps), under both
+// outside policies, the fraction FreeFraction gives is
+// - where the field, sampled at 4001 places along the move, first comes
+//   below the threshold (to the sampling's step), or 1 when it never does;
+// - never past it: the field at the fraction is at least the threshold, to
+//   the rounding of Sample (1e-12), but where an outside value jumps at the
+//   grid's border;
+// - the fraction of the general walk, which a move takes when a second
+//   component of it, of 1e-200 of its length, leaves it off the axis (to 1e-9).
+TEST(Collision, AMoveAlongAGridAxisStopsWhereTheFieldFirstComesBelow)
+{
+  std::mt19937 random(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int crossings = 0;
+  int free = 0;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    ScalarField f;
+    f.Dimensions[0] = 2 + trial % 5;
+    f.Dimensions[1] = 2 + (trial / 5) % 4;
+    f.Dimensions[2] = 2 + (trial / 20) % 3;
+    f.Origin = { -0.3 * unit(random), 0.7 * unit(random), -2.0 * unit(random) };
+    f.Spacing = { 0.1 + unit(random), 0.05 + unit(random), 0.2 + unit(random) };
+    std::vector<double> values(static_cast<std::size_t>(f.GetNumberOfPoints()));
+    for (double& v : values)
+    {
+      v = unit(random);
+    }
+    f.SetValues(std::move(values));
+    f.AllowNegative = true;
+    f.Outside = trial % 2 == 0 ? ScalarField::OutsidePolicy::Clamp
+                               : ScalarField::OutsidePolicy::Default;
+    f.OutsideValue = unit(random);
+    ASSERT_EQ(f.Validate(), "");
+    const int a = trial % 3;
+    // A start in index units: anywhere, on a face (an integer), or beyond.
+    Vec3 index;
+    for (int b = 0; b < 3; ++b)
+    {
+      const double n = f.Dimensions[b] - 1;
+      const int kind = static_cast<int>(4.0 * unit(random));
+      index[b] = kind == 0 ? std::floor(unit(random) * (n + 1.0))
+                           : (kind == 3 && b == a ? n * (1.2 + unit(random)) : n * unit(random));
+    }
+    const Vec3 start{ f.Origin.x + f.Spacing.x * index.x, f.Origin.y + f.Spacing.y * index.y,
+      f.Origin.z + f.Spacing.z * index.z };
+    Vec3 move;
+    move[a] = (unit(random) < 0.5 ? -1.0 : 1.0) * (0.1 + 2.5 * unit(random)) *
+      (f.Dimensions[a] - 1) * f.Spacing[a];
+    const double here = f.Sample(start);
+    // On the start's own value, less the margin a body keeps (MoveBody).
+    const double threshold = trial % 7 == 0 ? here - 1e-9 : here * unit(random);
+    const double s = FreeFraction(f, start, move, threshold);
+    SCOPED_TRACE(::testing::Message()
+      << "trial " << trial << (trial % 2 == 0 ? " clamped" : " outside value ")
+      << (trial % 2 == 0 ? 0.0 : f.OutsideValue) << ", axis " << a << ", start at index ("
+      << index.x << ", " << index.y << ", " << index.z << ") of (" << f.Dimensions[0] << ", "
+      << f.Dimensions[1] << ", " << f.Dimensions[2] << "), move " << move[a] / f.Spacing[a]
+      << " cells, threshold " << threshold << " where the start has " << here << ": " << s);
+    ASSERT_GE(s, 0.0) << trial;
+    ASSERT_LE(s, 1.0) << trial;
+    // Under an outside value, the field jumps where the move comes into the
+    // grid: a move stopped there stops on its border, as it comes in.
+    const double at = (start[a] + s * move[a] - f.Origin[a]) / f.Spacing[a];
+    const bool border = f.Outside == ScalarField::OutsidePolicy::Default &&
+      (std::fabs(at) <= 1e-9 || std::fabs(at - (f.Dimensions[a] - 1)) <= 1e-9);
+    if (!border)
+    {
+      EXPECT_GE(f.Sample(start + s * move), threshold - 1e-12) << trial;
+    }
+    constexpr int Samples = 4000;
+    double first = 1.0;
+    for (int i = 1; i <= Samples; ++i)
+    {
+      if (f.Sample(start + (static_cast<double>(i) / Samples) * move) < threshold - 1e-12)
+      {
+        first = static_cast<double>(i) / Samples;
+        break;
+      }
+    }
+    EXPECT_LE(s, first + 1e-12) << trial;
+    if (first < 1.0)
+    {
+      ++crossings;
+      EXPECT_GE(s, first - 1.0 / Samples - 1e-12) << trial;
+    }
+    else
+    {
+      ++free;
+      EXPECT_EQ(s, 1.0) << trial;
+    }
+    Vec3 skew = move;
+    skew[(a + 1) % 3] = 1e-200 * Norm(move);
+    EXPECT_NEAR(FreeFraction(f, start, skew, threshold), s, 1e-9) << trial;
+  }
+  // Both outcomes were tried, many times.
+  EXPECT_GT(crossings, 100);
+  EXPECT_GT(free, 50);
 }
 
 //------------------------------------------------------------------------------
