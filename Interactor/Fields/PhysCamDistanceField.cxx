@@ -263,7 +263,14 @@ public:
   }
   void Mark(std::int64_t b)
   {
-    Words[static_cast<size_t>(b >> 6)].fetch_or(std::uint64_t{ 1 } << (b & 63), std::memory_order_relaxed);
+    // Most blocks are reached by many triangles: a bit already set is only
+    // read, which keeps the threads from writing one another's cache lines.
+    std::atomic<std::uint64_t>& word = Words[static_cast<size_t>(b >> 6)];
+    const std::uint64_t bit = std::uint64_t{ 1 } << (b & 63);
+    if (!(word.load(std::memory_order_relaxed) & bit))
+    {
+      word.fetch_or(bit, std::memory_order_relaxed);
+    }
   }
   bool Marked(std::int64_t b) const
   {
@@ -282,6 +289,8 @@ Blocks MarkBandBlocks(
   const Vec3& s = grid.Spacing;
   const double blockSize = Block * std::min(s.x, std::min(s.y, s.z));
   const double piece2 = blockSize * blockSize;
+  const double reach2 = band * band * (1.0 + 1e-9); // a hair over, as the band's own test
+
   using Piece = std::array<Vec3, 3>;
   Parallel(threads, static_cast<std::int64_t>(mesh.Triangles.size()),
     [&](int, std::int64_t begin, std::int64_t end)
@@ -336,14 +345,35 @@ Blocks MarkBandBlocks(
             pieces.push_back(two);
             continue;
           }
+          // The blocks whose points' box comes within the band of the
+          // piece's box: not the corners of the grown box, which no point of
+          // the band reaches.
+          const auto gap = [&](int a, int b)
+          {
+            const double first = o[a] + s[a] * (Block * b);
+            const double last = o[a] + s[a] * std::min(Block * b + Block - 1, grid.Dimensions[a] - 1);
+            const double mn = std::min(piece[0][a], std::min(piece[1][a], piece[2][a]));
+            const double mx = std::max(piece[0][a], std::max(piece[1][a], piece[2][a]));
+            const double out = std::max(0.0, std::max(first - mx, mn - last));
+            return out * out;
+          };
           for (int k = lo[2]; k <= hi[2]; ++k)
           {
+            const double gk = gap(2, k);
             for (int j = lo[1]; j <= hi[1]; ++j)
             {
+              const double gjk = gk + gap(1, j);
+              if (!(gjk <= reach2))
+              {
+                continue;
+              }
               const std::int64_t row = (static_cast<std::int64_t>(k) * blocks[1] + j) * blocks[0];
               for (int i = lo[0]; i <= hi[0]; ++i)
               {
-                marked.Mark(row + i);
+                if (gjk + gap(0, i) <= reach2)
+                {
+                  marked.Mark(row + i);
+                }
               }
             }
           }

@@ -4,7 +4,6 @@
 #include "PhysCamParallel.h"
 #include "PhysCamTriangleDistance.h"
 
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -246,7 +245,13 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2, std::int32_t h
   // Depth-first, the nearer child first; a node waits with its box's
   // distance and is skipped when the best found since is nearer.
   constexpr int Depth = 160; // the build's depth is at most 64 + log2(count)
-  std::array<std::pair<std::int32_t, double>, Depth> stack;
+  // Left uninitialised: a search writes only the entries it pushes.
+  struct Waiting
+  {
+    std::int32_t Node;
+    double Distance2;
+  };
+  Waiting stack[Depth];
   int top = 0;
   std::int32_t node = 0;
   std::int32_t found = hint;
@@ -284,7 +289,7 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2, std::int32_t h
       {
         if (dFar <= bound2 && top < Depth)
         {
-          stack[static_cast<size_t>(top++)] = { far, dFar };
+          stack[top++] = { far, dFar };
         }
         node = near;
         continue;
@@ -293,10 +298,10 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2, std::int32_t h
     node = -1;
     while (top > 0)
     {
-      const auto waiting = stack[static_cast<size_t>(--top)];
-      if (waiting.second <= bound2)
+      const Waiting& waiting = stack[--top];
+      if (waiting.Distance2 <= bound2)
       {
-        node = waiting.first;
+        node = waiting.Node;
         break;
       }
     }
