@@ -273,6 +273,9 @@ double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, 
     const double high = v[side + c1] + tb * (v[side + b1 + c1] - v[side + c1]);
     return low + tc * (high - low);
   };
+  // The face the move comes in by is the one the cell before it left by.
+  std::int64_t known = -1;
+  double entry = 0.0;
   for (; k >= 0 && k <= n - 2; k += up ? 1 : -1)
   {
     const double knot = static_cast<double>(up ? k + 1 : k);
@@ -283,8 +286,12 @@ double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, 
       base[a] = k;
       double v[8];
       f.CornerValues(base, v);
-      const double lower = face(v, 0);
-      const double upper = face(v, bit);
+      const double exit = face(v, up ? bit : 0);
+      const double in = known == (up ? k : k + 1) ? entry : face(v, up ? 0 : bit);
+      known = up ? k + 1 : k;
+      entry = exit;
+      const double lower = up ? in : exit;
+      const double upper = up ? exit : in;
       const double tau = std::min(1.0, std::max(0.0, u0[a] + s * du[a] - static_cast<double>(k)));
       const Cubic g = Linear(lower + tau * (upper - lower) - threshold, du[a] * (upper - lower));
       if (!(g(0.0) >= 0.0))
@@ -305,79 +312,12 @@ double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, 
   }
   return -1.0;
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-double FreeFraction(
-  const ScalarField& f, const Vec3& start, const Vec3& displacement, double threshold)
+// The exact walk of the cells a move crosses from s on, each piece's cubic
+// (AlongPiece) in turn.
+double WalkPieces(const ScalarField& f, const Vec3& u0, const Vec3& du, double s, double threshold,
+  double tolerance)
 {
-  const double here = f.Sample(start);
-  if (!(here >= threshold))
-  {
-    return 0.0;
-  }
-  // Far enough: the field drops by at most B·|D| along the move (B =
-  // GetSteepest(), PhysCamField.h), so a start that much above the threshold
-  // meets nothing. Nearer, the part of the move shorter than (value -
-  // threshold)/B is free too: a few such safe advances (sphere tracing)
-  // bring a long cast, as the foot's down to the floor, close to where it
-  // meets something; the cells are walked exactly from there.
-  const double length = Norm(displacement);
-  const double steepest = f.GetSteepest();
-  double advanced = 0.0;
-  double gap = here - threshold;
-  for (int jump = 0; jump < 8 && std::isfinite(steepest) && steepest > 0.0; ++jump)
-  {
-    const double free = gap / steepest; // world length
-    if (advanced * length + free >= length)
-    {
-      return 1.0;
-    }
-    if (free < 0.05 * length)
-    {
-      break; // near a surface: the exact walk is cheaper than more jumps
-    }
-    advanced += free / length;
-    gap = f.Sample(start + advanced * displacement) - threshold;
-    if (!(gap >= 0.0))
-    {
-      // Rounding of the bound's own sample: walk from the last safe place.
-      advanced -= free / length;
-      break;
-    }
-  }
-  // The contact's tolerance: 1e-3 of the margin a body keeps (MoveBody).
-  const double tolerance = 1e-12 * std::max(std::fabs(threshold), 1e-300);
-  const Mat3& W = f.GetWorldToIndex();
-  const Vec3 u0 = W * (start - f.Origin);
-  const Vec3 du = W * displacement;
-  if (!IsFinite(u0) || !IsFinite(du))
-  {
-    return 0.0;
-  }
-  // The exact walk goes on from the last safe advance; along one index axis
-  // inside the grid it takes the cells' lines.
-  double s = advanced;
-  {
-    int moving = -1;
-    int axes = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      if (du[a] != 0.0)
-      {
-        moving = a;
-        ++axes;
-      }
-    }
-    if (axes == 1)
-    {
-      const double along = AlongAnAxis(f, u0, du, moving, tolerance, threshold, s);
-      if (along >= 0.0)
-      {
-        return along;
-      }
-    }
-  }
   // A segment crosses at most n - 1 faces along each axis inside the grid;
   // outside it the clamped coordinate is constant. The bound only guards
   // against rounding.
@@ -466,6 +406,106 @@ double FreeFraction(
     s = next;
   }
   return 1.0;
+}
+
+// The index axis along which alone a move's index coordinates change, or -1.
+int OnlyAxis(const Vec3& du)
+{
+  int moving = -1;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (du[a] != 0.0)
+    {
+      if (moving >= 0)
+      {
+        return -1;
+      }
+      moving = a;
+    }
+  }
+  return moving;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+double FreeFraction(
+  const ScalarField& f, const Vec3& start, const Vec3& displacement, double threshold)
+{
+  // The contact's tolerance: 1e-3 of the margin a body keeps (MoveBody).
+  const double tolerance = 1e-12 * std::max(std::fabs(threshold), 1e-300);
+  const Mat3& W = f.GetWorldToIndex();
+  const Vec3 u0 = W * (start - f.Origin);
+  const Vec3 du = W * displacement;
+  const bool finite = IsFinite(u0) && IsFinite(du);
+  const int axis = finite ? OnlyAxis(du) : -1;
+  // A move of at most a cell along one index axis inside the grid (a slide
+  // along a wall of the grid's axes, at each step): its walk reads the cell
+  // the start is in and tells from it whether the start is below the
+  // threshold, so neither a sample of the start nor a jump comes first.
+  if (axis >= 0 && std::fabs(du[axis]) <= 1.0)
+  {
+    double s = 0.0;
+    const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s);
+    if (along >= 0.0)
+    {
+      return along;
+    }
+    if (s > 0.0)
+    {
+      return WalkPieces(f, u0, du, s, threshold, tolerance);
+    }
+  }
+  const double here = f.Sample(start);
+  if (!(here >= threshold))
+  {
+    return 0.0;
+  }
+  // Far enough: the field drops by at most B·|D| along the move (B =
+  // GetSteepest(), PhysCamField.h), so a start that much above the threshold
+  // meets nothing. Nearer, the part of the move shorter than (value -
+  // threshold)/B is free too: a few such safe advances (sphere tracing)
+  // bring a long cast, as the foot's down to the floor, close to where it
+  // meets something; the cells are walked exactly from there.
+  const double length = Norm(displacement);
+  const double steepest = f.GetSteepest();
+  double advanced = 0.0;
+  double gap = here - threshold;
+  for (int jump = 0; jump < 8 && std::isfinite(steepest) && steepest > 0.0; ++jump)
+  {
+    const double free = gap / steepest; // world length
+    if (advanced * length + free >= length)
+    {
+      return 1.0;
+    }
+    if (free < 0.05 * length)
+    {
+      break; // near a surface: the exact walk is cheaper than more jumps
+    }
+    advanced += free / length;
+    gap = f.Sample(start + advanced * displacement) - threshold;
+    if (!(gap >= 0.0))
+    {
+      // Rounding of the bound's own sample: walk from the last safe place.
+      advanced -= free / length;
+      break;
+    }
+  }
+  if (!finite)
+  {
+    return 0.0;
+  }
+  // The exact walk goes on from the last safe advance; along one index axis
+  // inside the grid it takes the cells' lines.
+  double s = advanced;
+  if (axis >= 0)
+  {
+    const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s);
+    if (along >= 0.0)
+    {
+      return along;
+    }
+  }
+  return WalkPieces(f, u0, du, s, threshold, tolerance);
 }
 
 //------------------------------------------------------------------------------
@@ -740,6 +780,7 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
   }
   out.Displacement = p - eye;
   out.End = p;
+  out.Lowest = *std::min_element(thresholds, thresholds + count);
   return out;
 }
 

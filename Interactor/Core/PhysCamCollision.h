@@ -21,6 +21,7 @@
 #include "PhysCamField.h"
 #include "PhysCamMath.h"
 
+#include <limits>
 #include <vector>
 
 namespace physcam
@@ -70,6 +71,10 @@ struct BodyMove
   /// Where the eye ended, as the spheres were placed (eye + Displacement to
   /// rounding): BodyClearance there is the body's clearance after the move.
   Vec3 End;
+  /// No sphere's centre is where the field is below this at End: the least
+  /// of the thresholds their casts kept (to the first order of a resting
+  /// contact, far below 1e-6 r).
+  double Lowest = -std::numeric_limits<double>::infinity();
 };
 
 /**

@@ -242,36 +242,56 @@ std::string ScalarField::Validate()
   return {};
 }
 
+#if defined(__GNUC__)
+#define PHYSCAM_UNLIKELY(condition) __builtin_expect(!!(condition), 0)
+#else
+#define PHYSCAM_UNLIKELY(condition) (condition)
+#endif
+
+namespace
+{
+// The index coordinate of a row whose terms of opposite signs overflowed (a
+// position some 1e278 from a rotated grid of the finest spacing), or of a NaN
+// position: the same row scaled by 2^-960, exactly, tells the side; a NaN
+// goes to 0.
+double Overflowed(const Mat3& worldToIndex, int i, const Vec3& offset)
+{
+  const double side = std::ldexp(worldToIndex.m[i][0], -960) * offset.x +
+    std::ldexp(worldToIndex.m[i][1], -960) * offset.y +
+    std::ldexp(worldToIndex.m[i][2], -960) * offset.z;
+  return side > 0.0 ? std::numeric_limits<double>::infinity()
+                    : -std::numeric_limits<double>::infinity();
+}
+} // namespace
+
 bool ScalarField::Locate(
   const Vec3& position, std::int64_t base[3], double t[3], bool inside[3]) const
 {
   const Vec3 offset = position - this->Origin;
   Vec3 u = this->WorldToIndex * offset;
+  const bool outsideIsDefault = this->Outside == OutsidePolicy::Default;
+#if defined(__GNUC__)
+#pragma GCC unroll 3
+#endif
   for (int i = 0; i < 3; ++i)
   {
-    if (std::isnan(u[i]))
+    if (PHYSCAM_UNLIKELY(std::isnan(u[i])))
     {
-      // Terms of opposite signs overflowed (a position some 1e278 from a
-      // rotated grid of the finest spacing), or the position is NaN: the
-      // same row scaled by 2^-960, exactly, tells the side; a NaN goes to 0.
-      const double side = std::ldexp(this->WorldToIndex.m[i][0], -960) * offset.x +
-        std::ldexp(this->WorldToIndex.m[i][1], -960) * offset.y +
-        std::ldexp(this->WorldToIndex.m[i][2], -960) * offset.z;
-      u[i] = side > 0.0 ? std::numeric_limits<double>::infinity()
-                        : -std::numeric_limits<double>::infinity();
+      u[i] = Overflowed(this->WorldToIndex, i, offset);
     }
     const int n = this->Dimensions[i];
+    const double last = static_cast<double>(n - 1);
     // Inside within 1e-9 of a cell: a point on the border, mapped to index
     // space and back, is still on it.
-    if (!(u[i] >= -1e-9 && u[i] <= n - 1 + 1e-9) && this->Outside == OutsidePolicy::Default)
+    if (outsideIsDefault && !(u[i] >= -1e-9 && u[i] <= last + 1e-9))
     {
       return false;
     }
     // Clamped to the grid (a NaN position clamps to 0); the last point is the
     // end of the last cell, with weight 1. An axis clamped to the border has
     // no slope there.
-    inside[i] = n > 1 && u[i] >= 0.0 && u[i] <= static_cast<double>(n - 1);
-    const double c = std::min(std::max(u[i], 0.0), static_cast<double>(n - 1));
+    inside[i] = n > 1 && u[i] >= 0.0 && u[i] <= last;
+    const double c = std::min(std::max(u[i], 0.0), last);
     std::int64_t cell = static_cast<std::int64_t>(c);
     if (cell >= n - 1)
     {

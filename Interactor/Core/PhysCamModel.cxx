@@ -50,6 +50,7 @@ std::string Model::SetParameters(const ModelParameters& p)
     this->InertiaIsDiagonal && I.m[0][0] == I.m[1][1] && I.m[1][1] == I.m[2][2];
   this->InertiaInverse = InverseByColumns(I);
   this->GetClearance(); // of the body that made the last step
+  this->LowestKnown = false;
   this->BodyShape.Radius = this->Params.CollisionRadius;
   this->BodyShape.Offsets = this->Params.Gravity > 0.0
     ? CapsuleOffsets(this->Params.CollisionRadius, this->Params.EyeHeight, this->Params.StepHeight,
@@ -84,6 +85,7 @@ void Model::SetValidatedCollisionField(std::shared_ptr<const ScalarField> field)
   this->InContact = false;
   this->Clearance = std::numeric_limits<double>::infinity();
   this->ClearanceKnown = true;
+  this->LowestKnown = false;
   this->OnFloor = false;
   this->FloorDistance = std::numeric_limits<double>::infinity();
 }
@@ -416,12 +418,38 @@ double Model::MeasureFloor() const
   const double foot = 0.5 * p.CollisionRadius;
   const double reach = 2.0 * p.EyeHeight + p.StepHeight + p.CollisionRadius;
   const double threshold = std::min(foot, field.Sample(this->Position)) - 1e-9 * foot;
-  const double s = FreeFraction(field, this->Position, -reach * p.WorldUp, threshold);
+  // Where the last step's move left the body, its spheres' centres are where
+  // the field is at least its least threshold (BodyMove::Lowest), and any
+  // point of the column between two of them within half their spacing h of
+  // one: the field there is at least that less B·h (B: the field's steepest
+  // change, PhysCamField.h). When that is above the foot's threshold by more
+  // than 1e-6 r, the foot is dropped from the lowest centre.
+  const std::vector<Vec3>& column = this->BodyShape.Offsets;
+  double from = 0.0;
+  const Vec3& at = this->LowestAt;
+  const Vec3& eye = this->Position;
+  if (this->LowestKnown && at.x == eye.x && at.y == eye.y && at.z == eye.z && column.size() > 1)
+  {
+    double spacing = 0.0;
+    for (std::size_t i = 1; i < column.size(); ++i)
+    {
+      spacing = std::max(spacing, Norm(column[i] - column[i - 1]));
+    }
+    const double steepest = field.GetSteepest();
+    const double lowest = Norm(column.back());
+    if (std::isfinite(steepest) && lowest < reach &&
+      this->Lowest - 0.5 * spacing * steepest >= threshold + 1e-6 * p.CollisionRadius)
+    {
+      from = lowest;
+    }
+  }
+  const double s = FreeFraction(
+    field, this->Position - from * p.WorldUp, -(reach - from) * p.WorldUp, threshold);
   if (!(s < 1.0))
   {
     return std::numeric_limits<double>::infinity();
   }
-  return s * reach + threshold;
+  return from + s * (reach - from) + threshold;
 }
 
 void Model::UpdateFloor()
@@ -548,6 +576,9 @@ void Model::StepTranslation()
   // step of a slide.
   this->ClearanceAt = move.End;
   this->ClearanceKnown = false;
+  this->Lowest = move.Lowest;
+  this->LowestAt = this->Position;
+  this->LowestKnown = true;
   this->InContact = move.Hit || this->GetClearance() <= 1e-6 * p.CollisionRadius;
   if (this->InContact)
   {

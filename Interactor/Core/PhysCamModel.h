@@ -341,6 +341,11 @@ private:
   mutable double Clearance = std::numeric_limits<double>::infinity();
   mutable bool ClearanceKnown = true;
   Vec3 ClearanceAt;
+  // The least value of the field at the body's spheres' centres where the
+  // last step's move left it (BodyMove::Lowest), for the foot.
+  double Lowest = 0.0;
+  Vec3 LowestAt;
+  bool LowestKnown = false;
   bool OnFloor = false;
   double FloorDistance = std::numeric_limits<double>::infinity();
   bool FloorMeasured = false; // FloorDistance and OnFloor hold for the position

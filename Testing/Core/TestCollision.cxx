@@ -607,6 +607,139 @@ TEST(Collision, StairsAreClimbedWithTheEyeHeightHeld)
   }
 }
 
+// The foot is dropped from the capsule's lowest centre when the last move
+// left every centre where the field is high enough (BodyMove::Lowest) for the
+// column between them to be free; the floor it finds is the floor a foot
+// dropped from the eye finds. A walker pushed about at random for 60 s among
+// random boxes (steps it climbs, bars and slabs at every height, some of them
+// between the capsule's spheres), with SetPose putting it now and then where
+// a box is, half into it: at every step its floor distance is the one the
+// whole drop from the eye gives (to 1e-9 m, both +inf when nothing is in
+// reach), and on most steps the column was free, so the drop from the lowest
+// centre was the one taken.
+TEST(Collision, TheFootDroppedFromTheLowestSphereFindsTheFloorTheEyesDropFinds)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Box> scene;
+  scene.push_back({ { -4.0, -1.0, -4.0 }, { 4.0, 0.0, 4.0 } }); // the floor
+  for (int b = 0; b < 40; ++b)
+  {
+    // Half of them steps on the floor, up to the step height; the others
+    // bars and slabs at any height.
+    const bool step = b % 2 == 0;
+    const Vec3 at{ -3.5 + 7.0 * unit(random), step ? 0.0 : 2.5 * unit(random),
+      -3.5 + 7.0 * unit(random) };
+    const Vec3 size{ 0.2 + 1.2 * unit(random), step ? 0.05 + 0.29 * unit(random) : 0.02 + 0.3 * unit(random),
+      0.2 + 1.2 * unit(random) };
+    scene.push_back({ at, at + size });
+  }
+  const int dims[3] = { 81, 41, 81 };
+  const ScalarField field = MakeField(
+    dims, { -4.0, -1.0, -4.0 }, 0.1, [&](const Vec3& p) { return BoxesDistance(p, scene); });
+  const double h = 1.0 / 240.0;
+  ModelParameters p = Walker(h);
+  Model m;
+  ASSERT_EQ(m.SetParameters(p), "");
+  ASSERT_EQ(m.SetCollisionField(&field), "");
+  m.SetPose({ 0.0, p.EyeHeight, 0.0 }, Quat{});
+  const std::vector<Vec3> column =
+    CapsuleOffsets(p.CollisionRadius, p.EyeHeight, p.StepHeight, p.WorldUp);
+  const double foot = 0.5 * p.CollisionRadius;
+  const double reach = 2.0 * p.EyeHeight + p.StepHeight + p.CollisionRadius;
+  const double spacing = Norm(column[1] - column[0]);
+  int steps = 0;
+  int free = 0;
+  int floors = 0;
+  int raised = 0; // steps on a box, above the floor
+  for (int step = 0; step < static_cast<int>(60.0 / h); ++step)
+  {
+    if (step % 240 == 0)
+    {
+      m.SetDrivingForce({ 12.0 * (unit(random) - 0.5), 0.0, 12.0 * (unit(random) - 0.5) });
+    }
+    if (step % 1500 == 700)
+    {
+      const Box& b = scene[1 + static_cast<std::size_t>(unit(random) * 39.0)];
+      m.SetPose({ b.Lo.x, b.Lo.y + 0.5 * p.CollisionRadius, b.Lo.z }, Quat{});
+    }
+    m.Step();
+    const Vec3 eye = m.GetPosition();
+    const double threshold = std::min(foot, field.Sample(eye)) - 1e-9 * foot;
+    const double s = FreeFraction(field, eye, -reach * p.WorldUp, threshold);
+    const double expected =
+      s < 1.0 ? s * reach + threshold : std::numeric_limits<double>::infinity();
+    ++steps;
+    if (std::isinf(expected))
+    {
+      ASSERT_TRUE(std::isinf(m.GetFloorDistance())) << step;
+    }
+    else
+    {
+      ++floors;
+      raised += eye.y - expected > 0.04;
+      ASSERT_NEAR(m.GetFloorDistance(), expected, 1e-9) << step;
+    }
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Vec3& o : column)
+    {
+      lowest = std::min(lowest, field.Sample(eye + o));
+    }
+    free += lowest - 0.5 * spacing * field.GetSteepest() >= threshold + 1e-6 * p.CollisionRadius;
+  }
+  EXPECT_GT(floors, steps / 2);
+  EXPECT_GT(raised, steps / 20) << "the walker stood on boxes";
+  EXPECT_GT(free, steps / 2);
+  EXPECT_LT(free, steps) << "some steps, next to a bar between the spheres, drop from the eye";
+}
+
+// A bar across the capsule's column, between two of its spheres, 0.117 m from
+// its axis: the centres on either side are 0.13 m from it, above the foot's
+// radius (0.125 m), but the column between them comes within 0.117 m, so a
+// foot dropped from the eye stops on the bar. The spheres' least value (0.13)
+// is too close to the foot's radius for the column to be free (it would need
+// 0.125 + B·h, h half the spheres' spacing): the foot is dropped from the eye,
+// and finds the bar (and then, as the legs lift the body, the floor the whole
+// drop finds, step after step).
+TEST(Collision, TheFootFindsABarBetweenTheCapsulesSpheres)
+{
+  const ModelParameters p = Walker(1.0 / 240.0);
+  const std::vector<Vec3> column =
+    CapsuleOffsets(p.CollisionRadius, p.EyeHeight, p.StepHeight, p.WorldUp);
+  ASSERT_EQ(column.size(), 10u);
+  const double middle = p.EyeHeight + 0.5 * (column[4].y + column[5].y);
+  std::vector<Box> scene;
+  scene.push_back({ { -1.0, -1.0, -1.0 }, { 1.0, 0.0, 1.0 } }); // the floor
+  scene.push_back({ { 0.117, middle - 0.005, -1.0 }, { 0.127, middle + 0.005, 1.0 } });
+  const int dims[3] = { 101, 221, 21 };
+  const ScalarField field = MakeField(
+    dims, { -0.5, -0.2, -0.1 }, 0.01, [&](const Vec3& x) { return BoxesDistance(x, scene); });
+  Model m;
+  ASSERT_EQ(m.SetParameters(p), "");
+  ASSERT_EQ(m.SetCollisionField(&field), "");
+  m.SetPose({ 0.0, p.EyeHeight, 0.0 }, Quat{});
+  for (const Vec3& o : column)
+  {
+    ASSERT_GT(field.Sample(m.GetPosition() + o), 0.5 * p.CollisionRadius + 1e-3);
+  }
+  const double foot = 0.5 * p.CollisionRadius;
+  const double reach = 2.0 * p.EyeHeight + p.StepHeight + p.CollisionRadius;
+  for (int step = 0; step < 3; ++step)
+  {
+    m.Step();
+    const Vec3 eye = m.GetPosition();
+    const double threshold = std::min(foot, field.Sample(eye)) - 1e-9 * foot;
+    const double s = FreeFraction(field, eye, -reach * p.WorldUp, threshold);
+    ASSERT_LT(s, 1.0);
+    EXPECT_NEAR(m.GetFloorDistance(), s * reach + threshold, 1e-9) << step;
+    if (step == 0)
+    {
+      // The foot on the bar: its centre at most its radius above the bar's.
+      EXPECT_LT(m.GetFloorDistance(), eye.y - middle + foot + 0.01) << "the bar is the floor";
+    }
+  }
+}
+
 // A 0.5 m box is higher than the step height (0.35 m): the capsule, whose
 // lowest point is 0.35 m above the floor, meets its side, so it is a wall.
 // The walker stops against it, on the floor at its eye height.
