@@ -438,22 +438,22 @@ double FreeFraction(
   const Vec3 du = W * displacement;
   const bool finite = IsFinite(u0) && IsFinite(du);
   const int axis = finite ? OnlyAxis(du) : -1;
-  // A move of at most a cell along one index axis inside the grid (a slide
-  // along a wall of the grid's axes, at each step): its walk reads the cell
-  // the start is in and tells from it whether the start is below the
-  // threshold, so neither a sample of the start nor a jump comes first.
-  if (axis >= 0 && std::fabs(du[axis]) <= 1.0)
+  // A move of at most a cell along each index axis (a slide along a wall, at
+  // each step): its walk reads the cell the start is in and tells from it
+  // whether the start is below the threshold, so neither a sample of the
+  // start nor a jump comes first.
+  if (finite && std::fabs(du.x) <= 1.0 && std::fabs(du.y) <= 1.0 && std::fabs(du.z) <= 1.0)
   {
     double s = 0.0;
-    const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s);
-    if (along >= 0.0)
+    if (axis >= 0)
     {
-      return along;
+      const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s);
+      if (along >= 0.0)
+      {
+        return along;
+      }
     }
-    if (s > 0.0)
-    {
-      return WalkPieces(f, u0, du, s, threshold, tolerance);
-    }
+    return WalkPieces(f, u0, du, s, threshold, tolerance);
   }
   const double here = f.Sample(start);
   if (!(here >= threshold))

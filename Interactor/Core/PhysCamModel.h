@@ -164,7 +164,9 @@ public:
   /// The normal of the last surface touched (unit, world), when GetInContact().
   const Vec3& GetContactNormal() const { return this->ContactNormal; }
   /// The body's clearance at the last step: min over its spheres of distance - r
-  /// (+inf without a body).
+  /// (+inf without a body). After a step whose move met a surface it is
+  /// sampled at the first call (a Model is not to be read from two threads
+  /// while one of them asks for it).
   double GetClearance() const;
   /// Under gravity: whether the legs stood on a floor at the last step, and the
   /// eye's height above that floor (+inf when none is within reach).

@@ -25,6 +25,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace
@@ -66,8 +67,11 @@ BENCHMARK_CAPTURE(ModelStep, explore_asymmetric_inertia, "explore", true);
 // with a floor, pushed forward and into its right wall, so that every step
 // meets the wall and slides along it, on legs, beside the same walker
 // without a field (no contact) in one run. The field is the exact distance
-// to the floor and the walls, every 0.1 m.
-physcam::ScalarField CorridorField()
+// to the floor and the walls, every 0.1 m. body:2 turns the corridor's grid
+// 30° about the vertical: the slide along the wall is then off the grid's
+// axes (each cell's cubic), where body:1's runs along one of them (each
+// cell's line).
+physcam::ScalarField CorridorField(double turn = 0.0)
 {
   physcam::ScalarField f;
   f.Dimensions[0] = 33;
@@ -90,6 +94,11 @@ physcam::ScalarField CorridorField()
   }
   f.SetValues(std::move(values));
   f.AllowNegative = true;
+  // Turned about the grid's first point's vertical through the world origin.
+  const physcam::Vec3 origin = f.Origin;
+  f.Direction = physcam::Mat3::FromColumns({ std::cos(turn), 0.0, -std::sin(turn) },
+    { 0.0, 1.0, 0.0 }, { std::sin(turn), 0.0, std::cos(turn) });
+  f.Origin = f.Direction * origin;
   f.Validate();
   return f;
 }
@@ -100,7 +109,7 @@ void ModelStepAgainstAWall(benchmark::State& state)
   physcam::MakePreset("walk", 25.0, p);
   physcam::Model m;
   m.SetParameters(p.Model);
-  const physcam::ScalarField field = CorridorField();
+  const physcam::ScalarField field = CorridorField(state.range(0) == 2 ? M_PI / 6.0 : 0.0);
   if (state.range(0) && !m.SetCollisionField(&field).empty())
   {
     state.SkipWithError("the field was refused");
@@ -114,7 +123,10 @@ void ModelStepAgainstAWall(benchmark::State& state)
   {
     if (++steps % 4000 == 0)
     {
-      m.SetPose({ m.GetPosition().x, m.GetPosition().y, 0.0 }, m.GetOrientation());
+      // Back down the corridor: along it, for the turned one.
+      m.SetPose(state.range(0) == 2 ? physcam::Vec3{ 0.0, m.GetPosition().y, 0.0 }
+                                    : physcam::Vec3{ m.GetPosition().x, m.GetPosition().y, 0.0 },
+        m.GetOrientation());
     }
     m.Step();
     contacts += m.GetInContact() ? 1 : 0;
@@ -123,7 +135,7 @@ void ModelStepAgainstAWall(benchmark::State& state)
   state.SetItemsProcessed(state.iterations());
   state.counters["in_contact"] = static_cast<double>(contacts) / std::max<long long>(1, steps);
 }
-BENCHMARK(ModelStepAgainstAWall)->Arg(0)->Arg(1)->ArgName("body");
+BENCHMARK(ModelStepAgainstAWall)->Arg(0)->Arg(1)->Arg(2)->ArgName("body");
 
 // The corridor scene and a box 4 m down it (the object in hand of the
 // controller's prop target) in a renderer whose window is never rendered.
