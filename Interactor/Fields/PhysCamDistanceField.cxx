@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamDistanceField.h"
 
+#include "PhysCamCellBins.h"
 #include "PhysCamFarField.h"
 #include "PhysCamParallel.h"
 #include "PhysCamTriangleDistance.h"
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 
 namespace physcam
 {
@@ -62,13 +64,14 @@ std::string ValidateMesh(const TriangleMesh& mesh)
 std::uint64_t DistanceFieldBytes(const Grid& grid)
 {
   // The distances and the nearest triangles (a float and a 32-bit id a
-  // point), the far tier's nearest seeds, the band's blocks.
+  // point), the far tier's nearest seeds, the band's blocks, the cell bins'
+  // bits and counts (a bit and a half a cell).
   std::uint64_t points = 1;
   for (int d : grid.Dimensions)
   {
     points *= static_cast<std::uint64_t>(std::max(d, 0));
   }
-  return 8 * points + fields::FarTierBytes(grid) + points / 64 + 64;
+  return 8 * points + fields::FarTierBytes(grid) + points / 64 + 3 * points / 16 + 64;
 }
 
 namespace
@@ -389,7 +392,9 @@ Blocks MarkBandBlocks(
 // points, rows of tiles shared over the threads; each point first tries the
 // triangle its predecessor in the tile found, which bounds its search from
 // the start, and neighbouring points read the same part of the tree.
-bool ExactBand(const TriangleTree& tree, const Grid& grid, double band,
+template <typename Search>
+bool ExactBand(const fields::MeshTriangles& triangles, const Search& search, const Grid& grid,
+  double band,
   const Blocks& marked, const int blocks[3], int threads,
   const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
 {
@@ -438,14 +443,14 @@ bool ExactBand(const TriangleTree& tree, const Grid& grid, double band,
                 const std::int64_t n = (static_cast<std::int64_t>(k) * dims[1] + j) * dims[0] + i;
                 if (previous >= 0)
                 {
-                  const double d2 = tree.Distance2(p, previous);
+                  const double d2 = triangles.Distance2(p, previous);
                   if (d2 < best2)
                   {
                     best2 = d2;
                     found = previous;
                   }
                 }
-                found = tree.Nearest(p, best2, found);
+                found = search(i, j, k, p, best2, found);
                 previous = found >= 0 ? found : previous;
                 if (found >= 0)
                 {
@@ -525,14 +530,39 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
   {
     return [&progress, from, to](double f) { return !progress || progress(from + (to - from) * f); };
   };
-  const TriangleTree tree(mesh, threads);
+  const fields::MeshTriangles triangles(mesh);
   std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
   {
     const int blocks[3] = { (nx + Block - 1) / Block, (ny + Block - 1) / Block,
       (nz + Block - 1) / Block };
     const auto marked = MarkBandBlocks(mesh, grid, band, blocks, threads);
-    if (!share(0.0, 0.05)(1.0) ||
-      !ExactBand(tree, grid, band, marked, blocks, threads, share(0.05, 0.8), distance, nearest))
+    // The band's nearest triangles from the cells near each point when the
+    // triangles are small and few to a cell (a volume's boundary), else from
+    // the tree.
+    const Vec3& s = grid.Spacing;
+    std::optional<fields::CellBins> bins;
+    if (options.BinTriangles)
+    {
+      bins.emplace(mesh, grid, band, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads);
+    }
+    bool done = share(0.0, 0.05)(1.0);
+    if (done && bins && bins->Binned())
+    {
+      done = ExactBand(triangles,
+        [&bins](int i, int j, int k, const Vec3&, double& bound2, std::int32_t hint)
+        { return bins->Nearest(i, j, k, bound2, hint); },
+        grid, band, marked, blocks, threads, share(0.05, 0.8), distance, nearest);
+    }
+    else if (done)
+    {
+      bins.reset();
+      const TriangleTree tree(mesh, threads);
+      done = ExactBand(triangles,
+        [&tree](int, int, int, const Vec3& p, double& bound2, std::int32_t hint)
+        { return tree.Nearest(p, bound2, hint); },
+        grid, band, marked, blocks, threads, share(0.05, 0.8), distance, nearest);
+    }
+    if (!done)
     {
       return false;
     }
@@ -558,7 +588,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
         }
       });
   }
-  return fields::FarTier(tree, grid, distance, nearest, options.Signed,
+  return fields::FarTier(triangles, grid, distance, nearest, options.Signed,
     [&sides](const Vec3& p, std::int32_t t) { return sides ? sides->Of(p, t) : 1.0; }, threads,
     share(0.8, 1.0));
 }

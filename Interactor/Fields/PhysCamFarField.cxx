@@ -2,7 +2,7 @@
 #include "PhysCamFarField.h"
 
 #include "PhysCamParallel.h"
-#include "PhysCamTriangleTree.h"
+#include "PhysCamTriangleDistance.h"
 
 #include <cmath>
 #include <limits>
@@ -238,7 +238,7 @@ bool NearestSeeds(const Grid& grid, const Features& features, int threads,
 }
 
 template <typename Features>
-bool FarTierWith(const TriangleTree& tree, const Grid& grid, float* distance, const Features& features,
+bool FarTierWith(const MeshTriangles& triangles, const Grid& grid, float* distance, const Features& features,
   bool signedDistance, const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
   const std::function<bool(double)>& progress)
 {
@@ -278,7 +278,7 @@ bool FarTierWith(const TriangleTree& tree, const Grid& grid, float* distance, co
         // surface only at the grid's points, so the nearest of them can be
         // the seed of a triangle a little farther than the nearest.
         std::int32_t triangle = features.Triangle(seed);
-        double best2 = tree.Distance2(p, triangle);
+        double best2 = triangles.Distance2(p, triangle);
         const std::int64_t step[6] = { -1, 1, -nx, nx, -plane, plane };
         const bool inside[6] = { i > 0, i + 1 < nx, j > 0, j + 1 < ny, k > 0, k + 1 < nz };
         for (int e = 0; e < 6; ++e)
@@ -297,7 +297,7 @@ bool FarTierWith(const TriangleTree& tree, const Grid& grid, float* distance, co
           {
             continue;
           }
-          const double d2 = tree.Distance2(p, t);
+          const double d2 = triangles.Distance2(p, t);
           if (d2 < best2)
           {
             best2 = d2;
@@ -320,18 +320,18 @@ bool FarTierWith(const TriangleTree& tree, const Grid& grid, float* distance, co
 }
 } // namespace
 
-bool FarTier(const TriangleTree& tree, const Grid& grid, float* distance,
+bool FarTier(const MeshTriangles& triangles, const Grid& grid, float* distance,
   std::vector<std::int32_t>& nearest, bool signedDistance,
   const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
   const std::function<bool(double)>& progress)
 {
   if (nearest.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 2))
   {
-    return FarTierWith(tree, grid, distance, InPlace{ nearest.data() }, signedDistance, sideOf,
+    return FarTierWith(triangles, grid, distance, InPlace{ nearest.data() }, signedDistance, sideOf,
       threads, progress);
   }
   std::vector<std::uint64_t> feature(nearest.size());
-  return FarTierWith(tree, grid, distance, Separate{ nearest.data(), feature.data() },
+  return FarTierWith(triangles, grid, distance, Separate{ nearest.data(), feature.data() },
     signedDistance, sideOf, threads, progress);
 }
 

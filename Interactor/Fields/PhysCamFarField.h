@@ -25,7 +25,7 @@ namespace physcam
 {
 namespace fields
 {
-class TriangleTree;
+class MeshTriangles;
 
 template <typename Index>
 constexpr Index None = ~Index{ 0 };
@@ -38,7 +38,7 @@ constexpr Index None = ~Index{ 0 };
 /// gives). Points with no seed keep +infinity. nearest is the transform's
 /// own memory: on return it no longer names the band's triangles.
 /// progress(fraction) as in ComputeDistanceField, from the calling thread.
-bool FarTier(const TriangleTree& tree, const Grid& grid, float* distance,
+bool FarTier(const MeshTriangles& triangles, const Grid& grid, float* distance,
   std::vector<std::int32_t>& nearest, bool signedDistance,
   const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
   const std::function<bool(double)>& progress);

@@ -8,6 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
 
 namespace physcam
 {
@@ -132,6 +136,44 @@ PHYSCAM_ALWAYS_INLINE double TriangleDistance2(const Vec3& p, const Vec3& a, con
   segment(a, c);
   return best;
 }
+
+/// The triangles of a mesh by their ids, for the distance from a point to
+/// one of them (which of them are degenerate is a bit each).
+class MeshTriangles
+{
+public:
+  MeshTriangles(const TriangleMesh& mesh)
+    : Mesh(mesh)
+    , Degenerate((mesh.Triangles.size() + 63) / 64, 0)
+  {
+    for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+    {
+      const auto& tri = mesh.Triangles[t];
+      const Vec3& a = mesh.Points[static_cast<std::size_t>(tri[0])];
+      if (IsDegenerate(mesh.Points[static_cast<std::size_t>(tri[1])] - a,
+            mesh.Points[static_cast<std::size_t>(tri[2])] - a))
+      {
+        Degenerate[t >> 6] |= std::uint64_t{ 1 } << (t & 63);
+      }
+    }
+  }
+
+  /// The squared distance from p to triangle t.
+  double Distance2(const Vec3& p, std::int32_t t) const
+  {
+    const std::size_t n = static_cast<std::size_t>(t);
+    const auto& tri = Mesh.Triangles[n];
+    TriangleFeature where;
+    Vec3 x;
+    return TriangleDistance2(p, Mesh.Points[static_cast<std::size_t>(tri[0])],
+      Mesh.Points[static_cast<std::size_t>(tri[1])], Mesh.Points[static_cast<std::size_t>(tri[2])],
+      ((Degenerate[n >> 6] >> (n & 63)) & 1) != 0, where, x);
+  }
+
+private:
+  const TriangleMesh& Mesh;
+  std::vector<std::uint64_t> Degenerate;
+};
 } // namespace fields
 } // namespace physcam
 

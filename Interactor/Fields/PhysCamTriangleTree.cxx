@@ -2,6 +2,7 @@
 #include "PhysCamTriangleTree.h"
 
 #include "PhysCamParallel.h"
+#include "PhysCamRadixSort.h"
 #include "PhysCamTriangleDistance.h"
 
 #include <cmath>
@@ -23,37 +24,6 @@ std::uint64_t Spread16(std::uint64_t v)
   v = (v | v << 4) & 0x0c30c30c30c3ULL;
   v = (v | v << 2) & 0x249249249249ULL;
   return v;
-}
-
-// Sorts the keys and their ids by key: least significant digit first, three
-// digits of 16 bits, stable, so that equal keys keep the triangles' order.
-void RadixSort(std::vector<std::uint64_t>& keys, std::vector<std::int32_t>& ids)
-{
-  const std::size_t n = keys.size();
-  std::vector<std::uint64_t> keys2(n);
-  std::vector<std::int32_t> ids2(n);
-  std::vector<std::size_t> count(65537);
-  for (int digit = 0; digit < 3; ++digit)
-  {
-    const int shift = 16 * digit;
-    std::fill(count.begin(), count.end(), 0);
-    for (std::uint64_t k : keys)
-    {
-      ++count[((k >> shift) & 0xffff) + 1];
-    }
-    for (std::size_t b = 1; b < count.size(); ++b)
-    {
-      count[b] += count[b - 1];
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::size_t to = count[(keys[i] >> shift) & 0xffff]++;
-      keys2[to] = keys[i];
-      ids2[to] = ids[i];
-    }
-    keys.swap(keys2);
-    ids.swap(ids2);
-  }
 }
 
 float Down(double v)
@@ -108,7 +78,6 @@ TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
     });
   RadixSort(keys, ids);
   Slots.resize(n);
-  SlotOf.resize(n);
   for (std::size_t s = 0; s < n; ++s)
   {
     const auto& tri = mesh.Triangles[static_cast<size_t>(ids[s])];
@@ -121,7 +90,6 @@ TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
     const bool degenerate =
       IsDegenerate(mesh.Points[static_cast<size_t>(tri[1])] - a, mesh.Points[static_cast<size_t>(tri[2])] - a);
     slot.Tag = static_cast<std::uint32_t>(ids[s]) | (degenerate ? 0x80000000u : 0u);
-    SlotOf[static_cast<size_t>(ids[s])] = static_cast<std::int32_t>(s);
   }
   Nodes.reserve(n > 0 ? 2 * ((n + LeafSize - 1) / LeafSize) : 1);
   if (n > 0)
@@ -220,11 +188,6 @@ double TriangleTree::BoxDistance2(const Node& node, const Vec3& p) const
     sum += out * out;
   }
   return sum;
-}
-
-double TriangleTree::Distance2(const Vec3& p, std::int32_t t) const
-{
-  return SlotDistance2(p, Slots[static_cast<size_t>(SlotOf[static_cast<size_t>(t)])]);
 }
 
 double TriangleTree::SlotDistance2(const Vec3& p, const Slot& slot) const

@@ -42,8 +42,6 @@ public:
   /// tree's shape.
   std::int32_t Nearest(const Vec3& p, double& bound2, std::int32_t hint = -1) const;
 
-  /// The squared distance from p to triangle t.
-  double Distance2(const Vec3& p, std::int32_t t) const;
 
 private:
   struct Node // 32 bytes: two to a cache line
@@ -68,7 +66,6 @@ private:
   const std::vector<Vec3>& Points;
   std::vector<Node> Nodes;
   std::vector<Slot> Slots;      // the triangles in the curve's order
-  std::vector<std::int32_t> SlotOf; // triangle id -> its slot
 };
 
 } // namespace fields

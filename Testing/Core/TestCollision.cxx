@@ -4,6 +4,7 @@
 // derivation of what it expects. Plain C++ core only.
 #include "PhysCamCollision.h"
 #include "BruteForceDistance.h"
+#include "PhysCamCellBins.h"
 #include "PhysCamDistanceField.h"
 #include "PhysCamMemory.h"
 #include "PhysCamModel.h"
@@ -1167,6 +1168,155 @@ TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
 // progress every 64 rows of the grid (32 × 32 rows here, on one thread: 16
 // looks), and an abort asked at its first look is taken there: nothing
 // reports after it.
+// The boundary of a blob of cells (a union of random boxes of them), moved
+// 0.3 of a cell along each axis: each square face between a cell in the blob
+// and one out of it, two triangles, lies in one cell of the grid, as a
+// volume's contoured boundary does, closed and turned outward.
+Soup CellBlob(std::mt19937& random, const int dims[3])
+{
+  Soup soup;
+  for (int a = 0; a < 3; ++a)
+  {
+    soup.Box.Dimensions[a] = dims[a];
+  }
+  soup.Box.Origin = { -0.7, 0.2, -1.1 };
+  soup.Box.Spacing = { 0.1, 0.12, 0.09 };
+  const auto index = [&](int i, int j, int k)
+  { return (static_cast<std::int64_t>(k) * dims[1] + j) * dims[0] + i; };
+  std::vector<char> inside(static_cast<size_t>(dims[0]) * dims[1] * dims[2], 0);
+  // Boxes about one common cell, the blob's core.
+  int core[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    core[a] = dims[a] / 2 + static_cast<int>(random() % 5u) - 2;
+  }
+  for (int box = 0; box < 4; ++box)
+  {
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::max(2, core[a] - static_cast<int>(random() % 7u));
+      hi[a] = std::min(dims[a] - 3, core[a] + static_cast<int>(random() % 7u));
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i)
+          inside[static_cast<size_t>(index(i, j, k))] = 1;
+  }
+  // A corner (i, j, k) of the cells, as a point of the mesh (one for each).
+  std::vector<std::int64_t> point(static_cast<size_t>(dims[0] + 1) * (dims[1] + 1) * (dims[2] + 1), -1);
+  const auto corner = [&](int i, int j, int k)
+  {
+    std::int64_t& id = point[static_cast<size_t>(
+      (static_cast<std::int64_t>(k) * (dims[1] + 1) + j) * (dims[0] + 1) + i)];
+    if (id < 0)
+    {
+      id = static_cast<std::int64_t>(soup.Mesh.Points.size());
+      const Grid& g = soup.Box;
+      soup.Mesh.Points.push_back({ g.Origin.x + g.Spacing.x * (i + 0.3),
+        g.Origin.y + g.Spacing.y * (j + 0.3), g.Origin.z + g.Spacing.z * (k + 0.3) });
+    }
+    return id;
+  };
+  for (int k = 1; k < dims[2] - 1; ++k)
+    for (int j = 1; j < dims[1] - 1; ++j)
+      for (int i = 1; i < dims[0] - 1; ++i)
+      {
+        if (!inside[static_cast<size_t>(index(i, j, k))])
+        {
+          continue;
+        }
+        // The cell spans corners (i..i+1, j..j+1, k..k+1); each face to a
+        // cell outside, its corners counter-clockwise seen from outside.
+        const int c[3] = { i, j, k };
+        for (int a = 0; a < 3; ++a)
+        {
+          for (int side = 0; side < 2; ++side)
+          {
+            int n[3] = { i, j, k };
+            n[a] += side == 0 ? -1 : 1;
+            if (inside[static_cast<size_t>(index(n[0], n[1], n[2]))])
+            {
+              continue;
+            }
+            const int b = (a + 1) % 3;
+            const int d = (a + 2) % 3;
+            int q[4][3];
+            for (int v = 0; v < 4; ++v)
+            {
+              q[v][a] = c[a] + side;
+              q[v][b] = c[b] + (v == 1 || v == 2 ? 1 : 0);
+              q[v][d] = c[d] + (v >= 2 ? 1 : 0);
+            }
+            std::int64_t id[4];
+            for (int v = 0; v < 4; ++v)
+            {
+              id[v] = corner(q[v][0], q[v][1], q[v][2]);
+            }
+            if (side == 1)
+            {
+              soup.Mesh.Triangles.push_back({ id[0], id[1], id[2] });
+              soup.Mesh.Triangles.push_back({ id[0], id[2], id[3] });
+            }
+            else
+            {
+              soup.Mesh.Triangles.push_back({ id[0], id[2], id[1] });
+              soup.Mesh.Triangles.push_back({ id[0], id[3], id[2] });
+            }
+          }
+        }
+      }
+  return soup;
+}
+
+// Triangles that each lie in one cell, a few to a cell (a volume's boundary),
+// are found by the cells near a point instead of by the tree: the same field,
+// to the bit, exact in the band against brute force, signed (when the blob is
+// a closed manifold) or not; a soup of large triangles is left to the tree.
+TEST(DistanceField, TrianglesBinnedInTheirCellsGiveTheTreesField)
+{
+  std::mt19937 random(17);
+  const int dims[3] = { 26, 22, 30 };
+  int closedOnes = 0;
+  for (int trial = 0; trial < 6; ++trial)
+  {
+    const Soup soup = CellBlob(random, dims);
+    // Signed where the blob's boundary is a closed manifold (boxes that meet
+    // along an edge alone make it not one).
+    const bool closed = CheckClosed(soup.Mesh).empty();
+    closedOnes += closed ? 1 : 0;
+    const double band = DistanceFieldBand(soup.Box, 0.0);
+    EXPECT_TRUE(fields::CellBins(soup.Mesh, soup.Box, band, 0.05, 2).Binned()) << trial;
+    for (const bool sign : { false, true })
+    {
+      if (sign && !closed)
+      {
+        continue;
+      }
+      std::vector<float> binned, tree;
+      DistanceFieldOptions options;
+      options.Threads = 2;
+      options.Signed = sign;
+      ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, binned, nullptr, options));
+      options.BinTriangles = false;
+      ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, tree, nullptr, options));
+      ASSERT_EQ(binned.size(), tree.size());
+      std::size_t differ = 0;
+      for (std::size_t n = 0; n < binned.size(); ++n)
+      {
+        differ += std::memcmp(&binned[n], &tree[n], sizeof(float)) != 0 ? 1 : 0;
+      }
+      EXPECT_EQ(differ, 0u) << "trial " << trial << (sign ? " signed" : "");
+    }
+    CheckAgainstBruteForceDistance(soup, 0.0, ("blob " + std::to_string(trial)).c_str());
+  }
+  EXPECT_GE(closedOnes, 3);
+  Soup large;
+  AddRandomTriangles(large.Mesh, 20, 1.0, random);
+  large.Box = CellBlob(random, dims).Box;
+  EXPECT_FALSE(fields::CellBins(large.Mesh, large.Box, 0.4, 0.05, 2).Binned());
+}
+
 TEST(DistanceField, AWideBandStillHearsAbortAndReportsProgress)
 {
   const Soup soup = BumpySphere(30, 32, 0.25, 4);

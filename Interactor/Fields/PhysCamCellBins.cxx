@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhysCamCellBins.h"
+
+#include "PhysCamParallel.h"
+#include "PhysCamRadixSort.h"
+#include "PhysCamTriangleDistance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace physcam
+{
+namespace fields
+{
+namespace
+{
+int Ones(std::uint64_t word)
+{
+#if defined(__GNUC__)
+  return __builtin_popcountll(word);
+#else
+  int count = 0;
+  for (; word; word &= word - 1)
+  {
+    ++count;
+  }
+  return count;
+#endif
+}
+} // namespace
+
+CellBins::CellBins(
+  const TriangleMesh& mesh, const Grid& grid, double band, double maxReach, int threads)
+  : Points(mesh.Points)
+  , Cells(grid)
+{
+  const std::size_t count = mesh.Triangles.size();
+  std::uint64_t cells = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (grid.Dimensions[a] < 2)
+    {
+      return;
+    }
+    this->Padded[a] = grid.Dimensions[a] + 1;
+    cells *= static_cast<std::uint64_t>(this->Padded[a]);
+  }
+  if (count == 0 || cells >= (std::uint64_t{ 1 } << 47) ||
+    count >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  {
+    return;
+  }
+  // Each triangle's cell (its centroid's, -1 .. n - 1 along each axis, as
+  // padded cells 0 .. n) and how far it reaches out of it.
+  std::vector<std::uint64_t> keys(count);
+  std::vector<std::int32_t> ids(count);
+  std::vector<double> reach(static_cast<size_t>(std::max(threads, 1)), 0.0);
+  std::vector<char> outside(reach.size(), 0);
+  const Vec3& o = grid.Origin;
+  const Vec3& s = grid.Spacing;
+  Parallel(threads, static_cast<std::int64_t>(count),
+    [&](int t, std::int64_t begin, std::int64_t end)
+    {
+      double farthest = 0.0;
+      bool out = false;
+      for (std::int64_t n = begin; n < end && !out; ++n)
+      {
+        const auto& tri = mesh.Triangles[static_cast<size_t>(n)];
+        const Vec3* c[3] = { &mesh.Points[static_cast<size_t>(tri[0])],
+          &mesh.Points[static_cast<size_t>(tri[1])], &mesh.Points[static_cast<size_t>(tri[2])] };
+        std::uint64_t key = 0;
+        for (int a = 2; a >= 0; --a)
+        {
+          const double centroid = ((*c[0])[a] + (*c[1])[a] + (*c[2])[a]) / 3.0;
+          const double cell = std::floor((centroid - o[a]) / s[a]);
+          if (!(cell >= -1.0 && cell <= grid.Dimensions[a] - 1))
+          {
+            out = true;
+            break;
+          }
+          const double low = o[a] + cell * s[a];
+          const double high = o[a] + (cell + 1.0) * s[a];
+          const double mn = std::min((*c[0])[a], std::min((*c[1])[a], (*c[2])[a]));
+          const double mx = std::max((*c[0])[a], std::max((*c[1])[a], (*c[2])[a]));
+          farthest = std::max(farthest, std::max(low - mn, mx - high));
+          key = key * static_cast<std::uint64_t>(this->Padded[a]) + static_cast<std::uint64_t>(cell + 1.0);
+        }
+        keys[static_cast<size_t>(n)] = key;
+        ids[static_cast<size_t>(n)] = static_cast<std::int32_t>(n);
+      }
+      reach[static_cast<size_t>(t)] = farthest;
+      outside[static_cast<size_t>(t)] = out ? 1 : 0;
+    });
+  const double slack = *std::max_element(reach.begin(), reach.end());
+  if (std::find(outside.begin(), outside.end(), 1) != outside.end() || !(slack <= maxReach))
+  {
+    return;
+  }
+  RadixSort(keys, ids);
+  std::size_t occupied = 0;
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    occupied += n == 0 || keys[n] != keys[n - 1] ? 1 : 0;
+  }
+  if (count > static_cast<std::size_t>(MostInACell) * occupied)
+  {
+    return;
+  }
+  this->Start.reserve(occupied + 1);
+  this->Occupied.assign(static_cast<size_t>((cells + 63) / 64), 0);
+  this->Slots.resize(count);
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    const std::uint64_t key = keys[n];
+    this->Occupied[static_cast<size_t>(key >> 6)] |= std::uint64_t{ 1 } << (key & 63);
+    if (n == 0 || key != keys[n - 1])
+    {
+      this->Start.push_back(static_cast<std::uint32_t>(n));
+    }
+    const auto& tri = mesh.Triangles[static_cast<size_t>(ids[n])];
+    Slot& slot = this->Slots[n];
+    for (int v = 0; v < 3; ++v)
+    {
+      slot.Corner[v] = static_cast<std::int32_t>(tri[v]);
+    }
+    const Vec3& a = mesh.Points[static_cast<size_t>(tri[0])];
+    const bool degenerate = IsDegenerate(
+      mesh.Points[static_cast<size_t>(tri[1])] - a, mesh.Points[static_cast<size_t>(tri[2])] - a);
+    slot.Tag = static_cast<std::uint32_t>(ids[n]) | (degenerate ? 0x80000000u : 0u);
+  }
+  this->Start.push_back(static_cast<std::uint32_t>(count));
+  this->Before.resize(this->Occupied.size());
+  std::uint32_t before = 0;
+  for (std::size_t w = 0; w < this->Occupied.size(); ++w)
+  {
+    this->Before[w] = before;
+    before += static_cast<std::uint32_t>(Ones(this->Occupied[w]));
+  }
+  // The cells within the band of a grid point, nearest first: cell i + d
+  // spans [i + d, i + d + 1] along its axis, d·s away for d >= 1, (-d - 1)·s
+  // for d <= -2, and 0 for d = 0 and -1; less the reach out of each cell.
+  int radius[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    radius[a] = static_cast<int>(std::ceil((band + slack) / s[a])) + 2;
+  }
+  const double band2 = band * band * (1.0 + 1e-9) + std::numeric_limits<double>::min();
+  const auto gap = [&](int d, int a)
+  {
+    const double cells = d >= 1 ? d : (d <= -2 ? -d - 1 : 0);
+    const double g = std::max(0.0, cells * s[a] - slack);
+    return g * g;
+  };
+  for (int k = -radius[2]; k <= radius[2]; ++k)
+  {
+    for (int j = -radius[1]; j <= radius[1]; ++j)
+    {
+      for (int i = -radius[0]; i <= radius[0]; ++i)
+      {
+        const double min2 = gap(i, 0) + gap(j, 1) + gap(k, 2);
+        if (min2 <= band2)
+        {
+          this->Near.push_back({ { i, j, k }, min2 });
+        }
+      }
+    }
+  }
+  std::stable_sort(this->Near.begin(), this->Near.end(),
+    [](const Offset& a, const Offset& b) { return a.Min2 < b.Min2; });
+  this->Ready = true;
+}
+
+std::int32_t CellBins::Nearest(int i, int j, int k, double& bound2, std::int32_t hint) const
+{
+  const Vec3 p = this->Cells.Point(i, j, k);
+  std::int32_t found = hint;
+  const std::int64_t P0 = this->Padded[0];
+  const std::int64_t P1 = this->Padded[1];
+  const std::int64_t P2 = this->Padded[2];
+  for (const Offset& near : this->Near)
+  {
+    if (near.Min2 > bound2)
+    {
+      break;
+    }
+    const std::int64_t ci = i + near.D[0] + 1;
+    const std::int64_t cj = j + near.D[1] + 1;
+    const std::int64_t ck = k + near.D[2] + 1;
+    if (ci < 0 || ci >= P0 || cj < 0 || cj >= P1 || ck < 0 || ck >= P2)
+    {
+      continue;
+    }
+    const std::uint64_t cell = static_cast<std::uint64_t>((ck * P1 + cj) * P0 + ci);
+    const std::uint64_t word = this->Occupied[static_cast<size_t>(cell >> 6)];
+    const std::uint64_t bit = std::uint64_t{ 1 } << (cell & 63);
+    if (!(word & bit))
+    {
+      continue;
+    }
+    const std::uint32_t rank = this->Before[static_cast<size_t>(cell >> 6)] +
+      static_cast<std::uint32_t>(Ones(word & (bit - 1)));
+    for (std::uint32_t s = this->Start[rank]; s < this->Start[rank + 1]; ++s)
+    {
+      const Slot& slot = this->Slots[s];
+      TriangleFeature where;
+      Vec3 x;
+      const double d2 = TriangleDistance2(p, this->Points[static_cast<size_t>(slot.Corner[0])],
+        this->Points[static_cast<size_t>(slot.Corner[1])],
+        this->Points[static_cast<size_t>(slot.Corner[2])], (slot.Tag & 0x80000000u) != 0, where, x);
+      const std::int32_t id = static_cast<std::int32_t>(slot.Tag & 0x7fffffffu);
+      if (d2 < bound2 || (d2 == bound2 && found >= 0 && id < found))
+      {
+        bound2 = d2;
+        found = id;
+      }
+    }
+  }
+  return found;
+}
+
+} // namespace fields
+} // namespace physcam

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The triangles of a mesh binned by the grid cell their centroid is in, for
+// the exact nearest triangle to a grid point (private to Interactor/Fields).
+//
+// A surface contoured from the grid's own values (a volume's boundary) puts
+// each triangle in one cell, and a fine mesh puts it within a fraction of a
+// cell of its centroid's. Then the triangles near a grid point are those of
+// the cells near it, and a search visits the cells in the order of their
+// distance to the point, up to the nearest triangle found: each cell's
+// distance, less how far any triangle reaches out of its cell, bounds the
+// distance to every triangle in it. The cells that hold triangles are one bit
+// each, and the bits before each word are counted, so a cell's triangles are
+// found with no table over the empty cells: about 0.2 bytes a cell and
+// 16 bytes a triangle.
+#ifndef PhysCamCellBins_h
+#define PhysCamCellBins_h
+
+#include "PhysCamDistanceField.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace physcam
+{
+namespace fields
+{
+
+class CellBins
+{
+public:
+  /// The most triangles a cell holds on average for the bins to be kept: a
+  /// search reads every triangle of the cells it visits.
+  static constexpr int MostInACell = 4;
+
+  /// Bins the triangles of mesh (ValidateMesh holds) on grid's cells, when
+  /// no triangle reaches more than maxReach out of its centroid's cell,
+  /// every centroid is within a cell of the grid, and the cells that hold
+  /// triangles hold at most MostInACell on average; else Binned() is false
+  /// (and the bins hold nothing). band: the farthest a search looks.
+  CellBins(const TriangleMesh& mesh, const Grid& grid, double band, double maxReach, int threads);
+
+  bool Binned() const { return this->Ready; }
+
+  /// The triangle nearest to grid point (i, j, k) among those nearer than
+  /// sqrt(bound2) (at most the band), and its squared distance in bound2
+  /// (unchanged, and hint returned, when none is): of triangles at the same
+  /// distance, the lowest, as TriangleTree::Nearest.
+  std::int32_t Nearest(int i, int j, int k, double& bound2, std::int32_t hint) const;
+
+private:
+  struct Slot // as the tree's: the corners are read from the mesh's points
+  {
+    std::int32_t Corner[3];
+    std::uint32_t Tag; // the triangle's id, and bit 31 when it is degenerate
+  };
+  struct Offset // a cell from a grid point, and its least squared distance
+  {
+    int D[3];
+    double Min2;
+  };
+
+  const std::vector<Vec3>& Points;
+  Grid Cells;
+  bool Ready = false;
+  std::int64_t Padded[3] = { 0, 0, 0 }; // cells -1 .. n - 1 along each axis
+  std::vector<std::uint64_t> Occupied;    // a bit a padded cell
+  std::vector<std::uint32_t> Before;      // the occupied cells before each word
+  std::vector<std::uint32_t> Start;       // each occupied cell's first slot, and the end
+  std::vector<Slot> Slots;                // by cell
+  std::vector<Offset> Near;               // by their distance
+};
+
+} // namespace fields
+} // namespace physcam
+
+#endif
