@@ -130,6 +130,34 @@ CellBins::CellBins(
     slot.Tag = static_cast<std::uint32_t>(ids[n]) | (degenerate ? 0x80000000u : 0u);
   }
   this->Start.push_back(static_cast<std::uint32_t>(count));
+  // Each occupied cell's box of its triangles, rounded outward to floats, so
+  // that it is never nearer than they are.
+  this->Box.resize(6 * (this->Start.size() - 1));
+  for (std::size_t cell = 0; cell + 1 < this->Start.size(); ++cell)
+  {
+    double low[3] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity() };
+    double high[3] = { -low[0], -low[1], -low[2] };
+    for (std::uint32_t n = this->Start[cell]; n < this->Start[cell + 1]; ++n)
+    {
+      for (int v = 0; v < 3; ++v)
+      {
+        const Vec3& corner = this->Points[static_cast<size_t>(this->Slots[n].Corner[v])];
+        for (int a = 0; a < 3; ++a)
+        {
+          low[a] = std::min(low[a], corner[a]);
+          high[a] = std::max(high[a], corner[a]);
+        }
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Box[6 * cell + a] =
+        std::nextafter(static_cast<float>(low[a]), -std::numeric_limits<float>::infinity());
+      this->Box[6 * cell + 3 + a] =
+        std::nextafter(static_cast<float>(high[a]), std::numeric_limits<float>::infinity());
+    }
+  }
   this->Before.resize(this->Occupied.size());
   std::uint32_t before = 0;
   for (std::size_t w = 0; w < this->Occupied.size(); ++w)
@@ -200,6 +228,18 @@ std::int32_t CellBins::Nearest(int i, int j, int k, double& bound2, std::int32_t
     }
     const std::uint32_t rank = this->Before[static_cast<size_t>(cell >> 6)] +
       static_cast<std::uint32_t>(Ones(word & (bit - 1)));
+    const float* box = &this->Box[6 * static_cast<size_t>(rank)];
+    double outside2 = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double out =
+        std::max(0.0, std::max(static_cast<double>(box[a]) - p[a], p[a] - static_cast<double>(box[3 + a])));
+      outside2 += out * out;
+    }
+    if (outside2 > bound2)
+    {
+      continue;
+    }
     for (std::uint32_t s = this->Start[rank]; s < this->Start[rank + 1]; ++s)
     {
       const Slot& slot = this->Slots[s];

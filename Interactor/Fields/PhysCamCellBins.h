@@ -10,8 +10,9 @@
 // distance, less how far any triangle reaches out of its cell, bounds the
 // distance to every triangle in it. The cells that hold triangles are one bit
 // each, and the bits before each word are counted, so a cell's triangles are
-// found with no table over the empty cells: about 0.2 bytes a cell and
-// 16 bytes a triangle.
+// found with no table over the empty cells: about 0.2 bytes a cell, 24 an
+// occupied cell (its triangles' box, which a search tries before them) and
+// 16 a triangle.
 #ifndef PhysCamCellBins_h
 #define PhysCamCellBins_h
 
@@ -66,6 +67,7 @@ private:
   std::vector<std::uint64_t> Occupied;    // a bit a padded cell
   std::vector<std::uint32_t> Before;      // the occupied cells before each word
   std::vector<std::uint32_t> Start;       // each occupied cell's first slot, and the end
+  std::vector<float> Box;                 // each occupied cell's triangles' box (6 floats, outward)
   std::vector<Slot> Slots;                // by cell
   std::vector<Offset> Near;               // by their distance
 };
