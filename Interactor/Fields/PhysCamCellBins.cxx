@@ -30,31 +30,17 @@ int Ones(std::uint64_t word)
 }
 } // namespace
 
-CellBins::CellBins(
-  const TriangleMesh& mesh, const Grid& grid, double band, double maxReach, int threads)
-  : Points(mesh.Points)
-  , Cells(grid)
+// Each triangle's cell (its centroid's, -1 .. n - 1 along each axis, as
+// padded cells 0 .. n) in keys, with ids, and in slack how far the farthest
+// reaches out of its cell; false when a centroid is beyond those cells or a
+// triangle reaches out more than maxReach.
+bool CellBins::Bin(const TriangleMesh& mesh, double maxReach, int threads,
+  std::vector<std::uint64_t>& keys, std::vector<std::int32_t>& ids, double& slack) const
 {
   const std::size_t count = mesh.Triangles.size();
-  std::uint64_t cells = 1;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (grid.Dimensions[a] < 2)
-    {
-      return;
-    }
-    this->Padded[a] = grid.Dimensions[a] + 1;
-    cells *= static_cast<std::uint64_t>(this->Padded[a]);
-  }
-  if (count == 0 || cells >= (std::uint64_t{ 1 } << 47) ||
-    count >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
-  {
-    return;
-  }
-  // Each triangle's cell (its centroid's, -1 .. n - 1 along each axis, as
-  // padded cells 0 .. n) and how far it reaches out of it.
-  std::vector<std::uint64_t> keys(count);
-  std::vector<std::int32_t> ids(count);
+  const Grid& grid = this->Cells;
+  keys.resize(count);
+  ids.resize(count);
   std::vector<double> reach(static_cast<size_t>(std::max(threads, 1)), 0.0);
   std::vector<char> outside(reach.size(), 0);
   const Vec3& o = grid.Origin;
@@ -92,21 +78,15 @@ CellBins::CellBins(
       reach[static_cast<size_t>(t)] = farthest;
       outside[static_cast<size_t>(t)] = out ? 1 : 0;
     });
-  const double slack = *std::max_element(reach.begin(), reach.end());
-  if (std::find(outside.begin(), outside.end(), 1) != outside.end() || !(slack <= maxReach))
-  {
-    return;
-  }
-  RadixSort(keys, ids);
-  std::size_t occupied = 0;
-  for (std::size_t n = 0; n < count; ++n)
-  {
-    occupied += n == 0 || keys[n] != keys[n - 1] ? 1 : 0;
-  }
-  if (count > static_cast<std::size_t>(MostInACell) * occupied)
-  {
-    return;
-  }
+  slack = *std::max_element(reach.begin(), reach.end());
+  return std::find(outside.begin(), outside.end(), 1) == outside.end() && slack <= maxReach;
+}
+
+// The bits, counts, slots and boxes of the cells, from the sorted keys.
+void CellBins::Fill(const TriangleMesh& mesh, const std::vector<std::uint64_t>& keys,
+  const std::vector<std::int32_t>& ids, std::uint64_t cells, std::size_t occupied)
+{
+  const std::size_t count = keys.size();
   this->Start.reserve(occupied + 1);
   this->Occupied.assign(static_cast<size_t>((cells + 63) / 64), 0);
   this->Slots.resize(count);
@@ -165,7 +145,13 @@ CellBins::CellBins(
     this->Before[w] = before;
     before += static_cast<std::uint32_t>(Ones(this->Occupied[w]));
   }
-  // The cells within the band of a grid point, nearest first: cell i + d
+}
+
+// The cells within the band of a grid point, nearest first.
+void CellBins::Order(double band, double slack)
+{
+  const Vec3& s = this->Cells.Spacing;
+  // Cell i + d
   // spans [i + d, i + d + 1] along its axis, d·s away for d >= 1, (-d - 1)·s
   // for d <= -2, and 0 for d = 0 and -1; less the reach out of each cell.
   int radius[3];
@@ -196,6 +182,48 @@ CellBins::CellBins(
   }
   std::stable_sort(this->Near.begin(), this->Near.end(),
     [](const Offset& a, const Offset& b) { return a.Min2 < b.Min2; });
+}
+
+CellBins::CellBins(
+  const TriangleMesh& mesh, const Grid& grid, double band, double maxReach, int threads)
+  : Points(mesh.Points)
+  , Cells(grid)
+{
+  const std::size_t count = mesh.Triangles.size();
+  std::uint64_t cells = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (grid.Dimensions[a] < 2)
+    {
+      return;
+    }
+    this->Padded[a] = grid.Dimensions[a] + 1;
+    cells *= static_cast<std::uint64_t>(this->Padded[a]);
+  }
+  if (count == 0 || cells >= (std::uint64_t{ 1 } << 47) ||
+    count >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  {
+    return;
+  }
+  std::vector<std::uint64_t> keys;
+  std::vector<std::int32_t> ids;
+  double slack = 0.0;
+  if (!this->Bin(mesh, maxReach, threads, keys, ids, slack))
+  {
+    return;
+  }
+  RadixSort(keys, ids);
+  std::size_t occupied = 0;
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    occupied += n == 0 || keys[n] != keys[n - 1] ? 1 : 0;
+  }
+  if (count > static_cast<std::size_t>(MostInACell) * occupied)
+  {
+    return;
+  }
+  this->Fill(mesh, keys, ids, cells, occupied);
+  this->Order(band, slack);
   this->Ready = true;
 }
 

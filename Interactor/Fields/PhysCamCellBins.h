@@ -60,6 +60,12 @@ private:
     double Min2;
   };
 
+  bool Bin(const TriangleMesh& mesh, double maxReach, int threads,
+    std::vector<std::uint64_t>& keys, std::vector<std::int32_t>& ids, double& slack) const;
+  void Fill(const TriangleMesh& mesh, const std::vector<std::uint64_t>& keys,
+    const std::vector<std::int32_t>& ids, std::uint64_t cells, std::size_t occupied);
+  void Order(double band, double slack);
+
   const std::vector<Vec3>& Points;
   Grid Cells;
   bool Ready = false;
