@@ -293,7 +293,6 @@ Blocks MarkBandBlocks(
   const double blockSize = Block * std::min(s.x, std::min(s.y, s.z));
   const double piece2 = blockSize * blockSize;
   const double reach2 = band * band * (1.0 + 1e-9); // a hair over, as the band's own test
-
   using Piece = std::array<Vec3, 3>;
   Parallel(threads, static_cast<std::int64_t>(mesh.Triangles.size()),
     [&](int, std::int64_t begin, std::int64_t end)
@@ -390,12 +389,12 @@ Blocks MarkBandBlocks(
 // to the nearest triangle and which one it is, when that is within the band
 // (the others are left to the far tier). The grid is walked in tiles of Tile³
 // points, rows of tiles shared over the threads; each point first tries the
-// triangle its predecessor in the tile found, which bounds its search from
-// the start, and neighbouring points read the same part of the tree.
+// triangle its predecessor in the tile found, which bounds its search
+// (search: the cell bins' or the tree's) from the start, and neighbouring
+// points read the same cells or the same part of the tree.
 template <typename Search>
 bool ExactBand(const fields::MeshTriangles& triangles, const Search& search, const Grid& grid,
-  double band,
-  const Blocks& marked, const int blocks[3], int threads,
+  double band, const Blocks& marked, const int blocks[3], int threads,
   const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
 {
   constexpr int Tile = 2 * Block;
