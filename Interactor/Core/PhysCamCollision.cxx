@@ -273,9 +273,6 @@ double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, 
     const double high = v[side + c1] + tb * (v[side + b1 + c1] - v[side + c1]);
     return low + tc * (high - low);
   };
-  // The face the move comes in by is the one the cell before it left by.
-  std::int64_t known = -1;
-  double entry = 0.0;
   for (; k >= 0 && k <= n - 2; k += up ? 1 : -1)
   {
     const double knot = static_cast<double>(up ? k + 1 : k);
@@ -286,12 +283,8 @@ double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, 
       base[a] = k;
       double v[8];
       f.CornerValues(base, v);
-      const double exit = face(v, up ? bit : 0);
-      const double in = known == (up ? k : k + 1) ? entry : face(v, up ? 0 : bit);
-      known = up ? k + 1 : k;
-      entry = exit;
-      const double lower = up ? in : exit;
-      const double upper = up ? exit : in;
+      const double lower = face(v, 0);
+      const double upper = face(v, bit);
       const double tau = std::min(1.0, std::max(0.0, u0[a] + s * du[a] - static_cast<double>(k)));
       const Cubic g = Linear(lower + tau * (upper - lower) - threshold, du[a] * (upper - lower));
       if (!(g(0.0) >= 0.0))
@@ -408,6 +401,23 @@ double WalkPieces(const ScalarField& f, const Vec3& u0, const Vec3& du, double s
   return 1.0;
 }
 
+// The exact walk from s on: along one index axis (axis >= 0) by the cells'
+// lines while it stays inside the grid, and by the pieces' cubics from where
+// it leaves it, or from s for any other move.
+double Walk(const ScalarField& f, const Vec3& u0, const Vec3& du, int axis, double s,
+  double threshold, double tolerance)
+{
+  if (axis >= 0)
+  {
+    const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s);
+    if (along >= 0.0)
+    {
+      return along;
+    }
+  }
+  return WalkPieces(f, u0, du, s, threshold, tolerance);
+}
+
 // The index axis along which alone a move's index coordinates change, or -1.
 int OnlyAxis(const Vec3& du)
 {
@@ -444,16 +454,7 @@ double FreeFraction(
   // start nor a jump comes first.
   if (finite && std::fabs(du.x) <= 1.0 && std::fabs(du.y) <= 1.0 && std::fabs(du.z) <= 1.0)
   {
-    double s = 0.0;
-    if (axis >= 0)
-    {
-      const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s);
-      if (along >= 0.0)
-      {
-        return along;
-      }
-    }
-    return WalkPieces(f, u0, du, s, threshold, tolerance);
+    return Walk(f, u0, du, axis, 0.0, threshold, tolerance);
   }
   const double here = f.Sample(start);
   if (!(here >= threshold))
@@ -494,18 +495,8 @@ double FreeFraction(
   {
     return 0.0;
   }
-  // The exact walk goes on from the last safe advance; along one index axis
-  // inside the grid it takes the cells' lines.
-  double s = advanced;
-  if (axis >= 0)
-  {
-    const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s);
-    if (along >= 0.0)
-    {
-      return along;
-    }
-  }
-  return WalkPieces(f, u0, du, s, threshold, tolerance);
+  // The exact walk goes on from the last safe advance.
+  return Walk(f, u0, du, axis, advanced, threshold, tolerance);
 }
 
 //------------------------------------------------------------------------------
