@@ -98,16 +98,7 @@ void CellBins::Fill(const TriangleMesh& mesh, const std::vector<std::uint64_t>& 
     {
       this->Start.push_back(static_cast<std::uint32_t>(n));
     }
-    const auto& tri = mesh.Triangles[static_cast<size_t>(ids[n])];
-    Slot& slot = this->Slots[n];
-    for (int v = 0; v < 3; ++v)
-    {
-      slot.Corner[v] = static_cast<std::int32_t>(tri[v]);
-    }
-    const Vec3& a = mesh.Points[static_cast<size_t>(tri[0])];
-    const bool degenerate = IsDegenerate(
-      mesh.Points[static_cast<size_t>(tri[1])] - a, mesh.Points[static_cast<size_t>(tri[2])] - a);
-    slot.Tag = static_cast<std::uint32_t>(ids[n]) | (degenerate ? 0x80000000u : 0u);
+    this->Slots[n] = TriangleSlot::Of(mesh, static_cast<size_t>(ids[n]));
   }
   this->Start.push_back(static_cast<std::uint32_t>(count));
   // Each occupied cell's box of its triangles, rounded outward to floats, so
@@ -115,28 +106,9 @@ void CellBins::Fill(const TriangleMesh& mesh, const std::vector<std::uint64_t>& 
   this->Box.resize(6 * (this->Start.size() - 1));
   for (std::size_t cell = 0; cell + 1 < this->Start.size(); ++cell)
   {
-    double low[3] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-      std::numeric_limits<double>::infinity() };
-    double high[3] = { -low[0], -low[1], -low[2] };
-    for (std::uint32_t n = this->Start[cell]; n < this->Start[cell + 1]; ++n)
-    {
-      for (int v = 0; v < 3; ++v)
-      {
-        const Vec3& corner = this->Points[static_cast<size_t>(this->Slots[n].Corner[v])];
-        for (int a = 0; a < 3; ++a)
-        {
-          low[a] = std::min(low[a], corner[a]);
-          high[a] = std::max(high[a], corner[a]);
-        }
-      }
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      this->Box[6 * cell + a] =
-        std::nextafter(static_cast<float>(low[a]), -std::numeric_limits<float>::infinity());
-      this->Box[6 * cell + 3 + a] =
-        std::nextafter(static_cast<float>(high[a]), std::numeric_limits<float>::infinity());
-    }
+    float* box = &this->Box[6 * cell];
+    SlotsBox(this->Points, this->Slots.data() + this->Start[cell],
+      this->Slots.data() + this->Start[cell + 1], box, box + 3);
   }
   this->Before.resize(this->Occupied.size());
   std::uint32_t before = 0;
@@ -270,18 +242,8 @@ std::int32_t CellBins::Nearest(int i, int j, int k, double& bound2, std::int32_t
     }
     for (std::uint32_t s = this->Start[rank]; s < this->Start[rank + 1]; ++s)
     {
-      const Slot& slot = this->Slots[s];
-      TriangleFeature where;
-      Vec3 x;
-      const double d2 = TriangleDistance2(p, this->Points[static_cast<size_t>(slot.Corner[0])],
-        this->Points[static_cast<size_t>(slot.Corner[1])],
-        this->Points[static_cast<size_t>(slot.Corner[2])], (slot.Tag & 0x80000000u) != 0, where, x);
-      const std::int32_t id = static_cast<std::int32_t>(slot.Tag & 0x7fffffffu);
-      if (d2 < bound2 || (d2 == bound2 && found >= 0 && id < found))
-      {
-        bound2 = d2;
-        found = id;
-      }
+      const TriangleSlot& slot = this->Slots[s];
+      TakeNearer(slot.Distance2(this->Points, p), slot.Id(), bound2, found);
     }
   }
   return found;

@@ -17,6 +17,7 @@
 #define PhysCamCellBins_h
 
 #include "PhysCamDistanceField.h"
+#include "PhysCamTriangleDistance.h"
 
 #include <cstdint>
 #include <vector>
@@ -49,11 +50,6 @@ public:
   std::int32_t Nearest(int i, int j, int k, double& bound2, std::int32_t hint) const;
 
 private:
-  struct Slot // as the tree's: the corners are read from the mesh's points
-  {
-    std::int32_t Corner[3];
-    std::uint32_t Tag; // the triangle's id, and bit 31 when it is degenerate
-  };
   struct Offset // a cell from a grid point, and its least squared distance
   {
     int D[3];
@@ -74,7 +70,7 @@ private:
   std::vector<std::uint32_t> Before;      // the occupied cells before each word
   std::vector<std::uint32_t> Start;       // each occupied cell's first slot, and the end
   std::vector<float> Box;                 // each occupied cell's triangles' box (6 floats, outward)
-  std::vector<Slot> Slots;                // by cell
+  std::vector<TriangleSlot> Slots;                // by cell
   std::vector<Offset> Near;               // by their distance
 };
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The exact distance from a point to a triangle, inline for the passes that
-// ask it millions of times (private to Interactor/Fields).
+// ask it millions of times, and the form of a triangle that the searches for
+// the nearest one (the tree's and the cell bins') keep, with their rule and
+// their boxes (private to Interactor/Fields).
 #ifndef PhysCamTriangleDistance_h
 #define PhysCamTriangleDistance_h
 
@@ -137,6 +139,87 @@ PHYSCAM_ALWAYS_INLINE double TriangleDistance2(const Vec3& p, const Vec3& a, con
   return best;
 }
 
+/// Whether triangle t of mesh is degenerate (IsDegenerate).
+inline bool IsDegenerateTriangle(const TriangleMesh& mesh, std::size_t t)
+{
+  const auto& tri = mesh.Triangles[t];
+  const Vec3& a = mesh.Points[static_cast<std::size_t>(tri[0])];
+  return IsDegenerate(
+    mesh.Points[static_cast<std::size_t>(tri[1])] - a, mesh.Points[static_cast<std::size_t>(tri[2])] - a);
+}
+
+/// A triangle as the searches keep it (the tree's and the cell bins'), 16
+/// bytes: its corners, read from the mesh's points, and its id, with bit 31
+/// set when it is degenerate.
+struct TriangleSlot
+{
+  std::int32_t Corner[3];
+  std::uint32_t Tag;
+
+  static TriangleSlot Of(const TriangleMesh& mesh, std::size_t t)
+  {
+    TriangleSlot slot;
+    for (int v = 0; v < 3; ++v)
+    {
+      slot.Corner[v] = static_cast<std::int32_t>(mesh.Triangles[t][static_cast<std::size_t>(v)]);
+    }
+    slot.Tag = static_cast<std::uint32_t>(t) | (IsDegenerateTriangle(mesh, t) ? 0x80000000u : 0u);
+    return slot;
+  }
+
+  std::int32_t Id() const { return static_cast<std::int32_t>(Tag & 0x7fffffffu); }
+
+  /// The squared distance from p to the triangle.
+  double Distance2(const std::vector<Vec3>& points, const Vec3& p) const
+  {
+    TriangleFeature where;
+    Vec3 x;
+    return TriangleDistance2(p, points[static_cast<std::size_t>(Corner[0])],
+      points[static_cast<std::size_t>(Corner[1])], points[static_cast<std::size_t>(Corner[2])],
+      (Tag & 0x80000000u) != 0, where, x);
+  }
+};
+
+/// The searches' rule: the triangle id at squared distance d2 becomes the
+/// nearest (found, at bound2) when it is nearer, or as near and lower (of
+/// triangles at one distance the lowest: the answer depends on neither the
+/// search's order nor the shape of what it searches).
+inline void TakeNearer(double d2, std::int32_t id, double& bound2, std::int32_t& found)
+{
+  if (d2 < bound2 || (d2 == bound2 && found >= 0 && id < found))
+  {
+    bound2 = d2;
+    found = id;
+  }
+}
+
+/// The box of the slots [first, end), in floats rounded outward, so that it
+/// is never nearer to a point than the triangles in it.
+inline void SlotsBox(const std::vector<Vec3>& points, const TriangleSlot* first,
+  const TriangleSlot* end, float low[3], float high[3])
+{
+  double lo[3] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
+  double hi[3] = { -lo[0], -lo[1], -lo[2] };
+  for (const TriangleSlot* slot = first; slot != end; ++slot)
+  {
+    for (int v = 0; v < 3; ++v)
+    {
+      const Vec3& corner = points[static_cast<std::size_t>(slot->Corner[v])];
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], corner[a]);
+        hi[a] = std::max(hi[a], corner[a]);
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    low[a] = std::nextafter(static_cast<float>(lo[a]), -std::numeric_limits<float>::infinity());
+    high[a] = std::nextafter(static_cast<float>(hi[a]), std::numeric_limits<float>::infinity());
+  }
+}
+
 /// The triangles of a mesh by their ids, for the distance from a point to
 /// one of them (which of them are degenerate is a bit each).
 class MeshTriangles
@@ -148,10 +231,7 @@ public:
   {
     for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
     {
-      const auto& tri = mesh.Triangles[t];
-      const Vec3& a = mesh.Points[static_cast<std::size_t>(tri[0])];
-      if (IsDegenerate(mesh.Points[static_cast<std::size_t>(tri[1])] - a,
-            mesh.Points[static_cast<std::size_t>(tri[2])] - a))
+      if (IsDegenerateTriangle(mesh, t))
       {
         Degenerate[t >> 6] |= std::uint64_t{ 1 } << (t & 63);
       }

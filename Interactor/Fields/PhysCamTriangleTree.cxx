@@ -26,15 +26,6 @@ std::uint64_t Spread16(std::uint64_t v)
   return v;
 }
 
-float Down(double v)
-{
-  return std::nextafter(static_cast<float>(v), -std::numeric_limits<float>::infinity());
-}
-
-float Up(double v)
-{
-  return std::nextafter(static_cast<float>(v), std::numeric_limits<float>::infinity());
-}
 } // namespace
 
 TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
@@ -80,16 +71,7 @@ TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
   Slots.resize(n);
   for (std::size_t s = 0; s < n; ++s)
   {
-    const auto& tri = mesh.Triangles[static_cast<size_t>(ids[s])];
-    Slot& slot = Slots[s];
-    for (int v = 0; v < 3; ++v)
-    {
-      slot.Corner[v] = static_cast<std::int32_t>(tri[v]);
-    }
-    const Vec3& a = mesh.Points[static_cast<size_t>(tri[0])];
-    const bool degenerate =
-      IsDegenerate(mesh.Points[static_cast<size_t>(tri[1])] - a, mesh.Points[static_cast<size_t>(tri[2])] - a);
-    slot.Tag = static_cast<std::uint32_t>(ids[s]) | (degenerate ? 0x80000000u : 0u);
+    Slots[s] = TriangleSlot::Of(mesh, static_cast<size_t>(ids[s]));
   }
   Nodes.reserve(n > 0 ? 2 * ((n + LeafSize - 1) / LeafSize) : 1);
   if (n > 0)
@@ -108,27 +90,7 @@ std::int32_t TriangleTree::Build(
     Node& leaf = Nodes[static_cast<size_t>(index)];
     leaf.Index = static_cast<std::int32_t>(begin);
     leaf.Count = static_cast<std::int32_t>(end - begin);
-    double low[3] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-      std::numeric_limits<double>::infinity() };
-    double high[3] = { -low[0], -low[1], -low[2] };
-    for (std::int64_t s = begin; s < end; ++s)
-    {
-      const Slot& slot = Slots[static_cast<size_t>(s)];
-      for (int v = 0; v < 3; ++v)
-      {
-        const Vec3& corner = Points[static_cast<size_t>(slot.Corner[v])];
-        for (int a = 0; a < 3; ++a)
-        {
-          low[a] = std::min(low[a], corner[a]);
-          high[a] = std::max(high[a], corner[a]);
-        }
-      }
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      leaf.Low[a] = Down(low[a]);
-      leaf.High[a] = Up(high[a]);
-    }
+    SlotsBox(Points, Slots.data() + begin, Slots.data() + end, leaf.Low, leaf.High);
     return index;
   }
   // Where the highest bit in which the run's keys differ turns from 0 to 1;
@@ -190,15 +152,6 @@ double TriangleTree::BoxDistance2(const Node& node, const Vec3& p) const
   return sum;
 }
 
-double TriangleTree::SlotDistance2(const Vec3& p, const Slot& slot) const
-{
-  TriangleFeature where;
-  Vec3 x;
-  return TriangleDistance2(p, Points[static_cast<size_t>(slot.Corner[0])],
-    Points[static_cast<size_t>(slot.Corner[1])], Points[static_cast<size_t>(slot.Corner[2])],
-    (slot.Tag & 0x80000000u) != 0, where, x);
-}
-
 std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2, std::int32_t hint) const
 {
   if (Nodes.empty() || !(BoxDistance2(Nodes[0], p) <= bound2))
@@ -225,16 +178,8 @@ std::int32_t TriangleTree::Nearest(const Vec3& p, double& bound2, std::int32_t h
     {
       for (std::int32_t s = n.Index; s < n.Index + n.Count; ++s)
       {
-        const Slot& slot = Slots[static_cast<size_t>(s)];
-        const double d2 = SlotDistance2(p, slot);
-        const std::int32_t id = static_cast<std::int32_t>(slot.Tag & 0x7fffffffu);
-        // Of triangles at the same distance, the lowest: the answer does not
-        // depend on the tree's shape.
-        if (d2 < bound2 || (d2 == bound2 && found >= 0 && id < found))
-        {
-          bound2 = d2;
-          found = id;
-        }
+        const TriangleSlot& slot = Slots[static_cast<size_t>(s)];
+        TakeNearer(slot.Distance2(Points, p), slot.Id(), bound2, found);
       }
     }
     else

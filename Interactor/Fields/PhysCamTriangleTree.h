@@ -16,6 +16,7 @@
 #define PhysCamTriangleTree_h
 
 #include "PhysCamDistanceField.h"
+#include "PhysCamTriangleDistance.h"
 
 #include <cstdint>
 #include <vector>
@@ -51,21 +52,15 @@ private:
     std::int32_t Index; // an inner node: its second child (the first is next); a leaf: its first slot
     std::int32_t Count; // a leaf: its triangles (0: an inner node)
   };
-  struct Slot // 16 bytes: the corners are read from the mesh's points
-  {
-    std::int32_t Corner[3];
-    std::uint32_t Tag; // the triangle's id, and bit 31 when it is degenerate
-  };
 
   std::int32_t Build(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& keys,
     int depth);
   double BoxDistance2(const Node& node, const Vec3& p) const;
 
-  double SlotDistance2(const Vec3& p, const Slot& slot) const;
 
   const std::vector<Vec3>& Points;
   std::vector<Node> Nodes;
-  std::vector<Slot> Slots;      // the triangles in the curve's order
+  std::vector<TriangleSlot> Slots;      // the triangles in the curve's order
 };
 
 } // namespace fields
