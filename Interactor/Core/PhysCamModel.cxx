@@ -56,6 +56,12 @@ std::string Model::SetParameters(const ModelParameters& p)
     ? CapsuleOffsets(this->Params.CollisionRadius, this->Params.EyeHeight, this->Params.StepHeight,
         this->Params.WorldUp)
     : std::vector<Vec3>{ Vec3{} };
+  this->SphereSpacing = 0.0;
+  for (std::size_t i = 1; i < this->BodyShape.Offsets.size(); ++i)
+  {
+    this->SphereSpacing = std::max(
+      this->SphereSpacing, Norm(this->BodyShape.Offsets[i] - this->BodyShape.Offsets[i - 1]));
+  }
   this->FloorMeasured = false;
   return {};
 }
@@ -430,15 +436,10 @@ double Model::MeasureFloor() const
   const Vec3& eye = this->Position;
   if (this->LowestKnown && at.x == eye.x && at.y == eye.y && at.z == eye.z && column.size() > 1)
   {
-    double spacing = 0.0;
-    for (std::size_t i = 1; i < column.size(); ++i)
-    {
-      spacing = std::max(spacing, Norm(column[i] - column[i - 1]));
-    }
     const double steepest = field.GetSteepest();
     const double lowest = Norm(column.back());
     if (std::isfinite(steepest) && lowest < reach &&
-      this->Lowest - 0.5 * spacing * steepest >= threshold + 1e-6 * p.CollisionRadius)
+      this->Lowest - 0.5 * this->SphereSpacing * steepest >= threshold + 1e-6 * p.CollisionRadius)
     {
       from = lowest;
     }

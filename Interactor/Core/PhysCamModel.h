@@ -336,6 +336,7 @@ private:
 
   std::shared_ptr<const ScalarField> Collision;
   Body BodyShape;
+  double SphereSpacing = 0.0; // the most between two neighbouring spheres' centres
   bool InContact = false;
   Vec3 ContactNormal;
   // The clearance, computed when first asked for after a step (from the
