@@ -6,7 +6,9 @@
 #include "PhysCamMemory.h"
 #include "PhysCamParameters.h"
 
+#include "vtkArrayDispatch.h"
 #include "vtkCommunicator.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
@@ -145,6 +147,47 @@ int vtkVolumeProximityField::RequestData(
 // level, the boundary, the distances; the values are AddProximityArrays'.
 struct vtkVolumeProximityFieldPasses
 {
+  // Calls visit(n, value) on the first count values of the one-component
+  // scalars, in order, while it returns true: read as their own type where
+  // VTK's dispatch knows the array, else through GetComponent.
+  template <typename Visit>
+  static void VisitValues(vtkDataArray* scalars, vtkIdType count, Visit&& visit)
+  {
+    const auto typed = [count, &visit](auto* array)
+    {
+      vtkIdType n = 0;
+      for (const auto value : vtk::DataArrayValueRange<1>(array, 0, count))
+      {
+        if (!visit(n++, static_cast<double>(value)))
+        {
+          return;
+        }
+      }
+    };
+    if (!vtkArrayDispatch::Dispatch::Execute(scalars, typed))
+    {
+      for (vtkIdType n = 0; n < count && visit(n, scalars->GetComponent(n, 0)); ++n)
+      {
+      }
+    }
+  }
+
+  // x·2^-e as std::ldexp(x, -e) gives it: a product by the power of two
+  // when that is a normal double (one rounding either way), else ldexp.
+  struct Scaling
+  {
+    explicit Scaling(int e)
+      : E(e)
+      , Product(e > -1000 && e < 1000)
+      , Factor(std::ldexp(1.0, -e))
+    {
+    }
+    double Of(double x) const { return this->Product ? x * this->Factor : std::ldexp(x, -this->E); }
+    int E;
+    bool Product;
+    double Factor;
+  };
+
   // One ComputeField's piece of the volume, the whole volume, the processes.
   struct Run
   {
@@ -172,7 +215,8 @@ struct vtkVolumeProximityFieldPasses
         const double o = this->Opacity->GetValue(value);
         value = std::isfinite(o) ? o : 0.0;
       }
-      return static_cast<float>(std::ldexp(value, -this->E) - std::ldexp(this->Less, -this->E));
+      const Scaling scaling(this->E);
+      return static_cast<float>(scaling.Of(value) - scaling.Of(this->Less));
     }
 
     // Whether here is true on any process (MAX_OP) and the value reduced
@@ -306,20 +350,26 @@ struct vtkVolumeProximityFieldPasses
     }
     low = std::numeric_limits<double>::infinity();
     high = -std::numeric_limits<double>::infinity();
-    for (vtkIdType n = 0; bad.empty() && n < count; ++n)
+    if (bad.empty() && count > 0)
     {
-      const double v = scalars->GetComponent(n, 0);
-      if (!std::isfinite(v))
-      {
-        // Named by its index in the whole volume.
-        const vtkIdType i = n % dims[0] + piece[0];
-        const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
-        const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
-        bad = "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) +
-          ", " + std::to_string(k) + ") is " + physcam::FormatExact(v) + ": values must be finite";
-      }
-      low = std::min(low, v);
-      high = std::max(high, v);
+      VisitValues(scalars, count,
+        [&](vtkIdType n, double v)
+        {
+          if (std::isfinite(v))
+          {
+            low = std::min(low, v);
+            high = std::max(high, v);
+            return true;
+          }
+          // Named by its index in the whole volume.
+          const vtkIdType i = n % dims[0] + piece[0];
+          const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
+          const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
+          bad = "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) +
+            ", " + std::to_string(k) + ") is " + physcam::FormatExact(v) +
+            ": values must be finite";
+          return false;
+        });
     }
     return bad;
   }
@@ -341,8 +391,6 @@ struct vtkVolumeProximityFieldPasses
     // no longer lost in the float (their levels were all 0, and everything
     // visible) nor values of 1e300 made infinite.
     level.assign(static_cast<size_t>(count), 0.0f);
-    const auto scaled = [](double value, double less, int e)
-    { return static_cast<float>(std::ldexp(value, -e) - std::ldexp(less, -e)); };
     if (f.GetUseIsoValue())
     {
       if (!(f.IsoValue > low && f.IsoValue <= high))
@@ -359,21 +407,27 @@ struct vtkVolumeProximityFieldPasses
       run.Opacity = nullptr;
       run.Less = f.IsoValue;
       run.E = e;
-      for (vtkIdType n = 0; n < count; ++n)
-      {
-        level[static_cast<size_t>(n)] = scaled(scalars->GetComponent(n, 0), f.IsoValue, e);
-      }
+      const Scaling scaling(e);
+      const double less = scaling.Of(f.IsoValue);
+      VisitValues(scalars, count,
+        [&](vtkIdType n, double v)
+        {
+          level[static_cast<size_t>(n)] = static_cast<float>(scaling.Of(v) - less);
+          return true;
+        });
     }
     else
     {
       double largest = 0.0;
       std::vector<double> opacity(static_cast<size_t>(count));
-      for (vtkIdType n = 0; n < count; ++n)
-      {
-        const double o = f.OpacityFunction->GetValue(scalars->GetComponent(n, 0));
-        opacity[static_cast<size_t>(n)] = std::isfinite(o) ? o : 0.0;
-        largest = std::max(largest, opacity[static_cast<size_t>(n)]);
-      }
+      VisitValues(scalars, count,
+        [&](vtkIdType n, double v)
+        {
+          const double o = f.OpacityFunction->GetValue(v);
+          opacity[static_cast<size_t>(n)] = std::isfinite(o) ? o : 0.0;
+          largest = std::max(largest, opacity[static_cast<size_t>(n)]);
+          return true;
+        });
       largest = run.Reduce(largest, vtkCommunicator::MAX_OP);
       if (!(largest > 0.0))
       {
@@ -387,11 +441,14 @@ struct vtkVolumeProximityFieldPasses
       run.Opacity = f.OpacityFunction;
       run.Less = threshold;
       run.E = e;
+      const Scaling scaling(e);
+      const double less = scaling.Of(threshold);
       bool any = false, all = true;
       for (vtkIdType n = 0; n < count; ++n)
       {
         const double l = opacity[static_cast<size_t>(n)] - threshold;
-        level[static_cast<size_t>(n)] = scaled(opacity[static_cast<size_t>(n)], threshold, e);
+        level[static_cast<size_t>(n)] =
+          static_cast<float>(scaling.Of(opacity[static_cast<size_t>(n)]) - less);
         any = any || l >= 0.0;
         all = all && l >= 0.0;
       }

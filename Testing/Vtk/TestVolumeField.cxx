@@ -11,7 +11,11 @@
 #include "vtkPhysCamImageField.h"
 #include "vtkVolumeProximityField.h"
 
+#include "vtkBitArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkLongLongArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -20,7 +24,10 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkShortArray.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 
 #include <gtest/gtest.h>
 
@@ -613,6 +620,110 @@ TEST(VolumeField, ValuesBeyondFloatsKeepTheirBoundary)
     SCOPED_TRACE(factor);
     CheckBall(ball, field->GetOutput());
   }
+}
+
+// The volume's values are read as their own type, whatever it is, or through
+// GetComponent when VTK's dispatch does not know the array (a bit array):
+// the ball's values in tenths (-125 to 120: the boundary is at 0.5 tenth)
+// held in each type (offset for the unsigned ones, their iso-value with them)
+// give the field of the same values in doubles, to the bit; a value that is not finite in a float array is
+// refused with its place.
+template <typename Array>
+vtkSmartPointer<vtkDataArray> RoundedBall(const Ball& ball, double offset)
+{
+  vtkDataArray* given = ball.Image->GetPointData()->GetScalars();
+  auto values = vtkSmartPointer<Array>::New();
+  values->SetName("density");
+  values->SetNumberOfValues(given->GetNumberOfTuples());
+  for (vtkIdType n = 0; n < given->GetNumberOfTuples(); ++n)
+  {
+    const double tenths = std::round(10.0 * given->GetTuple1(n));
+    values->SetTuple1(n, std::min(120.0, std::max(-125.0, tenths)) + offset);
+  }
+  return values;
+}
+
+vtkSmartPointer<vtkFloatArray> FieldOf(const Ball& ball, vtkDataArray* values, double iso)
+{
+  vtkNew<vtkImageData> image;
+  image->CopyStructure(ball.Image);
+  image->GetPointData()->SetScalars(values);
+  vtkNew<vtkVolumeProximityField> field;
+  field->SetInputData(image);
+  field->SetIsoValue(iso);
+  ErrorCapture errors(field);
+  field->Update();
+  EXPECT_EQ(errors.Count(), 0u) << values->GetClassName() << ": " << errors.Last();
+  auto distances = vtkSmartPointer<vtkFloatArray>::New();
+  vtkDataArray* d = field->GetOutput()->GetPointData()->GetArray("Distance");
+  if (d)
+  {
+    distances->DeepCopy(d);
+  }
+  return distances;
+}
+
+TEST(VolumeField, EveryScalarTypeGivesTheFieldOfItsValues)
+{
+  Ball ball;
+  const auto expected = FieldOf(ball, RoundedBall<vtkDoubleArray>(ball, 0.0), 0.5);
+  ASSERT_EQ(expected->GetNumberOfTuples(), ball.Image->GetNumberOfPoints());
+  const std::vector<std::pair<vtkSmartPointer<vtkDataArray>, double>> typed = {
+    { RoundedBall<vtkFloatArray>(ball, 0.0), 0.5 },
+    { RoundedBall<vtkShortArray>(ball, 0.0), 0.5 },
+    { RoundedBall<vtkIntArray>(ball, 0.0), 0.5 },
+    { RoundedBall<vtkLongLongArray>(ball, 0.0), 0.5 },
+    { RoundedBall<vtkUnsignedShortArray>(ball, 1000.0), 1000.5 },
+    { RoundedBall<vtkUnsignedCharArray>(ball, 130.0), 130.5 },
+  };
+  for (const auto& values : typed)
+  {
+    SCOPED_TRACE(values.first->GetClassName());
+    const auto distances = FieldOf(ball, values.first, values.second);
+    ASSERT_EQ(distances->GetNumberOfTuples(), expected->GetNumberOfTuples());
+    vtkIdType differing = 0;
+    for (vtkIdType n = 0; n < expected->GetNumberOfTuples(); ++n)
+    {
+      differing += distances->GetValue(n) == expected->GetValue(n) ? 0 : 1;
+    }
+    EXPECT_EQ(differing, 0);
+  }
+  // A bit array: visible where the ball's value is positive.
+  vtkNew<vtkBitArray> bits;
+  vtkNew<vtkDoubleArray> same;
+  vtkDataArray* given = ball.Image->GetPointData()->GetScalars();
+  bits->SetNumberOfValues(given->GetNumberOfTuples());
+  same->SetNumberOfValues(given->GetNumberOfTuples());
+  for (vtkIdType n = 0; n < given->GetNumberOfTuples(); ++n)
+  {
+    bits->SetValue(n, given->GetTuple1(n) > 0.0 ? 1 : 0);
+    same->SetValue(n, given->GetTuple1(n) > 0.0 ? 1.0 : 0.0);
+  }
+  const auto fromBits = FieldOf(ball, bits, 0.5);
+  const auto fromDoubles = FieldOf(ball, same, 0.5);
+  ASSERT_EQ(fromBits->GetNumberOfTuples(), fromDoubles->GetNumberOfTuples());
+  ASSERT_EQ(fromBits->GetNumberOfTuples(), ball.Image->GetNumberOfPoints());
+  for (vtkIdType n = 0; n < fromBits->GetNumberOfTuples(); ++n)
+  {
+    ASSERT_EQ(fromBits->GetValue(n), fromDoubles->GetValue(n)) << n;
+  }
+  // The first value that is not finite, in a float array, is named.
+  auto floats = RoundedBall<vtkFloatArray>(ball, 0.0);
+  const int dims[3] = { 41, 37, 45 };
+  const vtkIdType at = 5 + dims[0] * (7 + dims[1] * 9);
+  floats->SetTuple1(at, std::numeric_limits<double>::infinity());
+  floats->SetTuple1(at + 100, std::numeric_limits<double>::quiet_NaN());
+  vtkNew<vtkImageData> image;
+  image->CopyStructure(ball.Image);
+  image->GetPointData()->SetScalars(floats);
+  vtkNew<vtkVolumeProximityField> field;
+  field->SetInputData(image);
+  field->SetIsoValue(0.5);
+  ErrorCapture errors(field);
+  field->Update();
+  ASSERT_EQ(errors.Count(), 1u);
+  EXPECT_NE(errors.Last().find("the volume's value at point (5, 7, 9) is inf"), std::string::npos)
+    << errors.Last();
 }
 
 // Inside a hollow sphere. The boundary is the iso-surface of the sampled
