@@ -119,22 +119,25 @@ void CellBins::Fill(const TriangleMesh& mesh, const std::vector<std::uint64_t>& 
   }
 }
 
-// The cells within the band of a grid point, nearest first.
+// The cells within the band of a block's grid points (i .. i + 1, j .. j +
+// 1, k .. k + 1), as offsets from (i, j, k), nearest first.
 void CellBins::Order(double band, double slack)
 {
+  constexpr int span = 1;
+  std::vector<Offset>& near = this->Near;
   const Vec3& s = this->Cells.Spacing;
-  // Cell i + d
-  // spans [i + d, i + d + 1] along its axis, d·s away for d >= 1, (-d - 1)·s
-  // for d <= -2, and 0 for d = 0 and -1; less the reach out of each cell.
+  // Cell i + d spans [i + d, i + d + 1] along its axis: (d - span)·s beyond
+  // the last point for d > span, (-d - 1)·s before the first for d <= -2,
+  // and 0 between; less the reach out of each cell.
   int radius[3];
   for (int a = 0; a < 3; ++a)
   {
-    radius[a] = static_cast<int>(std::ceil((band + slack) / s[a])) + 2;
+    radius[a] = static_cast<int>(std::ceil((band + slack) / s[a])) + 2 + span;
   }
   const double band2 = band * band * (1.0 + 1e-9) + std::numeric_limits<double>::min();
   const auto gap = [&](int d, int a)
   {
-    const double cells = d >= 1 ? d : (d <= -2 ? -d - 1 : 0);
+    const double cells = d > span ? d - span : (d <= -2 ? -d - 1 : 0);
     const double g = std::max(0.0, cells * s[a] - slack);
     return g * g;
   };
@@ -147,12 +150,12 @@ void CellBins::Order(double band, double slack)
         const double min2 = gap(i, 0) + gap(j, 1) + gap(k, 2);
         if (min2 <= band2)
         {
-          this->Near.push_back({ { i, j, k }, min2 });
+          near.push_back({ { i, j, k }, min2 });
         }
       }
     }
   }
-  std::stable_sort(this->Near.begin(), this->Near.end(),
+  std::stable_sort(near.begin(), near.end(),
     [](const Offset& a, const Offset& b) { return a.Min2 < b.Min2; });
 }
 
@@ -184,7 +187,11 @@ CellBins::CellBins(
   {
     return;
   }
-  RadixSort(keys, ids);
+  // A contour's triangles come cell after cell, already in order.
+  if (!std::is_sorted(keys.begin(), keys.end()))
+  {
+    RadixSort(keys, ids);
+  }
   std::size_t occupied = 0;
   for (std::size_t n = 0; n < count; ++n)
   {
@@ -199,16 +206,34 @@ CellBins::CellBins(
   this->Ready = true;
 }
 
-std::int32_t CellBins::Nearest(int i, int j, int k, double& bound2, std::int32_t hint) const
+void CellBins::NearestOfBlock(
+  int i, int j, int k, int count, const Vec3* p, double* bound2, std::int32_t* found) const
 {
-  const Vec3 p = this->Cells.Point(i, j, k);
-  std::int32_t found = hint;
   const std::int64_t P0 = this->Padded[0];
   const std::int64_t P1 = this->Padded[1];
   const std::int64_t P2 = this->Padded[2];
+  // The points by axis, eight lanes of which the missing ones never look
+  // (a bound below any distance), and the block's box.
+  double x[3][8];
+  double look2[8];
+  double lo[3] = { p[0].x, p[0].y, p[0].z };
+  double hi[3] = { p[0].x, p[0].y, p[0].z };
+  for (int m = 0; m < 8; ++m)
+  {
+    const Vec3& q = p[m < count ? m : 0];
+    for (int a = 0; a < 3; ++a)
+    {
+      x[a][m] = q[a];
+      lo[a] = std::min(lo[a], q[a]);
+      hi[a] = std::max(hi[a], q[a]);
+    }
+    look2[m] = m < count ? bound2[m] : -1.0;
+  }
+  // The farthest any point of the block still looks.
+  double reach2 = *std::max_element(look2, look2 + 8);
   for (const Offset& near : this->Near)
   {
-    if (near.Min2 > bound2)
+    if (near.Min2 > reach2)
     {
       break;
     }
@@ -229,24 +254,50 @@ std::int32_t CellBins::Nearest(int i, int j, int k, double& bound2, std::int32_t
     const std::uint32_t rank = this->Before[static_cast<size_t>(cell >> 6)] +
       static_cast<std::uint32_t>(Ones(word & (bit - 1)));
     const float* box = &this->Box[6 * static_cast<size_t>(rank)];
-    double outside2 = 0.0;
+    const double low[3] = { box[0], box[1], box[2] };
+    const double high[3] = { box[3], box[4], box[5] };
+    // The gap between the triangles' box and the block's, then each point's.
+    double gap2 = 0.0;
     for (int a = 0; a < 3; ++a)
     {
-      const double out =
-        std::max(0.0, std::max(static_cast<double>(box[a]) - p[a], p[a] - static_cast<double>(box[3 + a])));
-      outside2 += out * out;
+      const double out = std::max(0.0, std::max(low[a] - hi[a], lo[a] - high[a]));
+      gap2 += out * out;
     }
-    if (outside2 > bound2)
+    if (gap2 > reach2)
     {
       continue;
     }
-    for (std::uint32_t s = this->Start[rank]; s < this->Start[rank + 1]; ++s)
+    double outside2[8];
+    for (int m = 0; m < 8; ++m)
     {
-      const TriangleSlot& slot = this->Slots[s];
-      TakeNearer(slot.Distance2(this->Points, p), slot.Id(), bound2, found);
+      double sum = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double out = std::max(0.0, std::max(low[a] - x[a][m], x[a][m] - high[a]));
+        sum += out * out;
+      }
+      outside2[m] = sum;
+    }
+    bool closer = false;
+    for (int m = 0; m < count; ++m)
+    {
+      if (outside2[m] > look2[m])
+      {
+        continue;
+      }
+      for (std::uint32_t s = this->Start[rank]; s < this->Start[rank + 1]; ++s)
+      {
+        const TriangleSlot& slot = this->Slots[s];
+        TakeNearer(slot.Distance2(this->Points, p[m]), slot.Id(), look2[m], found[m]);
+      }
+      closer = true;
+    }
+    if (closer)
+    {
+      reach2 = *std::max_element(look2, look2 + 8);
     }
   }
-  return found;
+  std::copy(look2, look2 + count, bound2);
 }
 
 } // namespace fields

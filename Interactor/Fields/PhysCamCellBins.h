@@ -5,12 +5,14 @@
 // A surface contoured from the grid's own values (a volume's boundary) puts
 // each triangle in one cell, and a fine mesh puts it within a fraction of a
 // cell of its centroid's. Then the triangles near a grid point are those of
-// the cells near it, and a search visits the cells in the order of their
-// distance to the point, up to the nearest triangle found: each cell's
-// distance, less how far any triangle reaches out of its cell, bounds the
-// distance to every triangle in it. The cells that hold triangles are one bit
-// each, and the bits before each word are counted, so a cell's triangles are
-// found with no table over the empty cells: about 0.2 bytes a cell, 24 an
+// the cells near it. A search serves a block of 2³ points: it visits the
+// cells in the order of their distance to the block, up to the farthest of
+// the points' nearest triangles found so far: each cell's distance, less how
+// far any triangle reaches out of its cell, bounds the distance to every
+// triangle in it. A point reads a cell's triangles only when the box of
+// them is nearer than its own nearest. The cells that hold triangles are one
+// bit each, and the bits before each word are counted, so a cell's triangles
+// are found with no table over the empty cells: about 0.2 bytes a cell, 24 an
 // occupied cell (its triangles' box, which a search tries before them) and
 // 16 a triangle.
 #ifndef PhysCamCellBins_h
@@ -43,14 +45,24 @@ public:
 
   bool Binned() const { return this->Ready; }
 
-  /// The triangle nearest to grid point (i, j, k) among those nearer than
-  /// sqrt(bound2) (at most the band), and its squared distance in bound2
-  /// (unchanged, and hint returned, when none is): of triangles at the same
-  /// distance, the lowest, as TriangleTree::Nearest.
-  std::int32_t Nearest(int i, int j, int k, double& bound2, std::int32_t hint) const;
+  /// The cells that hold triangles, and the box of cell c's triangles
+  /// (lowest corner, then highest; floats rounded outward): c from 0 to
+  /// OccupiedCells() - 1.
+  std::size_t OccupiedCells() const { return this->Start.empty() ? 0 : this->Start.size() - 1; }
+  const float* CellBox(std::size_t c) const { return &this->Box[6 * c]; }
+
+  /// The nearest triangles to count (at most 8) grid points p of the block
+  /// of 2³ points whose first is (i, j, k): for each p[m], the triangle
+  /// nearer than sqrt(bound2[m]) (at most the band) in found[m] and its
+  /// squared distance in bound2[m], both unchanged when there is none (found[m]
+  /// then keeps its hint, or -1); of triangles at the same distance, the
+  /// lowest, as TriangleTree::Nearest. One walk over the cells near the block
+  /// serves all its points, up to the farthest nearest triangle among them.
+  void NearestOfBlock(int i, int j, int k, int count, const Vec3* p, double* bound2,
+    std::int32_t* found) const;
 
 private:
-  struct Offset // a cell from a grid point, and its least squared distance
+  struct Offset // a cell from a block's first point, and its least squared distance to the block
   {
     int D[3];
     double Min2;
@@ -71,7 +83,7 @@ private:
   std::vector<std::uint32_t> Start;       // each occupied cell's first slot, and the end
   std::vector<float> Box;                 // each occupied cell's triangles' box (6 floats, outward)
   std::vector<TriangleSlot> Slots;                // by cell
-  std::vector<Offset> Near;               // by their distance
+  std::vector<Offset> Near;               // from a block of 2³ points, by their distance
 };
 
 } // namespace fields

@@ -284,11 +284,70 @@ private:
   std::vector<std::atomic<std::uint64_t>> Words;
 };
 
+// The blocks (lo .. hi on each axis) whose points' box the box (mn, mx) grown
+// by the band reaches, false when none; the grown box's coordinates are
+// clamped to the grid in double before any conversion to int.
+bool BlocksReached(const Grid& grid, double band, const double mn[3], const double mx[3],
+  int lo[3], int hi[3])
+{
+  const Vec3& o = grid.Origin;
+  const Vec3& s = grid.Spacing;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double first = std::max(0.0, std::ceil((mn[a] - band - o[a]) / s[a]));
+    const double last = std::min(
+      static_cast<double>(grid.Dimensions[a] - 1), std::floor((mx[a] + band - o[a]) / s[a]));
+    if (!(first <= last))
+    {
+      return false;
+    }
+    lo[a] = static_cast<int>(first) / Block;
+    hi[a] = static_cast<int>(last) / Block;
+  }
+  return true;
+}
+
+// Marks the blocks of lo .. hi whose points' box comes within sqrt(reach2)
+// of the box (mn, mx): not the corners of the grown box, which no point of
+// the band reaches.
+void MarkNearBox(Blocks& marked, const Grid& grid, const int blocks[3], double reach2,
+  const double mn[3], const double mx[3], const int lo[3], const int hi[3])
+{
+  const Vec3& o = grid.Origin;
+  const Vec3& s = grid.Spacing;
+  const auto gap = [&](int a, int b)
+  {
+    const double first = o[a] + s[a] * (Block * b);
+    const double last = o[a] + s[a] * std::min(Block * b + Block - 1, grid.Dimensions[a] - 1);
+    const double out = std::max(0.0, std::max(first - mx[a], mn[a] - last));
+    return out * out;
+  };
+  for (int k = lo[2]; k <= hi[2]; ++k)
+  {
+    const double gk = gap(2, k);
+    for (int j = lo[1]; j <= hi[1]; ++j)
+    {
+      const double gjk = gk + gap(1, j);
+      if (!(gjk <= reach2))
+      {
+        continue;
+      }
+      const std::int64_t row = (static_cast<std::int64_t>(k) * blocks[1] + j) * blocks[0];
+      for (int i = lo[0]; i <= hi[0]; ++i)
+      {
+        if (gjk + gap(0, i) <= reach2)
+        {
+          marked.Mark(row + i);
+        }
+      }
+    }
+  }
+}
+
 Blocks MarkBandBlocks(
   const TriangleMesh& mesh, const Grid& grid, double band, const int blocks[3], int threads)
 {
   Blocks marked(static_cast<std::int64_t>(blocks[0]) * blocks[1] * blocks[2]);
-  const Vec3& o = grid.Origin;
   const Vec3& s = grid.Spacing;
   const double blockSize = Block * std::min(s.x, std::min(s.y, s.z));
   const double piece2 = blockSize * blockSize;
@@ -308,22 +367,16 @@ Blocks MarkBandBlocks(
         {
           const Piece piece = pieces.back();
           pieces.pop_back();
+          double mn[3];
+          double mx[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            mn[a] = std::min(piece[0][a], std::min(piece[1][a], piece[2][a]));
+            mx[a] = std::max(piece[0][a], std::max(piece[1][a], piece[2][a]));
+          }
           int lo[3];
           int hi[3];
-          bool inside = true;
-          for (int a = 0; a < 3 && inside; ++a)
-          {
-            const double mn = std::min(piece[0][a], std::min(piece[1][a], piece[2][a])) - band;
-            const double mx = std::max(piece[0][a], std::max(piece[1][a], piece[2][a])) + band;
-            // In double, clamped to the grid before any conversion to int.
-            const double first = std::max(0.0, std::ceil((mn - o[a]) / s[a]));
-            const double last =
-              std::min(static_cast<double>(grid.Dimensions[a] - 1), std::floor((mx - o[a]) / s[a]));
-            inside = first <= last;
-            lo[a] = inside ? static_cast<int>(first) / Block : 0;
-            hi[a] = inside ? static_cast<int>(last) / Block : -1;
-          }
-          if (!inside)
+          if (!BlocksReached(grid, band, mn, mx, lo, hi))
           {
             continue;
           }
@@ -347,53 +400,73 @@ Blocks MarkBandBlocks(
             pieces.push_back(two);
             continue;
           }
-          // The blocks whose points' box comes within the band of the
-          // piece's box: not the corners of the grown box, which no point of
-          // the band reaches.
-          const auto gap = [&](int a, int b)
-          {
-            const double first = o[a] + s[a] * (Block * b);
-            const double last = o[a] + s[a] * std::min(Block * b + Block - 1, grid.Dimensions[a] - 1);
-            const double mn = std::min(piece[0][a], std::min(piece[1][a], piece[2][a]));
-            const double mx = std::max(piece[0][a], std::max(piece[1][a], piece[2][a]));
-            const double out = std::max(0.0, std::max(first - mx, mn - last));
-            return out * out;
-          };
-          for (int k = lo[2]; k <= hi[2]; ++k)
-          {
-            const double gk = gap(2, k);
-            for (int j = lo[1]; j <= hi[1]; ++j)
-            {
-              const double gjk = gk + gap(1, j);
-              if (!(gjk <= reach2))
-              {
-                continue;
-              }
-              const std::int64_t row = (static_cast<std::int64_t>(k) * blocks[1] + j) * blocks[0];
-              for (int i = lo[0]; i <= hi[0]; ++i)
-              {
-                if (gjk + gap(0, i) <= reach2)
-                {
-                  marked.Mark(row + i);
-                }
-              }
-            }
-          }
+          MarkNearBox(marked, grid, blocks, reach2, mn, mx, lo, hi);
         }
       }
     });
   return marked;
 }
 
-// The exact band: every grid point in a marked block gets the exact distance
-// to the nearest triangle and which one it is, when that is within the band
-// (the others are left to the far tier). The grid is walked in tiles of Tile³
-// points, rows of tiles shared over the threads; each point first tries the
-// triangle its predecessor in the tile found, which bounds its search
-// (search: the cell bins' or the tree's) from the start, and neighbouring
-// points read the same cells or the same part of the tree.
-template <typename Search>
-bool ExactBand(const fields::MeshTriangles& triangles, const Search& search, const Grid& grid,
+// The same blocks, or a few more, from the cell bins: a cell's box holds its
+// triangles, and there are about half as many occupied cells as triangles.
+Blocks MarkBandBlocks(
+  const fields::CellBins& bins, const Grid& grid, double band, const int blocks[3], int threads)
+{
+  Blocks marked(static_cast<std::int64_t>(blocks[0]) * blocks[1] * blocks[2]);
+  const double reach2 = band * band * (1.0 + 1e-9);
+  Parallel(threads, static_cast<std::int64_t>(bins.OccupiedCells()),
+    [&](int, std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t c = begin; c < end; ++c)
+      {
+        const float* box = bins.CellBox(static_cast<std::size_t>(c));
+        const double mn[3] = { box[0], box[1], box[2] };
+        const double mx[3] = { box[3], box[4], box[5] };
+        int lo[3];
+        int hi[3];
+        if (BlocksReached(grid, band, mn, mx, lo, hi))
+        {
+          MarkNearBox(marked, grid, blocks, reach2, mn, mx, lo, hi);
+        }
+      }
+    });
+  return marked;
+}
+
+// Calls row(r) for every r from 0 to rows - 1 on the threads, handing the
+// rows out one at a time, so that a thread that meets more of the band, or
+// less of the machine, does not hold the others; thread 0 reports the
+// progress. False when progress asked to stop.
+template <typename Row>
+bool ForEachRow(int threads, std::int64_t rows, const std::function<bool(double)>& progress,
+  const Row& row)
+{
+  std::atomic<std::int64_t> next{ 0 };
+  std::atomic<bool> aborted{ false };
+  Parallel(threads, threads,
+    [&](int t, std::int64_t, std::int64_t)
+    {
+      for (std::int64_t r = next++; r < rows && !aborted.load(std::memory_order_relaxed);
+           r = next++)
+      {
+        if (t == 0 && progress && r > 0 && !progress(static_cast<double>(r) / rows))
+        {
+          aborted = true;
+          return;
+        }
+        row(r);
+      }
+    });
+  return !aborted;
+}
+
+// The exact band from the tree: every grid point in a marked block gets the
+// exact distance to the nearest triangle and which one it is, when that is
+// within the band (the others are left to the far tier). The grid is walked
+// in tiles of Tile³ points, a row of tiles at a time; each point first tries
+// the triangle its predecessor in the tile found, which bounds its search
+// from the start, and neighbouring points read the same part of the tree.
+bool ExactBand(const fields::MeshTriangles& triangles, const TriangleTree& tree, const Grid& grid,
   double band, const Blocks& marked, const int blocks[3], int threads,
   const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
 {
@@ -401,68 +474,116 @@ bool ExactBand(const fields::MeshTriangles& triangles, const Search& search, con
   const int* dims = grid.Dimensions;
   const int tiles[3] = { (dims[0] + Tile - 1) / Tile, (dims[1] + Tile - 1) / Tile,
     (dims[2] + Tile - 1) / Tile };
-  const std::int64_t tileRows = static_cast<std::int64_t>(tiles[1]) * tiles[2];
   // A hair over the band, so that a point at exactly the band is in it.
   const double band2 = band * band * (1.0 + 1e-12) + std::numeric_limits<double>::min();
-  std::atomic<bool> aborted{ false };
-  Parallel(threads, tileRows,
-    [&](int t, std::int64_t begin, std::int64_t end)
+  return ForEachRow(threads, static_cast<std::int64_t>(tiles[1]) * tiles[2], progress,
+    [&](std::int64_t tileRow)
     {
-      for (std::int64_t tileRow = begin; tileRow < end; ++tileRow)
+      const int j0 = static_cast<int>(tileRow % tiles[1]) * Tile;
+      const int k0 = static_cast<int>(tileRow / tiles[1]) * Tile;
+      for (int i0 = 0; i0 < dims[0]; i0 += Tile)
       {
-        if (aborted.load(std::memory_order_relaxed))
+        std::int32_t previous = -1;
+        for (int k = k0; k < std::min(dims[2], k0 + Tile); ++k)
         {
-          return;
-        }
-        if (t == 0 && progress && tileRow > begin &&
-          !progress(static_cast<double>(tileRow - begin) / (end - begin)))
-        {
-          aborted = true;
-          return;
-        }
-        const int j0 = static_cast<int>(tileRow % tiles[1]) * Tile;
-        const int k0 = static_cast<int>(tileRow / tiles[1]) * Tile;
-        for (int i0 = 0; i0 < dims[0]; i0 += Tile)
-        {
-          std::int32_t previous = -1;
-          for (int k = k0; k < std::min(dims[2], k0 + Tile); ++k)
+          for (int j = j0; j < std::min(dims[1], j0 + Tile); ++j)
           {
-            for (int j = j0; j < std::min(dims[1], j0 + Tile); ++j)
+            const std::int64_t blockRow = ((k / Block) * blocks[1] + j / Block) * blocks[0];
+            for (int i = i0; i < std::min(dims[0], i0 + Tile); ++i)
             {
-              const std::int64_t blockRow = ((k / Block) * blocks[1] + j / Block) * blocks[0];
-              for (int i = i0; i < std::min(dims[0], i0 + Tile); ++i)
+              if (!marked.Marked(blockRow + i / Block))
               {
-                if (!marked.Marked(blockRow + i / Block))
+                continue;
+              }
+              const Vec3 p = grid.Point(i, j, k);
+              double best2 = band2;
+              std::int32_t found = -1;
+              const std::int64_t n = (static_cast<std::int64_t>(k) * dims[1] + j) * dims[0] + i;
+              if (previous >= 0)
+              {
+                const double d2 = triangles.Distance2(p, previous);
+                if (d2 < best2)
                 {
-                  continue;
+                  best2 = d2;
+                  found = previous;
                 }
-                const Vec3 p = grid.Point(i, j, k);
-                double best2 = band2;
-                std::int32_t found = -1;
-                const std::int64_t n = (static_cast<std::int64_t>(k) * dims[1] + j) * dims[0] + i;
-                if (previous >= 0)
-                {
-                  const double d2 = triangles.Distance2(p, previous);
-                  if (d2 < best2)
-                  {
-                    best2 = d2;
-                    found = previous;
-                  }
-                }
-                found = search(i, j, k, p, best2, found);
-                previous = found >= 0 ? found : previous;
-                if (found >= 0)
-                {
-                  distance[n] = static_cast<float>(std::sqrt(best2));
-                  nearest[static_cast<size_t>(n)] = found;
-                }
+              }
+              found = tree.Nearest(p, best2, found);
+              previous = found >= 0 ? found : previous;
+              if (found >= 0)
+              {
+                distance[n] = static_cast<float>(std::sqrt(best2));
+                nearest[static_cast<size_t>(n)] = found;
               }
             }
           }
         }
       }
     });
-  return !aborted;
+}
+
+// The exact band from the cell bins, a marked block of 2³ points at a time:
+// one walk over the cells near a block serves its points, each first trying
+// the triangle that its place in the block before it in the row found.
+bool ExactBandOfBlocks(const fields::MeshTriangles& triangles, const fields::CellBins& bins,
+  const Grid& grid, double band, const Blocks& marked, const int blocks[3], int threads,
+  const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
+{
+  static_assert(Block == 2, "a block of the cell bins' search is 2³ points");
+  const int* dims = grid.Dimensions;
+  const double band2 = band * band * (1.0 + 1e-12) + std::numeric_limits<double>::min();
+  return ForEachRow(threads, static_cast<std::int64_t>(blocks[1]) * blocks[2], progress,
+    [&](std::int64_t row)
+    {
+      const int j = static_cast<int>(row % blocks[1]) * Block;
+      const int k = static_cast<int>(row / blocks[1]) * Block;
+      std::int32_t before[8] = { -1, -1, -1, -1, -1, -1, -1, -1 };
+      for (int i = 0; i < dims[0]; i += Block)
+      {
+        if (!marked.Marked(row * blocks[0] + i / Block))
+        {
+          continue;
+        }
+        Vec3 p[8];
+        double bound2[8];
+        std::int32_t found[8];
+        std::int64_t at[8];
+        int place[8];
+        int count = 0;
+        for (int c = 0; c < Block && k + c < dims[2]; ++c)
+        {
+          for (int b = 0; b < Block && j + b < dims[1]; ++b)
+          {
+            for (int a = 0; a < Block && i + a < dims[0]; ++a)
+            {
+              const int m = count++;
+              place[m] = a + Block * (b + Block * c);
+              at[m] = (static_cast<std::int64_t>(k + c) * dims[1] + j + b) * dims[0] + i + a;
+              p[m] = grid.Point(i + a, j + b, k + c);
+              bound2[m] = band2;
+              found[m] = -1;
+              const std::int32_t hint = before[place[m]];
+              const double d2 = hint >= 0 ? triangles.Distance2(p[m], hint) : band2;
+              if (d2 < bound2[m])
+              {
+                bound2[m] = d2;
+                found[m] = hint;
+              }
+            }
+          }
+        }
+        bins.NearestOfBlock(i, j, k, count, p, bound2, found);
+        for (int m = 0; m < count; ++m)
+        {
+          if (found[m] >= 0)
+          {
+            distance[at[m]] = static_cast<float>(std::sqrt(bound2[m]));
+            nearest[static_cast<size_t>(at[m])] = found[m];
+            before[place[m]] = found[m];
+          }
+        }
+      }
+    });
 }
 } // namespace
 
@@ -534,7 +655,6 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
   {
     const int blocks[3] = { (nx + Block - 1) / Block, (ny + Block - 1) / Block,
       (nz + Block - 1) / Block };
-    const auto marked = MarkBandBlocks(mesh, grid, band, blocks, threads);
     // The band's nearest triangles from the cells near each point when the
     // triangles are small and few to a cell (a volume's boundary), else from
     // the tree.
@@ -544,22 +664,20 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
     {
       bins.emplace(mesh, grid, band, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads);
     }
+    const auto marked = bins && bins->Binned() ? MarkBandBlocks(*bins, grid, band, blocks, threads)
+                                               : MarkBandBlocks(mesh, grid, band, blocks, threads);
     bool done = share(0.0, 0.05)(1.0);
     if (done && bins && bins->Binned())
     {
-      done = ExactBand(triangles,
-        [&bins](int i, int j, int k, const Vec3&, double& bound2, std::int32_t hint)
-        { return bins->Nearest(i, j, k, bound2, hint); },
-        grid, band, marked, blocks, threads, share(0.05, 0.8), distance, nearest);
+      done = ExactBandOfBlocks(triangles, *bins, grid, band, marked, blocks, threads,
+        share(0.05, 0.8), distance, nearest);
     }
     else if (done)
     {
       bins.reset();
       const TriangleTree tree(mesh, threads);
-      done = ExactBand(triangles,
-        [&tree](int, int, int, const Vec3& p, double& bound2, std::int32_t hint)
-        { return tree.Nearest(p, bound2, hint); },
-        grid, band, marked, blocks, threads, share(0.05, 0.8), distance, nearest);
+      done = ExactBand(triangles, tree, grid, band, marked, blocks, threads, share(0.05, 0.8),
+        distance, nearest);
     }
     if (!done)
     {

@@ -170,7 +170,7 @@ struct TriangleSlot
   std::int32_t Id() const { return static_cast<std::int32_t>(Tag & 0x7fffffffu); }
 
   /// The squared distance from p to the triangle.
-  double Distance2(const std::vector<Vec3>& points, const Vec3& p) const
+  PHYSCAM_ALWAYS_INLINE double Distance2(const std::vector<Vec3>& points, const Vec3& p) const
   {
     TriangleFeature where;
     Vec3 x;
