@@ -5,6 +5,7 @@
 // viscosity from it; what it refuses.
 #include "BruteForceDistance.h"
 #include "ErrorCapture.h"
+#include "PhysCamCellBins.h"
 #include "PhysCamDistanceField.h"
 #include "PhysCamMemory.h"
 #include "PhysCamModel.h"
@@ -34,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -990,6 +992,72 @@ TEST(VolumeField, TheImagesFacesCloseWhatIsVisibleHalfAVoxelOut)
 // needed 37 rounds to reach the nearest triangle, the far tier's value (the
 // nearest band point's triangle, or a face neighbour's) is never below brute
 // force and within 0.1 r above it (r the half voxel diagonal).
+// A contoured boundary that is curved and slanted everywhere: a bumpy ball's
+// iso-surface on a grid offset from it. Its triangles are in the cell bins,
+// where a cell's box is most of the cell: every point within the band gets
+// the exact distance (the brute force's), and the field is the tree's to the
+// bit.
+TEST(VolumeField, ACurvedBoundaryInTheCellBinsIsExactInTheBand)
+{
+  const int n = 40;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n, n, n);
+  image->SetOrigin(0.31, -0.17, 0.23);
+  vtkNew<vtkDoubleArray> values;
+  values->SetNumberOfValues(image->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    image->GetPoint(p, x);
+    const double c[3] = { x[0] - 19.6, x[1] - 20.2, x[2] - 19.9 };
+    const double rho = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const double bumps = 2.5 * std::sin(0.45 * c[0]) * std::sin(0.38 * c[1] + 0.4) * std::cos(0.41 * c[2]);
+    values->SetValue(p, 13.0 + bumps - rho);
+  }
+  image->GetPointData()->SetScalars(values);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  physcam::TriangleMesh mesh;
+  ASSERT_EQ(physcam::AppendSurface(contour->GetOutput(), nullptr, mesh), "");
+  ASSERT_GT(mesh.Triangles.size(), 5000u);
+  physcam::Grid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Dimensions[a] = n;
+    grid.Origin[a] = image->GetOrigin()[a];
+  }
+  const double band = physcam::DistanceFieldBand(grid, 0.0);
+  ASSERT_TRUE(physcam::fields::CellBins(mesh, grid, band, 0.5, 2).Binned());
+  std::vector<float> bins, tree;
+  physcam::DistanceFieldOptions options;
+  options.Threads = 2;
+  ASSERT_TRUE(physcam::ComputeDistanceField(mesh, grid, bins, nullptr, options));
+  options.BinTriangles = false;
+  ASSERT_TRUE(physcam::ComputeDistanceField(mesh, grid, tree, nullptr, options));
+  ASSERT_EQ(bins.size(), tree.size());
+  const BruteForceNearBound exactDistance(mesh);
+  std::size_t inBand = 0;
+  std::size_t differ = 0;
+  for (std::size_t p = 0; p < bins.size(); ++p)
+  {
+    differ += std::memcmp(&bins[p], &tree[p], sizeof(float)) != 0 ? 1 : 0;
+    const physcam::Vec3 x = grid.Point(static_cast<std::int64_t>(p));
+    const double exact = exactDistance.Distance(x, std::fabs(bins[p]) + 1.0);
+    if (exact <= band)
+    {
+      ++inBand;
+      ASSERT_NEAR(bins[p], exact, 1e-7 * std::max(1.0, exact)) << "point " << p;
+    }
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(inBand, 10000u);
+}
+
 TEST(VolumeField, FarFromColin27TheFarTierIsCloseToBruteForce)
 {
   const vtkSmartPointer<vtkNIFTIImageReader> reader = ReadColin27();
