@@ -4,6 +4,7 @@
 #include "PhysCamParallel.h"
 #include "PhysCamTriangleDistance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -277,8 +278,11 @@ bool FarTierWith(const MeshTriangles& triangles, const Grid& grid, float* distan
         // seed when that one is nearer: the band's points sample its outer
         // surface only at the grid's points, so the nearest of them can be
         // the seed of a triangle a little farther than the nearest.
+        // Each triangle is tried once: neighbours' seeds often share one.
         std::int32_t triangle = features.Triangle(seed);
         double best2 = triangles.Distance2(p, triangle);
+        std::int32_t tried[7] = { triangle };
+        int triedCount = 1;
         const std::int64_t step[6] = { -1, 1, -nx, nx, -plane, plane };
         const bool inside[6] = { i > 0, i + 1 < nx, j > 0, j + 1 < ny, k > 0, k + 1 < nz };
         for (int e = 0; e < 6; ++e)
@@ -293,10 +297,11 @@ bool FarTierWith(const MeshTriangles& triangles, const Grid& grid, float* distan
             continue;
           }
           const std::int32_t t = features.Triangle(other);
-          if (t == triangle)
+          if (std::find(tried, tried + triedCount, t) != tried + triedCount)
           {
             continue;
           }
+          tried[triedCount++] = t;
           const double d2 = triangles.Distance2(p, t);
           if (d2 < best2)
           {
