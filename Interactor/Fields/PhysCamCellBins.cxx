@@ -123,8 +123,7 @@ void CellBins::Fill(const TriangleMesh& mesh, const std::vector<std::uint64_t>& 
 // 1, k .. k + 1), as offsets from (i, j, k), nearest first.
 void CellBins::Order(double band, double slack)
 {
-  constexpr int span = 1;
-  std::vector<Offset>& near = this->Near;
+  constexpr int span = 1; // a block's points beyond its first along each axis
   const Vec3& s = this->Cells.Spacing;
   // Cell i + d spans [i + d, i + d + 1] along its axis: (d - span)·s beyond
   // the last point for d > span, (-d - 1)·s before the first for d <= -2,
@@ -150,12 +149,12 @@ void CellBins::Order(double band, double slack)
         const double min2 = gap(i, 0) + gap(j, 1) + gap(k, 2);
         if (min2 <= band2)
         {
-          near.push_back({ { i, j, k }, min2 });
+          this->Near.push_back({ { i, j, k }, min2 });
         }
       }
     }
   }
-  std::stable_sort(near.begin(), near.end(),
+  std::stable_sort(this->Near.begin(), this->Near.end(),
     [](const Offset& a, const Offset& b) { return a.Min2 < b.Min2; });
 }
 
@@ -187,11 +186,7 @@ CellBins::CellBins(
   {
     return;
   }
-  // A contour's triangles come cell after cell, already in order.
-  if (!std::is_sorted(keys.begin(), keys.end()))
-  {
-    RadixSort(keys, ids);
-  }
+  RadixSort(keys, ids);
   std::size_t occupied = 0;
   for (std::size_t n = 0; n < count; ++n)
   {

@@ -81,6 +81,19 @@ using fields::TriangleTree;
 constexpr float Infinity = std::numeric_limits<float>::infinity();
 constexpr int Block = 2; // the band's candidates are found in blocks of 2³ points
 
+// The squared band a point's search looks within: a hair over, so that a
+// point at exactly the band is in it.
+double SearchReach2(double band)
+{
+  return band * band * (1.0 + 1e-12) + std::numeric_limits<double>::min();
+}
+
+// The squared band the blocks are marked within: a hair over the searches'.
+double MarkReach2(double band)
+{
+  return band * band * (1.0 + 1e-9);
+}
+
 // Across each edge of each triangle, the triangle on the other side (-1 on a
 // border), found in the fan of the edge's first vertex: for the
 // pseudo-normals of the sign.
@@ -351,7 +364,7 @@ Blocks MarkBandBlocks(
   const Vec3& s = grid.Spacing;
   const double blockSize = Block * std::min(s.x, std::min(s.y, s.z));
   const double piece2 = blockSize * blockSize;
-  const double reach2 = band * band * (1.0 + 1e-9); // a hair over, as the band's own test
+  const double reach2 = MarkReach2(band);
   using Piece = std::array<Vec3, 3>;
   Parallel(threads, static_cast<std::int64_t>(mesh.Triangles.size()),
     [&](int, std::int64_t begin, std::int64_t end)
@@ -413,7 +426,7 @@ Blocks MarkBandBlocks(
   const fields::CellBins& bins, const Grid& grid, double band, const int blocks[3], int threads)
 {
   Blocks marked(static_cast<std::int64_t>(blocks[0]) * blocks[1] * blocks[2]);
-  const double reach2 = band * band * (1.0 + 1e-9);
+  const double reach2 = MarkReach2(band);
   Parallel(threads, static_cast<std::int64_t>(bins.OccupiedCells()),
     [&](int, std::int64_t begin, std::int64_t end)
     {
@@ -474,8 +487,7 @@ bool ExactBand(const fields::MeshTriangles& triangles, const TriangleTree& tree,
   const int* dims = grid.Dimensions;
   const int tiles[3] = { (dims[0] + Tile - 1) / Tile, (dims[1] + Tile - 1) / Tile,
     (dims[2] + Tile - 1) / Tile };
-  // A hair over the band, so that a point at exactly the band is in it.
-  const double band2 = band * band * (1.0 + 1e-12) + std::numeric_limits<double>::min();
+  const double band2 = SearchReach2(band);
   return ForEachRow(threads, static_cast<std::int64_t>(tiles[1]) * tiles[2], progress,
     [&](std::int64_t tileRow)
     {
@@ -531,7 +543,7 @@ bool ExactBandOfBlocks(const fields::MeshTriangles& triangles, const fields::Cel
 {
   static_assert(Block == 2, "a block of the cell bins' search is 2³ points");
   const int* dims = grid.Dimensions;
-  const double band2 = band * band * (1.0 + 1e-12) + std::numeric_limits<double>::min();
+  const double band2 = SearchReach2(band);
   return ForEachRow(threads, static_cast<std::int64_t>(blocks[1]) * blocks[2], progress,
     [&](std::int64_t row)
     {
@@ -664,17 +676,17 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
     {
       bins.emplace(mesh, grid, band, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads);
     }
-    const auto marked = bins && bins->Binned() ? MarkBandBlocks(*bins, grid, band, blocks, threads)
-                                               : MarkBandBlocks(mesh, grid, band, blocks, threads);
+    const fields::CellBins* binned = bins && bins->Binned() ? &*bins : nullptr;
+    const auto marked = binned ? MarkBandBlocks(*binned, grid, band, blocks, threads)
+                               : MarkBandBlocks(mesh, grid, band, blocks, threads);
     bool done = share(0.0, 0.05)(1.0);
-    if (done && bins && bins->Binned())
+    if (done && binned)
     {
-      done = ExactBandOfBlocks(triangles, *bins, grid, band, marked, blocks, threads,
+      done = ExactBandOfBlocks(triangles, *binned, grid, band, marked, blocks, threads,
         share(0.05, 0.8), distance, nearest);
     }
     else if (done)
     {
-      bins.reset();
       const TriangleTree tree(mesh, threads);
       done = ExactBand(triangles, tree, grid, band, marked, blocks, threads, share(0.05, 0.8),
         distance, nearest);

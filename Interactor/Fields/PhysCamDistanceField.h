@@ -6,12 +6,13 @@
  * - The exact band: every grid point within the band b of the surface gets
  *   its exact distance (to float precision) and the triangle it is nearest
  *   to. b is ExactBand, and at least 3 cells (3 times the largest spacing).
- *   The passes: the blocks of 2³ points that come within b of a triangle's
- *   box (MarkBandBlocks, large triangles cut first); the triangles binned by
- *   the cells they lie in when they are small and few to a cell, as a
- *   volume's boundary is (PhysCamCellBins.h), else in a tree of boxes
- *   (PhysCamTriangleTree.h); and in the marked blocks, the exact nearest
- *   triangle of each point, from the cells nearest it or from the tree
+ *   The passes: the triangles binned by the cells they lie in when they are
+ *   small and few to a cell, as a volume's boundary is (PhysCamCellBins.h),
+ *   else in a tree of boxes (PhysCamTriangleTree.h); the blocks of 2³ points
+ *   that come within b of an occupied cell's box, or of a triangle's box
+ *   (MarkBandBlocks, large triangles cut first); and in the marked blocks,
+ *   the exact nearest triangle of each point, a block at a time from the
+ *   cells nearest it (ExactBandOfBlocks) or a point at a time from the tree
  *   (ExactBand): the same triangle either way.
  * - Beyond the band, the far tier: the distance to the triangle of the band
  *   point nearest to the point, found by one separable feature transform

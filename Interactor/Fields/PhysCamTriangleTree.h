@@ -43,7 +43,6 @@ public:
   /// tree's shape.
   std::int32_t Nearest(const Vec3& p, double& bound2, std::int32_t hint = -1) const;
 
-
 private:
   struct Node // 32 bytes: two to a cache line
   {
