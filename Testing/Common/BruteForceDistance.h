@@ -8,8 +8,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 #include <vector>
+
+// How many of two fields' values (of one size) differ in their bits: two
+// ways to the same field must give it to the bit.
+inline std::size_t DifferingValues(const std::vector<float>& a, const std::vector<float>& b)
+{
+  std::size_t differ = 0;
+  for (std::size_t n = 0; n < a.size() && n < b.size(); ++n)
+  {
+    differ += std::memcmp(&a[n], &b[n], sizeof(float)) != 0 ? 1 : 0;
+  }
+  return differ;
+}
 
 inline double BruteForceDistance(const physcam::TriangleMesh& mesh, const physcam::Vec3& p)
 {

@@ -1301,12 +1301,7 @@ TEST(DistanceField, TrianglesBinnedInTheirCellsGiveTheTreesField)
       options.BinTriangles = false;
       ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, tree, nullptr, options));
       ASSERT_EQ(binned.size(), tree.size());
-      std::size_t differ = 0;
-      for (std::size_t n = 0; n < binned.size(); ++n)
-      {
-        differ += std::memcmp(&binned[n], &tree[n], sizeof(float)) != 0 ? 1 : 0;
-      }
-      EXPECT_EQ(differ, 0u) << "trial " << trial << (sign ? " signed" : "");
+      EXPECT_EQ(DifferingValues(binned, tree), 0u) << "trial " << trial << (sign ? " signed" : "");
     }
     CheckAgainstBruteForceDistance(soup, 0.0, ("blob " + std::to_string(trial)).c_str());
   }
@@ -1419,12 +1414,7 @@ TEST(DistanceField, TheSameFieldOnAnyNumberOfThreads)
       options.Threads = threads;
       ASSERT_TRUE(ComputeDistanceField(c.Of->Mesh, c.Of->Box, more, nullptr, options)) << c.What;
       ASSERT_EQ(more.size(), one.size()) << c.What;
-      std::size_t differ = 0;
-      for (std::size_t n = 0; n < one.size(); ++n)
-      {
-        differ += std::memcmp(&one[n], &more[n], sizeof(float)) != 0 ? 1 : 0;
-      }
-      EXPECT_EQ(differ, 0u) << c.What << " on " << threads << " threads";
+      EXPECT_EQ(DifferingValues(one, more), 0u) << c.What << " on " << threads << " threads";
     }
   }
 }

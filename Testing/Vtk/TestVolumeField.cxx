@@ -35,7 +35,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -992,6 +991,23 @@ TEST(VolumeField, TheImagesFacesCloseWhatIsVisibleHalfAVoxelOut)
 // needed 37 rounds to reach the nearest triangle, the far tier's value (the
 // nearest band point's triangle, or a face neighbour's) is never below brute
 // force and within 0.1 r above it (r the half voxel diagonal).
+namespace
+{
+// The iso-surface of an image's scalars at level, as a mesh (what
+// AppendSurface says of it, "" when it is read).
+std::string ContourOf(vtkImageData* image, double level, physcam::TriangleMesh& mesh)
+{
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, level);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  return physcam::AppendSurface(contour->GetOutput(), nullptr, mesh);
+}
+} // namespace
+
 // A contoured boundary that is curved and slanted everywhere: a bumpy ball's
 // iso-surface on a grid offset from it. Its triangles are in the cell bins,
 // where a cell's box is most of the cell: every point within the band gets
@@ -1015,15 +1031,8 @@ TEST(VolumeField, ACurvedBoundaryInTheCellBinsIsExactInTheBand)
     values->SetValue(p, 13.0 + bumps - rho);
   }
   image->GetPointData()->SetScalars(values);
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(image);
-  contour->SetValue(0, 0.0);
-  contour->ComputeNormalsOff();
-  contour->ComputeGradientsOff();
-  contour->ComputeScalarsOff();
-  contour->Update();
   physcam::TriangleMesh mesh;
-  ASSERT_EQ(physcam::AppendSurface(contour->GetOutput(), nullptr, mesh), "");
+  ASSERT_EQ(ContourOf(image, 0.0, mesh), "");
   ASSERT_GT(mesh.Triangles.size(), 5000u);
   physcam::Grid grid;
   for (int a = 0; a < 3; ++a)
@@ -1041,11 +1050,10 @@ TEST(VolumeField, ACurvedBoundaryInTheCellBinsIsExactInTheBand)
   ASSERT_TRUE(physcam::ComputeDistanceField(mesh, grid, tree, nullptr, options));
   ASSERT_EQ(bins.size(), tree.size());
   const BruteForceNearBound exactDistance(mesh);
+  EXPECT_EQ(DifferingValues(bins, tree), 0u);
   std::size_t inBand = 0;
-  std::size_t differ = 0;
   for (std::size_t p = 0; p < bins.size(); ++p)
   {
-    differ += std::memcmp(&bins[p], &tree[p], sizeof(float)) != 0 ? 1 : 0;
     const physcam::Vec3 x = grid.Point(static_cast<std::int64_t>(p));
     const double exact = exactDistance.Distance(x, std::fabs(bins[p]) + 1.0);
     if (exact <= band)
@@ -1054,7 +1062,6 @@ TEST(VolumeField, ACurvedBoundaryInTheCellBinsIsExactInTheBand)
       ASSERT_NEAR(bins[p], exact, 1e-7 * std::max(1.0, exact)) << "point " << p;
     }
   }
-  EXPECT_EQ(differ, 0u);
   EXPECT_GT(inBand, 10000u);
 }
 
@@ -1068,15 +1075,8 @@ TEST(VolumeField, FarFromColin27TheFarTierIsCloseToBruteForce)
   image->SetSpacing(1.0, 1.0, 1.0);
   double range[2];
   image->GetPointData()->GetScalars()->GetRange(range);
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(image);
-  contour->SetValue(0, range[0] + 0.25 * (range[1] - range[0]));
-  contour->ComputeNormalsOff();
-  contour->ComputeGradientsOff();
-  contour->ComputeScalarsOff();
-  contour->Update();
   physcam::TriangleMesh mesh;
-  ASSERT_EQ(physcam::AppendSurface(contour->GetOutput(), nullptr, mesh), "");
+  ASSERT_EQ(ContourOf(image, range[0] + 0.25 * (range[1] - range[0]), mesh), "");
   EXPECT_GT(mesh.Triangles.size(), 1800000u); // the boundary measured: 1.9 M
   physcam::Grid grid;
   image->GetDimensions(grid.Dimensions);
