@@ -139,6 +139,15 @@ PHYSCAM_ALWAYS_INLINE double TriangleDistance2(const Vec3& p, const Vec3& a, con
   return best;
 }
 
+/// The squared distance alone, for the searches.
+PHYSCAM_ALWAYS_INLINE double TriangleDistance2(
+  const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, bool degenerate)
+{
+  TriangleFeature where;
+  Vec3 x;
+  return TriangleDistance2(p, a, b, c, degenerate, where, x);
+}
+
 /// Whether triangle t of mesh is degenerate (IsDegenerate).
 inline bool IsDegenerateTriangle(const TriangleMesh& mesh, std::size_t t)
 {
@@ -172,11 +181,9 @@ struct TriangleSlot
   /// The squared distance from p to the triangle.
   PHYSCAM_ALWAYS_INLINE double Distance2(const std::vector<Vec3>& points, const Vec3& p) const
   {
-    TriangleFeature where;
-    Vec3 x;
     return TriangleDistance2(p, points[static_cast<std::size_t>(Corner[0])],
       points[static_cast<std::size_t>(Corner[1])], points[static_cast<std::size_t>(Corner[2])],
-      (Tag & 0x80000000u) != 0, where, x);
+      (Tag & 0x80000000u) != 0);
   }
 };
 
@@ -243,11 +250,9 @@ public:
   {
     const std::size_t n = static_cast<std::size_t>(t);
     const auto& tri = Mesh.Triangles[n];
-    TriangleFeature where;
-    Vec3 x;
     return TriangleDistance2(p, Mesh.Points[static_cast<std::size_t>(tri[0])],
       Mesh.Points[static_cast<std::size_t>(tri[1])], Mesh.Points[static_cast<std::size_t>(tri[2])],
-      ((Degenerate[n >> 6] >> (n & 63)) & 1) != 0, where, x);
+      ((Degenerate[n >> 6] >> (n & 63)) & 1) != 0);
   }
 
 private:
