@@ -289,28 +289,42 @@ def test_a_slow_page_gets_fewer_frames_and_holds_back_no_other(server, browser):
     quick = open_page(browser, server.url)
     # The slow page shows its frames but says so to no one: the server sends
     # it at most 2 frames beyond the last it said it showed (none since
-    # here), while the quick page gets every new frame of the flight.
+    # here), while the quick page gets every new frame of the flight that
+    # comes while it has room, fewer than 2 of its own on the way.
     slow.evaluate("window.physcamHoldShown = true")
     slow_frames = slow.evaluate("window.physcamPage.frames")
-    quick_frames = quick.evaluate("window.physcamPage.frames")
-    made_before = stats(quick)["frames"]
+    quick_received = quick.evaluate("window.physcamPage.received")
+    quick_before = stats(quick)
+    slow_before = stats(slow)
     quick.focus("#physcam-view")
     quick.keyboard.down("a")
     time.sleep(1.0)
     quick.keyboard.up("a")
     wait_at_rest(quick)
-    time.sleep(0.5)
+    wait_until("the newest frame on the quick page", lambda: quick.evaluate("window.physcamPage.lastStep")
+               == stats(quick)["steps"])
+    quick_after = stats(quick)
+    slow_after = stats(slow)
+    made = quick_after["frames"] - quick_before["frames"]
     got_slow = slow.evaluate("window.physcamPage.frames") - slow_frames
-    got_quick = quick.evaluate("window.physcamPage.frames") - quick_frames
-    made = stats(quick)["frames"] - made_before
+    sent_slow = slow_after["own"]["sent"] - slow_before["own"]["sent"]
+    sent_quick = quick_after["own"]["sent"] - quick_before["own"]["sent"]
+    withheld_quick = quick_after["own"]["withheld"] - quick_before["own"]["withheld"]
+    received_quick = quick.evaluate("window.physcamPage.received") - quick_received
     # The flight made new frames (a second of it, at 6 a second even on a
     # machine loaded to a crawl: the sphere renders in milliseconds); the
-    # slow page got at most 2 of them, the quick one, showing each and
-    # asking for the next, at least half of them (it too may skip while two
-    # of its own are on the way).
+    # slow page was sent at most 2 of them and showed no more.
     assert made >= 6, made
-    assert got_slow <= 2, (got_slow, made)
-    assert got_quick >= made / 2, (got_quick, made)
+    assert sent_slow <= 2 and got_slow <= sent_slow, (sent_slow, got_slow, made)
+    # How many the quick page gets depends on how soon it shows each, which
+    # a loaded machine slows; what the server owes it does not: every frame
+    # of the flight was sent to it, or was passed over because a newer one
+    # came while 2 of its own were not shown yet. None is held for the slow
+    # page's sake, none is lost on the way, and at rest it has shown them all.
+    assert sent_quick + withheld_quick == made, (sent_quick, withheld_quick, made)
+    assert sent_quick > sent_slow, (sent_quick, sent_slow, made)
+    assert received_quick == sent_quick, (received_quick, sent_quick)
+    assert quick_after["own"]["unshown"] == 0, quick_after["own"]
     # Once it says it showed them, it gets the newest frame: the camera at rest.
     slow.evaluate("window.physcamHoldShown = false; window.physcamShown()")
     wait_until("the newest frame on the slow page", lambda: slow.evaluate("window.physcamPage.lastStep")

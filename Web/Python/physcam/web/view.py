@@ -120,6 +120,7 @@ class Page:
         self.unshown = []  # the numbers of the frames sent to it, not shown yet
         self.stale = True  # it has not been sent the newest frame
         self.frames = 0  # frames sent to it
+        self.withheld = 0  # frames it never got: newer ones came while two of its own were unshown
 
 
 class PhysicalCameraView:
@@ -668,6 +669,8 @@ class PhysicalCameraView:
         self.last_message = {"n": self.frames_sent, "width": width, "height": height,
                              "step": self.controller.GetStepCount(), "image": image}
         for page in self.pages.values():
+            if page.stale and len(page.unshown) >= MAX_FRAMES_IN_FLIGHT:
+                page.withheld += 1  # the frame it waits for is no longer the newest
             page.stale = True
 
     def _deliver(self):
@@ -692,8 +695,14 @@ class PhysicalCameraView:
                 "focal_point": list(camera.GetFocalPoint()), "view_up": list(camera.GetViewUp()),
                 "pages": len(self.pages), "target": self.state.physcam_target,
                 "sent": {str(p.client): p.frames for p in self.pages.values()},
+                "own": self._own_frames(),
                 "refused": sum(p.refused for p in self.pages.values()),
                 "dropped": sum(p.rate.dropped for p in self.pages.values())}
+
+    def _own_frames(self):
+        """The frames of the page that asks: sent to it, withheld from it, not shown yet."""
+        page = self._client()
+        return {"sent": page.frames, "withheld": page.withheld, "unshown": len(page.unshown)}
 
     # ------------------------------------------------------------------
     # The status line: the regime of each axis, the speed, the target.

@@ -20,9 +20,10 @@
   const HID_FILTERS = [{ vendorId: 0x256f }, { vendorId: 0x046d }];
   const KEYS = /^(Key[A-Z]|Digit[0-9]|Arrow(Left|Right|Up|Down)|Space|Home|F1|Shift(Left|Right))$/;
 
-  // What tests and benchmarks read: frames shown, their bytes, when the last one loaded.
+  // What tests and benchmarks read: frames shown and received, their bytes, when the last one loaded.
   const page = (window.physcamPage = {
     frames: 0,
+    received: 0,
     bytes: 0,
     lastFrameAt: 0,
     lastStep: -1,
@@ -82,6 +83,7 @@
     const bytes = message.image;
     const blob = new Blob([bytes], { type: "image/jpeg" });
     const url = URL.createObjectURL(blob);
+    page.received += 1;
     page.bytes += bytes.byteLength || bytes.length || 0;
     page.pendingStep = message.step;
     page.pendingFrame = message.n;
