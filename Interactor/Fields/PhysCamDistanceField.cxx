@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamDistanceField.h"
 
+#include "PhysCamBandBlocks.h"
 #include "PhysCamCellBins.h"
 #include "PhysCamFarField.h"
 #include "PhysCamParallel.h"
+#include "PhysCamRegionBand.h"
 #include "PhysCamTriangleDistance.h"
 #include "PhysCamTriangleTree.h"
 
@@ -15,6 +17,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 
 namespace physcam
 {
@@ -64,22 +67,23 @@ std::string ValidateMesh(const TriangleMesh& mesh)
 std::uint64_t DistanceFieldBytes(const Grid& grid)
 {
   // The distances and the nearest triangles (a float and a 32-bit id a
-  // point), the far tier's nearest seeds, the band's blocks, the cell bins'
-  // bits and counts (a bit and a half a cell).
+  // point), the far tier's nearest seeds and the band's blocks.
   std::uint64_t points = 1;
   for (int d : grid.Dimensions)
   {
     points *= static_cast<std::uint64_t>(std::max(d, 0));
   }
-  return 8 * points + fields::FarTierBytes(grid) + points / 64 + 3 * points / 16 + 64;
+  return 8 * points + fields::FarTierBytes(grid) + points / 64 + 64;
 }
 
 namespace
 {
+using fields::ForEachRow;
 using fields::Parallel;
 using fields::TriangleTree;
 constexpr float Infinity = std::numeric_limits<float>::infinity();
-constexpr int Block = 2; // the band's candidates are found in blocks of 2³ points
+using fields::Block;
+using fields::Blocks;
 
 // The squared band a point's search looks within: a hair over, so that a
 // point at exactly the band is in it.
@@ -94,69 +98,6 @@ double MarkReach2(double band)
   return band * band * (1.0 + 1e-9);
 }
 
-// Across each edge of each triangle, the triangle on the other side (-1 on a
-// border), found in the fan of the edge's first vertex: for the
-// pseudo-normals of the sign.
-std::vector<std::array<std::int32_t, 3>> AcrossEdges(const TriangleMesh& mesh, int threads)
-{
-  const std::size_t vertices = mesh.Points.size();
-  const std::size_t triangleCount = mesh.Triangles.size();
-  std::vector<std::int64_t> around(vertices + 1, 0);
-  std::vector<std::int32_t> aroundList(3 * triangleCount);
-  for (const auto& t : mesh.Triangles)
-  {
-    for (std::int64_t v : t)
-    {
-      ++around[static_cast<size_t>(v) + 1];
-    }
-  }
-  for (std::size_t v = 0; v < vertices; ++v)
-  {
-    around[v + 1] += around[v];
-  }
-  {
-    std::vector<std::int64_t> fill(around.begin(), around.end() - 1);
-    for (std::size_t n = 0; n < triangleCount; ++n)
-    {
-      for (std::int64_t v : mesh.Triangles[n])
-      {
-        aroundList[static_cast<size_t>(fill[static_cast<size_t>(v)]++)] =
-          static_cast<std::int32_t>(n);
-      }
-    }
-  }
-  std::vector<std::array<std::int32_t, 3>> across(triangleCount, { -1, -1, -1 });
-  Parallel(threads, static_cast<std::int64_t>(triangleCount),
-    [&](int, std::int64_t begin, std::int64_t end)
-    {
-      for (std::int64_t t = begin; t < end; ++t)
-      {
-        const auto& tri = mesh.Triangles[static_cast<size_t>(t)];
-        for (int e = 0; e < 3; ++e)
-        {
-          const std::int64_t u = tri[e];
-          const std::int64_t v = tri[(e + 1) % 3];
-          if (u == v)
-          {
-            continue;
-          }
-          for (std::int64_t a = around[static_cast<size_t>(u)];
-               a < around[static_cast<size_t>(u) + 1]; ++a)
-          {
-            const std::int32_t other = aroundList[static_cast<size_t>(a)];
-            const auto& o = mesh.Triangles[static_cast<size_t>(other)];
-            if (other != t && (o[0] == v || o[1] == v || o[2] == v))
-            {
-              across[static_cast<size_t>(t)][e] = other;
-              break;
-            }
-          }
-        }
-      }
-    });
-  return across;
-}
-
 // The side of a closed, consistently oriented mesh (CheckClosed) a point is
 // on, from the triangle nearest to it: the nearest point of that triangle is
 // on its face, an edge or a vertex, and the side is the sign of (p - x)·n for
@@ -168,9 +109,10 @@ std::vector<std::array<std::int32_t, 3>> AcrossEdges(const TriangleMesh& mesh, i
 class Sides
 {
 public:
-  Sides(const TriangleMesh& mesh, int threads)
+  // across: the triangle across each edge (fields::AcrossEdges).
+  Sides(const TriangleMesh& mesh, std::vector<std::array<std::int32_t, 3>> across)
     : Mesh(mesh)
-    , Across(AcrossEdges(mesh, threads))
+    , Across(std::move(across))
     , FaceNormal(mesh.Triangles.size())
     , VertexNormal(mesh.Points.size())
   {
@@ -259,44 +201,6 @@ private:
   double Orientation = 1.0;
 };
 
-// Where the band can be: every block of Block³ grid points within reach of a
-// piece of a triangle's box grown by the band. A triangle larger than a block
-// is cut by longest-edge bisection first (the union of the pieces is the
-// triangle), so that a large slanted face marks the blocks near it, not its
-// whole box; pieces that do not come within the band of the grid are dropped
-// (a face far larger than the grid is cut only where it crosses it). A bit
-// a block.
-class Blocks
-{
-public:
-  explicit Blocks(std::int64_t count)
-    : Words(static_cast<size_t>((count + 63) / 64))
-  {
-    for (auto& w : Words)
-    {
-      w.store(0, std::memory_order_relaxed);
-    }
-  }
-  void Mark(std::int64_t b)
-  {
-    // Most blocks are reached by many triangles: a bit already set is only
-    // read, which keeps the threads from writing one another's cache lines.
-    std::atomic<std::uint64_t>& word = Words[static_cast<size_t>(b >> 6)];
-    const std::uint64_t bit = std::uint64_t{ 1 } << (b & 63);
-    if (!(word.load(std::memory_order_relaxed) & bit))
-    {
-      word.fetch_or(bit, std::memory_order_relaxed);
-    }
-  }
-  bool Marked(std::int64_t b) const
-  {
-    return (Words[static_cast<size_t>(b >> 6)].load(std::memory_order_relaxed) >> (b & 63)) & 1;
-  }
-
-private:
-  std::vector<std::atomic<std::uint64_t>> Words;
-};
-
 // The blocks (lo .. hi on each axis) whose points' box the box (mn, mx) grown
 // by the band reaches, false when none; the grown box's coordinates are
 // clamped to the grid in double before any conversion to int.
@@ -357,6 +261,12 @@ void MarkNearBox(Blocks& marked, const Grid& grid, const int blocks[3], double r
   }
 }
 
+// Where the band can be: every block of Block³ grid points within reach of a
+// piece of a triangle's box grown by the band. A triangle larger than a block
+// is cut by longest-edge bisection first (the union of the pieces is the
+// triangle), so that a large slanted face marks the blocks near it, not its
+// whole box; pieces that do not come within the band of the grid are dropped
+// (a face far larger than the grid is cut only where it crosses it).
 Blocks MarkBandBlocks(
   const TriangleMesh& mesh, const Grid& grid, double band, const int blocks[3], int threads)
 {
@@ -446,33 +356,6 @@ Blocks MarkBandBlocks(
   return marked;
 }
 
-// Calls row(r) for every r from 0 to rows - 1 on the threads, handing the
-// rows out one at a time, so that a thread that meets more of the band, or
-// less of the machine, does not hold the others; thread 0 reports the
-// progress. False when progress asked to stop.
-template <typename Row>
-bool ForEachRow(int threads, std::int64_t rows, const std::function<bool(double)>& progress,
-  const Row& row)
-{
-  std::atomic<std::int64_t> next{ 0 };
-  std::atomic<bool> aborted{ false };
-  Parallel(threads, threads,
-    [&](int t, std::int64_t, std::int64_t)
-    {
-      for (std::int64_t r = next++; r < rows && !aborted.load(std::memory_order_relaxed);
-           r = next++)
-      {
-        if (t == 0 && progress && r > 0 && !progress(static_cast<double>(r) / rows))
-        {
-          aborted = true;
-          return;
-        }
-        row(r);
-      }
-    });
-  return !aborted;
-}
-
 // The exact band from the tree: every grid point in a marked block gets the
 // exact distance to the nearest triangle and which one it is, when that is
 // within the band (the others are left to the far tier). The grid is walked
@@ -534,69 +417,6 @@ bool ExactBand(const fields::MeshTriangles& triangles, const TriangleTree& tree,
     });
 }
 
-// The exact band from the cell bins, a marked block of 2³ points at a time:
-// one walk over the cells near a block serves its points, each first trying
-// the triangle that its place in the block before it in the row found.
-bool ExactBandOfBlocks(const fields::MeshTriangles& triangles, const fields::CellBins& bins,
-  const Grid& grid, double band, const Blocks& marked, const int blocks[3], int threads,
-  const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
-{
-  static_assert(Block == 2, "a block of the cell bins' search is 2³ points");
-  const int* dims = grid.Dimensions;
-  const double band2 = SearchReach2(band);
-  return ForEachRow(threads, static_cast<std::int64_t>(blocks[1]) * blocks[2], progress,
-    [&](std::int64_t row)
-    {
-      const int j = static_cast<int>(row % blocks[1]) * Block;
-      const int k = static_cast<int>(row / blocks[1]) * Block;
-      std::int32_t before[8] = { -1, -1, -1, -1, -1, -1, -1, -1 };
-      for (int i = 0; i < dims[0]; i += Block)
-      {
-        if (!marked.Marked(row * blocks[0] + i / Block))
-        {
-          continue;
-        }
-        Vec3 p[8];
-        double bound2[8];
-        std::int32_t found[8];
-        std::int64_t at[8];
-        int place[8];
-        int count = 0;
-        for (int c = 0; c < Block && k + c < dims[2]; ++c)
-        {
-          for (int b = 0; b < Block && j + b < dims[1]; ++b)
-          {
-            for (int a = 0; a < Block && i + a < dims[0]; ++a)
-            {
-              const int m = count++;
-              place[m] = a + Block * (b + Block * c);
-              at[m] = (static_cast<std::int64_t>(k + c) * dims[1] + j + b) * dims[0] + i + a;
-              p[m] = grid.Point(i + a, j + b, k + c);
-              bound2[m] = band2;
-              found[m] = -1;
-              const std::int32_t hint = before[place[m]];
-              const double d2 = hint >= 0 ? triangles.Distance2(p[m], hint) : band2;
-              if (d2 < bound2[m])
-              {
-                bound2[m] = d2;
-                found[m] = hint;
-              }
-            }
-          }
-        }
-        bins.NearestOfBlock(i, j, k, count, p, bound2, found);
-        for (int m = 0; m < count; ++m)
-        {
-          if (found[m] >= 0)
-          {
-            distance[at[m]] = static_cast<float>(std::sqrt(bound2[m]));
-            nearest[static_cast<size_t>(at[m])] = found[m];
-            before[place[m]] = found[m];
-          }
-        }
-      }
-    });
-}
 } // namespace
 
 bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, std::vector<float>& distance,
@@ -664,28 +484,36 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
   };
   const fields::MeshTriangles triangles(mesh);
   std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
+  // The triangle across each edge: the regions' and the sign's.
+  std::vector<std::array<std::int32_t, 3>> across;
   {
     const int blocks[3] = { (nx + Block - 1) / Block, (ny + Block - 1) / Block,
       (nz + Block - 1) / Block };
-    // The band's nearest triangles from the cells near each point when the
-    // triangles are small and few to a cell (a volume's boundary), else from
-    // the tree.
+    // Whether the triangles are small and few to a cell (a volume's
+    // boundary): then the band's blocks are marked from the cells' boxes.
     const Vec3& s = grid.Spacing;
     std::optional<fields::CellBins> bins;
     if (options.BinTriangles)
     {
-      bins.emplace(mesh, grid, band, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads);
+      bins.emplace(mesh, grid, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads);
     }
     const fields::CellBins* binned = bins && bins->Binned() ? &*bins : nullptr;
     const auto marked = binned ? MarkBandBlocks(*binned, grid, band, blocks, threads)
                                : MarkBandBlocks(mesh, grid, band, blocks, threads);
     bool done = share(0.0, 0.05)(1.0);
+    // The band from the triangles' regions where the triangles are small
+    // and few to a cell; the tree's search where they are not, or where the
+    // band is too wide for the grid's slabs.
+    fields::BandOutcome outcome = fields::BandOutcome::Unsuited;
     if (done && binned)
     {
-      done = ExactBandOfBlocks(triangles, *binned, grid, band, marked, blocks, threads,
-        share(0.05, 0.8), distance, nearest);
+      const fields::Stars stars = fields::StarsOf(mesh);
+      across = fields::AcrossEdges(mesh, stars, threads);
+      outcome = fields::RegionBand(mesh, triangles, stars, across, grid, SearchReach2(band),
+        marked, blocks, threads, share(0.05, 0.8), distance, nearest);
+      done = outcome != fields::BandOutcome::Aborted;
     }
-    else if (done)
+    if (done && outcome == fields::BandOutcome::Unsuited)
     {
       const TriangleTree tree(mesh, threads);
       done = ExactBand(triangles, tree, grid, band, marked, blocks, threads, share(0.05, 0.8),
@@ -699,7 +527,11 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
   std::unique_ptr<Sides> sides;
   if (options.Signed)
   {
-    sides.reset(new Sides(mesh, threads));
+    if (across.empty())
+    {
+      across = fields::AcrossEdges(mesh, fields::StarsOf(mesh), threads);
+    }
+    sides.reset(new Sides(mesh, std::move(across)));
     Parallel(threads, count,
       [&](int, std::int64_t begin, std::int64_t end)
       {

@@ -6,14 +6,15 @@
  * - The exact band: every grid point within the band b of the surface gets
  *   its exact distance (to float precision) and the triangle it is nearest
  *   to. b is ExactBand, and at least 3 cells (3 times the largest spacing).
- *   The passes: the triangles binned by the cells they lie in when they are
- *   small and few to a cell, as a volume's boundary is (PhysCamCellBins.h),
- *   else in a tree of boxes (PhysCamTriangleTree.h); the blocks of 2³ points
- *   that come within b of an occupied cell's box, or of a triangle's box
+ *   The passes: whether the triangles are small and few to a cell, as a
+ *   volume's boundary is (PhysCamCellBins.h); the blocks of 2³ points that
+ *   come within b of an occupied cell's box, or of a triangle's box
  *   (MarkBandBlocks, large triangles cut first); and in the marked blocks,
- *   the exact nearest triangle of each point, a block at a time from the
- *   cells nearest it (ExactBandOfBlocks) or a point at a time from the tree
- *   (ExactBand): the same triangle either way.
+ *   the exact nearest triangle of each point: from the triangles' regions
+ *   when they are small (each face's prism, edge's wedge and vertex's cone
+ *   scan converted, its points trying its triangles: PhysCamRegionBand.h),
+ *   else a point at a time from a tree of boxes (PhysCamTriangleTree.h,
+ *   ExactBand): the same triangle either way.
  * - Beyond the band, the far tier: the distance to the triangle of the band
  *   point nearest to the point, found by one separable feature transform
  *   seeded by the band (PhysCamFarField.h), linear in the grid's points.
@@ -99,7 +100,8 @@ double PointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const 
 std::string ValidateMesh(const TriangleMesh& mesh);
 
 /// The memory ComputeDistanceField needs for grid, bytes (its result
-/// included; the mesh's bins or tree add 16 to 40 bytes a triangle beside it).
+/// included; the mesh's bins and regions, or its tree, add about 40 bytes a
+/// triangle beside it).
 std::uint64_t DistanceFieldBytes(const Grid& grid);
 
 /// The width of the exact band ComputeDistanceField keeps on grid when
@@ -126,10 +128,9 @@ struct DistanceFieldOptions
   double ExactBand = 0.0;
   /// threads <= 0: as many as the hardware has.
   int Threads = 0;
-  /// The band's nearest triangles from the grid's cells near each point when
-  /// the triangles are small and few to a cell (a volume's boundary: one
-  /// cell each), else from a tree of boxes; false: always the tree. Either
-  /// way the same field.
+  /// The band's nearest triangles from the triangles' regions when they are
+  /// small and few to a cell (a volume's boundary: one cell each), else from
+  /// a tree of boxes; false: always the tree. Either way the same field.
   bool BinTriangles = true;
   /// Negative inside: the mesh must be closed and consistently oriented
   /// (CheckClosed says so; MergeCoincidentPoints joins faces that only share

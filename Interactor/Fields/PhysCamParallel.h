@@ -5,8 +5,10 @@
 #define PhysCamParallel_h
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -76,6 +78,33 @@ inline void Parallel(int threads, std::int64_t count, const Work& work)
       std::rethrow_exception(failed[t]);
     }
   }
+}
+
+// Calls row(r) for every r from 0 to rows - 1 on the threads, handing the
+// rows out one at a time, so that a thread that meets more of the band, or
+// less of the machine, does not hold the others; thread 0 reports the
+// progress. False when progress asked to stop.
+template <typename Row>
+bool ForEachRow(int threads, std::int64_t rows, const std::function<bool(double)>& progress,
+  const Row& row)
+{
+  std::atomic<std::int64_t> next{ 0 };
+  std::atomic<bool> aborted{ false };
+  Parallel(threads, threads,
+    [&](int t, std::int64_t, std::int64_t)
+    {
+      for (std::int64_t r = next++; r < rows && !aborted.load(std::memory_order_relaxed);
+           r = next++)
+      {
+        if (t == 0 && progress && r > 0 && !progress(static_cast<double>(r) / rows))
+        {
+          aborted = true;
+          return;
+        }
+        row(r);
+      }
+    });
+  return !aborted;
 }
 
 /// The number of threads a pass runs on: threads <= 0 asks the hardware;

@@ -245,6 +245,13 @@ public:
     }
   }
 
+  /// Whether triangle t is degenerate (IsDegenerate).
+  bool IsDegenerate(std::int32_t t) const
+  {
+    const std::size_t n = static_cast<std::size_t>(t);
+    return ((Degenerate[n >> 6] >> (n & 63)) & 1) != 0;
+  }
+
   /// The squared distance from p to triangle t.
   double Distance2(const Vec3& p, std::int32_t t) const
   {

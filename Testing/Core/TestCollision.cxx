@@ -8,6 +8,8 @@
 #include "PhysCamDistanceField.h"
 #include "PhysCamMemory.h"
 #include "PhysCamModel.h"
+#include "PhysCamRegionBand.h"
+#include "PhysCamTriangleDistance.h"
 
 #include <gtest/gtest.h>
 
@@ -1285,8 +1287,7 @@ TEST(DistanceField, TrianglesBinnedInTheirCellsGiveTheTreesField)
     // along an edge alone make it not one).
     const bool closed = CheckClosed(soup.Mesh).empty();
     closedOnes += closed ? 1 : 0;
-    const double band = DistanceFieldBand(soup.Box, 0.0);
-    EXPECT_TRUE(fields::CellBins(soup.Mesh, soup.Box, band, 0.05, 2).Binned()) << trial;
+    EXPECT_TRUE(fields::CellBins(soup.Mesh, soup.Box, 0.05, 2).Binned()) << trial;
     for (const bool sign : { false, true })
     {
       if (sign && !closed)
@@ -1309,7 +1310,135 @@ TEST(DistanceField, TrianglesBinnedInTheirCellsGiveTheTreesField)
   Soup large;
   AddRandomTriangles(large.Mesh, 20, 1.0, random);
   large.Box = CellBlob(random, dims).Box;
-  EXPECT_FALSE(fields::CellBins(large.Mesh, large.Box, 0.4, 0.05, 2).Binned());
+  EXPECT_FALSE(fields::CellBins(large.Mesh, large.Box, 0.05, 2).Binned());
+}
+
+// What a search's regions must not miss, added to a blob of cells (every
+// triangle still within its cell): exact copies of triangles (ties at every
+// point), fins along edges (three triangles on one edge), triangles with two
+// corners at one place and with three on a line, triangles cut loose onto
+// copies of their corners (open borders, vertices repeated at one place),
+// and a flat patch on a plane of the grid's points (points on the surface,
+// and points as near to a dozen triangles).
+void AddAwkwardTriangles(Soup& soup, std::mt19937& random)
+{
+  TriangleMesh& m = soup.Mesh;
+  const Grid& g = soup.Box;
+  const std::size_t blob = m.Triangles.size();
+  const auto any = [&]() { return m.Triangles[random() % blob]; };
+  for (int n = 0; n < 4; ++n)
+  {
+    m.Triangles.push_back(any());
+  }
+  for (int n = 0; n < 4; ++n)
+  {
+    const auto t = any();
+    const Vec3& a = m.Points[static_cast<size_t>(t[0])];
+    const Vec3& b = m.Points[static_cast<size_t>(t[1])];
+    Vec3 tip = 0.5 * (a + b);
+    tip[static_cast<int>(random() % 3u)] += 0.3 * g.Spacing[static_cast<int>(random() % 3u)];
+    m.Points.push_back(tip);
+    m.Triangles.push_back({ t[0], t[1], static_cast<std::int64_t>(m.Points.size() - 1) });
+  }
+  for (int n = 0; n < 3; ++n)
+  {
+    const auto t = any();
+    m.Triangles.push_back({ t[0], t[0], t[1] });
+    m.Points.push_back(0.5 * (m.Points[static_cast<size_t>(t[1])] + m.Points[static_cast<size_t>(t[2])]));
+    m.Triangles.push_back({ t[1], static_cast<std::int64_t>(m.Points.size() - 1), t[2] });
+  }
+  for (int n = 0; n < 4; ++n)
+  {
+    auto& t = m.Triangles[random() % blob];
+    for (std::int64_t& v : t)
+    {
+      m.Points.push_back(m.Points[static_cast<size_t>(v)]);
+      v = static_cast<std::int64_t>(m.Points.size() - 1);
+    }
+  }
+  const int k = 3;
+  for (int j = 1; j < 7; ++j)
+  {
+    for (int i = 1; i < 7; ++i)
+    {
+      const std::int64_t first = static_cast<std::int64_t>(m.Points.size());
+      m.Points.push_back(g.Point(i, j, k));
+      m.Points.push_back(g.Point(i + 1, j, k));
+      m.Points.push_back(g.Point(i, j + 1, k));
+      m.Points.push_back(g.Point(i + 1, j + 1, k));
+      m.Triangles.push_back({ first, first + 1, first + 3 });
+      m.Triangles.push_back({ first, first + 3, first + 2 });
+    }
+  }
+}
+
+TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
+{
+  // The regions' band against every triangle tried at every grid point, to
+  // the bit: the distance (the float of the root of the least squared
+  // distance) and, of the triangles at that distance, the lowest.
+  std::mt19937 random(29);
+  const int dims[3] = { 20, 18, 36 };
+  for (int trial = 0; trial < 3; ++trial)
+  {
+    Soup soup = CellBlob(random, dims);
+    AddAwkwardTriangles(soup, random);
+    const Grid& g = soup.Box;
+    ASSERT_TRUE(fields::CellBins(soup.Mesh, g, 0.05, 2).Binned()) << trial;
+    const double band = DistanceFieldBand(g, 0.0);
+    const double reach2 = band * band * (1.0 + 1e-12);
+    const fields::MeshTriangles triangles(soup.Mesh);
+    const std::int64_t count = static_cast<std::int64_t>(dims[0]) * dims[1] * dims[2];
+    const int blocks[3] = { dims[0] / 2, dims[1] / 2, dims[2] / 2 };
+    fields::Blocks marked(static_cast<std::int64_t>(blocks[0]) * blocks[1] * blocks[2]);
+    for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks[0]) * blocks[1] * blocks[2]; ++b)
+    {
+      marked.Mark(b);
+    }
+    std::vector<float> expected(static_cast<size_t>(count), std::numeric_limits<float>::infinity());
+    std::vector<std::int32_t> expectedNearest(static_cast<size_t>(count), -1);
+    std::int64_t inBand = 0;
+    for (std::int64_t n = 0; n < count; ++n)
+    {
+      const Vec3 p = g.Point(n);
+      double best2 = reach2;
+      std::int32_t found = -1;
+      for (std::size_t t = 0; t < soup.Mesh.Triangles.size(); ++t)
+      {
+        fields::TakeNearer(triangles.Distance2(p, static_cast<std::int32_t>(t)),
+          static_cast<std::int32_t>(t), best2, found);
+      }
+      if (found >= 0)
+      {
+        expected[static_cast<size_t>(n)] = static_cast<float>(std::sqrt(best2));
+        expectedNearest[static_cast<size_t>(n)] = found;
+        ++inBand;
+      }
+    }
+    EXPECT_GT(inBand, count / 10) << trial;
+    const fields::Stars stars = fields::StarsOf(soup.Mesh);
+    const auto across = fields::AcrossEdges(soup.Mesh, stars, 2);
+    for (const int threads : { 1, 3 })
+    {
+      std::vector<float> distance(static_cast<size_t>(count), std::numeric_limits<float>::infinity());
+      std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
+      ASSERT_EQ(fields::RegionBand(soup.Mesh, triangles, stars, across, g, reach2, marked, blocks,
+                  threads, nullptr, distance.data(), nearest),
+        fields::BandOutcome::Done);
+      std::int64_t wrong = 0;
+      std::int64_t first = -1;
+      for (std::int64_t n = 0; n < count; ++n)
+      {
+        const bool same = nearest[static_cast<size_t>(n)] == expectedNearest[static_cast<size_t>(n)] &&
+          std::memcmp(&distance[static_cast<size_t>(n)], &expected[static_cast<size_t>(n)], sizeof(float)) == 0;
+        if (!same && wrong++ == 0)
+        {
+          first = n;
+        }
+      }
+      EXPECT_EQ(wrong, 0) << "trial " << trial << ", " << threads << " threads; first at point " << first;
+    }
+  }
 }
 
 TEST(DistanceField, AWideBandStillHearsAbortAndReportsProgress)

@@ -247,10 +247,10 @@ TEST(ProximityFieldBadInput, GridsBeyondTheMachineAreRefusedWithTheirSize)
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
   // 2048³ = 2³³ points of 24 bytes (DistanceFieldBytes' distance, nearest
   // triangle and 64-bit nearest seed, and the output's two float arrays),
-  // and a bit a point for the band's blocks (1/64 byte) and a bit and a half
-  // for the cell bins (3/16): 2³³ · 24.2 B = 193.6 GiB (a grid of fewer than
-  // 2³¹ points needs no 64-bit seeds: 8 bytes less).
-  EXPECT_TRUE(errors.LastContains({ "2048 x 2048 x 2048 points needs 194 GiB", "available" }))
+  // and a bit a point for the band's blocks (1/64 byte): 2³³ · 24.016 B =
+  // 192.1 GiB (a grid of fewer than 2³¹ points needs no 64-bit seeds: 8
+  // bytes less).
+  EXPECT_TRUE(errors.LastContains({ "2048 x 2048 x 2048 points needs 192 GiB", "available" }))
     << errors.Last();
   for (double voxel : { 1e-300, 1e-9, std::numeric_limits<double>::denorm_min() })
   {

@@ -1041,7 +1041,7 @@ TEST(VolumeField, ACurvedBoundaryInTheCellBinsIsExactInTheBand)
     grid.Origin[a] = image->GetOrigin()[a];
   }
   const double band = physcam::DistanceFieldBand(grid, 0.0);
-  ASSERT_TRUE(physcam::fields::CellBins(mesh, grid, band, 0.5, 2).Binned());
+  ASSERT_TRUE(physcam::fields::CellBins(mesh, grid, 0.5, 2).Binned());
   std::vector<float> bins, tree;
   physcam::DistanceFieldOptions options;
   options.Threads = 2;

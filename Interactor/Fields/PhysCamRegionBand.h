@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The exact band of a distance field from the triangles' regions (private to
+// Interactor/Fields).
+//
+// The nearest point q of the surface to a grid point p lies on a face, an
+// edge or a vertex, and p - q is then normal to the surface there: p lies in
+// that feature's region. A face's region is the prism over it along its
+// normal, an edge's the wedge between its faces' planes on the side they
+// turn away from, a vertex's the cone of the directions that make an obtuse
+// angle with each of its edges; each is cut at the band. Instead of searching
+// the triangles near each point, the pass goes the other way: each region is
+// scan converted, row by row of the grid, and the points in it try the
+// triangles of its feature (the face's, the edge's two, the vertex's fan).
+// Every triangle that can be nearest to a point is tried there, and a point
+// tries a few triangles where a search reads a dozen. Each point keeps, of
+// the triangles it tried, the nearest, and of those at one distance the
+// lowest: the answer of a search over all the triangles, to the bit.
+//
+// The regions are grown by a hair (1e-5 of a cell), which more than covers
+// the rounding of their planes and of the distances. A feature whose
+// neighbours are not known (an open border, a vertex repeated at one place,
+// a degenerate triangle) gets a larger region: more points try it, none
+// misses it. A degenerate triangle's region is its box grown by the band.
+#ifndef PhysCamRegionBand_h
+#define PhysCamRegionBand_h
+
+#include "PhysCamBandBlocks.h"
+#include "PhysCamDistanceField.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace physcam
+{
+namespace fields
+{
+class MeshTriangles;
+
+/// The triangles around each vertex of a mesh, in the order of their ids:
+/// vertex v's are Triangles[First[v]] .. Triangles[First[v + 1] - 1] (a
+/// triangle that names v twice is there twice).
+struct Stars
+{
+  std::vector<std::int64_t> First;
+  std::vector<std::int32_t> Triangles;
+};
+Stars StarsOf(const TriangleMesh& mesh);
+
+/// Across each edge e of each triangle (from corner e to corner e + 1), the
+/// first other triangle in the fan of its first end that has both its ends;
+/// -1 on a border.
+std::vector<std::array<std::int32_t, 3>> AcrossEdges(
+  const TriangleMesh& mesh, const Stars& stars, int threads);
+
+enum class BandOutcome
+{
+  Done,
+  Aborted,  ///< progress asked to stop
+  Unsuited ///< a band so wide that the grid holds fewer than 3 slabs: nothing done
+};
+
+/// The exact band: every grid point of a marked block whose nearest triangle
+/// is nearer than sqrt(reach2) gets, in distance, the distance to it (as a
+/// float) and, in nearest, which triangle it is; the others are left as they
+/// are (+infinity and -1). The z-planes are handed to the threads in slabs
+/// of at least the planes a triangle's regions span. stars and across are
+/// StarsOf(mesh) and AcrossEdges(mesh, stars).
+BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles, const Stars& stars,
+  const std::vector<std::array<std::int32_t, 3>>& across, const Grid& grid, double reach2, const Blocks& marked, const int blocks[3], int threads,
+  const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest);
+
+} // namespace fields
+} // namespace physcam
+
+#endif
