@@ -16,7 +16,6 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <utility>
 
 namespace physcam
@@ -330,32 +329,6 @@ Blocks MarkBandBlocks(
   return marked;
 }
 
-// The same blocks, or a few more, from the cell bins: a cell's box holds its
-// triangles, and there are about half as many occupied cells as triangles.
-Blocks MarkBandBlocks(
-  const fields::CellBins& bins, const Grid& grid, double band, const int blocks[3], int threads)
-{
-  Blocks marked(static_cast<std::int64_t>(blocks[0]) * blocks[1] * blocks[2]);
-  const double reach2 = MarkReach2(band);
-  Parallel(threads, static_cast<std::int64_t>(bins.OccupiedCells()),
-    [&](int, std::int64_t begin, std::int64_t end)
-    {
-      for (std::int64_t c = begin; c < end; ++c)
-      {
-        const float* box = bins.CellBox(static_cast<std::size_t>(c));
-        const double mn[3] = { box[0], box[1], box[2] };
-        const double mx[3] = { box[3], box[4], box[5] };
-        int lo[3];
-        int hi[3];
-        if (BlocksReached(grid, band, mn, mx, lo, hi))
-        {
-          MarkNearBox(marked, grid, blocks, reach2, mn, mx, lo, hi);
-        }
-      }
-    });
-  return marked;
-}
-
 // The exact band from the tree: every grid point in a marked block gets the
 // exact distance to the nearest triangle and which one it is, when that is
 // within the band (the others are left to the far tier). The grid is walked
@@ -489,32 +462,27 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
   {
     const int blocks[3] = { (nx + Block - 1) / Block, (ny + Block - 1) / Block,
       (nz + Block - 1) / Block };
-    // Whether the triangles are small and few to a cell (a volume's
-    // boundary): then the band's blocks are marked from the cells' boxes.
-    const Vec3& s = grid.Spacing;
-    std::optional<fields::CellBins> bins;
-    if (options.BinTriangles)
-    {
-      bins.emplace(mesh, grid, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads);
-    }
-    const fields::CellBins* binned = bins && bins->Binned() ? &*bins : nullptr;
-    const auto marked = binned ? MarkBandBlocks(*binned, grid, band, blocks, threads)
-                               : MarkBandBlocks(mesh, grid, band, blocks, threads);
-    bool done = share(0.0, 0.05)(1.0);
     // The band from the triangles' regions where the triangles are small
-    // and few to a cell; the tree's search where they are not, or where the
-    // band is too wide for the grid's slabs.
+    // and few to a cell (a volume's boundary): every point within it, which
+    // are all in the blocks the tree's search would mark. The tree's search,
+    // in the marked blocks, where they are not, or where the band is too
+    // wide for the grid's slabs.
+    const Vec3& s = grid.Spacing;
+    const bool binned = options.BinTriangles &&
+      fields::CellBins(mesh, grid, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads).Binned();
+    bool done = share(0.0, 0.05)(1.0);
     fields::BandOutcome outcome = fields::BandOutcome::Unsuited;
     if (done && binned)
     {
       const fields::Stars stars = fields::StarsOf(mesh);
       across = fields::AcrossEdges(mesh, stars, threads);
       outcome = fields::RegionBand(mesh, triangles, stars, across, grid, SearchReach2(band),
-        marked, blocks, threads, share(0.05, 0.8), distance, nearest);
+        nullptr, blocks, threads, share(0.05, 0.8), distance, nearest);
       done = outcome != fields::BandOutcome::Aborted;
     }
     if (done && outcome == fields::BandOutcome::Unsuited)
     {
+      const auto marked = MarkBandBlocks(mesh, grid, band, blocks, threads);
       const TriangleTree tree(mesh, threads);
       done = ExactBand(triangles, tree, grid, band, marked, blocks, threads, share(0.05, 0.8),
         distance, nearest);

@@ -7,14 +7,14 @@
  *   its exact distance (to float precision) and the triangle it is nearest
  *   to. b is ExactBand, and at least 3 cells (3 times the largest spacing).
  *   The passes: whether the triangles are small and few to a cell, as a
- *   volume's boundary is (PhysCamCellBins.h); the blocks of 2³ points that
- *   come within b of an occupied cell's box, or of a triangle's box
- *   (MarkBandBlocks, large triangles cut first); and in the marked blocks,
- *   the exact nearest triangle of each point: from the triangles' regions
- *   when they are small (each face's prism, edge's wedge and vertex's cone
- *   scan converted, its points trying its triangles: PhysCamRegionBand.h),
- *   else a point at a time from a tree of boxes (PhysCamTriangleTree.h,
- *   ExactBand): the same triangle either way.
+ *   volume's boundary is (PhysCamCellBins.h); then the exact nearest
+ *   triangle of each point within b from the triangles' regions (each
+ *   face's prism, edge's wedge and vertex's cone scan converted, its points
+ *   trying its triangles: PhysCamRegionBand.h); else the blocks of 2³ points
+ *   that come within b of a triangle's box (MarkBandBlocks, large triangles
+ *   cut first) and, in them, a point at a time, the nearest triangle from a
+ *   tree of boxes (PhysCamTriangleTree.h, ExactBand): the same triangle
+ *   either way.
  * - Beyond the band, the far tier: the distance to the triangle of the band
  *   point nearest to the point, found by one separable feature transform
  *   seeded by the band (PhysCamFarField.h), linear in the grid's points.

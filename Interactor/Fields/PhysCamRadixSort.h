@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A radix sort of 48-bit keys with their ids (private to Interactor/Fields):
-// the triangle tree's curve order and the cell bins' cells.
+// the triangle tree's curve order.
 #ifndef PhysCamRadixSort_h
 #define PhysCamRadixSort_h
 
@@ -15,7 +15,7 @@ namespace fields
 {
 // Sorts the keys and their ids by key: least significant digit first, three
 // digits of 16 bits, stable, so that equal keys keep the triangles' order.
-// Keys already in order (a contour's cells) are left as they are.
+// Keys already in order are left as they are.
 inline void RadixSort(std::vector<std::uint64_t>& keys, std::vector<std::int32_t>& ids)
 {
   if (std::is_sorted(keys.begin(), keys.end()))

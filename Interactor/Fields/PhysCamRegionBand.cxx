@@ -436,7 +436,7 @@ class SlabScan
 public:
   SlabScan(const TriangleMesh& mesh, const MeshTriangles& triangles, const Stars& stars,
     const std::vector<std::array<std::int32_t, 3>>& across, const Grid& grid, double reach2,
-    const Blocks& marked, const int blocks[3], float* distance, std::int32_t* nearest)
+    const Blocks* marked, const int blocks[3], float* distance, std::int32_t* nearest)
     : Mesh(mesh)
     , Triangles(triangles)
     , Around(stars)
@@ -652,7 +652,8 @@ private:
     }
   }
 
-  // Every marked grid point of the slab in r tries r's triangles.
+  // Every grid point in r (of a marked block, when blocks are given) tries
+  // r's triangles.
   void Scan(const Region& r)
   {
     const Grid& g = this->Cells;
@@ -696,7 +697,7 @@ private:
           ((static_cast<std::int64_t>(k / Block) * this->BlockCounts[1]) + j / Block) * this->BlockCounts[0];
         for (int i = first; i <= last; ++i)
         {
-          if (!this->Marked.Marked(blockRow + i / Block))
+          if (this->Marked && !this->Marked->Marked(blockRow + i / Block))
           {
             continue;
           }
@@ -758,7 +759,7 @@ private:
   const std::vector<std::array<std::int32_t, 3>>& Across;
   const Grid& Cells;
   const double Reach2;
-  const Blocks& Marked;
+  const Blocks* Marked; // when given, only points of its marked blocks
   const int BlockCounts[3];
   float* Distance;
   std::int32_t* Nearest;
@@ -773,7 +774,8 @@ private:
 } // namespace
 
 BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles, const Stars& stars,
-  const std::vector<std::array<std::int32_t, 3>>& across, const Grid& grid, double reach2, const Blocks& marked, const int blocks[3], int threads,
+  const std::vector<std::array<std::int32_t, 3>>& across, const Grid& grid, double reach2,
+  const Blocks* marked, const int blocks[3], int threads,
   const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
 {
   const int nz = grid.Dimensions[2];

@@ -61,14 +61,16 @@ enum class BandOutcome
   Unsuited ///< a band so wide that the grid holds fewer than 3 slabs: nothing done
 };
 
-/// The exact band: every grid point of a marked block whose nearest triangle
-/// is nearer than sqrt(reach2) gets, in distance, the distance to it (as a
-/// float) and, in nearest, which triangle it is; the others are left as they
-/// are (+infinity and -1). The z-planes are handed to the threads in slabs
+/// The exact band: every grid point whose nearest triangle is nearer than
+/// sqrt(reach2) gets, in distance, the distance to it (as a float) and, in
+/// nearest, which triangle it is; the others are left as they are (+infinity
+/// and -1). With marked, only the points of its marked blocks (blocks: how
+/// many along each axis). The z-planes are handed to the threads in slabs
 /// of at least the planes a triangle's regions span. stars and across are
 /// StarsOf(mesh) and AcrossEdges(mesh, stars).
 BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles, const Stars& stars,
-  const std::vector<std::array<std::int32_t, 3>>& across, const Grid& grid, double reach2, const Blocks& marked, const int blocks[3], int threads,
+  const std::vector<std::array<std::int32_t, 3>>& across, const Grid& grid, double reach2,
+  const Blocks* marked, const int blocks[3], int threads,
   const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest);
 
 } // namespace fields

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The exact distance from a point to a triangle, inline for the passes that
-// ask it millions of times, and the form of a triangle that the searches for
-// the nearest one (the tree's and the cell bins') keep, with their rule and
-// their boxes (private to Interactor/Fields).
+// ask it millions of times, the form of a triangle that the tree's search
+// keeps, with its box, and the rule of every search for the nearest one
+// (private to Interactor/Fields).
 #ifndef PhysCamTriangleDistance_h
 #define PhysCamTriangleDistance_h
 
@@ -157,8 +157,7 @@ inline bool IsDegenerateTriangle(const TriangleMesh& mesh, std::size_t t)
     mesh.Points[static_cast<std::size_t>(tri[1])] - a, mesh.Points[static_cast<std::size_t>(tri[2])] - a);
 }
 
-/// A triangle as the searches keep it (the tree's and the cell bins'), 16
-/// bytes: its corners, read from the mesh's points, and its id, with bit 31
+/// A triangle as the tree keeps it, 16 bytes: its corners, read from the mesh's points, and its id, with bit 31
 /// set when it is degenerate.
 struct TriangleSlot
 {

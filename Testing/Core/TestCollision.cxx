@@ -1422,8 +1422,9 @@ TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
     {
       std::vector<float> distance(static_cast<size_t>(count), std::numeric_limits<float>::infinity());
       std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
-      ASSERT_EQ(fields::RegionBand(soup.Mesh, triangles, stars, across, g, reach2, marked, blocks,
-                  threads, nullptr, distance.data(), nearest),
+      // Every block marked, or no blocks at all: the same band.
+      ASSERT_EQ(fields::RegionBand(soup.Mesh, triangles, stars, across, g, reach2,
+                  threads == 1 ? &marked : nullptr, blocks, threads, nullptr, distance.data(), nearest),
         fields::BandOutcome::Done);
       std::int64_t wrong = 0;
       std::int64_t first = -1;
