@@ -334,8 +334,8 @@ int FloorWithin(double x, int lo, int hi)
   return x >= hi ? hi : static_cast<int>(x);
 }
 
-// A region's planes as a row along x meets them: each bounds x from above
-// (Up) or below, or not at all (a plane this near to parallel to x), at
+// A region's plane as a row along x meets it: it bounds x from above or
+// below, or not at all (a plane this near to parallel to x), at
 // (C - N.y·y - N.z·z) / N.x.
 struct RowPlane
 {
@@ -344,47 +344,58 @@ struct RowPlane
   double Nz;
   double C;
   double AtZ; // C - N.z·z for the row's plane
-  bool Up;
 };
 
 constexpr double Level = 1e-9;
 
-void PrepareRows(const Region& r, std::vector<RowPlane>& rows)
+// The planes in three runs: those that bound x from above, from below, and
+// not at all; ups and downs: the first two runs' lengths.
+void PrepareRows(const Region& r, std::vector<RowPlane>& rows, std::size_t& ups, std::size_t& downs)
 {
+  const auto kindOf = [](const Plane& h)
+  { return !(std::abs(h.N.x) > Level) ? 2 : (h.N.x > 0.0 ? 0 : 1); };
   rows.clear();
-  for (const Plane& h : r.Planes)
+  for (int kind = 0; kind < 3; ++kind)
   {
-    const bool bounds = std::abs(h.N.x) > Level;
-    rows.push_back({ bounds ? 1.0 / h.N.x : 0.0, h.N.y, h.N.z, h.C, 0.0, h.N.x > 0.0 });
+    for (const Plane& h : r.Planes)
+    {
+      if (kindOf(h) == kind)
+      {
+        rows.push_back({ kind < 2 ? 1.0 / h.N.x : 0.0, h.N.y, h.N.z, h.C, 0.0 });
+      }
+    }
+    if (kind == 0)
+    {
+      ups = rows.size();
+    }
+    else if (kind == 1)
+    {
+      downs = rows.size() - ups;
+    }
   }
 }
 
 // The x-range of the row (y, z) in region r (its planes prepared at z),
 // false when the row misses it.
-bool RowRange(const Region& r, const std::vector<RowPlane>& planes, double y, double z,
-  double& xlo, double& xhi)
+bool RowRange(const Region& r, const std::vector<RowPlane>& planes, std::size_t ups,
+  std::size_t downs, double y, double z, double& xlo, double& xhi)
 {
   xlo = r.Lo[0];
   xhi = r.Hi[0];
-  for (const RowPlane& h : planes)
+  std::size_t h = 0;
+  for (; h < ups; ++h)
   {
-    const double rest = h.AtZ - h.Ny * y;
-    if (h.Inverse == 0.0)
+    xhi = std::min(xhi, (planes[h].AtZ - planes[h].Ny * y) * planes[h].Inverse);
+  }
+  for (; h < ups + downs; ++h)
+  {
+    xlo = std::max(xlo, (planes[h].AtZ - planes[h].Ny * y) * planes[h].Inverse);
+  }
+  for (; h < planes.size(); ++h)
+  {
+    if (planes[h].AtZ - planes[h].Ny * y < -Level * std::max(std::abs(xlo), std::abs(xhi)))
     {
-      if (rest < -Level * std::max(std::abs(xlo), std::abs(xhi)))
-      {
-        return false;
-      }
-      continue;
-    }
-    const double at = rest * h.Inverse;
-    if (h.Up)
-    {
-      xhi = std::min(xhi, at);
-    }
-    else
-    {
-      xlo = std::max(xlo, at);
+      return false;
     }
   }
   if (!(xlo <= xhi))
@@ -674,7 +685,9 @@ private:
     const std::int64_t ny = g.Dimensions[1];
     // A hair of rounding in the row's range is within the regions' slack.
     const double perCell = 1.0 / s.x;
-    PrepareRows(r, this->Rows);
+    std::size_t ups = 0;
+    std::size_t downs = 0;
+    PrepareRows(r, this->Rows, ups, downs);
     for (int k = lo[2]; k <= hi[2]; ++k)
     {
       const double z = o.z + k * s.z;
@@ -687,7 +700,7 @@ private:
         const double y = o.y + j * s.y;
         double xlo;
         double xhi;
-        if (!RowRange(r, this->Rows, y, z, xlo, xhi))
+        if (!RowRange(r, this->Rows, ups, downs, y, z, xlo, xhi))
         {
           continue;
         }
