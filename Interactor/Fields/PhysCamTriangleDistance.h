@@ -157,8 +157,8 @@ inline bool IsDegenerateTriangle(const TriangleMesh& mesh, std::size_t t)
     mesh.Points[static_cast<std::size_t>(tri[1])] - a, mesh.Points[static_cast<std::size_t>(tri[2])] - a);
 }
 
-/// A triangle as the tree keeps it, 16 bytes: its corners, read from the mesh's points, and its id, with bit 31
-/// set when it is degenerate.
+/// A triangle as the tree keeps it, 16 bytes: its corners, read from the
+/// mesh's points, and its id, with bit 31 set when it is degenerate.
 struct TriangleSlot
 {
   std::int32_t Corner[3];
@@ -254,11 +254,10 @@ public:
   /// The squared distance from p to triangle t.
   double Distance2(const Vec3& p, std::int32_t t) const
   {
-    const std::size_t n = static_cast<std::size_t>(t);
-    const auto& tri = Mesh.Triangles[n];
+    const auto& tri = Mesh.Triangles[static_cast<std::size_t>(t)];
     return TriangleDistance2(p, Mesh.Points[static_cast<std::size_t>(tri[0])],
       Mesh.Points[static_cast<std::size_t>(tri[1])], Mesh.Points[static_cast<std::size_t>(tri[2])],
-      ((Degenerate[n >> 6] >> (n & 63)) & 1) != 0);
+      IsDegenerate(t));
   }
 
 private:
