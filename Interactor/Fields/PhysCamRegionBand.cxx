@@ -138,17 +138,12 @@ struct Region
   void Keep(const Vec3& n, const Vec3& at, double slack) { this->Planes.push_back({ n, Dot(n, at) + slack }); }
 };
 
-Vec3 Unit(const Vec3& v)
-{
-  return (1.0 / Norm(v)) * v;
-}
-
 // The direction within a triangle's plane, across its edge from `from` along
 // unit `along`, towards its corner `opposite`, of length 1.
 Vec3 Inward(const Vec3& from, const Vec3& along, const Vec3& opposite)
 {
   const Vec3 w = opposite - from;
-  return Unit(w - Dot(w, along) * along);
+  return Normalized(w - Dot(w, along) * along);
 }
 
 // How far along each axis, down (low) and up (high), the unit directions d
@@ -509,7 +504,7 @@ private:
       this->Scan(r);
       return;
     }
-    const Vec3 n = Unit(Cross(c[1] - c[0], c[2] - c[0]));
+    const Vec3 n = Normalized(Cross(c[1] - c[0], c[2] - c[0]));
     const double reach[3] = { this->Reach * std::abs(n.x) + this->Slack,
       this->Reach * std::abs(n.y) + this->Slack, this->Reach * std::abs(n.z) + this->Slack };
     r.BoxAround(c, 3, reach);
@@ -518,7 +513,7 @@ private:
     for (int e = 0; e < 3; ++e)
     {
       const Vec3& from = c[e];
-      const Vec3 along = Unit(c[(e + 1) % 3] - from);
+      const Vec3 along = Normalized(c[(e + 1) % 3] - from);
       r.Keep(-Inward(from, along, c[(e + 2) % 3]), from, this->Slack);
     }
     this->Scan(r);
@@ -544,7 +539,7 @@ private:
     }
     Region& r = this->Work;
     r.Reset();
-    const Vec3 along = Unit(b - a);
+    const Vec3 along = Normalized(b - a);
     const Vec3 ends[2] = { a, b };
     r.Keep(-along, a, this->Slack);
     r.Keep(along, b, this->Slack);
@@ -653,7 +648,7 @@ private:
       const Vec3 edge = this->Point(end) - at;
       if (Norm(edge) > 0.0)
       {
-        this->Normals.push_back(Unit(edge));
+        this->Normals.push_back(Normalized(edge));
         r.Keep(this->Normals.back(), at, this->Slack);
       }
     }
@@ -792,9 +787,8 @@ BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles,
   const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
 {
   const int nz = grid.Dimensions[2];
-  // Each triangle by the first z-plane its regions reach (they all lie in
-  // its box grown by the band and the slack: planes() has two slacks more),
-  // and the most planes a triangle's regions span.
+  // The z-planes a triangle's regions reach (they all lie in its box grown
+  // by the band and the slack: planes() has two slacks more).
   const double reach = RegionReach(grid, reach2) + 4.0 * RegionSlack(grid);
   const auto planes = [&](const std::array<std::int64_t, 3>& tri, int& first, int& last)
   {
@@ -810,6 +804,9 @@ BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles,
     first = static_cast<int>(std::min<double>(nz, std::max(-1.0, std::ceil((lo - reach - o) / s))));
     last = static_cast<int>(std::min<double>(nz, std::max(-1.0, std::floor((hi + reach - o) / s))));
   };
+  // How many triangles' regions begin at each plane (first + 2, for planes
+  // -1 .. nz), and the most planes a triangle's span.
+  std::vector<std::int64_t> start(static_cast<std::size_t>(nz) + 3, 0);
   int span = 0;
   for (const auto& tri : mesh.Triangles)
   {
@@ -817,6 +814,7 @@ BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles,
     int last;
     planes(tri, first, last);
     span = std::max(span, last - first);
+    ++start[static_cast<std::size_t>(first + 2)];
   }
   // Slabs of planes, a few for each thread, each a triangle's span thick
   // at least: the triangles whose regions begin in a slab reach no farther
@@ -829,14 +827,6 @@ BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles,
   if (slabs < 3)
   {
     return BandOutcome::Unsuited;
-  }
-  std::vector<std::int64_t> start(static_cast<std::size_t>(nz) + 3, 0);
-  for (const auto& tri : mesh.Triangles)
-  {
-    int first;
-    int last;
-    planes(tri, first, last);
-    ++start[static_cast<std::size_t>(first + 2)];
   }
   for (std::size_t z = 1; z < start.size(); ++z)
   {
