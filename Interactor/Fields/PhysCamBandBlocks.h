@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Where the exact band of a distance field can be: a bit for each block of
-// Block³ grid points (private to Interactor/Fields).
+// Block³ grid points, which threads set at once (private to
+// Interactor/Fields). The cell bins count their occupied cells with it too.
 #ifndef PhysCamBandBlocks_h
 #define PhysCamBandBlocks_h
 
 #include <atomic>
+#include <bitset>
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +41,16 @@ public:
   bool Marked(std::int64_t b) const
   {
     return (Words[static_cast<std::size_t>(b >> 6)].load(std::memory_order_relaxed) >> (b & 63)) & 1;
+  }
+  /// How many are marked.
+  std::uint64_t Count() const
+  {
+    std::uint64_t count = 0;
+    for (const auto& w : Words)
+    {
+      count += static_cast<std::uint64_t>(std::bitset<64>(w.load(std::memory_order_relaxed)).count());
+    }
+    return count;
   }
 
 private:

@@ -1,36 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhysCamCellBins.h"
 
+#include "PhysCamBandBlocks.h"
 #include "PhysCamParallel.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace physcam
 {
 namespace fields
 {
-namespace
-{
-int Ones(std::uint64_t word)
-{
-#if defined(__GNUC__)
-  return __builtin_popcountll(word);
-#else
-  int count = 0;
-  for (; word; word &= word - 1)
-  {
-    ++count;
-  }
-  return count;
-#endif
-}
-} // namespace
-
-CellBins::CellBins(const TriangleMesh& mesh, const Grid& grid, double maxReach, int threads)
+bool TrianglesBinInCells(const TriangleMesh& mesh, const Grid& grid, double maxReach, int threads)
 {
   const std::size_t count = mesh.Triangles.size();
   std::int64_t padded[3];
@@ -39,7 +22,7 @@ CellBins::CellBins(const TriangleMesh& mesh, const Grid& grid, double maxReach, 
   {
     if (grid.Dimensions[a] < 2)
     {
-      return;
+      return false;
     }
     padded[a] = grid.Dimensions[a] + 1; // cells -1 .. n - 1 along each axis
     cells *= static_cast<std::uint64_t>(padded[a]);
@@ -47,15 +30,11 @@ CellBins::CellBins(const TriangleMesh& mesh, const Grid& grid, double maxReach, 
   if (count == 0 || cells >= (std::uint64_t{ 1 } << 47) ||
     count >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
   {
-    return;
+    return false;
   }
   // A bit for each cell that holds a centroid; a triangle that reaches too
   // far out of its cell, or a centroid beyond the cells, ends the look.
-  std::vector<std::atomic<std::uint64_t>> occupied(static_cast<std::size_t>((cells + 63) / 64));
-  for (auto& word : occupied)
-  {
-    word.store(0, std::memory_order_relaxed);
-  }
+  Blocks occupied(static_cast<std::int64_t>(cells));
   std::atomic<bool> fits{ true };
   const Vec3& o = grid.Origin;
   const Vec3& s = grid.Spacing;
@@ -84,24 +63,10 @@ CellBins::CellBins(const TriangleMesh& mesh, const Grid& grid, double maxReach, 
           }
           key = key * static_cast<std::uint64_t>(padded[a]) + static_cast<std::uint64_t>(cell + 1.0);
         }
-        std::atomic<std::uint64_t>& word = occupied[static_cast<std::size_t>(key >> 6)];
-        const std::uint64_t bit = std::uint64_t{ 1 } << (key & 63);
-        if (!(word.load(std::memory_order_relaxed) & bit))
-        {
-          word.fetch_or(bit, std::memory_order_relaxed);
-        }
+        occupied.Mark(static_cast<std::int64_t>(key));
       }
     });
-  if (!fits)
-  {
-    return;
-  }
-  std::uint64_t held = 0;
-  for (const auto& word : occupied)
-  {
-    held += static_cast<std::uint64_t>(Ones(word.load(std::memory_order_relaxed)));
-  }
-  this->Ready = count <= static_cast<std::uint64_t>(MostInACell) * held;
+  return fits && count <= static_cast<std::uint64_t>(MostInACell) * occupied.Count();
 }
 
 } // namespace fields

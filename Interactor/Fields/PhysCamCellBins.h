@@ -10,30 +10,18 @@
 
 #include "PhysCamDistanceField.h"
 
-#include <cstdint>
-
 namespace physcam
 {
 namespace fields
 {
+/// The most triangles a cell holds on average for the triangles to bin.
+constexpr int MostInACell = 4;
 
-class CellBins
-{
-public:
-  /// The most triangles a cell holds on average for the triangles to bin.
-  static constexpr int MostInACell = 4;
-
-  /// Whether the triangles of mesh (ValidateMesh holds) bin in grid's
-  /// cells: no triangle reaches more than maxReach out of its centroid's
-  /// cell, every centroid is within a cell of the grid, and the cells that
-  /// hold triangles hold at most MostInACell on average.
-  CellBins(const TriangleMesh& mesh, const Grid& grid, double maxReach, int threads);
-
-  bool Binned() const { return this->Ready; }
-
-private:
-  bool Ready = false;
-};
+/// Whether the triangles of mesh (ValidateMesh holds) bin in grid's cells:
+/// no triangle reaches more than maxReach out of its centroid's cell, every
+/// centroid is within a cell of the grid, and the cells that hold triangles
+/// hold at most MostInACell on average.
+bool TrianglesBinInCells(const TriangleMesh& mesh, const Grid& grid, double maxReach, int threads);
 
 } // namespace fields
 } // namespace physcam

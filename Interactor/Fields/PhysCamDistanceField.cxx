@@ -469,7 +469,7 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
     // wide for the grid's slabs.
     const Vec3& s = grid.Spacing;
     const bool binned = options.BinTriangles &&
-      fields::CellBins(mesh, grid, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads).Binned();
+      fields::TrianglesBinInCells(mesh, grid, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads);
     bool done = share(0.0, 0.05)(1.0);
     fields::BandOutcome outcome = fields::BandOutcome::Unsuited;
     if (done && binned)

@@ -1287,7 +1287,7 @@ TEST(DistanceField, TrianglesBinnedInTheirCellsGiveTheTreesField)
     // along an edge alone make it not one).
     const bool closed = CheckClosed(soup.Mesh).empty();
     closedOnes += closed ? 1 : 0;
-    EXPECT_TRUE(fields::CellBins(soup.Mesh, soup.Box, 0.05, 2).Binned()) << trial;
+    EXPECT_TRUE(fields::TrianglesBinInCells(soup.Mesh, soup.Box, 0.05, 2)) << trial;
     for (const bool sign : { false, true })
     {
       if (sign && !closed)
@@ -1310,7 +1310,7 @@ TEST(DistanceField, TrianglesBinnedInTheirCellsGiveTheTreesField)
   Soup large;
   AddRandomTriangles(large.Mesh, 20, 1.0, random);
   large.Box = CellBlob(random, dims).Box;
-  EXPECT_FALSE(fields::CellBins(large.Mesh, large.Box, 0.05, 2).Binned());
+  EXPECT_FALSE(fields::TrianglesBinInCells(large.Mesh, large.Box, 0.05, 2));
 }
 
 // What a search's regions must not miss, added to a blob of cells (every
@@ -1384,7 +1384,7 @@ TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
     Soup soup = CellBlob(random, dims);
     AddAwkwardTriangles(soup, random);
     const Grid& g = soup.Box;
-    ASSERT_TRUE(fields::CellBins(soup.Mesh, g, 0.05, 2).Binned()) << trial;
+    ASSERT_TRUE(fields::TrianglesBinInCells(soup.Mesh, g, 0.05, 2)) << trial;
     const double band = DistanceFieldBand(g, 0.0);
     const double reach2 = band * band * (1.0 + 1e-12);
     const fields::MeshTriangles triangles(soup.Mesh);

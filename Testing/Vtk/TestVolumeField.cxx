@@ -1009,10 +1009,10 @@ std::string ContourOf(vtkImageData* image, double level, physcam::TriangleMesh& 
 } // namespace
 
 // A contoured boundary that is curved and slanted everywhere: a bumpy ball's
-// iso-surface on a grid offset from it. Its triangles are in the cell bins,
-// where a cell's box is most of the cell: every point within the band gets
-// the exact distance (the brute force's), and the field is the tree's to the
-// bit.
+// iso-surface on a grid offset from it. Its triangles bin in their cells, so
+// its band comes from the triangles' regions: every point within the band
+// gets the exact distance (the brute force's), and the field is the tree's
+// to the bit.
 TEST(VolumeField, ACurvedBoundaryInTheCellBinsIsExactInTheBand)
 {
   const int n = 40;
@@ -1041,7 +1041,7 @@ TEST(VolumeField, ACurvedBoundaryInTheCellBinsIsExactInTheBand)
     grid.Origin[a] = image->GetOrigin()[a];
   }
   const double band = physcam::DistanceFieldBand(grid, 0.0);
-  ASSERT_TRUE(physcam::fields::CellBins(mesh, grid, 0.5, 2).Binned());
+  ASSERT_TRUE(physcam::fields::TrianglesBinInCells(mesh, grid, 0.5, 2));
   std::vector<float> bins, tree;
   physcam::DistanceFieldOptions options;
   options.Threads = 2;
