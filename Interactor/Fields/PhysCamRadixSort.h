@@ -15,13 +15,8 @@ namespace fields
 {
 // Sorts the keys and their ids by key: least significant digit first, three
 // digits of 16 bits, stable, so that equal keys keep the triangles' order.
-// Keys already in order are left as they are.
 inline void RadixSort(std::vector<std::uint64_t>& keys, std::vector<std::int32_t>& ids)
 {
-  if (std::is_sorted(keys.begin(), keys.end()))
-  {
-    return;
-  }
   const std::size_t n = keys.size();
   std::vector<std::uint64_t> keys2(n);
   std::vector<std::int32_t> ids2(n);
