@@ -1,5 +1,6 @@
-"""What the page may send (physcam.web.messages) and how its times map to the
-server's clock (physcam.web.clock), without a browser."""
+"""What the page may send (physcam.web.messages), how its times map to the
+server's clock (physcam.web.clock), and what the view's stats tell a caller
+that is no page, without a browser."""
 import math
 
 import pytest
@@ -99,3 +100,15 @@ def test_key_codes_are_the_key_tables_keysyms():
     assert keysym_of("ArrowLeft") == "Left" and keysym_of("Space") == "space"
     assert keysym_of("ShiftRight") == "Shift_R" and keysym_of("KeyWW") is None
     assert keysym_of("Escape") is None  # a page does not quit the server
+
+
+def test_stats_asked_by_no_page_register_none():
+    # The stats give the asking page its own frames; a caller that is no
+    # page (a script, a benchmark) gets none, and asking adds no page.
+    from trame.app import get_server
+    from physcam.web.view import PhysicalCameraView
+
+    view = PhysicalCameraView(get_server("stats-without-a-page"))
+    stats = view.stats()
+    assert stats["own"] is None, stats["own"]
+    assert stats["pages"] == 0 and view.stats()["pages"] == 0

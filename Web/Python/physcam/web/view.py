@@ -260,11 +260,14 @@ class PhysicalCameraView:
             self.state.physcam_pages = len(self.pages)
         self._arm(0.0)
 
-    def _client(self):
+    def _client_id(self):
+        """Which page made the call being answered ("page" when the server does not say)."""
         web_app = getattr(self.server, "_server", None)
         client = getattr(web_app, "last_active_client_id", None)
-        if client is None:
-            client = "page"
+        return "page" if client is None else client
+
+    def _client(self):
+        client = self._client_id()
         if client not in self.pages:
             self._connected(client)
         return self.pages[client]
@@ -700,8 +703,11 @@ class PhysicalCameraView:
                 "dropped": sum(p.rate.dropped for p in self.pages.values())}
 
     def _own_frames(self):
-        """The frames of the page that asks: sent to it, withheld from it, not shown yet."""
-        page = self._client()
+        """The frames of the page that asks: sent to it, withheld from it, not shown yet
+        (None for a caller that is no page: asking registers none)."""
+        page = self.pages.get(self._client_id())
+        if page is None:
+            return None
         return {"sent": page.frames, "withheld": page.withheld, "unshown": len(page.unshown)}
 
     # ------------------------------------------------------------------
