@@ -474,10 +474,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
     fields::BandOutcome outcome = fields::BandOutcome::Unsuited;
     if (done && binned)
     {
-      const fields::Stars stars = fields::StarsOf(mesh);
-      across = fields::AcrossEdges(mesh, stars, threads);
-      outcome = fields::RegionBand(mesh, triangles, stars, across, grid, SearchReach2(band),
-        nullptr, blocks, threads, share(0.05, 0.8), distance, nearest);
+      outcome = fields::RegionBand(mesh, triangles, grid, SearchReach2(band), nullptr, blocks,
+        threads, share(0.05, 0.8), distance, nearest, across);
       done = outcome != fields::BandOutcome::Aborted;
     }
     if (done && outcome == fields::BandOutcome::Unsuited)

@@ -781,10 +781,10 @@ private:
 };
 } // namespace
 
-BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles, const Stars& stars,
-  const std::vector<std::array<std::int32_t, 3>>& across, const Grid& grid, double reach2,
-  const Blocks* marked, const int blocks[3], int threads,
-  const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest)
+BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles, const Grid& grid,
+  double reach2, const Blocks* marked, const int blocks[3], int threads,
+  const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest,
+  std::vector<std::array<std::int32_t, 3>>& across)
 {
   const int nz = grid.Dimensions[2];
   // The z-planes a triangle's regions reach (they all lie in its box grown
@@ -844,6 +844,8 @@ BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles,
         static_cast<std::int32_t>(t);
     }
   }
+  const Stars stars = StarsOf(mesh);
+  across = AcrossEdges(mesh, stars, threads);
   for (int parity = 0; parity < 2; ++parity)
   {
     const auto part = [&progress, parity](double f)

@@ -66,12 +66,12 @@ enum class BandOutcome
 /// nearest, which triangle it is; the others are left as they are (+infinity
 /// and -1). With marked, only the points of its marked blocks (blocks: how
 /// many along each axis). The z-planes are handed to the threads in slabs
-/// of at least the planes a triangle's regions span. stars and across are
-/// StarsOf(mesh) and AcrossEdges(mesh, stars).
-BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles, const Stars& stars,
-  const std::vector<std::array<std::int32_t, 3>>& across, const Grid& grid, double reach2,
-  const Blocks* marked, const int blocks[3], int threads,
-  const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest);
+/// of at least the planes a triangle's regions span. Once the band is known
+/// to suit the grid, across gets AcrossEdges(mesh), which the sign reads too.
+BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles, const Grid& grid,
+  double reach2, const Blocks* marked, const int blocks[3], int threads,
+  const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest,
+  std::vector<std::array<std::int32_t, 3>>& across);
 
 } // namespace fields
 } // namespace physcam

@@ -1416,16 +1416,16 @@ TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
       }
     }
     EXPECT_GT(inBand, count / 10) << trial;
-    const fields::Stars stars = fields::StarsOf(soup.Mesh);
-    const auto across = fields::AcrossEdges(soup.Mesh, stars, 2);
     for (const int threads : { 1, 3 })
     {
       std::vector<float> distance(static_cast<size_t>(count), std::numeric_limits<float>::infinity());
       std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
       // Every block marked, or no blocks at all: the same band.
-      ASSERT_EQ(fields::RegionBand(soup.Mesh, triangles, stars, across, g, reach2,
-                  threads == 1 ? &marked : nullptr, blocks, threads, nullptr, distance.data(), nearest),
+      std::vector<std::array<std::int32_t, 3>> across;
+      ASSERT_EQ(fields::RegionBand(soup.Mesh, triangles, g, reach2, threads == 1 ? &marked : nullptr,
+                  blocks, threads, nullptr, distance.data(), nearest, across),
         fields::BandOutcome::Done);
+      EXPECT_EQ(across, fields::AcrossEdges(soup.Mesh, fields::StarsOf(soup.Mesh), 2));
       std::int64_t wrong = 0;
       std::int64_t first = -1;
       for (std::int64_t n = 0; n < count; ++n)
