@@ -1442,6 +1442,39 @@ TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
   }
 }
 
+TEST(DistanceField, ABandTooWideForTheRegionsSlabsTakesTheTree)
+{
+  // Triangles that bin in their cells, a band wider than the grid: the
+  // regions' slabs would be one, so the tree's search runs, with its
+  // progress, and gives the field the tree gives (and the regions, 1e300
+  // wide, would give too: every point exact).
+  std::mt19937 random(31);
+  const int dims[3] = { 20, 18, 24 };
+  const Soup soup = CellBlob(random, dims);
+  ASSERT_TRUE(fields::TrianglesBinInCells(soup.Mesh, soup.Box, 0.05, 2));
+  DistanceFieldOptions options;
+  options.Threads = 2;
+  options.ExactBand = 1e300;
+  std::vector<float> binned, tree;
+  int reports = 0;
+  ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, binned,
+    [&reports](double f)
+    {
+      reports += f > 0.05 && f < 0.8 ? 1 : 0;
+      return true;
+    },
+    options));
+  EXPECT_GE(reports, 5);
+  options.BinTriangles = false;
+  ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, tree, nullptr, options));
+  EXPECT_EQ(DifferingValues(binned, tree), 0u);
+  for (std::size_t n = 0; n < binned.size(); n += 37)
+  {
+    const Vec3 p = soup.Box.Point(static_cast<std::int64_t>(n));
+    ASSERT_EQ(binned[n], static_cast<float>(BruteForceDistance(soup.Mesh, p))) << "point " << n;
+  }
+}
+
 TEST(DistanceField, AWideBandStillHearsAbortAndReportsProgress)
 {
   const Soup soup = BumpySphere(30, 32, 0.25, 4);
