@@ -1377,14 +1377,31 @@ TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
   // The regions' band against every triangle tried at every grid point, to
   // the bit: the distance (the float of the root of the least squared
   // distance) and, of the triangles at that distance, the lowest.
+  // The later blobs have their corners moved at random, up to a third of a
+  // cell along each axis: faces, edges and vertices that lie every way, and
+  // grid points whose feet lie inside faces and along edges. A blob's own
+  // grid points all lie over its squares' diagonals, so its faces' prisms
+  // and most of its edges' wedges could be cut short with no point the worse.
   std::mt19937 random(29);
   const int dims[3] = { 20, 18, 36 };
-  for (int trial = 0; trial < 3; ++trial)
+  for (int trial = 0; trial < 6; ++trial)
   {
     Soup soup = CellBlob(random, dims);
+    const bool moved = trial >= 3;
+    if (moved)
+    {
+      std::uniform_real_distribution<double> shift(-0.33, 0.33);
+      for (Vec3& p : soup.Mesh.Points)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          p[a] += shift(random) * soup.Box.Spacing[a];
+        }
+      }
+    }
     AddAwkwardTriangles(soup, random);
     const Grid& g = soup.Box;
-    ASSERT_TRUE(fields::TrianglesBinInCells(soup.Mesh, g, 0.05, 2)) << trial;
+    ASSERT_TRUE(moved || fields::TrianglesBinInCells(soup.Mesh, g, 0.05, 2)) << trial;
     const double band = DistanceFieldBand(g, 0.0);
     const double reach2 = band * band * (1.0 + 1e-12);
     const fields::MeshTriangles triangles(soup.Mesh);
