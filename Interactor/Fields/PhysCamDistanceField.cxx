@@ -81,6 +81,10 @@ using fields::ForEachRow;
 using fields::Parallel;
 using fields::TriangleTree;
 constexpr float Infinity = std::numeric_limits<float>::infinity();
+// The most triangles the clusters' regions may try for each point of the
+// band before the tree's search is cheaper: the tree reads about a hundred
+// boxes and triangles for a point among many small triangles.
+constexpr double ClusterTries = 48.0;
 using fields::Block;
 using fields::Blocks;
 
@@ -464,9 +468,10 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
       (nz + Block - 1) / Block };
     // The band from the triangles' regions where the triangles are small
     // and few to a cell (a volume's boundary): every point within it, which
-    // are all in the blocks the tree's search would mark. The tree's search,
-    // in the marked blocks, where they are not, or where the band is too
-    // wide for the grid's slabs.
+    // are all in the blocks the tree's search would mark. From clusters of
+    // triangles where they are not, when the clusters' regions are tight
+    // (many small triangles to a cell, on a smooth surface). The tree's
+    // search, in the marked blocks, where neither suits.
     const Vec3& s = grid.Spacing;
     const bool binned = options.BinTriangles &&
       fields::TrianglesBinInCells(mesh, grid, 0.5 * std::min(s.x, std::min(s.y, s.z)), threads);
@@ -476,6 +481,12 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
     {
       outcome = fields::RegionBand(mesh, triangles, grid, SearchReach2(band), nullptr, blocks,
         threads, share(0.05, 0.8), distance, nearest, across);
+      done = outcome != fields::BandOutcome::Aborted;
+    }
+    else if (done && options.BinTriangles)
+    {
+      outcome = fields::ClusterBand(mesh, triangles, grid, SearchReach2(band), ClusterTries, threads,
+        share(0.05, 0.8), distance, nearest, across);
       done = outcome != fields::BandOutcome::Aborted;
     }
     if (done && outcome == fields::BandOutcome::Unsuited)

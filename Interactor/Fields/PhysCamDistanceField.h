@@ -10,11 +10,13 @@
  *   volume's boundary is (PhysCamCellBins.h); then the exact nearest
  *   triangle of each point within b from the triangles' regions (each
  *   face's prism, edge's wedge and vertex's cone scan converted, its points
- *   trying its triangles: PhysCamRegionBand.h); else the blocks of 2³ points
- *   that come within b of a triangle's box (MarkBandBlocks, large triangles
- *   cut first) and, in them, a point at a time, the nearest triangle from a
- *   tree of boxes (PhysCamTriangleTree.h, ExactBand): the same triangle
- *   either way.
+ *   trying its triangles: PhysCamRegionBand.h); else, for many small
+ *   triangles to a cell on a smooth surface, the same from clusters of a few
+ *   triangles, each region holding every direction of its faces, edges and
+ *   vertices (ClusterBand); else the blocks of 2³ points that come within b
+ *   of a triangle's box (MarkBandBlocks, large triangles cut first) and, in
+ *   them, a point at a time, the nearest triangle from a tree of boxes
+ *   (PhysCamTriangleTree.h, ExactBand): the same triangle either way.
  * - Beyond the band, the far tier: the distance to the triangle of the band
  *   point nearest to the point, found by one separable feature transform
  *   seeded by the band (PhysCamFarField.h), linear in the grid's points.
@@ -129,8 +131,10 @@ struct DistanceFieldOptions
   /// threads <= 0: as many as the hardware has.
   int Threads = 0;
   /// The band's nearest triangles from the triangles' regions when they are
-  /// small and few to a cell (a volume's boundary: one cell each), else from
-  /// a tree of boxes; false: always the tree. Either way the same field.
+  /// small and few to a cell (a volume's boundary: one cell each), from
+  /// clusters of them when they are many to a cell on a smooth surface,
+  /// else from a tree of boxes; false: always the tree. Either way the same
+  /// field.
   bool BinTriangles = true;
   /// Negative inside: the mesh must be closed and consistently oriented
   /// (CheckClosed says so; MergeCoincidentPoints joins faces that only share

@@ -73,6 +73,19 @@ BandOutcome RegionBand(const TriangleMesh& mesh, const MeshTriangles& triangles,
   const std::function<bool(double)>& progress, float* distance, std::vector<std::int32_t>& nearest,
   std::vector<std::array<std::int32_t, 3>>& across);
 
+/// The exact band as RegionBand gives it, from clusters of a few triangles
+/// near each other (for meshes of many triangles to a cell, whose regions
+/// hold almost no points): each cluster's region holds every direction its
+/// faces', edges' and vertices' regions take from them (a box along their
+/// mean normal, as wide as their widest angle to it allows), and its points
+/// try its triangles. Unsuited, with nothing done to distance and nearest,
+/// when the regions' points times their triangles would be more than
+/// mostTries times the points of the band (its area times its width), or
+/// the band too wide for 3 slabs; across gets AcrossEdges(mesh) either way.
+BandOutcome ClusterBand(const TriangleMesh& mesh, const MeshTriangles& triangles, const Grid& grid,
+  double reach2, double mostTries, int threads, const std::function<bool(double)>& progress,
+  float* distance, std::vector<std::int32_t>& nearest, std::vector<std::array<std::int32_t, 3>>& across);
+
 } // namespace fields
 } // namespace physcam
 

@@ -28,8 +28,8 @@ std::uint64_t Spread16(std::uint64_t v)
 
 } // namespace
 
-TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
-  : Points(mesh.Points)
+void CurveOrder(const TriangleMesh& mesh, int threads, std::vector<std::uint64_t>& keys,
+  std::vector<std::int32_t>& ids)
 {
   const std::size_t n = mesh.Triangles.size();
   Vec3 low{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
@@ -43,8 +43,8 @@ TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
       high[a] = std::max(high[a], p[a]);
     }
   }
-  std::vector<std::uint64_t> keys(n);
-  std::vector<std::int32_t> ids(n);
+  keys.resize(n);
+  ids.resize(n);
   Parallel(threads, static_cast<std::int64_t>(n),
     [&](int, std::int64_t begin, std::int64_t end)
     {
@@ -68,6 +68,15 @@ TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
       }
     });
   RadixSort(keys, ids);
+}
+
+TriangleTree::TriangleTree(const TriangleMesh& mesh, int threads)
+  : Points(mesh.Points)
+{
+  const std::size_t n = mesh.Triangles.size();
+  std::vector<std::uint64_t> keys;
+  std::vector<std::int32_t> ids;
+  CurveOrder(mesh, threads, keys, ids);
   Slots.resize(n);
   for (std::size_t s = 0; s < n; ++s)
   {

@@ -26,6 +26,12 @@ namespace physcam
 namespace fields
 {
 
+/// The triangles in the order of their centroids along a space-filling
+/// curve through the mesh's box (16 bits an axis, interleaved): ids, with
+/// their keys in keys.
+void CurveOrder(const TriangleMesh& mesh, int threads, std::vector<std::uint64_t>& keys,
+  std::vector<std::int32_t>& ids);
+
 class TriangleTree
 {
 public:

@@ -1372,6 +1372,18 @@ void AddAwkwardTriangles(Soup& soup, std::mt19937& random)
   }
 }
 
+// The points whose distance (to the bit) or nearest triangle differ.
+std::int64_t CountDiffering(const std::vector<float>& distance, const std::vector<std::int32_t>& nearest,
+  const std::vector<float>& expected, const std::vector<std::int32_t>& expectedNearest)
+{
+  std::int64_t wrong = 0;
+  for (std::size_t n = 0; n < distance.size(); ++n)
+  {
+    wrong += nearest[n] != expectedNearest[n] || std::memcmp(&distance[n], &expected[n], sizeof(float)) != 0;
+  }
+  return wrong;
+}
+
 TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
 {
   // The regions' band against every triangle tried at every grid point, to
@@ -1456,6 +1468,97 @@ TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
       }
       EXPECT_EQ(wrong, 0) << "trial " << trial << ", " << threads << " threads; first at point " << first;
     }
+    // The clusters' band, asked to run whatever its regions cost: the same
+    // band to the bit.
+    for (const int threads : { 1, 3 })
+    {
+      std::vector<float> distance(static_cast<size_t>(count), std::numeric_limits<float>::infinity());
+      std::vector<std::int32_t> nearest(static_cast<size_t>(count), -1);
+      std::vector<std::array<std::int32_t, 3>> across;
+      ASSERT_EQ(fields::ClusterBand(soup.Mesh, triangles, g, reach2, std::numeric_limits<double>::infinity(),
+                  threads, nullptr, distance.data(), nearest, across),
+        fields::BandOutcome::Done);
+      EXPECT_EQ(CountDiffering(distance, nearest, expected, expectedNearest), 0)
+        << "clusters, trial " << trial << ", " << threads << " threads";
+    }
+  }
+}
+
+TEST(DistanceField, TheClustersBandIsTheTreesOnSpheresOfManyTrianglesToACell)
+{
+  // Rings, grid points along each axis, amplitude, frequency: a smooth
+  // sphere (every vertex's fan convex) and two with bumps (saddles, hollows
+  // and ridges), 7 to 20 triangles to a cell of the surface. The clusters'
+  // band, asked to run whatever its regions cost, against the tree's field
+  // over the whole grid: each point it gives is the tree's to the bit, and
+  // each point the tree has within the band it gives.
+  const int cases[3][2] = { { 60, 32 }, { 80, 32 }, { 100, 40 } };
+  const double amplitude[3] = { 0.0, 0.3, 0.2 };
+  const int frequency[3] = { 1, 9, 11 };
+  for (int c = 0; c < 3; ++c)
+  {
+    const Soup soup = BumpySphere(cases[c][0], cases[c][1], amplitude[c], frequency[c]);
+    const Grid& g = soup.Box;
+    ASSERT_FALSE(fields::TrianglesBinInCells(soup.Mesh, g, 0.5 * g.Spacing.x, 2)) << c;
+    DistanceFieldOptions options;
+    options.Threads = 2;
+    options.BinTriangles = false;
+    std::vector<float> tree;
+    ASSERT_TRUE(ComputeDistanceField(soup.Mesh, g, tree, nullptr, options));
+    const double band = DistanceFieldBand(g, 0.0);
+    const fields::MeshTriangles triangles(soup.Mesh);
+    for (const int threads : { 1, 3 })
+    {
+      std::vector<float> distance(tree.size(), std::numeric_limits<float>::infinity());
+      std::vector<std::int32_t> nearest(tree.size(), -1);
+      std::vector<std::array<std::int32_t, 3>> across;
+      ASSERT_EQ(fields::ClusterBand(soup.Mesh, triangles, g, band * band,
+                  std::numeric_limits<double>::infinity(), threads, nullptr, distance.data(), nearest, across),
+        fields::BandOutcome::Done)
+        << c;
+      std::int64_t wrong = 0;
+      std::int64_t missed = 0;
+      std::int64_t given = 0;
+      for (std::size_t n = 0; n < tree.size(); ++n)
+      {
+        if (nearest[n] >= 0)
+        {
+          ++given;
+          wrong += std::memcmp(&distance[n], &tree[n], sizeof(float)) != 0;
+        }
+        else
+        {
+          missed += tree[n] < 0.999 * band;
+        }
+      }
+      EXPECT_GT(given, static_cast<std::int64_t>(tree.size()) / 10) << c;
+      EXPECT_EQ(wrong, 0) << "sphere " << c << ", " << threads << " threads";
+      EXPECT_EQ(missed, 0) << "sphere " << c << ", " << threads << " threads";
+    }
+  }
+  // A smooth sphere of a few triangles to a cell: its clusters are tight
+  // enough for the field to take them (fewer triangles to try than 24 for
+  // each point of the band), and the field is the tree's to the bit, beyond
+  // the band too.
+  const Soup smooth = BumpySphere(40, 48, 0.0, 1);
+  const fields::MeshTriangles triangles(smooth.Mesh);
+  std::vector<float> distance(static_cast<size_t>(48 * 48 * 48), std::numeric_limits<float>::infinity());
+  std::vector<std::int32_t> nearest(distance.size(), -1);
+  std::vector<std::array<std::int32_t, 3>> across;
+  const double band = DistanceFieldBand(smooth.Box, 0.0);
+  EXPECT_EQ(fields::ClusterBand(smooth.Mesh, triangles, smooth.Box, band * band, 24.0, 2, nullptr,
+              distance.data(), nearest, across),
+    fields::BandOutcome::Done);
+  for (const bool sign : { false, true })
+  {
+    DistanceFieldOptions options;
+    options.Threads = 2;
+    options.Signed = sign;
+    std::vector<float> field, tree;
+    ASSERT_TRUE(ComputeDistanceField(smooth.Mesh, smooth.Box, field, nullptr, options));
+    options.BinTriangles = false;
+    ASSERT_TRUE(ComputeDistanceField(smooth.Mesh, smooth.Box, tree, nullptr, options));
+    EXPECT_EQ(DifferingValues(field, tree), 0u) << (sign ? "signed" : "unsigned");
   }
 }
 
