@@ -1466,7 +1466,7 @@ BandOutcome ClusterBand(const TriangleMesh& mesh, const MeshTriangles& triangles
     total += t;
   }
   const double bandPoints = area * 2.0 * std::sqrt(reach2) / (s.x * s.y * s.z);
-  if (!(total <= mostTries * std::max(1.0, bandPoints)))
+  if (!std::isfinite(total) || !std::isfinite(bandPoints) || !(total <= mostTries * std::max(1.0, bandPoints)))
   {
     return BandOutcome::Unsuited;
   }
