@@ -485,8 +485,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
     }
     else if (done && options.BinTriangles)
     {
-      outcome = fields::ClusterBand(mesh, triangles, grid, SearchReach2(band), ClusterTries, threads,
-        share(0.05, 0.8), distance, nearest, across);
+      outcome = fields::ClusterBand(mesh, triangles, grid, SearchReach2(band), ClusterTries,
+        threads, share(0.05, 0.8), distance, nearest, across);
       done = outcome != fields::BandOutcome::Aborted;
     }
     if (done && outcome == fields::BandOutcome::Unsuited)

@@ -54,6 +54,18 @@ Stars StarsOf(const TriangleMesh& mesh);
 std::vector<std::array<std::int32_t, 3>> AcrossEdges(
   const TriangleMesh& mesh, const Stars& stars, int threads);
 
+/// The direction within a triangle's plane, across its edge from `from`
+/// along unit `along`, towards its corner `opposite`, of length 1.
+Vec3 Inward(const Vec3& from, const Vec3& along, const Vec3& opposite);
+
+/// How far along each axis, down (low) and up (high), the unit directions d
+/// with d·n <= 0 for every n of normals reach, among those across along
+/// (along: nullptr for the directions of all space): the extents of a cone
+/// of directions; false when the cone is its apex alone. rays gets the
+/// cone's edges (none when the normals are all parallel).
+bool ConeExtents(const std::vector<Vec3>& normals, const Vec3* along, double low[3], double high[3],
+  std::vector<Vec3>& rays);
+
 enum class BandOutcome
 {
   Done,

@@ -1373,13 +1373,15 @@ void AddAwkwardTriangles(Soup& soup, std::mt19937& random)
 }
 
 // The points whose distance (to the bit) or nearest triangle differ.
-std::int64_t CountDiffering(const std::vector<float>& distance, const std::vector<std::int32_t>& nearest,
-  const std::vector<float>& expected, const std::vector<std::int32_t>& expectedNearest)
+std::int64_t CountDiffering(const std::vector<float>& distance,
+  const std::vector<std::int32_t>& nearest, const std::vector<float>& expected,
+  const std::vector<std::int32_t>& expectedNearest)
 {
   std::int64_t wrong = 0;
   for (std::size_t n = 0; n < distance.size(); ++n)
   {
-    wrong += nearest[n] != expectedNearest[n] || std::memcmp(&distance[n], &expected[n], sizeof(float)) != 0;
+    wrong += nearest[n] != expectedNearest[n] ||
+      std::memcmp(&distance[n], &expected[n], sizeof(float)) != 0;
   }
   return wrong;
 }
