@@ -53,14 +53,14 @@ set(physcam_interactor_sources
   Core/PhysCamFiles.cxx Core/PhysCamKeyTimeline.cxx Core/PhysCamMemory.cxx Core/PhysCamCollision.cxx
   Core/PhysCamKeyBindings.cxx Core/PhysCamTargets.cxx Core/PhysCamSchedule.cxx Core/PhysCamCameraPath.cxx
   Fields/PhysCamDistanceField.cxx Fields/PhysCamTriangleTree.cxx Fields/PhysCamFarField.cxx
-  Fields/PhysCamCellBins.cxx Fields/PhysCamClusterBand.cxx Fields/PhysCamRegionBand.cxx
+  Fields/PhysCamCellBins.cxx Fields/PhysCamClusterBand.cxx Fields/PhysCamMeshFeatures.cxx Fields/PhysCamRegionBand.cxx
   Fields/vtkPhysCamImageField.cxx
   Vtk/PhysCamXKeyTimes.cxx Vtk/vtkPhysCamCollisionScene.cxx
   Vtk/vtkPhysicalCameraControllerTargets.cxx Vtk/vtkPhysicalCameraControllerSources.cxx)
 
 set(physcam_interactor_private_headers
   Fields/PhysCamFarField.h Fields/PhysCamParallel.h Fields/PhysCamTriangleDistance.h
-  Fields/PhysCamCellBins.h Fields/PhysCamRadixSort.h Fields/PhysCamRegionBand.h Fields/PhysCamClusterBand.h Fields/PhysCamBandBlocks.h
+  Fields/PhysCamCellBins.h Fields/PhysCamRadixSort.h Fields/PhysCamRegionBand.h Fields/PhysCamClusterBand.h Fields/PhysCamMeshFeatures.h Fields/PhysCamBandBlocks.h
   Fields/PhysCamTriangleTree.h Fields/vtkPhysCamImageField.h Vtk/vtkPhysCamCollisionScene.h Vtk/PhysCamXKeyTimes.h Vtk/PhysCamErrorText.h
   Vtk/PhysCamSliders.h Vtk/vtkPhysicalCameraControllerInternals.h)
 

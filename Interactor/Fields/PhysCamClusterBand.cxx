@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
+// The clusters of the exact band, their directions and their regions
+// (PhysCamClusterBand.h).
 #include "PhysCamClusterBand.h"
 
 #include "PhysCamParallel.h"

@@ -13,7 +13,7 @@
 #define PhysCamClusterBand_h
 
 #include "PhysCamDistanceField.h"
-#include "PhysCamRegionBand.h"
+#include "PhysCamMeshFeatures.h"
 
 #include <array>
 #include <cstdint>

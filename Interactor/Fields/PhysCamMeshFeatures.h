@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What the exact band reads of a mesh's features (private to
+// Interactor/Fields): the triangles around each vertex, the triangle across
+// each edge, the direction across an edge within a triangle, and the cone of
+// directions that a set of normals leaves, for the regions' boxes
+// (PhysCamRegionBand) and the clusters' directions (PhysCamClusterBand).
+#ifndef PhysCamMeshFeatures_h
+#define PhysCamMeshFeatures_h
+
+#include "PhysCamDistanceField.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace physcam
+{
+namespace fields
+{
+/// The triangles around each vertex of a mesh, in the order of their ids:
+/// vertex v's are Triangles[First[v]] .. Triangles[First[v + 1] - 1] (a
+/// triangle that names v twice is there twice).
+struct Stars
+{
+  std::vector<std::int64_t> First;
+  std::vector<std::int32_t> Triangles;
+};
+Stars StarsOf(const TriangleMesh& mesh);
+
+/// Across each edge e of each triangle (from corner e to corner e + 1), the
+/// first other triangle in the fan of its first end that has both its ends;
+/// -1 on a border.
+std::vector<std::array<std::int32_t, 3>> AcrossEdges(
+  const TriangleMesh& mesh, const Stars& stars, int threads);
+
+/// The direction within a triangle's plane, across its edge from `from`
+/// along unit `along`, towards its corner `opposite`, of length 1.
+Vec3 Inward(const Vec3& from, const Vec3& along, const Vec3& opposite);
+
+/// How far along each axis, down (low) and up (high), the unit directions d
+/// with d·n <= 0 for every n of normals reach, among those across along
+/// (along: nullptr for the directions of all space): the extents of a cone
+/// of directions; false when the cone is its apex alone. rays gets the
+/// cone's edges (none when the normals are all parallel).
+bool ConeExtents(const std::vector<Vec3>& normals, const Vec3* along, double low[3], double high[3],
+  std::vector<Vec3>& rays);
+
+} // namespace fields
+} // namespace physcam
+
+#endif
