@@ -1538,6 +1538,41 @@ TEST(DistanceField, TheClustersBandIsTheTreesOnSpheresOfManyTrianglesToACell)
       EXPECT_EQ(missed, 0) << "sphere " << c << ", " << threads << " threads";
     }
   }
+  // Its progress, from the slabs, and an abort asked at the first report:
+  // taken there, nothing reported after it.
+  {
+    const Soup soup = BumpySphere(60, 32, 0.0, 1);
+    const fields::MeshTriangles triangles(soup.Mesh);
+    const double band = DistanceFieldBand(soup.Box, 0.0);
+    std::vector<float> distance(static_cast<size_t>(32 * 32 * 32), std::numeric_limits<float>::infinity());
+    std::vector<std::int32_t> nearest(distance.size(), -1);
+    std::vector<std::array<std::int32_t, 3>> across;
+    std::vector<double> reports;
+    ASSERT_EQ(fields::ClusterBand(soup.Mesh, triangles, soup.Box, band * band,
+                std::numeric_limits<double>::infinity(), 1,
+                [&reports](double f)
+                {
+                  reports.push_back(f);
+                  return true;
+                },
+                distance.data(), nearest, across),
+      fields::BandOutcome::Done);
+    ASSERT_GE(reports.size(), 2u);
+    EXPECT_TRUE(std::is_sorted(reports.begin(), reports.end()));
+    EXPECT_GT(reports.front(), 0.0);
+    EXPECT_LE(reports.back(), 1.0);
+    int asked = 0;
+    EXPECT_EQ(fields::ClusterBand(soup.Mesh, triangles, soup.Box, band * band,
+                std::numeric_limits<double>::infinity(), 1,
+                [&asked](double)
+                {
+                  ++asked;
+                  return false;
+                },
+                distance.data(), nearest, across),
+      fields::BandOutcome::Aborted);
+    EXPECT_EQ(asked, 1);
+  }
   // A smooth sphere of a few triangles to a cell: its clusters are tight
   // enough for the field to take them (fewer triangles to try than 24 for
   // each point of the band), and the field is the tree's to the bit, beyond
