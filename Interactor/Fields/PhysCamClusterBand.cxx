@@ -19,18 +19,6 @@ namespace
 {
 constexpr int ClusterSize = 8; // triangles a cluster, at most
 
-// The directions from a vertex to the points whose foot it is: those
-// within the angle whose cosine and sine are Cos and Sin of the line of
-// Axis (both ways); none when Empty (a saddle), any when Wide.
-struct VertexCone
-{
-  Vec3 Axis;
-  double Cos = 1.0;
-  double Sin = 0.0;
-  bool Empty = true;
-  bool Wide = false;
-};
-
 // The round cone about the mean of rays (unit) that holds them all; wide
 // when they are not well within a right angle of it.
 VertexCone ConeOf(const std::vector<Vec3>& rays)
@@ -88,6 +76,167 @@ std::int64_t ThirdOf(const std::array<std::int64_t, 3>& tri, std::int64_t u, std
   return tri[0] != u && tri[0] != v ? tri[0] : (tri[1] != u && tri[1] != v ? tri[1] : tri[2]);
 }
 
+// The edges of the cone of directions at an obtuse angle to each of edges
+// (unit), when every edge leans away from axis (unit), one way or the other
+// (false otherwise, or when the rays do not hold every edge to their side).
+// The edges' cone is then pointed, and its faces are the sides of the
+// convex hull of the edges seen along the axis (their central projection
+// onto a plane across it); each face's normal, turned away from the edges,
+// is an edge of the vertex's cone.
+bool HullRays(const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3>& rays,
+  std::vector<ConeScratch::Point2>& flat, std::vector<int>& hull)
+{
+  rays.clear();
+  const std::size_t k = edges.size();
+  if (k < 3)
+  {
+    return false;
+  }
+  double lean = 0.0;
+  for (const Vec3& e : edges)
+  {
+    lean += Dot(e, axis);
+  }
+  const Vec3 up = lean < 0.0 ? axis : -axis; // every edge below it
+  const Vec3 size{ std::abs(up.x), std::abs(up.y), std::abs(up.z) };
+  Vec3 other;
+  other[size.x <= size.y ? (size.x <= size.z ? 0 : 2) : (size.y <= size.z ? 1 : 2)] = 1.0;
+  const Vec3 u = Normalized(Cross(up, other));
+  const Vec3 v = Cross(up, u);
+  flat.clear();
+  for (const Vec3& e : edges)
+  {
+    const double below = -Dot(e, up);
+    if (!(below > 1e-9))
+    {
+      return false;
+    }
+    flat.push_back({ Dot(e, u) / below, Dot(e, v) / below });
+  }
+  // The hull, counter-clockwise (Andrew's monotone chain), with no point
+  // on a side between two corners.
+  hull.resize(k);
+  for (std::size_t m = 0; m < k; ++m)
+  {
+    hull[m] = static_cast<int>(m);
+  }
+  std::sort(hull.begin(), hull.end(),
+    [&flat](int a, int b)
+    { return flat[a].X < flat[b].X || (flat[a].X == flat[b].X && flat[a].Y < flat[b].Y); });
+  const auto turn = [&flat](int o, int a, int b)
+  {
+    return (flat[a].X - flat[o].X) * (flat[b].Y - flat[o].Y) -
+      (flat[a].Y - flat[o].Y) * (flat[b].X - flat[o].X);
+  };
+  std::vector<int> order(hull);
+  hull.clear();
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const std::size_t base = hull.size();
+    for (std::size_t m = 0; m < k; ++m)
+    {
+      const int p = order[pass == 0 ? m : k - 1 - m];
+      while (hull.size() >= base + 2 && !(turn(hull[hull.size() - 2], hull.back(), p) > 0.0))
+      {
+        hull.pop_back();
+      }
+      hull.push_back(p);
+    }
+    hull.pop_back(); // each chain's last point begins the other
+  }
+  const std::size_t corners = hull.size();
+  if (corners < 3)
+  {
+    return false;
+  }
+  for (std::size_t m = 0; m < corners; ++m)
+  {
+    const Vec3& a = edges[static_cast<std::size_t>(hull[m])];
+    const Vec3& b = edges[static_cast<std::size_t>(hull[(m + 1) % corners])];
+    Vec3 r = Cross(a, b);
+    if (!(Norm(r) > 1e-12))
+    {
+      return false;
+    }
+    r = Normalized(r);
+    if (Dot(r, edges[static_cast<std::size_t>(hull[(m + 2) % corners])]) > 0.0)
+    {
+      r = -r;
+    }
+    for (const Vec3& e : edges)
+    {
+      if (Dot(r, e) > 1e-9)
+      {
+        return false;
+      }
+    }
+    rays.push_back(r);
+  }
+  return true;
+}
+
+} // namespace
+
+VertexCone VertexConeOf(const TriangleMesh& mesh, const Stars& stars,
+  const std::vector<Vec3>& normals, std::int64_t id, ConeScratch& scratch)
+{
+  const std::int64_t first = stars.First[static_cast<std::size_t>(id)];
+  const std::int64_t last = stars.First[static_cast<std::size_t>(id) + 1];
+  if (first == last)
+  {
+    return VertexCone{}; // no triangle: no foot
+  }
+  const Vec3& at = mesh.Points[static_cast<std::size_t>(id)];
+  std::vector<std::int64_t>& ends = scratch.Ends;
+  std::vector<Vec3>& edges = scratch.Edges;
+  std::vector<Vec3>& rays = scratch.Rays;
+  Vec3 normal;
+  ends.clear();
+  for (std::int64_t a = first; a < last; ++a)
+  {
+    const std::int32_t t = stars.Triangles[static_cast<std::size_t>(a)];
+    normal = normal + normals[static_cast<std::size_t>(t)];
+    for (std::int64_t end : mesh.Triangles[static_cast<std::size_t>(t)])
+    {
+      if (end != id)
+      {
+        ends.push_back(end);
+      }
+    }
+  }
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  edges.clear();
+  for (std::int64_t end : ends)
+  {
+    const Vec3 edge = mesh.Points[static_cast<std::size_t>(end)] - at;
+    if (Norm(edge) > 0.0)
+    {
+      edges.push_back(Normalized(edge));
+    }
+  }
+  if (Norm(normal) > 1e-6 && HullRays(edges, Normalized(normal), rays, scratch.Flat, scratch.Hull))
+  {
+    return ConeOf(rays);
+  }
+  double low[3];
+  double high[3];
+  if (!ConeExtents(edges, nullptr, low, high, rays))
+  {
+    return VertexCone{}; // a saddle: the cone is its apex
+  }
+  if (rays.empty())
+  {
+    VertexCone wide;
+    wide.Empty = false;
+    wide.Wide = true;
+    return wide;
+  }
+  return ConeOf(rays);
+}
+
+namespace
+{
 // What the clusters read of the mesh: each triangle's unit normal, its
 // neighbours, and each vertex's cone of directions.
 struct ClusterMesh
@@ -152,134 +301,6 @@ struct ClusterMesh
     if (Dot(r1, r2) < 0.0 && sT * sT <= 1e-18 * Dot(toO, toO))
     {
       r1 = -r1;
-    }
-    return true;
-  }
-
-  // The cone of vertex v: the directions at an obtuse angle to each of its
-  // edges. A closed fan whose faces' planes each have every edge on one
-  // side, with no two faces of an edge folded onto each other, is that
-  // cone's boundary once round, so the cone is spanned by the faces'
-  // normals (each turned away from the edges); any other cone is found from
-  // the edges themselves (ConeExtents), empty at a saddle.
-  VertexCone ConeAt(std::int64_t id, std::vector<std::int64_t>& ends, std::vector<Vec3>& edges,
-    std::vector<Vec3>& rays) const
-  {
-    const std::int64_t first = this->Around.First[static_cast<std::size_t>(id)];
-    const std::int64_t last = this->Around.First[static_cast<std::size_t>(id) + 1];
-    if (first == last)
-    {
-      return VertexCone{}; // no triangle: no foot
-    }
-    const Vec3& at = this->Point(id);
-    bool closed = true;
-    ends.clear();
-    for (std::int64_t a = first; a < last; ++a)
-    {
-      const std::int32_t t = this->Around.Triangles[static_cast<std::size_t>(a)];
-      const auto& tri = this->Corners(t);
-      closed = closed && !this->Triangles.IsDegenerate(t) &&
-        (tri[0] == id) + (tri[1] == id) + (tri[2] == id) == 1;
-      for (std::int64_t end : tri)
-      {
-        if (end != id)
-        {
-          ends.push_back(end);
-        }
-      }
-    }
-    std::sort(ends.begin(), ends.end());
-    // Closed: each end on exactly two of the fan's triangles.
-    for (std::size_t m = 0; closed && m < ends.size(); m += 2)
-    {
-      closed = m + 1 < ends.size() && ends[m] == ends[m + 1] &&
-        (m + 2 == ends.size() || ends[m + 2] != ends[m]);
-    }
-    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-    edges.clear();
-    for (std::int64_t end : ends)
-    {
-      const Vec3 edge = this->Point(end) - at;
-      closed = closed && Norm(edge) > 0.0;
-      if (Norm(edge) > 0.0)
-      {
-        edges.push_back(Normalized(edge));
-      }
-    }
-    if (closed && this->FanRays(id, first, last, edges, rays))
-    {
-      return ConeOf(rays);
-    }
-    double low[3];
-    double high[3];
-    if (!ConeExtents(edges, nullptr, low, high, rays))
-    {
-      return VertexCone{}; // a saddle: the cone is its apex
-    }
-    if (rays.empty())
-    {
-      VertexCone wide;
-      wide.Empty = false;
-      wide.Wide = true;
-      return wide;
-    }
-    return ConeOf(rays);
-  }
-
-  // The normals of a closed fan's faces, each turned away from every edge,
-  // when each face's plane has every edge on one side and no two faces of
-  // an edge fold onto each other (one plane, one side of the edge).
-  bool FanRays(std::int64_t id, std::int64_t first, std::int64_t last,
-    const std::vector<Vec3>& edges, std::vector<Vec3>& rays) const
-  {
-    constexpr double Within = 1e-9;
-    rays.clear();
-    const Vec3& at = this->Point(id);
-    for (std::int64_t a = first; a < last; ++a)
-    {
-      const std::int32_t t = this->Around.Triangles[static_cast<std::size_t>(a)];
-      const Vec3& n = this->Normal[static_cast<std::size_t>(t)];
-      double lo = 0.0;
-      double hi = 0.0;
-      for (const Vec3& e : edges)
-      {
-        const double d = Dot(n, e);
-        lo = std::min(lo, d);
-        hi = std::max(hi, d);
-      }
-      const bool below = hi <= Within;
-      const bool above = lo >= -Within;
-      if (below == above)
-      {
-        return false; // edges on both sides, or all within the plane
-      }
-      rays.push_back(below ? n : -n);
-      const auto& tri = this->Corners(t);
-      for (int e = 0; e < 3; ++e)
-      {
-        if (tri[e] != id && tri[(e + 1) % 3] != id)
-        {
-          continue;
-        }
-        const std::int32_t o = this->Neighbour(t, e);
-        if (o < 0)
-        {
-          return false;
-        }
-        const Vec3& m = this->Normal[static_cast<std::size_t>(o)];
-        if (std::abs(Dot(n, m)) >= 1.0 - 1e-9)
-        {
-          // One plane: folded when both third corners lie on one side.
-          const std::int64_t end = tri[e] == id ? tri[(e + 1) % 3] : tri[e];
-          const Vec3 along = this->Point(end) - at;
-          const Vec3 toT = this->Point(ThirdOf(tri, id, end)) - at;
-          const Vec3 toO = this->Point(ThirdOf(this->Corners(o), id, end)) - at;
-          if (Dot(Cross(along, toT), Cross(along, toO)) >= 0.0)
-          {
-            return false;
-          }
-        }
-      }
     }
     return true;
   }
@@ -470,12 +491,11 @@ Clusters ClustersOf(const TriangleMesh& mesh, const MeshTriangles& triangles, co
   Parallel(threads, static_cast<std::int64_t>(mesh.Points.size()),
     [&](int, std::int64_t begin, std::int64_t end)
     {
-      std::vector<std::int64_t> ends;
-      std::vector<Vec3> edges;
-      std::vector<Vec3> rays;
+      ConeScratch scratch;
       for (std::int64_t v = begin; v < end; ++v)
       {
-        clusters.AtVertex[static_cast<std::size_t>(v)] = clusters.ConeAt(v, ends, edges, rays);
+        clusters.AtVertex[static_cast<std::size_t>(v)] =
+          VertexConeOf(mesh, stars, clusters.Normal, v, scratch);
       }
     });
   // The clusters: runs of a few triangles in the order of their centroids

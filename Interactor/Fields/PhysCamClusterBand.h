@@ -37,6 +37,41 @@ struct ClusterShape
   double High[3];
 };
 
+/// The directions from a vertex to the points whose foot it is: those
+/// within the angle whose cosine and sine are Cos and Sin of the line of
+/// Axis (both ways); none when Empty (a saddle), any when Wide.
+struct VertexCone
+{
+  Vec3 Axis;
+  double Cos = 1.0;
+  double Sin = 0.0;
+  bool Empty = true;
+  bool Wide = false;
+};
+
+/// What VertexConeOf works in.
+struct ConeScratch
+{
+  struct Point2
+  {
+    double X;
+    double Y;
+  };
+  std::vector<std::int64_t> Ends;
+  std::vector<Vec3> Edges;
+  std::vector<Vec3> Rays;
+  std::vector<Point2> Flat; // the edges seen along the fan's normal
+  std::vector<int> Hull;
+};
+
+/// Vertex id's cone (stars: the mesh's fans, normals: each triangle's unit
+/// normal): the directions at an obtuse angle to each of its edges, as the
+/// round cone about the mean of the cone's edges. They are found from the
+/// hull of the edges seen along the fan's mean normal where every edge leans
+/// away from it one way, else pair by pair (ConeExtents); none at a saddle.
+VertexCone VertexConeOf(const TriangleMesh& mesh, const Stars& stars,
+  const std::vector<Vec3>& normals, std::int64_t id, ConeScratch& scratch);
+
 /// A mesh's clusters and their regions.
 struct Clusters
 {

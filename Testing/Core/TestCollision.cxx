@@ -5,6 +5,7 @@
 #include "PhysCamCollision.h"
 #include "BruteForceDistance.h"
 #include "PhysCamCellBins.h"
+#include "PhysCamClusterBand.h"
 #include "PhysCamDistanceField.h"
 #include "PhysCamMemory.h"
 #include "PhysCamModel.h"
@@ -1484,6 +1485,134 @@ TEST(DistanceField, EveryBandPointGetsItsNearestTriangleFromTheRegions)
         << "clusters, trial " << trial << ", " << threads << " threads";
     }
   }
+}
+
+TEST(DistanceField, AVertexsConeHoldsEveryDirectionAtAnObtuseAngleToItsEdges)
+{
+  // Fans of 3 to 9 triangles about a vertex, closed, their far corners at
+  // random heights: convex, bent in and out, saddles, nearly flat. The
+  // directions of the cone (d·e <= 0 for every edge e), found by brute force
+  // (the crosses of every pair of edges that hold every edge to their side,
+  // and sums of them at random) and at random over the sphere, must all lie
+  // in the round cone VertexConeOf gives; a cone it calls empty holds none.
+  std::mt19937 random(41);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  int empties = 0;
+  int narrow = 0;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const int k = 3 + trial % 7;
+    const int kind = (trial / 7) % 4;
+    TriangleMesh mesh;
+    mesh.Points.push_back({ 0.0, 0.0, 0.0 });
+    std::vector<double> angles;
+    for (int i = 0; i < k; ++i)
+    {
+      angles.push_back(6.283185307179586 * unit(random));
+    }
+    std::sort(angles.begin(), angles.end());
+    for (int i = 0; i < k; ++i)
+    {
+      const double reach = 0.3 + unit(random);
+      double h = 0.0;
+      switch (kind)
+      {
+        case 0: h = -0.05 - unit(random); break;               // a peak
+        case 1: h = -0.3 + 0.29 * (unit(random) - 0.5); break; // bent in and out
+        case 2: h = (i % 2 ? 1.0 : -1.0) * unit(random); break; // a saddle, mostly
+        default: h = 1e-3 * (unit(random) - 0.7); break;        // nearly flat
+      }
+      mesh.Points.push_back({ reach * std::cos(angles[i]), reach * std::sin(angles[i]), h });
+    }
+    for (int i = 0; i < k; ++i)
+    {
+      mesh.Triangles.push_back({ 0, 1 + i, 1 + (i + 1) % k });
+    }
+    std::vector<Vec3> normals;
+    std::vector<Vec3> edges;
+    for (const auto& t : mesh.Triangles)
+    {
+      normals.push_back(Normalized(Cross(mesh.Points[static_cast<size_t>(t[1])] - mesh.Points[0],
+        mesh.Points[static_cast<size_t>(t[2])] - mesh.Points[0])));
+    }
+    for (int i = 1; i <= k; ++i)
+    {
+      edges.push_back(Normalized(mesh.Points[static_cast<size_t>(i)]));
+    }
+    const auto inside = [&edges](const Vec3& d)
+    {
+      for (const Vec3& e : edges)
+      {
+        if (Dot(d, e) > 0.0)
+        {
+          return false;
+        }
+      }
+      return true;
+    };
+    std::vector<Vec3> rays;
+    for (int i = 0; i < k; ++i)
+    {
+      for (int j = i + 1; j < k; ++j)
+      {
+        const Vec3 c = Cross(edges[static_cast<size_t>(i)], edges[static_cast<size_t>(j)]);
+        for (const Vec3& r : { c, -c })
+        {
+          // Held to the side by a hair, the rounding of the cross.
+          bool holds = Norm(r) > 1e-9;
+          for (const Vec3& e : edges)
+          {
+            holds = holds && Dot(r, e) <= 1e-12;
+          }
+          if (holds)
+          {
+            rays.push_back(Normalized(r));
+          }
+        }
+      }
+    }
+    std::vector<Vec3> directions;
+    for (const Vec3& r : rays)
+    {
+      directions.push_back(r);
+    }
+    for (int m = 0; m < 50 && !rays.empty(); ++m)
+    {
+      Vec3 d;
+      for (const Vec3& r : rays)
+      {
+        d = d + unit(random) * r;
+      }
+      if (Norm(d) > 1e-9 && inside(Normalized(d)))
+      {
+        directions.push_back(Normalized(d));
+      }
+    }
+    for (int m = 0; m < 2000; ++m)
+    {
+      const Vec3 d = Normalized(Vec3{ gauss(random), gauss(random), gauss(random) });
+      if (inside(d))
+      {
+        directions.push_back(d);
+      }
+    }
+    const fields::Stars stars = fields::StarsOf(mesh);
+    fields::ConeScratch scratch;
+    const fields::VertexCone cone = fields::VertexConeOf(mesh, stars, normals, 0, scratch);
+    empties += cone.Empty ? 1 : 0;
+    narrow += !cone.Empty && !cone.Wide && cone.Cos > 0.9 ? 1 : 0;
+    std::size_t outside = 0;
+    for (const Vec3& d : directions)
+    {
+      const bool held = !cone.Empty && (cone.Wide || std::abs(Dot(d, cone.Axis)) >= cone.Cos - 1e-9);
+      outside += held ? 0 : 1;
+    }
+    EXPECT_EQ(outside, 0u) << "trial " << trial << " (" << k << " edges, kind " << kind << ")"
+                           << (cone.Empty ? ": called empty" : "");
+  }
+  EXPECT_GT(empties, 20);
+  EXPECT_GT(narrow, 50);
 }
 
 TEST(DistanceField, TheClustersBandIsTheTreesOnSpheresOfManyTrianglesToACell)
