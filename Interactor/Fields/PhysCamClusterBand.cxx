@@ -274,9 +274,9 @@ struct ClusterMesh
 
   // The wedge of edge e of t: the directions between its faces' normals on
   // the side they turn away from, r1 and r2 (false: on a border, along a
-  // fin, beside a degenerate triangle). Each normal is turned away from the
-  // other face's third corner; one as good as flat with the other either
-  // way.
+  // fin, beside a degenerate triangle, or where the two faces lie folded
+  // onto one another). Each normal is turned away from the other face's
+  // third corner; one as good as flat with the other either way.
   bool Wedge(std::int32_t t, int e, Vec3& r1, Vec3& r2) const
   {
     const std::int32_t o = this->Neighbour(t, e);
@@ -292,13 +292,26 @@ struct ClusterMesh
     const Vec3& nO = this->Normal[static_cast<std::size_t>(o)];
     const double sT = Dot(nT, toO);
     const double sO = Dot(nO, toT);
+    const bool levelT = sT * sT <= 1e-18 * Dot(toO, toO); // o within t's plane
+    const bool levelO = sO * sO <= 1e-18 * Dot(toT, toT);
+    if (levelT || levelO)
+    {
+      // Within one plane: on either side of the edge the wedge is the line
+      // of the normal (either way round); folded onto one side, it is the
+      // half of the plane across the edge away from both.
+      const Vec3 edge = this->Point(tri[(e + 1) % 3]) - a;
+      if (!(Dot(Cross(edge, toT), Cross(edge, toO)) < 0.0))
+      {
+        return false;
+      }
+    }
     r1 = sT <= 0.0 ? nT : -nT;
     r2 = sO <= 0.0 ? nO : -nO;
-    if (Dot(r1, r2) < 0.0 && sO * sO <= 1e-18 * Dot(toT, toT))
+    if (Dot(r1, r2) < 0.0 && levelO)
     {
       r2 = -r2;
     }
-    if (Dot(r1, r2) < 0.0 && sT * sT <= 1e-18 * Dot(toO, toO))
+    if (Dot(r1, r2) < 0.0 && levelT)
     {
       r1 = -r1;
     }

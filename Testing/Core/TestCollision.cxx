@@ -1667,6 +1667,46 @@ TEST(DistanceField, TheClustersBandIsTheTreesOnSpheresOfManyTrianglesToACell)
       EXPECT_EQ(missed, 0) << "sphere " << c << ", " << threads << " threads";
     }
   }
+  // Two triangles on one another, each the other's across all three edges
+  // (a pillow with nothing inside): each edge's wedge is the half of the
+  // plane across it away from both, not the line of their normal. Against
+  // every triangle tried at every point.
+  {
+    Soup pillow;
+    pillow.Mesh.Points = { { 0.13, 0.21, 0.37 }, { 0.81, 0.27, 0.41 }, { 0.35, 0.77, 0.52 } };
+    pillow.Mesh.Triangles = { { 0, 1, 2 }, { 0, 2, 1 } };
+    pillow.Box.Dimensions[0] = pillow.Box.Dimensions[1] = pillow.Box.Dimensions[2] = 24;
+    pillow.Box.Origin = { -0.6, -0.6, -0.6 };
+    pillow.Box.Spacing = { 0.09, 0.09, 0.09 };
+    const Grid& g = pillow.Box;
+    const fields::MeshTriangles triangles(pillow.Mesh);
+    const double band = DistanceFieldBand(g, 0.0);
+    const std::size_t count = 24 * 24 * 24;
+    std::vector<float> expected(count, std::numeric_limits<float>::infinity());
+    std::vector<std::int32_t> expectedNearest(count, -1);
+    for (std::size_t n = 0; n < count; ++n)
+    {
+      double best2 = band * band;
+      std::int32_t found = -1;
+      for (std::int32_t t = 0; t < 2; ++t)
+      {
+        fields::TakeNearer(triangles.Distance2(g.Point(static_cast<std::int64_t>(n)), t), t, best2, found);
+      }
+      if (found >= 0)
+      {
+        expected[n] = static_cast<float>(std::sqrt(best2));
+        expectedNearest[n] = found;
+      }
+    }
+    std::vector<float> distance(count, std::numeric_limits<float>::infinity());
+    std::vector<std::int32_t> nearest(count, -1);
+    std::vector<std::array<std::int32_t, 3>> across;
+    ASSERT_EQ(fields::ClusterBand(pillow.Mesh, triangles, g, band * band,
+                std::numeric_limits<double>::infinity(), 2, nullptr, distance.data(), nearest, across),
+      fields::BandOutcome::Done);
+    EXPECT_EQ(across[0][0], 1);
+    EXPECT_EQ(CountDiffering(distance, nearest, expected, expectedNearest), 0) << "the pillow";
+  }
   // Its progress, from the slabs, and an abort asked at the first report:
   // taken there, nothing reported after it.
   {
