@@ -55,27 +55,6 @@ double Volume(const double lo[3], const double hi[3])
   return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
 }
 
-// The edge of triangle t that runs between u and v (either way), -1 none.
-int EdgeOf(const std::array<std::int64_t, 3>& tri, std::int64_t u, std::int64_t v)
-{
-  for (int e = 0; e < 3; ++e)
-  {
-    const std::int64_t p = tri[e];
-    const std::int64_t q = tri[(e + 1) % 3];
-    if ((p == u && q == v) || (p == v && q == u))
-    {
-      return e;
-    }
-  }
-  return -1;
-}
-
-// The corner of triangle t that is neither u nor v.
-std::int64_t ThirdOf(const std::array<std::int64_t, 3>& tri, std::int64_t u, std::int64_t v)
-{
-  return tri[0] != u && tri[0] != v ? tri[0] : (tri[1] != u && tri[1] != v ? tri[1] : tri[2]);
-}
-
 // The edges of the cone of directions at an obtuse angle to each of edges
 // (unit), when every edge leans away from axis (unit), one way or the other
 // (false otherwise, or when the rays do not hold every edge to their side).
@@ -267,9 +246,7 @@ struct ClusterMesh
     {
       return -1;
     }
-    const int back = EdgeOf(this->Corners(o), tri[e], tri[(e + 1) % 3]);
-    const auto& there = this->Across[static_cast<std::size_t>(o)];
-    return back >= 0 && there[static_cast<std::size_t>(back)] == t ? o : -1;
+    return AcrossOf(this->Mesh, this->Across, o, tri[e], tri[(e + 1) % 3]) == t ? o : -1;
   }
 
   // The wedge of edge e of t: the directions between its faces' normals on

@@ -78,6 +78,28 @@ std::vector<std::array<std::int32_t, 3>> AcrossEdges(
   return across;
 }
 
+int EdgeOf(const std::array<std::int64_t, 3>& tri, std::int64_t u, std::int64_t v)
+{
+  for (int e = 0; e < 3; ++e)
+  {
+    const std::int64_t p = tri[e];
+    const std::int64_t q = tri[(e + 1) % 3];
+    if ((p == u && q == v) || (p == v && q == u))
+    {
+      return e;
+    }
+  }
+  return -1;
+}
+
+std::int32_t AcrossOf(const TriangleMesh& mesh,
+  const std::vector<std::array<std::int32_t, 3>>& across,
+  std::int32_t o, std::int64_t u, std::int64_t v)
+{
+  const int e = EdgeOf(mesh.Triangles[static_cast<std::size_t>(o)], u, v);
+  return e < 0 ? -1 : across[static_cast<std::size_t>(o)][static_cast<std::size_t>(e)];
+}
+
 // The direction within a triangle's plane, across its edge from `from` along
 // unit `along`, towards its corner `opposite`, of length 1.
 Vec3 Inward(const Vec3& from, const Vec3& along, const Vec3& opposite)

@@ -33,6 +33,22 @@ Stars StarsOf(const TriangleMesh& mesh);
 std::vector<std::array<std::int32_t, 3>> AcrossEdges(
   const TriangleMesh& mesh, const Stars& stars, int threads);
 
+/// The edge of a triangle (its corners tri) that runs between u and v,
+/// either way: e for the edge from corner e to corner e + 1; -1 none.
+int EdgeOf(const std::array<std::int64_t, 3>& tri, std::int64_t u, std::int64_t v);
+
+/// Across the edge (u, v) of triangle o (AcrossEdges): the triangle across
+/// names, -1 when o has no such edge or the edge is a border.
+std::int32_t AcrossOf(const TriangleMesh& mesh,
+  const std::vector<std::array<std::int32_t, 3>>& across,
+  std::int32_t o, std::int64_t u, std::int64_t v);
+
+/// The corner of a triangle (its corners tri) that is neither u nor v.
+inline std::int64_t ThirdOf(const std::array<std::int64_t, 3>& tri, std::int64_t u, std::int64_t v)
+{
+  return tri[0] != u && tri[0] != v ? tri[0] : (tri[1] != u && tri[1] != v ? tri[1] : tri[2]);
+}
+
 /// The direction within a triangle's plane, across its edge from `from`
 /// along unit `along`, towards its corner `opposite`, of length 1.
 Vec3 Inward(const Vec3& from, const Vec3& along, const Vec3& opposite);

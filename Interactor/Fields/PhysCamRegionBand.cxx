@@ -344,7 +344,7 @@ private:
     const std::int64_t u = tri[e];
     const std::int64_t v = tri[(e + 1) % 3];
     const std::int32_t other = this->Across[static_cast<std::size_t>(t)][static_cast<std::size_t>(e)];
-    if (other >= 0 && other < t && this->BackAcross(other, u, v) == t)
+    if (other >= 0 && other < t && AcrossOf(this->Mesh, this->Across, other, u, v) == t)
     {
       return; // other keeps it, and tries t
     }
@@ -375,8 +375,7 @@ private:
       const auto& o = this->Mesh.Triangles[static_cast<std::size_t>(other)];
       if (!this->Degenerate(other))
       {
-        const std::int64_t third = o[0] != u && o[0] != v ? o[0] : (o[1] != u && o[1] != v ? o[1] : o[2]);
-        r.Keep(Inward(a, along, this->Point(third)), a, this->Slack);
+        r.Keep(Inward(a, along, this->Point(ThirdOf(o, u, v))), a, this->Slack);
       }
     }
     // The wedge's directions: across the edge, away from its faces.
@@ -412,22 +411,6 @@ private:
       }
     }
     return true;
-  }
-
-  // Across the edge (u, v) of triangle o: the triangle it names, -1 none.
-  std::int32_t BackAcross(std::int32_t o, std::int64_t u, std::int64_t v) const
-  {
-    const auto& tri = this->Mesh.Triangles[static_cast<std::size_t>(o)];
-    for (int e = 0; e < 3; ++e)
-    {
-      const std::int64_t p = tri[e];
-      const std::int64_t q = tri[(e + 1) % 3];
-      if ((p == u && q == v) || (p == v && q == u))
-      {
-        return this->Across[static_cast<std::size_t>(o)][static_cast<std::size_t>(e)];
-      }
-    }
-    return -1;
   }
 
   // The cone of vertex id within the ball of the band: the directions at an
