@@ -19,12 +19,28 @@ namespace
 {
 constexpr int ClusterSize = 8; // triangles a cluster, at most
 
+// A unit direction across unit: from the grid's axis it is least along.
+Vec3 Across(const Vec3& unit)
+{
+  const Vec3 size{ std::abs(unit.x), std::abs(unit.y), std::abs(unit.z) };
+  Vec3 other;
+  other[size.x <= size.y ? (size.x <= size.z ? 0 : 2) : (size.y <= size.z ? 1 : 2)] = 1.0;
+  return Normalized(Cross(unit, other));
+}
+
+// The cone of every direction.
+VertexCone WideCone()
+{
+  VertexCone c;
+  c.Empty = false;
+  c.Wide = true;
+  return c;
+}
+
 // The round cone about the mean of rays (unit) that holds them all; wide
 // when they are not well within a right angle of it.
 VertexCone ConeOf(const std::vector<Vec3>& rays)
 {
-  VertexCone c;
-  c.Empty = false;
   Vec3 sum;
   for (const Vec3& r : rays)
   {
@@ -32,9 +48,10 @@ VertexCone ConeOf(const std::vector<Vec3>& rays)
   }
   if (!(Norm(sum) > 1e-6))
   {
-    c.Wide = true;
-    return c;
+    return WideCone();
   }
+  VertexCone c;
+  c.Empty = false;
   c.Axis = Normalized(sum);
   double least = 1.0;
   for (const Vec3& r : rays)
@@ -63,7 +80,7 @@ double Volume(const double lo[3], const double hi[3])
 // onto a plane across it); each face's normal, turned away from the edges,
 // is an edge of the vertex's cone.
 bool HullRays(const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3>& rays,
-  std::vector<ConeScratch::Point2>& flat, std::vector<int>& hull)
+  std::vector<ConeScratch::Point2>& flat, std::vector<int>& order, std::vector<int>& hull)
 {
   rays.clear();
   const std::size_t k = edges.size();
@@ -77,10 +94,7 @@ bool HullRays(const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3
     lean += Dot(e, axis);
   }
   const Vec3 up = lean < 0.0 ? axis : -axis; // every edge below it
-  const Vec3 size{ std::abs(up.x), std::abs(up.y), std::abs(up.z) };
-  Vec3 other;
-  other[size.x <= size.y ? (size.x <= size.z ? 0 : 2) : (size.y <= size.z ? 1 : 2)] = 1.0;
-  const Vec3 u = Normalized(Cross(up, other));
+  const Vec3 u = Across(up);
   const Vec3 v = Cross(up, u);
   flat.clear();
   for (const Vec3& e : edges)
@@ -94,12 +108,12 @@ bool HullRays(const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3
   }
   // The hull, counter-clockwise (Andrew's monotone chain), with no point
   // on a side between two corners.
-  hull.resize(k);
+  order.resize(k);
   for (std::size_t m = 0; m < k; ++m)
   {
-    hull[m] = static_cast<int>(m);
+    order[m] = static_cast<int>(m);
   }
-  std::sort(hull.begin(), hull.end(),
+  std::sort(order.begin(), order.end(),
     [&flat](int a, int b)
     { return flat[a].X < flat[b].X || (flat[a].X == flat[b].X && flat[a].Y < flat[b].Y); });
   const auto turn = [&flat](int o, int a, int b)
@@ -107,7 +121,6 @@ bool HullRays(const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3
     return (flat[a].X - flat[o].X) * (flat[b].Y - flat[o].Y) -
       (flat[a].Y - flat[o].Y) * (flat[b].X - flat[o].X);
   };
-  std::vector<int> order(hull);
   hull.clear();
   for (int pass = 0; pass < 2; ++pass)
   {
@@ -194,7 +207,7 @@ VertexCone VertexConeOf(const TriangleMesh& mesh, const Stars& stars,
       edges.push_back(Normalized(edge));
     }
   }
-  if (Norm(normal) > 1e-6 && HullRays(edges, Normalized(normal), rays, scratch.Flat, scratch.Hull))
+  if (Norm(normal) > 1e-6 && HullRays(edges, Normalized(normal), rays, scratch.Flat, scratch.Order, scratch.Hull))
   {
     return ConeOf(rays);
   }
@@ -204,14 +217,7 @@ VertexCone VertexConeOf(const TriangleMesh& mesh, const Stars& stars,
   {
     return VertexCone{}; // a saddle: the cone is its apex
   }
-  if (rays.empty())
-  {
-    VertexCone wide;
-    wide.Empty = false;
-    wide.Wide = true;
-    return wide;
-  }
-  return ConeOf(rays);
+  return rays.empty() ? WideCone() : ConeOf(rays);
 }
 
 namespace
@@ -398,12 +404,8 @@ double ShapeOfCluster(const ClusterMesh& mesh, const std::int32_t* members, int 
   double points = Volume(shape.Lo, shape.Hi);
   if (shape.Oriented)
   {
-    // Across it: from the grid's axis it is least along.
-    const Vec3 a{ std::abs(axis.x), std::abs(axis.y), std::abs(axis.z) };
-    Vec3 other;
-    other[a.x <= a.y ? (a.x <= a.z ? 0 : 2) : (a.y <= a.z ? 1 : 2)] = 1.0;
     shape.Axis[0] = axis;
-    shape.Axis[1] = Normalized(Cross(axis, other));
+    shape.Axis[1] = Across(axis);
     shape.Axis[2] = Cross(axis, shape.Axis[1]);
     const double across = reach * std::sin(angle);
     for (int w = 0; w < 3; ++w)

@@ -61,6 +61,7 @@ struct ConeScratch
   std::vector<Vec3> Edges;
   std::vector<Vec3> Rays;
   std::vector<Point2> Flat; // the edges seen along the fan's normal
+  std::vector<int> Order;   // Flat's points sorted
   std::vector<int> Hull;
 };
 

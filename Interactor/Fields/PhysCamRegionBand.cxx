@@ -732,11 +732,12 @@ BandOutcome ClusterBand(const TriangleMesh& mesh, const MeshTriangles& triangles
   const auto& shapes = clusters.Shapes;
   const auto& runs = clusters.Runs;
   const auto& order = clusters.Order;
-  const double z = 2.0 * slack;
+  // The z-planes a cluster's region reaches: its box (grown already) and
+  // two slacks more.
   const auto planes = [&](std::int64_t c, int& first, int& last)
   {
     const ClusterShape& shape = shapes[static_cast<std::size_t>(c)];
-    PlanesOf(grid, shape.Lo[2], shape.Hi[2], z, first, last);
+    PlanesOf(grid, shape.Lo[2], shape.Hi[2], 2.0 * slack, first, last);
   };
   const int blocks[3] = { 1, 1, 1 };
   const auto make = [&]()
