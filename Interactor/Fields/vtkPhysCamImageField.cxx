@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysCamImageField.h"
 
+#include "PhysCamParallel.h"
+
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -26,6 +28,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <new>
 
 namespace physcam
 {
@@ -337,17 +340,6 @@ bool ImageFieldRecord::Changed(vtkImageData* image, const char* arrayName) const
     a->GetVoidPointer(0) != this->Pointer || a->GetNumberOfTuples() != this->Tuples;
 }
 
-void AddProximityArrays(vtkImageData* output, std::vector<float>&& distance, const char* name,
-  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand)
-{
-  vtkNew<vtkFloatArray> distances;
-  distances->SetName("Distance");
-  distances->SetNumberOfValues(static_cast<vtkIdType>(distance.size()));
-  std::copy(distance.begin(), distance.end(), distances->GetPointer(0));
-  std::vector<float>().swap(distance);
-  AddProximityArrays(output, distances, name, transferFunction, nearValue, falloff, exactBand);
-}
-
 void AddProximityArrays(vtkImageData* output, vtkFloatArray* distances, const char* name,
   vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand)
 {
@@ -358,20 +350,36 @@ void AddProximityArrays(vtkImageData* output, vtkFloatArray* distances, const ch
   const vtkIdType count = distances->GetNumberOfValues();
   vtkNew<vtkFloatArray> values;
   values->SetName(name);
-  values->SetNumberOfValues(count);
+  if (!values->SetNumberOfValues(count))
+  {
+    throw std::bad_alloc(); // the filters' boundary says: out of memory
+  }
   float* d = distances->GetPointer(0);
   float* v = values->GetPointer(0);
   // Values are floats: a transfer function's value beyond float range is
   // held at the largest float, never written as infinity; so is a distance.
   const double largest = std::numeric_limits<float>::max();
-  for (vtkIdType n = 0; n < count; ++n)
+  const auto compute = [&](std::int64_t begin, std::int64_t end)
   {
-    const double distance = d[n];
-    d[n] = static_cast<float>(std::max(-largest, std::min(distance, largest)));
-    const double outside = std::max(distance, 0.0);
-    const double value = transferFunction ? transferFunction->GetValue(outside)
-                                          : 1.0 + (nearValue - 1.0) * std::exp(-outside / falloff);
-    v[n] = static_cast<float>(std::isnan(value) ? 1.0 : std::max(0.0, std::min(value, largest)));
+    for (std::int64_t n = begin; n < end; ++n)
+    {
+      const double distance = d[n];
+      d[n] = static_cast<float>(std::max(-largest, std::min(distance, largest)));
+      const double outside = std::max(distance, 0.0);
+      const double value = transferFunction
+        ? transferFunction->GetValue(outside)
+        : 1.0 + (nearValue - 1.0) * std::exp(-outside / falloff);
+      v[n] = static_cast<float>(std::isnan(value) ? 1.0 : std::max(0.0, std::min(value, largest)));
+    }
+  };
+  if (transferFunction)
+  {
+    compute(0, count); // a transfer function is read by one thread
+  }
+  else
+  {
+    fields::Parallel(fields::PassThreads(0), count,
+      [&compute](int, std::int64_t begin, std::int64_t end) { compute(begin, end); });
   }
   output->GetPointData()->AddArray(distances);
   output->GetPointData()->SetScalars(values);

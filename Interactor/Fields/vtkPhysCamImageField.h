@@ -45,21 +45,17 @@ vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
 
 /**
  * The two arrays of a proximity field, added to output (whose grid is set):
- * "Distance", the distance (signed or not) held within the float range, and
- * the value array name, the active scalars: transferFunction(d) when given,
- * else 1 + (nearValue - 1)·exp(-d / falloff), with d the distance outside
- * and 0 inside (inside counts as on the surface); NaN gives 1, and values are
- * held within [0, the largest float]. The field data's "ExactBand" (one
- * double) is exactBand: within it of the surface the distance is exact
+ * distances, named "Distance", the distance (signed or not) of each point,
+ * which it holds within the float range, and the value array name, the
+ * active scalars: transferFunction(d) when given, else
+ * 1 + (nearValue - 1)·exp(-d / falloff), with d the distance outside and 0
+ * inside (inside counts as on the surface); NaN gives 1, and values are held
+ * within [0, the largest float]. The field data's "ExactBand" (one double)
+ * is exactBand: within it of the surface the distance is exact
  * (PhysCamDistanceField.h), which a collision field needs for the body's
  * radius plus two cell diagonals (vtkPhysicalCameraController::SetCollisionField).
- * distance is let go when the arrays hold it.
+ * The values are computed on all the cores, but for a transfer function's.
  */
-void AddProximityArrays(vtkImageData* output, std::vector<float>&& distance, const char* name,
-  vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand);
-
-/// The same, with the distances already in a "Distance" array of the output's
-/// points (held within the float range here).
 void AddProximityArrays(vtkImageData* output, vtkFloatArray* distances, const char* name,
   vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand);
 

@@ -10,6 +10,7 @@
 #include "vtkCellArray.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -472,7 +473,6 @@ int vtkProximityField::ComputeField(
     grid.Origin[i] = origin[i];
     grid.Spacing[i] = spacing[i];
   }
-  std::vector<float> distance;
   physcam::DistanceFieldOptions options;
   options.ExactBand = this->ExactBand;
   if (this->Signed)
@@ -488,7 +488,16 @@ int vtkProximityField::ComputeField(
     }
     options.Signed = true;
   }
-  const bool done = physcam::ComputeDistanceField(mesh, grid, distance,
+  // The distances go straight into the output's array.
+  vtkNew<vtkFloatArray> distances;
+  distances->SetName("Distance");
+  if (!distances->SetNumberOfValues(static_cast<vtkIdType>(grid.Dimensions[0]) *
+        grid.Dimensions[1] * grid.Dimensions[2]))
+  {
+    vtkErrorMacro(<< "out of memory while computing the field; give a smaller grid");
+    return 0;
+  }
+  const bool done = physcam::ComputeDistanceField(mesh, grid, distances->GetPointer(0),
     [this](double fraction)
     {
       this->UpdateProgress(0.95 * fraction);
@@ -504,7 +513,7 @@ int vtkProximityField::ComputeField(
   output->SetOrigin(origin);
   output->SetSpacing(spacing);
   const double falloff = this->FalloffDistance > 0.0 ? this->FalloffDistance : 0.05 * diagonal;
-  physcam::AddProximityArrays(output, std::move(distance), name, this->TransferFunction, this->NearValue,
+  physcam::AddProximityArrays(output, distances, name, this->TransferFunction, this->NearValue,
     falloff, physcam::DistanceFieldBand(grid, this->ExactBand));
   this->UpdateProgress(1.0);
   return 1;
