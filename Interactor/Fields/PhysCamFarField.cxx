@@ -238,6 +238,67 @@ bool NearestSeeds(const Grid& grid, const Features& features, int threads,
   return true;
 }
 
+// The far tier's value at point (i, j, k), whose nearest seed is seed: the
+// distance to the triangle of that seed, or of a face neighbour's nearest
+// seed when that one is nearer. The band's points sample its outer surface
+// only at the grid's points, so the nearest of them can be the seed of a
+// triangle a little farther than the nearest. Each triangle is tried once:
+// neighbours' seeds often share one. Signed as the seed is.
+template <typename Features>
+float FarValue(const MeshTriangles& triangles, const Grid& grid, const float* distance,
+  const Features& features, bool signedDistance,
+  const std::function<double(const Vec3&, std::int32_t)>& sideOf, std::int64_t i, std::int64_t j,
+  std::int64_t k, typename Features::Index seed)
+{
+  using Index = typename Features::Index;
+  const int nx = grid.Dimensions[0];
+  const int ny = grid.Dimensions[1];
+  const int nz = grid.Dimensions[2];
+  const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
+  const std::int64_t n = (k * ny + j) * nx + i;
+  const Vec3 p = grid.Point(i, j, k);
+  std::int32_t triangle = features.Triangle(seed);
+  double best2 = triangles.Distance2(p, triangle);
+  std::int32_t tried[7] = { triangle };
+  int triedCount = 1;
+  const std::int64_t step[6] = { -1, 1, -nx, nx, -plane, plane };
+  const bool inside[6] = { i > 0, i + 1 < nx, j > 0, j + 1 < ny, k > 0, k + 1 < nz };
+  for (int e = 0; e < 6; ++e)
+  {
+    if (!inside[e])
+    {
+      continue;
+    }
+    const Index other = features.Get(n + step[e]);
+    if (other == None<Index> || other == seed)
+    {
+      continue;
+    }
+    const std::int32_t t = features.Triangle(other);
+    if (std::find(tried, tried + triedCount, t) != tried + triedCount)
+    {
+      continue;
+    }
+    tried[triedCount++] = t;
+    const double d2 = triangles.Distance2(p, t);
+    if (d2 < best2)
+    {
+      best2 = d2;
+      triangle = t;
+    }
+  }
+  float value = static_cast<float>(std::sqrt(best2));
+  if (signedDistance)
+  {
+    const float from = distance[seed];
+    if (from < 0.0f || (from == 0.0f && sideOf(p, triangle) < 0.0))
+    {
+      value = -value;
+    }
+  }
+  return value;
+}
+
 template <typename Features>
 bool FarTierWith(const MeshTriangles& triangles, const Grid& grid, float* distance, const Features& features,
   bool signedDistance, const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
@@ -259,66 +320,26 @@ bool FarTierWith(const MeshTriangles& triangles, const Grid& grid, float* distan
   const int nx = grid.Dimensions[0];
   const int ny = grid.Dimensions[1];
   const int nz = grid.Dimensions[2];
-  const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
   Parallel(threads, nz,
     [&](int, std::int64_t begin, std::int64_t end)
     {
-      for (std::int64_t n = begin * plane; n < end * plane; ++n)
+      for (std::int64_t k = begin; k < end; ++k)
       {
-        const Index seed = features.Get(n);
-        if (seed == None<Index> || static_cast<std::int64_t>(seed) == n)
+        for (std::int64_t j = 0; j < ny; ++j)
         {
-          continue; // no seed, or a seed itself: in the band
-        }
-        const std::int64_t i = n % nx;
-        const std::int64_t j = (n / nx) % ny;
-        const std::int64_t k = n / plane;
-        const Vec3 p = grid.Point(i, j, k);
-        // The triangle of the nearest seed, or of a face neighbour's nearest
-        // seed when that one is nearer: the band's points sample its outer
-        // surface only at the grid's points, so the nearest of them can be
-        // the seed of a triangle a little farther than the nearest.
-        // Each triangle is tried once: neighbours' seeds often share one.
-        std::int32_t triangle = features.Triangle(seed);
-        double best2 = triangles.Distance2(p, triangle);
-        std::int32_t tried[7] = { triangle };
-        int triedCount = 1;
-        const std::int64_t step[6] = { -1, 1, -nx, nx, -plane, plane };
-        const bool inside[6] = { i > 0, i + 1 < nx, j > 0, j + 1 < ny, k > 0, k + 1 < nz };
-        for (int e = 0; e < 6; ++e)
-        {
-          if (!inside[e])
+          const std::int64_t row = (k * ny + j) * nx;
+          for (std::int64_t i = 0; i < nx; ++i)
           {
-            continue;
-          }
-          const Index other = features.Get(n + step[e]);
-          if (other == None<Index> || other == seed)
-          {
-            continue;
-          }
-          const std::int32_t t = features.Triangle(other);
-          if (std::find(tried, tried + triedCount, t) != tried + triedCount)
-          {
-            continue;
-          }
-          tried[triedCount++] = t;
-          const double d2 = triangles.Distance2(p, t);
-          if (d2 < best2)
-          {
-            best2 = d2;
-            triangle = t;
+            const std::int64_t n = row + i;
+            const Index seed = features.Get(n);
+            if (seed == None<Index> || static_cast<std::int64_t>(seed) == n)
+            {
+              continue; // no seed, or a seed itself: in the band
+            }
+            distance[n] = FarValue(
+              triangles, grid, distance, features, signedDistance, sideOf, i, j, k, seed);
           }
         }
-        float value = static_cast<float>(std::sqrt(best2));
-        if (signedDistance)
-        {
-          const float from = distance[seed];
-          if (from < 0.0f || (from == 0.0f && sideOf(p, triangle) < 0.0))
-          {
-            value = -value;
-          }
-        }
-        distance[n] = value;
       }
     });
   return !progress || progress(1.0);
