@@ -3,6 +3,7 @@
 #include "vtkPhysCamImageField.h"
 
 #include "PhysCamDistanceField.h"
+#include "PhysCamParallel.h"
 #include "PhysCamMemory.h"
 #include "PhysCamParameters.h"
 
@@ -147,29 +148,43 @@ int vtkVolumeProximityField::RequestData(
 // level, the boundary, the distances; the values are AddProximityArrays'.
 struct vtkVolumeProximityFieldPasses
 {
-  // Calls visit(n, value) on the first count values of the one-component
-  // scalars, in order, while it returns true: read as their own type where
-  // VTK's dispatch knows the array, else through GetComponent.
+  // Calls visit(t, n, value) on the first count values of the one-component
+  // scalars, shared out over threads in shares of consecutive values (t the
+  // share's thread, in [0, threads)), in order within each share while it
+  // returns true: read as their own type where VTK's dispatch knows the
+  // array, else through GetComponent, by one thread.
   template <typename Visit>
-  static void VisitValues(vtkDataArray* scalars, vtkIdType count, Visit&& visit)
+  static void VisitShares(vtkDataArray* scalars, vtkIdType count, int threads, Visit&& visit)
   {
-    const auto typed = [count, &visit](auto* array)
+    const auto typed = [count, threads, &visit](auto* array)
     {
-      vtkIdType n = 0;
-      for (const auto value : vtk::DataArrayValueRange<1>(array, 0, count))
-      {
-        if (!visit(n++, static_cast<double>(value)))
+      physcam::fields::Parallel(threads, count,
+        [array, &visit](int t, std::int64_t begin, std::int64_t end)
         {
-          return;
-        }
-      }
+          vtkIdType n = begin;
+          for (const auto value : vtk::DataArrayValueRange<1>(array, begin, end))
+          {
+            if (!visit(t, n++, static_cast<double>(value)))
+            {
+              return;
+            }
+          }
+        });
     };
     if (!vtkArrayDispatch::Dispatch::Execute(scalars, typed))
     {
-      for (vtkIdType n = 0; n < count && visit(n, scalars->GetComponent(n, 0)); ++n)
+      for (vtkIdType n = 0; n < count && visit(0, n, scalars->GetComponent(n, 0)); ++n)
       {
       }
     }
+  }
+
+  // visit(n, value) on the first count values, in order, while it returns
+  // true, on the calling thread.
+  template <typename Visit>
+  static void VisitValues(vtkDataArray* scalars, vtkIdType count, Visit&& visit)
+  {
+    VisitShares(scalars, count, 1, [&visit](int, vtkIdType n, double v) { return visit(n, v); });
   }
 
   // x·2^-e as std::ldexp(x, -e) gives it: a product by the power of two
@@ -352,24 +367,52 @@ struct vtkVolumeProximityFieldPasses
     high = -std::numeric_limits<double>::infinity();
     if (bad.empty() && count > 0)
     {
-      VisitValues(scalars, count,
-        [&](vtkIdType n, double v)
+      // Each share's range and its first value that is not finite; the
+      // volume's first is the first of the shares'.
+      struct Share
+      {
+        double Low = std::numeric_limits<double>::infinity();
+        double High = -std::numeric_limits<double>::infinity();
+        vtkIdType Bad = -1;
+        double Value = 0.0;
+      };
+      const int threads = physcam::fields::PassThreads(0);
+      std::vector<Share> shares(static_cast<std::size_t>(threads));
+      VisitShares(scalars, count, threads,
+        [&shares](int t, vtkIdType n, double v)
         {
+          Share& share = shares[static_cast<std::size_t>(t)];
           if (std::isfinite(v))
           {
-            low = std::min(low, v);
-            high = std::max(high, v);
+            share.Low = std::min(share.Low, v);
+            share.High = std::max(share.High, v);
             return true;
           }
-          // Named by its index in the whole volume.
-          const vtkIdType i = n % dims[0] + piece[0];
-          const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
-          const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
-          bad = "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) +
-            ", " + std::to_string(k) + ") is " + physcam::FormatExact(v) +
-            ": values must be finite";
+          share.Bad = n;
+          share.Value = v;
           return false;
         });
+      const Share* first = nullptr;
+      for (const Share& share : shares)
+      {
+        low = std::min(low, share.Low);
+        high = std::max(high, share.High);
+        if (share.Bad >= 0 && (!first || share.Bad < first->Bad))
+        {
+          first = &share;
+        }
+      }
+      if (first)
+      {
+        // Named by its index in the whole volume.
+        const vtkIdType n = first->Bad;
+        const vtkIdType i = n % dims[0] + piece[0];
+        const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
+        const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
+        bad = "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) +
+          ", " + std::to_string(k) + ") is " + physcam::FormatExact(first->Value) +
+          ": values must be finite";
+      }
     }
     return bad;
   }
@@ -409,8 +452,8 @@ struct vtkVolumeProximityFieldPasses
       run.E = e;
       const Scaling scaling(e);
       const double less = scaling.Of(f.IsoValue);
-      VisitValues(scalars, count,
-        [&](vtkIdType n, double v)
+      VisitShares(scalars, count, physcam::fields::PassThreads(0),
+        [&](int, vtkIdType n, double v)
         {
           level[static_cast<size_t>(n)] = static_cast<float>(scaling.Of(v) - less);
           return true;
@@ -504,9 +547,13 @@ struct vtkVolumeProximityFieldPasses
         corner[2] - before[2] * spacing[2]);
       vtkNew<vtkFloatArray> levels;
       levels->SetName("level");
-      levels->SetNumberOfValues(padded->GetNumberOfPoints());
-      vtkIdType to = 0;
-      for (int k = -before[2]; k < dims[2] + after[2]; ++k)
+      if (!levels->SetNumberOfValues(padded->GetNumberOfPoints()))
+      {
+        throw std::bad_alloc(); // the filter's boundary says: out of memory
+      }
+      float* out = levels->GetPointer(0);
+      // The bordered copy, a plane at a time on the cores.
+      const auto copyPlane = [&](int k, vtkIdType to)
       {
         const int kk = std::min(std::max(k, 0), dims[2] - 1);
         for (int j = -before[1]; j < dims[1] + after[1]; ++j)
@@ -522,10 +569,21 @@ struct vtkVolumeProximityFieldPasses
             float l = level[static_cast<size_t>(from)];
             l = l == 0.0f ? std::numeric_limits<float>::min() : l;
             const bool border = i != ii || j != jj || k != kk;
-            levels->SetValue(to, border ? -std::fabs(l) : l);
+            out[to] = border ? -std::fabs(l) : l;
           }
         }
-      }
+      };
+      const int planes = dims[2] + before[2] + after[2];
+      const vtkIdType planeLength = static_cast<vtkIdType>(dims[0] + before[0] + after[0]) *
+        (dims[1] + before[1] + after[1]);
+      physcam::fields::Parallel(physcam::fields::PassThreads(0), planes,
+        [&](int, std::int64_t firstPlane, std::int64_t endPlane)
+        {
+          for (std::int64_t plane = firstPlane; plane < endPlane; ++plane)
+          {
+            copyPlane(static_cast<int>(plane) - before[2], plane * planeLength);
+          }
+        });
       padded->GetPointData()->SetScalars(levels);
       std::vector<float>().swap(level);
       vtkNew<vtkFlyingEdges3D> contour;

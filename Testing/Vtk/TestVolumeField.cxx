@@ -714,17 +714,30 @@ TEST(VolumeField, EveryScalarTypeGivesTheFieldOfItsValues)
   const vtkIdType at = 5 + dims[0] * (7 + dims[1] * 9);
   floats->SetTuple1(at, std::numeric_limits<double>::infinity());
   floats->SetTuple1(at + 100, std::numeric_limits<double>::quiet_NaN());
-  vtkNew<vtkImageData> image;
-  image->CopyStructure(ball.Image);
-  image->GetPointData()->SetScalars(floats);
-  vtkNew<vtkVolumeProximityField> field;
-  field->SetInputData(image);
-  field->SetIsoValue(0.5);
-  ErrorCapture errors(field);
-  field->Update();
-  ASSERT_EQ(errors.Count(), 1u);
-  EXPECT_NE(errors.Last().find("the volume's value at point (5, 7, 9) is inf"), std::string::npos)
-    << errors.Last();
+  // And one in the last plane, which another core reads: the first is still
+  // the one named.
+  const vtkIdType last = 3 + dims[0] * (4 + dims[1] * (dims[2] - 1));
+  floats->SetTuple1(last, std::numeric_limits<double>::quiet_NaN());
+  const auto refusalOf = [&ball](vtkDataArray* values)
+  {
+    vtkNew<vtkImageData> image;
+    image->CopyStructure(ball.Image);
+    image->GetPointData()->SetScalars(values);
+    vtkNew<vtkVolumeProximityField> field;
+    field->SetInputData(image);
+    field->SetIsoValue(0.5);
+    ErrorCapture errors(field);
+    field->Update();
+    EXPECT_EQ(errors.Count(), 1u);
+    return errors.Count() > 0 ? errors.Last() : std::string();
+  };
+  std::string refusal = refusalOf(floats);
+  EXPECT_NE(refusal.find("the volume's value at point (5, 7, 9) is inf"), std::string::npos) << refusal;
+  // The last plane's alone is named where it is.
+  floats->SetTuple1(at, 0.0);
+  floats->SetTuple1(at + 100, 0.0);
+  refusal = refusalOf(floats);
+  EXPECT_NE(refusal.find("the volume's value at point (3, 4, 44) is nan"), std::string::npos) << refusal;
 }
 
 // Inside a hollow sphere. The boundary is the iso-surface of the sampled
