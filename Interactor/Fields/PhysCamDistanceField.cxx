@@ -445,14 +445,16 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
   {
     return true;
   }
-  std::fill(distance, distance + count, Infinity);
+  const int threads = fields::PassThreads(options.Threads);
+  Parallel(threads, count,
+    [distance](int, std::int64_t begin, std::int64_t end)
+    { std::fill(distance + begin, distance + end, Infinity); });
   if (!ValidateMesh(mesh).empty() ||
     mesh.Triangles.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
     mesh.Points.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
   {
     return false; // never read beyond the points
   }
-  const int threads = fields::PassThreads(options.Threads);
   const double band = DistanceFieldBand(grid, options.ExactBand);
   // The passes' shares of the progress: the band, then the far tier.
   const auto share = [&progress](double from, double to)

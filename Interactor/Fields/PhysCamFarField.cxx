@@ -106,13 +106,15 @@ struct Separate
 };
 
 // The nearest seed along each x-line of plane k: the last one before and the
-// first one after, the nearer (the one before on a tie).
+// first one after, the nearer (the one before on a tie). Whether the plane
+// has a seed.
 template <typename Features>
-void RowPass(const Grid& grid, const Features& features, std::int64_t k, std::vector<std::int64_t>& before)
+bool RowPass(const Grid& grid, const Features& features, std::int64_t k, std::vector<std::int64_t>& before)
 {
   const int nx = grid.Dimensions[0];
   const int ny = grid.Dimensions[1];
   using Index = typename Features::Index;
+  bool any = false;
   for (int j = 0; j < ny; ++j)
   {
     const std::int64_t row = (k * ny + j) * nx;
@@ -134,7 +136,9 @@ void RowPass(const Grid& grid, const Features& features, std::int64_t k, std::ve
       }
       features.Set(row + i, nearest < 0 ? None<Index> : static_cast<Index>(row + nearest));
     }
+    any = any || last >= 0;
   }
+  return any;
 }
 
 // One axis of the transform over one line: it starts at first and steps by
@@ -195,7 +199,10 @@ bool NearestSeeds(const Grid& grid, const Features& features, int threads,
       std::vector<std::int64_t> before(static_cast<size_t>(nx));
       for (std::int64_t k = begin; k < end; ++k)
       {
-        RowPass(grid, features, k, before);
+        if (!RowPass(grid, features, k, before))
+        {
+          continue; // no seed in the plane: none for any of its points
+        }
         for (int i = 0; i < nx; ++i)
         {
           const std::int64_t start = k * plane + i;
