@@ -178,35 +178,14 @@ VertexCone VertexConeOf(const TriangleMesh& mesh, const Stars& stars,
   {
     return VertexCone{}; // no triangle: no foot
   }
-  const Vec3& at = mesh.Points[static_cast<std::size_t>(id)];
-  std::vector<std::int64_t>& ends = scratch.Ends;
   std::vector<Vec3>& edges = scratch.Edges;
   std::vector<Vec3>& rays = scratch.Rays;
   Vec3 normal;
-  ends.clear();
   for (std::int64_t a = first; a < last; ++a)
   {
-    const std::int32_t t = stars.Triangles[static_cast<std::size_t>(a)];
-    normal = normal + normals[static_cast<std::size_t>(t)];
-    for (std::int64_t end : mesh.Triangles[static_cast<std::size_t>(t)])
-    {
-      if (end != id)
-      {
-        ends.push_back(end);
-      }
-    }
+    normal = normal + normals[static_cast<std::size_t>(stars.Triangles[static_cast<std::size_t>(a)])];
   }
-  std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  edges.clear();
-  for (std::int64_t end : ends)
-  {
-    const Vec3 edge = mesh.Points[static_cast<std::size_t>(end)] - at;
-    if (Norm(edge) > 0.0)
-    {
-      edges.push_back(Normalized(edge));
-    }
-  }
+  FanEdges(mesh, stars, id, scratch.Ends, edges);
   if (Norm(normal) > 1e-6 && HullRays(edges, Normalized(normal), rays, scratch.Flat, scratch.Order, scratch.Hull))
   {
     return ConeOf(rays);

@@ -78,6 +78,36 @@ std::vector<std::array<std::int32_t, 3>> AcrossEdges(
   return across;
 }
 
+void FanEdges(const TriangleMesh& mesh, const Stars& stars, std::int64_t id,
+  std::vector<std::int64_t>& ends, std::vector<Vec3>& edges)
+{
+  ends.clear();
+  for (std::int64_t a = stars.First[static_cast<std::size_t>(id)];
+       a < stars.First[static_cast<std::size_t>(id) + 1]; ++a)
+  {
+    for (std::int64_t end :
+      mesh.Triangles[static_cast<std::size_t>(stars.Triangles[static_cast<std::size_t>(a)])])
+    {
+      if (end != id)
+      {
+        ends.push_back(end);
+      }
+    }
+  }
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  const Vec3& at = mesh.Points[static_cast<std::size_t>(id)];
+  edges.clear();
+  for (std::int64_t end : ends)
+  {
+    const Vec3 edge = mesh.Points[static_cast<std::size_t>(end)] - at;
+    if (Norm(edge) > 0.0)
+    {
+      edges.push_back(Normalized(edge));
+    }
+  }
+}
+
 int EdgeOf(const std::array<std::int64_t, 3>& tri, std::int64_t u, std::int64_t v)
 {
   for (int e = 0; e < 3; ++e)

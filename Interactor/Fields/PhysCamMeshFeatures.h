@@ -33,6 +33,13 @@ Stars StarsOf(const TriangleMesh& mesh);
 std::vector<std::array<std::int32_t, 3>> AcrossEdges(
   const TriangleMesh& mesh, const Stars& stars, int threads);
 
+/// The edges of vertex id's fan (stars: StarsOf), as unit directions from
+/// it to each other corner of its triangles, once each, in the order of the
+/// corners' ids; a corner at the vertex's own place gives none. ends is
+/// scratch (the corners).
+void FanEdges(const TriangleMesh& mesh, const Stars& stars, std::int64_t id,
+  std::vector<std::int64_t>& ends, std::vector<Vec3>& edges);
+
 /// The edge of a triangle (its corners tri) that runs between u and v,
 /// either way: e for the edge from corner e to corner e + 1; -1 none.
 int EdgeOf(const std::array<std::int64_t, 3>& tri, std::int64_t u, std::int64_t v);

@@ -423,7 +423,6 @@ private:
     r.Round = Region::Ball;
     r.Centre = at;
     r.Radius2 = this->Reach * this->Reach;
-    this->Ends.clear();
     for (std::int64_t a = this->Around.First[static_cast<std::size_t>(id)];
          a < this->Around.First[static_cast<std::size_t>(id) + 1]; ++a)
     {
@@ -432,25 +431,11 @@ private:
       {
         this->Add(r, t);
       }
-      for (std::int64_t end : this->Mesh.Triangles[static_cast<std::size_t>(t)])
-      {
-        if (end != id)
-        {
-          this->Ends.push_back(end);
-        }
-      }
     }
-    std::sort(this->Ends.begin(), this->Ends.end());
-    this->Ends.erase(std::unique(this->Ends.begin(), this->Ends.end()), this->Ends.end());
-    this->Normals.clear();
-    for (std::int64_t end : this->Ends)
+    FanEdges(this->Mesh, this->Around, id, this->Ends, this->Normals);
+    for (const Vec3& edge : this->Normals)
     {
-      const Vec3 edge = this->Point(end) - at;
-      if (Norm(edge) > 0.0)
-      {
-        this->Normals.push_back(Normalized(edge));
-        r.Keep(this->Normals.back(), at, this->Slack);
-      }
+      r.Keep(edge, at, this->Slack);
     }
     if (this->BoxOfCone(r, &at, 1, nullptr))
     {
