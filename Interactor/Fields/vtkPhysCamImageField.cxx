@@ -340,6 +340,14 @@ bool ImageFieldRecord::Changed(vtkImageData* image, const char* arrayName) const
     a->GetVoidPointer(0) != this->Pointer || a->GetNumberOfTuples() != this->Tuples;
 }
 
+void AllocateValues(vtkDataArray* array, vtkIdType count)
+{
+  if (!array->SetNumberOfValues(count))
+  {
+    throw std::bad_alloc();
+  }
+}
+
 void AddProximityArrays(vtkImageData* output, vtkFloatArray* distances, const char* name,
   vtkPiecewiseFunction* transferFunction, double nearValue, double falloff, double exactBand)
 {
@@ -350,10 +358,7 @@ void AddProximityArrays(vtkImageData* output, vtkFloatArray* distances, const ch
   const vtkIdType count = distances->GetNumberOfValues();
   vtkNew<vtkFloatArray> values;
   values->SetName(name);
-  if (!values->SetNumberOfValues(count))
-  {
-    throw std::bad_alloc(); // the filters' boundary says: out of memory
-  }
+  AllocateValues(values, count);
   float* d = distances->GetPointer(0);
   float* v = values->GetPointer(0);
   // Values are floats: a transfer function's value beyond float range is

@@ -43,6 +43,10 @@ std::string FieldFromImage(vtkImageData* image, const char* arrayName, ScalarFie
 /// The array the field reads, for change detection (null without one).
 vtkDataArray* FieldArray(vtkImageData* image, const char* arrayName);
 
+/// Gives array count values (uninitialized), or throws std::bad_alloc when
+/// they cannot be allocated: the fields' filters report that as out of memory.
+void AllocateValues(vtkDataArray* array, vtkIdType count);
+
 /**
  * The two arrays of a proximity field, added to output (whose grid is set):
  * distances, named "Distance", the distance (signed or not) of each point,

@@ -491,12 +491,8 @@ int vtkProximityField::ComputeField(
   // The distances go straight into the output's array.
   vtkNew<vtkFloatArray> distances;
   distances->SetName("Distance");
-  if (!distances->SetNumberOfValues(static_cast<vtkIdType>(grid.Dimensions[0]) *
-        grid.Dimensions[1] * grid.Dimensions[2]))
-  {
-    vtkErrorMacro(<< "out of memory while computing the field; give a smaller grid");
-    return 0;
-  }
+  physcam::AllocateValues(distances,
+    static_cast<vtkIdType>(grid.Dimensions[0]) * grid.Dimensions[1] * grid.Dimensions[2]);
   const bool done = physcam::ComputeDistanceField(mesh, grid, distances->GetPointer(0),
     [this](double fraction)
     {

@@ -547,10 +547,7 @@ struct vtkVolumeProximityFieldPasses
         corner[2] - before[2] * spacing[2]);
       vtkNew<vtkFloatArray> levels;
       levels->SetName("level");
-      if (!levels->SetNumberOfValues(padded->GetNumberOfPoints()))
-      {
-        throw std::bad_alloc(); // the filter's boundary says: out of memory
-      }
+      physcam::AllocateValues(levels, padded->GetNumberOfPoints());
       float* out = levels->GetPointer(0);
       // The bordered copy, a plane at a time on the cores.
       const auto copyPlane = [&](int k, vtkIdType to)
@@ -643,7 +640,7 @@ struct vtkVolumeProximityFieldPasses
     // field then holds no copy of it.
     const bool all = dims[0] == wholeDims[0] && dims[1] == wholeDims[1] && dims[2] == wholeDims[2];
     distances->SetName("Distance");
-    distances->SetNumberOfValues(count);
+    physcam::AllocateValues(distances, count);
     std::vector<float> wholeDistance;
     if (!all)
     {
