@@ -367,54 +367,62 @@ struct vtkVolumeProximityFieldPasses
     high = -std::numeric_limits<double>::infinity();
     if (bad.empty() && count > 0)
     {
-      // Each share's range and its first value that is not finite; the
-      // volume's first is the first of the shares'.
-      struct Share
-      {
-        double Low = std::numeric_limits<double>::infinity();
-        double High = -std::numeric_limits<double>::infinity();
-        vtkIdType Bad = -1;
-        double Value = 0.0;
-      };
-      const int threads = physcam::fields::PassThreads(0);
-      std::vector<Share> shares(static_cast<std::size_t>(threads));
-      VisitShares(scalars, count, threads,
-        [&shares](int t, vtkIdType n, double v)
-        {
-          Share& share = shares[static_cast<std::size_t>(t)];
-          if (std::isfinite(v))
-          {
-            share.Low = std::min(share.Low, v);
-            share.High = std::max(share.High, v);
-            return true;
-          }
-          share.Bad = n;
-          share.Value = v;
-          return false;
-        });
-      const Share* first = nullptr;
-      for (const Share& share : shares)
-      {
-        low = std::min(low, share.Low);
-        high = std::max(high, share.High);
-        if (share.Bad >= 0 && (!first || share.Bad < first->Bad))
-        {
-          first = &share;
-        }
-      }
-      if (first)
-      {
-        // Named by its index in the whole volume.
-        const vtkIdType n = first->Bad;
-        const vtkIdType i = n % dims[0] + piece[0];
-        const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
-        const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
-        bad = "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) +
-          ", " + std::to_string(k) + ") is " + physcam::FormatExact(first->Value) +
-          ": values must be finite";
-      }
+      bad = Range(run, low, high);
     }
     return bad;
+  }
+
+  // The range of the piece's values in low and high (on all the cores), or
+  // the first value that is not finite, named by its place in the whole
+  // volume: each share's range and its first such value, the piece's first
+  // the first of the shares'.
+  static std::string Range(const Run& run, double& low, double& high)
+  {
+    const int* piece = run.Piece;
+    const int* dims = run.Dims;
+    struct Share
+    {
+      double Low = std::numeric_limits<double>::infinity();
+      double High = -std::numeric_limits<double>::infinity();
+      vtkIdType Bad = -1;
+      double Value = 0.0;
+    };
+    const int threads = physcam::fields::PassThreads(0);
+    std::vector<Share> shares(static_cast<std::size_t>(threads));
+    VisitShares(run.Scalars, run.Count, threads,
+      [&shares](int t, vtkIdType n, double v)
+      {
+        Share& share = shares[static_cast<std::size_t>(t)];
+        if (std::isfinite(v))
+        {
+          share.Low = std::min(share.Low, v);
+          share.High = std::max(share.High, v);
+          return true;
+        }
+        share.Bad = n;
+        share.Value = v;
+        return false;
+      });
+    const Share* first = nullptr;
+    for (const Share& share : shares)
+    {
+      low = std::min(low, share.Low);
+      high = std::max(high, share.High);
+      if (share.Bad >= 0 && (!first || share.Bad < first->Bad))
+      {
+        first = &share;
+      }
+    }
+    if (!first)
+    {
+      return "";
+    }
+    const vtkIdType n = first->Bad;
+    const vtkIdType i = n % dims[0] + piece[0];
+    const vtkIdType j = (n / dims[0]) % dims[1] + piece[2];
+    const vtkIdType k = n / (static_cast<vtkIdType>(dims[0]) * dims[1]) + piece[4];
+    return "the volume's value at point (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
+      std::to_string(k) + ") is " + physcam::FormatExact(first->Value) + ": values must be finite";
   }
 
   // The level (see below), or what refuses the volume (the same on every
