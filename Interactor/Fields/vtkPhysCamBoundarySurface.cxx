@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhysCamBoundarySurface.h"
 
+#include "vtkPhysCamImageField.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -19,6 +21,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <new>
 #include <string>
 
 vtkStandardNewMacro(vtkPhysCamBoundarySurface);
@@ -69,7 +73,7 @@ vtkSmartPointer<vtkImageData> Bordered(
   padded->SetOrigin(origin[0] - spacing[0], origin[1] - spacing[1], origin[2] - spacing[2]);
   vtkNew<vtkFloatArray> values;
   values->SetName("distance");
-  values->SetNumberOfValues(padded->GetNumberOfPoints());
+  physcam::AllocateValues(values, padded->GetNumberOfPoints());
   float* to = values->GetPointer(0);
   for (int k = -1; k <= dims[2]; ++k)
   {
@@ -92,6 +96,28 @@ vtkSmartPointer<vtkImageData> Bordered(
 
 int vtkPhysCamBoundarySurface::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  try
+  {
+    return this->MakeWalls(inputVector, outputVector);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< "out of memory while making the walls; give a smaller field");
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "the walls were not made: " << e.what());
+  }
+  if (vtkPolyData* output = vtkPolyData::GetData(outputVector))
+  {
+    output->Initialize();
+  }
+  return 0;
+}
+
+int vtkPhysCamBoundarySurface::MakeWalls(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -150,11 +176,11 @@ int vtkPhysCamBoundarySurface::RequestData(
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   const vtkIdType n = surface->GetNumberOfPoints();
-  points->SetNumberOfPoints(n);
+  physcam::AllocateValues(points->GetData(), 3 * n);
   vtkNew<vtkFloatArray> normals;
   normals->SetName("Normals");
   normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(n);
+  physcam::AllocateValues(normals, 3 * n);
   vtkDataArray* contourNormals = surface->GetPointData()->GetNormals();
   for (vtkIdType i = 0; i < n; ++i)
   {

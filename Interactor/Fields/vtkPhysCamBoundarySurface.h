@@ -54,6 +54,9 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // The work of RequestData, which is its boundary: an allocation that fails
+  // (or any exception of a dependency) is this filter's error, never a crash.
+  int MakeWalls(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 
 private:
   vtkPhysCamBoundarySurface(const vtkPhysCamBoundarySurface&) = delete;

@@ -4,6 +4,7 @@
 // and a torus, in a turned image; closed at the image's faces; what it
 // refuses.
 #include "ErrorCapture.h"
+#include "PhysCamMemory.h"
 #include "PhysCamSampledImage.h"
 #include "vtkPhysCamBoundarySurface.h"
 #include "vtkPhysCamEndoscopicView.h"
@@ -25,7 +26,13 @@
 
 #include <cmath>
 #include <functional>
+#include <cstdint>
+#include <iostream>
 #include <limits>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -218,6 +225,58 @@ TEST(BoundarySurface, AFlatImageOrOneWithoutADistanceIsRefusedByName)
   EXPECT_FALSE(view->GetActor()->GetVisibility());
   EXPECT_FALSE(view->SetField(nullptr));
   EXPECT_NE(std::string(view->GetLastError()).find("no field"), std::string::npos);
+}
+
+// Walls that the process cannot hold (an address space of 4 MiB beyond
+// what it maps, where the field's bordered copy alone needs 8.8 MiB): an
+// error that says so, no walls, and the process goes on; with the memory
+// back, the same filter makes them. The field is a sphere's own signed
+// distance, so that no memory its computation gave back is there to take.
+TEST(BoundarySurface, WallsBeyondTheMemoryAreAnErrorAndNoCrash)
+{
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer's shadow memory does not fit under an address-space limit";
+#endif
+  const int dims[3] = { 128, 128, 128 };
+  vtkSmartPointer<vtkImageData> field = Sampled(dims, 1.0, 0.0,
+    [](const double* x)
+    {
+      const double r[3] = { x[0] - 64.0, x[1] - 64.0, x[2] - 64.0 };
+      return 40.0 - std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    });
+  field->GetPointData()->GetScalars()->SetName("Distance");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    vtkNew<vtkPhysCamBoundarySurface> walls;
+    walls->SetInputData(field);
+    ErrorCapture errors(walls);
+    rlimit saved{};
+    getrlimit(RLIMIT_AS, &saved);
+    const std::uint64_t mapped = physcam::MappedAddressSpaceBytes();
+    rlimit limit{ static_cast<rlim_t>(mapped + (4u << 20)), saved.rlim_max };
+    setrlimit(RLIMIT_AS, &limit);
+    walls->Update();
+    const bool told = errors.LastContains({ "out of memory", "walls" });
+    const bool none = walls->GetOutput()->GetNumberOfPoints() == 0;
+    setrlimit(RLIMIT_AS, &saved);
+    if (!told || !none)
+    {
+      std::cerr << "told: " << errors.Last() << "; points: " << walls->GetOutput()->GetNumberOfPoints()
+                << "\n";
+      _exit(1);
+    }
+    walls->Modified();
+    walls->Update();
+    const vtkIdType made = walls->GetOutput()->GetNumberOfPoints();
+    std::cerr << "with the memory back, " << made << " points\n";
+    _exit(made > 1000 ? 0 : 2);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the walls beyond the memory ended the process";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "no error, walls left, or none made after (above)";
 }
 
 // The views' settings refuse what is no distance, angle or part of the
