@@ -19,15 +19,6 @@ namespace
 {
 constexpr int ClusterSize = 8; // triangles a cluster, at most
 
-// A unit direction across unit: from the grid's axis it is least along.
-Vec3 Across(const Vec3& unit)
-{
-  const Vec3 size{ std::abs(unit.x), std::abs(unit.y), std::abs(unit.z) };
-  Vec3 other;
-  other[size.x <= size.y ? (size.x <= size.z ? 0 : 2) : (size.y <= size.z ? 1 : 2)] = 1.0;
-  return Normalized(Cross(unit, other));
-}
-
 // The cone of every direction.
 VertexCone WideCone()
 {
@@ -72,101 +63,6 @@ double Volume(const double lo[3], const double hi[3])
   return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
 }
 
-// The edges of the cone of directions at an obtuse angle to each of edges
-// (unit), when every edge leans away from axis (unit), one way or the other
-// (false otherwise, or when the rays do not hold every edge to their side).
-// The edges' cone is then pointed, and its faces are the sides of the
-// convex hull of the edges seen along the axis (their central projection
-// onto a plane across it); each face's normal, turned away from the edges,
-// is an edge of the vertex's cone.
-bool HullRays(const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3>& rays,
-  std::vector<ConeScratch::Point2>& flat, std::vector<int>& order, std::vector<int>& hull)
-{
-  rays.clear();
-  const std::size_t k = edges.size();
-  if (k < 3)
-  {
-    return false;
-  }
-  double lean = 0.0;
-  for (const Vec3& e : edges)
-  {
-    lean += Dot(e, axis);
-  }
-  const Vec3 up = lean < 0.0 ? axis : -axis; // every edge below it
-  const Vec3 u = Across(up);
-  const Vec3 v = Cross(up, u);
-  flat.clear();
-  for (const Vec3& e : edges)
-  {
-    const double below = -Dot(e, up);
-    if (!(below > 1e-9))
-    {
-      return false;
-    }
-    flat.push_back({ Dot(e, u) / below, Dot(e, v) / below });
-  }
-  // The hull, counter-clockwise (Andrew's monotone chain), with no point
-  // on a side between two corners.
-  order.resize(k);
-  for (std::size_t m = 0; m < k; ++m)
-  {
-    order[m] = static_cast<int>(m);
-  }
-  std::sort(order.begin(), order.end(),
-    [&flat](int a, int b)
-    { return flat[a].X < flat[b].X || (flat[a].X == flat[b].X && flat[a].Y < flat[b].Y); });
-  const auto turn = [&flat](int o, int a, int b)
-  {
-    return (flat[a].X - flat[o].X) * (flat[b].Y - flat[o].Y) -
-      (flat[a].Y - flat[o].Y) * (flat[b].X - flat[o].X);
-  };
-  hull.clear();
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    const std::size_t base = hull.size();
-    for (std::size_t m = 0; m < k; ++m)
-    {
-      const int p = order[pass == 0 ? m : k - 1 - m];
-      while (hull.size() >= base + 2 && !(turn(hull[hull.size() - 2], hull.back(), p) > 0.0))
-      {
-        hull.pop_back();
-      }
-      hull.push_back(p);
-    }
-    hull.pop_back(); // each chain's last point begins the other
-  }
-  const std::size_t corners = hull.size();
-  if (corners < 3)
-  {
-    return false;
-  }
-  for (std::size_t m = 0; m < corners; ++m)
-  {
-    const Vec3& a = edges[static_cast<std::size_t>(hull[m])];
-    const Vec3& b = edges[static_cast<std::size_t>(hull[(m + 1) % corners])];
-    Vec3 r = Cross(a, b);
-    if (!(Norm(r) > 1e-12))
-    {
-      return false;
-    }
-    r = Normalized(r);
-    if (Dot(r, edges[static_cast<std::size_t>(hull[(m + 2) % corners])]) > 0.0)
-    {
-      r = -r;
-    }
-    for (const Vec3& e : edges)
-    {
-      if (Dot(r, e) > 1e-9)
-      {
-        return false;
-      }
-    }
-    rays.push_back(r);
-  }
-  return true;
-}
-
 } // namespace
 
 VertexCone VertexConeOf(const TriangleMesh& mesh, const Stars& stars,
@@ -186,7 +82,7 @@ VertexCone VertexConeOf(const TriangleMesh& mesh, const Stars& stars,
     normal = normal + normals[static_cast<std::size_t>(stars.Triangles[static_cast<std::size_t>(a)])];
   }
   FanEdges(mesh, stars, id, scratch.Ends, edges);
-  if (Norm(normal) > 1e-6 && HullRays(edges, Normalized(normal), rays, scratch.Flat, scratch.Order, scratch.Hull))
+  if (Norm(normal) > 1e-6 && HullRays(edges, Normalized(normal), rays, scratch.Hull))
   {
     return ConeOf(rays);
   }
@@ -384,7 +280,7 @@ double ShapeOfCluster(const ClusterMesh& mesh, const std::int32_t* members, int 
   if (shape.Oriented)
   {
     shape.Axis[0] = axis;
-    shape.Axis[1] = Across(axis);
+    shape.Axis[1] = UnitAcross(axis);
     shape.Axis[2] = Cross(axis, shape.Axis[1]);
     const double across = reach * std::sin(angle);
     for (int w = 0; w < 3; ++w)

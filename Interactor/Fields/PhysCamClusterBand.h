@@ -52,17 +52,10 @@ struct VertexCone
 /// What VertexConeOf works in.
 struct ConeScratch
 {
-  struct Point2
-  {
-    double X;
-    double Y;
-  };
   std::vector<std::int64_t> Ends;
   std::vector<Vec3> Edges;
   std::vector<Vec3> Rays;
-  std::vector<Point2> Flat; // the edges seen along the fan's normal
-  std::vector<int> Order;   // Flat's points sorted
-  std::vector<int> Hull;
+  HullScratch Hull; // the edges seen along the fan's normal
 };
 
 /// Vertex id's cone (stars: the mesh's fans, normals: each triangle's unit

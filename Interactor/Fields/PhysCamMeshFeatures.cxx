@@ -154,6 +154,137 @@ Vec3 Inward(const Vec3& from, const Vec3& along, const Vec3& opposite)
 // over the cone cut by the unit ball: at the apex, an edge, the axis's own
 // direction or its projection onto a side of the cone, each that the cone
 // holds (to 1e-9).
+Vec3 UnitAcross(const Vec3& unit)
+{
+  const Vec3 size{ std::abs(unit.x), std::abs(unit.y), std::abs(unit.z) };
+  Vec3 other;
+  other[size.x <= size.y ? (size.x <= size.z ? 0 : 2) : (size.y <= size.z ? 1 : 2)] = 1.0;
+  return Normalized(Cross(unit, other));
+}
+
+
+bool HullRays(
+  const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3>& rays, HullScratch& scratch)
+{
+  std::vector<HullScratch::Point2>& flat = scratch.Flat;
+  std::vector<int>& order = scratch.Order;
+  std::vector<int>& hull = scratch.Hull;
+  rays.clear();
+  const std::size_t k = edges.size();
+  if (k < 3)
+  {
+    return false;
+  }
+  double lean = 0.0;
+  for (const Vec3& e : edges)
+  {
+    lean += Dot(e, axis);
+  }
+  const Vec3 up = lean < 0.0 ? axis : -axis; // every edge below it
+  const Vec3 u = UnitAcross(up);
+  const Vec3 v = Cross(up, u);
+  flat.clear();
+  for (const Vec3& e : edges)
+  {
+    const double below = -Dot(e, up);
+    if (!(below > 1e-9))
+    {
+      return false;
+    }
+    flat.push_back({ Dot(e, u) / below, Dot(e, v) / below });
+  }
+  // The hull, counter-clockwise (Andrew's monotone chain), with no point
+  // on a side between two corners.
+  order.resize(k);
+  for (std::size_t m = 0; m < k; ++m)
+  {
+    order[m] = static_cast<int>(m);
+  }
+  std::sort(order.begin(), order.end(),
+    [&flat](int a, int b)
+    { return flat[a].X < flat[b].X || (flat[a].X == flat[b].X && flat[a].Y < flat[b].Y); });
+  const auto turn = [&flat](int o, int a, int b)
+  {
+    return (flat[a].X - flat[o].X) * (flat[b].Y - flat[o].Y) -
+      (flat[a].Y - flat[o].Y) * (flat[b].X - flat[o].X);
+  };
+  hull.clear();
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const std::size_t base = hull.size();
+    for (std::size_t m = 0; m < k; ++m)
+    {
+      const int p = order[pass == 0 ? m : k - 1 - m];
+      while (hull.size() >= base + 2 && !(turn(hull[hull.size() - 2], hull.back(), p) > 0.0))
+      {
+        hull.pop_back();
+      }
+      hull.push_back(p);
+    }
+    hull.pop_back(); // each chain's last point begins the other
+  }
+  const std::size_t corners = hull.size();
+  if (corners < 3)
+  {
+    return false;
+  }
+  for (std::size_t m = 0; m < corners; ++m)
+  {
+    const Vec3& a = edges[static_cast<std::size_t>(hull[m])];
+    const Vec3& b = edges[static_cast<std::size_t>(hull[(m + 1) % corners])];
+    Vec3 r = Cross(a, b);
+    if (!(Norm(r) > 1e-12))
+    {
+      return false;
+    }
+    r = Normalized(r);
+    if (Dot(r, edges[static_cast<std::size_t>(hull[(m + 2) % corners])]) > 0.0)
+    {
+      r = -r;
+    }
+    for (const Vec3& e : edges)
+    {
+      if (Dot(r, e) > 1e-9)
+      {
+        return false;
+      }
+    }
+    rays.push_back(r);
+  }
+  return true;
+}
+
+
+bool RoundConeExtents(const std::vector<Vec3>& rays, double low[3], double high[3])
+{
+  Vec3 mean;
+  for (const Vec3& r : rays)
+  {
+    mean = mean + r;
+  }
+  const double length = Norm(mean);
+  double cosine = 1.0;
+  for (const Vec3& r : rays)
+  {
+    cosine = std::min(cosine, length > 0.0 ? Dot(r, mean) / length : -1.0);
+  }
+  cosine -= 1e-9;
+  if (!(cosine > 0.17)) // not within 80° of the mean
+  {
+    return false;
+  }
+  const Vec3 c = (1.0 / length) * mean;
+  const double sine = std::sqrt(std::max(0.0, 1.0 - cosine * cosine));
+  for (int a = 0; a < 3; ++a)
+  {
+    // The largest cosine of an angle to the axis within the round cone.
+    const double at = std::sqrt(std::max(0.0, 1.0 - c[a] * c[a]));
+    high[a] = std::max(high[a], c[a] >= cosine ? 1.0 : c[a] * cosine + at * sine);
+    low[a] = std::min(low[a], -c[a] >= cosine ? -1.0 : -(-c[a] * cosine + at * sine));
+  }
+  return true;
+}
+
 bool ConeExtents(const std::vector<Vec3>& normals, const Vec3* along, double low[3], double high[3],
   std::vector<Vec3>& rays)
 {
@@ -229,33 +360,9 @@ bool ConeExtents(const std::vector<Vec3>& normals, const Vec3* along, double low
   {
     return false;
   }
-  if (!parallel)
+  if (!parallel && RoundConeExtents(rays, low, high))
   {
-    Vec3 mean;
-    for (const Vec3& r : rays)
-    {
-      mean = mean + r;
-    }
-    const double length = Norm(mean);
-    double cosine = 1.0;
-    for (const Vec3& r : rays)
-    {
-      cosine = std::min(cosine, length > 0.0 ? Dot(r, mean) / length : -1.0);
-    }
-    cosine -= 1e-9;
-    if (cosine > 0.17) // within 80° of the mean
-    {
-      const Vec3 c = (1.0 / length) * mean;
-      const double sine = std::sqrt(std::max(0.0, 1.0 - cosine * cosine));
-      for (int a = 0; a < 3; ++a)
-      {
-        // The largest cosine of an angle to the axis within the round cone.
-        const double at = std::sqrt(std::max(0.0, 1.0 - c[a] * c[a]));
-        high[a] = std::max(high[a], c[a] >= cosine ? 1.0 : c[a] * cosine + at * sine);
-        low[a] = std::min(low[a], -c[a] >= cosine ? -1.0 : -(-c[a] * cosine + at * sine));
-      }
-      return true;
-    }
+    return true;
   }
   for (int a = 0; a < 3; ++a)
   {

@@ -60,6 +60,37 @@ inline std::int64_t ThirdOf(const std::array<std::int64_t, 3>& tri, std::int64_t
 /// along unit `along`, towards its corner `opposite`, of length 1.
 Vec3 Inward(const Vec3& from, const Vec3& along, const Vec3& opposite);
 
+/// A unit direction across unit: from the grid's axis it is least along.
+Vec3 UnitAcross(const Vec3& unit);
+
+/// What HullRays works in.
+struct HullScratch
+{
+  struct Point2
+  {
+    double X;
+    double Y;
+  };
+  std::vector<Point2> Flat; // the edges seen along the axis
+  std::vector<int> Order;   // Flat's points sorted
+  std::vector<int> Hull;
+};
+
+/// The edges of the cone of directions at an obtuse angle to each of edges
+/// (unit), when every edge leans away from axis (unit), one way or the other
+/// (false otherwise, or when the rays do not hold every edge to their side).
+/// The edges' cone is then pointed, and its faces are the sides of the
+/// convex hull of the edges seen along the axis (their central projection
+/// onto a plane across it); each face's normal, turned away from the edges,
+/// is an edge of the vertex's cone.
+bool HullRays(
+  const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3>& rays, HullScratch& scratch);
+
+/// Widens low and high (the extents along each axis, as ConeExtents gives
+/// them) by the round cone about the mean of rays (unit) that holds them
+/// all: false, and nothing widened, when that cone is wider than 80°.
+bool RoundConeExtents(const std::vector<Vec3>& rays, double low[3], double high[3]);
+
 /// How far along each axis, down (low) and up (high), the unit directions d
 /// with d·n <= 0 for every n of normals reach, among those across along
 /// (along: nullptr for the directions of all space): the extents of a cone

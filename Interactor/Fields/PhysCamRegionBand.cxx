@@ -391,12 +391,16 @@ private:
   }
 
   // r's box: the points given and their cone of directions (Normals) out to
-  // the reach, grown by the slack.
-  bool BoxOfCone(Region& r, const Vec3* points, int count, const Vec3* along)
+  // the reach, grown by the slack. A vertex's cone (axis: its fan's normal)
+  // from the hull of its edges where they all lean away from the axis,
+  // else, and an edge's (along it), pair by pair.
+  bool BoxOfCone(Region& r, const Vec3* points, int count, const Vec3* along, const Vec3* axis = nullptr)
   {
-    double low[3];
-    double high[3];
-    if (!ConeExtents(this->Normals, along, low, high, this->Rays))
+    double low[3] = { 0.0, 0.0, 0.0 };
+    double high[3] = { 0.0, 0.0, 0.0 };
+    const bool hull = axis && HullRays(this->Normals, *axis, this->Rays, this->Hull) &&
+      RoundConeExtents(this->Rays, low, high);
+    if (!hull && !ConeExtents(this->Normals, along, low, high, this->Rays))
     {
       return false;
     }
@@ -437,7 +441,14 @@ private:
     {
       r.Keep(edge, at, this->Slack);
     }
-    if (this->BoxOfCone(r, &at, 1, nullptr))
+    Vec3 fan; // the fan's normal, its faces' weighted by their areas
+    for (const Candidate& t : r.Tries)
+    {
+      fan = fan + Cross(t.Corner[1] - t.Corner[0], t.Corner[2] - t.Corner[0]);
+    }
+    const double length = Norm(fan);
+    const Vec3 axis = length > 0.0 ? (1.0 / length) * fan : fan;
+    if (this->BoxOfCone(r, &at, 1, nullptr, length > 0.0 ? &axis : nullptr))
     {
       this->Scan(r);
     }
@@ -563,6 +574,7 @@ private:
   std::vector<Vec3> Normals;
   std::vector<RowPlane> Rows;
   std::vector<Vec3> Rays;
+  HullScratch Hull;
 };
 } // namespace
 
