@@ -1773,13 +1773,17 @@ TEST(DistanceField, ABandTooWideForTheRegionsSlabsTakesTheTree)
   // Triangles that bin in their cells, a band wider than the grid: the
   // regions' slabs would be one, so the tree's search runs, with its
   // progress, and gives the field the tree gives (and the regions, 1e300
-  // wide, would give too: every point exact).
+  // wide, would give too: every point exact). The progress is counted on
+  // one thread: it comes from the calling thread alone, as it takes its
+  // rows of tiles (29 reports on one), so on two the count is the share of
+  // the rows that the scheduler gives that thread (12 to 21 here, 2 on a
+  // loaded machine); the tree's field, on two, is the same.
   std::mt19937 random(31);
   const int dims[3] = { 20, 18, 24 };
   const Soup soup = CellBlob(random, dims);
   ASSERT_TRUE(fields::TrianglesBinInCells(soup.Mesh, soup.Box, 0.05, 2));
   DistanceFieldOptions options;
-  options.Threads = 2;
+  options.Threads = 1;
   options.ExactBand = 1e300;
   std::vector<float> binned, tree;
   int reports = 0;
@@ -1791,6 +1795,7 @@ TEST(DistanceField, ABandTooWideForTheRegionsSlabsTakesTheTree)
     },
     options));
   EXPECT_GE(reports, 5);
+  options.Threads = 2;
   options.BinTriangles = false;
   ASSERT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, tree, nullptr, options));
   EXPECT_EQ(DifferingValues(binned, tree), 0u);
