@@ -138,22 +138,6 @@ Vec3 Inward(const Vec3& from, const Vec3& along, const Vec3& opposite)
   return Normalized(w - Dot(w, along) * along);
 }
 
-// How far along each axis, down (low) and up (high), the unit directions d
-// with d·n <= 0 for every n of normals reach, among those across along
-// (along: 0 for the directions of all space): the extents of a cone of
-// directions, for the box of a region; false when the cone is its apex
-// alone. rays is scratch.
-//
-// The cone's edges come first: a cone that is more than its apex, with two
-// normals that are not parallel, has one (a pointed cone its extreme rays,
-// any other the line it holds), so when none counts the cone is its apex
-// alone (a saddle's vertex, which is nearest to no point). A pointed cone is
-// the hull of its edges, so it lies within the round cone about their mean
-// that holds them all, whose extents are a cosine each. Any other cone (or
-// one wider than 80° from the mean) takes the extremes of a linear function
-// over the cone cut by the unit ball: at the apex, an edge, the axis's own
-// direction or its projection onto a side of the cone, each that the cone
-// holds (to 1e-9).
 Vec3 UnitAcross(const Vec3& unit)
 {
   const Vec3 size{ std::abs(unit.x), std::abs(unit.y), std::abs(unit.z) };
@@ -162,7 +146,8 @@ Vec3 UnitAcross(const Vec3& unit)
   return Normalized(Cross(unit, other));
 }
 
-
+// A vertex's cone's edges from the hull of its edges seen along the axis,
+// where they all lean away from it (the header says how).
 bool HullRays(
   const std::vector<Vec3>& edges, const Vec3& axis, std::vector<Vec3>& rays, HullScratch& scratch)
 {
@@ -254,7 +239,6 @@ bool HullRays(
   return true;
 }
 
-
 bool RoundConeExtents(const std::vector<Vec3>& rays, double low[3], double high[3])
 {
   Vec3 mean;
@@ -285,6 +269,22 @@ bool RoundConeExtents(const std::vector<Vec3>& rays, double low[3], double high[
   return true;
 }
 
+// How far along each axis, down (low) and up (high), the unit directions d
+// with d·n <= 0 for every n of normals reach, among those across along
+// (along: 0 for the directions of all space): the extents of a cone of
+// directions, for the box of a region; false when the cone is its apex
+// alone. rays is scratch.
+//
+// The cone's edges come first: a cone that is more than its apex, with two
+// normals that are not parallel, has one (a pointed cone its extreme rays,
+// any other the line it holds), so when none counts the cone is its apex
+// alone (a saddle's vertex, which is nearest to no point). A pointed cone is
+// the hull of its edges, so it lies within the round cone about their mean
+// that holds them all, whose extents are a cosine each. Any other cone (or
+// one wider than 80° from the mean) takes the extremes of a linear function
+// over the cone cut by the unit ball: at the apex, an edge, the axis's own
+// direction or its projection onto a side of the cone, each that the cone
+// holds (to 1e-9).
 bool ConeExtents(const std::vector<Vec3>& normals, const Vec3* along, double low[3], double high[3],
   std::vector<Vec3>& rays)
 {
