@@ -290,21 +290,22 @@ physcam_walkthrough_image(volume frame-0012.png walkthrough-volume)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt" "physcam-session 1\n"
   "0 0 0 -1 0 0 0 0\n4 0 0 0 0 1 0 0\n6 0 0 -1 0 0 0 0\n10 1 0 0 0 0 0 0\n"
   "13 0 0.8 -0.5 0 0 0 0\n16 0 0 0 0 0 0 0\n")
-physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 21.88 -15.16 7.46"
+physcam_walkthrough_run(ventricle 77 "77 frames of 19.0 s .*camera at 23.01 1.99 17.43"
   --size 160x100 --frame-rate 4 --replay "${CMAKE_CURRENT_BINARY_DIR}/ventricle.txt"
   --inside 22,1,1 --iso 30 "${PROJECT_SOURCE_DIR}/Data/phantom.vti")
 # The recorded sessions in the Colin27 head (ch2.nii.gz, from mricron-data),
 # small. Into the head with explore's body: the air's field is 1, the face's
-# 5, and the skin stops the body in contact at the face. Along the left
+# 5, and the skin stops the body in contact at the face, along which it
+# slides up the side of the nose. Along the left
 # lateral ventricle from --inside at the iso-value 45: a body that fits
 # (half the 3.53 mm to the walls there) slides along its walls, in contact
 # and not, 45 mm back to where it narrows (the same end on every run). Each
 # log has a line in contact (contact 1, no floor: -1).
-physcam_walkthrough_run(colin27-head 27 "27 frames of 13.0 s .*camera at 2.10 82.85 28.53"
+physcam_walkthrough_run(colin27-head 27 "27 frames of 13.0 s .*camera at 3.87 73.33 49.38"
   LOG_MATCHES ",1,-1.0000$" --size 160x100 --frame-rate 2 --preset explore
   --replay "${sessions}/colin27-head.txt" "${PHYSCAM_COLIN27}")
 physcam_walkthrough_run(colin27-ventricle 35
-  "a body of radius 1.76 mm.*35 frames of 17.0 s .*camera at -22.00 -40.65 22.90"
+  "a body of radius 1.76 mm.*35 frames of 17.0 s .*camera at -22.00 -40.70 22.83"
   LOG_MATCHES ",1,-1.0000$" --size 160x100 --frame-rate 2 --inside -5,4,18 --iso 45
   --replay "${sessions}/colin27-ventricle.txt" "${PHYSCAM_COLIN27}")
 # A camera path played back through vtkCameraInterpolator.

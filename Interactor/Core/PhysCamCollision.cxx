@@ -180,6 +180,37 @@ double FirstCrossing(const Cubic& g, double length, double tolerance)
   return -1.0;
 }
 
+// Where a cast's walk ended, in the cell it ended in: what
+// SampleWithGradient gives there, when Known.
+struct EndSample
+{
+  bool Known = false;
+  double Value = 0.0;
+  Vec3 Gradient;
+};
+
+// The end of a walk in the cell of corners v at fractions t, kept as
+// SampleWithGradient would give it. Left unknown within 1e-9 of a cell's
+// face, where rounding may put the same place in the next cell (whose
+// gradient differs) or outside the grid (no slope there).
+void KeepEnd(const ScalarField& f, const double v[8], const double t[3], EndSample* end)
+{
+  if (!end)
+  {
+    return;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(t[a] > 1e-9 && t[a] < 1.0 - 1e-9))
+    {
+      return;
+    }
+  }
+  const bool inside[3] = { true, true, true };
+  end->Value = f.CellValueAndGradient(v, t, inside, end->Gradient);
+  end->Known = true;
+}
+
 // The next parameter after s where coordinate u0 + s·du crosses an integer
 // of [0, n - 1] (or +inf): the grid's cell faces, where the trilinear form
 // changes its cubic.
@@ -230,7 +261,7 @@ double NextFace(double u0, double du, double s, int n)
 // from s on, or -1 with s where the move leaves the grid along a (the walk
 // of every piece goes on from there).
 double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, double tolerance,
-  double threshold, double& s)
+  double threshold, double& s, EndSample* atEnd)
 {
   std::int64_t base[3];
   double t[3] = { 0.0, 0.0, 0.0 };
@@ -299,6 +330,8 @@ double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, 
       s = end;
       if (s >= 1.0)
       {
+        t[a] = u0[a] + du[a] - static_cast<double>(k);
+        KeepEnd(f, v, t, atEnd);
         return 1.0;
       }
     }
@@ -309,7 +342,7 @@ double AlongAnAxis(const ScalarField& f, const Vec3& u0, const Vec3& du, int a, 
 // The exact walk of the cells a move crosses from s on, each piece's cubic
 // (AlongPiece) in turn.
 double WalkPieces(const ScalarField& f, const Vec3& u0, const Vec3& du, double s, double threshold,
-  double tolerance)
+  double tolerance, EndSample* atEnd)
 {
   // A segment crosses at most n - 1 faces along each axis inside the grid;
   // outside it the clamped coordinate is constant. The bound only guards
@@ -382,19 +415,22 @@ double WalkPieces(const ScalarField& f, const Vec3& u0, const Vec3& du, double s
     // a flat wall, the most common piece in contact).
     const double fall = std::max(0.0, -g.c[1]) * length +
       (std::fabs(g.c[2]) + std::fabs(g.c[3]) * length) * length * length;
-    if (g.c[0] - fall >= 0.0)
+    if (!(g.c[0] - fall >= 0.0))
     {
-      s = next;
-      continue;
+      if (!(g(0.0) >= 0.0))
+      {
+        return s;
+      }
+      const double hit = FirstCrossing(g, length, tolerance);
+      if (hit >= 0.0)
+      {
+        return std::min(1.0, s + hit);
+      }
     }
-    if (!(g(0.0) >= 0.0))
+    if (next >= 1.0)
     {
-      return s;
-    }
-    const double hit = FirstCrossing(g, length, tolerance);
-    if (hit >= 0.0)
-    {
-      return std::min(1.0, s + hit);
+      const double t[3] = { local[0](length), local[1](length), local[2](length) };
+      KeepEnd(f, v, t, atEnd);
     }
     s = next;
   }
@@ -405,17 +441,17 @@ double WalkPieces(const ScalarField& f, const Vec3& u0, const Vec3& du, double s
 // lines while it stays inside the grid, and by the pieces' cubics from where
 // it leaves it, or from s for any other move.
 double Walk(const ScalarField& f, const Vec3& u0, const Vec3& du, int axis, double s,
-  double threshold, double tolerance)
+  double threshold, double tolerance, EndSample* atEnd)
 {
   if (axis >= 0)
   {
-    const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s);
+    const double along = AlongAnAxis(f, u0, du, axis, tolerance, threshold, s, atEnd);
     if (along >= 0.0)
     {
       return along;
     }
   }
-  return WalkPieces(f, u0, du, s, threshold, tolerance);
+  return WalkPieces(f, u0, du, s, threshold, tolerance, atEnd);
 }
 
 // The index axis along which alone a move's index coordinates change, or -1.
@@ -435,12 +471,16 @@ int OnlyAxis(const Vec3& du)
   }
   return moving;
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-double FreeFraction(
-  const ScalarField& f, const Vec3& start, const Vec3& displacement, double threshold)
+// FreeFraction, and where the walk of a move it found free ended (atEnd,
+// when not null: Known when the walk's last cell holds the end).
+double Cast(const ScalarField& f, const Vec3& start, const Vec3& displacement, double threshold,
+  EndSample* atEnd)
 {
+  if (atEnd)
+  {
+    atEnd->Known = false;
+  }
   // The contact's tolerance: 1e-3 of the margin a body keeps (MoveBody).
   const double tolerance = 1e-12 * std::max(std::fabs(threshold), 1e-300);
   const Mat3& W = f.GetWorldToIndex();
@@ -454,7 +494,7 @@ double FreeFraction(
   // start nor a jump comes first.
   if (finite && std::fabs(du.x) <= 1.0 && std::fabs(du.y) <= 1.0 && std::fabs(du.z) <= 1.0)
   {
-    return Walk(f, u0, du, axis, 0.0, threshold, tolerance);
+    return Walk(f, u0, du, axis, 0.0, threshold, tolerance, atEnd);
   }
   const double here = f.Sample(start);
   if (!(here >= threshold))
@@ -496,7 +536,15 @@ double FreeFraction(
     return 0.0;
   }
   // The exact walk goes on from the last safe advance.
-  return Walk(f, u0, du, axis, advanced, threshold, tolerance);
+  return Walk(f, u0, du, axis, advanced, threshold, tolerance, atEnd);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+double FreeFraction(
+  const ScalarField& f, const Vec3& start, const Vec3& displacement, double threshold)
+{
+  return Cast(f, start, displacement, threshold, nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -569,10 +617,18 @@ struct Contacts
 
   // A contact with the surface of normal n: false when it is a fourth
   // surface, a corner that holds the body (the rest and the velocity go).
-  bool Meet(const Vec3& n, double mu, Vec3& velocity, Vec3& rest)
+  // again: the surface of the last contact, met further along its curve.
+  bool Meet(const Vec3& n, double mu, Vec3& velocity, Vec3& rest, bool again)
   {
     bool known = false;
-    for (int i = 0; i < this->Count; ++i)
+    if (again && this->Count > 0)
+    {
+      // The last surface met again further along its curve: its normal
+      // there takes the place of the one before.
+      this->Normals[this->Count - 1] = n;
+      known = true;
+    }
+    for (int i = 0; i < this->Count && !known; ++i)
     {
       if (Dot(this->Normals[i], n) > 1.0 - 1e-9)
       {
@@ -642,10 +698,153 @@ int RestingContact(const double* values, const double* thresholds, const Vec3* g
   fraction = std::max(0.0, (values[which] - thresholds[which] - tolerance) / firstInto);
   return which;
 }
+
+// Each sphere's distance and gradient at the start (those the last move left
+// in samples, else sampled). The sphere deepest inside its radius, by more
+// than one and a half margins and no more than 1e-6 r, goes back onto it
+// first, and p with it: this undoes the rounding of earlier contacts. One
+// that a contact left on its threshold (a margin inside, to a cast's
+// tolerance) stays there: its threshold holds it, and it needs no move, nor
+// every sphere sampled again after it, at every step of a slide. True when
+// the body was put back.
+bool StartSamples(const ScalarField& field, const Body& body, int count, const BodySamples* samples,
+  Vec3& p, double* values, Vec3* gradients)
+{
+  const double r = body.Radius;
+  const double margin = 1e-9 * r;
+  double worst = -1.5 * margin;
+  Vec3 normal;
+  const bool known = samples && samples->Count == count;
+  for (int i = 0; i < count; ++i)
+  {
+    if (known && samples->Known[i])
+    {
+      values[i] = samples->Values[i];
+      gradients[i] = samples->Gradients[i];
+    }
+    else
+    {
+      values[i] = field.SampleWithGradient(p + body.Offsets[i], gradients[i]);
+    }
+    const double d = values[i] - r;
+    if (d < worst && d > -1e-6 * r && Norm(gradients[i]) > 0.0)
+    {
+      worst = d;
+      normal = Normalized(gradients[i]);
+    }
+  }
+  if (!(worst < -1.5 * margin))
+  {
+    return false;
+  }
+  // Kept only when it brings the deepest of the spheres nearer their radius:
+  // in a fold of the wall, where the field changes slower than the distance,
+  // the gradient of the cell a sphere is in may lead deeper.
+  const Vec3 at = p + (-worst) * normal;
+  double moved[MaxBodySpheres];
+  double deepest = std::numeric_limits<double>::infinity();
+  double before = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count; ++i)
+  {
+    moved[i] = field.Sample(at + body.Offsets[i]);
+    deepest = std::min(deepest, moved[i]);
+    before = std::min(before, values[i]);
+  }
+  if (!(deepest > before))
+  {
+    return false;
+  }
+  p = at;
+  std::copy(moved, moved + count, values);
+  return true;
+}
+
+// One round of casts of every sphere from p along rest: the sphere that
+// meets a surface first (-1: none), and best, the fraction of rest free
+// before it. ends: where each whole cast ended.
+int CastRound(const ScalarField& field, const Body& body, int count, const Vec3& p,
+  const Vec3& rest, double* thresholds, const double* floors, EndSample* ends, double& best)
+{
+  const double margin = 1e-9 * body.Radius;
+  // Each sphere is cast first only as far as the first contact found so
+  // far: a later sphere can only take its place by meeting a surface
+  // before it, and only then is it cast the whole way, for its fraction.
+  best = 1.0;
+  int which = -1;
+  for (int i = 0; i < count && best > 0.0; ++i)
+  {
+    const Vec3 start = p + body.Offsets[i];
+    if (best < 1.0 && !(FreeFraction(field, start, best * rest, thresholds[i]) < 1.0))
+    {
+      continue;
+    }
+    double s = Cast(field, start, rest, thresholds[i], &ends[i]);
+    if (s == 0.0)
+    {
+      // A sphere that the move so far brought onto its surface with
+      // another (a capsule flat against a wall): on its threshold to the
+      // rounding of that move, it goes on from where it is, as the sphere
+      // that touched does, and stops only where it would go deeper.
+      const double here = field.Sample(start);
+      const double lower = std::max(floors[i], std::min(thresholds[i], here - margin));
+      if (std::fabs(here - thresholds[i]) <= margin && lower < thresholds[i])
+      {
+        thresholds[i] = lower;
+        s = Cast(field, start, rest, thresholds[i], &ends[i]);
+      }
+    }
+    if (s < best)
+    {
+      best = s;
+      which = i;
+    }
+  }
+  return which;
+}
+
+// The curvature into the slide of a surface met again: the slide left the
+// contact of normal from along the unit direction dir and met the surface,
+// travelled later, with normal to. A surface that curves into the slide
+// (the wall of a round room seen from inside) turns its normal against the
+// slide, to = from - κ·travelled·dir to first order: κ > 0. The sampled
+// surface also turns at a kink, where the trilinear field's gradient jumps
+// at a cell's face: the same surface, its κ the kink's angle over the
+// distance. 0 for anything else: a surface turning the other way, or a
+// corner (normals more than 25° apart), which the contacts take as two
+// surfaces.
+double CurvatureIntoTheSlide(const Vec3& from, const Vec3& to, const Vec3& dir, double travelled)
+{
+  if (!(travelled > 0.0) || !(Dot(from, to) > 0.9))
+  {
+    return 0.0;
+  }
+  const double kappa = -Dot(to - from, dir) / travelled;
+  return kappa > 0.0 && std::isfinite(kappa) ? kappa : 0.0;
+}
+
+// The rest of a slide along a surface that curves into it with curvature
+// kappa, bent from its tangent at the contact (normal n) onto the chord of
+// that curve: on a circle of that curvature the chord ends as far from the
+// surface as it starts, and stays farther from it between, so that the slide
+// goes the whole of its length where the tangent would meet the surface
+// again after √(2·margin/κ). dir: the slide's direction before the contact,
+// along which kappa was measured.
+Vec3 AlongTheCurve(const Vec3& rest, const Vec3& n, const Vec3& dir, double kappa)
+{
+  const double length = Norm(rest);
+  if (!(length > 0.0))
+  {
+    return rest;
+  }
+  const Vec3 w = (1.0 / length) * rest;
+  const double along = Dot(w, dir);
+  const double phi = 0.5 * kappa * along * along * length;
+  return length * (std::cos(phi) * w + std::sin(phi) * n);
+}
 } // namespace
 
 BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const Vec3& eye,
-  const Vec3& displacement, const Vec3& velocity)
+  const Vec3& displacement, const Vec3& velocity, BodySamples* samples)
 {
   BodyMove out;
   out.Velocity = velocity;
@@ -653,40 +852,26 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
   const double margin = 1e-9 * r;
   Vec3 p = eye;
   const int count = std::min<int>(static_cast<int>(body.Offsets.size()), MaxBodySpheres);
-
-  // Each sphere's distance and gradient at the start. The sphere deepest
-  // inside its radius, by no more than 1e-6 r, goes back onto it first: this
-  // undoes the rounding of earlier contacts.
   double values[MaxBodySpheres];
   Vec3 gradients[MaxBodySpheres];
-  {
-    double worst = 0.0;
-    Vec3 normal;
-    for (int i = 0; i < count; ++i)
-    {
-      values[i] = field.SampleWithGradient(p + body.Offsets[i], gradients[i]);
-      const double d = values[i] - r;
-      if (d < worst && d > -1e-6 * r && Norm(gradients[i]) > 0.0)
-      {
-        worst = d;
-        normal = Normalized(gradients[i]);
-      }
-    }
-    if (worst < 0.0)
-    {
-      p = p + (-worst) * normal;
-      for (int i = 0; i < count; ++i)
-      {
-        values[i] = field.Sample(p + body.Offsets[i]);
-      }
-    }
-  }
+  const bool pushed = StartSamples(field, body, count, samples, p, values, gradients);
 
-  // The thresholds: a sphere that starts inside its radius may not go deeper.
+  // The thresholds: a margin below the radius, for a sphere outside it or at
+  // most a margin inside (where the last contact left it); a sphere deeper
+  // inside may not go deeper than a margin below where it is. The floors: how
+  // far the contacts of this step may take each threshold, four margins below
+  // it. A sphere more than eight margins and less than 1e-6 r inside, which
+  // could not be put back (in a fold of the wall), goes no deeper than where
+  // it is, so that what the contacts leave does not add up from step to step;
+  // one deeper still (a body put into a wall) only moves out.
   double thresholds[MaxBodySpheres];
+  double floors[MaxBodySpheres];
   for (int i = 0; i < count; ++i)
   {
-    thresholds[i] = std::min(r, values[i]) - margin;
+    const double v = values[i];
+    const bool fold = v < r - 8.0 * margin && v > r - 1e-6 * r;
+    thresholds[i] = v >= r - margin ? r - margin : (fold ? v : v - margin);
+    floors[i] = fold ? v : thresholds[i] - 4.0 * margin;
   }
 
   Vec3 rest = displacement;
@@ -696,13 +881,19 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
   // from where it stopped, its threshold following its value there (a
   // margin lower), so that sliding along the surface is not stopped by the
   // rounding of the contact itself; the contact turns the velocity and the
-  // rest of the move (false: a corner that holds the body).
-  const auto touched = [&](int which, const Vec3& n)
+  // rest of the move (false: a corner that holds the body). here: the
+  // sphere's value at p when it is known, else NaN. again: the surface of
+  // the last contact, met again further on.
+  const auto touched = [&](int which, const Vec3& n, double here, bool again)
   {
     out.Hit = true;
     out.Normal = n;
-    thresholds[which] = std::min(thresholds[which], field.Sample(p + body.Offsets[which]) - margin);
-    return contacts.Meet(n, mu, out.Velocity, rest);
+    if (std::isnan(here))
+    {
+      here = field.Sample(p + body.Offsets[which]);
+    }
+    thresholds[which] = std::max(floors[which], std::min(thresholds[which], here - margin));
+    return contacts.Meet(n, mu, out.Velocity, rest, again);
   };
   // A body resting on a surface and pushed into it (a slide along a wall, at
   // every step of it) meets it at once: without casting every sphere to find
@@ -713,65 +904,72 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
     const int which = RestingContact(values, thresholds, gradients, count, rest, r, fraction);
     if (which >= 0)
     {
+      // Already on its threshold (the slide of the step before left it
+      // there), the body does not move, and the sphere's value is the one
+      // sampled at the start.
+      const double here =
+        fraction == 0.0 ? values[which] : std::numeric_limits<double>::quiet_NaN();
       p = p + fraction * rest;
       rest = (1.0 - fraction) * rest;
       ++contact;
-      touched(which, Normalized(gradients[which]));
+      touched(which, Normalized(gradients[which]), here, false);
     }
   }
 
+  // Where each sphere's whole cast of the last round ended: the samples
+  // the next move starts from, when that round met nothing.
+  EndSample ends[MaxBodySpheres];
+  bool free = false;
   for (; contact < 4 && Dot(rest, rest) > 0.0; ++contact)
   {
-    // Each sphere is cast first only as far as the first contact found so
-    // far: a later sphere can only take its place by meeting a surface
-    // before it, and only then is it cast the whole way, for its fraction.
     double best = 1.0;
-    int which = -1;
-    for (int i = 0; i < count && best > 0.0; ++i)
-    {
-      const Vec3 start = p + body.Offsets[i];
-      if (best < 1.0 && !(FreeFraction(field, start, best * rest, thresholds[i]) < 1.0))
-      {
-        continue;
-      }
-      double s = FreeFraction(field, start, rest, thresholds[i]);
-      if (s == 0.0)
-      {
-        // A sphere that the move so far brought onto its surface with
-        // another (a capsule flat against a wall): on its threshold to the
-        // rounding of that move, it goes on from where it is, as the sphere
-        // that touched does, and stops only where it would go deeper.
-        const double here = field.Sample(start);
-        if (std::fabs(here - thresholds[i]) <= margin)
-        {
-          thresholds[i] = std::min(thresholds[i], here - margin);
-          s = FreeFraction(field, start, rest, thresholds[i]);
-        }
-      }
-      if (s < best)
-      {
-        best = s;
-        which = i;
-      }
-    }
+    const int which = CastRound(field, body, count, p, rest, thresholds, floors, ends, best);
     p = p + best * rest;
     if (which < 0)
     {
       rest = {};
+      free = true;
       break;
     }
     Vec3 g;
     field.SampleWithGradient(p + body.Offsets[which], g);
     const Vec3 n = Norm(g) > 0.0 ? Normalized(g) : -Normalized(rest);
+    // The surface of the last contact met again, curving into the slide,
+    // while it is the only one: the rest of the slide follows its curve (in
+    // a fold or a corner, the contacts keep each surface's plane).
+    const Vec3 dir = Normalized(rest);
+    const double kappa = out.Hit && contacts.Count == 1
+      ? CurvatureIntoTheSlide(out.Normal, n, dir, best * Norm(rest))
+      : 0.0;
     rest = (1.0 - best) * rest;
-    if (!touched(which, n))
+    if (!touched(which, n, std::numeric_limits<double>::quiet_NaN(), kappa > 0.0))
     {
       break;
+    }
+    if (kappa > 0.0)
+    {
+      // Bent no more than along a curve of the body's radius: a kink is
+      // followed along the surface after it.
+      rest = AlongTheCurve(rest, n, dir, std::min(kappa, 1.0 / r));
     }
   }
   out.Displacement = p - eye;
   out.End = p;
   out.Lowest = *std::min_element(thresholds, thresholds + count);
+  if (samples)
+  {
+    // Every sphere was cast the whole of the last round's move, from p less
+    // that move to p, and met nothing: its cast's end is its centre at p.
+    // A body that did not move at all ends where its samples were taken.
+    const bool still = !pushed && p.x == eye.x && p.y == eye.y && p.z == eye.z;
+    samples->Count = free || still ? count : 0;
+    for (int i = 0; samples->Count && i < count; ++i)
+    {
+      samples->Known[i] = free ? ends[i].Known : true;
+      samples->Values[i] = free ? ends[i].Value : values[i];
+      samples->Gradients[i] = free ? ends[i].Gradient : gradients[i];
+    }
+  }
   return out;
 }
 

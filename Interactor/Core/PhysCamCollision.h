@@ -61,6 +61,20 @@ struct Body
 constexpr int MaxBodySpheres = 64;
 std::vector<Vec3> CapsuleOffsets(double r, double eyeHeight, double stepHeight, const Vec3& up);
 
+/**
+ * The field's value and gradient at each sphere's centre where a move left
+ * the body, as SampleWithGradient gives them, taken from the cells the
+ * spheres' casts ended in (Known per sphere): the next move's start, while
+ * the eye has not moved since and the field and the body are the same.
+ */
+struct BodySamples
+{
+  int Count = 0; ///< 0: none known
+  double Values[MaxBodySpheres];
+  Vec3 Gradients[MaxBodySpheres];
+  bool Known[MaxBodySpheres];
+};
+
 /// What one step's move did.
 struct BodyMove
 {
@@ -80,25 +94,40 @@ struct BodyMove
 /**
  * Moves the body from eye along displacement, with velocity v, against the
  * field (a distance, 1-Lipschitz in the scene unit):
- * - every sphere advances while the distance stays >= min(r, its distance at
- *   the start) - 1e-9 r: it never crosses a surface, and a body that started
- *   too close can only move out;
+ * - every sphere advances while the distance stays >= r - 1e-9 r, or, for a
+ *   sphere that starts more than that margin inside its radius, >= its
+ *   distance at the start - 1e-9 r (its distance itself, from 8e-9 r to
+ *   1e-6 r inside: in a fold of the walls, where it could not be put back):
+ *   it never crosses a surface, and a body that started too close can only
+ *   move out; each contact may take a sphere's threshold a margin lower, four
+ *   margins in a step at most;
  * - at a contact, the surface normal n is the field's gradient there; the
  *   velocity's and the rest of the move's component into the surface (along
  *   -n) is removed, and their tangential part loses at most μ times the
  *   normal speed removed (Coulomb): |v| never grows;
- * - the rest of the move then slides along the surface; after the fourth
+ * - the rest of the move then slides along the surface; met again further on,
+ *   turned less than 25° into the slide, the surface is the same one curving,
+ *   and the rest of the slide follows the curve (on the chord of a circle of
+ *   the curvature the two normals give, no tighter than r); after the fourth
  *   contact in one step, or against a fourth surface, the rest is dropped
  *   (and against a fourth surface, the velocity too).
- * A sphere less than 1e-6 r inside its radius at the start is first put back
- * on it along n (this only undoes the rounding of earlier contacts). A body
+ * A sphere more than 1.5e-9 r and less than 1e-6 r inside its radius at the
+ * start is first put back on it along n, when that brings the deepest sphere
+ * nearer its radius (this only undoes the rounding of earlier contacts; one
+ * that a contact left on its threshold stays). A body
  * resting on a surface and pushed into it meets it without a cast when, to
  * first order, its first sphere reaches its threshold within 1e-6 r of the
  * move: where a cast would stop (Documentation/PHYSICS.md, "Contact: walls,
  * floors and stairs").
+ *
+ * samples, when not null: on entry, the spheres' samples at eye that the
+ * move before this one left (those Known are not sampled again); on return,
+ * those at End (Count 0 when the move ended on a contact). It may be the
+ * same object both ways.
  */
 BodyMove MoveBody(const ScalarField& field, const Body& body, double wallFriction,
-  const Vec3& eye, const Vec3& displacement, const Vec3& velocity);
+  const Vec3& eye, const Vec3& displacement, const Vec3& velocity,
+  BodySamples* samples = nullptr);
 
 /// min over the body's spheres of the field's value - r at eye.
 double BodyClearance(const ScalarField& field, const Body& body, const Vec3& eye);

@@ -329,6 +329,12 @@ double ScalarField::SampleWithGradient(const Vec3& position, Vec3& gradient) con
   }
   double v[8];
   this->CornerValues(base, v);
+  return this->CellValueAndGradient(v, t, inside, gradient);
+}
+
+double ScalarField::CellValueAndGradient(
+  const double v[8], const double t[3], const bool inside[3], Vec3& gradient) const
+{
   const double v000 = v[0], v100 = v[1], v010 = v[2], v110 = v[3];
   const double v001 = v[4], v101 = v[5], v011 = v[6], v111 = v[7];
   const double x = t[0], y = t[1], z = t[2];

@@ -92,6 +92,15 @@ struct ScalarField
   double SampleWithGradient(const Vec3& position, Vec3& gradient) const;
 
   /**
+   * What SampleWithGradient gives from a cell's corners v (CornerValues'
+   * order), the fractions t within it, and whether each axis is inside the
+   * grid (a clamped axis has no slope): for a walk that holds the corners of
+   * the cell it ends in.
+   */
+  double CellValueAndGradient(
+    const double v[8], const double t[3], const bool inside[3], Vec3& gradient) const;
+
+  /**
    * The values at the 8 corners of the cell whose first point is base, corner
    * c at base + (c & 1, (c >> 1) & 1, (c >> 2) & 1): v000, v100, v010, v110,
    * v001, v101, v011, v111.

@@ -51,6 +51,7 @@ std::string Model::SetParameters(const ModelParameters& p)
   this->InertiaInverse = InverseByColumns(I);
   this->GetClearance(); // of the body that made the last step
   this->LowestKnown = false;
+  this->Samples.Count = 0;
   this->BodyShape.Radius = this->Params.CollisionRadius;
   this->BodyShape.Offsets = this->Params.Gravity > 0.0
     ? CapsuleOffsets(this->Params.CollisionRadius, this->Params.EyeHeight, this->Params.StepHeight,
@@ -92,6 +93,7 @@ void Model::SetValidatedCollisionField(std::shared_ptr<const ScalarField> field)
   this->Clearance = std::numeric_limits<double>::infinity();
   this->ClearanceKnown = true;
   this->LowestKnown = false;
+  this->Samples.Count = 0;
   this->OnFloor = false;
   this->FloorDistance = std::numeric_limits<double>::infinity();
 }
@@ -412,6 +414,13 @@ Mat3 Model::TranslationFrame() const
   return Mat3::FromColumns(Cross(up, z), up, z);
 }
 
+bool Model::WhereTheLastMoveLeftIt() const
+{
+  const Vec3& at = this->LowestAt;
+  const Vec3& eye = this->Position;
+  return this->LowestKnown && at.x == eye.x && at.y == eye.y && at.z == eye.z;
+}
+
 double Model::MeasureFloor() const
 {
   // The foot: a sphere of half the body's radius dropped from the eye along
@@ -432,9 +441,7 @@ double Model::MeasureFloor() const
   // than 1e-6 r, the foot is dropped from the lowest centre.
   const std::vector<Vec3>& column = this->BodyShape.Offsets;
   double from = 0.0;
-  const Vec3& at = this->LowestAt;
-  const Vec3& eye = this->Position;
-  if (this->LowestKnown && at.x == eye.x && at.y == eye.y && at.z == eye.z && column.size() > 1)
+  if (this->WhereTheLastMoveLeftIt() && column.size() > 1)
   {
     const double steepest = field.GetSteepest();
     const double lowest = Norm(column.back());
@@ -556,8 +563,12 @@ void Model::StepTranslation()
   // The body: the free move of the step, then what the surfaces allow of it
   // (PhysCamCollision.h). Rotation does not change the body (a sphere, or a
   // vertical capsule), so contacts never touch it.
-  const BodyMove move = MoveBody(
-    *this->Collision, this->BodyShape, p.WallFriction, this->Position, displacement, frame * v);
+  if (!this->WhereTheLastMoveLeftIt())
+  {
+    this->Samples.Count = 0;
+  }
+  const BodyMove move = MoveBody(*this->Collision, this->BodyShape, p.WallFriction, this->Position,
+    displacement, frame * v, &this->Samples);
   if (move.Hit)
   {
     // A mount spring stretches only by what the body really moved.
@@ -572,6 +583,12 @@ void Model::StepTranslation()
   }
   this->Position = this->Position + move.Displacement;
   this->Velocity = move.Velocity;
+  // The samples hold at End: at the eye when it is End to the bit.
+  if (!(move.End.x == this->Position.x && move.End.y == this->Position.y &&
+        move.End.z == this->Position.z))
+  {
+    this->Samples.Count = 0;
+  }
   // A move that met a surface is in contact: its clearance waits until it is
   // asked for (GetClearance), which saves sampling every sphere again at every
   // step of a slide.

@@ -275,6 +275,9 @@ private:
   AxisStep StepVertical(double velocity);
   // The eye's height above the floor under the foot (+inf when none is within reach).
   double MeasureFloor() const;
+  // Whether the eye is where the last step's move left the body (to the bit):
+  // what that move left (Lowest, Samples) still holds.
+  bool WhereTheLastMoveLeftIt() const;
   // Measures the floor at the position and decides whether the legs stand on it.
   void UpdateFloor();
   bool GravityActs() const { return this->HasBody() && this->Params.Gravity > 0.0; }
@@ -345,10 +348,13 @@ private:
   mutable bool ClearanceKnown = true;
   Vec3 ClearanceAt;
   // The least value of the field at the body's spheres' centres where the
-  // last step's move left it (BodyMove::Lowest), for the foot.
+  // last step's move left it (BodyMove::Lowest), for the foot, and the
+  // spheres' samples there, for the next move's start (BodySamples): both
+  // hold while the eye is still there (WhereTheLastMoveLeftIt).
   double Lowest = 0.0;
   Vec3 LowestAt;
   bool LowestKnown = false;
+  BodySamples Samples;
   bool OnFloor = false;
   double FloorDistance = std::numeric_limits<double>::infinity();
   bool FloorMeasured = false; // FloorDistance and OnFloor hold for the position

@@ -313,6 +313,260 @@ TEST(Collision, ARestingContactIsTakenWhereACastTakesIt)
 }
 
 //------------------------------------------------------------------------------
+// A capsule walked round the inside of a round room (a vertical cylinder of
+// radius 2 m about z, off the grid's axes everywhere), pushed outward into
+// its wall and along it, each step starting where the last one ended: the
+// slide of a walker along a curved wall. The wall curves into the move, so
+// the slide meets it again within the step, up to four times, and each
+// contact may leave its sphere a margin (1e-9 r) deeper than its value
+// there. What the contacts leave of their margins must not add up from step
+// to step: a step starts with every sphere at most one and a half margins
+// inside its radius (a sphere deeper is put back first), its resting contact
+// goes at most a margin below that, and its three further contacts a margin
+// each: no sphere ever comes more than 5.5 margins inside its radius, the
+// 3000th step as the first. And the slide follows the curve: the body goes
+// round at the speed of its push along the wall (no friction), where a slide
+// along each contact's tangent met the wall again after √(2·margin·R) and
+// kept a ninth of it.
+TEST(Collision, ASlideRoundACurvedWallFollowsItAndKeepsItsMarginsFromAddingUp)
+{
+  const double R = 2.0;
+  const int dims[3] = { 51, 51, 31 };
+  const ScalarField room = MakeField(dims, { -2.5, -2.5, -1.5 }, 0.1,
+    [&](const Vec3& p) { return std::max(0.0, R - std::hypot(p.x, p.y)); });
+  const double r = 0.25;
+  const double margin = 1e-9 * r;
+  Body capsule;
+  capsule.Radius = r;
+  capsule.Offsets = CapsuleOffsets(r, 1.7, 0.35, { 0.0, 0.0, 1.0 });
+  ASSERT_GT(capsule.Offsets.size(), 5u);
+  Vec3 eye{ R - r, 0.0, 1.0 };
+  double deepest = 0.0;
+  double lastDeepest = 0.0;
+  double turned = 0.0;
+  const double push = 0.0018; // along the wall, each step
+  const int steps = 3000;
+  for (int step = 0; step < steps; ++step)
+  {
+    const Vec3 out = Normalized(Vec3{ eye.x, eye.y, 0.0 });
+    const Vec3 along{ -out.y, out.x, 0.0 };
+    const BodyMove move =
+      MoveBody(room, capsule, 0.0, eye, push * along + 0.0005 * out, 0.43 * along + 0.12 * out);
+    ASSERT_TRUE(move.Hit) << "step " << step;
+    ASSERT_GT(Dot(move.End - eye, along), 0.0) << "step " << step;
+    turned += std::atan2(Dot(move.End, along), Dot(move.End, out));
+    eye = move.End;
+    lastDeepest = 0.0;
+    for (const Vec3& o : capsule.Offsets)
+    {
+      lastDeepest = std::min(lastDeepest, room.Sample(eye + o) - r);
+    }
+    deepest = std::min(deepest, lastDeepest);
+    ASSERT_GE(lastDeepest, -5.5 * margin) << "step " << step;
+  }
+  std::printf("after %d steps: deepest %.3f margins, at the last step %.3f; turned %.4f rad\n",
+    steps, deepest / margin, lastDeepest / margin, turned);
+  // The slide follows the wall: the body goes round at its push along the
+  // wall, each step's push an arc of push / (R - r) at the capsule's axis,
+  // to 1%: at a cell's face the trilinear field's gradient jumps, and the
+  // steps that meet such a kink more than four times keep the rest of their
+  // move (0.3% here).
+  const double expected = steps * push / (R - r);
+  EXPECT_GT(turned, 0.99 * expected);
+  EXPECT_LT(turned, 1.001 * expected);
+}
+
+//------------------------------------------------------------------------------
+// A walker round the inside of a round room of radius 2 m, driven along the
+// wall and a little into it, for 10 s at 240 Hz, against the same walker
+// driven straight across an open floor by the same force along its way:
+// without friction on the wall, the wall takes only the push into it, and the
+// walker goes round at its walking speed. Its path is at least 98% of the
+// open floor's (99.1% here; what the kinks of the sampled wall keep, as
+// above); a slide along each contact's tangent went 4.5% of it.
+TEST(Collision, AWalkerGoesRoundARoundRoomAtItsWalkingSpeed)
+{
+  const double R = 2.0;
+  const int dims[3] = { 51, 31, 51 };
+  const ScalarField room = MakeField(dims, { -2.5, -0.5, -2.5 }, 0.1,
+    [&](const Vec3& p) { return std::max(0.0, std::min(R - std::hypot(p.x, p.z), p.y)); });
+  const int floorDims[3] = { 141, 31, 11 };
+  const ScalarField floor = MakeField(
+    floorDims, { -2.0, -0.5, -0.5 }, 0.1, [&](const Vec3& x) { return std::max(0.0, x.y); });
+  const ModelParameters p = Walker(1.0 / 240.0);
+  const double force = 6.0 * 1.2; // 1.2 m/s on the open floor
+  double paths[2] = { 0.0, 0.0 };
+  int contacts = 0;
+  for (int walled = 0; walled < 2; ++walled)
+  {
+    Model m;
+    ASSERT_EQ(m.SetParameters(p), "");
+    ASSERT_EQ(m.SetCollisionField(walled ? &room : &floor), "");
+    m.SetPose({ walled ? R - p.CollisionRadius - 0.01 : -1.2, p.EyeHeight, 0.0 }, Quat{});
+    Vec3 before = m.GetPosition();
+    for (int step = 0; step < 2400; ++step)
+    {
+      const Vec3 x = m.GetPosition();
+      const Vec3 out = Normalized(Vec3{ x.x, 0.0, x.z });
+      const Vec3 along{ -out.z, 0.0, out.x };
+      // The heading frame is the world's (the walker faces -z, level).
+      m.SetDrivingForce(walled ? force * (along + 0.3 * out) : Vec3{ force, 0.0, 0.0 });
+      m.Step();
+      const Vec3 y = m.GetPosition();
+      paths[walled] += std::hypot(y.x - before.x, y.z - before.z);
+      before = y;
+      if (walled)
+      {
+        ASSERT_LT(std::hypot(y.x, y.z), R - p.CollisionRadius + 1e-6) << "step " << step;
+        contacts += m.GetInContact() ? 1 : 0;
+      }
+    }
+  }
+  std::printf("round the room %.3f m, across the floor %.3f m in 10 s; %d steps of 2400 in "
+              "contact\n",
+    paths[1], paths[0], contacts);
+  EXPECT_GT(paths[1], 0.98 * paths[0]);
+  EXPECT_LT(paths[1], 1.001 * paths[0]);
+}
+
+//------------------------------------------------------------------------------
+// A ball pushed into the bottom of a V-shaped groove (two walls 40° apart,
+// their line off the grid's axes) and along and across it, for 10 s at
+// 240 Hz. Where the walls meet the sampled field folds: across the cells that
+// straddle the line between their two halves its gradient is shorter than
+// the distance's, and a sphere put back along it may go deeper instead. The
+// ball is put back only when that brings it nearer its radius, and a sphere
+// that could not be put back goes no deeper than where it is: it never comes
+// more than 13 margins (1e-9 r each) inside its radius, however long it is
+// pushed into the fold (without those two rules, 48 margins in these 10 s,
+// and more the longer it is pushed).
+TEST(Collision, ABallPushedIntoAFoldOfTheWallsGoesNoDeeper)
+{
+  const double half = 20.0 * M_PI / 180.0;
+  // The groove opens along +y about its line, (x, z) = (0.013, 0.007), the
+  // line along y; the walls' normals point into the groove.
+  const Vec3 nLeft{ std::cos(half), std::sin(half), 0.0 };
+  const Vec3 nRight{ -std::cos(half), std::sin(half), 0.0 };
+  const Vec3 apex{ 0.013, -1.0, 0.0 };
+  const int dims[3] = { 41, 41, 21 };
+  const ScalarField groove = MakeField(dims, { -2.0, -1.5, -1.0 }, 0.1,
+    [&](const Vec3& p)
+    {
+      const Vec3 q = p - apex;
+      return std::max(0.0, std::min(Dot(q, nLeft), Dot(q, nRight)));
+    });
+  const double r = 0.2;
+  const double margin = 1e-9 * r;
+  Model m;
+  ASSERT_EQ(m.SetParameters(Ballistic(1.0 / 240.0, r)), "");
+  ASSERT_EQ(m.SetCollisionField(&groove), "");
+  m.SetPose(apex + Vec3{ 0.0, 1.0, 0.0 }, Quat{});
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double deepest = 0.0;
+  int contacts = 0;
+  for (int step = 0; step < 2400; ++step)
+  {
+    if (step % 60 == 0)
+    {
+      // Down into the groove, and now along it, now across it.
+      ASSERT_TRUE(m.SetDrivingForce({ 2.0 * unit(random), -6.0, 2.0 * unit(random) }));
+    }
+    m.Step();
+    const double d = groove.Sample(m.GetPosition()) - r;
+    deepest = std::min(deepest, d);
+    contacts += m.GetInContact() ? 1 : 0;
+    ASSERT_GE(d, -13.0 * margin) << "step " << step;
+  }
+  std::printf("in contact at %d steps of 2400; deepest %.3f margins\n", contacts, deepest / margin);
+  EXPECT_GT(contacts, 1200);
+}
+
+//------------------------------------------------------------------------------
+// The samples a move leaves (BodySamples) are the next move's start: each
+// sphere's value and gradient at End that its cast's last cell gave, where
+// SampleWithGradient would sample them again. Over chains of moves of a
+// capsule and of a ball among boxes, short slides and long casts, every other
+// one along a world axis, on a grid along the world's axes (where those walk
+// one index axis) and on one turned off them: every sample kept is
+// SampleWithGradient's at End to rounding (1e-12 in value, 1e-9 of the
+// gradient), most of them are kept, and the chain that starts from them
+// ends where the chain that samples every start ends.
+TEST(Collision, TheSamplesAMoveLeavesAreTheFieldsAtItsEnd)
+{
+  const std::vector<Box> boxes{ { { -3.0, -3.0, -3.0 }, { 3.0, -1.2, 3.0 } },
+    { { 0.9, -3.0, -3.0 }, { 3.0, 3.0, 3.0 } }, { { -0.4, -0.6, -0.3 }, { 0.1, -0.1, 0.2 } } };
+  const int dims[3] = { 41, 41, 41 };
+  ScalarField straight = MakeField(
+    dims, { -2.0, -2.0, -2.0 }, 0.1, [&](const Vec3& p) { return BoxesDistance(p, boxes); });
+  ScalarField turned = straight;
+  turned.Direction = ToMatrix(ExpMap({ 0.35, 0.5, 0.0 }));
+  turned.Origin = turned.Direction * straight.Origin;
+  ASSERT_EQ(turned.Validate(), "");
+  Body capsule;
+  capsule.Radius = 0.2;
+  capsule.Offsets = CapsuleOffsets(0.2, 1.2, 0.3, { 0.0, 1.0, 0.0 });
+  Body ball;
+  ball.Radius = 0.2;
+  std::mt19937 random(31);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  long long kept = 0;
+  long long spheres = 0;
+  for (const ScalarField* field : { &straight, &turned })
+  {
+    for (int trial = 0; trial < 300; ++trial)
+    {
+      const Body& body = trial % 2 ? ball : capsule;
+      Vec3 eye{ 0.4 * unit(random), 0.5 + 0.3 * unit(random), 0.8 * unit(random) };
+      if (BodyClearance(*field, body, eye) < 0.0)
+      {
+        continue;
+      }
+      Vec3 sampled = eye;
+      BodySamples samples;
+      const double reach = trial % 3 == 0 ? 0.6 : 0.01;
+      for (int step = 0; step < 20; ++step)
+      {
+        // Every other move along one of the world's axes: on the straight
+        // grid, the walk of one index axis.
+        Vec3 d = reach * Vec3{ unit(random), 0.3 * unit(random), unit(random) };
+        if (step % 2 == 0)
+        {
+          const int axis = static_cast<int>(3.0 * (0.5 + 0.4999 * unit(random)));
+          const double along = d[axis];
+          d = {};
+          d[axis] = along;
+        }
+        const Vec3 v = 10.0 * d;
+        const BodyMove move = MoveBody(*field, body, 0.2, eye, d, v, &samples);
+        const BodyMove fresh = MoveBody(*field, body, 0.2, sampled, d, v);
+        ASSERT_LT(Norm(move.End - fresh.End), 1e-9) << trial << " step " << step;
+        eye = move.End;
+        sampled = fresh.End;
+        ASSERT_TRUE(samples.Count == 0 || samples.Count == static_cast<int>(body.Offsets.size()));
+        for (int i = 0; i < samples.Count; ++i)
+        {
+          ++spheres;
+          if (!samples.Known[i])
+          {
+            continue;
+          }
+          ++kept;
+          Vec3 g;
+          const double value = field->SampleWithGradient(move.End + body.Offsets[i], g);
+          ASSERT_NEAR(samples.Values[i], value, 1e-12) << trial << " step " << step;
+          ASSERT_LT(Norm(samples.Gradients[i] - g), 1e-9 * (1.0 + Norm(g)))
+            << trial << " step " << step << " sphere " << i;
+        }
+      }
+    }
+  }
+  std::printf("%lld of %lld spheres' samples kept\n", kept, spheres);
+  EXPECT_GT(kept, spheres / 2);
+  EXPECT_GT(spheres, 20000);
+}
+
+//------------------------------------------------------------------------------
 // Thin walls. The wall is one grid plane, i = 20 (x = 0): its points have
 // distance 0 and the field grows by the spacing per point on either side. A
 // sphere centre that crossed x = 0 would have passed through the sampled
