@@ -577,6 +577,17 @@ double BodyClearance(const ScalarField& field, const Body& body, const Vec3& eye
 
 namespace
 {
+// The contacts' scale, in fractions of the body's radius r. A margin: how far
+// below r a sphere's threshold is held, so that the rounding of a contact does
+// not stop the slide that follows it. Within ReachOfRadius: a sphere inside
+// its radius by no more than that is one a contact left there, put back onto
+// its radius at the start of a step (deeper, in a fold of the walls, it goes
+// no deeper; deeper still, a body put into a wall, it only moves out), and a
+// resting body meets the surface it is pushed into when its first sphere gets
+// to its threshold within that much of the move.
+constexpr double MarginOfRadius = 1e-9;
+constexpr double ReachOfRadius = 1e-6;
+
 // Removes from w its component into the surfaces seen this step (w·n < 0),
 // keeping it on the intersection of their tangent planes: one normal, the
 // plane; two, their common line; three, nothing.
@@ -690,7 +701,7 @@ int RestingContact(const double* values, const double* thresholds, const Vec3* g
       which = i;
     }
   }
-  if (which < 0 || !(first * Norm(move) <= 1e-6 * r))
+  if (which < 0 || !(first * Norm(move) <= ReachOfRadius * r))
   {
     return -1;
   }
@@ -711,13 +722,16 @@ bool StartSamples(const ScalarField& field, const Body& body, int count, const B
   Vec3& p, double* values, Vec3* gradients)
 {
   const double r = body.Radius;
-  const double margin = 1e-9 * r;
+  const double margin = MarginOfRadius * r;
   double worst = -1.5 * margin;
   Vec3 normal;
   const bool known = samples && samples->Count == count;
   for (int i = 0; i < count; ++i)
   {
-    if (known && samples->Known[i])
+    // A kept sample that is not finite did not come from a move (a field's
+    // values are): it is sampled again.
+    if (known && samples->Known[i] && std::isfinite(samples->Values[i]) &&
+      std::isfinite(Dot(samples->Gradients[i], samples->Gradients[i])))
     {
       values[i] = samples->Values[i];
       gradients[i] = samples->Gradients[i];
@@ -727,7 +741,7 @@ bool StartSamples(const ScalarField& field, const Body& body, int count, const B
       values[i] = field.SampleWithGradient(p + body.Offsets[i], gradients[i]);
     }
     const double d = values[i] - r;
-    if (d < worst && d > -1e-6 * r && Norm(gradients[i]) > 0.0)
+    if (d < worst && d > -ReachOfRadius * r && Norm(gradients[i]) > 0.0)
     {
       worst = d;
       normal = Normalized(gradients[i]);
@@ -765,7 +779,7 @@ bool StartSamples(const ScalarField& field, const Body& body, int count, const B
 int CastRound(const ScalarField& field, const Body& body, int count, const Vec3& p,
   const Vec3& rest, double* thresholds, const double* floors, EndSample* ends, double& best)
 {
-  const double margin = 1e-9 * body.Radius;
+  const double margin = MarginOfRadius * body.Radius;
   // Each sphere is cast first only as far as the first contact found so
   // far: a later sphere can only take its place by meeting a surface
   // before it, and only then is it cast the whole way, for its fraction.
@@ -849,7 +863,7 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
   BodyMove out;
   out.Velocity = velocity;
   const double r = body.Radius;
-  const double margin = 1e-9 * r;
+  const double margin = MarginOfRadius * r;
   Vec3 p = eye;
   const int count = std::min<int>(static_cast<int>(body.Offsets.size()), MaxBodySpheres);
   double values[MaxBodySpheres];
@@ -869,7 +883,7 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
   for (int i = 0; i < count; ++i)
   {
     const double v = values[i];
-    const bool fold = v < r - 8.0 * margin && v > r - 1e-6 * r;
+    const bool fold = v < r - 8.0 * margin && v > r - ReachOfRadius * r;
     thresholds[i] = v >= r - margin ? r - margin : (fold ? v : v - margin);
     floors[i] = fold ? v : thresholds[i] - 4.0 * margin;
   }

@@ -123,7 +123,8 @@ struct BodyMove
  * samples, when not null: on entry, the spheres' samples at eye that the
  * move before this one left (those Known are not sampled again); on return,
  * those at End (Count 0 when the move ended on a contact). It may be the
- * same object both ways.
+ * same object both ways. A kept sample that is not finite (NaN, an infinity,
+ * a gradient whose square overflows) is sampled again, as one not Known.
  */
 BodyMove MoveBody(const ScalarField& field, const Body& body, double wallFriction,
   const Vec3& eye, const Vec3& displacement, const Vec3& velocity,

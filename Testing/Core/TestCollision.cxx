@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <cstdlib>
 #include <random>
 #include <stdexcept>
@@ -564,6 +565,72 @@ TEST(Collision, TheSamplesAMoveLeavesAreTheFieldsAtItsEnd)
   std::printf("%lld of %lld spheres' samples kept\n", kept, spheres);
   EXPECT_GT(kept, spheres / 2);
   EXPECT_GT(spheres, 20000);
+}
+
+//------------------------------------------------------------------------------
+// Samples that did not come from a move: a caller's BodySamples whose kept
+// values or gradients are NaN, infinite or overflow when squared are sampled
+// again, so the move is the one that samples every start (its end, velocity
+// and contact), for a capsule pushed along a wall and a ball driven into it.
+TEST(Collision, SamplesThatAreNotFiniteAreSampledAgain)
+{
+  const std::vector<Box> boxes{ { { 0.9, -3.0, -3.0 }, { 3.0, 3.0, 3.0 } } };
+  const int dims[3] = { 41, 41, 41 };
+  const ScalarField field = MakeField(
+    dims, { -2.0, -2.0, -2.0 }, 0.1, [&](const Vec3& p) { return BoxesDistance(p, boxes); });
+  Body capsule;
+  capsule.Radius = 0.2;
+  capsule.Offsets = CapsuleOffsets(0.2, 1.2, 0.3, { 0.0, 1.0, 0.0 });
+  Body ball;
+  ball.Radius = 0.2;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double big = 1e300;
+  for (const Body* body : { &capsule, &ball })
+  {
+    const int count = static_cast<int>(body->Offsets.size());
+    // From a little way off the wall, and from where a move into it left the
+    // body resting on it (where the gradients kept decide the contact).
+    const Vec3 off{ 0.69, 0.5, 0.0 };
+    const Vec3 resting = MoveBody(field, *body, 0.2, off, { 0.3, 0.0, 0.0 }, {}).End;
+    ASSERT_LT(BodyClearance(field, *body, resting), 1e-8 * body->Radius);
+    for (int start = 0; start < 4; ++start)
+    {
+      const Vec3 eye = start < 2 ? off : resting;
+      ASSERT_GE(BodyClearance(field, *body, eye), -1e-6 * body->Radius);
+      const Vec3 d = start % 2 ? Vec3{ 0.3, 0.0, 0.0 } : Vec3{ 0.05, 0.0, 0.04 };
+      const Vec3 v = 10.0 * d;
+      const BodyMove fresh = MoveBody(field, *body, 0.2, eye, d, v);
+      ASSERT_TRUE(fresh.Hit) << "start " << start;
+      for (int poison = 0; poison < 5; ++poison)
+      {
+        BodySamples samples;
+        samples.Count = count;
+        for (int i = 0; i < count; ++i)
+        {
+          Vec3 g;
+          samples.Values[i] = field.SampleWithGradient(eye + body->Offsets[i], g);
+          samples.Gradients[i] = g;
+          samples.Known[i] = true;
+          switch (poison)
+          {
+            case 0: samples.Values[i] = nan; break;
+            case 1: samples.Values[i] = -inf; break;
+            case 2: samples.Gradients[i] = { nan, 0.0, 0.0 }; break;
+            case 3: samples.Gradients[i] = { 0.0, inf, 0.0 }; break;
+            default: samples.Gradients[i] = { big, big, big }; break;
+          }
+        }
+        const BodyMove move = MoveBody(field, *body, 0.2, eye, d, v, &samples);
+        EXPECT_LT(Norm(move.End - fresh.End), 1e-12) << "start " << start << " poison " << poison;
+        EXPECT_LT(Norm(move.Velocity - fresh.Velocity), 1e-12)
+          << "start " << start << " poison " << poison;
+        EXPECT_EQ(move.Hit, fresh.Hit) << "start " << start << " poison " << poison;
+        EXPECT_GE(BodyClearance(field, *body, move.End), -1e-6 * body->Radius)
+          << "start " << start << " poison " << poison;
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
