@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <new>
+#include <type_traits>
 
 namespace physcam
 {
@@ -588,6 +590,29 @@ namespace
 constexpr double MarginOfRadius = 1e-9;
 constexpr double ReachOfRadius = 1e-6;
 
+// Room for one T for each sphere of a body, of which only the first count
+// are made (value-initialized): a body has a few of the MaxBodySpheres it may
+// have, and a step does not clear the room of all of them.
+template <typename T>
+class PerSphere
+{
+public:
+  explicit PerSphere(int count)
+  {
+    static_assert(std::is_trivially_destructible<T>::value, "nothing to destroy");
+    for (int i = 0; i < count; ++i)
+    {
+      ::new (static_cast<void*>(this->Storage + i * sizeof(T))) T();
+    }
+  }
+  PerSphere(const PerSphere&) = delete;
+  PerSphere& operator=(const PerSphere&) = delete;
+  T* Data() { return std::launder(reinterpret_cast<T*>(this->Storage)); }
+
+private:
+  alignas(T) unsigned char Storage[sizeof(T) * MaxBodySpheres];
+};
+
 // Removes from w its component into the surfaces seen this step (w·n < 0),
 // keeping it on the intersection of their tangent planes: one normal, the
 // plane; two, their common line; three, nothing.
@@ -867,7 +892,8 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
   Vec3 p = eye;
   const int count = std::min<int>(static_cast<int>(body.Offsets.size()), MaxBodySpheres);
   double values[MaxBodySpheres];
-  Vec3 gradients[MaxBodySpheres];
+  PerSphere<Vec3> gradientsRoom(count);
+  Vec3* const gradients = gradientsRoom.Data();
   const bool pushed = StartSamples(field, body, count, samples, p, values, gradients);
 
   // The thresholds: a margin below the radius, for a sphere outside it or at
@@ -932,7 +958,8 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
 
   // Where each sphere's whole cast of the last round ended: the samples
   // the next move starts from, when that round met nothing.
-  EndSample ends[MaxBodySpheres];
+  PerSphere<EndSample> endsRoom(count);
+  EndSample* const ends = endsRoom.Data();
   bool free = false;
   for (; contact < 4 && Dot(rest, rest) > 0.0; ++contact)
   {
