@@ -669,6 +669,60 @@ def test_a_file_collides_with_its_own_geometry(folder):
     assert abs(gap - radius) < 1e-3 * radius, (gap, radius, end)
 
 
+# A round room of the user's (a closed cylinder of 128 sides, 2 m in radius,
+# 2.5 m high), the explore preset's ball (no gravity, radius 0.25·L/25 for L
+# the room's diagonal) started inside it 1.2 m off its axis, and W held: the
+# push along -z brings the ball onto the wall 38° round from the point that
+# faces the push, and the wall, curving into the slide, turns it along its
+# curve instead of stopping it. So it slides round past that point, carried
+# by its speed against the push, and rests on the wall (its centre the radius
+# from the nearest face, the contact tag red) at the eye's height it started
+# at. A slide that lost its speed at each turn of the wall would stop near
+# where it first met it.
+def test_a_round_rooms_wall_is_followed_round(folder):
+    from vtkmodules.vtkFiltersCore import vtkImplicitPolyDataDistance
+    from vtkmodules.vtkFiltersSources import vtkCylinderSource
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    room = vtkCylinderSource()
+    room.SetRadius(2.0)
+    room.SetHeight(2.5)
+    room.SetResolution(128)
+    room.SetCenter(0.0, 1.25, 0.0)
+    room.Update()
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(os.path.join(folder, "room.vtp"))
+    writer.SetInputConnection(room.GetOutputPort())
+    assert writer.Write() == 1
+    shot = os.path.join(folder, "round.png")
+    program = walkthrough(folder, "--preset", "explore", "--no-field", "--inside", "1.2,1.25,0",
+                          "--screenshot", shot, "room.vtp")
+    try:
+        start = program.open_window()
+        assert start[0] == [1.2, 1.25, 0.0], start
+        d, _, _ = direction(start)
+        assert max(abs(a - b) for a, b in zip(d, [0.0, 0.0, -1.0])) < 1e-9, d
+        hold("w", 4.0)
+        end = program.wait_for_rest_away_from(start, timeout=120.0)
+        program.escape()
+    finally:
+        program.close()
+    radius = 0.25 * math.sqrt(4.0 ** 2 + 2.5 ** 2 + 4.0 ** 2) / 25.0
+    distance = vtkImplicitPolyDataDistance()
+    distance.SetInput(room.GetOutput())
+    gap = abs(distance.EvaluateFunction(end[0]))
+    x, y, z = end[0]
+    first = math.degrees(math.asin(1.2 / (2.0 - radius)))
+    at = math.degrees(math.atan2(x, -z))
+    tag = pixels(shot, 285, 34, 340, 56, red)
+    print("met the wall %.1f° round from the point facing the push, rested %.1f° round "
+          "(%.3f m from the axis, %.6f from the wall, radius %.6f), y %.9f; red pixels in the "
+          "contact tag %d" % (first, at, math.hypot(x, z), gap, radius, y, tag))
+    assert at < -20.0, "the slide went round past the point facing the push"
+    assert abs(gap - radius) < 1e-3 * radius, (gap, radius, end)
+    assert abs(y - 1.25) < 1e-6, end
+    assert tag > 20
+
+
 # Inside a volume's cavity: the phantom's left ventricle (dark: below the
 # iso-value 30, where the brain is 51), with --inside and a body that fits
 # there. W held, then D: the body goes forward until a wall stops it, then
