@@ -1002,7 +1002,7 @@ BodyMove MoveBody(const ScalarField& field, const Body& body, double mu, const V
     // Every sphere was cast the whole of the last round's move, from p less
     // that move to p, and met nothing: its cast's end is its centre at p.
     // A body that did not move at all ends where its samples were taken.
-    const bool still = !pushed && p.x == eye.x && p.y == eye.y && p.z == eye.z;
+    const bool still = !pushed && SameVector(p, eye);
     samples->Count = free || still ? count : 0;
     for (int i = 0; samples->Count && i < count; ++i)
     {

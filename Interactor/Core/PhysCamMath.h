@@ -32,6 +32,13 @@ struct Vec3
   double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
+// Whether a and b are the same vector, coordinate by coordinate (== on each:
+// 0 and -0 alike, a NaN never the same).
+inline bool SameVector(const Vec3& a, const Vec3& b)
+{
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
 inline Vec3 operator+(const Vec3& a, const Vec3& b)
 {
   return { a.x + b.x, a.y + b.y, a.z + b.z };

@@ -416,9 +416,7 @@ Mat3 Model::TranslationFrame() const
 
 bool Model::WhereTheLastMoveLeftIt() const
 {
-  const Vec3& at = this->LowestAt;
-  const Vec3& eye = this->Position;
-  return this->LowestKnown && at.x == eye.x && at.y == eye.y && at.z == eye.z;
+  return this->LowestKnown && SameVector(this->LowestAt, this->Position);
 }
 
 double Model::MeasureFloor() const
@@ -584,8 +582,7 @@ void Model::StepTranslation()
   this->Position = this->Position + move.Displacement;
   this->Velocity = move.Velocity;
   // The samples hold at End: at the eye when it is End to the bit.
-  if (!(move.End.x == this->Position.x && move.End.y == this->Position.y &&
-        move.End.z == this->Position.z))
+  if (!SameVector(move.End, this->Position))
   {
     this->Samples.Count = 0;
   }

@@ -115,7 +115,6 @@ bool IsSymmetricPositiveDefinite(const Mat3& m)
 //------------------------------------------------------------------------------
 bool SameParameters(const ModelParameters& a, const ModelParameters& b)
 {
-  auto same = [](const Vec3& u, const Vec3& v) { return u.x == v.x && u.y == v.y && u.z == v.z; };
   for (int i = 0; i < 3; ++i)
   {
     for (int j = 0; j < 3; ++j)
@@ -132,7 +131,7 @@ bool SameParameters(const ModelParameters& a, const ModelParameters& b)
   }
   for (const AxisParameter& q : AxisParameters)
   {
-    if (!same(a.*q.Member, b.*q.Member))
+    if (!SameVector(a.*q.Member, b.*q.Member))
     {
       return false;
     }
@@ -145,7 +144,7 @@ bool SameParameters(const ModelParameters& a, const ModelParameters& b)
     }
   }
   return a.Mass == b.Mass && a.KeepHorizon == b.KeepHorizon && a.KeepHeight == b.KeepHeight &&
-    same(a.WorldUp, b.WorldUp) && a.TimeStep == b.TimeStep;
+    SameVector(a.WorldUp, b.WorldUp) && a.TimeStep == b.TimeStep;
 }
 
 //------------------------------------------------------------------------------

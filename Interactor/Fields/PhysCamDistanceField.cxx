@@ -620,8 +620,7 @@ TriangleMesh MergeCoincidentPoints(const TriangleMesh& mesh)
   for (std::size_t i = 0; i < byPlace.size(); ++i)
   {
     const Vec3& p = mesh.Points[static_cast<size_t>(byPlace[i])];
-    if (i == 0 || !(merged.Points.back().x == p.x && merged.Points.back().y == p.y &&
-                    merged.Points.back().z == p.z))
+    if (i == 0 || !SameVector(merged.Points.back(), p))
     {
       merged.Points.push_back(p);
     }
