@@ -51,7 +51,6 @@ std::string Model::SetParameters(const ModelParameters& p)
   this->InertiaInverse = InverseByColumns(I);
   this->GetClearance(); // of the body that made the last step
   this->LowestKnown = false;
-  this->Samples.Count = 0;
   this->BodyShape.Radius = this->Params.CollisionRadius;
   this->BodyShape.Offsets = this->Params.Gravity > 0.0
     ? CapsuleOffsets(this->Params.CollisionRadius, this->Params.EyeHeight, this->Params.StepHeight,
@@ -93,7 +92,6 @@ void Model::SetValidatedCollisionField(std::shared_ptr<const ScalarField> field)
   this->Clearance = std::numeric_limits<double>::infinity();
   this->ClearanceKnown = true;
   this->LowestKnown = false;
-  this->Samples.Count = 0;
   this->OnFloor = false;
   this->FloorDistance = std::numeric_limits<double>::infinity();
 }
@@ -561,6 +559,8 @@ void Model::StepTranslation()
   // The body: the free move of the step, then what the surfaces allow of it
   // (PhysCamCollision.h). Rotation does not change the body (a sphere, or a
   // vertical capsule), so contacts never touch it.
+  // The last move's samples start this one while the eye is where it left
+  // the body (a new body or field forgets that move: LowestKnown).
   if (!this->WhereTheLastMoveLeftIt())
   {
     this->Samples.Count = 0;
