@@ -529,7 +529,8 @@ bool ComputeDistanceField(const TriangleMesh& mesh, const Grid& grid, float* dis
       });
   }
   return fields::FarTier(triangles, grid, distance, nearest, options.Signed,
-    [&sides](const Vec3& p, std::int32_t t) { return sides ? sides->Of(p, t) : 1.0; }, threads,
+    [&sides](const Vec3& p, std::int32_t t) { return sides ? sides->Of(p, t) : 1.0; },
+    options.FarFromLattice, threads,
     share(0.8, 1.0));
 }
 

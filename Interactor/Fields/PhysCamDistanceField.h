@@ -140,6 +140,14 @@ struct DistanceFieldOptions
   /// (CheckClosed says so; MergeCoincidentPoints joins faces that only share
   /// places). The sign comes from the pseudo-normal at the nearest feature.
   bool Signed = false;
+  /// Beyond the band, the points far from the surface (40 half cell
+  /// diagonals r and more) take the distance to the nearest foot of their
+  /// cell's corners on the lattice of every second point, where it agrees
+  /// with the corners' values: never below the exact distance, and at most
+  /// 0.073 r above it beyond the corners' own error (Documentation/PHYSICS.md,
+  /// "Distances to a mesh"); false: every point beyond the band from its own
+  /// nearest triangles.
+  bool FarFromLattice = true;
 };
 
 /// "" when every edge of the mesh is shared by exactly two triangles that run

@@ -245,27 +245,47 @@ bool NearestSeeds(const Grid& grid, const Features& features, int threads,
   return true;
 }
 
+// What the far tier's passes over the points share.
+template <typename Features>
+struct FarPass
+{
+  const MeshTriangles& Triangles;
+  const Grid& G;
+  float* Distance;
+  const Features& Seeds;
+  bool Signed;
+  const std::function<double(const Vec3&, std::int32_t)>& SideOf;
+};
+
 // The far tier's value at point (i, j, k), whose nearest seed is seed: the
 // distance to the triangle of that seed, or of a face neighbour's nearest
-// seed when that one is nearer. The band's points sample its outer surface
+// seed when that is nearer. The band's points sample its outer surface
 // only at the grid's points, so the nearest of them can be the seed of a
 // triangle a little farther than the nearest. Each triangle is tried once:
-// neighbours' seeds often share one. Signed as the seed is.
+// neighbours' seeds often share one. Signed as the seed is. foot, when
+// given: the point of that triangle nearest to the point.
 template <typename Features>
-float FarValue(const MeshTriangles& triangles, const Grid& grid, const float* distance,
-  const Features& features, bool signedDistance,
-  const std::function<double(const Vec3&, std::int32_t)>& sideOf, std::int64_t i, std::int64_t j,
-  std::int64_t k, typename Features::Index seed)
+float FarValue(const FarPass<Features>& pass, std::int64_t i, std::int64_t j, std::int64_t k,
+  typename Features::Index seed, Vec3* foot = nullptr)
 {
   using Index = typename Features::Index;
+  const Grid& grid = pass.G;
   const int nx = grid.Dimensions[0];
   const int ny = grid.Dimensions[1];
   const int nz = grid.Dimensions[2];
   const std::int64_t plane = static_cast<std::int64_t>(nx) * ny;
   const std::int64_t n = (k * ny + j) * nx + i;
   const Vec3 p = grid.Point(i, j, k);
-  std::int32_t triangle = features.Triangle(seed);
-  double best2 = triangles.Distance2(p, triangle);
+  std::int32_t triangle = pass.Seeds.Triangle(seed);
+  Vec3 x;
+  TriangleFeature where;
+  const auto distance2 = [&](std::int32_t t, Vec3& at)
+  { return foot ? pass.Triangles.Distance2(p, t, at, where) : pass.Triangles.Distance2(p, t); };
+  double best2 = distance2(triangle, x);
+  if (foot)
+  {
+    *foot = x;
+  }
   std::int32_t tried[7] = { triangle };
   int triedCount = 1;
   const std::int64_t step[6] = { -1, 1, -nx, nx, -plane, plane };
@@ -276,29 +296,33 @@ float FarValue(const MeshTriangles& triangles, const Grid& grid, const float* di
     {
       continue;
     }
-    const Index other = features.Get(n + step[e]);
+    const Index other = pass.Seeds.Get(n + step[e]);
     if (other == None<Index> || other == seed)
     {
       continue;
     }
-    const std::int32_t t = features.Triangle(other);
+    const std::int32_t t = pass.Seeds.Triangle(other);
     if (std::find(tried, tried + triedCount, t) != tried + triedCount)
     {
       continue;
     }
     tried[triedCount++] = t;
-    const double d2 = triangles.Distance2(p, t);
+    const double d2 = distance2(t, x);
     if (d2 < best2)
     {
       best2 = d2;
       triangle = t;
+      if (foot)
+      {
+        *foot = x;
+      }
     }
   }
   float value = static_cast<float>(std::sqrt(best2));
-  if (signedDistance)
+  if (pass.Signed)
   {
-    const float from = distance[seed];
-    if (from < 0.0f || (from == 0.0f && sideOf(p, triangle) < 0.0))
+    const float from = pass.Distance[seed];
+    if (from < 0.0f || (from == 0.0f && pass.SideOf(p, triangle) < 0.0))
     {
       value = -value;
     }
@@ -306,12 +330,229 @@ float FarValue(const MeshTriangles& triangles, const Grid& grid, const float* di
   return value;
 }
 
+// Whether point n, whose nearest seed is seed, is the far tier's: it has a
+// seed, and is not one itself (in the band).
+template <typename Index>
+bool IsFar(Index seed, std::int64_t n)
+{
+  return seed != None<Index> && static_cast<std::int64_t>(seed) != n;
+}
+
+// Point (i, j, k), n, from its triangles (FarValue) when it is far.
 template <typename Features>
-bool FarTierWith(const MeshTriangles& triangles, const Grid& grid, float* distance, const Features& features,
-  bool signedDistance, const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
-  const std::function<bool(double)>& progress)
+void ExactValue(const FarPass<Features>& pass, std::int64_t n, std::int64_t i, std::int64_t j, std::int64_t k)
+{
+  const typename Features::Index seed = pass.Seeds.Get(n);
+  if (IsFar(seed, n))
+  {
+    pass.Distance[n] = FarValue(pass, i, j, k, seed);
+  }
+}
+
+// The far points of plane k, each from its triangles.
+template <typename Features>
+void ExactValues(const FarPass<Features>& pass, std::int64_t k)
+{
+  const int nx = pass.G.Dimensions[0];
+  const int ny = pass.G.Dimensions[1];
+  for (std::int64_t j = 0; j < ny; ++j)
+  {
+    const std::int64_t row = (k * ny + j) * nx;
+    for (std::int64_t i = 0; i < nx; ++i)
+    {
+      ExactValue(pass, row + i, i, j, k);
+    }
+  }
+}
+
+// The lattice of every second point along each axis: its points' far
+// values, from their triangles, and their feet (the nearest points of those
+// triangles). Usable: a far point at least FarCorners from the surface.
+struct LatticePoint
+{
+  Vec3 Foot;
+  double Value = 0.0;
+  bool Usable = false;
+};
+
+// The lattice's cells that a far point may take its value from are those
+// whose eight corners are all at least FarCorners (in r, the half cell
+// diagonal) from the surface, on one side of it, and where the corners'
+// feet agree with their values within CornersAgree (in r):
+// Documentation/PHYSICS.md, "Distances to a mesh", gives the bound that
+// they keep.
+constexpr double FarCorners = 40.0;
+constexpr double CornersAgree = 0.02;
+
+// The lattice points of plane k (even) into out, (lx × ly, x fastest); their
+// values written to the field when write.
+template <typename Features>
+void LatticePlane(const FarPass<Features>& pass, std::int64_t k, int lx, int ly, double usableFrom,
+  bool write, std::vector<LatticePoint>& out)
 {
   using Index = typename Features::Index;
+  const int nx = pass.G.Dimensions[0];
+  const int ny = pass.G.Dimensions[1];
+  for (int b = 0; b < ly; ++b)
+  {
+    for (int a = 0; a < lx; ++a)
+    {
+      LatticePoint& l = out[static_cast<std::size_t>(b) * lx + a];
+      l.Usable = false;
+      const std::int64_t i = 2 * a;
+      const std::int64_t j = 2 * b;
+      const std::int64_t n = (k * ny + j) * nx + i;
+      const Index seed = pass.Seeds.Get(n);
+      if (!IsFar(seed, n))
+      {
+        continue;
+      }
+      const float value = FarValue(pass, i, j, k, seed, &l.Foot);
+      if (write)
+      {
+        pass.Distance[n] = value;
+      }
+      l.Value = value;
+      l.Usable = std::fabs(l.Value) >= usableFrom;
+    }
+  }
+}
+
+// The sign of the cells of one layer of the lattice (cx × cy, x fastest)
+// whose eight corners are usable and on one side of the surface; 0 for the
+// others.
+void CellSides(const std::vector<LatticePoint>& below, const std::vector<LatticePoint>& above, int cx,
+  int cy, std::vector<signed char>& side)
+{
+  const int lx = cx + 1;
+  for (int b = 0; b < cy; ++b)
+  {
+    for (int a = 0; a < cx; ++a)
+    {
+      const std::size_t at = static_cast<std::size_t>(b) * lx + a;
+      const std::size_t corners[4] = { at, at + 1, at + lx, at + lx + 1 };
+      int positive = 0;
+      int negative = 0;
+      for (std::size_t c : corners)
+      {
+        for (const LatticePoint* l : { &below[c], &above[c] })
+        {
+          positive += l->Usable && l->Value > 0.0 ? 1 : 0;
+          negative += l->Usable && l->Value < 0.0 ? 1 : 0;
+        }
+      }
+      side[static_cast<std::size_t>(b) * cx + a] =
+        static_cast<signed char>(positive == 8 ? 1 : (negative == 8 ? -1 : 0));
+    }
+  }
+}
+
+// The far value of point p, at (tx, ty, tz) in a usable cell of the lattice
+// whose corners are corner[8] (x fastest) on the side side of the surface:
+// the distance to the nearest of their feet, a point of the surface (so
+// never below the exact distance), where it is within agree of the
+// corners' values interpolated. Whether it is.
+bool FromLattice(const LatticePoint* const corner[8], const Vec3& p, double tx, double ty, double tz,
+  int side, double agree, float& value)
+{
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 8; ++c)
+  {
+    const Vec3 e = p - corner[c]->Foot;
+    nearest2 = std::min(nearest2, Dot(e, e));
+  }
+  const auto along = [](double u, double v, double t) { return u + t * (v - u); };
+  const auto edge = [&](int c) { return along(corner[c]->Value, corner[c + 1]->Value, tx); };
+  const double interpolated =
+    side * along(along(edge(0), edge(2), ty), along(edge(4), edge(6), ty), tz);
+  const double nearest = std::sqrt(nearest2);
+  if (nearest - interpolated > agree)
+  {
+    return false;
+  }
+  value = static_cast<float>(side * nearest);
+  return true;
+}
+
+// The far points of the planes of the lattice's cells [begin, end) along z
+// (each cell two planes, the last also the top plane and any beyond it),
+// from the lattice where FromLattice allows. The lattice plane at the
+// bottom of each cell is written by the share of that cell.
+template <typename Features>
+void LatticeSlabs(const FarPass<Features>& pass, std::int64_t begin, std::int64_t end, std::int64_t cells)
+{
+  const Grid& grid = pass.G;
+  const int nx = grid.Dimensions[0];
+  const int ny = grid.Dimensions[1];
+  const int nz = grid.Dimensions[2];
+  const int cx = (nx - 1) / 2;
+  const int cy = (ny - 1) / 2;
+  const int lx = cx + 1;
+  const int ly = cy + 1;
+  const double r = 0.5 * Norm(grid.Spacing);
+  const std::size_t size = static_cast<std::size_t>(lx) * ly;
+  std::vector<LatticePoint> below(size), above(size);
+  std::vector<signed char> side(static_cast<std::size_t>(cx) * cy);
+  LatticePlane(pass, 2 * begin, lx, ly, FarCorners * r, true, below);
+  for (std::int64_t m = begin; m < end; ++m)
+  {
+    const bool last = m + 1 == cells;
+    LatticePlane(pass, 2 * m + 2, lx, ly, FarCorners * r, m + 1 < end || last, above);
+    CellSides(below, above, cx, cy, side);
+    for (std::int64_t k = 2 * m; k <= 2 * m + (last ? 2 : 1); ++k)
+    {
+      const double tz = 0.5 * static_cast<double>(k - 2 * m);
+      for (std::int64_t j = 0; j < ny; ++j)
+      {
+        const std::int64_t row = (k * ny + j) * nx;
+        const std::int64_t b = std::min<std::int64_t>(j / 2, cy - 1);
+        const double ty = 0.5 * static_cast<double>(j - 2 * b);
+        for (std::int64_t i = 0; i < nx; ++i)
+        {
+          const std::int64_t n = row + i;
+          if (((i | j | k) & 1) == 0)
+          {
+            continue; // of the lattice
+          }
+          const std::int64_t a = std::min<std::int64_t>(i / 2, cx - 1);
+          const int s = i > 2 * cx || j > 2 * cy ? 0 : side[static_cast<std::size_t>(b * cx + a)];
+          if (s == 0)
+          {
+            ExactValue(pass, n, i, j, k);
+            continue;
+          }
+          const std::size_t at = static_cast<std::size_t>(b * lx + a);
+          const LatticePoint* const corner[8] = { &below[at], &below[at + 1], &below[at + lx],
+            &below[at + lx + 1], &above[at], &above[at + 1], &above[at + lx], &above[at + lx + 1] };
+          float value;
+          if (FromLattice(corner, grid.Point(i, j, k), 0.5 * static_cast<double>(i - 2 * a), ty, tz, s,
+                CornersAgree * r, value))
+          {
+            pass.Distance[n] = value;
+          }
+          else
+          {
+            ExactValue(pass, n, i, j, k);
+          }
+        }
+      }
+    }
+    std::swap(below, above);
+  }
+  if (end == cells)
+  {
+    for (std::int64_t k = 2 * cells + 1; k < nz; ++k)
+    {
+      ExactValues(pass, k);
+    }
+  }
+}
+
+template <typename Features>
+bool FarTierWith(const MeshTriangles& triangles, const Grid& grid, float* distance, const Features& features,
+  bool signedDistance, const std::function<double(const Vec3&, std::int32_t)>& sideOf, bool fromLattice,
+  int threads, const std::function<bool(double)>& progress)
+{
   // The points whose nearest is below 0 are the far tier's: marked before
   // the transform writes their seeds there (a point is a seed or not, as
   // its distance says: finite in the band, infinite beyond).
@@ -324,48 +565,42 @@ bool FarTierWith(const MeshTriangles& triangles, const Grid& grid, float* distan
   {
     return false;
   }
-  const int nx = grid.Dimensions[0];
+  const FarPass<Features> pass{ triangles, grid, distance, features, signedDistance, sideOf };
   const int ny = grid.Dimensions[1];
-  const int nz = grid.Dimensions[2];
-  Parallel(threads, nz,
-    [&](int, std::int64_t begin, std::int64_t end)
-    {
-      for (std::int64_t k = begin; k < end; ++k)
+  const std::int64_t cells = (grid.Dimensions[2] - 1) / 2;
+  if (fromLattice && cells > 0 && grid.Dimensions[0] > 2 && ny > 2)
+  {
+    Parallel(threads, cells,
+      [&](int, std::int64_t begin, std::int64_t end) { LatticeSlabs(pass, begin, end, cells); });
+  }
+  else
+  {
+    Parallel(threads, grid.Dimensions[2],
+      [&](int, std::int64_t begin, std::int64_t end)
       {
-        for (std::int64_t j = 0; j < ny; ++j)
+        for (std::int64_t k = begin; k < end; ++k)
         {
-          const std::int64_t row = (k * ny + j) * nx;
-          for (std::int64_t i = 0; i < nx; ++i)
-          {
-            const std::int64_t n = row + i;
-            const Index seed = features.Get(n);
-            if (seed == None<Index> || static_cast<std::int64_t>(seed) == n)
-            {
-              continue; // no seed, or a seed itself: in the band
-            }
-            distance[n] = FarValue(
-              triangles, grid, distance, features, signedDistance, sideOf, i, j, k, seed);
-          }
+          ExactValues(pass, k);
         }
-      }
-    });
+      });
+  }
   return !progress || progress(1.0);
 }
 } // namespace
 
 bool FarTier(const MeshTriangles& triangles, const Grid& grid, float* distance,
   std::vector<std::int32_t>& nearest, bool signedDistance,
-  const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
+  const std::function<double(const Vec3&, std::int32_t)>& sideOf, bool fromLattice, int threads,
   const std::function<bool(double)>& progress)
 {
   if (nearest.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 2))
   {
     return FarTierWith(triangles, grid, distance, InPlace{ nearest.data() }, signedDistance, sideOf,
-      threads, progress);
+      fromLattice, threads, progress);
   }
   std::vector<std::uint64_t> feature(nearest.size());
   return FarTierWith(triangles, grid, distance, Separate{ nearest.data(), feature.data() },
-    signedDistance, sideOf, threads, progress);
+    signedDistance, sideOf, fromLattice, threads, progress);
 }
 
 std::uint64_t FarTierBytes(const Grid& grid)

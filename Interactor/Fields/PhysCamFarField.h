@@ -10,8 +10,10 @@
 // keeps in the band's own array of nearest triangles. x and y
 // run in each z-plane, z along the columns (neighbouring columns share their
 // cache lines); the planes and the columns are shared over the threads, and
-// the result does not depend on how many.
-// Documentation/PHYSICS.md, "Distances to a mesh", gives the bound it keeps.
+// the result does not depend on how many. Far from the surface, a point
+// between points of the lattice of every second point may take its value
+// from theirs: the distance to the nearest of their feet.
+// Documentation/PHYSICS.md, "Distances to a mesh", gives the bounds it keeps.
 #ifndef PhysCamFarField_h
 #define PhysCamFarField_h
 
@@ -37,13 +39,18 @@ constexpr Index None = ~Index{ 0 };
 /// distance when signed (a seed at distance 0: the sign sideOf(p, triangle)
 /// gives). Points with no seed keep +infinity. nearest is the transform's
 /// own memory: on return it no longer names the band's triangles.
+/// fromLattice: the points far from the surface take instead the distance
+/// to the nearest foot of their cell's corners on the lattice of every
+/// second point, where those feet agree with the corners' values.
 /// progress(fraction) as in ComputeDistanceField, from the calling thread.
 bool FarTier(const MeshTriangles& triangles, const Grid& grid, float* distance,
   std::vector<std::int32_t>& nearest, bool signedDistance,
-  const std::function<double(const Vec3&, std::int32_t)>& sideOf, int threads,
+  const std::function<double(const Vec3&, std::int32_t)>& sideOf, bool fromLattice, int threads,
   const std::function<bool(double)>& progress);
 
-/// The bytes FarTier needs beyond distance and nearest, for grid.
+/// The bytes FarTier needs beyond distance and nearest, for grid (and the
+/// scratch of each thread: a few lines of the grid for the transform, two
+/// planes of the lattice, 10 bytes a point of a plane, for the values).
 std::uint64_t FarTierBytes(const Grid& grid);
 
 } // namespace fields

@@ -254,10 +254,19 @@ public:
   /// The squared distance from p to triangle t.
   double Distance2(const Vec3& p, std::int32_t t) const
   {
+    TriangleFeature where;
+    Vec3 x;
+    return Distance2(p, t, x, where);
+  }
+
+  /// The squared distance from p to triangle t, and the triangle's point
+  /// nearest to p in x.
+  double Distance2(const Vec3& p, std::int32_t t, Vec3& x, TriangleFeature& where) const
+  {
     const auto& tri = Mesh.Triangles[static_cast<std::size_t>(t)];
     return TriangleDistance2(p, Mesh.Points[static_cast<std::size_t>(tri[0])],
       Mesh.Points[static_cast<std::size_t>(tri[1])], Mesh.Points[static_cast<std::size_t>(tri[2])],
-      IsDegenerate(t));
+      IsDegenerate(t), where, x);
   }
 
 private:

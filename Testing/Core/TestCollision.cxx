@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <iostream>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -1485,6 +1487,146 @@ TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
       worst, CheckAgainstBruteForceDistance(soup, 0.0, ("bumpy sphere " + std::to_string(c)).c_str()));
   }
   RecordProperty("worst_beyond_band_in_r", std::to_string(worst));
+}
+
+// Far from the surface (40 half cell diagonals r and more), the far tier
+// takes a point's distance from the lattice of every second point: the
+// distance to the nearest foot of its cell's corners. Against the far tier
+// that tries each point's own triangles, on surfaces with the features that
+// could break it (a cube's sharp edges and corners, a bumpy sphere seen from
+// outside, a sphere seen from inside around its centre, where the feet fan
+// out, signed), and on grids with odd and even sides: every point whose
+// value differs is never below brute force and at most 0.1 r above it
+// beyond the worst error of its cell's corners, with the sign of the far
+// tier's (measured: 0.018 r at most); and the field is the same to the bit
+// on 1, 2 and 3 threads.
+namespace
+{
+Soup Cube(double half, double boxHalf, const int points[3])
+{
+  Soup soup;
+  for (int c = 0; c < 8; ++c)
+  {
+    soup.Mesh.Points.push_back(
+      { c & 1 ? half : -half, c & 2 ? half : -half, c & 4 ? half : -half });
+  }
+  // Each face's two triangles, turned outward.
+  const std::int64_t faces[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (const auto& f : faces)
+  {
+    soup.Mesh.Triangles.push_back({ f[0], f[1], f[2] });
+    soup.Mesh.Triangles.push_back({ f[0], f[2], f[3] });
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    soup.Box.Dimensions[a] = points[a];
+    soup.Box.Origin[a] = -boxHalf;
+    soup.Box.Spacing[a] = 2.0 * boxHalf / (points[a] - 1);
+  }
+  return soup;
+}
+
+// The far tier from the lattice against the one without it, on soup: the
+// number of points whose values differ.
+std::int64_t CheckTheLattice(const Soup& soup, bool signedField, const char* what)
+{
+  DistanceFieldOptions options;
+  options.Signed = signedField;
+  options.Threads = 2;
+  std::vector<float> lattice, own, one, three;
+  EXPECT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, lattice, nullptr, options)) << what;
+  options.Threads = 1;
+  EXPECT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, one, nullptr, options)) << what;
+  options.Threads = 3;
+  EXPECT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, three, nullptr, options)) << what;
+  options.FarFromLattice = false;
+  EXPECT_TRUE(ComputeDistanceField(soup.Mesh, soup.Box, own, nullptr, options)) << what;
+  EXPECT_EQ(DifferingValues(lattice, one), 0u) << what << ": 2 threads against 1";
+  EXPECT_EQ(DifferingValues(lattice, three), 0u) << what << ": 2 threads against 3";
+  const Grid& g = soup.Box;
+  const double r = 0.5 * Norm(g.Spacing);
+  const double band = DistanceFieldBand(g, 0.0);
+  const BruteForceNearBound exactDistance(soup.Mesh);
+  std::vector<double> exactAt(lattice.size(), -1.0);
+  const auto exact = [&](std::int64_t n)
+  {
+    double& e = exactAt[static_cast<std::size_t>(n)];
+    if (e < 0.0)
+    {
+      e = exactDistance.Distance(g.Point(n), std::fabs(own[static_cast<std::size_t>(n)]));
+    }
+    return e;
+  };
+  const std::int64_t nx = g.Dimensions[0];
+  const std::int64_t plane = nx * g.Dimensions[1];
+  std::int64_t differ = 0;
+  std::int64_t beyond = 0;
+  double worst = 0.0;
+  for (std::int64_t n = 0; n < static_cast<std::int64_t>(lattice.size()); ++n)
+  {
+    const float got = lattice[static_cast<std::size_t>(n)];
+    const float theirs = own[static_cast<std::size_t>(n)];
+    beyond += std::fabs(theirs) > band ? 1 : 0;
+    if (got == theirs)
+    {
+      continue;
+    }
+    ++differ;
+    // The corners of the lattice's cell that the point is in: the bound is
+    // 0.1 r above the worst of their own errors.
+    const std::int64_t ijk[3] = { n % nx, (n / nx) % g.Dimensions[1], n / plane };
+    std::int64_t low[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      low[a] = std::min<std::int64_t>(ijk[a] / 2, (g.Dimensions[a] - 1) / 2 - 1) * 2;
+    }
+    double cornerError = 0.0;
+    for (int c = 0; c < 8; ++c)
+    {
+      const std::int64_t m = (low[0] + (c & 1 ? 2 : 0)) + nx * (low[1] + (c & 2 ? 2 : 0)) +
+        plane * (low[2] + (c & 4 ? 2 : 0));
+      cornerError = std::max(cornerError, std::fabs(lattice[static_cast<std::size_t>(m)]) - exact(m));
+    }
+    const double e = exact(n);
+    if (!(std::fabs(got) >= e - 1e-7 * std::max(1.0, e)) || !(std::fabs(got) <= e + cornerError + 0.1 * r) ||
+      (got < 0.0f) != (theirs < 0.0f))
+    {
+      ADD_FAILURE() << what << " point " << n << ": " << got << " from the lattice, " << theirs
+                    << " from its triangles, exact " << e << ", its corners up to " << cornerError / r
+                    << " r above";
+      return differ;
+    }
+    worst = std::max(worst, (std::fabs(got) - e - cornerError) / r);
+  }
+  // Where the nearest foot is on the point's own nearest feature (a face's
+  // plane, a vertex) the two values are the same float: the points that
+  // differ are those where the lattice's foot is another.
+  EXPECT_GT(differ, 1000) << what << ": " << differ << " of " << beyond << " far points";
+  std::cout << what << ": " << differ << " of " << beyond << " far points from the lattice, at most "
+            << worst << " r above their corners' worst" << std::endl;
+  return differ;
+}
+} // namespace
+
+TEST(DistanceField, FarFromTheSurfaceTheLatticeKeepsTheFarTiersBound)
+{
+  const int odd[3] = { 81, 81, 81 };
+  const int mixed[3] = { 82, 79, 80 };
+  CheckTheLattice(Cube(1.0, 12.0, odd), false, "a cube");
+  CheckTheLattice(Cube(1.3, 12.0, mixed), true, "a cube, signed, on a grid of even and odd sides");
+  Soup bumpy = BumpySphere(30, 81, 0.25, 4);
+  bumpy.Box = Cube(1.0, 12.0, odd).Box;
+  CheckTheLattice(bumpy, false, "a bumpy sphere seen from outside");
+  // A sphere of radius 10 seen from inside, on a grid of 106 points a side
+  // (r = 0.17): within 3 of its centre, the corners are 40 r from it.
+  Soup inside = BumpySphere(30, 106, 0.0, 1);
+  for (Vec3& x : inside.Mesh.Points)
+  {
+    x = 10.0 * x;
+  }
+  inside.Box = Cube(1.0, 10.5, std::array<int, 3>{ 106, 106, 106 }.data()).Box;
+  CheckTheLattice(inside, true, "a sphere seen from inside, signed");
 }
 
 // An ExactBand wider than the grid puts every grid point in the band: each
