@@ -141,41 +141,67 @@ bool RowPass(const Grid& grid, const Features& features, std::int64_t k, std::ve
   return any;
 }
 
-// One axis of the transform over one line: it starts at first and steps by
-// stride, n points spaced by s; offAxis(q, seed) is the squared distance of
-// the line's point q to the seed's place on the axes done so far. Each point
-// then takes the seed of its lowest parabola.
-struct Scratch
+// One axis of the transform over LineWidth neighbouring lines at a time:
+// line t (t < width) starts at first + t and steps by stride, n points
+// spaced by s. Their points at each step share a cache line or two, read
+// together and written together, where one line at a time would read a line
+// of memory for each of its points. offAxis(t, q, seed) is the squared
+// distance of line t's point q to the seed's place on the axes done so far.
+// Each point then takes the seed of its lowest parabola.
+constexpr int LineWidth = 16;
+
+template <typename Index>
+struct LinesScratch
 {
+  std::size_t N;
+  std::vector<Index> Line;
   std::vector<double> F;
+  std::vector<int> Lowest;
   std::vector<int> V;
   std::vector<double> Z;
-  std::vector<int> Lowest;
-  explicit Scratch(int n)
-    : F(static_cast<size_t>(n))
-    , V(static_cast<size_t>(n))
-    , Z(static_cast<size_t>(n) + 1)
-    , Lowest(static_cast<size_t>(n))
+  explicit LinesScratch(int n)
+    : N(static_cast<std::size_t>(n))
+    , Line(LineWidth * N)
+    , F(LineWidth * N)
+    , Lowest(LineWidth * N)
+    , V(N)
+    , Z(N + 1)
   {
   }
 };
 
 template <typename Features, typename OffAxis>
-void LinePass(const Features& features, std::int64_t first, std::int64_t stride, int n, double s,
-  std::vector<typename Features::Index>& line, Scratch& scratch, const OffAxis& offAxis)
+void LinesPass(const Features& features, std::int64_t first, int width, std::int64_t stride, double s,
+  LinesScratch<typename Features::Index>& scratch, const OffAxis& offAxis)
 {
   using Index = typename Features::Index;
-  for (int q = 0; q < n; ++q)
+  const std::size_t n = scratch.N;
+  for (std::size_t q = 0; q < n; ++q)
   {
-    const Index f = features.Get(first + q * stride);
-    line[static_cast<size_t>(q)] = f;
-    scratch.F[static_cast<size_t>(q)] = f == None<Index> ? Unbounded : offAxis(q, f);
+    const std::int64_t at = first + static_cast<std::int64_t>(q) * stride;
+    for (int t = 0; t < width; ++t)
+    {
+      const Index seed = features.Get(at + t);
+      const std::size_t slot = static_cast<std::size_t>(t) * n + q;
+      scratch.Line[slot] = seed;
+      scratch.F[slot] = seed == None<Index> ? Unbounded : offAxis(t, static_cast<std::int64_t>(q), seed);
+    }
   }
-  LowerEnvelope(scratch.F.data(), n, s, scratch.V.data(), scratch.Z.data(), scratch.Lowest.data());
-  for (int p = 0; p < n; ++p)
+  for (int t = 0; t < width; ++t)
   {
-    const int q = scratch.Lowest[static_cast<size_t>(p)];
-    features.Set(first + p * stride, q < 0 ? None<Index> : line[static_cast<size_t>(q)]);
+    const std::size_t line = static_cast<std::size_t>(t) * n;
+    LowerEnvelope(scratch.F.data() + line, static_cast<int>(n), s, scratch.V.data(), scratch.Z.data(),
+      scratch.Lowest.data() + line);
+  }
+  for (std::size_t q = 0; q < n; ++q)
+  {
+    const std::int64_t at = first + static_cast<std::int64_t>(q) * stride;
+    for (int t = 0; t < width; ++t)
+    {
+      const std::size_t line = static_cast<std::size_t>(t) * n;
+      const int from = scratch.Lowest[line + q];
+      features.Set(at + t, from < 0 ? None<Index> : scratch.Line[line + static_cast<std::size_t>(from)]);
+    }
   }
 }
 
@@ -194,8 +220,7 @@ bool NearestSeeds(const Grid& grid, const Features& features, int threads,
   Parallel(threads, nz,
     [&](int, std::int64_t begin, std::int64_t end)
     {
-      Scratch scratch(ny);
-      std::vector<Index> line(static_cast<size_t>(ny));
+      LinesScratch<Index> scratch(ny);
       std::vector<std::int64_t> before(static_cast<size_t>(nx));
       for (std::int64_t k = begin; k < end; ++k)
       {
@@ -203,14 +228,14 @@ bool NearestSeeds(const Grid& grid, const Features& features, int threads,
         {
           continue; // no seed in the plane: none for any of its points
         }
-        for (int i = 0; i < nx; ++i)
+        for (int i = 0; i < nx; i += LineWidth)
         {
           const std::int64_t start = k * plane + i;
-          LinePass(features, start, nx, ny, s.y, line, scratch,
-            [&](int q, Index f)
+          LinesPass(features, start, std::min(LineWidth, nx - i), nx, s.y, scratch,
+            [&](int t, std::int64_t q, Index f)
             {
               const double dx =
-                static_cast<double>(static_cast<std::int64_t>(f) - (start + q * nx)) * s.x;
+                static_cast<double>(static_cast<std::int64_t>(f) - (start + t + q * nx)) * s.x;
               return dx * dx;
             });
         }
@@ -220,24 +245,30 @@ bool NearestSeeds(const Grid& grid, const Features& features, int threads,
   {
     return false;
   }
-  // z, on the columns: seeds of one column's points lie in their planes.
+  // z, on the columns (x fastest): seeds of one column's points lie in
+  // their planes.
   const double inverseNx = 1.0 / nx;
   Parallel(threads, plane,
     [&](int, std::int64_t begin, std::int64_t end)
     {
-      Scratch scratch(nz);
-      std::vector<Index> line(static_cast<size_t>(nz));
-      for (std::int64_t column = begin; column < end; ++column)
+      LinesScratch<Index> scratch(nz);
+      for (std::int64_t first = begin; first < end; first += LineWidth)
       {
-        const std::int64_t j = static_cast<std::int64_t>((column + 0.5) * inverseNx);
-        const std::int64_t i = column - j * nx;
-        LinePass(features, column, plane, nz, s.z, line, scratch,
-          [&](int q, Index f)
+        const int width = static_cast<int>(std::min<std::int64_t>(LineWidth, end - first));
+        std::int64_t ci[LineWidth];
+        std::int64_t cj[LineWidth];
+        for (int t = 0; t < width; ++t)
+        {
+          cj[t] = static_cast<std::int64_t>((first + t + 0.5) * inverseNx);
+          ci[t] = first + t - cj[t] * nx;
+        }
+        LinesPass(features, first, width, plane, s.z, scratch,
+          [&](int t, std::int64_t q, Index f)
           {
             const std::int64_t local = static_cast<std::int64_t>(f) - q * plane;
             const std::int64_t fj = static_cast<std::int64_t>((local + 0.5) * inverseNx);
-            const double dx = static_cast<double>(i - (local - fj * nx)) * s.x;
-            const double dy = static_cast<double>(j - fj) * s.y;
+            const double dx = static_cast<double>(ci[t] - (local - fj * nx)) * s.x;
+            const double dy = static_cast<double>(cj[t] - fj) * s.y;
             return dx * dx + dy * dy;
           });
       }
