@@ -254,9 +254,10 @@ public:
   /// The squared distance from p to triangle t.
   double Distance2(const Vec3& p, std::int32_t t) const
   {
-    TriangleFeature where;
-    Vec3 x;
-    return Distance2(p, t, x, where);
+    const auto& tri = Mesh.Triangles[static_cast<std::size_t>(t)];
+    return TriangleDistance2(p, Mesh.Points[static_cast<std::size_t>(tri[0])],
+      Mesh.Points[static_cast<std::size_t>(tri[1])], Mesh.Points[static_cast<std::size_t>(tri[2])],
+      IsDegenerate(t));
   }
 
   /// The squared distance from p to triangle t, and the triangle's point
