@@ -50,7 +50,7 @@ bool FarTier(const MeshTriangles& triangles, const Grid& grid, float* distance,
 
 /// The bytes FarTier needs beyond distance and nearest, for grid (and the
 /// scratch of each thread: a few lines of the grid for the transform, two
-/// planes of the lattice, 10 bytes a point of a plane, for the values).
+/// planes of the lattice, 20 bytes a point of a plane, for the values).
 std::uint64_t FarTierBytes(const Grid& grid);
 
 } // namespace fields
