@@ -8,8 +8,9 @@
 // each point, only its nearest seed: the squared distances of each pass are
 // computed from the seeds' places, so it needs one index a point, which it
 // keeps in the band's own array of nearest triangles. x and y
-// run in each z-plane, z along the columns (neighbouring columns share their
-// cache lines); the planes and the columns are shared over the threads, and
+// run in each z-plane, z along the columns, y and z over 16 neighbouring
+// lines at a time (their points at each step share a cache line); the
+// planes and the columns are shared over the threads, and
 // the result does not depend on how many. Far from the surface, a point
 // between points of the lattice of every second point may take its value
 // from theirs: the distance to the nearest of their feet.

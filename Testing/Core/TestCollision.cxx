@@ -1502,9 +1502,24 @@ TEST(DistanceField, CloseBeyondTheBandOnFoldedClosedSurfaces)
 // on 1, 2 and 3 threads.
 namespace
 {
-Soup Cube(double half, double boxHalf, const int points[3])
+// The grid of points[a] points along each axis a over [-half, half]³.
+Grid CentredGrid(double half, const std::array<int, 3>& points)
+{
+  Grid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Dimensions[a] = points[static_cast<std::size_t>(a)];
+    grid.Origin[a] = -half;
+    grid.Spacing[a] = 2.0 * half / (points[static_cast<std::size_t>(a)] - 1);
+  }
+  return grid;
+}
+
+// A closed cube of half side half about the origin, on box.
+Soup Cube(double half, const Grid& box)
 {
   Soup soup;
+  soup.Box = box;
   for (int c = 0; c < 8; ++c)
   {
     soup.Mesh.Points.push_back(
@@ -1517,12 +1532,6 @@ Soup Cube(double half, double boxHalf, const int points[3])
   {
     soup.Mesh.Triangles.push_back({ f[0], f[1], f[2] });
     soup.Mesh.Triangles.push_back({ f[0], f[2], f[3] });
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    soup.Box.Dimensions[a] = points[a];
-    soup.Box.Origin[a] = -boxHalf;
-    soup.Box.Spacing[a] = 2.0 * boxHalf / (points[a] - 1);
   }
   return soup;
 }
@@ -1611,12 +1620,12 @@ std::int64_t CheckTheLattice(const Soup& soup, bool signedField, const char* wha
 
 TEST(DistanceField, FarFromTheSurfaceTheLatticeKeepsTheFarTiersBound)
 {
-  const int odd[3] = { 81, 81, 81 };
-  const int mixed[3] = { 82, 79, 80 };
-  CheckTheLattice(Cube(1.0, 12.0, odd), false, "a cube");
-  CheckTheLattice(Cube(1.3, 12.0, mixed), true, "a cube, signed, on a grid of even and odd sides");
+  const Grid odd = CentredGrid(12.0, { 81, 81, 81 });
+  CheckTheLattice(Cube(1.0, odd), false, "a cube");
+  CheckTheLattice(Cube(1.3, CentredGrid(12.0, { 82, 79, 80 })), true,
+    "a cube, signed, on a grid of even and odd sides");
   Soup bumpy = BumpySphere(30, 81, 0.25, 4);
-  bumpy.Box = Cube(1.0, 12.0, odd).Box;
+  bumpy.Box = odd;
   CheckTheLattice(bumpy, false, "a bumpy sphere seen from outside");
   // A sphere of radius 10 seen from inside, on a grid of 106 points a side
   // (r = 0.17): within 3 of its centre, the corners are 40 r from it.
@@ -1625,7 +1634,7 @@ TEST(DistanceField, FarFromTheSurfaceTheLatticeKeepsTheFarTiersBound)
   {
     x = 10.0 * x;
   }
-  inside.Box = Cube(1.0, 10.5, std::array<int, 3>{ 106, 106, 106 }.data()).Box;
+  inside.Box = CentredGrid(10.5, { 106, 106, 106 });
   CheckTheLattice(inside, true, "a sphere seen from inside, signed");
 }
 
